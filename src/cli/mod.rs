@@ -1,0 +1,120 @@
+//! Argument parsing and dispatch. Everything that computes lives in the library.
+
+mod modes;
+mod scan;
+
+use anyhow::Result;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use rotormodal::model::{ModelError, Rotor};
+use rotormodal::report::Format;
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(name = "rotormodal", version, about = "Experimental modal testing of rotors: exact Timoshenko rotor models, natural frequencies and mode shapes")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Natural frequencies (and mode shapes) of a rotor file, exact Timoshenko solution.
+    Modes(modes::ModesArgs),
+    /// h(ω) = 1/cond Q and q(ω) = det Q over a band (paper Fig. 6/7).
+    Scan(scan::ScanArgs),
+}
+
+/// The rotor file and its overrides, shared by every command that reads a rotor.
+#[derive(Args, Debug, Clone)]
+pub struct RotorArgs {
+    /// Rotor description (TOML; see the README for the format).
+    pub rotor: PathBuf,
+    /// Override a number by its dotted path, e.g. `--set materials.armature.density=6035`
+    /// or `--set shaft.left.k_w=1e8` (lengths in the file's units). Repeatable.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl RotorArgs {
+    pub fn load(&self) -> Result<Rotor> {
+        let mut sets = Vec::new();
+        for s in &self.set {
+            let (k, v) = s.split_once('=').ok_or_else(|| ModelError::BadSet {
+                path: s.clone(),
+                message: "expected PATH=VALUE, e.g. shaft.left.k_w=1e8".into(),
+            })?;
+            sets.push((k.trim().to_string(), v.trim().to_string()));
+        }
+        Ok(Rotor::from_file(&self.rotor, &sets)?)
+    }
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FormatArg {
+    Text,
+    Json,
+    Csv,
+    Markdown,
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Format {
+        match f {
+            FormatArg::Text => Format::Text,
+            FormatArg::Json => Format::Json,
+            FormatArg::Csv => Format::Csv,
+            FormatArg::Markdown => Format::Markdown,
+        }
+    }
+}
+
+/// Runs the command line; returns the process exit code (0 ok, 2 bad input, 1 internal).
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    let result = match cli.command {
+        Command::Modes(a) => modes::run(&a),
+        Command::Scan(a) => scan::run(&a),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            exit_code(&e)
+        }
+    }
+}
+
+fn exit_code(e: &anyhow::Error) -> i32 {
+    for cause in e.chain() {
+        if let Some(m) = cause.downcast_ref::<ModelError>() {
+            return if m.is_input_error() { 2 } else { 1 };
+        }
+        if cause.downcast_ref::<UsageError>().is_some() {
+            return 2;
+        }
+    }
+    1
+}
+
+/// A command-line value that is wrong (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);
+
+/// Writes `text` to `path`, or to stdout when `path` is None.
+pub fn write_or_print(path: Option<&PathBuf>, text: &str) -> Result<()> {
+    use anyhow::Context;
+    match path {
+        Some(p) => std::fs::write(p, text).with_context(|| format!("cannot write {}", p.display())),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}

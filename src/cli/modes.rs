@@ -1,0 +1,150 @@
+use super::{FormatArg, RotorArgs, UsageError};
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use rotormodal::model::analysis::natural_frequencies;
+use rotormodal::model::{ExactSolver, Indicator, ModeShape, ModesReport, SearchLimit};
+use rotormodal::report::plot::{self, Series};
+use rotormodal::report::{Format, Table};
+use std::path::PathBuf;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodArg {
+    /// Report the paper's h(ω) = 1/cond Q at each root (eq. 21).
+    Condition,
+    /// Report the paper's q(ω) = det Q at each root (eq. 20).
+    Determinant,
+}
+
+#[derive(Args, Debug)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    rotor: RotorArgs,
+    /// Number of flexible modes (searching upward when --fmax is not given).
+    #[arg(long, default_value_t = 10)]
+    count: usize,
+    /// Upper frequency, Hz: list every flexible mode up to it (with --count as a cap only if
+    /// given explicitly).
+    #[arg(long)]
+    fmax: Option<f64>,
+    /// Lower frequency, Hz (with --fmax).
+    #[arg(long, default_value_t = 0.0)]
+    fmin: f64,
+    /// Which of the paper's indicators to report at each root.
+    #[arg(long, value_enum, default_value_t = MethodArg::Condition)]
+    method: MethodArg,
+    /// Write the mode shapes (W and Φ along shaft and sleeves) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    shapes: Option<PathBuf>,
+    /// Plot the mode shapes as SVG (paper Fig. 8).
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    format: FormatArg,
+}
+
+pub fn run(a: &ModesArgs) -> Result<()> {
+    let rotor = a.rotor.load()?;
+    let limit = match a.fmax {
+        Some(fmax) => SearchLimit::Band { fmin_hz: a.fmin, fmax_hz: fmax },
+        None => {
+            if a.count == 0 {
+                return Err(UsageError("--count must be at least 1".into()).into());
+            }
+            SearchLimit::Count { count: a.count, fmax_hz: None }
+        }
+    };
+    let indicator = match a.method {
+        MethodArg::Condition => Indicator::Condition,
+        MethodArg::Determinant => Indicator::Determinant,
+    };
+    let report = natural_frequencies(&rotor, limit, indicator)?;
+    if report.missing > 0 {
+        eprintln!(
+            "warning: found {} of the {} modes asked for below {:.1} Hz; raise --fmax or lower --count",
+            report.frequencies_hz.len(),
+            report.frequencies_hz.len() + report.missing,
+            report.searched_to_hz
+        );
+    }
+    if report.frequencies_hz.is_empty() {
+        eprintln!("warning: no flexible mode in the band searched (up to {:.1} Hz)", report.searched_to_hz);
+    }
+    if a.shapes.is_some() || a.plot.is_some() {
+        let solver = ExactSolver::new(&rotor);
+        let shapes: Vec<ModeShape> = report
+            .frequencies_hz
+            .iter()
+            .map(|&f| solver.mode_shape(f, 400))
+            .collect::<Result<_, _>>()?;
+        if let Some(p) = &a.shapes {
+            std::fs::write(p, shapes_csv(&shapes)).with_context(|| format!("cannot write {}", p.display()))?;
+        }
+        if let Some(p) = &a.plot {
+            plot_shapes(p, &report.rotor, &shapes)?;
+        }
+    }
+    print!("{}", render(&report, a.format.into())?);
+    Ok(())
+}
+
+fn render(r: &ModesReport, format: Format) -> Result<String> {
+    if format == Format::Json {
+        return Ok(serde_json::to_string_pretty(r)? + "\n");
+    }
+    let mut t = Table::new(&["mode", "frequency_hz", if r.indicator == Indicator::Condition { "h_at_root" } else { "q_abs_at_root" }, "h_dip"]);
+    for m in &r.modes {
+        let ind = if r.indicator == Indicator::Condition { m.h } else { m.q_abs };
+        t.push(vec![m.mode.to_string(), format!("{:.4}", m.frequency_hz), format!("{ind:.2e}"), format!("{:.1e}", m.h_dip)]);
+    }
+    Ok(match format {
+        Format::Text => format!(
+            "{}\nexact Timoshenko solution; {} rigid-body mode(s) (zero frequency, not listed)\n\n{}",
+            r.rotor,
+            r.rigid_body_modes,
+            t.text()
+        ),
+        Format::Markdown => {
+            let mut row = Table::new(&r.modes.iter().map(|m| format!("ω{} (Hz)", m.mode)).collect::<Vec<_>>().iter().map(String::as_str).collect::<Vec<_>>());
+            row.push(r.modes.iter().map(|m| format!("{:.1}", m.frequency_hz)).collect());
+            format!("**{}**: {} rigid-body mode(s)\n\n{}", r.rotor, r.rigid_body_modes, row.markdown())
+        }
+        _ => t.csv(),
+    })
+}
+
+fn shapes_csv(shapes: &[ModeShape]) -> String {
+    let mut out = String::from("mode,frequency_hz,body,x_m,w,phi_rad\n");
+    for (i, s) in shapes.iter().enumerate() {
+        for p in &s.shaft {
+            out.push_str(&format!("{},{},shaft,{},{},{}\n", i + 1, s.frequency_hz, p.x_m, p.w, p.phi));
+        }
+        for (name, pts) in &s.sleeves {
+            for p in pts {
+                out.push_str(&format!("{},{},{},{},{},{}\n", i + 1, s.frequency_hz, name, p.x_m, p.w, p.phi));
+            }
+        }
+    }
+    out
+}
+
+fn plot_shapes(path: &PathBuf, title: &str, shapes: &[ModeShape]) -> Result<()> {
+    let data: Vec<(String, Vec<(String, Vec<(f64, f64)>, bool)>)> = shapes
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut lines = vec![("shaft".to_string(), s.shaft.iter().map(|p| (p.x_m, p.w)).collect(), false)];
+            for (n, pts) in &s.sleeves {
+                lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
+            }
+            (format!("mode {}: {:.2} Hz", i + 1, s.frequency_hz), lines)
+        })
+        .collect();
+    let panels: Vec<(String, Vec<Series>)> = data
+        .iter()
+        .map(|(name, lines)| {
+            (name.clone(), lines.iter().map(|(l, p, d)| Series { label: l.clone(), points: p, dashed: *d }).collect())
+        })
+        .collect();
+    plot::panels(path, &format!("{title}: mode shapes W(x)"), "x (m)", &panels)?;
+    Ok(())
+}

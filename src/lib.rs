@@ -1,0 +1,13 @@
+//! rotormodal: experimental modal testing of rotors.
+//!
+//! * [`model`]: the exact (mesh-free) multi-stepped Timoshenko rotor model of the paper
+//!   (`../shared/seeds`, sections 3-4 and the appendix): rotor files, the coefficient matrix
+//!   Q(ω), the indicators h(ω) = 1/cond Q and q(ω) = det Q, natural frequencies and mode shapes.
+//! * [`report`]: tables and SVG plots of the results.
+//!
+//! `model` knows nothing of reports or of the command line; the binary (`src/main.rs`,
+//! `src/cli/`) only parses arguments, calls the library and prints.
+#![forbid(unsafe_code)]
+
+pub mod model;
+pub mod report;

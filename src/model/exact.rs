@@ -1,0 +1,537 @@
+//! The exact (mesh-free) solver: natural frequencies of a multi-stepped Timoshenko rotor with
+//! sleeves, stations and end springs, without misses and without ghosts.
+//!
+//! # Method
+//! Each zone's field equations (see `field`) are integrated exactly by the transfer matrix
+//! exp(Â), which needs no eigenvector basis and so is immune to the defective points where the
+//! paper's eq. (18) basis collapses. From the transfer matrices follow exact dynamic stiffness
+//! matrices K(ω) of the zones, assembled over the zone-end displacements: the continuity of W, Φ,
+//! M and V (eq. A7-A9) and the end conditions (eq. 25-26) hold by construction, so the real
+//! symmetric K(ω) is equivalent to the paper's Q(ω) (det K = 0 exactly at the natural
+//! frequencies).
+//!
+//! Roots are counted with the Wittrick–Williams theorem: the number of natural frequencies
+//! below ω is J(ω) = Σ J₀ + s{K(ω)}, where s{K} is the number of negative pivots of K's LDLᵀ
+//! factorisation and J₀ the clamped-clamped natural frequencies of each stretch below ω. Zones
+//! are cut into stretches short enough that a rigorous Rayleigh-quotient bound puts their first
+//! clamped-clamped frequency above the search band, so J₀ = 0. Bisection on J isolates every
+//! root (close pairs cannot merge), and Brent's method on the sign-changing det K polishes each
+//! to ~1e-13 relative.
+
+use super::error::ModelError;
+use super::field::{element_stiffness, states_along, ElementStiffness};
+use super::rigid::rigid_body_modes;
+use super::rotor::Rotor;
+use super::zone::{Layout, PointTerms, Zone};
+use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
+
+/// Where to look for natural frequencies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SearchLimit {
+    /// Every flexible mode in `[fmin_hz, fmax_hz]`.
+    Band { fmin_hz: f64, fmax_hz: f64 },
+    /// The first `count` flexible modes, searching upward (at most to `fmax_hz`, if given).
+    Count { count: usize, fmax_hz: Option<f64> },
+}
+
+/// The result of a root search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NaturalFrequencies {
+    /// Flexible natural frequencies, ascending, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Rigid-body modes (zero frequency), counted and not listed.
+    pub rigid_body_modes: usize,
+    /// Modes the search asked for but did not find below the upper limit.
+    pub missing: usize,
+    /// Upper frequency searched, Hz.
+    pub searched_to_hz: f64,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct MeshNode {
+    #[allow(dead_code)] // kept for debugging output of meshes
+    pub x_m: f64,
+    pub shaft: [Option<usize>; 2],
+    pub sleeves: Vec<(usize, [Option<usize>; 2])>,
+    pub terms: Vec<([Option<usize>; 2], PointTerms)>,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct Element {
+    pub zone: usize,
+    pub x0_m: f64,
+    pub length_m: f64,
+    /// [u(0); u(l)] dof indices (None where held).
+    pub dofs: Vec<Option<usize>>,
+}
+
+/// The zones cut into stretches for a given top frequency, with the dof numbering.
+#[derive(Debug, Clone)]
+pub(crate) struct Mesh {
+    pub omega_plan: f64,
+    pub elements: Vec<Element>,
+    pub nodes: Vec<MeshNode>,
+    pub ndof: usize,
+    bandwidth: usize,
+    /// Per zone: (first element, number of stretches).
+    zone_elements: Vec<(usize, usize)>,
+}
+
+/// LDLᵀ summary of K(ω).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Factor {
+    pub negatives: usize,
+    pub log_abs_det: f64,
+    pub sign: f64,
+}
+
+/// The exact solver for one rotor; borrows the rotor, plans once, evaluates many frequencies.
+#[derive(Debug, Clone)]
+pub struct ExactSolver<'r> {
+    rotor: &'r Rotor,
+    pub(crate) layout: Layout,
+    rigid: usize,
+}
+
+/// Longest stretch whose clamped-clamped fundamental is provably above `omega`.
+///
+/// With W, Φ held at both ends, Friedrichs' inequality gives ∫W² ≤ 2(l/π)²(∫Φ² + ∫γ²),
+/// ∫Φ² ≤ (l/π)²∫Φ'², with γ = W' − Φ, so the Rayleigh quotient is at least
+/// min(EI / ((2ρA y + ρI) y), κGA / (2ρA y)), y = (l/π)². Contact springs only add energy.
+fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
+    let w2 = omega * omega;
+    let (ra, ri) = (b.rho_a, b.rho_i);
+    let y1 = (-ri + (ri * ri + 8.0 * ra * b.ei / w2).sqrt()) / (4.0 * ra);
+    let y2 = if b.kga.is_finite() { b.kga / (2.0 * ra * w2) } else { f64::INFINITY };
+    PI * y1.min(y2).sqrt()
+}
+
+impl<'r> ExactSolver<'r> {
+    pub fn new(rotor: &'r Rotor) -> ExactSolver<'r> {
+        let layout = Layout::new(rotor);
+        let rigid = rigid_body_modes(rotor, &layout);
+        ExactSolver { rotor, layout, rigid }
+    }
+
+    pub fn rotor(&self) -> &Rotor {
+        self.rotor
+    }
+
+    pub fn zones(&self) -> &[Zone] {
+        &self.layout.zones
+    }
+
+    pub fn rigid_body_modes(&self) -> usize {
+        self.rigid
+    }
+
+    /// Cuts the zones for frequencies up to `omega_plan` and numbers the dofs.
+    pub(crate) fn mesh(&self, omega_plan: f64) -> Mesh {
+        // Margin so that J₀ = 0 holds with room to spare at the top of the band.
+        let omega = omega_plan.max(1e-6) * 1.25;
+        let mut ndof = 0usize;
+        let mut next = |hold: bool| -> Option<usize> {
+            if hold {
+                None
+            } else {
+                ndof += 1;
+                Some(ndof - 1)
+            }
+        };
+        let mut nodes: Vec<MeshNode> = Vec::new();
+        let mut elements = Vec::new();
+        let mut zone_elements = Vec::new();
+        let lay = &self.layout;
+        let push_layout_node = |k: usize, nodes: &mut Vec<MeshNode>, next: &mut dyn FnMut(bool) -> Option<usize>| {
+            let n = &lay.nodes[k];
+            let shaft = [next(n.shaft.hold_w), next(n.shaft.hold_theta)];
+            let mut terms = vec![(shaft, n.shaft)];
+            let sleeves: Vec<(usize, [Option<usize>; 2])> = n
+                .sleeves
+                .iter()
+                .map(|(s, t)| {
+                    let d = [next(t.hold_w), next(t.hold_theta)];
+                    terms.push((d, *t));
+                    (*s, d)
+                })
+                .collect();
+            nodes.push(MeshNode { x_m: n.x_m, shaft, sleeves, terms });
+        };
+        push_layout_node(0, &mut nodes, &mut next);
+        for (zi, z) in lay.zones.iter().enumerate() {
+            let mut lmax = safe_length(&z.shaft.props, omega);
+            if let Some((_, s, _)) = &z.sleeve {
+                lmax = lmax.min(safe_length(&s.props, omega));
+            }
+            let n = ((z.length_m() / lmax).ceil() as usize).max(1);
+            let l = z.length_m() / n as f64;
+            zone_elements.push((elements.len(), n));
+            for k in 0..n {
+                let left = nodes.len() - 1;
+                if k + 1 < n {
+                    let shaft = [next(false), next(false)];
+                    let sleeves = z.sleeve.iter().map(|(s, _, _)| (*s, [next(false), next(false)])).collect();
+                    nodes.push(MeshNode { x_m: z.x0_m + (k + 1) as f64 * l, shaft, sleeves, terms: Vec::new() });
+                } else {
+                    push_layout_node(zi + 1, &mut nodes, &mut next);
+                }
+                let right = nodes.len() - 1;
+                let mut dofs = Vec::with_capacity(8);
+                let sleeve_dofs = |node: &MeshNode| -> [Option<usize>; 2] {
+                    let (s, _, _) = z.sleeve.as_ref().expect("coupled zone");
+                    node.sleeves.iter().find(|(i, _)| i == s).map(|(_, d)| *d).expect("sleeve dofs at a node of its zone")
+                };
+                for node in [left, right] {
+                    dofs.extend(nodes[node].shaft);
+                    if z.sleeve.is_some() {
+                        dofs.extend(sleeve_dofs(&nodes[node]));
+                    }
+                }
+                elements.push(Element { zone: zi, x0_m: z.x0_m + k as f64 * l, length_m: l, dofs });
+            }
+        }
+        let bandwidth = elements
+            .iter()
+            .map(|e| {
+                let d: Vec<usize> = e.dofs.iter().flatten().copied().collect();
+                let (lo, hi) = (d.iter().min().copied().unwrap_or(0), d.iter().max().copied().unwrap_or(0));
+                hi - lo
+            })
+            .max()
+            .unwrap_or(0);
+        Mesh { omega_plan, elements, nodes, ndof, bandwidth, zone_elements }
+    }
+
+    /// Assembles K(ω) (lower triangle and upper, dense storage).
+    pub(crate) fn stiffness(&self, mesh: &Mesh, omega: f64) -> Result<DMatrix<f64>, ModelError> {
+        let mut k = DMatrix::<f64>::zeros(mesh.ndof, mesh.ndof);
+        for (zi, &(first, n)) in mesh.zone_elements.iter().enumerate() {
+            let zone = &self.layout.zones[zi];
+            let l = mesh.elements[first].length_m;
+            let ke = element_stiffness(zone, l, omega).ok_or_else(|| {
+                ModelError::Numerical(format!(
+                    "the transfer matrix of zone {zi} ({:.4} m to {:.4} m) is singular at {:.6} Hz; this should not happen below the planned band ({:.3} Hz)",
+                    zone.x0_m, zone.x1_m, omega / (2.0 * PI), mesh.omega_plan / (2.0 * PI)
+                ))
+            })?;
+            for e in &mesh.elements[first..first + n] {
+                let add = |k: &mut DMatrix<f64>, i: usize, j: usize, v: f64| {
+                    if let (Some(a), Some(b)) = (e.dofs[i], e.dofs[j]) {
+                        k[(a, b)] += v;
+                    }
+                };
+                match &ke {
+                    ElementStiffness::Single(m) => {
+                        for i in 0..4 {
+                            for j in 0..4 {
+                                add(&mut k, i, j, m[(i, j)]);
+                            }
+                        }
+                    }
+                    ElementStiffness::Coupled(m) => {
+                        for i in 0..8 {
+                            for j in 0..8 {
+                                add(&mut k, i, j, m[(i, j)]);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let w2 = omega * omega;
+        for node in &mesh.nodes {
+            for (d, t) in &node.terms {
+                if let Some(i) = d[0] {
+                    k[(i, i)] += t.k_w - t.mass * w2;
+                }
+                if let Some(i) = d[1] {
+                    k[(i, i)] += t.k_theta - t.inertia * w2;
+                }
+            }
+        }
+        Ok(k)
+    }
+
+    /// Negative-pivot count and log-determinant of K(ω), by banded LDLᵀ without pivoting
+    /// (Sylvester's law of inertia makes the pivot signs the eigenvalue signs).
+    pub(crate) fn factor(&self, mesh: &Mesh, omega: f64) -> Result<Factor, ModelError> {
+        let mut a = self.stiffness(mesh, omega)?;
+        let n = mesh.ndof;
+        let bw = mesh.bandwidth;
+        let mut f = Factor { negatives: 0, log_abs_det: 0.0, sign: 1.0 };
+        for k in 0..n {
+            let mut d = a[(k, k)];
+            if d == 0.0 {
+                // An exactly zero pivot has measure zero; nudge it rather than divide by zero.
+                d = f64::MIN_POSITIVE;
+            }
+            if d < 0.0 {
+                f.negatives += 1;
+                f.sign = -f.sign;
+            }
+            f.log_abs_det += d.abs().ln();
+            let end = (k + bw + 1).min(n);
+            for i in k + 1..end {
+                let l = a[(i, k)] / d;
+                if l == 0.0 {
+                    continue;
+                }
+                for j in k + 1..=i {
+                    let v = a[(j, k)];
+                    if v != 0.0 {
+                        a[(i, j)] -= l * v;
+                    }
+                }
+            }
+        }
+        Ok(f)
+    }
+
+    /// J(ω): the number of natural frequencies (rigid-body modes included) below `omega_rad_s`.
+    pub fn count_below(&self, omega_rad_s: f64) -> Result<usize, ModelError> {
+        if omega_rad_s <= 0.0 {
+            return Ok(0);
+        }
+        let mesh = self.mesh(omega_rad_s);
+        Ok(self.factor(&mesh, omega_rad_s)?.negatives)
+    }
+
+    /// A sign-changing, continuous function of ω whose zeros are the natural frequencies:
+    /// det K(ω) scaled by exp(−`log_ref`) so that it neither overflows nor underflows.
+    pub(crate) fn scaled_det(&self, mesh: &Mesh, omega: f64, log_ref: f64) -> Result<f64, ModelError> {
+        let f = self.factor(mesh, omega)?;
+        Ok(f.sign * (f.log_abs_det - log_ref).clamp(-700.0, 700.0).exp())
+    }
+
+    /// A first guess of the lowest flexible frequency (a uniform free-free beam of the shaft's
+    /// mean properties), rad/s, to start an upward search.
+    fn first_guess(&self) -> f64 {
+        let l = self.rotor.length_m();
+        let (mut ei, mut ra) = (0.0, 0.0);
+        for z in &self.layout.zones {
+            let w = z.length_m() / l;
+            ei += z.shaft.props.ei * w;
+            ra += z.shaft.props.rho_a * w;
+        }
+        (4.73f64 / l).powi(2) * (ei / ra).sqrt()
+    }
+
+    /// Natural frequencies of the flexible modes.
+    pub fn natural_frequencies(&self, limit: SearchLimit) -> Result<NaturalFrequencies, ModelError> {
+        let (lo, hi, want) = match limit {
+            SearchLimit::Band { fmin_hz, fmax_hz } => {
+                if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
+                    return Err(ModelError::invalid("band", "0 <= fmin < fmax < infinity (Hz)", format!("{fmin_hz} to {fmax_hz} Hz")));
+                }
+                (2.0 * PI * fmin_hz, 2.0 * PI * fmax_hz, None)
+            }
+            SearchLimit::Count { count, fmax_hz } => {
+                let target = self.rigid + count;
+                let cap = 2.0 * PI * fmax_hz.unwrap_or(1e7);
+                let mut hi = self.first_guess().min(cap);
+                loop {
+                    if self.count_below(hi)? >= target || hi >= cap {
+                        break;
+                    }
+                    hi = (hi * 2.0).min(cap);
+                }
+                (0.0, hi, Some(count))
+            }
+        };
+        let mesh = self.mesh(hi);
+        let count = |w: f64| -> Result<usize, ModelError> {
+            if w <= 0.0 {
+                Ok(self.rigid)
+            } else {
+                Ok(self.factor(&mesh, w)?.negatives)
+            }
+        };
+        let j_lo = if lo == 0.0 { self.rigid } else { count(lo)?.max(self.rigid) };
+        let j_hi = count(hi)?;
+        let mut roots = Vec::new();
+        let mut stack = vec![(lo, j_lo, hi, j_hi)];
+        while let Some((a, ja, b, jb)) = stack.pop() {
+            if jb <= ja {
+                continue;
+            }
+            if let Some(w) = want {
+                // Skip brackets wholly above the modes asked for.
+                if ja >= self.rigid + w {
+                    continue;
+                }
+            }
+            if jb - ja == 1 {
+                roots.push(self.polish(&mesh, a, ja, b)?);
+                continue;
+            }
+            if b - a <= 1e-13 * b {
+                // A root of multiplicity > 1 (exactly repeated frequency).
+                roots.extend(std::iter::repeat_n(0.5 * (a + b), jb - ja));
+                continue;
+            }
+            let m = 0.5 * (a + b);
+            let jm = count(m)?;
+            stack.push((m, jm, b, jb));
+            stack.push((a, ja, m, jm));
+        }
+        roots.sort_by(f64::total_cmp);
+        let mut frequencies_hz: Vec<f64> = roots.into_iter().map(|w| w / (2.0 * PI)).collect();
+        let mut missing = 0;
+        if let Some(w) = want {
+            frequencies_hz.truncate(w);
+            missing = w - frequencies_hz.len();
+        }
+        Ok(NaturalFrequencies { frequencies_hz, rigid_body_modes: self.rigid, missing, searched_to_hz: hi / (2.0 * PI) })
+    }
+
+    /// Brent's method on the scaled determinant inside a bracket holding exactly one root.
+    fn polish(&self, mesh: &Mesh, a: f64, ja: usize, b: f64) -> Result<f64, ModelError> {
+        let mut a = a;
+        if a <= 0.0 {
+            // det K vanishes at ω = 0 when there are rigid-body modes: move the left end up to a
+            // point that still has the same count.
+            let mut t = 0.5 * b;
+            loop {
+                let j = self.factor(mesh, t)?.negatives;
+                if j == ja {
+                    a = t;
+                    break;
+                }
+                if t < 1e-12 * b {
+                    return Err(ModelError::Numerical(format!(
+                        "could not separate a mode from ω = 0 below {:.3e} Hz; the rotor may have an unrecognised rigid-body mode",
+                        b / (2.0 * PI)
+                    )));
+                }
+                t *= 0.5;
+            }
+        }
+        let log_ref = self.factor(mesh, a)?.log_abs_det;
+        let f = |w: f64| self.scaled_det(mesh, w, log_ref);
+        brent(a, b, f(a)?, f(b)?, &f).map_err(|e| ModelError::Numerical(format!(
+            "root polishing in {:.6} to {:.6} Hz failed: {e}", a / (2.0 * PI), b / (2.0 * PI)
+        )))
+    }
+
+    /// The null vector of K(ω) at a natural frequency (inverse iteration), in dof order.
+    pub(crate) fn null_vector(&self, mesh: &Mesh, omega: f64) -> Result<DVector<f64>, ModelError> {
+        let k = self.stiffness(mesh, omega)?;
+        let n = mesh.ndof;
+        if n == 0 {
+            return Err(ModelError::Numerical("the rotor has no free degrees of freedom".into()));
+        }
+        // Shift by a tiny relative amount so that the matrix is not exactly singular.
+        let scale = (0..n).map(|i| k[(i, i)].abs()).fold(0.0, f64::max).max(1.0);
+        let mut shifted = k.clone();
+        for i in 0..n {
+            shifted[(i, i)] += 1e-13 * scale;
+        }
+        let lu = shifted.lu();
+        let mut x = DVector::from_fn(n, |i, _| 1.0 + 0.1 * ((i * 7919) % 13) as f64);
+        for _ in 0..4 {
+            let y = lu.solve(&x).ok_or_else(|| ModelError::Numerical("singular LU in mode-shape inverse iteration".into()))?;
+            let norm = y.norm();
+            if !norm.is_finite() || norm == 0.0 {
+                return Err(ModelError::Numerical("mode-shape inverse iteration diverged".into()));
+            }
+            x = y / norm;
+        }
+        Ok(x)
+    }
+
+    /// Physical states [W, Φ, V, M] (per beam, shaft first) along one element, given the dof
+    /// vector of a mode; `xi` are fractions of the element length.
+    pub(crate) fn element_states(&self, e: &Element, omega: f64, u: &DVector<f64>, xi: &[f64]) -> Result<Vec<Vec<f64>>, ModelError> {
+        let zone = &self.layout.zones[e.zone];
+        let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
+        let h = ue.len() / 2;
+        let ke = element_stiffness(zone, e.length_m, omega)
+            .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
+        let f: Vec<f64> = match &ke {
+            ElementStiffness::Single(m) => (0..4).map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum()).collect(),
+            ElementStiffness::Coupled(m) => (0..8).map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum()).collect(),
+        };
+        // Left-end forces are −p(0).
+        let mut s0: Vec<f64> = ue[..h].to_vec();
+        s0.extend(f[..h].iter().map(|x| -x));
+        Ok(states_along(zone, e.length_m, omega, &s0, xi))
+    }
+}
+
+/// Brent's root finder (Brent 1973, ch. 4) on a bracket with f(a)·f(b) ≤ 0.
+fn brent(
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    f: &dyn Fn(f64) -> Result<f64, ModelError>,
+) -> Result<f64, String> {
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    if fa.signum() == fb.signum() {
+        return Err(format!("no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"));
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 1e-300;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            return Ok(b);
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b).map_err(|e| e.to_string())?;
+    }
+    Err("no convergence in 200 iterations".into())
+}

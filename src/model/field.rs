@@ -1,0 +1,174 @@
+//! The field equations of one zone as a first-order system (the state-space form of eq. 14-17)
+//! and the dynamic stiffness of a stretch of it.
+//!
+//! State of one beam: deflection W, rotation Φ, shear force V = κGA(W' − Φ), bending moment
+//! M = EIΦ'. With harmonic motion at ω and contact springs to a partner beam (W_o, Φ_o):
+//!
+//! ```text
+//! W' = Φ + V/κGA          V' = (k_w − ρAω²) W − k_w W_o
+//! Φ' = M/EI               M' = −V + (k_θ − ρIω²) Φ − k_θ Φ_o
+//! ```
+//!
+//! which is the paper's eq. (1) at Ω = 0 with eq. (4-5). The state is scaled by the stretch
+//! length l and a reference stiffness EI_r (Ŵ = W/l, V̂ = V l²/EI_r, M̂ = M l/EI_r) and the
+//! coordinate by ξ = x/l, so that every entry of the system matrix is a dimensionless number of
+//! moderate size.
+
+use super::expm::expm;
+use super::rotor::Contact;
+use super::section::BeamProperties;
+use super::zone::Zone;
+use nalgebra::{SMatrix, SVector};
+
+/// Scaled system matrix of one beam's 4 fields; `partner` carries the contact springs.
+fn fill_beam<const N: usize>(
+    a: &mut SMatrix<f64, N, N>,
+    b: &BeamProperties,
+    offset: usize,
+    half: usize,
+    partner: Option<(usize, Contact)>,
+    l: f64,
+    ei_ref: f64,
+    omega: f64,
+) {
+    let (w, phi, v, m) = (offset, offset + 1, half + offset, half + offset + 1);
+    let w2 = omega * omega;
+    a[(w, phi)] = 1.0;
+    if b.kga.is_finite() {
+        a[(w, v)] = ei_ref / (b.kga * l * l);
+    }
+    a[(phi, m)] = ei_ref / b.ei;
+    let l4 = l.powi(4) / ei_ref;
+    let l2 = l * l / ei_ref;
+    let (kw, kt) = partner.map_or((0.0, 0.0), |(_, c)| (c.k_w, c.k_theta));
+    a[(v, w)] = l4 * (kw - b.rho_a * w2);
+    a[(m, phi)] = l2 * (kt - b.rho_i * w2);
+    a[(m, v)] = -1.0;
+    if let Some((o, _)) = partner {
+        a[(v, o)] = -l4 * kw;
+        a[(m, o + 1)] = -l2 * kt;
+    }
+}
+
+/// Scaled system matrix Â(ω) of a single-beam zone (state [Ŵ, Φ, V̂, M̂]).
+pub(crate) fn system_single(b: &BeamProperties, l: f64, ei_ref: f64, omega: f64) -> SMatrix<f64, 4, 4> {
+    let mut a = SMatrix::<f64, 4, 4>::zeros();
+    fill_beam(&mut a, b, 0, 2, None, l, ei_ref, omega);
+    a
+}
+
+/// Scaled system matrix Â(ω) of a coupled zone (state [Ŵs, Φs, Ŵa, Φa, V̂s, M̂s, V̂a, M̂a]).
+pub(crate) fn system_coupled(
+    s: &BeamProperties,
+    a_: &BeamProperties,
+    c: Contact,
+    l: f64,
+    ei_ref: f64,
+    omega: f64,
+) -> SMatrix<f64, 8, 8> {
+    let mut a = SMatrix::<f64, 8, 8>::zeros();
+    fill_beam(&mut a, s, 0, 4, Some((2, c)), l, ei_ref, omega);
+    fill_beam(&mut a, a_, 2, 4, Some((0, c)), l, ei_ref, omega);
+    a
+}
+
+/// Dynamic stiffness from a scaled transfer matrix T̂ = [[T11, T12], [T21, T22]] (blocks H×H):
+/// the end forces [−p(0); p(l)] in terms of the end displacements [u(0); u(l)].
+/// `None` at a clamped-clamped natural frequency of the stretch (T12 singular).
+fn stiffness_from_transfer<const N: usize, const H: usize>(
+    t: &SMatrix<f64, N, N>,
+) -> Option<SMatrix<f64, N, N>> {
+    debug_assert_eq!(N, 2 * H);
+    let t11: SMatrix<f64, H, H> = t.fixed_view::<H, H>(0, 0).into_owned();
+    let t12: SMatrix<f64, H, H> = t.fixed_view::<H, H>(0, H).into_owned();
+    let t21: SMatrix<f64, H, H> = t.fixed_view::<H, H>(H, 0).into_owned();
+    let t22: SMatrix<f64, H, H> = t.fixed_view::<H, H>(H, H).into_owned();
+    let inv = t12.try_inverse()?;
+    let a = inv * t11;
+    let mut k = SMatrix::<f64, N, N>::zeros();
+    k.fixed_view_mut::<H, H>(0, 0).copy_from(&a);
+    k.fixed_view_mut::<H, H>(0, H).copy_from(&(-inv));
+    k.fixed_view_mut::<H, H>(H, 0).copy_from(&(t21 - t22 * a));
+    k.fixed_view_mut::<H, H>(H, H).copy_from(&(t22 * inv));
+    // Reciprocity makes K symmetric; averaging removes the rounding asymmetry.
+    Some((k + k.transpose()) * 0.5)
+}
+
+/// Physical dynamic stiffness (N/m, N, N m) of a stretch of length `l` of `zone` at `omega`,
+/// in the dof order [u(0); u(l)] with u = [W, Φ] (single) or [Ws, Φs, Wa, Φa] (coupled).
+pub(crate) enum ElementStiffness {
+    Single(SMatrix<f64, 4, 4>),
+    Coupled(SMatrix<f64, 8, 8>),
+}
+
+pub(crate) fn element_stiffness(zone: &Zone, l: f64, omega: f64) -> Option<ElementStiffness> {
+    let ei_ref = zone.shaft.props.ei;
+    let c = ei_ref / l.powi(3);
+    match &zone.sleeve {
+        None => {
+            let t = expm(&system_single(&zone.shaft.props, l, ei_ref, omega));
+            let mut k = stiffness_from_transfer::<4, 2>(&t)?;
+            unscale(&mut k, l, c);
+            Some(ElementStiffness::Single(k))
+        }
+        Some((_, sl, contact)) => {
+            let t = expm(&system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, omega));
+            let mut k = stiffness_from_transfer::<8, 4>(&t)?;
+            unscale(&mut k, l, c);
+            Some(ElementStiffness::Coupled(k))
+        }
+    }
+}
+
+/// K = (EI_r/l³) D K̂ D with D = diag(1, l, 1, l, …).
+fn unscale<const N: usize>(k: &mut SMatrix<f64, N, N>, l: f64, c: f64) {
+    for i in 0..N {
+        for j in 0..N {
+            let di = if i % 2 == 1 { l } else { 1.0 };
+            let dj = if j % 2 == 1 { l } else { 1.0 };
+            k[(i, j)] *= c * di * dj;
+        }
+    }
+}
+
+/// The physical state [W, Φ, V, M] (per beam, shaft first) at fractions `xi` of a stretch
+/// whose left-end physical state is `s0` (layout [u; p] as in the scaled system).
+pub(crate) fn states_along(zone: &Zone, l: f64, omega: f64, s0: &[f64], xi: &[f64]) -> Vec<Vec<f64>> {
+    let ei_ref = zone.shaft.props.ei;
+    let h = s0.len() / 2;
+    // Scale factors from physical to scaled state.
+    let scale: Vec<f64> = (0..2 * h)
+        .map(|i| {
+            let within = i % h;
+            if i < h {
+                if within % 2 == 0 { 1.0 / l } else { 1.0 }
+            } else if within % 2 == 0 {
+                l * l / ei_ref
+            } else {
+                l / ei_ref
+            }
+        })
+        .collect();
+    match &zone.sleeve {
+        None => {
+            let a = system_single(&zone.shaft.props, l, ei_ref, omega);
+            let z0 = SVector::<f64, 4>::from_iterator((0..4).map(|i| s0[i] * scale[i]));
+            xi.iter()
+                .map(|&x| {
+                    let z = expm(&(a * x)) * z0;
+                    (0..4).map(|i| z[i] / scale[i]).collect()
+                })
+                .collect()
+        }
+        Some((_, sl, contact)) => {
+            let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, omega);
+            let z0 = SVector::<f64, 8>::from_iterator((0..8).map(|i| s0[i] * scale[i]));
+            xi.iter()
+                .map(|&x| {
+                    let z = expm(&(a * x)) * z0;
+                    (0..8).map(|i| z[i] / scale[i]).collect()
+                })
+                .collect()
+        }
+    }
+}

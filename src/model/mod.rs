@@ -1,0 +1,33 @@
+//! The rotor model: description (materials, sections, the validated [`Rotor`]) kept apart from
+//! the computation (the exact solver, the paper's indicators, mode shapes).
+//!
+//! Units are SI throughout: metres, pascals, kilograms, radians per second unless a name says
+//! `_hz`.
+
+mod boundary;
+mod error;
+mod expm;
+mod field;
+mod material;
+mod rigid;
+mod rotor;
+mod section;
+mod spec;
+mod zone;
+
+pub mod analysis;
+pub mod exact;
+pub mod modes;
+pub mod paper;
+
+pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
+pub use boundary::EndCondition;
+pub use error::ModelError;
+pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit};
+pub use material::Material;
+pub use modes::{ModeShape, ShapePoint};
+pub use paper::{Indicators, PaperMatrix};
+pub use rotor::{Body, Contact, Rotor, Sleeve, Station, Theory};
+pub use section::{BeamProperties, Section};
+pub use spec::{LengthUnit, RotorSpec, SetValue};
+pub use zone::{Zone, ZoneBeam};

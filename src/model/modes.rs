@@ -1,0 +1,115 @@
+//! Mode shapes: deflection W(x) and rotation Φ(x) along the shaft and each sleeve at a natural
+//! frequency, from the null vector of the exact solver's K(ω) (equivalent to the null vector
+//! {c} of Q(ω), eq. 19) and the exact field inside every zone.
+
+use super::error::ModelError;
+use super::exact::ExactSolver;
+use std::f64::consts::PI;
+
+/// One sample of a mode shape.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ShapePoint {
+    pub x_m: f64,
+    /// Deflection, normalised so that the largest |W| over all bodies is 1.
+    pub w: f64,
+    /// Rotation of the cross-section, rad per unit of normalised deflection.
+    pub phi: f64,
+}
+
+/// A mode shape sampled along every body.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ModeShape {
+    pub frequency_hz: f64,
+    pub shaft: Vec<ShapePoint>,
+    /// (sleeve name, samples), x measured from the shaft's left end.
+    pub sleeves: Vec<(String, Vec<ShapePoint>)>,
+    /// Modal mass ∫ρA W² + ρI Φ² dx + Σ m W² + J Φ² of the normalised shape, kg.
+    pub modal_mass_kg: f64,
+}
+
+impl ModeShape {
+    /// W at `x_m` on the shaft, by linear interpolation between samples.
+    pub fn shaft_deflection_at(&self, x_m: f64) -> f64 {
+        let p = &self.shaft;
+        match p.iter().position(|s| s.x_m >= x_m) {
+            None => p.last().map_or(0.0, |s| s.w),
+            Some(0) => p[0].w,
+            Some(i) => {
+                let (a, b) = (p[i - 1], p[i]);
+                if b.x_m == a.x_m {
+                    b.w
+                } else {
+                    a.w + (b.w - a.w) * (x_m - a.x_m) / (b.x_m - a.x_m)
+                }
+            }
+        }
+    }
+}
+
+impl<'r> ExactSolver<'r> {
+    /// The mode shape at the natural frequency `frequency_hz`, with about `samples` points
+    /// along the shaft.
+    pub fn mode_shape(&self, frequency_hz: f64, samples: usize) -> Result<ModeShape, ModelError> {
+        let omega = 2.0 * PI * frequency_hz;
+        let mesh = self.mesh(omega);
+        let u = self.null_vector(&mesh, omega)?;
+        let length = self.rotor().length_m();
+        let per = |l: f64| (((samples.max(2) as f64) * l / length).ceil() as usize).max(2);
+        let mut shaft = Vec::new();
+        let mut sleeves: Vec<(String, Vec<ShapePoint>)> =
+            self.rotor().sleeves.iter().map(|s| (s.name.clone(), Vec::new())).collect();
+        let mut mass = 0.0;
+        for e in &mesh.elements {
+            let n = per(e.length_m);
+            let xi: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
+            let states = self.element_states(e, omega, &u, &xi)?;
+            let zone = &self.zones()[e.zone];
+            let h = states[0].len() / 2;
+            let dx = e.length_m / n as f64;
+            // Simpson-free trapezoid on a fine grid is enough for a modal mass.
+            let beams: Vec<(usize, usize, f64, f64)> = {
+                let mut v = vec![(0usize, 1usize, zone.shaft.props.rho_a, zone.shaft.props.rho_i)];
+                if let Some((_, s, _)) = &zone.sleeve {
+                    v.push((2, 3, s.props.rho_a, s.props.rho_i));
+                }
+                v
+            };
+            for (k, s) in states.iter().enumerate() {
+                let x = e.x0_m + xi[k] * e.length_m;
+                let wgt = if k == 0 || k == n { 0.5 } else { 1.0 } * dx;
+                for &(iw, ip, ra, ri) in &beams {
+                    mass += wgt * (ra * s[iw] * s[iw] + ri * s[ip] * s[ip]);
+                }
+                let skip_first = k == 0 && !shaft.is_empty();
+                if !skip_first {
+                    shaft.push(ShapePoint { x_m: x, w: s[0], phi: s[1] });
+                }
+                if let Some((si, _, _)) = &zone.sleeve {
+                    let list = &mut sleeves[*si].1;
+                    if !(k == 0 && list.last().is_some_and(|p: &ShapePoint| (p.x_m - x).abs() < 1e-12)) {
+                        list.push(ShapePoint { x_m: x, w: s[2], phi: s[3] });
+                    }
+                }
+                let _ = h;
+            }
+        }
+        for node in &mesh.nodes {
+            for (d, t) in &node.terms {
+                let w = d[0].map_or(0.0, |i| u[i]);
+                let p = d[1].map_or(0.0, |i| u[i]);
+                mass += t.mass * w * w + t.inertia * p * p;
+            }
+        }
+        let all = shaft.iter().chain(sleeves.iter().flat_map(|(_, v)| v.iter()));
+        let peak = all.fold((0.0f64, 0.0f64), |(m, sgn), p| if p.w.abs() > m { (p.w.abs(), p.w.signum()) } else { (m, sgn) });
+        if peak.0 == 0.0 || !peak.0.is_finite() {
+            return Err(ModelError::Numerical(format!("the mode shape at {frequency_hz:.6} Hz has no deflection")));
+        }
+        let s = peak.1 / peak.0;
+        for p in shaft.iter_mut().chain(sleeves.iter_mut().flat_map(|(_, v)| v.iter_mut())) {
+            p.w *= s;
+            p.phi *= s;
+        }
+        Ok(ModeShape { frequency_hz, shaft, sleeves, modal_mass_kg: mass * s * s })
+    }
+}

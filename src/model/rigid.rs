@@ -1,0 +1,65 @@
+//! Counting rigid-body modes structurally rather than numerically: a stiff rotor on soft
+//! springs has a genuine flexible mode at a very low frequency, which no tolerance on
+//! eigenvalues can tell apart from a zero one.
+//!
+//! Each body (the shaft, each sleeve) has two rigid motions, W = a + c x and Φ = c. Every spring
+//! to ground, held dof and contact spring with a positive stiffness is a linear constraint on
+//! (a, c); the rigid-body modes are the null space of all constraints together.
+
+use super::rotor::Rotor;
+use super::zone::{Layout, PointTerms};
+use nalgebra::DMatrix;
+
+pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout) -> usize {
+    let bodies = 1 + rotor.sleeves.len();
+    let length = rotor.length_m();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut point = |body: usize, x: f64, t: &PointTerms| {
+        let xi = x / length;
+        if t.k_w > 0.0 || t.hold_w {
+            let mut r = vec![0.0; 2 * bodies];
+            r[2 * body] = 1.0;
+            r[2 * body + 1] = xi;
+            rows.push(r);
+        }
+        if t.k_theta > 0.0 || t.hold_theta {
+            let mut r = vec![0.0; 2 * bodies];
+            r[2 * body + 1] = 1.0;
+            rows.push(r);
+        }
+    };
+    for node in &layout.nodes {
+        point(0, node.x_m, &node.shaft);
+        for (s, t) in &node.sleeves {
+            point(1 + s, node.x_m, t);
+        }
+    }
+    for (i, s) in rotor.sleeves.iter().enumerate() {
+        let b = 1 + i;
+        if s.contact.k_w > 0.0 {
+            for x in [s.start_m, s.end_m()] {
+                let xi = x / length;
+                let mut r = vec![0.0; 2 * bodies];
+                r[0] = 1.0;
+                r[1] = xi;
+                r[2 * b] = -1.0;
+                r[2 * b + 1] = -xi;
+                rows.push(r);
+            }
+        }
+        if s.contact.k_theta > 0.0 {
+            let mut r = vec![0.0; 2 * bodies];
+            r[1] = 1.0;
+            r[2 * b + 1] = -1.0;
+            rows.push(r);
+        }
+    }
+    if rows.is_empty() {
+        return 2 * bodies;
+    }
+    let c = DMatrix::from_fn(rows.len(), 2 * bodies, |i, j| rows[i][j]);
+    let sv = c.singular_values();
+    let max = sv.iter().copied().fold(0.0, f64::max);
+    let rank = sv.iter().filter(|&&s| s > 1e-10 * max).count();
+    2 * bodies - rank
+}

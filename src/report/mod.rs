@@ -1,0 +1,7 @@
+//! Tables and plots of results. Knows the model's result types, never the command line.
+
+pub mod plot;
+pub mod table;
+
+pub use plot::PlotError;
+pub use table::{Format, Table};

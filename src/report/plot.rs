@@ -1,0 +1,176 @@
+//! SVG plots (plotters' SVG backend: text is written as SVG text, no fonts are needed).
+
+use plotters::prelude::*;
+use std::path::Path;
+
+/// Errors from writing a plot.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write the plot {path}: {message}")]
+pub struct PlotError {
+    pub path: String,
+    pub message: String,
+}
+
+fn err(path: &Path, e: impl std::fmt::Display) -> PlotError {
+    PlotError { path: path.display().to_string(), message: e.to_string() }
+}
+
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+/// One line of a plot.
+pub struct Series<'a> {
+    pub label: String,
+    pub points: &'a [(f64, f64)],
+    pub dashed: bool,
+}
+
+/// A stack of panels sharing the x axis, each with its own lines (Fig. 8 style mode shapes).
+pub fn panels(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    panels: &[(String, Vec<Series>)],
+) -> Result<(), PlotError> {
+    let height = 60 + 170 * panels.len().max(1) as u32;
+    let root = SVGBackend::new(path, (900, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(path, e))?;
+    let root = root.titled(title, ("sans-serif", 20)).map_err(|e| err(path, e))?;
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    let (mut xmin, mut xmax) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (_, ss) in panels {
+        for s in ss {
+            for &(x, _) in s.points {
+                xmin = xmin.min(x);
+                xmax = xmax.max(x);
+            }
+        }
+    }
+    if !(xmin < xmax) {
+        xmin = 0.0;
+        xmax = 1.0;
+    }
+    for (area, (name, series)) in areas.iter().zip(panels) {
+        let ymax = series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1.abs()))
+            .fold(0.0f64, f64::max)
+            .max(1e-12)
+            * 1.1;
+        let mut chart = ChartBuilder::on(area)
+            .caption(name, ("sans-serif", 15))
+            .margin(8)
+            .x_label_area_size(30)
+            .y_label_area_size(50)
+            .build_cartesian_2d(xmin..xmax, -ymax..ymax)
+            .map_err(|e| err(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(|e| err(path, e))?;
+        for (i, s) in series.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            let style = ShapeStyle { color: c.to_rgba(), filled: false, stroke_width: 2 };
+            let pts = s.points.iter().copied();
+            let anno = if s.dashed {
+                chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)).map_err(|e| err(path, e))?
+            } else {
+                chart.draw_series(LineSeries::new(pts, style)).map_err(|e| err(path, e))?
+            };
+            anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK.mix(0.3))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| err(path, e))?;
+    }
+    root.present().map_err(|e| err(path, e))?;
+    Ok(())
+}
+
+/// One panel of lines with optional vertical markers (natural frequencies, peaks).
+pub fn lines(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    markers: &[(f64, String)],
+) -> Result<(), PlotError> {
+    let root = SVGBackend::new(path, (1000, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(path, e))?;
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for s in series {
+        for &(x, y) in s.points {
+            if x.is_finite() && y.is_finite() {
+                xmin = xmin.min(x);
+                xmax = xmax.max(x);
+                ymin = ymin.min(y);
+                ymax = ymax.max(y);
+            }
+        }
+    }
+    if !(xmin < xmax) {
+        xmin = 0.0;
+        xmax = 1.0;
+    }
+    if !(ymin < ymax) {
+        ymin -= 1.0;
+        ymax += 1.0;
+    }
+    let pad = 0.05 * (ymax - ymin);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(xmin..xmax, (ymin - pad)..(ymax + pad))
+        .map_err(|e| err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| err(path, e))?;
+    for (x, label) in markers {
+        let c = BLACK.mix(0.35);
+        chart
+            .draw_series(DashedLineSeries::new(vec![(*x, ymin - pad), (*x, ymax + pad)], 4, 4, c.stroke_width(1)))
+            .map_err(|e| err(path, e))?;
+        chart
+            .draw_series(std::iter::once(Text::new(label.clone(), (*x, ymax + pad * 0.5), ("sans-serif", 12))))
+            .map_err(|e| err(path, e))?;
+    }
+    for (i, s) in series.iter().enumerate() {
+        let c = COLORS[i % COLORS.len()];
+        let style = ShapeStyle { color: c.to_rgba(), filled: false, stroke_width: 2 };
+        let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let anno = if s.dashed {
+            chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)).map_err(|e| err(path, e))?
+        } else {
+            chart.draw_series(LineSeries::new(pts, style)).map_err(|e| err(path, e))?
+        };
+        anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| err(path, e))?;
+    root.present().map_err(|e| err(path, e))?;
+    Ok(())
+}
