@@ -10,7 +10,11 @@ use rotormodal::report::Format;
 use std::path::PathBuf;
 
 #[derive(Parser)]
-#[command(name = "rotormodal", version, about = "Experimental modal testing of rotors: exact Timoshenko rotor models, natural frequencies and mode shapes")]
+#[command(
+    name = "rotormodal",
+    version,
+    about = "Experimental modal testing of rotors: exact Timoshenko rotor models, natural frequencies and mode shapes"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -45,12 +45,18 @@ pub struct ModesArgs {
 pub fn run(a: &ModesArgs) -> Result<()> {
     let rotor = a.rotor.load()?;
     let limit = match a.fmax {
-        Some(fmax) => SearchLimit::Band { fmin_hz: a.fmin, fmax_hz: fmax },
+        Some(fmax) => SearchLimit::Band {
+            fmin_hz: a.fmin,
+            fmax_hz: fmax,
+        },
         None => {
             if a.count == 0 {
                 return Err(UsageError("--count must be at least 1".into()).into());
             }
-            SearchLimit::Count { count: a.count, fmax_hz: None }
+            SearchLimit::Count {
+                count: a.count,
+                fmax_hz: None,
+            }
         }
     };
     let indicator = match a.method {
@@ -67,7 +73,10 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         );
     }
     if report.frequencies_hz.is_empty() {
-        eprintln!("warning: no flexible mode in the band searched (up to {:.1} Hz)", report.searched_to_hz);
+        eprintln!(
+            "warning: no flexible mode in the band searched (up to {:.1} Hz)",
+            report.searched_to_hz
+        );
     }
     if a.shapes.is_some() || a.plot.is_some() {
         let solver = ExactSolver::new(&rotor);
@@ -77,7 +86,8 @@ pub fn run(a: &ModesArgs) -> Result<()> {
             .map(|&f| solver.mode_shape(f, 400))
             .collect::<Result<_, _>>()?;
         if let Some(p) = &a.shapes {
-            std::fs::write(p, shapes_csv(&shapes)).with_context(|| format!("cannot write {}", p.display()))?;
+            std::fs::write(p, shapes_csv(&shapes))
+                .with_context(|| format!("cannot write {}", p.display()))?;
         }
         if let Some(p) = &a.plot {
             plot_shapes(p, &report.rotor, &shapes)?;
@@ -91,10 +101,35 @@ fn render(r: &ModesReport, format: Format) -> Result<String> {
     if format == Format::Json {
         return Ok(serde_json::to_string_pretty(r)? + "\n");
     }
-    let mut t = Table::new(&["mode", "frequency_hz", if r.indicator == Indicator::Condition { "h_at_root" } else { "q_abs_at_root" }, "h_dip"]);
+    let sci = |x: f64| {
+        if x == 0.0 {
+            "<1e-16".to_string()
+        } else {
+            format!("{x:.2e}")
+        }
+    };
+    let mut t = Table::new(&[
+        "mode",
+        "frequency_hz",
+        if r.indicator == Indicator::Condition {
+            "h(root)"
+        } else {
+            "|q(root)|"
+        },
+        "h(root)/h(root±0.5%)",
+    ]);
     for m in &r.modes {
-        let ind = if r.indicator == Indicator::Condition { m.h } else { m.q_abs };
-        t.push(vec![m.mode.to_string(), format!("{:.4}", m.frequency_hz), format!("{ind:.2e}"), format!("{:.1e}", m.h_dip)]);
+        let ind = if r.indicator == Indicator::Condition {
+            m.h
+        } else {
+            m.q_abs
+        };
+        t.push(vec![
+            m.mode.to_string(),
+            format!("{:.4}", m.frequency_hz),
+            sci(ind),
+            sci(m.h_dip),
+        ]);
     }
     Ok(match format {
         Format::Text => format!(
@@ -116,11 +151,26 @@ fn shapes_csv(shapes: &[ModeShape]) -> String {
     let mut out = String::from("mode,frequency_hz,body,x_m,w,phi_rad\n");
     for (i, s) in shapes.iter().enumerate() {
         for p in &s.shaft {
-            out.push_str(&format!("{},{},shaft,{},{},{}\n", i + 1, s.frequency_hz, p.x_m, p.w, p.phi));
+            out.push_str(&format!(
+                "{},{},shaft,{},{},{}\n",
+                i + 1,
+                s.frequency_hz,
+                p.x_m,
+                p.w,
+                p.phi
+            ));
         }
         for (name, pts) in &s.sleeves {
             for p in pts {
-                out.push_str(&format!("{},{},{},{},{},{}\n", i + 1, s.frequency_hz, name, p.x_m, p.w, p.phi));
+                out.push_str(&format!(
+                    "{},{},{},{},{},{}\n",
+                    i + 1,
+                    s.frequency_hz,
+                    name,
+                    p.x_m,
+                    p.w,
+                    p.phi
+                ));
             }
         }
     }
@@ -132,7 +182,11 @@ fn plot_shapes(path: &PathBuf, title: &str, shapes: &[ModeShape]) -> Result<()> 
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            let mut lines = vec![("shaft".to_string(), s.shaft.iter().map(|p| (p.x_m, p.w)).collect(), false)];
+            let mut lines = vec![(
+                "shaft".to_string(),
+                s.shaft.iter().map(|p| (p.x_m, p.w)).collect(),
+                false,
+            )];
             for (n, pts) in &s.sleeves {
                 lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
             }
@@ -142,9 +196,24 @@ fn plot_shapes(path: &PathBuf, title: &str, shapes: &[ModeShape]) -> Result<()> 
     let panels: Vec<(String, Vec<Series>)> = data
         .iter()
         .map(|(name, lines)| {
-            (name.clone(), lines.iter().map(|(l, p, d)| Series { label: l.clone(), points: p, dashed: *d }).collect())
+            (
+                name.clone(),
+                lines
+                    .iter()
+                    .map(|(l, p, d)| Series {
+                        label: l.clone(),
+                        points: p,
+                        dashed: *d,
+                    })
+                    .collect(),
+            )
         })
         .collect();
-    plot::panels(path, &format!("{title}: mode shapes W(x)"), "x (m)", &panels)?;
+    plot::panels(
+        path,
+        &format!("{title}: mode shapes W(x)"),
+        "x (m)",
+        &panels,
+    )?;
     Ok(())
 }

@@ -33,29 +33,62 @@ pub fn run(a: &ScanArgs) -> Result<()> {
     let pts = scan(&rotor, a.fmin, a.fmax, a.points)?;
     let hmax = pts.iter().map(|p| p.h).fold(0.0, f64::max);
     let qmax = pts.iter().map(|p| p.q_abs).fold(0.0, f64::max);
-    let lg = |x: f64, m: f64| if x > 0.0 && m > 0.0 { (x / m).log10() } else { f64::NEG_INFINITY };
+    let lg = |x: f64, m: f64| {
+        if x > 0.0 && m > 0.0 {
+            (x / m).log10()
+        } else {
+            f64::NEG_INFINITY
+        }
+    };
     let mut csv = String::from("frequency_hz,h,q_abs,log10_h_norm,log10_q_norm\n");
     for p in &pts {
-        csv.push_str(&format!("{},{:e},{:e},{:.6},{:.6}\n", p.frequency_hz, p.h, p.q_abs, lg(p.h, hmax), lg(p.q_abs, qmax)));
+        csv.push_str(&format!(
+            "{},{:e},{:e},{:.6},{:.6}\n",
+            p.frequency_hz,
+            p.h,
+            p.q_abs,
+            lg(p.h, hmax),
+            lg(p.q_abs, qmax)
+        ));
     }
     write_or_print(a.out.as_ref(), &csv)?;
     if let Some(path) = &a.plot {
         let roots = ExactSolver::new(&rotor)
-            .natural_frequencies(SearchLimit::Band { fmin_hz: a.fmin, fmax_hz: a.fmax })?
+            .natural_frequencies(SearchLimit::Band {
+                fmin_hz: a.fmin,
+                fmax_hz: a.fmax,
+            })?
             .frequencies_hz;
         // Clip −∞ (exact zeros) to the plot floor.
         let floor = |v: f64| v.max(-18.0);
-        let h: Vec<(f64, f64)> = pts.iter().map(|p| (p.frequency_hz, floor(lg(p.h, hmax)))).collect();
-        let q: Vec<(f64, f64)> = pts.iter().map(|p| (p.frequency_hz, floor(lg(p.q_abs, qmax)))).collect();
+        let h: Vec<(f64, f64)> = pts
+            .iter()
+            .map(|p| (p.frequency_hz, floor(lg(p.h, hmax))))
+            .collect();
+        let q: Vec<(f64, f64)> = pts
+            .iter()
+            .map(|p| (p.frequency_hz, floor(lg(p.q_abs, qmax))))
+            .collect();
         let markers: Vec<(f64, String)> = roots.iter().map(|f| (*f, format!("{f:.1}"))).collect();
         plot::lines(
             path,
-            &format!("{}: indicators (dashed lines: exact natural frequencies)", rotor.name),
+            &format!(
+                "{}: indicators (dashed lines: exact natural frequencies)",
+                rotor.name
+            ),
             "frequency (Hz)",
             "log10 (normalised)",
             &[
-                Series { label: "log10 |q|/max|q|  (eq. 20)".into(), points: &q, dashed: false },
-                Series { label: "log10 h/max h  (eq. 21)".into(), points: &h, dashed: false },
+                Series {
+                    label: "log10 |q|/max|q|  (eq. 20)".into(),
+                    points: &q,
+                    dashed: false,
+                },
+                Series {
+                    label: "log10 h/max h  (eq. 21)".into(),
+                    points: &h,
+                    dashed: false,
+                },
             ],
             &markers,
         )?;

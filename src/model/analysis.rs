@@ -46,7 +46,11 @@ pub struct ModesReport {
 }
 
 /// Natural frequencies (exact solver) with the paper's indicators at every root.
-pub fn natural_frequencies(rotor: &Rotor, limit: SearchLimit, indicator: Indicator) -> Result<ModesReport, ModelError> {
+pub fn natural_frequencies(
+    rotor: &Rotor,
+    limit: SearchLimit,
+    indicator: Indicator,
+) -> Result<ModesReport, ModelError> {
     let solver = ExactSolver::new(rotor);
     let nf = solver.natural_frequencies(limit)?;
     let paper = PaperMatrix::new(rotor);
@@ -56,8 +60,17 @@ pub fn natural_frequencies(rotor: &Rotor, limit: SearchLimit, indicator: Indicat
         .enumerate()
         .map(|(i, &f)| {
             let at = paper.indicators(2.0 * PI * f);
-            let near = paper.indicators(2.0 * PI * f * 1.005).h.max(paper.indicators(2.0 * PI * f * 0.995).h);
-            ModeResult { mode: i + 1, frequency_hz: f, h: at.h, q_abs: at.q_abs, h_dip: if near > 0.0 { at.h / near } else { 0.0 } }
+            let near = paper
+                .indicators(2.0 * PI * f * 1.005)
+                .h
+                .max(paper.indicators(2.0 * PI * f * 0.995).h);
+            ModeResult {
+                mode: i + 1,
+                frequency_hz: f,
+                h: at.h,
+                q_abs: at.q_abs,
+                h_dip: if near > 0.0 { at.h / near } else { 0.0 },
+            }
         })
         .collect();
     Ok(ModesReport {
@@ -80,9 +93,18 @@ pub struct ScanPoint {
 }
 
 /// h(ω) and |q(ω)| on `points` equally spaced frequencies from `fmin_hz` to `fmax_hz`.
-pub fn scan(rotor: &Rotor, fmin_hz: f64, fmax_hz: f64, points: usize) -> Result<Vec<ScanPoint>, ModelError> {
+pub fn scan(
+    rotor: &Rotor,
+    fmin_hz: f64,
+    fmax_hz: f64,
+    points: usize,
+) -> Result<Vec<ScanPoint>, ModelError> {
     if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
-        return Err(ModelError::invalid("--fmin/--fmax", "0 <= fmin < fmax (Hz)", format!("{fmin_hz} to {fmax_hz}")));
+        return Err(ModelError::invalid(
+            "--fmin/--fmax",
+            "0 <= fmin < fmax (Hz)",
+            format!("{fmin_hz} to {fmax_hz}"),
+        ));
     }
     if points < 2 {
         return Err(ModelError::invalid("--points", "at least 2", points));
@@ -94,7 +116,11 @@ pub fn scan(rotor: &Rotor, fmin_hz: f64, fmax_hz: f64, points: usize) -> Result<
             // ω = 0 makes the zone matrices nilpotent; start just above it.
             let w = (2.0 * PI * f).max(1e-9);
             let x = paper.indicators(w);
-            ScanPoint { frequency_hz: f, h: x.h, q_abs: x.q_abs }
+            ScanPoint {
+                frequency_hz: f,
+                h: x.h,
+                q_abs: x.q_abs,
+            }
         })
         .collect())
 }

@@ -38,7 +38,10 @@ impl std::fmt::Display for EndCondition {
             EndCondition::Pinned => write!(f, "pinned"),
             EndCondition::Clamped => write!(f, "clamped"),
             EndCondition::Springs { k_w, k_theta } => {
-                write!(f, "springs k_w = {k_w:e} N/m, k_theta = {k_theta:e} N m/rad")
+                write!(
+                    f,
+                    "springs k_w = {k_w:e} N/m, k_theta = {k_theta:e} N m/rad"
+                )
             }
         }
     }

@@ -103,15 +103,54 @@ fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
     let w2 = omega * omega;
     let (ra, ri) = (b.rho_a, b.rho_i);
     let y1 = (-ri + (ri * ri + 8.0 * ra * b.ei / w2).sqrt()) / (4.0 * ra);
-    let y2 = if b.kga.is_finite() { b.kga / (2.0 * ra * w2) } else { f64::INFINITY };
+    let y2 = if b.kga.is_finite() {
+        b.kga / (2.0 * ra * w2)
+    } else {
+        f64::INFINITY
+    };
     PI * y1.min(y2).sqrt()
+}
+
+/// Stretches needed so that no exponential of the zone grows by more than e² across one
+/// stretch: the transfer matrix then mixes terms of like size, and the dynamic stiffness formed
+/// from it keeps its digits. Contact springs make the fastest exponents (relative rotation
+/// λ² ≈ k_θ(1/EI_s + 1/EI_a)), largest at ω = 0; bending exponents grow with ω.
+fn growth_stretches(z: &Zone, omega: f64) -> usize {
+    let l = z.length_m();
+    let ei = z.shaft.props.ei;
+    let growth = |w: f64| -> f64 {
+        let a: DMatrix<f64> = match &z.sleeve {
+            None => {
+                let m = super::field::system_single(&z.shaft.props, l, ei, w);
+                DMatrix::from_fn(4, 4, |i, j| m[(i, j)])
+            }
+            Some((_, s, c)) => {
+                let m = super::field::system_coupled(&z.shaft.props, &s.props, *c, l, ei, w);
+                DMatrix::from_fn(8, 8, |i, j| m[(i, j)])
+            }
+        };
+        a.complex_eigenvalues()
+            .iter()
+            .map(|e| e.re.abs())
+            .fold(0.0, f64::max)
+    };
+    let g = growth(0.0).max(growth(omega));
+    if g.is_finite() {
+        (g / 2.0).ceil() as usize
+    } else {
+        1
+    }
 }
 
 impl<'r> ExactSolver<'r> {
     pub fn new(rotor: &'r Rotor) -> ExactSolver<'r> {
         let layout = Layout::new(rotor);
         let rigid = rigid_body_modes(rotor, &layout);
-        ExactSolver { rotor, layout, rigid }
+        ExactSolver {
+            rotor,
+            layout,
+            rigid,
+        }
     }
 
     pub fn rotor(&self) -> &Rotor {
@@ -143,36 +182,52 @@ impl<'r> ExactSolver<'r> {
         let mut elements = Vec::new();
         let mut zone_elements = Vec::new();
         let lay = &self.layout;
-        let push_layout_node = |k: usize, nodes: &mut Vec<MeshNode>, next: &mut dyn FnMut(bool) -> Option<usize>| {
-            let n = &lay.nodes[k];
-            let shaft = [next(n.shaft.hold_w), next(n.shaft.hold_theta)];
-            let mut terms = vec![(shaft, n.shaft)];
-            let sleeves: Vec<(usize, [Option<usize>; 2])> = n
-                .sleeves
-                .iter()
-                .map(|(s, t)| {
-                    let d = [next(t.hold_w), next(t.hold_theta)];
-                    terms.push((d, *t));
-                    (*s, d)
-                })
-                .collect();
-            nodes.push(MeshNode { x_m: n.x_m, shaft, sleeves, terms });
-        };
+        let push_layout_node =
+            |k: usize, nodes: &mut Vec<MeshNode>, next: &mut dyn FnMut(bool) -> Option<usize>| {
+                let n = &lay.nodes[k];
+                let shaft = [next(n.shaft.hold_w), next(n.shaft.hold_theta)];
+                let mut terms = vec![(shaft, n.shaft)];
+                let sleeves: Vec<(usize, [Option<usize>; 2])> = n
+                    .sleeves
+                    .iter()
+                    .map(|(s, t)| {
+                        let d = [next(t.hold_w), next(t.hold_theta)];
+                        terms.push((d, *t));
+                        (*s, d)
+                    })
+                    .collect();
+                nodes.push(MeshNode {
+                    x_m: n.x_m,
+                    shaft,
+                    sleeves,
+                    terms,
+                });
+            };
         push_layout_node(0, &mut nodes, &mut next);
         for (zi, z) in lay.zones.iter().enumerate() {
             let mut lmax = safe_length(&z.shaft.props, omega);
             if let Some((_, s, _)) = &z.sleeve {
                 lmax = lmax.min(safe_length(&s.props, omega));
             }
-            let n = ((z.length_m() / lmax).ceil() as usize).max(1);
+            let n_bound = (z.length_m() / lmax).ceil() as usize;
+            let n = n_bound.max(growth_stretches(z, omega)).max(1);
             let l = z.length_m() / n as f64;
             zone_elements.push((elements.len(), n));
             for k in 0..n {
                 let left = nodes.len() - 1;
                 if k + 1 < n {
                     let shaft = [next(false), next(false)];
-                    let sleeves = z.sleeve.iter().map(|(s, _, _)| (*s, [next(false), next(false)])).collect();
-                    nodes.push(MeshNode { x_m: z.x0_m + (k + 1) as f64 * l, shaft, sleeves, terms: Vec::new() });
+                    let sleeves = z
+                        .sleeve
+                        .iter()
+                        .map(|(s, _, _)| (*s, [next(false), next(false)]))
+                        .collect();
+                    nodes.push(MeshNode {
+                        x_m: z.x0_m + (k + 1) as f64 * l,
+                        shaft,
+                        sleeves,
+                        terms: Vec::new(),
+                    });
                 } else {
                     push_layout_node(zi + 1, &mut nodes, &mut next);
                 }
@@ -180,7 +235,11 @@ impl<'r> ExactSolver<'r> {
                 let mut dofs = Vec::with_capacity(8);
                 let sleeve_dofs = |node: &MeshNode| -> [Option<usize>; 2] {
                     let (s, _, _) = z.sleeve.as_ref().expect("coupled zone");
-                    node.sleeves.iter().find(|(i, _)| i == s).map(|(_, d)| *d).expect("sleeve dofs at a node of its zone")
+                    node.sleeves
+                        .iter()
+                        .find(|(i, _)| i == s)
+                        .map(|(_, d)| *d)
+                        .expect("sleeve dofs at a node of its zone")
                 };
                 for node in [left, right] {
                     dofs.extend(nodes[node].shaft);
@@ -188,19 +247,34 @@ impl<'r> ExactSolver<'r> {
                         dofs.extend(sleeve_dofs(&nodes[node]));
                     }
                 }
-                elements.push(Element { zone: zi, x0_m: z.x0_m + k as f64 * l, length_m: l, dofs });
+                elements.push(Element {
+                    zone: zi,
+                    x0_m: z.x0_m + k as f64 * l,
+                    length_m: l,
+                    dofs,
+                });
             }
         }
         let bandwidth = elements
             .iter()
             .map(|e| {
                 let d: Vec<usize> = e.dofs.iter().flatten().copied().collect();
-                let (lo, hi) = (d.iter().min().copied().unwrap_or(0), d.iter().max().copied().unwrap_or(0));
+                let (lo, hi) = (
+                    d.iter().min().copied().unwrap_or(0),
+                    d.iter().max().copied().unwrap_or(0),
+                );
                 hi - lo
             })
             .max()
             .unwrap_or(0);
-        Mesh { omega_plan, elements, nodes, ndof, bandwidth, zone_elements }
+        Mesh {
+            omega_plan,
+            elements,
+            nodes,
+            ndof,
+            bandwidth,
+            zone_elements,
+        }
     }
 
     /// Assembles K(ω) (lower triangle and upper, dense storage).
@@ -259,7 +333,11 @@ impl<'r> ExactSolver<'r> {
         let mut a = self.stiffness(mesh, omega)?;
         let n = mesh.ndof;
         let bw = mesh.bandwidth;
-        let mut f = Factor { negatives: 0, log_abs_det: 0.0, sign: 1.0 };
+        let mut f = Factor {
+            negatives: 0,
+            log_abs_det: 0.0,
+            sign: 1.0,
+        };
         for k in 0..n {
             let mut d = a[(k, k)];
             if d == 0.0 {
@@ -299,7 +377,12 @@ impl<'r> ExactSolver<'r> {
 
     /// A sign-changing, continuous function of ω whose zeros are the natural frequencies:
     /// det K(ω) scaled by exp(−`log_ref`) so that it neither overflows nor underflows.
-    pub(crate) fn scaled_det(&self, mesh: &Mesh, omega: f64, log_ref: f64) -> Result<f64, ModelError> {
+    pub(crate) fn scaled_det(
+        &self,
+        mesh: &Mesh,
+        omega: f64,
+        log_ref: f64,
+    ) -> Result<f64, ModelError> {
         let f = self.factor(mesh, omega)?;
         Ok(f.sign * (f.log_abs_det - log_ref).clamp(-700.0, 700.0).exp())
     }
@@ -318,11 +401,18 @@ impl<'r> ExactSolver<'r> {
     }
 
     /// Natural frequencies of the flexible modes.
-    pub fn natural_frequencies(&self, limit: SearchLimit) -> Result<NaturalFrequencies, ModelError> {
+    pub fn natural_frequencies(
+        &self,
+        limit: SearchLimit,
+    ) -> Result<NaturalFrequencies, ModelError> {
         let (lo, hi, want) = match limit {
             SearchLimit::Band { fmin_hz, fmax_hz } => {
                 if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
-                    return Err(ModelError::invalid("band", "0 <= fmin < fmax < infinity (Hz)", format!("{fmin_hz} to {fmax_hz} Hz")));
+                    return Err(ModelError::invalid(
+                        "band",
+                        "0 <= fmin < fmax < infinity (Hz)",
+                        format!("{fmin_hz} to {fmax_hz} Hz"),
+                    ));
                 }
                 (2.0 * PI * fmin_hz, 2.0 * PI * fmax_hz, None)
             }
@@ -347,7 +437,11 @@ impl<'r> ExactSolver<'r> {
                 Ok(self.factor(&mesh, w)?.negatives)
             }
         };
-        let j_lo = if lo == 0.0 { self.rigid } else { count(lo)?.max(self.rigid) };
+        let j_lo = if lo == 0.0 {
+            self.rigid
+        } else {
+            count(lo)?.max(self.rigid)
+        };
         let j_hi = count(hi)?;
         let mut roots = Vec::new();
         let mut stack = vec![(lo, j_lo, hi, j_hi)];
@@ -372,6 +466,13 @@ impl<'r> ExactSolver<'r> {
             }
             let m = 0.5 * (a + b);
             let jm = count(m)?;
+            if jm < ja || jm > jb {
+                // J(ω) is non-decreasing in exact arithmetic; a violation means K(ω) lost its digits.
+                return Err(ModelError::Numerical(format!(
+                    "the mode count is not monotonic near {:.6} Hz ({ja} at {:.6} Hz, {jm} at {:.6} Hz, {jb} at {:.6} Hz): K(ω) is too ill-conditioned here; check for extreme stiffness ratios",
+                    m / (2.0 * PI), a / (2.0 * PI), m / (2.0 * PI), b / (2.0 * PI)
+                )));
+            }
             stack.push((m, jm, b, jb));
             stack.push((a, ja, m, jm));
         }
@@ -382,7 +483,12 @@ impl<'r> ExactSolver<'r> {
             frequencies_hz.truncate(w);
             missing = w - frequencies_hz.len();
         }
-        Ok(NaturalFrequencies { frequencies_hz, rigid_body_modes: self.rigid, missing, searched_to_hz: hi / (2.0 * PI) })
+        Ok(NaturalFrequencies {
+            frequencies_hz,
+            rigid_body_modes: self.rigid,
+            missing,
+            searched_to_hz: hi / (2.0 * PI),
+        })
     }
 
     /// Brent's method on the scaled determinant inside a bracket holding exactly one root.
@@ -409,9 +515,13 @@ impl<'r> ExactSolver<'r> {
         }
         let log_ref = self.factor(mesh, a)?.log_abs_det;
         let f = |w: f64| self.scaled_det(mesh, w, log_ref);
-        brent(a, b, f(a)?, f(b)?, &f).map_err(|e| ModelError::Numerical(format!(
-            "root polishing in {:.6} to {:.6} Hz failed: {e}", a / (2.0 * PI), b / (2.0 * PI)
-        )))
+        brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
+            ModelError::Numerical(format!(
+                "root polishing in {:.6} to {:.6} Hz failed: {e}",
+                a / (2.0 * PI),
+                b / (2.0 * PI)
+            ))
+        })
     }
 
     /// The null vector of K(ω) at a natural frequency (inverse iteration), in dof order.
@@ -419,7 +529,9 @@ impl<'r> ExactSolver<'r> {
         let k = self.stiffness(mesh, omega)?;
         let n = mesh.ndof;
         if n == 0 {
-            return Err(ModelError::Numerical("the rotor has no free degrees of freedom".into()));
+            return Err(ModelError::Numerical(
+                "the rotor has no free degrees of freedom".into(),
+            ));
         }
         // Shift by a tiny relative amount so that the matrix is not exactly singular.
         let scale = (0..n).map(|i| k[(i, i)].abs()).fold(0.0, f64::max).max(1.0);
@@ -430,10 +542,14 @@ impl<'r> ExactSolver<'r> {
         let lu = shifted.lu();
         let mut x = DVector::from_fn(n, |i, _| 1.0 + 0.1 * ((i * 7919) % 13) as f64);
         for _ in 0..4 {
-            let y = lu.solve(&x).ok_or_else(|| ModelError::Numerical("singular LU in mode-shape inverse iteration".into()))?;
+            let y = lu.solve(&x).ok_or_else(|| {
+                ModelError::Numerical("singular LU in mode-shape inverse iteration".into())
+            })?;
             let norm = y.norm();
             if !norm.is_finite() || norm == 0.0 {
-                return Err(ModelError::Numerical("mode-shape inverse iteration diverged".into()));
+                return Err(ModelError::Numerical(
+                    "mode-shape inverse iteration diverged".into(),
+                ));
             }
             x = y / norm;
         }
@@ -442,15 +558,25 @@ impl<'r> ExactSolver<'r> {
 
     /// Physical states [W, Φ, V, M] (per beam, shaft first) along one element, given the dof
     /// vector of a mode; `xi` are fractions of the element length.
-    pub(crate) fn element_states(&self, e: &Element, omega: f64, u: &DVector<f64>, xi: &[f64]) -> Result<Vec<Vec<f64>>, ModelError> {
+    pub(crate) fn element_states(
+        &self,
+        e: &Element,
+        omega: f64,
+        u: &DVector<f64>,
+        xi: &[f64],
+    ) -> Result<Vec<Vec<f64>>, ModelError> {
         let zone = &self.layout.zones[e.zone];
         let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
         let h = ue.len() / 2;
         let ke = element_stiffness(zone, e.length_m, omega)
             .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
         let f: Vec<f64> = match &ke {
-            ElementStiffness::Single(m) => (0..4).map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum()).collect(),
-            ElementStiffness::Coupled(m) => (0..8).map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum()).collect(),
+            ElementStiffness::Single(m) => (0..4)
+                .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
+                .collect(),
+            ElementStiffness::Coupled(m) => (0..8)
+                .map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum())
+                .collect(),
         };
         // Left-end forces are −p(0).
         let mut s0: Vec<f64> = ue[..h].to_vec();
@@ -475,7 +601,9 @@ fn brent(
         return Ok(b);
     }
     if fa.signum() == fb.signum() {
-        return Err(format!("no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"));
+        return Err(format!(
+            "no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"
+        ));
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;

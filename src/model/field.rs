@@ -51,7 +51,12 @@ fn fill_beam<const N: usize>(
 }
 
 /// Scaled system matrix Â(ω) of a single-beam zone (state [Ŵ, Φ, V̂, M̂]).
-pub(crate) fn system_single(b: &BeamProperties, l: f64, ei_ref: f64, omega: f64) -> SMatrix<f64, 4, 4> {
+pub(crate) fn system_single(
+    b: &BeamProperties,
+    l: f64,
+    ei_ref: f64,
+    omega: f64,
+) -> SMatrix<f64, 4, 4> {
     let mut a = SMatrix::<f64, 4, 4>::zeros();
     fill_beam(&mut a, b, 0, 2, None, l, ei_ref, omega);
     a
@@ -112,7 +117,14 @@ pub(crate) fn element_stiffness(zone: &Zone, l: f64, omega: f64) -> Option<Eleme
             Some(ElementStiffness::Single(k))
         }
         Some((_, sl, contact)) => {
-            let t = expm(&system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, omega));
+            let t = expm(&system_coupled(
+                &zone.shaft.props,
+                &sl.props,
+                *contact,
+                l,
+                ei_ref,
+                omega,
+            ));
             let mut k = stiffness_from_transfer::<8, 4>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Coupled(k))
@@ -133,7 +145,13 @@ fn unscale<const N: usize>(k: &mut SMatrix<f64, N, N>, l: f64, c: f64) {
 
 /// The physical state [W, Φ, V, M] (per beam, shaft first) at fractions `xi` of a stretch
 /// whose left-end physical state is `s0` (layout [u; p] as in the scaled system).
-pub(crate) fn states_along(zone: &Zone, l: f64, omega: f64, s0: &[f64], xi: &[f64]) -> Vec<Vec<f64>> {
+pub(crate) fn states_along(
+    zone: &Zone,
+    l: f64,
+    omega: f64,
+    s0: &[f64],
+    xi: &[f64],
+) -> Vec<Vec<f64>> {
     let ei_ref = zone.shaft.props.ei;
     let h = s0.len() / 2;
     // Scale factors from physical to scaled state.
@@ -141,7 +159,11 @@ pub(crate) fn states_along(zone: &Zone, l: f64, omega: f64, s0: &[f64], xi: &[f6
         .map(|i| {
             let within = i % h;
             if i < h {
-                if within % 2 == 0 { 1.0 / l } else { 1.0 }
+                if within % 2 == 0 {
+                    1.0 / l
+                } else {
+                    1.0
+                }
             } else if within % 2 == 0 {
                 l * l / ei_ref
             } else {

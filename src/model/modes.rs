@@ -56,8 +56,12 @@ impl<'r> ExactSolver<'r> {
         let length = self.rotor().length_m();
         let per = |l: f64| (((samples.max(2) as f64) * l / length).ceil() as usize).max(2);
         let mut shaft = Vec::new();
-        let mut sleeves: Vec<(String, Vec<ShapePoint>)> =
-            self.rotor().sleeves.iter().map(|s| (s.name.clone(), Vec::new())).collect();
+        let mut sleeves: Vec<(String, Vec<ShapePoint>)> = self
+            .rotor()
+            .sleeves
+            .iter()
+            .map(|s| (s.name.clone(), Vec::new()))
+            .collect();
         let mut mass = 0.0;
         for e in &mesh.elements {
             let n = per(e.length_m);
@@ -68,7 +72,12 @@ impl<'r> ExactSolver<'r> {
             let dx = e.length_m / n as f64;
             // Simpson-free trapezoid on a fine grid is enough for a modal mass.
             let beams: Vec<(usize, usize, f64, f64)> = {
-                let mut v = vec![(0usize, 1usize, zone.shaft.props.rho_a, zone.shaft.props.rho_i)];
+                let mut v = vec![(
+                    0usize,
+                    1usize,
+                    zone.shaft.props.rho_a,
+                    zone.shaft.props.rho_i,
+                )];
                 if let Some((_, s, _)) = &zone.sleeve {
                     v.push((2, 3, s.props.rho_a, s.props.rho_i));
                 }
@@ -82,12 +91,24 @@ impl<'r> ExactSolver<'r> {
                 }
                 let skip_first = k == 0 && !shaft.is_empty();
                 if !skip_first {
-                    shaft.push(ShapePoint { x_m: x, w: s[0], phi: s[1] });
+                    shaft.push(ShapePoint {
+                        x_m: x,
+                        w: s[0],
+                        phi: s[1],
+                    });
                 }
                 if let Some((si, _, _)) = &zone.sleeve {
                     let list = &mut sleeves[*si].1;
-                    if !(k == 0 && list.last().is_some_and(|p: &ShapePoint| (p.x_m - x).abs() < 1e-12)) {
-                        list.push(ShapePoint { x_m: x, w: s[2], phi: s[3] });
+                    if !(k == 0
+                        && list
+                            .last()
+                            .is_some_and(|p: &ShapePoint| (p.x_m - x).abs() < 1e-12))
+                    {
+                        list.push(ShapePoint {
+                            x_m: x,
+                            w: s[2],
+                            phi: s[3],
+                        });
                     }
                 }
                 let _ = h;
@@ -100,16 +121,34 @@ impl<'r> ExactSolver<'r> {
                 mass += t.mass * w * w + t.inertia * p * p;
             }
         }
-        let all = shaft.iter().chain(sleeves.iter().flat_map(|(_, v)| v.iter()));
-        let peak = all.fold((0.0f64, 0.0f64), |(m, sgn), p| if p.w.abs() > m { (p.w.abs(), p.w.signum()) } else { (m, sgn) });
+        let all = shaft
+            .iter()
+            .chain(sleeves.iter().flat_map(|(_, v)| v.iter()));
+        let peak = all.fold((0.0f64, 0.0f64), |(m, sgn), p| {
+            if p.w.abs() > m {
+                (p.w.abs(), p.w.signum())
+            } else {
+                (m, sgn)
+            }
+        });
         if peak.0 == 0.0 || !peak.0.is_finite() {
-            return Err(ModelError::Numerical(format!("the mode shape at {frequency_hz:.6} Hz has no deflection")));
+            return Err(ModelError::Numerical(format!(
+                "the mode shape at {frequency_hz:.6} Hz has no deflection"
+            )));
         }
         let s = peak.1 / peak.0;
-        for p in shaft.iter_mut().chain(sleeves.iter_mut().flat_map(|(_, v)| v.iter_mut())) {
+        for p in shaft
+            .iter_mut()
+            .chain(sleeves.iter_mut().flat_map(|(_, v)| v.iter_mut()))
+        {
             p.w *= s;
             p.phi *= s;
         }
-        Ok(ModeShape { frequency_hz, shaft, sleeves, modal_mass_kg: mass * s * s })
+        Ok(ModeShape {
+            frequency_hz,
+            shaft,
+            sleeves,
+            modal_mass_kg: mass * s * s,
+        })
     }
 }

@@ -73,8 +73,18 @@ impl<'r> PaperMatrix<'r> {
             offsets.push(size);
             size += if z.sleeve.is_some() { 8 } else { 4 };
         }
-        let ei_global = layout.zones.iter().map(|z| z.shaft.props.ei).fold(0.0, f64::max);
-        PaperMatrix { rotor, layout, ei_global, offsets, size }
+        let ei_global = layout
+            .zones
+            .iter()
+            .map(|z| z.shaft.props.ei)
+            .fold(0.0, f64::max);
+        PaperMatrix {
+            rotor,
+            layout,
+            ei_global,
+            offsets,
+            size,
+        }
     }
 
     /// Number of constants C_n (the order of Q): 4 per single zone, 8 per coupled zone.
@@ -122,7 +132,11 @@ impl<'r> PaperMatrix<'r> {
                 let within = i % h;
                 let w = within % 2 == 0;
                 if i < h {
-                    if w { l / lg } else { 1.0 }
+                    if w {
+                        l / lg
+                    } else {
+                        1.0
+                    }
                 } else if w {
                     (ei_ref / (l * l)) * (lg * lg / self.ei_global)
                 } else {
@@ -130,13 +144,19 @@ impl<'r> PaperMatrix<'r> {
                 }
             })
             .collect();
-        ZoneBasis { lambda, vectors, to_global }
+        ZoneBasis {
+            lambda,
+            vectors,
+            to_global,
+        }
     }
 
     /// Q(ω) in the global scaling.
     pub fn matrix(&self, omega_rad_s: f64) -> DMatrix<Complex64> {
         let omega = omega_rad_s;
-        let bases: Vec<ZoneBasis> = (0..self.layout.zones.len()).map(|z| self.basis(z, omega)).collect();
+        let bases: Vec<ZoneBasis> = (0..self.layout.zones.len())
+            .map(|z| self.basis(z, omega))
+            .collect();
         let mut q = DMatrix::<Complex64>::zeros(self.size, self.size);
         let mut row = 0usize;
         let lg = self.rotor.length_m();
@@ -160,9 +180,18 @@ impl<'r> PaperMatrix<'r> {
             let mut bodies: Vec<(Option<usize>, PointTerms)> = vec![(None, node.shaft)];
             bodies.extend(node.sleeves.iter().map(|(s, t)| (Some(*s), *t)));
             for (body, t) in bodies {
-                let left = (k > 0).then(|| body_in(k - 1, body).map(|f| (k - 1, f))).flatten();
-                let right = (k < zones.len()).then(|| body_in(k, body).map(|f| (k, f))).flatten();
-                let put = |q: &mut DMatrix<Complex64>, row: usize, side: (usize, [usize; 4]), xi: f64, field: usize, coef: f64| {
+                let left = (k > 0)
+                    .then(|| body_in(k - 1, body).map(|f| (k - 1, f)))
+                    .flatten();
+                let right = (k < zones.len())
+                    .then(|| body_in(k, body).map(|f| (k, f)))
+                    .flatten();
+                let put = |q: &mut DMatrix<Complex64>,
+                           row: usize,
+                           side: (usize, [usize; 4]),
+                           xi: f64,
+                           field: usize,
+                           coef: f64| {
                     let (zi, f) = side;
                     let b = &bases[zi];
                     for n in 0..b.lambda.len() {
@@ -231,6 +260,9 @@ impl<'r> PaperMatrix<'r> {
         let max = sv.iter().copied().fold(0.0, f64::max);
         let min = sv.iter().copied().fold(f64::INFINITY, f64::min);
         let h = if max > 0.0 { min / max } else { 0.0 };
-        Indicators { h, q_abs: q.determinant().norm() }
+        Indicators {
+            h,
+            q_abs: q.determinant().norm(),
+        }
     }
 }

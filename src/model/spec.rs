@@ -119,9 +119,7 @@ impl<'de> Deserialize<'de> for EndSpec {
                     match key.as_str() {
                         "k_w" => k_w = Some(map.next_value::<f64>()?),
                         "k_theta" => k_theta = Some(map.next_value::<f64>()?),
-                        other => {
-                            return Err(de::Error::unknown_field(other, &["k_w", "k_theta"]))
-                        }
+                        other => return Err(de::Error::unknown_field(other, &["k_w", "k_theta"])),
                     }
                 }
                 Ok(EndSpec::Springs {
@@ -246,7 +244,10 @@ fn index_or_name<'a, T>(
         return items.get_mut(i).ok_or_else(|| {
             bad_set(
                 path,
-                format!("{what} index {i} is out of range: the file has {n} (0-based indices 0..{n})"),
+                format!(
+                    "{what} index {i} is out of range: the file has {n} (0-based: 0 to {})",
+                    n.saturating_sub(1)
+                ),
             )
         });
     }
@@ -287,7 +288,10 @@ fn expect_field<'a>(
         )),
         None => Err(bad_set(
             path,
-            format!("the path stops too early; expected one more part, one of {}", known.join(", ")),
+            format!(
+                "the path stops too early; expected one more part, one of {}",
+                known.join(", ")
+            ),
         )),
     }
 }
@@ -346,7 +350,11 @@ fn section_slot<'a>(
     }
 }
 
-fn end_slot<'a>(end: &'a mut EndSpec, field: Option<&str>, path: &str) -> Result<Slot<'a>, ModelError> {
+fn end_slot<'a>(
+    end: &'a mut EndSpec,
+    field: Option<&str>,
+    path: &str,
+) -> Result<Slot<'a>, ModelError> {
     let f = expect_field(field, END_FIELDS, path)?;
     if let EndSpec::Word(w) = end {
         match w.as_str() {
@@ -361,7 +369,9 @@ fn end_slot<'a>(end: &'a mut EndSpec, field: Option<&str>, path: &str) -> Result
         }
     }
     match end {
-        EndSpec::Springs { k_w, k_theta } => Ok(Slot::Required(if f == "k_w" { k_w } else { k_theta })),
+        EndSpec::Springs { k_w, k_theta } => {
+            Ok(Slot::Required(if f == "k_w" { k_w } else { k_theta }))
+        }
         EndSpec::Word(_) => unreachable!("a word end was turned into springs above"),
     }
 }
@@ -392,28 +402,60 @@ impl RotorSpec {
         let parts: Vec<&str> = path.split('.').collect();
         match parts[0] {
             "materials" => {
-                let name = parts.get(1).ok_or_else(|| bad_set(path, "expected a material name after `materials`"))?;
+                let name = parts
+                    .get(1)
+                    .ok_or_else(|| bad_set(path, "expected a material name after `materials`"))?;
                 let names: Vec<String> = self.materials.keys().cloned().collect();
                 let m = self.materials.get_mut(*name).ok_or_else(|| {
                     let known: Vec<&str> = names.iter().map(String::as_str).collect();
-                    bad_set(path, format!("no material named `{name}`{}; the file has {}", suggest(name, &known), names.join(", ")))
+                    bad_set(
+                        path,
+                        format!(
+                            "no material named `{name}`{}; the file has {}",
+                            suggest(name, &known),
+                            names.join(", ")
+                        ),
+                    )
                 })?;
-                match expect_field(parts.get(2).copied(), &["youngs_modulus", "density", "poisson_ratio", "shear_coefficient"], path)? {
+                match expect_field(
+                    parts.get(2).copied(),
+                    &[
+                        "youngs_modulus",
+                        "density",
+                        "poisson_ratio",
+                        "shear_coefficient",
+                    ],
+                    path,
+                )? {
                     "youngs_modulus" => Ok(Slot::Required(&mut m.youngs_modulus)),
                     "density" => Ok(Slot::Required(&mut m.density)),
                     "poisson_ratio" => Ok(Slot::Required(&mut m.poisson_ratio)),
                     _ => Ok(Slot::Optional(&mut m.shear_coefficient)),
                 }
             }
-            "shaft" => match expect_field(parts.get(1).copied(), &["left", "right", "sections"], path)? {
-                "left" => end_slot(&mut self.shaft.left, parts.get(2).copied(), path),
-                "right" => end_slot(&mut self.shaft.right, parts.get(2).copied(), path),
-                _ => section_slot(&mut self.shaft.sections, &parts[2..], path),
-            },
+            "shaft" => {
+                match expect_field(parts.get(1).copied(), &["left", "right", "sections"], path)? {
+                    "left" => end_slot(&mut self.shaft.left, parts.get(2).copied(), path),
+                    "right" => end_slot(&mut self.shaft.right, parts.get(2).copied(), path),
+                    _ => section_slot(&mut self.shaft.sections, &parts[2..], path),
+                }
+            }
             "sleeves" => {
-                let key = parts.get(1).ok_or_else(|| bad_set(path, "expected a sleeve name after `sleeves`"))?;
-                let s = index_or_name(&mut self.sleeves, key, |s| Some(s.name.as_str()), path, "sleeve")?;
-                match expect_field(parts.get(2).copied(), &["start", "contact", "left", "right", "sections"], path)? {
+                let key = parts
+                    .get(1)
+                    .ok_or_else(|| bad_set(path, "expected a sleeve name after `sleeves`"))?;
+                let s = index_or_name(
+                    &mut self.sleeves,
+                    key,
+                    |s| Some(s.name.as_str()),
+                    path,
+                    "sleeve",
+                )?;
+                match expect_field(
+                    parts.get(2).copied(),
+                    &["start", "contact", "left", "right", "sections"],
+                    path,
+                )? {
                     "start" => Ok(Slot::Required(&mut s.start)),
                     "contact" => match expect_field(parts.get(3).copied(), END_FIELDS, path)? {
                         "k_w" => Ok(Slot::Required(&mut s.contact.k_w)),
@@ -425,9 +467,28 @@ impl RotorSpec {
                 }
             }
             "stations" => {
-                let key = parts.get(1).ok_or_else(|| bad_set(path, "expected a station index or name after `stations`"))?;
-                let s = index_or_name(&mut self.stations, key, |s| s.name.as_deref(), path, "station")?;
-                match expect_field(parts.get(2).copied(), &["position", "mass", "diametral_inertia", "polar_inertia", "k_w", "k_theta"], path)? {
+                let key = parts.get(1).ok_or_else(|| {
+                    bad_set(path, "expected a station index or name after `stations`")
+                })?;
+                let s = index_or_name(
+                    &mut self.stations,
+                    key,
+                    |s| s.name.as_deref(),
+                    path,
+                    "station",
+                )?;
+                match expect_field(
+                    parts.get(2).copied(),
+                    &[
+                        "position",
+                        "mass",
+                        "diametral_inertia",
+                        "polar_inertia",
+                        "k_w",
+                        "k_theta",
+                    ],
+                    path,
+                )? {
                     "position" => Ok(Slot::Required(&mut s.position)),
                     "mass" => Ok(Slot::Required(&mut s.mass)),
                     "diametral_inertia" => Ok(Slot::Required(&mut s.diametral_inertia)),
@@ -437,7 +498,15 @@ impl RotorSpec {
                 }
             }
             other => {
-                let known = ["materials", "shaft", "sleeves", "stations", "name", "units", "theory"];
+                let known = [
+                    "materials",
+                    "shaft",
+                    "sleeves",
+                    "stations",
+                    "name",
+                    "units",
+                    "theory",
+                ];
                 Err(bad_set(path, format!("unknown top-level part `{other}`{}; numbers live under materials, shaft, sleeves and stations", suggest(other, &known))))
             }
         }
@@ -472,8 +541,18 @@ impl RotorSpec {
                     ["shaft", "left"] => Some(&mut self.shaft.left),
                     ["shaft", "right"] => Some(&mut self.shaft.right),
                     ["sleeves", name, side @ ("left" | "right")] => {
-                        let s = index_or_name(&mut self.sleeves, name, |s| Some(s.name.as_str()), path, "sleeve")?;
-                        Some(if *side == "left" { &mut s.left } else { &mut s.right })
+                        let s = index_or_name(
+                            &mut self.sleeves,
+                            name,
+                            |s| Some(s.name.as_str()),
+                            path,
+                            "sleeve",
+                        )?;
+                        Some(if *side == "left" {
+                            &mut s.left
+                        } else {
+                            &mut s.right
+                        })
                     }
                     _ => None,
                 };
@@ -500,17 +579,36 @@ impl RotorSpec {
         }
     }
 
-    fn set_material_name(&mut self, path: &str, parts: &[&str], name: String) -> Result<(), ModelError> {
+    fn set_material_name(
+        &mut self,
+        path: &str,
+        parts: &[&str],
+        name: String,
+    ) -> Result<(), ModelError> {
         match parts {
             ["shaft", "material"] => self.shaft.material = Some(name),
             ["sleeves", s, "material"] => {
-                index_or_name(&mut self.sleeves, s, |x| Some(x.name.as_str()), path, "sleeve")?.material = Some(name)
+                index_or_name(
+                    &mut self.sleeves,
+                    s,
+                    |x| Some(x.name.as_str()),
+                    path,
+                    "sleeve",
+                )?
+                .material = Some(name)
             }
             ["shaft", "sections", i, "material"] => {
-                index_or_name(&mut self.shaft.sections, i, |_| None, path, "section")?.material = Some(name)
+                index_or_name(&mut self.shaft.sections, i, |_| None, path, "section")?.material =
+                    Some(name)
             }
             ["sleeves", s, "sections", i, "material"] => {
-                let sl = index_or_name(&mut self.sleeves, s, |x| Some(x.name.as_str()), path, "sleeve")?;
+                let sl = index_or_name(
+                    &mut self.sleeves,
+                    s,
+                    |x| Some(x.name.as_str()),
+                    path,
+                    "sleeve",
+                )?;
                 index_or_name(&mut sl.sections, i, |_| None, path, "section")?.material = Some(name)
             }
             _ => return Err(bad_set(path, "unknown path for a material name")),
@@ -526,10 +624,21 @@ impl RotorSpec {
         let mut index = BTreeMap::new();
         for (name, m) in &self.materials {
             let f = |k: &str| format!("materials.{name}.{k}");
-            check_range(&f("youngs_modulus"), m.youngs_modulus, 0.0, 1e13, "Pa", false)?;
+            check_range(
+                &f("youngs_modulus"),
+                m.youngs_modulus,
+                0.0,
+                1e13,
+                "Pa",
+                false,
+            )?;
             check_range(&f("density"), m.density, 0.0, 1e6, "kg/m^3", false)?;
             if !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) {
-                return Err(ModelError::invalid(f("poisson_ratio"), "a Poisson ratio in (-1, 0.5)", m.poisson_ratio));
+                return Err(ModelError::invalid(
+                    f("poisson_ratio"),
+                    "a Poisson ratio in (-1, 0.5)",
+                    m.poisson_ratio,
+                ));
             }
             if let Some(k) = m.shear_coefficient {
                 check_range(&f("shear_coefficient"), k, 0.0, 1e3, "", false)?;
@@ -544,21 +653,41 @@ impl RotorSpec {
             });
         }
         let known: Vec<&str> = self.materials.keys().map(String::as_str).collect();
-        let material_of = |field: String, name: Option<&String>, default: Option<&String>| -> Result<usize, ModelError> {
+        let material_of = |field: String,
+                           name: Option<&String>,
+                           default: Option<&String>|
+         -> Result<usize, ModelError> {
             let name = name.or(default).ok_or_else(|| {
-                ModelError::invalid(field.clone(), "a material name (here or as the body's default `material`)", "none")
+                ModelError::invalid(
+                    field.clone(),
+                    "a material name (here or as the body's default `material`)",
+                    "none",
+                )
             })?;
             index.get(name).copied().ok_or_else(|| {
                 ModelError::invalid(
                     field,
-                    format!("one of the materials defined under [materials] ({}){}", known.join(", "), suggest(name, &known)),
+                    format!(
+                        "one of the materials defined under [materials] ({}){}",
+                        known.join(", "),
+                        suggest(name, &known)
+                    ),
                     format!("\"{name}\""),
                 )
             })
         };
-        let body = |prefix: &str, secs: &[SectionSpec], default: Option<&String>, left: &EndSpec, right: &EndSpec| -> Result<Body, ModelError> {
+        let body = |prefix: &str,
+                    secs: &[SectionSpec],
+                    default: Option<&String>,
+                    left: &EndSpec,
+                    right: &EndSpec|
+         -> Result<Body, ModelError> {
             if secs.is_empty() {
-                return Err(ModelError::invalid(format!("{prefix}.sections"), "at least one section", "an empty list"));
+                return Err(ModelError::invalid(
+                    format!("{prefix}.sections"),
+                    "at least one section",
+                    "an empty list",
+                ));
             }
             let mut sections = Vec::new();
             for (i, s) in secs.iter().enumerate() {
@@ -569,7 +698,11 @@ impl RotorSpec {
                     None => 0.0,
                     Some(d) => {
                         if !d.is_finite() || d < 0.0 {
-                            return Err(ModelError::invalid(f("inner_diameter"), "a diameter >= 0", format!("{d} {}", unit.symbol())));
+                            return Err(ModelError::invalid(
+                                f("inner_diameter"),
+                                "a diameter >= 0",
+                                format!("{d} {}", unit.symbol()),
+                            ));
                         }
                         d * u
                     }
@@ -577,7 +710,11 @@ impl RotorSpec {
                 if inner >= outer {
                     return Err(ModelError::invalid(
                         f("inner_diameter"),
-                        format!("less than the outer diameter {} {}", s.outer_diameter, unit.symbol()),
+                        format!(
+                            "less than the outer diameter {} {}",
+                            s.outer_diameter,
+                            unit.symbol()
+                        ),
                         format!("{} {}", s.inner_diameter.unwrap_or(0.0), unit.symbol()),
                     ));
                 }
@@ -598,7 +735,13 @@ impl RotorSpec {
                 right: end_condition(&format!("{prefix}.right"), right)?,
             })
         };
-        let shaft = body("shaft", &self.shaft.sections, self.shaft.material.as_ref(), &self.shaft.left, &self.shaft.right)?;
+        let shaft = body(
+            "shaft",
+            &self.shaft.sections,
+            self.shaft.material.as_ref(),
+            &self.shaft.left,
+            &self.shaft.right,
+        )?;
         let length = shaft.length_m();
         let tol = 1e-9 * length;
         let mut sleeves: Vec<Sleeve> = Vec::new();
@@ -606,14 +749,26 @@ impl RotorSpec {
         for (i, s) in self.sleeves.iter().enumerate() {
             let prefix = format!("sleeves[{i}]");
             if s.name.trim().is_empty() {
-                return Err(ModelError::invalid(format!("{prefix}.name"), "a non-empty name", "\"\""));
+                return Err(ModelError::invalid(
+                    format!("{prefix}.name"),
+                    "a non-empty name",
+                    "\"\"",
+                ));
             }
             if !names.insert(s.name.clone()) {
-                return Err(ModelError::invalid(format!("{prefix}.name"), "a name no other sleeve has", format!("\"{}\" twice", s.name)));
+                return Err(ModelError::invalid(
+                    format!("{prefix}.name"),
+                    "a name no other sleeve has",
+                    format!("\"{}\" twice", s.name),
+                ));
             }
             let prefix = format!("sleeves.{}", s.name);
             if !s.start.is_finite() || s.start < 0.0 {
-                return Err(ModelError::invalid(format!("{prefix}.start"), "a position >= 0 from the shaft's left end", format!("{} {}", s.start, unit.symbol())));
+                return Err(ModelError::invalid(
+                    format!("{prefix}.start"),
+                    "a position >= 0 from the shaft's left end",
+                    format!("{} {}", s.start, unit.symbol()),
+                ));
             }
             let b = body(&prefix, &s.sections, s.material.as_ref(), &s.left, &s.right)?;
             let start = s.start * u;
@@ -640,7 +795,10 @@ impl RotorSpec {
                 name: s.name.clone(),
                 start_m: start,
                 body: b,
-                contact: Contact { k_w: s.contact.k_w, k_theta: s.contact.k_theta },
+                contact: Contact {
+                    k_w: s.contact.k_w,
+                    k_theta: s.contact.k_theta,
+                },
             });
         }
         let mut stations: Vec<Station> = Vec::new();
@@ -648,16 +806,39 @@ impl RotorSpec {
             let f = |k: &str| format!("stations[{i}].{k}");
             let x = s.position * u;
             if !x.is_finite() || x < -tol || x > length + tol {
-                return Err(ModelError::invalid(f("position"), format!("a position on the shaft, 0 to {} {}", length / u, unit.symbol()), format!("{} {}", s.position, unit.symbol())));
+                return Err(ModelError::invalid(
+                    f("position"),
+                    format!(
+                        "a position on the shaft, 0 to {} {}",
+                        length / u,
+                        unit.symbol()
+                    ),
+                    format!("{} {}", s.position, unit.symbol()),
+                ));
             }
-            for (k, v) in [("mass", s.mass), ("diametral_inertia", s.diametral_inertia), ("polar_inertia", s.polar_inertia)] {
+            for (k, v) in [
+                ("mass", s.mass),
+                ("diametral_inertia", s.diametral_inertia),
+                ("polar_inertia", s.polar_inertia),
+            ] {
                 check_range(&f(k), v, 0.0, 1e9, "", true)?;
             }
             for (k, v) in [("k_w", s.k_w), ("k_theta", s.k_theta)] {
                 check_range(&f(k), v, 0.0, 1e20, "", true)?;
             }
-            if let Some(j) = stations.iter().position(|o| (o.position_m - x).abs() <= tol) {
-                return Err(ModelError::invalid(f("position"), format!("a position no other station has (stations[{j}] is already at {} {})", s.position, unit.symbol()), "the same position"));
+            if let Some(j) = stations
+                .iter()
+                .position(|o| (o.position_m - x).abs() <= tol)
+            {
+                return Err(ModelError::invalid(
+                    f("position"),
+                    format!(
+                        "a position no other station has (stations[{j}] is already at {} {})",
+                        s.position,
+                        unit.symbol()
+                    ),
+                    "the same position",
+                ));
             }
             stations.push(Station {
                 name: s.name.clone().unwrap_or_else(|| format!("station {i}")),
@@ -673,7 +854,14 @@ impl RotorSpec {
             shear_deformation: t.shear_deformation,
             rotary_inertia: t.rotary_inertia,
         });
-        Ok(Rotor { name: self.name.clone(), materials, shaft, sleeves, stations, theory })
+        Ok(Rotor {
+            name: self.name.clone(),
+            materials,
+            shaft,
+            sleeves,
+            stations,
+            theory,
+        })
     }
 }
 
@@ -683,33 +871,72 @@ fn end_condition(field: &str, e: &EndSpec) -> Result<EndCondition, ModelError> {
             "free" => EndCondition::Free,
             "pinned" => EndCondition::Pinned,
             "clamped" => EndCondition::Clamped,
-            other => return Err(ModelError::invalid(field, "free, pinned or clamped", format!("\"{other}\""))),
+            other => {
+                return Err(ModelError::invalid(
+                    field,
+                    "free, pinned or clamped",
+                    format!("\"{other}\""),
+                ))
+            }
         },
         EndSpec::Springs { k_w, k_theta } => {
             check_range(&format!("{field}.k_w"), *k_w, 0.0, 1e20, "N/m", true)?;
-            check_range(&format!("{field}.k_theta"), *k_theta, 0.0, 1e20, "N m/rad", true)?;
-            EndCondition::Springs { k_w: *k_w, k_theta: *k_theta }
+            check_range(
+                &format!("{field}.k_theta"),
+                *k_theta,
+                0.0,
+                1e20,
+                "N m/rad",
+                true,
+            )?;
+            EndCondition::Springs {
+                k_w: *k_w,
+                k_theta: *k_theta,
+            }
         }
     })
 }
 
-fn check_length(field: &str, v: f64, u: f64, unit: LengthUnit, max_m: f64) -> Result<f64, ModelError> {
+fn check_length(
+    field: &str,
+    v: f64,
+    u: f64,
+    unit: LengthUnit,
+    max_m: f64,
+) -> Result<f64, ModelError> {
     if !v.is_finite() || v <= 0.0 || v * u > max_m {
         return Err(ModelError::invalid(
             field,
-            format!("a positive length of at most {} {}", max_m / u, unit.symbol()),
+            format!(
+                "a positive length of at most {} {}",
+                max_m / u,
+                unit.symbol()
+            ),
             format!("{v} {}", unit.symbol()),
         ));
     }
     Ok(v * u)
 }
 
-fn check_range(field: &str, v: f64, lo: f64, hi: f64, unit: &str, zero_ok: bool) -> Result<(), ModelError> {
+fn check_range(
+    field: &str,
+    v: f64,
+    lo: f64,
+    hi: f64,
+    unit: &str,
+    zero_ok: bool,
+) -> Result<(), ModelError> {
     let ok = v.is_finite() && v <= hi && if zero_ok { v >= lo } else { v > lo };
     if ok {
         Ok(())
     } else {
         let lo_b = if zero_ok { "[" } else { "(" };
-        Err(ModelError::invalid(field, format!("a number in {lo_b}{lo}, {hi:e}] {unit}").trim_end().to_string(), v))
+        Err(ModelError::invalid(
+            field,
+            format!("a number in {lo_b}{lo}, {hi:e}] {unit}")
+                .trim_end()
+                .to_string(),
+            v,
+        ))
     }
 }

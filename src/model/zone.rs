@@ -109,16 +109,28 @@ impl Layout {
                     let k = section_index(&s.body.boundaries(), mid - s.start_m);
                     (
                         i,
-                        ZoneBeam { props: rotor.properties(&s.body.sections[k]), section: k },
+                        ZoneBeam {
+                            props: rotor.properties(&s.body.sections[k]),
+                            section: k,
+                        },
                         s.contact,
                     )
                 })
             });
-            zones.push(Zone { x0_m: w[0], x1_m: w[1], shaft, sleeve });
+            zones.push(Zone {
+                x0_m: w[0],
+                x1_m: w[1],
+                shaft,
+                sleeve,
+            });
         }
         let mut nodes: Vec<Node> = xs
             .iter()
-            .map(|&x| Node { x_m: x, shaft: PointTerms::default(), sleeves: Vec::new() })
+            .map(|&x| Node {
+                x_m: x,
+                shaft: PointTerms::default(),
+                sleeves: Vec::new(),
+            })
             .collect();
         let last = nodes.len() - 1;
         nodes[0].shaft.add_end(&rotor.shaft.left);

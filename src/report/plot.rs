@@ -12,7 +12,10 @@ pub struct PlotError {
 }
 
 fn err(path: &Path, e: impl std::fmt::Display) -> PlotError {
-    PlotError { path: path.display().to_string(), message: e.to_string() }
+    PlotError {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
 }
 
 const COLORS: [RGBColor; 6] = [
@@ -41,7 +44,9 @@ pub fn panels(
     let height = 60 + 170 * panels.len().max(1) as u32;
     let root = SVGBackend::new(path, (900, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(path, e))?;
-    let root = root.titled(title, ("sans-serif", 20)).map_err(|e| err(path, e))?;
+    let root = root
+        .titled(title, ("sans-serif", 20))
+        .map_err(|e| err(path, e))?;
     let areas = root.split_evenly((panels.len().max(1), 1));
     let (mut xmin, mut xmax) = (f64::INFINITY, f64::NEG_INFINITY);
     for (_, ss) in panels {
@@ -78,14 +83,24 @@ pub fn panels(
             .map_err(|e| err(path, e))?;
         for (i, s) in series.iter().enumerate() {
             let c = COLORS[i % COLORS.len()];
-            let style = ShapeStyle { color: c.to_rgba(), filled: false, stroke_width: 2 };
+            let style = ShapeStyle {
+                color: c.to_rgba(),
+                filled: false,
+                stroke_width: 2,
+            };
             let pts = s.points.iter().copied();
             let anno = if s.dashed {
-                chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)).map_err(|e| err(path, e))?
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, style))
+                    .map_err(|e| err(path, e))?
             } else {
-                chart.draw_series(LineSeries::new(pts, style)).map_err(|e| err(path, e))?
+                chart
+                    .draw_series(LineSeries::new(pts, style))
+                    .map_err(|e| err(path, e))?
             };
-            anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            anno.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+            });
         }
         chart
             .configure_series_labels()
@@ -110,7 +125,12 @@ pub fn lines(
 ) -> Result<(), PlotError> {
     let root = SVGBackend::new(path, (1000, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(path, e))?;
-    let (mut xmin, mut xmax, mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for s in series {
         for &(x, y) in s.points {
             if x.is_finite() && y.is_finite() {
@@ -147,22 +167,45 @@ pub fn lines(
     for (x, label) in markers {
         let c = BLACK.mix(0.35);
         chart
-            .draw_series(DashedLineSeries::new(vec![(*x, ymin - pad), (*x, ymax + pad)], 4, 4, c.stroke_width(1)))
+            .draw_series(DashedLineSeries::new(
+                vec![(*x, ymin - pad), (*x, ymax + pad)],
+                4,
+                4,
+                c.stroke_width(1),
+            ))
             .map_err(|e| err(path, e))?;
         chart
-            .draw_series(std::iter::once(Text::new(label.clone(), (*x, ymax + pad * 0.5), ("sans-serif", 12))))
+            .draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (*x, ymax + pad * 0.5),
+                ("sans-serif", 12),
+            )))
             .map_err(|e| err(path, e))?;
     }
     for (i, s) in series.iter().enumerate() {
         let c = COLORS[i % COLORS.len()];
-        let style = ShapeStyle { color: c.to_rgba(), filled: false, stroke_width: 2 };
-        let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        let anno = if s.dashed {
-            chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)).map_err(|e| err(path, e))?
-        } else {
-            chart.draw_series(LineSeries::new(pts, style)).map_err(|e| err(path, e))?
+        let style = ShapeStyle {
+            color: c.to_rgba(),
+            filled: false,
+            stroke_width: 2,
         };
-        anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        let anno = if s.dashed {
+            chart
+                .draw_series(DashedLineSeries::new(pts, 6, 4, style))
+                .map_err(|e| err(path, e))?
+        } else {
+            chart
+                .draw_series(LineSeries::new(pts, style))
+                .map_err(|e| err(path, e))?
+        };
+        anno.label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
     }
     chart
         .configure_series_labels()

@@ -18,7 +18,10 @@ pub struct Table {
 
 impl Table {
     pub fn new(header: &[&str]) -> Table {
-        Table { header: header.iter().map(|s| s.to_string()).collect(), rows: Vec::new() }
+        Table {
+            header: header.iter().map(|s| s.to_string()).collect(),
+            rows: Vec::new(),
+        }
     }
 
     pub fn push(&mut self, row: Vec<String>) {
@@ -43,7 +46,13 @@ impl Table {
         };
         let mut out = line(&self.header);
         out.push('\n');
-        out.push_str(&width.iter().map(|w| "-".repeat(*w)).collect::<Vec<_>>().join("  "));
+        out.push_str(
+            &width
+                .iter()
+                .map(|w| "-".repeat(*w))
+                .collect::<Vec<_>>()
+                .join("  "),
+        );
         out.push('\n');
         for r in &self.rows {
             out.push_str(&line(r));
@@ -54,7 +63,14 @@ impl Table {
 
     pub fn markdown(&self) -> String {
         let mut out = format!("| {} |\n", self.header.join(" | "));
-        out.push_str(&format!("|{}|\n", self.header.iter().map(|_| "---:").collect::<Vec<_>>().join("|")));
+        out.push_str(&format!(
+            "|{}|\n",
+            self.header
+                .iter()
+                .map(|_| "---:")
+                .collect::<Vec<_>>()
+                .join("|")
+        ));
         for r in &self.rows {
             out.push_str(&format!("| {} |\n", r.join(" | ")));
         }
