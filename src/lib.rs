@@ -9,5 +9,6 @@
 //! `src/cli/`) only parses arguments, calls the library and prints.
 #![forbid(unsafe_code)]
 
+pub mod freqlist;
 pub mod model;
 pub mod report;

@@ -1,5 +1,6 @@
 //! Argument parsing and dispatch. Everything that computes lives in the library.
 
+mod compare;
 mod modes;
 mod scan;
 
@@ -26,6 +27,8 @@ enum Command {
     Modes(modes::ModesArgs),
     /// h(ω) = 1/cond Q and q(ω) = det Q over a band (paper Fig. 6/7).
     Scan(scan::ScanArgs),
+    /// Exact frequencies beside the FE cross-check or a reference list (paper Table 4 style).
+    Compare(compare::CompareArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -84,6 +87,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Scan(a) => scan::run(&a),
+        Command::Compare(a) => compare::run(&a),
     };
     match result {
         Ok(()) => 0,
@@ -99,7 +103,11 @@ fn exit_code(e: &anyhow::Error) -> i32 {
         if let Some(m) = cause.downcast_ref::<ModelError>() {
             return if m.is_input_error() { 2 } else { 1 };
         }
-        if cause.downcast_ref::<UsageError>().is_some() {
+        if cause.downcast_ref::<UsageError>().is_some()
+            || cause
+                .downcast_ref::<rotormodal::freqlist::FrequencyListError>()
+                .is_some()
+        {
             return 2;
         }
     }

@@ -2,6 +2,7 @@ use super::{FormatArg, RotorArgs, UsageError};
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use rotormodal::model::analysis::natural_frequencies;
+use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
 use rotormodal::model::{ExactSolver, Indicator, ModeShape, ModesReport, SearchLimit};
 use rotormodal::report::plot::{self, Series};
 use rotormodal::report::{Format, Table};
@@ -13,6 +14,8 @@ pub enum MethodArg {
     Condition,
     /// Report the paper's q(ω) = det Q at each root (eq. 20).
     Determinant,
+    /// The finite-element cross-check (Timoshenko elements) instead of the exact solution.
+    Fe,
 }
 
 #[derive(Args, Debug)]
@@ -29,9 +32,14 @@ pub struct ModesArgs {
     /// Lower frequency, Hz (with --fmax).
     #[arg(long, default_value_t = 0.0)]
     fmin: f64,
-    /// Which of the paper's indicators to report at each root.
+    /// Exact solution reporting the paper's h (condition) or q (determinant) at each root, or
+    /// the finite-element cross-check (fe).
     #[arg(long, value_enum, default_value_t = MethodArg::Condition)]
     method: MethodArg,
+    /// Longest finite element, m (with --method fe); default the shorter of 5 mm and 1/400 of
+    /// the shaft.
+    #[arg(long, value_name = "M")]
+    element_length: Option<f64>,
     /// Write the mode shapes (W and Φ along shaft and sleeves) as CSV.
     #[arg(long, value_name = "FILE.csv")]
     shapes: Option<PathBuf>,
@@ -62,7 +70,11 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     let indicator = match a.method {
         MethodArg::Condition => Indicator::Condition,
         MethodArg::Determinant => Indicator::Determinant,
+        MethodArg::Fe => return run_fe(a, &rotor, limit),
     };
+    if a.element_length.is_some() {
+        return Err(UsageError("--element-length goes with --method fe".into()).into());
+    }
     let report = natural_frequencies(&rotor, limit, indicator)?;
     if report.missing > 0 {
         eprintln!(
@@ -94,6 +106,57 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         }
     }
     print!("{}", render(&report, a.format.into())?);
+    Ok(())
+}
+
+fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -> Result<()> {
+    if a.shapes.is_some() || a.plot.is_some() {
+        return Err(UsageError(
+            "--shapes and --plot come from the exact solver; drop --method fe for them".into(),
+        )
+        .into());
+    }
+    let options = FeOptions {
+        element_length_m: a.element_length,
+    };
+    let h = options.element_length_for(rotor);
+    let r = fe_natural_frequencies(rotor, options, limit)?;
+    if let SearchLimit::Count { count, .. } = limit {
+        if r.frequencies_hz.len() < count {
+            eprintln!(
+                "warning: the FE model has only {} flexible modes; shorten --element-length",
+                r.frequencies_hz.len()
+            );
+        }
+    }
+    let format: Format = a.format.into();
+    let out = match format {
+        Format::Json => {
+            serde_json::to_string_pretty(&serde_json::json!({
+                "rotor": rotor.name,
+                "method": "fe",
+                "element_length_m": h,
+                "elements": r.elements,
+                "dofs": r.ndof,
+                "rigid_body_modes": r.rigid_body_modes,
+                "frequencies_hz": r.frequencies_hz,
+            }))? + "\n"
+        }
+        _ => {
+            let mut t = Table::new(&["mode", "frequency_hz"]);
+            for (i, f) in r.frequencies_hz.iter().enumerate() {
+                t.push(vec![(i + 1).to_string(), format!("{f:.4}")]);
+            }
+            match format {
+                Format::Text => format!(
+                    "{}\nfinite elements: {} Timoshenko elements of at most {:.4} m, {} dofs; {} rigid-body mode(s) (not listed)\n\n{}",
+                    rotor.name, r.elements, h, r.ndof, r.rigid_body_modes, t.text()
+                ),
+                _ => t.render(format),
+            }
+        }
+    };
+    print!("{out}");
     Ok(())
 }
 

@@ -17,6 +17,7 @@ mod zone;
 
 pub mod analysis;
 pub mod exact;
+pub mod fe;
 pub mod modes;
 pub mod paper;
 

@@ -1,0 +1,13 @@
+//! The finite-element cross-check: 2-node Timoshenko beam elements with the exact static
+//! (interdependent) interpolation of Friedman & Kosmatka (1993), consistent translational and
+//! rotary mass, point springs and masses at nodes, and the sleeves' distributed contact springs
+//! as consistent coupling matrices between coincident shaft and sleeve elements. It shares no
+//! code with the exact solver beyond the validated rotor description.
+
+mod banded;
+mod element;
+mod mesh;
+mod solve;
+
+pub use mesh::{FeMesh, FeOptions};
+pub use solve::{fe_natural_frequencies, FeResult};
