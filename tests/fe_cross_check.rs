@@ -1,6 +1,6 @@
 //! The FE cross-check against the exact solver (two methods that share no solver code).
 mod common;
-use common::random::arb_rotor;
+use common::random::arb_rotor_with;
 use common::*;
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -144,10 +144,10 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 32, rng_seed: RngSeed::Fixed(0xfe_2026), failure_persistence: None, ..ProptestConfig::default() })]
 
     /// Random rotors: 2-10 sections, hollow and solid, ends free, pinned, clamped or on springs
-    /// of 0 to 1e12, with and without a sleeve. Quasi-rigid modes below 1 Hz are left out: the
+    /// of 0 to 1e12, with and without a sleeve and a station (disk, springs). Quasi-rigid modes below 1 Hz are left out: the
     /// FE eigensolver counts as rigid what lies at the rounding level of its largest eigenvalue.
     #[test]
-    fn fe_and_exact_agree_on_random_rotors(r in arb_rotor(10, true)) {
+    fn fe_and_exact_agree_on_random_rotors(r in arb_rotor_with(10, true, -2.0)) {
         let exact: Vec<f64> = ExactSolver::new(&r).natural_frequencies(SearchLimit::Count { count: 10, fmax_hz: None }).unwrap()
             .frequencies_hz.into_iter().filter(|f| *f > 1.0).take(6).collect();
         prop_assume!(exact.len() == 6);

@@ -59,6 +59,12 @@ proptest! {
             sl.contact.k_w *= s;
             sl.contact.k_theta *= s;
         }
+        for st in &mut scaled.stations {
+            st.mass_kg *= s;
+            st.diametral_inertia_kg_m2 *= s;
+            st.k_w *= s;
+            st.k_theta *= s;
+        }
         same(&modes(&scaled, 6), &base, 1e-9)?;
     }
 
@@ -78,6 +84,7 @@ proptest! {
         let sleeve_alone = Rotor {
             shaft: Body { ..r.sleeves[0].body.clone() },
             sleeves: vec![],
+            stations: vec![],
             ..r.clone()
         };
         let solver = ExactSolver::new(&free);

@@ -1,6 +1,8 @@
 //! Random rotors for property tests.
 use proptest::prelude::*;
-use rotormodal::model::{Body, Contact, EndCondition, Material, Rotor, Section, Sleeve, Theory};
+use rotormodal::model::{
+    Body, Contact, EndCondition, Material, Rotor, Section, Sleeve, Station, Theory,
+};
 
 pub fn steel() -> Material {
     Material {
@@ -27,32 +29,54 @@ fn arb_section() -> impl Strategy<Value = Section> {
         })
 }
 
-pub fn arb_end() -> impl Strategy<Value = EndCondition> {
+/// End conditions with springs of 0 or 10^min_exp .. 1e12.
+pub fn arb_end(min_exp: f64) -> impl Strategy<Value = EndCondition> {
+    let k = move || prop_oneof![Just(0.0), (min_exp..12.0).prop_map(|a| 10f64.powf(a))];
     prop_oneof![
         Just(EndCondition::Free),
         Just(EndCondition::Pinned),
         Just(EndCondition::Clamped),
-        (
-            prop_oneof![Just(0.0), (2.0f64..12.0).prop_map(|a| 10f64.powf(a))],
-            prop_oneof![Just(0.0), (2.0f64..12.0).prop_map(|a| 10f64.powf(a))]
-        )
-            .prop_map(|(k_w, k_theta)| EndCondition::Springs { k_w, k_theta }),
+        (k(), k()).prop_map(|(k_w, k_theta)| EndCondition::Springs { k_w, k_theta }),
     ]
+}
+
+/// An optional station: a disk with mass and diametral inertia, sometimes on springs.
+#[allow(clippy::type_complexity)]
+fn arb_station() -> impl Strategy<Value = Option<(f64, f64, f64, f64, f64)>> {
+    prop::option::of((
+        0.05f64..0.95,
+        0.0f64..40.0,
+        0.0f64..0.5,
+        prop_oneof![Just(0.0), (4.0f64..10.0).prop_map(|a| 10f64.powf(a))],
+        prop_oneof![Just(0.0), (3.0f64..8.0).prop_map(|a| 10f64.powf(a))],
+    ))
 }
 
 /// A stepped shaft of 2..=max_sections sections, optionally with a sleeve over a run of them.
 pub fn arb_rotor(max_sections: usize, sleeve: bool) -> impl Strategy<Value = Rotor> {
+    arb_rotor_with(max_sections, sleeve, 2.0)
+}
+
+/// As [`arb_rotor`], with end springs down to 10^min_spring_exp and an optional station.
+pub fn arb_rotor_with(
+    max_sections: usize,
+    sleeve: bool,
+    min_spring_exp: f64,
+) -> impl Strategy<Value = Rotor> {
     (
-        prop::collection::vec(arb_section(), 2..=max_sections),
-        arb_end(),
-        arb_end(),
+        (
+            prop::collection::vec(arb_section(), 2..=max_sections),
+            arb_station(),
+        ),
+        arb_end(min_spring_exp),
+        arb_end(min_spring_exp),
         any::<bool>(),
         0usize..100,
         (6.0f64..10.0, 5.0f64..9.0),
         (0.6f64..1.6, 1.05f64..1.6),
     )
         .prop_map(
-            move |(sections, left, right, with_sleeve, pick, (kw, kt), (rho_f, d_f))| {
+            move |((sections, station), left, right, with_sleeve, pick, (kw, kt), (rho_f, d_f))| {
                 let mut r = Rotor {
                     name: "random".into(),
                     materials: vec![
@@ -74,6 +98,17 @@ pub fn arb_rotor(max_sections: usize, sleeve: bool) -> impl Strategy<Value = Rot
                     stations: vec![],
                     theory: Theory::default(),
                 };
+                if let Some((frac, mass, inertia, k_w, k_theta)) = station {
+                    r.stations.push(Station {
+                        name: "disk".into(),
+                        position_m: frac * r.shaft.length_m(),
+                        mass_kg: mass,
+                        diametral_inertia_kg_m2: inertia,
+                        polar_inertia_kg_m2: 2.0 * inertia,
+                        k_w,
+                        k_theta,
+                    });
+                }
                 if sleeve && with_sleeve {
                     let i = pick % r.shaft.sections.len();
                     let start: f64 = r.shaft.sections[..i].iter().map(|s| s.length_m).sum();

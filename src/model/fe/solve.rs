@@ -16,7 +16,8 @@ use std::f64::consts::PI;
 pub struct FeResult {
     /// Flexible natural frequencies, ascending, Hz.
     pub frequencies_hz: Vec<f64>,
-    /// Zero-frequency modes (ω² at the rounding level of the largest stiffness-to-mass ratio).
+    /// Zero-frequency modes (ω² below 1e4 ε max K_ii / rotor mass, the rounding level of a
+    /// rigid-body Ritz value).
     pub rigid_body_modes: usize,
     pub ndof: usize,
     pub elements: usize,
@@ -183,7 +184,11 @@ pub fn fe_natural_frequencies(
     let lambda_max = (0..n)
         .map(|i| k.get(i, i) / m.get(i, i))
         .fold(0.0, f64::max);
-    let rigid_tol = 1e-12 * lambda_max;
+    // A rigid-body Ritz value is xᵀKx/xᵀMx with Kx at rounding level ε‖K‖ and xᵀMx of the order
+    // of the whole rotor's mass, so it stays below ~ε max K_ii / mass; genuine low modes (a
+    // heavy section swinging on a thin stub) lie far above that.
+    let k_max = (0..n).map(|i| k.get(i, i)).fold(0.0, f64::max);
+    let rigid_tol = 1e4 * f64::EPSILON * k_max / rotor.mass_kg();
     let shift = 1e-8 * lambda_max;
     // Count below λ with the Sturm sequence of K − λM.
     let below = |lambda: f64| k.combine(1.0, &m, -lambda).factor().negatives;
