@@ -6,7 +6,7 @@
 
 mod boundary;
 mod error;
-mod expm;
+pub(crate) mod expm;
 mod field;
 mod material;
 mod rigid;

@@ -1,0 +1,108 @@
+//! The signal chain end to end for one file: read, cut hits, transform, pick peaks.
+
+use super::error::SignalError;
+use super::hits::{find_hits, Hit, HitOptions};
+use super::io::{read, Input, ReadOptions};
+use super::peaks::{pick, Peak, PeakOptions, PoleModel};
+use super::spectrum::{Analyzer, Spectra, SpectrumOptions};
+use super::recording::MeasuredFrf;
+use std::path::Path;
+
+/// Everything the chain needs to know.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ChainOptions {
+    pub hits: HitOptions,
+    pub spectrum: SpectrumOptions,
+    pub peaks: PeakOptions,
+}
+
+/// What was picked on one response channel (or one measured FRF).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelPeaks {
+    pub channel: String,
+    /// "H1" with a force channel, "spectrum" without, "FRF" for measured FRFs.
+    pub kind: &'static str,
+    pub peaks: Vec<Peak>,
+}
+
+/// The data behind the peaks, for plots and exports.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ChainData {
+    Spectra(Spectra),
+    Frf(Vec<MeasuredFrf>),
+}
+
+/// The result of the chain on one file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileResult {
+    pub source: String,
+    pub sample_rate_hz: Option<f64>,
+    pub hits: Vec<Hit>,
+    pub channels: Vec<ChannelPeaks>,
+    pub data: ChainData,
+    pub warnings: Vec<String>,
+    pub notes: Vec<String>,
+}
+
+/// Runs the chain on `path`; `analyzer` keeps FFT plans across files.
+pub fn analyze_file(path: &Path, read_options: &ReadOptions, o: &ChainOptions, analyzer: &mut Analyzer) -> Result<FileResult, SignalError> {
+    match read(path, read_options)? {
+        Input::Frf(frfs) => {
+            let channels = frfs
+                .iter()
+                .map(|f| {
+                    let mag: Vec<f64> = f.values.iter().map(|v| v.norm()).collect();
+                    ChannelPeaks { channel: f.name.clone(), kind: "FRF", peaks: pick(&f.frequencies_hz, &mag, &f.values, PoleModel::Continuous, 0.0, None, &o.peaks) }
+                })
+                .collect();
+            Ok(FileResult { source: path.display().to_string(), sample_rate_hz: None, hits: Vec::new(), channels, data: ChainData::Frf(frfs), warnings: Vec::new(), notes: Vec::new() })
+        }
+        Input::Time(rec) => {
+            let hits = find_hits(&rec, &o.hits)?;
+            let mut warnings: Vec<String> = hits.hits.iter().flat_map(|h| h.warnings.iter().cloned()).collect();
+            warnings.extend(hits.warnings.iter().cloned());
+            let spectra = analyzer.spectra(&rec, &hits, &o.spectrum);
+            let dt_s = 1.0 / rec.sample_rate_hz;
+            let h1_model = PoleModel::Discrete { dt_s, delay_samples: 0 };
+            let delay = hits.accepted().next().map_or(0, |h| h.trigger - h.start);
+            let spectrum_model = PoleModel::Discrete { dt_s, delay_samples: delay };
+            // Without a given --fmax, stop where the hammer's force spectrum has fallen 20 dB:
+            // above that H1 divides noise by next to nothing.
+            let mut peak_options = o.peaks;
+            let mut notes = rec.notes.clone();
+            if let (Some(sff), None) = (&spectra.force_power, o.peaks.fmax_hz) {
+                let n = sff.len();
+                let k0 = (n / 200).max(1);
+                let reference = sff[1..=k0.min(n - 1)].iter().sum::<f64>() / k0 as f64;
+                if let Some(k) = (k0..n).find(|&k| sff[k] < 0.01 * reference) {
+                    let f = spectra.frequencies_hz[k];
+                    peak_options.fmax_hz = Some(f);
+                    notes.push(format!("band limited to {f:.1} Hz, where the force spectrum has fallen 20 dB (give --fmax to override)"));
+                }
+            }
+            // Peaks are found on the averaged response spectrum (whose noise floor is the
+            // sensor's) and refined on H1 where there is a force, else on the synchronous
+            // average of the spectra.
+            let channels: Vec<ChannelPeaks> = spectra
+                .responses
+                .iter()
+                .map(|c| {
+                    let mag: Vec<f64> = c.power.iter().map(|v| v.sqrt()).collect();
+                    match &c.h1 {
+                        Some(h1) => ChannelPeaks { channel: c.name.clone(), kind: "H1", peaks: pick(&spectra.frequencies_hz, &mag, h1, h1_model, spectra.added_decay_rate, c.coherence.as_deref(), &peak_options) },
+                        None => ChannelPeaks { channel: c.name.clone(), kind: "spectrum", peaks: pick(&spectra.frequencies_hz, &mag, &c.mean, spectrum_model, spectra.added_decay_rate, None, &peak_options) },
+                    }
+                })
+                .collect();
+            for c in &channels {
+                if c.peaks.is_empty() {
+                    warnings.push(format!("{}: no peak found on `{}` in the band; lower --min-prominence or widen --fmin/--fmax", rec.source, c.channel));
+                }
+                for p in c.peaks.iter().filter(|p| p.coherence.is_some_and(|g| g < 0.8)) {
+                    warnings.push(format!("{}: `{}` peak at {:.2} Hz has a low coherence {:.2}", rec.source, c.channel, p.frequency_hz, p.coherence.unwrap_or(0.0)));
+                }
+            }
+            Ok(FileResult { source: rec.source.clone(), sample_rate_hz: Some(rec.sample_rate_hz), hits: hits.hits, channels, data: ChainData::Spectra(spectra), warnings, notes })
+        }
+    }
+}

@@ -1,0 +1,174 @@
+//! Finding the hits in a continuous recording: trigger on the force channel (or, without one,
+//! on the response onset), a pre-trigger, one record per hit of a common length; warnings for
+//! double hits and clipping, which reject the hit from the average.
+
+use super::error::SignalError;
+use super::recording::{Recording, Role};
+
+/// How hits are found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HitOptions {
+    /// Trigger level as a fraction of the largest force (or response) excursion.
+    pub trigger_fraction: f64,
+    /// Samples kept before the trigger, s.
+    pub pretrigger_s: f64,
+    /// Hits closer than this are one hit (and the later excursion a double hit), s.
+    pub min_separation_s: f64,
+    /// Upper limit of the record after each trigger, s (default: up to the next hit).
+    pub record_s: Option<f64>,
+}
+
+impl Default for HitOptions {
+    fn default() -> Self {
+        HitOptions { trigger_fraction: 0.2, pretrigger_s: 0.005, min_separation_s: 0.25, record_s: None }
+    }
+}
+
+/// One hit: where its record starts and what was wrong with it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Hit {
+    /// 1-based, in recording order.
+    pub number: usize,
+    pub start: usize,
+    pub trigger: usize,
+    /// Samples of the force pulse above 5 % of its peak (0 without force).
+    pub pulse_samples: usize,
+    pub peak_force: f64,
+    pub accepted: bool,
+    pub warnings: Vec<String>,
+}
+
+/// The hits of a recording and their common record length (samples).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hits {
+    pub hits: Vec<Hit>,
+    pub record_len: usize,
+    pub warnings: Vec<String>,
+}
+
+impl Hits {
+    pub fn accepted(&self) -> impl Iterator<Item = &Hit> {
+        self.hits.iter().filter(|h| h.accepted)
+    }
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s: Vec<f64> = v.iter().step_by((v.len() / 20000).max(1)).copied().collect();
+    s.sort_by(f64::total_cmp);
+    s.get(s.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// Finds the hits of `rec`.
+pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
+    let fs = rec.sample_rate_hz;
+    let n = rec.len();
+    let pre = (o.pretrigger_s * fs).round() as usize;
+    let sep = ((o.min_separation_s * fs).round() as usize).max(1);
+    let (signal, is_force) = match rec.force() {
+        Some(f) => (&f.samples, true),
+        None => (&rec.responses().next().expect("validated recording has a response").samples, false),
+    };
+    let base = median(signal);
+    let mag: Vec<f64> = signal.iter().map(|x| (x - base).abs()).collect();
+    let peak = mag.iter().copied().fold(0.0, f64::max);
+    let what = if is_force { "force channel" } else { "response" };
+    if peak == 0.0 {
+        return Err(SignalError::Analysis { path: rec.source.clone(), message: format!("the {what} is constant: no hit to find") });
+    }
+    let level = o.trigger_fraction * peak;
+    let mut triggers = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if mag[i] >= level {
+            triggers.push(i);
+            if !is_force {
+                break; // Response onset: one free decay.
+            }
+            i += sep;
+        } else {
+            i += 1;
+        }
+    }
+    if is_force {
+        // A force that is "hit" everywhere (noise of the same size as the peak) has no hits.
+        let above = mag.iter().filter(|m| **m >= level).count();
+        if above > n / 5 {
+            return Err(SignalError::Analysis {
+                path: rec.source.clone(),
+                message: format!("the force channel shows no distinct hit ({:.0} % of its samples are above the trigger level); is it really the hammer?", 100.0 * above as f64 / n as f64),
+            });
+        }
+    }
+    let starts: Vec<usize> = triggers.iter().map(|t| t.saturating_sub(pre)).collect();
+    let mut record_len = (0..starts.len())
+        .map(|k| starts.get(k + 1).copied().unwrap_or(n) - starts[k])
+        .min()
+        .unwrap_or(0);
+    if let Some(r) = o.record_s {
+        record_len = record_len.min((r * fs).round() as usize + pre);
+    }
+    let mut warnings = Vec::new();
+    if record_len < 64 {
+        return Err(SignalError::Analysis {
+            path: rec.source.clone(),
+            message: format!("the record after the hit is only {record_len} samples ({:.4} s); expected at least 64", record_len as f64 / fs),
+        });
+    }
+    let mut hits = Vec::new();
+    for (k, (&t, &s)) in triggers.iter().zip(&starts).enumerate() {
+        let end = s + record_len;
+        let hp = mag[t..end].iter().copied().take(sep).fold(0.0, f64::max);
+        let mut h = Hit { number: k + 1, start: s, trigger: t, pulse_samples: 0, peak_force: if is_force { hp } else { 0.0 }, accepted: true, warnings: Vec::new() };
+        if is_force {
+            let low = 0.05 * hp;
+            let mut p = t;
+            while p < end && mag[p] >= low {
+                p += 1;
+            }
+            h.pulse_samples = p - t;
+            // A second excursion after the pulse: a double hit.
+            let quiet = p + h.pulse_samples.max(2);
+            if let Some(q) = (quiet..end).find(|&q| mag[q] >= 0.1 * hp) {
+                h.warnings.push(format!("hit {}: double hit {:.4} s after the first impact ({:.0} % of its force)", h.number, (q - t) as f64 / fs, 100.0 * mag[q..end.min(q + sep)].iter().copied().fold(0.0, f64::max) / hp));
+                h.accepted = false;
+            }
+        }
+        for c in rec.channels.iter().filter(|c| c.role != Role::Ignored) {
+            let x = &c.samples[s..end];
+            let (mx, mn) = x.iter().fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| (a.max(*v), b.min(*v)));
+            // Known full scale (integer WAV): two samples at it. Otherwise a flat top: five or
+            // more consecutive samples at the record's extreme, which a smooth signal never
+            // holds even after quantisation.
+            let (clipped, detail) = match c.full_scale {
+                Some(f) => {
+                    let at = x.iter().filter(|v| v.abs() >= 0.999 * f).count();
+                    (at >= 2, format!("{at} samples at full scale"))
+                }
+                None => {
+                    let (mut run, mut longest) = (0usize, 0usize);
+                    for v in x {
+                        if *v == mx || *v == mn {
+                            run += 1;
+                            longest = longest.max(run);
+                        } else {
+                            run = 0;
+                        }
+                    }
+                    (longest >= 5, format!("{longest} consecutive samples at its extreme {:.4e}", if mx.abs() > mn.abs() { mx } else { mn }))
+                }
+            };
+            if clipped {
+                h.warnings.push(format!("hit {}: channel `{}` clipped ({detail})", h.number, c.name));
+                h.accepted = false;
+            }
+        }
+        hits.push(h);
+    }
+    if hits.iter().all(|h| !h.accepted) {
+        warnings.push(format!("every hit of {} has a warning; all {} are used anyway", rec.source, hits.len()));
+        for h in &mut hits {
+            h.accepted = true;
+        }
+    }
+    Ok(Hits { hits, record_len, warnings })
+}

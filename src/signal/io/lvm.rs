@@ -1,0 +1,184 @@
+//! LabVIEW Measurement (.lvm) text files: a file header, then one or more segments, each with
+//! its own header (`Channels`, `Samples`, `Y_Unit_Label`, `Delta_X`, …) ending in
+//! `***End_of_Header***`, a column-name line (`X_Value`, channel names, `Comment`) and data.
+//! Segments are appended; the time comes from an `X_Value` column where the file has one, else
+//! from `Delta_X`.
+
+use super::{rate_from_time, RawRecording, ReadOptions};
+use crate::signal::error::SignalError;
+use crate::signal::recording::{Channel, Role};
+use std::path::Path;
+
+const END: &str = "***End_of_Header***";
+
+/// The sample rate meant by a `Delta_X` that the header printed rounded (0.000977 for 1/1024 s):
+/// a common rate whose step prints the same at that many decimals, else 1/Delta_X.
+fn rate_from_delta(text: &str) -> Option<(f64, bool)> {
+    let dx: f64 = text.trim().parse().ok()?;
+    if !(dx > 0.0 && dx.is_finite()) {
+        return None;
+    }
+    let decimals = text.trim().split_once('.').map_or(0, |(_, f)| f.chars().take_while(|c| c.is_ascii_digit()).count()) as i32;
+    let half = 0.5 * 10f64.powi(-decimals);
+    let r0 = 1.0 / dx;
+    let mut candidates = vec![r0.round()];
+    for base in [51200.0, 25600.0, 48000.0, 44100.0, 65536.0] {
+        candidates.push(base / (base / r0).round());
+    }
+    candidates.push(2f64.powf(r0.log2().round()));
+    for c in candidates {
+        if c > 0.0 && (1.0 / c - dx).abs() <= half * 1.0000001 {
+            return Some((c, (c - r0).abs() > 1e-9 * r0));
+        }
+    }
+    Some((r0, false))
+}
+
+pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
+    let text = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
+    let text = String::from_utf8(text).map_err(|_| SignalError::format(name, "not a text file; expected a LabVIEW Measurement (.lvm) text file"))?;
+    let mut lines = text.lines().enumerate().peekable();
+    match lines.peek() {
+        Some((_, l)) if l.trim_start().starts_with("LabVIEW Measurement") => {}
+        _ => return Err(SignalError::line(name, 1, "expected `LabVIEW Measurement` on the first line")),
+    }
+    let mut sep = '\t';
+    let mut decimal = '.';
+    // File header.
+    for (_, l) in lines.by_ref() {
+        let l = l.trim_end();
+        if l.starts_with(END) {
+            break;
+        }
+        let mut kv = l.splitn(2, '\t');
+        match (kv.next().map(str::trim), kv.next().map(str::trim)) {
+            (Some("Separator"), Some(v)) => sep = if v.eq_ignore_ascii_case("comma") { ',' } else { '\t' },
+            (Some("Decimal_Separator"), Some(v)) => decimal = v.chars().next().unwrap_or('.'),
+            _ => {}
+        }
+    }
+    let num = |cell: &str| -> Option<f64> {
+        let c = cell.trim();
+        if decimal == ',' { c.replace(',', ".").parse().ok() } else { fast_float2::parse(c).ok() }
+    };
+    let mut names: Vec<String> = Vec::new();
+    let mut units: Vec<String> = Vec::new();
+    let mut delta: Option<String> = None;
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    let mut in_header = false;
+    let mut expect_names = false;
+    let mut layout: Vec<usize> = Vec::new(); // per column: index into `names` or usize::MAX for X / comment
+    let mut xcol: Option<usize> = None;
+    let mut time: Vec<f64> = Vec::new();
+    for (i, l) in lines {
+        let line_no = i + 1;
+        let l = l.trim_end_matches(['\r', '\n']);
+        if l.trim().is_empty() && !in_header && !expect_names {
+            continue;
+        }
+        let cells: Vec<&str> = l.split(sep).collect();
+        if expect_names {
+            // Column names: X_Value, channels…, Comment.
+            expect_names = false;
+            let mut seg_names = Vec::new();
+            layout.clear();
+            xcol = None;
+            for (k, c) in cells.iter().enumerate() {
+                let c = c.trim();
+                if c.eq_ignore_ascii_case("X_Value") {
+                    if xcol.is_none() {
+                        xcol = Some(k);
+                    }
+                    layout.push(usize::MAX);
+                } else if c.eq_ignore_ascii_case("Comment") || c.is_empty() {
+                    layout.push(usize::MAX);
+                } else {
+                    layout.push(seg_names.len());
+                    seg_names.push(c.to_string());
+                }
+            }
+            if names.is_empty() {
+                names = seg_names;
+                columns = vec![Vec::new(); names.len()];
+                if units.len() != names.len() {
+                    units.resize(names.len(), String::new());
+                }
+            } else if seg_names != names {
+                return Err(SignalError::line(name, line_no, format!("this segment's channels ({}) differ from the first segment's ({})", seg_names.join(", "), names.join(", "))));
+            }
+            continue;
+        }
+        if in_header || cells[0].trim() == "Channels" {
+            in_header = true;
+            match cells[0].trim() {
+                "Y_Unit_Label" => units = cells[1..].iter().map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect(),
+                "Delta_X" => delta = cells.get(1).map(|s| s.trim().to_string()),
+                k if k.starts_with(END) => {
+                    in_header = false;
+                    expect_names = true;
+                }
+                _ => {}
+            }
+            continue;
+        }
+        if names.is_empty() {
+            return Err(SignalError::line(name, line_no, "data before any segment header; expected `Channels`, … `***End_of_Header***` and a column-name line first"));
+        }
+        let mut seen = 0;
+        for (k, c) in cells.iter().enumerate() {
+            let slot = layout.get(k).copied().unwrap_or(usize::MAX);
+            if Some(k) == xcol && !c.trim().is_empty() {
+                let v = num(c).ok_or_else(|| SignalError::line(name, line_no, format!("X_Value: expected a number, found `{}`", c.trim())))?;
+                time.push(v);
+            }
+            if slot == usize::MAX {
+                continue;
+            }
+            let v = num(c).ok_or_else(|| SignalError::line(name, line_no, format!("channel `{}`: expected a number, found `{}`", names[slot], c.trim())))?;
+            if !v.is_finite() {
+                return Err(SignalError::line(name, line_no, format!("channel `{}`: {} is not a finite number", names[slot], c.trim())));
+            }
+            columns[slot].push(v);
+            seen += 1;
+        }
+        if seen != names.len() {
+            return Err(SignalError::line(name, line_no, format!("expected {} values ({}), found {seen}", names.len(), names.join(", "))));
+        }
+    }
+    if names.is_empty() || columns[0].is_empty() {
+        return Err(SignalError::format(name, "no data segment found"));
+    }
+    let mut notes = Vec::new();
+    let rate = if let Some(r) = o.sample_rate_hz {
+        r
+    } else if time.len() == columns[0].len() {
+        rate_from_time(&time, name, "X_Value column")?
+    } else {
+        let d = delta.ok_or_else(|| SignalError::format(name, "no X_Value column and no Delta_X in the header; give --sample-rate"))?;
+        let (r, snapped) = rate_from_delta(&d).ok_or_else(|| SignalError::format(name, format!("Delta_X: expected a positive number, found `{d}`")))?;
+        if snapped {
+            notes.push(format!("sample rate taken as {r} Hz: the header's Delta_X {d} s is that step rounded"));
+        }
+        r
+    };
+    let channels = names
+        .into_iter()
+        .zip(columns)
+        .enumerate()
+        .map(|(k, (n, c))| Channel { name: n, unit: units.get(k).cloned().unwrap_or_default(), role: Role::Ignored, samples: c, full_scale: None })
+        .collect();
+    Ok(RawRecording { source: name.to_string(), sample_rate_hz: rate, channels, named: true, time: None, notes })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rate_from_delta;
+
+    #[test]
+    fn rounded_delta_x_is_read_as_the_rate_it_stands_for() {
+        assert_eq!(rate_from_delta("0.000977"), Some((1024.0, true)));
+        let (r, _) = rate_from_delta("0.000605").unwrap();
+        assert!((r - 51200.0 / 31.0).abs() < 1e-9);
+        assert_eq!(rate_from_delta("0.001"), Some((1000.0, false)));
+    }
+}

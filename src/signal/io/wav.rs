@@ -1,0 +1,190 @@
+//! WAV via hound: 8/16/24/32-bit integer and 32-bit float, any channel count. Integer samples
+//! are read as fractions of full scale. rotormodal writes the channel names, units and scale
+//! factors into a LIST/INFO/ICMT comment (`rotormodal-channels: force [N] *123.4; ...`) and
+//! reads them back, so its own recordings are self-describing; other WAVs get names ch0, ch1, …
+//! and `--scale`.
+
+use super::RawRecording;
+use crate::signal::error::SignalError;
+use crate::signal::recording::{Channel, Role};
+use std::path::Path;
+
+/// Sample formats written by [`write_wav`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WavFormat {
+    Int16,
+    Int24,
+    Float32,
+}
+
+const TAG: &str = "rotormodal-channels:";
+/// Refuse more samples than fit comfortably in memory as f64 (2 GiB).
+const MAX_SAMPLES: u64 = 1 << 28;
+
+fn fail(path: &str, m: impl Into<String>) -> SignalError {
+    SignalError::format(path, m)
+}
+
+/// The ICMT comment of a LIST/INFO chunk, if any (hound skips unknown chunks).
+fn comment(bytes: &[u8]) -> Option<String> {
+    if bytes.len() < 12 || &bytes[0..4] != b"RIFF" || &bytes[8..12] != b"WAVE" {
+        return None;
+    }
+    let mut p = 12;
+    while p + 8 <= bytes.len() {
+        let id = &bytes[p..p + 4];
+        let size = u32::from_le_bytes(bytes[p + 4..p + 8].try_into().ok()?) as usize;
+        let body = bytes.get(p + 8..(p + 8).checked_add(size)?.min(bytes.len()))?;
+        if id == b"LIST" && body.len() >= 4 && &body[0..4] == b"INFO" {
+            let mut q = 4;
+            while q + 8 <= body.len() {
+                let sid = &body[q..q + 4];
+                let sz = u32::from_le_bytes(body[q + 4..q + 8].try_into().ok()?) as usize;
+                let text = body.get(q + 8..(q + 8 + sz).min(body.len()))?;
+                if sid == b"ICMT" {
+                    return Some(String::from_utf8_lossy(text).trim_end_matches('\0').to_string());
+                }
+                q += 8 + sz + (sz & 1);
+            }
+        }
+        p += 8 + size + (size & 1);
+    }
+    None
+}
+
+/// (name, unit, scale) per channel from our comment.
+fn channel_info(c: &str, n: usize) -> Option<Vec<(String, String, f64)>> {
+    let rest = c.strip_prefix(TAG)?;
+    let items: Vec<(String, String, f64)> = rest
+        .split(';')
+        .filter(|s| !s.trim().is_empty())
+        .map(|item| {
+            let item = item.trim();
+            let (head, scale) = item.rsplit_once('*')?;
+            let scale: f64 = scale.trim().parse().ok()?;
+            let (name, unit) = match (head.find('['), head.rfind(']')) {
+                (Some(a), Some(b)) if b > a => (head[..a].trim().to_string(), head[a + 1..b].trim().to_string()),
+                _ => (head.trim().to_string(), String::new()),
+            };
+            Some((name, unit, scale))
+        })
+        .collect::<Option<_>>()?;
+    (items.len() == n).then_some(items)
+}
+
+pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError> {
+    let bytes = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
+    let mut reader = hound::WavReader::new(std::io::Cursor::new(&bytes)).map_err(|e| fail(name, format!("not a readable WAV file: {e}")))?;
+    let spec = reader.spec();
+    let n = spec.channels as usize;
+    if n == 0 {
+        return Err(fail(name, "the WAV header declares 0 channels"));
+    }
+    if spec.sample_rate == 0 {
+        return Err(fail(name, "the WAV header declares a sample rate of 0 Hz"));
+    }
+    let frames = reader.duration() as u64;
+    if frames * n as u64 > MAX_SAMPLES {
+        return Err(fail(name, format!("{} samples; recordings of more than {MAX_SAMPLES} samples are not read (cut it into hits first)", frames * n as u64)));
+    }
+    let expected = frames as usize * n;
+    let mut data: Vec<f64> = Vec::with_capacity(expected);
+    let full_scale = match spec.sample_format {
+        hound::SampleFormat::Float => {
+            if spec.bits_per_sample != 32 {
+                return Err(fail(name, format!("float WAV with {} bits per sample; expected 32", spec.bits_per_sample)));
+            }
+            for (i, s) in reader.samples::<f32>().enumerate() {
+                let v = s.map_err(|e| fail(name, format!("data truncated or unreadable at sample {i} of {expected}: {e}")))?;
+                data.push(v as f64);
+            }
+            None
+        }
+        hound::SampleFormat::Int => {
+            let bits = spec.bits_per_sample;
+            if !(matches!(bits, 8 | 16 | 24 | 32)) {
+                return Err(fail(name, format!("{bits}-bit integer WAV; expected 8, 16, 24 or 32 bits")));
+            }
+            let scale = 1.0 / (1u64 << (bits - 1)) as f64;
+            for (i, s) in reader.samples::<i32>().enumerate() {
+                let v = s.map_err(|e| fail(name, format!("data truncated or unreadable at sample {i} of {expected}: {e}")))?;
+                data.push(v as f64 * scale);
+            }
+            // The largest positive code, as a fraction of full scale.
+            Some(1.0 - scale)
+        }
+    };
+    if data.len() < expected {
+        return Err(fail(name, format!("data truncated: the header declares {expected} samples, the file holds {}", data.len())));
+    }
+    let info = comment(&bytes).and_then(|c| channel_info(&c, n));
+    let named = info.is_some();
+    let channels = (0..n)
+        .map(|c| {
+            let (nm, unit, k) = info.as_ref().map_or((format!("ch{c}"), String::new(), 1.0), |v| v[c].clone());
+            Channel {
+                name: nm,
+                unit,
+                role: Role::Ignored,
+                samples: data.iter().skip(c).step_by(n).map(|x| x * k).collect(),
+                full_scale: full_scale.map(|f| f * k.abs()),
+            }
+        })
+        .collect();
+    Ok(RawRecording { source: name.to_string(), sample_rate_hz: spec.sample_rate as f64, channels, named, time: None, notes: Vec::new() })
+}
+
+/// Writes channels as a WAV file, each scaled so that `full_scale[c]` maps to digital full
+/// scale, with names, units and scales in a LIST/INFO/ICMT comment.
+pub fn write_wav(path: &Path, sample_rate_hz: u32, channels: &[(&str, &str, &[f64])], full_scale: &[f64], format: WavFormat) -> Result<(), SignalError> {
+    let name = path.display().to_string();
+    let io = |e: std::io::Error| SignalError::Io { path: name.clone(), source: e };
+    let n = channels.len();
+    let len = channels.first().map_or(0, |c| c.2.len());
+    let spec = match format {
+        WavFormat::Int16 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 16, sample_format: hound::SampleFormat::Int },
+        WavFormat::Int24 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 24, sample_format: hound::SampleFormat::Int },
+        WavFormat::Float32 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 32, sample_format: hound::SampleFormat::Float },
+    };
+    let mut buf = std::io::Cursor::new(Vec::new());
+    {
+        let mut w = hound::WavWriter::new(&mut buf, spec).map_err(|e| SignalError::format(&name, e.to_string()))?;
+        let max = match format {
+            WavFormat::Int16 => (1i64 << 15) - 1,
+            WavFormat::Int24 => (1i64 << 23) - 1,
+            WavFormat::Float32 => 0,
+        };
+        for i in 0..len {
+            for (c, ch) in channels.iter().enumerate() {
+                let v = ch.2[i] / full_scale[c];
+                let r = match format {
+                    WavFormat::Float32 => w.write_sample(v as f32),
+                    _ => w.write_sample(((v * (max + 1) as f64).round() as i64).clamp(-max - 1, max) as i32),
+                };
+                r.map_err(|e| SignalError::format(&name, e.to_string()))?;
+            }
+        }
+        w.finalize().map_err(|e| SignalError::format(&name, e.to_string()))?;
+    }
+    let mut bytes = buf.into_inner();
+    // Integer codes are fractions of 2^(bits−1); the reader multiplies them back by full_scale.
+    let text = format!(
+        "{TAG} {}",
+        channels.iter().zip(full_scale).map(|(c, f)| format!("{} [{}] *{:e}", c.0, c.1, f)).collect::<Vec<_>>().join("; ")
+    );
+    let mut icmt = text.into_bytes();
+    icmt.push(0);
+    if icmt.len() % 2 == 1 {
+        icmt.push(0);
+    }
+    let mut list = b"INFO".to_vec();
+    list.extend(b"ICMT");
+    list.extend((icmt.len() as u32).to_le_bytes());
+    list.extend(icmt);
+    bytes.extend(b"LIST");
+    bytes.extend((list.len() as u32).to_le_bytes());
+    bytes.extend(list);
+    let riff = (bytes.len() - 8) as u32;
+    bytes[4..8].copy_from_slice(&riff.to_le_bytes());
+    std::fs::write(path, bytes).map_err(io)
+}

@@ -1,0 +1,99 @@
+use super::error::SignalError;
+use num_complex::Complex64;
+
+/// What a channel measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    /// The hammer force.
+    Force,
+    /// A response (acceleration, velocity or displacement).
+    Response,
+    /// Read but not used.
+    Ignored,
+}
+
+/// One sampled channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Channel {
+    pub name: String,
+    /// As stated by the file (or `--scale`d), e.g. "N", "g", "m/s^2"; empty when unknown.
+    pub unit: String,
+    pub role: Role,
+    pub samples: Vec<f64>,
+    /// The largest magnitude the acquisition could represent, where the format says (integer
+    /// WAV full scale); used for the clipping check.
+    pub full_scale: Option<f64>,
+}
+
+/// A time recording: equally sampled channels of equal length.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recording {
+    /// Where it came from (for messages).
+    pub source: String,
+    pub sample_rate_hz: f64,
+    pub channels: Vec<Channel>,
+    /// Things worth knowing about how the file was read (rounded header values and such).
+    pub notes: Vec<String>,
+}
+
+impl Recording {
+    pub fn len(&self) -> usize {
+        self.channels.first().map_or(0, |c| c.samples.len())
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    pub fn duration_s(&self) -> f64 {
+        self.len() as f64 / self.sample_rate_hz
+    }
+
+    pub fn force(&self) -> Option<&Channel> {
+        self.channels.iter().find(|c| c.role == Role::Force)
+    }
+
+    pub fn responses(&self) -> impl Iterator<Item = &Channel> {
+        self.channels.iter().filter(|c| c.role == Role::Response)
+    }
+
+    /// Checks what every consumer relies on: a positive finite rate, channels of equal
+    /// length, finite samples, at most one force channel and at least one response.
+    pub fn validate(&self) -> Result<(), SignalError> {
+        let p = &self.source;
+        if !(self.sample_rate_hz.is_finite() && self.sample_rate_hz > 0.0) {
+            return Err(SignalError::format(p, format!("expected a positive sample rate, found {} Hz", self.sample_rate_hz)));
+        }
+        if self.channels.is_empty() {
+            return Err(SignalError::format(p, "the recording has no channels"));
+        }
+        let n = self.len();
+        for c in &self.channels {
+            if c.samples.len() != n {
+                return Err(SignalError::channel(p, &c.name, format!("expected {n} samples like the other channels, found {}", c.samples.len())));
+            }
+            if let Some(i) = c.samples.iter().position(|x| !x.is_finite()) {
+                return Err(SignalError::channel(p, &c.name, format!("sample {i} is {}; expected finite numbers", c.samples[i])));
+            }
+        }
+        if n < 16 {
+            return Err(SignalError::format(p, format!("expected a recording of at least 16 samples, found {n}")));
+        }
+        if self.channels.iter().filter(|c| c.role == Role::Force).count() > 1 {
+            return Err(SignalError::format(p, "more than one force channel; choose one with --force"));
+        }
+        if self.responses().next().is_none() {
+            return Err(SignalError::format(p, "no response channel; name one with --response"));
+        }
+        Ok(())
+    }
+}
+
+/// A measured FRF read as such (UFF dataset 58), which goes straight to peak picking.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredFrf {
+    pub name: String,
+    pub frequencies_hz: Vec<f64>,
+    pub values: Vec<Complex64>,
+}
