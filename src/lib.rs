@@ -10,7 +10,7 @@
 #![forbid(unsafe_code)]
 
 pub mod freqlist;
-pub mod signal;
-pub mod synth;
 pub mod model;
 pub mod report;
+pub mod signal;
+pub mod synth;

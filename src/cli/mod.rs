@@ -2,7 +2,10 @@
 
 mod compare;
 mod modes;
+mod peaks;
 mod scan;
+mod signal_args;
+mod spectrum;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -29,6 +32,10 @@ enum Command {
     Scan(scan::ScanArgs),
     /// Exact frequencies beside the FE cross-check or a reference list (paper Table 4 style).
     Compare(compare::CompareArgs),
+    /// Spectrum of a recording (and H1, H2, coherence with a force channel) as CSV and SVG.
+    Spectrum(spectrum::SpectrumArgs),
+    /// Measured natural frequencies and damping from hammer recordings (paper Table 2).
+    Peaks(peaks::PeaksArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -88,6 +95,8 @@ pub fn main() -> i32 {
         Command::Modes(a) => modes::run(&a),
         Command::Scan(a) => scan::run(&a),
         Command::Compare(a) => compare::run(&a),
+        Command::Spectrum(a) => spectrum::run(&a),
+        Command::Peaks(a) => peaks::run(&a),
     };
     match result {
         Ok(()) => 0,
@@ -109,6 +118,14 @@ fn exit_code(e: &anyhow::Error) -> i32 {
                 .is_some()
         {
             return 2;
+        }
+        if let Some(s) = cause.downcast_ref::<rotormodal::signal::SignalError>() {
+            // A failed write is ours (1); everything else is the input's fault (2).
+            return if matches!(s, rotormodal::signal::SignalError::Write { .. }) {
+                1
+            } else {
+                2
+            };
         }
     }
     1

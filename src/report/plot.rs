@@ -217,3 +217,111 @@ pub fn lines(
     root.present().map_err(|e| err(path, e))?;
     Ok(())
 }
+
+/// Panels stacked vertically, each with its own y range (e.g. log magnitude per recording),
+/// with vertical markers per panel.
+pub fn stacked(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    panels: &[(String, Vec<Series>, Vec<(f64, String)>)],
+) -> Result<(), PlotError> {
+    let height = 60 + 230 * panels.len().max(1) as u32;
+    let root = SVGBackend::new(path, (1000, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(path, e))?;
+    let root = root
+        .titled(title, ("sans-serif", 20))
+        .map_err(|e| err(path, e))?;
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    for (area, (name, series, markers)) in areas.iter().zip(panels) {
+        let (mut xmin, mut xmax, mut ymin, mut ymax) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for s in series {
+            for &(x, y) in s.points {
+                if x.is_finite() && y.is_finite() {
+                    xmin = xmin.min(x);
+                    xmax = xmax.max(x);
+                    ymin = ymin.min(y);
+                    ymax = ymax.max(y);
+                }
+            }
+        }
+        if !(xmin < xmax) {
+            xmin = 0.0;
+            xmax = 1.0;
+        }
+        if !(ymin < ymax) {
+            ymin -= 1.0;
+            ymax += 1.0;
+        }
+        let pad = 0.08 * (ymax - ymin);
+        let mut chart = ChartBuilder::on(area)
+            .caption(name, ("sans-serif", 14))
+            .margin(8)
+            .x_label_area_size(32)
+            .y_label_area_size(55)
+            .build_cartesian_2d(xmin..xmax, (ymin - pad)..(ymax + 2.0 * pad))
+            .map_err(|e| err(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(|e| err(path, e))?;
+        for (x, label) in markers {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(*x, ymin - pad), (*x, ymax + pad)],
+                    4,
+                    4,
+                    RGBColor(214, 39, 40).mix(0.6).stroke_width(1),
+                ))
+                .map_err(|e| err(path, e))?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    (*x, ymax + 1.6 * pad),
+                    ("sans-serif", 11),
+                )))
+                .map_err(|e| err(path, e))?;
+        }
+        for (i, s) in series.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
+            chart
+                .draw_series(LineSeries::new(
+                    pts,
+                    ShapeStyle {
+                        color: c.to_rgba(),
+                        filled: false,
+                        stroke_width: 1,
+                    },
+                ))
+                .map_err(|e| err(path, e))?
+                .label(s.label.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK.mix(0.3))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| err(path, e))?;
+    }
+    root.present().map_err(|e| err(path, e))?;
+    Ok(())
+}

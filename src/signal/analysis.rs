@@ -4,8 +4,8 @@ use super::error::SignalError;
 use super::hits::{find_hits, Hit, HitOptions};
 use super::io::{read, Input, ReadOptions};
 use super::peaks::{pick, Peak, PeakOptions, PoleModel};
-use super::spectrum::{Analyzer, Spectra, SpectrumOptions};
 use super::recording::MeasuredFrf;
+use super::spectrum::{Analyzer, Spectra, SpectrumOptions};
 use std::path::Path;
 
 /// Everything the chain needs to know.
@@ -45,27 +45,62 @@ pub struct FileResult {
 }
 
 /// Runs the chain on `path`; `analyzer` keeps FFT plans across files.
-pub fn analyze_file(path: &Path, read_options: &ReadOptions, o: &ChainOptions, analyzer: &mut Analyzer) -> Result<FileResult, SignalError> {
+pub fn analyze_file(
+    path: &Path,
+    read_options: &ReadOptions,
+    o: &ChainOptions,
+    analyzer: &mut Analyzer,
+) -> Result<FileResult, SignalError> {
     match read(path, read_options)? {
         Input::Frf(frfs) => {
             let channels = frfs
                 .iter()
                 .map(|f| {
                     let mag: Vec<f64> = f.values.iter().map(|v| v.norm()).collect();
-                    ChannelPeaks { channel: f.name.clone(), kind: "FRF", peaks: pick(&f.frequencies_hz, &mag, &f.values, PoleModel::Continuous, 0.0, None, &o.peaks) }
+                    ChannelPeaks {
+                        channel: f.name.clone(),
+                        kind: "FRF",
+                        peaks: pick(
+                            &f.frequencies_hz,
+                            &mag,
+                            &f.values,
+                            PoleModel::Continuous,
+                            0.0,
+                            None,
+                            &o.peaks,
+                        ),
+                    }
                 })
                 .collect();
-            Ok(FileResult { source: path.display().to_string(), sample_rate_hz: None, hits: Vec::new(), channels, data: ChainData::Frf(frfs), warnings: Vec::new(), notes: Vec::new() })
+            Ok(FileResult {
+                source: path.display().to_string(),
+                sample_rate_hz: None,
+                hits: Vec::new(),
+                channels,
+                data: ChainData::Frf(frfs),
+                warnings: Vec::new(),
+                notes: Vec::new(),
+            })
         }
         Input::Time(rec) => {
             let hits = find_hits(&rec, &o.hits)?;
-            let mut warnings: Vec<String> = hits.hits.iter().flat_map(|h| h.warnings.iter().cloned()).collect();
+            let mut warnings: Vec<String> = hits
+                .hits
+                .iter()
+                .flat_map(|h| h.warnings.iter().cloned())
+                .collect();
             warnings.extend(hits.warnings.iter().cloned());
             let spectra = analyzer.spectra(&rec, &hits, &o.spectrum);
             let dt_s = 1.0 / rec.sample_rate_hz;
-            let h1_model = PoleModel::Discrete { dt_s, delay_samples: 0 };
+            let h1_model = PoleModel::Discrete {
+                dt_s,
+                delay_samples: 0,
+            };
             let delay = hits.accepted().next().map_or(0, |h| h.trigger - h.start);
-            let spectrum_model = PoleModel::Discrete { dt_s, delay_samples: delay };
+            let spectrum_model = PoleModel::Discrete {
+                dt_s,
+                delay_samples: delay,
+            };
             // Without a given --fmax, stop where the hammer's force spectrum has fallen 20 dB:
             // above that H1 divides noise by next to nothing.
             let mut peak_options = o.peaks;
@@ -89,8 +124,32 @@ pub fn analyze_file(path: &Path, read_options: &ReadOptions, o: &ChainOptions, a
                 .map(|c| {
                     let mag: Vec<f64> = c.power.iter().map(|v| v.sqrt()).collect();
                     match &c.h1 {
-                        Some(h1) => ChannelPeaks { channel: c.name.clone(), kind: "H1", peaks: pick(&spectra.frequencies_hz, &mag, h1, h1_model, spectra.added_decay_rate, c.coherence.as_deref(), &peak_options) },
-                        None => ChannelPeaks { channel: c.name.clone(), kind: "spectrum", peaks: pick(&spectra.frequencies_hz, &mag, &c.mean, spectrum_model, spectra.added_decay_rate, None, &peak_options) },
+                        Some(h1) => ChannelPeaks {
+                            channel: c.name.clone(),
+                            kind: "H1",
+                            peaks: pick(
+                                &spectra.frequencies_hz,
+                                &mag,
+                                h1,
+                                h1_model,
+                                spectra.added_decay_rate,
+                                c.coherence.as_deref(),
+                                &peak_options,
+                            ),
+                        },
+                        None => ChannelPeaks {
+                            channel: c.name.clone(),
+                            kind: "spectrum",
+                            peaks: pick(
+                                &spectra.frequencies_hz,
+                                &mag,
+                                &c.mean,
+                                spectrum_model,
+                                spectra.added_decay_rate,
+                                None,
+                                &peak_options,
+                            ),
+                        },
                     }
                 })
                 .collect();
@@ -98,11 +157,80 @@ pub fn analyze_file(path: &Path, read_options: &ReadOptions, o: &ChainOptions, a
                 if c.peaks.is_empty() {
                     warnings.push(format!("{}: no peak found on `{}` in the band; lower --min-prominence or widen --fmin/--fmax", rec.source, c.channel));
                 }
-                for p in c.peaks.iter().filter(|p| p.coherence.is_some_and(|g| g < 0.8)) {
-                    warnings.push(format!("{}: `{}` peak at {:.2} Hz has a low coherence {:.2}", rec.source, c.channel, p.frequency_hz, p.coherence.unwrap_or(0.0)));
+                for p in c
+                    .peaks
+                    .iter()
+                    .filter(|p| p.coherence.is_some_and(|g| g < 0.8))
+                {
+                    warnings.push(format!(
+                        "{}: `{}` peak at {:.2} Hz has a low coherence {:.2}",
+                        rec.source,
+                        c.channel,
+                        p.frequency_hz,
+                        p.coherence.unwrap_or(0.0)
+                    ));
                 }
             }
-            Ok(FileResult { source: rec.source.clone(), sample_rate_hz: Some(rec.sample_rate_hz), hits: hits.hits, channels, data: ChainData::Spectra(spectra), warnings, notes })
+            Ok(FileResult {
+                source: rec.source.clone(),
+                sample_rate_hz: Some(rec.sample_rate_hz),
+                hits: hits.hits,
+                channels,
+                data: ChainData::Spectra(spectra),
+                warnings,
+                notes,
+            })
         }
+    }
+}
+
+/// The peaks of several files combined into one list of measured modes (Table 2).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MeasuredModes {
+    pub frequencies_hz: Vec<f64>,
+    /// Same order; null where no recording gave a damping estimate.
+    pub damping_ratios: Vec<Option<f64>>,
+    pub spread_hz: Vec<f64>,
+    pub modes: Vec<super::peaks::CombinedMode>,
+    /// Per (file, channel) source, in the order of `CombinedMode::found_in`.
+    pub sources: Vec<String>,
+}
+
+/// Clusters the peaks of all files' channels into one list: a mode at a node of one
+/// excitation point is still found from another.
+pub fn combine_files(files: &[FileResult], count: Option<usize>) -> MeasuredModes {
+    let mut lists = Vec::new();
+    let mut sources = Vec::new();
+    let mut df: f64 = 0.0;
+    for f in files {
+        if let ChainData::Spectra(s) = &f.data {
+            df = df.max(s.df_hz);
+        }
+        for c in &f.channels {
+            lists.push(c.peaks.clone());
+            sources.push(format!("{} [{}]", f.source, c.channel));
+        }
+    }
+    let mut modes = super::peaks::combine(&lists, 0.005, 2.0 * df);
+    if let Some(n) = count {
+        // The modes seen in most sources, then the strongest.
+        modes.sort_by(|a, b| {
+            b.found_in.len().cmp(&a.found_in.len()).then(
+                b.height_db
+                    .iter()
+                    .copied()
+                    .fold(0.0, f64::max)
+                    .total_cmp(&a.height_db.iter().copied().fold(0.0, f64::max)),
+            )
+        });
+        modes.truncate(n);
+        modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    }
+    MeasuredModes {
+        frequencies_hz: modes.iter().map(|m| m.frequency_hz).collect(),
+        damping_ratios: modes.iter().map(|m| m.damping_ratio).collect(),
+        spread_hz: modes.iter().map(|m| m.spread_hz).collect(),
+        modes,
+        sources,
     }
 }

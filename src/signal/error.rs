@@ -12,10 +12,24 @@ pub enum SignalError {
     },
     #[error("{path}: {message}")]
     Format { path: String, message: String },
+    #[error("cannot write {path}: {source}")]
+    Write {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
     #[error("{path}, line {line}: {message}")]
-    Line { path: String, line: usize, message: String },
+    Line {
+        path: String,
+        line: usize,
+        message: String,
+    },
     #[error("{path}, channel `{channel}`: {message}")]
-    Channel { path: String, channel: String, message: String },
+    Channel {
+        path: String,
+        channel: String,
+        message: String,
+    },
     #[error("{0}")]
     Options(String),
     #[error("{path}: {message}")]
@@ -24,12 +38,23 @@ pub enum SignalError {
 
 impl SignalError {
     pub(crate) fn format(path: &str, message: impl Into<String>) -> SignalError {
-        SignalError::Format { path: path.to_string(), message: message.into() }
+        SignalError::Format {
+            path: path.to_string(),
+            message: message.into(),
+        }
     }
     pub(crate) fn line(path: &str, line: usize, message: impl Into<String>) -> SignalError {
-        SignalError::Line { path: path.to_string(), line, message: message.into() }
+        SignalError::Line {
+            path: path.to_string(),
+            line,
+            message: message.into(),
+        }
     }
     pub(crate) fn channel(path: &str, channel: &str, message: impl Into<String>) -> SignalError {
-        SignalError::Channel { path: path.to_string(), channel: channel.to_string(), message: message.into() }
+        SignalError::Channel {
+            path: path.to_string(),
+            channel: channel.to_string(),
+            message: message.into(),
+        }
     }
 }

@@ -14,13 +14,19 @@ pub struct HitOptions {
     pub pretrigger_s: f64,
     /// Hits closer than this are one hit (and the later excursion a double hit), s.
     pub min_separation_s: f64,
-    /// Upper limit of the record after each trigger, s (default: up to the next hit).
+    /// Upper limit of the record after each trigger, s (default: 1.5 times the time the first
+    /// hit's response takes to decay into the noise, at most up to the next hit).
     pub record_s: Option<f64>,
 }
 
 impl Default for HitOptions {
     fn default() -> Self {
-        HitOptions { trigger_fraction: 0.2, pretrigger_s: 0.005, min_separation_s: 0.25, record_s: None }
+        HitOptions {
+            trigger_fraction: 0.2,
+            pretrigger_s: 0.005,
+            min_separation_s: 0.25,
+            record_s: None,
+        }
     }
 }
 
@@ -53,7 +59,11 @@ impl Hits {
 }
 
 fn median(v: &[f64]) -> f64 {
-    let mut s: Vec<f64> = v.iter().step_by((v.len() / 20000).max(1)).copied().collect();
+    let mut s: Vec<f64> = v
+        .iter()
+        .step_by((v.len() / 20000).max(1))
+        .copied()
+        .collect();
     s.sort_by(f64::total_cmp);
     s.get(s.len() / 2).copied().unwrap_or(0.0)
 }
@@ -66,14 +76,27 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     let sep = ((o.min_separation_s * fs).round() as usize).max(1);
     let (signal, is_force) = match rec.force() {
         Some(f) => (&f.samples, true),
-        None => (&rec.responses().next().expect("validated recording has a response").samples, false),
+        None => (
+            &rec.responses()
+                .next()
+                .expect("validated recording has a response")
+                .samples,
+            false,
+        ),
     };
     let base = median(signal);
     let mag: Vec<f64> = signal.iter().map(|x| (x - base).abs()).collect();
     let peak = mag.iter().copied().fold(0.0, f64::max);
-    let what = if is_force { "force channel" } else { "response" };
+    let what = if is_force {
+        "force channel"
+    } else {
+        "response"
+    };
     if peak == 0.0 {
-        return Err(SignalError::Analysis { path: rec.source.clone(), message: format!("the {what} is constant: no hit to find") });
+        return Err(SignalError::Analysis {
+            path: rec.source.clone(),
+            message: format!("the {what} is constant: no hit to find"),
+        });
     }
     let level = o.trigger_fraction * peak;
     let mut triggers = Vec::new();
@@ -108,6 +131,13 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         record_len = record_len.min((r * fs).round() as usize + pre);
     }
     let mut warnings = Vec::new();
+    if o.record_s.is_none() {
+        if let Some(end) = decay_end(rec, triggers[0], starts[0] + record_len) {
+            // Keep 1.5 times the decay into the noise: the rest adds noise and no signal.
+            let keep = (triggers[0] - starts[0]) + (1.5 * (end - triggers[0]) as f64) as usize;
+            record_len = record_len.min(keep.max((0.05 * fs) as usize));
+        }
+    }
     if record_len < 64 {
         return Err(SignalError::Analysis {
             path: rec.source.clone(),
@@ -118,7 +148,15 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     for (k, (&t, &s)) in triggers.iter().zip(&starts).enumerate() {
         let end = s + record_len;
         let hp = mag[t..end].iter().copied().take(sep).fold(0.0, f64::max);
-        let mut h = Hit { number: k + 1, start: s, trigger: t, pulse_samples: 0, peak_force: if is_force { hp } else { 0.0 }, accepted: true, warnings: Vec::new() };
+        let mut h = Hit {
+            number: k + 1,
+            start: s,
+            trigger: t,
+            pulse_samples: 0,
+            peak_force: if is_force { hp } else { 0.0 },
+            accepted: true,
+            warnings: Vec::new(),
+        };
         if is_force {
             let low = 0.05 * hp;
             let mut p = t;
@@ -129,46 +167,92 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             // A second excursion after the pulse: a double hit.
             let quiet = p + h.pulse_samples.max(2);
             if let Some(q) = (quiet..end).find(|&q| mag[q] >= 0.1 * hp) {
-                h.warnings.push(format!("hit {}: double hit {:.4} s after the first impact ({:.0} % of its force)", h.number, (q - t) as f64 / fs, 100.0 * mag[q..end.min(q + sep)].iter().copied().fold(0.0, f64::max) / hp));
+                h.warnings.push(format!(
+                    "hit {}: double hit {:.4} s after the first impact ({:.0} % of its force)",
+                    h.number,
+                    (q - t) as f64 / fs,
+                    100.0 * mag[q..end.min(q + sep)].iter().copied().fold(0.0, f64::max) / hp
+                ));
                 h.accepted = false;
             }
         }
         for c in rec.channels.iter().filter(|c| c.role != Role::Ignored) {
             let x = &c.samples[s..end];
-            let (mx, mn) = x.iter().fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| (a.max(*v), b.min(*v)));
+            let (mx, mn) = x
+                .iter()
+                .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
+                    (a.max(*v), b.min(*v))
+                });
             // Known full scale (integer WAV): two samples at it. Otherwise a flat top: five or
-            // more consecutive samples at the record's extreme, which a smooth signal never
-            // holds even after quantisation.
+            // more consecutive samples at the record's dominant extreme, which a smooth signal
+            // never holds even after quantisation (a zero baseline is not an extreme).
             let (clipped, detail) = match c.full_scale {
                 Some(f) => {
                     let at = x.iter().filter(|v| v.abs() >= 0.999 * f).count();
                     (at >= 2, format!("{at} samples at full scale"))
                 }
                 None => {
+                    let ext = if mx.abs() >= mn.abs() { mx } else { mn };
                     let (mut run, mut longest) = (0usize, 0usize);
                     for v in x {
-                        if *v == mx || *v == mn {
+                        if *v == ext {
                             run += 1;
                             longest = longest.max(run);
                         } else {
                             run = 0;
                         }
                     }
-                    (longest >= 5, format!("{longest} consecutive samples at its extreme {:.4e}", if mx.abs() > mn.abs() { mx } else { mn }))
+                    (
+                        ext != 0.0 && longest >= 5,
+                        format!("{longest} consecutive samples at its extreme {ext:.4e}"),
+                    )
                 }
             };
             if clipped {
-                h.warnings.push(format!("hit {}: channel `{}` clipped ({detail})", h.number, c.name));
+                h.warnings.push(format!(
+                    "hit {}: channel `{}` clipped ({detail})",
+                    h.number, c.name
+                ));
                 h.accepted = false;
             }
         }
         hits.push(h);
     }
     if hits.iter().all(|h| !h.accepted) {
-        warnings.push(format!("every hit of {} has a warning; all {} are used anyway", rec.source, hits.len()));
+        warnings.push(format!(
+            "every hit of {} has a warning; all {} are used anyway",
+            rec.source,
+            hits.len()
+        ));
         for h in &mut hits {
             h.accepted = true;
         }
     }
-    Ok(Hits { hits, record_len, warnings })
+    Ok(Hits {
+        hits,
+        record_len,
+        warnings,
+    })
+}
+
+/// The sample after `trigger` where the first response's envelope (RMS over 10 ms) has fallen
+/// for good below three times the noise level (the median envelope of the last fifth).
+fn decay_end(rec: &Recording, trigger: usize, end: usize) -> Option<usize> {
+    let x = &rec.responses().next()?.samples;
+    let w = ((0.01 * rec.sample_rate_hz) as usize).max(8);
+    if end <= trigger + 10 * w {
+        return None;
+    }
+    let env: Vec<f64> = (trigger..end - w)
+        .step_by(w)
+        .map(|i| (x[i..i + w].iter().map(|v| v * v).sum::<f64>() / w as f64).sqrt())
+        .collect();
+    let tail = &env[env.len() * 4 / 5..];
+    let noise = median(tail);
+    if noise <= 0.0 {
+        return None;
+    }
+    let last_loud = env.iter().rposition(|e| *e > 3.0 * noise)?;
+    // Only worth it when the decay ends well before the record does.
+    (last_loud < env.len() * 3 / 5).then_some(trigger + (last_loud + 1) * w)
 }

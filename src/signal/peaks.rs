@@ -47,7 +47,13 @@ pub struct PeakOptions {
 
 impl Default for PeakOptions {
     fn default() -> Self {
-        PeakOptions { fmin_hz: None, fmax_hz: None, count: None, min_prominence_db: 10.0, min_height_db: 15.0 }
+        PeakOptions {
+            fmin_hz: None,
+            fmax_hz: None,
+            count: None,
+            min_prominence_db: 10.0,
+            min_height_db: 15.0,
+        }
     }
 }
 
@@ -113,22 +119,43 @@ pub fn noise_floor_db(level_db: &[f64]) -> Vec<f64> {
 /// Complex linear least squares min Σ_k |y_k − Σ_j a_j b_j(k)|² by the normal equations.
 fn complex_ls(basis: &[Vec<Complex64>], y: &[Complex64]) -> Option<Vec<Complex64>> {
     let m = basis.len();
-    let a = nalgebra::DMatrix::<Complex64>::from_fn(m, m, |i, j| basis[i].iter().zip(&basis[j]).map(|(bi, bj)| bi.conj() * bj).sum());
-    let r = nalgebra::DVector::<Complex64>::from_fn(m, |i, _| basis[i].iter().zip(y).map(|(bi, yk)| bi.conj() * yk).sum());
+    let a = nalgebra::DMatrix::<Complex64>::from_fn(m, m, |i, j| {
+        basis[i]
+            .iter()
+            .zip(&basis[j])
+            .map(|(bi, bj)| bi.conj() * bj)
+            .sum()
+    });
+    let r = nalgebra::DVector::<Complex64>::from_fn(m, |i, _| {
+        basis[i].iter().zip(y).map(|(bi, yk)| bi.conj() * yk).sum()
+    });
     let x = a.lu().solve(&r)?;
-    x.iter().all(|v| v.re.is_finite() && v.im.is_finite()).then(|| x.iter().copied().collect())
+    x.iter()
+        .all(|v| v.re.is_finite() && v.im.is_finite())
+        .then(|| x.iter().copied().collect())
 }
 
 /// Picks the peaks of `magnitude` (amplitude, not dB) on `freqs`, refining each with `complex`
 /// (the data whose magnitude it is, or a proxy with the same poles).
-pub fn pick(freqs: &[f64], magnitude: &[f64], complex: &[Complex64], model: PoleModel, added_decay_rate: f64, coherence: Option<&[f64]>, o: &PeakOptions) -> Vec<Peak> {
+pub fn pick(
+    freqs: &[f64],
+    magnitude: &[f64],
+    complex: &[Complex64],
+    model: PoleModel,
+    added_decay_rate: f64,
+    coherence: Option<&[f64]>,
+    o: &PeakOptions,
+) -> Vec<Peak> {
     let n = freqs.len();
     if n < 5 {
         return Vec::new();
     }
     let df = freqs[1] - freqs[0];
     let fmin = o.fmin_hz.unwrap_or(0.0).max(freqs[0] + 2.0 * df);
-    let fmax = o.fmax_hz.unwrap_or(f64::INFINITY).min(freqs[n - 1] - 2.0 * df);
+    let fmax = o
+        .fmax_hz
+        .unwrap_or(f64::INFINITY)
+        .min(freqs[n - 1] - 2.0 * df);
     let lo = freqs.iter().position(|f| *f >= fmin).unwrap_or(n);
     let hi = freqs.iter().rposition(|f| *f <= fmax).map_or(0, |i| i + 1);
     if hi <= lo + 3 {
@@ -175,12 +202,38 @@ pub fn pick(freqs: &[f64], magnitude: &[f64], complex: &[Complex64], model: Pole
     peaks.sort_by_key(|p| p.0);
     peaks
         .into_iter()
-        .map(|(k, prominence, height)| refine(freqs, magnitude, complex, model, added_decay_rate, k, lo, hi, prominence, height, coherence.map(|c| c[k])))
+        .map(|(k, prominence, height)| {
+            refine(
+                freqs,
+                magnitude,
+                complex,
+                model,
+                added_decay_rate,
+                k,
+                lo,
+                hi,
+                prominence,
+                height,
+                coherence.map(|c| c[k]),
+            )
+        })
         .collect()
 }
 
 #[allow(clippy::too_many_arguments)]
-fn refine(freqs: &[f64], mag: &[f64], c: &[Complex64], model: PoleModel, added: f64, k: usize, lo: usize, hi: usize, prominence: f64, height: f64, coherence: Option<f64>) -> Peak {
+fn refine(
+    freqs: &[f64],
+    mag: &[f64],
+    c: &[Complex64],
+    model: PoleModel,
+    added: f64,
+    k: usize,
+    lo: usize,
+    hi: usize,
+    prominence: f64,
+    height: f64,
+    coherence: Option<f64>,
+) -> Peak {
     let df = freqs[1] - freqs[0];
     let half = mag[k] / 2f64.sqrt();
     // Half-power points, not crossing a valley.
@@ -215,19 +268,44 @@ fn refine(freqs: &[f64], mag: &[f64], c: &[Complex64], model: PoleModel, added: 
         let mut est: Option<Complex64> = None;
         for _ in 0..3 {
             let next = match model {
-                PoleModel::Discrete { dt_s, delay_samples } => {
+                PoleModel::Discrete {
+                    dt_s,
+                    delay_samples,
+                } => {
                     // A record that starts `delay_samples` before the response: undo the delay.
-                    let zinv: Vec<Complex64> = idx.iter().map(|&i| Complex64::from_polar(1.0, -2.0 * PI * freqs[i] * dt_s)).collect();
-                    let w: Vec<f64> = zinv.iter().map(|zi| est.map_or(1.0, |p| 1.0 / (one - (p * dt_s).exp() * zi).norm().max(1e-12))).collect();
-                    let y: Vec<Complex64> = idx.iter().zip(&zinv).zip(&w).map(|((&i, zi), wk)| c[i] * zi.powf(-(delay_samples as f64)) * *wk).collect();
+                    let zinv: Vec<Complex64> = idx
+                        .iter()
+                        .map(|&i| Complex64::from_polar(1.0, -2.0 * PI * freqs[i] * dt_s))
+                        .collect();
+                    let w: Vec<f64> = zinv
+                        .iter()
+                        .map(|zi| {
+                            est.map_or(1.0, |p| {
+                                1.0 / (one - (p * dt_s).exp() * zi).norm().max(1e-12)
+                            })
+                        })
+                        .collect();
+                    let y: Vec<Complex64> = idx
+                        .iter()
+                        .zip(&zinv)
+                        .zip(&w)
+                        .map(|((&i, zi), wk)| c[i] * zi.powf(-(delay_samples as f64)) * *wk)
+                        .collect();
                     let u: Vec<Complex64> = y.iter().zip(&zinv).map(|(v, zi)| v * zi).collect();
                     let ones: Vec<Complex64> = w.iter().map(|wk| one * *wk).collect();
                     let zw: Vec<Complex64> = zinv.iter().zip(&w).map(|(z, wk)| z * *wk).collect();
-                    complex_ls(&[u, ones, zw], &y).and_then(|x| (x[0].norm() > 0.0).then(|| x[0].ln() / dt_s))
+                    complex_ls(&[u, ones, zw], &y)
+                        .and_then(|x| (x[0].norm() > 0.0).then(|| x[0].ln() / dt_s))
                 }
                 PoleModel::Continuous => {
-                    let iw: Vec<Complex64> = idx.iter().map(|&i| Complex64::new(0.0, 2.0 * PI * freqs[i])).collect();
-                    let w: Vec<f64> = iw.iter().map(|s| est.map_or(1.0, |p| 1.0 / (s - p).norm().max(1e-300))).collect();
+                    let iw: Vec<Complex64> = idx
+                        .iter()
+                        .map(|&i| Complex64::new(0.0, 2.0 * PI * freqs[i]))
+                        .collect();
+                    let w: Vec<f64> = iw
+                        .iter()
+                        .map(|s| est.map_or(1.0, |p| 1.0 / (s - p).norm().max(1e-300)))
+                        .collect();
                     let h: Vec<Complex64> = idx.iter().zip(&w).map(|(&i, wk)| c[i] * *wk).collect();
                     let y: Vec<Complex64> = h.iter().zip(&iw).map(|(a, b)| a * b).collect();
                     let ones: Vec<Complex64> = w.iter().map(|wk| one * *wk).collect();
@@ -258,7 +336,11 @@ fn refine(freqs: &[f64], mag: &[f64], c: &[Complex64], model: PoleModel, added: 
         None => {
             let (y0, y1, y2) = (db(mag[k - 1]), db(mag[k]), db(mag[k + 1]));
             let den = y0 - 2.0 * y1 + y2;
-            let delta = if den != 0.0 { (0.5 * (y0 - y2) / den).clamp(-0.5, 0.5) } else { 0.0 };
+            let delta = if den != 0.0 {
+                (0.5 * (y0 - y2) / den).clamp(-0.5, 0.5)
+            } else {
+                0.0
+            };
             let f = freqs[k] + delta * df;
             let zeta = (r > l && width >= 2).then(|| {
                 let bw = (r - l) as f64 * df;
@@ -267,7 +349,16 @@ fn refine(freqs: &[f64], mag: &[f64], c: &[Complex64], model: PoleModel, added: 
             (f, zeta.filter(|z| *z > 0.0), FitMethod::Parabola)
         }
     };
-    Peak { frequency_hz, damping_ratio, bin_frequency_hz: freqs[k], magnitude: mag[k], prominence_db: prominence, height_db: height, coherence, method }
+    Peak {
+        frequency_hz,
+        damping_ratio,
+        bin_frequency_hz: freqs[k],
+        magnitude: mag[k],
+        prominence_db: prominence,
+        height_db: height,
+        coherence,
+        method,
+    }
 }
 
 /// The same mode seen in several recordings.
@@ -286,7 +377,11 @@ pub struct CombinedMode {
 /// Clusters the peaks of several recordings into one list of modes: peaks closer than
 /// `rel_tol` relative (or `abs_tol_hz`) are one mode, at most one peak per recording each.
 pub fn combine(per_recording: &[Vec<Peak>], rel_tol: f64, abs_tol_hz: f64) -> Vec<CombinedMode> {
-    let mut all: Vec<(f64, usize, Peak)> = per_recording.iter().enumerate().flat_map(|(r, ps)| ps.iter().map(move |p| (p.frequency_hz, r, *p))).collect();
+    let mut all: Vec<(f64, usize, Peak)> = per_recording
+        .iter()
+        .enumerate()
+        .flat_map(|(r, ps)| ps.iter().map(move |p| (p.frequency_hz, r, *p)))
+        .collect();
     all.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut groups: Vec<Vec<(usize, Peak)>> = Vec::new();
     for (f, r, p) in all {
@@ -305,7 +400,12 @@ pub fn combine(per_recording: &[Vec<Peak>], rel_tol: f64, abs_tol_hz: f64) -> Ve
         .map(|g| {
             let n = g.len() as f64;
             let mean = g.iter().map(|x| x.1.frequency_hz).sum::<f64>() / n;
-            let spread = (g.iter().map(|x| (x.1.frequency_hz - mean).powi(2)).sum::<f64>() / n).sqrt();
+            let spread = (g
+                .iter()
+                .map(|x| (x.1.frequency_hz - mean).powi(2))
+                .sum::<f64>()
+                / n)
+                .sqrt();
             let z: Vec<f64> = g.iter().filter_map(|x| x.1.damping_ratio).collect();
             CombinedMode {
                 frequency_hz: mean,

@@ -63,7 +63,13 @@ impl Recording {
     pub fn validate(&self) -> Result<(), SignalError> {
         let p = &self.source;
         if !(self.sample_rate_hz.is_finite() && self.sample_rate_hz > 0.0) {
-            return Err(SignalError::format(p, format!("expected a positive sample rate, found {} Hz", self.sample_rate_hz)));
+            return Err(SignalError::format(
+                p,
+                format!(
+                    "expected a positive sample rate, found {} Hz",
+                    self.sample_rate_hz
+                ),
+            ));
         }
         if self.channels.is_empty() {
             return Err(SignalError::format(p, "the recording has no channels"));
@@ -71,20 +77,46 @@ impl Recording {
         let n = self.len();
         for c in &self.channels {
             if c.samples.len() != n {
-                return Err(SignalError::channel(p, &c.name, format!("expected {n} samples like the other channels, found {}", c.samples.len())));
+                return Err(SignalError::channel(
+                    p,
+                    &c.name,
+                    format!(
+                        "expected {n} samples like the other channels, found {}",
+                        c.samples.len()
+                    ),
+                ));
             }
             if let Some(i) = c.samples.iter().position(|x| !x.is_finite()) {
-                return Err(SignalError::channel(p, &c.name, format!("sample {i} is {}; expected finite numbers", c.samples[i])));
+                return Err(SignalError::channel(
+                    p,
+                    &c.name,
+                    format!("sample {i} is {}; expected finite numbers", c.samples[i]),
+                ));
             }
         }
         if n < 16 {
-            return Err(SignalError::format(p, format!("expected a recording of at least 16 samples, found {n}")));
+            return Err(SignalError::format(
+                p,
+                format!("expected a recording of at least 16 samples, found {n}"),
+            ));
         }
-        if self.channels.iter().filter(|c| c.role == Role::Force).count() > 1 {
-            return Err(SignalError::format(p, "more than one force channel; choose one with --force"));
+        if self
+            .channels
+            .iter()
+            .filter(|c| c.role == Role::Force)
+            .count()
+            > 1
+        {
+            return Err(SignalError::format(
+                p,
+                "more than one force channel; choose one with --force",
+            ));
         }
         if self.responses().next().is_none() {
-            return Err(SignalError::format(p, "no response channel; name one with --response"));
+            return Err(SignalError::format(
+                p,
+                "no response channel; name one with --response",
+            ));
         }
         Ok(())
     }

@@ -21,7 +21,10 @@ pub struct SpectrumOptions {
 
 impl Default for SpectrumOptions {
     fn default() -> Self {
-        SpectrumOptions { window: WindowKind::Exponential { end_value: 0.01 }, zero_pad: 1 }
+        SpectrumOptions {
+            window: WindowKind::Exponential { end_value: 0.05 },
+            zero_pad: 1,
+        }
     }
 }
 
@@ -90,7 +93,12 @@ impl Analyzer {
         let mut scratch = plan.make_scratch_vec();
         // `offset` is subtracted before windowing: the mean for responses, the median for the
         // hammer (whose mean is pulled up by the pulse itself).
-        let mut transform = |x: &[f64], offset: f64, w: &[f64], input: &mut Vec<f64>, output: &mut Vec<Complex64>| -> Vec<Complex64> {
+        let mut transform = |x: &[f64],
+                             offset: f64,
+                             w: &[f64],
+                             input: &mut Vec<f64>,
+                             output: &mut Vec<Complex64>|
+         -> Vec<Complex64> {
             let mean = offset;
             for (i, v) in input.iter_mut().enumerate() {
                 *v = if i < len { (x[i] - mean) * w[i] } else { 0.0 };
@@ -100,7 +108,11 @@ impl Analyzer {
             output.iter().map(|c| c * dt).collect()
         };
         let force = rec.channels.iter().find(|c| c.role == Role::Force);
-        let responses: Vec<_> = rec.channels.iter().filter(|c| c.role == Role::Response).collect();
+        let responses: Vec<_> = rec
+            .channels
+            .iter()
+            .filter(|c| c.role == Role::Response)
+            .collect();
         let mut sff = force.map(|_| vec![0.0; nbins]);
         let mut out: Vec<ChannelSpectrum> = responses
             .iter()
@@ -159,12 +171,38 @@ impl Analyzer {
             spec.power.iter_mut().for_each(|v| *v /= c);
             spec.mean.iter_mut().for_each(|v| *v /= c);
             if let Some(sff) = &sff {
-                let sfx: Vec<Complex64> = spec.h1.take().expect("force present").iter().map(|v| v / c).collect();
-                let sxf: Vec<Complex64> = spec.h2.take().expect("force present").iter().map(|v| v / c).collect();
+                let sfx: Vec<Complex64> = spec
+                    .h1
+                    .take()
+                    .expect("force present")
+                    .iter()
+                    .map(|v| v / c)
+                    .collect();
+                let sxf: Vec<Complex64> = spec
+                    .h2
+                    .take()
+                    .expect("force present")
+                    .iter()
+                    .map(|v| v / c)
+                    .collect();
                 let tiny = 1e-300;
                 spec.h1 = Some((0..nbins).map(|k| sfx[k] / sff[k].max(tiny)).collect());
-                spec.h2 = Some((0..nbins).map(|k| if sxf[k].norm() > 0.0 { spec.power[k] / sxf[k] } else { Complex64::new(0.0, 0.0) }).collect());
-                spec.coherence = Some((0..nbins).map(|k| (sfx[k].norm_sqr() / (sff[k] * spec.power[k]).max(tiny)).min(1.0)).collect());
+                spec.h2 = Some(
+                    (0..nbins)
+                        .map(|k| {
+                            if sxf[k].norm() > 0.0 {
+                                spec.power[k] / sxf[k]
+                            } else {
+                                Complex64::new(0.0, 0.0)
+                            }
+                        })
+                        .collect(),
+                );
+                spec.coherence = Some(
+                    (0..nbins)
+                        .map(|k| (sfx[k].norm_sqr() / (sff[k] * spec.power[k]).max(tiny)).min(1.0))
+                        .collect(),
+                );
             }
         }
         Spectra {

@@ -12,7 +12,9 @@ pub enum WindowKind {
     Hann,
     FlatTop,
     /// e^{−t/τ} with τ such that the window ends at `end_value` (0.01: 1 % at the record end).
-    Exponential { end_value: f64 },
+    Exponential {
+        end_value: f64,
+    },
 }
 
 impl WindowKind {
@@ -34,19 +36,32 @@ impl WindowKind {
         let nn = n.max(2) as f64;
         match *self {
             WindowKind::Rectangular => vec![1.0; n],
-            WindowKind::Hann => (0..n).map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / (nn - 1.0)).cos()).collect(),
+            WindowKind::Hann => (0..n)
+                .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / (nn - 1.0)).cos())
+                .collect(),
             WindowKind::FlatTop => {
-                let a = [0.215_578_95, 0.416_631_58, 0.277_263_158, 0.083_578_947, 0.006_947_368];
+                let a = [
+                    0.215_578_95,
+                    0.416_631_58,
+                    0.277_263_158,
+                    0.083_578_947,
+                    0.006_947_368,
+                ];
                 (0..n)
                     .map(|i| {
                         let x = 2.0 * PI * i as f64 / (nn - 1.0);
-                        a[0] - a[1] * x.cos() + a[2] * (2.0 * x).cos() - a[3] * (3.0 * x).cos() + a[4] * (4.0 * x).cos()
+                        a[0] - a[1] * x.cos() + a[2] * (2.0 * x).cos() - a[3] * (3.0 * x).cos()
+                            + a[4] * (4.0 * x).cos()
                     })
                     .collect()
             }
             WindowKind::Exponential { .. } => {
-                let tau = self.tau_s(n as f64 / sample_rate_hz).unwrap_or(f64::INFINITY);
-                (0..n).map(|i| (-(i as f64) / sample_rate_hz / tau).exp()).collect()
+                let tau = self
+                    .tau_s(n as f64 / sample_rate_hz)
+                    .unwrap_or(f64::INFINITY);
+                (0..n)
+                    .map(|i| (-(i as f64) / sample_rate_hz / tau).exp())
+                    .collect()
             }
         }
     }

@@ -48,7 +48,10 @@ pub(crate) struct Gaussian {
 
 impl Gaussian {
     pub fn new(seed: u64) -> Gaussian {
-        Gaussian { state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1, spare: None }
+        Gaussian {
+            state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
+            spare: None,
+        }
     }
     fn uniform(&mut self) -> f64 {
         self.state ^= self.state >> 12;
@@ -110,7 +113,24 @@ pub fn simulate(modes: &[ModalTerm], t: &HammerTest) -> Simulated {
         let w = 2.0 * PI * m.frequency_hz;
         let z = m.damping_ratio;
         // Augmented state [q, v, f, ḟ]: q' = v, v' = f − 2ζωv − ω²q, f' = ḟ, ḟ' = 0.
-        let aug = Matrix4::new(0.0, 1.0, 0.0, 0.0, -w * w, -2.0 * z * w, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0) * dt;
+        let aug = Matrix4::new(
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            -w * w,
+            -2.0 * z * w,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ) * dt;
         let e = expm(&aug);
         let (mut q, mut v) = (0.0, 0.0);
         for k in 0..n {
@@ -137,5 +157,8 @@ pub fn simulate(modes: &[ModalTerm], t: &HammerTest) -> Simulated {
             x.iter_mut().for_each(|v| *v += s * g.next());
         }
     }
-    Simulated { force_n, acceleration_m_s2: a }
+    Simulated {
+        force_n,
+        acceleration_m_s2: a,
+    }
 }

@@ -13,8 +13,16 @@ pub enum OutputFormat {
 }
 
 /// Writes `time_s, force [N], acceleration [m/s^2]` as CSV (9 significant digits).
-pub fn write_csv(path: &Path, sample_rate_hz: f64, force: &[f64], accel: &[f64]) -> Result<(), SignalError> {
-    let io = |e: std::io::Error| SignalError::Io { path: path.display().to_string(), source: e };
+pub fn write_csv(
+    path: &Path,
+    sample_rate_hz: f64,
+    force: &[f64],
+    accel: &[f64],
+) -> Result<(), SignalError> {
+    let io = |e: std::io::Error| SignalError::Write {
+        path: path.display().to_string(),
+        source: e,
+    };
     let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
     writeln!(w, "time_s,force [N],acceleration [m/s^2]").map_err(io)?;
     for (k, (f, a)) in force.iter().zip(accel).enumerate() {
@@ -25,10 +33,25 @@ pub fn write_csv(path: &Path, sample_rate_hz: f64, force: &[f64], accel: &[f64])
 
 /// Writes a force/acceleration pair in `format`; WAV full scale is 1.05 × each channel's peak
 /// unless `full_scale` gives it.
-pub fn write_recording(path: &Path, format: OutputFormat, sample_rate_hz: f64, force: &[f64], accel: &[f64], full_scale: Option<[f64; 2]>) -> Result<(), SignalError> {
+pub fn write_recording(
+    path: &Path,
+    format: OutputFormat,
+    sample_rate_hz: f64,
+    force: &[f64],
+    accel: &[f64],
+    full_scale: Option<[f64; 2]>,
+) -> Result<(), SignalError> {
     let peak = |x: &[f64]| x.iter().map(|v| v.abs()).fold(0.0, f64::max).max(1e-30) * 1.05;
     let fs = full_scale.unwrap_or([peak(force), peak(accel)]);
-    let wav = |fmt| write_wav(path, sample_rate_hz.round() as u32, &[("force", "N", force), ("acceleration", "m/s^2", accel)], &fs, fmt);
+    let wav = |fmt| {
+        write_wav(
+            path,
+            sample_rate_hz.round() as u32,
+            &[("force", "N", force), ("acceleration", "m/s^2", accel)],
+            &fs,
+            fmt,
+        )
+    };
     match format {
         OutputFormat::Wav16 => wav(WavFormat::Int16),
         OutputFormat::Wav24 => wav(WavFormat::Int24),

@@ -53,7 +53,10 @@ impl<'a> Iterator for Cells<'a> {
             Delim::Whitespace => {
                 let start = self.rest.iter().position(|c| !c.is_ascii_whitespace())?;
                 let r = &self.rest[start..];
-                let end = r.iter().position(|c| c.is_ascii_whitespace()).unwrap_or(r.len());
+                let end = r
+                    .iter()
+                    .position(|c| c.is_ascii_whitespace())
+                    .unwrap_or(r.len());
                 self.rest = &r[end..];
                 Some(&r[..end])
             }
@@ -62,12 +65,22 @@ impl<'a> Iterator for Cells<'a> {
 }
 
 fn split(line: &[u8], delim: Delim) -> Cells<'_> {
-    Cells { rest: line, delim, done: false }
+    Cells {
+        rest: line,
+        delim,
+        done: false,
+    }
 }
 
 fn trim(s: &[u8]) -> &[u8] {
-    let start = s.iter().position(|c| !c.is_ascii_whitespace()).unwrap_or(s.len());
-    let end = s.iter().rposition(|c| !c.is_ascii_whitespace()).map_or(start, |e| e + 1);
+    let start = s
+        .iter()
+        .position(|c| !c.is_ascii_whitespace())
+        .unwrap_or(s.len());
+    let end = s
+        .iter()
+        .rposition(|c| !c.is_ascii_whitespace())
+        .map_or(start, |e| e + 1);
     &s[start..end.max(start)]
 }
 
@@ -77,7 +90,10 @@ fn name_unit(cell: &str) -> (String, String) {
     for (open, close) in [('[', ']'), ('(', ')')] {
         if let (Some(a), Some(b)) = (cell.find(open), cell.rfind(close)) {
             if b > a {
-                return (cell[..a].trim().to_string(), cell[a + 1..b].trim().to_string());
+                return (
+                    cell[..a].trim().to_string(),
+                    cell[a + 1..b].trim().to_string(),
+                );
             }
         }
     }
@@ -104,11 +120,25 @@ fn time_factor(name: &str, unit: &str) -> Option<f64> {
 }
 
 pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
-    let bytes = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
+    let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    })?;
     if bytes.contains(&0) {
-        return Err(SignalError::format(name, "the file holds binary data (NUL bytes), not delimited text"));
+        return Err(SignalError::format(
+            name,
+            "the file holds binary data (NUL bytes), not delimited text",
+        ));
     }
-    let text = std::str::from_utf8(&bytes).map_err(|e| SignalError::format(name, format!("not UTF-8 text (byte {}): expected delimited text", e.valid_up_to())))?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        SignalError::format(
+            name,
+            format!(
+                "not UTF-8 text (byte {}): expected delimited text",
+                e.valid_up_to()
+            ),
+        )
+    })?;
     // First line that is not blank or a comment: the header (or the first data row).
     let mut offset = 0;
     let mut line_no = 0;
@@ -122,42 +152,93 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         }
         offset += line.len();
     }
-    let (header_line, first) = header.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
+    let (header_line, first) =
+        header.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
     let delim = detect(first);
     let cells: Vec<String> = match delim {
         Delim::Byte(b) => {
-            let mut r = csv::ReaderBuilder::new().delimiter(b).has_headers(false).flexible(true).from_reader(first.as_bytes());
-            let rec = r.records().next().transpose().map_err(|e| SignalError::line(name, header_line, format!("cannot read the header: {e}")))?.unwrap_or_default();
+            let mut r = csv::ReaderBuilder::new()
+                .delimiter(b)
+                .has_headers(false)
+                .flexible(true)
+                .from_reader(first.as_bytes());
+            let rec = r
+                .records()
+                .next()
+                .transpose()
+                .map_err(|e| {
+                    SignalError::line(name, header_line, format!("cannot read the header: {e}"))
+                })?
+                .unwrap_or_default();
             rec.iter().map(str::to_string).collect()
         }
         Delim::Whitespace => first.split_whitespace().map(str::to_string).collect(),
     };
-    let numeric = cells.iter().all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok());
-    let (names, units, body_start, first_data_line): (Vec<String>, Vec<String>, usize, usize) = if numeric {
-        let n = cells.len();
-        ((0..n).map(|i| format!("ch{i}")).collect(), vec![String::new(); n], offset, header_line)
-    } else {
-        let (mut names, mut units) = (Vec::new(), Vec::new());
-        for (i, c) in cells.iter().enumerate() {
-            let (n, u) = name_unit(c);
-            if n.is_empty() {
-                return Err(SignalError::line(name, header_line, format!("header column {} has no name; expected a channel name in every column", i + 1)));
+    let numeric = cells
+        .iter()
+        .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok());
+    let (names, units, body_start, first_data_line): (Vec<String>, Vec<String>, usize, usize) =
+        if numeric {
+            let n = cells.len();
+            (
+                (0..n).map(|i| format!("ch{i}")).collect(),
+                vec![String::new(); n],
+                offset,
+                header_line,
+            )
+        } else {
+            let (mut names, mut units) = (Vec::new(), Vec::new());
+            for (i, c) in cells.iter().enumerate() {
+                let (n, u) = name_unit(c);
+                if n.is_empty() {
+                    return Err(SignalError::line(
+                        name,
+                        header_line,
+                        format!(
+                            "header column {} has no name; expected a channel name in every column",
+                            i + 1
+                        ),
+                    ));
+                }
+                if let Some(j) = names
+                    .iter()
+                    .position(|m: &String| m.eq_ignore_ascii_case(&n))
+                {
+                    return Err(SignalError::line(
+                        name,
+                        header_line,
+                        format!(
+                            "duplicate channel name `{n}` in columns {} and {}",
+                            j + 1,
+                            i + 1
+                        ),
+                    ));
+                }
+                names.push(n);
+                units.push(u);
             }
-            if let Some(j) = names.iter().position(|m: &String| m.eq_ignore_ascii_case(&n)) {
-                return Err(SignalError::line(name, header_line, format!("duplicate channel name `{n}` in columns {} and {}", j + 1, i + 1)));
-            }
-            names.push(n);
-            units.push(u);
-        }
-        let after = offset + text[offset..].find('\n').map_or(text.len() - offset, |p| p + 1);
-        (names, units, after, header_line + 1)
-    };
+            let after = offset
+                + text[offset..]
+                    .find('\n')
+                    .map_or(text.len() - offset, |p| p + 1);
+            (names, units, after, header_line + 1)
+        };
     let ncol = names.len();
-    let columns = parse_body(&bytes[body_start..], delim, ncol, first_data_line, name, &names)?;
+    let columns = parse_body(
+        &bytes[body_start..],
+        delim,
+        ncol,
+        first_data_line,
+        name,
+        &names,
+    )?;
     if columns[0].is_empty() {
         return Err(SignalError::format(name, "a header but no data rows"));
     }
-    let time = names.iter().zip(&units).position(|(n, u)| time_factor(n, u).is_some());
+    let time = names
+        .iter()
+        .zip(&units)
+        .position(|(n, u)| time_factor(n, u).is_some());
     let mut notes = Vec::new();
     let rate = match (time, o.sample_rate_hz) {
         (Some(t), given) => {
@@ -184,14 +265,36 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .into_iter()
         .zip(units)
         .zip(columns)
-        .map(|((n, u), c)| Channel { name: n, unit: u, role: Role::Ignored, samples: c, full_scale: None })
+        .map(|((n, u), c)| Channel {
+            name: n,
+            unit: u,
+            role: Role::Ignored,
+            samples: c,
+            full_scale: None,
+        })
         .collect();
-    Ok(RawRecording { source: name.to_string(), sample_rate_hz: rate, channels, named: !numeric, time, notes })
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: rate,
+        channels,
+        named: !numeric,
+        time,
+        notes,
+    })
 }
 
 /// Parses the numeric rows, in parallel chunks split at line boundaries.
-fn parse_body(body: &[u8], delim: Delim, ncol: usize, first_line: usize, path: &str, names: &[String]) -> Result<Vec<Vec<f64>>, SignalError> {
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
+fn parse_body(
+    body: &[u8],
+    delim: Delim,
+    ncol: usize,
+    first_line: usize,
+    path: &str,
+    names: &[String],
+) -> Result<Vec<Vec<f64>>, SignalError> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(8);
     let threads = if body.len() < (1 << 20) { 1 } else { threads };
     let mut bounds = vec![0];
     for k in 1..threads {
@@ -204,8 +307,17 @@ fn parse_body(body: &[u8], delim: Delim, ncol: usize, first_line: usize, path: &
     bounds.push(body.len());
     let chunks: Vec<&[u8]> = bounds.windows(2).map(|w| &body[w[0]..w[1]]).collect();
     let results: Vec<Result<Vec<Vec<f64>>, (usize, String)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = chunks.iter().map(|c| s.spawn(move || parse_chunk(c, delim, ncol, names))).collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err((0, "parser thread failed".into())))).collect()
+        let handles: Vec<_> = chunks
+            .iter()
+            .map(|c| s.spawn(move || parse_chunk(c, delim, ncol, names)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err((0, "parser thread failed".into())))
+            })
+            .collect()
     });
     let mut out: Vec<Vec<f64>> = vec![Vec::with_capacity(body.len() / (ncol * 8).max(1)); ncol];
     let mut lines_before = 0;
@@ -220,14 +332,23 @@ fn parse_body(body: &[u8], delim: Delim, ncol: usize, first_line: usize, path: &
                 for c in &chunks[..k] {
                     lines_before += c.iter().filter(|b| **b == b'\n').count();
                 }
-                return Err(SignalError::line(path, first_line + lines_before + line_in_chunk, msg));
+                return Err(SignalError::line(
+                    path,
+                    first_line + lines_before + line_in_chunk,
+                    msg,
+                ));
             }
         }
     }
     Ok(out)
 }
 
-fn parse_chunk(chunk: &[u8], delim: Delim, ncol: usize, names: &[String]) -> Result<Vec<Vec<f64>>, (usize, String)> {
+fn parse_chunk(
+    chunk: &[u8],
+    delim: Delim,
+    ncol: usize,
+    names: &[String],
+) -> Result<Vec<Vec<f64>>, (usize, String)> {
     let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(chunk.len() / (ncol * 10).max(1)); ncol];
     for (i, raw) in chunk.split(|b| *b == b'\n').enumerate() {
         let line = raw.strip_suffix(b"\r").unwrap_or(raw);
@@ -239,19 +360,39 @@ fn parse_chunk(chunk: &[u8], delim: Delim, ncol: usize, names: &[String]) -> Res
         for cell in split(line, delim) {
             if k >= ncol {
                 let n = split(line, delim).count();
-                return Err((i, format!("expected {ncol} values like the header, found {n}")));
+                return Err((
+                    i,
+                    format!("expected {ncol} values like the header, found {n}"),
+                ));
             }
             let v: f64 = fast_float2::parse(cell).map_err(|_| {
-                (i, format!("column `{}`: expected a number, found `{}`", names[k], String::from_utf8_lossy(cell)))
+                (
+                    i,
+                    format!(
+                        "column `{}`: expected a number, found `{}`",
+                        names[k],
+                        String::from_utf8_lossy(cell)
+                    ),
+                )
             })?;
             if !v.is_finite() {
-                return Err((i, format!("column `{}`: {} is not a finite number", names[k], String::from_utf8_lossy(cell))));
+                return Err((
+                    i,
+                    format!(
+                        "column `{}`: {} is not a finite number",
+                        names[k],
+                        String::from_utf8_lossy(cell)
+                    ),
+                ));
             }
             cols[k].push(v);
             k += 1;
         }
         if k != ncol {
-            return Err((i, format!("expected {ncol} values like the header, found {k}")));
+            return Err((
+                i,
+                format!("expected {ncol} values like the header, found {k}"),
+            ));
         }
     }
     Ok(cols)

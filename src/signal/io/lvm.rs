@@ -18,7 +18,9 @@ fn rate_from_delta(text: &str) -> Option<(f64, bool)> {
     if !(dx > 0.0 && dx.is_finite()) {
         return None;
     }
-    let decimals = text.trim().split_once('.').map_or(0, |(_, f)| f.chars().take_while(|c| c.is_ascii_digit()).count()) as i32;
+    let decimals = text.trim().split_once('.').map_or(0, |(_, f)| {
+        f.chars().take_while(|c| c.is_ascii_digit()).count()
+    }) as i32;
     let half = 0.5 * 10f64.powi(-decimals);
     let r0 = 1.0 / dx;
     let mut candidates = vec![r0.round()];
@@ -35,12 +37,26 @@ fn rate_from_delta(text: &str) -> Option<(f64, bool)> {
 }
 
 pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
-    let text = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
-    let text = String::from_utf8(text).map_err(|_| SignalError::format(name, "not a text file; expected a LabVIEW Measurement (.lvm) text file"))?;
+    let text = std::fs::read(path).map_err(|e| SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    })?;
+    let text = String::from_utf8(text).map_err(|_| {
+        SignalError::format(
+            name,
+            "not a text file; expected a LabVIEW Measurement (.lvm) text file",
+        )
+    })?;
     let mut lines = text.lines().enumerate().peekable();
     match lines.peek() {
         Some((_, l)) if l.trim_start().starts_with("LabVIEW Measurement") => {}
-        _ => return Err(SignalError::line(name, 1, "expected `LabVIEW Measurement` on the first line")),
+        _ => {
+            return Err(SignalError::line(
+                name,
+                1,
+                "expected `LabVIEW Measurement` on the first line",
+            ))
+        }
     }
     let mut sep = '\t';
     let mut decimal = '.';
@@ -52,14 +68,24 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         }
         let mut kv = l.splitn(2, '\t');
         match (kv.next().map(str::trim), kv.next().map(str::trim)) {
-            (Some("Separator"), Some(v)) => sep = if v.eq_ignore_ascii_case("comma") { ',' } else { '\t' },
+            (Some("Separator"), Some(v)) => {
+                sep = if v.eq_ignore_ascii_case("comma") {
+                    ','
+                } else {
+                    '\t'
+                }
+            }
             (Some("Decimal_Separator"), Some(v)) => decimal = v.chars().next().unwrap_or('.'),
             _ => {}
         }
     }
     let num = |cell: &str| -> Option<f64> {
         let c = cell.trim();
-        if decimal == ',' { c.replace(',', ".").parse().ok() } else { fast_float2::parse(c).ok() }
+        if decimal == ',' {
+            c.replace(',', ".").parse().ok()
+        } else {
+            fast_float2::parse(c).ok()
+        }
     };
     let mut names: Vec<String> = Vec::new();
     let mut units: Vec<String> = Vec::new();
@@ -104,14 +130,28 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
                     units.resize(names.len(), String::new());
                 }
             } else if seg_names != names {
-                return Err(SignalError::line(name, line_no, format!("this segment's channels ({}) differ from the first segment's ({})", seg_names.join(", "), names.join(", "))));
+                return Err(SignalError::line(
+                    name,
+                    line_no,
+                    format!(
+                        "this segment's channels ({}) differ from the first segment's ({})",
+                        seg_names.join(", "),
+                        names.join(", ")
+                    ),
+                ));
             }
             continue;
         }
         if in_header || cells[0].trim() == "Channels" {
             in_header = true;
             match cells[0].trim() {
-                "Y_Unit_Label" => units = cells[1..].iter().map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect(),
+                "Y_Unit_Label" => {
+                    units = cells[1..]
+                        .iter()
+                        .map(|s| s.trim().to_string())
+                        .filter(|s| !s.is_empty())
+                        .collect()
+                }
                 "Delta_X" => delta = cells.get(1).map(|s| s.trim().to_string()),
                 k if k.starts_with(END) => {
                     in_header = false;
@@ -128,21 +168,53 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         for (k, c) in cells.iter().enumerate() {
             let slot = layout.get(k).copied().unwrap_or(usize::MAX);
             if Some(k) == xcol && !c.trim().is_empty() {
-                let v = num(c).ok_or_else(|| SignalError::line(name, line_no, format!("X_Value: expected a number, found `{}`", c.trim())))?;
+                let v = num(c).ok_or_else(|| {
+                    SignalError::line(
+                        name,
+                        line_no,
+                        format!("X_Value: expected a number, found `{}`", c.trim()),
+                    )
+                })?;
                 time.push(v);
             }
             if slot == usize::MAX {
                 continue;
             }
-            let v = num(c).ok_or_else(|| SignalError::line(name, line_no, format!("channel `{}`: expected a number, found `{}`", names[slot], c.trim())))?;
+            let v = num(c).ok_or_else(|| {
+                SignalError::line(
+                    name,
+                    line_no,
+                    format!(
+                        "channel `{}`: expected a number, found `{}`",
+                        names[slot],
+                        c.trim()
+                    ),
+                )
+            })?;
             if !v.is_finite() {
-                return Err(SignalError::line(name, line_no, format!("channel `{}`: {} is not a finite number", names[slot], c.trim())));
+                return Err(SignalError::line(
+                    name,
+                    line_no,
+                    format!(
+                        "channel `{}`: {} is not a finite number",
+                        names[slot],
+                        c.trim()
+                    ),
+                ));
             }
             columns[slot].push(v);
             seen += 1;
         }
         if seen != names.len() {
-            return Err(SignalError::line(name, line_no, format!("expected {} values ({}), found {seen}", names.len(), names.join(", "))));
+            return Err(SignalError::line(
+                name,
+                line_no,
+                format!(
+                    "expected {} values ({}), found {seen}",
+                    names.len(),
+                    names.join(", ")
+                ),
+            ));
         }
     }
     if names.is_empty() || columns[0].is_empty() {
@@ -154,10 +226,22 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     } else if time.len() == columns[0].len() {
         rate_from_time(&time, name, "X_Value column")?
     } else {
-        let d = delta.ok_or_else(|| SignalError::format(name, "no X_Value column and no Delta_X in the header; give --sample-rate"))?;
-        let (r, snapped) = rate_from_delta(&d).ok_or_else(|| SignalError::format(name, format!("Delta_X: expected a positive number, found `{d}`")))?;
+        let d = delta.ok_or_else(|| {
+            SignalError::format(
+                name,
+                "no X_Value column and no Delta_X in the header; give --sample-rate",
+            )
+        })?;
+        let (r, snapped) = rate_from_delta(&d).ok_or_else(|| {
+            SignalError::format(
+                name,
+                format!("Delta_X: expected a positive number, found `{d}`"),
+            )
+        })?;
         if snapped {
-            notes.push(format!("sample rate taken as {r} Hz: the header's Delta_X {d} s is that step rounded"));
+            notes.push(format!(
+                "sample rate taken as {r} Hz: the header's Delta_X {d} s is that step rounded"
+            ));
         }
         r
     };
@@ -165,9 +249,22 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .into_iter()
         .zip(columns)
         .enumerate()
-        .map(|(k, (n, c))| Channel { name: n, unit: units.get(k).cloned().unwrap_or_default(), role: Role::Ignored, samples: c, full_scale: None })
+        .map(|(k, (n, c))| Channel {
+            name: n,
+            unit: units.get(k).cloned().unwrap_or_default(),
+            role: Role::Ignored,
+            samples: c,
+            full_scale: None,
+        })
         .collect();
-    Ok(RawRecording { source: name.to_string(), sample_rate_hz: rate, channels, named: true, time: None, notes })
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: rate,
+        channels,
+        named: true,
+        time: None,
+        notes,
+    })
 }
 
 #[cfg(test)]

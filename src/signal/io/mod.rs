@@ -59,8 +59,15 @@ pub enum Input {
 /// Reads `path` by its extension: .csv .tsv .txt .dat (text), .wav, .lvm, .uff .unv, .npy.
 pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
     let name = path.display().to_string();
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).unwrap_or_default();
-    let meta = std::fs::metadata(path).map_err(|e| SignalError::Io { path: name.clone(), source: e })?;
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    let meta = std::fs::metadata(path).map_err(|e| SignalError::Io {
+        path: name.clone(),
+        source: e,
+    })?;
     // A recording is read whole; refuse what would not fit in memory as samples.
     const LIMIT: u64 = 4 << 30;
     if meta.len() > LIMIT {
@@ -99,27 +106,67 @@ pub(crate) struct RawRecording {
 
 fn looks_like_force(name: &str) -> bool {
     let n = name.to_ascii_lowercase();
-    n == "f" || ["force", "hammer", "impact", "excitation", "exc", "load", "input"].iter().any(|k| n.starts_with(k) || n.contains(&format!("_{k}")) || n.contains(&format!(" {k}")))
+    n == "f"
+        || [
+            "force",
+            "hammer",
+            "impact",
+            "excitation",
+            "exc",
+            "load",
+            "input",
+        ]
+        .iter()
+        .any(|k| n.starts_with(k) || n.contains(&format!("_{k}")) || n.contains(&format!(" {k}")))
 }
 
 fn find(channels: &[Channel], sel: &Selector, path: &str) -> Result<usize, SignalError> {
     let names: Vec<String> = channels.iter().map(|c| c.name.clone()).collect();
-    let list = names.iter().enumerate().map(|(i, n)| format!("{i}: {n}")).collect::<Vec<_>>().join(", ");
+    let list = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("{i}: {n}"))
+        .collect::<Vec<_>>()
+        .join(", ");
     match sel {
         Selector::Index(i) if *i < channels.len() => Ok(*i),
-        Selector::Index(i) => Err(SignalError::channel(path, &i.to_string(), format!("no channel with index {i}; the file has {} ({list})", channels.len()))),
+        Selector::Index(i) => Err(SignalError::channel(
+            path,
+            &i.to_string(),
+            format!(
+                "no channel with index {i}; the file has {} ({list})",
+                channels.len()
+            ),
+        )),
         Selector::Name(n) => channels
             .iter()
             .position(|c| c.name.eq_ignore_ascii_case(n))
-            .ok_or_else(|| SignalError::channel(path, n, format!("no channel of that name; the file has {list}"))),
+            .ok_or_else(|| {
+                SignalError::channel(
+                    path,
+                    n,
+                    format!("no channel of that name; the file has {list}"),
+                )
+            }),
     }
 }
 
 fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalError> {
-    let RawRecording { source, sample_rate_hz, mut channels, named, time, mut notes } = raw;
+    let RawRecording {
+        source,
+        sample_rate_hz,
+        mut channels,
+        named,
+        time,
+        mut notes,
+    } = raw;
     let not_time = |i: usize, sel: &Selector| -> Result<usize, SignalError> {
         if Some(i) == time {
-            Err(SignalError::channel(&source, &sel.to_string(), "that is the time column, not a signal"))
+            Err(SignalError::channel(
+                &source,
+                &sel.to_string(),
+                "that is the time column, not a signal",
+            ))
         } else {
             Ok(i)
         }
@@ -127,7 +174,9 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
     for (sel, factor) in &o.scale {
         let i = find(&channels, sel, &source)?;
         if !(factor.is_finite() && *factor != 0.0) {
-            return Err(SignalError::Options(format!("--scale {sel}={factor}: expected a finite non-zero factor")));
+            return Err(SignalError::Options(format!(
+                "--scale {sel}={factor}: expected a finite non-zero factor"
+            )));
         }
         channels[i].samples.iter_mut().for_each(|x| *x *= factor);
         if let Some(fs) = channels[i].full_scale.as_mut() {
@@ -136,7 +185,10 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
     }
     let force = match &o.force {
         Some(sel) => Some(not_time(find(&channels, sel, &source)?, sel)?),
-        None if named => channels.iter().enumerate().position(|(i, c)| Some(i) != time && looks_like_force(&c.name)),
+        None if named => channels
+            .iter()
+            .enumerate()
+            .position(|(i, c)| Some(i) != time && looks_like_force(&c.name)),
         None if channels.len() - usize::from(time.is_some()) >= 2 => {
             notes.push("the file names no channels: the first signal channel is taken as the force and the others as responses (use --force / --response to change)".to_string());
             Some(if time == Some(0) { 1 } else { 0 })
@@ -144,13 +196,21 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
         None => None,
     };
     let responses: Vec<usize> = if o.response.is_empty() {
-        (0..channels.len()).filter(|&i| Some(i) != force && Some(i) != time).collect()
+        (0..channels.len())
+            .filter(|&i| Some(i) != force && Some(i) != time)
+            .collect()
     } else {
-        o.response.iter().map(|s| find(&channels, s, &source).and_then(|i| not_time(i, s))).collect::<Result<_, _>>()?
+        o.response
+            .iter()
+            .map(|s| find(&channels, s, &source).and_then(|i| not_time(i, s)))
+            .collect::<Result<_, _>>()?
     };
     if let Some(f) = force {
         if responses.contains(&f) {
-            return Err(SignalError::Options(format!("{source}: channel `{}` cannot be both the force and a response", channels[f].name)));
+            return Err(SignalError::Options(format!(
+                "{source}: channel `{}` cannot be both the force and a response",
+                channels[f].name
+            )));
         }
     }
     for (i, c) in channels.iter_mut().enumerate() {
@@ -165,29 +225,48 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
     if let Some(t) = time {
         channels.remove(t);
     }
-    Ok(Recording { source, sample_rate_hz, channels, notes })
+    Ok(Recording {
+        source,
+        sample_rate_hz,
+        channels,
+        notes,
+    })
 }
 
 /// The sample rate from a time column, checked for uniform spacing.
 pub(crate) fn rate_from_time(t: &[f64], path: &str, what: &str) -> Result<f64, SignalError> {
     if t.len() < 2 {
-        return Err(SignalError::format(path, format!("{what}: expected at least 2 samples to find the sample rate, found {}", t.len())));
+        return Err(SignalError::format(
+            path,
+            format!(
+                "{what}: expected at least 2 samples to find the sample rate, found {}",
+                t.len()
+            ),
+        ));
     }
     let n = t.len();
-    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    if !(dt > 0.0) {
-        return Err(SignalError::format(path, format!("{what}: time does not increase (from {} to {})", t[0], t[n - 1])));
+    // The typical step (median), then every step against it: a gap or jitter shows at its sample.
+    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    if let Some(i) = steps.iter().position(|s| *s <= 0.0) {
+        return Err(SignalError::format(
+            path,
+            format!(
+                "{what}: time goes backwards or stands still at sample {} ({} then {})",
+                i + 1,
+                t[i],
+                t[i + 1]
+            ),
+        ));
     }
+    steps.sort_by(f64::total_cmp);
+    let typical = steps[steps.len() / 2];
     for i in 1..n {
         let step = t[i] - t[i - 1];
-        if step <= 0.0 {
-            return Err(SignalError::format(path, format!("{what}: time goes backwards or stands still at sample {i} ({} then {})", t[i - 1], t[i])));
-        }
         // Printed times carry rounding; a real gap or jitter is far larger.
-        let expect = t[0] + dt * i as f64;
-        if (t[i] - expect).abs() > 0.25 * dt + 1e-9 * t[i].abs() {
-            return Err(SignalError::format(path, format!("{what}: non-uniform sampling at sample {i}: t = {} s, expected {expect} s for a constant step of {dt} s", t[i])));
+        if (step - typical).abs() > 0.25 * typical + 1e-9 * t[i].abs() {
+            return Err(SignalError::format(path, format!("{what}: non-uniform sampling at sample {i}: a step of {step} s where the others are {typical} s")));
         }
     }
+    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
     Ok(1.0 / dt)
 }

@@ -18,7 +18,10 @@ fn field<'a>(header: &'a str, key: &str) -> Option<&'a str> {
 }
 
 pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
-    let b = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
+    let b = std::fs::read(path).map_err(|e| SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    })?;
     if b.len() < 10 || &b[..6] != b"\x93NUMPY" {
         return Err(fail(name, "not a NumPy .npy file (no \\x93NUMPY magic)"));
     }
@@ -26,18 +29,42 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     let (hlen, hstart) = match major {
         1 => (u16::from_le_bytes([b[8], b[9]]) as usize, 10),
         2 | 3 if b.len() >= 12 => (u32::from_le_bytes([b[8], b[9], b[10], b[11]]) as usize, 12),
-        v => return Err(fail(name, format!("unsupported .npy format version {v}; expected 1, 2 or 3"))),
+        v => {
+            return Err(fail(
+                name,
+                format!("unsupported .npy format version {v}; expected 1, 2 or 3"),
+            ))
+        }
     };
-    let header = b.get(hstart..hstart + hlen).ok_or_else(|| fail(name, "truncated .npy header"))?;
+    let header = b
+        .get(hstart..hstart + hlen)
+        .ok_or_else(|| fail(name, "truncated .npy header"))?;
     let header = String::from_utf8_lossy(header);
-    let descr = field(&header, "descr").and_then(|s| s.strip_prefix('\'')).and_then(|s| s.split('\'').next()).ok_or_else(|| fail(name, "the .npy header has no 'descr'"))?;
+    let descr = field(&header, "descr")
+        .and_then(|s| s.strip_prefix('\''))
+        .and_then(|s| s.split('\'').next())
+        .ok_or_else(|| fail(name, "the .npy header has no 'descr'"))?;
     let fortran = field(&header, "fortran_order").is_some_and(|s| s.starts_with("True"));
-    let shape_text = field(&header, "shape").and_then(|s| s.strip_prefix('(')).and_then(|s| s.split(')').next()).ok_or_else(|| fail(name, "the .npy header has no 'shape'"))?;
-    let shape: Vec<usize> = shape_text.split(',').map(str::trim).filter(|s| !s.is_empty()).map(|s| s.parse::<usize>()).collect::<Result<_, _>>().map_err(|_| fail(name, format!("bad shape ({shape_text})")))?;
+    let shape_text = field(&header, "shape")
+        .and_then(|s| s.strip_prefix('('))
+        .and_then(|s| s.split(')').next())
+        .ok_or_else(|| fail(name, "the .npy header has no 'shape'"))?;
+    let shape: Vec<usize> = shape_text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse::<usize>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| fail(name, format!("bad shape ({shape_text})")))?;
     let (rows, cols) = match shape.as_slice() {
         [n] => (1, *n),
         [r, c] => (*r, *c),
-        _ => return Err(fail(name, format!("expected a 1-D or 2-D array, found shape ({shape_text})"))),
+        _ => {
+            return Err(fail(
+                name,
+                format!("expected a 1-D or 2-D array, found shape ({shape_text})"),
+            ))
+        }
     };
     let (little, kind, size) = {
         let mut ch = descr.chars();
@@ -46,13 +73,28 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         let size: usize = ch.as_str().parse().unwrap_or(0);
         (order != '>', kind, size)
     };
-    let total = rows.checked_mul(cols).ok_or_else(|| fail(name, "shape too large"))?;
+    let total = rows
+        .checked_mul(cols)
+        .ok_or_else(|| fail(name, "shape too large"))?;
     if total > 1 << 28 {
-        return Err(fail(name, format!("{total} values; arrays of more than {} are not read", 1u64 << 28)));
+        return Err(fail(
+            name,
+            format!(
+                "{total} values; arrays of more than {} are not read",
+                1u64 << 28
+            ),
+        ));
     }
     let data = &b[hstart + hlen..];
     if data.len() < total * size {
-        return Err(fail(name, format!("data truncated: shape ({shape_text}) needs {} bytes, the file holds {}", total * size, data.len())));
+        return Err(fail(
+            name,
+            format!(
+                "data truncated: shape ({shape_text}) needs {} bytes, the file holds {}",
+                total * size,
+                data.len()
+            ),
+        ));
     }
     let value = |i: usize| -> Option<f64> {
         let s = &data[i * size..(i + 1) * size];
@@ -71,9 +113,14 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         })
     };
     if value(0).is_none() && total > 0 {
-        return Err(fail(name, format!("unsupported dtype '{descr}'; expected f8, f4, i2, i4 or i8")));
+        return Err(fail(
+            name,
+            format!("unsupported dtype '{descr}'; expected f8, f4, i2, i4 or i8"),
+        ));
     }
-    let at = |r: usize, c: usize| value(if fortran { c * rows + r } else { r * cols + c }).unwrap_or(f64::NAN);
+    let at = |r: usize, c: usize| {
+        value(if fortran { c * rows + r } else { r * cols + c }).unwrap_or(f64::NAN)
+    };
     // Channels along the shorter axis.
     let by_rows = cols >= rows;
     let (nch, len) = if by_rows { (rows, cols) } else { (cols, rows) };
@@ -82,19 +129,40 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             name: format!("ch{k}"),
             unit: String::new(),
             role: Role::Ignored,
-            samples: (0..len).map(|i| if by_rows { at(k, i) } else { at(i, k) }).collect(),
+            samples: (0..len)
+                .map(|i| if by_rows { at(k, i) } else { at(i, k) })
+                .collect(),
             full_scale: None,
         })
         .collect();
-    let is_time = |c: &Channel| c.samples.windows(2).all(|w| w[1] > w[0]) && rate_from_time(&c.samples, name, "time").is_ok();
-    let time = if nch > 1 { channels.iter().position(is_time) } else { None };
+    let is_time = |c: &Channel| {
+        c.samples.windows(2).all(|w| w[1] > w[0])
+            && rate_from_time(&c.samples, name, "time").is_ok()
+    };
+    let time = if nch > 1 {
+        channels.iter().position(is_time)
+    } else {
+        None
+    };
     let rate = match (time, o.sample_rate_hz) {
         (_, Some(r)) => r,
         (Some(t), None) => rate_from_time(&channels[t].samples, name, "time row")?,
-        (None, None) => return Err(fail(name, "no time row or column in the array; give --sample-rate")),
+        (None, None) => {
+            return Err(fail(
+                name,
+                "no time row or column in the array; give --sample-rate",
+            ))
+        }
     };
     if let Some(t) = time {
         channels[t].name = "time".into();
     }
-    Ok(RawRecording { source: name.to_string(), sample_rate_hz: rate, channels, named: false, time, notes: Vec::new() })
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: rate,
+        channels,
+        named: false,
+        time,
+        notes: Vec::new(),
+    })
 }

@@ -42,7 +42,11 @@ fn comment(bytes: &[u8]) -> Option<String> {
                 let sz = u32::from_le_bytes(body[q + 4..q + 8].try_into().ok()?) as usize;
                 let text = body.get(q + 8..(q + 8 + sz).min(body.len()))?;
                 if sid == b"ICMT" {
-                    return Some(String::from_utf8_lossy(text).trim_end_matches('\0').to_string());
+                    return Some(
+                        String::from_utf8_lossy(text)
+                            .trim_end_matches('\0')
+                            .to_string(),
+                    );
                 }
                 q += 8 + sz + (sz & 1);
             }
@@ -63,7 +67,10 @@ fn channel_info(c: &str, n: usize) -> Option<Vec<(String, String, f64)>> {
             let (head, scale) = item.rsplit_once('*')?;
             let scale: f64 = scale.trim().parse().ok()?;
             let (name, unit) = match (head.find('['), head.rfind(']')) {
-                (Some(a), Some(b)) if b > a => (head[..a].trim().to_string(), head[a + 1..b].trim().to_string()),
+                (Some(a), Some(b)) if b > a => (
+                    head[..a].trim().to_string(),
+                    head[a + 1..b].trim().to_string(),
+                ),
                 _ => (head.trim().to_string(), String::new()),
             };
             Some((name, unit, scale))
@@ -73,8 +80,12 @@ fn channel_info(c: &str, n: usize) -> Option<Vec<(String, String, f64)>> {
 }
 
 pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError> {
-    let bytes = std::fs::read(path).map_err(|e| SignalError::Io { path: name.to_string(), source: e })?;
-    let mut reader = hound::WavReader::new(std::io::Cursor::new(&bytes)).map_err(|e| fail(name, format!("not a readable WAV file: {e}")))?;
+    let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    })?;
+    let mut reader = hound::WavReader::new(std::io::Cursor::new(&bytes))
+        .map_err(|e| fail(name, format!("not a readable WAV file: {e}")))?;
     let spec = reader.spec();
     let n = spec.channels as usize;
     if n == 0 {
@@ -92,10 +103,21 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
     let full_scale = match spec.sample_format {
         hound::SampleFormat::Float => {
             if spec.bits_per_sample != 32 {
-                return Err(fail(name, format!("float WAV with {} bits per sample; expected 32", spec.bits_per_sample)));
+                return Err(fail(
+                    name,
+                    format!(
+                        "float WAV with {} bits per sample; expected 32",
+                        spec.bits_per_sample
+                    ),
+                ));
             }
             for (i, s) in reader.samples::<f32>().enumerate() {
-                let v = s.map_err(|e| fail(name, format!("data truncated or unreadable at sample {i} of {expected}: {e}")))?;
+                let v = s.map_err(|e| {
+                    fail(
+                        name,
+                        format!("data truncated or unreadable at sample {i} of {expected}: {e}"),
+                    )
+                })?;
                 data.push(v as f64);
             }
             None
@@ -103,11 +125,19 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
         hound::SampleFormat::Int => {
             let bits = spec.bits_per_sample;
             if !(matches!(bits, 8 | 16 | 24 | 32)) {
-                return Err(fail(name, format!("{bits}-bit integer WAV; expected 8, 16, 24 or 32 bits")));
+                return Err(fail(
+                    name,
+                    format!("{bits}-bit integer WAV; expected 8, 16, 24 or 32 bits"),
+                ));
             }
             let scale = 1.0 / (1u64 << (bits - 1)) as f64;
             for (i, s) in reader.samples::<i32>().enumerate() {
-                let v = s.map_err(|e| fail(name, format!("data truncated or unreadable at sample {i} of {expected}: {e}")))?;
+                let v = s.map_err(|e| {
+                    fail(
+                        name,
+                        format!("data truncated or unreadable at sample {i} of {expected}: {e}"),
+                    )
+                })?;
                 data.push(v as f64 * scale);
             }
             // The largest positive code, as a fraction of full scale.
@@ -115,13 +145,21 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
         }
     };
     if data.len() < expected {
-        return Err(fail(name, format!("data truncated: the header declares {expected} samples, the file holds {}", data.len())));
+        return Err(fail(
+            name,
+            format!(
+                "data truncated: the header declares {expected} samples, the file holds {}",
+                data.len()
+            ),
+        ));
     }
     let info = comment(&bytes).and_then(|c| channel_info(&c, n));
     let named = info.is_some();
     let channels = (0..n)
         .map(|c| {
-            let (nm, unit, k) = info.as_ref().map_or((format!("ch{c}"), String::new(), 1.0), |v| v[c].clone());
+            let (nm, unit, k) = info
+                .as_ref()
+                .map_or((format!("ch{c}"), String::new(), 1.0), |v| v[c].clone());
             Channel {
                 name: nm,
                 unit,
@@ -131,24 +169,56 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
             }
         })
         .collect();
-    Ok(RawRecording { source: name.to_string(), sample_rate_hz: spec.sample_rate as f64, channels, named, time: None, notes: Vec::new() })
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: spec.sample_rate as f64,
+        channels,
+        named,
+        time: None,
+        notes: Vec::new(),
+    })
 }
 
 /// Writes channels as a WAV file, each scaled so that `full_scale[c]` maps to digital full
 /// scale, with names, units and scales in a LIST/INFO/ICMT comment.
-pub fn write_wav(path: &Path, sample_rate_hz: u32, channels: &[(&str, &str, &[f64])], full_scale: &[f64], format: WavFormat) -> Result<(), SignalError> {
+pub fn write_wav(
+    path: &Path,
+    sample_rate_hz: u32,
+    channels: &[(&str, &str, &[f64])],
+    full_scale: &[f64],
+    format: WavFormat,
+) -> Result<(), SignalError> {
     let name = path.display().to_string();
-    let io = |e: std::io::Error| SignalError::Io { path: name.clone(), source: e };
+    let io = |e: std::io::Error| SignalError::Write {
+        path: name.clone(),
+        source: e,
+    };
     let n = channels.len();
     let len = channels.first().map_or(0, |c| c.2.len());
     let spec = match format {
-        WavFormat::Int16 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 16, sample_format: hound::SampleFormat::Int },
-        WavFormat::Int24 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 24, sample_format: hound::SampleFormat::Int },
-        WavFormat::Float32 => hound::WavSpec { channels: n as u16, sample_rate: sample_rate_hz, bits_per_sample: 32, sample_format: hound::SampleFormat::Float },
+        WavFormat::Int16 => hound::WavSpec {
+            channels: n as u16,
+            sample_rate: sample_rate_hz,
+            bits_per_sample: 16,
+            sample_format: hound::SampleFormat::Int,
+        },
+        WavFormat::Int24 => hound::WavSpec {
+            channels: n as u16,
+            sample_rate: sample_rate_hz,
+            bits_per_sample: 24,
+            sample_format: hound::SampleFormat::Int,
+        },
+        WavFormat::Float32 => hound::WavSpec {
+            channels: n as u16,
+            sample_rate: sample_rate_hz,
+            bits_per_sample: 32,
+            sample_format: hound::SampleFormat::Float,
+        },
     };
     let mut buf = std::io::Cursor::new(Vec::new());
     {
-        let mut w = hound::WavWriter::new(&mut buf, spec).map_err(|e| SignalError::format(&name, e.to_string()))?;
+        let mut w = hound::WavWriter::new(&mut buf, spec)
+            .map_err(|e| SignalError::format(&name, e.to_string()))?;
         let max = match format {
             WavFormat::Int16 => (1i64 << 15) - 1,
             WavFormat::Int24 => (1i64 << 23) - 1,
@@ -159,18 +229,26 @@ pub fn write_wav(path: &Path, sample_rate_hz: u32, channels: &[(&str, &str, &[f6
                 let v = ch.2[i] / full_scale[c];
                 let r = match format {
                     WavFormat::Float32 => w.write_sample(v as f32),
-                    _ => w.write_sample(((v * (max + 1) as f64).round() as i64).clamp(-max - 1, max) as i32),
+                    _ => w.write_sample(
+                        ((v * (max + 1) as f64).round() as i64).clamp(-max - 1, max) as i32,
+                    ),
                 };
                 r.map_err(|e| SignalError::format(&name, e.to_string()))?;
             }
         }
-        w.finalize().map_err(|e| SignalError::format(&name, e.to_string()))?;
+        w.finalize()
+            .map_err(|e| SignalError::format(&name, e.to_string()))?;
     }
     let mut bytes = buf.into_inner();
     // Integer codes are fractions of 2^(bits−1); the reader multiplies them back by full_scale.
     let text = format!(
         "{TAG} {}",
-        channels.iter().zip(full_scale).map(|(c, f)| format!("{} [{}] *{:e}", c.0, c.1, f)).collect::<Vec<_>>().join("; ")
+        channels
+            .iter()
+            .zip(full_scale)
+            .map(|(c, f)| format!("{} [{}] *{:e}", c.0, c.1, f))
+            .collect::<Vec<_>>()
+            .join("; ")
     );
     let mut icmt = text.into_bytes();
     icmt.push(0);

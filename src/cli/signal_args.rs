@@ -1,0 +1,125 @@
+//! Arguments shared by the commands that read recordings.
+
+use super::UsageError;
+use clap::{Args, ValueEnum};
+use rotormodal::signal::analysis::ChainOptions;
+use rotormodal::signal::io::{ReadOptions, Selector};
+use rotormodal::signal::window::WindowKind;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WindowArg {
+    /// e^{−t/τ} ending at --exp-end (hammer tests; its added damping is corrected).
+    Exp,
+    Hann,
+    Flattop,
+    Rect,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct SignalArgs {
+    /// The force (hammer) channel, by name or 0-based column index (default: a channel named
+    /// like force/hammer/F; for unnamed WAV/.npy channels the first).
+    #[arg(long, value_name = "COL")]
+    pub force: Option<String>,
+    /// Response channel(s), by name or index (default: every other channel). Repeatable.
+    #[arg(long, value_name = "COL")]
+    pub response: Vec<String>,
+    /// Sample rate, Hz, for files that do not state it (CSV without a time column, .npy).
+    #[arg(long, value_name = "HZ")]
+    pub sample_rate: Option<f64>,
+    /// Multiply a channel by a sensitivity factor, e.g. `--scale 1=9.81` (g to m/s²). Repeatable.
+    #[arg(long, value_name = "COL=FACTOR")]
+    pub scale: Vec<String>,
+    /// Lower end of the band searched for peaks, Hz.
+    #[arg(long, value_name = "HZ")]
+    pub fmin: Option<f64>,
+    /// Upper end of the band, Hz (default: where the force spectrum has fallen 20 dB, or the
+    /// Nyquist frequency without a force channel).
+    #[arg(long, value_name = "HZ")]
+    pub fmax: Option<f64>,
+    /// Response window.
+    #[arg(long, value_enum, default_value_t = WindowArg::Exp)]
+    pub window: WindowArg,
+    /// Value of the exponential window at the record end.
+    #[arg(long, default_value_t = 0.05, value_name = "FRACTION")]
+    pub exp_end: f64,
+    /// FFT length as a multiple of the record (zero padding).
+    #[arg(long, default_value_t = 1, value_name = "K")]
+    pub zero_pad: usize,
+    /// Minimum prominence of a peak over its flanking minima, dB.
+    #[arg(long, default_value_t = 10.0, value_name = "DB")]
+    pub min_prominence: f64,
+    /// Minimum height of a peak over the noise floor, dB.
+    #[arg(long, default_value_t = 15.0, value_name = "DB")]
+    pub min_height: f64,
+    /// Longest record kept after each hit, s (default: up to the next hit).
+    #[arg(long, value_name = "S")]
+    pub record: Option<f64>,
+}
+
+impl SignalArgs {
+    pub fn read_options(&self) -> Result<ReadOptions, UsageError> {
+        let mut scale = Vec::new();
+        for s in &self.scale {
+            let (c, f) = s
+                .split_once('=')
+                .ok_or_else(|| UsageError(format!("--scale {s}: expected COL=FACTOR")))?;
+            let f: f64 = f.trim().parse().map_err(|_| {
+                UsageError(format!(
+                    "--scale {s}: expected a number after =, found `{f}`"
+                ))
+            })?;
+            scale.push((Selector::parse(c), f));
+        }
+        if let Some(r) = self.sample_rate {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(UsageError(format!(
+                    "--sample-rate: expected a positive number of Hz, found {r}"
+                )));
+            }
+        }
+        Ok(ReadOptions {
+            sample_rate_hz: self.sample_rate,
+            force: self.force.as_deref().map(Selector::parse),
+            response: self.response.iter().map(|s| Selector::parse(s)).collect(),
+            scale,
+        })
+    }
+
+    pub fn chain_options(&self, count: Option<usize>) -> Result<ChainOptions, UsageError> {
+        if !(self.exp_end > 0.0 && self.exp_end <= 1.0) {
+            return Err(UsageError(format!(
+                "--exp-end: expected a fraction in (0, 1], found {}",
+                self.exp_end
+            )));
+        }
+        if self.zero_pad == 0 || self.zero_pad > 64 {
+            return Err(UsageError(format!(
+                "--zero-pad: expected 1 to 64, found {}",
+                self.zero_pad
+            )));
+        }
+        if let (Some(a), Some(b)) = (self.fmin, self.fmax) {
+            if !(a < b) {
+                return Err(UsageError(format!("--fmin {a} must be below --fmax {b}")));
+            }
+        }
+        let mut o = ChainOptions::default();
+        o.spectrum.window = match self.window {
+            WindowArg::Exp => WindowKind::Exponential {
+                end_value: self.exp_end,
+            },
+            WindowArg::Hann => WindowKind::Hann,
+            WindowArg::Flattop => WindowKind::FlatTop,
+            WindowArg::Rect => WindowKind::Rectangular,
+        };
+        o.spectrum.zero_pad = self.zero_pad;
+        o.peaks.fmin_hz = self.fmin;
+        o.peaks.fmax_hz = self.fmax;
+        o.peaks.count = count;
+        o.peaks.min_prominence_db = self.min_prominence;
+        o.peaks.min_height_db = self.min_height;
+        o.hits.record_s = self.record;
+        Ok(o)
+    }
+}
