@@ -10,6 +10,7 @@
 #![forbid(unsafe_code)]
 
 pub mod freqlist;
+pub mod identify;
 pub mod model;
 pub mod report;
 pub mod signal;

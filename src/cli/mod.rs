@@ -1,6 +1,7 @@
 //! Argument parsing and dispatch. Everything that computes lives in the library.
 
 mod compare;
+mod identify;
 mod modes;
 mod peaks;
 mod scan;
@@ -36,6 +37,8 @@ enum Command {
     Spectrum(spectrum::SpectrumArgs),
     /// Measured natural frequencies and damping from hammer recordings (paper Table 2).
     Peaks(peaks::PeaksArgs),
+    /// Identify rotor parameters from measured frequencies (paper Tables 5 and 6).
+    Identify(identify::IdentifyArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -51,6 +54,19 @@ pub struct RotorArgs {
 
 impl RotorArgs {
     pub fn load(&self) -> Result<Rotor> {
+        Ok(self.spec()?.build()?)
+    }
+
+    /// The rotor file with the `--set` overrides applied, before validation.
+    pub fn spec(&self) -> Result<rotormodal::model::RotorSpec> {
+        let mut spec = rotormodal::model::RotorSpec::from_file(&self.rotor)?;
+        for (k, v) in self.sets()? {
+            spec.set(&k, &v)?;
+        }
+        Ok(spec)
+    }
+
+    fn sets(&self) -> Result<Vec<(String, String)>> {
         let mut sets = Vec::new();
         for s in &self.set {
             let (k, v) = s.split_once('=').ok_or_else(|| ModelError::BadSet {
@@ -59,7 +75,7 @@ impl RotorArgs {
             })?;
             sets.push((k.trim().to_string(), v.trim().to_string()));
         }
-        Ok(Rotor::from_file(&self.rotor, &sets)?)
+        Ok(sets)
     }
 }
 
@@ -97,6 +113,7 @@ pub fn main() -> i32 {
         Command::Compare(a) => compare::run(&a),
         Command::Spectrum(a) => spectrum::run(&a),
         Command::Peaks(a) => peaks::run(&a),
+        Command::Identify(a) => identify::run(&a),
     };
     match result {
         Ok(()) => 0,

@@ -1,0 +1,245 @@
+use super::{FormatArg, RotorArgs, UsageError};
+use anyhow::Result;
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rotormodal::identify::{
+    identify, Identification, IdentifyOptions, Objective, Pairing, Parameter,
+};
+use rotormodal::report::{Format, Table};
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ObjectiveArg {
+    /// Least squares on the relative frequency errors.
+    Frequency,
+    /// The paper's eq. (24): h(ω) at the measured frequencies.
+    Condition,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PairingArg {
+    Order,
+    Auto,
+}
+
+#[derive(Args, Debug)]
+pub struct IdentifyArgs {
+    #[command(flatten)]
+    rotor: RotorArgs,
+    /// Measured frequencies: the JSON `peaks` prints, or a CSV/text list in Hz.
+    #[arg(long, value_name = "FILE")]
+    measured: PathBuf,
+    /// Free parameters, dotted paths as for --set (comma-separated or repeated).
+    #[arg(
+        long,
+        value_name = "PATH[,PATH...]",
+        required = true,
+        value_delimiter = ','
+    )]
+    free: Vec<String>,
+    /// Bounds of a free parameter in the file's units, e.g. materials.armature.density=3000:9000.
+    #[arg(long, value_name = "PATH=LO:HI")]
+    bounds: Vec<String>,
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Frequency)]
+    objective: ObjectiveArg,
+    #[arg(long, value_enum, default_value_t = PairingArg::Order)]
+    pairing: PairingArg,
+    /// Number of starts (the file's values, then seeded random points).
+    #[arg(long, default_value_t = 8)]
+    starts: usize,
+    #[arg(long, default_value_t = 2026)]
+    seed: u64,
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    format: FormatArg,
+}
+
+pub fn run(a: &IdentifyArgs) -> Result<()> {
+    let mut spec = a.rotor.spec()?;
+    let measured = rotormodal::freqlist::read(&a.measured)?;
+    let mut bounds = std::collections::BTreeMap::new();
+    for b in &a.bounds {
+        let (p, r) = b
+            .split_once('=')
+            .ok_or_else(|| UsageError(format!("--bounds {b}: expected PATH=LO:HI")))?;
+        let (lo, hi) = r
+            .split_once(':')
+            .ok_or_else(|| UsageError(format!("--bounds {b}: expected LO:HI after =")))?;
+        let num = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| UsageError(format!("--bounds {b}: `{s}` is not a number")))
+        };
+        bounds.insert(p.trim().to_string(), (num(lo)?, num(hi)?));
+    }
+    for k in bounds.keys() {
+        if !a.free.iter().any(|f| f.trim() == k) {
+            return Err(UsageError(format!(
+                "--bounds {k}: not among the --free parameters ({})",
+                a.free.join(", ")
+            ))
+            .into());
+        }
+    }
+    let params: Vec<Parameter> = a
+        .free
+        .iter()
+        .map(|p| Parameter::new(&mut spec, p.trim(), bounds.get(p.trim()).copied()))
+        .collect::<Result<_, _>>()?;
+    if a.starts == 0 {
+        return Err(UsageError("--starts must be at least 1".into()).into());
+    }
+    let o = IdentifyOptions {
+        objective: if a.objective == ObjectiveArg::Condition {
+            Objective::Condition
+        } else {
+            Objective::Frequency
+        },
+        pairing: if a.pairing == PairingArg::Auto {
+            Pairing::Auto
+        } else {
+            Pairing::Order
+        },
+        starts: a.starts,
+        seed: a.seed,
+        ..IdentifyOptions::default()
+    };
+    // A progress bar once the work has taken more than a second.
+    let bar = ProgressBar::with_draw_target(Some(a.starts as u64), ProgressDrawTarget::hidden());
+    bar.set_style(
+        ProgressStyle::with_template("identify {bar:30} {pos}/{len} starts ({elapsed})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let t0 = Instant::now();
+    let mut shown = false;
+    let mut progress = |done: usize, _total: usize| {
+        if !shown && t0.elapsed().as_secs_f64() > 1.0 {
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+            shown = true;
+        }
+        bar.set_position(done as u64);
+    };
+    let r = identify(&spec, &params, &measured, &o, &mut progress)?;
+    bar.finish_and_clear();
+    for w in &r.warnings {
+        eprintln!("warning: {w}");
+    }
+    print!("{}", render(&r, a.format.into())?);
+    Ok(())
+}
+
+pub fn render(r: &Identification, format: Format) -> Result<String> {
+    if format == Format::Json {
+        let params: serde_json::Map<String, serde_json::Value> = r
+            .paths
+            .iter()
+            .zip(&r.values)
+            .map(|(p, v)| (p.clone(), serde_json::json!(v)))
+            .collect();
+        let se: serde_json::Map<String, serde_json::Value> = r
+            .paths
+            .iter()
+            .zip(&r.standard_errors)
+            .map(|(p, v)| {
+                (
+                    p.clone(),
+                    if v.is_finite() {
+                        serde_json::json!(v)
+                    } else {
+                        serde_json::Value::Null
+                    },
+                )
+            })
+            .collect();
+        let v = serde_json::json!({
+            "parameters": params,
+            "standard_errors": se,
+            "correlation": r.correlation.iter().map(|row| row.iter().map(|x| if x.is_finite() { serde_json::json!(x) } else { serde_json::Value::Null }).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "singular_values": r.singular_values,
+            "pairs": r.pairs,
+            "rms_error_pct": r.rms_error_pct,
+            "max_error_pct": r.max_error_pct,
+            "objective": r.objective,
+            "at_bound": r.at_bound,
+            "converged": r.converged,
+            "alternatives": r.alternatives,
+            "warnings": r.warnings,
+            "evaluations": r.evaluations,
+        });
+        return Ok(serde_json::to_string_pretty(&v)? + "\n");
+    }
+    let mut t5 = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
+    for ((p, v), s) in r.paths.iter().zip(&r.values).zip(&r.standard_errors) {
+        t5.push(vec![
+            p.clone(),
+            format!("{v:.6e}"),
+            if s.is_finite() {
+                format!("{s:.3e}")
+            } else {
+                "∞".into()
+            },
+            if s.is_finite() {
+                format!("{:.1}", 100.0 * s / v)
+            } else {
+                "∞".into()
+            },
+        ]);
+    }
+    let mut t6 = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
+    for p in &r.pairs {
+        t6.push(vec![
+            p.model_mode.to_string(),
+            format!("{:.2}", p.measured_hz),
+            format!("{:.2}", p.model_hz),
+            format!("{:+.2}", p.error_pct),
+        ]);
+    }
+    let mut alt = Table::new(&["optimum", "rms_error_pct", "starts", "values"]);
+    for (i, a) in r.alternatives.iter().enumerate() {
+        alt.push(vec![
+            (i + 1).to_string(),
+            format!("{:.2}", a.rms_error_pct),
+            a.starts.to_string(),
+            a.values
+                .iter()
+                .map(|v| format!("{v:.4e}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        ]);
+    }
+    let short: Vec<String> = r
+        .paths
+        .iter()
+        .map(|p| {
+            p.rsplit('.')
+                .take(2)
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect::<Vec<_>>()
+                .join(".")
+        })
+        .collect();
+    let mut head = vec!["correlation".to_string()];
+    head.extend(short.iter().cloned());
+    let mut corr = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
+    for (i, row) in r.correlation.iter().enumerate() {
+        let mut cells = vec![short[i].clone()];
+        cells.extend(row.iter().map(|x| format!("{x:+.3}")));
+        corr.push(cells);
+    }
+    let sv = r
+        .singular_values
+        .iter()
+        .map(|v| format!("{v:.3e}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    Ok(match format {
+        Format::Markdown => format!("### Identified parameters (Table 5)\n\n{}\n### Measured vs model (Table 6)\n\n{}\nRMS {:.2} %, max {:.2} %\n\n### Optima reached by the starts\n\n{}", t5.markdown(), t6.markdown(), r.rms_error_pct, r.max_error_pct, alt.markdown()),
+        Format::Csv => t6.csv(),
+        _ => format!(
+            "Identified parameters (Table 5 style)\n\n{}\n{}\nMeasured vs model frequencies (Table 6 style)\n\n{}\nRMS error {:.2} %, max {:.2} %; singular values of the Jacobian: {sv}\n\nOptima reached by the starts (best first)\n\n{}",
+            t5.text(), corr.text(), t6.text(), r.rms_error_pct, r.max_error_pct, alt.text()
+        ),
+    })
+}

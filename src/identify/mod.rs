@@ -1,0 +1,12 @@
+//! Identification of unknown rotor parameters from measured natural frequencies (paper section
+//! 5, eq. 22-24): any numbers of the rotor file, addressed by their `--set` paths, fitted in log
+//! space within positive bounds by multi-start Levenberg–Marquardt, with standard errors,
+//! correlations, singular values and the alternative optima other starts reached.
+
+mod fit;
+mod objective;
+mod parameters;
+
+pub use fit::{identify, Alternative, Identification, IdentifyOptions, Pair};
+pub use objective::{Objective, Pairing};
+pub use parameters::{default_bounds, Parameter};

@@ -1,0 +1,102 @@
+use crate::model::{ExactSolver, ModelError, PaperMatrix, RotorSpec, SearchLimit};
+use std::f64::consts::PI;
+
+/// What is minimised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Objective {
+    /// Relative frequency errors (model − measured)/measured, least squares.
+    Frequency,
+    /// The paper's eq. (24): h(ω_i) at the measured frequencies, no root finding.
+    Condition,
+}
+
+/// How measured frequencies are paired with model modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pairing {
+    /// Measured i with model mode i.
+    Order,
+    /// Each measured value with a distinct model mode, in ascending order, minimising the
+    /// squared relative errors (a model mode may stay unmatched: a mode at a node of every
+    /// measuring point).
+    Auto,
+}
+
+/// Extra model modes computed for automatic pairing.
+pub(crate) const EXTRA_MODES: usize = 3;
+
+/// Model frequencies at a parameter vector (in the file's units).
+pub(crate) fn model_frequencies(
+    base: &RotorSpec,
+    paths: &[String],
+    values: &[f64],
+    count: usize,
+) -> Result<Vec<f64>, ModelError> {
+    let mut spec = base.clone();
+    for (p, v) in paths.iter().zip(values) {
+        spec.set_number(p, *v)?;
+    }
+    let rotor = spec.build()?;
+    Ok(ExactSolver::new(&rotor)
+        .natural_frequencies(SearchLimit::Count {
+            count,
+            fmax_hz: None,
+        })?
+        .frequencies_hz)
+}
+
+/// h(ω_i) at the measured frequencies.
+pub(crate) fn condition_residuals(
+    base: &RotorSpec,
+    paths: &[String],
+    values: &[f64],
+    measured: &[f64],
+) -> Result<Vec<f64>, ModelError> {
+    let mut spec = base.clone();
+    for (p, v) in paths.iter().zip(values) {
+        spec.set_number(p, *v)?;
+    }
+    let rotor = spec.build()?;
+    let q = PaperMatrix::new(&rotor);
+    Ok(measured
+        .iter()
+        .map(|f| q.indicators(2.0 * PI * f).h)
+        .collect())
+}
+
+/// Indices of the model modes paired with each measured value.
+pub(crate) fn pair(measured: &[f64], model: &[f64], pairing: Pairing) -> Option<Vec<usize>> {
+    let (m, n) = (measured.len(), model.len());
+    if n < m {
+        return None;
+    }
+    match pairing {
+        Pairing::Order => Some((0..m).collect()),
+        Pairing::Auto => {
+            // Order-preserving assignment by dynamic programming: cost[i][j] = best with measured
+            // 0..=i assigned and measured i on model j.
+            let e = |i: usize, j: usize| ((model[j] - measured[i]) / measured[i]).powi(2);
+            let mut cost = vec![vec![f64::INFINITY; n]; m];
+            let mut from = vec![vec![0usize; n]; m];
+            for j in 0..n {
+                cost[0][j] = e(0, j);
+            }
+            for i in 1..m {
+                let mut best = (f64::INFINITY, 0);
+                for j in i..n {
+                    if cost[i - 1][j - 1] < best.0 {
+                        best = (cost[i - 1][j - 1], j - 1);
+                    }
+                    cost[i][j] = best.0 + e(i, j);
+                    from[i][j] = best.1;
+                }
+            }
+            let mut j = (0..n).min_by(|&a, &b| cost[m - 1][a].total_cmp(&cost[m - 1][b]))?;
+            let mut out = vec![0; m];
+            for i in (0..m).rev() {
+                out[i] = j;
+                j = from[i][j];
+            }
+            Some(out)
+        }
+    }
+}

@@ -1,0 +1,59 @@
+use crate::model::{ModelError, RotorSpec};
+
+/// A free parameter: a dotted path into the rotor file and its bounds (in the file's units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    pub path: String,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// Physically sensible default bounds for the kind of quantity a path names, around its
+/// current value `v` where the kind has no natural range.
+pub fn default_bounds(path: &str, v: f64) -> (f64, f64) {
+    let last = path.rsplit('.').next().unwrap_or(path);
+    match last {
+        "youngs_modulus" => (1e9, 5e11),
+        "density" => (500.0, 20000.0),
+        "k_w" => (1e3, 1e13),
+        "k_theta" => (1e2, 1e12),
+        "shear_coefficient" => (0.3, 1.2),
+        "poisson_ratio" => (0.01, 0.49),
+        _ if v > 0.0 => (0.5 * v, 2.0 * v),
+        _ => (1e-6, 1.0),
+    }
+}
+
+impl Parameter {
+    /// The parameter at `path` with `bounds` or the default ones; checks the path exists.
+    pub fn new(
+        spec: &mut RotorSpec,
+        path: &str,
+        bounds: Option<(f64, f64)>,
+    ) -> Result<Parameter, ModelError> {
+        let v = spec.get(path)?.unwrap_or(0.0);
+        let (lower, upper) = bounds.unwrap_or_else(|| default_bounds(path, v));
+        if !(lower > 0.0 && upper > lower && upper.is_finite()) {
+            return Err(ModelError::invalid(
+                format!("--bounds {path}"),
+                "0 < LO < HI (the search is in log space)",
+                format!("{lower}:{upper}"),
+            ));
+        }
+        Ok(Parameter {
+            path: path.to_string(),
+            lower,
+            upper,
+        })
+    }
+
+    /// The start inside the bounds: the file's value if positive, else the geometric middle.
+    pub fn start(&self, spec: &mut RotorSpec) -> f64 {
+        let v = spec.get(&self.path).ok().flatten().unwrap_or(0.0);
+        if v > 0.0 {
+            v.clamp(self.lower, self.upper)
+        } else {
+            (self.lower * self.upper).sqrt()
+        }
+    }
+}
