@@ -9,6 +9,7 @@
 //! `src/cli/`) only parses arguments, calls the library and prints.
 #![forbid(unsafe_code)]
 
+pub mod campaign;
 pub mod freqlist;
 pub mod identify;
 pub mod model;

@@ -4,9 +4,11 @@ mod compare;
 mod identify;
 mod modes;
 mod peaks;
+mod run;
 mod scan;
 mod signal_args;
 mod spectrum;
+mod synth;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -27,6 +29,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// A test campaign end to end: recordings to Tables 2, 5 and 6 and a report.
+    Run(run::RunArgs),
     /// Natural frequencies (and mode shapes) of a rotor file, exact Timoshenko solution.
     Modes(modes::ModesArgs),
     /// h(ω) = 1/cond Q and q(ω) = det Q over a band (paper Fig. 6/7).
@@ -39,6 +43,8 @@ enum Command {
     Peaks(peaks::PeaksArgs),
     /// Identify rotor parameters from measured frequencies (paper Tables 5 and 6).
     Identify(identify::IdentifyArgs),
+    /// Make a hammer-test recording of a rotor model (modal superposition).
+    Synth(synth::SynthArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -108,12 +114,14 @@ pub fn main() -> i32 {
         }
     };
     let result = match cli.command {
+        Command::Run(a) => run::run(&a),
         Command::Modes(a) => modes::run(&a),
         Command::Scan(a) => scan::run(&a),
         Command::Compare(a) => compare::run(&a),
         Command::Spectrum(a) => spectrum::run(&a),
         Command::Peaks(a) => peaks::run(&a),
         Command::Identify(a) => identify::run(&a),
+        Command::Synth(a) => synth::run(&a),
     };
     match result {
         Ok(()) => 0,
@@ -135,6 +143,12 @@ fn exit_code(e: &anyhow::Error) -> i32 {
                 .is_some()
         {
             return 2;
+        }
+        if let Some(c) = cause.downcast_ref::<rotormodal::campaign::CampaignError>() {
+            return match c {
+                rotormodal::campaign::CampaignError::Model(m) if !m.is_input_error() => 1,
+                _ => 2,
+            };
         }
         if let Some(s) = cause.downcast_ref::<rotormodal::signal::SignalError>() {
             // A failed write is ours (1); everything else is the input's fault (2).

@@ -1,5 +1,7 @@
 //! Tables and plots of results. Knows the model's result types, never the command line.
 
+pub mod campaign;
+pub mod figures;
 pub mod plot;
 pub mod table;
 

@@ -4,7 +4,9 @@
 //! rotor model's modes.
 
 mod hammer;
+mod model;
 mod write;
 
 pub use hammer::{simulate, HammerTest, ModalTerm, Simulated};
+pub use model::modal_terms;
 pub use write::{write_csv, write_recording, OutputFormat};

@@ -1,0 +1,203 @@
+//! A test campaign end to end (paper sections 2 to 5): recordings through the signal chain,
+//! their peaks combined into the measured list (Table 2), the free parameters identified
+//! (Table 5) and measured and model frequencies compared (Table 6).
+
+mod spec;
+
+pub use spec::{CampaignSpec, IdentifySpec, RecordingSpec, SignalSpec};
+
+use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
+use crate::model::RotorSpec;
+use crate::signal::analysis::{
+    analyze_file, combine_files, ChainOptions, FileResult, MeasuredModes,
+};
+use crate::signal::io::{ReadOptions, Selector};
+use crate::signal::spectrum::Analyzer;
+use crate::signal::window::WindowKind;
+use std::path::{Path, PathBuf};
+
+/// Errors of a campaign as a whole (a recording's own error is kept per recording).
+#[derive(Debug, thiserror::Error)]
+pub enum CampaignError {
+    #[error("{path}: cannot read the campaign file: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: {message}")]
+    Invalid { path: String, message: String },
+    #[error("recording {file} ({hit} → {response}): {message}")]
+    Recording {
+        file: String,
+        hit: String,
+        response: String,
+        message: String,
+    },
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+}
+
+/// One recording's outcome.
+#[derive(Debug, Clone)]
+pub struct RecordingOutcome {
+    pub spec: RecordingSpec,
+    pub path: PathBuf,
+    pub result: Result<FileResult, String>,
+}
+
+/// The campaign's results.
+#[derive(Debug, Clone)]
+pub struct CampaignResult {
+    pub name: String,
+    pub rotor_path: PathBuf,
+    pub rotor: RotorSpec,
+    pub recordings: Vec<RecordingOutcome>,
+    pub measured: MeasuredModes,
+    pub identification: Option<Identification>,
+    pub warnings: Vec<String>,
+}
+
+/// Runs `campaign` (paths in it relative to its folder). With `keep_going` a broken recording
+/// is reported and left out; without, it stops the campaign. `progress` gets stage messages.
+pub fn run(
+    campaign: &Path,
+    keep_going: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<CampaignResult, CampaignError> {
+    let spec = CampaignSpec::from_file(campaign)?;
+    let dir = campaign.parent().unwrap_or(Path::new("."));
+    let rotor_path = dir.join(&spec.rotor);
+    let mut rotor = RotorSpec::from_file(&rotor_path)?;
+    for (k, v) in &spec.set {
+        rotor.set(k, &v.to_string())?;
+    }
+    rotor.build()?;
+    let chain = chain_options(&spec.signal);
+    let mut analyzer = Analyzer::new();
+    let mut outcomes = Vec::new();
+    let mut warnings = Vec::new();
+    for r in &spec.recordings {
+        let path = dir.join(&r.file);
+        progress(&format!(
+            "signal: {} (hit {}, response {})",
+            r.file, r.hit, r.response
+        ));
+        let read = ReadOptions {
+            sample_rate_hz: r.sample_rate,
+            force: r.force_channel.as_deref().map(Selector::parse),
+            response: r
+                .response_channel
+                .iter()
+                .map(|s| Selector::parse(s))
+                .collect(),
+            scale: Vec::new(),
+        };
+        let result = analyze_file(&path, &read, &chain, &mut analyzer).map_err(|e| e.to_string());
+        match &result {
+            Ok(f) => warnings.extend(f.warnings.iter().cloned()),
+            Err(e) if keep_going => warnings.push(format!("recording {} left out: {e}", r.file)),
+            Err(e) => {
+                return Err(CampaignError::Recording {
+                    file: r.file.clone(),
+                    hit: r.hit.clone(),
+                    response: r.response.clone(),
+                    message: e.clone(),
+                })
+            }
+        }
+        outcomes.push(RecordingOutcome {
+            spec: r.clone(),
+            path,
+            result,
+        });
+    }
+    let good: Vec<FileResult> = outcomes
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok().cloned())
+        .collect();
+    if good.is_empty() {
+        return Err(CampaignError::Invalid {
+            path: campaign.display().to_string(),
+            message: "no recording could be analysed".into(),
+        });
+    }
+    progress("combining peaks into the measured list");
+    let measured = combine_files(&good, spec.signal.count);
+    for (i, m) in measured.modes.iter().enumerate() {
+        if m.found_in.len() * 2 < measured.sources.len() {
+            warnings.push(format!(
+                "mode {} ({:.2} Hz) is weak: found in {} of {} recordings",
+                i + 1,
+                m.frequency_hz,
+                m.found_in.len(),
+                measured.sources.len()
+            ));
+        }
+    }
+    let identification = match &spec.identify {
+        None => None,
+        Some(id) => {
+            progress(&format!(
+                "identify: {} parameter(s) from {} frequencies, {} starts",
+                id.free.len(),
+                measured.frequencies_hz.len(),
+                id.starts
+            ));
+            let mut s = rotor.clone();
+            let params: Vec<Parameter> = id
+                .free
+                .iter()
+                .map(|p| Parameter::new(&mut s, p, id.bounds.get(p).map(|b| (b[0], b[1]))))
+                .collect::<Result<_, _>>()?;
+            let o = IdentifyOptions {
+                objective: if id.objective.as_deref() == Some("condition") {
+                    Objective::Condition
+                } else {
+                    Objective::Frequency
+                },
+                pairing: if id.pairing.as_deref() == Some("auto") {
+                    Pairing::Auto
+                } else {
+                    Pairing::Order
+                },
+                starts: id.starts,
+                ..IdentifyOptions::default()
+            };
+            let r = identify(
+                &rotor,
+                &params,
+                &measured.frequencies_hz,
+                &o,
+                &mut |_, _| {},
+            )?;
+            warnings.extend(r.warnings.iter().cloned());
+            Some(r)
+        }
+    };
+    Ok(CampaignResult {
+        name: spec.name.clone(),
+        rotor_path,
+        rotor,
+        recordings: outcomes,
+        measured,
+        identification,
+        warnings,
+    })
+}
+
+fn chain_options(s: &SignalSpec) -> ChainOptions {
+    let mut o = ChainOptions::default();
+    o.peaks.fmin_hz = s.fmin;
+    o.peaks.fmax_hz = s.fmax;
+    if let Some(p) = s.min_prominence {
+        o.peaks.min_prominence_db = p;
+    }
+    if let Some(h) = s.min_height {
+        o.peaks.min_height_db = h;
+    }
+    if let Some(e) = s.exp_end {
+        o.spectrum.window = WindowKind::Exponential { end_value: e };
+    }
+    o
+}

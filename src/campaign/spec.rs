@@ -1,0 +1,134 @@
+use super::CampaignError;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A test campaign file (see the README): the rotor, the measuring points, the recordings and
+/// what to identify.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CampaignSpec {
+    #[serde(default)]
+    pub name: String,
+    /// The rotor file, relative to the campaign file.
+    pub rotor: String,
+    /// Overrides of the rotor file, as `--set`.
+    #[serde(default)]
+    pub set: BTreeMap<String, f64>,
+    /// Measuring points: name → position on the shaft, m from its left end.
+    #[serde(default)]
+    pub points: BTreeMap<String, f64>,
+    pub recordings: Vec<RecordingSpec>,
+    #[serde(default)]
+    pub signal: SignalSpec,
+    pub identify: Option<IdentifySpec>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecordingSpec {
+    /// Relative to the campaign file.
+    pub file: String,
+    /// Excitation point (a name under [points]).
+    pub hit: String,
+    /// Response point.
+    pub response: String,
+    pub force_channel: Option<String>,
+    #[serde(default)]
+    pub response_channel: Vec<String>,
+    pub sample_rate: Option<f64>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SignalSpec {
+    pub fmin: Option<f64>,
+    pub fmax: Option<f64>,
+    pub count: Option<usize>,
+    pub min_prominence: Option<f64>,
+    pub min_height: Option<f64>,
+    pub exp_end: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdentifySpec {
+    pub free: Vec<String>,
+    /// path → [lower, upper] in the rotor file's units.
+    #[serde(default)]
+    pub bounds: BTreeMap<String, [f64; 2]>,
+    #[serde(default = "default_starts")]
+    pub starts: usize,
+    pub objective: Option<String>,
+    pub pairing: Option<String>,
+}
+
+fn default_starts() -> usize {
+    8
+}
+
+impl CampaignSpec {
+    pub fn from_file(path: &Path) -> Result<CampaignSpec, CampaignError> {
+        let p = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| CampaignError::Io {
+            path: p.clone(),
+            source: e,
+        })?;
+        let spec: CampaignSpec = toml::from_str(&text).map_err(|e| CampaignError::Invalid {
+            path: p.clone(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        if spec.recordings.is_empty() {
+            return Err(CampaignError::Invalid {
+                path: p,
+                message: "no [[recordings]]".into(),
+            });
+        }
+        for (i, r) in spec.recordings.iter().enumerate() {
+            for (what, name) in [("hit", &r.hit), ("response", &r.response)] {
+                if !spec.points.is_empty() && !spec.points.contains_key(name) {
+                    return Err(CampaignError::Invalid {
+                        path: p.clone(),
+                        message: format!("recordings[{i}].{what}: expected one of the [points] ({}), found \"{name}\"", spec.points.keys().cloned().collect::<Vec<_>>().join(", ")),
+                    });
+                }
+            }
+        }
+        if let Some(id) = &spec.identify {
+            for (k, b) in &id.bounds {
+                if !id.free.contains(k) {
+                    return Err(CampaignError::Invalid {
+                        path: p.clone(),
+                        message: format!("identify.bounds: `{k}` is not in identify.free"),
+                    });
+                }
+                if !(b[0] > 0.0 && b[1] > b[0]) {
+                    return Err(CampaignError::Invalid {
+                        path: p.clone(),
+                        message: format!(
+                            "identify.bounds.{k}: expected 0 < lower < upper, found [{}, {}]",
+                            b[0], b[1]
+                        ),
+                    });
+                }
+            }
+            for (field, v, ok) in [
+                ("objective", &id.objective, ["frequency", "condition"]),
+                ("pairing", &id.pairing, ["order", "auto"]),
+            ] {
+                if let Some(v) = v {
+                    if !ok.contains(&v.as_str()) {
+                        return Err(CampaignError::Invalid {
+                            path: p.clone(),
+                            message: format!(
+                                "identify.{field}: expected {} or {}, found \"{v}\"",
+                                ok[0], ok[1]
+                            ),
+                        });
+                    }
+                }
+            }
+        }
+        Ok(spec)
+    }
+}

@@ -1,0 +1,49 @@
+use super::FormatArg;
+use anyhow::{Context, Result};
+use clap::Args;
+use rotormodal::report::campaign as report;
+use rotormodal::report::Format;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// Test campaign file (e.g. recordings/exciter/test.toml).
+    campaign: PathBuf,
+    /// Write the report folder (report.html, report.md, tables as CSV/JSON, SVG figures).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    format: FormatArg,
+    /// Go on when a recording cannot be read, and say so in the report.
+    #[arg(long)]
+    keep_going: bool,
+    /// No progress messages on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+pub fn run(a: &RunArgs) -> Result<()> {
+    let t0 = Instant::now();
+    let quiet = a.quiet;
+    let mut progress = |m: &str| {
+        if !quiet {
+            eprintln!("[{:6.2} s] {m}", t0.elapsed().as_secs_f64());
+        }
+    };
+    let r = rotormodal::campaign::run(&a.campaign, a.keep_going, &mut progress)?;
+    if let Some(dir) = &a.out {
+        progress(&format!("writing the report to {}", dir.display()));
+        report::write_folder(&r, dir)
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("writing the report folder {}", dir.display()))?;
+    }
+    let format: Format = a.format.into();
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&report::json(&r))?),
+        Format::Markdown => print!("{}", report::markdown(&r, &[])),
+        _ => print!("{}", report::text(&r)),
+    }
+    progress("done");
+    Ok(())
+}

@@ -1,0 +1,151 @@
+use super::{RotorArgs, UsageError};
+use anyhow::Result;
+use clap::{Args, ValueEnum};
+use rotormodal::synth::{modal_terms, simulate, write_recording, HammerTest, OutputFormat};
+use std::path::PathBuf;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SynthFormat {
+    Wav16,
+    Wav24,
+    Wavf32,
+    Csv,
+}
+
+#[derive(Args, Debug)]
+pub struct SynthArgs {
+    #[command(flatten)]
+    rotor: RotorArgs,
+    /// Hit position on the shaft, m from its left end.
+    #[arg(long, value_name = "M")]
+    hit: f64,
+    /// Response (accelerometer) position on the shaft, m from its left end.
+    #[arg(long, value_name = "M")]
+    response: f64,
+    /// Replace the model's natural frequencies mode by mode (shapes kept), Hz.
+    #[arg(long, value_delimiter = ',', value_name = "HZ,...")]
+    frequencies: Option<Vec<f64>>,
+    /// Number of flexible modes without --frequencies.
+    #[arg(long, default_value_t = 8)]
+    modes: usize,
+    /// Modal damping ratio, one for all or one per mode.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.008",
+        value_name = "ZETA[,ZETA...]"
+    )]
+    damping: Vec<f64>,
+    /// Sample rate, Hz.
+    #[arg(long, default_value_t = 2560.0)]
+    fs: f64,
+    /// Length of the recording, s.
+    #[arg(long, default_value_t = 12.0)]
+    duration: f64,
+    /// Number of hits, evenly spaced after 0.5 s.
+    #[arg(long, default_value_t = 3)]
+    hits: usize,
+    /// Half-sine hammer pulse length, ms.
+    #[arg(long, default_value_t = 1.0)]
+    pulse_ms: f64,
+    /// Peak hammer force, N.
+    #[arg(long, default_value_t = 2000.0)]
+    force: f64,
+    /// Noise on both channels, dB below each channel's peak.
+    #[arg(long, value_name = "DB")]
+    noise_db: Option<f64>,
+    /// Add a double hit to hit 2: DELAY_MS:FRACTION (e.g. 4:0.4).
+    #[arg(long, value_name = "DELAY_MS:FRACTION")]
+    double_hit: Option<String>,
+    /// Clip the response at this fraction of its peak (an overloaded channel).
+    #[arg(long, value_name = "FRACTION")]
+    clip: Option<f64>,
+    #[arg(long, value_enum, default_value_t = SynthFormat::Wav16)]
+    format: SynthFormat,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output file.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+pub fn run(a: &SynthArgs) -> Result<()> {
+    let rotor = a.rotor.load()?;
+    for (name, v, ok) in [
+        ("--fs", a.fs, a.fs >= 100.0 && a.fs <= 1e6),
+        (
+            "--duration",
+            a.duration,
+            a.duration > 0.5 && a.duration <= 3600.0,
+        ),
+        (
+            "--pulse-ms",
+            a.pulse_ms,
+            a.pulse_ms > 0.0 && a.pulse_ms < 100.0,
+        ),
+    ] {
+        if !ok {
+            return Err(UsageError(format!("{name}: {v} is out of range")).into());
+        }
+    }
+    if a.hits == 0 {
+        return Err(UsageError("--hits must be at least 1".into()).into());
+    }
+    let terms = modal_terms(
+        &rotor,
+        a.hit,
+        a.response,
+        a.modes,
+        a.frequencies.as_deref(),
+        &a.damping,
+    )?;
+    let spacing = (a.duration - 0.5) / a.hits as f64;
+    let double_hit = match &a.double_hit {
+        None => None,
+        Some(s) => {
+            let (d, f) = s.split_once(':').ok_or_else(|| {
+                UsageError(format!("--double-hit {s}: expected DELAY_MS:FRACTION"))
+            })?;
+            let num = |x: &str| {
+                x.trim()
+                    .parse::<f64>()
+                    .map_err(|_| UsageError(format!("--double-hit {s}: `{x}` is not a number")))
+            };
+            Some((2.min(a.hits), num(d)? / 1000.0, num(f)?))
+        }
+    };
+    let test = HammerTest {
+        sample_rate_hz: a.fs,
+        duration_s: a.duration,
+        hit_times_s: (0..a.hits).map(|k| 0.5 + k as f64 * spacing).collect(),
+        pulse_s: a.pulse_ms / 1000.0,
+        peak_force_n: a.force,
+        double_hit,
+        clip_fraction: a.clip,
+        noise_db: a.noise_db,
+        seed: a.seed,
+    };
+    let s = simulate(&terms, &test);
+    let format = match a.format {
+        SynthFormat::Wav16 => OutputFormat::Wav16,
+        SynthFormat::Wav24 => OutputFormat::Wav24,
+        SynthFormat::Wavf32 => OutputFormat::WavF32,
+        SynthFormat::Csv => OutputFormat::Csv,
+    };
+    write_recording(&a.out, format, a.fs, &s.force_n, &s.acceleration_m_s2, None)?;
+    eprintln!(
+        "wrote {}: {} hits, {} modes ({}), hit at {} m, response at {} m",
+        a.out.display(),
+        a.hits,
+        terms.iter().filter(|t| t.frequency_hz > 0.0).count(),
+        terms
+            .iter()
+            .filter(|t| t.frequency_hz > 0.0)
+            .map(|t| format!("{:.1} Hz", t.frequency_hz))
+            .collect::<Vec<_>>()
+            .join(", "),
+        a.hit,
+        a.response
+    );
+    Ok(())
+}

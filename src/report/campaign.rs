@@ -1,0 +1,436 @@
+//! The report of a campaign: tables (text, Markdown, CSV, JSON) and the report folder with SVG
+//! figures and a self-contained HTML page.
+
+use super::figures;
+use super::plot::{self, Series};
+use super::table::Table;
+use crate::campaign::CampaignResult;
+use crate::model::ExactSolver;
+use std::path::Path;
+
+/// Table 2: the measured natural frequencies.
+pub fn table2(r: &CampaignResult) -> Table {
+    let mut t = Table::new(&[
+        "mode",
+        "measured_hz",
+        "spread_hz",
+        "damping_pct",
+        "found_in",
+    ]);
+    for (i, m) in r.measured.modes.iter().enumerate() {
+        t.push(vec![
+            format!("ω{}", i + 1),
+            format!("{:.2}", m.frequency_hz),
+            format!("{:.3}", m.spread_hz),
+            m.damping_ratio
+                .map_or("-".into(), |z| format!("{:.2}", 100.0 * z)),
+            format!("{}/{}", m.found_in.len(), r.measured.sources.len()),
+        ]);
+    }
+    t
+}
+
+/// Table 5: identified parameters.
+pub fn table5(r: &CampaignResult) -> Option<Table> {
+    let id = r.identification.as_ref()?;
+    let mut t = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
+    for ((p, v), s) in id.paths.iter().zip(&id.values).zip(&id.standard_errors) {
+        t.push(vec![
+            p.clone(),
+            format!("{v:.6e}"),
+            if s.is_finite() {
+                format!("{s:.3e}")
+            } else {
+                "inf".into()
+            },
+            if s.is_finite() {
+                format!("{:.1}", 100.0 * s / v)
+            } else {
+                "inf".into()
+            },
+        ]);
+    }
+    Some(t)
+}
+
+/// Table 6: measured vs model.
+pub fn table6(r: &CampaignResult) -> Option<Table> {
+    let id = r.identification.as_ref()?;
+    let mut t = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
+    for p in &id.pairs {
+        t.push(vec![
+            format!("ω{}", p.model_mode),
+            format!("{:.2}", p.measured_hz),
+            format!("{:.2}", p.model_hz),
+            format!("{:+.2}", p.error_pct),
+        ]);
+    }
+    Some(t)
+}
+
+/// A few sentences: which modes agree within what, what to watch out for.
+pub fn verdict(r: &CampaignResult) -> Vec<String> {
+    let mut v = Vec::new();
+    let ok = r.recordings.iter().filter(|o| o.result.is_ok()).count();
+    v.push(format!(
+        "{} of {} recordings analysed; {} modes measured.",
+        ok,
+        r.recordings.len(),
+        r.measured.frequencies_hz.len()
+    ));
+    if let Some(id) = &r.identification {
+        let within = |t: f64| id.pairs.iter().filter(|p| p.error_pct.abs() <= t).count();
+        v.push(format!(
+            "The identified model matches {} of {} modes within 1 %, {} within 5 %; RMS {:.2} %, max {:.2} %.",
+            within(1.0),
+            id.pairs.len(),
+            within(5.0),
+            id.rms_error_pct,
+            id.max_error_pct
+        ));
+        let loose: Vec<&String> = id
+            .paths
+            .iter()
+            .zip(&id.values)
+            .zip(&id.standard_errors)
+            .filter(|((_, v), s)| !(**s <= 0.5 * **v))
+            .map(|((p, _), _)| p)
+            .collect();
+        if !loose.is_empty() {
+            v.push(format!(
+                "Not determined by these frequencies (standard error above 50 %): {}.",
+                loose
+                    .iter()
+                    .map(|s| s.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+    }
+    v
+}
+
+/// The text printed by `run`.
+pub fn text(r: &CampaignResult) -> String {
+    let mut s = format!(
+        "{}\n\nTable 2 - measured natural frequencies\n\n{}",
+        r.name,
+        table2(r).text()
+    );
+    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+        s.push_str(&format!(
+            "\nTable 5 - identified parameters\n\n{}\nTable 6 - measured vs model\n\n{}",
+            t5.text(),
+            t6.text()
+        ));
+    }
+    s.push_str("\nVerdict\n\n");
+    for l in verdict(r) {
+        s.push_str(&format!("- {l}\n"));
+    }
+    if !r.warnings.is_empty() {
+        s.push_str("\nWarnings\n\n");
+        for w in &r.warnings {
+            s.push_str(&format!("- {w}\n"));
+        }
+    }
+    s
+}
+
+pub fn markdown(r: &CampaignResult, figures: &[(&str, &str)]) -> String {
+    let mut s = format!(
+        "# {}\n\n## Table 2 - measured natural frequencies\n\n{}",
+        r.name,
+        table2(r).markdown()
+    );
+    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+        s.push_str(&format!(
+            "\n## Table 5 - identified parameters\n\n{}\n## Table 6 - measured vs model\n\n{}",
+            t5.markdown(),
+            t6.markdown()
+        ));
+    }
+    s.push_str("\n## Verdict\n\n");
+    for l in verdict(r) {
+        s.push_str(&format!("- {l}\n"));
+    }
+    if !r.warnings.is_empty() {
+        s.push_str("\n## Warnings\n\n");
+        for w in &r.warnings {
+            s.push_str(&format!("- {w}\n"));
+        }
+    }
+    s.push_str("\n## Recordings\n\n");
+    for o in &r.recordings {
+        match &o.result {
+            Ok(f) => s.push_str(&format!(
+                "- `{}` (hit {}, response {}): {} hit(s), peaks {}\n",
+                o.spec.file,
+                o.spec.hit,
+                o.spec.response,
+                f.hits.iter().filter(|h| h.accepted).count(),
+                f.channels
+                    .first()
+                    .map(|c| c
+                        .peaks
+                        .iter()
+                        .map(|p| format!("{:.2}", p.frequency_hz))
+                        .collect::<Vec<_>>()
+                        .join(", "))
+                    .unwrap_or_default()
+            )),
+            Err(e) => s.push_str(&format!("- `{}`: **left out**: {e}\n", o.spec.file)),
+        }
+    }
+    s.push_str("\n## Figures\n\n");
+    for (file, caption) in figures {
+        s.push_str(&format!("![{caption}]({file})\n\n"));
+    }
+    s
+}
+
+pub fn json(r: &CampaignResult) -> serde_json::Value {
+    let id = r.identification.as_ref();
+    serde_json::json!({
+        "name": r.name,
+        "rotor": r.rotor_path.display().to_string(),
+        "table2": { "frequencies_hz": r.measured.frequencies_hz, "damping_ratios": r.measured.damping_ratios, "spread_hz": r.measured.spread_hz, "modes": r.measured.modes, "sources": r.measured.sources },
+        "identification": id.map(|i| serde_json::json!({
+            "parameters": i.paths.iter().zip(&i.values).map(|(p, v)| (p.clone(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
+            "standard_errors": i.paths.iter().zip(&i.standard_errors).map(|(p, v)| (p.clone(), if v.is_finite() { serde_json::json!(v) } else { serde_json::Value::Null })).collect::<serde_json::Map<_, _>>(),
+            "pairs": i.pairs, "rms_error_pct": i.rms_error_pct, "max_error_pct": i.max_error_pct, "alternatives": i.alternatives, "singular_values": i.singular_values,
+        })),
+        "recordings": r.recordings.iter().map(|o| serde_json::json!({
+            "file": o.spec.file, "hit": o.spec.hit, "response": o.spec.response,
+            "error": o.result.as_ref().err(),
+            "frequencies_hz": o.result.as_ref().ok().and_then(|f| f.channels.first()).map(|c| c.peaks.iter().map(|p| p.frequency_hz).collect::<Vec<_>>()),
+        })).collect::<Vec<_>>(),
+        "verdict": verdict(r),
+        "warnings": r.warnings,
+    })
+}
+
+/// Writes the report folder: report.html, report.md, tables as CSV and JSON, SVG figures.
+pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let w = |name: &str, text: &str| {
+        std::fs::write(dir.join(name), text)
+            .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
+    };
+    w("table2.csv", &table2(r).csv())?;
+    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+        w("table5.csv", &t5.csv())?;
+        w("table6.csv", &t6.csv())?;
+    }
+    w(
+        "report.json",
+        &(serde_json::to_string_pretty(&json(r)).map_err(|e| e.to_string())? + "\n"),
+    )?;
+    let mut figs: Vec<(&str, &str)> = Vec::new();
+    let good: Vec<_> = r
+        .recordings
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok().cloned())
+        .collect();
+    figures::spectra(&dir.join("spectra.svg"), &good).map_err(|e| e.to_string())?;
+    figs.push((
+        "spectra.svg",
+        "Spectra (|H1|) per excitation point with the picked peaks",
+    ));
+    // The identified model (or the file's, without identification).
+    let mut spec = r.rotor.clone();
+    if let Some(id) = &r.identification {
+        for (p, v) in id.paths.iter().zip(&id.values) {
+            spec.set_number(p, *v).map_err(|e| e.to_string())?;
+        }
+    }
+    let rotor = spec.build().map_err(|e| e.to_string())?;
+    let top = r.measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
+    let scan = crate::model::analysis::scan(&rotor, 1.0, top, 1500).map_err(|e| e.to_string())?;
+    let hmax = scan.iter().map(|p| p.h).fold(0.0, f64::max);
+    let qmax = scan.iter().map(|p| p.q_abs).fold(0.0, f64::max);
+    let lg = |x: f64, m: f64| {
+        if x > 0.0 && m > 0.0 {
+            (x / m).log10().max(-18.0)
+        } else {
+            -18.0
+        }
+    };
+    let h: Vec<(f64, f64)> = scan
+        .iter()
+        .map(|p| (p.frequency_hz, lg(p.h, hmax)))
+        .collect();
+    let q: Vec<(f64, f64)> = scan
+        .iter()
+        .map(|p| (p.frequency_hz, lg(p.q_abs, qmax)))
+        .collect();
+    let solver = ExactSolver::new(&rotor);
+    let roots = solver
+        .natural_frequencies(crate::model::SearchLimit::Band {
+            fmin_hz: 0.0,
+            fmax_hz: top,
+        })
+        .map_err(|e| e.to_string())?
+        .frequencies_hz;
+    let markers: Vec<(f64, String)> = roots.iter().map(|f| (*f, format!("{f:.1}"))).collect();
+    plot::lines(
+        &dir.join("indicators.svg"),
+        "h(ω) and q(ω) of the identified model (Fig. 6/7)",
+        "frequency (Hz)",
+        "log10 (normalised)",
+        &[
+            Series {
+                label: "log10 |q|/max|q| (eq. 20)".into(),
+                points: &q,
+                dashed: false,
+            },
+            Series {
+                label: "log10 h/max h (eq. 21)".into(),
+                points: &h,
+                dashed: false,
+            },
+        ],
+        &markers,
+    )
+    .map_err(|e| e.to_string())?;
+    figs.push((
+        "indicators.svg",
+        "h(ω) and q(ω) of the identified model on log scales",
+    ));
+    let shapes: Vec<_> = roots
+        .iter()
+        .take(r.measured.frequencies_hz.len().max(1))
+        .map(|f| solver.mode_shape(*f, 300))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let data: Vec<(String, Vec<(String, Vec<(f64, f64)>, bool)>)> = shapes
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut lines = vec![(
+                "shaft".to_string(),
+                s.shaft.iter().map(|p| (p.x_m, p.w)).collect(),
+                false,
+            )];
+            for (n, pts) in &s.sleeves {
+                lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
+            }
+            (format!("mode {}: {:.2} Hz", i + 1, s.frequency_hz), lines)
+        })
+        .collect();
+    let panels: Vec<(String, Vec<Series>)> = data
+        .iter()
+        .map(|(n, l)| {
+            (
+                n.clone(),
+                l.iter()
+                    .map(|(a, p, d)| Series {
+                        label: a.clone(),
+                        points: p,
+                        dashed: *d,
+                    })
+                    .collect(),
+            )
+        })
+        .collect();
+    plot::panels(
+        &dir.join("mode-shapes.svg"),
+        "Mode shapes of the identified model (Fig. 8)",
+        "x (m)",
+        &panels,
+    )
+    .map_err(|e| e.to_string())?;
+    figs.push(("mode-shapes.svg", "Mode shapes along shaft and armature"));
+    if let Some(id) = &r.identification {
+        let meas: Vec<(f64, f64)> = id
+            .pairs
+            .iter()
+            .map(|p| (p.model_mode as f64, p.measured_hz))
+            .collect();
+        let model: Vec<(f64, f64)> = id
+            .pairs
+            .iter()
+            .map(|p| (p.model_mode as f64, p.model_hz))
+            .collect();
+        plot::lines(
+            &dir.join("frequencies.svg"),
+            "Measured vs model natural frequencies",
+            "mode",
+            "frequency (Hz)",
+            &[
+                Series {
+                    label: "measured (Table 2)".into(),
+                    points: &meas,
+                    dashed: false,
+                },
+                Series {
+                    label: "identified model".into(),
+                    points: &model,
+                    dashed: true,
+                },
+            ],
+            &[],
+        )
+        .map_err(|e| e.to_string())?;
+        figs.push(("frequencies.svg", "Measured vs model frequencies"));
+    }
+    let md = markdown(r, &figs);
+    w("report.md", &md)?;
+    // Self-contained HTML: the tables and the SVGs inline.
+    let mut html = format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{0}</title><style>body{{font-family:sans-serif;max-width:1050px;margin:2em auto;color:#222}}table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}li{{margin:.3em 0}}</style></head><body><h1>{0}</h1>", esc(&r.name));
+    let table_html = |t: &Table| {
+        let mut s = String::from("<table><tr>");
+        for h in &t.header {
+            s.push_str(&format!("<th>{}</th>", esc(h)));
+        }
+        s.push_str("</tr>");
+        for row in &t.rows {
+            s.push_str("<tr>");
+            for c in row {
+                s.push_str(&format!("<td>{}</td>", esc(c)));
+            }
+            s.push_str("</tr>");
+        }
+        s + "</table>"
+    };
+    html.push_str(&format!(
+        "<h2>Table 2 - measured natural frequencies</h2>{}",
+        table_html(&table2(r))
+    ));
+    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+        html.push_str(&format!(
+            "<h2>Table 5 - identified parameters</h2>{}<h2>Table 6 - measured vs model</h2>{}",
+            table_html(&t5),
+            table_html(&t6)
+        ));
+    }
+    html.push_str("<h2>Verdict</h2><ul>");
+    for l in verdict(r) {
+        html.push_str(&format!("<li>{}</li>", esc(&l)));
+    }
+    html.push_str("</ul>");
+    if !r.warnings.is_empty() {
+        html.push_str("<h2>Warnings</h2><ul>");
+        for x in &r.warnings {
+            html.push_str(&format!("<li>{}</li>", esc(x)));
+        }
+        html.push_str("</ul>");
+    }
+    html.push_str("<h2>Figures</h2>");
+    for (file, caption) in &figs {
+        let svg = std::fs::read_to_string(dir.join(file)).map_err(|e| e.to_string())?;
+        html.push_str(&format!(
+            "<figure>{svg}<figcaption>{}</figcaption></figure>",
+            esc(caption)
+        ));
+    }
+    html.push_str("</body></html>\n");
+    w("report.html", &html)?;
+    Ok(())
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
