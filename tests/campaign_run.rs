@@ -1,0 +1,129 @@
+//! `run` on the shipped campaign, end to end.
+mod common;
+use assert_cmd::Command;
+
+const TABLE2: [f64; 5] = [103.1, 173.4, 232.8, 389.1, 610.9];
+
+#[test]
+fn shipped_campaign_reproduces_table2_and_fits_no_worse_than_the_paper() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::cargo_bin("rotormodal")
+        .unwrap()
+        .args([
+            "run",
+            "recordings/exciter/test.toml",
+            "--format",
+            "json",
+            "--quiet",
+            "--out",
+        ])
+        .arg(dir.path())
+        .current_dir(common::repo(""))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        out.stderr.is_empty(),
+        "--quiet keeps stderr empty: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f: Vec<f64> = v["table2"]["frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(f.len(), 5, "{f:?}");
+    for (g, p) in f.iter().zip(TABLE2) {
+        assert!((g - p).abs() / p < 0.001, "{g} vs Table 2 {p}");
+    }
+    let rms = v["identification"]["rms_error_pct"].as_f64().unwrap();
+    assert!(rms <= 5.1, "RMS {rms} % vs the paper's 5.1 %");
+    for file in [
+        "report.html",
+        "report.md",
+        "report.json",
+        "table2.csv",
+        "table5.csv",
+        "table6.csv",
+        "spectra.svg",
+        "indicators.svg",
+        "mode-shapes.svg",
+        "frequencies.svg",
+    ] {
+        let p = dir.path().join(file);
+        assert!(
+            p.exists() && std::fs::metadata(&p).unwrap().len() > 100,
+            "{file}"
+        );
+    }
+    let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    assert!(
+        html.contains("<svg") && html.contains("Table 6"),
+        "figures and tables inline"
+    );
+}
+
+fn broken_campaign(dir: &std::path::Path) -> std::path::PathBuf {
+    let src = common::repo("recordings/exciter");
+    for f in ["hit-A.csv", "hit-C.wav"] {
+        std::fs::copy(src.join(f), dir.join(f)).unwrap();
+    }
+    std::fs::write(dir.join("hit-B.wav"), b"RIFF not really").unwrap();
+    let text = std::fs::read_to_string(src.join("test.toml"))
+        .unwrap()
+        .replace(
+            "../../models/exciter.toml",
+            &common::repo("models/exciter.toml").display().to_string(),
+        );
+    let p = dir.join("test.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn a_broken_recording_stops_the_run_with_a_clear_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = broken_campaign(dir.path());
+    let out = Command::cargo_bin("rotormodal")
+        .unwrap()
+        .arg("run")
+        .arg(&c)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("hit-B.wav") && err.contains("B → C"), "{err}");
+    assert!(!err.contains("panicked"));
+}
+
+#[test]
+fn keep_going_leaves_the_broken_recording_out_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = broken_campaign(dir.path());
+    let rep = dir.path().join("report");
+    let out = Command::cargo_bin("rotormodal")
+        .unwrap()
+        .arg("run")
+        .arg(&c)
+        .args(["--quiet", "--keep-going", "--out"])
+        .arg(&rep)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("2 of 3 recordings analysed"), "{text}");
+    assert!(text.contains("recording hit-B.wav left out"), "{text}");
+    let md = std::fs::read_to_string(rep.join("report.md")).unwrap();
+    assert!(md.contains("**left out**"));
+}
