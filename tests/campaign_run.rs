@@ -127,3 +127,26 @@ fn keep_going_leaves_the_broken_recording_out_and_says_so() {
     let md = std::fs::read_to_string(rep.join("report.md")).unwrap();
     assert!(md.contains("**left out**"));
 }
+
+#[test]
+fn spectrum_command_writes_h1_and_coherence() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("c.csv");
+    let svg = dir.path().join("c.svg");
+    Command::cargo_bin("rotormodal")
+        .unwrap()
+        .args(["spectrum", "recordings/exciter/hit-C.wav", "--out"])
+        .arg(&csv)
+        .arg("--plot")
+        .arg(&svg)
+        .current_dir(common::repo(""))
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let head = text.lines().next().unwrap();
+    assert!(
+        head.contains("acceleration_h1_abs") && head.contains("acceleration_coherence"),
+        "{head}"
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("coherence"));
+}

@@ -4,7 +4,6 @@ use clap::{Args, ValueEnum};
 use rotormodal::model::analysis::natural_frequencies;
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
 use rotormodal::model::{ExactSolver, Indicator, ModeShape, ModesReport, SearchLimit};
-use rotormodal::report::plot::{self, Series};
 use rotormodal::report::{Format, Table};
 use std::path::PathBuf;
 
@@ -241,42 +240,9 @@ fn shapes_csv(shapes: &[ModeShape]) -> String {
 }
 
 fn plot_shapes(path: &PathBuf, title: &str, shapes: &[ModeShape]) -> Result<()> {
-    let data: Vec<(String, Vec<(String, Vec<(f64, f64)>, bool)>)> = shapes
-        .iter()
-        .enumerate()
-        .map(|(i, s)| {
-            let mut lines = vec![(
-                "shaft".to_string(),
-                s.shaft.iter().map(|p| (p.x_m, p.w)).collect(),
-                false,
-            )];
-            for (n, pts) in &s.sleeves {
-                lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
-            }
-            (format!("mode {}: {:.2} Hz", i + 1, s.frequency_hz), lines)
-        })
-        .collect();
-    let panels: Vec<(String, Vec<Series>)> = data
-        .iter()
-        .map(|(name, lines)| {
-            (
-                name.clone(),
-                lines
-                    .iter()
-                    .map(|(l, p, d)| Series {
-                        label: l.clone(),
-                        points: p,
-                        dashed: *d,
-                    })
-                    .collect(),
-            )
-        })
-        .collect();
-    plot::panels(
+    Ok(rotormodal::report::figures::mode_shapes(
         path,
         &format!("{title}: mode shapes W(x)"),
-        "x (m)",
-        &panels,
-    )?;
-    Ok(())
+        shapes,
+    )?)
 }

@@ -3,7 +3,6 @@ use anyhow::Result;
 use clap::Args;
 use rotormodal::model::analysis::scan;
 use rotormodal::model::{ExactSolver, SearchLimit};
-use rotormodal::report::plot::{self, Series};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -59,38 +58,14 @@ pub fn run(a: &ScanArgs) -> Result<()> {
                 fmax_hz: a.fmax,
             })?
             .frequencies_hz;
-        // Clip −∞ (exact zeros) to the plot floor.
-        let floor = |v: f64| v.max(-18.0);
-        let h: Vec<(f64, f64)> = pts
-            .iter()
-            .map(|p| (p.frequency_hz, floor(lg(p.h, hmax))))
-            .collect();
-        let q: Vec<(f64, f64)> = pts
-            .iter()
-            .map(|p| (p.frequency_hz, floor(lg(p.q_abs, qmax))))
-            .collect();
-        let markers: Vec<(f64, String)> = roots.iter().map(|f| (*f, format!("{f:.1}"))).collect();
-        plot::lines(
+        rotormodal::report::figures::indicators(
             path,
             &format!(
                 "{}: indicators (dashed lines: exact natural frequencies)",
                 rotor.name
             ),
-            "frequency (Hz)",
-            "log10 (normalised)",
-            &[
-                Series {
-                    label: "log10 |q|/max|q|  (eq. 20)".into(),
-                    points: &q,
-                    dashed: false,
-                },
-                Series {
-                    label: "log10 h/max h  (eq. 21)".into(),
-                    points: &h,
-                    dashed: false,
-                },
-            ],
-            &markers,
+            &pts,
+            &roots,
         )?;
     }
     Ok(())

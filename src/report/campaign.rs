@@ -247,23 +247,6 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
     let rotor = spec.build().map_err(|e| e.to_string())?;
     let top = r.measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
     let scan = crate::model::analysis::scan(&rotor, 1.0, top, 1500).map_err(|e| e.to_string())?;
-    let hmax = scan.iter().map(|p| p.h).fold(0.0, f64::max);
-    let qmax = scan.iter().map(|p| p.q_abs).fold(0.0, f64::max);
-    let lg = |x: f64, m: f64| {
-        if x > 0.0 && m > 0.0 {
-            (x / m).log10().max(-18.0)
-        } else {
-            -18.0
-        }
-    };
-    let h: Vec<(f64, f64)> = scan
-        .iter()
-        .map(|p| (p.frequency_hz, lg(p.h, hmax)))
-        .collect();
-    let q: Vec<(f64, f64)> = scan
-        .iter()
-        .map(|p| (p.frequency_hz, lg(p.q_abs, qmax)))
-        .collect();
     let solver = ExactSolver::new(&rotor);
     let roots = solver
         .natural_frequencies(crate::model::SearchLimit::Band {
@@ -272,25 +255,11 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
         })
         .map_err(|e| e.to_string())?
         .frequencies_hz;
-    let markers: Vec<(f64, String)> = roots.iter().map(|f| (*f, format!("{f:.1}"))).collect();
-    plot::lines(
+    figures::indicators(
         &dir.join("indicators.svg"),
         "h(ω) and q(ω) of the identified model (Fig. 6/7)",
-        "frequency (Hz)",
-        "log10 (normalised)",
-        &[
-            Series {
-                label: "log10 |q|/max|q| (eq. 20)".into(),
-                points: &q,
-                dashed: false,
-            },
-            Series {
-                label: "log10 h/max h (eq. 21)".into(),
-                points: &h,
-                dashed: false,
-            },
-        ],
-        &markers,
+        &scan,
+        &roots,
     )
     .map_err(|e| e.to_string())?;
     figs.push((
@@ -303,41 +272,10 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
         .map(|f| solver.mode_shape(*f, 300))
         .collect::<Result<_, _>>()
         .map_err(|e| e.to_string())?;
-    let data: Vec<(String, Vec<(String, Vec<(f64, f64)>, bool)>)> = shapes
-        .iter()
-        .enumerate()
-        .map(|(i, s)| {
-            let mut lines = vec![(
-                "shaft".to_string(),
-                s.shaft.iter().map(|p| (p.x_m, p.w)).collect(),
-                false,
-            )];
-            for (n, pts) in &s.sleeves {
-                lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
-            }
-            (format!("mode {}: {:.2} Hz", i + 1, s.frequency_hz), lines)
-        })
-        .collect();
-    let panels: Vec<(String, Vec<Series>)> = data
-        .iter()
-        .map(|(n, l)| {
-            (
-                n.clone(),
-                l.iter()
-                    .map(|(a, p, d)| Series {
-                        label: a.clone(),
-                        points: p,
-                        dashed: *d,
-                    })
-                    .collect(),
-            )
-        })
-        .collect();
-    plot::panels(
+    figures::mode_shapes(
         &dir.join("mode-shapes.svg"),
         "Mode shapes of the identified model (Fig. 8)",
-        "x (m)",
-        &panels,
+        &shapes,
     )
     .map_err(|e| e.to_string())?;
     figs.push(("mode-shapes.svg", "Mode shapes along shaft and armature"));

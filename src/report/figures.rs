@@ -38,16 +38,35 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
                     .map(|(x, v)| (*x, 20.0 * v.norm().max(1e-300).log10()))
                     .collect(),
             };
-            let markers = c
+            let markers: Vec<(f64, String)> = c
                 .peaks
                 .iter()
                 .map(|p| (p.frequency_hz, format!("{:.1}", p.frequency_hz)))
                 .collect();
+            let top = pts.last().map_or(0.0, |p| p.0);
             data.push((
                 format!("{} [{}], {}", f.source, c.channel, c.kind),
                 pts,
-                markers,
+                markers.clone(),
             ));
+            // With a force channel: the coherence under its FRF.
+            if let ChainData::Spectra(s) = &f.data {
+                if let Some(g) = &s.responses[k].coherence {
+                    let coh: Vec<(f64, f64)> = s
+                        .frequencies_hz
+                        .iter()
+                        .zip(g)
+                        .skip(1)
+                        .filter(|(x, _)| **x <= top)
+                        .map(|(x, v)| (*x, *v))
+                        .collect();
+                    data.push((
+                        format!("{} [{}], coherence", f.source, c.channel),
+                        coh,
+                        markers,
+                    ));
+                }
+            }
         }
     }
     let panels: Vec<(String, Vec<Series>, Vec<(f64, String)>)> = data
@@ -56,7 +75,11 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
             (
                 n.clone(),
                 vec![Series {
-                    label: "magnitude".into(),
+                    label: if n.ends_with("coherence") {
+                        "γ²".into()
+                    } else {
+                        "magnitude (dB)".into()
+                    },
                     points: p,
                     dashed: false,
                 }],
@@ -66,10 +89,98 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
         .collect();
     plot::stacked(
         path,
-        "Spectra with picked peaks",
+        "Spectra (|H1| in dB, coherence γ²) with picked peaks",
         "frequency (Hz)",
-        "dB",
+        "dB or γ²",
         &panels,
     )?;
     Ok(())
+}
+
+/// Mode shapes W(x) along shaft (solid) and sleeves (dashed), one panel per mode (Fig. 8).
+pub fn mode_shapes(
+    path: &Path,
+    title: &str,
+    shapes: &[crate::model::ModeShape],
+) -> Result<(), PlotError> {
+    type Lines = Vec<(String, Vec<(f64, f64)>, bool)>;
+    let data: Vec<(String, Lines)> = shapes
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut lines = vec![(
+                "shaft".to_string(),
+                s.shaft.iter().map(|p| (p.x_m, p.w)).collect(),
+                false,
+            )];
+            for (n, pts) in &s.sleeves {
+                lines.push((n.clone(), pts.iter().map(|p| (p.x_m, p.w)).collect(), true));
+            }
+            (format!("mode {}: {:.2} Hz", i + 1, s.frequency_hz), lines)
+        })
+        .collect();
+    let panels: Vec<(String, Vec<Series>)> = data
+        .iter()
+        .map(|(name, lines)| {
+            (
+                name.clone(),
+                lines
+                    .iter()
+                    .map(|(l, p, d)| Series {
+                        label: l.clone(),
+                        points: p,
+                        dashed: *d,
+                    })
+                    .collect(),
+            )
+        })
+        .collect();
+    plot::panels(path, title, "x (m)", &panels)
+}
+
+/// log10(h/max h) and log10(|q|/max|q|) over a scan, the natural frequencies marked (Fig. 6/7).
+pub fn indicators(
+    path: &Path,
+    title: &str,
+    scan: &[crate::model::ScanPoint],
+    roots_hz: &[f64],
+) -> Result<(), PlotError> {
+    let hmax = scan.iter().map(|p| p.h).fold(0.0, f64::max);
+    let qmax = scan.iter().map(|p| p.q_abs).fold(0.0, f64::max);
+    // Exact zeros (−∞) go to the plot floor.
+    let lg = |x: f64, m: f64| {
+        if x > 0.0 && m > 0.0 {
+            (x / m).log10().max(-18.0)
+        } else {
+            -18.0
+        }
+    };
+    let h: Vec<(f64, f64)> = scan
+        .iter()
+        .map(|p| (p.frequency_hz, lg(p.h, hmax)))
+        .collect();
+    let q: Vec<(f64, f64)> = scan
+        .iter()
+        .map(|p| (p.frequency_hz, lg(p.q_abs, qmax)))
+        .collect();
+    let markers: Vec<(f64, String)> = roots_hz.iter().map(|f| (*f, format!("{f:.1}"))).collect();
+    plot::lines(
+        path,
+        title,
+        "frequency (Hz)",
+        "log10 (normalised)",
+        &[
+            Series {
+                label: "log10 |q|/max|q|  (eq. 20)".into(),
+                points: &q,
+                dashed: false,
+            },
+            Series {
+                label: "log10 h/max h  (eq. 21)".into(),
+                points: &h,
+                dashed: false,
+            },
+        ],
+        &markers,
+    )
 }
