@@ -245,26 +245,28 @@ pub(crate) fn rate_from_time(t: &[f64], path: &str, what: &str) -> Result<f64, S
         ));
     }
     let n = t.len();
-    // The typical step (median), then every step against it: a gap or jitter shows at its sample.
-    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
-    if let Some(i) = steps.iter().position(|s| *s <= 0.0) {
+    // Every step against the mean step; printed times carry rounding, a real gap or jitter is
+    // far larger. Only on a violation is the typical (median) step found, for the message.
+    let mean = (t[n - 1] - t[0]) / (n - 1) as f64;
+    let off = |step: f64, typical: f64, ti: f64| {
+        (step - typical).abs() > 0.25 * typical + 1e-9 * ti.abs()
+    };
+    if let Some(i) = (1..n).find(|&i| t[i] - t[i - 1] <= 0.0) {
         return Err(SignalError::format(
             path,
             format!(
-                "{what}: time goes backwards or stands still at sample {} ({} then {})",
-                i + 1,
-                t[i],
-                t[i + 1]
+                "{what}: time goes backwards or stands still at sample {i} ({} then {})",
+                t[i - 1],
+                t[i]
             ),
         ));
     }
-    steps.sort_by(f64::total_cmp);
-    let typical = steps[steps.len() / 2];
-    for i in 1..n {
-        let step = t[i] - t[i - 1];
-        // Printed times carry rounding; a real gap or jitter is far larger.
-        if (step - typical).abs() > 0.25 * typical + 1e-9 * t[i].abs() {
-            return Err(SignalError::format(path, format!("{what}: non-uniform sampling at sample {i}: a step of {step} s where the others are {typical} s")));
+    if (1..n).any(|i| off(t[i] - t[i - 1], mean, t[i])) {
+        let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+        let mid = steps.len() / 2;
+        let typical = *steps.select_nth_unstable_by(mid, f64::total_cmp).1;
+        if let Some(i) = (1..n).find(|&i| off(t[i] - t[i - 1], typical, t[i])) {
+            return Err(SignalError::format(path, format!("{what}: non-uniform sampling at sample {i}: a step of {} s where the others are {typical} s", t[i] - t[i - 1])));
         }
     }
     let dt = (t[n - 1] - t[0]) / (n - 1) as f64;

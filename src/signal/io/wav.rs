@@ -56,6 +56,38 @@ fn comment(bytes: &[u8]) -> Option<String> {
     None
 }
 
+/// The `data` chunk's bytes (hound has checked the header; the samples are decoded here in
+/// one pass, which is many times faster than a per-sample iterator).
+fn data_chunk(bytes: &[u8]) -> Option<&[u8]> {
+    let mut p = 12;
+    while p + 8 <= bytes.len() {
+        let size = u32::from_le_bytes(bytes[p + 4..p + 8].try_into().ok()?) as usize;
+        if &bytes[p..p + 4] == b"data" {
+            return Some(&bytes[p + 8..(p + 8).saturating_add(size).min(bytes.len())]);
+        }
+        p += 8 + size + (size & 1);
+    }
+    None
+}
+
+fn decode(
+    bytes: &[u8],
+    expected: usize,
+    width: usize,
+    f: impl Fn(&[u8]) -> f64,
+) -> Option<Vec<f64>> {
+    let d = data_chunk(bytes)?;
+    if d.len() < expected * width {
+        return None;
+    }
+    Some(d[..expected * width].chunks_exact(width).map(f).collect())
+}
+
+fn truncated(name: &str, expected: usize, bytes: &[u8]) -> SignalError {
+    let have = data_chunk(bytes).map_or(0, |d| d.len());
+    fail(name, format!("data truncated: the header declares {expected} samples, the file holds {have} bytes of sample data"))
+}
+
 /// (name, unit, scale) per channel from our comment.
 fn channel_info(c: &str, n: usize) -> Option<Vec<(String, String, f64)>> {
     let rest = c.strip_prefix(TAG)?;
@@ -84,7 +116,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
         path: name.to_string(),
         source: e,
     })?;
-    let mut reader = hound::WavReader::new(std::io::Cursor::new(&bytes))
+    let reader = hound::WavReader::new(std::io::Cursor::new(&bytes))
         .map_err(|e| fail(name, format!("not a readable WAV file: {e}")))?;
     let spec = reader.spec();
     let n = spec.channels as usize;
@@ -99,60 +131,49 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
         return Err(fail(name, format!("{} samples; recordings of more than {MAX_SAMPLES} samples are not read (cut it into hits first)", frames * n as u64)));
     }
     let expected = frames as usize * n;
-    let mut data: Vec<f64> = Vec::with_capacity(expected);
-    let full_scale = match spec.sample_format {
-        hound::SampleFormat::Float => {
-            if spec.bits_per_sample != 32 {
-                return Err(fail(
-                    name,
-                    format!(
-                        "float WAV with {} bits per sample; expected 32",
-                        spec.bits_per_sample
-                    ),
-                ));
-            }
-            for (i, s) in reader.samples::<f32>().enumerate() {
-                let v = s.map_err(|e| {
-                    fail(
-                        name,
-                        format!("data truncated or unreadable at sample {i} of {expected}: {e}"),
-                    )
-                })?;
-                data.push(v as f64);
-            }
-            None
+    let bits = spec.bits_per_sample;
+    let (data, full_scale) = match (spec.sample_format, bits) {
+        (hound::SampleFormat::Float, 32) => (
+            decode(&bytes, expected, 4, |b| {
+                f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64
+            })
+            .ok_or_else(|| truncated(name, expected, &bytes))?,
+            None,
+        ),
+        (hound::SampleFormat::Float, b) => {
+            return Err(fail(
+                name,
+                format!("float WAV with {b} bits per sample; expected 32"),
+            ))
         }
-        hound::SampleFormat::Int => {
-            let bits = spec.bits_per_sample;
-            if !(matches!(bits, 8 | 16 | 24 | 32)) {
-                return Err(fail(
-                    name,
-                    format!("{bits}-bit integer WAV; expected 8, 16, 24 or 32 bits"),
-                ));
-            }
+        (hound::SampleFormat::Int, 8 | 16 | 24 | 32) => {
             let scale = 1.0 / (1u64 << (bits - 1)) as f64;
-            for (i, s) in reader.samples::<i32>().enumerate() {
-                let v = s.map_err(|e| {
-                    fail(
-                        name,
-                        format!("data truncated or unreadable at sample {i} of {expected}: {e}"),
-                    )
-                })?;
-                data.push(v as f64 * scale);
-            }
+            let d = match bits {
+                // 8-bit WAV is unsigned, offset by 128.
+                8 => decode(&bytes, expected, 1, |b| (b[0] as f64 - 128.0) * scale),
+                16 => decode(&bytes, expected, 2, |b| {
+                    i16::from_le_bytes([b[0], b[1]]) as f64 * scale
+                }),
+                24 => decode(&bytes, expected, 3, |b| {
+                    (i32::from_le_bytes([0, b[0], b[1], b[2]]) >> 8) as f64 * scale
+                }),
+                _ => decode(&bytes, expected, 4, |b| {
+                    i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64 * scale
+                }),
+            };
             // The largest positive code, as a fraction of full scale.
-            Some(1.0 - scale)
+            (
+                d.ok_or_else(|| truncated(name, expected, &bytes))?,
+                Some(1.0 - scale),
+            )
+        }
+        (_, b) => {
+            return Err(fail(
+                name,
+                format!("{b}-bit integer WAV; expected 8, 16, 24 or 32 bits"),
+            ))
         }
     };
-    if data.len() < expected {
-        return Err(fail(
-            name,
-            format!(
-                "data truncated: the header declares {expected} samples, the file holds {}",
-                data.len()
-            ),
-        ));
-    }
     let info = comment(&bytes).and_then(|c| channel_info(&c, n));
     let named = info.is_some();
     let channels = (0..n)
