@@ -48,9 +48,11 @@ rows=()
 for f in target/bench-data/hammer-60s-3ch.wav target/bench-data/hammer-60s-3ch.csv; do
   ours=(); theirs=(); ours_cpu=(); theirs_cpu=()
   for r in $(seq "$RUNS"); do
-    s=$( { /usr/bin/time -f "%e %U %S" taskset -c 0 ./target/release/rotormodal peaks "$f" --format json >/dev/null 2>/dev/null; } 2>&1 | tail -1 )
+    /usr/bin/time -o target/bench-time.txt -f "%e %U %S" taskset -c 0 ./target/release/rotormodal peaks "$f" --format json >/dev/null 2>&1
+    s=$(tail -1 target/bench-time.txt)
     ours+=("$(echo "$s" | awk '{print $1}')"); ours_cpu+=("$(echo "$s" | awk '{print $2+$3}')")
-    s=$( { /usr/bin/time -f "%e %U %S" taskset -c 0 "$VENV/bin/python" target/bench-signal.py "$f" >/dev/null; } 2>&1 | tail -1 )
+    /usr/bin/time -o target/bench-time.txt -f "%e %U %S" taskset -c 0 "$VENV/bin/python" target/bench-signal.py "$f" >/dev/null 2>&1
+    s=$(tail -1 target/bench-time.txt)
     theirs+=("$(echo "$s" | awk '{print $1}')"); theirs_cpu+=("$(echo "$s" | awk '{print $2+$3}')")
   done
   mo=$(printf '%s\n' "${ours[@]}" | median); mt=$(printf '%s\n' "${theirs[@]}" | median)
@@ -62,5 +64,5 @@ done
   echo "|---|---|---|---|"
   printf '%s\n' "${rows[@]}"
   echo
-  echo "$(nproc) cores, $(uname -m), $(date -u +%Y-%m-%d), median of $RUNS alternating runs"
+  echo "$(nproc --all) cores, $(uname -m), $(date -u +%Y-%m-%d), median of $RUNS alternating runs"
 } | tee target/bench-signal.md
