@@ -8,6 +8,7 @@
 use super::{rate_from_time, RawRecording, ReadOptions};
 use crate::signal::error::SignalError;
 use crate::signal::recording::{Channel, Role};
+use std::io::Read;
 use std::path::Path;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -119,26 +120,58 @@ fn time_factor(name: &str, unit: &str) -> Option<f64> {
     }
 }
 
-pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
-    let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
+/// Bytes read and parsed at a time: memory stays at the decoded samples plus two blocks.
+const BLOCK: usize = 16 << 20;
+
+fn io_err(name: &str, e: std::io::Error) -> SignalError {
+    SignalError::Io {
         path: name.to_string(),
         source: e,
-    })?;
-    if bytes.contains(&0) {
+    }
+}
+
+/// Fills `buf` from `r` as far as the data go; returns the count.
+fn read_full(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut n = 0;
+    while n < buf.len() {
+        match r.read(&mut buf[n..]) {
+            Ok(0) => break,
+            Ok(k) => n += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
+}
+
+pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
+    let mut file = std::fs::File::open(path).map_err(|e| io_err(name, e))?;
+    let size = file.metadata().map_err(|e| io_err(name, e))?.len() as usize;
+    // The header comes from the first megabyte; the body is streamed in blocks.
+    let mut head = vec![0u8; size.min(1 << 20)];
+    read_full(&mut file, &mut head).map_err(|e| io_err(name, e))?;
+    if head.contains(&0) {
         return Err(SignalError::format(
             name,
             "the file holds binary data (NUL bytes), not delimited text",
         ));
     }
-    let text = std::str::from_utf8(&bytes).map_err(|e| {
-        SignalError::format(
-            name,
-            format!(
-                "not UTF-8 text (byte {}): expected delimited text",
-                e.valid_up_to()
-            ),
-        )
-    })?;
+    let text = match std::str::from_utf8(&head) {
+        Ok(t) => t,
+        // A character cut by the end of the head buffer is fine.
+        Err(e) if e.error_len().is_none() => {
+            std::str::from_utf8(&head[..e.valid_up_to()]).unwrap_or_default()
+        }
+        Err(e) => {
+            return Err(SignalError::format(
+                name,
+                format!(
+                    "not UTF-8 text (byte {}): expected delimited text",
+                    e.valid_up_to()
+                ),
+            ))
+        }
+    };
     // First line that is not blank or a comment: the header (or the first data row).
     let mut offset = 0;
     let mut line_no = 0;
@@ -154,6 +187,9 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     }
     let (header_line, first) =
         header.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
+    if size > head.len() && !text[offset..].contains('\n') {
+        return Err(SignalError::line(name, header_line, "the first line is longer than 1 MB; a recording's header row names its channels (this looks like far too many columns, or no line breaks)"));
+    }
     let delim = detect(first);
     let cells: Vec<String> = match delim {
         Delim::Byte(b) => {
@@ -224,8 +260,10 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             (names, units, after, header_line + 1)
         };
     let ncol = names.len();
-    let columns = parse_body(
-        &bytes[body_start..],
+    let columns = stream_body(
+        &mut file,
+        body_start,
+        size,
         delim,
         ncol,
         first_data_line,
@@ -281,6 +319,67 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         time,
         notes,
     })
+}
+
+/// Reads the body from `start` in blocks cut at line ends and parses each block.
+#[allow(clippy::too_many_arguments)]
+fn stream_body(
+    file: &mut std::fs::File,
+    start: usize,
+    size: usize,
+    delim: Delim,
+    ncol: usize,
+    first_line: usize,
+    path: &str,
+    names: &[String],
+) -> Result<Vec<Vec<f64>>, SignalError> {
+    use std::io::{Seek, SeekFrom};
+    file.seek(SeekFrom::Start(start as u64))
+        .map_err(|e| io_err(path, e))?;
+    let mut buf = vec![0u8; BLOCK.min(size.saturating_sub(start).max(1))];
+    let mut carry: Vec<u8> = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); ncol];
+    let mut line = first_line;
+    loop {
+        let n = read_full(file, &mut buf).map_err(|e| io_err(path, e))?;
+        let mut block = std::mem::take(&mut carry);
+        block.extend_from_slice(&buf[..n]);
+        if block.is_empty() {
+            break;
+        }
+        let end = if n == 0 {
+            block.len()
+        } else {
+            match block.iter().rposition(|b| *b == b'\n') {
+                Some(p) => p + 1,
+                None => {
+                    carry = block;
+                    continue;
+                }
+            }
+        };
+        if block[..end].contains(&0) {
+            return Err(SignalError::format(
+                path,
+                "the file holds binary data (NUL bytes), not delimited text",
+            ));
+        }
+        let cols = parse_body(&block[..end], delim, ncol, line, path, names)?;
+        if columns[0].is_empty() && !cols[0].is_empty() {
+            // Reserve once from the bytes per row of the first block.
+            let rows = (size - start) / (end / cols[0].len().max(1)).max(1) + 16;
+            columns.iter_mut().for_each(|c| c.reserve(rows));
+        }
+        for (c, v) in columns.iter_mut().zip(cols) {
+            c.extend(v);
+        }
+        line += block[..end].iter().filter(|b| **b == b'\n').count();
+        carry = block[end..].to_vec();
+        if n == 0 {
+            break;
+        }
+    }
+    Ok(columns)
 }
 
 /// Parses the numeric rows, in parallel chunks split at line boundaries.
