@@ -125,30 +125,7 @@ pub fn lines(
 ) -> Result<(), PlotError> {
     let root = SVGBackend::new(path, (1000, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(path, e))?;
-    let (mut xmin, mut xmax, mut ymin, mut ymax) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for s in series {
-        for &(x, y) in s.points {
-            if x.is_finite() && y.is_finite() {
-                xmin = xmin.min(x);
-                xmax = xmax.max(x);
-                ymin = ymin.min(y);
-                ymax = ymax.max(y);
-            }
-        }
-    }
-    if !(xmin < xmax) {
-        xmin = 0.0;
-        xmax = 1.0;
-    }
-    if !(ymin < ymax) {
-        ymin -= 1.0;
-        ymax += 1.0;
-    }
+    let (xmin, xmax, ymin, ymax) = data_range(series);
     let pad = 0.05 * (ymax - ymin);
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))
@@ -235,30 +212,7 @@ pub fn stacked(
         .map_err(|e| err(path, e))?;
     let areas = root.split_evenly((panels.len().max(1), 1));
     for (area, (name, series, markers)) in areas.iter().zip(panels) {
-        let (mut xmin, mut xmax, mut ymin, mut ymax) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for s in series {
-            for &(x, y) in s.points {
-                if x.is_finite() && y.is_finite() {
-                    xmin = xmin.min(x);
-                    xmax = xmax.max(x);
-                    ymin = ymin.min(y);
-                    ymax = ymax.max(y);
-                }
-            }
-        }
-        if !(xmin < xmax) {
-            xmin = 0.0;
-            xmax = 1.0;
-        }
-        if !(ymin < ymax) {
-            ymin -= 1.0;
-            ymax += 1.0;
-        }
+        let (xmin, xmax, ymin, ymax) = data_range(series);
         let pad = 0.08 * (ymax - ymin);
         let mut chart = ChartBuilder::on(area)
             .caption(name, ("sans-serif", 14))
@@ -324,4 +278,29 @@ pub fn stacked(
     }
     root.present().map_err(|e| err(path, e))?;
     Ok(())
+}
+
+/// The finite extent of the series, widened where it is empty or flat.
+fn data_range(series: &[Series]) -> (f64, f64, f64, f64) {
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in series.iter().flat_map(|s| s.points.iter()) {
+        if x.is_finite() && y.is_finite() {
+            xmin = xmin.min(x);
+            xmax = xmax.max(x);
+            ymin = ymin.min(y);
+            ymax = ymax.max(y);
+        }
+    }
+    if !(xmin < xmax) {
+        (xmin, xmax) = (0.0, 1.0);
+    }
+    if !(ymin < ymax) {
+        (ymin, ymax) = (ymin.min(0.0) - 1.0, ymax.max(0.0) + 1.0);
+    }
+    (xmin, xmax, ymin, ymax)
 }
