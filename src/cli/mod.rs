@@ -60,7 +60,10 @@ pub struct RotorArgs {
 
 impl RotorArgs {
     pub fn load(&self) -> Result<Rotor> {
-        Ok(self.spec()?.build()?)
+        use anyhow::Context;
+        self.spec()?
+            .build()
+            .with_context(|| self.rotor.display().to_string())
     }
 
     /// The rotor file with the `--set` overrides applied, before validation.

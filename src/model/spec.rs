@@ -776,8 +776,8 @@ impl RotorSpec {
             if end > length + tol {
                 return Err(ModelError::invalid(
                     format!("{prefix}.start"),
-                    format!("a sleeve that lies on the shaft (shaft length {} {}), i.e. start + sleeve length <= shaft length", length / u, unit.symbol()),
-                    format!("start {} + length {} = {} {}", s.start, b.length_m() / u, end / u, unit.symbol()),
+                    format!("a sleeve that lies on the shaft (shaft length {} {}), i.e. start + sleeve length <= shaft length", num(length / u), unit.symbol()),
+                    format!("start {} + length {} = {} {}", num(s.start), num(b.length_m() / u), num(end / u), unit.symbol()),
                 ));
             }
             for (k, value) in [("k_w", s.contact.k_w), ("k_theta", s.contact.k_theta)] {
@@ -936,7 +936,16 @@ fn check_range(
             format!("a number in {lo_b}{lo}, {hi:e}] {unit}")
                 .trim_end()
                 .to_string(),
-            v,
+            num(v),
         ))
+    }
+}
+
+/// A number as a person would write it: no float noise, exponents for the very large or small.
+fn num(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
+        format!("{v:e}")
+    } else {
+        format!("{}", (v * 1e9).round() / 1e9)
     }
 }

@@ -73,6 +73,12 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         let size: usize = ch.as_str().parse().unwrap_or(0);
         (order != '>', kind, size)
     };
+    if !matches!((kind, size), ('f', 4 | 8) | ('i', 2 | 4 | 8)) {
+        return Err(fail(
+            name,
+            format!("unsupported dtype '{descr}'; expected f8, f4, i2, i4 or i8"),
+        ));
+    }
     let total = rows
         .checked_mul(cols)
         .ok_or_else(|| fail(name, "shape too large"))?;
