@@ -108,6 +108,7 @@ rotor("overlapping-stations.toml", "[[sleeves]]", "[[stations]]\nposition = 100\
 rotor("station-outside.toml", "[[sleeves]]", "[[stations]]\nposition = 9000\nmass = 1\n\n[[sleeves]]", ["stations[0].position"])
 rotor("nan-density.toml", "density = 7800", "density = nan", ["materials.steel.density"])
 put("empty-rotor.toml", "", "modes", ["empty"])
+put("missing-shaft.toml", base[: base.index("[shaft]")], "modes", ["missing field `shaft`"])
 put("garbage-rotor.toml", bytes(range(200)), "modes", ["garbage-rotor.toml"])
 # --- campaign files (run) ---
 camp = open(os.path.join(os.path.dirname(__file__), "..", "recordings", "exciter", "test.toml")).read()

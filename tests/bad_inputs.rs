@@ -84,3 +84,46 @@ fn every_bad_input_gets_a_clear_error_and_exit_code_2() {
         failures.join("\n")
     );
 }
+
+#[test]
+fn huge_files_and_absurdly_wide_headers_fail_at_once_with_a_clear_message() {
+    let dir = tempfile::tempdir().unwrap();
+    // Sparse 2 GB files: nothing is read before the size check (or, for streamed text, past
+    // the first block, whose NUL bytes give the error).
+    for (ext, words) in [
+        ("wav", "not read"),
+        ("npy", "not read"),
+        ("lvm", "not read"),
+        ("uff", "not read"),
+        ("csv", "binary"),
+    ] {
+        let p = dir.path().join(format!("huge.{ext}"));
+        std::fs::File::create(&p).unwrap().set_len(2 << 30).unwrap();
+        let out = Command::cargo_bin("rotormodal")
+            .unwrap()
+            .arg("peaks")
+            .arg(&p)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{ext}: {err}");
+        assert!(err.contains(words) && err.contains("huge"), "{ext}: {err}");
+    }
+    // Ten million columns: the header line alone is over 100 MB.
+    let p = dir.path().join("wide.csv");
+    let mut header = String::with_capacity(110_000_000);
+    for i in 0..10_000_000 {
+        header.push_str(&format!("c{i},"));
+    }
+    header.push_str("end\n1\n");
+    std::fs::write(&p, header).unwrap();
+    let out = Command::cargo_bin("rotormodal")
+        .unwrap()
+        .arg("peaks")
+        .arg(&p)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("longer than 1 MB"), "{err}");
+}

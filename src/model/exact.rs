@@ -469,7 +469,7 @@ impl<'r> ExactSolver<'r> {
             if jm < ja || jm > jb {
                 // J(ω) is non-decreasing in exact arithmetic; a violation means K(ω) lost its digits.
                 return Err(ModelError::Numerical(format!(
-                    "the mode count is not monotonic near {:.6} Hz ({ja} at {:.6} Hz, {jm} at {:.6} Hz, {jb} at {:.6} Hz): K(ω) is too ill-conditioned here; check for extreme stiffness ratios",
+                    "the mode count is not monotonic near {:.6} Hz ({ja} at {:.6} Hz, {jm} at {:.6} Hz, {jb} at {:.6} Hz): K(ω) is too ill-conditioned here; check for extreme stiffness ratios (springs or contact many orders stiffer than the shaft) and soften them",
                     m / (2.0 * PI), a / (2.0 * PI), m / (2.0 * PI), b / (2.0 * PI)
                 )));
             }
@@ -517,7 +517,7 @@ impl<'r> ExactSolver<'r> {
         let f = |w: f64| self.scaled_det(mesh, w, log_ref);
         brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
             ModelError::Numerical(format!(
-                "root polishing in {:.6} to {:.6} Hz failed: {e}",
+                "root polishing in {:.6} to {:.6} Hz failed: {e}; the mode is counted but not located: try a slightly different --fmax, and report the rotor file if it persists",
                 a / (2.0 * PI),
                 b / (2.0 * PI)
             ))

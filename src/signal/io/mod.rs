@@ -68,10 +68,15 @@ pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
         path: name.clone(),
         source: e,
     })?;
-    // A recording is read whole; refuse what would not fit in memory as samples.
-    const LIMIT: u64 = 4 << 30;
-    if meta.len() > LIMIT {
-        return Err(SignalError::format(&name, format!("the file is {:.1} GB; recordings of more than 4 GB are not read (cut it into hits first)", meta.len() as f64 / 1e9)));
+    // Delimited text is streamed in blocks; the other formats are read whole, so they are
+    // refused before reading when larger than 1 GiB (the samples would not fit either).
+    let streamed = matches!(ext.as_str(), "csv" | "tsv" | "txt" | "dat");
+    let limit: u64 = if streamed { 4 << 30 } else { 1 << 30 };
+    if meta.len() > limit {
+        return Err(SignalError::format(
+            &name,
+            format!("the file is {:.2} GB; {} files of more than {} GiB are not read (cut the recording into hits first)", meta.len() as f64 / 1e9, ext, limit >> 30),
+        ));
     }
     if meta.len() == 0 {
         return Err(SignalError::format(&name, "the file is empty"));
