@@ -1,5 +1,6 @@
 //! SVG plots (plotters' SVG backend: text is written as SVG text, no fonts are needed).
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -81,34 +82,7 @@ pub fn panels(
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(|e| err(path, e))?;
-        for (i, s) in series.iter().enumerate() {
-            let c = COLORS[i % COLORS.len()];
-            let style = ShapeStyle {
-                color: c.to_rgba(),
-                filled: false,
-                stroke_width: 2,
-            };
-            let pts = s.points.iter().copied();
-            let anno = if s.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(pts, 6, 4, style))
-                    .map_err(|e| err(path, e))?
-            } else {
-                chart
-                    .draw_series(LineSeries::new(pts, style))
-                    .map_err(|e| err(path, e))?
-            };
-            anno.label(s.label.clone()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-            });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK.mix(0.3))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| err(path, e))?;
+        draw_lines(&mut chart, series, 2, SeriesLabelPosition::UpperRight, path)?;
     }
     root.present().map_err(|e| err(path, e))?;
     Ok(())
@@ -159,38 +133,7 @@ pub fn lines(
             )))
             .map_err(|e| err(path, e))?;
     }
-    for (i, s) in series.iter().enumerate() {
-        let c = COLORS[i % COLORS.len()];
-        let style = ShapeStyle {
-            color: c.to_rgba(),
-            filled: false,
-            stroke_width: 2,
-        };
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .copied()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .collect();
-        let anno = if s.dashed {
-            chart
-                .draw_series(DashedLineSeries::new(pts, 6, 4, style))
-                .map_err(|e| err(path, e))?
-        } else {
-            chart
-                .draw_series(LineSeries::new(pts, style))
-                .map_err(|e| err(path, e))?
-        };
-        anno.label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK.mix(0.3))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(|e| err(path, e))?;
+    draw_lines(&mut chart, series, 2, SeriesLabelPosition::LowerRight, path)?;
     root.present().map_err(|e| err(path, e))?;
     Ok(())
 }
@@ -245,36 +188,7 @@ pub fn stacked(
                 )))
                 .map_err(|e| err(path, e))?;
         }
-        for (i, s) in series.iter().enumerate() {
-            let c = COLORS[i % COLORS.len()];
-            let pts: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .copied()
-                .filter(|p| p.0.is_finite() && p.1.is_finite())
-                .collect();
-            chart
-                .draw_series(LineSeries::new(
-                    pts,
-                    ShapeStyle {
-                        color: c.to_rgba(),
-                        filled: false,
-                        stroke_width: 1,
-                    },
-                ))
-                .map_err(|e| err(path, e))?
-                .label(s.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK.mix(0.3))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| err(path, e))?;
+        draw_lines(&mut chart, series, 1, SeriesLabelPosition::UpperRight, path)?;
     }
     root.present().map_err(|e| err(path, e))?;
     Ok(())
@@ -303,4 +217,49 @@ fn data_range(series: &[Series]) -> (f64, f64, f64, f64) {
         (ymin, ymax) = (ymin.min(0.0) - 1.0, ymax.max(0.0) + 1.0);
     }
     (xmin, xmax, ymin, ymax)
+}
+
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Draws the series (finite points only, dashed where asked) in the palette, with a legend.
+fn draw_lines<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    series: &[Series],
+    width: u32,
+    legend: SeriesLabelPosition,
+    path: &Path,
+) -> Result<(), PlotError> {
+    for (i, s) in series.iter().enumerate() {
+        let c = COLORS[i % COLORS.len()];
+        let style = ShapeStyle {
+            color: c.to_rgba(),
+            filled: false,
+            stroke_width: width,
+        };
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        let anno = if s.dashed {
+            chart
+                .draw_series(DashedLineSeries::new(pts, 6, 4, style))
+                .map_err(|e| err(path, e))?
+        } else {
+            chart
+                .draw_series(LineSeries::new(pts, style))
+                .map_err(|e| err(path, e))?
+        };
+        anno.label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .position(legend)
+        .draw()
+        .map_err(|e| err(path, e))?;
+    Ok(())
 }
