@@ -20,7 +20,7 @@ use std::path::PathBuf;
 #[command(
     name = "rotormodal",
     version,
-    about = "Experimental modal testing of rotors: exact Timoshenko rotor models, natural frequencies and mode shapes"
+    about = "Experimental modal testing of rotors: hammer recordings to measured natural frequencies, exact Timoshenko rotor models, parameter identification and a verified-model report"
 )]
 struct Cli {
     #[command(subcommand)]
