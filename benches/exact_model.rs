@@ -84,6 +84,54 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
+
+    // How the work grows: sections at a fixed band, and the band for a fixed rotor. Each
+    // point also prints the number of modes found, since the cost is per root.
+    let mut g = c.benchmark_group("scaling with sections (all modes below 2 kHz)");
+    for n in [10, 20, 40, 80] {
+        let r = long_rotor(n);
+        let modes = ExactSolver::new(&r)
+            .natural_frequencies(SearchLimit::Band {
+                fmin_hz: 0.0,
+                fmax_hz: 2000.0,
+            })
+            .unwrap()
+            .frequencies_hz
+            .len();
+        g.bench_function(format!("{n} sections, {modes} modes"), |b| {
+            b.iter(|| {
+                ExactSolver::new(&r)
+                    .natural_frequencies(SearchLimit::Band {
+                        fmin_hz: 0.0,
+                        fmax_hz: 2000.0,
+                    })
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("scaling with band (Table 4 rotor)");
+    for f in [1000.0, 2500.0, 5000.0, 10000.0] {
+        let modes = ExactSolver::new(&stepped)
+            .natural_frequencies(SearchLimit::Band {
+                fmin_hz: 0.0,
+                fmax_hz: f,
+            })
+            .unwrap()
+            .frequencies_hz
+            .len();
+        g.bench_function(format!("below {f} Hz, {modes} modes"), |b| {
+            b.iter(|| {
+                ExactSolver::new(&stepped)
+                    .natural_frequencies(SearchLimit::Band {
+                        fmin_hz: 0.0,
+                        fmax_hz: f,
+                    })
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
 }
 
 criterion_group! {
