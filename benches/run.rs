@@ -4,8 +4,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn bench(c: &mut Criterion) {
-    let campaign = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/exciter/test.toml");
-    c.bench_function("run recordings/exciter/test.toml (no report folder)", |b| b.iter(|| rotormodal::campaign::run(&campaign, false, &mut |_| {}).unwrap()));
+    let campaign =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/exciter/test.toml");
+    c.bench_function("run recordings/exciter/test.toml (no report folder)", |b| {
+        b.iter(|| rotormodal::campaign::run(&campaign, false, &mut |_| {}).unwrap())
+    });
 }
 
 criterion_group! {

@@ -1,7 +1,8 @@
 //! The signal chain on a 60 s, 3-channel (force + 2 accelerometers), 51.2 kHz hammer recording,
 //! as CSV (~190 MB) and as 16-bit WAV (~18 MB), written once to target/bench-data/.
-//! Times: reading only (criterion reports MB/s), and the whole `peaks` chain per file
-//! (read, hits, windows, FFT, H1/H2/coherence, peak picking). Setup (writing the files) excluded.
+//! Times, each stage on its own: reading CSV, WAV and LVM (criterion reports MB/s); the spectrum
+//! and FRF of one hit; peak picking with pole fits on one FRF; and the whole `peaks` chain per
+//! file (read, hits, windows, FFT, H1/H2/coherence, peaks). Setup (writing the files) excluded.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rotormodal::signal::analysis::{analyze_file, ChainOptions};
 use rotormodal::signal::io::{read, write_wav, ReadOptions, WavFormat};
@@ -111,6 +112,75 @@ fn bench(c: &mut Criterion) {
         b.iter(|| read(&wav, &o).unwrap())
     });
     g.finish();
+    // An LVM of the first 10 s (LabVIEW text: header, X_Value column).
+    let lvm = data_dir().join("hammer-10s-3ch.lvm");
+    if !lvm.exists() {
+        let rec = match read(&csv, &o).unwrap() {
+            rotormodal::signal::io::Input::Time(r) => r,
+            _ => unreachable!(),
+        };
+        let n = (10.0 * FS) as usize;
+        let mut w = std::io::BufWriter::new(std::fs::File::create(&lvm).unwrap());
+        write!(w, "LabVIEW Measurement\t\nSeparator\tTab\nDecimal_Separator\t.\n***End_of_Header***\t\n\t\nChannels\t3\t\nSamples\t{n}\t\nDelta_X\t{}\t\n***End_of_Header***\t\nX_Value\tforce\tacc1\tacc2\tComment\n", 1.0 / FS).unwrap();
+        for k in 0..n {
+            writeln!(
+                w,
+                "{:.8e}\t{:.8e}\t{:.8e}\t{:.8e}",
+                k as f64 / FS,
+                rec.channels[0].samples[k],
+                rec.channels[1].samples[k],
+                rec.channels[2].samples[k]
+            )
+            .unwrap();
+        }
+    }
+    let mut g = c.benchmark_group("read LVM");
+    g.sample_size(10);
+    g.throughput(Throughput::Bytes(std::fs::metadata(&lvm).unwrap().len()));
+    g.bench_function("LVM 10 s x 3 ch x 51.2 kHz", |b| {
+        b.iter(|| read(&lvm, &o).unwrap())
+    });
+    g.finish();
+
+    // One hit's FRF (H1, H2, coherence of 2 responses), plans reused; and peak picking on it.
+    let rec = match read(&wav, &o).unwrap() {
+        rotormodal::signal::io::Input::Time(r) => r,
+        _ => unreachable!(),
+    };
+    let mut hits = rotormodal::signal::hits::find_hits(&rec, &Default::default()).unwrap();
+    hits.hits.truncate(1);
+    let mut an = Analyzer::new();
+    let so = rotormodal::signal::spectrum::SpectrumOptions::default();
+    let _ = an.spectra(&rec, &hits, &so);
+    c.bench_function(
+        "spectrum and FRF of one hit (3 ch, record of one hit)",
+        |b| b.iter(|| an.spectra(&rec, &hits, &so)),
+    );
+    let s = an.spectra(&rec, &hits, &so);
+    let h1 = s.responses[0].h1.clone().unwrap();
+    let mag: Vec<f64> = s.responses[0].power.iter().map(|v| v.sqrt()).collect();
+    let model = rotormodal::signal::peaks::PoleModel::Discrete {
+        dt_s: 1.0 / FS,
+        delay_samples: 0,
+    };
+    let po = rotormodal::signal::peaks::PeakOptions {
+        fmax_hz: Some(8000.0),
+        ..Default::default()
+    };
+    c.bench_function("peak picking with pole fits on one FRF", |b| {
+        b.iter(|| {
+            rotormodal::signal::peaks::pick(
+                &s.frequencies_hz,
+                &mag,
+                &h1,
+                model,
+                s.added_decay_rate,
+                s.responses[0].coherence.as_deref(),
+                &po,
+            )
+        })
+    });
+
     let mut g = c.benchmark_group("peaks pipeline");
     g.sample_size(10);
     let chain = ChainOptions::default();
