@@ -115,24 +115,15 @@ pub fn lines(
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|e| err(path, e))?;
-    for (x, label) in markers {
-        let c = BLACK.mix(0.35);
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(*x, ymin - pad), (*x, ymax + pad)],
-                4,
-                4,
-                c.stroke_width(1),
-            ))
-            .map_err(|e| err(path, e))?;
-        chart
-            .draw_series(std::iter::once(Text::new(
-                label.clone(),
-                (*x, ymax + pad * 0.5),
-                ("sans-serif", 12),
-            )))
-            .map_err(|e| err(path, e))?;
-    }
+    draw_markers(
+        &mut chart,
+        markers,
+        (ymin - pad, ymax + pad),
+        ymax + 0.5 * pad,
+        BLACK.mix(0.35),
+        12,
+        path,
+    )?;
     draw_lines(&mut chart, series, 2, SeriesLabelPosition::LowerRight, path)?;
     root.present().map_err(|e| err(path, e))?;
     Ok(())
@@ -171,23 +162,15 @@ pub fn stacked(
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(|e| err(path, e))?;
-        for (x, label) in markers {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(*x, ymin - pad), (*x, ymax + pad)],
-                    4,
-                    4,
-                    RGBColor(214, 39, 40).mix(0.6).stroke_width(1),
-                ))
-                .map_err(|e| err(path, e))?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.clone(),
-                    (*x, ymax + 1.6 * pad),
-                    ("sans-serif", 11),
-                )))
-                .map_err(|e| err(path, e))?;
-        }
+        draw_markers(
+            &mut chart,
+            markers,
+            (ymin - pad, ymax + pad),
+            ymax + 1.6 * pad,
+            RGBColor(214, 39, 40).mix(0.6),
+            11,
+            path,
+        )?;
         draw_lines(&mut chart, series, 1, SeriesLabelPosition::UpperRight, path)?;
     }
     root.present().map_err(|e| err(path, e))?;
@@ -261,5 +244,35 @@ fn draw_lines<'a, 'b: 'a>(
         .position(legend)
         .draw()
         .map_err(|e| err(path, e))?;
+    Ok(())
+}
+
+/// Dashed vertical lines at the markers' x over `span`, each labelled at `label_y`.
+fn draw_markers<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    markers: &[(f64, String)],
+    span: (f64, f64),
+    label_y: f64,
+    color: RGBAColor,
+    font: u32,
+    path: &Path,
+) -> Result<(), PlotError> {
+    for (x, label) in markers {
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(*x, span.0), (*x, span.1)],
+                4,
+                4,
+                color.stroke_width(1),
+            ))
+            .map_err(|e| err(path, e))?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (*x, label_y),
+                ("sans-serif", font),
+            )))
+            .map_err(|e| err(path, e))?;
+    }
     Ok(())
 }
