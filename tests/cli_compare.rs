@@ -2,24 +2,9 @@
 mod common;
 use assert_cmd::Command;
 
-fn run(args: &[&str]) -> serde_json::Value {
-    let out = Command::cargo_bin("rotormodal")
-        .unwrap()
-        .args(args)
-        .current_dir(common::repo(""))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
 #[test]
 fn compare_against_fe_is_within_0_01_percent_on_the_exciter() {
-    let v = run(&["compare", "models/exciter.toml", "--format", "json"]);
+    let v = common::cli_json(&["compare", "models/exciter.toml", "--format", "json"]);
     assert_eq!(v["modes"].as_array().unwrap().len(), 10);
     assert!(v["max_abs_difference_pct"].as_f64().unwrap() < 0.01);
 }
@@ -29,7 +14,7 @@ fn compare_against_a_published_list_reproduces_the_table4_fem_column_with_six_se
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("ansys.json");
     std::fs::write(&file, r#"{"frequencies_hz": [512.9, 1251.7, 2017.4, 2694.5, 3194.1, 3766.2, 4281.7, 4344.6, 4546.5]}"#).unwrap();
-    let v = run(&[
+    let v = common::cli_json(&[
         "compare",
         "models/stepped-rotor.toml",
         "--against",
@@ -45,7 +30,7 @@ fn compare_against_a_published_list_reproduces_the_table4_fem_column_with_six_se
 
 #[test]
 fn modes_by_fe_prints_the_same_json_keys_as_the_exact_method() {
-    let v = run(&[
+    let v = common::cli_json(&[
         "modes",
         "models/stepped-rotor.toml",
         "--method",

@@ -9,24 +9,14 @@ fn rotormodal() -> Command {
 
 #[test]
 fn modes_json_lists_flexible_frequencies_and_counts_rigid_body_modes() {
-    let out = rotormodal()
-        .args([
-            "modes",
-            "models/exciter.toml",
-            "--count",
-            "5",
-            "--format",
-            "json",
-        ])
-        .current_dir(common::repo(""))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::cli_json(&[
+        "modes",
+        "models/exciter.toml",
+        "--count",
+        "5",
+        "--format",
+        "json",
+    ]);
     assert_eq!(v["rigid_body_modes"], 2);
     let f: Vec<f64> = v["frequencies_hz"]
         .as_array()
@@ -235,38 +225,20 @@ fn unknown_length_unit_is_rejected() {
 
 #[test]
 fn unknown_set_path_is_rejected_with_a_suggestion() {
-    let out = rotormodal()
-        .args([
-            "modes",
-            "models/exciter.toml",
-            "--set",
+    for (set, words) in [
+        (
             "sleeves.armature.contact.k_thete=1",
-        ])
-        .current_dir(common::repo(""))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        err.contains("k_thete") && err.contains("did you mean `k_theta`"),
-        "{err}"
-    );
-    let out = rotormodal()
-        .args([
-            "modes",
-            "models/exciter.toml",
-            "--set",
+            ["k_thete", "did you mean `k_theta`"],
+        ),
+        (
             "sleeves.rotor.start=1",
-        ])
-        .current_dir(common::repo(""))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        err.contains("no sleeve named `rotor`") && err.contains("armature"),
-        "{err}"
-    );
+            ["no sleeve named `rotor`", "armature"],
+        ),
+    ] {
+        let (code, _, err) = common::cli(&["modes", "models/exciter.toml", "--set", set]);
+        assert_eq!(code, Some(2));
+        assert!(words.iter().all(|w| err.contains(w)), "{err}");
+    }
 }
 
 #[test]

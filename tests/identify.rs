@@ -160,33 +160,22 @@ fn identify_command_reads_peaks_json_and_prints_the_json_contract() {
     let dir = tempfile::tempdir().unwrap();
     let m = dir.path().join("peaks.json");
     std::fs::write(&m, r#"{"frequencies_hz": [103.1, 173.4, 232.8, 389.1, 610.9], "damping_ratios": [null, null, null, null, null]}"#).unwrap();
-    let out = assert_cmd::Command::cargo_bin("rotormodal")
-        .unwrap()
-        .args([
-            "identify",
-            "models/exciter.toml",
-            "--measured",
-            m.to_str().unwrap(),
-            "--free",
-            &FREE.join(","),
-            "--bounds",
-            "materials.armature.youngs_modulus=10e9:130e9",
-            "--bounds",
-            "materials.armature.density=3000:9000",
-            "--starts",
-            "3",
-            "--format",
-            "json",
-        ])
-        .current_dir(common::repo(""))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::cli_json(&[
+        "identify",
+        "models/exciter.toml",
+        "--measured",
+        m.to_str().unwrap(),
+        "--free",
+        &FREE.join(","),
+        "--bounds",
+        "materials.armature.youngs_modulus=10e9:130e9",
+        "--bounds",
+        "materials.armature.density=3000:9000",
+        "--starts",
+        "3",
+        "--format",
+        "json",
+    ]);
     for k in [
         "parameters",
         "standard_errors",

@@ -49,3 +49,25 @@ right = "{right}"
     ))
     .expect("valid uniform beam")
 }
+
+/// Runs the binary from the repository root; (exit code, stdout, stderr).
+pub fn cli(args: &[&str]) -> (Option<i32>, Vec<u8>, String) {
+    let out = assert_cmd::Command::cargo_bin("rotormodal")
+        .unwrap()
+        .args(args)
+        .current_dir(repo(""))
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        out.stdout,
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Runs the binary, expects success and parses its stdout as JSON.
+pub fn cli_json(args: &[&str]) -> serde_json::Value {
+    let (code, stdout, stderr) = cli(args);
+    assert_eq!(code, Some(0), "{stderr}");
+    serde_json::from_slice(&stdout).unwrap()
+}
