@@ -21,6 +21,30 @@ fn test() -> HammerTest {
     }
 }
 
+/// A 16-bit WAV of a hammer test at `hit_m` with the response at C (3.12 m), through the chain
+/// up to 1 kHz.
+fn hammer_test(
+    rotor: &rotormodal::model::Rotor,
+    hit_m: f64,
+    path: &std::path::Path,
+    an: &mut Analyzer,
+) -> rotormodal::signal::analysis::FileResult {
+    let terms = modal_terms(rotor, hit_m, 3.12, 5, None, &[0.008]).unwrap();
+    let s = simulate(&terms, &test());
+    write_recording(
+        path,
+        OutputFormat::Wav16,
+        2560.0,
+        &s.force_n,
+        &s.acceleration_m_s2,
+        None,
+    )
+    .unwrap();
+    let mut o = ChainOptions::default();
+    o.peaks.fmax_hz = Some(1000.0);
+    analyze_file(path, &ReadOptions::default(), &o, an).unwrap()
+}
+
 #[test]
 fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
     // The truth: the shipped exciter model; identify two of its parameters back from
@@ -31,21 +55,12 @@ fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
     let mut files = Vec::new();
     let mut an = Analyzer::new();
     for (k, x) in [0.02, 1.57, 3.12].iter().enumerate() {
-        let terms = modal_terms(&rotor, *x, 3.12, 5, None, &[0.008]).unwrap();
-        let s = simulate(&terms, &test());
-        let p = dir.path().join(format!("hit{k}.wav"));
-        write_recording(
-            &p,
-            OutputFormat::Wav16,
-            2560.0,
-            &s.force_n,
-            &s.acceleration_m_s2,
-            None,
-        )
-        .unwrap();
-        let mut o = ChainOptions::default();
-        o.peaks.fmax_hz = Some(1000.0);
-        files.push(analyze_file(&p, &ReadOptions::default(), &o, &mut an).unwrap());
+        files.push(hammer_test(
+            &rotor,
+            *x,
+            &dir.path().join(format!("hit{k}.wav")),
+            &mut an,
+        ));
     }
     let measured = combine_files(&files, None).frequencies_hz;
     let exact = ExactSolver::new(&rotor)
@@ -120,22 +135,13 @@ fn a_hit_at_a_node_computed_from_the_mode_shape_gives_no_peak_for_that_mode() {
         }
     }
     let node = 0.5 * (a + b);
-    let terms = modal_terms(&rotor, node, 3.12, 5, None, &[0.008]).unwrap();
-    let s = simulate(&terms, &test());
     let dir = tempfile::tempdir().unwrap();
-    let p = dir.path().join("node.wav");
-    write_recording(
-        &p,
-        OutputFormat::Wav16,
-        2560.0,
-        &s.force_n,
-        &s.acceleration_m_s2,
-        None,
-    )
-    .unwrap();
-    let mut o = ChainOptions::default();
-    o.peaks.fmax_hz = Some(1000.0);
-    let r = analyze_file(&p, &ReadOptions::default(), &o, &mut Analyzer::new()).unwrap();
+    let r = hammer_test(
+        &rotor,
+        node,
+        &dir.path().join("node.wav"),
+        &mut Analyzer::new(),
+    );
     let found: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
     assert!(
         found.iter().all(|x| (x - f[3]).abs() > 2.0),
