@@ -38,13 +38,16 @@ fn test(noise_db: Option<f64>) -> HammerTest {
     }
 }
 
-fn check(format: OutputFormat, ext: &str, noise_db: Option<f64>, rel_tol: f64, zeta_tol: f64) {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join(format!("hits.{ext}"));
-    let t = test(noise_db);
-    let s = simulate(&modes(), &t);
+/// Simulates the test, writes it in `format` and runs the chain with default options.
+fn record_and_analyze(
+    m: &[ModalTerm],
+    t: &HammerTest,
+    format: OutputFormat,
+    path: &std::path::Path,
+) -> rotormodal::signal::analysis::FileResult {
+    let s = simulate(m, t);
     write_recording(
-        &path,
+        path,
         format,
         t.sample_rate_hz,
         &s.force_n,
@@ -52,23 +55,26 @@ fn check(format: OutputFormat, ext: &str, noise_db: Option<f64>, rel_tol: f64, z
         None,
     )
     .unwrap();
-    let r = analyze_file(
-        &path,
+    analyze_file(
+        path,
         &ReadOptions::default(),
         &ChainOptions::default(),
         &mut Analyzer::new(),
     )
-    .unwrap();
+    .unwrap()
+}
+
+fn check(format: OutputFormat, ext: &str, noise_db: Option<f64>, rel_tol: f64, zeta_tol: f64) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(format!("hits.{ext}"));
+    let t = test(noise_db);
+    let r = record_and_analyze(&modes(), &t, format, &path);
     assert_eq!(r.hits.len(), 5);
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     let peaks = &r.channels[0].peaks;
-    let truth: Vec<&ModalTerm> = modes()
-        .iter()
+    let truth: Vec<ModalTerm> = modes()
+        .into_iter()
         .filter(|m| m.frequency_hz > 0.0)
-        .cloned()
-        .collect::<Vec<_>>()
-        .leak()
-        .iter()
         .collect();
     assert_eq!(
         peaks.len(),
@@ -186,23 +192,7 @@ fn a_hit_at_a_node_of_a_mode_gives_no_peak_for_it() {
     let mut m = modes();
     m[2].residue_per_kg = 0.0; // 232.8 Hz: hit at its node
     let t = test(Some(40.0));
-    let s = simulate(&m, &t);
-    write_recording(
-        &path,
-        OutputFormat::Wav16,
-        t.sample_rate_hz,
-        &s.force_n,
-        &s.acceleration_m_s2,
-        None,
-    )
-    .unwrap();
-    let r = analyze_file(
-        &path,
-        &ReadOptions::default(),
-        &ChainOptions::default(),
-        &mut Analyzer::new(),
-    )
-    .unwrap();
+    let r = record_and_analyze(&m, &t, OutputFormat::Wav16, &path);
     let f: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
     assert_eq!(f.len(), 4, "{f:?}");
     assert!(f.iter().all(|x| (x - 232.8).abs() > 5.0));
