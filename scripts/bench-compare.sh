@@ -9,7 +9,7 @@ RUNS=${RUNS:-3}
 VENV=target/bench-venv
 PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
 if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
-"$VENV/bin/python" -c "import ross" 2>/dev/null || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
+"$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
 cargo build --release --quiet
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 ross=$(taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py "$RUNS" 2>/dev/null | tail -1)

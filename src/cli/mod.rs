@@ -1,5 +1,6 @@
 //! Argument parsing and dispatch. Everything that computes lives in the library.
 
+mod campbell;
 mod compare;
 mod identify;
 mod modes;
@@ -45,6 +46,8 @@ enum Command {
     Identify(identify::IdentifyArgs),
     /// Make a hammer-test recording of a rotor model (modal superposition).
     Synth(synth::SynthArgs),
+    /// Whirl frequencies against running speed, critical speeds and a Campbell plot.
+    Campbell(campbell::CampbellArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -119,6 +122,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run(a) => run::run(&a),
         Command::Modes(a) => modes::run(&a),
+        Command::Campbell(a) => campbell::run(&a),
         Command::Scan(a) => scan::run(&a),
         Command::Compare(a) => compare::run(&a),
         Command::Spectrum(a) => spectrum::run(&a),

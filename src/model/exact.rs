@@ -19,8 +19,8 @@
 //! to ~1e-13 relative.
 
 use super::error::ModelError;
-use super::field::{element_stiffness, states_along, ElementStiffness};
-use super::rigid::rigid_body_modes;
+use super::field::{element_stiffness, states_along, ElementStiffness, Harmonic};
+use super::rigid::{rigid_body_modes, RigidMotion};
 use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms, Zone};
 use nalgebra::{DMatrix, DVector};
@@ -86,12 +86,41 @@ pub(crate) struct Factor {
     pub sign: f64,
 }
 
+/// Direction of whirl relative to the spin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Whirl {
+    /// The orbit turns with the spin.
+    Forward,
+    /// The orbit turns against the spin.
+    Backward,
+}
+
+impl Whirl {
+    pub fn name(self) -> &'static str {
+        match self {
+            Whirl::Forward => "forward",
+            Whirl::Backward => "backward",
+        }
+    }
+}
+
 /// The exact solver for one rotor; borrows the rotor, plans once, evaluates many frequencies.
+///
+/// At rest ([`ExactSolver::new`]) it finds the natural frequencies of one lateral plane. Spinning
+/// ([`ExactSolver::spinning`]) it finds the whirl frequencies of one direction: in the complex
+/// whirl coordinate the gyroscopic term stays real and symmetric (see `field::Harmonic`), the
+/// problem K − ω²M ± ωΩG is hyperbolic (G ≥ 0, K ≥ 0), and the Wittrick–Williams count still
+/// holds for ω > 0: each forward (backward) whirl frequency is a min–max value of the positive
+/// root of x*(K − ω²M ± ωΩG)x = 0, so the negative pivots of K(ω) count the roots below ω.
 #[derive(Debug, Clone)]
 pub struct ExactSolver<'r> {
     rotor: &'r Rotor,
     pub(crate) layout: Layout,
+    /// Roots at ω = 0 (rigid-body modes that stay at zero for this whirl direction).
     rigid: usize,
+    /// Signed spin γ: +Ω forward, −Ω backward, rad/s.
+    gyro: f64,
 }
 
 /// Longest stretch whose clamped-clamped fundamental is provably above `omega`.
@@ -115,17 +144,25 @@ fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
 /// stretch: the transfer matrix then mixes terms of like size, and the dynamic stiffness formed
 /// from it keeps its digits. Contact springs make the fastest exponents (relative rotation
 /// λ² ≈ k_θ(1/EI_s + 1/EI_a)), largest at ω = 0; bending exponents grow with ω.
-fn growth_stretches(z: &Zone, omega: f64) -> usize {
+fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
     let l = z.length_m();
     let ei = z.shaft.props.ei;
     let growth = |w: f64| -> f64 {
         let a: DMatrix<f64> = match &z.sleeve {
             None => {
-                let m = super::field::system_single(&z.shaft.props, l, ei, w);
+                let m =
+                    super::field::system_single(&z.shaft.props, l, ei, Harmonic { omega: w, gyro });
                 DMatrix::from_fn(4, 4, |i, j| m[(i, j)])
             }
             Some((_, s, c)) => {
-                let m = super::field::system_coupled(&z.shaft.props, &s.props, *c, l, ei, w);
+                let m = super::field::system_coupled(
+                    &z.shaft.props,
+                    &s.props,
+                    *c,
+                    l,
+                    ei,
+                    Harmonic { omega: w, gyro },
+                );
                 DMatrix::from_fn(8, 8, |i, j| m[(i, j)])
             }
         };
@@ -145,11 +182,65 @@ fn growth_stretches(z: &Zone, omega: f64) -> usize {
 impl<'r> ExactSolver<'r> {
     pub fn new(rotor: &'r Rotor) -> ExactSolver<'r> {
         let layout = Layout::new(rotor);
-        let rigid = rigid_body_modes(rotor, &layout);
+        let rigid = rigid_body_modes(rotor, &layout, RigidMotion::Any);
         ExactSolver {
             rotor,
             layout,
             rigid,
+            gyro: 0.0,
+        }
+    }
+
+    /// The solver for whirl in direction `whirl` on the rotor spinning at `spin_rad_s` (≥ 0).
+    ///
+    /// Gyroscopic moments come from the distributed polar inertia ρJ_p = 2ρI of the shaft and
+    /// sleeves (so none when the rotor's theory turns rotary inertia off) and from the stations'
+    /// `polar_inertia_kg_m2`. Supports are isotropic (the springs act alike in both planes).
+    /// A free rotor's rigid tilt becomes a forward precession at a positive frequency; rigid
+    /// translations stay at zero.
+    pub fn spinning(
+        rotor: &'r Rotor,
+        spin_rad_s: f64,
+        whirl: Whirl,
+    ) -> Result<ExactSolver<'r>, ModelError> {
+        if !(spin_rad_s.is_finite() && spin_rad_s >= 0.0) {
+            return Err(ModelError::invalid(
+                "spin",
+                "a finite speed >= 0 rad/s",
+                format!("{spin_rad_s} rad/s"),
+            ));
+        }
+        let mut s = ExactSolver::new(rotor);
+        if spin_rad_s > 0.0 {
+            s.gyro = match whirl {
+                Whirl::Forward => spin_rad_s,
+                Whirl::Backward => -spin_rad_s,
+            };
+            if whirl == Whirl::Forward {
+                // For ω → 0⁺ the term +ωΩG outweighs −ω²M on every rigid motion that tilts a
+                // body with polar inertia: only pure translations stay counted at zero.
+                s.rigid = rigid_body_modes(rotor, &s.layout, RigidMotion::Translation);
+            }
+        }
+        Ok(s)
+    }
+
+    /// The same rotor and direction at another signed spin γ (the rigid count of the direction
+    /// is kept: it does not depend on the speed once Ω > 0).
+    pub(crate) fn with_gyro(&self, gyro: f64) -> ExactSolver<'r> {
+        ExactSolver {
+            rotor: self.rotor,
+            layout: self.layout.clone(),
+            rigid: self.rigid,
+            gyro,
+        }
+    }
+
+    /// The harmonic motion at whirl frequency `omega` for this solver's spin and direction.
+    pub(crate) fn harmonic(&self, omega: f64) -> Harmonic {
+        Harmonic {
+            omega,
+            gyro: self.gyro,
         }
     }
 
@@ -169,6 +260,10 @@ impl<'r> ExactSolver<'r> {
     pub(crate) fn mesh(&self, omega_plan: f64) -> Mesh {
         // Margin so that J₀ = 0 holds with room to spare at the top of the band.
         let omega = omega_plan.max(1e-6) * 1.25;
+        // Spinning, a clamped stretch's backward whirl can sit below its rest frequency: with
+        // g ≤ 2m (J_p = 2I, and I_p ≤ 2I_d for any disk) the Rayleigh functional stays above ω
+        // when the rest quotient exceeds ω² + 2ω|γ|.
+        let omega_bound = (omega * omega + 2.0 * omega * self.gyro.abs()).sqrt();
         let mut ndof = 0usize;
         let mut next = |hold: bool| -> Option<usize> {
             if hold {
@@ -205,12 +300,12 @@ impl<'r> ExactSolver<'r> {
             };
         push_layout_node(0, &mut nodes, &mut next);
         for (zi, z) in lay.zones.iter().enumerate() {
-            let mut lmax = safe_length(&z.shaft.props, omega);
+            let mut lmax = safe_length(&z.shaft.props, omega_bound);
             if let Some((_, s, _)) = &z.sleeve {
-                lmax = lmax.min(safe_length(&s.props, omega));
+                lmax = lmax.min(safe_length(&s.props, omega_bound));
             }
             let n_bound = (z.length_m() / lmax).ceil() as usize;
-            let n = n_bound.max(growth_stretches(z, omega)).max(1);
+            let n = n_bound.max(growth_stretches(z, omega, self.gyro)).max(1);
             let l = z.length_m() / n as f64;
             zone_elements.push((elements.len(), n));
             for k in 0..n {
@@ -283,7 +378,7 @@ impl<'r> ExactSolver<'r> {
         for (zi, &(first, n)) in mesh.zone_elements.iter().enumerate() {
             let zone = &self.layout.zones[zi];
             let l = mesh.elements[first].length_m;
-            let ke = element_stiffness(zone, l, omega).ok_or_else(|| {
+            let ke = element_stiffness(zone, l, self.harmonic(omega)).ok_or_else(|| {
                 ModelError::Numerical(format!(
                     "the transfer matrix of zone {zi} ({:.4} m to {:.4} m) is singular at {:.6} Hz; this should not happen below the planned band ({:.3} Hz)",
                     zone.x0_m, zone.x1_m, omega / (2.0 * PI), mesh.omega_plan / (2.0 * PI)
@@ -313,14 +408,14 @@ impl<'r> ExactSolver<'r> {
                 }
             }
         }
-        let w2 = omega * omega;
+        let h = self.harmonic(omega);
         for node in &mesh.nodes {
             for (d, t) in &node.terms {
                 if let Some(i) = d[0] {
-                    k[(i, i)] += t.k_w - t.mass * w2;
+                    k[(i, i)] += t.k_w - t.mass * h.translational();
                 }
                 if let Some(i) = d[1] {
-                    k[(i, i)] += t.k_theta - t.inertia * w2;
+                    k[(i, i)] += t.k_theta + h.disk(t.inertia, t.polar);
                 }
             }
         }
@@ -366,7 +461,8 @@ impl<'r> ExactSolver<'r> {
         Ok(f)
     }
 
-    /// J(ω): the number of natural frequencies (rigid-body modes included) below `omega_rad_s`.
+    /// J(ω): the number of natural frequencies (rigid-body modes included) below `omega_rad_s`;
+    /// spinning, the whirl frequencies of this solver's direction.
     pub fn count_below(&self, omega_rad_s: f64) -> Result<usize, ModelError> {
         if omega_rad_s <= 0.0 {
             return Ok(0);
@@ -568,7 +664,7 @@ impl<'r> ExactSolver<'r> {
         let zone = &self.layout.zones[e.zone];
         let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
         let h = ue.len() / 2;
-        let ke = element_stiffness(zone, e.length_m, omega)
+        let ke = element_stiffness(zone, e.length_m, self.harmonic(omega))
             .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
         let f: Vec<f64> = match &ke {
             ElementStiffness::Single(m) => (0..4)
@@ -581,12 +677,18 @@ impl<'r> ExactSolver<'r> {
         // Left-end forces are −p(0).
         let mut s0: Vec<f64> = ue[..h].to_vec();
         s0.extend(f[..h].iter().map(|x| -x));
-        Ok(states_along(zone, e.length_m, omega, &s0, xi))
+        Ok(states_along(
+            zone,
+            e.length_m,
+            self.harmonic(omega),
+            &s0,
+            xi,
+        ))
     }
 }
 
 /// Brent's root finder (Brent 1973, ch. 4) on a bracket with f(a)·f(b) ≤ 0.
-fn brent(
+pub(crate) fn brent(
     a: f64,
     b: f64,
     fa: f64,

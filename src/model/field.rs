@@ -9,7 +9,10 @@
 //! Φ' = M/EI               M' = −V + (k_θ − ρIω²) Φ − k_θ Φ_o
 //! ```
 //!
-//! which is the paper's eq. (1) at Ω = 0 with eq. (4-5). The state is scaled by the stretch
+//! which is the paper's eq. (1) at Ω = 0 with eq. (4-5). On a rotor spinning at Ω, whirling
+//! at ω in the complex whirl coordinate W = W_x + i W_y (isotropic supports), the gyroscopic
+//! moment ρJ_pΩω adds to the rotary term: ρIω² becomes ρIω² − ρJ_pΩω = ρI(ω² − 2Ωω), since
+//! J_p = 2I for every axisymmetric section (see [`Harmonic`]). The state is scaled by the stretch
 //! length l and a reference stiffness EI_r (Ŵ = W/l, V̂ = V l²/EI_r, M̂ = M l/EI_r) and the
 //! coordinate by ξ = x/l, so that every entry of the system matrix is a dimensionless number of
 //! moderate size.
@@ -20,6 +23,35 @@ use super::section::BeamProperties;
 use super::zone::Zone;
 use nalgebra::{SMatrix, SVector};
 
+/// The harmonic motion the field equations are written for: whirl frequency ω > 0 and the
+/// signed spin γ (rad/s): γ = +Ω for forward whirl, −Ω for backward whirl, 0 at rest.
+///
+/// Translational inertia enters as ω², rotary inertia as ω² − (J_p/I)γω (the complex whirl
+/// coordinate turns the gyroscopic moment into a real, symmetric term).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Harmonic {
+    pub omega: f64,
+    pub gyro: f64,
+}
+
+impl Harmonic {
+    pub fn still(omega: f64) -> Harmonic {
+        Harmonic { omega, gyro: 0.0 }
+    }
+    /// Factor of the translational inertia, rad²/s².
+    pub fn translational(&self) -> f64 {
+        self.omega * self.omega
+    }
+    /// Factor of a distributed rotary inertia ρI (polar ρJ_p = 2ρI), rad²/s².
+    pub fn rotary(&self) -> f64 {
+        self.omega * self.omega - 2.0 * self.gyro * self.omega
+    }
+    /// The term of a rigid disk: −I_d ω² + I_p γ ω (N m per rad).
+    pub fn disk(&self, diametral: f64, polar: f64) -> f64 {
+        -diametral * self.omega * self.omega + polar * self.gyro * self.omega
+    }
+}
+
 /// Scaled system matrix of one beam's 4 fields; `partner` carries the contact springs.
 fn fill_beam<const N: usize>(
     a: &mut SMatrix<f64, N, N>,
@@ -29,10 +61,9 @@ fn fill_beam<const N: usize>(
     partner: Option<(usize, Contact)>,
     l: f64,
     ei_ref: f64,
-    omega: f64,
+    h: Harmonic,
 ) {
     let (w, phi, v, m) = (offset, offset + 1, half + offset, half + offset + 1);
-    let w2 = omega * omega;
     a[(w, phi)] = 1.0;
     if b.kga.is_finite() {
         a[(w, v)] = ei_ref / (b.kga * l * l);
@@ -41,8 +72,8 @@ fn fill_beam<const N: usize>(
     let l4 = l.powi(4) / ei_ref;
     let l2 = l * l / ei_ref;
     let (kw, kt) = partner.map_or((0.0, 0.0), |(_, c)| (c.k_w, c.k_theta));
-    a[(v, w)] = l4 * (kw - b.rho_a * w2);
-    a[(m, phi)] = l2 * (kt - b.rho_i * w2);
+    a[(v, w)] = l4 * (kw - b.rho_a * h.translational());
+    a[(m, phi)] = l2 * (kt - b.rho_i * h.rotary());
     a[(m, v)] = -1.0;
     if let Some((o, _)) = partner {
         a[(v, o)] = -l4 * kw;
@@ -55,10 +86,10 @@ pub(crate) fn system_single(
     b: &BeamProperties,
     l: f64,
     ei_ref: f64,
-    omega: f64,
+    h: Harmonic,
 ) -> SMatrix<f64, 4, 4> {
     let mut a = SMatrix::<f64, 4, 4>::zeros();
-    fill_beam(&mut a, b, 0, 2, None, l, ei_ref, omega);
+    fill_beam(&mut a, b, 0, 2, None, l, ei_ref, h);
     a
 }
 
@@ -69,11 +100,11 @@ pub(crate) fn system_coupled(
     c: Contact,
     l: f64,
     ei_ref: f64,
-    omega: f64,
+    h: Harmonic,
 ) -> SMatrix<f64, 8, 8> {
     let mut a = SMatrix::<f64, 8, 8>::zeros();
-    fill_beam(&mut a, s, 0, 4, Some((2, c)), l, ei_ref, omega);
-    fill_beam(&mut a, a_, 2, 4, Some((0, c)), l, ei_ref, omega);
+    fill_beam(&mut a, s, 0, 4, Some((2, c)), l, ei_ref, h);
+    fill_beam(&mut a, a_, 2, 4, Some((0, c)), l, ei_ref, h);
     a
 }
 
@@ -99,19 +130,19 @@ fn stiffness_from_transfer<const N: usize, const H: usize>(
     Some((k + k.transpose()) * 0.5)
 }
 
-/// Physical dynamic stiffness (N/m, N, N m) of a stretch of length `l` of `zone` at `omega`,
+/// Physical dynamic stiffness (N/m, N, N m) of a stretch of length `l` of `zone` for `h`,
 /// in the dof order [u(0); u(l)] with u = [W, Φ] (single) or [Ws, Φs, Wa, Φa] (coupled).
 pub(crate) enum ElementStiffness {
     Single(SMatrix<f64, 4, 4>),
     Coupled(SMatrix<f64, 8, 8>),
 }
 
-pub(crate) fn element_stiffness(zone: &Zone, l: f64, omega: f64) -> Option<ElementStiffness> {
+pub(crate) fn element_stiffness(zone: &Zone, l: f64, h: Harmonic) -> Option<ElementStiffness> {
     let ei_ref = zone.shaft.props.ei;
     let c = ei_ref / l.powi(3);
     match &zone.sleeve {
         None => {
-            let t = expm(&system_single(&zone.shaft.props, l, ei_ref, omega));
+            let t = expm(&system_single(&zone.shaft.props, l, ei_ref, h));
             let mut k = stiffness_from_transfer::<4, 2>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Single(k))
@@ -123,7 +154,7 @@ pub(crate) fn element_stiffness(zone: &Zone, l: f64, omega: f64) -> Option<Eleme
                 *contact,
                 l,
                 ei_ref,
-                omega,
+                h,
             ));
             let mut k = stiffness_from_transfer::<8, 4>(&t)?;
             unscale(&mut k, l, c);
@@ -148,7 +179,7 @@ fn unscale<const N: usize>(k: &mut SMatrix<f64, N, N>, l: f64, c: f64) {
 pub(crate) fn states_along(
     zone: &Zone,
     l: f64,
-    omega: f64,
+    harmonic: Harmonic,
     s0: &[f64],
     xi: &[f64],
 ) -> Vec<Vec<f64>> {
@@ -173,7 +204,7 @@ pub(crate) fn states_along(
         .collect();
     match &zone.sleeve {
         None => {
-            let a = system_single(&zone.shaft.props, l, ei_ref, omega);
+            let a = system_single(&zone.shaft.props, l, ei_ref, harmonic);
             let z0 = SVector::<f64, 4>::from_iterator((0..4).map(|i| s0[i] * scale[i]));
             xi.iter()
                 .map(|&x| {
@@ -183,7 +214,7 @@ pub(crate) fn states_along(
                 .collect()
         }
         Some((_, sl, contact)) => {
-            let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, omega);
+            let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, harmonic);
             let z0 = SVector::<f64, 8>::from_iterator((0..8).map(|i| s0[i] * scale[i]));
             xi.iter()
                 .map(|&x| {

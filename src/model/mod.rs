@@ -16,6 +16,7 @@ mod spec;
 mod zone;
 
 pub mod analysis;
+pub mod campbell;
 pub mod exact;
 pub mod fe;
 pub mod modes;
@@ -23,8 +24,11 @@ pub mod paper;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;
+pub use campbell::{
+    campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
+};
 pub use error::ModelError;
-pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit};
+pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};

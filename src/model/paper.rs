@@ -13,7 +13,7 @@
 //! collapses and h(ω) drops to zero although ω is not a natural frequency. The exact solver
 //! (`exact`) does not use this basis; this module is the paper's indicator, reported beside it.
 
-use super::field::{system_coupled, system_single};
+use super::field::{system_coupled, system_single, Harmonic};
 use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms};
 use nalgebra::{DMatrix, DVector};
@@ -98,11 +98,18 @@ impl<'r> PaperMatrix<'r> {
         let ei_ref = z.shaft.props.ei;
         let a: DMatrix<f64> = match &z.sleeve {
             None => {
-                let m = system_single(&z.shaft.props, l, ei_ref, omega);
+                let m = system_single(&z.shaft.props, l, ei_ref, Harmonic::still(omega));
                 DMatrix::from_fn(4, 4, |i, j| m[(i, j)])
             }
             Some((_, s, c)) => {
-                let m = system_coupled(&z.shaft.props, &s.props, *c, l, ei_ref, omega);
+                let m = system_coupled(
+                    &z.shaft.props,
+                    &s.props,
+                    *c,
+                    l,
+                    ei_ref,
+                    Harmonic::still(omega),
+                );
                 DMatrix::from_fn(8, 8, |i, j| m[(i, j)])
             }
         };

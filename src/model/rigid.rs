@@ -10,10 +10,29 @@ use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms};
 use nalgebra::DMatrix;
 
-pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout) -> usize {
+/// Which rigid motions to count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum RigidMotion {
+    Any,
+    /// Only motions that tilt no body with polar inertia (the rigid modes that stay at zero
+    /// frequency in forward whirl).
+    Translation,
+}
+
+pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout, which: RigidMotion) -> usize {
     let bodies = 1 + rotor.sleeves.len();
     let length = rotor.length_m();
     let mut rows: Vec<Vec<f64>> = Vec::new();
+    if which == RigidMotion::Translation {
+        let disks = rotor.stations.iter().any(|s| s.polar_inertia_kg_m2 > 0.0);
+        for b in 0..bodies {
+            if rotor.theory.rotary_inertia || (b == 0 && disks) {
+                let mut r = vec![0.0; 2 * bodies];
+                r[2 * b + 1] = 1.0;
+                rows.push(r);
+            }
+        }
+    }
     let mut point = |body: usize, x: f64, t: &PointTerms| {
         let xi = x / length;
         if t.k_w > 0.0 || t.hold_w {

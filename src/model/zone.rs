@@ -37,6 +37,8 @@ pub(crate) struct PointTerms {
     pub k_theta: f64,
     pub mass: f64,
     pub inertia: f64,
+    /// Polar moment of inertia of a disk, kg m² (gyroscopic term at speed).
+    pub polar: f64,
     pub hold_w: bool,
     pub hold_theta: bool,
 }
@@ -141,6 +143,7 @@ impl Layout {
             n.k_theta += st.k_theta;
             n.mass += st.mass_kg;
             n.inertia += st.diametral_inertia_kg_m2;
+            n.polar += st.polar_inertia_kg_m2;
         }
         for (i, s) in rotor.sleeves.iter().enumerate() {
             let (a, b) = (nearest(s.start_m), nearest(s.end_m()));

@@ -184,3 +184,88 @@ pub fn indicators(
         &markers,
     )
 }
+
+/// Campbell diagram: whirl frequency against speed (rpm), forward solid and backward dashed in
+/// the same colour per mode number, the excitation-order lines grey, critical speeds as
+/// labelled circles.
+pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<(), PlotError> {
+    use crate::model::exact::Whirl;
+    let rpm = c.speeds_rpm();
+    let mut data: Vec<(String, Vec<(f64, f64)>, bool, Option<usize>)> = c
+        .lines
+        .iter()
+        .map(|l| {
+            let pts = rpm
+                .iter()
+                .zip(&l.frequencies_hz)
+                .filter_map(|(r, f)| f.map(|f| (*r, f)))
+                .collect();
+            let number: usize = l.label[1..].parse().unwrap_or(1);
+            (
+                l.label.clone(),
+                pts,
+                l.whirl == Whirl::Backward,
+                Some(number - 1),
+            )
+        })
+        .collect();
+    let top = rpm.last().copied().unwrap_or(1.0);
+    let mut orders: Vec<f64> = c.critical_speeds.iter().map(|s| s.order).collect();
+    orders.sort_by(f64::total_cmp);
+    orders.dedup();
+    if orders.is_empty() {
+        orders.push(1.0);
+    }
+    for n in orders {
+        // n × speed, clipped at the band.
+        let end = top.min(c.fmax_hz * 60.0 / n);
+        data.push((
+            format!("{n}x"),
+            vec![(rpm[0], n * rpm[0] / 60.0), (end, n * end / 60.0)],
+            true,
+            None,
+        ));
+    }
+    let series: Vec<(Series, Option<usize>)> = data
+        .iter()
+        .map(|(label, points, dashed, color)| {
+            (
+                Series {
+                    label: label.clone(),
+                    points,
+                    dashed: *dashed,
+                },
+                *color,
+            )
+        })
+        .collect();
+    // Critical speeds a few rpm apart (forward and backward of a stiff-bearing mode) share
+    // one label.
+    let mut points: Vec<(f64, f64, String)> = Vec::new();
+    for s in &c.critical_speeds {
+        let label = format!("{} {:.0}", s.line, s.speed_rpm);
+        match points.last_mut() {
+            Some((x, y, l))
+                if (s.speed_rpm - *x).abs() < 0.02 * top
+                    && (s.frequency_hz - *y).abs() < 0.02 * c.fmax_hz =>
+            {
+                l.push_str(&format!(", {label}"))
+            }
+            _ => points.push((s.speed_rpm, s.frequency_hz, label)),
+        }
+    }
+    for (_, _, l) in &mut points {
+        l.push_str(" rpm");
+    }
+    plot::lines_and_points(
+        path,
+        &format!(
+            "{rotor}: Campbell diagram (forward solid, backward dashed, critical speeds circled)"
+        ),
+        "running speed (rpm)",
+        "whirl frequency (Hz)",
+        &series,
+        &points,
+        c.fmax_hz,
+    )
+}

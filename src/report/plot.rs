@@ -129,6 +129,71 @@ pub fn lines(
     Ok(())
 }
 
+/// Lines with given palette indices (`None`: grey) and labelled points, the y axis from 0 to
+/// `y_max` (a Campbell diagram: whirl lines, order lines, critical speeds).
+pub fn lines_and_points(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[(Series, Option<usize>)],
+    points: &[(f64, f64, String)],
+    y_max: f64,
+) -> Result<(), PlotError> {
+    let root = SVGBackend::new(path, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(path, e))?;
+    let only: Vec<Series> = series
+        .iter()
+        .map(|(s, _)| Series {
+            label: s.label.clone(),
+            points: s.points,
+            dashed: s.dashed,
+        })
+        .collect();
+    let colors: Vec<Option<usize>> = series.iter().map(|(_, c)| *c).collect();
+    let (xmin, xmax, _, _) = data_range(&only);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(xmin..xmax, 0.0..y_max)
+        .map_err(|e| err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| err(path, e))?;
+    draw_colored_lines(
+        &mut chart,
+        &only,
+        &colors,
+        2,
+        SeriesLabelPosition::UpperLeft,
+        path,
+    )?;
+    for (x, y, label) in points {
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (*x, *y),
+                5,
+                BLACK.stroke_width(2),
+            )))
+            .map_err(|e| err(path, e))?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (*x, *y + 0.025 * y_max),
+                ("sans-serif", 11),
+            )))
+            .map_err(|e| err(path, e))?;
+    }
+    root.present().map_err(|e| err(path, e))?;
+    Ok(())
+}
+
 /// Panels stacked vertically, each with its own y range (e.g. log magnitude per recording),
 /// with vertical markers per panel.
 pub fn stacked(
@@ -212,8 +277,21 @@ fn draw_lines<'a, 'b: 'a>(
     legend: SeriesLabelPosition,
     path: &Path,
 ) -> Result<(), PlotError> {
-    for (i, s) in series.iter().enumerate() {
-        let c = COLORS[i % COLORS.len()];
+    let colors: Vec<Option<usize>> = (0..series.len()).map(Some).collect();
+    draw_colored_lines(chart, series, &colors, width, legend, path)
+}
+
+/// As `draw_lines`, with each series' palette index given (`None`: grey).
+fn draw_colored_lines<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    series: &[Series],
+    colors: &[Option<usize>],
+    width: u32,
+    legend: SeriesLabelPosition,
+    path: &Path,
+) -> Result<(), PlotError> {
+    for (s, color) in series.iter().zip(colors) {
+        let c = color.map_or(RGBColor(120, 120, 120), |i| COLORS[i % COLORS.len()]);
         let style = ShapeStyle {
             color: c.to_rgba(),
             filled: false,

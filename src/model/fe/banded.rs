@@ -110,6 +110,20 @@ pub(crate) struct Ldl {
 }
 
 impl Ldl {
+    /// (ln |det A|, sign of det A) from the pivots.
+    pub fn log_det(&self) -> (f64, f64) {
+        let mut sign = 1.0;
+        let mut log = 0.0;
+        for i in 0..self.m.n {
+            let d = self.m.data[self.m.idx(i, i)];
+            if d < 0.0 {
+                sign = -sign;
+            }
+            log += d.abs().max(f64::MIN_POSITIVE).ln();
+        }
+        (log, sign)
+    }
+
     pub fn solve(&self, b: &mut [f64]) {
         let (n, bw) = (self.m.n, self.m.bw);
         for i in 0..n {

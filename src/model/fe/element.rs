@@ -83,6 +83,19 @@ pub(crate) fn stiffness_mass(b: &BeamProperties, l: f64) -> (Matrix4<f64>, Matri
     (k, m)
 }
 
+/// Consistent gyroscopic matrix of the element in the complex whirl coordinate:
+/// ∫ρJ_p θᵀθ dx with ρJ_p = 2ρI (every axisymmetric section), so that the whirl equation is
+/// (K − ω²M + γωG)x = 0, γ = ±Ω.
+pub(crate) fn gyroscopic(b: &BeamProperties, l: f64) -> Matrix4<f64> {
+    let p = phi(b, l);
+    let mut g = Matrix4::zeros();
+    for (x, wgt) in GAUSS {
+        let s = shape(x, l, p);
+        g += s.theta.transpose() * s.theta * (2.0 * b.rho_i * wgt * l);
+    }
+    g
+}
+
 /// Consistent contact coupling between a shaft element and the coincident sleeve element, from
 /// the energy ½∫ k_w (w_s − w_a)² + k_θ (θ_s − θ_a)² dx: the blocks (ss, sa, aa).
 pub(crate) fn contact(

@@ -46,6 +46,8 @@ pub struct FeMesh {
     pub(crate) elements: Vec<FeElement>,
     /// (dof, stiffness, mass) added on the diagonal.
     pub(crate) point: Vec<(usize, f64, f64)>,
+    /// (rotation dof, polar inertia of a disk, kg m²): the gyroscopic term at speed.
+    pub(crate) polar: Vec<(usize, f64)>,
     pub(crate) ndof: usize,
 }
 
@@ -164,6 +166,7 @@ impl FeMesh {
         }
         let mut elements = Vec::new();
         let mut point = Vec::new();
+        let mut polar = Vec::new();
         let props_at = |body: &Body, x_local: f64| -> BeamProperties {
             let mut end = 0.0;
             for s in &body.sections {
@@ -207,6 +210,9 @@ impl FeMesh {
             }
             if let Some(i) = d[1] {
                 point.push((i, st.k_theta, st.diametral_inertia_kg_m2));
+                if st.polar_inertia_kg_m2 > 0.0 {
+                    polar.push((i, st.polar_inertia_kg_m2));
+                }
             }
         }
         for (s, sl) in rotor.sleeves.iter().enumerate() {
@@ -228,6 +234,7 @@ impl FeMesh {
         Ok(FeMesh {
             elements,
             point,
+            polar,
             ndof,
         })
     }

@@ -3,7 +3,7 @@
 //! below the last one reported was missed.
 
 use super::banded::Banded;
-use super::element::{contact, stiffness_mass};
+use super::element::{contact, gyroscopic, stiffness_mass};
 use super::mesh::{FeMesh, FeOptions};
 use crate::model::error::ModelError;
 use crate::model::exact::SearchLimit;
@@ -84,6 +84,24 @@ pub(crate) fn assemble(mesh: &FeMesh) -> (Banded, Banded) {
         m.add(i, i, mm);
     }
     (k, m)
+}
+
+/// Assembles the banded gyroscopic matrix G (same band as K and M).
+pub(crate) fn assemble_gyroscopic(mesh: &FeMesh) -> Banded {
+    let mut g = Banded::zeros(mesh.ndof, bandwidth(mesh));
+    for e in &mesh.elements {
+        add(
+            &mut g,
+            &e.dofs,
+            &e.dofs,
+            &gyroscopic(&e.props, e.length_m),
+            true,
+        );
+    }
+    for &(i, ip) in &mesh.polar {
+        g.add(i, i, ip);
+    }
+    g
 }
 
 /// Lowest `p` Ritz pairs of (K, M) by shift-invert subspace iteration; values ascending.

@@ -1,0 +1,479 @@
+//! Campbell diagram: whirl frequencies against running speed, lines tracked by mode shape, and
+//! the critical speeds where a whirl line meets an excitation order n·Ω.
+//!
+//! # Method
+//! At every speed the exact spinning solver ([`ExactSolver::spinning`]) gives all forward and
+//! all backward whirl frequencies below the band (with a margin, so that lines leaving the band
+//! are still followed). Each root's mode shape is reduced to a fingerprint (W and L·Φ at fixed
+//! points of the shaft and of every sleeve) and joined to the line of the previous speed with
+//! the largest modal assurance criterion, best pairs first: crossing lines keep their identity
+//! because their shapes differ, not their order.
+//!
+//! Critical speeds do not come from the tracked lines. For order n they are the speeds Ω at
+//! which n·Ω is a whirl frequency, i.e. the zeros of det K_Ω(nΩ); the count of whirl roots below
+//! nΩ changes by one at each, so bisection on that count between grid speeds isolates every
+//! crossing and Brent's method on the determinant locates it to rounding.
+
+use super::error::ModelError;
+use super::exact::{brent, ExactSolver, SearchLimit, Whirl};
+use super::modes::ModeShape;
+use super::rotor::Rotor;
+use std::f64::consts::PI;
+
+/// rad/s per rpm.
+pub const RAD_S_PER_RPM: f64 = PI / 30.0;
+
+/// What to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampbellOptions {
+    /// Top of the band, Hz.
+    pub fmax_hz: f64,
+    /// Excitation orders for critical speeds (1 = synchronous).
+    pub orders: Vec<f64>,
+}
+
+/// One tracked whirl line.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CampbellLine {
+    /// `F1`, `F2`, … forward and `B1`, … backward, numbered by frequency where the line starts.
+    pub label: String,
+    pub whirl: Whirl,
+    /// Per speed: the whirl frequency, Hz, or `None` where the line is outside the band.
+    pub frequencies_hz: Vec<Option<f64>>,
+}
+
+/// A speed at which a whirl line meets an excitation order.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CriticalSpeed {
+    /// The line met, or `"?"` where no tracked line is near (should not happen).
+    pub line: String,
+    pub whirl: Whirl,
+    pub order: f64,
+    pub speed_rad_s: f64,
+    pub speed_rpm: f64,
+    pub frequency_hz: f64,
+}
+
+/// The diagram.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Campbell {
+    pub speeds_rad_s: Vec<f64>,
+    pub fmax_hz: f64,
+    pub lines: Vec<CampbellLine>,
+    pub critical_speeds: Vec<CriticalSpeed>,
+    /// Roots at zero frequency per direction at the top speed (forward, backward).
+    pub zero_roots: (usize, usize),
+}
+
+impl Campbell {
+    pub fn speeds_rpm(&self) -> Vec<f64> {
+        self.speeds_rad_s
+            .iter()
+            .map(|w| w / RAD_S_PER_RPM)
+            .collect()
+    }
+
+    /// The whirl frequencies of one direction at speed index `k`, ascending, Hz.
+    pub fn at(&self, k: usize, whirl: Whirl) -> Vec<f64> {
+        let mut v: Vec<f64> = self
+            .lines
+            .iter()
+            .filter(|l| l.whirl == whirl)
+            .filter_map(|l| l.frequencies_hz[k])
+            .collect();
+        v.sort_by(f64::total_cmp);
+        v
+    }
+}
+
+/// Margin above the band within which lines are still tracked.
+const TRACK_MARGIN: f64 = 1.3;
+
+/// Samples of a fingerprint along the shaft and along each sleeve.
+const SHAFT_SAMPLES: usize = 48;
+const SLEEVE_SAMPLES: usize = 16;
+
+fn interpolate(points: &[super::modes::ShapePoint], x: f64) -> (f64, f64) {
+    match points.iter().position(|s| s.x_m >= x) {
+        None => points.last().map_or((0.0, 0.0), |s| (s.w, s.phi)),
+        Some(0) => (points[0].w, points[0].phi),
+        Some(i) => {
+            let (a, b) = (points[i - 1], points[i]);
+            if b.x_m == a.x_m {
+                (b.w, b.phi)
+            } else {
+                let t = (x - a.x_m) / (b.x_m - a.x_m);
+                (a.w + t * (b.w - a.w), a.phi + t * (b.phi - a.phi))
+            }
+        }
+    }
+}
+
+/// W and L·Φ at fixed points: comparable between speeds whatever mesh each used.
+fn fingerprint(rotor: &Rotor, shape: &ModeShape) -> Vec<f64> {
+    let length = rotor.length_m();
+    let mut v = Vec::with_capacity(2 * (SHAFT_SAMPLES + SLEEVE_SAMPLES * shape.sleeves.len()));
+    let mut push = |points: &[super::modes::ShapePoint], x0: f64, x1: f64, n: usize| {
+        for i in 0..n {
+            let x = x0 + (x1 - x0) * (i as f64 + 0.5) / n as f64;
+            let (w, phi) = interpolate(points, x);
+            v.push(w);
+            v.push(phi * length);
+        }
+    };
+    push(&shape.shaft, 0.0, length, SHAFT_SAMPLES);
+    for (name, points) in &shape.sleeves {
+        if let Some(s) = rotor.sleeves.iter().find(|s| &s.name == name) {
+            push(points, s.start_m, s.end_m(), SLEEVE_SAMPLES);
+        }
+    }
+    v
+}
+
+fn mac(a: &[f64], b: &[f64]) -> f64 {
+    let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    let bb: f64 = b.iter().map(|x| x * x).sum();
+    if aa == 0.0 || bb == 0.0 {
+        0.0
+    } else {
+        ab * ab / (aa * bb)
+    }
+}
+
+/// Roots and fingerprints of one direction at one speed.
+struct Snapshot {
+    roots_hz: Vec<f64>,
+    prints: Vec<Vec<f64>>,
+    zero_roots: usize,
+}
+
+fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snapshot, ModelError> {
+    let solver = ExactSolver::spinning(rotor, spin, whirl)?;
+    let nf = solver.natural_frequencies(SearchLimit::Band {
+        fmin_hz: 0.0,
+        fmax_hz: fmax_hz * TRACK_MARGIN,
+    })?;
+    let mut prints = Vec::with_capacity(nf.frequencies_hz.len());
+    for &f in &nf.frequencies_hz {
+        prints.push(fingerprint(rotor, &solver.mode_shape(f, 96)?));
+    }
+    Ok(Snapshot {
+        roots_hz: nf.frequencies_hz,
+        prints,
+        zero_roots: nf.rigid_body_modes,
+    })
+}
+
+/// Checks a speed list: finite, ≥ 0, strictly ascending, at least two.
+pub fn validate_speeds(speeds_rad_s: &[f64]) -> Result<(), ModelError> {
+    if speeds_rad_s.len() < 2 {
+        return Err(ModelError::invalid(
+            "speeds",
+            "at least 2 speeds",
+            speeds_rad_s.len(),
+        ));
+    }
+    for (i, w) in speeds_rad_s.iter().enumerate() {
+        if !(w.is_finite() && *w >= 0.0) {
+            return Err(ModelError::invalid(
+                format!("speeds[{i}]"),
+                "a finite speed >= 0",
+                format!("{:.6} rpm", w / RAD_S_PER_RPM),
+            ));
+        }
+        if i > 0 && *w <= speeds_rad_s[i - 1] {
+            return Err(ModelError::invalid(
+                format!("speeds[{i}]"),
+                "speeds in strictly ascending order",
+                format!(
+                    "{:.6} rpm after {:.6} rpm",
+                    w / RAD_S_PER_RPM,
+                    speeds_rad_s[i - 1] / RAD_S_PER_RPM
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The Campbell diagram of `rotor` at `speeds_rad_s`; `progress(done, total)` after each speed.
+pub fn campbell(
+    rotor: &Rotor,
+    speeds_rad_s: &[f64],
+    options: &CampbellOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Campbell, ModelError> {
+    validate_speeds(speeds_rad_s)?;
+    if !(options.fmax_hz > 0.0 && options.fmax_hz.is_finite()) {
+        return Err(ModelError::invalid(
+            "fmax",
+            "a finite frequency > 0 Hz",
+            format!("{} Hz", options.fmax_hz),
+        ));
+    }
+    for (i, n) in options.orders.iter().enumerate() {
+        if !(n.is_finite() && *n > 0.0) {
+            return Err(ModelError::invalid(
+                format!("orders[{i}]"),
+                "an excitation order > 0",
+                n,
+            ));
+        }
+    }
+    // Speeds are independent: solve them on all cores, then track in order.
+    let jobs: Vec<(usize, Whirl)> = (0..speeds_rad_s.len())
+        .flat_map(|k| [(k, Whirl::Forward), (k, Whirl::Backward)])
+        .collect();
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(jobs.len());
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mut results: Vec<Option<Result<Snapshot, ModelError>>> =
+        (0..jobs.len()).map(|_| None).collect();
+    std::thread::scope(|s| {
+        let chunks: Vec<_> = results
+            .chunks_mut(jobs.len().div_ceil(threads))
+            .enumerate()
+            .collect();
+        let per = jobs.len().div_ceil(threads);
+        for (c, chunk) in chunks {
+            let jobs = &jobs;
+            let done = &done;
+            s.spawn(move || {
+                for (i, slot) in chunk.iter_mut().enumerate() {
+                    let (k, whirl) = jobs[c * per + i];
+                    *slot = Some(snapshot(rotor, speeds_rad_s[k], whirl, options.fmax_hz));
+                    if whirl == Whirl::Backward {
+                        let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                        progress(d, speeds_rad_s.len());
+                    }
+                }
+            });
+        }
+    });
+    let mut snaps: Vec<Snapshot> = Vec::with_capacity(jobs.len());
+    for r in results {
+        snaps.push(r.expect("every job ran")?);
+    }
+    let mut lines = Vec::new();
+    let mut zero_roots = (0, 0);
+    for (d, whirl) in [Whirl::Forward, Whirl::Backward].into_iter().enumerate() {
+        let series: Vec<&Snapshot> = (0..speeds_rad_s.len()).map(|k| &snaps[2 * k + d]).collect();
+        let last = series.last().expect("two speeds at least").zero_roots;
+        match whirl {
+            Whirl::Forward => zero_roots.0 = last,
+            Whirl::Backward => zero_roots.1 = last,
+        }
+        lines.extend(track(&series, whirl, options.fmax_hz));
+    }
+    let mut critical_speeds = Vec::new();
+    for &order in &options.orders {
+        for whirl in [Whirl::Forward, Whirl::Backward] {
+            for (w, f) in crossings(rotor, speeds_rad_s, whirl, order, options.fmax_hz)? {
+                let line = nearest_line(&lines, speeds_rad_s, whirl, w, f);
+                critical_speeds.push(CriticalSpeed {
+                    line,
+                    whirl,
+                    order,
+                    speed_rad_s: w,
+                    speed_rpm: w / RAD_S_PER_RPM,
+                    frequency_hz: f,
+                });
+            }
+        }
+    }
+    critical_speeds.sort_by(|a, b| a.speed_rad_s.total_cmp(&b.speed_rad_s));
+    Ok(Campbell {
+        speeds_rad_s: speeds_rad_s.to_vec(),
+        fmax_hz: options.fmax_hz,
+        lines,
+        critical_speeds,
+        zero_roots,
+    })
+}
+
+/// Joins the roots of consecutive speeds into lines by MAC, best pairs first.
+fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> {
+    let n = series.len();
+    // (frequencies per speed, last fingerprint, active)
+    let mut lines: Vec<(Vec<Option<f64>>, Vec<f64>, bool)> = Vec::new();
+    for (k, snap) in series.iter().enumerate() {
+        let active: Vec<usize> = (0..lines.len()).filter(|&i| lines[i].2).collect();
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+        for &li in &active {
+            for (r, p) in snap.prints.iter().enumerate() {
+                pairs.push((mac(&lines[li].1, p), li, r));
+            }
+        }
+        pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut line_used = vec![false; lines.len()];
+        let mut root_line: Vec<Option<usize>> = vec![None; snap.roots_hz.len()];
+        for (m, li, r) in pairs {
+            // Below 0.5 the shapes share too little to call them the same mode.
+            if m < 0.5 || line_used[li] || root_line[r].is_some() {
+                continue;
+            }
+            line_used[li] = true;
+            root_line[r] = Some(li);
+        }
+        for &li in &active {
+            if !line_used[li] {
+                lines[li].2 = false;
+            }
+        }
+        for (r, &f) in snap.roots_hz.iter().enumerate() {
+            let li = match root_line[r] {
+                Some(li) => li,
+                None => {
+                    lines.push((vec![None; n], Vec::new(), true));
+                    lines.len() - 1
+                }
+            };
+            lines[li].0[k] = Some(f);
+            lines[li].1 = snap.prints[r].clone();
+        }
+    }
+    // Keep lines that are in the band somewhere; number them by where they start.
+    let mut kept: Vec<Vec<Option<f64>>> = lines
+        .into_iter()
+        .map(|(f, _, _)| {
+            f.into_iter()
+                .map(|x| x.filter(|v| *v <= fmax_hz))
+                .collect::<Vec<_>>()
+        })
+        .filter(|f| f.iter().any(Option::is_some))
+        .collect();
+    let start = |f: &Vec<Option<f64>>| -> (usize, f64) {
+        let k = f.iter().position(Option::is_some).unwrap_or(0);
+        (k, f[k].unwrap_or(f64::INFINITY))
+    };
+    kept.sort_by(|a, b| {
+        let (ka, fa) = start(a);
+        let (kb, fb) = start(b);
+        ka.cmp(&kb).then(fa.total_cmp(&fb))
+    });
+    let prefix = match whirl {
+        Whirl::Forward => "F",
+        Whirl::Backward => "B",
+    };
+    kept.into_iter()
+        .enumerate()
+        .map(|(i, frequencies_hz)| CampbellLine {
+            label: format!("{prefix}{}", i + 1),
+            whirl,
+            frequencies_hz,
+        })
+        .collect()
+}
+
+fn gyro(whirl: Whirl, spin: f64) -> f64 {
+    match whirl {
+        Whirl::Forward => spin,
+        Whirl::Backward => -spin,
+    }
+}
+
+/// Speeds in the grid's range at which `order`·Ω is a whirl frequency below `fmax_hz`:
+/// (speed rad/s, frequency Hz).
+fn crossings(
+    rotor: &Rotor,
+    speeds: &[f64],
+    whirl: Whirl,
+    order: f64,
+    fmax_hz: f64,
+) -> Result<Vec<(f64, f64)>, ModelError> {
+    let top = *speeds.last().expect("validated");
+    let w_top = (order * top).min(2.0 * PI * fmax_hz);
+    let base = ExactSolver::spinning(rotor, top, whirl)?;
+    // One mesh for every speed: planned for the highest spin and frequency, it is valid for
+    // all lower ones (the stretch bound grows with both), and keeps det K continuous in Ω.
+    let mesh = base.mesh(w_top.max(1e-6));
+    let at = |spin: f64| base.with_gyro(gyro(whirl, spin));
+    let count = |spin: f64| -> Result<usize, ModelError> {
+        Ok(at(spin).factor(&mesh, order * spin)?.negatives)
+    };
+    let lo = (speeds[0]).max(1e-9 * top);
+    let hi = top.min(2.0 * PI * fmax_hz / order);
+    if hi <= lo {
+        return Ok(Vec::new());
+    }
+    let mut grid: Vec<f64> = speeds
+        .iter()
+        .copied()
+        .filter(|w| *w > lo && *w < hi)
+        .collect();
+    grid.insert(0, lo);
+    grid.push(hi);
+    let mut out = Vec::new();
+    let mut stack: Vec<(f64, usize, f64, usize)> = Vec::new();
+    let mut prev = (grid[0], count(grid[0])?);
+    for &w in &grid[1..] {
+        let c = count(w)?;
+        if c != prev.1 {
+            stack.push((prev.0, prev.1, w, c));
+        }
+        prev = (w, c);
+    }
+    while let Some((a, ca, b, cb)) = stack.pop() {
+        if ca.abs_diff(cb) == 1 || b - a <= 1e-12 * b {
+            let solver_a = at(a);
+            let log_ref = solver_a.factor(&mesh, order * a)?.log_abs_det;
+            let f = |spin: f64| -> Result<f64, ModelError> {
+                let s = at(spin);
+                let fc = s.factor(&mesh, order * spin)?;
+                Ok(fc.sign * (fc.log_abs_det - log_ref).clamp(-700.0, 700.0).exp())
+            };
+            let w = brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
+                ModelError::Numerical(format!(
+                    "critical speed between {:.3} and {:.3} rpm: {e}",
+                    a / RAD_S_PER_RPM,
+                    b / RAD_S_PER_RPM
+                ))
+            })?;
+            out.push((w, order * w / (2.0 * PI)));
+            continue;
+        }
+        let m = 0.5 * (a + b);
+        let cm = count(m)?;
+        if cm != ca {
+            stack.push((a, ca, m, cm));
+        }
+        if cm != cb {
+            stack.push((m, cm, b, cb));
+        }
+    }
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(out)
+}
+
+/// The tracked line of `whirl` closest to `frequency_hz` at speed `w` (linear between grid
+/// speeds).
+fn nearest_line(
+    lines: &[CampbellLine],
+    speeds: &[f64],
+    whirl: Whirl,
+    w: f64,
+    frequency_hz: f64,
+) -> String {
+    let k = speeds
+        .windows(2)
+        .position(|p| w >= p[0] && w <= p[1])
+        .unwrap_or(speeds.len() - 2);
+    let t = (w - speeds[k]) / (speeds[k + 1] - speeds[k]);
+    lines
+        .iter()
+        .filter(|l| l.whirl == whirl)
+        .filter_map(|l| {
+            let (a, b) = (l.frequencies_hz[k], l.frequencies_hz[k + 1]);
+            let f = match (a, b) {
+                (Some(a), Some(b)) => a + t * (b - a),
+                (Some(a), None) => a,
+                (None, Some(b)) => b,
+                (None, None) => return None,
+            };
+            Some(((f - frequency_hz).abs(), l.label.clone()))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map_or_else(|| "?".to_string(), |(_, l)| l)
+}

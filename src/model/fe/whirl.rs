@@ -1,0 +1,152 @@
+//! Whirl frequencies of the spinning FE model: the roots of (K − ω²M + γωG)x = 0 with γ = +Ω
+//! (forward) or −Ω (backward), found by the Sturm count of the banded matrix and Brent's method
+//! on its determinant.
+//!
+//! The problem is hyperbolic (K ≥ 0, M > 0, G ≥ 0), so for ω > 0 the negative pivots of
+//! K − ω²M + γωG count the whirl frequencies of that direction below ω (each is a min–max value
+//! of the positive root of xᵀ(K − ω²M + γωG)x = 0). This shares the counting idea with the
+//! exact solver, not its matrices: K, M and G here come from interpolated elements.
+
+use super::mesh::{FeMesh, FeOptions};
+use super::solve::{assemble, assemble_gyroscopic};
+use crate::model::error::ModelError;
+use crate::model::exact::{brent, ExactSolver, Whirl};
+use crate::model::rotor::Rotor;
+use std::f64::consts::PI;
+
+/// FE whirl frequencies of one direction at one speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeWhirl {
+    /// Whirl frequencies in (0, fmax], ascending, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Roots at zero frequency (rigid motions that stay at rest in this direction).
+    pub rigid_body_modes: usize,
+    pub ndof: usize,
+}
+
+/// A planned FE model for whirl: assembled once, evaluated at any speed and frequency.
+pub struct FeWhirlSolver<'r> {
+    rotor: &'r Rotor,
+    k: super::banded::Banded,
+    m: super::banded::Banded,
+    g: super::banded::Banded,
+    ndof: usize,
+}
+
+impl<'r> FeWhirlSolver<'r> {
+    pub fn new(rotor: &'r Rotor, options: FeOptions) -> Result<FeWhirlSolver<'r>, ModelError> {
+        let mesh = FeMesh::new(rotor, options)?;
+        let (k, m) = assemble(&mesh);
+        let g = assemble_gyroscopic(&mesh);
+        Ok(FeWhirlSolver {
+            rotor,
+            k,
+            m,
+            g,
+            ndof: mesh.ndof,
+        })
+    }
+
+    pub fn ndof(&self) -> usize {
+        self.ndof
+    }
+
+    /// Whirl frequencies of direction `whirl` up to `fmax_hz` at `spin_rad_s`.
+    pub fn frequencies(
+        &self,
+        spin_rad_s: f64,
+        whirl: Whirl,
+        fmax_hz: f64,
+    ) -> Result<FeWhirl, ModelError> {
+        if !(fmax_hz > 0.0 && fmax_hz.is_finite()) {
+            return Err(ModelError::invalid(
+                "fmax",
+                "a finite frequency > 0 Hz",
+                format!("{fmax_hz} Hz"),
+            ));
+        }
+        // The rigid motions that stay at zero are a property of the description (which
+        // motions the supports leave free and which of them tilt a body with polar inertia);
+        // counting them from the pivots at ω → 0 would hang on rounding.
+        let base = ExactSolver::spinning(self.rotor, spin_rad_s, whirl)?.rigid_body_modes();
+        let gyro = match whirl {
+            Whirl::Forward => spin_rad_s,
+            Whirl::Backward => -spin_rad_s,
+        };
+        let factor = |w: f64| {
+            self.k
+                .combine(1.0, &self.m, -w * w)
+                .combine(1.0, &self.g, gyro * w)
+                .factor()
+        };
+        let count = |w: f64| if w <= 0.0 { base } else { factor(w).negatives };
+        let hi = 2.0 * PI * fmax_hz;
+        let j_hi = count(hi);
+        let mut roots = Vec::new();
+        let mut stack = vec![(0.0, base, hi, j_hi)];
+        while let Some((a, ja, b, jb)) = stack.pop() {
+            if jb <= ja {
+                continue;
+            }
+            if jb - ja == 1 {
+                roots.push(polish(&factor, &count, a, ja, b)?);
+                continue;
+            }
+            if b - a <= 1e-13 * b {
+                roots.extend(std::iter::repeat_n(0.5 * (a + b), jb - ja));
+                continue;
+            }
+            let mid = 0.5 * (a + b);
+            let jm = count(mid);
+            if jm < ja || jm > jb {
+                return Err(ModelError::Numerical(format!(
+                    "the FE whirl count is not monotonic near {:.6} Hz: the matrices lost their digits",
+                    mid / (2.0 * PI)
+                )));
+            }
+            stack.push((mid, jm, b, jb));
+            stack.push((a, ja, mid, jm));
+        }
+        roots.sort_by(f64::total_cmp);
+        Ok(FeWhirl {
+            frequencies_hz: roots.into_iter().map(|w| w / (2.0 * PI)).collect(),
+            rigid_body_modes: base,
+            ndof: self.ndof,
+        })
+    }
+}
+
+fn polish(
+    factor: &dyn Fn(f64) -> super::banded::Ldl,
+    count: &dyn Fn(f64) -> usize,
+    a: f64,
+    ja: usize,
+    b: f64,
+) -> Result<f64, ModelError> {
+    let mut a = a;
+    if a <= 0.0 {
+        let mut t = 0.5 * b;
+        while count(t) != ja {
+            t *= 0.5;
+            if t < 1e-12 * b {
+                return Err(ModelError::Numerical(format!(
+                    "could not separate an FE whirl root from zero below {:.3e} Hz",
+                    b / (2.0 * PI)
+                )));
+            }
+        }
+        a = t;
+    }
+    let log_ref = factor(a).log_det().0;
+    let f = |w: f64| -> Result<f64, ModelError> {
+        let (log, sign) = factor(w).log_det();
+        Ok(sign * (log - log_ref).clamp(-700.0, 700.0).exp())
+    };
+    brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
+        ModelError::Numerical(format!(
+            "FE whirl root polishing in {:.6} to {:.6} Hz failed: {e}",
+            a / (2.0 * PI),
+            b / (2.0 * PI)
+        ))
+    })
+}
