@@ -1,39 +1,123 @@
 #!/usr/bin/env bash
-# rotormodal `modes` against ROSS `run_modal` on the paper's Table 4 rotor (1 cm elements,
-# dense eigensolver), both pinned to one core: frequencies side by side and times, as a table in
-# target/bench-compare.md. Installs ROSS into a virtual environment under target/. Not part of CI.
-# (The signal-chain comparison with numpy/scipy/pandas is scripts/bench-signal.sh.)
+# rotormodal side by side with what users would otherwise run, in one run on this machine,
+# every side pinned to one core (taskset) with BLAS/OpenMP threads set to 1, wall and CPU time:
+#   1. `modes` vs ROSS `run_modal` on the paper's Table 4 rotor (1 cm elements, dense solver);
+#   2. `identify` vs scipy.optimize.least_squares over ROSS run_modal (exciter, 3 parameters);
+#   3. `peaks` vs numpy/scipy/pandas on a 60 s, 3-channel, 51.2 kHz recording (bench-signal.sh);
+#   4. `campbell` vs ROSS per-speed run_modal (campbell-ross.sh).
+# Installs numpy, scipy, pandas and ROSS into a virtual environment under target/ (ROSS 3.x
+# needs Python >= 3.13; with an older Python pip picks the newest ROSS that installs).
+# Writes target/bench-compare.md. Not part of CI. SKIP="signal campbell" leaves parts out;
+# RUNS (default 3) sets the repetitions, IDENTIFY_NFEV (default 40) caps the scipy loop.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${RUNS:-3}
+SKIP=${SKIP:-}
+NFEV=${IDENTIFY_NFEV:-40}
 VENV=target/bench-venv
 PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
 if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
 "$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
 cargo build --release --quiet
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+ROSS_VERSION=$("$VENV/bin/python" -c "import ross; print(ross.__version__)" 2>/dev/null | tail -1)
+
+# Median wall and CPU seconds of RUNS whole-process runs of a command: "wall cpu".
+time_runs() {
+  "$VENV/bin/python" - "$RUNS" "$@" <<'PY'
+import os, statistics, subprocess, sys, time
+runs, cmd = int(sys.argv[1]), sys.argv[2:]
+wall, cpu = [], []
+for _ in range(runs):
+    t0, c0 = time.perf_counter(), os.times()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    c1 = os.times()
+    wall.append(time.perf_counter() - t0)
+    cpu.append((c1.children_user - c0.children_user) + (c1.children_system - c0.children_system))
+print(statistics.median(wall), statistics.median(cpu))
+PY
+}
+
+# 1. Modes of the Table 4 rotor.
 ross=$(taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py "$RUNS" 2>/dev/null | tail -1)
 ours_ff=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json)
 ours_kw=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json --set shaft.left.k_w=1e8 --set shaft.right.k_w=1e8)
-t_ours=()
-for r in $(seq "$RUNS"); do
-  /usr/bin/time -o target/bench-time.txt -f "%e" taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --fmax 5000 --format json >/dev/null
-  t_ours+=("$(tail -1 target/bench-time.txt)")
-done
-"$VENV/bin/python" - "$ross" "$ours_ff" "$ours_kw" "${t_ours[@]}" <<'PY' | tee target/bench-compare.md
-import json, statistics, sys
+t_modes=$(time_runs taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --fmax 5000 --format json)
+# In process: criterion's estimate for the same root set, measured now, on the same core.
+crit=$(taskset -c 0 cargo bench --quiet --bench exact_model -- "full root set/Table 4 rotor" 2>/dev/null \
+  | grep -m1 -A1 "Table 4 rotor, all modes below 5 kHz" | grep -o "time: *\[[^]]*\]" | tr -d '[]' | awk '{print $4, $5}')
+t_crit=$("$VENV/bin/python" -c "import sys; v, u = sys.argv[1], sys.argv[2]; print(float(v) * {'ns': 1e-9, 'µs': 1e-6, 'us': 1e-6, 'ms': 1e-3, 's': 1.0}[u])" $crit)
+t_ross_whole=$(time_runs taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py 1 once)
+"$VENV/bin/python" - "$ross" "$ours_ff" "$ours_kw" $t_modes $t_ross_whole $t_crit <<'PY' > target/bench-modes.md
+import json, sys
 ross = json.loads(sys.argv[1]); ff = json.loads(sys.argv[2]); kw = json.loads(sys.argv[3])
-t_ours = statistics.median(float(x) for x in sys.argv[4:])
+t_ours, c_ours = float(sys.argv[4]), float(sys.argv[5])
+t_rw, c_rw = float(sys.argv[6]), float(sys.argv[7])
+t_in = float(sys.argv[8])
+print("## Modes of the Table 4 rotor: rotormodal `modes` vs ROSS `run_modal`\n")
 print("| case | mode | rotormodal (exact) Hz | ROSS (1 cm) Hz | difference % |")
 print("|---|---|---|---|---|")
+worst = 0.0
 for name, ours in (("free-free", ff), ("k_w=1e8", kw)):
     ours_f = [f for f in ours["frequencies_hz"] if f > 5.0]
     for i, (a, b) in enumerate(zip(ours_f, ross[name]["frequencies_hz"])):
-        print(f"| {name} | {i+1} | {a:.1f} | {b:.1f} | {100*(b-a)/a:+.2f} |")
-print()
+        worst = max(worst, abs(b - a) / a)
+        print(f"| {name} | {i+1} | {a:.1f} | {b:.1f} | {100*(b-a)/a:+.3f} |")
+print(f"\nLargest difference {100*worst:.3f} %.\n")
 print("| timing, one core | rotormodal | ROSS run_modal | ratio |")
 print("|---|---|---|---|")
-tr = ross["free-free"]["median_s"]
-print(f"| all modes below 5 kHz, whole process vs run_modal alone | {t_ours:.3f} s | {tr:.2f} s | {tr/t_ours:.0f}× |")
-print(f"| in-process (criterion: 0.71 ms) | 0.00071 s | {tr:.2f} s | {tr/0.00071:.0f}× |")
+tr, cr = ross["free-free"]["median_s"], ross["free-free"]["median_cpu_s"]
+print(f"| all modes below 5 kHz, in process: criterion `exact_model` vs `run_modal` alone | {t_in*1000:.2f} ms | {tr:.2f} s | {tr/t_in:.0f}× |")
+print(f"| whole process (start, read/build the model, solve), wall | {t_ours:.3f} s | {t_rw:.2f} s | {t_rw/t_ours:.0f}× |")
+print(f"| whole process, CPU | {c_ours:.3f} s | {c_rw:.2f} s | {c_rw/max(c_ours, 1e-3):.0f}× |")
+print(f"| rotormodal whole process vs `run_modal` alone | {t_ours:.3f} s | {tr:.2f} s | {tr/t_ours:.0f}× |")
 PY
+
+# 2. Identification: synthetic measured list from the exact model at known parameters
+# (k_theta = 0, which ROSS cannot represent otherwise), the same start 30 % off for both.
+TRUTH="--set sleeves.armature.contact.k_theta=0 --set materials.armature.youngs_modulus=8e10 --set materials.armature.density=5800 --set sleeves.armature.contact.k_w=3.5e8"
+meas=$(./target/release/rotormodal modes models/exciter.toml --count 5 --format json $TRUTH \
+  | "$VENV/bin/python" -c "import json,sys; print(','.join('%.6f'%f for f in json.load(sys.stdin)['frequencies_hz']))")
+echo "{\"frequencies_hz\": [$meas]}" > target/bench-identify-measured.json
+FREE=materials.armature.youngs_modulus,materials.armature.density,sleeves.armature.contact.k_w
+START="--set sleeves.armature.contact.k_theta=0 --set materials.armature.youngs_modulus=1.04e11 --set materials.armature.density=4500 --set sleeves.armature.contact.k_w=5.0e8"
+ours_id=$(taskset -c 0 ./target/release/rotormodal identify models/exciter.toml --measured target/bench-identify-measured.json --free $FREE $START --starts 1 --format json 2>/dev/null)
+t_id=$(time_runs taskset -c 0 ./target/release/rotormodal identify models/exciter.toml --measured target/bench-identify-measured.json --free $FREE $START --starts 1 --format json)
+ross_id=$(taskset -c 0 "$VENV/bin/python" scripts/bench-identify-ross.py "$meas" 1.04e11 4500 5.0e8 "$NFEV" 2>/dev/null | tail -1)
+"$VENV/bin/python" - "$ours_id" "$ross_id" $t_id <<'PY' > target/bench-identify.md
+import json, sys
+ours = json.loads(sys.argv[1]); ross = json.loads(sys.argv[2]); t, c = float(sys.argv[3]), float(sys.argv[4])
+truth = {"youngs_modulus": 8e10, "density": 5800.0, "k_w": 3.5e8}
+mine = {k.split(".")[-1]: v for k, v in ours["parameters"].items()}
+print("## Identification: rotormodal `identify` vs scipy least_squares over ROSS run_modal\n")
+print("Exciter rotor, armature E and ρ and contact k_w (k_θ = 0: ROSS has no rotational link")
+print("stiffness), measured list = the exact model's first 5 frequencies at E = 80 GPa,")
+print("ρ = 5800 kg/m³, k_w = 3.5e8 N/m², one start at E = 104 GPa, ρ = 4500, k_w = 5e8 for both.")
+print("ROSS: CoAxialRotor, 5 cm elements, armature tied by link bearings at every node.\n")
+print("| parameter | truth | rotormodal | error % | scipy + ROSS | error % |")
+print("|---|---|---|---|---|---|")
+for k, v in truth.items():
+    a, b = mine[k], ross["parameters"][k]
+    print(f"| {k} | {v:.4g} | {a:.6g} | {100*(a-v)/v:+.3f} | {b:.6g} | {100*(b-v)/v:+.3f} |")
+print()
+print("| timing, one core | rotormodal identify (whole process) | scipy + ROSS | ratio |")
+print("|---|---|---|---|")
+print(f"| one start, wall | {t:.3f} s | {ross['seconds']:.1f} s ({ross['evaluations']} model evaluations of {ross['median_evaluation_s']:.1f} s; {ross['message']}) | {ross['seconds']/t:.0f}× |")
+print(f"| one start, CPU | {c:.3f} s | {ross['cpu_seconds']:.1f} s | {ross['cpu_seconds']/max(c, 1e-3):.0f}× |")
+PY
+
+# 3. Signal chain, 4. Campbell.
+case " $SKIP " in *" signal "*) ;; *) RUNS=$RUNS bash scripts/bench-signal.sh >/dev/null ;; esac
+case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null ;; esac
+
+{
+  echo "# rotormodal against the tools users would otherwise run"
+  echo
+  echo "$(date -u +%Y-%m-%d), $(getconf _NPROCESSORS_ONLN) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), ROSS $ROSS_VERSION, every side pinned to one core; medians of $RUNS runs."
+  echo
+  cat target/bench-modes.md; echo
+  cat target/bench-identify.md; echo
+  case " $SKIP " in *" signal "*) ;; *) echo "## Signal chain: rotormodal \`peaks\` vs numpy/scipy/pandas"; echo; cat target/bench-signal.md; echo ;; esac
+  case " $SKIP " in *" campbell "*) ;; *) echo "## Campbell diagram: rotormodal \`campbell\` vs ROSS"; echo; cat target/campbell-ross.md ;; esac
+} > target/bench-compare.md
+cat target/bench-compare.md

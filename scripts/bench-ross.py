@@ -20,12 +20,13 @@ def rotor(k_w):
     return rs.Rotor(elements, bearing_elements=bearings)
 
 def modes(k_w, count, runs):
-    times, f = [], None
+    times, cpus, f = [], [], None
     for _ in range(runs):
         r = rotor(k_w)                  # a new rotor: nothing cached between timed calls
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         m = r.run_modal(speed=0, num_modes=4 * count + 8, sparse=False)
         times.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
         wn = sorted(w for w in m.wn if w > 2 * math.pi * 5.0)
         # Bending modes come twice (x and y planes); ROSS's 6-dof elements also give single
         # axial and torsional modes, which are left out.
@@ -36,15 +37,20 @@ def modes(k_w, count, runs):
                 i += 2
             else:
                 i += 1
-    times.sort()
-    return f, times[len(times) // 2]
+    times.sort(); cpus.sort()
+    return f, times[len(times) // 2], cpus[len(cpus) // 2]
 
 if __name__ == "__main__":
     runs = int(sys.argv[1]) if len(sys.argv) > 1 else 3
+    if len(sys.argv) > 2 and sys.argv[2] == "once":
+        # One free-free solve and nothing else: for timing the whole process (interpreter
+        # start, imports, model building, run_modal) against rotormodal's whole process.
+        modes(1.0, 9, 1)
+        sys.exit(0)
     out = {}
     # ROSS bearings have no rotational stiffness: free-free (k = 1 N/m, a numerical stand-in for
     # 0) and translational springs of 1e8 N/m only.
     for name, k in (("free-free", 1.0), ("k_w=1e8", 1e8)):
-        f, t = modes(k, 9, runs)
-        out[name] = {"frequencies_hz": f, "median_s": t}
+        f, t, c = modes(k, 9, runs)
+        out[name] = {"frequencies_hz": f, "median_s": t, "median_cpu_s": c}
     print(json.dumps(out))

@@ -330,3 +330,99 @@ fn campbell_command_rejects_bad_speed_ranges_with_exit_code_2() {
         );
     }
 }
+
+/// The Jeffcott disk with viscous damping at the disk itself: translation solves
+/// k_t − mμ² + icμ = 0 and tilt k_θ − I_dμ² ± I_pΩμ + ic_θμ = 0, μ = ω_d + iσ.
+#[test]
+fn damped_disk_whirl_matches_the_complex_quadratics() {
+    let (rotor, kt, kr, m, id, ip) = jeffcott();
+    let (c, ct) = (400.0, 150.0);
+    let rotor = {
+        let mut r = rotor;
+        r.stations[0].c_w = c;
+        r.stations[0].c_theta = ct;
+        r
+    };
+    use num_complex::Complex64;
+    let i = Complex64::new(0.0, 1.0);
+    let root = |a: f64, b: Complex64, k: f64| {
+        // a μ² − b μ − k = 0, the root with Re > 0.
+        (b + (b * b + 4.0 * a * k).sqrt()) / (2.0 * a)
+    };
+    for rpm in [0.0, 2000.0, 4000.0] {
+        let spin = rpm * RAD_S_PER_RPM;
+        for (whirl, gyro) in [(Whirl::Forward, spin), (Whirl::Backward, -spin)] {
+            let s = ExactSolver::spinning(&rotor, spin, whirl).unwrap();
+            let undamped = s.natural_frequencies(band(200.0)).unwrap().frequencies_hz;
+            assert_eq!(undamped.len(), 2);
+            let mut expect = vec![root(m, i * c, kt), root(id, gyro * ip + i * ct, kr)];
+            expect.sort_by(|a, b| a.re.total_cmp(&b.re));
+            let mut got: Vec<_> = undamped
+                .iter()
+                .map(|&f| s.damped_root(f).unwrap())
+                .collect();
+            got.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+            for (g, e) in got.iter().zip(&expect) {
+                assert!(
+                    rel(g.frequency_hz, e.re / (2.0 * PI)) < 1e-6,
+                    "{rpm} {whirl:?}: {g:?} vs {e}"
+                );
+                assert!(
+                    rel(g.decay_rate_1_s, e.im) < 1e-6,
+                    "{rpm} {whirl:?}: {g:?} vs {e}"
+                );
+                assert!(rel(g.damping_ratio, e.im / e.norm()) < 1e-6);
+            }
+        }
+    }
+}
+
+#[test]
+fn damped_bearings_give_the_same_whirl_roots_in_exact_and_fe() {
+    let rotor = load(
+        "models/exciter-bearings.toml",
+        &[("stations.0.c_w", 2e5), ("stations.1.c_w", 2e5)],
+    );
+    assert!(rotor.is_damped());
+    let fe = FeWhirlSolver::new(&rotor, FeOptions::default()).unwrap();
+    for rpm in [0.0, 3600.0] {
+        let spin = rpm * RAD_S_PER_RPM;
+        for whirl in [Whirl::Forward, Whirl::Backward] {
+            let s = ExactSolver::spinning(&rotor, spin, whirl).unwrap();
+            let exact = s.natural_frequencies(band(400.0)).unwrap().frequencies_hz;
+            let fe_u = fe.frequencies(spin, whirl, 400.0).unwrap().frequencies_hz;
+            assert_eq!(exact.len(), fe_u.len());
+            assert!(exact.len() >= 5);
+            for (a, b) in exact.iter().zip(&fe_u) {
+                let x = s.damped_root(*a).unwrap();
+                let y = fe.damped_root(spin, whirl, *b).unwrap();
+                assert!(
+                    rel(y.frequency_hz, x.frequency_hz) < 5e-4,
+                    "{rpm} {whirl:?}: {x:?} vs {y:?}"
+                );
+                assert!(
+                    rel(y.damping_ratio, x.damping_ratio) < 1e-3,
+                    "{rpm} {whirl:?}: {x:?} vs {y:?}"
+                );
+                assert!(x.damping_ratio > 0.0);
+                eprintln!(
+                    "{rpm} {whirl:?} {:.4} Hz ζ {:.5}: FE {:+.2e} / {:+.2e}",
+                    x.frequency_hz,
+                    x.damping_ratio,
+                    y.frequency_hz / x.frequency_hz - 1.0,
+                    y.damping_ratio / x.damping_ratio - 1.0
+                );
+            }
+        }
+    }
+    // Without damping the continuation returns the undamped root itself.
+    let plain = load("models/exciter-bearings.toml", &[]);
+    let s = ExactSolver::spinning(&plain, 300.0, Whirl::Forward).unwrap();
+    for f in s.natural_frequencies(band(400.0)).unwrap().frequencies_hz {
+        let d = s.damped_root(f).unwrap();
+        assert!(
+            rel(d.frequency_hz, f) < 1e-10 && d.damping_ratio.abs() < 1e-10,
+            "{f}: {d:?}"
+        );
+    }
+}

@@ -104,7 +104,14 @@ fn fe_check(rotor: &Rotor, c: &Campbell, element_length: Option<f64>) -> Result<
         let mut worst: f64 = 0.0;
         for whirl in [Whirl::Forward, Whirl::Backward] {
             let exact = c.at(k, whirl);
-            let f = fe.frequencies(w, whirl, c.fmax_hz)?.frequencies_hz;
+            let mut f = fe.frequencies(w, whirl, c.fmax_hz)?.frequencies_hz;
+            if c.damped {
+                f = f
+                    .iter()
+                    .map(|&u| Ok(fe.damped_root(w, whirl, u)?.frequency_hz))
+                    .collect::<Result<Vec<f64>>>()?;
+                f.sort_by(f64::total_cmp);
+            }
             // FE frequencies lie slightly above the exact ones: a root just under fmax may sit
             // above it in FE. Compare what both found.
             if f.len() != exact.len() {
@@ -134,7 +141,7 @@ fn fe_check(rotor: &Rotor, c: &Campbell, element_length: Option<f64>) -> Result<
 }
 
 pub fn run(a: &CampbellArgs) -> Result<()> {
-    let rotor = a.rotor.load()?;
+    let rotor = a.rotor.load_with_damping()?;
     let speeds = parse_speeds(&a.speeds)?;
     if a.element_length.is_some() && a.against.is_none() {
         return Err(UsageError("--element-length goes with --against fe".into()).into());
@@ -255,21 +262,50 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
             format!("{:.4}", s.frequency_hz),
         ]);
     }
+    let mut zh: Vec<String> = vec!["speed_rpm".into(), "speed_rad_s".into()];
+    zh.extend(c.lines.iter().map(|l| format!("{}_zeta", l.label)));
+    let zh: Vec<&str> = zh.iter().map(String::as_str).collect();
+    let mut zt = Table::new(&zh);
+    if c.damped {
+        for k in 0..c.speeds_rad_s.len() {
+            let mut row = vec![
+                format!("{:.1}", rpm[k]),
+                format!("{:.3}", c.speeds_rad_s[k]),
+            ];
+            row.extend(
+                c.lines
+                    .iter()
+                    .map(|l| l.damping_ratios[k].map_or("-".into(), |z| format!("{z:.5}"))),
+            );
+            zt.push(row);
+        }
+    }
     Ok(match format {
         Format::Text | Format::Markdown => {
             let md = format == Format::Markdown;
             let table = |t: &Table| if md { t.markdown() } else { t.text() };
             let mut s = format!(
-                "{}\nCampbell diagram, exact Timoshenko solution with gyroscopic moments: {} speeds from {:.1} to {:.1} rpm ({:.3} to {:.3} rad/s); whirl frequencies in Hz up to {:.1} Hz; F = forward, B = backward whirl, lines tracked by mode shape\n\n{}",
+                "{}\nCampbell diagram, exact Timoshenko solution with gyroscopic moments: {} speeds from {:.1} to {:.1} rpm ({:.3} to {:.3} rad/s); {} in Hz up to {:.1} Hz; F = forward, B = backward whirl, lines tracked by mode shape\n\n{}",
                 rotor.name,
                 rpm.len(),
                 rpm[0],
                 rpm[rpm.len() - 1],
                 c.speeds_rad_s[0],
                 c.speeds_rad_s[c.speeds_rad_s.len() - 1],
+                if c.damped {
+                    "damped natural frequencies (support damping)"
+                } else {
+                    "whirl frequencies"
+                },
                 c.fmax_hz,
                 table(&t)
             );
+            if c.damped {
+                s += &format!(
+                    "\ndamping ratios ζ = σ/|μ| (μ = ω_d + iσ, motion e^{{iμt}}):\n\n{}",
+                    table(&zt)
+                );
+            }
             if let Some(f) = fe {
                 s += &format!(
                     "\nFE cross-check ({} dofs, elements of at most {:.4} m): {} whirl frequencies compared, largest deviation {:.5} %\n",

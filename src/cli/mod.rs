@@ -62,7 +62,21 @@ pub struct RotorArgs {
 }
 
 impl RotorArgs {
+    /// The rotor for a command that solves it at rest: support damping, which only
+    /// `campbell` uses, gets a warning rather than being dropped silently.
     pub fn load(&self) -> Result<Rotor> {
+        let rotor = self.load_with_damping()?;
+        if rotor.is_damped() {
+            eprintln!(
+                "warning: {}: stations carry support damping (c_w, c_theta); only `campbell` uses it, these results are for the undamped rotor",
+                self.rotor.display()
+            );
+        }
+        Ok(rotor)
+    }
+
+    /// The rotor, damping and all (for `campbell`).
+    pub fn load_with_damping(&self) -> Result<Rotor> {
         use anyhow::Context;
         self.spec()?
             .build()

@@ -38,8 +38,11 @@ pub struct CampbellLine {
     /// `F1`, `F2`, … forward and `B1`, … backward, numbered by frequency where the line starts.
     pub label: String,
     pub whirl: Whirl,
-    /// Per speed: the whirl frequency, Hz, or `None` where the line is outside the band.
+    /// Per speed: the whirl frequency, Hz (the damped natural frequency ω_d/2π when the
+    /// supports are damped), or `None` where the line is outside the band.
     pub frequencies_hz: Vec<Option<f64>>,
+    /// Per speed: the damping ratio ζ = σ/|μ| (0 without support damping).
+    pub damping_ratios: Vec<Option<f64>>,
 }
 
 /// A speed at which a whirl line meets an excitation order.
@@ -63,6 +66,8 @@ pub struct Campbell {
     pub critical_speeds: Vec<CriticalSpeed>,
     /// Roots at zero frequency per direction at the top speed (forward, backward).
     pub zero_roots: (usize, usize),
+    /// True when the supports carry damping: frequencies are damped natural frequencies.
+    pub damped: bool,
 }
 
 impl Campbell {
@@ -143,7 +148,9 @@ fn mac(a: &[f64], b: &[f64]) -> f64 {
 
 /// Roots and fingerprints of one direction at one speed.
 struct Snapshot {
-    roots_hz: Vec<f64>,
+    /// (frequency, damping ratio) per root: undamped roots with ζ = 0, or their damped
+    /// continuations.
+    roots: Vec<(f64, f64)>,
     prints: Vec<Vec<f64>>,
     zero_roots: usize,
 }
@@ -155,11 +162,19 @@ fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snap
         fmax_hz: fmax_hz * TRACK_MARGIN,
     })?;
     let mut prints = Vec::with_capacity(nf.frequencies_hz.len());
+    let mut roots = Vec::with_capacity(nf.frequencies_hz.len());
     for &f in &nf.frequencies_hz {
+        // Shapes of the undamped roots: tracking needs real, comparable fingerprints.
         prints.push(fingerprint(rotor, &solver.mode_shape(f, 96)?));
+        roots.push(if rotor.is_damped() {
+            let d = solver.damped_root(f)?;
+            (d.frequency_hz, d.damping_ratio)
+        } else {
+            (f, 0.0)
+        });
     }
     Ok(Snapshot {
-        roots_hz: nf.frequencies_hz,
+        roots,
         prints,
         zero_roots: nf.rigid_body_modes,
     })
@@ -271,6 +286,11 @@ pub fn campbell(
     for &order in &options.orders {
         for whirl in [Whirl::Forward, Whirl::Backward] {
             for (w, f) in crossings(rotor, speeds_rad_s, whirl, order, options.fmax_hz)? {
+                let (w, f) = if rotor.is_damped() {
+                    damped_crossing(rotor, whirl, order, w, f)?
+                } else {
+                    (w, f)
+                };
                 let line = nearest_line(&lines, speeds_rad_s, whirl, w, f);
                 critical_speeds.push(CriticalSpeed {
                     line,
@@ -290,14 +310,70 @@ pub fn campbell(
         lines,
         critical_speeds,
         zero_roots,
+        damped: rotor.is_damped(),
     })
+}
+
+/// The damped line's crossing of order × speed near the undamped one at (`w`, `f_hz`): the
+/// secant method on Re μ(Ω) − nΩ, μ the damped root continued from the undamped root nearest
+/// the last estimate.
+fn damped_crossing(
+    rotor: &Rotor,
+    whirl: Whirl,
+    order: f64,
+    w: f64,
+    f_hz: f64,
+) -> Result<(f64, f64), ModelError> {
+    let mut near = f_hz;
+    let mut g = |spin: f64| -> Result<f64, ModelError> {
+        let s = ExactSolver::spinning(rotor, spin, whirl)?;
+        let nf = s.natural_frequencies(SearchLimit::Band {
+            fmin_hz: 0.0,
+            fmax_hz: 1.5 * near,
+        })?;
+        let u = nf
+            .frequencies_hz
+            .iter()
+            .copied()
+            .min_by(|a, b| (a - near).abs().total_cmp(&(b - near).abs()))
+            .ok_or_else(|| {
+                ModelError::Numerical(format!(
+                    "no whirl root near {near:.3} Hz at {:.1} rpm",
+                    spin / RAD_S_PER_RPM
+                ))
+            })?;
+        near = u;
+        Ok(2.0 * PI * s.damped_root(u)?.frequency_hz - order * spin)
+    };
+    let (mut x0, mut x1) = (w, w * (1.0 + 1e-3));
+    let (mut g0, mut g1) = (g(x0)?, g(x1)?);
+    for _ in 0..40 {
+        if g1 == g0 {
+            break;
+        }
+        let x2 = x1 - g1 * (x1 - x0) / (g1 - g0);
+        if !(x2.is_finite() && x2 > 0.0) {
+            return Err(ModelError::Numerical(format!(
+                "the damped critical speed near {:.1} rpm did not converge",
+                w / RAD_S_PER_RPM
+            )));
+        }
+        (x0, g0) = (x1, g1);
+        x1 = x2;
+        g1 = g(x1)?;
+        if (x1 - x0).abs() <= 1e-12 * x1 {
+            break;
+        }
+    }
+    Ok((x1, order * x1 / (2.0 * PI)))
 }
 
 /// Joins the roots of consecutive speeds into lines by MAC, best pairs first.
 fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> {
     let n = series.len();
-    // (frequencies per speed, last fingerprint, active)
-    let mut lines: Vec<(Vec<Option<f64>>, Vec<f64>, bool)> = Vec::new();
+    // (roots per speed, last fingerprint, active)
+    type Root = Option<(f64, f64)>;
+    let mut lines: Vec<(Vec<Root>, Vec<f64>, bool)> = Vec::new();
     for (k, snap) in series.iter().enumerate() {
         let active: Vec<usize> = (0..lines.len()).filter(|&i| lines[i].2).collect();
         let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
@@ -308,7 +384,7 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
         }
         pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
         let mut line_used = vec![false; lines.len()];
-        let mut root_line: Vec<Option<usize>> = vec![None; snap.roots_hz.len()];
+        let mut root_line: Vec<Option<usize>> = vec![None; snap.roots.len()];
         for (m, li, r) in pairs {
             // Below 0.5 the shapes share too little to call them the same mode.
             if m < 0.5 || line_used[li] || root_line[r].is_some() {
@@ -322,7 +398,7 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
                 lines[li].2 = false;
             }
         }
-        for (r, &f) in snap.roots_hz.iter().enumerate() {
+        for (r, &f) in snap.roots.iter().enumerate() {
             let li = match root_line[r] {
                 Some(li) => li,
                 None => {
@@ -335,18 +411,18 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
         }
     }
     // Keep lines that are in the band somewhere; number them by where they start.
-    let mut kept: Vec<Vec<Option<f64>>> = lines
+    let mut kept: Vec<Vec<Root>> = lines
         .into_iter()
         .map(|(f, _, _)| {
             f.into_iter()
-                .map(|x| x.filter(|v| *v <= fmax_hz))
+                .map(|x| x.filter(|v| v.0 <= fmax_hz))
                 .collect::<Vec<_>>()
         })
         .filter(|f| f.iter().any(Option::is_some))
         .collect();
-    let start = |f: &Vec<Option<f64>>| -> (usize, f64) {
+    let start = |f: &Vec<Root>| -> (usize, f64) {
         let k = f.iter().position(Option::is_some).unwrap_or(0);
-        (k, f[k].unwrap_or(f64::INFINITY))
+        (k, f[k].map_or(f64::INFINITY, |r| r.0))
     };
     kept.sort_by(|a, b| {
         let (ka, fa) = start(a);
@@ -359,10 +435,11 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
     };
     kept.into_iter()
         .enumerate()
-        .map(|(i, frequencies_hz)| CampbellLine {
+        .map(|(i, roots)| CampbellLine {
             label: format!("{prefix}{}", i + 1),
             whirl,
-            frequencies_hz,
+            frequencies_hz: roots.iter().map(|r| r.map(|r| r.0)).collect(),
+            damping_ratios: roots.iter().map(|r| r.map(|r| r.1)).collect(),
         })
         .collect()
 }

@@ -19,11 +19,14 @@
 //! to ~1e-13 relative.
 
 use super::error::ModelError;
-use super::field::{element_stiffness, states_along, ElementStiffness, Harmonic};
+use super::field::{
+    element_stiffness, states_along, ComplexHarmonic, ElementStiffness, Harmonic, Inertia, Scalar,
+};
 use super::rigid::{rigid_body_modes, RigidMotion};
 use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms, Zone};
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// Where to look for natural frequencies.
@@ -374,18 +377,57 @@ impl<'r> ExactSolver<'r> {
 
     /// Assembles K(ω) (lower triangle and upper, dense storage).
     pub(crate) fn stiffness(&self, mesh: &Mesh, omega: f64) -> Result<DMatrix<f64>, ModelError> {
-        let mut k = DMatrix::<f64>::zeros(mesh.ndof, mesh.ndof);
+        let h = self.harmonic(omega);
+        self.assemble(mesh, h, omega, |t| {
+            (
+                t.k_w - t.mass * h.translational(),
+                t.k_theta + h.disk(t.inertia, t.polar),
+            )
+        })
+    }
+
+    /// The complex dynamic stiffness K(μ) of the damped spinning rotor at a complex whirl
+    /// frequency μ = ω_d + iσ, with the support damping scaled by `damping_scale` (0..=1, for
+    /// continuation from the undamped roots): supports add k + iμc, disks −I_dμ² + I_pγμ.
+    pub(crate) fn stiffness_damped(
+        &self,
+        mesh: &Mesh,
+        mu: Complex64,
+        damping_scale: f64,
+    ) -> Result<DMatrix<Complex64>, ModelError> {
+        let h = ComplexHarmonic {
+            mu,
+            gyro: self.gyro,
+        };
+        let i = Complex64::new(0.0, 1.0);
+        self.assemble(mesh, h, mu.re, |t| {
+            (
+                t.k_w + i * mu * (damping_scale * t.c_w) - mu * mu * t.mass,
+                t.k_theta + i * mu * (damping_scale * t.c_theta) - mu * mu * t.inertia
+                    + mu * (t.polar * self.gyro),
+            )
+        })
+    }
+
+    fn assemble<T: Scalar>(
+        &self,
+        mesh: &Mesh,
+        h: impl Inertia<T>,
+        omega: f64,
+        point: impl Fn(&PointTerms) -> (T, T),
+    ) -> Result<DMatrix<T>, ModelError> {
+        let mut k = DMatrix::<T>::zeros(mesh.ndof, mesh.ndof);
         for (zi, &(first, n)) in mesh.zone_elements.iter().enumerate() {
             let zone = &self.layout.zones[zi];
             let l = mesh.elements[first].length_m;
-            let ke = element_stiffness(zone, l, self.harmonic(omega)).ok_or_else(|| {
+            let ke = element_stiffness(zone, l, h).ok_or_else(|| {
                 ModelError::Numerical(format!(
                     "the transfer matrix of zone {zi} ({:.4} m to {:.4} m) is singular at {:.6} Hz; this should not happen below the planned band ({:.3} Hz)",
                     zone.x0_m, zone.x1_m, omega / (2.0 * PI), mesh.omega_plan / (2.0 * PI)
                 ))
             })?;
             for e in &mesh.elements[first..first + n] {
-                let add = |k: &mut DMatrix<f64>, i: usize, j: usize, v: f64| {
+                let add = |k: &mut DMatrix<T>, i: usize, j: usize, v: T| {
                     if let (Some(a), Some(b)) = (e.dofs[i], e.dofs[j]) {
                         k[(a, b)] += v;
                     }
@@ -408,56 +450,50 @@ impl<'r> ExactSolver<'r> {
                 }
             }
         }
-        let h = self.harmonic(omega);
         for node in &mesh.nodes {
             for (d, t) in &node.terms {
+                let (kw, kt) = point(t);
                 if let Some(i) = d[0] {
-                    k[(i, i)] += t.k_w - t.mass * h.translational();
+                    k[(i, i)] += kw;
                 }
                 if let Some(i) = d[1] {
-                    k[(i, i)] += t.k_theta + h.disk(t.inertia, t.polar);
+                    k[(i, i)] += kt;
                 }
             }
         }
         Ok(k)
     }
 
+    /// ln det K(μ) of the damped problem (principal branch per pivot), by banded LDLᵀ without
+    /// pivoting of the complex symmetric matrix.
+    pub(crate) fn damped_log_det(
+        &self,
+        mesh: &Mesh,
+        mu: Complex64,
+        damping_scale: f64,
+    ) -> Result<Complex64, ModelError> {
+        let mut a = self.stiffness_damped(mesh, mu, damping_scale)?;
+        let mut log = Complex64::new(0.0, 0.0);
+        eliminate(&mut a, mesh.bandwidth, |d| log += d.ln());
+        Ok(log)
+    }
+
     /// Negative-pivot count and log-determinant of K(ω), by banded LDLᵀ without pivoting
     /// (Sylvester's law of inertia makes the pivot signs the eigenvalue signs).
     pub(crate) fn factor(&self, mesh: &Mesh, omega: f64) -> Result<Factor, ModelError> {
         let mut a = self.stiffness(mesh, omega)?;
-        let n = mesh.ndof;
-        let bw = mesh.bandwidth;
         let mut f = Factor {
             negatives: 0,
             log_abs_det: 0.0,
             sign: 1.0,
         };
-        for k in 0..n {
-            let mut d = a[(k, k)];
-            if d == 0.0 {
-                // An exactly zero pivot has measure zero; nudge it rather than divide by zero.
-                d = f64::MIN_POSITIVE;
-            }
+        eliminate(&mut a, mesh.bandwidth, |d| {
             if d < 0.0 {
                 f.negatives += 1;
                 f.sign = -f.sign;
             }
             f.log_abs_det += d.abs().ln();
-            let end = (k + bw + 1).min(n);
-            for i in k + 1..end {
-                let l = a[(i, k)] / d;
-                if l == 0.0 {
-                    continue;
-                }
-                for j in k + 1..=i {
-                    let v = a[(j, k)];
-                    if v != 0.0 {
-                        a[(i, j)] -= l * v;
-                    }
-                }
-            }
-        }
+        });
         Ok(f)
     }
 
@@ -684,6 +720,32 @@ impl<'r> ExactSolver<'r> {
             &s0,
             xi,
         ))
+    }
+}
+
+/// Banded LDLᵀ elimination in place without pivoting; `pivot` sees each pivot in order.
+fn eliminate<T: Scalar>(a: &mut DMatrix<T>, bw: usize, mut pivot: impl FnMut(T)) {
+    let n = a.nrows();
+    for k in 0..n {
+        let mut d = a[(k, k)];
+        if d == T::zero() {
+            // An exactly zero pivot has measure zero; nudge it rather than divide by zero.
+            d = T::from_real(f64::MIN_POSITIVE);
+        }
+        pivot(d);
+        let end = (k + bw + 1).min(n);
+        for i in k + 1..end {
+            let l = a[(i, k)] / d;
+            if l == T::zero() {
+                continue;
+            }
+            for j in k + 1..=i {
+                let v = a[(j, k)];
+                if v != T::zero() {
+                    a[(i, j)] -= l * v;
+                }
+            }
+        }
     }
 }
 

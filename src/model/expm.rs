@@ -2,24 +2,27 @@
 //! truncated Taylor series. Used for zone transfer matrices exp(A l): it needs no eigenvector
 //! basis, so it stays exact where A is defective (the spurious zeros of the paper's h(ω)).
 
-use nalgebra::SMatrix;
+use nalgebra::{ComplexField, SMatrix};
 
-pub(crate) fn expm<const N: usize>(a: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
+/// exp(A) for a real or complex matrix (complex for damped whirl).
+pub(crate) fn expm<T: ComplexField<RealField = f64> + Copy, const N: usize>(
+    a: &SMatrix<T, N, N>,
+) -> SMatrix<T, N, N> {
     // 1-norm; after scaling to <= 1/4 a degree-10 Taylor polynomial is exact to ~6e-15.
     let norm = (0..N)
-        .map(|j| a.column(j).iter().map(|x| x.abs()).sum::<f64>())
+        .map(|j| a.column(j).iter().map(|x| x.modulus()).sum::<f64>())
         .fold(0.0, f64::max);
     let squarings = if norm > 0.25 {
         (norm / 0.25).log2().ceil() as i32
     } else {
         0
     };
-    let b = a * 0.5f64.powi(squarings);
-    let id = SMatrix::<f64, N, N>::identity();
+    let b = a * T::from_real(0.5f64.powi(squarings));
+    let id = SMatrix::<T, N, N>::identity();
     // Horner: I + B(I + B/2(I + B/3(...))).
     let mut e = id;
     for k in (1..=10).rev() {
-        e = id + (b * e) / k as f64;
+        e = id + (b * e) / T::from_real(k as f64);
     }
     for _ in 0..squarings {
         e = e * e;

@@ -21,7 +21,13 @@ use super::expm::expm;
 use super::rotor::Contact;
 use super::section::BeamProperties;
 use super::zone::Zone;
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{ComplexField, SMatrix, SVector};
+use num_complex::Complex64;
+
+/// The scalar of a field computation: f64 for real frequencies, Complex64 for the damped
+/// (complex) whirl roots.
+pub(crate) trait Scalar: ComplexField<RealField = f64> + Copy {}
+impl<T: ComplexField<RealField = f64> + Copy> Scalar for T {}
 
 /// The harmonic motion the field equations are written for: whirl frequency ω > 0 and the
 /// signed spin γ (rad/s): γ = +Ω for forward whirl, −Ω for backward whirl, 0 at rest.
@@ -52,98 +58,132 @@ impl Harmonic {
     }
 }
 
+/// A damped whirl root candidate μ = ω_d + iσ (e^{iμt} in the whirl coordinate) with the
+/// signed spin γ: translational inertia enters as μ², rotary as μ² − 2γμ, exactly as
+/// [`Harmonic`] with ω → μ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ComplexHarmonic {
+    pub mu: Complex64,
+    pub gyro: f64,
+}
+
+/// The inertia factors (translational, rotary) of a harmonic motion, in its scalar.
+pub(crate) trait Inertia<T: Scalar>: Copy {
+    fn factors(&self) -> (T, T);
+}
+
+impl Inertia<f64> for Harmonic {
+    fn factors(&self) -> (f64, f64) {
+        (self.translational(), self.rotary())
+    }
+}
+
+impl Inertia<Complex64> for ComplexHarmonic {
+    fn factors(&self) -> (Complex64, Complex64) {
+        let m2 = self.mu * self.mu;
+        (m2, m2 - 2.0 * self.gyro * self.mu)
+    }
+}
+
 /// Scaled system matrix of one beam's 4 fields; `partner` carries the contact springs.
-fn fill_beam<const N: usize>(
-    a: &mut SMatrix<f64, N, N>,
+#[allow(clippy::too_many_arguments)]
+fn fill_beam<T: Scalar, const N: usize>(
+    a: &mut SMatrix<T, N, N>,
     b: &BeamProperties,
     offset: usize,
     half: usize,
     partner: Option<(usize, Contact)>,
     l: f64,
     ei_ref: f64,
-    h: Harmonic,
+    (tr, rot): (T, T),
 ) {
+    let r = |x: f64| T::from_real(x);
     let (w, phi, v, m) = (offset, offset + 1, half + offset, half + offset + 1);
-    a[(w, phi)] = 1.0;
+    a[(w, phi)] = r(1.0);
     if b.kga.is_finite() {
-        a[(w, v)] = ei_ref / (b.kga * l * l);
+        a[(w, v)] = r(ei_ref / (b.kga * l * l));
     }
-    a[(phi, m)] = ei_ref / b.ei;
+    a[(phi, m)] = r(ei_ref / b.ei);
     let l4 = l.powi(4) / ei_ref;
     let l2 = l * l / ei_ref;
     let (kw, kt) = partner.map_or((0.0, 0.0), |(_, c)| (c.k_w, c.k_theta));
-    a[(v, w)] = l4 * (kw - b.rho_a * h.translational());
-    a[(m, phi)] = l2 * (kt - b.rho_i * h.rotary());
-    a[(m, v)] = -1.0;
+    a[(v, w)] = (r(kw) - tr * r(b.rho_a)) * r(l4);
+    a[(m, phi)] = (r(kt) - rot * r(b.rho_i)) * r(l2);
+    a[(m, v)] = r(-1.0);
     if let Some((o, _)) = partner {
-        a[(v, o)] = -l4 * kw;
-        a[(m, o + 1)] = -l2 * kt;
+        a[(v, o)] = r(-l4 * kw);
+        a[(m, o + 1)] = r(-l2 * kt);
     }
 }
 
 /// Scaled system matrix Â(ω) of a single-beam zone (state [Ŵ, Φ, V̂, M̂]).
-pub(crate) fn system_single(
+pub(crate) fn system_single<T: Scalar>(
     b: &BeamProperties,
     l: f64,
     ei_ref: f64,
-    h: Harmonic,
-) -> SMatrix<f64, 4, 4> {
-    let mut a = SMatrix::<f64, 4, 4>::zeros();
-    fill_beam(&mut a, b, 0, 2, None, l, ei_ref, h);
+    h: impl Inertia<T>,
+) -> SMatrix<T, 4, 4> {
+    let mut a = SMatrix::<T, 4, 4>::zeros();
+    fill_beam(&mut a, b, 0, 2, None, l, ei_ref, h.factors());
     a
 }
 
 /// Scaled system matrix Â(ω) of a coupled zone (state [Ŵs, Φs, Ŵa, Φa, V̂s, M̂s, V̂a, M̂a]).
-pub(crate) fn system_coupled(
+pub(crate) fn system_coupled<T: Scalar>(
     s: &BeamProperties,
     a_: &BeamProperties,
     c: Contact,
     l: f64,
     ei_ref: f64,
-    h: Harmonic,
-) -> SMatrix<f64, 8, 8> {
-    let mut a = SMatrix::<f64, 8, 8>::zeros();
-    fill_beam(&mut a, s, 0, 4, Some((2, c)), l, ei_ref, h);
-    fill_beam(&mut a, a_, 2, 4, Some((0, c)), l, ei_ref, h);
+    h: impl Inertia<T>,
+) -> SMatrix<T, 8, 8> {
+    let mut a = SMatrix::<T, 8, 8>::zeros();
+    fill_beam(&mut a, s, 0, 4, Some((2, c)), l, ei_ref, h.factors());
+    fill_beam(&mut a, a_, 2, 4, Some((0, c)), l, ei_ref, h.factors());
     a
 }
 
 /// Dynamic stiffness from a scaled transfer matrix T̂ = [[T11, T12], [T21, T22]] (blocks H×H):
 /// the end forces [−p(0); p(l)] in terms of the end displacements [u(0); u(l)].
 /// `None` at a clamped-clamped natural frequency of the stretch (T12 singular).
-fn stiffness_from_transfer<const N: usize, const H: usize>(
-    t: &SMatrix<f64, N, N>,
-) -> Option<SMatrix<f64, N, N>> {
+fn stiffness_from_transfer<T: Scalar, const N: usize, const H: usize>(
+    t: &SMatrix<T, N, N>,
+) -> Option<SMatrix<T, N, N>> {
     debug_assert_eq!(N, 2 * H);
-    let t11: SMatrix<f64, H, H> = t.fixed_view::<H, H>(0, 0).into_owned();
-    let t12: SMatrix<f64, H, H> = t.fixed_view::<H, H>(0, H).into_owned();
-    let t21: SMatrix<f64, H, H> = t.fixed_view::<H, H>(H, 0).into_owned();
-    let t22: SMatrix<f64, H, H> = t.fixed_view::<H, H>(H, H).into_owned();
+    let t11: SMatrix<T, H, H> = t.fixed_view::<H, H>(0, 0).into_owned();
+    let t12: SMatrix<T, H, H> = t.fixed_view::<H, H>(0, H).into_owned();
+    let t21: SMatrix<T, H, H> = t.fixed_view::<H, H>(H, 0).into_owned();
+    let t22: SMatrix<T, H, H> = t.fixed_view::<H, H>(H, H).into_owned();
     let inv = t12.try_inverse()?;
     let a = inv * t11;
-    let mut k = SMatrix::<f64, N, N>::zeros();
+    let mut k = SMatrix::<T, N, N>::zeros();
     k.fixed_view_mut::<H, H>(0, 0).copy_from(&a);
     k.fixed_view_mut::<H, H>(0, H).copy_from(&(-inv));
     k.fixed_view_mut::<H, H>(H, 0).copy_from(&(t21 - t22 * a));
     k.fixed_view_mut::<H, H>(H, H).copy_from(&(t22 * inv));
-    // Reciprocity makes K symmetric; averaging removes the rounding asymmetry.
-    Some((k + k.transpose()) * 0.5)
+    // Reciprocity makes K symmetric (complex symmetric when damped); averaging removes the
+    // rounding asymmetry.
+    Some((k + k.transpose()) * T::from_real(0.5))
 }
 
 /// Physical dynamic stiffness (N/m, N, N m) of a stretch of length `l` of `zone` for `h`,
 /// in the dof order [u(0); u(l)] with u = [W, Φ] (single) or [Ws, Φs, Wa, Φa] (coupled).
-pub(crate) enum ElementStiffness {
-    Single(SMatrix<f64, 4, 4>),
-    Coupled(SMatrix<f64, 8, 8>),
+pub(crate) enum ElementStiffness<T: Scalar = f64> {
+    Single(SMatrix<T, 4, 4>),
+    Coupled(SMatrix<T, 8, 8>),
 }
 
-pub(crate) fn element_stiffness(zone: &Zone, l: f64, h: Harmonic) -> Option<ElementStiffness> {
+pub(crate) fn element_stiffness<T: Scalar>(
+    zone: &Zone,
+    l: f64,
+    h: impl Inertia<T>,
+) -> Option<ElementStiffness<T>> {
     let ei_ref = zone.shaft.props.ei;
     let c = ei_ref / l.powi(3);
     match &zone.sleeve {
         None => {
             let t = expm(&system_single(&zone.shaft.props, l, ei_ref, h));
-            let mut k = stiffness_from_transfer::<4, 2>(&t)?;
+            let mut k = stiffness_from_transfer::<T, 4, 2>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Single(k))
         }
@@ -156,7 +196,7 @@ pub(crate) fn element_stiffness(zone: &Zone, l: f64, h: Harmonic) -> Option<Elem
                 ei_ref,
                 h,
             ));
-            let mut k = stiffness_from_transfer::<8, 4>(&t)?;
+            let mut k = stiffness_from_transfer::<T, 8, 4>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Coupled(k))
         }
@@ -164,12 +204,12 @@ pub(crate) fn element_stiffness(zone: &Zone, l: f64, h: Harmonic) -> Option<Elem
 }
 
 /// K = (EI_r/l³) D K̂ D with D = diag(1, l, 1, l, …).
-fn unscale<const N: usize>(k: &mut SMatrix<f64, N, N>, l: f64, c: f64) {
+fn unscale<T: Scalar, const N: usize>(k: &mut SMatrix<T, N, N>, l: f64, c: f64) {
     for i in 0..N {
         for j in 0..N {
             let di = if i % 2 == 1 { l } else { 1.0 };
             let dj = if j % 2 == 1 { l } else { 1.0 };
-            k[(i, j)] *= c * di * dj;
+            k[(i, j)] *= T::from_real(c * di * dj);
         }
     }
 }

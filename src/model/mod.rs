@@ -5,10 +5,12 @@
 //! `_hz`.
 
 mod boundary;
+pub mod damped;
 mod error;
 pub(crate) mod expm;
 mod field;
 mod material;
+mod muller;
 mod rigid;
 mod rotor;
 mod section;
@@ -27,6 +29,7 @@ pub use boundary::EndCondition;
 pub use campbell::{
     campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
 };
+pub use damped::DampedRoot;
 pub use error::ModelError;
 pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;

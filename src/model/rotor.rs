@@ -80,6 +80,9 @@ pub struct Station {
     pub polar_inertia_kg_m2: f64,
     pub k_w: f64,
     pub k_theta: f64,
+    /// Viscous damping of the support, N s/m and N m s/rad (isotropic).
+    pub c_w: f64,
+    pub c_theta: f64,
 }
 
 /// A validated rotor: plain data that solvers borrow.
@@ -94,6 +97,11 @@ pub struct Rotor {
 }
 
 impl Rotor {
+    /// True when a station carries support damping (only the spinning solver uses it).
+    pub fn is_damped(&self) -> bool {
+        self.stations.iter().any(|s| s.c_w > 0.0 || s.c_theta > 0.0)
+    }
+
     /// Reads and validates a rotor file; `sets` are `--set PATH=VALUE` overrides applied
     /// before validation.
     pub fn from_file(path: &Path, sets: &[(String, String)]) -> Result<Rotor, ModelError> {

@@ -182,6 +182,12 @@ pub struct StationSpec {
     pub k_w: f64,
     #[serde(default)]
     pub k_theta: f64,
+    /// Support damping, N s/m (used by the spinning solver; see the README).
+    #[serde(default)]
+    pub c_w: f64,
+    /// Rotational support damping, N m s/rad.
+    #[serde(default)]
+    pub c_theta: f64,
 }
 
 /// A rotor file as written (see the README for the format).
@@ -486,6 +492,8 @@ impl RotorSpec {
                         "polar_inertia",
                         "k_w",
                         "k_theta",
+                        "c_w",
+                        "c_theta",
                     ],
                     path,
                 )? {
@@ -494,6 +502,8 @@ impl RotorSpec {
                     "diametral_inertia" => Ok(Slot::Required(&mut s.diametral_inertia)),
                     "polar_inertia" => Ok(Slot::Required(&mut s.polar_inertia)),
                     "k_w" => Ok(Slot::Required(&mut s.k_w)),
+                    "c_w" => Ok(Slot::Required(&mut s.c_w)),
+                    "c_theta" => Ok(Slot::Required(&mut s.c_theta)),
                     _ => Ok(Slot::Required(&mut s.k_theta)),
                 }
             }
@@ -826,6 +836,9 @@ impl RotorSpec {
             for (k, v) in [("k_w", s.k_w), ("k_theta", s.k_theta)] {
                 check_range(&f(k), v, 0.0, 1e20, "", true)?;
             }
+            for (k, v) in [("c_w", s.c_w), ("c_theta", s.c_theta)] {
+                check_range(&f(k), v, 0.0, 1e15, "", true)?;
+            }
             if let Some(j) = stations
                 .iter()
                 .position(|o| (o.position_m - x).abs() <= tol)
@@ -848,6 +861,8 @@ impl RotorSpec {
                 polar_inertia_kg_m2: s.polar_inertia,
                 k_w: s.k_w,
                 k_theta: s.k_theta,
+                c_w: s.c_w,
+                c_theta: s.c_theta,
             });
         }
         let theory = self.theory.as_ref().map_or(Theory::default(), |t| Theory {

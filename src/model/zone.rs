@@ -39,6 +39,9 @@ pub(crate) struct PointTerms {
     pub inertia: f64,
     /// Polar moment of inertia of a disk, kg m² (gyroscopic term at speed).
     pub polar: f64,
+    /// Support damping, N s/m and N m s/rad.
+    pub c_w: f64,
+    pub c_theta: f64,
     pub hold_w: bool,
     pub hold_theta: bool,
 }
@@ -144,6 +147,8 @@ impl Layout {
             n.mass += st.mass_kg;
             n.inertia += st.diametral_inertia_kg_m2;
             n.polar += st.polar_inertia_kg_m2;
+            n.c_w += st.c_w;
+            n.c_theta += st.c_theta;
         }
         for (i, s) in rotor.sleeves.iter().enumerate() {
             let (a, b) = (nearest(s.start_m), nearest(s.end_m()));

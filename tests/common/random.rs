@@ -107,6 +107,8 @@ pub fn arb_rotor_with(
                         polar_inertia_kg_m2: 2.0 * inertia,
                         k_w,
                         k_theta,
+                        c_w: 0.0,
+                        c_theta: 0.0,
                     });
                 }
                 if sleeve && with_sleeve {

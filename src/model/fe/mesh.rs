@@ -48,6 +48,8 @@ pub struct FeMesh {
     pub(crate) point: Vec<(usize, f64, f64)>,
     /// (rotation dof, polar inertia of a disk, kg m²): the gyroscopic term at speed.
     pub(crate) polar: Vec<(usize, f64)>,
+    /// (dof, viscous damping of a support): N s/m on deflection, N m s/rad on rotation.
+    pub(crate) damping: Vec<(usize, f64)>,
     pub(crate) ndof: usize,
 }
 
@@ -167,6 +169,7 @@ impl FeMesh {
         let mut elements = Vec::new();
         let mut point = Vec::new();
         let mut polar = Vec::new();
+        let mut damping = Vec::new();
         let props_at = |body: &Body, x_local: f64| -> BeamProperties {
             let mut end = 0.0;
             for s in &body.sections {
@@ -207,11 +210,17 @@ impl FeMesh {
             let d = shaft_dofs[near(st.position_m)];
             if let Some(i) = d[0] {
                 point.push((i, st.k_w, st.mass_kg));
+                if st.c_w > 0.0 {
+                    damping.push((i, st.c_w));
+                }
             }
             if let Some(i) = d[1] {
                 point.push((i, st.k_theta, st.diametral_inertia_kg_m2));
                 if st.polar_inertia_kg_m2 > 0.0 {
                     polar.push((i, st.polar_inertia_kg_m2));
+                }
+                if st.c_theta > 0.0 {
+                    damping.push((i, st.c_theta));
                 }
             }
         }
@@ -235,6 +244,7 @@ impl FeMesh {
             elements,
             point,
             polar,
+            damping,
             ndof,
         })
     }

@@ -9,9 +9,12 @@
 
 use super::mesh::{FeMesh, FeOptions};
 use super::solve::{assemble, assemble_gyroscopic};
+use crate::model::damped::DampedRoot;
 use crate::model::error::ModelError;
 use crate::model::exact::{brent, ExactSolver, Whirl};
+use crate::model::muller::muller;
 use crate::model::rotor::Rotor;
+use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// FE whirl frequencies of one direction at one speed.
@@ -30,6 +33,8 @@ pub struct FeWhirlSolver<'r> {
     k: super::banded::Banded,
     m: super::banded::Banded,
     g: super::banded::Banded,
+    /// Support damping on the diagonal.
+    damping: Vec<(usize, f64)>,
     ndof: usize,
 }
 
@@ -43,6 +48,7 @@ impl<'r> FeWhirlSolver<'r> {
             k,
             m,
             g,
+            damping: mesh.damping.clone(),
             ndof: mesh.ndof,
         })
     }
@@ -112,6 +118,87 @@ impl<'r> FeWhirlSolver<'r> {
             frequencies_hz: roots.into_iter().map(|w| w / (2.0 * PI)).collect(),
             rigid_body_modes: base,
             ndof: self.ndof,
+        })
+    }
+}
+
+impl FeWhirlSolver<'_> {
+    /// ln det of K − μ²M + γμG + iτμC (complex symmetric, banded LDLᵀ without pivoting).
+    fn damped_log_det(&self, mu: Complex64, gyro: f64, tau: f64) -> Complex64 {
+        let (n, bw) = (self.k.n, self.k.bw);
+        let i = Complex64::new(0.0, 1.0);
+        // Row-major band: row r holds columns r−bw..=r.
+        let mut a = vec![Complex64::new(0.0, 0.0); n * (bw + 1)];
+        let at = |r: usize, c: usize| r * (bw + 1) + (bw - (r - c));
+        for r in 0..n {
+            for c in r.saturating_sub(bw)..=r {
+                a[at(r, c)] =
+                    self.k.get(r, c) - mu * mu * self.m.get(r, c) + mu * (gyro * self.g.get(r, c));
+            }
+        }
+        for &(d, c) in &self.damping {
+            a[at(d, d)] += i * mu * (tau * c);
+        }
+        let mut log = Complex64::new(0.0, 0.0);
+        for k in 0..n {
+            let d = a[at(k, k)];
+            log += d.ln();
+            let end = (k + bw + 1).min(n);
+            for r in k + 1..end {
+                let l = a[at(r, k)] / d;
+                for c in k + 1..=r {
+                    let v = a[at(c, k)];
+                    a[at(r, c)] -= l * v;
+                }
+            }
+        }
+        log
+    }
+
+    /// The damped root continued from the FE undamped root `undamped_hz` of direction `whirl`
+    /// at `spin_rad_s`, as the exact solver's [`ExactSolver::damped_root`].
+    pub fn damped_root(
+        &self,
+        spin_rad_s: f64,
+        whirl: Whirl,
+        undamped_hz: f64,
+    ) -> Result<DampedRoot, ModelError> {
+        let gyro = match whirl {
+            Whirl::Forward => spin_rad_s,
+            Whirl::Backward => -spin_rad_s,
+        };
+        let w0 = 2.0 * PI * undamped_hz;
+        let log_ref = self.damped_log_det(Complex64::new(w0, 0.0), gyro, 0.0);
+        let mut mu = Complex64::new(w0, 0.0);
+        let (mut tau, mut step) = (0.0f64, 0.25f64);
+        while tau < 1.0 {
+            let next = (tau + step).min(1.0);
+            let mut f = |z: Complex64| -> Result<Complex64, ModelError> {
+                let l = self.damped_log_det(z, gyro, next) - log_ref;
+                Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+            };
+            let d = 1e-4 * mu.norm();
+            match muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut f)? {
+                Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
+                    mu = z;
+                    tau = next;
+                    step = (step * 1.5).min(0.5);
+                }
+                _ => {
+                    step *= 0.5;
+                    if step < 1e-3 {
+                        return Err(ModelError::Numerical(format!(
+                            "FE: could not follow the whirl root at {undamped_hz:.6} Hz into damping"
+                        )));
+                    }
+                }
+            }
+        }
+        Ok(DampedRoot {
+            frequency_hz: mu.re / (2.0 * PI),
+            damping_ratio: mu.im / mu.norm(),
+            decay_rate_1_s: mu.im,
+            undamped_hz,
         })
     }
 }

@@ -1,0 +1,73 @@
+//! Muller's method for a root of an analytic function in the complex plane (Muller 1956):
+//! the parabola through the last three points, its root nearer the last point. Order ≈ 1.84
+//! without derivatives; used for the damped whirl roots, where no count brackets them.
+
+use num_complex::Complex64;
+
+/// A root of `f` near `x2`, from the three distinct starting points `x0, x1, x2`, to
+/// `rel_tol` relative (on the step). `Err` with the reason when it does not converge.
+pub(crate) fn muller<E>(
+    mut x0: Complex64,
+    mut x1: Complex64,
+    mut x2: Complex64,
+    rel_tol: f64,
+    f: &mut dyn FnMut(Complex64) -> Result<Complex64, E>,
+) -> Result<Result<Complex64, String>, E> {
+    let (mut f0, mut f1, mut f2) = (f(x0)?, f(x1)?, f(x2)?);
+    for _ in 0..100 {
+        if f2 == Complex64::new(0.0, 0.0) {
+            return Ok(Ok(x2));
+        }
+        let h1 = x1 - x0;
+        let h2 = x2 - x1;
+        let d1 = (f1 - f0) / h1;
+        let d2 = (f2 - f1) / h2;
+        let a = (d2 - d1) / (h2 + h1);
+        let b = a * h2 + d2;
+        let disc = (b * b - 4.0 * f2 * a).sqrt();
+        let den = if (b + disc).norm() >= (b - disc).norm() {
+            b + disc
+        } else {
+            b - disc
+        };
+        let step = if den.norm() == 0.0 || !den.is_finite() {
+            // Flat parabola: a small secant-like step.
+            h2 * 0.5
+        } else {
+            -2.0 * f2 / den
+        };
+        if !step.is_finite() {
+            return Ok(Err("the step is not finite".into()));
+        }
+        let x3 = x2 + step;
+        if step.norm() <= rel_tol * x3.norm().max(1e-300) {
+            return Ok(Ok(x3));
+        }
+        (x0, x1, x2) = (x1, x2, x3);
+        (f0, f1) = (f1, f2);
+        f2 = f(x2)?;
+    }
+    Ok(Err("no convergence in 100 iterations".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_a_complex_root_of_a_cubic() {
+        // (z − (2 + 1i))(z² + 1)
+        let r = Complex64::new(2.0, 1.0);
+        let mut f = |z: Complex64| -> Result<Complex64, ()> { Ok((z - r) * (z * z + 1.0)) };
+        let z = muller(
+            Complex64::new(1.9, 0.0),
+            Complex64::new(2.1, 0.0),
+            Complex64::new(2.0, 0.2),
+            1e-14,
+            &mut f,
+        )
+        .unwrap()
+        .unwrap();
+        assert!((z - r).norm() < 1e-12, "{z}");
+    }
+}
