@@ -44,8 +44,8 @@ ours_ff=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.to
 ours_kw=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json --set shaft.left.k_w=1e8 --set shaft.right.k_w=1e8)
 t_modes=$(time_runs taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --fmax 5000 --format json)
 # In process: criterion's estimate for the same root set, measured now, on the same core.
-crit=$(taskset -c 0 cargo bench --quiet --bench exact_model -- "full root set/Table 4 rotor" 2>/dev/null \
-  | grep -m1 -A1 "Table 4 rotor, all modes below 5 kHz" | grep -o "time: *\[[^]]*\]" | tr -d '[]' | awk '{print $4, $5}')
+taskset -c 0 cargo bench --quiet --bench exact_model -- "full root set/Table 4 rotor" > target/bench-criterion.txt 2>/dev/null
+crit=$(grep -A1 "Table 4 rotor, all modes below 5 kHz" target/bench-criterion.txt | grep -o "time: *\[[^]]*\]" | head -1 | tr -d '[]' | awk '{print $4, $5}')
 t_crit=$("$VENV/bin/python" -c "import sys; v, u = sys.argv[1], sys.argv[2]; print(float(v) * {'ns': 1e-9, 'µs': 1e-6, 'us': 1e-6, 'ms': 1e-3, 's': 1.0}[u])" $crit)
 t_ross_whole=$(time_runs taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py 1 once)
 "$VENV/bin/python" - "$ross" "$ours_ff" "$ours_kw" $t_modes $t_ross_whole $t_crit <<'PY' > target/bench-modes.md

@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
-# rotormodal `campbell` against ROSS on models/stepped-rotor-bearings.toml (the Table 3 shaft,
-# a disk at mid-span, 1e8 N/m bearings at the ends), 0 to 30000 rpm: whirl frequencies side by
-# side per speed and direction, and the time of both on one core. Installs ROSS into a virtual
-# environment under target/ (shared with bench-compare.sh). Writes target/campbell-ross.md.
-# Not part of CI.
+# rotormodal `campbell` against ROSS, whirl frequencies side by side per speed and direction and
+# the time of both on one core, on two rotors:
+#   models/stepped-rotor-bearings.toml (Table 3 shaft, disk, 1e8 N/m end bearings), 0-30000 rpm;
+#   models/exciter-bearings.toml with k_theta = 0 (ROSS has no rotational contact), 0-3600 rpm.
+# Installs ROSS into a virtual environment under target/ (shared with bench-compare.sh). Writes
+# target/campbell-ross.md. Not part of CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RPM=${RPM:-30000}; STEPS=${STEPS:-7}; FMAX=${FMAX:-1500}
 VENV=target/bench-venv
 PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
 if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
 "$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
 cargo build --release --quiet
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-ross=$(taskset -c 0 "$VENV/bin/python" scripts/campbell-ross.py "$RPM" "$STEPS" "$FMAX" 2>/dev/null | tail -1)
-CMD=(taskset -c 0 ./target/release/rotormodal campbell models/stepped-rotor-bearings.toml
-     --speeds "0:$RPM:$STEPS" --fmax "$FMAX" --format json)
-"${CMD[@]}" > target/campbell-ours.json
-# Median wall time of 7 whole-process runs (one run is a few ms: /usr/bin/time is too coarse).
-t_ours=$("$VENV/bin/python" - "${CMD[@]}" <<'PY'
+
+compare() { # case rotor-file rpm steps fmax [--set ...]
+  local case=$1 file=$2 rpm=$3 steps=$4 fmax=$5; shift 5
+  local ross
+  ross=$(taskset -c 0 "$VENV/bin/python" scripts/campbell-ross.py "$case" "$rpm" "$steps" "$fmax" 2>/dev/null | tail -1)
+  local cmd=(taskset -c 0 ./target/release/rotormodal campbell "$file" --speeds "0:$rpm:$steps" --fmax "$fmax" --format json "$@")
+  "${cmd[@]}" > "target/campbell-ours-$case.json"
+  # Median wall time of 7 whole-process runs (one run is a few ms: /usr/bin/time is too coarse).
+  local t_ours
+  t_ours=$("$VENV/bin/python" - "${cmd[@]}" <<'PY'
 import statistics, subprocess, sys, time
 ts = []
 for _ in range(7):
@@ -28,14 +32,15 @@ for _ in range(7):
 print(statistics.median(ts))
 PY
 )
-"$VENV/bin/python" - "$ross" "$t_ours" <<'PY' | tee target/campbell-ross.md
+  "$VENV/bin/python" - "$ross" "$t_ours" "target/campbell-ours-$case.json" "$file $*" <<'PY'
 import json, sys
 ross = json.loads(sys.argv[1]); t_ours = float(sys.argv[2])
-ours = json.load(open("target/campbell-ours.json"))
+ours = json.load(open(sys.argv[3]))
 def at(k, whirl):
     return sorted(l["frequencies_hz"][k] for l in ours["lines"]
                   if l["whirl"] == whirl and l["frequencies_hz"][k] is not None)
-print("| speed rpm | whirl | rotormodal (exact) Hz | ROSS (1 cm elements) Hz | difference % |")
+print(f"### `{sys.argv[4].strip()}`\n")
+print("| speed rpm | whirl | rotormodal (exact) Hz | ROSS Hz | difference % |")
 print("|---|---|---|---|---|")
 worst = 0.0
 for k, rpm in enumerate(ross["speeds_rpm"]):
@@ -50,10 +55,14 @@ for k, rpm in enumerate(ross["speeds_rpm"]):
                 worst = max(worst, abs(d))
             print(f"| {rpm:.0f} | {whirl} | {a:.3f} | {f:.3f} | {d:+.4f} |")
 t_ross = sum(ross["seconds"])
-print()
-print(f"Largest difference at speed: {worst:.4f} %")
-print()
+print(f"\nLargest difference at speed: {worst:.4f} %\n")
 print("| timing, one core | rotormodal campbell (whole process) | ROSS run_modal, summed over speeds | ratio |")
 print("|---|---|---|---|")
-print(f"| {len(ross['speeds_rpm'])} speeds, up to {ours['fmax_hz']:.0f} Hz | {t_ours*1000:.1f} ms | {t_ross:.1f} s | {t_ross/t_ours:.0f}× |")
+print(f"| {len(ross['speeds_rpm'])} speeds, up to {ours['fmax_hz']:.0f} Hz | {t_ours*1000:.1f} ms | {t_ross:.1f} s | {t_ross/t_ours:.0f}× |\n")
 PY
+}
+
+{
+  compare stepped models/stepped-rotor-bearings.toml 30000 7 1500
+  compare exciter models/exciter-bearings.toml 3600 4 400 --set sleeves.armature.contact.k_theta=0
+} | tee target/campbell-ross.md
