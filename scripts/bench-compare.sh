@@ -22,19 +22,29 @@ cargo build --release --quiet
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 ROSS_VERSION=$("$VENV/bin/python" -c "import ross; print(ross.__version__)" 2>/dev/null | tail -1)
 
-# Median wall and CPU seconds of RUNS whole-process runs of a command: "wall cpu".
+# Median wall and CPU seconds of RUNS whole-process runs of one or more commands separated by
+# `--`, the commands alternating (A B A B ...) so that drift hits all alike: "wall cpu" per
+# command, space-separated.
 time_runs() {
   "$VENV/bin/python" - "$RUNS" "$@" <<'PY'
 import os, statistics, subprocess, sys, time
-runs, cmd = int(sys.argv[1]), sys.argv[2:]
-wall, cpu = [], []
+runs, args = int(sys.argv[1]), sys.argv[2:]
+cmds, cur = [], []
+for a in args:
+    if a == "--":
+        cmds.append(cur); cur = []
+    else:
+        cur.append(a)
+cmds.append(cur)
+wall = [[] for _ in cmds]; cpu = [[] for _ in cmds]
 for _ in range(runs):
-    t0, c0 = time.perf_counter(), os.times()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    c1 = os.times()
-    wall.append(time.perf_counter() - t0)
-    cpu.append((c1.children_user - c0.children_user) + (c1.children_system - c0.children_system))
-print(statistics.median(wall), statistics.median(cpu))
+    for i, cmd in enumerate(cmds):
+        t0, c0 = time.perf_counter(), os.times()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        c1 = os.times()
+        wall[i].append(time.perf_counter() - t0)
+        cpu[i].append((c1.children_user - c0.children_user) + (c1.children_system - c0.children_system))
+print(" ".join(f"{statistics.median(w)} {statistics.median(c)}" for w, c in zip(wall, cpu)))
 PY
 }
 
@@ -42,13 +52,13 @@ PY
 ross=$(taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py "$RUNS" 2>/dev/null | tail -1)
 ours_ff=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json)
 ours_kw=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json --set shaft.left.k_w=1e8 --set shaft.right.k_w=1e8)
-t_modes=$(time_runs taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --fmax 5000 --format json)
 # In process: criterion's estimate for the same root set, measured now, on the same core.
 taskset -c 0 cargo bench --quiet --bench exact_model -- "full root set/Table 4 rotor" > target/bench-criterion.txt 2>/dev/null
 crit=$(grep -A1 "Table 4 rotor, all modes below 5 kHz" target/bench-criterion.txt | grep -o "time: *\[[^]]*\]" | head -1 | tr -d '[]' | awk '{print $4, $5}')
 t_crit=$("$VENV/bin/python" -c "import sys; v, u = sys.argv[1], sys.argv[2]; print(float(v) * {'ns': 1e-9, 'µs': 1e-6, 'us': 1e-6, 'ms': 1e-3, 's': 1.0}[u])" $crit)
-t_ross_whole=$(time_runs taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py 1 once)
-"$VENV/bin/python" - "$ross" "$ours_ff" "$ours_kw" $t_modes $t_ross_whole $t_crit <<'PY' > target/bench-modes.md
+t_whole=$(time_runs taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --fmax 5000 --format json \
+  -- taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py 1 once)
+"$VENV/bin/python" - "$ross" "$ours_ff" "$ours_kw" $t_whole $t_crit <<'PY' > target/bench-modes.md
 import json, sys
 ross = json.loads(sys.argv[1]); ff = json.loads(sys.argv[2]); kw = json.loads(sys.argv[3])
 t_ours, c_ours = float(sys.argv[4]), float(sys.argv[5])
