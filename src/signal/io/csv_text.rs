@@ -336,14 +336,17 @@ fn stream_body(
     use std::io::{Seek, SeekFrom};
     file.seek(SeekFrom::Start(start as u64))
         .map_err(|e| io_err(path, e))?;
-    let mut buf = vec![0u8; BLOCK.min(size.saturating_sub(start).max(1))];
-    let mut carry: Vec<u8> = Vec::new();
+    let read_len = BLOCK.min(size.saturating_sub(start).max(1));
+    // The block holds the unfinished last line of the previous read, then the new bytes: read
+    // in place, so no byte is copied but that tail.
+    let mut block: Vec<u8> = Vec::with_capacity(read_len + 4096);
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); ncol];
     let mut line = first_line;
     loop {
-        let n = read_full(file, &mut buf).map_err(|e| io_err(path, e))?;
-        let mut block = std::mem::take(&mut carry);
-        block.extend_from_slice(&buf[..n]);
+        let keep = block.len();
+        block.resize(keep + read_len, 0);
+        let n = read_full(file, &mut block[keep..]).map_err(|e| io_err(path, e))?;
+        block.truncate(keep + n);
         if block.is_empty() {
             break;
         }
@@ -352,10 +355,7 @@ fn stream_body(
         } else {
             match block.iter().rposition(|b| *b == b'\n') {
                 Some(p) => p + 1,
-                None => {
-                    carry = block;
-                    continue;
-                }
+                None => continue,
             }
         };
         if block[..end].contains(&0) {
@@ -364,17 +364,19 @@ fn stream_body(
                 "the file holds binary data (NUL bytes), not delimited text",
             ));
         }
-        let cols = parse_body(&block[..end], delim, ncol, line, path, names)?;
-        if columns[0].is_empty() && !cols[0].is_empty() {
-            // Reserve once from the bytes per row of the first block.
-            let rows = (size - start) / (end / cols[0].len().max(1)).max(1) + 16;
+        if columns[0].capacity() == 0 {
+            // Reserve once, from the bytes per row of the first block.
+            let rows_here = block[..end]
+                .iter()
+                .take(1 << 16)
+                .filter(|b| **b == b'\n')
+                .count();
+            let per_row = (end.min(1 << 16) / rows_here.max(1)).max(1);
+            let rows = (size - start) / per_row + 16;
             columns.iter_mut().for_each(|c| c.reserve(rows));
         }
-        for (c, v) in columns.iter_mut().zip(cols) {
-            c.extend(v);
-        }
-        line += block[..end].iter().filter(|b| **b == b'\n').count();
-        carry = block[end..].to_vec();
+        line += parse_body(&block[..end], delim, ncol, line, path, names, &mut columns)?;
+        block.drain(..end);
         if n == 0 {
             break;
         }
@@ -382,7 +384,8 @@ fn stream_body(
     Ok(columns)
 }
 
-/// Parses the numeric rows, in parallel chunks split at line boundaries.
+/// Parses the numeric rows and appends them to `out`, in parallel chunks split at line
+/// boundaries (the first chunk straight into `out`); returns the number of lines.
 fn parse_body(
     body: &[u8],
     delim: Delim,
@@ -390,7 +393,8 @@ fn parse_body(
     first_line: usize,
     path: &str,
     names: &[String],
-) -> Result<Vec<Vec<f64>>, SignalError> {
+    out: &mut [Vec<f64>],
+) -> Result<usize, SignalError> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(8);
@@ -405,41 +409,136 @@ fn parse_body(
     }
     bounds.push(body.len());
     let chunks: Vec<&[u8]> = bounds.windows(2).map(|w| &body[w[0]..w[1]]).collect();
-    let results: Vec<Result<Vec<Vec<f64>>, (usize, String)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = chunks
+    let (first, rest) = chunks.split_first().expect("at least one chunk");
+    let (head, tail) = std::thread::scope(|s| {
+        let handles: Vec<_> = rest
             .iter()
-            .map(|c| s.spawn(move || parse_chunk(c, delim, ncol, names)))
+            .map(|c| {
+                s.spawn(move || {
+                    let mut cols: Vec<Vec<f64>> =
+                        vec![Vec::with_capacity(c.len() / (ncol * 10).max(1)); ncol];
+                    parse_chunk_into(c, delim, ncol, names, &mut cols).map(|n| (n, cols))
+                })
+            })
             .collect();
-        handles
+        let head = parse_chunk_into(first, delim, ncol, names, out);
+        let tail: Vec<_> = handles
             .into_iter()
             .map(|h| {
                 h.join()
                     .unwrap_or_else(|_| Err((0, "parser thread failed".into())))
             })
-            .collect()
+            .collect();
+        (head, tail)
     });
-    let mut out: Vec<Vec<f64>> = vec![Vec::with_capacity(body.len() / (ncol * 8).max(1)); ncol];
-    let mut lines_before = 0;
-    for (k, r) in results.into_iter().enumerate() {
-        match r {
-            Ok(cols) => {
-                for (o, c) in out.iter_mut().zip(cols) {
-                    o.extend(c);
-                }
-            }
-            Err((line_in_chunk, msg)) => {
-                for c in &chunks[..k] {
-                    lines_before += c.iter().filter(|b| **b == b'\n').count();
-                }
-                return Err(SignalError::line(
-                    path,
-                    first_line + lines_before + line_in_chunk,
-                    msg,
-                ));
-            }
+    let at = |k: usize, line_in_chunk: usize, msg: String| {
+        let before: usize = chunks[..k]
+            .iter()
+            .map(|c| c.iter().filter(|b| **b == b'\n').count())
+            .sum();
+        SignalError::line(path, first_line + before + line_in_chunk, msg)
+    };
+    let mut lines = head.map_err(|(i, m)| at(0, i, m))?;
+    for (k, r) in tail.into_iter().enumerate() {
+        let (n, cols) = r.map_err(|(i, m)| at(k + 1, i, m))?;
+        for (o, c) in out.iter_mut().zip(cols) {
+            o.extend(c);
+        }
+        lines += n;
+    }
+    Ok(lines)
+}
+
+/// Appends the rows of `chunk` to `cols` and returns its number of lines: the one-pass parser,
+/// and where it gives up, the careful one that names the line and the problem.
+fn parse_chunk_into(
+    chunk: &[u8],
+    delim: Delim,
+    ncol: usize,
+    names: &[String],
+    cols: &mut [Vec<f64>],
+) -> Result<usize, (usize, String)> {
+    if let Delim::Byte(d) = delim {
+        let lens: Vec<usize> = cols.iter().map(Vec::len).collect();
+        if let Some(lines) = parse_chunk_fast(chunk, d, cols) {
+            return Ok(lines);
+        }
+        for (c, l) in cols.iter_mut().zip(lens) {
+            c.truncate(l);
         }
     }
-    Ok(out)
+    parse_chunk(chunk, delim, ncol, names, cols)?;
+    Ok(chunk.iter().filter(|b| **b == b'\n').count())
+}
+
+/// The common case in one pass: a byte delimiter, every line `cols.len()` finite numbers
+/// (blanks around them allowed), blank and `#` lines skipped; returns the number of lines.
+/// `None` at the first anything-else (values already appended are the caller's to drop).
+/// Scanning for the delimiter and then parsing each cell read every byte twice; parsing each
+/// number in place and stepping over the delimiter after it reads it once.
+fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Option<usize> {
+    let ncol = cols.len();
+    let n = chunk.len();
+    let blank = |c: u8| c == b' ' || (c == b'\t' && d != b'\t');
+    let mut p = 0;
+    let mut lines = 0;
+    while p < n {
+        match chunk[p] {
+            b'\n' => {
+                p += 1;
+                lines += 1;
+                continue;
+            }
+            b'\r' if chunk.get(p + 1) == Some(&b'\n') => {
+                p += 2;
+                lines += 1;
+                continue;
+            }
+            b'#' => {
+                match chunk[p..].iter().position(|c| *c == b'\n') {
+                    Some(e) => {
+                        p += e + 1;
+                        lines += 1;
+                    }
+                    None => p = n,
+                }
+                continue;
+            }
+            _ => {}
+        }
+        for (k, col) in cols.iter_mut().enumerate() {
+            while p < n && blank(chunk[p]) {
+                p += 1;
+            }
+            let (v, used) = fast_float2::parse_partial::<f64, _>(&chunk[p..]).ok()?;
+            if used == 0 || !v.is_finite() {
+                return None;
+            }
+            col.push(v);
+            p += used;
+            while p < n && blank(chunk[p]) {
+                p += 1;
+            }
+            if k + 1 < ncol {
+                if p < n && chunk[p] == d {
+                    p += 1;
+                } else {
+                    return None;
+                }
+            }
+        }
+        if p < n && chunk[p] == b'\r' {
+            p += 1;
+        }
+        if p < n {
+            if chunk[p] != b'\n' {
+                return None;
+            }
+            p += 1;
+            lines += 1;
+        }
+    }
+    Some(lines)
 }
 
 fn parse_chunk(
@@ -447,8 +546,8 @@ fn parse_chunk(
     delim: Delim,
     ncol: usize,
     names: &[String],
-) -> Result<Vec<Vec<f64>>, (usize, String)> {
-    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(chunk.len() / (ncol * 10).max(1)); ncol];
+    cols: &mut [Vec<f64>],
+) -> Result<(), (usize, String)> {
     for (i, raw) in chunk.split(|b| *b == b'\n').enumerate() {
         let line = raw.strip_suffix(b"\r").unwrap_or(raw);
         let t = trim(line);
@@ -494,5 +593,84 @@ fn parse_chunk(
             ));
         }
     }
-    Ok(cols)
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(n: usize) -> Vec<String> {
+        (0..n).map(|i| format!("c{i}")).collect()
+    }
+
+    /// The one-pass parser and the careful one agree on everything the one-pass parser
+    /// accepts: blanks around numbers, CRLF, blank and comment lines, every number format.
+    #[test]
+    fn one_pass_parser_agrees_with_the_careful_one() {
+        let text = "1.5, -2e-3 ,+3\r\n\n# note, 1, 2\n  4.25e+2,5,6 \r\n\r\n.5,-0.0,7E1\n8,9,10";
+        let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
+        let lines = parse_chunk_fast(text.as_bytes(), b',', &mut a).expect("fast path");
+        parse_chunk(text.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(a[0], vec![1.5, 425.0, 0.5, 8.0]);
+        assert_eq!(lines, text.bytes().filter(|c| *c == b'\n').count());
+        // Anything else sends it back to the careful parser.
+        for bad in [
+            "1,2\n",
+            "1,2,3,\n",
+            "1,x,3\n",
+            "1,inf,3\n",
+            "1;2;3\n",
+            "1,2,3\rx\n",
+            " \n",
+        ] {
+            let mut c = vec![Vec::new(); 3];
+            assert!(
+                parse_chunk_fast(bad.as_bytes(), b',', &mut c).is_none(),
+                "{bad:?}"
+            );
+        }
+    }
+
+    /// An error in a later chunk (parsed on another thread) is reported at its line in the
+    /// file, and the values before it are not half-kept.
+    #[test]
+    fn errors_in_a_later_chunk_name_their_line() {
+        let mut body = String::new();
+        for i in 0..200_000 {
+            body += &format!("{i},{}.5,{}\n", i % 7, i % 3);
+        }
+        body += "5,oops,6\n7,8,9\n";
+        let mut out = vec![Vec::new(); 3];
+        let e = parse_body(
+            body.as_bytes(),
+            Delim::Byte(b','),
+            3,
+            2,
+            "f.csv",
+            &names(3),
+            &mut out,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("200002") && e.contains("`oops`") && e.contains("c1"),
+            "{e}"
+        );
+        let mut out = vec![Vec::new(); 3];
+        let n = parse_body(
+            body.as_bytes()[..body.len() - "5,oops,6\n7,8,9\n".len()].as_ref(),
+            Delim::Byte(b','),
+            3,
+            2,
+            "f.csv",
+            &names(3),
+            &mut out,
+        )
+        .unwrap();
+        assert_eq!(n, 200_000);
+        assert_eq!(out[0].len(), 200_000);
+        assert!(out[0].iter().enumerate().all(|(i, v)| *v == i as f64));
+    }
 }
