@@ -14,12 +14,8 @@ cd "$(dirname "$0")/.."
 RUNS=${RUNS:-3}
 SKIP=${SKIP:-}
 NFEV=${IDENTIFY_NFEV:-40}
-VENV=target/bench-venv
-PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
-if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
-"$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
+. scripts/venv.sh
 cargo build --release --quiet
-export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 ROSS_VERSION=$("$VENV/bin/python" -c "import ross; print(ross.__version__)" 2>/dev/null | tail -1)
 
 # Median wall and CPU seconds of RUNS whole-process runs of one or more commands separated by

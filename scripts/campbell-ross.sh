@@ -7,12 +7,8 @@
 # target/campbell-ross.md. Not part of CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-VENV=target/bench-venv
-PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
-if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
-"$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
+. scripts/venv.sh
 cargo build --release --quiet
-export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
 compare() { # case rotor-file rpm steps fmax [--set ...]
   local case=$1 file=$2 rpm=$3 steps=$4 fmax=$5; shift 5

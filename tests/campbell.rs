@@ -56,16 +56,7 @@ fn spinning_solvers_at_rest_equal_the_non_rotating_solvers() {
         }
         // And the Campbell diagram's first speed is the rest solution, both directions (to
         // rounding: it searches a wider band, so its stretches differ).
-        let c = campbell(
-            &rotor,
-            &[0.0, 100.0],
-            &CampbellOptions {
-                fmax_hz: 900.0,
-                orders: vec![],
-            },
-            &|_, _| {},
-        )
-        .unwrap();
+        let c = diagram(&rotor, &[0.0, 100.0], 900.0, &[]);
         for whirl in [Whirl::Forward, Whirl::Backward] {
             let at = c.at(0, whirl);
             assert_eq!(at.len(), rest.frequencies_hz.len(), "{file}");
@@ -80,16 +71,7 @@ fn spinning_solvers_at_rest_equal_the_non_rotating_solvers() {
 fn exact_and_fe_campbell_of_the_exciter_on_bearings_agree_within_0_05_percent() {
     let rotor = load("models/exciter-bearings.toml", &[]);
     let grid = speeds(3600.0, 13);
-    let c = campbell(
-        &rotor,
-        &grid,
-        &CampbellOptions {
-            fmax_hz: 600.0,
-            orders: vec![1.0],
-        },
-        &|_, _| {},
-    )
-    .unwrap();
+    let c = diagram(&rotor, &grid, 600.0, &[1.0]);
     let fe = FeWhirlSolver::new(&rotor, FeOptions::default()).unwrap();
     let mut worst: f64 = 0.0;
     let mut compared = 0;
@@ -117,32 +99,28 @@ fn exact_and_fe_campbell_of_the_exciter_on_bearings_agree_within_0_05_percent() 
 /// gyroscopic effect) and tilt (k_θ − I_dω² ± I_pΩω = 0) are decoupled by symmetry, so the
 /// forward tilt line rises through the translation line: a true crossing.
 fn jeffcott() -> (Rotor, f64, f64, f64, f64, f64) {
-    let (l, d, m, id, ip): (f64, f64, f64, f64, f64) = (1.0, 0.05, 20.0, 10.0, 18.0);
-    let rotor = Rotor::from_toml_str(&format!(
-        r#"
-name = "jeffcott"
-[theory]
-shear_deformation = false
-rotary_inertia = false
-[materials.steel]
-youngs_modulus = 210e9
-density = 7.8e-6
-poisson_ratio = 0.3
-[shaft]
-material = "steel"
-sections = [ {{ length = {l}, outer_diameter = {d} }} ]
-left = "pinned"
-right = "pinned"
-[[stations]]
-position = 0.5
-mass = {m}
-diametral_inertia = {id}
-polar_inertia = {ip}
-"#
-    ))
-    .unwrap();
-    let ei = 210e9 * PI * d.powi(4) / 64.0;
-    (rotor, 48.0 * ei / l.powi(3), 12.0 * ei / l, m, id, ip)
+    let (m, id, ip) = (20.0, 10.0, 18.0);
+    let (rotor, kt, kr) = common::disk_on_massless_shaft(m, id, ip);
+    (rotor, kt, kr, m, id, ip)
+}
+
+/// The Campbell diagram of `rotor` on `grid` up to `fmax_hz` with critical speeds of `orders`.
+fn diagram(
+    rotor: &Rotor,
+    grid: &[f64],
+    fmax_hz: f64,
+    orders: &[f64],
+) -> rotormodal::model::Campbell {
+    campbell(
+        rotor,
+        grid,
+        &CampbellOptions {
+            fmax_hz,
+            orders: orders.to_vec(),
+        },
+        &|_, _| {},
+    )
+    .unwrap()
 }
 
 #[test]
@@ -150,16 +128,7 @@ fn crossing_whirl_lines_keep_their_identity_and_critical_speeds_match_closed_for
     let (rotor, kt, kr, m, id, ip) = jeffcott();
     let wt = (kt / m).sqrt();
     let grid = speeds(4500.0, 31);
-    let c = campbell(
-        &rotor,
-        &grid,
-        &CampbellOptions {
-            fmax_hz: 200.0,
-            orders: vec![1.0],
-        },
-        &|_, _| {},
-    )
-    .unwrap();
+    let c = diagram(&rotor, &grid, 200.0, &[1.0]);
     let tilt = |spin: f64, sign: f64| {
         (sign * ip * spin + (ip * ip * spin * spin + 4.0 * id * kr).sqrt())
             / (2.0 * id)

@@ -133,33 +133,8 @@ fn disk_at_mid_span_splits_only_its_tilt_mode() {
     // A thin EB shaft (density 1e-9 of steel) carrying a disk at mid-span: the translation mode
     // √(k_t/m), k_t = 48EI/L³, does not feel the spin; the tilt mode solves
     // k_θ − I_d ω² ± I_p Ω ω = 0 with k_θ = 12EI/L.
-    let (l, d): (f64, f64) = (1.0, 0.05);
     let (m, id, ip) = (20.0, 0.25, 0.5);
-    let rotor = Rotor::from_toml_str(&format!(
-        r#"
-name = "jeffcott"
-[theory]
-shear_deformation = false
-rotary_inertia = false
-[materials.steel]
-youngs_modulus = {E}
-density = 7.8e-6
-poisson_ratio = {NU}
-[shaft]
-material = "steel"
-sections = [ {{ length = {l}, outer_diameter = {d} }} ]
-left = "pinned"
-right = "pinned"
-[[stations]]
-position = 0.5
-mass = {m}
-diametral_inertia = {id}
-polar_inertia = {ip}
-"#
-    ))
-    .unwrap();
-    let ei = E * PI * d.powi(4) / 64.0;
-    let (kt, kr) = (48.0 * ei / l.powi(3), 12.0 * ei / l);
+    let (rotor, kt, kr) = common::disk_on_massless_shaft(m, id, ip);
     let translation = (kt / m).sqrt() / (2.0 * PI);
     for rpm in [0.0, 3000.0, 20_000.0] {
         let spin: f64 = rpm * PI / 30.0;

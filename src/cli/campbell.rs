@@ -198,6 +198,37 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
     Ok(())
 }
 
+/// One row per speed (rpm and rad/s), one column per line (`{label}_{suffix}`), an optional
+/// last column of per-speed numbers.
+fn per_speed_table(
+    c: &Campbell,
+    suffix: &str,
+    cell: impl Fn(&rotormodal::model::CampbellLine, usize) -> Option<String>,
+    extra: Option<(&str, &[f64])>,
+) -> Table {
+    let mut header: Vec<String> = vec!["speed_rpm".into(), "speed_rad_s".into()];
+    header.extend(c.lines.iter().map(|l| format!("{}_{suffix}", l.label)));
+    if let Some((name, _)) = extra {
+        header.push(name.into());
+    }
+    let h: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(&h);
+    let rpm = c.speeds_rpm();
+    for (k, w) in c.speeds_rad_s.iter().enumerate() {
+        let mut row = vec![format!("{:.1}", rpm[k]), format!("{w:.3}")];
+        row.extend(
+            c.lines
+                .iter()
+                .map(|l| cell(l, k).unwrap_or_else(|| "-".into())),
+        );
+        if let Some((_, v)) = extra {
+            row.push(format!("{:.5}", v[k]));
+        }
+        t.push(row);
+    }
+    t
+}
+
 fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> Result<String> {
     let rpm = c.speeds_rpm();
     if format == Format::Json {
@@ -222,28 +253,13 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
         }
         return Ok(serde_json::to_string_pretty(&v)? + "\n");
     }
-    let mut header: Vec<String> = vec!["speed_rpm".into(), "speed_rad_s".into()];
-    header.extend(c.lines.iter().map(|l| format!("{}_hz", l.label)));
-    if fe.is_some() {
-        header.push("fe_max_dev_%".into());
-    }
-    let h: Vec<&str> = header.iter().map(String::as_str).collect();
-    let mut t = Table::new(&h);
-    for k in 0..c.speeds_rad_s.len() {
-        let mut row = vec![
-            format!("{:.1}", rpm[k]),
-            format!("{:.3}", c.speeds_rad_s[k]),
-        ];
-        row.extend(
-            c.lines
-                .iter()
-                .map(|l| l.frequencies_hz[k].map_or("-".into(), |f| format!("{f:.4}"))),
-        );
-        if let Some(f) = fe {
-            row.push(format!("{:.5}", f.per_speed_percent[k]));
-        }
-        t.push(row);
-    }
+    let extra = fe.map(|f| ("fe_max_dev_%", &f.per_speed_percent[..]));
+    let t = per_speed_table(
+        c,
+        "hz",
+        |l, k| l.frequencies_hz[k].map(|f| format!("{f:.4}")),
+        extra,
+    );
     let mut cs = Table::new(&[
         "line",
         "whirl",
@@ -262,24 +278,12 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
             format!("{:.4}", s.frequency_hz),
         ]);
     }
-    let mut zh: Vec<String> = vec!["speed_rpm".into(), "speed_rad_s".into()];
-    zh.extend(c.lines.iter().map(|l| format!("{}_zeta", l.label)));
-    let zh: Vec<&str> = zh.iter().map(String::as_str).collect();
-    let mut zt = Table::new(&zh);
-    if c.damped {
-        for k in 0..c.speeds_rad_s.len() {
-            let mut row = vec![
-                format!("{:.1}", rpm[k]),
-                format!("{:.3}", c.speeds_rad_s[k]),
-            ];
-            row.extend(
-                c.lines
-                    .iter()
-                    .map(|l| l.damping_ratios[k].map_or("-".into(), |z| format!("{z:.5}"))),
-            );
-            zt.push(row);
-        }
-    }
+    let zt = per_speed_table(
+        c,
+        "zeta",
+        |l, k| l.damping_ratios[k].map(|z| format!("{z:.5}")),
+        None,
+    );
     Ok(match format {
         Format::Text | Format::Markdown => {
             let md = format == Format::Markdown;

@@ -9,7 +9,7 @@
 
 use super::error::ModelError;
 use super::exact::ExactSolver;
-use super::muller::muller;
+use super::muller::continue_root;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -42,43 +42,25 @@ impl<'r> ExactSolver<'r> {
         // ω_d, so the undamped plan with margin covers it.
         let mesh = self.mesh(1.5 * w0);
         let log_ref = self.damped_log_det(&mesh, Complex64::new(w0, 0.0), 0.0)?;
-        let mut mu = Complex64::new(w0, 0.0);
-        let (mut tau, mut step) = (0.0f64, 0.25f64);
-        while tau < 1.0 {
-            let next = (tau + step).min(1.0);
-            let mut f = |z: Complex64| -> Result<Complex64, ModelError> {
-                let l = self.damped_log_det(&mesh, z, next)? - log_ref;
-                Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
-            };
-            let d = 1e-4 * mu.norm();
-            let found = muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut f)?;
-            match found {
-                // Accept a step that moved the root by less than a tenth of its size: a larger
-                // jump may have landed on a neighbour.
-                Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
-                    mu = z;
-                    tau = next;
-                    step = (step * 1.5).min(0.5);
-                }
-                other => {
-                    step *= 0.5;
-                    if step < 1e-3 {
-                        let why = match other {
-                            Err(e) => e,
-                            Ok(z) => format!("the root jumped to {:.6} Hz", z.re / (2.0 * PI)),
-                        };
-                        return Err(ModelError::Numerical(format!(
-                            "could not follow the whirl root at {undamped_hz:.6} Hz into damping ({why}); the damping may be so large that the mode is overdamped"
-                        )));
-                    }
-                }
-            }
-        }
-        Ok(DampedRoot {
-            frequency_hz: mu.re / (2.0 * PI),
-            damping_ratio: mu.im / mu.norm(),
-            decay_rate_1_s: mu.im,
-            undamped_hz,
-        })
+        let mut f = |z: Complex64, tau: f64| -> Result<Complex64, ModelError> {
+            let l = self.damped_log_det(&mesh, z, tau)? - log_ref;
+            Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+        };
+        let mu = continue_root(Complex64::new(w0, 0.0), &mut f)?.map_err(|why| {
+            ModelError::Numerical(format!(
+                "could not follow the whirl root at {undamped_hz:.6} Hz into damping ({why}); the damping may be so large that the mode is overdamped"
+            ))
+        })?;
+        Ok(root_from(mu, undamped_hz))
+    }
+}
+
+/// ω_d, ζ and σ of a complex root μ = ω_d + iσ (rad/s).
+pub(crate) fn root_from(mu: Complex64, undamped_hz: f64) -> DampedRoot {
+    DampedRoot {
+        frequency_hz: mu.re / (2.0 * PI),
+        damping_ratio: mu.im / mu.norm(),
+        decay_rate_1_s: mu.im,
+        undamped_hz,
     }
 }

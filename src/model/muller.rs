@@ -50,6 +50,40 @@ pub(crate) fn muller<E>(
     Ok(Err("no convergence in 100 iterations".into()))
 }
 
+/// Follows a root of `f(·, τ)` from τ = 0, where it is `start`, to τ = 1 (the damping scaled
+/// by τ): Muller at each step from the last root, steps grown after success and halved after
+/// a failure or a jump of more than a tenth of the root (which may have landed on a
+/// neighbour). `Err` with the reason when the step falls below 1e-3.
+pub(crate) fn continue_root<E>(
+    start: Complex64,
+    f: &mut dyn FnMut(Complex64, f64) -> Result<Complex64, E>,
+) -> Result<Result<Complex64, String>, E> {
+    let mut mu = start;
+    let (mut tau, mut step) = (0.0f64, 0.25f64);
+    while tau < 1.0 {
+        let next = (tau + step).min(1.0);
+        let d = 1e-4 * mu.norm();
+        let mut g = |z: Complex64| f(z, next);
+        match muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut g)? {
+            Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
+                mu = z;
+                tau = next;
+                step = (step * 1.5).min(0.5);
+            }
+            other => {
+                step *= 0.5;
+                if step < 1e-3 {
+                    return Ok(Err(match other {
+                        Err(e) => e,
+                        Ok(z) => format!("the root jumped to {z}"),
+                    }));
+                }
+            }
+        }
+    }
+    Ok(Ok(mu))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -50,6 +50,39 @@ right = "{right}"
     .expect("valid uniform beam")
 }
 
+/// A disk (mass `m`, inertias `id`, `ip`) at mid-span of a pinned-pinned, nearly massless
+/// (density 1e-9 of steel), Euler–Bernoulli steel shaft 1 m long and 50 mm across, the
+/// Jeffcott-like case: returns the rotor and the shaft's stiffnesses at mid-span against
+/// deflection k_t = 48EI/L³ and against rotation k_θ = 12EI/L.
+pub fn disk_on_massless_shaft(m: f64, id: f64, ip: f64) -> (Rotor, f64, f64) {
+    let (l, d): (f64, f64) = (1.0, 0.05);
+    let rotor = Rotor::from_toml_str(&format!(
+        r#"
+name = "jeffcott"
+[theory]
+shear_deformation = false
+rotary_inertia = false
+[materials.steel]
+youngs_modulus = 210e9
+density = 7.8e-6
+poisson_ratio = 0.3
+[shaft]
+material = "steel"
+sections = [ {{ length = {l}, outer_diameter = {d} }} ]
+left = "pinned"
+right = "pinned"
+[[stations]]
+position = 0.5
+mass = {m}
+diametral_inertia = {id}
+polar_inertia = {ip}
+"#
+    ))
+    .expect("valid Jeffcott rotor");
+    let ei = 210e9 * std::f64::consts::PI * d.powi(4) / 64.0;
+    (rotor, 48.0 * ei / l.powi(3), 12.0 * ei / l)
+}
+
 /// Runs the binary from the repository root; (exit code, stdout, stderr).
 pub fn cli(args: &[&str]) -> (Option<i32>, Vec<u8>, String) {
     let out = assert_cmd::Command::cargo_bin("rotormodal")

@@ -9,10 +9,10 @@
 
 use super::mesh::{FeMesh, FeOptions};
 use super::solve::{assemble, assemble_gyroscopic};
-use crate::model::damped::DampedRoot;
+use crate::model::damped::{root_from, DampedRoot};
 use crate::model::error::ModelError;
 use crate::model::exact::{brent, ExactSolver, Whirl};
-use crate::model::muller::muller;
+use crate::model::muller::continue_root;
 use crate::model::rotor::Rotor;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -169,37 +169,16 @@ impl FeWhirlSolver<'_> {
         };
         let w0 = 2.0 * PI * undamped_hz;
         let log_ref = self.damped_log_det(Complex64::new(w0, 0.0), gyro, 0.0);
-        let mut mu = Complex64::new(w0, 0.0);
-        let (mut tau, mut step) = (0.0f64, 0.25f64);
-        while tau < 1.0 {
-            let next = (tau + step).min(1.0);
-            let mut f = |z: Complex64| -> Result<Complex64, ModelError> {
-                let l = self.damped_log_det(z, gyro, next) - log_ref;
-                Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
-            };
-            let d = 1e-4 * mu.norm();
-            match muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut f)? {
-                Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
-                    mu = z;
-                    tau = next;
-                    step = (step * 1.5).min(0.5);
-                }
-                _ => {
-                    step *= 0.5;
-                    if step < 1e-3 {
-                        return Err(ModelError::Numerical(format!(
-                            "FE: could not follow the whirl root at {undamped_hz:.6} Hz into damping"
-                        )));
-                    }
-                }
-            }
-        }
-        Ok(DampedRoot {
-            frequency_hz: mu.re / (2.0 * PI),
-            damping_ratio: mu.im / mu.norm(),
-            decay_rate_1_s: mu.im,
-            undamped_hz,
-        })
+        let mut f = |z: Complex64, tau: f64| -> Result<Complex64, ModelError> {
+            let l = self.damped_log_det(z, gyro, tau) - log_ref;
+            Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+        };
+        let mu = continue_root(Complex64::new(w0, 0.0), &mut f)?.map_err(|why| {
+            ModelError::Numerical(format!(
+                "FE: could not follow the whirl root at {undamped_hz:.6} Hz into damping ({why})"
+            ))
+        })?;
+        Ok(root_from(mu, undamped_hz))
     }
 }
 

@@ -1,0 +1,8 @@
+# Sourced by the comparison scripts: the virtual environment under target/ with numpy, scipy,
+# pandas and ROSS (ROSS 3.x needs Python >= 3.13: use one if there is one; otherwise pip picks
+# the newest ROSS that installs), and one thread per BLAS/OpenMP pool.
+VENV=target/bench-venv
+PY=$(command -v python3.13 || command -v python3.12 || command -v python3)
+if [ ! -x "$VENV/bin/python" ]; then "$PY" -m venv "$VENV"; fi
+"$VENV/bin/python" -c "import ross" >/dev/null 2>&1 || "$VENV/bin/pip" install --quiet ross-rotordynamics "plotly<6" numpy scipy pandas
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
