@@ -101,20 +101,14 @@ pub fn lines(
     root.fill(&WHITE).map_err(|e| err(path, e))?;
     let (xmin, xmax, ymin, ymax) = data_range(series);
     let pad = 0.05 * (ymax - ymin);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(xmin..xmax, (ymin - pad)..(ymax + pad))
-        .map_err(|e| err(path, e))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(|e| err(path, e))?;
+    let mut chart = axes(
+        &root,
+        (title, 20),
+        (x_label, y_label),
+        (xmin, xmax),
+        (ymin - pad, ymax + pad),
+        path,
+    )?;
     draw_markers(
         &mut chart,
         markers,
@@ -152,20 +146,14 @@ pub fn lines_and_points(
         .collect();
     let colors: Vec<Option<usize>> = series.iter().map(|(_, c)| *c).collect();
     let (xmin, xmax, _, _) = data_range(&only);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(xmin..xmax, 0.0..y_max)
-        .map_err(|e| err(path, e))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(|e| err(path, e))?;
+    let mut chart = axes(
+        &root,
+        (title, 18),
+        (x_label, y_label),
+        (xmin, xmax),
+        (0.0, y_max),
+        path,
+    )?;
     draw_colored_lines(
         &mut chart,
         &only,
@@ -268,6 +256,32 @@ fn data_range(series: &[Series]) -> (f64, f64, f64, f64) {
 }
 
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A titled chart with labelled axes over the given ranges.
+fn axes<'a, 'b>(
+    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    (title, size): (&str, u32),
+    (x_label, y_label): (&str, &str),
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    path: &Path,
+) -> Result<Chart<'a, 'b>, PlotError> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", size))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(|e| err(path, e))?;
+    Ok(chart)
+}
 
 /// Draws the series (finite points only, dashed where asked) in the palette, with a legend.
 fn draw_lines<'a, 'b: 'a>(
