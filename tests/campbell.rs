@@ -259,7 +259,7 @@ fn campbell_command_states_rpm_and_rad_s_and_draws_the_diagram() {
         assert!(text.contains(needle), "missing {needle}:\n{text}");
     }
     let s = std::fs::read_to_string(&svg).unwrap();
-    assert!(s.contains("<svg") && s.contains("running speed (rpm)"));
+    assert!(s.contains("<svg") && s.contains("running speed (rpm") && s.contains("rad/s"));
     let (code, out, err) = cli(&[
         "campbell",
         "models/exciter-bearings.toml",

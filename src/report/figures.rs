@@ -262,7 +262,7 @@ pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<
         &format!(
             "{rotor}: Campbell diagram (forward solid, backward dashed, critical speeds circled)"
         ),
-        "running speed (rpm)",
+        "running speed (rpm; × π/30 for rad/s)",
         "whirl frequency (Hz)",
         &series,
         &points,
