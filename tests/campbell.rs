@@ -190,11 +190,13 @@ proptest! {
     /// Random rotors (2-8 sections, a sleeve, a disk station, ends from free to clamped) at a
     /// random speed: the k-th forward whirl frequency is at least the k-th one at rest and the
     /// k-th backward one at most (min–max of the positive root of the hyperbolic pencil), and
-    /// the FE model with its gyroscopic matrix agrees within 0.05 %.
+    /// the FE model with its gyroscopic matrix agrees within 0.05 %; with a damper of
+    /// 10 to 1e4 N s/m at the station, the damped roots of both agree too.
     #[test]
     fn whirl_brackets_the_rest_frequencies_and_fe_agrees(
         r in arb_rotor_with(8, true, 2.0),
         rpm in 1000.0f64..30_000.0,
+        c_exp in 1.0f64..4.0,
     ) {
         let spin = rpm * RAD_S_PER_RPM;
         let rest = ExactSolver::new(&r).natural_frequencies(SearchLimit::Count { count: 6, fmax_hz: None }).unwrap();
@@ -224,6 +226,19 @@ proptest! {
             let g: Vec<f64> = g.frequencies_hz.into_iter().filter(|x| *x > 1.0).collect();
             for (x, y) in e.iter().zip(&g) {
                 prop_assert!(rel(*y, *x) < 5e-4, "{:?}: FE {} vs exact {}", whirl, y, x);
+            }
+        }
+        if !r.stations.is_empty() {
+            let mut d = r.clone();
+            d.stations[0].c_w = 10f64.powf(c_exp);
+            let fe = FeWhirlSolver::new(&d, FeOptions::default()).unwrap();
+            let s = ExactSolver::spinning(&d, spin, Whirl::Forward).unwrap();
+            let e: Vec<f64> = s.natural_frequencies(band(top)).unwrap().frequencies_hz.into_iter().filter(|x| *x > 1.0).take(3).collect();
+            let g: Vec<f64> = fe.frequencies(spin, Whirl::Forward, top).unwrap().frequencies_hz.into_iter().filter(|x| *x > 1.0).take(3).collect();
+            for (x, y) in e.iter().zip(&g) {
+                let (a, b) = (s.damped_root(*x).unwrap(), fe.damped_root(spin, Whirl::Forward, *y).unwrap());
+                prop_assert!(rel(b.frequency_hz, a.frequency_hz) < 5e-4, "damped: FE {:?} vs exact {:?}", b, a);
+                prop_assert!((b.damping_ratio - a.damping_ratio).abs() <= 1e-2 * a.damping_ratio.abs() + 1e-9, "damped: FE {:?} vs exact {:?}", b, a);
             }
         }
     }

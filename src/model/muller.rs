@@ -5,7 +5,7 @@
 use num_complex::Complex64;
 
 /// A root of `f` near `x2`, from the three distinct starting points `x0, x1, x2`, to
-/// `rel_tol` relative (on the step). `Err` with the reason when it does not converge.
+/// `rel_tol` relative (on the step), or to 1e-10 where rounding in `f` stops the progress. `Err` with the reason when it does not converge.
 pub(crate) fn muller<E>(
     mut x0: Complex64,
     mut x1: Complex64,
@@ -43,9 +43,14 @@ pub(crate) fn muller<E>(
         if step.norm() <= rel_tol * x3.norm().max(1e-300) {
             return Ok(Ok(x3));
         }
+        let f3 = f(x3)?;
+        // At the rounding floor of f (a determinant of a stiff matrix near a quasi-rigid root)
+        // the steps stay tiny without |f| falling: the root is as well placed as f allows.
+        if step.norm() <= 1e-10 * x3.norm() && f3.norm() >= f2.norm() {
+            return Ok(Ok(x2));
+        }
         (x0, x1, x2) = (x1, x2, x3);
-        (f0, f1) = (f1, f2);
-        f2 = f(x2)?;
+        (f0, f1, f2) = (f1, f2, f3);
     }
     Ok(Err("no convergence in 100 iterations".into()))
 }
