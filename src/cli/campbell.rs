@@ -143,6 +143,12 @@ fn fe_check(rotor: &Rotor, c: &Campbell, element_length: Option<f64>) -> Result<
 pub fn run(a: &CampbellArgs) -> Result<()> {
     let rotor = a.rotor.load_with_damping()?;
     let speeds = parse_speeds(&a.speeds)?;
+    if let Some(n) = a.orders.iter().find(|n| !(n.is_finite() && **n > 0.0)) {
+        return Err(UsageError(format!(
+            "--orders: expected excitation orders > 0 (1 = once per revolution), found {n}"
+        ))
+        .into());
+    }
     if a.element_length.is_some() && a.against.is_none() {
         return Err(UsageError("--element-length goes with --against fe".into()).into());
     }
