@@ -361,6 +361,28 @@ fn damped_disk_whirl_matches_the_complex_quadratics() {
     }
 }
 
+/// With the damper at the disk, the translation line stays at its damped frequency
+/// ω_d = √(4mk_t − c²)/2m at every speed, so it meets 1× exactly there, forward and backward.
+#[test]
+fn damped_critical_speed_is_where_the_damped_frequency_meets_the_running_speed() {
+    let (mut rotor, kt, _, m, _, _) = jeffcott();
+    let c = 400.0;
+    rotor.stations[0].c_w = c;
+    let wd = (4.0 * m * kt - c * c).sqrt() / (2.0 * m);
+    let d = diagram(&rotor, &speeds(4500.0, 16), 200.0, &[1.0]);
+    assert!(d.damped);
+    let near: Vec<_> = d
+        .critical_speeds
+        .iter()
+        .filter(|s| (s.speed_rad_s - wd).abs() < 0.01 * wd)
+        .collect();
+    assert_eq!(near.len(), 2, "{:?}", d.critical_speeds);
+    for s in near {
+        assert!(rel(s.speed_rad_s, wd) < 1e-6, "{s:?} vs {wd} rad/s");
+        assert!(rel(s.frequency_hz, wd / (2.0 * PI)) < 1e-6);
+    }
+}
+
 #[test]
 fn damped_bearings_give_the_same_whirl_roots_in_exact_and_fe() {
     let rotor = load(
