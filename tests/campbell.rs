@@ -432,3 +432,28 @@ fn damped_bearings_give_the_same_whirl_roots_in_exact_and_fe() {
         );
     }
 }
+
+/// A free rotor at speed: the rigid translation stays at zero, the rigid tilt becomes a
+/// forward precession growing in proportion to the speed, nothing meets 1× below the first
+/// bending mode (112 Hz > 60 Hz), and no spurious critical speed comes from the rigid roots.
+#[test]
+fn free_rotor_precesses_forward_and_has_no_critical_speed_below_its_bending_modes() {
+    let rotor = load("models/exciter.toml", &[]);
+    let c = diagram(&rotor, &speeds(3600.0, 7), 300.0, &[1.0]);
+    assert!(c.critical_speeds.is_empty(), "{:?}", c.critical_speeds);
+    assert_eq!(c.zero_roots, (1, 2));
+    let precession = c
+        .lines
+        .iter()
+        .find(|l| l.whirl == Whirl::Forward && l.frequencies_hz[1].is_some_and(|f| f < 20.0))
+        .expect("a forward precession line");
+    let slope: Vec<f64> = (1..7)
+        .map(|k| precession.frequencies_hz[k].unwrap() * 2.0 * PI / c.speeds_rad_s[k])
+        .collect();
+    for s in &slope {
+        assert!(
+            rel(*s, slope[0]) < 2e-2 && *s > 0.05 && *s < 1.0,
+            "{slope:?}"
+        );
+    }
+}

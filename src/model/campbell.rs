@@ -470,7 +470,15 @@ fn crossings(
     let count = |spin: f64| -> Result<usize, ModelError> {
         Ok(at(spin).factor(&mesh, order * spin)?.negatives)
     };
-    let lo = (speeds[0]).max(1e-9 * top);
+    // From rest, start just above it: at Ω → 0 the rigid motions' roots (zero, or a
+    // precession growing like Ω) sit at the rounding level of K, where the count is noise. A
+    // thousandth of the first speed step keeps them resolved and misses only crossings below
+    // order × that speed, i.e. of nothing but those rigid-motion roots.
+    let lo = if speeds[0] > 0.0 {
+        speeds[0]
+    } else {
+        1e-3 * speeds[1]
+    };
     let hi = top.min(2.0 * PI * fmax_hz / order);
     if hi <= lo {
         return Ok(Vec::new());
