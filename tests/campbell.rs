@@ -291,6 +291,27 @@ fn campbell_command_states_rpm_and_rad_s_and_draws_the_diagram() {
     assert!((v["speeds_rad_s"][6].as_f64().unwrap() - 3600.0 * PI / 30.0).abs() < 1e-9);
     assert!(v["critical_speeds"][0]["speed_rpm"].as_f64().unwrap() > 2000.0);
     assert!(repo("models/exciter-bearings.toml").exists());
+    // Damped bearings: CSV carries each line's damping ratio beside its frequency.
+    let (code, out, err) = cli(&[
+        "campbell",
+        "models/exciter-bearings.toml",
+        "--speeds",
+        "0:3600:3",
+        "--fmax",
+        "200",
+        "--set",
+        "stations.0.c_w=2e5",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let csv = String::from_utf8(out).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.starts_with("speed_rpm,speed_rad_s,F1_hz,F1_zeta"),
+        "{header}"
+    );
+    assert_eq!(csv.lines().count(), 4);
 }
 
 #[test]

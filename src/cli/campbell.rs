@@ -235,6 +235,27 @@ fn per_speed_table(
     t
 }
 
+/// CSV of a damped diagram: per line its damped frequency and its damping ratio side by side.
+fn damped_csv(c: &Campbell) -> String {
+    let mut header: Vec<String> = vec!["speed_rpm".into(), "speed_rad_s".into()];
+    for l in &c.lines {
+        header.push(format!("{}_hz", l.label));
+        header.push(format!("{}_zeta", l.label));
+    }
+    let h: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(&h);
+    let rpm = c.speeds_rpm();
+    for (k, w) in c.speeds_rad_s.iter().enumerate() {
+        let mut row = vec![format!("{:.1}", rpm[k]), format!("{w:.3}")];
+        for l in &c.lines {
+            row.push(l.frequencies_hz[k].map_or(String::new(), |f| format!("{f:.6}")));
+            row.push(l.damping_ratios[k].map_or(String::new(), |z| format!("{z:.6}")));
+        }
+        t.push(row);
+    }
+    t.csv()
+}
+
 fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> Result<String> {
     let rpm = c.speeds_rpm();
     if format == Format::Json {
@@ -333,6 +354,7 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
             }
             s
         }
+        _ if c.damped => damped_csv(c),
         _ => t.csv(),
     })
 }
