@@ -444,13 +444,6 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
         .collect()
 }
 
-fn gyro(whirl: Whirl, spin: f64) -> f64 {
-    match whirl {
-        Whirl::Forward => spin,
-        Whirl::Backward => -spin,
-    }
-}
-
 /// Speeds in the grid's range at which `order`·Ω is a whirl frequency below `fmax_hz`:
 /// (speed rad/s, frequency Hz).
 fn crossings(
@@ -466,7 +459,7 @@ fn crossings(
     // One mesh for every speed: planned for the highest spin and frequency, it is valid for
     // all lower ones (the stretch bound grows with both), and keeps det K continuous in Ω.
     let mesh = base.mesh(w_top.max(1e-6));
-    let at = |spin: f64| base.with_gyro(gyro(whirl, spin));
+    let at = |spin: f64| base.with_gyro(whirl.signed(spin));
     let count = |spin: f64| -> Result<usize, ModelError> {
         Ok(at(spin).factor(&mesh, order * spin)?.negatives)
     };
@@ -502,13 +495,8 @@ fn crossings(
     }
     while let Some((a, ca, b, cb)) = stack.pop() {
         if ca.abs_diff(cb) == 1 || b - a <= 1e-12 * b {
-            let solver_a = at(a);
-            let log_ref = solver_a.factor(&mesh, order * a)?.log_abs_det;
-            let f = |spin: f64| -> Result<f64, ModelError> {
-                let s = at(spin);
-                let fc = s.factor(&mesh, order * spin)?;
-                Ok(fc.sign * (fc.log_abs_det - log_ref).clamp(-700.0, 700.0).exp())
-            };
+            let log_ref = at(a).factor(&mesh, order * a)?.log_abs_det;
+            let f = |spin: f64| at(spin).scaled_det(&mesh, order * spin, log_ref);
             let w = brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
                 ModelError::Numerical(format!(
                     "critical speed between {:.3} and {:.3} rpm: {e}",

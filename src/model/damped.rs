@@ -41,12 +41,8 @@ impl<'r> ExactSolver<'r> {
         // The stretches must be short for |μ| up to the damped root's size; damping lowers
         // ω_d, so the undamped plan with margin covers it.
         let mesh = self.mesh(1.5 * w0);
-        let log_ref = self.damped_log_det(&mesh, Complex64::new(w0, 0.0), 0.0)?;
-        let mut f = |z: Complex64, tau: f64| -> Result<Complex64, ModelError> {
-            let l = self.damped_log_det(&mesh, z, tau)? - log_ref;
-            Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
-        };
-        let mu = continue_root(Complex64::new(w0, 0.0), &mut f)?.map_err(|why| {
+        let mut ln_det = |z: Complex64, tau: f64| self.damped_log_det(&mesh, z, tau);
+        let mu = continue_root(Complex64::new(w0, 0.0), &mut ln_det)?.map_err(|why| {
             ModelError::Numerical(format!(
                 "could not follow the whirl root at {undamped_hz:.6} Hz into damping ({why}); the damping may be so large that the mode is overdamped"
             ))

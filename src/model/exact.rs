@@ -100,6 +100,14 @@ pub enum Whirl {
 }
 
 impl Whirl {
+    /// The signed spin γ of the field equations: +Ω forward, −Ω backward.
+    pub(crate) fn signed(self, spin_rad_s: f64) -> f64 {
+        match self {
+            Whirl::Forward => spin_rad_s,
+            Whirl::Backward => -spin_rad_s,
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Whirl::Forward => "forward",
@@ -215,10 +223,7 @@ impl<'r> ExactSolver<'r> {
         }
         let mut s = ExactSolver::new(rotor);
         if spin_rad_s > 0.0 {
-            s.gyro = match whirl {
-                Whirl::Forward => spin_rad_s,
-                Whirl::Backward => -spin_rad_s,
-            };
+            s.gyro = whirl.signed(spin_rad_s);
             if whirl == Whirl::Forward {
                 // For ω → 0⁺ the term +ωΩG outweighs −ω²M on every rigid motion that tilts a
                 // body with polar inertia: only pure translations stay counted at zero.
@@ -379,10 +384,8 @@ impl<'r> ExactSolver<'r> {
     pub(crate) fn stiffness(&self, mesh: &Mesh, omega: f64) -> Result<DMatrix<f64>, ModelError> {
         let h = self.harmonic(omega);
         self.assemble(mesh, h, omega, |t| {
-            (
-                t.k_w - t.mass * h.translational(),
-                t.k_theta + h.disk(t.inertia, t.polar),
-            )
+            let (m, d) = h.point(t.mass, t.inertia, t.polar);
+            (t.k_w + m, t.k_theta + d)
         })
     }
 
@@ -401,10 +404,10 @@ impl<'r> ExactSolver<'r> {
         };
         let i = Complex64::new(0.0, 1.0);
         self.assemble(mesh, h, mu.re, |t| {
+            let (m, d) = h.point(t.mass, t.inertia, t.polar);
             (
-                t.k_w + i * mu * (damping_scale * t.c_w) - mu * mu * t.mass,
-                t.k_theta + i * mu * (damping_scale * t.c_theta) - mu * mu * t.inertia
-                    + mu * (t.polar * self.gyro),
+                t.k_w + i * mu * (damping_scale * t.c_w) + m,
+                t.k_theta + i * mu * (damping_scale * t.c_theta) + d,
             )
         })
     }

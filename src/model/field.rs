@@ -70,11 +70,16 @@ pub(crate) struct ComplexHarmonic {
 /// The inertia factors (translational, rotary) of a harmonic motion, in its scalar.
 pub(crate) trait Inertia<T: Scalar>: Copy {
     fn factors(&self) -> (T, T);
+    /// The dynamic stiffness of a rigid point mass and disk: (−mω², −I_dω² + I_pγω).
+    fn point(&self, mass: f64, diametral: f64, polar: f64) -> (T, T);
 }
 
 impl Inertia<f64> for Harmonic {
     fn factors(&self) -> (f64, f64) {
         (self.translational(), self.rotary())
+    }
+    fn point(&self, mass: f64, diametral: f64, polar: f64) -> (f64, f64) {
+        (-(mass * self.translational()), self.disk(diametral, polar))
     }
 }
 
@@ -82,6 +87,13 @@ impl Inertia<Complex64> for ComplexHarmonic {
     fn factors(&self) -> (Complex64, Complex64) {
         let m2 = self.mu * self.mu;
         (m2, m2 - 2.0 * self.gyro * self.mu)
+    }
+    fn point(&self, mass: f64, diametral: f64, polar: f64) -> (Complex64, Complex64) {
+        let m2 = self.mu * self.mu;
+        (
+            -(m2 * mass),
+            -(m2 * diametral) + self.mu * (polar * self.gyro),
+        )
     }
 }
 

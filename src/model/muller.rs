@@ -55,14 +55,20 @@ pub(crate) fn muller<E>(
     Ok(Err("no convergence in 100 iterations".into()))
 }
 
-/// Follows a root of `f(·, τ)` from τ = 0, where it is `start`, to τ = 1 (the damping scaled
-/// by τ): Muller at each step from the last root, steps grown after success and halved after
+/// Follows a root of f(·, τ) from τ = 0, where it is `start`, to τ = 1 (the damping scaled
+/// by τ), given `ln_f` = ln f (a log-determinant, which would overflow as f): Muller on
+/// f / f(start, 0) at each step from the last root, steps grown after success and halved after
 /// a failure or a jump of more than a tenth of the root (which may have landed on a
 /// neighbour). `Err` with the reason when the step falls below 1e-3.
 pub(crate) fn continue_root<E>(
     start: Complex64,
-    f: &mut dyn FnMut(Complex64, f64) -> Result<Complex64, E>,
+    ln_f: &mut dyn FnMut(Complex64, f64) -> Result<Complex64, E>,
 ) -> Result<Result<Complex64, String>, E> {
+    let log_ref = ln_f(start, 0.0)?;
+    let mut f = |z: Complex64, tau: f64| -> Result<Complex64, E> {
+        let l = ln_f(z, tau)? - log_ref;
+        Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+    };
     let mut mu = start;
     let (mut tau, mut step) = (0.0f64, 0.25f64);
     while tau < 1.0 {

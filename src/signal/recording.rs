@@ -26,6 +26,20 @@ pub struct Channel {
     pub full_scale: Option<f64>,
 }
 
+impl Channel {
+    /// A channel as a reader makes it: no role yet (assigned from names and options later),
+    /// no known full scale.
+    pub fn unassigned(name: String, unit: String, samples: Vec<f64>) -> Channel {
+        Channel {
+            name,
+            unit,
+            role: Role::Ignored,
+            samples,
+            full_scale: None,
+        }
+    }
+}
+
 /// A time recording: equally sampled channels of equal length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Recording {

@@ -75,10 +75,7 @@ impl<'r> FeWhirlSolver<'r> {
         // motions the supports leave free and which of them tilt a body with polar inertia);
         // counting them from the pivots at ω → 0 would hang on rounding.
         let base = ExactSolver::spinning(self.rotor, spin_rad_s, whirl)?.rigid_body_modes();
-        let gyro = match whirl {
-            Whirl::Forward => spin_rad_s,
-            Whirl::Backward => -spin_rad_s,
-        };
+        let gyro = whirl.signed(spin_rad_s);
         let factor = |w: f64| {
             self.k
                 .combine(1.0, &self.m, -w * w)
@@ -163,17 +160,12 @@ impl FeWhirlSolver<'_> {
         whirl: Whirl,
         undamped_hz: f64,
     ) -> Result<DampedRoot, ModelError> {
-        let gyro = match whirl {
-            Whirl::Forward => spin_rad_s,
-            Whirl::Backward => -spin_rad_s,
-        };
+        let gyro = whirl.signed(spin_rad_s);
         let w0 = 2.0 * PI * undamped_hz;
-        let log_ref = self.damped_log_det(Complex64::new(w0, 0.0), gyro, 0.0);
-        let mut f = |z: Complex64, tau: f64| -> Result<Complex64, ModelError> {
-            let l = self.damped_log_det(z, gyro, tau) - log_ref;
-            Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+        let mut ln_det = |z: Complex64, tau: f64| -> Result<Complex64, ModelError> {
+            Ok(self.damped_log_det(z, gyro, tau))
         };
-        let mu = continue_root(Complex64::new(w0, 0.0), &mut f)?.map_err(|why| {
+        let mu = continue_root(Complex64::new(w0, 0.0), &mut ln_det)?.map_err(|why| {
             ModelError::Numerical(format!(
                 "FE: could not follow the whirl root at {undamped_hz:.6} Hz into damping ({why})"
             ))

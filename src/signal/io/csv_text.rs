@@ -7,7 +7,7 @@
 
 use super::{rate_from_time, RawRecording, ReadOptions};
 use crate::signal::error::SignalError;
-use crate::signal::recording::{Channel, Role};
+use crate::signal::recording::Channel;
 use std::io::Read;
 use std::path::Path;
 
@@ -303,13 +303,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .into_iter()
         .zip(units)
         .zip(columns)
-        .map(|((n, u), c)| Channel {
-            name: n,
-            unit: u,
-            role: Role::Ignored,
-            samples: c,
-            full_scale: None,
-        })
+        .map(|((n, u), c)| Channel::unassigned(n, u, c))
         .collect();
     Ok(RawRecording {
         source: name.to_string(),

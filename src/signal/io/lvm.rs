@@ -6,7 +6,7 @@
 
 use super::{rate_from_time, RawRecording, ReadOptions};
 use crate::signal::error::SignalError;
-use crate::signal::recording::{Channel, Role};
+use crate::signal::recording::Channel;
 use std::path::Path;
 
 const END: &str = "***End_of_Header***";
@@ -252,13 +252,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .into_iter()
         .zip(columns)
         .enumerate()
-        .map(|(k, (n, c))| Channel {
-            name: n,
-            unit: units.get(k).cloned().unwrap_or_default(),
-            role: Role::Ignored,
-            samples: c,
-            full_scale: None,
-        })
+        .map(|(k, (n, c))| Channel::unassigned(n, units.get(k).cloned().unwrap_or_default(), c))
         .collect();
     Ok(RawRecording {
         source: name.to_string(),

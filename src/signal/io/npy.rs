@@ -4,7 +4,7 @@
 
 use super::{rate_from_time, RawRecording, ReadOptions};
 use crate::signal::error::SignalError;
-use crate::signal::recording::{Channel, Role};
+use crate::signal::recording::Channel;
 use std::path::Path;
 
 fn fail(path: &str, m: impl Into<String>) -> SignalError {
@@ -131,14 +131,14 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     let by_rows = cols >= rows;
     let (nch, len) = if by_rows { (rows, cols) } else { (cols, rows) };
     let mut channels: Vec<Channel> = (0..nch)
-        .map(|k| Channel {
-            name: format!("ch{k}"),
-            unit: String::new(),
-            role: Role::Ignored,
-            samples: (0..len)
-                .map(|i| if by_rows { at(k, i) } else { at(i, k) })
-                .collect(),
-            full_scale: None,
+        .map(|k| {
+            Channel::unassigned(
+                format!("ch{k}"),
+                String::new(),
+                (0..len)
+                    .map(|i| if by_rows { at(k, i) } else { at(i, k) })
+                    .collect(),
+            )
         })
         .collect();
     let is_time = |c: &Channel| {

@@ -6,7 +6,7 @@
 
 use super::RawRecording;
 use crate::signal::error::SignalError;
-use crate::signal::recording::{Channel, Role};
+use crate::signal::recording::Channel;
 use std::path::Path;
 
 /// Sample formats written by [`write_wav`].
@@ -182,11 +182,12 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
                 .as_ref()
                 .map_or((format!("ch{c}"), String::new(), 1.0), |v| v[c].clone());
             Channel {
-                name: nm,
-                unit,
-                role: Role::Ignored,
-                samples: data.iter().skip(c).step_by(n).map(|x| x * k).collect(),
                 full_scale: full_scale.map(|f| f * k.abs()),
+                ..Channel::unassigned(
+                    nm,
+                    unit,
+                    data.iter().skip(c).step_by(n).map(|x| x * k).collect(),
+                )
             }
         })
         .collect();
