@@ -5,7 +5,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotormodal::identify::{
     identify, Identification, IdentifyOptions, Objective, Pairing, Parameter,
 };
-use rotormodal::report::{Format, Table};
+use rotormodal::report::{identification, Format, Table};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -168,32 +168,8 @@ pub fn render(r: &Identification, format: Format) -> Result<String> {
         });
         return Ok(serde_json::to_string_pretty(&v)? + "\n");
     }
-    let mut t5 = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
-    for ((p, v), s) in r.paths.iter().zip(&r.values).zip(&r.standard_errors) {
-        t5.push(vec![
-            p.clone(),
-            format!("{v:.6e}"),
-            if s.is_finite() {
-                format!("{s:.3e}")
-            } else {
-                "∞".into()
-            },
-            if s.is_finite() {
-                format!("{:.1}", 100.0 * s / v)
-            } else {
-                "∞".into()
-            },
-        ]);
-    }
-    let mut t6 = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
-    for p in &r.pairs {
-        t6.push(vec![
-            p.model_mode.to_string(),
-            format!("{:.2}", p.measured_hz),
-            format!("{:.2}", p.model_hz),
-            format!("{:+.2}", p.error_pct),
-        ]);
-    }
+    let t5 = identification::parameters(r, "∞");
+    let t6 = identification::measured_vs_model(r, |m| m.to_string());
     let mut alt = Table::new(&["optimum", "rms_error_pct", "starts", "values"]);
     for (i, a) in r.alternatives.iter().enumerate() {
         alt.push(vec![

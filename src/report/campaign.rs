@@ -33,39 +33,15 @@ pub fn table2(r: &CampaignResult) -> Table {
 /// Table 5: identified parameters.
 pub fn table5(r: &CampaignResult) -> Option<Table> {
     let id = r.identification.as_ref()?;
-    let mut t = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
-    for ((p, v), s) in id.paths.iter().zip(&id.values).zip(&id.standard_errors) {
-        t.push(vec![
-            p.clone(),
-            format!("{v:.6e}"),
-            if s.is_finite() {
-                format!("{s:.3e}")
-            } else {
-                "inf".into()
-            },
-            if s.is_finite() {
-                format!("{:.1}", 100.0 * s / v)
-            } else {
-                "inf".into()
-            },
-        ]);
-    }
-    Some(t)
+    Some(super::identification::parameters(id, "inf"))
 }
 
 /// Table 6: measured vs model.
 pub fn table6(r: &CampaignResult) -> Option<Table> {
     let id = r.identification.as_ref()?;
-    let mut t = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
-    for p in &id.pairs {
-        t.push(vec![
-            format!("ω{}", p.model_mode),
-            format!("{:.2}", p.measured_hz),
-            format!("{:.2}", p.model_hz),
-            format!("{:+.2}", p.error_pct),
-        ]);
-    }
-    Some(t)
+    Some(super::identification::measured_vs_model(id, |m| {
+        format!("ω{m}")
+    }))
 }
 
 /// A few sentences: which modes agree within what, what to watch out for.
@@ -110,26 +86,31 @@ pub fn verdict(r: &CampaignResult) -> Vec<String> {
     v
 }
 
-/// The text printed by `run`.
-pub fn text(r: &CampaignResult) -> String {
+/// Title, Tables 2, 5 and 6, verdict and warnings, with `title` and `section` prefixing the
+/// headings and `table` rendering the tables.
+fn summary(
+    r: &CampaignResult,
+    (title, section): (&str, &str),
+    table: fn(&Table) -> String,
+) -> String {
     let mut s = format!(
-        "{}\n\nTable 2 - measured natural frequencies\n\n{}",
+        "{title}{}\n\n{section}Table 2 - measured natural frequencies\n\n{}",
         r.name,
-        table2(r).text()
+        table(&table2(r))
     );
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         s.push_str(&format!(
-            "\nTable 5 - identified parameters\n\n{}\nTable 6 - measured vs model\n\n{}",
-            t5.text(),
-            t6.text()
+            "\n{section}Table 5 - identified parameters\n\n{}\n{section}Table 6 - measured vs model\n\n{}",
+            table(&t5),
+            table(&t6)
         ));
     }
-    s.push_str("\nVerdict\n\n");
+    s.push_str(&format!("\n{section}Verdict\n\n"));
     for l in verdict(r) {
         s.push_str(&format!("- {l}\n"));
     }
     if !r.warnings.is_empty() {
-        s.push_str("\nWarnings\n\n");
+        s.push_str(&format!("\n{section}Warnings\n\n"));
         for w in &r.warnings {
             s.push_str(&format!("- {w}\n"));
         }
@@ -137,29 +118,13 @@ pub fn text(r: &CampaignResult) -> String {
     s
 }
 
+/// The text printed by `run`.
+pub fn text(r: &CampaignResult) -> String {
+    summary(r, ("", ""), Table::text)
+}
+
 pub fn markdown(r: &CampaignResult, figures: &[(&str, &str)]) -> String {
-    let mut s = format!(
-        "# {}\n\n## Table 2 - measured natural frequencies\n\n{}",
-        r.name,
-        table2(r).markdown()
-    );
-    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
-        s.push_str(&format!(
-            "\n## Table 5 - identified parameters\n\n{}\n## Table 6 - measured vs model\n\n{}",
-            t5.markdown(),
-            t6.markdown()
-        ));
-    }
-    s.push_str("\n## Verdict\n\n");
-    for l in verdict(r) {
-        s.push_str(&format!("- {l}\n"));
-    }
-    if !r.warnings.is_empty() {
-        s.push_str("\n## Warnings\n\n");
-        for w in &r.warnings {
-            s.push_str(&format!("- {w}\n"));
-        }
-    }
+    let mut s = summary(r, ("# ", "## "), Table::markdown);
     s.push_str("\n## Recordings\n\n");
     for o in &r.recordings {
         match &o.result {

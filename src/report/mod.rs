@@ -2,6 +2,7 @@
 
 pub mod campaign;
 pub mod figures;
+pub mod identification;
 pub mod plot;
 pub mod table;
 

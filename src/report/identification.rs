@@ -1,0 +1,35 @@
+//! The tables of an identification (paper Tables 5 and 6), shared by `identify` and the
+//! campaign report.
+
+use super::table::Table;
+use crate::identify::Identification;
+
+/// Table 5: parameter, value, standard error and relative standard error in %;
+/// `infinite` is written where a standard error is unbounded.
+pub fn parameters(id: &Identification, infinite: &str) -> Table {
+    let mut t = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
+    for ((p, v), s) in id.paths.iter().zip(&id.values).zip(&id.standard_errors) {
+        let (se, rel) = if s.is_finite() {
+            (format!("{s:.3e}"), format!("{:.1}", 100.0 * s / v))
+        } else {
+            (infinite.to_string(), infinite.to_string())
+        };
+        t.push(vec![p.clone(), format!("{v:.6e}"), se, rel]);
+    }
+    t
+}
+
+/// Table 6: each measured frequency beside the model's, with the error in %; `mode` labels
+/// the model's mode number.
+pub fn measured_vs_model(id: &Identification, mode: impl Fn(usize) -> String) -> Table {
+    let mut t = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
+    for p in &id.pairs {
+        t.push(vec![
+            mode(p.model_mode),
+            format!("{:.2}", p.measured_hz),
+            format!("{:.2}", p.model_hz),
+            format!("{:+.2}", p.error_pct),
+        ]);
+    }
+    t
+}
