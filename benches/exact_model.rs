@@ -40,11 +40,11 @@ fn bench(c: &mut Criterion) {
 
     let p = PaperMatrix::new(&exciter);
     c.bench_function("paper h and q at one frequency (exciter)", |b| {
-        b.iter(|| p.indicators(black_box(2.0 * PI * 150.0)))
+        b.iter(|| p.indicators(black_box(2.0 * PI * 150.0)).unwrap())
     });
     let p4 = PaperMatrix::new(&stepped);
     c.bench_function("paper h and q at one frequency (Table 4 rotor)", |b| {
-        b.iter(|| p4.indicators(black_box(2.0 * PI * 2500.0)))
+        b.iter(|| p4.indicators(black_box(2.0 * PI * 2500.0)).unwrap())
     });
     let s = ExactSolver::new(&stepped);
     c.bench_function(
@@ -87,8 +87,12 @@ fn bench(c: &mut Criterion) {
 
     // How the work grows: sections at a fixed band, and the band for a fixed rotor. Each
     // point also prints the number of modes found, since the cost is per root.
+    // Per root the cost is linear in the sections (banded K, one stretch stiffness per kind of
+    // zone); the number of roots below 2 kHz also grows with the sections, since the rotor
+    // gets longer, so the whole root set grows about as n².
     let mut g = c.benchmark_group("scaling with sections (all modes below 2 kHz)");
-    for n in [10, 20, 40, 80] {
+    g.sample_size(10);
+    for n in [10, 50, 200, 1000] {
         let r = long_rotor(n);
         let modes = ExactSolver::new(&r)
             .natural_frequencies(SearchLimit::Band {

@@ -29,6 +29,21 @@ fn bench(c: &mut Criterion) {
         "identify, 4 parameters, one start (exciter, Table 2)",
         |b| b.iter(|| identify(&spec, &params, &measured, &o, &mut |_, _| {}).unwrap()),
     );
+    // The eight starts of the shipped campaign, on every core and on one (the per-start
+    // figure is the one-thread time over 8).
+    let eight = IdentifyOptions::default();
+    c.bench_function("identify, 4 parameters, 8 starts (all cores)", |b| {
+        b.iter(|| identify(&spec, &params, &measured, &eight, &mut |_, _| {}).unwrap())
+    });
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    c.bench_function("identify, 4 parameters, 8 starts (one thread)", |b| {
+        b.iter(|| {
+            one.install(|| identify(&spec, &params, &measured, &eight, &mut |_, _| {}).unwrap())
+        })
+    });
 }
 
 criterion_group! {

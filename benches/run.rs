@@ -1,6 +1,6 @@
 //! The end-to-end `run` on the shipped campaign (three recordings, signal chain, 8-start
-//! identification), without writing the report folder. Everything from reading the campaign
-//! file on is timed.
+//! identification), without and with writing the report folder (figures, h/q scan, shapes).
+//! Everything from reading the campaign file on is timed.
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn bench(c: &mut Criterion) {
@@ -9,11 +9,21 @@ fn bench(c: &mut Criterion) {
     c.bench_function("run recordings/exciter/test.toml (no report folder)", |b| {
         b.iter(|| rotormodal::campaign::run(&campaign, false, &mut |_| {}).unwrap())
     });
+    let dir = tempfile::tempdir().unwrap();
+    c.bench_function(
+        "run recordings/exciter/test.toml (with the report folder)",
+        |b| {
+            b.iter(|| {
+                let r = rotormodal::campaign::run(&campaign, false, &mut |_| {}).unwrap();
+                rotormodal::report::campaign::write_folder(&r, dir.path()).unwrap()
+            })
+        },
+    );
 }
 
 criterion_group! {
     name = benches;
-    config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(60));
+    config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(10));
     targets = bench
 }
 criterion_main!(benches);

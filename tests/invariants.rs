@@ -133,7 +133,7 @@ fn paper_indicator_has_ghost_dips_where_the_exact_solver_has_no_root() {
     let ra_s = 7800.0 * shaft.area_m2();
     let fg = (r.sleeves[0].contact.k_w * (1.0 / ra_s + 1.0 / ra_a)).sqrt() / (2.0 * PI);
     assert!((fg - 204.08).abs() < 0.01, "ghost frequency {fg}");
-    let h = |f: f64| p.indicators(2.0 * PI * f).h;
+    let h = |f: f64| p.indicators(2.0 * PI * f).unwrap().h;
     let dip = h(fg) / h(fg - 1.0).min(h(fg + 1.0));
     assert!(dip < 1e-4, "h drops at the defective point: ratio {dip:e}");
     let solver = ExactSolver::new(&r);
@@ -157,7 +157,7 @@ fn paper_indicator_has_ghost_dips_where_the_exact_solver_has_no_root() {
     let fc =
         (kappa * (210e9 / 2.6) * s.area_m2() / (7800.0 * s.second_moment_m4())).sqrt() / (2.0 * PI);
     assert!((fc - 3571.6).abs() < 0.1, "cut-off {fc}");
-    let h = |f: f64| p.indicators(2.0 * PI * f).h;
+    let h = |f: f64| p.indicators(2.0 * PI * f).unwrap().h;
     assert!(h(fc) / h(fc - 1.0).min(h(fc + 1.0)) < 1e-2);
     let near = ExactSolver::new(&r)
         .natural_frequencies(SearchLimit::Band {

@@ -72,7 +72,18 @@ pub fn run(
     for (k, v) in &spec.set {
         rotor.set(k, &v.to_string())?;
     }
-    rotor.build()?;
+    let built = rotor.build()?;
+    let length = built.length_m();
+    for (name, x) in &spec.points {
+        if !(x.is_finite() && *x >= 0.0 && *x <= length) {
+            return Err(CampaignError::Invalid {
+                path: campaign.display().to_string(),
+                message: format!(
+                    "points.{name}: expected a position on the shaft, 0 to {length:.4} m from its left end, found {x} m"
+                ),
+            });
+        }
+    }
     let chain = chain_options(&spec.signal);
     let mut analyzer = Analyzer::new();
     let mut outcomes = Vec::new();

@@ -95,6 +95,20 @@ impl CampaignSpec {
             }
         }
         if let Some(id) = &spec.identify {
+            if id.starts == 0 {
+                return Err(CampaignError::Invalid {
+                    path: p.clone(),
+                    message: "identify.starts: expected at least 1 (the first start is the rotor file's values), found 0".into(),
+                });
+            }
+            if id.free.is_empty() {
+                return Err(CampaignError::Invalid {
+                    path: p.clone(),
+                    message:
+                        "identify.free: expected at least one parameter path, found an empty list"
+                            .into(),
+                });
+            }
             for (k, b) in &id.bounds {
                 if !id.free.contains(k) {
                     return Err(CampaignError::Invalid {

@@ -200,7 +200,7 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         figures::campbell(p, &rotor.name, &c)?;
     }
-    print!("{}", render(&rotor, &c, fe.as_ref(), a.format.into())?);
+    super::emit(&render(&rotor, &c, fe.as_ref(), a.format.into())?)?;
     Ok(())
 }
 

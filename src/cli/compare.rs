@@ -77,19 +77,19 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         .sqrt();
     let format: Format = a.format.into();
     match format {
-        Format::Json => println!(
-            "{}",
+        Format::Json => super::emit(&format!(
+            "{}\n",
             serde_json::to_string_pretty(&serde_json::json!({
                 "rotor": rotor.name, "against": a.against, "modes": rows, "max_abs_difference_pct": max, "rms_difference_pct": rms,
             }))?
-        ),
-        Format::Text => print!(
+        ))?,
+        Format::Text => super::emit(&format!(
             "{}\nexact vs {}: max |difference| {max:.3} %, RMS {rms:.3} %\n\n{}",
             rotor.name,
             a.against,
             t.text()
-        ),
-        _ => print!("{}", t.render(format)),
+        ))?,
+        _ => super::emit(&t.render(format))?,
     }
     if exact.frequencies_hz.len() < n {
         eprintln!(

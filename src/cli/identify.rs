@@ -124,7 +124,7 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
     for w in &r.warnings {
         eprintln!("warning: {w}");
     }
-    print!("{}", render(&r, a.format.into())?);
+    super::emit(&render(&r, a.format.into())?)?;
     Ok(())
 }
 
@@ -165,6 +165,7 @@ pub fn render(r: &Identification, format: Format) -> Result<String> {
             "alternatives": r.alternatives,
             "warnings": r.warnings,
             "evaluations": r.evaluations,
+            "starts": r.starts,
         });
         return Ok(serde_json::to_string_pretty(&v)? + "\n");
     }

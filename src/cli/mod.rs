@@ -146,10 +146,34 @@ pub fn main() -> i32 {
     };
     match result {
         Ok(()) => 0,
+        // The reader went away (`| head`): what it wanted, it has. End quietly, as cat and
+        // ripgrep do.
+        Err(e)
+            if e.chain()
+                .any(|c| c.downcast_ref::<StdoutClosed>().is_some()) =>
+        {
+            0
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             exit_code(&e)
         }
+    }
+}
+
+/// Standard output was closed by its reader (a broken pipe).
+#[derive(Debug, thiserror::Error)]
+#[error("standard output closed")]
+pub struct StdoutClosed;
+
+/// Writes `text` to standard output; a closed pipe is [`StdoutClosed`], not a panic.
+pub fn emit(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(StdoutClosed.into()),
+        Err(e) => Err(anyhow::Error::new(e).context("cannot write to standard output")),
     }
 }
 
@@ -193,9 +217,6 @@ pub fn write_or_print(path: Option<&PathBuf>, text: &str) -> Result<()> {
     use anyhow::Context;
     match path {
         Some(p) => std::fs::write(p, text).with_context(|| format!("cannot write {}", p.display())),
-        None => {
-            print!("{text}");
-            Ok(())
-        }
+        None => emit(text),
     }
 }

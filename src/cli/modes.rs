@@ -32,9 +32,13 @@ pub struct ModesArgs {
     #[arg(long, default_value_t = 0.0)]
     fmin: f64,
     /// Exact solution reporting the paper's h (condition) or q (determinant) at each root, or
-    /// the finite-element cross-check (fe).
-    #[arg(long, value_enum, default_value_t = MethodArg::Condition)]
-    method: MethodArg,
+    /// the finite-element cross-check (fe). Without it: the exact solution alone.
+    #[arg(long, value_enum)]
+    method: Option<MethodArg>,
+    /// Report the paper's h(ω) = 1/cond Q at each root (as --method condition). Costs a dense
+    /// SVD of order 4 per zone three times per root: slow on rotors of many sections.
+    #[arg(long)]
+    indicators: bool,
     /// Longest finite element, m (with --method fe); default the shorter of 5 mm and 1/400 of
     /// the shaft.
     #[arg(long, value_name = "M")]
@@ -66,10 +70,17 @@ pub fn run(a: &ModesArgs) -> Result<()> {
             }
         }
     };
-    let indicator = match a.method {
-        MethodArg::Condition => Indicator::Condition,
-        MethodArg::Determinant => Indicator::Determinant,
-        MethodArg::Fe => return run_fe(a, &rotor, limit),
+    let indicator = match (a.method, a.indicators) {
+        (Some(MethodArg::Fe), true) => {
+            return Err(UsageError(
+                "--indicators are the exact model's; drop --method fe for them".into(),
+            )
+            .into())
+        }
+        (Some(MethodArg::Fe), false) => return run_fe(a, &rotor, limit),
+        (Some(MethodArg::Condition), _) | (None, true) => Some(Indicator::Condition),
+        (Some(MethodArg::Determinant), _) => Some(Indicator::Determinant),
+        (None, false) => None,
     };
     if a.element_length.is_some() {
         return Err(UsageError("--element-length goes with --method fe".into()).into());
@@ -104,7 +115,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
             plot_shapes(p, &report.rotor, &shapes)?;
         }
     }
-    print!("{}", render(&report, a.format.into())?);
+    super::emit(&render(&report, a.format.into())?)?;
     Ok(())
 }
 
@@ -155,7 +166,7 @@ fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -
             }
         }
     };
-    print!("{out}");
+    super::emit(&out)?;
     Ok(())
 }
 
@@ -170,28 +181,40 @@ fn render(r: &ModesReport, format: Format) -> Result<String> {
             format!("{x:.2e}")
         }
     };
-    let mut t = Table::new(&[
-        "mode",
-        "frequency_hz",
-        if r.indicator == Indicator::Condition {
-            "h(root)"
-        } else {
-            "|q(root)|"
-        },
-        "h(root)/h(root±0.5%)",
-    ]);
-    for m in &r.modes {
-        let ind = if r.indicator == Indicator::Condition {
-            m.h
-        } else {
-            m.q_abs
-        };
-        t.push(vec![
-            m.mode.to_string(),
-            format!("{:.4}", m.frequency_hz),
-            sci(ind),
-            sci(m.h_dip),
-        ]);
+    let mut t = match r.indicator {
+        Some(ind) => Table::new(&[
+            "mode",
+            "frequency_hz",
+            if ind == Indicator::Condition {
+                "h(root)"
+            } else {
+                "|q(root)|"
+            },
+            "h(root)/h(root±0.5%)",
+        ]),
+        None => Table::new(&["mode", "frequency_hz"]),
+    };
+    match r.indicator {
+        Some(ind) => {
+            for m in &r.modes {
+                let value = if ind == Indicator::Condition {
+                    m.h
+                } else {
+                    m.q_abs
+                };
+                t.push(vec![
+                    m.mode.to_string(),
+                    format!("{:.4}", m.frequency_hz),
+                    sci(value),
+                    sci(m.h_dip),
+                ]);
+            }
+        }
+        None => {
+            for (i, f) in r.frequencies_hz.iter().enumerate() {
+                t.push(vec![(i + 1).to_string(), format!("{f:.4}")]);
+            }
+        }
     }
     Ok(match format {
         Format::Text => format!(
@@ -201,8 +224,9 @@ fn render(r: &ModesReport, format: Format) -> Result<String> {
             t.text()
         ),
         Format::Markdown => {
-            let mut row = Table::new(&r.modes.iter().map(|m| format!("ω{} (Hz)", m.mode)).collect::<Vec<_>>().iter().map(String::as_str).collect::<Vec<_>>());
-            row.push(r.modes.iter().map(|m| format!("{:.1}", m.frequency_hz)).collect());
+            let heads: Vec<String> = (1..=r.frequencies_hz.len()).map(|m| format!("ω{m} (Hz)")).collect();
+            let mut row = Table::new(&heads.iter().map(String::as_str).collect::<Vec<_>>());
+            row.push(r.frequencies_hz.iter().map(|f| format!("{f:.1}")).collect());
             format!("**{}**: {} rigid-body mode(s)\n\n{}", r.rotor, r.rigid_body_modes, row.markdown())
         }
         _ => t.csv(),

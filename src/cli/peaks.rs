@@ -52,7 +52,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
-    print!("{}", render(&files, &combined, a.format.into())?);
+    super::emit(&render(&files, &combined, a.format.into())?)?;
     Ok(())
 }
 

@@ -40,9 +40,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
     }
     let format: Format = a.format.into();
     match format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&report::json(&r))?),
-        Format::Markdown => print!("{}", report::markdown(&r, &[])),
-        _ => print!("{}", report::text(&r)),
+        Format::Json => super::emit(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&report::json(&r))?
+        ))?,
+        Format::Markdown => super::emit(&report::markdown(&r, &[]))?,
+        _ => super::emit(&report::text(&r))?,
     }
     progress("done");
     Ok(())

@@ -60,8 +60,9 @@ pub struct SynthArgs {
     /// Clip the response at this fraction of its peak (an overloaded channel).
     #[arg(long, value_name = "FRACTION")]
     clip: Option<f64>,
-    #[arg(long, value_enum, default_value_t = SynthFormat::Wav16)]
-    format: SynthFormat,
+    /// Output format; without it, from the extension of --out (.wav: wav16, .csv: csv).
+    #[arg(long, value_enum)]
+    format: Option<SynthFormat>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Output file.
@@ -126,7 +127,37 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         seed: a.seed,
     };
     let s = simulate(&terms, &test);
-    let format = match a.format {
+    let ext = a
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let chosen = match (a.format, ext.as_deref()) {
+        (Some(SynthFormat::Csv), Some("wav"))
+        | (Some(SynthFormat::Wav16 | SynthFormat::Wav24 | SynthFormat::Wavf32), Some("csv")) => {
+            let name = a
+                .format
+                .and_then(|f| clap::ValueEnum::to_possible_value(&f))
+                .map(|v| v.get_name().to_string())
+                .unwrap_or_default();
+            return Err(UsageError(format!(
+                "--format {name} contradicts the extension of --out {}; make them agree",
+                a.out.display()
+            ))
+            .into());
+        }
+        (Some(f), _) => f,
+        (None, Some("csv")) => SynthFormat::Csv,
+        (None, Some("wav")) => SynthFormat::Wav16,
+        (None, _) => {
+            return Err(UsageError(format!(
+                "--out {}: expected a .wav or .csv file (or name the format with --format)",
+                a.out.display()
+            ))
+            .into())
+        }
+    };
+    let format = match chosen {
         SynthFormat::Wav16 => OutputFormat::Wav16,
         SynthFormat::Wav24 => OutputFormat::Wav24,
         SynthFormat::Wavf32 => OutputFormat::WavF32,

@@ -1,10 +1,11 @@
-use super::objective::{
-    condition_residuals, model_frequencies, pair, Objective, Pairing, EXTRA_MODES,
-};
+use super::evaluate::{Evaluator, Problem};
+use super::lm::{minimise, Outcome};
+use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES};
 use super::parameters::Parameter;
 use crate::model::{ModelError, RotorSpec};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde::Serialize;
+use std::sync::atomic::AtomicUsize;
 
 /// Identification options.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,6 +49,17 @@ pub struct Alternative {
     pub starts: usize,
 }
 
+/// How one start of the multi-start fit ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StartSummary {
+    /// ln-space start point, as values in the file's units.
+    pub start: Vec<f64>,
+    pub values: Vec<f64>,
+    pub objective: f64,
+    pub converged: bool,
+    pub iterations: usize,
+}
+
 /// The identified parameters and how far to trust them.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Identification {
@@ -69,131 +81,11 @@ pub struct Identification {
     pub alternatives: Vec<Alternative>,
     pub warnings: Vec<String>,
     pub evaluations: usize,
+    /// Every start in order (the first from the file's values); failed starts are left out.
+    pub starts: Vec<StartSummary>,
 }
 
-struct Problem<'a> {
-    base: &'a RotorSpec,
-    paths: Vec<String>,
-    measured: &'a [f64],
-    o: &'a IdentifyOptions,
-    evaluations: std::cell::Cell<usize>,
-}
-
-impl Problem<'_> {
-    fn residuals(&self, u: &[f64]) -> Result<Vec<f64>, ModelError> {
-        self.evaluations.set(self.evaluations.get() + 1);
-        let v: Vec<f64> = u.iter().map(|x| x.exp()).collect();
-        match self.o.objective {
-            Objective::Condition => condition_residuals(self.base, &self.paths, &v, self.measured),
-            Objective::Frequency => {
-                let extra = if self.o.pairing == Pairing::Auto {
-                    EXTRA_MODES
-                } else {
-                    0
-                };
-                let f = model_frequencies(self.base, &self.paths, &v, self.measured.len() + extra)?;
-                let idx = pair(self.measured, &f, self.o.pairing).ok_or_else(|| {
-                    ModelError::Numerical("fewer model modes than measured frequencies".into())
-                })?;
-                Ok(self
-                    .measured
-                    .iter()
-                    .zip(idx)
-                    .map(|(m, j)| (f[j] - m) / m)
-                    .collect())
-            }
-        }
-    }
-
-    fn jacobian(&self, u: &[f64], r0: &[f64]) -> Result<DMatrix<f64>, ModelError> {
-        let h = 1e-6;
-        let mut j = DMatrix::zeros(r0.len(), u.len());
-        for k in 0..u.len() {
-            let mut up = u.to_vec();
-            up[k] += h;
-            let r = self.residuals(&up)?;
-            for i in 0..r0.len() {
-                j[(i, k)] = (r[i] - r0[i]) / h;
-            }
-        }
-        Ok(j)
-    }
-}
-
-fn cost(r: &[f64]) -> f64 {
-    r.iter().map(|x| x * x).sum()
-}
-
-/// Levenberg–Marquardt in log space, projected onto the bounds.
-fn levenberg_marquardt(
-    p: &Problem,
-    u0: Vec<f64>,
-    lo: &[f64],
-    hi: &[f64],
-) -> Result<(Vec<f64>, f64, bool), ModelError> {
-    let clamp = |u: &mut Vec<f64>| {
-        u.iter_mut()
-            .zip(lo.iter().zip(hi))
-            .for_each(|(x, (a, b))| *x = x.clamp(*a, *b))
-    };
-    let mut u = u0;
-    clamp(&mut u);
-    let mut r = p.residuals(&u)?;
-    let mut c = cost(&r);
-    let mut lambda = 1e-3;
-    let n = u.len();
-    for _ in 0..p.o.max_iterations {
-        let j = p.jacobian(&u, &r)?;
-        let jt = j.transpose();
-        let a = &jt * &j;
-        let g = &jt * DVector::from_vec(r.clone());
-        let mut improved = false;
-        while lambda < 1e12 {
-            let mut m = a.clone();
-            for k in 0..n {
-                m[(k, k)] += lambda * a[(k, k)].max(1e-12);
-            }
-            let Some(step) = m.lu().solve(&(-&g)) else {
-                lambda *= 10.0;
-                continue;
-            };
-            let mut un: Vec<f64> = u.iter().zip(step.iter()).map(|(x, d)| x + d).collect();
-            clamp(&mut un);
-            let rn = match p.residuals(&un) {
-                Ok(r) => r,
-                Err(_) => {
-                    lambda *= 10.0;
-                    continue;
-                }
-            };
-            let cn = cost(&rn);
-            if cn < c {
-                let moved = un
-                    .iter()
-                    .zip(&u)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max);
-                let rel = (c - cn) / c.max(1e-300);
-                u = un;
-                r = rn;
-                c = cn;
-                lambda = (lambda / 3.0).max(1e-12);
-                improved = true;
-                if moved < 1e-7 || rel < 1e-10 {
-                    return Ok((u, c, true));
-                }
-                break;
-            }
-            lambda *= 4.0;
-        }
-        if !improved {
-            // No step lowers the cost: a (possibly bounded) minimum.
-            return Ok((u, c, true));
-        }
-    }
-    Ok((u, c, false))
-}
-
+/// A seeded xorshift64 generator for the random starts (reproducible across platforms).
 struct Rng(u64);
 impl Rng {
     fn next(&mut self) -> f64 {
@@ -202,6 +94,125 @@ impl Rng {
         self.0 ^= self.0 << 17;
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
+}
+
+/// The starting points: the file's values, then seeded uniform points in the log bounds.
+fn starting_points(
+    first: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+    starts: usize,
+    seed: u64,
+) -> Vec<Vec<f64>> {
+    let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+    (0..starts)
+        .map(|s| {
+            if s == 0 {
+                first.to_vec()
+            } else {
+                lo.iter()
+                    .zip(hi)
+                    .map(|(a, b)| a + (b - a) * rng.next())
+                    .collect()
+            }
+        })
+        .collect()
+}
+
+/// Runs every start, in parallel over the machine's cores; the results are in start order and
+/// do not depend on the number of threads (each start is deterministic and independent).
+fn run_starts(
+    p: &Problem,
+    points: &[Vec<f64>],
+    lo: &[f64],
+    hi: &[f64],
+    max_iterations: usize,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Vec<Result<Outcome, ModelError>> {
+    use rayon::prelude::*;
+    let total = points.len();
+    let (tx, rx) = std::sync::mpsc::channel::<()>();
+    std::thread::scope(|scope| {
+        let work = scope.spawn(move || {
+            points
+                .par_iter()
+                .map_with(tx, |tx, u0| {
+                    let mut ev = Evaluator::new(p);
+                    let out = minimise(&mut ev, u0, lo, hi, max_iterations);
+                    let _ = tx.send(());
+                    out
+                })
+                .collect::<Vec<_>>()
+        });
+        let mut done = 0;
+        while rx.recv().is_ok() {
+            done += 1;
+            progress(done, total);
+        }
+        work.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
+    })
+}
+
+/// Distinct optima among the converged starts, best first: more than 5 % apart in some
+/// parameter. Each with its cost and how many starts reached it.
+fn distinct_optima(converged: &[&Outcome]) -> Vec<(Vec<f64>, f64, usize)> {
+    let mut optima: Vec<(Vec<f64>, f64, usize)> = Vec::new();
+    for o in converged {
+        let u = &o.point.u;
+        match optima
+            .iter_mut()
+            .find(|(v, _, _)| v.iter().zip(u).all(|(a, b)| (a - b).abs() < 0.05))
+        {
+            Some(x) => x.2 += 1,
+            None => optima.push((u.clone(), o.point.cost(), 1)),
+        }
+    }
+    optima
+}
+
+/// Standard errors, correlations and singular values from the Jacobian at the optimum.
+struct Covariance {
+    standard_errors: Vec<f64>,
+    correlation: Vec<Vec<f64>>,
+    singular_values: Vec<f64>,
+}
+
+fn covariance(j: &DMatrix<f64>, r: &[f64], values: &[f64]) -> Result<Covariance, ModelError> {
+    let (m, n) = (r.len(), values.len());
+    let dof = if m > n { (m - n) as f64 } else { m as f64 };
+    let s2 = cost(r) / dof;
+    let jtj = j.transpose() * j;
+    let cov = jtj.try_inverse().map(|i| i * s2);
+    let standard_errors: Vec<f64> = (0..n)
+        .map(|k| {
+            cov.as_ref()
+                .map_or(f64::INFINITY, |cv| values[k] * cv[(k, k)].max(0.0).sqrt())
+        })
+        .collect();
+    let correlation: Vec<Vec<f64>> = (0..n)
+        .map(|a| {
+            (0..n)
+                .map(|b| {
+                    cov.as_ref()
+                        .map_or(f64::NAN, |cv| cv[(a, b)] / (cv[(a, a)] * cv[(b, b)]).sqrt())
+                })
+                .collect()
+        })
+        .collect();
+    let mut singular_values: Vec<f64> =
+        crate::model::eigen::singular_values(j).ok_or_else(|| {
+            ModelError::Numerical("the SVD of the identification Jacobian did not converge".into())
+        })?;
+    singular_values.sort_by(|a, b| b.total_cmp(a));
+    Ok(Covariance {
+        standard_errors,
+        correlation,
+        singular_values,
+    })
+}
+
+fn cost(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum()
 }
 
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
@@ -227,87 +238,53 @@ pub fn identify(
             "none",
         ));
     }
+    let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
         paths: params.iter().map(|x| x.path.clone()).collect(),
         measured,
-        o,
-        evaluations: std::cell::Cell::new(0),
+        objective: o.objective,
+        pairing: o.pairing,
+        evaluations: &evaluations,
     };
     let lo: Vec<f64> = params.iter().map(|x| x.lower.ln()).collect();
     let hi: Vec<f64> = params.iter().map(|x| x.upper.ln()).collect();
     let mut spec = base.clone();
     let first: Vec<f64> = params.iter().map(|x| x.start(&mut spec).ln()).collect();
-    let mut rng = Rng(o.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
-    let mut results: Vec<(Vec<f64>, f64, bool)> = Vec::new();
-    let mut from_file: Option<Vec<f64>> = None;
     let starts = o.starts.max(1);
-    let mut failures = Vec::new();
-    for s in 0..starts {
-        let u0: Vec<f64> = if s == 0 {
-            first.clone()
-        } else {
-            lo.iter()
-                .zip(&hi)
-                .map(|(a, b)| a + (b - a) * rng.next())
-                .collect()
-        };
-        match levenberg_marquardt(&p, u0, &lo, &hi) {
-            Ok(r) => {
-                if s == 0 {
-                    from_file = Some(r.0.clone());
-                }
-                results.push(r)
-            }
-            Err(e) => failures.push(e.to_string()),
-        }
-        progress(s + 1, starts);
-    }
+    let points = starting_points(&first, &lo, &hi, starts, o.seed);
+    let outcomes = run_starts(&p, &points, &lo, &hi, o.max_iterations, progress);
+    let from_file: Option<Vec<f64>> = outcomes[0].as_ref().ok().map(|x| x.point.u.clone());
+    let failures: Vec<String> = outcomes
+        .iter()
+        .filter_map(|x| x.as_ref().err().map(|e| e.to_string()))
+        .collect();
+    let mut results: Vec<&Outcome> = outcomes.iter().filter_map(|x| x.as_ref().ok()).collect();
     if results.is_empty() {
         return Err(ModelError::Numerical(format!(
             "every start of the identification failed: {}",
             failures.join("; ")
         )));
     }
-    results.sort_by(|a, b| a.1.total_cmp(&b.1));
-    // Distinct optima: more than 5 % apart in some parameter.
-    let mut optima: Vec<(Vec<f64>, f64, usize)> = Vec::new();
-    for (u, c, _) in &results {
-        match optima
-            .iter_mut()
-            .find(|(v, _, _)| v.iter().zip(u).all(|(a, b)| (a - b).abs() < 0.05))
-        {
-            Some(o) => o.2 += 1,
-            None => optima.push((u.clone(), *c, 1)),
-        }
-    }
-    let (u, c, converged) = results[0].clone();
-    let r = p.residuals(&u)?;
-    let j = p.jacobian(&u, &r)?;
+    results.sort_by(|a, b| a.point.cost().total_cmp(&b.point.cost()));
+    let unconverged = results.iter().filter(|x| !x.converged).count();
+    let converged_results: Vec<&Outcome> =
+        results.iter().copied().filter(|x| x.converged).collect();
+    let optima = distinct_optima(&converged_results);
+    // The best converged start; an unconverged one only when no start converged.
+    let best = converged_results.first().copied().unwrap_or(results[0]);
+    let (u, c, converged) = (best.point.u.clone(), best.point.cost(), best.converged);
+    let mut ev = Evaluator::new(&p);
+    let x = ev.point(&u)?;
+    let j = ev.jacobian(&x)?;
+    let r = x.residuals.clone();
     let (m, n) = (r.len(), u.len());
-    let dof = if m > n { (m - n) as f64 } else { m as f64 };
-    let s2 = cost(&r) / dof;
-    let jtj = j.transpose() * &j;
-    let cov = jtj.clone().try_inverse().map(|i| i * s2);
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
-    let standard_errors: Vec<f64> = (0..n)
-        .map(|k| {
-            cov.as_ref()
-                .map_or(f64::INFINITY, |cv| values[k] * cv[(k, k)].max(0.0).sqrt())
-        })
-        .collect();
-    let correlation: Vec<Vec<f64>> = (0..n)
-        .map(|a| {
-            (0..n)
-                .map(|b| {
-                    cov.as_ref()
-                        .map_or(f64::NAN, |cv| cv[(a, b)] / (cv[(a, a)] * cv[(b, b)]).sqrt())
-                })
-                .collect()
-        })
-        .collect();
-    let mut singular_values: Vec<f64> = j.clone().singular_values().iter().copied().collect();
-    singular_values.sort_by(|a, b| b.total_cmp(a));
+    let Covariance {
+        standard_errors,
+        correlation,
+        singular_values,
+    } = covariance(&j, &r, &values)?;
     // Frequencies and pairs at the optimum (for either objective).
     let extra = if o.pairing == Pairing::Auto || o.objective == Objective::Condition {
         EXTRA_MODES
@@ -348,7 +325,12 @@ pub fn identify(
         ));
     }
     if !converged {
-        warnings.push(format!("the best start did not converge in {} iterations; raise the iteration limit or add --starts", o.max_iterations));
+        warnings.push(format!("no start converged in {} iterations; the values are the best point reached, not an optimum", o.max_iterations));
+    } else if unconverged > 0 {
+        warnings.push(format!(
+            "{unconverged} of {starts} starts did not converge in {} iterations and are left out of the optima",
+            o.max_iterations
+        ));
     }
     let cond = singular_values.first().copied().unwrap_or(0.0)
         / singular_values.last().copied().unwrap_or(0.0).max(1e-300);
@@ -462,6 +444,19 @@ pub fn identify(
         converged,
         alternatives,
         warnings,
-        evaluations: p.evaluations.get(),
+        evaluations: evaluations.load(std::sync::atomic::Ordering::Relaxed),
+        starts: points
+            .iter()
+            .zip(&outcomes)
+            .filter_map(|(u0, o)| {
+                o.as_ref().ok().map(|o| StartSummary {
+                    start: u0.iter().map(|x| x.exp()).collect(),
+                    values: o.point.u.iter().map(|x| x.exp()).collect(),
+                    objective: o.point.cost(),
+                    converged: o.converged,
+                    iterations: o.iterations,
+                })
+            })
+            .collect(),
     })
 }

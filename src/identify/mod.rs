@@ -3,10 +3,12 @@
 //! space within positive bounds by multi-start Levenberg–Marquardt, with standard errors,
 //! correlations, singular values and the alternative optima other starts reached.
 
+mod evaluate;
 mod fit;
+mod lm;
 mod objective;
 mod parameters;
 
-pub use fit::{identify, Alternative, Identification, IdentifyOptions, Pair};
+pub use fit::{identify, Alternative, Identification, IdentifyOptions, Pair, StartSummary};
 pub use objective::{Objective, Pairing};
 pub use parameters::{default_bounds, Parameter};

@@ -57,10 +57,10 @@ pub(crate) fn condition_residuals(
     }
     let rotor = spec.build()?;
     let q = PaperMatrix::new(&rotor);
-    Ok(measured
+    measured
         .iter()
-        .map(|f| q.indicators(2.0 * PI * f).h)
-        .collect())
+        .map(|f| Ok(q.indicators(2.0 * PI * f)?.h))
+        .collect()
 }
 
 /// Indices of the model modes paired with each measured value.

@@ -36,7 +36,9 @@ pub struct ModeResult {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModesReport {
     pub rotor: String,
-    pub indicator: Indicator,
+    /// The paper's indicator reported at each root, if asked for (`modes` is empty without).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub indicator: Option<Indicator>,
     pub rigid_body_modes: usize,
     pub frequencies_hz: Vec<f64>,
     pub modes: Vec<ModeResult>,
@@ -45,34 +47,48 @@ pub struct ModesReport {
     pub searched_to_hz: f64,
 }
 
-/// Natural frequencies (exact solver) with the paper's indicators at every root.
+/// Natural frequencies (exact solver), with the paper's indicators at every root where
+/// `indicator` asks for them.
+///
+/// The indicators cost a dense SVD of Q (order 4 per zone, 8 per coupled zone) three times per
+/// root: cubic in the zones, where the roots themselves cost a linear banded factorisation.
+/// On a 200-section rotor they are minutes against a tenth of a second, so they are computed
+/// only on request, in parallel over the roots.
+///
+/// # Errors
+/// [`ModelError`] from the root search or from the indicators' eigenvalue iterations.
 pub fn natural_frequencies(
     rotor: &Rotor,
     limit: SearchLimit,
-    indicator: Indicator,
+    indicator: Option<Indicator>,
 ) -> Result<ModesReport, ModelError> {
+    use rayon::prelude::*;
     let solver = ExactSolver::new(rotor);
     let nf = solver.natural_frequencies(limit)?;
     let paper = PaperMatrix::new(rotor);
-    let modes = nf
-        .frequencies_hz
-        .iter()
+    let wanted: &[f64] = if indicator.is_some() {
+        &nf.frequencies_hz
+    } else {
+        &[]
+    };
+    let modes = wanted
+        .par_iter()
         .enumerate()
         .map(|(i, &f)| {
-            let at = paper.indicators(2.0 * PI * f);
+            let at = paper.indicators(2.0 * PI * f)?;
             let near = paper
-                .indicators(2.0 * PI * f * 1.005)
+                .indicators(2.0 * PI * f * 1.005)?
                 .h
-                .max(paper.indicators(2.0 * PI * f * 0.995).h);
-            ModeResult {
+                .max(paper.indicators(2.0 * PI * f * 0.995)?.h);
+            Ok(ModeResult {
                 mode: i + 1,
                 frequency_hz: f,
                 h: at.h,
                 q_abs: at.q_abs,
                 h_dip: if near > 0.0 { at.h / near } else { 0.0 },
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, ModelError>>()?;
     Ok(ModesReport {
         rotor: rotor.name.clone(),
         indicator,
@@ -109,18 +125,64 @@ pub fn scan(
     if points < 2 {
         return Err(ModelError::invalid("--points", "at least 2", points));
     }
+    let grid: Vec<f64> = (0..points)
+        .map(|i| fmin_hz + (fmax_hz - fmin_hz) * i as f64 / (points - 1) as f64)
+        .collect();
+    scan_at(rotor, &grid)
+}
+
+/// h(ω) and |q(ω)| at the given frequencies (Hz), evaluated in parallel, in the given order.
+pub fn scan_at(rotor: &Rotor, frequencies_hz: &[f64]) -> Result<Vec<ScanPoint>, ModelError> {
+    use rayon::prelude::*;
     let paper = PaperMatrix::new(rotor);
-    Ok((0..points)
-        .map(|i| {
-            let f = fmin_hz + (fmax_hz - fmin_hz) * i as f64 / (points - 1) as f64;
+    frequencies_hz
+        .par_iter()
+        .map(|&f| {
             // ω = 0 makes the zone matrices nilpotent; start just above it.
             let w = (2.0 * PI * f).max(1e-9);
-            let x = paper.indicators(w);
-            ScanPoint {
+            let x = paper.indicators(w)?;
+            Ok(ScanPoint {
                 frequency_hz: f,
                 h: x.h,
                 q_abs: x.q_abs,
-            }
+            })
         })
-        .collect())
+        .collect()
+}
+
+/// A scan for a plot: `points` equally spaced frequencies in the band, and around each of
+/// `roots_hz` a geometric ladder of offsets (10⁻⁶ to 3 % of the root, 12 per side), so that
+/// the dips of h and q at the roots are drawn to their depth instead of to wherever the
+/// uniform grid happens to fall. Sorted by frequency.
+pub fn scan_for_plot(
+    rotor: &Rotor,
+    fmin_hz: f64,
+    fmax_hz: f64,
+    roots_hz: &[f64],
+    points: usize,
+) -> Result<Vec<ScanPoint>, ModelError> {
+    if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
+        return Err(ModelError::invalid(
+            "band",
+            "0 <= fmin < fmax (Hz)",
+            format!("{fmin_hz} to {fmax_hz}"),
+        ));
+    }
+    let points = points.max(2);
+    let mut grid: Vec<f64> = (0..points)
+        .map(|i| fmin_hz + (fmax_hz - fmin_hz) * i as f64 / (points - 1) as f64)
+        .collect();
+    const STEPS: i32 = 12;
+    for &r in roots_hz.iter().filter(|r| **r > fmin_hz && **r < fmax_hz) {
+        grid.push(r);
+        for k in 0..STEPS {
+            // From 3e-2 down to 1e-6 of the root, evenly in log.
+            let d = 3e-2 * (1e-6f64 / 3e-2).powf(k as f64 / (STEPS - 1) as f64);
+            grid.extend([r * (1.0 - d), r * (1.0 + d)]);
+        }
+    }
+    grid.retain(|f| *f >= fmin_hz && *f <= fmax_hz);
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    scan_at(rotor, &grid)
 }

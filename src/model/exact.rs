@@ -18,6 +18,7 @@
 //! root (close pairs cannot merge), and Brent's method on the sign-changing det K polishes each
 //! to ~1e-13 relative.
 
+use super::band::SymmetricBand;
 use super::error::ModelError;
 use super::field::{
     element_stiffness, states_along, ComplexHarmonic, ElementStiffness, Harmonic, Inertia, Scalar,
@@ -25,7 +26,7 @@ use super::field::{
 use super::rigid::{rigid_body_modes, RigidMotion};
 use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms, Zone};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -79,6 +80,9 @@ pub(crate) struct Mesh {
     bandwidth: usize,
     /// Per zone: (first element, number of stretches).
     zone_elements: Vec<(usize, usize)>,
+    /// Per zone: the first zone with the same beams, contact and stretch length, whose
+    /// stretch stiffness it shares (a rotor of repeated sections has few distinct stretches).
+    pub(crate) zone_kind: Vec<usize>,
 }
 
 /// LDLᵀ summary of K(ω).
@@ -159,28 +163,24 @@ fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
     let l = z.length_m();
     let ei = z.shaft.props.ei;
     let growth = |w: f64| -> f64 {
-        let a: DMatrix<f64> = match &z.sleeve {
-            None => {
-                let m =
-                    super::field::system_single(&z.shaft.props, l, ei, Harmonic { omega: w, gyro });
-                DMatrix::from_fn(4, 4, |i, j| m[(i, j)])
-            }
-            Some((_, s, c)) => {
-                let m = super::field::system_coupled(
-                    &z.shaft.props,
-                    &s.props,
-                    *c,
-                    l,
-                    ei,
-                    Harmonic { omega: w, gyro },
-                );
-                DMatrix::from_fn(8, 8, |i, j| m[(i, j)])
-            }
-        };
-        a.complex_eigenvalues()
-            .iter()
-            .map(|e| e.re.abs())
-            .fold(0.0, f64::max)
+        // Bounded: the exact largest |Re λ| where the Schur iteration converges, else an upper
+        // bound (more stretches, same roots).
+        match &z.sleeve {
+            None => super::eigen::largest_real_part(&super::field::system_single(
+                &z.shaft.props,
+                l,
+                ei,
+                Harmonic { omega: w, gyro },
+            )),
+            Some((_, s, c)) => super::eigen::largest_real_part(&super::field::system_coupled(
+                &z.shaft.props,
+                &s.props,
+                *c,
+                l,
+                ei,
+                Harmonic { omega: w, gyro },
+            )),
+        }
     };
     let g = growth(0.0).max(growth(omega));
     if g.is_finite() {
@@ -266,12 +266,36 @@ impl<'r> ExactSolver<'r> {
 
     /// Cuts the zones for frequencies up to `omega_plan` and numbers the dofs.
     pub(crate) fn mesh(&self, omega_plan: f64) -> Mesh {
+        let counts = self.stretch_counts(omega_plan);
+        self.mesh_from(omega_plan, &counts)
+    }
+
+    /// Stretches per zone for frequencies up to `omega_plan`: the part of a mesh that depends
+    /// on the rotor's numbers (a rotor with other numbers but the same zones can be meshed
+    /// alike, so that its K(ω) has the same dofs: see `sensitivity`).
+    pub(crate) fn stretch_counts(&self, omega_plan: f64) -> Vec<usize> {
         // Margin so that J₀ = 0 holds with room to spare at the top of the band.
         let omega = omega_plan.max(1e-6) * 1.25;
         // Spinning, a clamped stretch's backward whirl can sit below its rest frequency: with
         // g ≤ 2m (J_p = 2I, and I_p ≤ 2I_d for any disk) the Rayleigh functional stays above ω
         // when the rest quotient exceeds ω² + 2ω|γ|.
         let omega_bound = (omega * omega + 2.0 * omega * self.gyro.abs()).sqrt();
+        self.layout
+            .zones
+            .iter()
+            .map(|z| {
+                let mut lmax = safe_length(&z.shaft.props, omega_bound);
+                if let Some((_, s, _)) = &z.sleeve {
+                    lmax = lmax.min(safe_length(&s.props, omega_bound));
+                }
+                let n_bound = (z.length_m() / lmax).ceil() as usize;
+                n_bound.max(growth_stretches(z, omega, self.gyro)).max(1)
+            })
+            .collect()
+    }
+
+    /// The mesh with `counts` stretches per zone (one count per zone of this rotor).
+    pub(crate) fn mesh_from(&self, omega_plan: f64, counts: &[usize]) -> Mesh {
         let mut ndof = 0usize;
         let mut next = |hold: bool| -> Option<usize> {
             if hold {
@@ -308,12 +332,7 @@ impl<'r> ExactSolver<'r> {
             };
         push_layout_node(0, &mut nodes, &mut next);
         for (zi, z) in lay.zones.iter().enumerate() {
-            let mut lmax = safe_length(&z.shaft.props, omega_bound);
-            if let Some((_, s, _)) = &z.sleeve {
-                lmax = lmax.min(safe_length(&s.props, omega_bound));
-            }
-            let n_bound = (z.length_m() / lmax).ceil() as usize;
-            let n = n_bound.max(growth_stretches(z, omega, self.gyro)).max(1);
+            let n = counts[zi].max(1);
             let l = z.length_m() / n as f64;
             zone_elements.push((elements.len(), n));
             for k in 0..n {
@@ -370,6 +389,26 @@ impl<'r> ExactSolver<'r> {
             })
             .max()
             .unwrap_or(0);
+        let same = |a: usize, b: usize| {
+            let (za, zb) = (&lay.zones[a], &lay.zones[b]);
+            za.shaft.props == zb.shaft.props
+                && za.sleeve.as_ref().map(|(_, s, c)| (s.props, *c))
+                    == zb.sleeve.as_ref().map(|(_, s, c)| (s.props, *c))
+                && elements[zone_elements[a].0].length_m == elements[zone_elements[b].0].length_m
+        };
+        let mut zone_kind: Vec<usize> = Vec::with_capacity(lay.zones.len());
+        let mut kinds: Vec<usize> = Vec::new();
+        for zi in 0..lay.zones.len() {
+            let kind = kinds
+                .iter()
+                .copied()
+                .find(|&k| same(k, zi))
+                .unwrap_or_else(|| {
+                    kinds.push(zi);
+                    zi
+                });
+            zone_kind.push(kind);
+        }
         Mesh {
             omega_plan,
             elements,
@@ -377,11 +416,16 @@ impl<'r> ExactSolver<'r> {
             ndof,
             bandwidth,
             zone_elements,
+            zone_kind,
         }
     }
 
-    /// Assembles K(ω) (lower triangle and upper, dense storage).
-    pub(crate) fn stiffness(&self, mesh: &Mesh, omega: f64) -> Result<DMatrix<f64>, ModelError> {
+    /// Assembles K(ω) in banded storage.
+    pub(crate) fn stiffness(
+        &self,
+        mesh: &Mesh,
+        omega: f64,
+    ) -> Result<SymmetricBand<f64>, ModelError> {
         let h = self.harmonic(omega);
         self.assemble(mesh, h, omega, |t| {
             let (m, d) = h.point(t.mass, t.inertia, t.polar);
@@ -397,7 +441,7 @@ impl<'r> ExactSolver<'r> {
         mesh: &Mesh,
         mu: Complex64,
         damping_scale: f64,
-    ) -> Result<DMatrix<Complex64>, ModelError> {
+    ) -> Result<SymmetricBand<Complex64>, ModelError> {
         let h = ComplexHarmonic {
             mu,
             gyro: self.gyro,
@@ -418,24 +462,65 @@ impl<'r> ExactSolver<'r> {
         h: impl Inertia<T>,
         omega: f64,
         point: impl Fn(&PointTerms) -> (T, T),
-    ) -> Result<DMatrix<T>, ModelError> {
-        let mut k = DMatrix::<T>::zeros(mesh.ndof, mesh.ndof);
+    ) -> Result<SymmetricBand<T>, ModelError> {
+        let stiffness = self.stretch_matrices(mesh, h, omega, |_| None)?;
+        self.scatter(mesh, &stiffness, point)
+    }
+
+    /// One stretch stiffness per kind of zone (indexed by the kind's first zone; `None` for
+    /// the other zones); `known(kind)` may supply one that is already computed.
+    pub(crate) fn stretch_matrices<T: Scalar>(
+        &self,
+        mesh: &Mesh,
+        h: impl Inertia<T>,
+        omega: f64,
+        known: impl Fn(usize) -> Option<ElementStiffness<T>>,
+    ) -> Result<Vec<Option<ElementStiffness<T>>>, ModelError> {
+        let mut stiffness: Vec<Option<ElementStiffness<T>>> =
+            (0..mesh.zone_elements.len()).map(|_| None).collect();
+        for zi in 0..mesh.zone_elements.len() {
+            let kind = mesh.zone_kind[zi];
+            if stiffness[kind].is_none() {
+                if let Some(k) = known(kind) {
+                    stiffness[kind] = Some(k);
+                    continue;
+                }
+                let zone = &self.layout.zones[kind];
+                let l = mesh.elements[mesh.zone_elements[kind].0].length_m;
+                stiffness[kind] = Some(element_stiffness(zone, l, h).ok_or_else(|| {
+                    ModelError::Numerical(format!(
+                        "the transfer matrix of zone {kind} ({:.4} m to {:.4} m) is singular at {:.6} Hz; this should not happen below the planned band ({:.3} Hz)",
+                        zone.x0_m, zone.x1_m, omega / (2.0 * PI), mesh.omega_plan / (2.0 * PI)
+                    ))
+                })?);
+            }
+        }
+        Ok(stiffness)
+    }
+
+    /// K(ω) from the stretch stiffnesses and the point terms.
+    pub(crate) fn scatter<T: Scalar>(
+        &self,
+        mesh: &Mesh,
+        stiffness: &[Option<ElementStiffness<T>>],
+        point: impl Fn(&PointTerms) -> (T, T),
+    ) -> Result<SymmetricBand<T>, ModelError> {
+        let mut k = SymmetricBand::<T>::zeros(mesh.ndof, mesh.bandwidth);
         for (zi, &(first, n)) in mesh.zone_elements.iter().enumerate() {
-            let zone = &self.layout.zones[zi];
-            let l = mesh.elements[first].length_m;
-            let ke = element_stiffness(zone, l, h).ok_or_else(|| {
-                ModelError::Numerical(format!(
-                    "the transfer matrix of zone {zi} ({:.4} m to {:.4} m) is singular at {:.6} Hz; this should not happen below the planned band ({:.3} Hz)",
-                    zone.x0_m, zone.x1_m, omega / (2.0 * PI), mesh.omega_plan / (2.0 * PI)
-                ))
-            })?;
+            let ke = stiffness[mesh.zone_kind[zi]]
+                .as_ref()
+                .expect("one stiffness per kind of zone");
             for e in &mesh.elements[first..first + n] {
-                let add = |k: &mut DMatrix<T>, i: usize, j: usize, v: T| {
+                // The lower triangle only: each symmetric pair is added once, from the entry
+                // whose row dof is the larger, so the sums are the dense assembly's.
+                let add = |k: &mut SymmetricBand<T>, i: usize, j: usize, v: T| {
                     if let (Some(a), Some(b)) = (e.dofs[i], e.dofs[j]) {
-                        k[(a, b)] += v;
+                        if a >= b {
+                            k.add(a, b, v);
+                        }
                     }
                 };
-                match &ke {
+                match ke {
                     ElementStiffness::Single(m) => {
                         for i in 0..4 {
                             for j in 0..4 {
@@ -457,10 +542,10 @@ impl<'r> ExactSolver<'r> {
             for (d, t) in &node.terms {
                 let (kw, kt) = point(t);
                 if let Some(i) = d[0] {
-                    k[(i, i)] += kw;
+                    k.add(i, i, kw);
                 }
                 if let Some(i) = d[1] {
-                    k[(i, i)] += kt;
+                    k.add(i, i, kt);
                 }
             }
         }
@@ -477,27 +562,46 @@ impl<'r> ExactSolver<'r> {
     ) -> Result<Complex64, ModelError> {
         let mut a = self.stiffness_damped(mesh, mu, damping_scale)?;
         let mut log = Complex64::new(0.0, 0.0);
-        eliminate(&mut a, mesh.bandwidth, |d| log += d.ln());
+        a.eliminate(|d| log += d.ln());
         Ok(log)
     }
 
     /// Negative-pivot count and log-determinant of K(ω), by banded LDLᵀ without pivoting
     /// (Sylvester's law of inertia makes the pivot signs the eigenvalue signs).
     pub(crate) fn factor(&self, mesh: &Mesh, omega: f64) -> Result<Factor, ModelError> {
-        let mut a = self.stiffness(mesh, omega)?;
+        let a = self.stiffness(mesh, omega)?;
+        Ok(Self::factor_of(a))
+    }
+
+    /// As [`ExactSolver::factor`], with the stretch stiffnesses given (at `omega`).
+    pub(crate) fn factor_with(
+        &self,
+        mesh: &Mesh,
+        omega: f64,
+        stiffness: &[Option<ElementStiffness<f64>>],
+    ) -> Result<Factor, ModelError> {
+        let h = self.harmonic(omega);
+        let a = self.scatter(mesh, stiffness, |t| {
+            let (m, d) = h.point(t.mass, t.inertia, t.polar);
+            (t.k_w + m, t.k_theta + d)
+        })?;
+        Ok(Self::factor_of(a))
+    }
+
+    fn factor_of(mut a: SymmetricBand<f64>) -> Factor {
         let mut f = Factor {
             negatives: 0,
             log_abs_det: 0.0,
             sign: 1.0,
         };
-        eliminate(&mut a, mesh.bandwidth, |d| {
+        a.eliminate(|d| {
             if d < 0.0 {
                 f.negatives += 1;
                 f.sign = -f.sign;
             }
             f.log_abs_det += d.abs().ln();
         });
-        Ok(f)
+        f
     }
 
     /// J(ω): the number of natural frequencies (rigid-body modes included) below `omega_rad_s`;
@@ -579,6 +683,7 @@ impl<'r> ExactSolver<'r> {
         };
         let j_hi = count(hi)?;
         let mut roots = Vec::new();
+        let mut isolated = Vec::new();
         let mut stack = vec![(lo, j_lo, hi, j_hi)];
         while let Some((a, ja, b, jb)) = stack.pop() {
             if jb <= ja {
@@ -591,7 +696,7 @@ impl<'r> ExactSolver<'r> {
                 }
             }
             if jb - ja == 1 {
-                roots.push(self.polish(&mesh, a, ja, b)?);
+                isolated.push((a, ja, b));
                 continue;
             }
             if b - a <= 1e-13 * b {
@@ -610,6 +715,16 @@ impl<'r> ExactSolver<'r> {
             }
             stack.push((m, jm, b, jb));
             stack.push((a, ja, m, jm));
+        }
+        // Each isolated root is polished on its own: in parallel, with the same result as in
+        // sequence.
+        {
+            use rayon::prelude::*;
+            let polished: Vec<f64> = isolated
+                .par_iter()
+                .map(|&(a, ja, b)| self.polish(&mesh, a, ja, b))
+                .collect::<Result<_, _>>()?;
+            roots.extend(polished);
         }
         roots.sort_by(f64::total_cmp);
         let mut frequencies_hz: Vec<f64> = roots.into_iter().map(|w| w / (2.0 * PI)).collect();
@@ -661,7 +776,7 @@ impl<'r> ExactSolver<'r> {
 
     /// The null vector of K(ω) at a natural frequency (inverse iteration), in dof order.
     pub(crate) fn null_vector(&self, mesh: &Mesh, omega: f64) -> Result<DVector<f64>, ModelError> {
-        let k = self.stiffness(mesh, omega)?;
+        let k = self.stiffness(mesh, omega)?.to_dense();
         let n = mesh.ndof;
         if n == 0 {
             return Err(ModelError::Numerical(
@@ -723,32 +838,6 @@ impl<'r> ExactSolver<'r> {
             &s0,
             xi,
         ))
-    }
-}
-
-/// Banded LDLᵀ elimination in place without pivoting; `pivot` sees each pivot in order.
-fn eliminate<T: Scalar>(a: &mut DMatrix<T>, bw: usize, mut pivot: impl FnMut(T)) {
-    let n = a.nrows();
-    for k in 0..n {
-        let mut d = a[(k, k)];
-        if d == T::zero() {
-            // An exactly zero pivot has measure zero; nudge it rather than divide by zero.
-            d = T::from_real(f64::MIN_POSITIVE);
-        }
-        pivot(d);
-        let end = (k + bw + 1).min(n);
-        for i in k + 1..end {
-            let l = a[(i, k)] / d;
-            if l == T::zero() {
-                continue;
-            }
-            for j in k + 1..=i {
-                let v = a[(j, k)];
-                if v != T::zero() {
-                    a[(i, j)] -= l * v;
-                }
-            }
-        }
     }
 }
 

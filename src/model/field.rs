@@ -180,6 +180,7 @@ fn stiffness_from_transfer<T: Scalar, const N: usize, const H: usize>(
 
 /// Physical dynamic stiffness (N/m, N, N m) of a stretch of length `l` of `zone` for `h`,
 /// in the dof order [u(0); u(l)] with u = [W, Φ] (single) or [Ws, Φs, Wa, Φa] (coupled).
+#[derive(Debug, Clone)]
 pub(crate) enum ElementStiffness<T: Scalar = f64> {
     Single(SMatrix<T, 4, 4>),
     Coupled(SMatrix<T, 8, 8>),

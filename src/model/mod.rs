@@ -4,8 +4,10 @@
 //! Units are SI throughout: metres, pascals, kilograms, radians per second unless a name says
 //! `_hz`.
 
+mod band;
 mod boundary;
 pub mod damped;
+pub(crate) mod eigen;
 mod error;
 pub(crate) mod expm;
 mod field;
@@ -23,6 +25,8 @@ pub mod exact;
 pub mod fe;
 pub mod modes;
 pub mod paper;
+mod sensitivity;
+pub use sensitivity::RootGuess;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;

@@ -13,6 +13,8 @@
 //! collapses and h(ω) drops to zero although ω is not a natural frequency. The exact solver
 //! (`exact`) does not use this basis; this module is the paper's indicator, reported beside it.
 
+use super::eigen;
+use super::error::ModelError;
 use super::field::{system_coupled, system_single, Harmonic};
 use super::rotor::Rotor;
 use super::zone::{Layout, PointTerms};
@@ -92,7 +94,7 @@ impl<'r> PaperMatrix<'r> {
         self.size
     }
 
-    fn basis(&self, zi: usize, omega: f64) -> ZoneBasis {
+    fn basis(&self, zi: usize, omega: f64) -> Result<ZoneBasis, ModelError> {
         let z = &self.layout.zones[zi];
         let l = z.length_m();
         let ei_ref = z.shaft.props.ei;
@@ -114,7 +116,12 @@ impl<'r> PaperMatrix<'r> {
             }
         };
         let n = a.nrows();
-        let lambda: Vec<Complex64> = a.complex_eigenvalues().iter().copied().collect();
+        let hz = omega / (2.0 * std::f64::consts::PI);
+        let lambda: Vec<Complex64> = eigen::complex_eigenvalues(&a).ok_or_else(|| {
+            ModelError::Numerical(format!(
+                "the eigenvalues of zone {zi}'s matrix did not converge at {hz:.6} Hz (the paper's indicator needs its eigenvector basis)"
+            ))
+        })?;
         let ac = a.map(|x| Complex64::new(x, 0.0));
         let vectors = lambda
             .iter()
@@ -123,15 +130,19 @@ impl<'r> PaperMatrix<'r> {
                 for i in 0..n {
                     m[(i, i)] -= lam;
                 }
-                let svd = m.svd(false, true);
+                let svd = eigen::svd_with_v(&m).ok_or_else(|| {
+                    ModelError::Numerical(format!(
+                        "the SVD for an eigenvector of zone {zi} did not converge at {hz:.6} Hz"
+                    ))
+                })?;
                 let v_t = svd.v_t.expect("requested V^T");
                 let k = (0..n)
                     .min_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]))
                     .unwrap_or(0);
                 // The right singular vector of the smallest singular value spans the null space.
-                DVector::from_fn(n, |i, _| v_t[(k, i)].conj())
+                Ok(DVector::from_fn(n, |i, _| v_t[(k, i)].conj()))
             })
-            .collect();
+            .collect::<Result<Vec<_>, ModelError>>()?;
         let lg = self.rotor.length_m();
         let h = n / 2;
         let to_global = (0..n)
@@ -151,19 +162,23 @@ impl<'r> PaperMatrix<'r> {
                 }
             })
             .collect();
-        ZoneBasis {
+        Ok(ZoneBasis {
             lambda,
             vectors,
             to_global,
-        }
+        })
     }
 
     /// Q(ω) in the global scaling.
-    pub fn matrix(&self, omega_rad_s: f64) -> DMatrix<Complex64> {
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when a zone's eigenvalues or eigenvectors do not converge
+    /// within their iteration limit.
+    pub fn matrix(&self, omega_rad_s: f64) -> Result<DMatrix<Complex64>, ModelError> {
         let omega = omega_rad_s;
         let bases: Vec<ZoneBasis> = (0..self.layout.zones.len())
             .map(|z| self.basis(z, omega))
-            .collect();
+            .collect::<Result<_, _>>()?;
         let mut q = DMatrix::<Complex64>::zeros(self.size, self.size);
         let mut row = 0usize;
         let lg = self.rotor.length_m();
@@ -257,19 +272,28 @@ impl<'r> PaperMatrix<'r> {
             }
         }
         debug_assert_eq!(row, self.size, "Q must be square");
-        q
+        Ok(q)
     }
 
     /// h(ω) and |q(ω)| at `omega_rad_s`.
-    pub fn indicators(&self, omega_rad_s: f64) -> Indicators {
-        let q = self.matrix(omega_rad_s);
-        let sv = q.clone().singular_values();
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when an eigenvalue or singular-value iteration does not
+    /// converge within its limit.
+    pub fn indicators(&self, omega_rad_s: f64) -> Result<Indicators, ModelError> {
+        let q = self.matrix(omega_rad_s)?;
+        let sv = eigen::singular_values(&q).ok_or_else(|| {
+            ModelError::Numerical(format!(
+                "the singular values of Q did not converge at {:.6} Hz",
+                omega_rad_s / (2.0 * std::f64::consts::PI)
+            ))
+        })?;
         let max = sv.iter().copied().fold(0.0, f64::max);
         let min = sv.iter().copied().fold(f64::INFINITY, f64::min);
         let h = if max > 0.0 { min / max } else { 0.0 };
-        Indicators {
+        Ok(Indicators {
             h,
             q_abs: q.determinant().norm(),
-        }
+        })
     }
 }

@@ -77,7 +77,18 @@ pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout, which: RigidMotio
         return 2 * bodies;
     }
     let c = DMatrix::from_fn(rows.len(), 2 * bodies, |i, j| rows[i][j]);
-    let sv = c.singular_values();
+    // A tiny constraint matrix (at most a few dozen entries); should its SVD not converge,
+    // the pivoted QR's diagonal still gives the rank.
+    let sv: Vec<f64> = match super::eigen::singular_values(&c) {
+        Some(sv) => sv,
+        None => {
+            let qr = c.clone().col_piv_qr();
+            let r = qr.r();
+            (0..r.nrows().min(r.ncols()))
+                .map(|i| r[(i, i)].abs())
+                .collect()
+        }
+    };
     let max = sv.iter().copied().fold(0.0, f64::max);
     let rank = sv.iter().filter(|&&s| s > 1e-10 * max).count();
     2 * bodies - rank

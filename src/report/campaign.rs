@@ -211,7 +211,6 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
     }
     let rotor = spec.build().map_err(|e| e.to_string())?;
     let top = r.measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
-    let scan = crate::model::analysis::scan(&rotor, 1.0, top, 1500).map_err(|e| e.to_string())?;
     let solver = ExactSolver::new(&rotor);
     let roots = solver
         .natural_frequencies(crate::model::SearchLimit::Band {
@@ -220,6 +219,8 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
         })
         .map_err(|e| e.to_string())?
         .frequencies_hz;
+    let scan = crate::model::analysis::scan_for_plot(&rotor, 1.0, top, &roots, 400)
+        .map_err(|e| e.to_string())?;
     figures::indicators(
         &dir.join("indicators.svg"),
         "h(ω) and q(ω) of the identified model (Fig. 6/7)",

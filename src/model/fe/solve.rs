@@ -160,7 +160,9 @@ fn subspace(
             .try_inverse()
             .ok_or_else(|| ModelError::Numerical("FE subspace: singular Cholesky factor".into()))?;
         let a = &linv * kr * linv.transpose();
-        let eig = ((&a + a.transpose()) * 0.5).symmetric_eigen();
+        let eig = crate::model::eigen::symmetric_eigen(&((&a + a.transpose()) * 0.5)).ok_or_else(
+            || ModelError::Numerical("FE subspace: the Ritz eigenproblem did not converge".into()),
+        )?;
         let mut order: Vec<usize> = (0..p).collect();
         order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
         let vals: Vec<f64> = order.iter().map(|&i| eig.eigenvalues[i]).collect();

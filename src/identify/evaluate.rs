@@ -1,0 +1,239 @@
+//! The model as the fit sees it: residuals and their Jacobian at a point u = ln(parameters).
+//!
+//! Frequencies come from the exact solver, warm-started: each trial point's roots are polished
+//! next to the accepted point's roots moved by the first-order prediction f + (df/du)·Δu and
+//! certified by the Wittrick–Williams count (a cold search where certification fails). The
+//! Jacobian of the frequency residuals is analytic (implicit differentiation of det K at each
+//! root, `ExactSolver::frequency_derivatives`), so no root set is solved for it.
+
+use super::objective::{condition_residuals, pair, Objective, Pairing, EXTRA_MODES};
+use crate::model::{ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit};
+use nalgebra::{DMatrix, DVector};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Step in ln(parameter) for the derivatives of det K (central differences) and for the
+/// forward-difference Jacobian of the condition objective.
+const LOG_STEP: f64 = 1e-4;
+const CONDITION_STEP: f64 = 1e-6;
+
+/// The fit's view of the rotor: which numbers move, what is measured, how modes are paired.
+pub(crate) struct Problem<'a> {
+    pub base: &'a RotorSpec,
+    pub paths: Vec<String>,
+    pub measured: &'a [f64],
+    pub objective: Objective,
+    pub pairing: Pairing,
+    /// Model evaluations (root sets or indicator sweeps), over every start.
+    pub evaluations: &'a AtomicUsize,
+}
+
+impl Problem<'_> {
+    /// Model modes computed per evaluation: the measured count, plus spares for pairing.
+    pub fn model_modes(&self) -> usize {
+        self.measured.len()
+            + if self.pairing == Pairing::Auto {
+                EXTRA_MODES
+            } else {
+                0
+            }
+    }
+
+    pub fn rotor(&self, u: &[f64]) -> Result<Rotor, ModelError> {
+        let mut spec = self.base.clone();
+        for (p, x) in self.paths.iter().zip(u) {
+            spec.set_number(p, x.exp())?;
+        }
+        spec.build()
+    }
+
+    /// The first `model_modes()` flexible frequencies of the rotor at `u`, Hz; polished next
+    /// to `guesses` where given and certifiable.
+    pub fn frequencies(
+        &self,
+        u: &[f64],
+        guesses: Option<&[RootGuess]>,
+    ) -> Result<Vec<f64>, ModelError> {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
+        let rotor = self.rotor(u)?;
+        let solver = ExactSolver::new(&rotor);
+        if let Some(g) = guesses {
+            if let Some(f) = solver.natural_frequencies_near(g)? {
+                return Ok(f);
+            }
+        }
+        let nf = solver.natural_frequencies(SearchLimit::Count {
+            count: self.model_modes(),
+            fmax_hz: None,
+        })?;
+        if nf.frequencies_hz.len() < self.model_modes() {
+            return Err(ModelError::Numerical(
+                "fewer model modes than measured frequencies".into(),
+            ));
+        }
+        Ok(nf.frequencies_hz)
+    }
+
+    /// df/du: Hz per unit of ln(parameter), one row per model mode.
+    pub fn frequency_jacobian(&self, u: &[f64], f: &[f64]) -> Result<DMatrix<f64>, ModelError> {
+        let rotor = self.rotor(u)?;
+        let solver = ExactSolver::new(&rotor);
+        let mut plus_minus = Vec::with_capacity(u.len());
+        for k in 0..u.len() {
+            let mut up = u.to_vec();
+            let mut dn = u.to_vec();
+            up[k] += LOG_STEP;
+            dn[k] -= LOG_STEP;
+            plus_minus.push((self.rotor(&up)?, self.rotor(&dn)?));
+        }
+        let pairs: Vec<(&Rotor, &Rotor)> = plus_minus.iter().map(|(a, b)| (a, b)).collect();
+        let steps = vec![LOG_STEP; u.len()];
+        if let Some(d) = solver.frequency_derivatives(f, &pairs, &steps)? {
+            return Ok(d);
+        }
+        // A parameter that changes the zones' kind (a boundary crossing another): central
+        // differences of whole root sets, warm-started from the roots at u.
+        let mut d = DMatrix::zeros(f.len(), u.len());
+        for k in 0..u.len() {
+            let mut up = u.to_vec();
+            let mut dn = u.to_vec();
+            up[k] += LOG_STEP;
+            dn[k] -= LOG_STEP;
+            let near: Vec<RootGuess> = f
+                .iter()
+                .map(|&frequency_hz| RootGuess {
+                    frequency_hz,
+                    relative_width: 1e-4,
+                })
+                .collect();
+            let fp = self.frequencies(&up, Some(&near))?;
+            let fm = self.frequencies(&dn, Some(&near))?;
+            for i in 0..f.len() {
+                d[(i, k)] = (fp[i] - fm[i]) / (2.0 * LOG_STEP);
+            }
+        }
+        Ok(d)
+    }
+
+    /// Which model mode each measured frequency is paired with.
+    pub fn pairs(&self, f: &[f64]) -> Result<Vec<usize>, ModelError> {
+        pair(self.measured, f, self.pairing).ok_or_else(|| {
+            ModelError::Numerical("fewer model modes than measured frequencies".into())
+        })
+    }
+}
+
+/// A point of the fit with everything the next step needs.
+#[derive(Debug, Clone)]
+pub(crate) struct Point {
+    pub u: Vec<f64>,
+    pub residuals: Vec<f64>,
+    /// Model frequencies at u (frequency objective), Hz.
+    pub frequencies: Vec<f64>,
+}
+
+impl Point {
+    pub fn cost(&self) -> f64 {
+        self.residuals.iter().map(|x| x * x).sum()
+    }
+}
+
+/// One start's evaluator: remembers the last accepted point and its frequency derivatives, so
+/// that trial points are solved warm.
+pub(crate) struct Evaluator<'p, 'a> {
+    pub problem: &'p Problem<'a>,
+    /// (accepted u, its frequencies, df/du) for the prediction of a trial's roots.
+    anchor: Option<(Vec<f64>, Vec<f64>, DMatrix<f64>)>,
+}
+
+impl<'p, 'a> Evaluator<'p, 'a> {
+    pub fn new(problem: &'p Problem<'a>) -> Self {
+        Evaluator {
+            problem,
+            anchor: None,
+        }
+    }
+
+    pub fn point(&self, u: &[f64]) -> Result<Point, ModelError> {
+        let p = self.problem;
+        match p.objective {
+            Objective::Condition => {
+                p.evaluations.fetch_add(1, Ordering::Relaxed);
+                let v: Vec<f64> = u.iter().map(|x| x.exp()).collect();
+                Ok(Point {
+                    u: u.to_vec(),
+                    residuals: condition_residuals(p.base, &p.paths, &v, p.measured)?,
+                    frequencies: Vec::new(),
+                })
+            }
+            Objective::Frequency => {
+                let guesses = self.anchor.as_ref().map(|(ua, fa, d)| {
+                    let du = DVector::from_iterator(u.len(), u.iter().zip(ua).map(|(a, b)| a - b));
+                    let pred = d * du;
+                    // The first-order prediction errs by about the square of the relative
+                    // change: the first bracket is a few times that.
+                    let g: Vec<RootGuess> = fa
+                        .iter()
+                        .zip(pred.iter())
+                        .map(|(f, x)| RootGuess {
+                            frequency_hz: f + x,
+                            relative_width: 4.0 * (x / f).powi(2) + 1e-7,
+                        })
+                        .collect();
+                    // A prediction that reorders or crosses zero is no guess at all.
+                    if g.windows(2).any(|w| w[1].frequency_hz <= w[0].frequency_hz)
+                        || g.iter().any(|x| x.frequency_hz <= 0.0)
+                    {
+                        fa.iter()
+                            .map(|&frequency_hz| RootGuess {
+                                frequency_hz,
+                                relative_width: 1e-2,
+                            })
+                            .collect()
+                    } else {
+                        g
+                    }
+                });
+                let f = p.frequencies(u, guesses.as_deref())?;
+                let idx = p.pairs(&f)?;
+                Ok(Point {
+                    u: u.to_vec(),
+                    residuals: p
+                        .measured
+                        .iter()
+                        .zip(idx)
+                        .map(|(m, j)| (f[j] - m) / m)
+                        .collect(),
+                    frequencies: f,
+                })
+            }
+        }
+    }
+
+    /// The Jacobian of the residuals at `x` (which becomes the anchor for warm starts).
+    pub fn jacobian(&mut self, x: &Point) -> Result<DMatrix<f64>, ModelError> {
+        let p = self.problem;
+        match p.objective {
+            Objective::Condition => {
+                let mut j = DMatrix::zeros(x.residuals.len(), x.u.len());
+                for k in 0..x.u.len() {
+                    let mut up = x.u.clone();
+                    up[k] += CONDITION_STEP;
+                    let r = self.point(&up)?.residuals;
+                    for i in 0..r.len() {
+                        j[(i, k)] = (r[i] - x.residuals[i]) / CONDITION_STEP;
+                    }
+                }
+                Ok(j)
+            }
+            Objective::Frequency => {
+                let d = p.frequency_jacobian(&x.u, &x.frequencies)?;
+                let idx = p.pairs(&x.frequencies)?;
+                let j = DMatrix::from_fn(x.residuals.len(), x.u.len(), |i, k| {
+                    d[(idx[i], k)] / p.measured[i]
+                });
+                self.anchor = Some((x.u.clone(), x.frequencies.clone(), d));
+                Ok(j)
+            }
+        }
+    }
+}
