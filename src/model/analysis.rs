@@ -115,20 +115,30 @@ pub fn scan(
     fmax_hz: f64,
     points: usize,
 ) -> Result<Vec<ScanPoint>, ModelError> {
-    if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
-        return Err(ModelError::invalid(
-            "--fmin/--fmax",
-            "0 <= fmin < fmax (Hz)",
-            format!("{fmin_hz} to {fmax_hz}"),
-        ));
-    }
+    check_band("--fmin/--fmax", fmin_hz, fmax_hz)?;
     if points < 2 {
         return Err(ModelError::invalid("--points", "at least 2", points));
     }
-    let grid: Vec<f64> = (0..points)
+    scan_at(rotor, &uniform(fmin_hz, fmax_hz, points))
+}
+
+fn check_band(field: &str, fmin_hz: f64, fmax_hz: f64) -> Result<(), ModelError> {
+    if fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite() {
+        Ok(())
+    } else {
+        Err(ModelError::invalid(
+            field,
+            "0 <= fmin < fmax (Hz)",
+            format!("{fmin_hz} to {fmax_hz}"),
+        ))
+    }
+}
+
+/// `points` ≥ 2 equally spaced frequencies from `fmin_hz` to `fmax_hz`, both included.
+fn uniform(fmin_hz: f64, fmax_hz: f64, points: usize) -> Vec<f64> {
+    (0..points)
         .map(|i| fmin_hz + (fmax_hz - fmin_hz) * i as f64 / (points - 1) as f64)
-        .collect();
-    scan_at(rotor, &grid)
+        .collect()
 }
 
 /// h(ω) and |q(ω)| at the given frequencies (Hz), evaluated in parallel, in the given order.
@@ -161,17 +171,8 @@ pub fn scan_for_plot(
     roots_hz: &[f64],
     points: usize,
 ) -> Result<Vec<ScanPoint>, ModelError> {
-    if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz && fmax_hz.is_finite()) {
-        return Err(ModelError::invalid(
-            "band",
-            "0 <= fmin < fmax (Hz)",
-            format!("{fmin_hz} to {fmax_hz}"),
-        ));
-    }
-    let points = points.max(2);
-    let mut grid: Vec<f64> = (0..points)
-        .map(|i| fmin_hz + (fmax_hz - fmin_hz) * i as f64 / (points - 1) as f64)
-        .collect();
+    check_band("band", fmin_hz, fmax_hz)?;
+    let mut grid = uniform(fmin_hz, fmax_hz, points.max(2));
     const STEPS: i32 = 12;
     for &r in roots_hz.iter().filter(|r| **r > fmin_hz && **r < fmax_hz) {
         grid.push(r);

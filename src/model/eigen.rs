@@ -21,6 +21,8 @@ fn limit(n: usize) -> usize {
 /// Eigenvalues of a real square matrix, or `None` when the Schur iteration does not converge
 /// within its limit.
 pub(crate) fn complex_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
+    // `Schur::complex_eigenvalues` only reads the converged quasi-triangular factor; the
+    // iteration is the `try_new` above it, with its limit.
     Schur::try_new(a.clone(), f64::EPSILON, limit(a.nrows()))
         .map(|s| s.complex_eigenvalues().iter().copied().collect())
 }
