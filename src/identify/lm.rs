@@ -29,7 +29,7 @@ const COST_TOLERANCE: f64 = 1e-14;
 /// …or the projected gradient is this small relative to |J|·|r|.
 const GRADIENT_TOLERANCE: f64 = 1e-12;
 /// Trial steps per iteration before the cost is declared unimprovable.
-const TRIALS: usize = 40;
+const TRIALS: usize = 80;
 
 fn on_bound(u: f64, lo: f64, hi: f64) -> (bool, bool) {
     let tol = 1e-12 * (hi - lo).max(1.0);
@@ -52,6 +52,15 @@ pub(crate) fn minimise(
     let mut c = x.cost();
     let mut lambda = 1e-3;
     let mut radius = FIRST_RADIUS;
+    // The residuals' second-order term S ≈ Σ rᵢ∇²rᵢ, which Gauss–Newton leaves out: with a 5 %
+    // residual and a poorly determined direction it is as large as JᵀJ there, and LM alone
+    // converges linearly. Estimated by the Dennis–Gay–Welsch secant update with NL2SOL's
+    // sizing (Dennis, Gay and Welsch 1981), from the last accepted step.
+    // It is used only once plain LM crawls (three accepted steps in a row that gain less than
+    // 1e-3 of the cost): the path to a basin is LM's, the approach to its bottom is faster.
+    let mut second = DMatrix::<f64>::zeros(n, n);
+    let mut last: Option<(DVector<f64>, DMatrix<f64>, DVector<f64>)> = None;
+    let mut crawling = 0usize;
     for it in 0..max_iterations {
         if c == 0.0 {
             return Ok(Outcome {
@@ -63,6 +72,14 @@ pub(crate) fn minimise(
         let j = ev.jacobian(&x)?;
         let r = DVector::from_column_slice(&x.residuals);
         let g = j.transpose() * &r;
+        if let Some((step, j_old, g_old)) = last.take() {
+            secant_update(
+                &mut second,
+                &step,
+                &(&g - g_old),
+                &((&j - j_old).transpose() * &r),
+            );
+        }
         // Active set: on a bound with the descent direction −g pointing out of the box.
         let free: Vec<usize> = (0..n)
             .filter(|&k| {
@@ -80,30 +97,34 @@ pub(crate) fn minimise(
             });
         }
         let jf = DMatrix::from_fn(j.nrows(), free.len(), |i, a| j[(i, free[a])]);
-        let a = jf.transpose() * &jf;
+        let gn = jf.transpose() * &jf;
+        let use_second = crawling >= 3;
+        let a = if use_second {
+            &gn + DMatrix::from_fn(free.len(), free.len(), |p, q| second[(free[p], free[q])])
+        } else {
+            gn.clone()
+        };
         let gf = DVector::from_iterator(free.len(), free.iter().map(|&k| g[k]));
         let mut accepted = None;
         for _ in 0..TRIALS {
             let mut m = a.clone();
             for k in 0..free.len() {
-                m[(k, k)] += lambda * a[(k, k)].max(1e-12);
+                m[(k, k)] += lambda * gn[(k, k)].max(1e-12);
             }
-            let step = match m.clone().cholesky() {
-                Some(ch) => ch.solve(&(-&gf)),
-                None => match m.lu().solve(&(-&gf)) {
-                    Some(s) => s,
-                    None => {
-                        lambda *= 10.0;
-                        continue;
-                    }
-                },
+            // Only a positive definite model gives a descent step: otherwise damp more.
+            let Some(ch) = m.cholesky() else {
+                lambda = (lambda * 10.0).max(1e-6);
+                continue;
             };
-            let longest = step.amax();
-            let step = if longest > radius {
-                step * (radius / longest)
-            } else {
-                step
-            };
+            let step = ch.solve(&(-&gf));
+            // A step longer than the trust radius is not cut back along its own direction
+            // (in a curved valley that direction is the poorly determined one, and the cut
+            // step zig-zags across the valley); more damping bends it toward the gradient
+            // and shortens it, as Moré's hook step does.
+            if step.amax() > radius && lambda < 1e14 {
+                lambda *= 4.0;
+                continue;
+            }
             let mut un = x.u.clone();
             for (a, &k) in free.iter().enumerate() {
                 un[k] += step[a];
@@ -127,7 +148,12 @@ pub(crate) fn minimise(
                 // Gain ratio: actual over predicted reduction of the linear model.
                 let du = DVector::from_iterator(n, (0..n).map(|k| un[k] - x.u[k]));
                 let jd = &j * &du;
-                let predicted = -(2.0 * g.dot(&du) + jd.dot(&jd));
+                let curvature = if use_second {
+                    du.dot(&(&second * &du))
+                } else {
+                    0.0
+                };
+                let predicted = -(2.0 * g.dot(&du) + jd.dot(&jd) + curvature);
                 let rho = if predicted > 0.0 {
                     (c - cn) / predicted
                 } else {
@@ -137,11 +163,14 @@ pub(crate) fn minimise(
                     radius = (2.0 * moved).max(radius).min(LARGEST_RADIUS);
                     lambda = (lambda / 3.0).max(1e-12);
                 } else if rho < 0.25 {
+                    // Accepted, but the linear model was poor here: a step this long
+                    // overshoots (it zig-zags across a curved valley); shorten the next.
                     lambda *= 2.0;
+                    radius = 0.5 * moved;
                 } else {
                     lambda = (lambda / 2.0).max(1e-12);
                 }
-                accepted = Some((trial, cn, moved));
+                accepted = Some((trial, cn, moved, du));
                 break;
             }
             lambda *= 4.0;
@@ -151,6 +180,14 @@ pub(crate) fn minimise(
             }
         }
         match accepted {
+            None if crawling >= 3 => {
+                // The secant term may be what stalls the step: judge with Gauss–Newton alone.
+                second.fill(0.0);
+                last = None;
+                crawling = 0;
+                lambda = lambda.min(1e-3);
+                radius = radius.max(FIRST_RADIUS);
+            }
             None => {
                 // No step lowers the cost: a (possibly bounded) minimum to rounding level.
                 return Ok(Outcome {
@@ -159,11 +196,23 @@ pub(crate) fn minimise(
                     iterations: it + 1,
                 });
             }
-            Some((trial, cn, moved)) => {
+            Some((trial, cn, moved, du)) => {
+                last = Some((du, j.clone(), g.clone()));
                 let rel = (c - cn) / c;
                 x = trial;
                 c = cn;
+                crawling = if rel < 1e-3 { crawling + 1 } else { 0 };
                 if moved < STEP_TOLERANCE || rel < COST_TOLERANCE {
+                    if use_second {
+                        // Converged only where the Gauss–Newton model agrees: a wrong secant
+                        // term can shrink the steps away from a minimum (an exact fit, say).
+                        second.fill(0.0);
+                        last = None;
+                        crawling = 0;
+                        lambda = lambda.min(1e-3);
+                        radius = radius.max(FIRST_RADIUS);
+                        continue;
+                    }
                     return Ok(Outcome {
                         point: x,
                         converged: true,
@@ -178,4 +227,29 @@ pub(crate) fn minimise(
         converged: false,
         iterations: max_iterations,
     })
+}
+
+/// The Dennis–Gay–Welsch update of S from step s, gradient change y and y# = (J₊ − J)ᵀr₊ (what
+/// S·s should be), after sizing S by min(1, |sᵀy#| / |sᵀSs|) as NL2SOL does; skipped when
+/// sᵀy is not positive (no curvature information along s).
+fn secant_update(
+    second: &mut DMatrix<f64>,
+    s: &DVector<f64>,
+    y: &DVector<f64>,
+    y_sharp: &DVector<f64>,
+) {
+    let sy = s.dot(y);
+    if !(sy > 0.0 && sy.is_finite()) {
+        return;
+    }
+    let sss = s.dot(&(&*second * s));
+    if sss != 0.0 {
+        let tau = (s.dot(y_sharp) / sss).abs().min(1.0);
+        *second *= tau;
+    }
+    let z = y_sharp - &*second * s;
+    let zs = z.dot(s);
+    let update =
+        (&z * y.transpose() + y * z.transpose()) / sy - (y * y.transpose()) * (zs / (sy * sy));
+    *second += update;
 }
