@@ -7,12 +7,13 @@
 #   4. `campbell` vs ROSS per-speed run_modal (campbell-ross.sh).
 # Installs numpy, scipy, pandas and ROSS into a virtual environment under target/ (ROSS 3.x
 # needs Python >= 3.13; with an older Python pip picks the newest ROSS that installs).
-# Writes target/bench-compare.md. Not part of CI. SKIP="signal campbell" leaves parts out;
+# Writes target/bench-compare.md. Not part of CI. SKIP="modes signal campbell" leaves parts out;
 # RUNS (default 3) sets the repetitions, IDENTIFY_NFEV (default 40) caps the scipy loop.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${RUNS:-3}
 SKIP=${SKIP:-}
+skip() { case " $SKIP " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 NFEV=${IDENTIFY_NFEV:-40}
 . scripts/venv.sh
 cargo build --release --quiet
@@ -45,6 +46,7 @@ PY
 }
 
 # 1. Modes of the Table 4 rotor.
+if ! skip modes; then
 ross=$(taskset -c 0 "$VENV/bin/python" scripts/bench-ross.py "$RUNS" 2>/dev/null | tail -1)
 ours_ff=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json)
 ours_kw=$(taskset -c 0 ./target/release/rotormodal modes models/stepped-rotor.toml --count 9 --format json --set shaft.left.k_w=1e8 --set shaft.right.k_w=1e8)
@@ -78,6 +80,7 @@ print(f"| whole process (start, read/build the model, solve), wall | {t_ours:.3f
 print(f"| whole process, CPU | {c_ours:.3f} s | {c_rw:.2f} s | {c_rw/max(c_ours, 1e-3):.0f}× |")
 print(f"| rotormodal whole process vs `run_modal` alone | {t_ours:.3f} s | {tr:.2f} s | {tr/t_ours:.0f}× |")
 PY
+fi
 
 # 2. Identification: synthetic measured list from the exact model at known parameters
 # (k_theta = 0, which ROSS cannot represent otherwise), the same start 30 % off for both.
@@ -121,7 +124,7 @@ case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null
   echo
   echo "$(date -u +%Y-%m-%d), $(getconf _NPROCESSORS_ONLN) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), ROSS $ROSS_VERSION, every side pinned to one core; medians of $RUNS runs."
   echo
-  cat target/bench-modes.md; echo
+  skip modes || { cat target/bench-modes.md; echo; }
   cat target/bench-identify.md; echo
   case " $SKIP " in *" signal "*) ;; *) echo "## Signal chain: rotormodal \`peaks\` vs numpy/scipy/pandas"; echo; cat target/bench-signal.md; echo ;; esac
   case " $SKIP " in *" campbell "*) ;; *) echo "## Campbell diagram: rotormodal \`campbell\` vs ROSS"; echo; cat target/campbell-ross.md ;; esac
