@@ -129,14 +129,18 @@ fn two_thousand_random_parameter_sets_across_the_default_bounds_all_finish() {
                 spec.set_number(p, *v).unwrap();
             }
             let rotor = spec.build().unwrap();
+            let t0 = std::time::Instant::now();
             let modes = ExactSolver::new(&rotor).natural_frequencies(SearchLimit::Count {
                 count: 5,
                 fmax_hz: None,
             });
             // The paper's indicator at one frequency goes through the same eigenvalue code.
             let h = PaperMatrix::new(&rotor).indicators(2.0 * std::f64::consts::PI * 150.0);
+            drop(h);
+            // Reported, not asserted: timings are for benchmarks.
+            let seconds = t0.elapsed().as_secs_f64();
             if tx
-                .send((i, modes.map(|m| m.frequencies_hz), h.is_ok()))
+                .send((i, modes.map(|m| m.frequencies_hz), seconds))
                 .is_err()
             {
                 return;
@@ -144,16 +148,18 @@ fn two_thousand_random_parameter_sets_across_the_default_bounds_all_finish() {
         }
     });
     let mut failures = 0;
-    for _ in 0..sets.len() {
+    let mut slowest = 0.0f64;
+    for received in 0..sets.len() {
         // Each solve takes about a millisecond; a minute means it is stuck.
-        let (i, modes, _) = rx
+        let (i, modes, seconds) = rx
             .recv_timeout(Duration::from_secs(60))
             .unwrap_or_else(|_| {
                 panic!(
-                    "a solve did not finish within 60 s; the next set was {:?}",
-                    sets
+                    "a solve did not finish within 60 s: set {received}, {:?}",
+                    sets[received]
                 )
             });
+        slowest = slowest.max(seconds);
         match modes {
             Ok(f) => {
                 assert_eq!(f.len(), 5, "set {i} {:?}: {f:?}", sets[i]);
@@ -165,6 +171,10 @@ fn two_thousand_random_parameter_sets_across_the_default_bounds_all_finish() {
             Err(_) => failures += 1,
         }
     }
+    eprintln!(
+        "slowest of 2000 solves (5 modes + one h): {:.1} ms; {failures} errors",
+        1e3 * slowest
+    );
     // A clear error is allowed for extreme stiffness ratios; it must stay the exception.
     assert!(failures <= 20, "{failures} of 2000 sets failed");
 }
