@@ -25,18 +25,33 @@ pub struct CompareArgs {
 
 pub fn run(a: &CompareArgs) -> Result<()> {
     let rotor = a.rotor.load()?;
+    // With --against fe: the FE discretisation error each mode should have, from a second
+    // solve on elements half as long (the error falls as h², so it is 4/3 of the change).
+    let mut expected_error_hz: Option<Vec<f64>> = None;
     let (label, reference) = if a.against == "fe" {
         let n = a.count.unwrap_or(10);
-        let r = fe_natural_frequencies(
+        let limit = SearchLimit::Count {
+            count: n,
+            fmax_hz: None,
+        };
+        let options = FeOptions {
+            element_length_m: a.element_length,
+        };
+        let r = fe_natural_frequencies(&rotor, options, limit)?;
+        let finer = fe_natural_frequencies(
             &rotor,
             FeOptions {
-                element_length_m: a.element_length,
+                element_length_m: Some(0.5 * options.element_length_for(&rotor)),
             },
-            SearchLimit::Count {
-                count: n,
-                fmax_hz: None,
-            },
+            limit,
         )?;
+        expected_error_hz = Some(
+            r.frequencies_hz
+                .iter()
+                .zip(&finer.frequencies_hz)
+                .map(|(c, f)| 4.0 / 3.0 * (c - f).abs())
+                .collect(),
+        );
         ("fe_hz".to_string(), r.frequencies_hz)
     } else {
         if a.element_length.is_some() {
@@ -96,6 +111,32 @@ pub fn run(a: &CompareArgs) -> Result<()> {
             "warning: the exact solver found {} modes for {n} reference values",
             exact.frequencies_hz.len()
         );
+    }
+    if let Some(expected) = &expected_error_hz {
+        // Three times the estimated discretisation error, and never below the rounding level
+        // of either solution.
+        let off: Vec<String> = exact
+            .frequencies_hz
+            .iter()
+            .zip(&reference)
+            .zip(expected)
+            .enumerate()
+            .filter(|(_, ((e, o), x))| (*o - *e).abs() > 3.0 * *x + 1e-8 * e.abs())
+            .map(|(i, ((e, o), x))| {
+                format!(
+                    "mode {} ({:+.3} %, discretisation error about {:.1e} %)",
+                    i + 1,
+                    100.0 * (o - e) / e,
+                    100.0 * x / e
+                )
+            })
+            .collect();
+        if !off.is_empty() {
+            eprintln!(
+                "warning: the FE and exact solutions disagree beyond the FE's discretisation error: {}; one of the two is wrong for this rotor (extreme stiffness ratios?): check with --element-length and report the rotor file",
+                off.join(", ")
+            );
+        }
     }
     Ok(())
 }

@@ -201,13 +201,22 @@ pub fn fe_natural_frequencies(
     let mesh = FeMesh::new(rotor, options)?;
     let n = mesh.ndof;
     let (k, m) = assemble(&mesh);
+    // The scales of the spectrum come from the beams alone: a stiff support spring (1e15 N/m,
+    // a clamp written as springs) adds a diagonal entry many orders above the structure's, and
+    // a shift or convergence floor scaled by it made the subspace iteration stop on mixed Ritz
+    // values (a first mode of 93–362 Hz for a 91.8 Hz rotor).
+    let mut springs = vec![0.0; n];
+    for &(i, kk, _) in &mesh.point {
+        springs[i] += kk;
+    }
+    let structural = |i: usize| (k.get(i, i) - springs[i]).max(0.0);
     let lambda_max = (0..n)
-        .map(|i| k.get(i, i) / m.get(i, i))
+        .map(|i| structural(i) / m.get(i, i))
         .fold(0.0, f64::max);
     // A rigid-body Ritz value is xᵀKx/xᵀMx with Kx at rounding level ε‖K‖ and xᵀMx of the order
     // of the whole rotor's mass, so it stays below ~ε max K_ii / mass; genuine low modes (a
     // heavy section swinging on a thin stub) lie far above that.
-    let k_max = (0..n).map(|i| k.get(i, i)).fold(0.0, f64::max);
+    let k_max = (0..n).map(structural).fold(0.0, f64::max);
     let rigid_tol = 1e4 * f64::EPSILON * k_max / rotor.mass_kg();
     let shift = 1e-8 * lambda_max;
     // Count below λ with the Sturm sequence of K − λM.
