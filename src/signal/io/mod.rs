@@ -86,7 +86,10 @@ pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
         "wav" => wav::read(path, &name)?,
         "lvm" => lvm::read(path, &name, options)?,
         "npy" => npy::read(path, &name, options)?,
-        "uff" | "unv" => return Ok(Input::Frf(uff::read(path, &name)?)),
+        "uff" | "unv" => match uff::read(path, &name)? {
+            uff::Uff::Frfs(f) => return Ok(Input::Frf(f)),
+            uff::Uff::Time(raw) => raw,
+        },
         other => {
             return Err(SignalError::format(&name, format!("unknown file type `.{other}`; expected .csv, .tsv, .txt, .dat, .wav, .lvm, .npy, .uff or .unv")))
         }

@@ -1,14 +1,34 @@
-//! Universal File Format dataset 58 (ASCII): measured functions such as FRFs. Each dataset is
-//! `-1`, `58`, eleven header records, the data, `-1`. Record 7 gives the ordinate type (2, 4
-//! real; 5, 6 complex), the number of points, and even or uneven abscissa spacing. Binary 58b
-//! datasets are recognised and refused with a message.
+//! Universal File Format dataset 58 (ASCII): measured functions. Each dataset is `-1`, `58`,
+//! eleven header records, the data, `-1`. Record 6 starts with the function type (1 time
+//! response, 4 frequency response function, 0 general: then record 8's abscissa type says, 17
+//! time or 18 frequency); record 7 gives the ordinate type (2, 4 real; 5, 6 complex), the
+//! number of points, and even or uneven abscissa spacing; record 9 starts with the ordinate's
+//! data type (9 reaction force and 13 excitation force mark the hammer channel). FRFs are
+//! read as measured FRFs; time responses (Testlab and pyuff throughput exports) as a
+//! recording, one channel per dataset, named by its node and direction. Other functions
+//! (spectra, coherences) are refused. Binary 58b datasets are recognised and refused.
 
+use super::RawRecording;
 use crate::signal::error::SignalError;
-use crate::signal::recording::MeasuredFrf;
+use crate::signal::recording::{Channel, MeasuredFrf};
 use num_complex::Complex64;
 use std::path::Path;
 
-pub(crate) fn read(path: &Path, name: &str) -> Result<Vec<MeasuredFrf>, SignalError> {
+/// What a UFF file holds: FRFs, or time responses.
+pub(crate) enum Uff {
+    Frfs(Vec<MeasuredFrf>),
+    Time(RawRecording),
+}
+
+/// One time-response dataset: its channel and its sampling.
+struct TimeData {
+    channel: Channel,
+    start_s: f64,
+    step_s: f64,
+    line: usize,
+}
+
+pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
     let text = std::fs::read(path).map_err(|e| SignalError::Io {
         path: name.to_string(),
         source: e,
@@ -16,6 +36,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Vec<MeasuredFrf>, SignalEr
     let text = String::from_utf8_lossy(&text);
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
+    let mut times: Vec<TimeData> = Vec::new();
     let mut i = 0;
     while i < lines.len() {
         if lines[i].trim() != "-1" {
@@ -50,6 +71,31 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Vec<MeasuredFrf>, SignalEr
                 .ok_or_else(|| SignalError::line(name, h + k, "truncated dataset 58 header"))
         };
         let title = rec(1)?.trim().to_string();
+        let r6: Vec<&str> = rec(6)?.split_whitespace().collect();
+        let first_int = |r: &str| {
+            r.split_whitespace()
+                .next()
+                .and_then(|t| t.parse::<i64>().ok())
+        };
+        let function = first_int(rec(6)?).ok_or_else(|| {
+            SignalError::line(
+                name,
+                h + 5,
+                "record 6: expected the function type (an integer)",
+            )
+        })?;
+        let abscissa = first_int(rec(8)?);
+        let is_time = match (function, abscissa) {
+            (1, _) | (0, Some(17)) => true,
+            (4, _) | (0, Some(18)) => false,
+            _ => {
+                return Err(SignalError::line(
+                    name,
+                    h + 5,
+                    format!("dataset 58 `{title}`: function type {function} is neither a time response (1) nor a frequency response function (4); export the time data or the FRFs"),
+                ))
+            }
+        };
         let r7: Vec<&str> = rec(7)?.split_whitespace().collect();
         let parse = |s: Option<&&str>, what: &str, line: usize| -> Result<f64, SignalError> {
             s.and_then(|v| v.replace(['D', 'd'], "E").parse::<f64>().ok())
@@ -92,6 +138,67 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Vec<MeasuredFrf>, SignalEr
                 ),
             ));
         }
+        if is_time {
+            if complex {
+                return Err(SignalError::line(
+                    name,
+                    h + 6,
+                    format!("dataset 58 `{title}`: a time response with complex ordinates"),
+                ));
+            }
+            let (start_s, step_s) = if even {
+                (xmin, dx)
+            } else {
+                let t0 = values[0];
+                let step = if n > 1 { values[per] - t0 } else { 0.0 };
+                for k in 1..n {
+                    let expected = t0 + step * k as f64;
+                    if (values[k * per] - expected).abs()
+                        > 1e-6 * step.abs().max(1e-300) * k as f64 + 1e-12
+                    {
+                        return Err(SignalError::line(
+                            name,
+                            h + 11,
+                            format!(
+                                "dataset 58 `{title}`: the time axis is not uniform (point {k})"
+                            ),
+                        ));
+                    }
+                }
+                (t0, step)
+            };
+            let samples: Vec<f64> = (0..n).map(|k| values[k * per + per - 1]).collect();
+            // Record 9: 9 reaction force, 13 excitation force.
+            let data_type = first_int(rec(9)?).unwrap_or(0);
+            let node = r6.get(5).copied().unwrap_or("?");
+            let dir = r6.get(6).and_then(|d| d.parse::<i64>().ok()).unwrap_or(0);
+            let axis = match dir {
+                1 => "+X",
+                2 => "+Y",
+                3 => "+Z",
+                -1 => "-X",
+                -2 => "-Y",
+                -3 => "-Z",
+                _ => "",
+            };
+            let kind = if matches!(data_type, 9 | 13) {
+                "force"
+            } else {
+                "response"
+            };
+            times.push(TimeData {
+                channel: Channel::unassigned(
+                    format!("{kind} {node}{axis}"),
+                    String::new(),
+                    samples,
+                ),
+                start_s,
+                step_s,
+                line: h + 6,
+            });
+            i = j + 1;
+            continue;
+        }
         let mut f = Vec::with_capacity(n);
         let mut v = Vec::with_capacity(n);
         for k in 0..n {
@@ -119,11 +226,53 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Vec<MeasuredFrf>, SignalEr
         });
         i = j + 1;
     }
-    if out.is_empty() {
-        return Err(SignalError::format(
+    match (out.is_empty(), times.is_empty()) {
+        (true, true) => Err(SignalError::format(
             name,
             "no UFF dataset 58 found (expected blocks of `-1`, `58`, …, `-1`)",
+        )),
+        (false, true) => Ok(Uff::Frfs(out)),
+        (false, false) => Err(SignalError::format(
+            name,
+            "the file mixes time responses and FRFs; give them in separate files",
+        )),
+        (true, false) => time_recording(name, times).map(Uff::Time),
+    }
+}
+
+/// The time datasets as one recording: same start, step and length for all.
+fn time_recording(name: &str, times: Vec<TimeData>) -> Result<RawRecording, SignalError> {
+    let first = &times[0];
+    let step = first.step_s;
+    if !(step.is_finite() && step > 0.0) {
+        return Err(SignalError::line(
+            name,
+            first.line,
+            format!("record 7: the time increment must be positive, found {step} s"),
         ));
     }
-    Ok(out)
+    for t in &times[1..] {
+        if (t.step_s - step).abs() > 1e-9 * step
+            || t.channel.samples.len() != first.channel.samples.len()
+            || (t.start_s - first.start_s).abs() > 0.5 * step
+        {
+            return Err(SignalError::line(
+                name,
+                t.line,
+                format!(
+                    "`{}` is sampled differently from `{}` ({} points from {} s every {} s against {} from {} s every {} s); every time response of one file must share its time axis",
+                    t.channel.name, first.channel.name, t.channel.samples.len(), t.start_s, t.step_s,
+                    first.channel.samples.len(), first.start_s, step
+                ),
+            ));
+        }
+    }
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: 1.0 / step,
+        channels: times.into_iter().map(|t| t.channel).collect(),
+        named: true,
+        time: None,
+        notes: vec!["UFF 58 time responses: force and response channels from record 9's data type (9, 13: force)".into()],
+    })
 }
