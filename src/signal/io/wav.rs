@@ -1,4 +1,5 @@
-//! WAV via hound: 8/16/24/32-bit integer and 32-bit float, any channel count. Integer samples
+//! WAV via hound: 8/16/24/32-bit integer and 32-bit float, any channel count; 64-bit float,
+//! which hound refuses, from the fmt chunk read here. Integer samples
 //! are read as fractions of full scale. rotormodal writes the channel names, units and scale
 //! factors into a LIST/INFO/ICMT comment (`rotormodal-channels: force [N] *123.4; ...`) and
 //! reads them back, so its own recordings are self-describing; other WAVs get names ch0, ch1, …
@@ -111,11 +112,67 @@ fn channel_info(c: &str, n: usize) -> Option<Vec<(String, String, f64)>> {
     (items.len() == n).then_some(items)
 }
 
+/// (format tag, channels, sample rate, bits per sample) of the fmt chunk; the format tag of
+/// WAVE_FORMAT_EXTENSIBLE (0xFFFE) is its sub-format's.
+fn fmt_chunk(bytes: &[u8]) -> Option<(u16, u16, u32, u16)> {
+    if bytes.len() < 12 || &bytes[0..4] != b"RIFF" || &bytes[8..12] != b"WAVE" {
+        return None;
+    }
+    let mut p = 12;
+    while p + 8 <= bytes.len() {
+        let size = u32::from_le_bytes(bytes[p + 4..p + 8].try_into().ok()?) as usize;
+        if &bytes[p..p + 4] == b"fmt " {
+            let b = bytes.get(p + 8..p + 8 + size.max(16))?;
+            let u16_at = |k: usize| u16::from_le_bytes([b[k], b[k + 1]]);
+            let mut tag = u16_at(0);
+            if tag == 0xFFFE && b.len() >= 26 {
+                tag = u16_at(24);
+            }
+            let rate = u32::from_le_bytes(b[4..8].try_into().ok()?);
+            return Some((tag, u16_at(2), rate, u16_at(14)));
+        }
+        p += 8 + size + (size & 1);
+    }
+    None
+}
+
+/// A 64-bit IEEE float WAV (format 3, 64 bits), decoded here.
+fn read_float64(bytes: &[u8], name: &str) -> Option<Result<(usize, u32, Vec<f64>), SignalError>> {
+    let (tag, channels, rate, bits) = fmt_chunk(bytes)?;
+    if tag != 3 || bits != 64 {
+        return None;
+    }
+    let n = channels as usize;
+    if n == 0 {
+        return Some(Err(fail(name, "the WAV header declares 0 channels")));
+    }
+    if rate == 0 {
+        return Some(Err(fail(
+            name,
+            "the WAV header declares a sample rate of 0 Hz",
+        )));
+    }
+    let d = data_chunk(bytes)?;
+    let frames = d.len() / (8 * n);
+    if (frames * n) as u64 > MAX_SAMPLES {
+        return Some(Err(fail(name, format!("{} samples; recordings of more than {MAX_SAMPLES} samples are not read (cut it into hits first)", frames * n))));
+    }
+    let data = d[..frames * n * 8]
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+        .collect();
+    Some(Ok((n, rate, data)))
+}
+
 pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError> {
     let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
         path: name.to_string(),
         source: e,
     })?;
+    if let Some(r) = read_float64(&bytes, name) {
+        let (n, rate, data) = r?;
+        return Ok(recording(name, &bytes, n, rate, &data, None));
+    }
     let reader = hound::WavReader::new(std::io::Cursor::new(&bytes))
         .map_err(|e| fail(name, format!("not a readable WAV file: {e}")))?;
     let spec = reader.spec();
@@ -174,7 +231,26 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
             ))
         }
     };
-    let info = comment(&bytes).and_then(|c| channel_info(&c, n));
+    Ok(recording(
+        name,
+        &bytes,
+        n,
+        spec.sample_rate,
+        &data,
+        full_scale,
+    ))
+}
+
+/// The channels of interleaved samples, named and scaled by our comment where there is one.
+fn recording(
+    name: &str,
+    bytes: &[u8],
+    n: usize,
+    sample_rate: u32,
+    data: &[f64],
+    full_scale: Option<f64>,
+) -> RawRecording {
+    let info = comment(bytes).and_then(|c| channel_info(&c, n));
     let named = info.is_some();
     let channels = (0..n)
         .map(|c| {
@@ -191,14 +267,14 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<RawRecording, SignalError>
             }
         })
         .collect();
-    Ok(RawRecording {
+    RawRecording {
         source: name.to_string(),
-        sample_rate_hz: spec.sample_rate as f64,
+        sample_rate_hz: sample_rate as f64,
         channels,
         named,
         time: None,
         notes: Vec::new(),
-    })
+    }
 }
 
 /// Writes channels as a WAV file, each scaled so that `full_scale[c]` maps to digital full
