@@ -68,6 +68,9 @@ fn median(v: &[f64]) -> f64 {
     s.get(s.len() / 2).copied().unwrap_or(0.0)
 }
 
+/// Trigger, pulse and double-hit levels stay this many noise deviations above the baseline.
+const NOISE_MULTIPLE: f64 = 6.0;
+
 /// Finds the hits of `rec`.
 pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     let fs = rec.sample_rate_hz;
@@ -98,7 +101,11 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             message: format!("the {what} is constant: no hit to find"),
         });
     }
-    let level = o.trigger_fraction * peak;
+    // The noise of the channel, robustly: 1.4826 × the median absolute deviation (the hits
+    // are a small fraction of the samples). The trigger stays clear of it, so a noisy force
+    // channel gives its hits and not a hit at every noise peak.
+    let noise = 1.4826 * median(&mag);
+    let level = (o.trigger_fraction * peak).max(NOISE_MULTIPLE * noise);
     let mut triggers = Vec::new();
     let mut i = 0;
     while i < n {
@@ -131,6 +138,36 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         record_len = record_len.min((r * fs).round() as usize + pre);
     }
     let mut warnings = Vec::new();
+    if is_force {
+        // Pulses clear of the noise that stay below the trigger: weak hits, left out; say so.
+        let floor = (NOISE_MULTIPLE * noise).max(0.02 * peak);
+        let mut weak = Vec::new();
+        let mut k = 0;
+        while k < n {
+            if mag[k] >= floor && mag[k] < level && triggers.iter().all(|&t| k.abs_diff(t) > sep) {
+                let top = mag[k..(k + sep).min(n)].iter().copied().fold(0.0, f64::max);
+                if top < level {
+                    weak.push(format!(
+                        "{:.3} s ({:.0} %)",
+                        k as f64 / fs,
+                        100.0 * top / peak
+                    ));
+                }
+                k += sep;
+            } else {
+                k += 1;
+            }
+        }
+        if !weak.is_empty() {
+            warnings.push(format!(
+                "{}: {} weak hit(s) left out, below the trigger at {:.0} % of the strongest: at {}",
+                rec.source,
+                weak.len(),
+                100.0 * level / peak,
+                weak.iter().take(5).cloned().collect::<Vec<_>>().join(", ")
+            ));
+        }
+    }
     if o.record_s.is_none() {
         if let Some(end) = decay_end(rec, triggers[0], starts[0] + record_len) {
             // Keep 1.5 times the decay into the noise: the rest adds noise and no signal.
@@ -158,7 +195,7 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             warnings: Vec::new(),
         };
         if is_force {
-            let low = 0.05 * hp;
+            let low = (0.05 * hp).max(0.5 * NOISE_MULTIPLE * noise);
             let mut p = t;
             while p < end && mag[p] >= low {
                 p += 1;
@@ -166,7 +203,8 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             h.pulse_samples = p - t;
             // A second excursion after the pulse: a double hit.
             let quiet = p + h.pulse_samples.max(2);
-            if let Some(q) = (quiet..end).find(|&q| mag[q] >= 0.1 * hp) {
+            let second = (0.1 * hp).max(NOISE_MULTIPLE * noise);
+            if let Some(q) = (quiet..end).find(|&q| mag[q] >= second) {
                 h.warnings.push(format!(
                     "hit {}: double hit {:.4} s after the first impact ({:.0} % of its force)",
                     h.number,
