@@ -114,3 +114,17 @@ fn zero_identification_starts_are_refused_not_run_as_one() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("identify.starts"), "{err}");
 }
+
+#[test]
+fn a_directory_given_as_a_recording_is_called_a_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = assert_cmd::Command::cargo_bin("rotormodal")
+        .unwrap()
+        .arg("peaks")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("is a directory"), "{err}");
+}

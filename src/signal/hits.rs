@@ -129,6 +129,13 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             });
         }
     }
+    if triggers.is_empty() {
+        // Only possible on the force: the noise reaches the trigger's floor everywhere.
+        return Err(SignalError::Analysis {
+            path: rec.source.clone(),
+            message: format!("the force channel shows no distinct hit (its largest excursion is {:.1} times its noise deviation); is it really the hammer?", peak / noise.max(f64::MIN_POSITIVE)),
+        });
+    }
     let starts: Vec<usize> = triggers.iter().map(|t| t.saturating_sub(pre)).collect();
     let mut record_len = (0..starts.len())
         .map(|k| starts.get(k + 1).copied().unwrap_or(n) - starts[k])

@@ -78,6 +78,12 @@ pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
             format!("the file is {:.2} GB; {} files of more than {} GiB are not read (cut the recording into hits first)", meta.len() as f64 / 1e9, ext, limit >> 30),
         ));
     }
+    if meta.is_dir() {
+        return Err(SignalError::format(
+            &name,
+            "is a directory, not a recording; give the files in it (e.g. DIR/*.wav)",
+        ));
+    }
     if meta.len() == 0 {
         return Err(SignalError::format(&name, "the file is empty"));
     }
