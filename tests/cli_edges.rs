@@ -128,3 +128,27 @@ fn a_directory_given_as_a_recording_is_called_a_directory() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("is a directory"), "{err}");
 }
+
+#[test]
+fn a_typo_in_a_free_parameter_is_reported_as_a_free_parameter_not_a_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let measured = dir.path().join("m.txt");
+    std::fs::write(&measured, "103.1\n173.4\n").unwrap();
+    let out = assert_cmd::Command::cargo_bin("rotormodal")
+        .unwrap()
+        .arg("identify")
+        .arg(common::repo("models/exciter.toml"))
+        .arg("--measured")
+        .arg(&measured)
+        .args(["--free", "materials.armature.densty"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("free parameter materials.armature.densty")
+            && err.contains("density")
+            && !err.contains("--set"),
+        "{err}"
+    );
+}

@@ -31,7 +31,14 @@ impl Parameter {
         path: &str,
         bounds: Option<(f64, f64)>,
     ) -> Result<Parameter, ModelError> {
-        let v = spec.get(path)?.unwrap_or(0.0);
+        // Named as what it is here, a free parameter (`--free`, `identify.free`), not a `--set`.
+        let v = spec
+            .get(path)
+            .map_err(|e| match e {
+                ModelError::BadSet { path, message } => ModelError::BadParameter { path, message },
+                other => other,
+            })?
+            .unwrap_or(0.0);
         let (lower, upper) = bounds.unwrap_or_else(|| default_bounds(path, v));
         if !(lower > 0.0 && upper > lower && upper.is_finite()) {
             return Err(ModelError::invalid(

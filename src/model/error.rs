@@ -22,6 +22,9 @@ pub enum ModelError {
     },
     #[error("--set {path}: {message}")]
     BadSet { path: String, message: String },
+    /// A free parameter of an identification that names no number of the rotor file.
+    #[error("free parameter {path}: {message}")]
+    BadParameter { path: String, message: String },
     #[error("{0}")]
     Unsupported(String),
     #[error("numerical failure: {0}")]
