@@ -118,20 +118,55 @@ pub(crate) struct RawRecording {
     pub notes: Vec<String>,
 }
 
+/// A force channel by its name: a word of it (split at anything not a letter or digit, so
+/// `AI 1/Hammer`, `Force [N]`, `Hammer_1` and `ch_force` all count) that names the hammer.
 fn looks_like_force(name: &str) -> bool {
     let n = name.to_ascii_lowercase();
-    n == "f"
-        || [
-            "force",
-            "hammer",
-            "impact",
-            "excitation",
-            "exc",
-            "load",
-            "input",
-        ]
-        .iter()
-        .any(|k| n.starts_with(k) || n.contains(&format!("_{k}")) || n.contains(&format!(" {k}")))
+    n.split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .any(|w| {
+            w == "f"
+                || w == "exc"
+                || w == "input"
+                || ["force", "hammer", "impact", "excitation", "load"]
+                    .iter()
+                    .any(|k| w.starts_with(k))
+        })
+}
+
+/// The one channel that looks like a hammer by its samples: short pulses on a quiet baseline
+/// (under 0.5 % of the samples more than a tenth of its peak from the median), where every
+/// other channel is busy at least four times as long (a response rings for seconds after a
+/// hit).
+fn hammer_like(channels: &[Channel], time: Option<usize>) -> Option<usize> {
+    let busy = |x: &[f64]| -> f64 {
+        if x.is_empty() {
+            return 1.0;
+        }
+        let mut s: Vec<f64> = x
+            .iter()
+            .step_by((x.len() / 20000).max(1))
+            .copied()
+            .collect();
+        s.sort_by(f64::total_cmp);
+        let mid = s[s.len() / 2];
+        let peak = x.iter().map(|v| (v - mid).abs()).fold(0.0, f64::max);
+        if peak == 0.0 {
+            return 1.0;
+        }
+        x.iter().filter(|v| (**v - mid).abs() > 0.1 * peak).count() as f64 / x.len() as f64
+    };
+    let duty: Vec<(usize, f64)> = (0..channels.len())
+        .filter(|&i| Some(i) != time)
+        .map(|i| (i, busy(&channels[i].samples)))
+        .collect();
+    let pulsed: Vec<&(usize, f64)> = duty.iter().filter(|(_, d)| *d < 0.005).collect();
+    match pulsed.as_slice() {
+        [(i, d)] if duty.len() >= 2 && duty.iter().all(|(j, e)| j == i || *e >= 4.0 * d) => {
+            Some(*i)
+        }
+        _ => None,
+    }
 }
 
 fn find(channels: &[Channel], sel: &Selector, path: &str) -> Result<usize, SignalError> {
@@ -199,10 +234,27 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
     }
     let force = match &o.force {
         Some(sel) => Some(not_time(find(&channels, sel, &source)?, sel)?),
-        None if named => channels
-            .iter()
-            .enumerate()
-            .position(|(i, c)| Some(i) != time && looks_like_force(&c.name)),
+        None if named => {
+            let by_name = channels
+                .iter()
+                .enumerate()
+                .position(|(i, c)| Some(i) != time && looks_like_force(&c.name));
+            let signals = channels.len() - usize::from(time.is_some());
+            match by_name {
+                Some(i) => Some(i),
+                None if signals >= 2 => match hammer_like(&channels, time) {
+                    Some(i) => {
+                        notes.push(format!("no channel is named as the force; `{}` looks like a hammer (short pulses on a quiet baseline) and is taken as the force (name another with --force, or --force none)", channels[i].name));
+                        Some(i)
+                    }
+                    None => {
+                        notes.push("no force channel recognised; analysing the responses only; name one with --force".to_string());
+                        None
+                    }
+                },
+                None => None,
+            }
+        }
         None if channels.len() - usize::from(time.is_some()) >= 2 => {
             notes.push("the file names no channels: the first signal channel is taken as the force and the others as responses (use --force / --response to change)".to_string());
             Some(if time == Some(0) { 1 } else { 0 })
