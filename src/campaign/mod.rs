@@ -95,6 +95,7 @@ pub fn run(
             r.file, r.hit, r.response
         ));
         let read = ReadOptions {
+            time_unit: None,
             sample_rate_hz: r.sample_rate,
             force: r.force_channel.as_deref().map(Selector::parse),
             response: r

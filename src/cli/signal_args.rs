@@ -3,7 +3,7 @@
 use super::UsageError;
 use clap::{Args, ValueEnum};
 use rotormodal::signal::analysis::ChainOptions;
-use rotormodal::signal::io::{ReadOptions, Selector};
+use rotormodal::signal::io::{ReadOptions, Selector, TimeUnit};
 use rotormodal::signal::window::WindowKind;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,6 +27,10 @@ pub struct SignalArgs {
     /// Sample rate, Hz, for files that do not state it (CSV without a time column, .npy).
     #[arg(long, value_name = "HZ")]
     pub sample_rate: Option<f64>,
+    /// Unit of a text file's time column where its header does not state one (`time_ms`,
+    /// `Time [ms]` are read as they say).
+    #[arg(long, value_enum, value_name = "s|ms|us")]
+    pub time_unit: Option<TimeUnitArg>,
     /// Multiply a channel by a sensitivity factor, e.g. `--scale 1=9.81` (g to m/s²). Repeatable.
     #[arg(long, value_name = "COL=FACTOR")]
     pub scale: Vec<String>,
@@ -79,6 +83,11 @@ impl SignalArgs {
             }
         }
         Ok(ReadOptions {
+            time_unit: self.time_unit.map(|u| match u {
+                TimeUnitArg::S => TimeUnit::Seconds,
+                TimeUnitArg::Ms => TimeUnit::Milliseconds,
+                TimeUnitArg::Us => TimeUnit::Microseconds,
+            }),
             sample_rate_hz: self.sample_rate,
             force: self.force.as_deref().map(Selector::parse),
             response: self.response.iter().map(|s| Selector::parse(s)).collect(),
@@ -122,4 +131,12 @@ impl SignalArgs {
         o.hits.record_s = self.record;
         Ok(o)
     }
+}
+
+/// `--time-unit`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TimeUnitArg {
+    S,
+    Ms,
+    Us,
 }

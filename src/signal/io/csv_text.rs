@@ -85,6 +85,25 @@ fn trim(s: &[u8]) -> &[u8] {
     &s[start..end.max(start)]
 }
 
+/// Whether a line is a row of numbers (an empty last field after a trailing delimiter
+/// allowed).
+fn numeric_line(line: &str) -> bool {
+    let cells: Vec<&str> = match detect(line) {
+        Delim::Byte(b) => line.split(b as char).collect(),
+        Delim::Whitespace => line.split_whitespace().collect(),
+    };
+    let n = cells.len();
+    let cells = if n > 1 && cells[n - 1].trim().is_empty() {
+        &cells[..n - 1]
+    } else {
+        &cells[..]
+    };
+    !cells.is_empty()
+        && cells
+            .iter()
+            .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok())
+}
+
 /// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`.
 fn name_unit(cell: &str) -> (String, String) {
     let cell = cell.trim().trim_matches('"').trim();
@@ -172,21 +191,51 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             ))
         }
     };
-    // First line that is not blank or a comment: the header (or the first data row).
+    // The header is the last line that is not numbers before the first line that is: DAQ
+    // exports (Dewesoft, Testlab, NI) put metadata lines above it without a `#`. Without a
+    // numeric line in the first megabyte, the first line that is not blank or a comment.
     let mut offset = 0;
     let mut line_no = 0;
-    let mut header: Option<(usize, &str)> = None;
+    let mut first_text: Option<(usize, &str, usize)> = None;
+    let mut last_text: Option<(usize, &str, usize)> = None;
+    let mut skipped = 0usize;
+    let mut data: Option<(usize, &str, usize)> = None;
     for line in text.split_inclusive('\n') {
         line_no += 1;
         let l = line.trim();
         if !l.is_empty() && !l.starts_with('#') {
-            header = Some((line_no, l));
-            break;
+            if numeric_line(l) {
+                data = Some((line_no, l, offset));
+                break;
+            }
+            if first_text.is_none() {
+                first_text = Some((line_no, l, offset));
+            }
+            if last_text.is_some() {
+                skipped += 1;
+            }
+            last_text = Some((line_no, l, offset));
         }
         offset += line.len();
     }
-    let (header_line, first) =
-        header.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
+    let chosen = match (data, last_text) {
+        (Some(_), Some(h)) => Some(h),
+        (Some(d), None) => Some(d),
+        (None, _) => {
+            skipped = 0;
+            first_text
+        }
+    };
+    let (header_line, first, header_offset) =
+        chosen.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
+    let mut notes = Vec::new();
+    if skipped > 0 {
+        notes.push(format!(
+            "skipped {skipped} line(s) of metadata above the header on line {header_line} (from `{}`)",
+            first_text.map_or("", |t| t.1).chars().take(60).collect::<String>()
+        ));
+    }
+    let offset = header_offset;
     if size > head.len() && !text[offset..].contains('\n') {
         return Err(SignalError::line(name, header_line, "the first line is longer than 1 MB; a recording's header row names its channels (this looks like far too many columns, or no line breaks)"));
     }
@@ -210,6 +259,11 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         }
         Delim::Whitespace => first.split_whitespace().map(str::to_string).collect(),
     };
+    // A delimiter at the end of every line is an empty last field: not a column.
+    let mut cells = cells;
+    if cells.len() > 1 && cells.last().is_some_and(|c| c.trim().is_empty()) {
+        cells.pop();
+    }
     let numeric = cells
         .iter()
         .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok());
@@ -277,12 +331,25 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .iter()
         .zip(&units)
         .position(|(n, u)| time_factor(n, u).is_some());
-    let mut notes = Vec::new();
     let rate = match (time, o.sample_rate_hz) {
         (Some(t), given) => {
-            let f = time_factor(&names[t], &units[t]).unwrap_or(1.0);
+            let stated = time_factor(&names[t], &units[t]).unwrap_or(1.0);
+            let f = o.time_unit.map_or(stated, |u| u.seconds());
             let ts: Vec<f64> = columns[t].iter().map(|x| x * f).collect();
             let r = rate_from_time(&ts, name, &format!("time column `{}`", names[t]))?;
+            // A bare `Time` column in milliseconds reads as a rate a thousand times too low,
+            // and no impact test is sampled below 50 Hz.
+            let bare = o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
+            if bare && given.is_none() && r < 50.0 && r * 1e3 >= 100.0 {
+                return Err(SignalError::format(
+                    name,
+                    format!(
+                        "the time column `{}` gives a sample rate of {r:.4} Hz, implausible for an impact test; it looks like milliseconds ({:.1} Hz): use --time-unit ms",
+                        names[t],
+                        r * 1e3
+                    ),
+                ));
+            }
             if let Some(g) = given {
                 if ((g - r) / r).abs() > 1e-3 {
                     notes.push(format!("--sample-rate {g} Hz overrides the time column's {r:.6} Hz"));
@@ -521,6 +588,13 @@ fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Option<usize>
                 }
             }
         }
+        // An empty last field after a trailing delimiter.
+        if p < n && chunk[p] == d {
+            p += 1;
+            while p < n && blank(chunk[p]) {
+                p += 1;
+            }
+        }
         if p < n && chunk[p] == b'\r' {
             p += 1;
         }
@@ -549,7 +623,9 @@ fn parse_chunk(
             continue;
         }
         let mut k = 0;
-        for cell in split(line, delim) {
+        let count = split(line, delim).count();
+        let trailing = count == ncol + 1 && split(line, delim).last().is_some_and(|c| c.is_empty());
+        for cell in split(line, delim).take(if trailing { ncol } else { usize::MAX }) {
             if k >= ncol {
                 let n = split(line, delim).count();
                 return Err((

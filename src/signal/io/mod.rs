@@ -37,9 +37,31 @@ impl std::fmt::Display for Selector {
     }
 }
 
+/// The unit of a text file's time column, where its header does not say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeUnit {
+    Seconds,
+    Milliseconds,
+    Microseconds,
+}
+
+impl TimeUnit {
+    /// Seconds per unit.
+    pub fn seconds(self) -> f64 {
+        match self {
+            TimeUnit::Seconds => 1.0,
+            TimeUnit::Milliseconds => 1e-3,
+            TimeUnit::Microseconds => 1e-6,
+        }
+    }
+}
+
 /// How to read a recording.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ReadOptions {
+    /// The time column's unit, overriding the header's (None: as the header says, seconds
+    /// for a bare `time`).
+    pub time_unit: Option<TimeUnit>,
     /// Required where the file states no sample rate (CSV without a time column, .npy).
     pub sample_rate_hz: Option<f64>,
     pub force: Option<Selector>,
