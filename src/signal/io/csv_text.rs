@@ -685,10 +685,17 @@ mod tests {
         assert_eq!(a, b);
         assert_eq!(a[0], vec![1.5, 425.0, 0.5, 8.0]);
         assert_eq!(lines, text.bytes().filter(|c| *c == b'\n').count());
+        // A delimiter at the end of a line is an empty last field, for both.
+        let trailing = "1,2,3,\n4,5,6, \r\n";
+        let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
+        parse_chunk_fast(trailing.as_bytes(), b',', &mut a).expect("fast path");
+        parse_chunk(trailing.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(a[2], vec![3.0, 6.0]);
         // Anything else sends it back to the careful parser.
         for bad in [
             "1,2\n",
-            "1,2,3,\n",
+            "1,2,3,4\n",
             "1,x,3\n",
             "1,inf,3\n",
             "1;2;3\n",
