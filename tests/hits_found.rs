@@ -80,3 +80,30 @@ fn a_hit_weaker_than_the_trigger_is_named_with_its_time() {
     assert!(out.contains("2 hit(s)"), "{out}");
     assert!(err.contains("weak hit") && err.contains("4.3"), "{err}");
 }
+
+#[test]
+fn a_recording_stopped_just_after_its_last_hit_keeps_the_complete_hits_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    // The shipped test cut 18 ms after the third hit (at 8.167 s).
+    let text = std::fs::read_to_string(common::repo("recordings/exciter/hit-A.csv")).unwrap();
+    let mut lines = text.lines();
+    let mut out = format!("{}\n", lines.next().unwrap());
+    for l in lines {
+        let t: f64 = l.split(',').next().unwrap().parse().unwrap();
+        if t < 8.185 {
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    let cut = dir.path().join("cut.csv");
+    std::fs::write(&cut, out).unwrap();
+    let (out, err) = peaks_text(&cut);
+    assert!(
+        out.contains("2 hit(s): 103.10, 173.41, 232.81, 389.10, 610.88"),
+        "{out}"
+    );
+    assert!(
+        err.contains("stops 0.018 s after hit 3") && err.contains("left out"),
+        "{err}"
+    );
+}

@@ -136,7 +136,28 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
             message: format!("the force channel shows no distinct hit (its largest excursion is {:.1} times its noise deviation); is it really the hammer?", peak / noise.max(f64::MIN_POSITIVE)),
         });
     }
-    let starts: Vec<usize> = triggers.iter().map(|t| t.saturating_sub(pre)).collect();
+    let mut starts: Vec<usize> = triggers.iter().map(|t| t.saturating_sub(pre)).collect();
+    let mut warnings = Vec::new();
+    // A recording stopped soon after its last hit: keep the complete hits, leave that one out.
+    if starts.len() >= 2 {
+        let last = starts.len() - 1;
+        let others = (0..last)
+            .map(|k| starts[k + 1] - starts[k])
+            .min()
+            .unwrap_or(0);
+        let tail = n - starts[last];
+        if 2 * tail < others {
+            warnings.push(format!(
+                "{}: the recording stops {:.3} s after hit {} (the others have {:.3} s); that hit is left out",
+                rec.source,
+                (n - triggers[last]) as f64 / fs,
+                last + 1,
+                others as f64 / fs
+            ));
+            starts.pop();
+            triggers.pop();
+        }
+    }
     let mut record_len = (0..starts.len())
         .map(|k| starts.get(k + 1).copied().unwrap_or(n) - starts[k])
         .min()
@@ -144,7 +165,6 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     if let Some(r) = o.record_s {
         record_len = record_len.min((r * fs).round() as usize + pre);
     }
-    let mut warnings = Vec::new();
     if is_force {
         // Pulses clear of the noise that stay below the trigger: weak hits, left out; say so.
         let floor = (NOISE_MULTIPLE * noise).max(0.02 * peak);
