@@ -68,6 +68,10 @@ fn median(v: &[f64]) -> f64 {
     s.get(s.len() / 2).copied().unwrap_or(0.0)
 }
 
+/// Separate visits to within the noise of a record's extreme that make a flat top (clipping):
+/// an unclipped decaying response reaches its peak once or twice (beating modes).
+const FLAT_TOP_VISITS: usize = 4;
+
 /// Trigger, pulse and double-hit levels stay this many noise deviations above the baseline.
 const NOISE_MULTIPLE: f64 = 6.0;
 
@@ -248,28 +252,45 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
                 .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
                     (a.max(*v), b.min(*v))
                 });
-            // Known full scale (integer WAV): two samples at it. Otherwise a flat top: five or
-            // more consecutive samples at the record's dominant extreme, which a smooth signal
-            // never holds even after quantisation (a zero baseline is not an extreme).
+            // Known full scale (integer WAV): two samples at it. Otherwise a flat top: a
+            // clipped decaying response holds its extreme in cycle after cycle, so many
+            // samples sit within the noise of it, where an unclipped one reaches its peak
+            // once (the noise σ from the record's last third, which the record length leaves
+            // mostly to the noise; the test needs 3σ under 3 % of the peak to tell a top from
+            // noise).
             let (clipped, detail) = match c.full_scale {
-                Some(f) => {
-                    let at = x.iter().filter(|v| v.abs() >= 0.999 * f).count();
-                    (at >= 2, format!("{at} samples at full scale"))
-                }
-                None => {
+                Some(f) if x.iter().filter(|v| v.abs() >= 0.999 * f).count() >= 2 => (
+                    true,
+                    format!(
+                        "{} samples at full scale",
+                        x.iter().filter(|v| v.abs() >= 0.999 * f).count()
+                    ),
+                ),
+                _ => {
                     let ext = if mx.abs() >= mn.abs() { mx } else { mn };
-                    let (mut run, mut longest) = (0usize, 0usize);
+                    let tail = &x[x.len() * 2 / 3..];
+                    let mid = median(tail);
+                    let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
+                    let sigma = 1.4826 * median(&dev);
+                    let step = c.full_scale.map_or(0.0, |f| f / 32768.0);
+                    let delta = (3.0 * sigma).max(step);
+                    // Visits to the top: runs of samples within δ of the extreme, a new one
+                    // only after leaving by more than 2δ (noise does not split a visit).
+                    let (mut visits, mut inside) = (0usize, false);
                     for v in x {
-                        if *v == ext {
-                            run += 1;
-                            longest = longest.max(run);
-                        } else {
-                            run = 0;
+                        let d = (*v - ext).abs();
+                        if !inside && d <= delta {
+                            visits += 1;
+                            inside = true;
+                        } else if inside && d > 2.0 * delta {
+                            inside = false;
                         }
                     }
                     (
-                        ext != 0.0 && longest >= 5,
-                        format!("{longest} consecutive samples at its extreme {ext:.4e}"),
+                        ext != 0.0 && delta <= 0.03 * ext.abs() && visits >= FLAT_TOP_VISITS,
+                        format!(
+                            "a flat top: {visits} separate visits within {delta:.2e} of its extreme {ext:.4e}"
+                        ),
                     )
                 }
             };
