@@ -152,3 +152,56 @@ fn a_typo_in_a_free_parameter_is_reported_as_a_free_parameter_not_a_set() {
         "{err}"
     );
 }
+
+#[test]
+fn negative_numbers_are_taken_as_values_and_refused_where_invalid() {
+    let run = |args: &[&str]| {
+        assert_cmd::Command::cargo_bin("rotormodal")
+            .unwrap()
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let wav = common::repo("recordings/exciter/hit-C.wav");
+    let rotor = common::repo("models/exciter.toml");
+    for (args, words) in [
+        (
+            vec!["peaks", wav.to_str().unwrap(), "--fmin", "-3"],
+            "--fmin: expected a frequency of at least 0 Hz, found -3",
+        ),
+        (
+            vec![
+                "modes",
+                rotor.to_str().unwrap(),
+                "--fmin",
+                "-3",
+                "--fmax",
+                "200",
+            ],
+            "--fmin: expected a frequency of at least 0 Hz",
+        ),
+        (
+            vec![
+                "synth",
+                rotor.to_str().unwrap(),
+                "--hit",
+                "0.02",
+                "--response",
+                "3.12",
+                "--noise-db",
+                "-40",
+                "--out",
+                "never.wav",
+            ],
+            "--noise-db: expected",
+        ),
+    ] {
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(words) && !err.contains("unexpected argument"),
+            "{args:?}: {err}"
+        );
+    }
+}

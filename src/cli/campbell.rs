@@ -25,7 +25,7 @@ pub struct CampbellArgs {
     #[arg(long, value_name = "RPM_FROM:RPM_TO:STEPS")]
     speeds: String,
     /// Top of the band, Hz; default 1.2 × the 6th flexible natural frequency at rest.
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, allow_negative_numbers = true, value_name = "HZ")]
     fmax: Option<f64>,
     /// Excitation orders for critical speeds, comma-separated (1 = synchronous, 2 = twice per
     /// revolution, ...).
@@ -36,7 +36,7 @@ pub struct CampbellArgs {
     against: Option<AgainstArg>,
     /// Longest finite element, m (with --against fe); default the shorter of 5 mm and 1/400 of
     /// the shaft.
-    #[arg(long, value_name = "M")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M")]
     element_length: Option<f64>,
     /// Campbell plot (SVG): forward whirl solid, backward dashed, the order lines, critical
     /// speeds marked.

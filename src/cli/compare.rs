@@ -17,7 +17,7 @@ pub struct CompareArgs {
     #[arg(long)]
     count: Option<usize>,
     /// Longest finite element, m (with --against fe).
-    #[arg(long, value_name = "M")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M")]
     element_length: Option<f64>,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,

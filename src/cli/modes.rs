@@ -26,10 +26,10 @@ pub struct ModesArgs {
     count: usize,
     /// Upper frequency, Hz: list every flexible mode up to it (with --count as a cap only if
     /// given explicitly).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     fmax: Option<f64>,
     /// Lower frequency, Hz (with --fmax).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
     fmin: f64,
     /// Exact solution reporting the paper's h (condition) or q (determinant) at each root, or
     /// the finite-element cross-check (fe). Without it: the exact solution alone.
@@ -41,7 +41,7 @@ pub struct ModesArgs {
     indicators: bool,
     /// Longest finite element, m (with --method fe); default the shorter of 5 mm and 1/400 of
     /// the shaft.
-    #[arg(long, value_name = "M")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M")]
     element_length: Option<f64>,
     /// Write the mode shapes (W and Φ along shaft and sleeves) as CSV.
     #[arg(long, value_name = "FILE.csv")]
@@ -54,6 +54,16 @@ pub struct ModesArgs {
 }
 
 pub fn run(a: &ModesArgs) -> Result<()> {
+    for (flag, v) in [("--fmin", Some(a.fmin)), ("--fmax", a.fmax)] {
+        if let Some(v) = v {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(UsageError(format!(
+                    "{flag}: expected a frequency of at least 0 Hz, found {v}"
+                ))
+                .into());
+            }
+        }
+    }
     let rotor = a.rotor.load()?;
     let limit = match a.fmax {
         Some(fmax) => SearchLimit::Band {

@@ -10,10 +10,10 @@ pub struct ScanArgs {
     #[command(flatten)]
     rotor: RotorArgs,
     /// Lower frequency, Hz.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
     fmin: f64,
     /// Upper frequency, Hz.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     fmax: f64,
     /// Number of equally spaced frequencies.
     #[arg(long, default_value_t = 2000)]

@@ -25,7 +25,7 @@ pub struct SignalArgs {
     #[arg(long, value_name = "COL")]
     pub response: Vec<String>,
     /// Sample rate, Hz, for files that do not state it (CSV without a time column, .npy).
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, allow_negative_numbers = true, value_name = "HZ")]
     pub sample_rate: Option<f64>,
     /// Unit of a text file's time column where its header does not state one (`time_ms`,
     /// `Time [ms]` are read as they say).
@@ -35,29 +35,44 @@ pub struct SignalArgs {
     #[arg(long, value_name = "COL=FACTOR")]
     pub scale: Vec<String>,
     /// Lower end of the band searched for peaks, Hz.
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, allow_negative_numbers = true, value_name = "HZ")]
     pub fmin: Option<f64>,
     /// Upper end of the band, Hz (default: where the force spectrum has fallen 20 dB, or the
     /// Nyquist frequency without a force channel).
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, allow_negative_numbers = true, value_name = "HZ")]
     pub fmax: Option<f64>,
     /// Response window.
     #[arg(long, value_enum, default_value_t = WindowArg::Exp)]
     pub window: WindowArg,
     /// Value of the exponential window at the record end.
-    #[arg(long, default_value_t = 0.05, value_name = "FRACTION")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        default_value_t = 0.05,
+        value_name = "FRACTION"
+    )]
     pub exp_end: f64,
     /// FFT length as a multiple of the record (zero padding).
     #[arg(long, default_value_t = 1, value_name = "K")]
     pub zero_pad: usize,
     /// Minimum prominence of a peak over its flanking minima, dB.
-    #[arg(long, default_value_t = 10.0, value_name = "DB")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        default_value_t = 10.0,
+        value_name = "DB"
+    )]
     pub min_prominence: f64,
     /// Minimum height of a peak over the noise floor, dB.
-    #[arg(long, default_value_t = 15.0, value_name = "DB")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        default_value_t = 15.0,
+        value_name = "DB"
+    )]
     pub min_height: f64,
     /// Longest record kept after each hit, s (default: up to the next hit).
-    #[arg(long, value_name = "S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub record: Option<f64>,
 }
 
@@ -107,6 +122,15 @@ impl SignalArgs {
                 "--zero-pad: expected 1 to 64, found {}",
                 self.zero_pad
             )));
+        }
+        for (flag, v) in [("--fmin", self.fmin), ("--fmax", self.fmax)] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(UsageError(format!(
+                        "{flag}: expected a frequency of at least 0 Hz, found {v}"
+                    )));
+                }
+            }
         }
         if let (Some(a), Some(b)) = (self.fmin, self.fmax) {
             if !(a < b) {

@@ -17,10 +17,10 @@ pub struct SynthArgs {
     #[command(flatten)]
     rotor: RotorArgs,
     /// Hit position on the shaft, m from its left end.
-    #[arg(long, value_name = "M")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M")]
     hit: f64,
     /// Response (accelerometer) position on the shaft, m from its left end.
-    #[arg(long, value_name = "M")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M")]
     response: f64,
     /// Replace the model's natural frequencies mode by mode (shapes kept), Hz.
     #[arg(long, value_delimiter = ',', value_name = "HZ,...")]
@@ -37,28 +37,28 @@ pub struct SynthArgs {
     )]
     damping: Vec<f64>,
     /// Sample rate, Hz.
-    #[arg(long, default_value_t = 2560.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 2560.0)]
     fs: f64,
     /// Length of the recording, s.
-    #[arg(long, default_value_t = 12.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 12.0)]
     duration: f64,
     /// Number of hits, evenly spaced after 0.5 s.
     #[arg(long, default_value_t = 3)]
     hits: usize,
     /// Half-sine hammer pulse length, ms.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
     pulse_ms: f64,
     /// Peak hammer force, N.
-    #[arg(long, default_value_t = 2000.0)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 2000.0)]
     force: f64,
     /// Noise on both channels, dB below each channel's peak.
-    #[arg(long, value_name = "DB")]
+    #[arg(long, allow_negative_numbers = true, value_name = "DB")]
     noise_db: Option<f64>,
     /// Add a double hit to hit 2: DELAY_MS:FRACTION (e.g. 4:0.4).
     #[arg(long, value_name = "DELAY_MS:FRACTION")]
     double_hit: Option<String>,
     /// Clip the response at this fraction of its peak (an overloaded channel).
-    #[arg(long, value_name = "FRACTION")]
+    #[arg(long, allow_negative_numbers = true, value_name = "FRACTION")]
     clip: Option<f64>,
     /// Output format; without it, from the extension of --out (.wav: wav16, .csv: csv).
     #[arg(long, value_enum)]
@@ -91,6 +91,22 @@ pub fn run(a: &SynthArgs) -> Result<()> {
     }
     if a.hits == 0 {
         return Err(UsageError("--hits must be at least 1".into()).into());
+    }
+    if let Some(db) = a.noise_db {
+        if !(db.is_finite() && db >= 0.0) {
+            return Err(UsageError(format!(
+                "--noise-db: expected the noise's distance below each channel's peak, at least 0 dB, found {db}"
+            ))
+            .into());
+        }
+    }
+    if let Some(c) = a.clip {
+        if !(c > 0.0 && c <= 1.0) {
+            return Err(UsageError(format!(
+                "--clip: expected a fraction of the peak in (0, 1], found {c}"
+            ))
+            .into());
+        }
     }
     let terms = modal_terms(
         &rotor,
