@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Mutation-fuzzes every reader (CSV, WAV, LVM, UFF, .npy) and the rotor and campaign parsers
+# Mutation-fuzzes every reader (CSV, WAV incl. 64-bit float, LVM, UFF FRFs and time data, .npy)
+# and the rotor and campaign parsers
 # for FUZZ_SECONDS (default 60) each, on the stable toolchain; prints executions per target.
 # A panic fails the run and leaves the input in target/fuzz-crashes/ (add it to tests/bad-inputs).
 set -euo pipefail

@@ -131,6 +131,41 @@ fn seeds(dir: &std::path::Path) -> Vec<(&'static str, Vec<u8>)> {
             npy.extend(v.to_le_bytes());
         }
     }
+    // UFF 58 time responses (function type 1): a force (record 9 type 13) and a response.
+    let uff_time = [(13, "Force"), (12, "Acc")]
+        .iter()
+        .map(|(t, label)| {
+            format!("    -1\n    58\n{label}\nNONE\nNONE\nNONE\nNONE\n    1         0    0         0 NONE            1   3 NONE            1   3\n    4        40    1  0.00000E+00  1.00000E-03  0.00000E+00\n   17    0    0    0 Time                 s\n{t:5}    0    0    0 {label}                 NONE\n    0    0    0    0 NONE                 NONE\n    0    0    0    0 NONE                 NONE\n{}    -1\n",
+                (0..40).map(|k| format!("{:20.11E}\n", if *t == 13 { if k == 3 { 5.0 } else { 0.0 } } else { (k as f64 * 0.5).sin() })).collect::<String>())
+        })
+        .collect::<String>();
+    // A 64-bit IEEE float WAV (read from its fmt chunk, not by hound).
+    let mut wav64 = Vec::new();
+    let frames: Vec<[f64; 2]> = (0..200)
+        .map(|k| {
+            [
+                if (10..14).contains(&k) { 1.0 } else { 0.0 },
+                (k as f64 * 0.3).sin(),
+            ]
+        })
+        .collect();
+    let data_len = (frames.len() * 16) as u32;
+    wav64.extend(b"RIFF");
+    wav64.extend((36 + data_len).to_le_bytes());
+    wav64.extend(b"WAVEfmt ");
+    wav64.extend(16u32.to_le_bytes());
+    wav64.extend(3u16.to_le_bytes());
+    wav64.extend(2u16.to_le_bytes());
+    wav64.extend(1000u32.to_le_bytes());
+    wav64.extend(16000u32.to_le_bytes());
+    wav64.extend(16u16.to_le_bytes());
+    wav64.extend(64u16.to_le_bytes());
+    wav64.extend(b"data");
+    wav64.extend(data_len.to_le_bytes());
+    for f in &frames {
+        wav64.extend(f[0].to_le_bytes());
+        wav64.extend(f[1].to_le_bytes());
+    }
     let rotor = std::fs::read(common::repo("models/exciter.toml")).unwrap();
     let campaign = std::fs::read(common::repo("recordings/exciter/test.toml")).unwrap();
     vec![
@@ -138,6 +173,8 @@ fn seeds(dir: &std::path::Path) -> Vec<(&'static str, Vec<u8>)> {
         ("wav", std::fs::read(&wav).unwrap()),
         ("lvm", lvm.into_bytes()),
         ("uff", uff.into_bytes()),
+        ("uff-time", uff_time.into_bytes()),
+        ("wav-f64", wav64),
         ("npy", npy),
         ("rotor.toml", rotor),
         ("campaign.toml", campaign),
@@ -159,7 +196,9 @@ fn exercise(kind: &str, input: &[u8], dir: &std::path::Path) {
             std::fs::write(&p, input).unwrap();
             let _ = rotormodal::campaign::CampaignSpec::from_file(&p);
         }
-        ext => {
+        kind => {
+            // `uff-time`, `wav-f64`: other seeds of the same reader.
+            let ext = kind.split('-').next().unwrap_or(kind);
             let p = dir.join(format!("input.{ext}"));
             std::fs::write(&p, input).unwrap();
             if let Ok(rotormodal::signal::io::Input::Time(rec)) = read(&p, &ReadOptions::default())

@@ -103,6 +103,13 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
         };
         let ord = parse(r7.first(), "the ordinate data type", h + 6)? as i64;
         let n = parse(r7.get(1), "the number of points", h + 6)? as usize;
+        if n == 0 {
+            return Err(SignalError::line(
+                name,
+                h + 6,
+                format!("dataset 58 `{title}`, record 7: expected at least one point, found 0"),
+            ));
+        }
         let even = parse(r7.get(2), "the abscissa spacing flag", h + 6)? as i64 == 1;
         let xmin = parse(r7.get(3), "the abscissa minimum", h + 6)?;
         let dx = parse(r7.get(4), "the abscissa increment", h + 6)?;
