@@ -7,6 +7,9 @@
 //!
 //! `model` knows nothing of reports or of the command line; the binary (`src/main.rs`,
 //! `src/cli/`) only parses arguments, calls the library and prints.
+
+// `!(x > 0.0)` and its kin reject NaN on purpose: `x <= 0.0` would let it through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 #![forbid(unsafe_code)]
 
 pub mod campaign;

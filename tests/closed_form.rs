@@ -27,7 +27,7 @@ fn free_free_root(n: usize) -> f64 {
 fn free_free_uniform_beam_in_euler_bernoulli_limit_matches_beta_l() {
     let (l, d) = (2.0, 0.05);
     let r = uniform_beam(l, d, "free", "free", EB);
-    let beta_l: Vec<f64> = (1..=5).map(|n| free_free_root(n)).collect();
+    let beta_l: Vec<f64> = (1..=5).map(free_free_root).collect();
     let (e, rho) = (210e9, 7800.0);
     let a = PI * d * d / 4.0;
     let i = PI * d.powi(4) / 64.0;

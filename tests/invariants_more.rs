@@ -36,7 +36,7 @@ fn all_modes(r: &Rotor, n: usize) -> Vec<f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(0x5717_f), failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(0x0005_717f), failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn frequencies_rise_with_any_support_or_contact_stiffness(r in arb_rotor(5, true), factor in 1.5f64..100.0, which in 0usize..4) {

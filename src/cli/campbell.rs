@@ -69,7 +69,7 @@ fn parse_speeds(s: &str) -> Result<Vec<f64>, UsageError> {
         .trim()
         .parse()
         .map_err(|_| bad(format!("STEPS `{}` is not a whole number", parts[2])))?;
-    if steps < 2 || steps > 100_000 {
+    if !(2..=100_000).contains(&steps) {
         return Err(bad(format!("STEPS must be 2 to 100000, found {steps}")));
     }
     if from < 0.0 || to <= from {

@@ -273,7 +273,7 @@ fn shapes_csv(shapes: &[ModeShape]) -> String {
     out
 }
 
-fn plot_shapes(path: &PathBuf, title: &str, shapes: &[ModeShape]) -> Result<()> {
+fn plot_shapes(path: &std::path::Path, title: &str, shapes: &[ModeShape]) -> Result<()> {
     Ok(rotormodal::report::figures::mode_shapes(
         path,
         &format!("{title}: mode shapes W(x)"),

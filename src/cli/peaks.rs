@@ -146,6 +146,6 @@ fn render(files: &[FileResult], m: &MeasuredModes, format: Format) -> Result<Str
 }
 
 /// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
-pub fn plot_spectra(path: &PathBuf, files: &[FileResult]) -> Result<()> {
+pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> {
     Ok(rotormodal::report::figures::spectra(path, files)?)
 }

@@ -369,9 +369,8 @@ pub fn identify(
             }
         ));
     }
-    for a in 0..n {
-        for b in a + 1..n {
-            let rho = correlation[a][b];
+    for (a, row) in correlation.iter().enumerate() {
+        for (b, &rho) in row.iter().enumerate().skip(a + 1) {
             if rho.abs() > 0.95 {
                 warnings.push(format!("{} and {} are strongly correlated (ρ = {rho:.3}): the data fix a combination of them, not each", p.paths[a], p.paths[b]));
             }

@@ -77,8 +77,8 @@ pub(crate) fn pair(measured: &[f64], model: &[f64], pairing: Pairing) -> Option<
             let e = |i: usize, j: usize| ((model[j] - measured[i]) / measured[i]).powi(2);
             let mut cost = vec![vec![f64::INFINITY; n]; m];
             let mut from = vec![vec![0usize; n]; m];
-            for j in 0..n {
-                cost[0][j] = e(0, j);
+            for (j, c) in cost[0].iter_mut().enumerate() {
+                *c = e(0, j);
             }
             for i in 1..m {
                 let mut best = (f64::INFINITY, 0);

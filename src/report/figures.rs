@@ -6,7 +6,9 @@ use std::path::Path;
 
 /// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
 pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
-    let mut data: Vec<(String, Vec<(f64, f64)>, Vec<(f64, String)>)> = Vec::new();
+    // Per recording: its label, |H| in dB against frequency, and its picked peaks.
+    type Curve = (String, Vec<(f64, f64)>, Vec<(f64, String)>);
+    let mut data: Vec<Curve> = Vec::new();
     for f in files {
         for (k, c) in f.channels.iter().enumerate() {
             let pts: Vec<(f64, f64)> = match &f.data {
@@ -69,7 +71,7 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
             }
         }
     }
-    let panels: Vec<(String, Vec<Series>, Vec<(f64, String)>)> = data
+    let panels: Vec<plot::Panel> = data
         .iter()
         .map(|(n, p, m)| {
             (
@@ -191,7 +193,9 @@ pub fn indicators(
 pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<(), PlotError> {
     use crate::model::exact::Whirl;
     let rpm = c.speeds_rpm();
-    let mut data: Vec<(String, Vec<(f64, f64)>, bool, Option<usize>)> = c
+    // Per whirl line: its label, (rpm, Hz) points, dashed (backward), colour index.
+    type Line = (String, Vec<(f64, f64)>, bool, Option<usize>);
+    let mut data: Vec<Line> = c
         .lines
         .iter()
         .map(|l| {

@@ -28,6 +28,9 @@ const COLORS: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// One panel of a stacked figure: its title, its curves, and its labelled marker lines.
+pub type Panel<'a> = (String, Vec<Series<'a>>, Vec<(f64, String)>);
+
 /// One line of a plot.
 pub struct Series<'a> {
     pub label: String,
@@ -189,7 +192,7 @@ pub fn stacked(
     title: &str,
     x_label: &str,
     y_label: &str,
-    panels: &[(String, Vec<Series>, Vec<(f64, String)>)],
+    panels: &[Panel],
 ) -> Result<(), PlotError> {
     let height = 60 + 230 * panels.len().max(1) as u32;
     let root = SVGBackend::new(path, (1000, height)).into_drawing_area();

@@ -3,8 +3,8 @@
 //! by a local single-pole fit of the complex spectrum, which also gives the damping ratio.
 //!
 //! The fit: near a mode the DFT of a decaying response is X_k = R / (1 − λ z_k⁻¹) with
-//! z_k = e^{iω_kΔt} and λ = e^{pΔt}, p = −σ + iω_d, which is linear in (λ, R): X_k = λ X_k z_k⁻¹
-//! + R, solved by complex least squares over the bins of the peak. FRFs given on a frequency
+//! z_k = e^{iω_kΔt} and λ = e^{pΔt}, p = −σ + iω_d, which is linear in (λ, R):
+//! X_k = λ X_k z_k⁻¹ + R, solved by complex least squares over the bins of the peak. FRFs given on a frequency
 //! axis (UFF) use the continuous form iω_k H_k = p H_k + R. The response window's added decay
 //! rate is subtracted from σ before ζ = σ/ω_n. Where the fit fails (a peak too flat or too
 //! close to another), a parabola through the three highest bins (in dB) gives the frequency and

@@ -149,9 +149,9 @@ impl Analyzer {
                 let seg = &ch.samples[s..s + len];
                 let mean = seg.iter().sum::<f64>() / len as f64;
                 let x = transform(seg, mean, &resp_window, &mut input, &mut output);
-                for k in 0..nbins {
-                    spec.power[k] += x[k].norm_sqr();
-                    spec.mean[k] += x[k];
+                for (k, xk) in x.iter().enumerate().take(nbins) {
+                    spec.power[k] += xk.norm_sqr();
+                    spec.mean[k] += *xk;
                 }
                 if let Some(fx) = &fx {
                     let sfx = spec.h1.as_mut().expect("force present");

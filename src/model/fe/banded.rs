@@ -124,6 +124,8 @@ impl Ldl {
         (log, sign)
     }
 
+    // Index loops: the triangular solves read as their formulas, b_i −= L_ij b_j.
+    #[allow(clippy::needless_range_loop)]
     pub fn solve(&self, b: &mut [f64]) {
         let (n, bw) = (self.m.n, self.m.bw);
         for i in 0..n {

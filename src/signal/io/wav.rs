@@ -136,8 +136,11 @@ fn fmt_chunk(bytes: &[u8]) -> Option<(u16, u16, u32, u16)> {
     None
 }
 
+/// Channels, sample rate (Hz) and interleaved samples of a decoded WAV.
+type Decoded = (usize, u32, Vec<f64>);
+
 /// A 64-bit IEEE float WAV (format 3, 64 bits), decoded here.
-fn read_float64(bytes: &[u8], name: &str) -> Option<Result<(usize, u32, Vec<f64>), SignalError>> {
+fn read_float64(bytes: &[u8], name: &str) -> Option<Result<Decoded, SignalError>> {
     let (tag, channels, rate, bits) = fmt_chunk(bytes)?;
     if tag != 3 || bits != 64 {
         return None;
