@@ -9,7 +9,7 @@
 
 use super::error::ModelError;
 use super::exact::ExactSolver;
-use super::muller::continue_root;
+use super::roots::continue_root;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 

@@ -23,67 +23,15 @@ use super::error::ModelError;
 use super::field::{
     element_stiffness, states_along, ComplexHarmonic, ElementStiffness, Harmonic, Inertia, Scalar,
 };
+pub(crate) use super::mesh::{Element, Mesh};
 use super::rigid::{rigid_body_modes, RigidMotion};
+pub(crate) use super::roots::brent;
 use super::rotor::Rotor;
+pub use super::search::{NaturalFrequencies, SearchLimit, Whirl};
 use super::zone::{Layout, PointTerms, Zone};
 use nalgebra::DVector;
 use num_complex::Complex64;
 use std::f64::consts::PI;
-
-/// Where to look for natural frequencies.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum SearchLimit {
-    /// Every flexible mode in `[fmin_hz, fmax_hz]`.
-    Band { fmin_hz: f64, fmax_hz: f64 },
-    /// The first `count` flexible modes, searching upward (at most to `fmax_hz`, if given).
-    Count { count: usize, fmax_hz: Option<f64> },
-}
-
-/// The result of a root search.
-#[derive(Debug, Clone, PartialEq)]
-pub struct NaturalFrequencies {
-    /// Flexible natural frequencies, ascending, Hz.
-    pub frequencies_hz: Vec<f64>,
-    /// Rigid-body modes (zero frequency), counted and not listed.
-    pub rigid_body_modes: usize,
-    /// Modes the search asked for but did not find below the upper limit.
-    pub missing: usize,
-    /// Upper frequency searched, Hz.
-    pub searched_to_hz: f64,
-}
-
-#[derive(Debug, Clone)]
-pub(crate) struct MeshNode {
-    #[allow(dead_code)] // kept for debugging output of meshes
-    pub x_m: f64,
-    pub shaft: [Option<usize>; 2],
-    pub sleeves: Vec<(usize, [Option<usize>; 2])>,
-    pub terms: Vec<([Option<usize>; 2], PointTerms)>,
-}
-
-#[derive(Debug, Clone)]
-pub(crate) struct Element {
-    pub zone: usize,
-    pub x0_m: f64,
-    pub length_m: f64,
-    /// [u(0); u(l)] dof indices (None where held).
-    pub dofs: Vec<Option<usize>>,
-}
-
-/// The zones cut into stretches for a given top frequency, with the dof numbering.
-#[derive(Debug, Clone)]
-pub(crate) struct Mesh {
-    pub omega_plan: f64,
-    pub elements: Vec<Element>,
-    pub nodes: Vec<MeshNode>,
-    pub ndof: usize,
-    bandwidth: usize,
-    /// Per zone: (first element, number of stretches).
-    zone_elements: Vec<(usize, usize)>,
-    /// Per zone: the first zone with the same beams, contact and stretch length, whose
-    /// stretch stiffness it shares (a rotor of repeated sections has few distinct stretches).
-    pub(crate) zone_kind: Vec<usize>,
-}
 
 /// LDLᵀ summary of K(ω).
 #[derive(Debug, Clone, Copy)]
@@ -91,33 +39,6 @@ pub(crate) struct Factor {
     pub negatives: usize,
     pub log_abs_det: f64,
     pub sign: f64,
-}
-
-/// Direction of whirl relative to the spin.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Whirl {
-    /// The orbit turns with the spin.
-    Forward,
-    /// The orbit turns against the spin.
-    Backward,
-}
-
-impl Whirl {
-    /// The signed spin γ of the field equations: +Ω forward, −Ω backward.
-    pub(crate) fn signed(self, spin_rad_s: f64) -> f64 {
-        match self {
-            Whirl::Forward => spin_rad_s,
-            Whirl::Backward => -spin_rad_s,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Whirl::Forward => "forward",
-            Whirl::Backward => "backward",
-        }
-    }
 }
 
 /// The exact solver for one rotor; borrows the rotor, plans once, evaluates many frequencies.
@@ -135,59 +56,7 @@ pub struct ExactSolver<'r> {
     /// Roots at ω = 0 (rigid-body modes that stay at zero for this whirl direction).
     rigid: usize,
     /// Signed spin γ: +Ω forward, −Ω backward, rad/s.
-    gyro: f64,
-}
-
-/// Longest stretch whose clamped-clamped fundamental is provably above `omega`.
-///
-/// With W, Φ held at both ends, Friedrichs' inequality gives ∫W² ≤ 2(l/π)²(∫Φ² + ∫γ²),
-/// ∫Φ² ≤ (l/π)²∫Φ'², with γ = W' − Φ, so the Rayleigh quotient is at least
-/// min(EI / ((2ρA y + ρI) y), κGA / (2ρA y)), y = (l/π)². Contact springs only add energy.
-fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
-    let w2 = omega * omega;
-    let (ra, ri) = (b.rho_a, b.rho_i);
-    let y1 = (-ri + (ri * ri + 8.0 * ra * b.ei / w2).sqrt()) / (4.0 * ra);
-    let y2 = if b.kga.is_finite() {
-        b.kga / (2.0 * ra * w2)
-    } else {
-        f64::INFINITY
-    };
-    PI * y1.min(y2).sqrt()
-}
-
-/// Stretches needed so that no exponential of the zone grows by more than e² across one
-/// stretch: the transfer matrix then mixes terms of like size, and the dynamic stiffness formed
-/// from it keeps its digits. Contact springs make the fastest exponents (relative rotation
-/// λ² ≈ k_θ(1/EI_s + 1/EI_a)), largest at ω = 0; bending exponents grow with ω.
-fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
-    let l = z.length_m();
-    let ei = z.shaft.props.ei;
-    let growth = |w: f64| -> f64 {
-        // Bounded: the exact largest |Re λ| where the Schur iteration converges, else an upper
-        // bound (more stretches, same roots).
-        match &z.sleeve {
-            None => super::eigen::largest_real_part(&super::field::system_single(
-                &z.shaft.props,
-                l,
-                ei,
-                Harmonic { omega: w, gyro },
-            )),
-            Some((_, s, c)) => super::eigen::largest_real_part(&super::field::system_coupled(
-                &z.shaft.props,
-                &s.props,
-                *c,
-                l,
-                ei,
-                Harmonic { omega: w, gyro },
-            )),
-        }
-    };
-    let g = growth(0.0).max(growth(omega));
-    if g.is_finite() {
-        (g / 2.0).ceil() as usize
-    } else {
-        1
-    }
+    pub(crate) gyro: f64,
 }
 
 impl<'r> ExactSolver<'r> {
@@ -262,162 +131,6 @@ impl<'r> ExactSolver<'r> {
 
     pub fn rigid_body_modes(&self) -> usize {
         self.rigid
-    }
-
-    /// Cuts the zones for frequencies up to `omega_plan` and numbers the dofs.
-    pub(crate) fn mesh(&self, omega_plan: f64) -> Mesh {
-        let counts = self.stretch_counts(omega_plan);
-        self.mesh_from(omega_plan, &counts)
-    }
-
-    /// Stretches per zone for frequencies up to `omega_plan`: the part of a mesh that depends
-    /// on the rotor's numbers (a rotor with other numbers but the same zones can be meshed
-    /// alike, so that its K(ω) has the same dofs: see `sensitivity`).
-    pub(crate) fn stretch_counts(&self, omega_plan: f64) -> Vec<usize> {
-        // Margin so that J₀ = 0 holds with room to spare at the top of the band.
-        let omega = omega_plan.max(1e-6) * 1.25;
-        // Spinning, a clamped stretch's backward whirl can sit below its rest frequency: with
-        // g ≤ 2m (J_p = 2I, and I_p ≤ 2I_d for any disk) the Rayleigh functional stays above ω
-        // when the rest quotient exceeds ω² + 2ω|γ|.
-        let omega_bound = (omega * omega + 2.0 * omega * self.gyro.abs()).sqrt();
-        self.layout
-            .zones
-            .iter()
-            .map(|z| {
-                let mut lmax = safe_length(&z.shaft.props, omega_bound);
-                if let Some((_, s, _)) = &z.sleeve {
-                    lmax = lmax.min(safe_length(&s.props, omega_bound));
-                }
-                let n_bound = (z.length_m() / lmax).ceil() as usize;
-                n_bound.max(growth_stretches(z, omega, self.gyro)).max(1)
-            })
-            .collect()
-    }
-
-    /// The mesh with `counts` stretches per zone (one count per zone of this rotor).
-    pub(crate) fn mesh_from(&self, omega_plan: f64, counts: &[usize]) -> Mesh {
-        let mut ndof = 0usize;
-        let mut next = |hold: bool| -> Option<usize> {
-            if hold {
-                None
-            } else {
-                ndof += 1;
-                Some(ndof - 1)
-            }
-        };
-        let mut nodes: Vec<MeshNode> = Vec::new();
-        let mut elements = Vec::new();
-        let mut zone_elements = Vec::new();
-        let lay = &self.layout;
-        let push_layout_node =
-            |k: usize, nodes: &mut Vec<MeshNode>, next: &mut dyn FnMut(bool) -> Option<usize>| {
-                let n = &lay.nodes[k];
-                let shaft = [next(n.shaft.hold_w), next(n.shaft.hold_theta)];
-                let mut terms = vec![(shaft, n.shaft)];
-                let sleeves: Vec<(usize, [Option<usize>; 2])> = n
-                    .sleeves
-                    .iter()
-                    .map(|(s, t)| {
-                        let d = [next(t.hold_w), next(t.hold_theta)];
-                        terms.push((d, *t));
-                        (*s, d)
-                    })
-                    .collect();
-                nodes.push(MeshNode {
-                    x_m: n.x_m,
-                    shaft,
-                    sleeves,
-                    terms,
-                });
-            };
-        push_layout_node(0, &mut nodes, &mut next);
-        for (zi, z) in lay.zones.iter().enumerate() {
-            let n = counts[zi].max(1);
-            let l = z.length_m() / n as f64;
-            zone_elements.push((elements.len(), n));
-            for k in 0..n {
-                let left = nodes.len() - 1;
-                if k + 1 < n {
-                    let shaft = [next(false), next(false)];
-                    let sleeves = z
-                        .sleeve
-                        .iter()
-                        .map(|(s, _, _)| (*s, [next(false), next(false)]))
-                        .collect();
-                    nodes.push(MeshNode {
-                        x_m: z.x0_m + (k + 1) as f64 * l,
-                        shaft,
-                        sleeves,
-                        terms: Vec::new(),
-                    });
-                } else {
-                    push_layout_node(zi + 1, &mut nodes, &mut next);
-                }
-                let right = nodes.len() - 1;
-                let mut dofs = Vec::with_capacity(8);
-                let sleeve_dofs = |node: &MeshNode| -> [Option<usize>; 2] {
-                    let (s, _, _) = z.sleeve.as_ref().expect("coupled zone");
-                    node.sleeves
-                        .iter()
-                        .find(|(i, _)| i == s)
-                        .map(|(_, d)| *d)
-                        .expect("sleeve dofs at a node of its zone")
-                };
-                for node in [left, right] {
-                    dofs.extend(nodes[node].shaft);
-                    if z.sleeve.is_some() {
-                        dofs.extend(sleeve_dofs(&nodes[node]));
-                    }
-                }
-                elements.push(Element {
-                    zone: zi,
-                    x0_m: z.x0_m + k as f64 * l,
-                    length_m: l,
-                    dofs,
-                });
-            }
-        }
-        let bandwidth = elements
-            .iter()
-            .map(|e| {
-                let d: Vec<usize> = e.dofs.iter().flatten().copied().collect();
-                let (lo, hi) = (
-                    d.iter().min().copied().unwrap_or(0),
-                    d.iter().max().copied().unwrap_or(0),
-                );
-                hi - lo
-            })
-            .max()
-            .unwrap_or(0);
-        let same = |a: usize, b: usize| {
-            let (za, zb) = (&lay.zones[a], &lay.zones[b]);
-            za.shaft.props == zb.shaft.props
-                && za.sleeve.as_ref().map(|(_, s, c)| (s.props, *c))
-                    == zb.sleeve.as_ref().map(|(_, s, c)| (s.props, *c))
-                && elements[zone_elements[a].0].length_m == elements[zone_elements[b].0].length_m
-        };
-        let mut zone_kind: Vec<usize> = Vec::with_capacity(lay.zones.len());
-        let mut kinds: Vec<usize> = Vec::new();
-        for zi in 0..lay.zones.len() {
-            let kind = kinds
-                .iter()
-                .copied()
-                .find(|&k| same(k, zi))
-                .unwrap_or_else(|| {
-                    kinds.push(zi);
-                    zi
-                });
-            zone_kind.push(kind);
-        }
-        Mesh {
-            omega_plan,
-            elements,
-            nodes,
-            ndof,
-            bandwidth,
-            zone_elements,
-            zone_kind,
-        }
     }
 
     /// Assembles K(ω) in banded storage.
@@ -839,83 +552,4 @@ impl<'r> ExactSolver<'r> {
             xi,
         ))
     }
-}
-
-/// Brent's root finder (Brent 1973, ch. 4) on a bracket with f(a)·f(b) ≤ 0.
-pub(crate) fn brent(
-    a: f64,
-    b: f64,
-    fa: f64,
-    fb: f64,
-    f: &dyn Fn(f64) -> Result<f64, ModelError>,
-) -> Result<f64, String> {
-    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    if fa.signum() == fb.signum() {
-        return Err(format!(
-            "no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"
-        ));
-    }
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..200 {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 1e-300;
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qa = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
-                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
-            }
-        } else {
-            d = m;
-            e = m;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b).map_err(|e| e.to_string())?;
-    }
-    Err("no convergence in 200 iterations".into())
 }

@@ -11,9 +11,11 @@ use super::mesh::{FeMesh, FeOptions};
 use super::solve::{assemble, assemble_gyroscopic};
 use crate::model::damped::{root_from, DampedRoot};
 use crate::model::error::ModelError;
-use crate::model::exact::{brent, ExactSolver, Whirl};
-use crate::model::muller::continue_root;
+use crate::model::exact::ExactSolver;
+use crate::model::roots::brent;
+use crate::model::roots::continue_root;
 use crate::model::rotor::Rotor;
+use crate::model::search::Whirl;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 

@@ -1,6 +1,8 @@
-//! Muller's method for a root of an analytic function in the complex plane (Muller 1956):
-//! the parabola through the last three points, its root nearer the last point. Order ≈ 1.84
-//! without derivatives; used for the damped whirl roots, where no count brackets them.
+//! Root finders: Brent's method on a bracket (Brent 1973, ch. 4) for the real roots, Muller's
+//! method in the complex plane (Muller 1956) for the damped ones, and the continuation of a
+//! root along a parameter that uses it. Shared by the exact solver and the FE cross-check.
+
+use super::error::ModelError;
 
 use num_complex::Complex64;
 
@@ -93,6 +95,85 @@ pub(crate) fn continue_root<E>(
         }
     }
     Ok(Ok(mu))
+}
+
+/// Brent's root finder (Brent 1973, ch. 4) on a bracket with f(a)·f(b) ≤ 0.
+pub(crate) fn brent(
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    f: &dyn Fn(f64) -> Result<f64, ModelError>,
+) -> Result<f64, String> {
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    if fa.signum() == fb.signum() {
+        return Err(format!(
+            "no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"
+        ));
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 1e-300;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            return Ok(b);
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b).map_err(|e| e.to_string())?;
+    }
+    Err("no convergence in 200 iterations".into())
 }
 
 #[cfg(test)]

@@ -1,0 +1,50 @@
+//! The vocabulary of a root search: where to look, what was found, which way the rotor whirls.
+
+/// Where to look for natural frequencies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SearchLimit {
+    /// Every flexible mode in `[fmin_hz, fmax_hz]`.
+    Band { fmin_hz: f64, fmax_hz: f64 },
+    /// The first `count` flexible modes, searching upward (at most to `fmax_hz`, if given).
+    Count { count: usize, fmax_hz: Option<f64> },
+}
+
+/// The result of a root search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NaturalFrequencies {
+    /// Flexible natural frequencies, ascending, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Rigid-body modes (zero frequency), counted and not listed.
+    pub rigid_body_modes: usize,
+    /// Modes the search asked for but did not find below the upper limit.
+    pub missing: usize,
+    /// Upper frequency searched, Hz.
+    pub searched_to_hz: f64,
+}
+
+/// Direction of whirl relative to the spin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Whirl {
+    /// The orbit turns with the spin.
+    Forward,
+    /// The orbit turns against the spin.
+    Backward,
+}
+
+impl Whirl {
+    /// The signed spin γ of the field equations: +Ω forward, −Ω backward.
+    pub(crate) fn signed(self, spin_rad_s: f64) -> f64 {
+        match self {
+            Whirl::Forward => spin_rad_s,
+            Whirl::Backward => -spin_rad_s,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Whirl::Forward => "forward",
+            Whirl::Backward => "backward",
+        }
+    }
+}
