@@ -17,5 +17,6 @@ pub mod freqlist;
 pub mod identify;
 pub mod model;
 pub mod report;
+pub(crate) mod rng;
 pub mod signal;
 pub mod synth;

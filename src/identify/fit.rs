@@ -85,17 +85,6 @@ pub struct Identification {
     pub starts: Vec<StartSummary>,
 }
 
-/// A seeded xorshift64 generator for the random starts (reproducible across platforms).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// The starting points: the file's values, then seeded uniform points in the log bounds.
 fn starting_points(
     first: &[f64],
@@ -104,7 +93,7 @@ fn starting_points(
     starts: usize,
     seed: u64,
 ) -> Vec<Vec<f64>> {
-    let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+    let mut rng = crate::rng::XorShift64::from_seed(seed);
     (0..starts)
         .map(|s| {
             if s == 0 {
@@ -112,7 +101,7 @@ fn starting_points(
             } else {
                 lo.iter()
                     .zip(hi)
-                    .map(|(a, b)| a + (b - a) * rng.next())
+                    .map(|(a, b)| a + (b - a) * rng.next_f64())
                     .collect()
             }
         })

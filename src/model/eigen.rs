@@ -125,13 +125,8 @@ mod tests {
     #[test]
     fn bound_is_never_below_the_largest_real_part() {
         // A seeded family of graded matrices like the coupled field matrix.
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::rng::XorShift64::from_state(0x2545_f491_4f6c_dd1d);
+        let mut next = || rng.next_f64();
         for _ in 0..200 {
             let a = nalgebra::Matrix6::from_fn(|_, _| {
                 let x = next();

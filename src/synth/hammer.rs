@@ -42,23 +42,19 @@ pub struct Simulated {
 /// A small, seeded Gaussian generator (xorshift64* and Box–Muller): reproducible across
 /// platforms and releases, which a recording shipped with the repository needs.
 pub(crate) struct Gaussian {
-    state: u64,
+    uniform: crate::rng::XorShift64Star,
     spare: Option<f64>,
 }
 
 impl Gaussian {
     pub fn new(seed: u64) -> Gaussian {
         Gaussian {
-            state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
+            uniform: crate::rng::XorShift64Star::from_seed(seed),
             spare: None,
         }
     }
     fn uniform(&mut self) -> f64 {
-        self.state ^= self.state >> 12;
-        self.state ^= self.state << 25;
-        self.state ^= self.state >> 27;
-        let x = self.state.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((x >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        self.uniform.next_open()
     }
     pub fn next(&mut self) -> f64 {
         if let Some(s) = self.spare.take() {

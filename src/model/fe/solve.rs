@@ -116,13 +116,8 @@ fn subspace(
     let n = k.n;
     let op = k.combine(1.0, m, shift).factor();
     // Start vectors: the diagonal of M as the first, then seeded pseudo-random ones.
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut x = DMatrix::<f64>::from_fn(n, p, |_, _| {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    });
+    let mut rng = crate::rng::XorShift64::from_state(0x2545_f491_4f6c_dd1d);
+    let mut x = DMatrix::<f64>::from_fn(n, p, |_, _| rng.next_f64() - 0.5);
     let mut prev: Vec<f64> = vec![f64::INFINITY; p];
     let (mut col, mut out) = (vec![0.0; n], vec![0.0; n]);
     for iteration in 0..500 {
