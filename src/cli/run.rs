@@ -35,7 +35,6 @@ pub fn run(a: &RunArgs) -> Result<()> {
     if let Some(dir) = &a.out {
         progress(&format!("writing the report to {}", dir.display()));
         report::write_folder(&r, dir)
-            .map_err(anyhow::Error::msg)
             .with_context(|| format!("writing the report folder {}", dir.display()))?;
     }
     let format: Format = a.format.into();

@@ -175,12 +175,43 @@ pub fn json(r: &CampaignResult) -> serde_json::Value {
     })
 }
 
+/// What can go wrong writing a report folder.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// A file or folder could not be made, written or read back.
+    #[error("cannot {action} {path}: {source}")]
+    Io {
+        action: &'static str,
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Plot(#[from] plot::PlotError),
+    /// The identified model could not be solved for its figures.
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+}
+
+fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> ReportError {
+    let path = path.display().to_string();
+    move |source| ReportError::Io {
+        action,
+        path,
+        source,
+    }
+}
+
 /// Writes the report folder: report.html, report.md, tables as CSV and JSON, SVG figures.
-pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+///
+/// # Errors
+/// [`ReportError`] when a file cannot be written or the identified model cannot be solved.
+pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
+    std::fs::create_dir_all(dir).map_err(io("create", dir))?;
     let w = |name: &str, text: &str| {
-        std::fs::write(dir.join(name), text)
-            .map_err(|e| format!("cannot write {}: {e}", dir.join(name).display()))
+        std::fs::write(dir.join(name), text).map_err(io("write", &dir.join(name)))
     };
     w("table2.csv", &table2(r).csv())?;
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
@@ -189,7 +220,7 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
     }
     w(
         "report.json",
-        &(serde_json::to_string_pretty(&json(r)).map_err(|e| e.to_string())? + "\n"),
+        &(serde_json::to_string_pretty(&json(r))? + "\n"),
     )?;
     let mut figs: Vec<(&str, &str)> = Vec::new();
     let good: Vec<_> = r
@@ -197,7 +228,7 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
         .collect();
-    figures::spectra(&dir.join("spectra.svg"), &good).map_err(|e| e.to_string())?;
+    figures::spectra(&dir.join("spectra.svg"), &good)?;
     figs.push((
         "spectra.svg",
         "Spectra (|H1|) per excitation point with the picked peaks",
@@ -206,28 +237,25 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
     let mut spec = r.rotor.clone();
     if let Some(id) = &r.identification {
         for (p, v) in id.paths.iter().zip(&id.values) {
-            spec.set_number(p, *v).map_err(|e| e.to_string())?;
+            spec.set_number(p, *v)?;
         }
     }
-    let rotor = spec.build().map_err(|e| e.to_string())?;
+    let rotor = spec.build()?;
     let top = r.measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
     let solver = ExactSolver::new(&rotor);
     let roots = solver
         .natural_frequencies(crate::model::SearchLimit::Band {
             fmin_hz: 0.0,
             fmax_hz: top,
-        })
-        .map_err(|e| e.to_string())?
+        })?
         .frequencies_hz;
-    let scan = crate::model::analysis::scan_for_plot(&rotor, 1.0, top, &roots, 400)
-        .map_err(|e| e.to_string())?;
+    let scan = crate::model::analysis::scan_for_plot(&rotor, 1.0, top, &roots, 400)?;
     figures::indicators(
         &dir.join("indicators.svg"),
         "h(ω) and q(ω) of the identified model (Fig. 6/7)",
         &scan,
         &roots,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     figs.push((
         "indicators.svg",
         "h(ω) and q(ω) of the identified model on log scales",
@@ -236,14 +264,12 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
         .iter()
         .take(r.measured.frequencies_hz.len().max(1))
         .map(|f| solver.mode_shape(*f, 300))
-        .collect::<Result<_, _>>()
-        .map_err(|e| e.to_string())?;
+        .collect::<Result<_, _>>()?;
     figures::mode_shapes(
         &dir.join("mode-shapes.svg"),
         "Mode shapes of the identified model (Fig. 8)",
         &shapes,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     figs.push(("mode-shapes.svg", "Mode shapes along shaft and armature"));
     if let Some(id) = &r.identification {
         let meas: Vec<(f64, f64)> = id
@@ -274,8 +300,7 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
                 },
             ],
             &[],
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         figs.push(("frequencies.svg", "Measured vs model frequencies"));
     }
     let md = markdown(r, &figs);
@@ -322,7 +347,7 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), String> {
     }
     html.push_str("<h2>Figures</h2>");
     for (file, caption) in &figs {
-        let svg = std::fs::read_to_string(dir.join(file)).map_err(|e| e.to_string())?;
+        let svg = std::fs::read_to_string(dir.join(file)).map_err(io("read", &dir.join(file)))?;
         html.push_str(&format!(
             "<figure>{svg}<figcaption>{}</figcaption></figure>",
             esc(caption)
