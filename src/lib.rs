@@ -1,12 +1,52 @@
-//! rotormodal: experimental modal testing of rotors.
+//! rotormodal: experimental modal testing of rotors, from the hammer test to a verified
+//! model, after *Dynamic Modeling and Experimental Verification on the Rotor-Armature Structure
+//! of a Steam Turbine-Generator Unit* (the paper).
 //!
-//! * [`model`]: the exact (mesh-free) multi-stepped Timoshenko rotor model of the paper
-//!   (`../shared/seeds`, sections 3-4 and the appendix): rotor files, the coefficient matrix
-//!   Q(ω), the indicators h(ω) = 1/cond Q and q(ω) = det Q, natural frequencies and mode shapes.
-//! * [`report`]: tables and SVG plots of the results.
+//! * [`model`]: the rotor (rotor files, the validated [`model::Rotor`]) and its computations:
+//!   the exact (mesh-free) multi-stepped Timoshenko solver with the paper's indicators
+//!   h(ω) = 1/cond Q and q(ω) = det Q, mode shapes, sensitivities, the finite-element
+//!   cross-check, whirl at speed and Campbell diagrams.
+//! * [`signal`]: hammer-test recordings (CSV/TSV, WAV, LabVIEW LVM, UFF 58, .npy), hits,
+//!   windows, FRFs and peaks.
+//! * [`identify`]: unknown rotor numbers from measured frequencies (the paper's section 5),
+//!   with uncertainty.
+//! * [`synth`]: hammer-test recordings made from a rotor model (modal superposition).
+//! * [`campaign`]: a whole test campaign file: recordings → measured modes → identification.
+//! * [`report`]: tables, SVG figures and the report folder.
+//! * [`freqlist`]: lists of frequencies in text or JSON.
 //!
-//! `model` knows nothing of reports or of the command line; the binary (`src/main.rs`,
+//! `model` and `signal` know nothing of each other, of reports or of the command line; the
+//! arrows run from the command line and the campaign down. The binary (`src/main.rs`,
 //! `src/cli/`) only parses arguments, calls the library and prints.
+//!
+//! A rotor file to its natural frequencies:
+//!
+//! ```
+//! use rotormodal::model::{ExactSolver, Rotor, SearchLimit};
+//! let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/exciter.toml");
+//! let rotor = Rotor::from_file(&path, &[]).unwrap();
+//! let modes = ExactSolver::new(&rotor)
+//!     .natural_frequencies(SearchLimit::Count { count: 5, fmax_hz: None })
+//!     .unwrap();
+//! // The paper's Table 6 model column: 111.68, 168.50, 216.36, 387.32, 601.49 Hz.
+//! assert!((modes.frequencies_hz[0] - 111.68).abs() < 0.01);
+//! assert_eq!(modes.rigid_body_modes, 2);
+//! ```
+//!
+//! A hammer recording to its peaks:
+//!
+//! ```
+//! use rotormodal::signal::analysis::{analyze_file, ChainOptions};
+//! use rotormodal::signal::spectrum::Analyzer;
+//! use rotormodal::signal::io::ReadOptions;
+//! let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/exciter/hit-C.wav");
+//! let mut chain = ChainOptions::default();
+//! chain.peaks.fmax_hz = Some(1000.0);
+//! let r = analyze_file(&path, &ReadOptions::default(), &chain, &mut Analyzer::new()).unwrap();
+//! let f: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
+//! // The paper's Table 2 first mode, 103.1 Hz.
+//! assert!((f[0] - 103.1).abs() < 0.05, "{f:?}");
+//! ```
 
 // `!(x > 0.0)` and its kin reject NaN on purpose: `x <= 0.0` would let it through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
