@@ -231,6 +231,14 @@ enum Slot<'a> {
     Optional(&'a mut Option<f64>),
 }
 
+/// A field that a list names but no arm handles: a bug here, never the user's input (an
+/// error, not a write to some other field).
+fn unhandled(path: &str, field: &str) -> ModelError {
+    ModelError::Numerical(format!(
+        "--set {path}: field `{field}` is listed but not handled; please report this"
+    ))
+}
+
 fn bad_set(path: &str, message: impl Into<String>) -> ModelError {
     ModelError::BadSet {
         path: path.to_string(),
@@ -352,7 +360,8 @@ fn section_slot<'a>(
         "outer_diameter" => Ok(Slot::Required(&mut s.outer_diameter)),
         "inner_diameter" => Ok(Slot::Optional(&mut s.inner_diameter)),
         "shear_coefficient" => Ok(Slot::Optional(&mut s.shear_coefficient)),
-        _ => Err(bad_set(path, "`material` takes a name, not a number")),
+        "material" => Err(bad_set(path, "`material` takes a name, not a number")),
+        f => Err(unhandled(path, f)),
     }
 }
 
@@ -375,9 +384,11 @@ fn end_slot<'a>(
         }
     }
     match end {
-        EndSpec::Springs { k_w, k_theta } => {
-            Ok(Slot::Required(if f == "k_w" { k_w } else { k_theta }))
-        }
+        EndSpec::Springs { k_w, k_theta } => match f {
+            "k_w" => Ok(Slot::Required(k_w)),
+            "k_theta" => Ok(Slot::Required(k_theta)),
+            f => Err(unhandled(path, f)),
+        },
         EndSpec::Word(_) => unreachable!("a word end was turned into springs above"),
     }
 }
@@ -436,14 +447,16 @@ impl RotorSpec {
                     "youngs_modulus" => Ok(Slot::Required(&mut m.youngs_modulus)),
                     "density" => Ok(Slot::Required(&mut m.density)),
                     "poisson_ratio" => Ok(Slot::Required(&mut m.poisson_ratio)),
-                    _ => Ok(Slot::Optional(&mut m.shear_coefficient)),
+                    "shear_coefficient" => Ok(Slot::Optional(&mut m.shear_coefficient)),
+                    f => Err(unhandled(path, f)),
                 }
             }
             "shaft" => {
                 match expect_field(parts.get(1).copied(), &["left", "right", "sections"], path)? {
                     "left" => end_slot(&mut self.shaft.left, parts.get(2).copied(), path),
                     "right" => end_slot(&mut self.shaft.right, parts.get(2).copied(), path),
-                    _ => section_slot(&mut self.shaft.sections, &parts[2..], path),
+                    "sections" => section_slot(&mut self.shaft.sections, &parts[2..], path),
+                    f => Err(unhandled(path, f)),
                 }
             }
             "sleeves" => {
@@ -465,11 +478,13 @@ impl RotorSpec {
                     "start" => Ok(Slot::Required(&mut s.start)),
                     "contact" => match expect_field(parts.get(3).copied(), END_FIELDS, path)? {
                         "k_w" => Ok(Slot::Required(&mut s.contact.k_w)),
-                        _ => Ok(Slot::Required(&mut s.contact.k_theta)),
+                        "k_theta" => Ok(Slot::Required(&mut s.contact.k_theta)),
+                        f => Err(unhandled(path, f)),
                     },
                     "left" => end_slot(&mut s.left, parts.get(3).copied(), path),
                     "right" => end_slot(&mut s.right, parts.get(3).copied(), path),
-                    _ => section_slot(&mut s.sections, &parts[3..], path),
+                    "sections" => section_slot(&mut s.sections, &parts[3..], path),
+                    f => Err(unhandled(path, f)),
                 }
             }
             "stations" => {
@@ -504,7 +519,8 @@ impl RotorSpec {
                     "k_w" => Ok(Slot::Required(&mut s.k_w)),
                     "c_w" => Ok(Slot::Required(&mut s.c_w)),
                     "c_theta" => Ok(Slot::Required(&mut s.c_theta)),
-                    _ => Ok(Slot::Required(&mut s.k_theta)),
+                    "k_theta" => Ok(Slot::Required(&mut s.k_theta)),
+                    f => Err(unhandled(path, f)),
                 }
             }
             other => {
