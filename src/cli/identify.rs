@@ -46,9 +46,9 @@ pub struct IdentifyArgs {
     #[arg(long, value_enum, default_value_t = PairingArg::Order)]
     pairing: PairingArg,
     /// Number of starts (the file's values, then seeded random points).
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = IdentifyOptions::default().starts)]
     starts: usize,
-    #[arg(long, default_value_t = 2026)]
+    #[arg(long, default_value_t = IdentifyOptions::default().seed)]
     seed: u64,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,

@@ -48,18 +48,18 @@ pub struct SignalArgs {
     #[arg(
         long,
         allow_negative_numbers = true,
-        default_value_t = 0.05,
+        default_value_t = rotormodal::signal::spectrum::DEFAULT_EXP_END,
         value_name = "FRACTION"
     )]
     pub exp_end: f64,
     /// FFT length as a multiple of the record (zero padding).
-    #[arg(long, default_value_t = 1, value_name = "K")]
+    #[arg(long, default_value_t = rotormodal::signal::spectrum::SpectrumOptions::default().zero_pad, value_name = "K")]
     pub zero_pad: usize,
     /// Minimum prominence of a peak over its flanking minima, dB.
     #[arg(
         long,
         allow_negative_numbers = true,
-        default_value_t = 10.0,
+        default_value_t = rotormodal::signal::peaks::PeakOptions::default().min_prominence_db,
         value_name = "DB"
     )]
     pub min_prominence: f64,
@@ -67,7 +67,7 @@ pub struct SignalArgs {
     #[arg(
         long,
         allow_negative_numbers = true,
-        default_value_t = 15.0,
+        default_value_t = rotormodal::signal::peaks::PeakOptions::default().min_height_db,
         value_name = "DB"
     )]
     pub min_height: f64,

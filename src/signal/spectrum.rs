@@ -19,10 +19,15 @@ pub struct SpectrumOptions {
     pub zero_pad: usize,
 }
 
+/// The exponential response window's value at the record end, by default.
+pub const DEFAULT_EXP_END: f64 = 0.05;
+
 impl Default for SpectrumOptions {
     fn default() -> Self {
         SpectrumOptions {
-            window: WindowKind::Exponential { end_value: 0.05 },
+            window: WindowKind::Exponential {
+                end_value: DEFAULT_EXP_END,
+            },
             zero_pad: 1,
         }
     }
