@@ -228,9 +228,8 @@ proptest! {
                 prop_assert!(rel(*y, *x) < 5e-4, "{:?}: FE {} vs exact {}", whirl, y, x);
             }
         }
-        if !r.stations.is_empty() {
-            let mut d = r.clone();
-            d.stations[0].c_w = 10f64.powf(c_exp);
+        if !r.stations().is_empty() {
+            let d = common::edited(&r, |p| p.stations[0].c_w = 10f64.powf(c_exp));
             let fe = FeWhirlSolver::new(&d, FeOptions::default()).unwrap();
             let s = ExactSolver::spinning(&d, spin, Whirl::Forward).unwrap();
             let e: Vec<f64> = s.natural_frequencies(band(top)).unwrap().frequencies_hz.into_iter().filter(|x| *x > 1.0).take(3).collect();
@@ -342,12 +341,10 @@ fn campbell_command_rejects_bad_speed_ranges_with_exit_code_2() {
 fn damped_disk_whirl_matches_the_complex_quadratics() {
     let (rotor, kt, kr, m, id, ip) = jeffcott();
     let (c, ct) = (400.0, 150.0);
-    let rotor = {
-        let mut r = rotor;
+    let rotor = common::edited(&rotor, |r| {
         r.stations[0].c_w = c;
         r.stations[0].c_theta = ct;
-        r
-    };
+    });
     use num_complex::Complex64;
     let i = Complex64::new(0.0, 1.0);
     let root = |a: f64, b: Complex64, k: f64| {
@@ -386,9 +383,9 @@ fn damped_disk_whirl_matches_the_complex_quadratics() {
 /// ω_d = √(4mk_t − c²)/2m at every speed, so it meets 1× exactly there, forward and backward.
 #[test]
 fn damped_critical_speed_is_where_the_damped_frequency_meets_the_running_speed() {
-    let (mut rotor, kt, _, m, _, _) = jeffcott();
+    let (rotor, kt, _, m, _, _) = jeffcott();
     let c = 400.0;
-    rotor.stations[0].c_w = c;
+    let rotor = common::edited(&rotor, |r| r.stations[0].c_w = c);
     let wd = (4.0 * m * kt - c * c).sqrt() / (2.0 * m);
     let d = diagram(&rotor, &speeds(4500.0, 16), 200.0, &[1.0]);
     assert!(d.damped);

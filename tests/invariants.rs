@@ -35,36 +35,38 @@ proptest! {
     #[test]
     fn splitting_a_section_in_two_changes_no_frequency(r in arb_rotor(5, true), which in 0usize..5) {
         let base = modes(&r, 6);
-        let mut split = r.clone();
-        let i = which % split.shaft.sections.len();
-        let mut half = split.shaft.sections[i].clone();
-        half.length_m *= 0.5;
-        split.shaft.sections[i] = half.clone();
-        split.shaft.sections.insert(i, half);
+        let split = common::edited(&r, |split| {
+            let i = which % split.shaft.sections.len();
+            let mut half = split.shaft.sections[i].clone();
+            half.length_m *= 0.5;
+            split.shaft.sections[i] = half.clone();
+            split.shaft.sections.insert(i, half);
+        });
         same(&modes(&split, 6), &base, 1e-9)?;
     }
 
     #[test]
     fn scaling_stiffness_and_mass_together_changes_no_frequency(r in arb_rotor(5, true), s in 0.1f64..10.0) {
         let base = modes(&r, 6);
-        let mut scaled = r.clone();
-        for m in &mut scaled.materials {
-            m.youngs_modulus_pa *= s;
-            m.density_kg_m3 *= s;
-        }
-        let scale_end = |e: &mut EndCondition| if let EndCondition::Springs { k_w, k_theta } = e { *k_w *= s; *k_theta *= s; };
-        scale_end(&mut scaled.shaft.left);
-        scale_end(&mut scaled.shaft.right);
-        for sl in &mut scaled.sleeves {
-            sl.contact.k_w *= s;
-            sl.contact.k_theta *= s;
-        }
-        for st in &mut scaled.stations {
-            st.mass_kg *= s;
-            st.diametral_inertia_kg_m2 *= s;
-            st.k_w *= s;
-            st.k_theta *= s;
-        }
+        let scaled = common::edited(&r, |scaled| {
+            for m in &mut scaled.materials {
+                m.youngs_modulus_pa *= s;
+                m.density_kg_m3 *= s;
+            }
+            let scale_end = |e: &mut EndCondition| if let EndCondition::Springs { k_w, k_theta } = e { *k_w *= s; *k_theta *= s; };
+            scale_end(&mut scaled.shaft.left);
+            scale_end(&mut scaled.shaft.right);
+            for sl in &mut scaled.sleeves {
+                sl.contact.k_w *= s;
+                sl.contact.k_theta *= s;
+            }
+            for st in &mut scaled.stations {
+                st.mass_kg *= s;
+                st.diametral_inertia_kg_m2 *= s;
+                st.k_w *= s;
+                st.k_theta *= s;
+            }
+        });
         same(&modes(&scaled, 6), &base, 1e-9)?;
     }
 
@@ -75,18 +77,17 @@ proptest! {
 
     #[test]
     fn sleeve_without_contact_gives_the_union_of_shaft_and_sleeve(r in arb_rotor(4, true)) {
-        prop_assume!(!r.sleeves.is_empty());
-        let mut free = r.clone();
-        free.sleeves[0].contact.k_w = 0.0;
-        free.sleeves[0].contact.k_theta = 0.0;
-        let mut shaft_only = r.clone();
-        shaft_only.sleeves.clear();
-        let sleeve_alone = Rotor {
-            shaft: Body { ..r.sleeves[0].body.clone() },
-            sleeves: vec![],
-            stations: vec![],
-            ..r.clone()
-        };
+        prop_assume!(!r.sleeves().is_empty());
+        let free = common::edited(&r, |free| {
+            free.sleeves[0].contact.k_w = 0.0;
+            free.sleeves[0].contact.k_theta = 0.0;
+        });
+        let shaft_only = common::edited(&r, |p| p.sleeves.clear());
+        let sleeve_alone = common::edited(&r, |p| {
+            p.shaft = Body { ..r.sleeves()[0].body.clone() };
+            p.sleeves.clear();
+            p.stations.clear();
+        });
         let solver = ExactSolver::new(&free);
         prop_assert_eq!(
             solver.rigid_body_modes(),
@@ -100,9 +101,10 @@ proptest! {
         let got = solver.natural_frequencies(band).unwrap().frequencies_hz;
         same(&got, &union, 1e-9)?;
         // And a vanishing contact tends to the same union.
-        let mut weak = free.clone();
-        weak.sleeves[0].contact.k_w = 1e-3;
-        weak.sleeves[0].contact.k_theta = 1e-3;
+        let weak = common::edited(&free, |weak| {
+            weak.sleeves[0].contact.k_w = 1e-3;
+            weak.sleeves[0].contact.k_theta = 1e-3;
+        });
         let w = ExactSolver::new(&weak).natural_frequencies(band).unwrap().frequencies_hz;
         // The sleeve's rigid-body modes become very low modes on the weak springs; every
         // mode of the union must still be there.
@@ -121,17 +123,17 @@ fn paper_indicator_has_ghost_dips_where_the_exact_solver_has_no_root() {
     // Coupled zone of the exciter: ω² = k_w (1/ρA_shaft + 1/ρA_armature) (about 204.08 Hz).
     let r = common::load("models/exciter.toml", &[]);
     let p = PaperMatrix::new(&r);
-    let z = r.sleeves[0].body.sections[0].clone();
-    let shaft = r.shaft.sections[4].clone();
+    let z = r.sleeves()[0].body.sections[0].clone();
+    let shaft = r.shaft().sections[4].clone();
     let ra_a = r
-        .materials
+        .materials()
         .iter()
         .find(|m| m.name == "armature")
         .unwrap()
         .density_kg_m3
         * z.area_m2();
     let ra_s = 7800.0 * shaft.area_m2();
-    let fg = (r.sleeves[0].contact.k_w * (1.0 / ra_s + 1.0 / ra_a)).sqrt() / (2.0 * PI);
+    let fg = (r.sleeves()[0].contact.k_w * (1.0 / ra_s + 1.0 / ra_a)).sqrt() / (2.0 * PI);
     assert!((fg - 204.08).abs() < 0.01, "ghost frequency {fg}");
     let h = |f: f64| p.indicators(2.0 * PI * f).unwrap().h;
     let dip = h(fg) / h(fg - 1.0).min(h(fg + 1.0));
@@ -152,7 +154,7 @@ fn paper_indicator_has_ghost_dips_where_the_exact_solver_has_no_root() {
     // Timoshenko cut-off of the 54 cm section of the Table 4 rotor, about 3571.6 Hz.
     let r = common::load("models/stepped-rotor.toml", &[]);
     let p = PaperMatrix::new(&r);
-    let s = &r.shaft.sections[5];
+    let s = &r.shaft().sections[5];
     let kappa = 6.0 * 1.3 / (7.0 + 1.8);
     let fc =
         (kappa * (210e9 / 2.6) * s.area_m2() / (7800.0 * s.second_moment_m4())).sqrt() / (2.0 * PI);

@@ -40,20 +40,18 @@ proptest! {
 
     #[test]
     fn frequencies_rise_with_any_support_or_contact_stiffness(r in arb_rotor(5, true), factor in 1.5f64..100.0, which in 0usize..4) {
-        let mut stiffer = r.clone();
+        prop_assume!(which < 2 || !r.sleeves().is_empty());
         let bump = |e: &mut EndCondition| match e {
             EndCondition::Springs { k_w, k_theta } => { *k_w = (*k_w).max(1e3) * factor; *k_theta = (*k_theta).max(1e3) * factor; }
             EndCondition::Free => *e = EndCondition::Springs { k_w: 1e3 * factor, k_theta: 1e3 * factor },
             _ => {}
         };
-        match which {
+        let stiffer = common::edited(&r, |stiffer| match which {
             0 => bump(&mut stiffer.shaft.left),
             1 => bump(&mut stiffer.shaft.right),
-            _ => {
-                prop_assume!(!stiffer.sleeves.is_empty());
-                if which == 2 { stiffer.sleeves[0].contact.k_w *= factor } else { stiffer.sleeves[0].contact.k_theta *= factor }
-            }
-        }
+            2 => stiffer.sleeves[0].contact.k_w *= factor,
+            _ => stiffer.sleeves[0].contact.k_theta *= factor,
+        });
         let (a, b) = (all_modes(&r, 6), all_modes(&stiffer, 6));
         for (x, y) in a.iter().zip(&b) {
             // Rayleigh: adding stiffness never lowers an eigenvalue (tolerance for quasi-rigid

@@ -198,7 +198,7 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
         eprintln!("warning: no whirl frequency below {fmax_hz:.1} Hz at any speed; raise --fmax");
     }
     if let Some(p) = &a.plot {
-        figures::campbell(p, &rotor.name, &c)?;
+        figures::campbell(p, rotor.name(), &c)?;
     }
     super::emit(&render(&rotor, &c, fe.as_ref(), a.format.into())?)?;
     Ok(())
@@ -260,7 +260,7 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
     let rpm = c.speeds_rpm();
     if format == Format::Json {
         let mut v = serde_json::json!({
-            "rotor": rotor.name,
+            "rotor": rotor.name(),
             "method": "exact",
             "fmax_hz": c.fmax_hz,
             "speeds_rpm": rpm,
@@ -317,7 +317,7 @@ fn render(rotor: &Rotor, c: &Campbell, fe: Option<&FeCheck>, format: Format) -> 
             let table = |t: &Table| if md { t.markdown() } else { t.text() };
             let mut s = format!(
                 "{}\nCampbell diagram, exact Timoshenko solution with gyroscopic moments: {} speeds from {:.1} to {:.1} rpm ({:.3} to {:.3} rad/s); {} in Hz up to {:.1} Hz; F = forward, B = backward whirl, lines tracked by mode shape\n\n{}",
-                rotor.name,
+                rotor.name(),
                 rpm.len(),
                 rpm[0],
                 rpm[rpm.len() - 1],

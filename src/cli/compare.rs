@@ -95,12 +95,12 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         Format::Json => super::emit(&format!(
             "{}\n",
             serde_json::to_string_pretty(&serde_json::json!({
-                "rotor": rotor.name, "against": a.against, "modes": rows, "max_abs_difference_pct": max, "rms_difference_pct": rms,
+                "rotor": rotor.name(), "against": a.against, "modes": rows, "max_abs_difference_pct": max, "rms_difference_pct": rms,
             }))?
         ))?,
         Format::Text => super::emit(&format!(
             "{}\nexact vs {}: max |difference| {max:.3} %, RMS {rms:.3} %\n\n{}",
-            rotor.name,
+            rotor.name(),
             a.against,
             t.text()
         ))?,

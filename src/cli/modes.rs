@@ -153,7 +153,7 @@ fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -
     let out = match format {
         Format::Json => {
             serde_json::to_string_pretty(&serde_json::json!({
-                "rotor": rotor.name,
+                "rotor": rotor.name(),
                 "method": "fe",
                 "element_length_m": h,
                 "elements": r.elements,
@@ -170,7 +170,7 @@ fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -
             match format {
                 Format::Text => format!(
                     "{}\nfinite elements: {} Timoshenko elements of at most {:.4} m, {} dofs; {} rigid-body mode(s) (not listed)\n\n{}",
-                    rotor.name, r.elements, h, r.ndof, r.rigid_body_modes, t.text()
+                    rotor.name(), r.elements, h, r.ndof, r.rigid_body_modes, t.text()
                 ),
                 _ => t.render(format),
             }

@@ -62,7 +62,7 @@ pub fn run(a: &ScanArgs) -> Result<()> {
             path,
             &format!(
                 "{}: indicators (dashed lines: exact natural frequencies)",
-                rotor.name
+                rotor.name()
             ),
             &pts,
             &roots,

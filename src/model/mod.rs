@@ -41,7 +41,10 @@ pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};
-pub use rotor::{Body, Contact, Rotor, Sleeve, Station, Theory};
-pub use section::{BeamProperties, Section};
-pub use spec::{LengthUnit, RotorSpec, SetValue};
+pub use rotor::{Body, Contact, Rotor, RotorParts, Sleeve, Station};
+pub use section::{BeamProperties, Section, Theory};
+pub use spec::{
+    ContactSpec, EndSpec, EndWord, LengthUnit, MaterialSpec, RotorSpec, SectionSpec, SetValue,
+    ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec, UnitsSpec,
+};
 pub use zone::{Zone, ZoneBeam};

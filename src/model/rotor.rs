@@ -1,25 +1,7 @@
 use super::boundary::EndCondition;
 use super::error::ModelError;
 use super::material::Material;
-use super::section::{BeamProperties, Section};
-use super::spec::RotorSpec;
-use std::path::Path;
-
-/// Which effects the beam theory keeps (both on: Timoshenko; both off: Euler–Bernoulli).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Theory {
-    pub shear_deformation: bool,
-    pub rotary_inertia: bool,
-}
-
-impl Default for Theory {
-    fn default() -> Self {
-        Theory {
-            shear_deformation: true,
-            rotary_inertia: true,
-        }
-    }
-}
+use super::section::{BeamProperties, Section, Theory};
 
 /// A beam made of uniform sections laid end to end, with its two end conditions.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,35 +67,280 @@ pub struct Station {
     pub c_theta: f64,
 }
 
-/// A validated rotor: plain data that solvers borrow.
+/// The parts of a rotor in SI units, before validation: what [`Rotor::from_parts`] checks and
+/// [`Rotor::into_parts`] gives back (for building or editing a rotor in code; files go through
+/// [`crate::model::RotorSpec`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Rotor {
+pub struct RotorParts {
+    /// Free text shown in reports.
     pub name: String,
+    /// Materials; sections refer to them by index.
     pub materials: Vec<Material>,
+    /// The main beam.
     pub shaft: Body,
+    /// Coaxial bodies on the shaft, none overlapping.
     pub sleeves: Vec<Sleeve>,
+    /// Point items on the shaft, at distinct positions.
     pub stations: Vec<Station>,
+    /// Beam theory (default Timoshenko).
     pub theory: Theory,
 }
 
+/// A validated rotor: plain data that solvers borrow. Its fields are reached through
+/// accessors; a changed rotor is made by [`Rotor::into_parts`], an edit and
+/// [`Rotor::from_parts`], so no rotor bypasses validation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    pub(crate) name: String,
+    pub(crate) materials: Vec<Material>,
+    pub(crate) shaft: Body,
+    pub(crate) sleeves: Vec<Sleeve>,
+    pub(crate) stations: Vec<Station>,
+    pub(crate) theory: Theory,
+}
+
+/// A finite number `>= 0` (or `> 0` when `!zero_ok`) at `field`.
+fn non_negative(field: impl Into<String>, v: f64, zero_ok: bool) -> Result<(), ModelError> {
+    if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) {
+        Ok(())
+    } else {
+        let expected = if zero_ok {
+            "a finite number >= 0"
+        } else {
+            "a finite number > 0"
+        };
+        Err(ModelError::invalid(field, expected, v))
+    }
+}
+
+fn check_end(field: String, end: &EndCondition) -> Result<(), ModelError> {
+    if let EndCondition::Springs { k_w, k_theta } = *end {
+        non_negative(format!("{field}.k_w"), k_w, true)?;
+        non_negative(format!("{field}.k_theta"), k_theta, true)?;
+    }
+    Ok(())
+}
+
+fn check_body(prefix: &str, b: &Body, materials: usize) -> Result<(), ModelError> {
+    if b.sections.is_empty() {
+        return Err(ModelError::invalid(
+            format!("{prefix}.sections"),
+            "at least one section",
+            "none",
+        ));
+    }
+    for (i, s) in b.sections.iter().enumerate() {
+        let f = |k: &str| format!("{prefix}.sections[{i}].{k}");
+        non_negative(f("length_m"), s.length_m, false)?;
+        non_negative(f("outer_diameter_m"), s.outer_diameter_m, false)?;
+        non_negative(f("inner_diameter_m"), s.inner_diameter_m, true)?;
+        if s.inner_diameter_m >= s.outer_diameter_m {
+            return Err(ModelError::invalid(
+                f("inner_diameter_m"),
+                format!("less than the outer diameter {} m", s.outer_diameter_m),
+                s.inner_diameter_m,
+            ));
+        }
+        if s.material >= materials {
+            return Err(ModelError::invalid(
+                f("material"),
+                format!("a material index below {materials}"),
+                s.material,
+            ));
+        }
+        if let Some(k) = s.shear_coefficient {
+            non_negative(f("shear_coefficient"), k, false)?;
+        }
+    }
+    check_end(format!("{prefix}.left"), &b.left)?;
+    check_end(format!("{prefix}.right"), &b.right)
+}
+
+impl RotorParts {
+    /// The invariants every solver relies on, in SI units.
+    fn check(&self) -> Result<(), ModelError> {
+        for (i, m) in self.materials.iter().enumerate() {
+            non_negative(
+                format!("materials[{i}].youngs_modulus_pa"),
+                m.youngs_modulus_pa,
+                false,
+            )?;
+            non_negative(
+                format!("materials[{i}].density_kg_m3"),
+                m.density_kg_m3,
+                false,
+            )?;
+            if !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) {
+                return Err(ModelError::invalid(
+                    format!("materials[{i}].poisson_ratio"),
+                    "a Poisson ratio in (-1, 0.5)",
+                    m.poisson_ratio,
+                ));
+            }
+        }
+        let n = self.materials.len();
+        check_body("shaft", &self.shaft, n)?;
+        let length = self.shaft.length_m();
+        let tol = 1e-9 * length;
+        for (i, s) in self.sleeves.iter().enumerate() {
+            let prefix = format!("sleeves[{i}]");
+            check_body(&prefix, &s.body, n)?;
+            non_negative(format!("{prefix}.contact.k_w"), s.contact.k_w, true)?;
+            non_negative(format!("{prefix}.contact.k_theta"), s.contact.k_theta, true)?;
+            if !(s.start_m >= 0.0 && s.end_m() <= length + tol) {
+                return Err(ModelError::invalid(
+                    format!("{prefix}.start_m"),
+                    format!("a sleeve that lies on the shaft (0 to {length} m)"),
+                    format!("{} to {} m", s.start_m, s.end_m()),
+                ));
+            }
+            for (j, o) in self.sleeves[..i].iter().enumerate() {
+                if o.name == s.name {
+                    return Err(ModelError::invalid(
+                        format!("{prefix}.name"),
+                        format!("a name sleeves[{j}] does not have"),
+                        format!("\"{}\"", s.name),
+                    ));
+                }
+                if s.start_m < o.end_m() - tol && o.start_m < s.end_m() - tol {
+                    return Err(ModelError::Unsupported(format!(
+                        "sleeves `{}` and `{}` overlap along the shaft; coaxial sleeves on top of each other are not supported",
+                        o.name, s.name
+                    )));
+                }
+            }
+        }
+        for (i, s) in self.stations.iter().enumerate() {
+            let f = |k: &str| format!("stations[{i}].{k}");
+            if !(s.position_m >= 0.0 && s.position_m <= length) {
+                return Err(ModelError::invalid(
+                    f("position_m"),
+                    format!("a position on the shaft, 0 to {length} m"),
+                    s.position_m,
+                ));
+            }
+            for (k, v) in [
+                ("mass_kg", s.mass_kg),
+                ("diametral_inertia_kg_m2", s.diametral_inertia_kg_m2),
+                ("polar_inertia_kg_m2", s.polar_inertia_kg_m2),
+                ("k_w", s.k_w),
+                ("k_theta", s.k_theta),
+                ("c_w", s.c_w),
+                ("c_theta", s.c_theta),
+            ] {
+                non_negative(f(k), v, true)?;
+            }
+            if let Some(j) = self.stations[..i]
+                .iter()
+                .position(|o| (o.position_m - s.position_m).abs() <= tol)
+            {
+                return Err(ModelError::invalid(
+                    f("position_m"),
+                    format!("a position no other station has (stations[{j}] is there)"),
+                    s.position_m,
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Rotor {
+    /// A rotor from parts in SI units.
+    ///
+    /// # Errors
+    /// [`ModelError::Invalid`] naming the first part that breaks an invariant: a length,
+    /// diameter, density or modulus that is not positive, an inner diameter not below the
+    /// outer, a material index out of range, a negative spring, mass or damper, a sleeve off
+    /// the shaft or two with one name, a station off the shaft or two at one position;
+    /// [`ModelError::Unsupported`] for overlapping sleeves.
+    pub fn from_parts(parts: RotorParts) -> Result<Rotor, ModelError> {
+        parts.check()?;
+        let RotorParts {
+            name,
+            materials,
+            shaft,
+            sleeves,
+            stations,
+            theory,
+        } = parts;
+        Ok(Rotor {
+            name,
+            materials,
+            shaft,
+            sleeves,
+            stations,
+            theory,
+        })
+    }
+
+    /// The parts, to edit and rebuild with [`Rotor::from_parts`].
+    pub fn into_parts(self) -> RotorParts {
+        RotorParts {
+            name: self.name,
+            materials: self.materials,
+            shaft: self.shaft,
+            sleeves: self.sleeves,
+            stations: self.stations,
+            theory: self.theory,
+        }
+    }
+
+    /// A rotor whose parts the rotor file's builder has already checked, field by field in the
+    /// file's own terms; the SI invariants are asserted in debug builds.
+    pub(crate) fn assemble(parts: RotorParts) -> Rotor {
+        debug_assert!(parts.check().is_ok(), "{:?}", parts.check());
+        let RotorParts {
+            name,
+            materials,
+            shaft,
+            sleeves,
+            stations,
+            theory,
+        } = parts;
+        Rotor {
+            name,
+            materials,
+            shaft,
+            sleeves,
+            stations,
+            theory,
+        }
+    }
+
+    /// The name given in the file.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Materials; [`Section::material`] indexes them.
+    pub fn materials(&self) -> &[Material] {
+        &self.materials
+    }
+
+    /// The main beam.
+    pub fn shaft(&self) -> &Body {
+        &self.shaft
+    }
+
+    /// Coaxial bodies on the shaft, left to right as written.
+    pub fn sleeves(&self) -> &[Sleeve] {
+        &self.sleeves
+    }
+
+    /// Point items on the shaft.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    /// Which effects the beam theory keeps.
+    pub fn theory(&self) -> Theory {
+        self.theory
+    }
+
     /// True when a station carries support damping (only the spinning solver uses it).
     pub fn is_damped(&self) -> bool {
         self.stations.iter().any(|s| s.c_w > 0.0 || s.c_theta > 0.0)
-    }
-
-    /// Reads and validates a rotor file; `sets` are `--set PATH=VALUE` overrides applied
-    /// before validation.
-    pub fn from_file(path: &Path, sets: &[(String, String)]) -> Result<Rotor, ModelError> {
-        let mut spec = RotorSpec::from_file(path)?;
-        for (k, v) in sets {
-            spec.set(k, v)?;
-        }
-        spec.build()
-    }
-
-    pub fn from_toml_str(text: &str) -> Result<Rotor, ModelError> {
-        RotorSpec::from_toml_str(text, "<rotor>")?.build()
     }
 
     pub fn length_m(&self) -> f64 {

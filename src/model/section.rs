@@ -1,6 +1,21 @@
 use super::material::{shear_coefficient_circular, Material};
-use super::rotor::Theory;
 use std::f64::consts::PI;
+
+/// Which effects the beam theory keeps (both on: Timoshenko; both off: Euler–Bernoulli).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theory {
+    pub shear_deformation: bool,
+    pub rotary_inertia: bool,
+}
+
+impl Default for Theory {
+    fn default() -> Self {
+        Theory {
+            shear_deformation: true,
+            rotary_inertia: true,
+        }
+    }
+}
 
 /// A uniform circular (solid or hollow) beam section.
 #[derive(Debug, Clone, PartialEq)]

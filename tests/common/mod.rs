@@ -104,3 +104,11 @@ pub fn cli_json(args: &[&str]) -> serde_json::Value {
     assert_eq!(code, Some(0), "{stderr}");
     serde_json::from_slice(&stdout).unwrap()
 }
+
+/// `rotor` with its parts edited by `f` and validated again.
+#[allow(dead_code)]
+pub fn edited(rotor: &Rotor, f: impl FnOnce(&mut rotormodal::model::RotorParts)) -> Rotor {
+    let mut parts = rotor.clone().into_parts();
+    f(&mut parts);
+    Rotor::from_parts(parts).expect("the edited rotor is valid")
+}

@@ -1,7 +1,7 @@
 //! Random rotors for property tests.
 use proptest::prelude::*;
 use rotormodal::model::{
-    Body, Contact, EndCondition, Material, Rotor, Section, Sleeve, Station, Theory,
+    Body, Contact, EndCondition, Material, Rotor, RotorParts, Section, Sleeve, Station, Theory,
 };
 
 pub fn steel() -> Material {
@@ -77,7 +77,7 @@ pub fn arb_rotor_with(
     )
         .prop_map(
             move |((sections, station), left, right, with_sleeve, pick, (kw, kt), (rho_f, d_f))| {
-                let mut r = Rotor {
+                let mut r = RotorParts {
                     name: "random".into(),
                     materials: vec![
                         steel(),
@@ -135,7 +135,7 @@ pub fn arb_rotor_with(
                         },
                     });
                 }
-                r
+                Rotor::from_parts(r).expect("the generator makes valid rotors")
             },
         )
 }
