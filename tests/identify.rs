@@ -1,7 +1,7 @@
 //! Identification (paper section 5): Table 2 in, Tables 5 and 6 out, and recovery of known
 //! parameters from the model's own frequencies.
 mod common;
-use rotormodal::identify::{identify, IdentifyOptions, Objective, Parameter};
+use rotormodal::identify::{identify, IdentifyOptions, Objective, Parameter, Warning};
 use rotormodal::model::{ExactSolver, RotorSpec, SearchLimit};
 
 const TABLE2: [f64; 5] = [103.1, 173.4, 232.8, 389.1, 610.9];
@@ -32,20 +32,25 @@ fn table2_with_physical_bounds_fits_no_worse_than_the_paper() {
     // The paper's Table 6: RMS of (8.1, -2.8, -7.4, -0.4, -0.9) % = 5.1 %.
     assert!(r.rms_error_pct <= 5.1, "RMS {:.2} %", r.rms_error_pct);
     assert_eq!(r.pairs.len(), 5);
-    assert_eq!(r.standard_errors.len(), 4);
-    assert!(r.standard_errors.iter().all(|s| *s > 0.0));
+    assert_eq!(r.parameters.len(), 4);
+    assert!(r.parameters.iter().all(|p| p.standard_error > 0.0));
     assert!(r
         .correlation
         .iter()
         .enumerate()
         .all(|(i, row)| (row[i] - 1.0).abs() < 1e-9));
-    assert!(r.values[1] >= 3000.0 && r.values[1] <= 9000.0);
+    assert!(r.parameters[1].value >= 3000.0 && r.parameters[1].value <= 9000.0);
     // E_a hardly moves the five frequencies: reported as poorly determined.
     assert!(
-        r.warnings
-            .iter()
-            .any(|w| w.contains("materials.armature.youngs_modulus")
-                && (w.contains("poorly determined") || w.contains("ill-conditioned"))),
+        r.warnings.iter().any(|w| match w {
+            Warning::PoorlyDetermined { parameters } => parameters
+                .iter()
+                .any(|(p, _)| p == "materials.armature.youngs_modulus"),
+            Warning::IllConditioned { weak, .. } => weak
+                .iter()
+                .any(|p| p == "materials.armature.youngs_modulus"),
+            _ => false,
+        }),
         "{:?}",
         r.warnings
     );
@@ -56,7 +61,11 @@ fn loose_bounds_find_the_light_armature_and_warn_about_it() {
     let mut s = spec();
     let p = params(&mut s, 500.0);
     let r = identify(&s, &p, &TABLE2, &IdentifyOptions::default(), &mut |_, _| {}).unwrap();
-    assert!(r.values[1] < 3000.0, "density {}", r.values[1]);
+    assert!(
+        r.parameters[1].value < 3000.0,
+        "density {}",
+        r.parameters[1].value
+    );
     assert!(r.rms_error_pct < 3.0, "RMS {:.2} %", r.rms_error_pct);
     assert!(r.alternatives.len() >= 2);
     assert!(
@@ -66,7 +75,7 @@ fn loose_bounds_find_the_light_armature_and_warn_about_it() {
     assert!(
         r.warnings
             .iter()
-            .any(|w| w.contains("not the optimum reached from the file's values")),
+            .any(|w| matches!(w, Warning::BestNotFromFile { .. })),
         "{:?}",
         r.warnings
     );
@@ -110,17 +119,19 @@ fn parameters_are_recovered_from_the_models_own_frequencies_or_flagged() {
             r.rms_error_pct
         );
         for (k, name) in FREE.iter().enumerate() {
-            let e = (r.values[k] - truth[k]).abs() / truth[k];
-            let flagged = r.warnings.iter().any(|w| {
-                w.contains(name)
-                    && (w.contains("ill-conditioned")
-                        || w.contains("poorly determined")
-                        || w.contains("correlated"))
-            }) || r.warnings.iter().any(|w| w.contains("ill-conditioned"));
+            let e = (r.parameters[k].value - truth[k]).abs() / truth[k];
+            let flagged = r.warnings.iter().any(|w| match w {
+                Warning::IllConditioned { .. } => true,
+                Warning::PoorlyDetermined { parameters } => {
+                    parameters.iter().any(|(p, _)| p == name)
+                }
+                Warning::Correlated { a, b, .. } => a == name || b == name,
+                _ => false,
+            });
             assert!(
                 e < 0.005 || flagged,
                 "{name}: {} vs {} ({:.2} %) and not flagged: {:?}",
-                r.values[k],
+                r.parameters[k].value,
                 truth[k],
                 100.0 * e,
                 r.warnings
@@ -145,10 +156,10 @@ fn condition_objective_stays_at_its_own_optimum() {
     let r = identify(&s, &p, &f, &o, &mut |_, _| {}).unwrap();
     for k in 0..4 {
         assert!(
-            (r.values[k] - truth[k]).abs() / truth[k] < 1e-3,
+            (r.parameters[k].value - truth[k]).abs() / truth[k] < 1e-3,
             "{}: {} vs {}",
             FREE[k],
-            r.values[k],
+            r.parameters[k].value,
             truth[k]
         );
     }

@@ -44,12 +44,14 @@ fn every_start_converges_on_the_shipped_campaigns_frequencies() {
     }
     // The best optimum of the RMS-5.01 % basin (session 1's figures, 1e-4 relative).
     let before = [8.294140e10, 5.374744e3, 4.529183e8, 2.658193e8];
-    for (v, b) in r.values.iter().zip(before) {
-        assert!(common::rel(*v, b) < 1e-4, "{v} vs {b}");
+    for (p, b) in r.parameters.iter().zip(before) {
+        let v = p.value;
+        assert!(common::rel(v, b) < 1e-4, "{v} vs {b}");
     }
     let se_before = [4.388e11, 4.797e3, 1.570e8, 2.718e8];
-    for (v, b) in r.standard_errors.iter().zip(se_before) {
-        assert!(common::rel(*v, b) < 1e-3, "{v} vs {b}");
+    for (p, b) in r.parameters.iter().zip(se_before) {
+        let v = p.standard_error;
+        assert!(common::rel(v, b) < 1e-3, "{v} vs {b}");
     }
 }
 

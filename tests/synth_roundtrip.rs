@@ -96,12 +96,12 @@ fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
     )
     .unwrap();
     for k in 0..2 {
-        let e = (r.values[k] - truth[k]).abs() / truth[k];
+        let e = (r.parameters[k].value - truth[k]).abs() / truth[k];
         assert!(
             e < 0.01,
             "{}: {} vs {} ({:.2} %)",
             free[k],
-            r.values[k],
+            r.parameters[k].value,
             truth[k],
             100.0 * e
         );

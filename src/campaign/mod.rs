@@ -6,15 +6,18 @@ mod spec;
 
 pub use spec::{CampaignSpec, IdentifySpec, RecordingSpec, SignalSpec};
 
-use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
-use crate::model::RotorSpec;
+use crate::identify::{identify, Identification, IdentifyOptions, Parameter};
+use crate::model::analysis::scan_for_plot;
+use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::signal::analysis::{
     analyze_file, combine_files, ChainOptions, FileResult, MeasuredModes,
 };
 use crate::signal::io::{ReadOptions, Selector};
 use crate::signal::spectrum::Analyzer;
 use crate::signal::window::WindowKind;
+use crate::signal::SignalError;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Errors of a campaign as a whole (a recording's own error is kept per recording).
 #[derive(Debug, thiserror::Error)]
@@ -27,12 +30,13 @@ pub enum CampaignError {
     },
     #[error("{path}: {message}")]
     Invalid { path: String, message: String },
-    #[error("recording {file} ({hit} → {response}): {message}")]
+    #[error("recording {file} ({hit} → {response}): {source}")]
     Recording {
         file: String,
         hit: String,
         response: String,
-        message: String,
+        #[source]
+        source: Arc<SignalError>,
     },
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
@@ -43,7 +47,9 @@ pub enum CampaignError {
 pub struct RecordingOutcome {
     pub spec: RecordingSpec,
     pub path: PathBuf,
-    pub result: Result<FileResult, String>,
+    /// Its analysis, or why it could not be analysed (shared: the outcome is cloned into
+    /// reports).
+    pub result: Result<FileResult, Arc<SignalError>>,
 }
 
 /// The campaign's results.
@@ -55,7 +61,64 @@ pub struct CampaignResult {
     pub recordings: Vec<RecordingOutcome>,
     pub measured: MeasuredModes,
     pub identification: Option<Identification>,
+    /// The model the campaign ends with, solved.
+    pub model: VerifiedModel,
     pub warnings: Vec<String>,
+}
+
+/// The model a campaign ends with: the rotor file with the identified values (as written
+/// without an identification), its natural frequencies and first mode shapes.
+#[derive(Debug, Clone)]
+pub struct VerifiedModel {
+    /// The validated rotor.
+    pub rotor: Rotor,
+    /// Natural frequencies from 0 to `top_hz`, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// The band solved: 1.25 × the highest measured frequency (500 Hz without one).
+    pub top_hz: f64,
+    /// Mode shapes of the first modes, as many as were measured (at least one), 300 points.
+    pub shapes: Vec<ModeShape>,
+}
+
+impl VerifiedModel {
+    fn solve(
+        spec: &RotorSpec,
+        id: Option<&Identification>,
+        measured: &MeasuredModes,
+    ) -> Result<VerifiedModel, ModelError> {
+        let mut spec = spec.clone();
+        for p in id.map_or(&[][..], |i| &i.parameters) {
+            spec.set_number(&p.path, p.value)?;
+        }
+        let rotor = spec.build()?;
+        let top_hz = measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
+        let solver = ExactSolver::new(&rotor);
+        let frequencies_hz = solver
+            .natural_frequencies(SearchLimit::Band {
+                fmin_hz: 0.0,
+                fmax_hz: top_hz,
+            })?
+            .frequencies_hz;
+        let shapes = frequencies_hz
+            .iter()
+            .take(measured.frequencies_hz.len().max(1))
+            .map(|f| solver.mode_shape(*f, 300))
+            .collect::<Result<_, _>>()?;
+        Ok(VerifiedModel {
+            rotor,
+            frequencies_hz,
+            top_hz,
+            shapes,
+        })
+    }
+
+    /// h(ω) and q(ω) from 1 Hz to `top_hz`, sampled for a plot (paper Fig. 6/7).
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when an indicator cannot be computed.
+    pub fn indicator_scan(&self) -> Result<Vec<ScanPoint>, ModelError> {
+        scan_for_plot(&self.rotor, 1.0, self.top_hz, &self.frequencies_hz, 400)
+    }
 }
 
 /// Runs `campaign` (paths in it relative to its folder). With `keep_going` a broken recording
@@ -105,7 +168,7 @@ pub fn run(
                 .collect(),
             scale: Vec::new(),
         };
-        let result = analyze_file(&path, &read, &chain, &mut analyzer).map_err(|e| e.to_string());
+        let result = analyze_file(&path, &read, &chain, &mut analyzer).map_err(Arc::new);
         match &result {
             Ok(f) => warnings.extend(f.warnings.iter().cloned()),
             Err(e) if keep_going => warnings.push(format!("recording {} left out: {e}", r.file)),
@@ -114,7 +177,7 @@ pub fn run(
                     file: r.file.clone(),
                     hit: r.hit.clone(),
                     response: r.response.clone(),
-                    message: e.clone(),
+                    source: Arc::clone(e),
                 })
             }
         }
@@ -163,16 +226,8 @@ pub fn run(
                 .map(|p| Parameter::new(&mut s, p, id.bounds.get(p).map(|b| (b[0], b[1]))))
                 .collect::<Result<_, _>>()?;
             let o = IdentifyOptions {
-                objective: if id.objective.as_deref() == Some("condition") {
-                    Objective::Condition
-                } else {
-                    Objective::Frequency
-                },
-                pairing: if id.pairing.as_deref() == Some("auto") {
-                    Pairing::Auto
-                } else {
-                    Pairing::Order
-                },
+                objective: id.objective,
+                pairing: id.pairing,
                 starts: id.starts,
                 ..IdentifyOptions::default()
             };
@@ -183,11 +238,14 @@ pub fn run(
                 &o,
                 &mut |_, _| {},
             )?;
-            warnings.extend(r.warnings.iter().cloned());
+            warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
     };
+    progress("solving the verified model");
+    let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured)?;
     Ok(CampaignResult {
+        model,
         name: spec.name.clone(),
         rotor_path,
         rotor,

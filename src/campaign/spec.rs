@@ -1,4 +1,5 @@
 use super::CampaignError;
+use crate::identify::{IdentifyOptions, Objective, Pairing};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -59,12 +60,16 @@ pub struct IdentifySpec {
     pub bounds: BTreeMap<String, [f64; 2]>,
     #[serde(default = "default_starts")]
     pub starts: usize,
-    pub objective: Option<String>,
-    pub pairing: Option<String>,
+    /// What is minimised (default frequency).
+    #[serde(default)]
+    pub objective: Objective,
+    /// How measured and model modes are paired (default order).
+    #[serde(default)]
+    pub pairing: Pairing,
 }
 
 fn default_starts() -> usize {
-    8
+    IdentifyOptions::default().starts
 }
 
 impl CampaignSpec {
@@ -124,22 +129,6 @@ impl CampaignSpec {
                             b[0], b[1]
                         ),
                     });
-                }
-            }
-            for (field, v, ok) in [
-                ("objective", &id.objective, ["frequency", "condition"]),
-                ("pairing", &id.pairing, ["order", "auto"]),
-            ] {
-                if let Some(v) = v {
-                    if !ok.contains(&v.as_str()) {
-                        return Err(CampaignError::Invalid {
-                            path: p.clone(),
-                            message: format!(
-                                "identify.{field}: expected {} or {}, found \"{v}\"",
-                                ok[0], ok[1]
-                            ),
-                        });
-                    }
                 }
             }
         }

@@ -130,44 +130,8 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
 
 pub fn render(r: &Identification, format: Format) -> Result<String> {
     if format == Format::Json {
-        let params: serde_json::Map<String, serde_json::Value> = r
-            .paths
-            .iter()
-            .zip(&r.values)
-            .map(|(p, v)| (p.clone(), serde_json::json!(v)))
-            .collect();
-        let se: serde_json::Map<String, serde_json::Value> = r
-            .paths
-            .iter()
-            .zip(&r.standard_errors)
-            .map(|(p, v)| {
-                (
-                    p.clone(),
-                    if v.is_finite() {
-                        serde_json::json!(v)
-                    } else {
-                        serde_json::Value::Null
-                    },
-                )
-            })
-            .collect();
-        let v = serde_json::json!({
-            "parameters": params,
-            "standard_errors": se,
-            "correlation": r.correlation.iter().map(|row| row.iter().map(|x| if x.is_finite() { serde_json::json!(x) } else { serde_json::Value::Null }).collect::<Vec<_>>()).collect::<Vec<_>>(),
-            "singular_values": r.singular_values,
-            "pairs": r.pairs,
-            "rms_error_pct": r.rms_error_pct,
-            "max_error_pct": r.max_error_pct,
-            "objective": r.objective,
-            "at_bound": r.at_bound,
-            "converged": r.converged,
-            "alternatives": r.alternatives,
-            "warnings": r.warnings,
-            "evaluations": r.evaluations,
-            "starts": r.starts,
-        });
-        return Ok(serde_json::to_string_pretty(&v)? + "\n");
+        // Through a Value, whose keys are sorted, as every JSON the tool prints.
+        return Ok(serde_json::to_string_pretty(&serde_json::to_value(r)?)? + "\n");
     }
     let t5 = identification::parameters(r, "∞");
     let t6 = identification::measured_vs_model(r, |m| m.to_string());
@@ -185,8 +149,9 @@ pub fn render(r: &Identification, format: Format) -> Result<String> {
         ]);
     }
     let short: Vec<String> = r
-        .paths
+        .parameters
         .iter()
+        .map(|p| p.path.as_str())
         .map(|p| {
             p.rsplit('.')
                 .take(2)

@@ -41,7 +41,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     match format {
         Format::Json => super::emit(&format!(
             "{}\n",
-            serde_json::to_string_pretty(&report::json(&r))?
+            serde_json::to_string_pretty(&report::json(&r)?)?
         ))?,
         Format::Markdown => super::emit(&report::markdown(&r, &[]))?,
         _ => super::emit(&report::text(&r))?,

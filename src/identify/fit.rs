@@ -2,19 +2,23 @@ use super::evaluate::{Evaluator, Problem};
 use super::lm::{minimise, Outcome};
 use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES};
 use super::parameters::Parameter;
+use super::result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};
 use crate::model::{ModelError, RotorSpec};
 use nalgebra::DMatrix;
-use serde::Serialize;
 use std::sync::atomic::AtomicUsize;
 
 /// Identification options.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IdentifyOptions {
+    /// What is minimised.
     pub objective: Objective,
+    /// How measured frequencies are paired with model modes.
     pub pairing: Pairing,
     /// Number of starts: the file's values, then seeded random points in the log bounds.
     pub starts: usize,
+    /// Seed of the random starts.
     pub seed: u64,
+    /// Levenberg–Marquardt iterations per start.
     pub max_iterations: usize,
 }
 
@@ -28,61 +32,6 @@ impl Default for IdentifyOptions {
             max_iterations: 200,
         }
     }
-}
-
-/// A measured frequency and its model mode.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Pair {
-    pub measured_hz: f64,
-    pub model_hz: f64,
-    pub error_pct: f64,
-    /// 1-based flexible model mode.
-    pub model_mode: usize,
-}
-
-/// Another local optimum that a start reached.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Alternative {
-    pub values: Vec<f64>,
-    pub rms_error_pct: f64,
-    pub objective: f64,
-    pub starts: usize,
-}
-
-/// How one start of the multi-start fit ended.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StartSummary {
-    /// ln-space start point, as values in the file's units.
-    pub start: Vec<f64>,
-    pub values: Vec<f64>,
-    pub objective: f64,
-    pub converged: bool,
-    pub iterations: usize,
-}
-
-/// The identified parameters and how far to trust them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Identification {
-    pub paths: Vec<String>,
-    pub values: Vec<f64>,
-    /// Standard errors (delta method on the log-space covariance, scaled by the residual).
-    pub standard_errors: Vec<f64>,
-    pub correlation: Vec<Vec<f64>>,
-    /// Singular values of the Jacobian of the residuals with respect to ln(parameters).
-    pub singular_values: Vec<f64>,
-    pub pairs: Vec<Pair>,
-    pub rms_error_pct: f64,
-    pub max_error_pct: f64,
-    /// The minimised sum of squares (relative errors, or h values).
-    pub objective: f64,
-    pub at_bound: Vec<bool>,
-    pub converged: bool,
-    /// Distinct optima, best first (the first is this one).
-    pub alternatives: Vec<Alternative>,
-    pub warnings: Vec<String>,
-    pub evaluations: usize,
-    /// Every start in order (the first from the file's values); failed starts are left out.
-    pub starts: Vec<StartSummary>,
 }
 
 /// The starting points: the file's values, then seeded uniform points in the log bounds.
@@ -204,8 +153,221 @@ fn cost(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
 
+/// The multi-start fit's outcome: every start's result in start order, and the best.
+struct Starts {
+    points: Vec<Vec<f64>>,
+    outcomes: Vec<Result<Outcome, ModelError>>,
+}
+
+impl Starts {
+    /// The successful outcomes, best (lowest cost) first.
+    fn ranked(&self) -> Result<Vec<&Outcome>, ModelError> {
+        let mut results: Vec<&Outcome> = self
+            .outcomes
+            .iter()
+            .filter_map(|x| x.as_ref().ok())
+            .collect();
+        if results.is_empty() {
+            let failures: Vec<String> = self
+                .outcomes
+                .iter()
+                .filter_map(|x| x.as_ref().err().map(|e| e.to_string()))
+                .collect();
+            return Err(ModelError::Numerical(format!(
+                "every start of the identification failed: {}",
+                failures.join("; ")
+            )));
+        }
+        results.sort_by(|a, b| a.point.cost().total_cmp(&b.point.cost()));
+        Ok(results)
+    }
+
+    fn summaries(&self) -> Vec<StartSummary> {
+        self.points
+            .iter()
+            .zip(&self.outcomes)
+            .filter_map(|(u0, o)| {
+                o.as_ref().ok().map(|o| StartSummary {
+                    start: u0.iter().map(|x| x.exp()).collect(),
+                    values: o.point.u.iter().map(|x| x.exp()).collect(),
+                    objective: o.point.cost(),
+                    converged: o.converged,
+                    iterations: o.iterations,
+                })
+            })
+            .collect()
+    }
+}
+
+/// RMS of relative errors in %.
+fn rms_pct(errors: impl ExactSizeIterator<Item = f64>) -> f64 {
+    let n = errors.len() as f64;
+    (errors.map(|e| e * e).sum::<f64>() / n).sqrt()
+}
+
+/// Each measured frequency with its model mode, for the parameter `values`.
+fn pairs_at(
+    p: &Problem,
+    values: &[f64],
+    pairing: Pairing,
+    extra: usize,
+) -> Result<Vec<Pair>, ModelError> {
+    let f = model_frequencies(p.base, &p.paths, values, p.measured.len() + extra)?;
+    let idx = pair(p.measured, &f, pairing)
+        .unwrap_or_else(|| (0..p.measured.len().min(f.len())).collect());
+    Ok(p.measured
+        .iter()
+        .zip(&idx)
+        .map(|(mf, &j)| Pair {
+            measured_hz: *mf,
+            model_hz: f[j],
+            error_pct: 100.0 * (f[j] - mf) / mf,
+            model_mode: j + 1,
+        })
+        .collect())
+}
+
+/// Each distinct optimum with the RMS error of its pairs (NaN where its frequencies cannot
+/// all be paired).
+fn alternatives(
+    p: &Problem,
+    optima: &[(Vec<f64>, f64, usize)],
+    pairing: Pairing,
+) -> Vec<Alternative> {
+    optima
+        .iter()
+        .map(|(u, objective, starts)| {
+            let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
+            let rms_error_pct =
+                model_frequencies(p.base, &p.paths, &values, p.measured.len() + EXTRA_MODES)
+                    .ok()
+                    .and_then(|f| {
+                        pair(p.measured, &f, pairing).map(|idx| {
+                            rms_pct(
+                                p.measured
+                                    .iter()
+                                    .zip(idx)
+                                    .map(|(mf, j)| 100.0 * (f[j] - mf) / mf),
+                            )
+                        })
+                    })
+                    .unwrap_or(f64::NAN);
+            Alternative {
+                values,
+                rms_error_pct,
+                objective: *objective,
+                starts: *starts,
+            }
+        })
+        .collect()
+}
+
+/// The warnings about a finished identification, in the order a reader needs them: bounds and
+/// convergence, then how well the data determine the parameters, then other optima.
+fn diagnose(
+    id: &Identification,
+    unconverged: usize,
+    o: &IdentifyOptions,
+    from_file: Option<&[f64]>,
+) -> Vec<Warning> {
+    let params = &id.parameters;
+    let (m, n) = (id.pairs.len(), params.len());
+    let mut w = Vec::new();
+    for q in params.iter().filter(|q| q.at_bound) {
+        w.push(Warning::AtBound {
+            path: q.path.clone(),
+            value: q.value,
+        });
+    }
+    if !id.converged {
+        w.push(Warning::NoStartConverged {
+            max_iterations: o.max_iterations,
+        });
+    } else if unconverged > 0 {
+        w.push(Warning::StartsUnconverged {
+            unconverged,
+            starts: o.starts.max(1),
+            max_iterations: o.max_iterations,
+        });
+    }
+    let sv = &id.singular_values;
+    let cond = sv.first().copied().unwrap_or(0.0) / sv.last().copied().unwrap_or(0.0).max(1e-300);
+    if m < n {
+        w.push(Warning::UnderDetermined {
+            measured: m,
+            parameters: n,
+        });
+    }
+    let loose: Vec<(String, f64)> = params
+        .iter()
+        .filter(|q| !(q.standard_error <= 0.5 * q.value))
+        .map(|q| (q.path.clone(), q.relative_se_pct()))
+        .collect();
+    if !loose.is_empty() && cond <= 1e3 && m >= n {
+        w.push(Warning::PoorlyDetermined { parameters: loose });
+    }
+    if cond > 1e3 || m < n {
+        let weak = params
+            .iter()
+            .filter(|q| q.standard_error > 0.2 * q.value || !q.standard_error.is_finite())
+            .map(|q| q.path.clone())
+            .collect();
+        w.push(Warning::IllConditioned { ratio: cond, weak });
+    }
+    for (a, row) in id.correlation.iter().enumerate() {
+        for (b, &rho) in row.iter().enumerate().skip(a + 1) {
+            if rho.abs() > 0.95 {
+                w.push(Warning::Correlated {
+                    a: params[a].path.clone(),
+                    b: params[b].path.clone(),
+                    rho,
+                });
+            }
+        }
+    }
+    let named = |values: &[f64]| -> Vec<(String, f64)> {
+        params
+            .iter()
+            .zip(values)
+            .map(|(q, v)| (q.path.clone(), *v))
+            .collect()
+    };
+    let best: Vec<f64> = params.iter().map(|q| q.value).collect();
+    if let Some(ff) = from_file {
+        if ff.iter().zip(&best).any(|(a, b)| (a - b.ln()).abs() > 0.2) {
+            let here = id.alternatives.iter().find(|a| {
+                a.values
+                    .iter()
+                    .zip(ff)
+                    .all(|(v, w)| (v.ln() - w).abs() < 0.05)
+            });
+            w.push(Warning::BestNotFromFile {
+                rms_error_pct: id.rms_error_pct,
+                from_file_rms_pct: here.map(|h| h.rms_error_pct),
+                values: named(&best),
+            });
+        }
+    }
+    for alt in id.alternatives.iter().skip(1) {
+        if alt.objective <= 1.1 * id.objective.max(1e-300)
+            || alt.rms_error_pct <= 1.1 * id.rms_error_pct
+        {
+            w.push(Warning::SimilarOptimum {
+                rms_error_pct: alt.rms_error_pct,
+                best_rms_pct: id.rms_error_pct,
+                values: named(&alt.values),
+            });
+        }
+    }
+    w
+}
+
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
 /// after each start with (done, total).
+///
+/// # Errors
+/// [`ModelError::Invalid`] for no parameters or no measured frequencies;
+/// [`ModelError::Numerical`] when every start fails or the Jacobian's SVD does not converge.
 pub fn identify(
     base: &RotorSpec,
     params: &[Parameter],
@@ -215,14 +377,14 @@ pub fn identify(
 ) -> Result<Identification, ModelError> {
     if params.is_empty() {
         return Err(ModelError::invalid(
-            "--free",
+            "free parameters",
             "at least one parameter path",
             "none",
         ));
     }
     if measured.is_empty() {
         return Err(ModelError::invalid(
-            "--measured",
+            "measured frequencies",
             "at least one measured frequency",
             "none",
         ));
@@ -240,211 +402,55 @@ pub fn identify(
     let hi: Vec<f64> = params.iter().map(|x| x.upper.ln()).collect();
     let mut spec = base.clone();
     let first: Vec<f64> = params.iter().map(|x| x.start(&mut spec).ln()).collect();
-    let starts = o.starts.max(1);
-    let points = starting_points(&first, &lo, &hi, starts, o.seed);
+    let points = starting_points(&first, &lo, &hi, o.starts.max(1), o.seed);
     let outcomes = run_starts(&p, &points, &lo, &hi, o.max_iterations, progress);
-    let from_file: Option<Vec<f64>> = outcomes[0].as_ref().ok().map(|x| x.point.u.clone());
-    let failures: Vec<String> = outcomes
-        .iter()
-        .filter_map(|x| x.as_ref().err().map(|e| e.to_string()))
-        .collect();
-    let mut results: Vec<&Outcome> = outcomes.iter().filter_map(|x| x.as_ref().ok()).collect();
-    if results.is_empty() {
-        return Err(ModelError::Numerical(format!(
-            "every start of the identification failed: {}",
-            failures.join("; ")
-        )));
-    }
-    results.sort_by(|a, b| a.point.cost().total_cmp(&b.point.cost()));
-    let unconverged = results.iter().filter(|x| !x.converged).count();
-    let converged_results: Vec<&Outcome> =
-        results.iter().copied().filter(|x| x.converged).collect();
-    let optima = distinct_optima(&converged_results);
+    let starts = Starts { points, outcomes };
+    let results = starts.ranked()?;
+    let converged: Vec<&Outcome> = results.iter().copied().filter(|x| x.converged).collect();
     // The best converged start; an unconverged one only when no start converged.
-    let best = converged_results.first().copied().unwrap_or(results[0]);
-    let (u, c, converged) = (best.point.u.clone(), best.point.cost(), best.converged);
+    let best = converged.first().copied().unwrap_or(results[0]);
+    let u = &best.point.u;
     let mut ev = Evaluator::new(&p);
-    let x = ev.point(&u)?;
+    let x = ev.point(u)?;
     let j = ev.jacobian(&x)?;
-    let r = x.residuals.clone();
-    let (m, n) = (r.len(), u.len());
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
-    let Covariance {
-        standard_errors,
-        correlation,
-        singular_values,
-    } = covariance(&j, &r, &values)?;
+    let cov = covariance(&j, &x.residuals, &values)?;
     // Frequencies and pairs at the optimum (for either objective).
-    let extra = if o.pairing == Pairing::Auto || o.objective == Objective::Condition {
+    let condition = o.objective == Objective::Condition;
+    let extra = if o.pairing == Pairing::Auto || condition {
         EXTRA_MODES
     } else {
         0
     };
-    let f = model_frequencies(base, &p.paths, &values, measured.len() + extra)?;
-    let pairing = if o.objective == Objective::Condition {
-        Pairing::Auto
-    } else {
-        o.pairing
-    };
-    let idx =
-        pair(measured, &f, pairing).unwrap_or_else(|| (0..measured.len().min(f.len())).collect());
-    let pairs: Vec<Pair> = measured
-        .iter()
-        .zip(&idx)
-        .map(|(mf, &j)| Pair {
-            measured_hz: *mf,
-            model_hz: f[j],
-            error_pct: 100.0 * (f[j] - mf) / mf,
-            model_mode: j + 1,
+    let pairing = if condition { Pairing::Auto } else { o.pairing };
+    let pairs = pairs_at(&p, &values, pairing, extra)?;
+    let parameters = (0..u.len())
+        .map(|k| FittedParameter {
+            path: p.paths[k].clone(),
+            value: values[k],
+            standard_error: cov.standard_errors[k],
+            at_bound: (u[k] - lo[k]).abs() < 1e-6 || (hi[k] - u[k]).abs() < 1e-6,
         })
         .collect();
-    let rms = |pr: &[Pair]| {
-        (pr.iter().map(|x| x.error_pct * x.error_pct).sum::<f64>() / pr.len() as f64).sqrt()
-    };
-    let rms_error_pct = rms(&pairs);
-    let max_error_pct = pairs.iter().map(|x| x.error_pct.abs()).fold(0.0, f64::max);
-    let at_bound: Vec<bool> = (0..n)
-        .map(|k| (u[k] - lo[k]).abs() < 1e-6 || (hi[k] - u[k]).abs() < 1e-6)
-        .collect();
-    let mut warnings = Vec::new();
-    for k in (0..n).filter(|&k| at_bound[k]) {
-        warnings.push(format!(
-            "{} ended at a bound ({:.6e}); widen --bounds if that bound is not physical",
-            p.paths[k], values[k]
-        ));
-    }
-    if !converged {
-        warnings.push(format!("no start converged in {} iterations; the values are the best point reached, not an optimum", o.max_iterations));
-    } else if unconverged > 0 {
-        warnings.push(format!(
-            "{unconverged} of {starts} starts did not converge in {} iterations and are left out of the optima",
-            o.max_iterations
-        ));
-    }
-    let cond = singular_values.first().copied().unwrap_or(0.0)
-        / singular_values.last().copied().unwrap_or(0.0).max(1e-300);
-    if m < n {
-        warnings.push(format!(
-            "{m} measured frequencies for {n} parameters: the problem is under-determined"
-        ));
-    }
-    let loose: Vec<String> = (0..n)
-        .filter(|&k| !(standard_errors[k] <= 0.5 * values[k]))
-        .map(|k| {
-            format!(
-                "{} (±{:.0} %)",
-                p.paths[k],
-                100.0 * standard_errors[k] / values[k]
-            )
-        })
-        .collect();
-    if !loose.is_empty() && cond <= 1e3 && m >= n {
-        warnings.push(format!(
-            "poorly determined by these frequencies: {}",
-            loose.join(", ")
-        ));
-    }
-    if cond > 1e3 || m < n {
-        let weak: Vec<&str> = (0..n)
-            .filter(|&k| standard_errors[k] > 0.2 * values[k] || !standard_errors[k].is_finite())
-            .map(|k| p.paths[k].as_str())
-            .collect();
-        warnings.push(format!(
-            "ill-conditioned: the Jacobian's singular values span a ratio of {cond:.1e}{}",
-            if weak.is_empty() {
-                String::new()
-            } else {
-                format!("; poorly determined: {}", weak.join(", "))
-            }
-        ));
-    }
-    for (a, row) in correlation.iter().enumerate() {
-        for (b, &rho) in row.iter().enumerate().skip(a + 1) {
-            if rho.abs() > 0.95 {
-                warnings.push(format!("{} and {} are strongly correlated (ρ = {rho:.3}): the data fix a combination of them, not each", p.paths[a], p.paths[b]));
-            }
-        }
-    }
-    let alternatives: Vec<Alternative> = optima
-        .iter()
-        .map(|(uu, cc, count)| {
-            let v: Vec<f64> = uu.iter().map(|x| x.exp()).collect();
-            let rms_alt = model_frequencies(base, &p.paths, &v, measured.len() + EXTRA_MODES)
-                .ok()
-                .and_then(|f| {
-                    pair(measured, &f, pairing).map(|idx| {
-                        measured
-                            .iter()
-                            .zip(idx)
-                            .map(|(mf, j)| 100.0 * (f[j] - mf) / mf)
-                            .collect::<Vec<f64>>()
-                    })
-                })
-                .map_or(f64::NAN, |e| {
-                    (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt()
-                });
-            Alternative {
-                values: v,
-                rms_error_pct: rms_alt,
-                objective: *cc,
-                starts: *count,
-            }
-        })
-        .collect();
-    if let Some(ff) = &from_file {
-        let differs = ff.iter().zip(&u).any(|(a, b)| (a - b).abs() > 0.2);
-        if differs {
-            let here = alternatives.iter().find(|a| {
-                a.values
-                    .iter()
-                    .zip(ff)
-                    .all(|(v, w)| (v.ln() - w).abs() < 0.05)
-            });
-            warnings.push(format!(
-                "the best fit (RMS {:.2} %) is not the optimum reached from the file's values{}: {}; check which is physically plausible and narrow --bounds to exclude the other",
-                rms_error_pct,
-                here.map_or(String::new(), |h| format!(" (RMS {:.2} %)", h.rms_error_pct)),
-                p.paths.iter().zip(&values).map(|(n, v)| format!("{n} = {v:.4e}")).collect::<Vec<_>>().join(", ")
-            ));
-        }
-    }
-    for alt in alternatives.iter().skip(1) {
-        if alt.objective <= 1.1 * c.max(1e-300) || alt.rms_error_pct <= 1.1 * rms_error_pct {
-            warnings.push(format!(
-                "another start reached a different parameter set with a similar fit (RMS {:.2} % vs {:.2} %): {}",
-                alt.rms_error_pct,
-                rms_error_pct,
-                p.paths.iter().zip(&alt.values).map(|(n, v)| format!("{n} = {v:.4e}")).collect::<Vec<_>>().join(", ")
-            ));
-        }
-    }
-    Ok(Identification {
-        paths: p.paths.clone(),
-        values,
-        standard_errors,
-        correlation,
-        singular_values,
+    let mut id = Identification {
+        parameters,
+        correlation: cov.correlation,
+        singular_values: cov.singular_values,
+        rms_error_pct: rms_pct(pairs.iter().map(|x| x.error_pct)),
+        max_error_pct: pairs.iter().map(|x| x.error_pct.abs()).fold(0.0, f64::max),
         pairs,
-        rms_error_pct,
-        max_error_pct,
-        objective: c,
-        at_bound,
-        converged,
-        alternatives,
-        warnings,
+        objective: best.point.cost(),
+        converged: best.converged,
+        alternatives: alternatives(&p, &distinct_optima(&converged), pairing),
+        warnings: Vec::new(),
         evaluations: evaluations.load(std::sync::atomic::Ordering::Relaxed),
-        starts: points
-            .iter()
-            .zip(&outcomes)
-            .filter_map(|(u0, o)| {
-                o.as_ref().ok().map(|o| StartSummary {
-                    start: u0.iter().map(|x| x.exp()).collect(),
-                    values: o.point.u.iter().map(|x| x.exp()).collect(),
-                    objective: o.point.cost(),
-                    converged: o.converged,
-                    iterations: o.iterations,
-                })
-            })
-            .collect(),
-    })
+        starts: starts.summaries(),
+    };
+    let from_file = starts.outcomes[0]
+        .as_ref()
+        .ok()
+        .map(|x| x.point.u.as_slice());
+    let unconverged = results.len() - converged.len();
+    id.warnings = diagnose(&id, unconverged, o, from_file);
+    Ok(id)
 }

@@ -8,7 +8,9 @@ mod fit;
 mod lm;
 mod objective;
 mod parameters;
+mod result;
 
-pub use fit::{identify, Alternative, Identification, IdentifyOptions, Pair, StartSummary};
+pub use fit::{identify, IdentifyOptions};
 pub use objective::{Objective, Pairing};
 pub use parameters::{default_bounds, Parameter};
+pub use result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};

@@ -1,19 +1,23 @@
 use crate::model::{ExactSolver, ModelError, PaperMatrix, RotorSpec, SearchLimit};
 use std::f64::consts::PI;
 
-/// What is minimised.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What is minimised (`objective = "frequency" | "condition"` in a campaign file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Objective {
     /// Relative frequency errors (model − measured)/measured, least squares.
+    #[default]
     Frequency,
     /// The paper's eq. (24): h(ω_i) at the measured frequencies, no root finding.
     Condition,
 }
 
-/// How measured frequencies are paired with model modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How measured frequencies are paired with model modes (`pairing = "order" | "auto"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Pairing {
     /// Measured i with model mode i.
+    #[default]
     Order,
     /// Each measured value with a distinct model mode, in ascending order, minimising the
     /// squared relative errors (a model mode may stay unmatched: a mode at a node of every

@@ -5,7 +5,6 @@ use super::figures;
 use super::plot::{self, Series};
 use super::table::Table;
 use crate::campaign::CampaignResult;
-use crate::model::ExactSolver;
 use std::path::Path;
 
 /// Table 2: the measured natural frequencies.
@@ -64,22 +63,16 @@ pub fn verdict(r: &CampaignResult) -> Vec<String> {
             id.rms_error_pct,
             id.max_error_pct
         ));
-        let loose: Vec<&String> = id
-            .paths
+        let loose: Vec<&str> = id
+            .parameters
             .iter()
-            .zip(&id.values)
-            .zip(&id.standard_errors)
-            .filter(|((_, v), s)| !(**s <= 0.5 * **v))
-            .map(|((p, _), _)| p)
+            .filter(|p| !(p.standard_error <= 0.5 * p.value))
+            .map(|p| p.path.as_str())
             .collect();
         if !loose.is_empty() {
             v.push(format!(
                 "Not determined by these frequencies (standard error above 50 %): {}.",
-                loose
-                    .iter()
-                    .map(|s| s.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                loose.join(", ")
             ));
         }
     }
@@ -154,25 +147,34 @@ pub fn markdown(r: &CampaignResult, figures: &[(&str, &str)]) -> String {
     s
 }
 
-pub fn json(r: &CampaignResult) -> serde_json::Value {
-    let id = r.identification.as_ref();
-    serde_json::json!({
+/// `report.json`: Table 2, the identification (the same object `identify --format json`
+/// prints), each recording's peaks or error, the verdict and the warnings.
+///
+/// # Errors
+/// [`serde_json::Error`] if a result cannot be represented (it always can: non-finite numbers
+/// are written as null).
+pub fn json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> {
+    let recordings: Vec<serde_json::Value> = r
+        .recordings
+        .iter()
+        .map(|o| {
+            serde_json::json!({
+                "file": o.spec.file, "hit": o.spec.hit, "response": o.spec.response,
+                "error": o.result.as_ref().err().map(|e| e.to_string()),
+                "frequencies_hz": o.result.as_ref().ok().and_then(|f| f.channels.first()).map(|c| c.peaks.iter().map(|p| p.frequency_hz).collect::<Vec<_>>()),
+            })
+        })
+        .collect();
+    let m = &r.measured;
+    Ok(serde_json::json!({
         "name": r.name,
         "rotor": r.rotor_path.display().to_string(),
-        "table2": { "frequencies_hz": r.measured.frequencies_hz, "damping_ratios": r.measured.damping_ratios, "spread_hz": r.measured.spread_hz, "modes": r.measured.modes, "sources": r.measured.sources },
-        "identification": id.map(|i| serde_json::json!({
-            "parameters": i.paths.iter().zip(&i.values).map(|(p, v)| (p.clone(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
-            "standard_errors": i.paths.iter().zip(&i.standard_errors).map(|(p, v)| (p.clone(), if v.is_finite() { serde_json::json!(v) } else { serde_json::Value::Null })).collect::<serde_json::Map<_, _>>(),
-            "pairs": i.pairs, "rms_error_pct": i.rms_error_pct, "max_error_pct": i.max_error_pct, "alternatives": i.alternatives, "singular_values": i.singular_values,
-        })),
-        "recordings": r.recordings.iter().map(|o| serde_json::json!({
-            "file": o.spec.file, "hit": o.spec.hit, "response": o.spec.response,
-            "error": o.result.as_ref().err(),
-            "frequencies_hz": o.result.as_ref().ok().and_then(|f| f.channels.first()).map(|c| c.peaks.iter().map(|p| p.frequency_hz).collect::<Vec<_>>()),
-        })).collect::<Vec<_>>(),
+        "table2": { "frequencies_hz": m.frequencies_hz, "damping_ratios": m.damping_ratios, "spread_hz": m.spread_hz, "modes": m.modes, "sources": m.sources },
+        "identification": serde_json::to_value(&r.identification)?,
+        "recordings": recordings,
         "verdict": verdict(r),
         "warnings": r.warnings,
-    })
+    }))
 }
 
 /// What can go wrong writing a report folder.
@@ -188,7 +190,7 @@ pub enum ReportError {
     },
     #[error(transparent)]
     Plot(#[from] plot::PlotError),
-    /// The identified model could not be solved for its figures.
+    /// The verified model's indicators could not be computed for their figure.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
     #[error(transparent)]
@@ -207,7 +209,7 @@ fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> Repor
 /// Writes the report folder: report.html, report.md, tables as CSV and JSON, SVG figures.
 ///
 /// # Errors
-/// [`ReportError`] when a file cannot be written or the identified model cannot be solved.
+/// [`ReportError`] when a file cannot be written or a figure cannot be drawn.
 pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
     std::fs::create_dir_all(dir).map_err(io("create", dir))?;
     let w = |name: &str, text: &str| {
@@ -220,9 +222,20 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
     }
     w(
         "report.json",
-        &(serde_json::to_string_pretty(&json(r))? + "\n"),
+        &(serde_json::to_string_pretty(&json(r)?)? + "\n"),
     )?;
-    let mut figs: Vec<(&str, &str)> = Vec::new();
+    let figs = write_figures(r, dir)?;
+    w("report.md", &markdown(r, &figs))?;
+    w("report.html", &html(r, dir, &figs)?)?;
+    Ok(())
+}
+
+/// The SVG figures, each with its caption.
+fn write_figures(
+    r: &CampaignResult,
+    dir: &Path,
+) -> Result<Vec<(&'static str, &'static str)>, ReportError> {
+    let mut figs = Vec::new();
     let good: Vec<_> = r
         .recordings
         .iter()
@@ -233,55 +246,31 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
         "spectra.svg",
         "Spectra (|H1|) per excitation point with the picked peaks",
     ));
-    // The identified model (or the file's, without identification).
-    let mut spec = r.rotor.clone();
-    if let Some(id) = &r.identification {
-        for (p, v) in id.paths.iter().zip(&id.values) {
-            spec.set_number(p, *v)?;
-        }
-    }
-    let rotor = spec.build()?;
-    let top = r.measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
-    let solver = ExactSolver::new(&rotor);
-    let roots = solver
-        .natural_frequencies(crate::model::SearchLimit::Band {
-            fmin_hz: 0.0,
-            fmax_hz: top,
-        })?
-        .frequencies_hz;
-    let scan = crate::model::analysis::scan_for_plot(&rotor, 1.0, top, &roots, 400)?;
+    let model = &r.model;
     figures::indicators(
         &dir.join("indicators.svg"),
         "h(ω) and q(ω) of the identified model (Fig. 6/7)",
-        &scan,
-        &roots,
+        &model.indicator_scan()?,
+        &model.frequencies_hz,
     )?;
     figs.push((
         "indicators.svg",
         "h(ω) and q(ω) of the identified model on log scales",
     ));
-    let shapes: Vec<_> = roots
-        .iter()
-        .take(r.measured.frequencies_hz.len().max(1))
-        .map(|f| solver.mode_shape(*f, 300))
-        .collect::<Result<_, _>>()?;
     figures::mode_shapes(
         &dir.join("mode-shapes.svg"),
         "Mode shapes of the identified model (Fig. 8)",
-        &shapes,
+        &model.shapes,
     )?;
     figs.push(("mode-shapes.svg", "Mode shapes along shaft and armature"));
     if let Some(id) = &r.identification {
-        let meas: Vec<(f64, f64)> = id
-            .pairs
-            .iter()
-            .map(|p| (p.model_mode as f64, p.measured_hz))
-            .collect();
-        let model: Vec<(f64, f64)> = id
-            .pairs
-            .iter()
-            .map(|p| (p.model_mode as f64, p.model_hz))
-            .collect();
+        let points = |f: fn(&crate::identify::Pair) -> f64| -> Vec<(f64, f64)> {
+            id.pairs
+                .iter()
+                .map(|p| (p.model_mode as f64, f(p)))
+                .collect()
+        };
+        let (meas, model) = (points(|p| p.measured_hz), points(|p| p.model_hz));
         plot::lines(
             &dir.join("frequencies.svg"),
             "Measured vs model natural frequencies",
@@ -303,25 +292,28 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
         )?;
         figs.push(("frequencies.svg", "Measured vs model frequencies"));
     }
-    let md = markdown(r, &figs);
-    w("report.md", &md)?;
-    // Self-contained HTML: the tables and the SVGs inline.
-    let mut html = format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{0}</title><style>body{{font-family:sans-serif;max-width:1050px;margin:2em auto;color:#222}}table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}li{{margin:.3em 0}}</style></head><body><h1>{0}</h1>", esc(&r.name));
-    let table_html = |t: &Table| {
-        let mut s = String::from("<table><tr>");
-        for h in &t.header {
-            s.push_str(&format!("<th>{}</th>", esc(h)));
+    Ok(figs)
+}
+
+fn table_html(t: &Table) -> String {
+    let mut s = String::from("<table><tr>");
+    for h in &t.header {
+        s.push_str(&format!("<th>{}</th>", esc(h)));
+    }
+    s.push_str("</tr>");
+    for row in &t.rows {
+        s.push_str("<tr>");
+        for c in row {
+            s.push_str(&format!("<td>{}</td>", esc(c)));
         }
         s.push_str("</tr>");
-        for row in &t.rows {
-            s.push_str("<tr>");
-            for c in row {
-                s.push_str(&format!("<td>{}</td>", esc(c)));
-            }
-            s.push_str("</tr>");
-        }
-        s + "</table>"
-    };
+    }
+    s + "</table>"
+}
+
+/// A self-contained HTML page: the tables and the SVGs (read back from `dir`) inline.
+fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String, ReportError> {
+    let mut html = format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{0}</title><style>body{{font-family:sans-serif;max-width:1050px;margin:2em auto;color:#222}}table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}li{{margin:.3em 0}}</style></head><body><h1>{0}</h1>", esc(&r.name));
     html.push_str(&format!(
         "<h2>Table 2 - measured natural frequencies</h2>{}",
         table_html(&table2(r))
@@ -333,20 +325,19 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
             table_html(&t6)
         ));
     }
-    html.push_str("<h2>Verdict</h2><ul>");
-    for l in verdict(r) {
-        html.push_str(&format!("<li>{}</li>", esc(&l)));
-    }
-    html.push_str("</ul>");
+    let list = |title: &str, items: &[String]| {
+        let li: String = items
+            .iter()
+            .map(|x| format!("<li>{}</li>", esc(x)))
+            .collect();
+        format!("<h2>{title}</h2><ul>{li}</ul>")
+    };
+    html.push_str(&list("Verdict", &verdict(r)));
     if !r.warnings.is_empty() {
-        html.push_str("<h2>Warnings</h2><ul>");
-        for x in &r.warnings {
-            html.push_str(&format!("<li>{}</li>", esc(x)));
-        }
-        html.push_str("</ul>");
+        html.push_str(&list("Warnings", &r.warnings));
     }
     html.push_str("<h2>Figures</h2>");
-    for (file, caption) in &figs {
+    for (file, caption) in figs {
         let svg = std::fs::read_to_string(dir.join(file)).map_err(io("read", &dir.join(file)))?;
         html.push_str(&format!(
             "<figure>{svg}<figcaption>{}</figcaption></figure>",
@@ -354,8 +345,7 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
         ));
     }
     html.push_str("</body></html>\n");
-    w("report.html", &html)?;
-    Ok(())
+    Ok(html)
 }
 
 fn esc(s: &str) -> String {

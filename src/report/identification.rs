@@ -8,13 +8,16 @@ use crate::identify::Identification;
 /// `infinite` is written where a standard error is unbounded.
 pub fn parameters(id: &Identification, infinite: &str) -> Table {
     let mut t = Table::new(&["parameter", "value", "standard_error", "relative_se_pct"]);
-    for ((p, v), s) in id.paths.iter().zip(&id.values).zip(&id.standard_errors) {
-        let (se, rel) = if s.is_finite() {
-            (format!("{s:.3e}"), format!("{:.1}", 100.0 * s / v))
+    for p in &id.parameters {
+        let (se, rel) = if p.standard_error.is_finite() {
+            (
+                format!("{:.3e}", p.standard_error),
+                format!("{:.1}", p.relative_se_pct()),
+            )
         } else {
             (infinite.to_string(), infinite.to_string())
         };
-        t.push(vec![p.clone(), format!("{v:.6e}"), se, rel]);
+        t.push(vec![p.path.clone(), format!("{:.6e}", p.value), se, rel]);
     }
     t
 }

@@ -1,0 +1,271 @@
+//! What an identification gives back, and its one JSON form (`identify --format json`, the
+//! campaign's `report.json` and the Python package all serialise this).
+
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+use std::fmt;
+
+/// One identified parameter.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FittedParameter {
+    /// Its dotted path in the rotor file, e.g. `materials.armature.density`.
+    pub path: String,
+    /// The identified value, in the file's units.
+    pub value: f64,
+    /// Standard error (delta method on the log-space covariance, scaled by the residual);
+    /// infinite where the Jacobian is singular.
+    pub standard_error: f64,
+    /// True when the value ended on one of its bounds.
+    pub at_bound: bool,
+}
+
+impl FittedParameter {
+    /// The standard error relative to the value, in %.
+    pub fn relative_se_pct(&self) -> f64 {
+        100.0 * self.standard_error / self.value
+    }
+}
+
+/// A measured frequency and its model mode.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Pair {
+    /// The measured frequency, Hz.
+    pub measured_hz: f64,
+    /// The paired model frequency, Hz.
+    pub model_hz: f64,
+    /// 100 (model − measured) / measured.
+    pub error_pct: f64,
+    /// 1-based flexible model mode.
+    pub model_mode: usize,
+}
+
+/// Another local optimum that a start reached.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Alternative {
+    /// Its parameter values, in the order of [`Identification::parameters`].
+    pub values: Vec<f64>,
+    /// RMS of the relative frequency errors there, %.
+    pub rms_error_pct: f64,
+    /// The minimised sum of squares there.
+    pub objective: f64,
+    /// How many starts reached it.
+    pub starts: usize,
+}
+
+/// How one start of the multi-start fit ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StartSummary {
+    /// ln-space start point, as values in the file's units.
+    pub start: Vec<f64>,
+    /// Where it ended.
+    pub values: Vec<f64>,
+    /// The sum of squares where it ended.
+    pub objective: f64,
+    /// True when it met the convergence test within the iteration limit.
+    pub converged: bool,
+    /// Levenberg–Marquardt iterations used.
+    pub iterations: usize,
+}
+
+/// Something the user should know about an identification; `Display` gives the sentence.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Warning {
+    /// A parameter ended on a bound.
+    AtBound { path: String, value: f64 },
+    /// No start converged; the values are the best point reached.
+    NoStartConverged { max_iterations: usize },
+    /// Some starts did not converge and are left out of the optima.
+    StartsUnconverged {
+        unconverged: usize,
+        starts: usize,
+        max_iterations: usize,
+    },
+    /// Fewer measured frequencies than parameters.
+    UnderDetermined { measured: usize, parameters: usize },
+    /// Parameters whose standard error exceeds half their value, with it in %.
+    PoorlyDetermined { parameters: Vec<(String, f64)> },
+    /// The Jacobian's singular values span more than 10³ (or the problem is
+    /// under-determined); `weak` are the parameters with a standard error above 20 %.
+    IllConditioned { ratio: f64, weak: Vec<String> },
+    /// Two parameters correlated beyond |ρ| = 0.95.
+    Correlated { a: String, b: String, rho: f64 },
+    /// The best optimum is not the one reached from the file's values.
+    BestNotFromFile {
+        rms_error_pct: f64,
+        from_file_rms_pct: Option<f64>,
+        values: Vec<(String, f64)>,
+    },
+    /// Another optimum fits about as well.
+    SimilarOptimum {
+        rms_error_pct: f64,
+        best_rms_pct: f64,
+        values: Vec<(String, f64)>,
+    },
+}
+
+fn assignments(values: &[(String, f64)]) -> String {
+    values
+        .iter()
+        .map(|(n, v)| format!("{n} = {v:.4e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match self {
+            Warning::AtBound { path, value } => write!(
+                f,
+                "{path} ended at a bound ({value:.6e}); widen its bounds if that bound is not physical"
+            ),
+            Warning::NoStartConverged { max_iterations } => write!(
+                f,
+                "no start converged in {max_iterations} iterations; the values are the best point reached, not an optimum"
+            ),
+            Warning::StartsUnconverged {
+                unconverged,
+                starts,
+                max_iterations,
+            } => write!(
+                f,
+                "{unconverged} of {starts} starts did not converge in {max_iterations} iterations and are left out of the optima"
+            ),
+            Warning::UnderDetermined {
+                measured,
+                parameters,
+            } => write!(
+                f,
+                "{measured} measured frequencies for {parameters} parameters: the problem is under-determined"
+            ),
+            Warning::PoorlyDetermined { parameters } => write!(
+                f,
+                "poorly determined by these frequencies: {}",
+                parameters
+                    .iter()
+                    .map(|(p, pct)| format!("{p} (±{pct:.0} %)"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Warning::IllConditioned { ratio, weak } => {
+                write!(
+                    f,
+                    "ill-conditioned: the Jacobian's singular values span a ratio of {ratio:.1e}"
+                )?;
+                if !weak.is_empty() {
+                    write!(f, "; poorly determined: {}", weak.join(", "))?;
+                }
+                Ok(())
+            }
+            Warning::Correlated { a, b, rho } => write!(
+                f,
+                "{a} and {b} are strongly correlated (ρ = {rho:.3}): the data fix a combination of them, not each"
+            ),
+            Warning::BestNotFromFile {
+                rms_error_pct,
+                from_file_rms_pct,
+                values,
+            } => write!(
+                f,
+                "the best fit (RMS {rms_error_pct:.2} %) is not the optimum reached from the file's values{}: {}; check which is physically plausible and narrow the bounds to exclude the other",
+                from_file_rms_pct.map_or(String::new(), |h| format!(" (RMS {h:.2} %)")),
+                assignments(values)
+            ),
+            Warning::SimilarOptimum {
+                rms_error_pct,
+                best_rms_pct,
+                values,
+            } => write!(
+                f,
+                "another start reached a different parameter set with a similar fit (RMS {rms_error_pct:.2} % vs {best_rms_pct:.2} %): {}",
+                assignments(values)
+            ),
+        }
+    }
+}
+
+/// The identified parameters and how far to trust them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identification {
+    /// The free parameters in the order given.
+    pub parameters: Vec<FittedParameter>,
+    /// Correlation matrix of the parameters (NaN where the Jacobian is singular).
+    pub correlation: Vec<Vec<f64>>,
+    /// Singular values of the Jacobian of the residuals with respect to ln(parameters),
+    /// largest first.
+    pub singular_values: Vec<f64>,
+    /// Each measured frequency with its model mode at the optimum.
+    pub pairs: Vec<Pair>,
+    /// RMS of the pairs' relative errors, %.
+    pub rms_error_pct: f64,
+    /// Largest |relative error| of the pairs, %.
+    pub max_error_pct: f64,
+    /// The minimised sum of squares (relative errors, or h values).
+    pub objective: f64,
+    /// True when the reported optimum met the convergence test.
+    pub converged: bool,
+    /// Distinct optima, best first (the first is this one).
+    pub alternatives: Vec<Alternative>,
+    /// What the user should know, in the order found.
+    pub warnings: Vec<Warning>,
+    /// Model evaluations used over all starts.
+    pub evaluations: usize,
+    /// Every start in order (the first from the file's values); failed starts are left out.
+    pub starts: Vec<StartSummary>,
+}
+
+impl Identification {
+    /// The parameters' paths.
+    pub fn paths(&self) -> Vec<&str> {
+        self.parameters.iter().map(|p| p.path.as_str()).collect()
+    }
+
+    /// The identified values, in parameter order.
+    pub fn values(&self) -> Vec<f64> {
+        self.parameters.iter().map(|p| p.value).collect()
+    }
+}
+
+/// Non-finite numbers are written as `null` (JSON has no NaN or infinity).
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// `parameters` and `standard_errors` are objects keyed by path (the form a script indexes);
+/// `at_bound` a list in parameter order; `warnings` the sentences.
+impl Serialize for Identification {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        struct ByPath<'a>(&'a [FittedParameter], fn(&FittedParameter) -> Option<f64>);
+        impl Serialize for ByPath<'_> {
+            fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.collect_map(self.0.iter().map(|p| (&p.path, (self.1)(p))))
+            }
+        }
+        let correlation: Vec<Vec<Option<f64>>> = self
+            .correlation
+            .iter()
+            .map(|row| row.iter().map(|x| finite(*x)).collect())
+            .collect();
+        let at_bound: Vec<bool> = self.parameters.iter().map(|p| p.at_bound).collect();
+        let warnings: Vec<String> = self.warnings.iter().map(ToString::to_string).collect();
+        let mut m = s.serialize_map(Some(14))?;
+        m.serialize_entry("parameters", &ByPath(&self.parameters, |p| Some(p.value)))?;
+        m.serialize_entry(
+            "standard_errors",
+            &ByPath(&self.parameters, |p| finite(p.standard_error)),
+        )?;
+        m.serialize_entry("correlation", &correlation)?;
+        m.serialize_entry("singular_values", &self.singular_values)?;
+        m.serialize_entry("pairs", &self.pairs)?;
+        m.serialize_entry("rms_error_pct", &self.rms_error_pct)?;
+        m.serialize_entry("max_error_pct", &self.max_error_pct)?;
+        m.serialize_entry("objective", &self.objective)?;
+        m.serialize_entry("at_bound", &at_bound)?;
+        m.serialize_entry("converged", &self.converged)?;
+        m.serialize_entry("alternatives", &self.alternatives)?;
+        m.serialize_entry("warnings", &warnings)?;
+        m.serialize_entry("evaluations", &self.evaluations)?;
+        m.serialize_entry("starts", &self.starts)?;
+        m.end()
+    }
+}
