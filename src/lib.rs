@@ -14,6 +14,8 @@
 //! * [`campaign`]: a whole test campaign file: recordings → measured modes → identification.
 //! * [`report`]: tables, SVG figures and the report folder.
 //! * [`freqlist`]: lists of frequencies in text or JSON.
+//! * [`error`]: whose fault an error is (input or internal), for every error type.
+//! * [`setting`]: the names of the settings that messages ask for, shared by every front end.
 //!
 //! `model` and `signal` know nothing of each other, of reports or of the command line; the
 //! arrows run from the command line and the campaign down. The binary (`src/main.rs`,
@@ -53,10 +55,12 @@
 #![forbid(unsafe_code)]
 
 pub mod campaign;
+pub mod error;
 pub mod freqlist;
 pub mod identify;
 pub mod model;
 pub mod report;
 pub(crate) mod rng;
+pub mod setting;
 pub mod signal;
 pub mod synth;

@@ -42,6 +42,17 @@ pub enum CampaignError {
     Model(#[from] crate::model::ModelError),
 }
 
+impl CampaignError {
+    /// True when the campaign's input is at fault (all but a model's numerical failure).
+    pub fn is_input_error(&self) -> bool {
+        match self {
+            CampaignError::Model(m) => m.is_input_error(),
+            CampaignError::Recording { source, .. } => source.is_input_error(),
+            _ => true,
+        }
+    }
+}
+
 /// One recording's outcome.
 #[derive(Debug, Clone)]
 pub struct RecordingOutcome {

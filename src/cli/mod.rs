@@ -10,6 +10,7 @@ mod scan;
 mod signal_args;
 mod spectrum;
 mod synth;
+pub mod vocabulary;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -133,6 +134,10 @@ pub fn main() -> i32 {
             return if e.use_stderr() { 2 } else { 0 };
         }
     };
+    // A campaign file's user thinks in its keys, everyone else in flags.
+    if !matches!(cli.command, Command::Run(_)) {
+        vocabulary::use_flags();
+    }
     let result = match cli.command {
         Command::Run(a) => run::run(&a),
         Command::Modes(a) => modes::run(&a),
@@ -177,34 +182,18 @@ pub fn emit(text: &str) -> Result<()> {
     }
 }
 
+/// 2 when the first cause the library (or the command line) classifies is the input's fault,
+/// else 1.
 fn exit_code(e: &anyhow::Error) -> i32 {
-    for cause in e.chain() {
-        if let Some(m) = cause.downcast_ref::<ModelError>() {
-            return if m.is_input_error() { 2 } else { 1 };
-        }
-        if cause.downcast_ref::<UsageError>().is_some()
-            || cause
-                .downcast_ref::<rotormodal::freqlist::FrequencyListError>()
-                .is_some()
-        {
-            return 2;
-        }
-        if let Some(c) = cause.downcast_ref::<rotormodal::campaign::CampaignError>() {
-            return match c {
-                rotormodal::campaign::CampaignError::Model(m) if !m.is_input_error() => 1,
-                _ => 2,
-            };
-        }
-        if let Some(s) = cause.downcast_ref::<rotormodal::signal::SignalError>() {
-            // A failed write is ours (1); everything else is the input's fault (2).
-            return if matches!(s, rotormodal::signal::SignalError::Write { .. }) {
-                1
-            } else {
-                2
-            };
-        }
+    let input = e.chain().find_map(|cause| {
+        rotormodal::error::is_input_error(cause)
+            .or_else(|| cause.downcast_ref::<UsageError>().map(|_| true))
+    });
+    if input == Some(true) {
+        2
+    } else {
+        1
     }
-    1
 }
 
 /// A command-line value that is wrong (exit code 2).

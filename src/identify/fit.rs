@@ -4,6 +4,7 @@ use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES}
 use super::parameters::Parameter;
 use super::result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};
 use crate::model::{ModelError, RotorSpec};
+use crate::setting::Setting;
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
 
@@ -376,15 +377,17 @@ pub fn identify(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Identification, ModelError> {
     if params.is_empty() {
-        return Err(ModelError::invalid(
-            "free parameters",
+        return Err(ModelError::setting(
+            Setting::Free,
+            "",
             "at least one parameter path",
             "none",
         ));
     }
     if measured.is_empty() {
-        return Err(ModelError::invalid(
-            "measured frequencies",
+        return Err(ModelError::setting(
+            Setting::Measured,
+            "",
             "at least one measured frequency",
             "none",
         ));

@@ -1,4 +1,5 @@
 use crate::model::{ModelError, RotorSpec};
+use crate::setting::Setting;
 
 /// A free parameter: a dotted path into the rotor file and its bounds (in the file's units).
 #[derive(Debug, Clone, PartialEq)]
@@ -41,8 +42,9 @@ impl Parameter {
             .unwrap_or(0.0);
         let (lower, upper) = bounds.unwrap_or_else(|| default_bounds(path, v));
         if !(lower > 0.0 && upper > lower && upper.is_finite()) {
-            return Err(ModelError::invalid(
-                format!("--bounds {path}"),
+            return Err(ModelError::setting(
+                Setting::Bounds,
+                format!(" {path}"),
                 "0 < LO < HI (the search is in log space)",
                 format!("{lower}:{upper}"),
             ));

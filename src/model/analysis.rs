@@ -5,6 +5,7 @@ use super::error::ModelError;
 use super::exact::{ExactSolver, SearchLimit};
 use super::paper::PaperMatrix;
 use super::rotor::Rotor;
+use crate::setting::Setting;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -115,9 +116,14 @@ pub fn scan(
     fmax_hz: f64,
     points: usize,
 ) -> Result<Vec<ScanPoint>, ModelError> {
-    check_band("--fmin/--fmax", fmin_hz, fmax_hz)?;
+    check_band("band", fmin_hz, fmax_hz)?;
     if points < 2 {
-        return Err(ModelError::invalid("--points", "at least 2", points));
+        return Err(ModelError::setting(
+            Setting::Points,
+            "",
+            "at least 2",
+            points,
+        ));
     }
     scan_at(rotor, &uniform(fmin_hz, fmax_hz, points))
 }

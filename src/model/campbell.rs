@@ -15,8 +15,9 @@
 //! crossing and Brent's method on the determinant locates it to rounding.
 
 use super::error::ModelError;
-use super::exact::{brent, ExactSolver, SearchLimit, Whirl};
+use super::exact::{ExactSolver, SearchLimit, Whirl};
 use super::modes::ModeShape;
+use super::roots::brent;
 use super::rotor::Rotor;
 use std::f64::consts::PI;
 
@@ -498,11 +499,13 @@ fn crossings(
             let log_ref = at(a).factor(&mesh, order * a)?.log_abs_det;
             let f = |spin: f64| at(spin).scaled_det(&mesh, order * spin, log_ref);
             let w = brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
-                ModelError::Numerical(format!(
-                    "critical speed between {:.3} and {:.3} rpm: {e}",
-                    a / RAD_S_PER_RPM,
-                    b / RAD_S_PER_RPM
-                ))
+                e.into_model(|| {
+                    format!(
+                        "critical speed between {:.3} and {:.3} rpm",
+                        a / RAD_S_PER_RPM,
+                        b / RAD_S_PER_RPM
+                    )
+                })
             })?;
             out.push((w, order * w / (2.0 * PI)));
             continue;

@@ -1,3 +1,4 @@
+use crate::setting::Setting;
 use thiserror::Error;
 
 /// Everything that can be wrong with a rotor description or a model computation.
@@ -6,27 +7,44 @@ use thiserror::Error;
 /// expected and what was found.
 #[derive(Debug, Error)]
 pub enum ModelError {
+    /// A rotor file that cannot be read.
     #[error("{path}: cannot read the file: {source}")]
     Io {
         path: String,
         #[source]
         source: std::io::Error,
     },
+    /// A rotor file that is not a rotor description (TOML syntax, unknown or missing fields).
     #[error("{path}: {message}")]
     Parse { path: String, message: String },
+    /// A number of the rotor description out of its range.
     #[error("field `{field}`: expected {expected}, found {found}")]
     Invalid {
         field: String,
         expected: String,
         found: String,
     },
-    #[error("--set {path}: {message}")]
+    /// A value given to a computation (not in the rotor file) that is out of range;
+    /// `subject` narrows it down (e.g. the parameter a bound belongs to), empty or starting
+    /// with a space.
+    #[error("{setting}{subject}: expected {expected}, found {found}")]
+    BadSetting {
+        setting: Setting,
+        subject: String,
+        expected: String,
+        found: String,
+    },
+    /// A `PATH=VALUE` override whose path names no number of the file, or whose value does
+    /// not fit.
+    #[error("{} {path}: {message}", Setting::Set)]
     BadSet { path: String, message: String },
     /// A free parameter of an identification that names no number of the rotor file.
     #[error("free parameter {path}: {message}")]
     BadParameter { path: String, message: String },
+    /// A rotor the solvers do not handle (overlapping sleeves).
     #[error("{0}")]
     Unsupported(String),
+    /// A computation that failed (not the user's input).
     #[error("numerical failure: {0}")]
     Numerical(String),
 }
@@ -39,6 +57,20 @@ impl ModelError {
     ) -> Self {
         ModelError::Invalid {
             field: field.into(),
+            expected: expected.into(),
+            found: found.to_string(),
+        }
+    }
+
+    pub(crate) fn setting(
+        setting: Setting,
+        subject: impl Into<String>,
+        expected: impl Into<String>,
+        found: impl std::fmt::Display,
+    ) -> Self {
+        ModelError::BadSetting {
+            setting,
+            subject: subject.into(),
             expected: expected.into(),
             found: found.to_string(),
         }

@@ -25,10 +25,12 @@ use super::field::{
 };
 pub(crate) use super::mesh::{Element, Mesh};
 use super::rigid::{rigid_body_modes, RigidMotion};
-pub(crate) use super::roots::brent;
+use super::roots::brent;
+use super::roots::BrentError;
 use super::rotor::Rotor;
 pub use super::search::{NaturalFrequencies, SearchLimit, Whirl};
 use super::zone::{Layout, PointTerms, Zone};
+use crate::setting::Setting;
 use nalgebra::DVector;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -478,12 +480,14 @@ impl<'r> ExactSolver<'r> {
         }
         let log_ref = self.factor(mesh, a)?.log_abs_det;
         let f = |w: f64| self.scaled_det(mesh, w, log_ref);
-        brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
-            ModelError::Numerical(format!(
-                "root polishing in {:.6} to {:.6} Hz failed: {e}; the mode is counted but not located: try a slightly different --fmax, and report the rotor file if it persists",
+        brent(a, b, f(a)?, f(b)?, &f).map_err(|e| match e {
+            BrentError::Function(e) => e,
+            e => ModelError::Numerical(format!(
+                "root polishing in {:.6} to {:.6} Hz failed: {e}; the mode is counted but not located: try a slightly different {}, and report the rotor file if it persists",
                 a / (2.0 * PI),
-                b / (2.0 * PI)
-            ))
+                b / (2.0 * PI),
+                Setting::Fmax
+            )),
         })
     }
 

@@ -97,6 +97,29 @@ pub(crate) fn continue_root<E>(
     Ok(Ok(mu))
 }
 
+/// Why [`brent`] found no root.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum BrentError {
+    #[error("no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})")]
+    NoSignChange { fa: f64, fb: f64 },
+    #[error("no convergence in 200 iterations")]
+    NoConvergence,
+    /// The function itself failed; its error is passed on as it is.
+    #[error(transparent)]
+    Function(#[from] ModelError),
+}
+
+impl BrentError {
+    /// The function's own error as it is; the finder's failures as a numerical failure
+    /// described by `context` (the bracket).
+    pub(crate) fn into_model(self, context: impl FnOnce() -> String) -> ModelError {
+        match self {
+            BrentError::Function(e) => e,
+            other => ModelError::Numerical(format!("{}: {other}", context())),
+        }
+    }
+}
+
 /// Brent's root finder (Brent 1973, ch. 4) on a bracket with f(a)·f(b) ≤ 0.
 pub(crate) fn brent(
     a: f64,
@@ -104,7 +127,7 @@ pub(crate) fn brent(
     fa: f64,
     fb: f64,
     f: &dyn Fn(f64) -> Result<f64, ModelError>,
-) -> Result<f64, String> {
+) -> Result<f64, BrentError> {
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if fa == 0.0 {
         return Ok(a);
@@ -113,9 +136,7 @@ pub(crate) fn brent(
         return Ok(b);
     }
     if fa.signum() == fb.signum() {
-        return Err(format!(
-            "no sign change of det K (f(a) = {fa:e}, f(b) = {fb:e})"
-        ));
+        return Err(BrentError::NoSignChange { fa, fb });
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;
@@ -171,9 +192,9 @@ pub(crate) fn brent(
         a = b;
         fa = fb;
         b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b).map_err(|e| e.to_string())?;
+        fb = f(b)?;
     }
-    Err("no convergence in 200 iterations".into())
+    Err(BrentError::NoConvergence)
 }
 
 #[cfg(test)]

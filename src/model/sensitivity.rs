@@ -13,7 +13,8 @@
 //!   fixed ω (one factorisation each, no root set solved).
 
 use super::error::ModelError;
-use super::exact::{brent, ExactSolver, Factor, Mesh};
+use super::exact::{ExactSolver, Factor, Mesh};
+use super::roots::brent;
 use super::rotor::Rotor;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -112,11 +113,13 @@ impl ExactSolver<'_> {
             let fa = fl.sign;
             let fb = fh.sign * (fh.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
             let w = brent(lo, hi, fa, fb, &f).map_err(|e| {
-                ModelError::Numerical(format!(
-                    "root polishing in {:.6} to {:.6} Hz failed: {e}",
-                    lo / (2.0 * PI),
-                    hi / (2.0 * PI)
-                ))
+                e.into_model(|| {
+                    format!(
+                        "root polishing in {:.6} to {:.6} Hz failed",
+                        lo / (2.0 * PI),
+                        hi / (2.0 * PI)
+                    )
+                })
             })?;
             roots.push(w / (2.0 * PI));
         }

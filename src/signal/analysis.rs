@@ -6,6 +6,7 @@ use super::io::{read, Input, ReadOptions};
 use super::peaks::{pick, Peak, PeakOptions, PoleModel};
 use super::recording::MeasuredFrf;
 use super::spectrum::{Analyzer, Spectra, SpectrumOptions};
+use crate::setting::Setting;
 use std::path::Path;
 
 /// Everything the chain needs to know.
@@ -112,7 +113,7 @@ pub fn analyze_file(
                 if let Some(k) = (k0..n).find(|&k| sff[k] < 0.01 * reference) {
                     let f = spectra.frequencies_hz[k];
                     peak_options.fmax_hz = Some(f);
-                    notes.push(format!("band limited to {f:.1} Hz, where the force spectrum has fallen 20 dB (give --fmax to override)"));
+                    notes.push(format!("band limited to {f:.1} Hz, where the force spectrum has fallen 20 dB (give {} to override)", Setting::Fmax));
                 }
             }
             // Peaks are found on the averaged response spectrum (whose noise floor is the
@@ -155,7 +156,14 @@ pub fn analyze_file(
                 .collect();
             for c in &channels {
                 if c.peaks.is_empty() {
-                    warnings.push(format!("{}: no peak found on `{}` in the band; lower --min-prominence or widen --fmin/--fmax", rec.source, c.channel));
+                    warnings.push(format!(
+                        "{}: no peak found on `{}` in the band; lower {} or widen {}/{}",
+                        rec.source,
+                        c.channel,
+                        Setting::MinProminence,
+                        Setting::Fmin,
+                        Setting::Fmax
+                    ));
                 }
                 for p in c
                     .peaks

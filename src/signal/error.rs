@@ -37,6 +37,11 @@ pub enum SignalError {
 }
 
 impl SignalError {
+    /// True when the input is at fault (every error but a failed write).
+    pub fn is_input_error(&self) -> bool {
+        !matches!(self, SignalError::Write { .. })
+    }
+
     pub(crate) fn format(path: &str, message: impl Into<String>) -> SignalError {
         SignalError::Format {
             path: path.to_string(),

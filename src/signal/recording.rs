@@ -1,4 +1,5 @@
 use super::error::SignalError;
+use crate::setting::Setting;
 use num_complex::Complex64;
 
 /// What a channel measures.
@@ -123,13 +124,16 @@ impl Recording {
         {
             return Err(SignalError::format(
                 p,
-                "more than one force channel; choose one with --force",
+                format!(
+                    "more than one force channel; choose one with {}",
+                    Setting::Force
+                ),
             ));
         }
         if self.responses().next().is_none() {
             return Err(SignalError::format(
                 p,
-                "no response channel; name one with --response",
+                format!("no response channel; name one with {}", Setting::Response),
             ));
         }
         Ok(())

@@ -3,6 +3,7 @@
 
 use super::hammer::ModalTerm;
 use crate::model::{ExactSolver, ModelError, Rotor, SearchLimit};
+use crate::setting::Setting;
 
 /// Mass, centre of mass and diametral inertia about it of the whole rotor (shaft, sleeves,
 /// stations), for the rigid-body modes.
@@ -46,18 +47,20 @@ pub fn modal_terms(
     damping: &[f64],
 ) -> Result<Vec<ModalTerm>, ModelError> {
     let l = rotor.length_m();
-    for (name, x) in [("--hit", hit_m), ("--response", response_m)] {
+    for (name, x) in [(Setting::Hit, hit_m), (Setting::Response, response_m)] {
         if !(x >= 0.0 && x <= l) {
-            return Err(ModelError::invalid(
+            return Err(ModelError::setting(
                 name,
+                "",
                 format!("a position on the shaft, 0 to {l:.4} m"),
                 format!("{x} m"),
             ));
         }
     }
     if damping.is_empty() || damping.iter().any(|z| !(*z > 0.0 && *z < 1.0)) {
-        return Err(ModelError::invalid(
-            "--damping",
+        return Err(ModelError::setting(
+            Setting::Damping,
+            "",
             "damping ratios in (0, 1)",
             format!("{damping:?}"),
         ));
@@ -85,8 +88,9 @@ pub fn modal_terms(
             damping[0]
         } else {
             *damping.get(k).ok_or_else(|| {
-                ModelError::invalid(
-                    "--damping",
+                ModelError::setting(
+                    Setting::Damping,
+                    "",
                     format!("one value or {n} values"),
                     format!("{} values", damping.len()),
                 )

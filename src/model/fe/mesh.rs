@@ -5,6 +5,7 @@ use crate::model::boundary::EndCondition;
 use crate::model::error::ModelError;
 use crate::model::rotor::{Body, Rotor};
 use crate::model::section::BeamProperties;
+use crate::setting::Setting;
 
 /// Mesh options.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -64,16 +65,18 @@ impl FeMesh {
     pub fn new(rotor: &Rotor, options: FeOptions) -> Result<FeMesh, ModelError> {
         let h = options.element_length_for(rotor);
         if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::invalid(
-                "--element-length",
+            return Err(ModelError::setting(
+                Setting::ElementLength,
+                "",
                 "a positive length in m",
                 h,
             ));
         }
         let length = rotor.length_m();
         if length / h > 2.0e5 {
-            return Err(ModelError::invalid(
-                "--element-length",
+            return Err(ModelError::setting(
+                Setting::ElementLength,
+                "",
                 format!(
                     "at least {:.3e} m (at most 200000 elements)",
                     length / 2.0e5

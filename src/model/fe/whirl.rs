@@ -203,10 +203,12 @@ fn polish(
         Ok(sign * (log - log_ref).clamp(-700.0, 700.0).exp())
     };
     brent(a, b, f(a)?, f(b)?, &f).map_err(|e| {
-        ModelError::Numerical(format!(
-            "FE whirl root polishing in {:.6} to {:.6} Hz failed: {e}",
-            a / (2.0 * PI),
-            b / (2.0 * PI)
-        ))
+        e.into_model(|| {
+            format!(
+                "FE whirl root polishing in {:.6} to {:.6} Hz failed",
+                a / (2.0 * PI),
+                b / (2.0 * PI)
+            )
+        })
     })
 }

@@ -12,6 +12,7 @@ use super::{
     StationSpec,
 };
 use crate::model::error::ModelError;
+use crate::setting::Setting;
 
 /// A value given on the command line by `--set`.
 #[derive(Debug, Clone, PartialEq)]
@@ -319,7 +320,7 @@ fn end_slot<'a>(
         EndSpec::Word(other) => {
             return Err(bad_set(
                 path,
-                format!("the end is \"{}\"; write it as {{ k_w = .., k_theta = .. }} (or --set it to free first) to give it springs", other.word()),
+                format!("the end is \"{}\"; write it as {{ k_w = .., k_theta = .. }} (or {} it to free first) to give it springs", other.word(), Setting::Set),
             ))
         }
         EndSpec::Springs(_) => {}

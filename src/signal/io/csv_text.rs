@@ -6,6 +6,7 @@
 //! all of a recording, is split by hand and parsed with `fast-float2` on every core.
 
 use super::{rate_from_time, RawRecording, ReadOptions};
+use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
 use std::io::Read;
@@ -344,15 +345,19 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
                 return Err(SignalError::format(
                     name,
                     format!(
-                        "the time column `{}` gives a sample rate of {r:.4} Hz, implausible for an impact test; it looks like milliseconds ({:.1} Hz): use --time-unit ms",
+                        "the time column `{}` gives a sample rate of {r:.4} Hz, implausible for an impact test; it looks like milliseconds ({:.1} Hz): use {} ms",
                         names[t],
-                        r * 1e3
+                        r * 1e3,
+                        Setting::TimeUnit
                     ),
                 ));
             }
             if let Some(g) = given {
                 if ((g - r) / r).abs() > 1e-3 {
-                    notes.push(format!("--sample-rate {g} Hz overrides the time column's {r:.6} Hz"));
+                    notes.push(format!(
+                        "{} {g} Hz overrides the time column's {r:.6} Hz",
+                        Setting::SampleRate
+                    ));
                     g
                 } else {
                     r
@@ -363,7 +368,14 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         }
         (None, Some(g)) => g,
         (None, None) => {
-            return Err(SignalError::format(name, format!("no time column (one named time, t or time_s) and no --sample-rate; the columns are {}", names.join(", "))))
+            return Err(SignalError::format(
+                name,
+                format!(
+                    "no time column (one named time, t or time_s) and no {}; the columns are {}",
+                    Setting::SampleRate,
+                    names.join(", ")
+                ),
+            ))
         }
     };
     let channels = names

@@ -5,6 +5,7 @@
 //! from `Delta_X`.
 
 use super::{rate_from_time, RawRecording, ReadOptions};
+use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
 use std::path::Path;
@@ -232,7 +233,10 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         let d = delta.ok_or_else(|| {
             SignalError::format(
                 name,
-                "no X_Value column and no Delta_X in the header; give --sample-rate",
+                format!(
+                    "no X_Value column and no Delta_X in the header; give {}",
+                    Setting::SampleRate
+                ),
             )
         })?;
         let (r, snapped) = rate_from_delta(&d).ok_or_else(|| {

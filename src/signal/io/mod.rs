@@ -8,6 +8,7 @@ mod wav;
 
 use super::error::SignalError;
 use super::recording::{Channel, MeasuredFrf, Recording, Role};
+use crate::setting::Setting;
 use std::path::Path;
 
 pub use wav::{write_wav, WavFormat};
@@ -246,7 +247,8 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
         let i = find(&channels, sel, &source)?;
         if !(factor.is_finite() && *factor != 0.0) {
             return Err(SignalError::Options(format!(
-                "--scale {sel}={factor}: expected a finite non-zero factor"
+                "{} {sel}={factor}: expected a finite non-zero factor",
+                Setting::Scale
             )));
         }
         channels[i].samples.iter_mut().for_each(|x| *x *= factor);
@@ -266,11 +268,11 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
                 Some(i) => Some(i),
                 None if signals >= 2 => match hammer_like(&channels, time) {
                     Some(i) => {
-                        notes.push(format!("no channel is named as the force; `{}` looks like a hammer (short pulses on a quiet baseline) and is taken as the force (name another with --force, or --force none)", channels[i].name));
+                        notes.push(format!("no channel is named as the force; `{}` looks like a hammer (short pulses on a quiet baseline) and is taken as the force (name another with {f}, or {f} none)", channels[i].name, f = Setting::Force));
                         Some(i)
                     }
                     None => {
-                        notes.push("no force channel recognised; analysing the responses only; name one with --force".to_string());
+                        notes.push(format!("no force channel recognised; analysing the responses only; name one with {}", Setting::Force));
                         None
                     }
                 },
@@ -278,7 +280,7 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             }
         }
         None if channels.len() - usize::from(time.is_some()) >= 2 => {
-            notes.push("the file names no channels: the first signal channel is taken as the force and the others as responses (use --force / --response to change)".to_string());
+            notes.push(format!("the file names no channels: the first signal channel is taken as the force and the others as responses (use {} / {} to change)", Setting::Force, Setting::Response));
             Some(if time == Some(0) { 1 } else { 0 })
         }
         None => None,

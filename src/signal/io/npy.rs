@@ -3,6 +3,7 @@
 //! column is the time channel and gives the sample rate.
 
 use super::{rate_from_time, RawRecording, ReadOptions};
+use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
 use std::path::Path;
@@ -156,7 +157,10 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         (None, None) => {
             return Err(fail(
                 name,
-                "no time row or column in the array; give --sample-rate",
+                format!(
+                    "no time row or column in the array; give {}",
+                    Setting::SampleRate
+                ),
             ))
         }
     };
