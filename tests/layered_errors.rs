@@ -25,10 +25,10 @@ fn npy_without_rate(dir: &std::path::Path) -> std::path::PathBuf {
 #[test]
 fn a_library_message_names_the_setting_by_its_key_not_a_flag() {
     let dir = tempfile::tempdir().unwrap();
-    let e = read(&npy_without_rate(dir.path()), &ReadOptions::default())
-        .err()
-        .expect("no sample rate")
-        .to_string();
+    let Err(e) = read(&npy_without_rate(dir.path()), &ReadOptions::default()) else {
+        panic!("read without a sample rate")
+    };
+    let e = e.to_string();
     assert!(e.contains("give `sample_rate`"), "{e}");
     assert!(!e.contains("--"), "{e}");
 
