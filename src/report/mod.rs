@@ -1,9 +1,13 @@
-//! Tables and plots of results. Knows the model's result types, never the command line.
+//! Tables, exports and plots of results: every format a result is printed or written in
+//! (text, Markdown, CSV, JSON, SVG). Knows the library's result types, never the command line.
 
 pub mod campaign;
+pub mod campbell;
 pub mod figures;
 pub mod identification;
+pub mod peaks;
 pub mod plot;
+pub mod spectrum;
 pub mod table;
 
 pub use plot::PlotError;

@@ -1,22 +1,29 @@
 //! A plain table rendered as aligned text, Markdown or CSV.
 
-/// Output formats of tables.
+/// Output formats of tables and reports.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
+    /// Aligned columns for a terminal.
     Text,
+    /// Pretty-printed JSON, keys sorted.
     Json,
+    /// Comma-separated values with a header row.
     Csv,
+    /// GitHub-flavoured Markdown tables.
     Markdown,
 }
 
 /// A table of strings with a header row.
 #[derive(Debug, Clone, Default)]
 pub struct Table {
+    /// Column names.
     pub header: Vec<String>,
+    /// Rows of cells, as many as the header has columns.
     pub rows: Vec<Vec<String>>,
 }
 
 impl Table {
+    /// An empty table with these columns.
     pub fn new(header: &[&str]) -> Table {
         Table {
             header: header.iter().map(|s| s.to_string()).collect(),
@@ -24,6 +31,7 @@ impl Table {
         }
     }
 
+    /// Adds a row.
     pub fn push(&mut self, row: Vec<String>) {
         self.rows.push(row);
     }
@@ -61,6 +69,7 @@ impl Table {
         out
     }
 
+    /// A Markdown table, columns right-aligned.
     pub fn markdown(&self) -> String {
         let mut out = format!("| {} |\n", self.header.join(" | "));
         out.push_str(&format!(
@@ -77,6 +86,7 @@ impl Table {
         out
     }
 
+    /// CSV, cells with commas, quotes or newlines quoted.
     pub fn csv(&self) -> String {
         let esc = |s: &String| {
             if s.contains([',', '"', '\n']) {
@@ -93,11 +103,46 @@ impl Table {
         out
     }
 
+    /// One object per row, keyed by the header (cells as the strings the other formats
+    /// print).
+    pub fn json(&self) -> String {
+        let rows: Vec<serde_json::Map<String, serde_json::Value>> = self
+            .rows
+            .iter()
+            .map(|r| {
+                self.header
+                    .iter()
+                    .cloned()
+                    .zip(r.iter().map(|c| serde_json::Value::String(c.clone())))
+                    .collect()
+            })
+            .collect();
+        // Maps of strings always serialise.
+        serde_json::to_string_pretty(&rows).unwrap_or_default() + "\n"
+    }
+
+    /// The table in `format`.
     pub fn render(&self, format: Format) -> String {
         match format {
-            Format::Text | Format::Json => self.text(),
+            Format::Text => self.text(),
+            Format::Json => self.json(),
             Format::Csv => self.csv(),
             Format::Markdown => self.markdown(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_has_one_object_per_row_keyed_by_the_header() {
+        let mut t = Table::new(&["mode", "frequency_hz"]);
+        t.push(vec!["1".into(), "103.10".into()]);
+        t.push(vec!["2".into(), "173.40".into()]);
+        let v: serde_json::Value = serde_json::from_str(&t.render(Format::Json)).unwrap();
+        assert_eq!(v[1]["frequency_hz"], "173.40");
+        assert_eq!(v.as_array().unwrap().len(), 2);
     }
 }

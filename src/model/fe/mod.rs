@@ -7,11 +7,13 @@
 //! 1-D root polisher).
 
 mod banded;
+mod campbell_check;
 mod element;
 mod mesh;
 mod solve;
 mod whirl;
 
+pub use campbell_check::{check_campbell, CampbellCheck};
 pub use mesh::{FeMesh, FeOptions};
 pub use solve::{fe_natural_frequencies, FeResult};
 pub use whirl::{FeWhirl, FeWhirlSolver};
