@@ -1,0 +1,530 @@
+//! Delimited text: CSV, TSV, semicolon or whitespace separated, `#` comment lines, one header
+//! row of channel names (units may follow in brackets: `force [N]`, `time (s)`), an optional
+//! time column that gives the sample rate.
+//!
+//! The header and the dialect are read with the `csv` crate; the numeric body, which is nearly
+//! all of a recording, is split by hand and parsed with `fast-float2` on every core.
+
+mod body;
+
+use super::{rate_from_time, RawRecording, ReadOptions};
+use crate::setting::Setting;
+use crate::signal::error::SignalError;
+use crate::signal::recording::Channel;
+use std::io::Read;
+use std::path::Path;
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Delim {
+    Byte(u8),
+    Whitespace,
+}
+
+fn detect(line: &str) -> Delim {
+    for d in [b'\t', b';', b','] {
+        if line.as_bytes().contains(&d) {
+            return Delim::Byte(d);
+        }
+    }
+    Delim::Whitespace
+}
+
+/// The cells of one line, without allocation.
+struct Cells<'a> {
+    rest: &'a [u8],
+    delim: Delim,
+    done: bool,
+}
+
+impl<'a> Iterator for Cells<'a> {
+    type Item = &'a [u8];
+    fn next(&mut self) -> Option<&'a [u8]> {
+        if self.done {
+            return None;
+        }
+        match self.delim {
+            Delim::Byte(b) => match self.rest.iter().position(|c| *c == b) {
+                Some(p) => {
+                    let cell = &self.rest[..p];
+                    self.rest = &self.rest[p + 1..];
+                    Some(trim(cell))
+                }
+                None => {
+                    self.done = true;
+                    Some(trim(self.rest))
+                }
+            },
+            Delim::Whitespace => {
+                let start = self.rest.iter().position(|c| !c.is_ascii_whitespace())?;
+                let r = &self.rest[start..];
+                let end = r
+                    .iter()
+                    .position(|c| c.is_ascii_whitespace())
+                    .unwrap_or(r.len());
+                self.rest = &r[end..];
+                Some(&r[..end])
+            }
+        }
+    }
+}
+
+fn split(line: &[u8], delim: Delim) -> Cells<'_> {
+    Cells {
+        rest: line,
+        delim,
+        done: false,
+    }
+}
+
+fn trim(s: &[u8]) -> &[u8] {
+    let start = s
+        .iter()
+        .position(|c| !c.is_ascii_whitespace())
+        .unwrap_or(s.len());
+    let end = s
+        .iter()
+        .rposition(|c| !c.is_ascii_whitespace())
+        .map_or(start, |e| e + 1);
+    &s[start..end.max(start)]
+}
+
+/// Whether a line is a row of numbers (an empty last field after a trailing delimiter
+/// allowed).
+fn numeric_line(line: &str) -> bool {
+    let cells: Vec<&str> = match detect(line) {
+        Delim::Byte(b) => line.split(b as char).collect(),
+        Delim::Whitespace => line.split_whitespace().collect(),
+    };
+    let n = cells.len();
+    let cells = if n > 1 && cells[n - 1].trim().is_empty() {
+        &cells[..n - 1]
+    } else {
+        &cells[..]
+    };
+    !cells.is_empty()
+        && cells
+            .iter()
+            .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok())
+}
+
+/// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`.
+fn name_unit(cell: &str) -> (String, String) {
+    let cell = cell.trim().trim_matches('"').trim();
+    for (open, close) in [('[', ']'), ('(', ')')] {
+        if let (Some(a), Some(b)) = (cell.find(open), cell.rfind(close)) {
+            if b > a {
+                return (
+                    cell[..a].trim().to_string(),
+                    cell[a + 1..b].trim().to_string(),
+                );
+            }
+        }
+    }
+    (cell.to_string(), String::new())
+}
+
+/// The factor to seconds if `name`/`unit` mark a time column.
+fn time_factor(name: &str, unit: &str) -> Option<f64> {
+    let n = name.to_ascii_lowercase();
+    let u = unit.to_ascii_lowercase();
+    let base = ["time", "t", "x_value", "seconds", "sec"];
+    let (stem, suffix) = match n.rsplit_once('_') {
+        Some((a, b)) if ["s", "ms", "us"].contains(&b) => (a.to_string(), b.to_string()),
+        _ => (n.clone(), String::new()),
+    };
+    if !base.contains(&stem.as_str()) {
+        return None;
+    }
+    match (suffix.as_str(), u.as_str()) {
+        ("ms", _) | (_, "ms") => Some(1e-3),
+        ("us", _) | (_, "us") | (_, "µs") => Some(1e-6),
+        _ => Some(1.0),
+    }
+}
+
+/// Bytes read and parsed at a time: memory stays at the decoded samples plus two blocks.
+const BLOCK: usize = 16 << 20;
+
+fn io_err(name: &str, e: std::io::Error) -> SignalError {
+    SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    }
+}
+
+/// Fills `buf` from `r` as far as the data go; returns the count.
+fn read_full(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut n = 0;
+    while n < buf.len() {
+        match r.read(&mut buf[n..]) {
+            Ok(0) => break,
+            Ok(k) => n += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
+}
+
+/// The header row as located in the first megabyte.
+struct Header<'a> {
+    /// 1-based line number.
+    line: usize,
+    text: &'a str,
+    /// Byte offset of the line in the file.
+    offset: usize,
+}
+
+/// The text of the file's first megabyte, refused when it is binary or not UTF-8.
+fn head_text<'a>(head: &'a [u8], name: &str) -> Result<&'a str, SignalError> {
+    if head.contains(&0) {
+        return Err(SignalError::format(
+            name,
+            "the file holds binary data (NUL bytes), not delimited text",
+        ));
+    }
+    match std::str::from_utf8(head) {
+        Ok(t) => Ok(t),
+        // A character cut by the end of the head buffer is fine.
+        Err(e) if e.error_len().is_none() => {
+            Ok(std::str::from_utf8(&head[..e.valid_up_to()]).unwrap_or_default())
+        }
+        Err(e) => Err(SignalError::format(
+            name,
+            format!(
+                "not UTF-8 text (byte {}): expected delimited text",
+                e.valid_up_to()
+            ),
+        )),
+    }
+}
+
+/// The header is the last line that is not numbers before the first line that is: DAQ
+/// exports (Dewesoft, Testlab, NI) put metadata lines above it without a `#`. Without a
+/// numeric line in the first megabyte, the first line that is not blank or a comment. Notes
+/// the metadata lines skipped.
+fn find_header<'a>(
+    text: &'a str,
+    name: &str,
+    notes: &mut Vec<String>,
+) -> Result<Header<'a>, SignalError> {
+    let mut offset = 0;
+    let mut first_text: Option<Header> = None;
+    let mut last_text: Option<Header> = None;
+    let mut skipped = 0usize;
+    let mut data: Option<Header> = None;
+    for (i, line) in text.split_inclusive('\n').enumerate() {
+        let l = line.trim();
+        if !l.is_empty() && !l.starts_with('#') {
+            let here = Header {
+                line: i + 1,
+                text: l,
+                offset,
+            };
+            if numeric_line(l) {
+                data = Some(here);
+                break;
+            }
+            if last_text.is_some() {
+                skipped += 1;
+            }
+            if first_text.is_none() {
+                first_text = Some(Header { ..here });
+            }
+            last_text = Some(here);
+        }
+        offset += line.len();
+    }
+    let chosen = match (data, last_text) {
+        (Some(_), Some(h)) => Some(h),
+        (Some(d), None) => Some(d),
+        (None, _) => {
+            skipped = 0;
+            first_text.as_ref().map(|h| Header { ..*h })
+        }
+    };
+    let header =
+        chosen.ok_or_else(|| SignalError::format(name, "no data: only blank or comment lines"))?;
+    if skipped > 0 {
+        notes.push(format!(
+            "skipped {skipped} line(s) of metadata above the header on line {} (from `{}`)",
+            header.line,
+            first_text
+                .map_or("", |t| t.text)
+                .chars()
+                .take(60)
+                .collect::<String>()
+        ));
+    }
+    Ok(header)
+}
+
+/// The cells of the header line, a trailing empty field (a delimiter at the end of every
+/// line) dropped.
+fn header_cells(h: &Header, delim: Delim, name: &str) -> Result<Vec<String>, SignalError> {
+    let mut cells: Vec<String> = match delim {
+        Delim::Byte(b) => {
+            let mut r = csv::ReaderBuilder::new()
+                .delimiter(b)
+                .has_headers(false)
+                .flexible(true)
+                .from_reader(h.text.as_bytes());
+            let rec = r
+                .records()
+                .next()
+                .transpose()
+                .map_err(|e| {
+                    SignalError::line(name, h.line, format!("cannot read the header: {e}"))
+                })?
+                .unwrap_or_default();
+            rec.iter().map(str::to_string).collect()
+        }
+        Delim::Whitespace => h.text.split_whitespace().map(str::to_string).collect(),
+    };
+    if cells.len() > 1 && cells.last().is_some_and(|c| c.trim().is_empty()) {
+        cells.pop();
+    }
+    Ok(cells)
+}
+
+/// Channel names and units from the header cells; every column named, no name twice.
+fn names_units(
+    cells: &[String],
+    name: &str,
+    line: usize,
+) -> Result<(Vec<String>, Vec<String>), SignalError> {
+    let (mut names, mut units) = (Vec::new(), Vec::new());
+    for (i, c) in cells.iter().enumerate() {
+        let (n, u) = name_unit(c);
+        if n.is_empty() {
+            return Err(SignalError::line(
+                name,
+                line,
+                format!(
+                    "header column {} has no name; expected a channel name in every column",
+                    i + 1
+                ),
+            ));
+        }
+        if let Some(j) = names
+            .iter()
+            .position(|m: &String| m.eq_ignore_ascii_case(&n))
+        {
+            return Err(SignalError::line(
+                name,
+                line,
+                format!(
+                    "duplicate channel name `{n}` in columns {} and {}",
+                    j + 1,
+                    i + 1
+                ),
+            ));
+        }
+        names.push(n);
+        units.push(u);
+    }
+    Ok((names, units))
+}
+
+/// The sample rate: from the time column (in its stated unit, or `time_unit`), overridden by
+/// a given rate that differs from it (noted), or the given rate alone.
+fn sample_rate(
+    time: Option<usize>,
+    names: &[String],
+    units: &[String],
+    columns: &[Vec<f64>],
+    o: &ReadOptions,
+    name: &str,
+    notes: &mut Vec<String>,
+) -> Result<f64, SignalError> {
+    let Some(t) = time else {
+        return o.sample_rate_hz.ok_or_else(|| {
+            SignalError::format(
+                name,
+                format!(
+                    "no time column (one named time, t or time_s) and no {}; the columns are {}",
+                    Setting::SampleRate,
+                    names.join(", ")
+                ),
+            )
+        });
+    };
+    let stated = time_factor(&names[t], &units[t]).unwrap_or(1.0);
+    let f = o.time_unit.map_or(stated, |u| u.seconds());
+    let ts: Vec<f64> = columns[t].iter().map(|x| x * f).collect();
+    let r = rate_from_time(&ts, name, &format!("time column `{}`", names[t]))?;
+    // A bare `Time` column in milliseconds reads as a rate a thousand times too low, and no
+    // impact test is sampled below 50 Hz.
+    let bare = o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
+    if bare && o.sample_rate_hz.is_none() && r < 50.0 && r * 1e3 >= 100.0 {
+        return Err(SignalError::format(
+            name,
+            format!(
+                "the time column `{}` gives a sample rate of {r:.4} Hz, implausible for an impact test; it looks like milliseconds ({:.1} Hz): use {} ms",
+                names[t],
+                r * 1e3,
+                Setting::TimeUnit
+            ),
+        ));
+    }
+    match o.sample_rate_hz {
+        Some(g) if ((g - r) / r).abs() > 1e-3 => {
+            notes.push(format!(
+                "{} {g} Hz overrides the time column's {r:.6} Hz",
+                Setting::SampleRate
+            ));
+            Ok(g)
+        }
+        _ => Ok(r),
+    }
+}
+
+/// Reads a delimited-text recording: the header from the first megabyte, the body streamed.
+pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
+    let mut file = std::fs::File::open(path).map_err(|e| io_err(name, e))?;
+    let size = file.metadata().map_err(|e| io_err(name, e))?.len() as usize;
+    let mut head = vec![0u8; size.min(1 << 20)];
+    read_full(&mut file, &mut head).map_err(|e| io_err(name, e))?;
+    let text = head_text(&head, name)?;
+    let mut notes = Vec::new();
+    let header = find_header(text, name, &mut notes)?;
+    let offset = header.offset;
+    if size > head.len() && !text[offset..].contains('\n') {
+        return Err(SignalError::line(name, header.line, "the first line is longer than 1 MB; a recording's header row names its channels (this looks like far too many columns, or no line breaks)"));
+    }
+    let delim = detect(header.text);
+    let cells = header_cells(&header, delim, name)?;
+    let numeric = cells
+        .iter()
+        .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok());
+    let (names, units, body_start, first_data_line) = if numeric {
+        let n = cells.len();
+        let names = (0..n).map(|i| format!("ch{i}")).collect();
+        (names, vec![String::new(); n], offset, header.line)
+    } else {
+        let (names, units) = names_units(&cells, name, header.line)?;
+        let after = offset
+            + text[offset..]
+                .find('\n')
+                .map_or(text.len() - offset, |p| p + 1);
+        (names, units, after, header.line + 1)
+    };
+    let columns = body::stream_body(
+        &mut file,
+        body_start,
+        size,
+        delim,
+        names.len(),
+        first_data_line,
+        name,
+        &names,
+    )?;
+    if columns[0].is_empty() {
+        return Err(SignalError::format(name, "a header but no data rows"));
+    }
+    let time = names
+        .iter()
+        .zip(&units)
+        .position(|(n, u)| time_factor(n, u).is_some());
+    let rate = sample_rate(time, &names, &units, &columns, o, name, &mut notes)?;
+    let channels = names
+        .into_iter()
+        .zip(units)
+        .zip(columns)
+        .map(|((n, u), c)| Channel::unassigned(n, u, c))
+        .collect();
+    Ok(RawRecording {
+        source: name.to_string(),
+        sample_rate_hz: rate,
+        channels,
+        named: !numeric,
+        time,
+        notes,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(n: usize) -> Vec<String> {
+        (0..n).map(|i| format!("c{i}")).collect()
+    }
+
+    /// The one-pass parser and the careful one agree on everything the one-pass parser
+    /// accepts: blanks around numbers, CRLF, blank and comment lines, every number format.
+    #[test]
+    fn one_pass_parser_agrees_with_the_careful_one() {
+        let text = "1.5, -2e-3 ,+3\r\n\n# note, 1, 2\n  4.25e+2,5,6 \r\n\r\n.5,-0.0,7E1\n8,9,10";
+        let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
+        let lines = parse_chunk_fast(text.as_bytes(), b',', &mut a).expect("fast path");
+        parse_chunk(text.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(a[0], vec![1.5, 425.0, 0.5, 8.0]);
+        assert_eq!(lines, text.bytes().filter(|c| *c == b'\n').count());
+        // A delimiter at the end of a line is an empty last field, for both.
+        let trailing = "1,2,3,\n4,5,6, \r\n";
+        let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
+        parse_chunk_fast(trailing.as_bytes(), b',', &mut a).expect("fast path");
+        parse_chunk(trailing.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(a[2], vec![3.0, 6.0]);
+        // Anything else sends it back to the careful parser.
+        for bad in [
+            "1,2\n",
+            "1,2,3,4\n",
+            "1,x,3\n",
+            "1,inf,3\n",
+            "1;2;3\n",
+            "1,2,3\rx\n",
+            " \n",
+        ] {
+            let mut c = vec![Vec::new(); 3];
+            assert!(
+                parse_chunk_fast(bad.as_bytes(), b',', &mut c).is_none(),
+                "{bad:?}"
+            );
+        }
+    }
+
+    /// An error in a later chunk (parsed on another thread) is reported at its line in the
+    /// file, and the values before it are not half-kept.
+    #[test]
+    fn errors_in_a_later_chunk_name_their_line() {
+        let mut body = String::new();
+        for i in 0..200_000 {
+            body += &format!("{i},{}.5,{}\n", i % 7, i % 3);
+        }
+        body += "5,oops,6\n7,8,9\n";
+        let mut out = vec![Vec::new(); 3];
+        let e = parse_body(
+            body.as_bytes(),
+            Delim::Byte(b','),
+            3,
+            2,
+            "f.csv",
+            &names(3),
+            &mut out,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("200002") && e.contains("`oops`") && e.contains("c1"),
+            "{e}"
+        );
+        let mut out = vec![Vec::new(); 3];
+        let n = parse_body(
+            body.as_bytes()[..body.len() - "5,oops,6\n7,8,9\n".len()].as_ref(),
+            Delim::Byte(b','),
+            3,
+            2,
+            "f.csv",
+            &names(3),
+            &mut out,
+        )
+        .unwrap();
+        assert_eq!(n, 200_000);
+        assert_eq!(out[0].len(), 200_000);
+        assert!(out[0].iter().enumerate().all(|(i, v)| *v == i as f64));
+    }
+}
