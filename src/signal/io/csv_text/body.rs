@@ -159,7 +159,7 @@ fn parse_chunk_into(
 /// `None` at the first anything-else (values already appended are the caller's to drop).
 /// Scanning for the delimiter and then parsing each cell read every byte twice; parsing each
 /// number in place and stepping over the delimiter after it reads it once.
-fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Option<usize> {
+pub(super) fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Option<usize> {
     let ncol = cols.len();
     let n = chunk.len();
     let blank = |c: u8| c == b' ' || (c == b'\t' && d != b'\t');
@@ -231,7 +231,7 @@ fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Option<usize>
     Some(lines)
 }
 
-fn parse_chunk(
+pub(super) fn parse_chunk(
     chunk: &[u8],
     delim: Delim,
     ncol: usize,
