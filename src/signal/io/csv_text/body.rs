@@ -69,7 +69,7 @@ pub(super) fn stream_body(
 
 /// Parses the numeric rows and appends them to `out`, in parallel chunks split at line
 /// boundaries (the first chunk straight into `out`); returns the number of lines.
-fn parse_body(
+pub(super) fn parse_body(
     body: &[u8],
     delim: Delim,
     ncol: usize,

@@ -445,7 +445,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
 
 #[cfg(test)]
 mod tests {
-    use super::body::{parse_chunk, parse_chunk_fast};
+    use super::body::{parse_body, parse_chunk, parse_chunk_fast};
     use super::*;
 
     fn names(n: usize) -> Vec<String> {
