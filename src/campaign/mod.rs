@@ -142,12 +142,66 @@ pub fn run(
     let spec = CampaignSpec::from_file(campaign)?;
     let dir = campaign.parent().unwrap_or(Path::new("."));
     let rotor_path = dir.join(&spec.rotor);
-    let mut rotor = RotorSpec::from_file(&rotor_path)?;
+    let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
+    let mut warnings = Vec::new();
+    let outcomes = analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let good: Vec<FileResult> = outcomes
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok().cloned())
+        .collect();
+    if good.is_empty() {
+        return Err(CampaignError::Invalid {
+            path: campaign.display().to_string(),
+            message: "no recording could be analysed".into(),
+        });
+    }
+    progress("combining peaks into the measured list");
+    let measured = combine_files(&good, spec.signal.count);
+    for (i, m) in measured.modes.iter().enumerate() {
+        if m.found_in.len() * 2 < measured.sources.len() {
+            warnings.push(format!(
+                "mode {} ({:.2} Hz) is weak: found in {} of {} recordings",
+                i + 1,
+                m.frequency_hz,
+                m.found_in.len(),
+                measured.sources.len()
+            ));
+        }
+    }
+    let identification = match &spec.identify {
+        None => None,
+        Some(id) => {
+            let r = identify_step(id, &rotor, &measured, progress)?;
+            warnings.extend(r.warnings.iter().map(ToString::to_string));
+            Some(r)
+        }
+    };
+    progress("solving the verified model");
+    let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured)?;
+    Ok(CampaignResult {
+        model,
+        name: spec.name.clone(),
+        rotor_path,
+        rotor,
+        recordings: outcomes,
+        measured,
+        identification,
+        warnings,
+    })
+}
+
+/// The campaign's rotor file with its `set` overrides, checked to build and to hold every
+/// point of `[points]`.
+fn rotor_with_points(
+    spec: &CampaignSpec,
+    rotor_path: &Path,
+    campaign: &Path,
+) -> Result<RotorSpec, CampaignError> {
+    let mut rotor = RotorSpec::from_file(rotor_path)?;
     for (k, v) in &spec.set {
         rotor.set(k, &v.to_string())?;
     }
-    let built = rotor.build()?;
-    let length = built.length_m();
+    let length = rotor.build()?.length_m();
     for (name, x) in &spec.points {
         if !(x.is_finite() && *x >= 0.0 && *x <= length) {
             return Err(CampaignError::Invalid {
@@ -158,10 +212,21 @@ pub fn run(
             });
         }
     }
+    Ok(rotor)
+}
+
+/// Every recording through the signal chain, in file order; with `keep_going` a recording
+/// that fails is kept with its error and a warning, else the first failure ends the campaign.
+fn analyze_recordings(
+    spec: &CampaignSpec,
+    dir: &Path,
+    keep_going: bool,
+    warnings: &mut Vec<String>,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Vec<RecordingOutcome>, CampaignError> {
     let chain = chain_options(&spec.signal);
     let mut analyzer = Analyzer::new();
     let mut outcomes = Vec::new();
-    let mut warnings = Vec::new();
     for r in &spec.recordings {
         let path = dir.join(&r.file);
         progress(&format!(
@@ -198,73 +263,41 @@ pub fn run(
             result,
         });
     }
-    let good: Vec<FileResult> = outcomes
+    Ok(outcomes)
+}
+
+/// The `[identify]` table's parameters fitted to the measured frequencies.
+fn identify_step(
+    id: &IdentifySpec,
+    rotor: &RotorSpec,
+    measured: &MeasuredModes,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Identification, CampaignError> {
+    progress(&format!(
+        "identify: {} parameter(s) from {} frequencies, {} starts",
+        id.free.len(),
+        measured.frequencies_hz.len(),
+        id.starts
+    ));
+    let mut s = rotor.clone();
+    let params: Vec<Parameter> = id
+        .free
         .iter()
-        .filter_map(|o| o.result.as_ref().ok().cloned())
-        .collect();
-    if good.is_empty() {
-        return Err(CampaignError::Invalid {
-            path: campaign.display().to_string(),
-            message: "no recording could be analysed".into(),
-        });
-    }
-    progress("combining peaks into the measured list");
-    let measured = combine_files(&good, spec.signal.count);
-    for (i, m) in measured.modes.iter().enumerate() {
-        if m.found_in.len() * 2 < measured.sources.len() {
-            warnings.push(format!(
-                "mode {} ({:.2} Hz) is weak: found in {} of {} recordings",
-                i + 1,
-                m.frequency_hz,
-                m.found_in.len(),
-                measured.sources.len()
-            ));
-        }
-    }
-    let identification = match &spec.identify {
-        None => None,
-        Some(id) => {
-            progress(&format!(
-                "identify: {} parameter(s) from {} frequencies, {} starts",
-                id.free.len(),
-                measured.frequencies_hz.len(),
-                id.starts
-            ));
-            let mut s = rotor.clone();
-            let params: Vec<Parameter> = id
-                .free
-                .iter()
-                .map(|p| Parameter::new(&mut s, p, id.bounds.get(p).map(|b| (b[0], b[1]))))
-                .collect::<Result<_, _>>()?;
-            let o = IdentifyOptions {
-                objective: id.objective,
-                pairing: id.pairing,
-                starts: id.starts,
-                ..IdentifyOptions::default()
-            };
-            let r = identify(
-                &rotor,
-                &params,
-                &measured.frequencies_hz,
-                &o,
-                &mut |_, _| {},
-            )?;
-            warnings.extend(r.warnings.iter().map(ToString::to_string));
-            Some(r)
-        }
+        .map(|p| Parameter::new(&mut s, p, id.bounds.get(p).map(|b| (b[0], b[1]))))
+        .collect::<Result<_, _>>()?;
+    let o = IdentifyOptions {
+        objective: id.objective,
+        pairing: id.pairing,
+        starts: id.starts,
+        ..IdentifyOptions::default()
     };
-    progress("solving the verified model");
-    let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured)?;
-    Ok(CampaignResult {
-        model,
-        name: spec.name.clone(),
-        rotor_path,
+    Ok(identify(
         rotor,
-        recordings: outcomes,
-        measured,
-        identification,
-        warnings,
-    })
+        &params,
+        &measured.frequencies_hz,
+        &o,
+        &mut |_, _| {},
+    )?)
 }
 
 fn chain_options(s: &SignalSpec) -> ChainOptions {

@@ -72,42 +72,7 @@ pub struct SynthArgs {
 
 pub fn run(a: &SynthArgs) -> Result<()> {
     let rotor = a.rotor.load()?;
-    for (name, v, ok) in [
-        ("--fs", a.fs, a.fs >= 100.0 && a.fs <= 1e6),
-        (
-            "--duration",
-            a.duration,
-            a.duration > 0.5 && a.duration <= 3600.0,
-        ),
-        (
-            "--pulse-ms",
-            a.pulse_ms,
-            a.pulse_ms > 0.0 && a.pulse_ms < 100.0,
-        ),
-    ] {
-        if !ok {
-            return Err(UsageError(format!("{name}: {v} is out of range")).into());
-        }
-    }
-    if a.hits == 0 {
-        return Err(UsageError("--hits must be at least 1".into()).into());
-    }
-    if let Some(db) = a.noise_db {
-        if !(db.is_finite() && db >= 0.0) {
-            return Err(UsageError(format!(
-                "--noise-db: expected the noise's distance below each channel's peak, at least 0 dB, found {db}"
-            ))
-            .into());
-        }
-    }
-    if let Some(c) = a.clip {
-        if !(c > 0.0 && c <= 1.0) {
-            return Err(UsageError(format!(
-                "--clip: expected a fraction of the peak in (0, 1], found {c}"
-            ))
-            .into());
-        }
-    }
+    check_ranges(a)?;
     let terms = modal_terms(
         &rotor,
         a.hit,
@@ -116,69 +81,9 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         a.frequencies.as_deref(),
         &a.damping,
     )?;
-    let spacing = (a.duration - 0.5) / a.hits as f64;
-    let double_hit = match &a.double_hit {
-        None => None,
-        Some(s) => {
-            let (d, f) = s.split_once(':').ok_or_else(|| {
-                UsageError(format!("--double-hit {s}: expected DELAY_MS:FRACTION"))
-            })?;
-            let num = |x: &str| {
-                x.trim()
-                    .parse::<f64>()
-                    .map_err(|_| UsageError(format!("--double-hit {s}: `{x}` is not a number")))
-            };
-            Some((2.min(a.hits), num(d)? / 1000.0, num(f)?))
-        }
-    };
-    let test = HammerTest {
-        sample_rate_hz: a.fs,
-        duration_s: a.duration,
-        hit_times_s: (0..a.hits).map(|k| 0.5 + k as f64 * spacing).collect(),
-        pulse_s: a.pulse_ms / 1000.0,
-        peak_force_n: a.force,
-        double_hit,
-        clip_fraction: a.clip,
-        noise_db: a.noise_db,
-        seed: a.seed,
-    };
+    let test = hammer_test(a)?;
     let s = simulate(&terms, &test);
-    let ext = a
-        .out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let chosen = match (a.format, ext.as_deref()) {
-        (Some(SynthFormat::Csv), Some("wav"))
-        | (Some(SynthFormat::Wav16 | SynthFormat::Wav24 | SynthFormat::Wavf32), Some("csv")) => {
-            let name = a
-                .format
-                .and_then(|f| clap::ValueEnum::to_possible_value(&f))
-                .map(|v| v.get_name().to_string())
-                .unwrap_or_default();
-            return Err(UsageError(format!(
-                "--format {name} contradicts the extension of --out {}; make them agree",
-                a.out.display()
-            ))
-            .into());
-        }
-        (Some(f), _) => f,
-        (None, Some("csv")) => SynthFormat::Csv,
-        (None, Some("wav")) => SynthFormat::Wav16,
-        (None, _) => {
-            return Err(UsageError(format!(
-                "--out {}: expected a .wav or .csv file (or name the format with --format)",
-                a.out.display()
-            ))
-            .into())
-        }
-    };
-    let format = match chosen {
-        SynthFormat::Wav16 => OutputFormat::Wav16,
-        SynthFormat::Wav24 => OutputFormat::Wav24,
-        SynthFormat::Wavf32 => OutputFormat::WavF32,
-        SynthFormat::Csv => OutputFormat::Csv,
-    };
+    let format = output_format(a)?;
     write_recording(&a.out, format, a.fs, &s.force_n, &s.acceleration_m_s2, None)?;
     eprintln!(
         "wrote {}: {} hits, {} modes ({}), hit at {} m, response at {} m",
@@ -195,4 +100,111 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         a.response
     );
     Ok(())
+}
+
+/// The options clap cannot check by itself.
+fn check_ranges(a: &SynthArgs) -> Result<(), UsageError> {
+    for (name, v, ok) in [
+        ("--fs", a.fs, a.fs >= 100.0 && a.fs <= 1e6),
+        (
+            "--duration",
+            a.duration,
+            a.duration > 0.5 && a.duration <= 3600.0,
+        ),
+        (
+            "--pulse-ms",
+            a.pulse_ms,
+            a.pulse_ms > 0.0 && a.pulse_ms < 100.0,
+        ),
+    ] {
+        if !ok {
+            return Err(UsageError(format!("{name}: {v} is out of range")));
+        }
+    }
+    if a.hits == 0 {
+        return Err(UsageError("--hits must be at least 1".into()));
+    }
+    if let Some(db) = a.noise_db {
+        if !(db.is_finite() && db >= 0.0) {
+            return Err(UsageError(format!(
+                "--noise-db: expected the noise's distance below each channel's peak, at least 0 dB, found {db}"
+            )));
+        }
+    }
+    if let Some(c) = a.clip {
+        if !(c > 0.0 && c <= 1.0) {
+            return Err(UsageError(format!(
+                "--clip: expected a fraction of the peak in (0, 1], found {c}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The hammer test the options describe: hits evenly spaced after 0.5 s.
+fn hammer_test(a: &SynthArgs) -> Result<HammerTest, UsageError> {
+    let spacing = (a.duration - 0.5) / a.hits as f64;
+    let double_hit = match &a.double_hit {
+        None => None,
+        Some(s) => {
+            let (d, f) = s.split_once(':').ok_or_else(|| {
+                UsageError(format!("--double-hit {s}: expected DELAY_MS:FRACTION"))
+            })?;
+            let num = |x: &str| {
+                x.trim()
+                    .parse::<f64>()
+                    .map_err(|_| UsageError(format!("--double-hit {s}: `{x}` is not a number")))
+            };
+            Some((2.min(a.hits), num(d)? / 1000.0, num(f)?))
+        }
+    };
+    Ok(HammerTest {
+        sample_rate_hz: a.fs,
+        duration_s: a.duration,
+        hit_times_s: (0..a.hits).map(|k| 0.5 + k as f64 * spacing).collect(),
+        pulse_s: a.pulse_ms / 1000.0,
+        peak_force_n: a.force,
+        double_hit,
+        clip_fraction: a.clip,
+        noise_db: a.noise_db,
+        seed: a.seed,
+    })
+}
+
+/// The file format: `--format`, or the extension of `--out`; the two must agree.
+fn output_format(a: &SynthArgs) -> Result<OutputFormat, UsageError> {
+    let ext = a
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let chosen = match (a.format, ext.as_deref()) {
+        (Some(SynthFormat::Csv), Some("wav"))
+        | (Some(SynthFormat::Wav16 | SynthFormat::Wav24 | SynthFormat::Wavf32), Some("csv")) => {
+            let name = a
+                .format
+                .and_then(|f| clap::ValueEnum::to_possible_value(&f))
+                .map(|v| v.get_name().to_string())
+                .unwrap_or_default();
+            return Err(UsageError(format!(
+                "--format {name} contradicts the extension of --out {}; make them agree",
+                a.out.display()
+            )));
+        }
+        (Some(f), _) => f,
+        (None, Some("csv")) => SynthFormat::Csv,
+        (None, Some("wav")) => SynthFormat::Wav16,
+        (None, _) => {
+            return Err(UsageError(format!(
+                "--out {}: expected a .wav or .csv file (or name the format with --format)",
+                a.out.display()
+            )))
+        }
+    };
+    Ok(match chosen {
+        SynthFormat::Wav16 => OutputFormat::Wav16,
+        SynthFormat::Wav24 => OutputFormat::Wav24,
+        SynthFormat::Wavf32 => OutputFormat::WavF32,
+        SynthFormat::Csv => OutputFormat::Csv,
+    })
 }

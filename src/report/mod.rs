@@ -3,6 +3,7 @@
 
 pub mod campaign;
 pub mod campbell;
+pub mod compare;
 pub mod figures;
 pub mod identification;
 pub mod peaks;

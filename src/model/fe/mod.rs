@@ -9,11 +9,13 @@
 mod banded;
 mod campbell_check;
 mod element;
+mod estimate;
 mod mesh;
 mod solve;
 mod whirl;
 
 pub use campbell_check::{check_campbell, CampbellCheck};
+pub use estimate::FeEstimate;
 pub use mesh::{FeMesh, FeOptions};
 pub use solve::{fe_natural_frequencies, FeResult};
 pub use whirl::{FeWhirl, FeWhirlSolver};
