@@ -79,3 +79,39 @@ fn without_a_force_channel_the_user_is_told_the_responses_alone_are_analysed() {
         "{err}"
     );
 }
+
+#[test]
+fn force_none_declares_an_unnamed_wav_response_only() {
+    // The shipped WAV has no names: by default its first channel is the force (H1 of the
+    // second). With `--force none` both channels are responses and no FRF is formed.
+    let wav = common::repo("recordings/exciter/hit-C.wav");
+    let out = |extra: &[&str]| {
+        let o = assert_cmd::Command::cargo_bin("rotormodal")
+            .unwrap()
+            .arg("peaks")
+            .arg(&wav)
+            .args(["--fmax", "1000", "--format", "json"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
+    };
+    let kinds = |v: &serde_json::Value| -> Vec<String> {
+        v["recordings"][0]["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["kind"].as_str().unwrap_or_default().to_string())
+            .collect()
+    };
+    let default = out(&[]);
+    assert_eq!(kinds(&default).len(), 1, "{default}");
+    assert!(kinds(&default)[0].contains("H1"), "{default}");
+    for spelling in ["none", "NONE"] {
+        let v = out(&["--force", spelling]);
+        let k = kinds(&v);
+        assert_eq!(k.len(), 2, "two responses: {v}");
+        assert!(k.iter().all(|k| !k.contains("H1")), "{k:?}");
+    }
+}

@@ -12,7 +12,7 @@ use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoi
 use crate::signal::analysis::{
     analyze_file, combine_files, ChainOptions, FileResult, MeasuredModes,
 };
-use crate::signal::io::{ReadOptions, Selector};
+use crate::signal::io::{ForceChannel, ReadOptions, Selector};
 use crate::signal::spectrum::Analyzer;
 use crate::signal::window::WindowKind;
 use crate::signal::SignalError;
@@ -236,7 +236,10 @@ fn analyze_recordings(
         let read = ReadOptions {
             time_unit: None,
             sample_rate_hz: r.sample_rate,
-            force: r.force_channel.as_deref().map(Selector::parse),
+            force: r
+                .force_channel
+                .as_deref()
+                .map_or(ForceChannel::Auto, ForceChannel::parse),
             response: r
                 .response_channel
                 .iter()

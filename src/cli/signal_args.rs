@@ -3,7 +3,7 @@
 use super::UsageError;
 use clap::{Args, ValueEnum};
 use rotormodal::signal::analysis::ChainOptions;
-use rotormodal::signal::io::{ReadOptions, Selector, TimeUnit};
+use rotormodal::signal::io::{ForceChannel, ReadOptions, Selector, TimeUnit};
 use rotormodal::signal::window::WindowKind;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -17,9 +17,10 @@ pub enum WindowArg {
 
 #[derive(Args, Debug, Clone)]
 pub struct SignalArgs {
-    /// The force (hammer) channel, by name or 0-based column index (default: a channel named
-    /// like force/hammer/F; for unnamed WAV/.npy channels the first).
-    #[arg(long, value_name = "COL")]
+    /// The force (hammer) channel, by name or 0-based column index, or `none` for a
+    /// response-only recording (default: a channel named like force/hammer/F; for unnamed
+    /// WAV/.npy channels the first).
+    #[arg(long, value_name = "COL|none")]
     pub force: Option<String>,
     /// Response channel(s), by name or index (default: every other channel). Repeatable.
     #[arg(long, value_name = "COL")]
@@ -104,7 +105,10 @@ impl SignalArgs {
                 TimeUnitArg::Us => TimeUnit::Microseconds,
             }),
             sample_rate_hz: self.sample_rate,
-            force: self.force.as_deref().map(Selector::parse),
+            force: self
+                .force
+                .as_deref()
+                .map_or(ForceChannel::Auto, ForceChannel::parse),
             response: self.response.iter().map(|s| Selector::parse(s)).collect(),
             scale,
         })

@@ -16,11 +16,38 @@ pub use wav::{write_wav, WavFormat};
 /// A channel named on the command line, by name or 0-based index.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Selector {
+    /// 0-based column (or channel) index.
     Index(usize),
+    /// Channel name as the file gives it (case-insensitive).
     Name(String),
 }
 
+/// Which channel is the hammer force.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum ForceChannel {
+    /// A channel named like force/hammer/F; in a named file without one, a channel that looks
+    /// like a hammer (short pulses on a quiet baseline); in an unnamed file, the first.
+    #[default]
+    Auto,
+    /// None: the file holds responses only (an accelerometer-only test).
+    None,
+    /// This channel.
+    Channel(Selector),
+}
+
+impl ForceChannel {
+    /// `none` (any case) is [`ForceChannel::None`]; anything else a channel by index or name.
+    pub fn parse(s: &str) -> ForceChannel {
+        if s.trim().eq_ignore_ascii_case("none") {
+            ForceChannel::None
+        } else {
+            ForceChannel::Channel(Selector::parse(s))
+        }
+    }
+}
+
 impl Selector {
+    /// An index if `s` is a whole number, else a name.
     pub fn parse(s: &str) -> Selector {
         match s.trim().parse::<usize>() {
             Ok(i) => Selector::Index(i),
@@ -65,7 +92,8 @@ pub struct ReadOptions {
     pub time_unit: Option<TimeUnit>,
     /// Required where the file states no sample rate (CSV without a time column, .npy).
     pub sample_rate_hz: Option<f64>,
-    pub force: Option<Selector>,
+    /// The force channel, or none.
+    pub force: ForceChannel,
     /// Empty: every channel that is not the force or a time column.
     pub response: Vec<Selector>,
     /// Multiplies a channel's samples (sensitivity), with an optional unit it then has.
@@ -257,8 +285,9 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
         }
     }
     let force = match &o.force {
-        Some(sel) => Some(not_time(find(&channels, sel, &source)?, sel)?),
-        None if named => {
+        ForceChannel::Channel(sel) => Some(not_time(find(&channels, sel, &source)?, sel)?),
+        ForceChannel::None => None,
+        ForceChannel::Auto if named => {
             let by_name = channels
                 .iter()
                 .enumerate()
@@ -279,11 +308,11 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
                 None => None,
             }
         }
-        None if channels.len() - usize::from(time.is_some()) >= 2 => {
-            notes.push(format!("the file names no channels: the first signal channel is taken as the force and the others as responses (use {} / {} to change)", Setting::Force, Setting::Response));
+        ForceChannel::Auto if channels.len() - usize::from(time.is_some()) >= 2 => {
+            notes.push(format!("the file names no channels: the first signal channel is taken as the force and the others as responses (use {f} / {} to change, {f} none for responses only)", Setting::Response, f = Setting::Force));
             Some(if time == Some(0) { 1 } else { 0 })
         }
-        None => None,
+        ForceChannel::Auto => None,
     };
     let responses: Vec<usize> = if o.response.is_empty() {
         (0..channels.len())
