@@ -4,16 +4,26 @@
 
 use std::path::Path;
 
+/// A list of frequencies that cannot be read.
 #[derive(Debug, thiserror::Error)]
 pub enum FrequencyListError {
+    /// The file cannot be read.
     #[error("{path}: cannot read the file: {source}")]
     Io {
+        /// The file.
         path: String,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
+    /// The file is not a list of positive frequencies in Hz.
     #[error("{path}: {message}")]
-    Format { path: String, message: String },
+    Format {
+        /// The file.
+        path: String,
+        /// What is wrong, naming the line or the JSON field.
+        message: String,
+    },
 }
 
 fn fail(path: &Path, message: impl Into<String>) -> FrequencyListError {
@@ -24,6 +34,10 @@ fn fail(path: &Path, message: impl Into<String>) -> FrequencyListError {
 }
 
 /// Reads frequencies in Hz, in file order; each must be positive and finite.
+///
+/// # Errors
+/// [`FrequencyListError`] when the file cannot be read or holds anything but positive,
+/// finite frequencies.
 pub fn read(path: &Path) -> Result<Vec<f64>, FrequencyListError> {
     let text = std::fs::read_to_string(path).map_err(|e| FrequencyListError::Io {
         path: path.display().to_string(),

@@ -53,6 +53,7 @@
 // `!(x > 0.0)` and its kin reject NaN on purpose: `x <= 0.0` would let it through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod campaign;
 pub mod error;

@@ -22,22 +22,37 @@ use std::sync::Arc;
 /// Errors of a campaign as a whole (a recording's own error is kept per recording).
 #[derive(Debug, thiserror::Error)]
 pub enum CampaignError {
+    /// The campaign file cannot be read.
     #[error("{path}: cannot read the campaign file: {source}")]
     Io {
+        /// The campaign file.
         path: String,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
+    /// The campaign file is not a campaign, or a value in it is out of range.
     #[error("{path}: {message}")]
-    Invalid { path: String, message: String },
+    Invalid {
+        /// The campaign file.
+        path: String,
+        /// What is wrong, naming the key.
+        message: String,
+    },
+    /// A recording that cannot be analysed (without `keep_going`).
     #[error("recording {file} ({hit} → {response}): {source}")]
     Recording {
+        /// The recording as the campaign names it.
         file: String,
+        /// Its hit point.
         hit: String,
+        /// Its response point.
         response: String,
+        /// The signal chain's error.
         #[source]
         source: Arc<SignalError>,
     },
+    /// The rotor file, its overrides or the identification.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
 }
@@ -56,7 +71,9 @@ impl CampaignError {
 /// One recording's outcome.
 #[derive(Debug, Clone)]
 pub struct RecordingOutcome {
+    /// The campaign file's entry for it.
     pub spec: RecordingSpec,
+    /// The file, relative to the working directory.
     pub path: PathBuf,
     /// Its analysis, or why it could not be analysed (shared: the outcome is cloned into
     /// reports).
@@ -66,14 +83,21 @@ pub struct RecordingOutcome {
 /// The campaign's results.
 #[derive(Debug, Clone)]
 pub struct CampaignResult {
+    /// The campaign's `name`.
     pub name: String,
+    /// The rotor file.
     pub rotor_path: PathBuf,
+    /// The rotor file with the campaign's `set` overrides (before identification).
     pub rotor: RotorSpec,
+    /// Every recording in file order.
     pub recordings: Vec<RecordingOutcome>,
+    /// Table 2: the peaks of the recordings combined.
     pub measured: MeasuredModes,
+    /// Tables 5 and 6, when the campaign has an `[identify]` table.
     pub identification: Option<Identification>,
     /// The model the campaign ends with, solved.
     pub model: VerifiedModel,
+    /// What the reader should know: weak modes, recordings left out, the identification's warnings.
     pub warnings: Vec<String>,
 }
 
@@ -134,6 +158,10 @@ impl VerifiedModel {
 
 /// Runs `campaign` (paths in it relative to its folder). With `keep_going` a broken recording
 /// is reported and left out; without, it stops the campaign. `progress` gets stage messages.
+///
+/// # Errors
+/// [`CampaignError`]: the campaign or rotor file is wrong, a recording cannot be analysed
+/// (without `keep_going`), or the identification fails.
 pub fn run(
     campaign: &Path,
     keep_going: bool,

@@ -10,6 +10,7 @@ use std::path::Path;
 #[serde(deny_unknown_fields)]
 pub struct CampaignSpec {
     #[serde(default)]
+    /// Shown in the report's title.
     pub name: String,
     /// The rotor file, relative to the campaign file.
     pub rotor: String,
@@ -19,46 +20,63 @@ pub struct CampaignSpec {
     /// Measuring points: name → position on the shaft, m from its left end.
     #[serde(default)]
     pub points: BTreeMap<String, f64>,
+    /// The recordings, one per hit point (or more).
     pub recordings: Vec<RecordingSpec>,
     #[serde(default)]
+    /// `[signal]`: the signal chain's settings for every recording.
     pub signal: SignalSpec,
+    /// `[identify]`: the parameters to fit, if any.
     pub identify: Option<IdentifySpec>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// `[[recordings]]`: one recording and where it was hit and measured.
 pub struct RecordingSpec {
     /// Relative to the campaign file.
     pub file: String,
-    /// Excitation point (a name under [points]).
+    /// Excitation point (a name under `[points]`).
     pub hit: String,
     /// Response point.
     pub response: String,
+    /// The force channel by name or index, or `none` (default: recognised by name or pulses).
     pub force_channel: Option<String>,
     #[serde(default)]
+    /// The response channels (default: every other channel).
     pub response_channel: Vec<String>,
+    /// Sample rate, Hz, for a file that does not state it.
     pub sample_rate: Option<f64>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// `[signal]`: band and peak settings shared by the recordings.
 pub struct SignalSpec {
+    /// Lower end of the band searched for peaks, Hz.
     pub fmin: Option<f64>,
+    /// Upper end of the band, Hz (default: where the force spectrum has fallen 20 dB).
     pub fmax: Option<f64>,
+    /// Keep the N strongest modes.
     pub count: Option<usize>,
+    /// Least prominence of a peak over its flanking minima, dB.
     pub min_prominence: Option<f64>,
+    /// Least height of a peak above the noise floor, dB.
     pub min_height: Option<f64>,
+    /// End value of the exponential response window (default 0.01).
     pub exp_end: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// `[identify]`: the paper's section 5 on this campaign's measured frequencies.
 pub struct IdentifySpec {
+    /// Dotted paths of the rotor-file numbers to identify.
     pub free: Vec<String>,
     /// path → [lower, upper] in the rotor file's units.
     #[serde(default)]
     pub bounds: BTreeMap<String, [f64; 2]>,
     #[serde(default = "default_starts")]
+    /// Number of starts of the multi-start fit.
     pub starts: usize,
     /// What is minimised (default frequency).
     #[serde(default)]
@@ -73,6 +91,11 @@ fn default_starts() -> usize {
 }
 
 impl CampaignSpec {
+    /// Reads and checks a campaign file.
+    ///
+    /// # Errors
+    /// [`CampaignError::Io`] when it cannot be read, [`CampaignError::Invalid`] naming the key
+    /// that is wrong.
     pub fn from_file(path: &Path) -> Result<CampaignSpec, CampaignError> {
         let p = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| CampaignError::Io {

@@ -4,8 +4,11 @@ use crate::setting::Setting;
 /// A free parameter: a dotted path into the rotor file and its bounds (in the file's units).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
+    /// Its dotted path in the rotor file.
     pub path: String,
+    /// Lower bound, in the file's units (> 0: the search is in log space).
     pub lower: f64,
+    /// Upper bound.
     pub upper: f64,
 }
 
@@ -27,6 +30,10 @@ pub fn default_bounds(path: &str, v: f64) -> (f64, f64) {
 
 impl Parameter {
     /// The parameter at `path` with `bounds` or the default ones; checks the path exists.
+    ///
+    /// # Errors
+    /// [`ModelError::BadParameter`] when `path` names no number of `spec`;
+    /// [`ModelError::BadSetting`] for bounds that are not 0 < lower < upper.
     pub fn new(
         spec: &mut RotorSpec,
         path: &str,

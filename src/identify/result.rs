@@ -72,34 +72,71 @@ pub struct StartSummary {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Warning {
     /// A parameter ended on a bound.
-    AtBound { path: String, value: f64 },
+    AtBound {
+        /// The parameter.
+        path: String,
+        /// Its value there.
+        value: f64,
+    },
     /// No start converged; the values are the best point reached.
-    NoStartConverged { max_iterations: usize },
+    NoStartConverged {
+        /// The iteration limit per start.
+        max_iterations: usize,
+    },
     /// Some starts did not converge and are left out of the optima.
     StartsUnconverged {
+        /// How many did not.
         unconverged: usize,
+        /// How many there were.
         starts: usize,
+        /// The iteration limit per start.
         max_iterations: usize,
     },
     /// Fewer measured frequencies than parameters.
-    UnderDetermined { measured: usize, parameters: usize },
-    /// Parameters whose standard error exceeds half their value, with it in %.
-    PoorlyDetermined { parameters: Vec<(String, f64)> },
+    UnderDetermined {
+        /// Measured frequencies.
+        measured: usize,
+        /// Free parameters.
+        parameters: usize,
+    },
+    /// Parameters whose standard error exceeds half their value.
+    PoorlyDetermined {
+        /// Each with its relative standard error, %.
+        parameters: Vec<(String, f64)>,
+    },
     /// The Jacobian's singular values span more than 10³ (or the problem is
-    /// under-determined); `weak` are the parameters with a standard error above 20 %.
-    IllConditioned { ratio: f64, weak: Vec<String> },
+    /// under-determined).
+    IllConditioned {
+        /// Largest over smallest singular value.
+        ratio: f64,
+        /// The parameters with a standard error above 20 % (or unbounded).
+        weak: Vec<String>,
+    },
     /// Two parameters correlated beyond |ρ| = 0.95.
-    Correlated { a: String, b: String, rho: f64 },
+    Correlated {
+        /// One parameter.
+        a: String,
+        /// The other.
+        b: String,
+        /// Their correlation coefficient.
+        rho: f64,
+    },
     /// The best optimum is not the one reached from the file's values.
     BestNotFromFile {
+        /// RMS error of the best optimum, %.
         rms_error_pct: f64,
+        /// RMS error of the optimum reached from the file's values, % (if it converged).
         from_file_rms_pct: Option<f64>,
+        /// The best optimum's values.
         values: Vec<(String, f64)>,
     },
     /// Another optimum fits about as well.
     SimilarOptimum {
+        /// Its RMS error, %.
         rms_error_pct: f64,
+        /// The best optimum's RMS error, %.
         best_rms_pct: f64,
+        /// Its values.
         values: Vec<(String, f64)>,
     },
 }

@@ -24,6 +24,7 @@ pub enum Indicator {
 pub struct ModeResult {
     /// 1-based flexible mode number.
     pub mode: usize,
+    /// Natural frequency, Hz.
     pub frequency_hz: f64,
     /// h(ω) at the root (zero in exact arithmetic).
     pub h: f64,
@@ -36,15 +37,20 @@ pub struct ModeResult {
 /// Natural frequencies of a rotor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModesReport {
+    /// The rotor's name.
     pub rotor: String,
     /// The paper's indicator reported at each root, if asked for (`modes` is empty without).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub indicator: Option<Indicator>,
+    /// Zero-frequency modes (0 to 2 per free body).
     pub rigid_body_modes: usize,
+    /// Flexible natural frequencies, ascending, Hz.
     pub frequencies_hz: Vec<f64>,
+    /// Per mode, the indicator's value at the root (with `indicator`).
     pub modes: Vec<ModeResult>,
     /// Modes asked for by `--count` that were not found below `searched_to_hz`.
     pub missing: usize,
+    /// Top of the band searched, Hz.
     pub searched_to_hz: f64,
 }
 
@@ -104,12 +110,19 @@ pub fn natural_frequencies(
 /// One point of an indicator scan.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ScanPoint {
+    /// Frequency, Hz.
     pub frequency_hz: f64,
+    /// h(ω) = 1/cond Q (paper Fig. 6).
     pub h: f64,
+    /// |q(ω)| = |det Q| (paper Fig. 7).
     pub q_abs: f64,
 }
 
 /// h(ω) and |q(ω)| on `points` equally spaced frequencies from `fmin_hz` to `fmax_hz`.
+///
+/// # Errors
+/// [`ModelError::Invalid`] for a band that is not 0 ≤ fmin < fmax, [`ModelError::BadSetting`]
+/// for fewer than 2 points; [`ModelError::Numerical`] when Q cannot be decomposed.
 pub fn scan(
     rotor: &Rotor,
     fmin_hz: f64,
@@ -148,6 +161,9 @@ fn uniform(fmin_hz: f64, fmax_hz: f64, points: usize) -> Vec<f64> {
 }
 
 /// h(ω) and |q(ω)| at the given frequencies (Hz), evaluated in parallel, in the given order.
+///
+/// # Errors
+/// [`ModelError::Numerical`] when Q cannot be decomposed at a frequency.
 pub fn scan_at(rotor: &Rotor, frequencies_hz: &[f64]) -> Result<Vec<ScanPoint>, ModelError> {
     use rayon::prelude::*;
     let paper = PaperMatrix::new(rotor);
@@ -170,6 +186,9 @@ pub fn scan_at(rotor: &Rotor, frequencies_hz: &[f64]) -> Result<Vec<ScanPoint>, 
 /// `roots_hz` a geometric ladder of offsets (10⁻⁶ to 3 % of the root, 12 per side), so that
 /// the dips of h and q at the roots are drawn to their depth instead of to wherever the
 /// uniform grid happens to fall. Sorted by frequency.
+///
+/// # Errors
+/// As [`scan`].
 pub fn scan_for_plot(
     rotor: &Rotor,
     fmin_hz: f64,

@@ -9,7 +9,12 @@ pub enum EndCondition {
     Clamped,
     /// Point springs to ground: `k_w` in N/m on the deflection, `k_theta` in N m/rad on the
     /// rotation.
-    Springs { k_w: f64, k_theta: f64 },
+    Springs {
+        /// Translational stiffness, N/m.
+        k_w: f64,
+        /// Rotational stiffness, N m/rad.
+        k_theta: f64,
+    },
 }
 
 impl EndCondition {

@@ -38,6 +38,7 @@ pub struct CampbellOptions {
 pub struct CampbellLine {
     /// `F1`, `F2`, … forward and `B1`, … backward, numbered by frequency where the line starts.
     pub label: String,
+    /// Forward or backward whirl.
     pub whirl: Whirl,
     /// Per speed: the whirl frequency, Hz (the damped natural frequency ω_d/2π when the
     /// supports are damped), or `None` where the line is outside the band.
@@ -51,19 +52,28 @@ pub struct CampbellLine {
 pub struct CriticalSpeed {
     /// The line met, or `"?"` where no tracked line is near (should not happen).
     pub line: String,
+    /// The whirl direction of the line that meets the order line.
     pub whirl: Whirl,
+    /// Excitation order (1 = synchronous).
     pub order: f64,
+    /// Running speed, rad/s.
     pub speed_rad_s: f64,
+    /// Running speed, rpm.
     pub speed_rpm: f64,
+    /// Whirl frequency there, Hz (= order × speed).
     pub frequency_hz: f64,
 }
 
 /// The diagram.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Campbell {
+    /// The running speeds, rad/s.
     pub speeds_rad_s: Vec<f64>,
+    /// Top of the band, Hz.
     pub fmax_hz: f64,
+    /// Whirl lines tracked across speeds by mode shape.
     pub lines: Vec<CampbellLine>,
+    /// Where a line meets an order line.
     pub critical_speeds: Vec<CriticalSpeed>,
     /// Roots at zero frequency per direction at the top speed (forward, backward).
     pub zero_roots: (usize, usize),
@@ -72,6 +82,7 @@ pub struct Campbell {
 }
 
 impl Campbell {
+    /// The running speeds, rpm.
     pub fn speeds_rpm(&self) -> Vec<f64> {
         self.speeds_rad_s
             .iter()
@@ -182,6 +193,9 @@ fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snap
 }
 
 /// Checks a speed list: finite, ≥ 0, strictly ascending, at least two.
+///
+/// # Errors
+/// [`ModelError::Invalid`] unless the speeds are finite, ≥ 0 and increasing.
 pub fn validate_speeds(speeds_rad_s: &[f64]) -> Result<(), ModelError> {
     if speeds_rad_s.len() < 2 {
         return Err(ModelError::invalid(
@@ -214,6 +228,10 @@ pub fn validate_speeds(speeds_rad_s: &[f64]) -> Result<(), ModelError> {
 }
 
 /// The Campbell diagram of `rotor` at `speeds_rad_s`; `progress(done, total)` after each speed.
+///
+/// # Errors
+/// [`ModelError::Invalid`] for bad speeds or options; [`ModelError::Numerical`] when a
+/// whirl root cannot be located.
 pub fn campbell(
     rotor: &Rotor,
     speeds_rad_s: &[f64],

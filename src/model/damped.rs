@@ -29,6 +29,9 @@ pub struct DampedRoot {
 impl<'r> ExactSolver<'r> {
     /// The damped root of this solver's spin and whirl direction continued from the undamped
     /// root `undamped_hz` (a root of the same solver without damping).
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when the complex root search does not converge.
     pub fn damped_root(&self, undamped_hz: f64) -> Result<DampedRoot, ModelError> {
         let w0 = 2.0 * PI * undamped_hz;
         if !(w0 > 0.0 && w0.is_finite()) {

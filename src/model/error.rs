@@ -10,18 +10,28 @@ pub enum ModelError {
     /// A rotor file that cannot be read.
     #[error("{path}: cannot read the file: {source}")]
     Io {
+        /// The rotor file.
         path: String,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
     /// A rotor file that is not a rotor description (TOML syntax, unknown or missing fields).
     #[error("{path}: {message}")]
-    Parse { path: String, message: String },
+    Parse {
+        /// The rotor file (or `<rotor>` for text).
+        path: String,
+        /// The parser's message: line, column and field.
+        message: String,
+    },
     /// A number of the rotor description out of its range.
     #[error("field `{field}`: expected {expected}, found {found}")]
     Invalid {
+        /// Dotted path of the field.
         field: String,
+        /// What the field must hold.
         expected: String,
+        /// What it holds.
         found: String,
     },
     /// A value given to a computation (not in the rotor file) that is out of range;
@@ -29,18 +39,32 @@ pub enum ModelError {
     /// with a space.
     #[error("{setting}{subject}: expected {expected}, found {found}")]
     BadSetting {
+        /// The setting.
         setting: Setting,
+        /// What it was given for, if it narrows the setting down.
         subject: String,
+        /// What it must be.
         expected: String,
+        /// What it was.
         found: String,
     },
     /// A `PATH=VALUE` override whose path names no number of the file, or whose value does
     /// not fit.
     #[error("{} {path}: {message}", Setting::Set)]
-    BadSet { path: String, message: String },
+    BadSet {
+        /// The path as given.
+        path: String,
+        /// What is wrong with it, and what the file has instead.
+        message: String,
+    },
     /// A free parameter of an identification that names no number of the rotor file.
     #[error("free parameter {path}: {message}")]
-    BadParameter { path: String, message: String },
+    BadParameter {
+        /// The path as given.
+        path: String,
+        /// What is wrong with it.
+        message: String,
+    },
     /// A rotor the solvers do not handle (overlapping sleeves).
     #[error("{0}")]
     Unsupported(String),

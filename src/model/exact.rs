@@ -62,6 +62,7 @@ pub struct ExactSolver<'r> {
 }
 
 impl<'r> ExactSolver<'r> {
+    /// A solver for `rotor` at rest: its zones and rigid-body count computed once.
     pub fn new(rotor: &'r Rotor) -> ExactSolver<'r> {
         let layout = Layout::new(rotor);
         let rigid = rigid_body_modes(rotor, &layout, RigidMotion::Any);
@@ -80,6 +81,9 @@ impl<'r> ExactSolver<'r> {
     /// `polar_inertia_kg_m2`. Supports are isotropic (the springs act alike in both planes).
     /// A free rotor's rigid tilt becomes a forward precession at a positive frequency; rigid
     /// translations stay at zero.
+    ///
+    /// # Errors
+    /// [`ModelError::Invalid`] for a speed that is negative or not finite.
     pub fn spinning(
         rotor: &'r Rotor,
         spin_rad_s: f64,
@@ -123,14 +127,17 @@ impl<'r> ExactSolver<'r> {
         }
     }
 
+    /// The rotor solved.
     pub fn rotor(&self) -> &Rotor {
         self.rotor
     }
 
+    /// The stretches of constant coefficients, left to right.
     pub fn zones(&self) -> &[Zone] {
         &self.layout.zones
     }
 
+    /// Zero-frequency modes: 2 per body free of supports and contact, fewer with springs.
     pub fn rigid_body_modes(&self) -> usize {
         self.rigid
     }
@@ -321,6 +328,9 @@ impl<'r> ExactSolver<'r> {
 
     /// J(ω): the number of natural frequencies (rigid-body modes included) below `omega_rad_s`;
     /// spinning, the whirl frequencies of this solver's direction.
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when a zone's stretch count cannot be computed.
     pub fn count_below(&self, omega_rad_s: f64) -> Result<usize, ModelError> {
         if omega_rad_s <= 0.0 {
             return Ok(0);
@@ -355,6 +365,10 @@ impl<'r> ExactSolver<'r> {
     }
 
     /// Natural frequencies of the flexible modes.
+    ///
+    /// # Errors
+    /// [`ModelError::Invalid`] for a band that is not 0 ≤ fmin < fmax; [`ModelError::Numerical`]
+    /// when a root counted by the Sturm sequence cannot be located.
     pub fn natural_frequencies(
         &self,
         limit: SearchLimit,

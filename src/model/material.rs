@@ -1,9 +1,13 @@
 /// An isotropic linear-elastic material.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Material {
+    /// Its name in the rotor file.
     pub name: String,
+    /// E, Pa.
     pub youngs_modulus_pa: f64,
+    /// ρ, kg/m³.
     pub density_kg_m3: f64,
+    /// ν.
     pub poisson_ratio: f64,
     /// Overrides the shear coefficient of eq. (2) for every section of this material.
     pub shear_coefficient: Option<f64>,

@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 /// One sample of a mode shape.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ShapePoint {
+    /// Position from the body's left end, m.
     pub x_m: f64,
     /// Deflection, normalised so that the largest |W| over all bodies is 1.
     pub w: f64,
@@ -19,7 +20,9 @@ pub struct ShapePoint {
 /// A mode shape sampled along every body.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModeShape {
+    /// Natural frequency, Hz.
     pub frequency_hz: f64,
+    /// The shaft's deflection and rotation.
     pub shaft: Vec<ShapePoint>,
     /// (sleeve name, samples), x measured from the shaft's left end.
     pub sleeves: Vec<(String, Vec<ShapePoint>)>,
@@ -49,6 +52,9 @@ impl ModeShape {
 impl<'r> ExactSolver<'r> {
     /// The mode shape at the natural frequency `frequency_hz`, with about `samples` points
     /// along the shaft.
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when the null vector of K(ω) cannot be computed.
     pub fn mode_shape(&self, frequency_hz: f64, samples: usize) -> Result<ModeShape, ModelError> {
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);

@@ -67,6 +67,7 @@ impl ZoneBasis {
 }
 
 impl<'r> PaperMatrix<'r> {
+    /// The paper's matrix Q(ω) of `rotor`.
     pub fn new(rotor: &'r Rotor) -> PaperMatrix<'r> {
         let layout = Layout::new(rotor);
         let mut offsets = Vec::new();

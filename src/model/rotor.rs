@@ -6,12 +6,16 @@ use super::section::{BeamProperties, Section, Theory};
 /// A beam made of uniform sections laid end to end, with its two end conditions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Body {
+    /// Sections from the left end.
     pub sections: Vec<Section>,
+    /// Left end condition.
     pub left: EndCondition,
+    /// Right end condition.
     pub right: EndCondition,
 }
 
 impl Body {
+    /// Total length, m.
     pub fn length_m(&self) -> f64 {
         self.sections.iter().map(|s| s.length_m).sum()
     }
@@ -32,21 +36,27 @@ impl Body {
 /// metre of contact: `k_w` in N/m², `k_theta` in N m/rad per m.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact {
+    /// Translational stiffness per metre of contact, N/m².
     pub k_w: f64,
+    /// Rotational stiffness per metre of contact, N m/rad per m.
     pub k_theta: f64,
 }
 
 /// A coaxial part (the armature) joined to the shaft over its whole length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sleeve {
+    /// Its unique name.
     pub name: String,
     /// Position of the sleeve's left end, measured from the shaft's left end.
     pub start_m: f64,
+    /// Its sections and ends.
     pub body: Body,
+    /// The contact layer with the shaft.
     pub contact: Contact,
 }
 
 impl Sleeve {
+    /// Position of its right end on the shaft, m.
     pub fn end_m(&self) -> f64 {
         self.start_m + self.body.length_m()
     }
@@ -55,15 +65,23 @@ impl Sleeve {
 /// A point item on the shaft: a rigid disk or collar and/or springs to ground.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Station {
+    /// Its name (given, or `station N`).
     pub name: String,
+    /// Position on the shaft, m.
     pub position_m: f64,
+    /// Mass, kg.
     pub mass_kg: f64,
+    /// Diametral moment of inertia, kg m².
     pub diametral_inertia_kg_m2: f64,
+    /// Polar moment of inertia, kg m².
     pub polar_inertia_kg_m2: f64,
+    /// Support stiffness, N/m.
     pub k_w: f64,
+    /// Rotational support stiffness, N m/rad.
     pub k_theta: f64,
     /// Viscous damping of the support, N s/m and N m s/rad (isotropic).
     pub c_w: f64,
+    /// Rotational support damping, N m s/rad.
     pub c_theta: f64,
 }
 
@@ -343,14 +361,17 @@ impl Rotor {
         self.stations.iter().any(|s| s.c_w > 0.0 || s.c_theta > 0.0)
     }
 
+    /// Shaft length, m.
     pub fn length_m(&self) -> f64 {
         self.shaft.length_m()
     }
 
+    /// The material of `section`.
     pub fn material(&self, section: &Section) -> &Material {
         &self.materials[section.material]
     }
 
+    /// The beam coefficients of `section` under this rotor's theory.
     pub fn properties(&self, section: &Section) -> BeamProperties {
         section.properties(self.material(section), self.theory)
     }

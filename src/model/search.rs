@@ -4,9 +4,19 @@
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SearchLimit {
     /// Every flexible mode in `[fmin_hz, fmax_hz]`.
-    Band { fmin_hz: f64, fmax_hz: f64 },
+    Band {
+        /// Lower end, Hz.
+        fmin_hz: f64,
+        /// Upper end, Hz.
+        fmax_hz: f64,
+    },
     /// The first `count` flexible modes, searching upward (at most to `fmax_hz`, if given).
-    Count { count: usize, fmax_hz: Option<f64> },
+    Count {
+        /// How many.
+        count: usize,
+        /// Where the search stops even if fewer were found, Hz.
+        fmax_hz: Option<f64>,
+    },
 }
 
 /// The result of a root search.
@@ -41,6 +51,7 @@ impl Whirl {
         }
     }
 
+    /// `forward` or `backward`.
     pub fn name(self) -> &'static str {
         match self {
             Whirl::Forward => "forward",

@@ -4,7 +4,9 @@ use std::f64::consts::PI;
 /// Which effects the beam theory keeps (both on: Timoshenko; both off: Euler–Bernoulli).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Theory {
+    /// Shear deformation (κGA).
     pub shear_deformation: bool,
+    /// Rotary inertia (ρI ω²).
     pub rotary_inertia: bool,
 }
 
@@ -20,7 +22,9 @@ impl Default for Theory {
 /// A uniform circular (solid or hollow) beam section.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
+    /// Axial length, m.
     pub length_m: f64,
+    /// Outer diameter, m.
     pub outer_diameter_m: f64,
     /// Zero for a solid section.
     pub inner_diameter_m: f64,
@@ -44,10 +48,12 @@ pub struct BeamProperties {
 }
 
 impl Section {
+    /// Cross-section area, m².
     pub fn area_m2(&self) -> f64 {
         PI / 4.0 * (self.outer_diameter_m.powi(2) - self.inner_diameter_m.powi(2))
     }
 
+    /// Second moment of area about a diameter, m⁴.
     pub fn second_moment_m4(&self) -> f64 {
         PI / 64.0 * (self.outer_diameter_m.powi(4) - self.inner_diameter_m.powi(4))
     }
@@ -64,6 +70,7 @@ impl Section {
             })
     }
 
+    /// EI, κGA, ρA, ρI and the shear coefficient used, for `material` under `theory` (paper eq. 1–2).
     pub fn properties(&self, material: &Material, theory: Theory) -> BeamProperties {
         let a = self.area_m2();
         let i = self.second_moment_m4();

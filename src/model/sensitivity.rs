@@ -25,6 +25,7 @@ const WIDEST_BRACKET: f64 = 0.5;
 /// A guess of one root: where it should be and how far off that may be.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RootGuess {
+    /// The root's frequency, Hz (a previous solution near the new one).
     pub frequency_hz: f64,
     /// Relative half-width of the first bracket tried (widened by 8× until it certifies, up
     /// to 0.5; clamped to at least 1e-9).

@@ -9,6 +9,7 @@ use super::section::BeamProperties;
 /// One beam's coefficients inside a zone, with the section it comes from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ZoneBeam {
+    /// The beam's coefficients.
     pub props: BeamProperties,
     /// Index of the section within its body.
     pub section: usize,
@@ -17,14 +18,18 @@ pub struct ZoneBeam {
 /// A stretch `[x0_m, x1_m]` of constant coefficients.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Zone {
+    /// Left end on the shaft, m.
     pub x0_m: f64,
+    /// Right end on the shaft, m.
     pub x1_m: f64,
+    /// The shaft's beam here.
     pub shaft: ZoneBeam,
     /// The sleeve riding on the shaft here: its index, coefficients and contact springs.
     pub sleeve: Option<(usize, ZoneBeam, Contact)>,
 }
 
 impl Zone {
+    /// Length, m.
     pub fn length_m(&self) -> f64 {
         self.x1_m - self.x0_m
     }

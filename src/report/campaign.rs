@@ -116,6 +116,7 @@ pub fn text(r: &CampaignResult) -> String {
     summary(r, ("", ""), Table::text)
 }
 
+/// `report.md`: the summary, the recordings and the figures (file, caption).
 pub fn markdown(r: &CampaignResult, figures: &[(&str, &str)]) -> String {
     let mut s = summary(r, ("# ", "## "), Table::markdown);
     s.push_str("\n## Recordings\n\n");
@@ -183,16 +184,21 @@ pub enum ReportError {
     /// A file or folder could not be made, written or read back.
     #[error("cannot {action} {path}: {source}")]
     Io {
+        /// `create`, `write` or `read`.
         action: &'static str,
+        /// The file or folder.
         path: String,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
+    /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] plot::PlotError),
     /// The verified model's indicators could not be computed for their figure.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+    /// `report.json` could not be formed.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
 }

@@ -5,6 +5,9 @@ use crate::signal::analysis::{ChainData, FileResult};
 use std::path::Path;
 
 /// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
     // Per recording: its label, |H| in dB against frequency, and its picked peaks.
     type Curve = (String, Vec<(f64, f64)>, Vec<(f64, String)>);
@@ -100,6 +103,9 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
 }
 
 /// Mode shapes W(x) along shaft (solid) and sleeves (dashed), one panel per mode (Fig. 8).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn mode_shapes(
     path: &Path,
     title: &str,
@@ -141,6 +147,9 @@ pub fn mode_shapes(
 }
 
 /// log10(h/max h) and log10(|q|/max|q|) over a scan, the natural frequencies marked (Fig. 6/7).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn indicators(
     path: &Path,
     title: &str,
@@ -190,6 +199,9 @@ pub fn indicators(
 /// Campbell diagram: whirl frequency against speed (rpm), forward solid and backward dashed in
 /// the same colour per mode number, the excitation-order lines grey, critical speeds as
 /// labelled circles.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<(), PlotError> {
     use crate::model::exact::Whirl;
     let rpm = c.speeds_rpm();

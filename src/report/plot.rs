@@ -8,7 +8,9 @@ use std::path::Path;
 #[derive(Debug, thiserror::Error)]
 #[error("cannot write the plot {path}: {message}")]
 pub struct PlotError {
+    /// The SVG file.
     pub path: String,
+    /// What the plotting library said.
     pub message: String,
 }
 
@@ -33,12 +35,18 @@ pub type Panel<'a> = (String, Vec<Series<'a>>, Vec<(f64, String)>);
 
 /// One line of a plot.
 pub struct Series<'a> {
+    /// Legend text.
     pub label: String,
+    /// The (x, y) points.
     pub points: &'a [(f64, f64)],
+    /// Dashed instead of solid.
     pub dashed: bool,
 }
 
 /// A stack of panels sharing the x axis, each with its own lines (Fig. 8 style mode shapes).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn panels(
     path: &Path,
     title: &str,
@@ -92,6 +100,9 @@ pub fn panels(
 }
 
 /// One panel of lines with optional vertical markers (natural frequencies, peaks).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn lines(
     path: &Path,
     title: &str,
@@ -128,6 +139,9 @@ pub fn lines(
 
 /// Lines with given palette indices (`None`: grey) and labelled points, the y axis from 0 to
 /// `y_max` (a Campbell diagram: whirl lines, order lines, critical speeds).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn lines_and_points(
     path: &Path,
     title: &str,
@@ -187,6 +201,9 @@ pub fn lines_and_points(
 
 /// Panels stacked vertically, each with its own y range (e.g. log magnitude per recording),
 /// with vertical markers per panel.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn stacked(
     path: &Path,
     title: &str,

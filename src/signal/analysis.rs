@@ -12,40 +12,58 @@ use std::path::Path;
 /// Everything the chain needs to know.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ChainOptions {
+    /// Hit detection.
     pub hits: HitOptions,
+    /// Spectra, windows and FRFs.
     pub spectrum: SpectrumOptions,
+    /// Peak picking.
     pub peaks: PeakOptions,
 }
 
 /// What was picked on one response channel (or one measured FRF).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelPeaks {
+    /// The channel's name.
     pub channel: String,
     /// "H1" with a force channel, "spectrum" without, "FRF" for measured FRFs.
     pub kind: &'static str,
+    /// Its peaks, ascending in frequency.
     pub peaks: Vec<Peak>,
 }
 
 /// The data behind the peaks, for plots and exports.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ChainData {
+    /// Spectra computed from time histories.
     Spectra(Spectra),
+    /// FRFs read from a UFF file.
     Frf(Vec<MeasuredFrf>),
 }
 
 /// The result of the chain on one file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FileResult {
+    /// The file.
     pub source: String,
+    /// Sample rate, Hz (none for measured FRFs).
     pub sample_rate_hz: Option<f64>,
+    /// Hits found (empty for FRFs).
     pub hits: Vec<Hit>,
+    /// Per response channel, its peaks.
     pub channels: Vec<ChannelPeaks>,
+    /// The spectra or FRFs the peaks were picked on.
     pub data: ChainData,
+    /// What the user should be warned about (weak hits, clipping, no peak).
     pub warnings: Vec<String>,
+    /// What was decided for the user (channels taken, band limited).
     pub notes: Vec<String>,
 }
 
 /// Runs the chain on `path`; `analyzer` keeps FFT plans across files.
+///
+/// # Errors
+/// [`SignalError`] naming the file and the line, field or channel: unreadable or malformed
+/// files, contradictory options, no usable hit.
 pub fn analyze_file(
     path: &Path,
     read_options: &ReadOptions,
@@ -195,10 +213,13 @@ pub fn analyze_file(
 /// The peaks of several files combined into one list of measured modes (Table 2).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MeasuredModes {
+    /// Natural frequencies, ascending, Hz.
     pub frequencies_hz: Vec<f64>,
     /// Same order; null where no recording gave a damping estimate.
     pub damping_ratios: Vec<Option<f64>>,
+    /// Standard deviation across recordings, Hz.
     pub spread_hz: Vec<f64>,
+    /// Each mode with its sources.
     pub modes: Vec<super::peaks::CombinedMode>,
     /// Per (file, channel) source, in the order of `CombinedMode::found_in`.
     pub sources: Vec<String>,

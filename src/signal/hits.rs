@@ -35,24 +35,33 @@ impl Default for HitOptions {
 pub struct Hit {
     /// 1-based, in recording order.
     pub number: usize,
+    /// First sample of its record (the pre-trigger before the trigger).
     pub start: usize,
+    /// Sample where the trigger level was crossed.
     pub trigger: usize,
     /// Samples of the force pulse above 5 % of its peak (0 without force).
     pub pulse_samples: usize,
+    /// Largest force of its pulse (0 without force), in the force channel's unit.
     pub peak_force: f64,
+    /// False when left out of the averages (double hit, overload, too weak).
     pub accepted: bool,
+    /// Why it was left out, or what is doubtful.
     pub warnings: Vec<String>,
 }
 
 /// The hits of a recording and their common record length (samples).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hits {
+    /// Every hit in order.
     pub hits: Vec<Hit>,
+    /// Samples per hit record.
     pub record_len: usize,
+    /// What is doubtful about the hits as a whole.
     pub warnings: Vec<String>,
 }
 
 impl Hits {
+    /// The hits used in the averages.
     pub fn accepted(&self) -> impl Iterator<Item = &Hit> {
         self.hits.iter().filter(|h| h.accepted)
     }
@@ -76,6 +85,9 @@ const FLAT_TOP_VISITS: usize = 4;
 const NOISE_MULTIPLE: f64 = 6.0;
 
 /// Finds the hits of `rec`.
+///
+/// # Errors
+/// [`SignalError::Analysis`] when no hit can be found or none is usable.
 pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     let fs = rec.sample_rate_hz;
     let n = rec.len();

@@ -19,7 +19,12 @@ use std::f64::consts::PI;
 pub enum PoleModel {
     /// DFT of a sampled record with step `dt_s` (spectra and FRFs computed here) whose response
     /// starts `delay_samples` into the record (the pre-trigger; 0 for FRFs, where it cancels).
-    Discrete { dt_s: f64, delay_samples: usize },
+    Discrete {
+        /// Sample interval, s.
+        dt_s: f64,
+        /// Pre-trigger samples before the response starts.
+        delay_samples: usize,
+    },
     /// A function of continuous frequency (measured FRFs read from a file).
     Continuous,
 }
@@ -28,14 +33,19 @@ pub enum PoleModel {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FitMethod {
+    /// A single-pole fit to the complex spectrum around the peak.
     PoleFit,
+    /// A parabola through the log magnitude at the peak bin and its neighbours (where the
+    /// pole fit is not trusted).
     Parabola,
 }
 
 /// Peak-picking options.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PeakOptions {
+    /// Lower end of the band, Hz (default 0).
     pub fmin_hz: Option<f64>,
+    /// Upper end of the band, Hz (default: the Nyquist frequency).
     pub fmax_hz: Option<f64>,
     /// Keep the `count` strongest peaks.
     pub count: Option<usize>,
@@ -66,12 +76,15 @@ pub struct Peak {
     pub damping_ratio: Option<f64>,
     /// The frequency of the highest bin.
     pub bin_frequency_hz: f64,
+    /// |X| or |H1| at the peak bin.
     pub magnitude: f64,
+    /// Prominence over the higher of the two flanking minima, dB.
     pub prominence_db: f64,
     /// Height above the noise floor estimate, dB.
     pub height_db: f64,
     /// Coherence at the peak bin (with a force channel).
     pub coherence: Option<f64>,
+    /// How the frequency and damping were refined.
     pub method: FitMethod,
 }
 
@@ -364,9 +377,11 @@ fn refine(
 /// The same mode seen in several recordings.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CombinedMode {
+    /// Mean frequency over the recordings, Hz.
     pub frequency_hz: f64,
     /// Standard deviation of the recordings' frequencies (0 when seen once), Hz.
     pub spread_hz: f64,
+    /// Median damping ratio over the recordings that gave one.
     pub damping_ratio: Option<f64>,
     /// Indices of the recordings where the mode was found.
     pub found_in: Vec<usize>,

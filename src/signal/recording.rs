@@ -17,10 +17,13 @@ pub enum Role {
 /// One sampled channel.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Channel {
+    /// As the file names it (or `chN`).
     pub name: String,
     /// As stated by the file (or `--scale`d), e.g. "N", "g", "m/s^2"; empty when unknown.
     pub unit: String,
+    /// Force, response or ignored.
     pub role: Role,
+    /// The samples, in `unit`.
     pub samples: Vec<f64>,
     /// The largest magnitude the acquisition could represent, where the format says (integer
     /// WAV full scale); used for the clipping check.
@@ -46,35 +49,45 @@ impl Channel {
 pub struct Recording {
     /// Where it came from (for messages).
     pub source: String,
+    /// Sample rate, Hz.
     pub sample_rate_hz: f64,
+    /// The channels, the time column removed.
     pub channels: Vec<Channel>,
     /// Things worth knowing about how the file was read (rounded header values and such).
     pub notes: Vec<String>,
 }
 
 impl Recording {
+    /// Samples per channel.
     pub fn len(&self) -> usize {
         self.channels.first().map_or(0, |c| c.samples.len())
     }
 
+    /// True when there are no samples.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
 
+    /// Length, s.
     pub fn duration_s(&self) -> f64 {
         self.len() as f64 / self.sample_rate_hz
     }
 
+    /// The force channel, if any.
     pub fn force(&self) -> Option<&Channel> {
         self.channels.iter().find(|c| c.role == Role::Force)
     }
 
+    /// The response channels.
     pub fn responses(&self) -> impl Iterator<Item = &Channel> {
         self.channels.iter().filter(|c| c.role == Role::Response)
     }
 
     /// Checks what every consumer relies on: a positive finite rate, channels of equal
     /// length, finite samples, at most one force channel and at least one response.
+    ///
+    /// # Errors
+    /// [`SignalError`] naming the channel that is missing, empty or not finite.
     pub fn validate(&self) -> Result<(), SignalError> {
         let p = &self.source;
         if !(self.sample_rate_hz.is_finite() && self.sample_rate_hz > 0.0) {
@@ -143,7 +156,10 @@ impl Recording {
 /// A measured FRF read as such (UFF dataset 58), which goes straight to peak picking.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredFrf {
+    /// Its name (from the file's header).
     pub name: String,
+    /// Frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
+    /// Complex FRF values.
     pub values: Vec<Complex64>,
 }

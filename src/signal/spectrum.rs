@@ -36,30 +36,44 @@ impl Default for SpectrumOptions {
 /// Spectra of one response channel, averaged over the accepted hits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelSpectrum {
+    /// The channel's name.
     pub name: String,
+    /// Its unit.
     pub unit: String,
     /// Averaged auto spectrum |X|² (scaled by Δt², i.e. of the continuous transform).
     pub power: Vec<f64>,
     /// Synchronous average of X (the hits are aligned on their trigger).
     pub mean: Vec<Complex64>,
+    /// H1 = S_fx / S_ff (with a force).
     pub h1: Option<Vec<Complex64>>,
+    /// H2 = S_xx / S_xf (with a force).
     pub h2: Option<Vec<Complex64>>,
+    /// Coherence γ² = H1 / H2 (with a force).
     pub coherence: Option<Vec<f64>>,
 }
 
 /// The spectra of one recording.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spectra {
+    /// The file.
     pub source: String,
+    /// Sample rate, Hz.
     pub sample_rate_hz: f64,
+    /// Bin frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
+    /// Bin spacing, Hz.
     pub df_hz: f64,
+    /// Averaged auto spectrum of the force (with a force).
     pub force_power: Option<Vec<f64>>,
+    /// Per response channel.
     pub responses: Vec<ChannelSpectrum>,
+    /// Number of hits averaged.
     pub averages: usize,
     /// Decay rate added to every mode by the response window, 1/s.
     pub added_decay_rate: f64,
+    /// Samples per hit record.
     pub record_len: usize,
+    /// FFT length (the record zero-padded).
     pub fft_len: usize,
 }
 
@@ -71,6 +85,7 @@ pub struct Analyzer {
 }
 
 impl Analyzer {
+    /// An analyzer with no FFT plans yet (they are made on first use and kept).
     pub fn new() -> Analyzer {
         Analyzer::default()
     }

@@ -8,11 +8,15 @@ use std::f64::consts::PI;
 /// Window applied to a response channel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum WindowKind {
+    /// No window (a transient that has died out within the record).
     Rectangular,
+    /// Hann (raised cosine).
     Hann,
+    /// Flat-top (amplitude-true peaks, wide main lobe).
     FlatTop,
     /// e^{−t/τ} with τ such that the window ends at `end_value` (0.01: 1 % at the record end).
     Exponential {
+        /// The window's value at the record end, in (0, 1].
         end_value: f64,
     },
 }

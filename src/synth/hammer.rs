@@ -6,15 +6,20 @@ use std::f64::consts::PI;
 /// (1/kg), frequency and damping. A rigid-body mode has frequency 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModalTerm {
+    /// Natural frequency, Hz (0 for a rigid-body mode).
     pub frequency_hz: f64,
+    /// Modal damping ratio.
     pub damping_ratio: f64,
+    /// φ(hit) φ(response) of the mass-normalised mode, 1/kg.
     pub residue_per_kg: f64,
 }
 
 /// What the test does.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HammerTest {
+    /// Sample rate, Hz.
     pub sample_rate_hz: f64,
+    /// Length, s.
     pub duration_s: f64,
     /// Hit times, s.
     pub hit_times_s: Vec<f64>,
@@ -29,13 +34,16 @@ pub struct HammerTest {
     pub clip_fraction: Option<f64>,
     /// Noise on both channels: its standard deviation is the channel's peak × 10^(−dB/20).
     pub noise_db: Option<f64>,
+    /// Seed of the noise.
     pub seed: u64,
 }
 
 /// Sampled force (N) and acceleration (m/s²).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulated {
+    /// Hammer force, N.
     pub force_n: Vec<f64>,
+    /// Response acceleration, m/s².
     pub acceleration_m_s2: Vec<f64>,
 }
 

@@ -38,6 +38,10 @@ fn rigid_properties(rotor: &Rotor) -> (f64, f64, f64) {
 /// the first `count` flexible modes, their frequencies replaced by `frequencies_hz` where
 /// given (shapes kept), damping ratios from `damping` (one value for all, or one per mode), and
 /// for a free rotor its two rigid-body modes.
+///
+/// # Errors
+/// [`ModelError::BadSetting`] for a hit or response point off the shaft or damping ratios
+/// outside (0, 1); [`ModelError::Numerical`] when a mode shape cannot be computed.
 pub fn modal_terms(
     rotor: &Rotor,
     hit_m: f64,

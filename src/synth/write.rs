@@ -6,13 +6,20 @@ use std::path::Path;
 /// File formats of synthetic recordings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OutputFormat {
+    /// WAV, 16-bit PCM, per-channel scale in the LIST/INFO comment.
     Wav16,
+    /// WAV, 24-bit PCM.
     Wav24,
+    /// WAV, 32-bit float.
     WavF32,
+    /// CSV with `time_s`, `force [N]`, `acceleration [m/s^2]`.
     Csv,
 }
 
 /// Writes `time_s, force [N], acceleration [m/s^2]` as CSV (9 significant digits).
+///
+/// # Errors
+/// [`SignalError::Write`] when the file cannot be written.
 pub fn write_csv(
     path: &Path,
     sample_rate_hz: f64,
@@ -33,6 +40,9 @@ pub fn write_csv(
 
 /// Writes a force/acceleration pair in `format`; WAV full scale is 1.05 × each channel's peak
 /// unless `full_scale` gives it.
+///
+/// # Errors
+/// [`SignalError::Write`] when the file cannot be written.
 pub fn write_recording(
     path: &Path,
     format: OutputFormat,

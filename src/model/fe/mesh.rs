@@ -18,6 +18,7 @@ pub struct FeOptions {
 }
 
 impl FeOptions {
+    /// Elements of at most `element_length_m`.
     pub fn with_element_length(element_length_m: f64) -> FeOptions {
         FeOptions {
             element_length_m: Some(element_length_m),
@@ -55,13 +56,20 @@ pub struct FeMesh {
 }
 
 impl FeMesh {
+    /// Degrees of freedom (2 per node of every body).
     pub fn ndof(&self) -> usize {
         self.ndof
     }
+    /// Number of elements.
     pub fn elements(&self) -> usize {
         self.elements.len()
     }
 
+    /// Meshes `rotor` into elements no longer than `options` allows.
+    ///
+    /// # Errors
+    /// [`ModelError::BadSetting`] for an element length that is not positive or gives more
+    /// than 200 000 elements.
     pub fn new(rotor: &Rotor, options: FeOptions) -> Result<FeMesh, ModelError> {
         let h = options.element_length_for(rotor);
         if !(h > 0.0 && h.is_finite()) {

@@ -19,7 +19,9 @@ pub struct FeResult {
     /// Zero-frequency modes (ω² below 1e4 ε max K_ii / rotor mass, the rounding level of a
     /// rigid-body Ritz value).
     pub rigid_body_modes: usize,
+    /// Degrees of freedom.
     pub ndof: usize,
+    /// Number of elements.
     pub elements: usize,
 }
 
@@ -188,6 +190,10 @@ fn subspace(
 }
 
 /// Flexible natural frequencies of the FE model.
+///
+/// # Errors
+/// [`ModelError::BadSetting`] for an element length out of range; [`ModelError::Numerical`]
+/// when the subspace iteration does not converge.
 pub fn fe_natural_frequencies(
     rotor: &Rotor,
     options: FeOptions,

@@ -26,6 +26,7 @@ pub struct FeWhirl {
     pub frequencies_hz: Vec<f64>,
     /// Roots at zero frequency (rigid motions that stay at rest in this direction).
     pub rigid_body_modes: usize,
+    /// Degrees of freedom.
     pub ndof: usize,
 }
 
@@ -41,6 +42,10 @@ pub struct FeWhirlSolver<'r> {
 }
 
 impl<'r> FeWhirlSolver<'r> {
+    /// The FE model of `rotor`, assembled once for every speed.
+    ///
+    /// # Errors
+    /// As [`FeMesh::new`](super::FeMesh::new).
     pub fn new(rotor: &'r Rotor, options: FeOptions) -> Result<FeWhirlSolver<'r>, ModelError> {
         let mesh = FeMesh::new(rotor, options)?;
         let (k, m) = assemble(&mesh);
@@ -55,11 +60,15 @@ impl<'r> FeWhirlSolver<'r> {
         })
     }
 
+    /// Degrees of freedom.
     pub fn ndof(&self) -> usize {
         self.ndof
     }
 
     /// Whirl frequencies of direction `whirl` up to `fmax_hz` at `spin_rad_s`.
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when the eigenvalue problem at this speed does not converge.
     pub fn frequencies(
         &self,
         spin_rad_s: f64,
@@ -156,6 +165,9 @@ impl FeWhirlSolver<'_> {
 
     /// The damped root continued from the FE undamped root `undamped_hz` of direction `whirl`
     /// at `spin_rad_s`, as the exact solver's [`ExactSolver::damped_root`].
+    ///
+    /// # Errors
+    /// [`ModelError::Numerical`] when the complex root is not found near `undamped_hz`.
     pub fn damped_root(
         &self,
         spin_rad_s: f64,

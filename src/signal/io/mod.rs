@@ -68,8 +68,11 @@ impl std::fmt::Display for Selector {
 /// The unit of a text file's time column, where its header does not say.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TimeUnit {
+    /// s.
     Seconds,
+    /// ms.
     Milliseconds,
+    /// µs.
     Microseconds,
 }
 
@@ -103,11 +106,17 @@ pub struct ReadOptions {
 /// What a file holds.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Input {
+    /// Time histories (hammer and response channels).
     Time(Recording),
+    /// FRFs measured elsewhere (UFF 58 of function type FRF).
     Frf(Vec<MeasuredFrf>),
 }
 
 /// Reads `path` by its extension: .csv .tsv .txt .dat (text), .wav, .lvm, .uff .unv, .npy.
+///
+/// # Errors
+/// [`SignalError`] naming the file and what is wrong: an unknown extension, a malformed
+/// file, a channel that is not there.
 pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
     let name = path.display().to_string();
     let ext = path

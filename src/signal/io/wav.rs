@@ -13,8 +13,11 @@ use std::path::Path;
 /// Sample formats written by [`write_wav`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum WavFormat {
+    /// 16-bit integer PCM.
     Int16,
+    /// 24-bit integer PCM.
     Int24,
+    /// 32-bit IEEE float.
     Float32,
 }
 
@@ -282,6 +285,10 @@ fn recording(
 
 /// Writes channels as a WAV file, each scaled so that `full_scale[c]` maps to digital full
 /// scale, with names, units and scales in a LIST/INFO/ICMT comment.
+///
+/// # Errors
+/// [`SignalError::Write`] when the file cannot be written (or the encoder refuses the
+/// samples).
 pub fn write_wav(
     path: &Path,
     sample_rate_hz: u32,
@@ -290,6 +297,14 @@ pub fn write_wav(
     format: WavFormat,
 ) -> Result<(), SignalError> {
     let name = path.display().to_string();
+    // hound's errors are I/O errors or refusals of the samples; either way this write failed.
+    let encode = |e: hound::Error| SignalError::Write {
+        path: name.clone(),
+        source: match e {
+            hound::Error::IoError(e) => e,
+            other => std::io::Error::other(other.to_string()),
+        },
+    };
     let io = |e: std::io::Error| SignalError::Write {
         path: name.clone(),
         source: e,
@@ -318,8 +333,7 @@ pub fn write_wav(
     };
     let mut buf = std::io::Cursor::new(Vec::new());
     {
-        let mut w = hound::WavWriter::new(&mut buf, spec)
-            .map_err(|e| SignalError::format(&name, e.to_string()))?;
+        let mut w = hound::WavWriter::new(&mut buf, spec).map_err(encode)?;
         let max = match format {
             WavFormat::Int16 => (1i64 << 15) - 1,
             WavFormat::Int24 => (1i64 << 23) - 1,
@@ -334,11 +348,10 @@ pub fn write_wav(
                         ((v * (max + 1) as f64).round() as i64).clamp(-max - 1, max) as i32,
                     ),
                 };
-                r.map_err(|e| SignalError::format(&name, e.to_string()))?;
+                r.map_err(encode)?;
             }
         }
-        w.finalize()
-            .map_err(|e| SignalError::format(&name, e.to_string()))?;
+        w.finalize().map_err(encode)?;
     }
     let mut bytes = buf.into_inner();
     // Integer codes are fractions of 2^(bits−1); the reader multiplies them back by full_scale.
