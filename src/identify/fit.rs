@@ -271,9 +271,16 @@ fn diagnose(
     o: &IdentifyOptions,
     from_file: Option<&[f64]>,
 ) -> Vec<Warning> {
-    let params = &id.parameters;
-    let (m, n) = (id.pairs.len(), params.len());
     let mut w = Vec::new();
+    convergence(id, unconverged, o, &mut w);
+    determination(id, &mut w);
+    other_optima(id, from_file, &mut w);
+    w
+}
+
+/// Parameters on a bound, starts that did not converge.
+fn convergence(id: &Identification, unconverged: usize, o: &IdentifyOptions, w: &mut Vec<Warning>) {
+    let params = &id.parameters;
     for q in params.iter().filter(|q| q.at_bound) {
         w.push(Warning::AtBound {
             path: q.path.clone(),
@@ -291,6 +298,13 @@ fn diagnose(
             max_iterations: o.max_iterations,
         });
     }
+}
+
+/// How well the data determine the parameters: the count, the standard errors, the
+/// conditioning, the correlations.
+fn determination(id: &Identification, w: &mut Vec<Warning>) {
+    let params = &id.parameters;
+    let (m, n) = (id.pairs.len(), params.len());
     let sv = &id.singular_values;
     let cond = sv.first().copied().unwrap_or(0.0) / sv.last().copied().unwrap_or(0.0).max(1e-300);
     if m < n {
@@ -326,6 +340,12 @@ fn diagnose(
             }
         }
     }
+}
+
+/// Optima other than the best: the one reached from the file's values, and any that fit
+/// about as well.
+fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warning>) {
+    let params = &id.parameters;
     let named = |values: &[f64]| -> Vec<(String, f64)> {
         params
             .iter()
@@ -360,7 +380,6 @@ fn diagnose(
             });
         }
     }
-    w
 }
 
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called

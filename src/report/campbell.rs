@@ -91,13 +91,29 @@ pub fn render(
         }
         return Ok(serde_json::to_string_pretty(&v)? + "\n");
     }
+    let t = speed_table(c, fe);
+    Ok(match format {
+        Format::Text | Format::Markdown => text(rotor, c, fe, format == Format::Markdown),
+        _ if c.damped => damped_csv(c),
+        _ => t.csv(),
+    })
+}
+
+/// The whirl frequencies per speed, with the FE deviation per speed as a last column.
+fn speed_table(c: &Campbell, fe: Option<&CampbellCheck>) -> Table {
     let extra = fe.map(|f| ("fe_max_dev_%", &f.per_speed_percent[..]));
-    let t = per_speed_table(
+    per_speed_table(
         c,
         "hz",
         |l, k| l.frequencies_hz[k].map(|f| format!("{f:.4}")),
         extra,
-    );
+    )
+}
+
+/// The text (or Markdown) form: the per-speed tables, the FE check, the critical speeds.
+fn text(rotor: &str, c: &Campbell, fe: Option<&CampbellCheck>, md: bool) -> String {
+    let rpm = c.speeds_rpm();
+    let t = speed_table(c, fe);
     let mut cs = Table::new(&[
         "line",
         "whirl",
@@ -122,50 +138,44 @@ pub fn render(
         |l, k| l.damping_ratios[k].map(|z| format!("{z:.5}")),
         None,
     );
-    Ok(match format {
-        Format::Text | Format::Markdown => {
-            let md = format == Format::Markdown;
-            let table = |t: &Table| if md { t.markdown() } else { t.text() };
-            let mut s = format!(
-                "{}\nCampbell diagram, exact Timoshenko solution with gyroscopic moments: {} speeds from {:.1} to {:.1} rpm ({:.3} to {:.3} rad/s); {} in Hz up to {:.1} Hz; F = forward, B = backward whirl, lines tracked by mode shape\n\n{}",
-                rotor,
-                rpm.len(),
-                rpm[0],
-                rpm[rpm.len() - 1],
-                c.speeds_rad_s[0],
-                c.speeds_rad_s[c.speeds_rad_s.len() - 1],
-                if c.damped {
-                    "damped natural frequencies (support damping)"
-                } else {
-                    "whirl frequencies"
-                },
-                c.fmax_hz,
-                table(&t)
-            );
-            if c.damped {
-                s += &format!(
-                    "\ndamping ratios ζ = σ/|μ| (μ = ω_d + iσ, motion e^{{iμt}}):\n\n{}",
-                    table(&zt)
-                );
-            }
-            if let Some(f) = fe {
-                s += &format!(
-                    "\nFE cross-check ({} dofs, elements of at most {:.4} m): {} whirl frequencies compared, largest deviation {:.5} %\n",
-                    f.ndof,
-                    f.element_length_m,
-                    f.compared,
-                    f.per_speed_percent.iter().copied().fold(0.0, f64::max)
-                );
-            }
-            s += "\ncritical speeds (a whirl line meets order × running speed):\n\n";
-            if c.critical_speeds.is_empty() {
-                s += "none in the speed range and band\n";
-            } else {
-                s += &table(&cs);
-            }
-            s
-        }
-        _ if c.damped => damped_csv(c),
-        _ => t.csv(),
-    })
+
+    let table = |t: &Table| if md { t.markdown() } else { t.text() };
+    let mut s = format!(
+        "{}\nCampbell diagram, exact Timoshenko solution with gyroscopic moments: {} speeds from {:.1} to {:.1} rpm ({:.3} to {:.3} rad/s); {} in Hz up to {:.1} Hz; F = forward, B = backward whirl, lines tracked by mode shape\n\n{}",
+        rotor,
+        rpm.len(),
+        rpm[0],
+        rpm[rpm.len() - 1],
+        c.speeds_rad_s[0],
+        c.speeds_rad_s[c.speeds_rad_s.len() - 1],
+        if c.damped {
+            "damped natural frequencies (support damping)"
+        } else {
+            "whirl frequencies"
+        },
+        c.fmax_hz,
+        table(&t)
+    );
+    if c.damped {
+        s += &format!(
+            "\ndamping ratios ζ = σ/|μ| (μ = ω_d + iσ, motion e^{{iμt}}):\n\n{}",
+            table(&zt)
+        );
+    }
+    if let Some(f) = fe {
+        s += &format!(
+            "\nFE cross-check ({} dofs, elements of at most {:.4} m): {} whirl frequencies compared, largest deviation {:.5} %\n",
+            f.ndof,
+            f.element_length_m,
+            f.compared,
+            f.per_speed_percent.iter().copied().fold(0.0, f64::max)
+        );
+    }
+    s += "\ncritical speeds (a whirl line meets order × running speed):\n\n";
+    if c.critical_speeds.is_empty() {
+        s += "none in the speed range and band\n";
+    } else {
+        s += &table(&cs);
+    }
+    s
 }
