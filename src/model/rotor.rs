@@ -177,6 +177,15 @@ fn check_body(prefix: &str, b: &Body, materials: usize) -> Result<(), ModelError
 impl RotorParts {
     /// The invariants every solver relies on, in SI units.
     fn check(&self) -> Result<(), ModelError> {
+        self.check_materials()?;
+        check_body("shaft", &self.shaft, self.materials.len())?;
+        let length = self.shaft.length_m();
+        let tol = 1e-9 * length;
+        self.check_sleeves(length, tol)?;
+        self.check_stations(length, tol)
+    }
+
+    fn check_materials(&self) -> Result<(), ModelError> {
         for (i, m) in self.materials.iter().enumerate() {
             non_negative(
                 format!("materials[{i}].youngs_modulus_pa"),
@@ -196,10 +205,12 @@ impl RotorParts {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// Each sleeve on a shaft `length` m long, none overlapping another.
+    fn check_sleeves(&self, length: f64, tol: f64) -> Result<(), ModelError> {
         let n = self.materials.len();
-        check_body("shaft", &self.shaft, n)?;
-        let length = self.shaft.length_m();
-        let tol = 1e-9 * length;
         for (i, s) in self.sleeves.iter().enumerate() {
             let prefix = format!("sleeves[{i}]");
             check_body(&prefix, &s.body, n)?;
@@ -228,6 +239,11 @@ impl RotorParts {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Each station on the shaft, no two at one position.
+    fn check_stations(&self, length: f64, tol: f64) -> Result<(), ModelError> {
         for (i, s) in self.stations.iter().enumerate() {
             let f = |k: &str| format!("stations[{i}].{k}");
             if !(s.position_m >= 0.0 && s.position_m <= length) {
