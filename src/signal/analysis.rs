@@ -4,7 +4,7 @@ use super::error::SignalError;
 use super::hits::{find_hits, Hit, HitOptions};
 use super::io::{read, Input, ReadOptions};
 use super::peaks::{pick, Peak, PeakOptions, PoleModel};
-use super::recording::MeasuredFrf;
+use super::recording::{MeasuredFrf, Recording};
 use super::spectrum::{Analyzer, Spectra, SpectrumOptions};
 use crate::setting::Setting;
 use std::path::Path;
@@ -71,143 +71,164 @@ pub fn analyze_file(
     analyzer: &mut Analyzer,
 ) -> Result<FileResult, SignalError> {
     match read(path, read_options)? {
-        Input::Frf(frfs) => {
-            let channels = frfs
-                .iter()
-                .map(|f| {
-                    let mag: Vec<f64> = f.values.iter().map(|v| v.norm()).collect();
-                    ChannelPeaks {
-                        channel: f.name.clone(),
-                        kind: "FRF",
-                        peaks: pick(
-                            &f.frequencies_hz,
-                            &mag,
-                            &f.values,
-                            PoleModel::Continuous,
-                            0.0,
-                            None,
-                            &o.peaks,
-                        ),
-                    }
-                })
-                .collect();
-            Ok(FileResult {
-                source: path.display().to_string(),
-                sample_rate_hz: None,
-                hits: Vec::new(),
-                channels,
-                data: ChainData::Frf(frfs),
-                warnings: Vec::new(),
-                notes: Vec::new(),
-            })
-        }
-        Input::Time(rec) => {
-            let hits = find_hits(&rec, &o.hits)?;
-            let mut warnings: Vec<String> = hits
-                .hits
-                .iter()
-                .flat_map(|h| h.warnings.iter().cloned())
-                .collect();
-            warnings.extend(hits.warnings.iter().cloned());
-            let spectra = analyzer.spectra(&rec, &hits, &o.spectrum);
-            let dt_s = 1.0 / rec.sample_rate_hz;
-            let h1_model = PoleModel::Discrete {
-                dt_s,
-                delay_samples: 0,
-            };
-            let delay = hits.accepted().next().map_or(0, |h| h.trigger - h.start);
-            let spectrum_model = PoleModel::Discrete {
-                dt_s,
-                delay_samples: delay,
-            };
-            // Without a given --fmax, stop where the hammer's force spectrum has fallen 20 dB:
-            // above that H1 divides noise by next to nothing.
-            let mut peak_options = o.peaks;
-            let mut notes = rec.notes.clone();
-            if let (Some(sff), None) = (&spectra.force_power, o.peaks.fmax_hz) {
-                let n = sff.len();
-                let k0 = (n / 200).max(1);
-                let reference = sff[1..=k0.min(n - 1)].iter().sum::<f64>() / k0 as f64;
-                if let Some(k) = (k0..n).find(|&k| sff[k] < 0.01 * reference) {
-                    let f = spectra.frequencies_hz[k];
-                    peak_options.fmax_hz = Some(f);
-                    notes.push(format!("band limited to {f:.1} Hz, where the force spectrum has fallen 20 dB (give {} to override)", Setting::Fmax));
-                }
+        Input::Frf(frfs) => Ok(measured_frfs(path, frfs, o)),
+        Input::Time(rec) => time_histories(rec, o, analyzer),
+    }
+}
+
+/// Peaks of FRFs measured elsewhere, picked on the FRFs as read.
+fn measured_frfs(path: &Path, frfs: Vec<MeasuredFrf>, o: &ChainOptions) -> FileResult {
+    let channels = frfs
+        .iter()
+        .map(|f| {
+            let mag: Vec<f64> = f.values.iter().map(|v| v.norm()).collect();
+            ChannelPeaks {
+                channel: f.name.clone(),
+                kind: "FRF",
+                peaks: pick(
+                    &f.frequencies_hz,
+                    &mag,
+                    &f.values,
+                    PoleModel::Continuous,
+                    0.0,
+                    None,
+                    &o.peaks,
+                ),
             }
-            // Peaks are found on the averaged response spectrum (whose noise floor is the
-            // sensor's) and refined on H1 where there is a force, else on the synchronous
-            // average of the spectra.
-            let channels: Vec<ChannelPeaks> = spectra
-                .responses
-                .iter()
-                .map(|c| {
-                    let mag: Vec<f64> = c.power.iter().map(|v| v.sqrt()).collect();
-                    match &c.h1 {
-                        Some(h1) => ChannelPeaks {
-                            channel: c.name.clone(),
-                            kind: "H1",
-                            peaks: pick(
-                                &spectra.frequencies_hz,
-                                &mag,
-                                h1,
-                                h1_model,
-                                spectra.added_decay_rate,
-                                c.coherence.as_deref(),
-                                &peak_options,
-                            ),
-                        },
-                        None => ChannelPeaks {
-                            channel: c.name.clone(),
-                            kind: "spectrum",
-                            peaks: pick(
-                                &spectra.frequencies_hz,
-                                &mag,
-                                &c.mean,
-                                spectrum_model,
-                                spectra.added_decay_rate,
-                                None,
-                                &peak_options,
-                            ),
-                        },
-                    }
-                })
-                .collect();
-            for c in &channels {
-                if c.peaks.is_empty() {
-                    warnings.push(format!(
-                        "{}: no peak found on `{}` in the band; lower {} or widen {}/{}",
-                        rec.source,
-                        c.channel,
-                        Setting::MinProminence,
-                        Setting::Fmin,
-                        Setting::Fmax
-                    ));
-                }
-                for p in c
-                    .peaks
-                    .iter()
-                    .filter(|p| p.coherence.is_some_and(|g| g < 0.8))
-                {
-                    warnings.push(format!(
-                        "{}: `{}` peak at {:.2} Hz has a low coherence {:.2}",
-                        rec.source,
-                        c.channel,
-                        p.frequency_hz,
-                        p.coherence.unwrap_or(0.0)
-                    ));
-                }
-            }
-            Ok(FileResult {
-                source: rec.source.clone(),
-                sample_rate_hz: Some(rec.sample_rate_hz),
-                hits: hits.hits,
-                channels,
-                data: ChainData::Spectra(spectra),
-                warnings,
-                notes,
-            })
+        })
+        .collect();
+    FileResult {
+        source: path.display().to_string(),
+        sample_rate_hz: None,
+        hits: Vec::new(),
+        channels,
+        data: ChainData::Frf(frfs),
+        warnings: Vec::new(),
+        notes: Vec::new(),
+    }
+}
+
+/// Without a given upper band limit, where the hammer's force spectrum has fallen 20 dB: above
+/// that H1 divides noise by next to nothing.
+fn force_band_limit(spectra: &Spectra) -> Option<f64> {
+    let sff = spectra.force_power.as_ref()?;
+    let n = sff.len();
+    let k0 = (n / 200).max(1);
+    let reference = sff[1..=k0.min(n - 1)].iter().sum::<f64>() / k0 as f64;
+    (k0..n)
+        .find(|&k| sff[k] < 0.01 * reference)
+        .map(|k| spectra.frequencies_hz[k])
+}
+
+/// Hits, spectra and peaks of a recording of time histories.
+fn time_histories(
+    rec: Recording,
+    o: &ChainOptions,
+    analyzer: &mut Analyzer,
+) -> Result<FileResult, SignalError> {
+    let hits = find_hits(&rec, &o.hits)?;
+    let mut warnings: Vec<String> = hits
+        .hits
+        .iter()
+        .flat_map(|h| h.warnings.iter().cloned())
+        .collect();
+    warnings.extend(hits.warnings.iter().cloned());
+    let spectra = analyzer.spectra(&rec, &hits, &o.spectrum);
+    let mut peak_options = o.peaks;
+    let mut notes = rec.notes.clone();
+    if o.peaks.fmax_hz.is_none() {
+        if let Some(f) = force_band_limit(&spectra) {
+            peak_options.fmax_hz = Some(f);
+            notes.push(format!("band limited to {f:.1} Hz, where the force spectrum has fallen 20 dB (give {} to override)", Setting::Fmax));
         }
     }
+    let delay = hits.accepted().next().map_or(0, |h| h.trigger - h.start);
+    let channels = channel_peaks(&spectra, 1.0 / rec.sample_rate_hz, delay, &peak_options);
+    for c in &channels {
+        if c.peaks.is_empty() {
+            warnings.push(format!(
+                "{}: no peak found on `{}` in the band; lower {} or widen {}/{}",
+                rec.source,
+                c.channel,
+                Setting::MinProminence,
+                Setting::Fmin,
+                Setting::Fmax
+            ));
+        }
+        for p in c
+            .peaks
+            .iter()
+            .filter(|p| p.coherence.is_some_and(|g| g < 0.8))
+        {
+            warnings.push(format!(
+                "{}: `{}` peak at {:.2} Hz has a low coherence {:.2}",
+                rec.source,
+                c.channel,
+                p.frequency_hz,
+                p.coherence.unwrap_or(0.0)
+            ));
+        }
+    }
+    Ok(FileResult {
+        source: rec.source.clone(),
+        sample_rate_hz: Some(rec.sample_rate_hz),
+        hits: hits.hits,
+        channels,
+        data: ChainData::Spectra(spectra),
+        warnings,
+        notes,
+    })
+}
+
+/// Peaks are found on the averaged response spectrum (whose noise floor is the sensor's) and
+/// refined on H1 where there is a force, else on the synchronous average of the spectra (whose
+/// response starts `delay` samples into the record).
+fn channel_peaks(
+    spectra: &Spectra,
+    dt_s: f64,
+    delay: usize,
+    options: &PeakOptions,
+) -> Vec<ChannelPeaks> {
+    spectra
+        .responses
+        .iter()
+        .map(|c| {
+            let mag: Vec<f64> = c.power.iter().map(|v| v.sqrt()).collect();
+            let (kind, values, model, coherence) = match &c.h1 {
+                Some(h1) => (
+                    "H1",
+                    h1,
+                    PoleModel::Discrete {
+                        dt_s,
+                        delay_samples: 0,
+                    },
+                    c.coherence.as_deref(),
+                ),
+                None => (
+                    "spectrum",
+                    &c.mean,
+                    PoleModel::Discrete {
+                        dt_s,
+                        delay_samples: delay,
+                    },
+                    None,
+                ),
+            };
+            ChannelPeaks {
+                channel: c.name.clone(),
+                kind,
+                peaks: pick(
+                    &spectra.frequencies_hz,
+                    &mag,
+                    values,
+                    model,
+                    spectra.added_decay_rate,
+                    coherence,
+                    options,
+                ),
+            }
+        })
+        .collect()
 }
 
 /// The peaks of several files combined into one list of measured modes (Table 2).
