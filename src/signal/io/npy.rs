@@ -18,11 +18,23 @@ fn field<'a>(header: &'a str, key: &str) -> Option<&'a str> {
     Some(header[start..].trim_start())
 }
 
-pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
-    let b = std::fs::read(path).map_err(|e| SignalError::Io {
-        path: name.to_string(),
-        source: e,
-    })?;
+/// The array the header describes.
+struct Layout<'a> {
+    descr: &'a str,
+    fortran: bool,
+    rows: usize,
+    cols: usize,
+    shape_text: &'a str,
+    /// Offset of the data.
+    data_start: usize,
+}
+
+/// The magic, version and header dictionary of a .npy file.
+fn layout<'a>(
+    b: &[u8],
+    header_text: &'a mut String,
+    name: &str,
+) -> Result<Layout<'a>, SignalError> {
     if b.len() < 10 || &b[..6] != b"\x93NUMPY" {
         return Err(fail(name, "not a NumPy .npy file (no \\x93NUMPY magic)"));
     }
@@ -40,13 +52,14 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     let header = b
         .get(hstart..hstart + hlen)
         .ok_or_else(|| fail(name, "truncated .npy header"))?;
-    let header = String::from_utf8_lossy(header);
-    let descr = field(&header, "descr")
+    *header_text = String::from_utf8_lossy(header).into_owned();
+    let header = header_text.as_str();
+    let descr = field(header, "descr")
         .and_then(|s| s.strip_prefix('\''))
         .and_then(|s| s.split('\'').next())
         .ok_or_else(|| fail(name, "the .npy header has no 'descr'"))?;
-    let fortran = field(&header, "fortran_order").is_some_and(|s| s.starts_with("True"));
-    let shape_text = field(&header, "shape")
+    let fortran = field(header, "fortran_order").is_some_and(|s| s.starts_with("True"));
+    let shape_text = field(header, "shape")
         .and_then(|s| s.strip_prefix('('))
         .and_then(|s| s.split(')').next())
         .ok_or_else(|| fail(name, "the .npy header has no 'shape'"))?;
@@ -67,6 +80,48 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             ))
         }
     };
+    Ok(Layout {
+        descr,
+        fortran,
+        rows,
+        cols,
+        shape_text,
+        data_start: hstart + hlen,
+    })
+}
+
+/// The values of the array, by flat index, as f64.
+/// The array's values decoded on demand (no copy of the data).
+struct Values<'a> {
+    data: &'a [u8],
+    kind: char,
+    size: usize,
+    little: bool,
+}
+
+impl Values<'_> {
+    fn get(&self, i: usize) -> Option<f64> {
+        let size = self.size;
+        let s = &self.data[i * size..(i + 1) * size];
+        let mut a = [0u8; 8];
+        a[..size].copy_from_slice(s);
+        if !self.little {
+            a[..size].reverse();
+        }
+        Some(match (self.kind, size) {
+            ('f', 8) => f64::from_le_bytes(a),
+            ('f', 4) => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            ('i', 2) => i16::from_le_bytes([a[0], a[1]]) as f64,
+            ('i', 4) => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
+            ('i', 8) => i64::from_le_bytes(a) as f64,
+            _ => return None,
+        })
+    }
+}
+
+/// The dtype and the data checked against the shape.
+fn values<'a>(b: &'a [u8], l: &Layout, name: &str) -> Result<Values<'a>, SignalError> {
+    let (descr, rows, cols, shape_text) = (l.descr, l.rows, l.cols, l.shape_text);
     let (little, kind, size) = {
         let mut ch = descr.chars();
         let order = ch.next().unwrap_or('<');
@@ -92,7 +147,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             ),
         ));
     }
-    let data = &b[hstart + hlen..];
+    let data = &b[l.data_start..];
     if data.len() < total * size {
         return Err(fail(
             name,
@@ -103,30 +158,35 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
             ),
         ));
     }
-    let value = |i: usize| -> Option<f64> {
-        let s = &data[i * size..(i + 1) * size];
-        let mut a = [0u8; 8];
-        a[..size].copy_from_slice(s);
-        if !little {
-            a[..size].reverse();
-        }
-        Some(match (kind, size) {
-            ('f', 8) => f64::from_le_bytes(a),
-            ('f', 4) => f32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            ('i', 2) => i16::from_le_bytes([a[0], a[1]]) as f64,
-            ('i', 4) => i32::from_le_bytes([a[0], a[1], a[2], a[3]]) as f64,
-            ('i', 8) => i64::from_le_bytes(a) as f64,
-            _ => return None,
-        })
+    let v = Values {
+        data,
+        kind,
+        size,
+        little,
     };
-    if value(0).is_none() && total > 0 {
+    if total > 0 && v.get(0).is_none() {
         return Err(fail(
             name,
             format!("unsupported dtype '{descr}'; expected f8, f4, i2, i4 or i8"),
         ));
     }
+    Ok(v)
+}
+
+/// Reads a 1-D or 2-D .npy array; channels along the shorter axis, a monotonic row or column
+/// taken as time.
+pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecording, SignalError> {
+    let b = std::fs::read(path).map_err(|e| SignalError::Io {
+        path: name.to_string(),
+        source: e,
+    })?;
+    let mut header_text = String::new();
+    let l = layout(&b, &mut header_text, name)?;
+    let flat = values(&b, &l, name)?;
+    let (rows, cols, fortran) = (l.rows, l.cols, l.fortran);
     let at = |r: usize, c: usize| {
-        value(if fortran { c * rows + r } else { r * cols + c }).unwrap_or(f64::NAN)
+        flat.get(if fortran { c * rows + r } else { r * cols + c })
+            .unwrap_or(f64::NAN)
     };
     // Channels along the shorter axis.
     let by_rows = cols >= rows;
