@@ -28,6 +28,239 @@ struct TimeData {
     line: usize,
 }
 
+/// Records 1 to 9 of a dataset 58, as far as they are used.
+struct Header58 {
+    title: String,
+    /// Record 6's fields (node and direction are fields 6 and 7).
+    r6: Vec<String>,
+    is_time: bool,
+    complex: bool,
+    /// Number of points.
+    n: usize,
+    /// Evenly spaced abscissa (`xmin`, `dx`) rather than an abscissa per point.
+    even: bool,
+    xmin: f64,
+    dx: f64,
+    /// Record 9's data type (9 reaction force, 13 excitation force).
+    data_type: i64,
+    /// 1-based line of record 1.
+    line: usize,
+}
+
+/// A dataset 58's content.
+enum Dataset {
+    Time(TimeData),
+    Frf(MeasuredFrf),
+}
+
+fn first_int(r: &str) -> Option<i64> {
+    r.split_whitespace()
+        .next()
+        .and_then(|t| t.parse::<i64>().ok())
+}
+
+/// Records 1 to 9 of the dataset whose record 1 is `lines[h]`.
+fn header58(lines: &[&str], h: usize, name: &str) -> Result<Header58, SignalError> {
+    let rec = |k: usize| {
+        lines
+            .get(h + k - 1)
+            .copied()
+            .ok_or_else(|| SignalError::line(name, h + k, "truncated dataset 58 header"))
+    };
+    let title = rec(1)?.trim().to_string();
+    let r6: Vec<String> = rec(6)?.split_whitespace().map(str::to_string).collect();
+    let function = first_int(rec(6)?).ok_or_else(|| {
+        SignalError::line(
+            name,
+            h + 5,
+            "record 6: expected the function type (an integer)",
+        )
+    })?;
+    let is_time = match (function, first_int(rec(8)?)) {
+        (1, _) | (0, Some(17)) => true,
+        (4, _) | (0, Some(18)) => false,
+        _ => {
+            return Err(SignalError::line(
+                name,
+                h + 5,
+                format!("dataset 58 `{title}`: function type {function} is neither a time response (1) nor a frequency response function (4); export the time data or the FRFs"),
+            ))
+        }
+    };
+    let r7: Vec<&str> = rec(7)?.split_whitespace().collect();
+    let parse = |s: Option<&&str>, what: &str| -> Result<f64, SignalError> {
+        s.and_then(|v| v.replace(['D', 'd'], "E").parse::<f64>().ok())
+            .ok_or_else(|| SignalError::line(name, h + 6, format!("record 7: expected {what}")))
+    };
+    let ord = parse(r7.first(), "the ordinate data type")? as i64;
+    let n = parse(r7.get(1), "the number of points")? as usize;
+    if n == 0 {
+        return Err(SignalError::line(
+            name,
+            h + 6,
+            format!("dataset 58 `{title}`, record 7: expected at least one point, found 0"),
+        ));
+    }
+    let even = parse(r7.get(2), "the abscissa spacing flag")? as i64 == 1;
+    let xmin = parse(r7.get(3), "the abscissa minimum")?;
+    let dx = parse(r7.get(4), "the abscissa increment")?;
+    if !matches!(ord, 2 | 4 | 5 | 6) {
+        return Err(SignalError::line(
+            name,
+            h + 6,
+            format!("record 7: ordinate data type {ord}; expected 2, 4 (real) or 5, 6 (complex)"),
+        ));
+    }
+    Ok(Header58 {
+        title,
+        r6,
+        is_time,
+        complex: matches!(ord, 5 | 6),
+        n,
+        even,
+        xmin,
+        dx,
+        data_type: first_int(rec(9)?).unwrap_or(0),
+        line: h,
+    })
+}
+
+impl Header58 {
+    /// Numbers per point: the abscissa where uneven, then one or two ordinates.
+    fn per(&self) -> usize {
+        usize::from(!self.even) + if self.complex { 2 } else { 1 }
+    }
+
+    fn time_data(&self, values: &[f64], name: &str) -> Result<TimeData, SignalError> {
+        let (title, n, per, h) = (&self.title, self.n, self.per(), self.line);
+        if self.complex {
+            return Err(SignalError::line(
+                name,
+                h + 6,
+                format!("dataset 58 `{title}`: a time response with complex ordinates"),
+            ));
+        }
+        let (start_s, step_s) = if self.even {
+            (self.xmin, self.dx)
+        } else {
+            let t0 = values[0];
+            let step = if n > 1 { values[per] - t0 } else { 0.0 };
+            for k in 1..n {
+                let expected = t0 + step * k as f64;
+                if (values[k * per] - expected).abs()
+                    > 1e-6 * step.abs().max(1e-300) * k as f64 + 1e-12
+                {
+                    return Err(SignalError::line(
+                        name,
+                        h + 11,
+                        format!("dataset 58 `{title}`: the time axis is not uniform (point {k})"),
+                    ));
+                }
+            }
+            (t0, step)
+        };
+        let samples: Vec<f64> = (0..n).map(|k| values[k * per + per - 1]).collect();
+        let node = self.r6.get(5).map_or("?", String::as_str);
+        let dir = self
+            .r6
+            .get(6)
+            .and_then(|d| d.parse::<i64>().ok())
+            .unwrap_or(0);
+        let axis = match dir {
+            1 => "+X",
+            2 => "+Y",
+            3 => "+Z",
+            -1 => "-X",
+            -2 => "-Y",
+            -3 => "-Z",
+            _ => "",
+        };
+        let kind = if matches!(self.data_type, 9 | 13) {
+            "force"
+        } else {
+            "response"
+        };
+        Ok(TimeData {
+            channel: Channel::unassigned(format!("{kind} {node}{axis}"), String::new(), samples),
+            start_s,
+            step_s,
+            line: h + 6,
+        })
+    }
+
+    fn frf(&self, values: &[f64], index: usize) -> MeasuredFrf {
+        let per = self.per();
+        let mut f = Vec::with_capacity(self.n);
+        let mut v = Vec::with_capacity(self.n);
+        for k in 0..self.n {
+            let row = &values[k * per..(k + 1) * per];
+            let (x, rest) = if self.even {
+                (self.xmin + self.dx * k as f64, row)
+            } else {
+                (row[0], &row[1..])
+            };
+            f.push(x);
+            v.push(if self.complex {
+                Complex64::new(rest[0], rest[1])
+            } else {
+                Complex64::new(rest[0], 0.0)
+            });
+        }
+        MeasuredFrf {
+            name: if self.title.is_empty() {
+                format!("dataset {index}")
+            } else {
+                self.title.clone()
+            },
+            frequencies_hz: f,
+            values: v,
+        }
+    }
+}
+
+/// The dataset 58 whose record 1 is `lines[h]`; `index` numbers unnamed FRFs. Returns it and
+/// the index of its closing `-1`.
+fn dataset58(
+    lines: &[&str],
+    h: usize,
+    index: usize,
+    name: &str,
+) -> Result<(Dataset, usize), SignalError> {
+    let head = header58(lines, h, name)?;
+    let mut values: Vec<f64> = Vec::new();
+    let mut j = h + 11;
+    while j < lines.len() && lines[j].trim() != "-1" {
+        for tok in lines[j].split_whitespace() {
+            let v: f64 = tok.replace(['D', 'd'], "E").parse().map_err(|_| {
+                SignalError::line(name, j + 1, format!("expected a number, found `{tok}`"))
+            })?;
+            values.push(v);
+        }
+        j += 1;
+    }
+    let per = head.per();
+    if values.len() < head.n * per {
+        return Err(SignalError::line(
+            name,
+            j,
+            format!(
+                "dataset 58 `{}`: expected {} points, found {}",
+                head.title,
+                head.n,
+                values.len() / per
+            ),
+        ));
+    }
+    let d = if head.is_time {
+        Dataset::Time(head.time_data(&values, name)?)
+    } else {
+        Dataset::Frf(head.frf(&values, index))
+    };
+    Ok((d, j))
+}
+
+/// Reads the ASCII datasets 58 of a UFF file (other datasets are skipped): FRFs, or time
+/// responses that make one recording.
 pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
     let text = std::fs::read(path).map_err(|e| SignalError::Io {
         path: name.to_string(),
@@ -63,175 +296,12 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             i = j + 1;
             continue;
         }
-        let h = i + 2; // first header record
-        let rec = |k: usize| {
-            lines
-                .get(h + k - 1)
-                .copied()
-                .ok_or_else(|| SignalError::line(name, h + k, "truncated dataset 58 header"))
-        };
-        let title = rec(1)?.trim().to_string();
-        let r6: Vec<&str> = rec(6)?.split_whitespace().collect();
-        let first_int = |r: &str| {
-            r.split_whitespace()
-                .next()
-                .and_then(|t| t.parse::<i64>().ok())
-        };
-        let function = first_int(rec(6)?).ok_or_else(|| {
-            SignalError::line(
-                name,
-                h + 5,
-                "record 6: expected the function type (an integer)",
-            )
-        })?;
-        let abscissa = first_int(rec(8)?);
-        let is_time = match (function, abscissa) {
-            (1, _) | (0, Some(17)) => true,
-            (4, _) | (0, Some(18)) => false,
-            _ => {
-                return Err(SignalError::line(
-                    name,
-                    h + 5,
-                    format!("dataset 58 `{title}`: function type {function} is neither a time response (1) nor a frequency response function (4); export the time data or the FRFs"),
-                ))
-            }
-        };
-        let r7: Vec<&str> = rec(7)?.split_whitespace().collect();
-        let parse = |s: Option<&&str>, what: &str, line: usize| -> Result<f64, SignalError> {
-            s.and_then(|v| v.replace(['D', 'd'], "E").parse::<f64>().ok())
-                .ok_or_else(|| SignalError::line(name, line, format!("record 7: expected {what}")))
-        };
-        let ord = parse(r7.first(), "the ordinate data type", h + 6)? as i64;
-        let n = parse(r7.get(1), "the number of points", h + 6)? as usize;
-        if n == 0 {
-            return Err(SignalError::line(
-                name,
-                h + 6,
-                format!("dataset 58 `{title}`, record 7: expected at least one point, found 0"),
-            ));
+        let (d, end) = dataset58(&lines, i + 2, out.len() + 1, name)?;
+        match d {
+            Dataset::Time(t) => times.push(t),
+            Dataset::Frf(f) => out.push(f),
         }
-        let even = parse(r7.get(2), "the abscissa spacing flag", h + 6)? as i64 == 1;
-        let xmin = parse(r7.get(3), "the abscissa minimum", h + 6)?;
-        let dx = parse(r7.get(4), "the abscissa increment", h + 6)?;
-        let complex = matches!(ord, 5 | 6);
-        if !matches!(ord, 2 | 4 | 5 | 6) {
-            return Err(SignalError::line(
-                name,
-                h + 6,
-                format!(
-                    "record 7: ordinate data type {ord}; expected 2, 4 (real) or 5, 6 (complex)"
-                ),
-            ));
-        }
-        let mut values: Vec<f64> = Vec::new();
-        let mut j = h + 11;
-        while j < lines.len() && lines[j].trim() != "-1" {
-            for tok in lines[j].split_whitespace() {
-                let v: f64 = tok.replace(['D', 'd'], "E").parse().map_err(|_| {
-                    SignalError::line(name, j + 1, format!("expected a number, found `{tok}`"))
-                })?;
-                values.push(v);
-            }
-            j += 1;
-        }
-        let per = usize::from(!even) + if complex { 2 } else { 1 };
-        if values.len() < n * per {
-            return Err(SignalError::line(
-                name,
-                j,
-                format!(
-                    "dataset 58 `{title}`: expected {n} points, found {}",
-                    values.len() / per
-                ),
-            ));
-        }
-        if is_time {
-            if complex {
-                return Err(SignalError::line(
-                    name,
-                    h + 6,
-                    format!("dataset 58 `{title}`: a time response with complex ordinates"),
-                ));
-            }
-            let (start_s, step_s) = if even {
-                (xmin, dx)
-            } else {
-                let t0 = values[0];
-                let step = if n > 1 { values[per] - t0 } else { 0.0 };
-                for k in 1..n {
-                    let expected = t0 + step * k as f64;
-                    if (values[k * per] - expected).abs()
-                        > 1e-6 * step.abs().max(1e-300) * k as f64 + 1e-12
-                    {
-                        return Err(SignalError::line(
-                            name,
-                            h + 11,
-                            format!(
-                                "dataset 58 `{title}`: the time axis is not uniform (point {k})"
-                            ),
-                        ));
-                    }
-                }
-                (t0, step)
-            };
-            let samples: Vec<f64> = (0..n).map(|k| values[k * per + per - 1]).collect();
-            // Record 9: 9 reaction force, 13 excitation force.
-            let data_type = first_int(rec(9)?).unwrap_or(0);
-            let node = r6.get(5).copied().unwrap_or("?");
-            let dir = r6.get(6).and_then(|d| d.parse::<i64>().ok()).unwrap_or(0);
-            let axis = match dir {
-                1 => "+X",
-                2 => "+Y",
-                3 => "+Z",
-                -1 => "-X",
-                -2 => "-Y",
-                -3 => "-Z",
-                _ => "",
-            };
-            let kind = if matches!(data_type, 9 | 13) {
-                "force"
-            } else {
-                "response"
-            };
-            times.push(TimeData {
-                channel: Channel::unassigned(
-                    format!("{kind} {node}{axis}"),
-                    String::new(),
-                    samples,
-                ),
-                start_s,
-                step_s,
-                line: h + 6,
-            });
-            i = j + 1;
-            continue;
-        }
-        let mut f = Vec::with_capacity(n);
-        let mut v = Vec::with_capacity(n);
-        for k in 0..n {
-            let row = &values[k * per..(k + 1) * per];
-            let (x, rest) = if even {
-                (xmin + dx * k as f64, row)
-            } else {
-                (row[0], &row[1..])
-            };
-            f.push(x);
-            v.push(if complex {
-                Complex64::new(rest[0], rest[1])
-            } else {
-                Complex64::new(rest[0], 0.0)
-            });
-        }
-        out.push(MeasuredFrf {
-            name: if title.is_empty() {
-                format!("dataset {}", out.len() + 1)
-            } else {
-                title
-            },
-            frequencies_hz: f,
-            values: v,
-        });
-        i = j + 1;
+        i = end + 1;
     }
     match (out.is_empty(), times.is_empty()) {
         (true, true) => Err(SignalError::format(
