@@ -382,19 +382,7 @@ fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warn
     }
 }
 
-/// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
-/// after each start with (done, total).
-///
-/// # Errors
-/// [`ModelError::Invalid`] for no parameters or no measured frequencies;
-/// [`ModelError::Numerical`] when every start fails or the Jacobian's SVD does not converge.
-pub fn identify(
-    base: &RotorSpec,
-    params: &[Parameter],
-    measured: &[f64],
-    o: &IdentifyOptions,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<Identification, ModelError> {
+fn check_inputs(params: &[Parameter], measured: &[f64]) -> Result<(), ModelError> {
     if params.is_empty() {
         return Err(ModelError::setting(
             Setting::Free,
@@ -411,6 +399,42 @@ pub fn identify(
             "none",
         ));
     }
+    Ok(())
+}
+
+/// How the frequencies at the optimum are paired with the measured ones: the paper's
+/// condition objective has no pairing of its own, so it reports the automatic one.
+fn final_pairing(o: &IdentifyOptions) -> Pairing {
+    if o.objective == Objective::Condition {
+        Pairing::Auto
+    } else {
+        o.pairing
+    }
+}
+
+/// Model modes computed beyond the measured count, for automatic pairing.
+fn extra_modes(o: &IdentifyOptions) -> usize {
+    if o.pairing == Pairing::Auto || o.objective == Objective::Condition {
+        EXTRA_MODES
+    } else {
+        0
+    }
+}
+
+/// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
+/// after each start with (done, total).
+///
+/// # Errors
+/// [`ModelError::Invalid`] for no parameters or no measured frequencies;
+/// [`ModelError::Numerical`] when every start fails or the Jacobian's SVD does not converge.
+pub fn identify(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
+    check_inputs(params, measured)?;
     let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
@@ -437,15 +461,8 @@ pub fn identify(
     let j = ev.jacobian(&x)?;
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
     let cov = covariance(&j, &x.residuals, &values)?;
-    // Frequencies and pairs at the optimum (for either objective).
-    let condition = o.objective == Objective::Condition;
-    let extra = if o.pairing == Pairing::Auto || condition {
-        EXTRA_MODES
-    } else {
-        0
-    };
-    let pairing = if condition { Pairing::Auto } else { o.pairing };
-    let pairs = pairs_at(&p, &values, pairing, extra)?;
+    let pairing = final_pairing(o);
+    let pairs = pairs_at(&p, &values, pairing, extra_modes(o))?;
     let parameters = (0..u.len())
         .map(|k| FittedParameter {
             path: p.paths[k].clone(),

@@ -260,28 +260,32 @@ fn find(channels: &[Channel], sel: &Selector, path: &str) -> Result<usize, Signa
     }
 }
 
-fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalError> {
-    let RawRecording {
-        source,
-        sample_rate_hz,
-        mut channels,
-        named,
-        time,
-        mut notes,
-    } = raw;
-    let not_time = |i: usize, sel: &Selector| -> Result<usize, SignalError> {
-        if Some(i) == time {
-            Err(SignalError::channel(
-                &source,
-                &sel.to_string(),
-                "that is the time column, not a signal",
-            ))
-        } else {
-            Ok(i)
-        }
-    };
+/// `i`, unless it is the time column (which `sel` must not select).
+fn not_time(
+    i: usize,
+    sel: &Selector,
+    time: Option<usize>,
+    source: &str,
+) -> Result<usize, SignalError> {
+    if Some(i) == time {
+        Err(SignalError::channel(
+            source,
+            &sel.to_string(),
+            "that is the time column, not a signal",
+        ))
+    } else {
+        Ok(i)
+    }
+}
+
+/// Each `scale` factor applied to its channel (and to its full scale).
+fn apply_scales(
+    channels: &mut [Channel],
+    o: &ReadOptions,
+    source: &str,
+) -> Result<(), SignalError> {
     for (sel, factor) in &o.scale {
-        let i = find(&channels, sel, &source)?;
+        let i = find(channels, sel, source)?;
         if !(factor.is_finite() && *factor != 0.0) {
             return Err(SignalError::Options(format!(
                 "{} {sel}={factor}: expected a finite non-zero factor",
@@ -293,8 +297,23 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             *fs *= factor.abs();
         }
     }
-    let force = match &o.force {
-        ForceChannel::Channel(sel) => Some(not_time(find(&channels, sel, &source)?, sel)?),
+    Ok(())
+}
+
+/// The force channel: as selected, none, or found (by name, by its pulses, or the first of an
+/// unnamed file), with a note where it was guessed.
+fn force_channel(
+    channels: &[Channel],
+    o: &ReadOptions,
+    source: &str,
+    named: bool,
+    time: Option<usize>,
+    notes: &mut Vec<String>,
+) -> Result<Option<usize>, SignalError> {
+    Ok(match &o.force {
+        ForceChannel::Channel(sel) => {
+            Some(not_time(find(channels, sel, source)?, sel, time, source)?)
+        }
         ForceChannel::None => None,
         ForceChannel::Auto if named => {
             let by_name = channels
@@ -304,7 +323,7 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             let signals = channels.len() - usize::from(time.is_some());
             match by_name {
                 Some(i) => Some(i),
-                None if signals >= 2 => match hammer_like(&channels, time) {
+                None if signals >= 2 => match hammer_like(channels, time) {
                     Some(i) => {
                         notes.push(format!("no channel is named as the force; `{}` looks like a hammer (short pulses on a quiet baseline) and is taken as the force (name another with {f}, or {f} none)", channels[i].name, f = Setting::Force));
                         Some(i)
@@ -322,7 +341,21 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             Some(if time == Some(0) { 1 } else { 0 })
         }
         ForceChannel::Auto => None,
-    };
+    })
+}
+
+fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalError> {
+    let RawRecording {
+        source,
+        sample_rate_hz,
+        mut channels,
+        named,
+        time,
+        mut notes,
+    } = raw;
+    let not_time = |i: usize, sel: &Selector| not_time(i, sel, time, &source);
+    apply_scales(&mut channels, o, &source)?;
+    let force = force_channel(&channels, o, &source, named, time, &mut notes)?;
     let responses: Vec<usize> = if o.response.is_empty() {
         (0..channels.len())
             .filter(|&i| Some(i) != force && Some(i) != time)

@@ -309,27 +309,17 @@ pub fn write_wav(
         path: name.clone(),
         source: e,
     };
-    let n = channels.len();
     let len = channels.first().map_or(0, |c| c.2.len());
-    let spec = match format {
-        WavFormat::Int16 => hound::WavSpec {
-            channels: n as u16,
-            sample_rate: sample_rate_hz,
-            bits_per_sample: 16,
-            sample_format: hound::SampleFormat::Int,
-        },
-        WavFormat::Int24 => hound::WavSpec {
-            channels: n as u16,
-            sample_rate: sample_rate_hz,
-            bits_per_sample: 24,
-            sample_format: hound::SampleFormat::Int,
-        },
-        WavFormat::Float32 => hound::WavSpec {
-            channels: n as u16,
-            sample_rate: sample_rate_hz,
-            bits_per_sample: 32,
-            sample_format: hound::SampleFormat::Float,
-        },
+    let (bits_per_sample, sample_format) = match format {
+        WavFormat::Int16 => (16, hound::SampleFormat::Int),
+        WavFormat::Int24 => (24, hound::SampleFormat::Int),
+        WavFormat::Float32 => (32, hound::SampleFormat::Float),
+    };
+    let spec = hound::WavSpec {
+        channels: channels.len() as u16,
+        sample_rate: sample_rate_hz,
+        bits_per_sample,
+        sample_format,
     };
     let mut buf = std::io::Cursor::new(Vec::new());
     {
@@ -354,6 +344,13 @@ pub fn write_wav(
         w.finalize().map_err(encode)?;
     }
     let mut bytes = buf.into_inner();
+    append_comment(&mut bytes, channels, full_scale);
+    std::fs::write(path, bytes).map_err(io)
+}
+
+/// Appends the LIST/INFO/ICMT chunk naming each channel, its unit and its full scale, and
+/// fixes the RIFF size.
+fn append_comment(bytes: &mut Vec<u8>, channels: &[(&str, &str, &[f64])], full_scale: &[f64]) {
     // Integer codes are fractions of 2^(bits−1); the reader multiplies them back by full_scale.
     let text = format!(
         "{TAG} {}",
@@ -378,5 +375,4 @@ pub fn write_wav(
     bytes.extend(list);
     let riff = (bytes.len() - 8) as u32;
     bytes[4..8].copy_from_slice(&riff.to_le_bytes());
-    std::fs::write(path, bytes).map_err(io)
 }
