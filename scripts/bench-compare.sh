@@ -4,7 +4,9 @@
 #   1. `modes` vs ROSS `run_modal` on the paper's Table 4 rotor (1 cm elements, dense solver);
 #   2. `identify` vs scipy.optimize.least_squares over ROSS run_modal (exciter, 3 parameters);
 #   3. `peaks` vs numpy/scipy/pandas on a 60 s, 3-channel, 51.2 kHz recording (bench-signal.sh);
-#   4. `campbell` vs ROSS per-speed run_modal (campbell-ross.sh).
+#   4. `campbell` vs ROSS per-speed run_modal (campbell-ross.sh);
+#   5. a Monte Carlo of 10 000 exciter models through the Python package vs the same loop over
+#      ROSS run_modal (bench-python-mc.py; ROSS on the first MC_ROSS draws, default 20).
 # Installs numpy, scipy, pandas and ROSS into a virtual environment under target/ (ROSS 3.x
 # needs Python >= 3.13; with an older Python pip picks the newest ROSS that installs).
 # Writes target/bench-compare.md. Not part of CI. SKIP="modes signal campbell" leaves parts out;
@@ -115,6 +117,27 @@ print(f"| one start, wall | {t:.3f} s | {ross['seconds']:.1f} s ({ross['evaluati
 print(f"| one start, CPU | {c:.3f} s | {ross['cpu_seconds']:.1f} s | {ross['cpu_seconds']/max(c, 1e-3):.0f}× |")
 PY
 
+# 5. Monte Carlo through the Python package (both cores for modes_many, as a user runs it).
+if ! skip python; then
+"$VENV/bin/pip" install --quiet ./python
+mc=$(cd scripts && "../$VENV/bin/python" bench-python-mc.py "${MC_N:-10000}" "${MC_ROSS:-20}" 2>/dev/null | tail -1)
+"$VENV/bin/python" - "$mc" <<'PY' > target/bench-python.md
+import json, sys
+m = json.loads(sys.argv[1])
+print("## Monte Carlo of the exciter's first 5 frequencies: Python package vs ROSS run_modal\n")
+print(f"E_a, ρ_a and k_w log-normal (σ = 10 %) around 80 GPa, 5800 kg/m³, 3.5e8 N/m², k_θ = 0.")
+print(f"rotormodal: {m['n']} models (`Rotor.with_values`, `modes_many` on both cores); ROSS:")
+print(f"CoAxialRotor with 5 cm elements, `run_modal` per model, on the first {m['n_ross']} draws.")
+print(f"Largest difference between the two on those draws: {100*m['max_difference']:.3f} % (ROSS's discretisation).\n")
+print("| per model | rotormodal (Python) | ROSS run_modal | ratio |")
+print("|---|---|---|---|")
+r = m["ross_per_model_s"]
+print(f"| both cores (modes_many) | {1e3*m['ours_per_model_s']:.3f} ms | {r:.2f} s | {r/m['ours_per_model_s']:.0f}× |")
+print(f"| one core (Rotor.modes in a loop) | {1e3*m['ours_one_core_per_model_s']:.3f} ms | {r:.2f} s | {r/m['ours_one_core_per_model_s']:.0f}× |")
+print(f"\n{m['n']} rotormodal models in {m['ours_s']:.2f} s (building them {m['ours_build_s']:.2f} s); first-mode spread {m['std_hz'][0]:.2f} Hz around {m['mean_hz'][0]:.2f} Hz.")
+PY
+fi
+
 # 3. Signal chain, 4. Campbell.
 case " $SKIP " in *" signal "*) ;; *) RUNS=$RUNS bash scripts/bench-signal.sh >/dev/null ;; esac
 case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null ;; esac
@@ -128,5 +151,6 @@ case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null
   cat target/bench-identify.md; echo
   case " $SKIP " in *" signal "*) ;; *) echo "## Signal chain: rotormodal \`peaks\` vs numpy/scipy/pandas"; echo; cat target/bench-signal.md; echo ;; esac
   case " $SKIP " in *" campbell "*) ;; *) echo "## Campbell diagram: rotormodal \`campbell\` vs ROSS"; echo; cat target/campbell-ross.md ;; esac
+  skip python || { echo; cat target/bench-python.md; }
 } > target/bench-compare.md
 cat target/bench-compare.md

@@ -31,7 +31,7 @@ for m in models/*.toml; do
     r "compare-$b" compare "$m"
     r "compare-$b-json" compare "$m" --format json
 done
-r modes-shapes modes models/exciter.toml --count 4 --shapes 9 --format json
+r modes-shapes modes models/exciter.toml --count 4 --shapes "$out/shapes.csv" --plot "$out/shapes.svg"
 r scan scan models/exciter.toml --fmax 700 --points 300 --plot "$out/scan.svg"
 r spectrum spectrum $rec/hit-A.csv --fmax 1000 --out "$out/spectrum-A.csv" --plot "$out/spectrum-A.svg"
 for f in text json csv markdown; do

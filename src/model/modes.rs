@@ -56,10 +56,35 @@ impl<'r> ExactSolver<'r> {
     /// # Errors
     /// [`ModelError::Numerical`] when the null vector of K(ω) cannot be computed.
     pub fn mode_shape(&self, frequency_hz: f64, samples: usize) -> Result<ModeShape, ModelError> {
+        Ok(self.mode_shape_at(frequency_hz, samples, &[])?.0)
+    }
+
+    /// The mode shape as [`ExactSolver::mode_shape`], and the shaft's deflection W at each of
+    /// `at_m` (m from the shaft's left end), evaluated exactly from the field inside its zone
+    /// (no interpolation) and normalised as the shape.
+    ///
+    /// # Errors
+    /// [`ModelError::BadSetting`] for a position off the shaft; otherwise as
+    /// [`ExactSolver::mode_shape`].
+    pub fn mode_shape_at(
+        &self,
+        frequency_hz: f64,
+        samples: usize,
+        at_m: &[f64],
+    ) -> Result<(ModeShape, Vec<f64>), ModelError> {
+        let length = self.rotor().length_m();
+        if let Some(x) = at_m.iter().find(|x| !(**x >= 0.0 && **x <= length)) {
+            return Err(ModelError::setting(
+                crate::setting::Setting::Points,
+                "",
+                format!("positions on the shaft, 0 to {length} m"),
+                format!("{x} m"),
+            ));
+        }
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
         let u = self.null_vector(&mesh, omega)?;
-        let length = self.rotor().length_m();
+        let mut at_w = vec![f64::NAN; at_m.len()];
         let per = |l: f64| (((samples.max(2) as f64) * l / length).ceil() as usize).max(2);
         let mut shaft = Vec::new();
         let mut sleeves: Vec<(String, Vec<ShapePoint>)> = self
@@ -70,6 +95,22 @@ impl<'r> ExactSolver<'r> {
             .collect();
         let mut mass = 0.0;
         for e in &mesh.elements {
+            // The asked positions inside this element (the first element that holds a point
+            // on a boundary takes it: W is continuous there).
+            let mine: Vec<usize> = (0..at_m.len())
+                .filter(|&i| {
+                    at_w[i].is_nan() && at_m[i] >= e.x0_m && at_m[i] <= e.x0_m + e.length_m
+                })
+                .collect();
+            if !mine.is_empty() {
+                let xi: Vec<f64> = mine
+                    .iter()
+                    .map(|&i| ((at_m[i] - e.x0_m) / e.length_m).clamp(0.0, 1.0))
+                    .collect();
+                for (k, st) in self.element_states(e, omega, &u, &xi)?.iter().enumerate() {
+                    at_w[mine[k]] = st[0];
+                }
+            }
             let n = per(e.length_m);
             let xi: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
             let states = self.element_states(e, omega, &u, &xi)?;
@@ -150,11 +191,15 @@ impl<'r> ExactSolver<'r> {
             p.w *= s;
             p.phi *= s;
         }
-        Ok(ModeShape {
-            frequency_hz,
-            shaft,
-            sleeves,
-            modal_mass_kg: mass * s * s,
-        })
+        at_w.iter_mut().for_each(|w| *w *= s);
+        Ok((
+            ModeShape {
+                frequency_hz,
+                shaft,
+                sleeves,
+                modal_mass_kg: mass * s * s,
+            },
+            at_w,
+        ))
     }
 }

@@ -72,7 +72,7 @@ pub fn analyze_file(
 ) -> Result<FileResult, SignalError> {
     match read(path, read_options)? {
         Input::Frf(frfs) => Ok(measured_frfs(path, frfs, o)),
-        Input::Time(rec) => time_histories(rec, o, analyzer),
+        Input::Time(rec) => analyze_recording(rec, o, analyzer),
     }
 }
 
@@ -120,8 +120,12 @@ fn force_band_limit(spectra: &Spectra) -> Option<f64> {
         .map(|k| spectra.frequencies_hz[k])
 }
 
-/// Hits, spectra and peaks of a recording of time histories.
-fn time_histories(
+/// Hits, spectra and peaks of a recording of time histories (read from a file or made from
+/// arrays by [`recording_from_arrays`](super::io::recording_from_arrays)).
+///
+/// # Errors
+/// [`SignalError::Analysis`] when no usable hit is found.
+pub fn analyze_recording(
     rec: Recording,
     o: &ChainOptions,
     analyzer: &mut Analyzer,

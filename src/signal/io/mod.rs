@@ -165,6 +165,54 @@ pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
     Ok(Input::Time(rec))
 }
 
+/// A recording from samples already in memory (a script's arrays): `channels` are (name,
+/// unit, samples), all of one length; roles are assigned as for a file, by `options` (the
+/// names count as given when any is not of the form `chN`). `source` names it in messages.
+///
+/// # Errors
+/// [`SignalError::Format`] for no channels, channels of unequal length or a sample rate that
+/// is not positive; otherwise as the role assignment of [`read`].
+pub fn recording_from_arrays(
+    source: &str,
+    sample_rate_hz: f64,
+    channels: Vec<(String, String, Vec<f64>)>,
+    options: &ReadOptions,
+) -> Result<Recording, SignalError> {
+    if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+        return Err(SignalError::format(
+            source,
+            format!(
+                "expected a positive {}, found {sample_rate_hz} Hz",
+                Setting::SampleRate
+            ),
+        ));
+    }
+    let len = channels.first().map(|c| c.2.len());
+    if len.is_none() || channels.iter().any(|c| Some(c.2.len()) != len) {
+        return Err(SignalError::format(
+            source,
+            "expected one or more channels of equal length",
+        ));
+    }
+    let named = channels
+        .iter()
+        .any(|(n, _, _)| !(n.starts_with("ch") && n[2..].parse::<usize>().is_ok()));
+    let raw = RawRecording {
+        source: source.to_string(),
+        sample_rate_hz,
+        channels: channels
+            .into_iter()
+            .map(|(n, u, x)| Channel::unassigned(n, u, x))
+            .collect(),
+        named,
+        time: None,
+        notes: Vec::new(),
+    };
+    let rec = assign_roles(raw, options)?;
+    rec.validate()?;
+    Ok(rec)
+}
+
 /// A reader's result before roles are assigned.
 pub(crate) struct RawRecording {
     pub source: String,

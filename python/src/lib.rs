@@ -1,0 +1,664 @@
+//! `import rotormodal`: the library's entry points with numpy arrays in and out. Conversion
+//! only: every number is computed by the `rotormodal` crate, exactly as the command line does.
+//!
+//! The GIL is released while the library computes; `modes_many` spreads its rotors over the
+//! machine's cores. Errors of the input raise `rotormodal.InputError` (a `ValueError`) with
+//! the library's message; internal failures raise `RuntimeError`.
+
+use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing, Parameter};
+use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
+use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
+use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorSpec, SearchLimit};
+use rotormodal::report::{self, Format};
+use rotormodal::signal::analysis::{
+    analyze_file, analyze_recording, combine_files, ChainData, ChainOptions, FileResult,
+};
+use rotormodal::signal::io::{
+    read, recording_from_arrays, ForceChannel, Input, ReadOptions, Selector, TimeUnit,
+};
+use rotormodal::signal::spectrum::Analyzer;
+use rotormodal::signal::{Recording as RustRecording, Role};
+use std::path::PathBuf;
+
+create_exception!(
+    rotormodal,
+    InputError,
+    PyValueError,
+    "Bad input: a rotor file, recording, path or value that is wrong (the message says which)."
+);
+
+/// The library's error as a Python exception: `InputError` when the input is at fault.
+fn err<E: std::error::Error + 'static>(e: E) -> PyErr {
+    let message = e.to_string();
+    match rotormodal::error::is_input_error(&e) {
+        Some(false) => PyRuntimeError::new_err(message),
+        _ => InputError::new_err(message),
+    }
+}
+
+fn input(message: impl Into<String>) -> PyErr {
+    InputError::new_err(message.into())
+}
+
+/// A JSON text as Python objects (dicts, lists, floats), through the standard `json` module.
+fn from_json<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// A rotor: the rotor file as written (for `with_values`) and the validated model.
+#[pyclass(module = "rotormodal", frozen)]
+struct Rotor {
+    spec: RotorSpec,
+    rotor: RustRotor,
+}
+
+fn build(spec: RotorSpec) -> PyResult<Rotor> {
+    let rotor = spec.build().map_err(err)?;
+    Ok(Rotor { spec, rotor })
+}
+
+fn limit(count: usize, fmin: Option<f64>, fmax: Option<f64>) -> PyResult<SearchLimit> {
+    Ok(match (fmin, fmax) {
+        (_, Some(fmax_hz)) => SearchLimit::Band {
+            fmin_hz: fmin.unwrap_or(0.0),
+            fmax_hz,
+        },
+        (Some(_), None) => return Err(input("fmin needs fmax")),
+        (None, None) if count == 0 => return Err(input("count must be at least 1")),
+        (None, None) => SearchLimit::Count {
+            count,
+            fmax_hz: None,
+        },
+    })
+}
+
+fn exact_modes(
+    rotor: &RustRotor,
+    limit: SearchLimit,
+) -> Result<Vec<f64>, rotormodal::model::ModelError> {
+    Ok(ExactSolver::new(rotor)
+        .natural_frequencies(limit)?
+        .frequencies_hz)
+}
+
+#[pymethods]
+impl Rotor {
+    /// A rotor from the text of a rotor file (TOML).
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Rotor> {
+        build(RotorSpec::from_toml_str(text, "<rotor>").map_err(err)?)
+    }
+
+    /// The rotor's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.rotor.name().to_string()
+    }
+
+    /// Shaft length, m.
+    #[getter]
+    fn length_m(&self) -> f64 {
+        self.rotor.length_m()
+    }
+
+    /// Zero-frequency (rigid-body) modes.
+    #[getter]
+    fn rigid_body_modes(&self) -> usize {
+        ExactSolver::new(&self.rotor).rigid_body_modes()
+    }
+
+    /// Flexible natural frequencies, Hz: the first `count`, or all in [fmin, fmax] when
+    /// `fmax` is given; `method` "exact" (the exact solver) or "fe" (the FE cross-check).
+    #[pyo3(signature = (count=10, fmin=None, fmax=None, method="exact"))]
+    fn modes<'py>(
+        &self,
+        py: Python<'py>,
+        count: usize,
+        fmin: Option<f64>,
+        fmax: Option<f64>,
+        method: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let limit = limit(count, fmin, fmax)?;
+        let f = match method {
+            "exact" => py.detach(|| exact_modes(&self.rotor, limit)).map_err(err)?,
+            "fe" => {
+                py.detach(|| fe_natural_frequencies(&self.rotor, FeOptions::default(), limit))
+                    .map_err(err)?
+                    .frequencies_hz
+            }
+            other => {
+                return Err(input(format!(
+                    "method: expected \"exact\" or \"fe\", found \"{other}\""
+                )))
+            }
+        };
+        Ok(PyArray1::from_vec(py, f))
+    }
+
+    /// The shaft's deflection W at `x_m` (m from its left end) for each of the first `modes`
+    /// flexible modes: an array (modes × points), each mode normalised so that its largest
+    /// |W| along all bodies is 1.
+    #[pyo3(signature = (x_m, modes=5))]
+    fn shapes<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: Vec<f64>,
+        modes: usize,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rows = py
+            .detach(|| {
+                let solver = ExactSolver::new(&self.rotor);
+                let f = solver
+                    .natural_frequencies(SearchLimit::Count {
+                        count: modes,
+                        fmax_hz: None,
+                    })?
+                    .frequencies_hz;
+                f.iter()
+                    .map(|fk| Ok(solver.mode_shape_at(*fk, 300, &x_m)?.1))
+                    .collect::<Result<Vec<Vec<f64>>, rotormodal::model::ModelError>>()
+            })
+            .map_err(err)?;
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// A new rotor with numbers of the file replaced: `{"materials.armature.density": 6035,
+    /// ...}` (dotted paths as `--set`, lengths in the file's units).
+    fn with_values(&self, values: &Bound<'_, PyDict>) -> PyResult<Rotor> {
+        let mut spec = self.spec.clone();
+        for (k, v) in values.iter() {
+            let path: String = k.extract()?;
+            let text = match v.extract::<f64>() {
+                Ok(x) => format!("{x:?}"),
+                Err(_) => v.extract::<String>()?,
+            };
+            spec.set(&path, &text).map_err(err)?;
+        }
+        build(spec)
+    }
+
+    /// The number at a dotted path of the rotor file (None for an optional number not set).
+    fn get(&self, path: &str) -> PyResult<Option<f64>> {
+        self.spec.clone().get(path).map_err(err)
+    }
+
+    /// Whirl frequencies against running speed: a dict with `speeds_rpm`, `lines` (label,
+    /// whirl, frequencies_hz with NaN where a line is absent) and `critical_speeds`, as
+    /// `campbell --format json`.
+    #[pyo3(signature = (speeds_rpm, fmax=None, orders=None))]
+    fn campbell<'py>(
+        &self,
+        py: Python<'py>,
+        speeds_rpm: Vec<f64>,
+        fmax: Option<f64>,
+        orders: Option<Vec<f64>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let speeds: Vec<f64> = speeds_rpm.iter().map(|s| s * RAD_S_PER_RPM).collect();
+        let text = py
+            .detach(|| {
+                let fmax_hz = match fmax {
+                    Some(f) => f,
+                    None => {
+                        let f = exact_modes(
+                            &self.rotor,
+                            SearchLimit::Count {
+                                count: 6,
+                                fmax_hz: None,
+                            },
+                        )?;
+                        1.2 * f.last().copied().unwrap_or(1000.0)
+                    }
+                };
+                let options = CampbellOptions {
+                    fmax_hz,
+                    orders: orders.unwrap_or_else(|| vec![1.0]),
+                };
+                let c = campbell_diagram(&self.rotor, &speeds, &options, &|_, _| {})?;
+                Ok::<_, rotormodal::model::ModelError>(
+                    report::campbell::render(self.rotor.name(), &c, None, Format::Json)
+                        .map_err(|e| rotormodal::model::ModelError::Numerical(e.to_string())),
+                )
+            })
+            .map_err(err)?
+            .map_err(err)?;
+        from_json(py, &text)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Rotor({:?}, {:.4} m, {} sleeve(s), {} station(s))",
+            self.rotor.name(),
+            self.rotor.length_m(),
+            self.rotor.sleeves().len(),
+            self.rotor.stations().len()
+        )
+    }
+}
+
+/// Reads and validates a rotor file; `set` overrides numbers by dotted path (as `--set`).
+#[pyfunction]
+#[pyo3(signature = (path, set=None))]
+fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
+    let spec = RotorSpec::from_file(&path).map_err(err)?;
+    let r = build(spec)?;
+    match set {
+        Some(values) => r.with_values(values),
+        None => Ok(r),
+    }
+}
+
+/// The first `count` natural frequencies (Hz) of every rotor, on all cores: an array
+/// (rotors × count).
+#[pyfunction]
+#[pyo3(signature = (rotors, count=5))]
+fn modes_many<'py>(
+    py: Python<'py>,
+    rotors: Vec<PyRef<'py, Rotor>>,
+    count: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    use rayon::prelude::*;
+    let models: Vec<&RustRotor> = rotors.iter().map(|r| &r.rotor).collect();
+    let limit = limit(count, None, None)?;
+    let rows = py
+        .detach(|| {
+            models
+                .par_iter()
+                .map(|r| {
+                    let mut f = exact_modes(r, limit)?;
+                    f.resize(count, f64::NAN);
+                    Ok(f)
+                })
+                .collect::<Result<Vec<Vec<f64>>, rotormodal::model::ModelError>>()
+        })
+        .map_err(err)?;
+    PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// A recording: its channels (the time column removed) and their roles.
+#[pyclass(module = "rotormodal", frozen)]
+struct Recording {
+    rec: RustRecording,
+}
+
+#[pymethods]
+impl Recording {
+    /// The file (or `<array>`).
+    #[getter]
+    fn source(&self) -> String {
+        self.rec.source.clone()
+    }
+
+    /// Sample rate, Hz.
+    #[getter]
+    fn sample_rate(&self) -> f64 {
+        self.rec.sample_rate_hz
+    }
+
+    /// Channel names, as the file gives them.
+    #[getter]
+    fn channel_names(&self) -> Vec<String> {
+        self.rec.channels.iter().map(|c| c.name.clone()).collect()
+    }
+
+    /// Channel units, as the file states them ("" when it does not).
+    #[getter]
+    fn units(&self) -> Vec<String> {
+        self.rec.channels.iter().map(|c| c.unit.clone()).collect()
+    }
+
+    /// "force", "response" or "ignored" per channel.
+    #[getter]
+    fn roles(&self) -> Vec<&'static str> {
+        self.rec
+            .channels
+            .iter()
+            .map(|c| match c.role {
+                Role::Force => "force",
+                Role::Response => "response",
+                Role::Ignored => "ignored",
+            })
+            .collect()
+    }
+
+    /// The samples, channels × samples.
+    #[getter]
+    fn data<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rows: Vec<Vec<f64>> = self
+            .rec
+            .channels
+            .iter()
+            .map(|c| c.samples.clone())
+            .collect();
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// Notes the reader made (channels guessed, metadata skipped).
+    #[getter]
+    fn notes(&self) -> Vec<String> {
+        self.rec.notes.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Recording({:?}, {} Hz, channels {:?})",
+            self.rec.source,
+            self.rec.sample_rate_hz,
+            self.channel_names()
+        )
+    }
+}
+
+fn read_options(
+    sample_rate: Option<f64>,
+    force: Option<&str>,
+    response: Option<Vec<String>>,
+    time_unit: Option<&str>,
+) -> PyResult<ReadOptions> {
+    let time_unit = match time_unit {
+        None => None,
+        Some("s") => Some(TimeUnit::Seconds),
+        Some("ms") => Some(TimeUnit::Milliseconds),
+        Some("us") => Some(TimeUnit::Microseconds),
+        Some(other) => {
+            return Err(input(format!(
+                "time_unit: expected \"s\", \"ms\" or \"us\", found \"{other}\""
+            )))
+        }
+    };
+    Ok(ReadOptions {
+        time_unit,
+        sample_rate_hz: sample_rate,
+        force: force.map_or(ForceChannel::Auto, ForceChannel::parse),
+        response: response
+            .unwrap_or_default()
+            .iter()
+            .map(|s| Selector::parse(s))
+            .collect(),
+        scale: Vec::new(),
+    })
+}
+
+/// Reads a recording (.csv .tsv .txt .dat .wav .lvm .npy .uff): `sample_rate` (Hz) for files
+/// that do not state it, `force` a channel name or index or "none", `response` channel names
+/// or indices, `time_unit` "s", "ms" or "us" for a text file's bare time column.
+#[pyfunction]
+#[pyo3(signature = (path, sample_rate=None, force=None, response=None, time_unit=None))]
+fn read_recording(
+    py: Python<'_>,
+    path: PathBuf,
+    sample_rate: Option<f64>,
+    force: Option<&str>,
+    response: Option<Vec<String>>,
+    time_unit: Option<&str>,
+) -> PyResult<Recording> {
+    let o = read_options(sample_rate, force, response, time_unit)?;
+    match py.detach(|| read(&path, &o)).map_err(err)? {
+        Input::Time(rec) => Ok(Recording { rec }),
+        Input::Frf(_) => Err(input(format!(
+            "{}: holds measured FRFs, not time histories; give it to peaks()",
+            path.display()
+        ))),
+    }
+}
+
+fn chain_options(
+    fmin: Option<f64>,
+    fmax: Option<f64>,
+    min_prominence: Option<f64>,
+    min_height: Option<f64>,
+) -> ChainOptions {
+    let mut o = ChainOptions::default();
+    o.peaks.fmin_hz = fmin;
+    o.peaks.fmax_hz = fmax;
+    if let Some(p) = min_prominence {
+        o.peaks.min_prominence_db = p;
+    }
+    if let Some(h) = min_height {
+        o.peaks.min_height_db = h;
+    }
+    o
+}
+
+/// One item of `peaks`: a path, a `Recording`, or a 2-D array (channels × samples).
+enum Source {
+    Path(PathBuf),
+    Recording(RustRecording),
+}
+
+fn sources(
+    items: &Bound<'_, PyAny>,
+    sample_rate: Option<f64>,
+    o: &ReadOptions,
+) -> PyResult<Vec<Source>> {
+    let list: Vec<Bound<'_, PyAny>> = if items.is_instance_of::<PyList>() {
+        items.extract()?
+    } else {
+        vec![items.clone()]
+    };
+    let mut out = Vec::new();
+    for (k, item) in list.iter().enumerate() {
+        if let Ok(r) = item.cast::<Recording>() {
+            out.push(Source::Recording(r.get().rec.clone()));
+        } else if let Ok(a) = item.extract::<PyReadonlyArray2<'_, f64>>() {
+            let rate = sample_rate
+                .ok_or_else(|| input("an array needs sample_rate (Hz): arrays do not state it"))?;
+            let a = a.as_array();
+            let channels = a
+                .rows()
+                .into_iter()
+                .enumerate()
+                .map(|(i, row)| (format!("ch{i}"), String::new(), row.to_vec()))
+                .collect();
+            let rec =
+                recording_from_arrays(&format!("<array {k}>"), rate, channels, o).map_err(err)?;
+            out.push(Source::Recording(rec));
+        } else if let Ok(p) = item.extract::<PathBuf>() {
+            out.push(Source::Path(p));
+        } else {
+            return Err(input(format!(
+                "item {k}: expected a path, a Recording or a 2-D float array (channels × samples)"
+            )));
+        }
+    }
+    Ok(out)
+}
+
+fn analyze(
+    sources: Vec<Source>,
+    o: &ReadOptions,
+    chain: &ChainOptions,
+) -> PyResult<Vec<FileResult>> {
+    let mut analyzer = Analyzer::new();
+    sources
+        .into_iter()
+        .map(|s| match s {
+            Source::Path(p) => analyze_file(&p, o, chain, &mut analyzer).map_err(err),
+            Source::Recording(r) => analyze_recording(r, chain, &mut analyzer).map_err(err),
+        })
+        .collect()
+}
+
+/// Measured natural frequencies and damping from hammer recordings (paper Table 2): the same
+/// dict as `peaks --format json`. `recordings` is a path, a `Recording`, a 2-D array
+/// (channels × samples, with `sample_rate`; unnamed channels: the first is the force unless
+/// `force` says otherwise) or a list of them.
+#[pyfunction]
+#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None))]
+#[allow(clippy::too_many_arguments)]
+fn peaks<'py>(
+    py: Python<'py>,
+    recordings: &Bound<'py, PyAny>,
+    sample_rate: Option<f64>,
+    force: Option<&str>,
+    response: Option<Vec<String>>,
+    fmin: Option<f64>,
+    fmax: Option<f64>,
+    count: Option<usize>,
+    min_prominence: Option<f64>,
+    min_height: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = read_options(sample_rate, force, response, None)?;
+    let chain = chain_options(fmin, fmax, min_prominence, min_height);
+    let items = sources(recordings, sample_rate, &o)?;
+    let text = py.detach(|| -> PyResult<String> {
+        let files = analyze(items, &o, &chain)?;
+        let combined = combine_files(&files, count);
+        report::peaks::render(&files, &combined, Format::Json)
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    })?;
+    from_json(py, &text)
+}
+
+/// Spectra of one recording: (frequencies_hz, H1, H2, coherence) for the first response
+/// channel with a force (H1 and H2 complex arrays), or (frequencies_hz, autospectrum, None,
+/// None) without one.
+#[pyfunction]
+#[pyo3(signature = (recording, sample_rate=None, force=None, response=None))]
+fn frf<'py>(
+    py: Python<'py>,
+    recording: &Bound<'py, PyAny>,
+    sample_rate: Option<f64>,
+    force: Option<&str>,
+    response: Option<Vec<String>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = read_options(sample_rate, force, response, None)?;
+    let items = sources(recording, sample_rate, &o)?;
+    if items.len() != 1 {
+        return Err(input("frf() takes one recording"));
+    }
+    let chain = ChainOptions::default();
+    let files = py.detach(|| analyze(items, &o, &chain))?;
+    let ChainData::Spectra(s) = &files[0].data else {
+        return Err(input(
+            "the file holds measured FRFs; read them with peaks()",
+        ));
+    };
+    let c = s
+        .responses
+        .first()
+        .ok_or_else(|| input("the recording has no response channel"))?;
+    let f = PyArray1::from_vec(py, s.frequencies_hz.clone()).into_any();
+    let tuple = match (&c.h1, &c.h2, &c.coherence) {
+        (Some(h1), Some(h2), Some(g)) => (
+            f,
+            PyArray1::from_vec(py, h1.clone()).into_any(),
+            PyArray1::from_vec(py, h2.clone()).into_any(),
+            PyArray1::from_vec(py, g.clone()).into_any(),
+        ),
+        _ => (
+            f,
+            PyArray1::from_vec(py, c.power.clone()).into_any(),
+            py.None().into_bound(py),
+            py.None().into_bound(py),
+        ),
+    };
+    Ok(tuple.into_pyobject(py)?.into_any())
+}
+
+/// Identifies rotor-file numbers from measured frequencies (paper section 5): the same dict as
+/// `identify --format json`. `free` are dotted paths; `bounds` maps a path to (lower, upper)
+/// in the file's units.
+#[pyfunction]
+#[pyo3(signature = (rotor, measured_hz, free, bounds=None, starts=8, seed=2026, objective="frequency", pairing="order"))]
+#[allow(clippy::too_many_arguments)]
+fn identify<'py>(
+    py: Python<'py>,
+    rotor: &Rotor,
+    measured_hz: Vec<f64>,
+    free: Vec<String>,
+    bounds: Option<std::collections::HashMap<String, (f64, f64)>>,
+    starts: usize,
+    seed: u64,
+    objective: &str,
+    pairing: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let bounds = bounds.unwrap_or_default();
+    if let Some(k) = bounds.keys().find(|k| !free.contains(k)) {
+        return Err(input(format!(
+            "bounds: {k} is not among the free parameters"
+        )));
+    }
+    if starts == 0 {
+        return Err(input("starts must be at least 1"));
+    }
+    let objective = match objective {
+        "frequency" => Objective::Frequency,
+        "condition" => Objective::Condition,
+        o => {
+            return Err(input(format!(
+                "objective: expected \"frequency\" or \"condition\", found \"{o}\""
+            )))
+        }
+    };
+    let pairing = match pairing {
+        "order" => Pairing::Order,
+        "auto" => Pairing::Auto,
+        p => {
+            return Err(input(format!(
+                "pairing: expected \"order\" or \"auto\", found \"{p}\""
+            )))
+        }
+    };
+    let mut spec = rotor.spec.clone();
+    let params: Vec<Parameter> = free
+        .iter()
+        .map(|p| Parameter::new(&mut spec, p, bounds.get(p).copied()))
+        .collect::<Result<_, _>>()
+        .map_err(err)?;
+    let o = IdentifyOptions {
+        objective,
+        pairing,
+        starts,
+        seed,
+        ..IdentifyOptions::default()
+    };
+    let base = &rotor.spec;
+    let text = py.detach(|| -> PyResult<String> {
+        let r = fit(base, &params, &measured_hz, &o, &mut |_, _| {}).map_err(err)?;
+        serde_json::to_value(&r)
+            .and_then(|v| serde_json::to_string(&v))
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    })?;
+    from_json(py, &text)
+}
+
+/// Runs a campaign file end to end (recordings → Table 2 → identification → Table 6): the
+/// same dict as `report.json`; with `out`, writes the report folder there too.
+#[pyfunction]
+#[pyo3(signature = (path, out=None, keep_going=false))]
+fn run_campaign<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    out: Option<PathBuf>,
+    keep_going: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let text = py.detach(|| -> PyResult<String> {
+        let r = rotormodal::campaign::run(&path, keep_going, &mut |_| {}).map_err(err)?;
+        if let Some(dir) = &out {
+            report::campaign::write_folder(&r, dir).map_err(err)?;
+        }
+        let v = report::campaign::json(&r).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        serde_json::to_string(&v).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    })?;
+    from_json(py, &text)
+}
+
+#[pymodule]
+fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("InputError", m.py().get_type::<InputError>())?;
+    m.add_class::<Rotor>()?;
+    m.add_class::<Recording>()?;
+    m.add_function(wrap_pyfunction!(load_rotor, m)?)?;
+    m.add_function(wrap_pyfunction!(modes_many, m)?)?;
+    m.add_function(wrap_pyfunction!(read_recording, m)?)?;
+    m.add_function(wrap_pyfunction!(peaks, m)?)?;
+    m.add_function(wrap_pyfunction!(frf, m)?)?;
+    m.add_function(wrap_pyfunction!(identify, m)?)?;
+    m.add_function(wrap_pyfunction!(run_campaign, m)?)?;
+    Ok(())
+}
