@@ -7,7 +7,7 @@ numpy arrays in and out. Every number is computed by the Rust library, exactly a
 
 >>> import rotormodal
 >>> rotor = rotormodal.load_rotor("models/exciter.toml")
->>> [round(f, 2) for f in rotor.modes(count=5)]
+>>> rotor.modes(count=5).round(2).tolist()
 [111.68, 168.5, 216.36, 387.32, 601.49]
 
 Units are SI (Hz, m, s, kg, Pa) except where the rotor file states its own length unit.

@@ -89,6 +89,10 @@ fn exact_modes(
 #[pymethods]
 impl Rotor {
     /// A rotor from the text of a rotor file (TOML).
+    ///
+    /// >>> text = open("models/exciter.toml").read()
+    /// >>> rotormodal.Rotor.from_toml(text).rigid_body_modes
+    /// 2
     #[staticmethod]
     fn from_toml(text: &str) -> PyResult<Rotor> {
         build(RotorSpec::from_toml_str(text, "<rotor>").map_err(err)?)
@@ -114,6 +118,12 @@ impl Rotor {
 
     /// Flexible natural frequencies, Hz: the first `count`, or all in [fmin, fmax] when
     /// `fmax` is given; `method` "exact" (the exact solver) or "fe" (the FE cross-check).
+    ///
+    /// >>> r = rotormodal.load_rotor("models/exciter.toml")
+    /// >>> r.modes(count=3).round(2).tolist()
+    /// [111.68, 168.5, 216.36]
+    /// >>> r.modes(fmin=300, fmax=700).round(1).tolist()
+    /// [387.3, 601.5]
     #[pyo3(signature = (count=10, fmin=None, fmax=None, method="exact"))]
     fn modes<'py>(
         &self,
@@ -143,6 +153,10 @@ impl Rotor {
     /// The shaft's deflection W at `x_m` (m from its left end) for each of the first `modes`
     /// flexible modes: an array (modes × points), each mode normalised so that its largest
     /// |W| along all bodies is 1.
+    ///
+    /// >>> r = rotormodal.load_rotor("models/exciter.toml")
+    /// >>> r.shapes([0.02, 1.57, 3.12], modes=2).round(3).tolist()
+    /// [[0.923, 0.077, 0.98], [0.972, 0.062, -0.871]]
     #[pyo3(signature = (x_m, modes=5))]
     fn shapes<'py>(
         &self,
@@ -169,6 +183,10 @@ impl Rotor {
 
     /// A new rotor with numbers of the file replaced: `{"materials.armature.density": 6035,
     /// ...}` (dotted paths as `--set`, lengths in the file's units).
+    ///
+    /// >>> r = rotormodal.load_rotor("models/exciter.toml")
+    /// >>> r.with_values({"materials.armature.density": 7000}).modes(count=1).round(2).tolist()
+    /// [110.09]
     fn with_values(&self, values: &Bound<'_, PyDict>) -> PyResult<Rotor> {
         let mut spec = self.spec.clone();
         for (k, v) in values.iter() {
@@ -183,13 +201,21 @@ impl Rotor {
     }
 
     /// The number at a dotted path of the rotor file (None for an optional number not set).
+    ///
+    /// >>> rotormodal.load_rotor("models/exciter.toml").get("materials.armature.density")
+    /// 6035.0
     fn get(&self, path: &str) -> PyResult<Option<f64>> {
         self.spec.clone().get(path).map_err(err)
     }
 
-    /// Whirl frequencies against running speed: a dict with `speeds_rpm`, `lines` (label,
-    /// whirl, frequencies_hz with NaN where a line is absent) and `critical_speeds`, as
-    /// `campbell --format json`.
+    /// Whirl frequencies against running speed (rpm): the dict of `campbell --format json`,
+    /// with `speeds_rpm`, `speeds_rad_s` and each line's `frequencies_hz` and
+    /// `damping_ratios` as numpy arrays (NaN where a line is absent), and `critical_speeds`.
+    ///
+    /// >>> r = rotormodal.load_rotor("models/exciter-bearings.toml")
+    /// >>> c = r.campbell([0, 1800, 3600], fmax=150)
+    /// >>> c["lines"][0]["label"], c["speeds_rpm"].tolist()
+    /// ('F1', [0.0, 1800.0, 3600.0])
     #[pyo3(signature = (speeds_rpm, fmax=None, orders=None))]
     fn campbell<'py>(
         &self,
@@ -226,7 +252,24 @@ impl Rotor {
             })
             .map_err(err)?
             .map_err(err)?;
-        from_json(py, &text)
+        let d = from_json(py, &text)?;
+        let np = py.import("numpy")?;
+        let array = |v: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
+            // JSON nulls (a line absent at a speed) become NaN.
+            np.call_method1("array", (v, "float64"))
+        };
+        for key in ["speeds_rpm", "speeds_rad_s"] {
+            d.set_item(key, array(d.get_item(key)?)?)?;
+        }
+        for line in d.get_item("lines")?.try_iter()? {
+            let line = line?;
+            for key in ["frequencies_hz", "damping_ratios"] {
+                if let Ok(v) = line.get_item(key) {
+                    line.set_item(key, array(v)?)?;
+                }
+            }
+        }
+        Ok(d)
     }
 
     fn __repr__(&self) -> String {
@@ -241,6 +284,9 @@ impl Rotor {
 }
 
 /// Reads and validates a rotor file; `set` overrides numbers by dotted path (as `--set`).
+///
+/// >>> rotormodal.load_rotor("models/exciter.toml", set={"shaft.left": "clamped"}).rigid_body_modes
+/// 0
 #[pyfunction]
 #[pyo3(signature = (path, set=None))]
 fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
@@ -254,6 +300,10 @@ fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor>
 
 /// The first `count` natural frequencies (Hz) of every rotor, on all cores: an array
 /// (rotors × count).
+///
+/// >>> r = rotormodal.load_rotor("models/exciter.toml")
+/// >>> rotormodal.modes_many([r, r.with_values({"materials.armature.density": 7000})], count=2).round(2).tolist()
+/// [[111.68, 168.5], [110.09, 162.28]]
 #[pyfunction]
 #[pyo3(signature = (rotors, count=5))]
 fn modes_many<'py>(
@@ -386,6 +436,10 @@ fn read_options(
 /// Reads a recording (.csv .tsv .txt .dat .wav .lvm .npy .uff): `sample_rate` (Hz) for files
 /// that do not state it, `force` a channel name or index or "none", `response` channel names
 /// or indices, `time_unit` "s", "ms" or "us" for a text file's bare time column.
+///
+/// >>> rec = rotormodal.read_recording("recordings/exciter/hit-C.wav")
+/// >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
+/// (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
 #[pyfunction]
 #[pyo3(signature = (path, sample_rate=None, force=None, response=None, time_unit=None))]
 fn read_recording(
@@ -487,6 +541,10 @@ fn analyze(
 /// dict as `peaks --format json`. `recordings` is a path, a `Recording`, a 2-D array
 /// (channels × samples, with `sample_rate`; unnamed channels: the first is the force unless
 /// `force` says otherwise) or a list of them.
+///
+/// >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
+/// >>> [round(f, 1) for f in p["frequencies_hz"]]
+/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
 #[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None))]
 #[allow(clippy::too_many_arguments)]
@@ -517,6 +575,10 @@ fn peaks<'py>(
 /// Spectra of one recording: (frequencies_hz, H1, H2, coherence) for the first response
 /// channel with a force (H1 and H2 complex arrays), or (frequencies_hz, autospectrum, None,
 /// None) without one.
+///
+/// >>> f, h1, h2, coherence = rotormodal.frf("recordings/exciter/hit-C.wav")
+/// >>> f.shape == h1.shape == coherence.shape, h1.dtype
+/// (True, dtype('complex128'))
 #[pyfunction]
 #[pyo3(signature = (recording, sample_rate=None, force=None, response=None))]
 fn frf<'py>(
@@ -563,6 +625,12 @@ fn frf<'py>(
 /// Identifies rotor-file numbers from measured frequencies (paper section 5): the same dict as
 /// `identify --format json`. `free` are dotted paths; `bounds` maps a path to (lower, upper)
 /// in the file's units.
+///
+/// >>> r = rotormodal.load_rotor("models/exciter.toml")
+/// >>> fit = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9],
+/// ...     ["materials.armature.density", "sleeves.armature.contact.k_w"], starts=2)
+/// >>> round(fit["rms_error_pct"], 1) < 10
+/// True
 #[pyfunction]
 #[pyo3(signature = (rotor, measured_hz, free, bounds=None, starts=8, seed=2026, objective="frequency", pairing="order"))]
 #[allow(clippy::too_many_arguments)]
@@ -629,6 +697,10 @@ fn identify<'py>(
 
 /// Runs a campaign file end to end (recordings → Table 2 → identification → Table 6): the
 /// same dict as `report.json`; with `out`, writes the report folder there too.
+///
+/// >>> report = rotormodal.run_campaign("recordings/exciter/test.toml")
+/// >>> [round(f, 1) for f in report["table2"]["frequencies_hz"]]
+/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
 #[pyo3(signature = (path, out=None, keep_going=false))]
 fn run_campaign<'py>(

@@ -140,7 +140,37 @@ def test_campbell_equals_the_command_line():
     r = rotormodal.load_rotor(ROOT / "models/exciter-bearings.toml")
     mine = r.campbell([0, 1200, 2400, 3600], fmax=300)
     theirs = cli_json("campbell", "models/exciter-bearings.toml", "--speeds", "0:3600:4", "--fmax", 300, "--format", "json")
+    assert isinstance(mine["speeds_rpm"], np.ndarray)
+
+    def plain(a):
+        return [None if np.isnan(x) else float(x) for x in a]
+
+    mine["speeds_rpm"], mine["speeds_rad_s"] = plain(mine["speeds_rpm"]), plain(mine["speeds_rad_s"])
+    for line in mine["lines"]:
+        line["frequencies_hz"], line["damping_ratios"] = plain(line["frequencies_hz"]), plain(line["damping_ratios"])
     assert mine == theirs
+
+
+def test_every_docstring_example_runs(monkeypatch):
+    import doctest
+
+    monkeypatch.chdir(ROOT)
+    # doctest's finder does not look inside native classes: collect the docstrings by hand.
+    objects = {name: getattr(rotormodal, name) for name in rotormodal.__all__}
+    objects["rotormodal"] = rotormodal
+    for cls in (rotormodal.Rotor, rotormodal.Recording):
+        objects.update({f"{cls.__name__}.{k}": getattr(cls, k) for k in dir(cls) if not k.startswith("_")})
+    parser = doctest.DocTestParser()
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    tests = [
+        parser.get_doctest(o.__doc__, {"rotormodal": rotormodal}, name, None, 0)
+        for name, o in sorted(objects.items())
+        if isinstance(getattr(o, "__doc__", None), str) and ">>>" in o.__doc__
+    ]
+    assert len(tests) >= 12, [t.name for t in tests]
+    for t in tests:
+        runner.run(t)
+    assert runner.summarize(verbose=False).failed == 0
 
 
 def test_bad_inputs_raise_input_error_with_the_command_lines_message(tmp_path):
