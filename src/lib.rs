@@ -59,6 +59,7 @@ pub mod campaign;
 pub mod error;
 pub mod freqlist;
 pub mod identify;
+pub mod modal;
 pub mod model;
 pub mod report;
 pub(crate) mod rng;

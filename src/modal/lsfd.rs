@@ -1,0 +1,149 @@
+//! Residues and mode shapes at the measured points by least-squares frequency-domain fitting
+//! (LSFD): with the poles fixed, each FRF is linear in its residues,
+//! H(ω) = Σ_r [ R_r / (iω − λ_r) + R_r* / (iω − λ_r*) ] + L / (iω)² + U,
+//! L and U the lower and upper residuals (modes below and above the band), all complex,
+//! solved per FRF by a bounded SVD.
+
+use super::lscf::{LscfError, Pole};
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// A mode's shape over the FRFs (one component per FRF, in their order).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeShapeEstimate {
+    /// The pole it belongs to.
+    pub pole: Pole,
+    /// The residues as fitted, in the FRFs' unit × rad/s.
+    pub residues: Vec<Complex64>,
+    /// The residues normalised: largest component 1 with phase 0.
+    pub shape: Vec<Complex64>,
+    /// Modal phase collinearity (1: a real, normal mode; Pappa, Elliott and Schenk 1993).
+    pub mpc: f64,
+}
+
+/// Residues of `poles` in every FRF over [fmin_hz, fmax_hz], and the shapes they make.
+///
+/// # Errors
+/// [`LscfError::Data`] for fewer lines than unknowns; [`LscfError::Numerical`] when the SVD
+/// does not converge.
+pub fn residues(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    poles: &[Pole],
+    fmin_hz: f64,
+    fmax_hz: f64,
+) -> Result<Vec<ModeShapeEstimate>, LscfError> {
+    let lines: Vec<usize> = (0..frequencies_hz.len())
+        .filter(|&k| {
+            frequencies_hz[k] >= fmin_hz && frequencies_hz[k] <= fmax_hz && frequencies_hz[k] > 0.0
+        })
+        .collect();
+    let nm = poles.len();
+    // Real unknowns: Re, Im of each residue, of L and of U.
+    let unknowns = 2 * nm + 4;
+    if 2 * lines.len() < unknowns {
+        return Err(LscfError::Data(format!(
+            "{} lines for {nm} modes: too few to fit the residues",
+            lines.len()
+        )));
+    }
+    let lambdas: Vec<Complex64> = poles.iter().map(|p| p.lambda()).collect();
+    let i = Complex64::new(0.0, 1.0);
+    // Columns: the complex basis function of each real unknown, at each line.
+    let mut basis = vec![vec![Complex64::new(0.0, 0.0); unknowns]; lines.len()];
+    for (row, &k) in lines.iter().enumerate() {
+        let s = i * 2.0 * PI * frequencies_hz[k];
+        for (r, l) in lambdas.iter().enumerate() {
+            let a = 1.0 / (s - l);
+            let b = 1.0 / (s - l.conj());
+            // R = x + iy: R/(s−λ) + R*/(s−λ*) = x (a + b) + y i (a − b).
+            basis[row][2 * r] = a + b;
+            basis[row][2 * r + 1] = i * (a - b);
+        }
+        basis[row][2 * nm] = 1.0 / (s * s);
+        basis[row][2 * nm + 1] = i / (s * s);
+        basis[row][2 * nm + 2] = Complex64::new(1.0, 0.0);
+        basis[row][2 * nm + 3] = i;
+    }
+    let n = lines.len();
+    let a = DMatrix::from_fn(2 * n, unknowns, |row, col| {
+        let c = basis[row % n][col];
+        if row < n {
+            c.re
+        } else {
+            c.im
+        }
+    });
+    // Columns scaled to unit norm: the residual terms and the residues differ by many decades.
+    let scale: Vec<f64> = (0..unknowns)
+        .map(|c| a.column(c).norm().max(1e-300))
+        .collect();
+    let mut a = a;
+    for (c, s) in scale.iter().enumerate() {
+        a.column_mut(c).unscale_mut(*s);
+    }
+    let svd = a
+        .try_svd(true, true, f64::EPSILON, 100 * unknowns)
+        .ok_or_else(|| LscfError::Numerical("the LSFD SVD did not converge".into()))?;
+    let mut per_mode: Vec<Vec<Complex64>> = vec![Vec::with_capacity(frfs.len()); nm];
+    for h in frfs {
+        let b = nalgebra::DVector::from_fn(2 * n, |row, _| {
+            let v = h[lines[row % n]];
+            if row < n {
+                v.re
+            } else {
+                v.im
+            }
+        });
+        let x = svd
+            .solve(&b, 1e-12)
+            .map_err(|e| LscfError::Numerical(format!("LSFD: {e}")))?;
+        for r in 0..nm {
+            per_mode[r].push(Complex64::new(
+                x[2 * r] / scale[2 * r],
+                x[2 * r + 1] / scale[2 * r + 1],
+            ));
+        }
+    }
+    Ok(poles
+        .iter()
+        .zip(per_mode)
+        .map(|(p, res)| {
+            let big = res
+                .iter()
+                .copied()
+                .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+                .unwrap_or(Complex64::new(1.0, 0.0));
+            let shape: Vec<Complex64> = res.iter().map(|r| r / big).collect();
+            ModeShapeEstimate {
+                pole: *p,
+                mpc: mpc(&shape),
+                residues: res,
+                shape,
+            }
+        })
+        .collect())
+}
+
+/// Modal phase collinearity of a complex shape: ((λ₁ − λ₂)/(λ₁ + λ₂))² of the 2 × 2 matrix of
+/// its real and imaginary parts' products.
+pub fn mpc(shape: &[Complex64]) -> f64 {
+    let sxx: f64 = shape.iter().map(|c| c.re * c.re).sum();
+    let syy: f64 = shape.iter().map(|c| c.im * c.im).sum();
+    let sxy: f64 = shape.iter().map(|c| c.re * c.im).sum();
+    let tr = sxx + syy;
+    if tr == 0.0 {
+        return 0.0;
+    }
+    let disc = ((sxx - syy).powi(2) + 4.0 * sxy * sxy).sqrt();
+    (disc / tr).powi(2)
+}
+
+/// The modal assurance criterion of two shapes: |φᴴψ|² / (φᴴφ ψᴴψ).
+pub fn mac(phi: &[Complex64], psi: &[Complex64]) -> f64 {
+    let dot: Complex64 = phi.iter().zip(psi).map(|(a, b)| a.conj() * b).sum();
+    let na: f64 = phi.iter().map(|a| a.norm_sqr()).sum();
+    let nb: f64 = psi.iter().map(|b| b.norm_sqr()).sum();
+    dot.norm_sqr() / (na * nb)
+}

@@ -1,0 +1,139 @@
+//! LSCF + stabilization + LSFD on FRFs whose modes and shapes are known: every mode found, no
+//! spurious one, frequencies, damping and shapes within the stated tolerances, without noise
+//! and with 1 % complex noise on every line (a signal-to-noise ratio of 40 dB at every
+//! frequency, as an averaged H1 of a hammer test has it; noise relative to the largest peak
+//! would bury the 6 %-damped mode, 66 dB below the 0.05 % one, in these receptances).
+use num_complex::Complex64;
+use rotormodal::modal::{mac, residues, select, stabilization, Lscf, StabilityOptions};
+use std::f64::consts::PI;
+
+/// (frequency Hz, damping ratio, shape at the three points): a light and a heavy mode, two
+/// modes 1 % apart, one with a node at point 2.
+const MODES: &[(f64, f64, [f64; 3])] = &[
+    (100.0, 0.010, [1.0, 0.6, -0.4]),
+    (150.0, 0.0005, [0.5, -1.0, 0.8]),
+    (300.0, 0.020, [1.0, 0.0, 0.7]),
+    (303.0, 0.020, [0.3, 1.0, -0.9]),
+    (600.0, 0.060, [-0.8, 0.9, 1.0]),
+];
+
+/// Receptance FRFs at the three points for a hit at point 0, mass-normalised modes, on
+/// 0.25 Hz lines to 1 kHz; `noise` is the complex noise's RMS relative to |H| at each line.
+fn frfs(noise: f64, seed: u64) -> (Vec<f64>, Vec<Vec<Complex64>>) {
+    let f: Vec<f64> = (0..=4000).map(|k| 0.25 * k as f64).collect();
+    let mut state = seed.max(1);
+    let mut gauss = move || {
+        // xorshift64 + Box–Muller: reproducible noise.
+        let mut u = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (a, b) = (u().max(1e-300), u());
+        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
+    };
+    let h: Vec<Vec<Complex64>> = (0..3)
+        .map(|p| {
+            let clean: Vec<Complex64> = f
+                .iter()
+                .map(|&fk| {
+                    let w = 2.0 * PI * fk;
+                    MODES
+                        .iter()
+                        .map(|(fr, z, s)| {
+                            let wr = 2.0 * PI * fr;
+                            s[p] * s[0] / Complex64::new(wr * wr - w * w, 2.0 * z * wr * w)
+                        })
+                        .sum()
+                })
+                .collect();
+            let sigma = noise / 2f64.sqrt();
+            clean
+                .into_iter()
+                .map(|c| c * Complex64::new(1.0 + sigma * gauss(), sigma * gauss()))
+                .collect()
+        })
+        .collect();
+    (f, h)
+}
+
+fn estimate(noise: f64, seed: u64) -> Vec<(f64, f64, Vec<Complex64>, f64)> {
+    let (f, h) = frfs(noise, seed);
+    let refs: Vec<&[Complex64]> = h.iter().map(|v| v.as_slice()).collect();
+    let o = StabilityOptions::default();
+    let lscf = Lscf::new(&f, &refs, 50.0, 900.0, *o.orders.last().unwrap()).unwrap();
+    let diagram = stabilization(&lscf, &o).unwrap();
+    let modes = select(&diagram, &o);
+    let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
+    let shapes = residues(&f, &refs, &poles, 50.0, 900.0).unwrap();
+    shapes
+        .into_iter()
+        .map(|s| (s.pole.frequency_hz, s.pole.damping_ratio, s.shape, s.mpc))
+        .collect()
+}
+
+fn check(noise: f64, seed: u64, f_tol: f64, z_tol: f64, mac_min: f64) {
+    let found = estimate(noise, seed);
+    let list: Vec<String> = found
+        .iter()
+        .map(|(f, z, _, _)| format!("{f:.3} Hz ζ {z:.5}"))
+        .collect();
+    assert_eq!(found.len(), MODES.len(), "noise {noise}: {list:?}");
+    for ((fr, zr, s), (f, z, shape, _)) in MODES.iter().zip(&found) {
+        assert!(
+            (f - fr).abs() / fr < f_tol,
+            "{fr} Hz found at {f} ({list:?})"
+        );
+        assert!((z - zr).abs() / zr < z_tol, "{fr} Hz: ζ {z} vs {zr}");
+        let truth: Vec<Complex64> = s.iter().map(|x| Complex64::new(*x, 0.0)).collect();
+        let m = mac(shape, &truth);
+        assert!(m >= mac_min, "{fr} Hz: MAC {m}");
+    }
+}
+
+#[test]
+fn noise_free_frfs_give_every_mode_exactly() {
+    check(0.0, 1, 1e-5, 1e-3, 0.9999);
+}
+
+#[test]
+fn frfs_with_40_db_noise_give_every_mode_within_the_field_s_tolerances() {
+    for seed in 1..=5 {
+        check(0.01, seed, 5e-4, 0.10, 0.99);
+    }
+}
+
+#[test]
+fn the_pyuff_measured_frfs_give_six_stable_modes_with_shapes_over_the_three_points() {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data/realworld/ladisk-pyuff-measured-frf-uff58/measurement.uff");
+    if !p.exists() {
+        eprintln!("notice: {} is absent; skipping", p.display());
+        return;
+    }
+    let rotormodal::signal::io::Input::Frf(frfs) =
+        rotormodal::signal::io::read(&p, &Default::default()).unwrap()
+    else {
+        panic!("FRFs expected")
+    };
+    let f = &frfs[0].frequencies_hz;
+    let refs: Vec<&[Complex64]> = frfs.iter().map(|x| x.values.as_slice()).collect();
+    let o = StabilityOptions::default();
+    let lscf = Lscf::new(f, &refs, 20.0, 990.0, *o.orders.last().unwrap()).unwrap();
+    let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
+    let found: Vec<f64> = modes.iter().map(|m| m.pole.frequency_hz).collect();
+    for target in [52.0, 142.0, 279.0, 460.0, 687.0, 959.0] {
+        assert!(
+            found.iter().any(|g| (g - target).abs() < 3.0),
+            "{target} in {found:?}"
+        );
+    }
+    let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
+    let shapes = residues(f, &refs, &poles, 20.0, 990.0).unwrap();
+    assert_eq!(shapes.len(), modes.len(), "no spurious mode: {found:?}");
+    for s in &shapes {
+        // Lightly damped bending modes of a beam are real: MPC near 1 at all three points.
+        assert!(s.mpc > 0.98, "{:.1} Hz: MPC {}", s.pole.frequency_hz, s.mpc);
+    }
+}
