@@ -15,6 +15,9 @@ pub fn is_input_error(e: &(dyn Error + 'static)) -> Option<bool> {
     if let Some(c) = e.downcast_ref::<crate::campaign::CampaignError>() {
         return Some(c.is_input_error());
     }
+    if let Some(l) = e.downcast_ref::<crate::modal::LscfError>() {
+        return Some(l.is_input_error());
+    }
     if e.downcast_ref::<crate::freqlist::FrequencyListError>()
         .is_some()
     {

@@ -2,6 +2,7 @@ use super::signal_args::SignalArgs;
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
+use rotormodal::modal::{analyze_test, StabilityOptions, TestFrfs};
 use rotormodal::report::peaks;
 use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
@@ -21,8 +22,22 @@ pub struct PeaksArgs {
     /// SVG plot of the spectra (|H1| where there is a force) with the picked peaks.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Modal estimation: `peak` (the peak picker, one mode at a time) or `lscf` (in addition:
+    /// poles of all FRFs together over model orders 4 to 60, stabilized and selected
+    /// automatically, with mode shapes over the recordings' points; needs a force channel in
+    /// every recording and the same frequency lines in all).
+    #[arg(long, value_enum, default_value_t = MethodArg::Peak)]
+    method: MethodArg,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodArg {
+    /// The peak picker.
+    Peak,
+    /// Least-squares complex frequency-domain poles and LSFD shapes.
+    Lscf,
 }
 
 pub fn run(a: &PeaksArgs) -> Result<()> {
@@ -31,11 +46,17 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
-    let mut analyzer = Analyzer::new();
-    let mut files = Vec::new();
-    for f in &a.files {
-        files.push(analyze_file(f, &read, &chain, &mut analyzer)?);
-    }
+    let files = match a.method {
+        MethodArg::Peak => {
+            let mut analyzer = Analyzer::new();
+            a.files
+                .iter()
+                .map(|f| analyze_file(f, &read, &chain, &mut analyzer))
+                .collect::<Result<Vec<_>, _>>()?
+        }
+        // One frequency axis for all FRFs: the shortest record for every recording.
+        MethodArg::Lscf => analyze_test(&a.files, &read, &chain)?,
+    };
     for f in &files {
         for n in &f.notes {
             eprintln!("note: {}: {n}", f.source);
@@ -51,7 +72,20 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
-    super::emit(&peaks::render(&files, &combined, a.format.into())?)?;
+    let estimate = match a.method {
+        MethodArg::Peak => None,
+        MethodArg::Lscf => Some(TestFrfs::gather(&files)?.estimate(
+            a.signal.fmin,
+            a.signal.fmax,
+            &StabilityOptions::default(),
+        )?),
+    };
+    super::emit(&peaks::render_with(
+        &files,
+        &combined,
+        estimate.as_ref(),
+        a.format.into(),
+    )?)?;
     Ok(())
 }
 

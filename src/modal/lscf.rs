@@ -58,6 +58,13 @@ pub enum LscfError {
     Numerical(String),
 }
 
+impl LscfError {
+    /// True for data that cannot be fitted (the input's fault), false for numerical failures.
+    pub fn is_input_error(&self) -> bool {
+        matches!(self, LscfError::Data(_))
+    }
+}
+
 impl Lscf {
     /// Prepares the sums for `frfs` (each sampled at `frequencies_hz`) on the band
     /// [fmin_hz, fmax_hz], for orders up to `max_order`.

@@ -22,32 +22,12 @@ pub struct ModeShapeEstimate {
     pub mpc: f64,
 }
 
-/// Residues of `poles` in every FRF over [fmin_hz, fmax_hz], and the shapes they make.
-///
-/// # Errors
-/// [`LscfError::Data`] for fewer lines than unknowns; [`LscfError::Numerical`] when the SVD
-/// does not converge.
-pub fn residues(
-    frequencies_hz: &[f64],
-    frfs: &[&[Complex64]],
-    poles: &[Pole],
-    fmin_hz: f64,
-    fmax_hz: f64,
-) -> Result<Vec<ModeShapeEstimate>, LscfError> {
-    let lines: Vec<usize> = (0..frequencies_hz.len())
-        .filter(|&k| {
-            frequencies_hz[k] >= fmin_hz && frequencies_hz[k] <= fmax_hz && frequencies_hz[k] > 0.0
-        })
-        .collect();
+/// The real design matrix of the LSFD fit (rows: real then imaginary parts at each line;
+/// columns: Re and Im of each residue, of L and of U), its columns scaled to unit norm (the
+/// residual terms and the residues differ by many decades), and the scales.
+fn design(frequencies_hz: &[f64], lines: &[usize], poles: &[Pole]) -> (DMatrix<f64>, Vec<f64>) {
     let nm = poles.len();
-    // Real unknowns: Re, Im of each residue, of L and of U.
     let unknowns = 2 * nm + 4;
-    if 2 * lines.len() < unknowns {
-        return Err(LscfError::Data(format!(
-            "{} lines for {nm} modes: too few to fit the residues",
-            lines.len()
-        )));
-    }
     let lambdas: Vec<Complex64> = poles.iter().map(|p| p.lambda()).collect();
     let i = Complex64::new(0.0, 1.0);
     // Columns: the complex basis function of each real unknown, at each line.
@@ -75,7 +55,6 @@ pub fn residues(
             c.im
         }
     });
-    // Columns scaled to unit norm: the residual terms and the residues differ by many decades.
     let scale: Vec<f64> = (0..unknowns)
         .map(|c| a.column(c).norm().max(1e-300))
         .collect();
@@ -83,6 +62,37 @@ pub fn residues(
     for (c, s) in scale.iter().enumerate() {
         a.column_mut(c).unscale_mut(*s);
     }
+    (a, scale)
+}
+
+/// Residues of `poles` in every FRF over [fmin_hz, fmax_hz], and the shapes they make.
+///
+/// # Errors
+/// [`LscfError::Data`] for fewer lines than unknowns; [`LscfError::Numerical`] when the SVD
+/// does not converge.
+pub fn residues(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    poles: &[Pole],
+    fmin_hz: f64,
+    fmax_hz: f64,
+) -> Result<Vec<ModeShapeEstimate>, LscfError> {
+    let lines: Vec<usize> = (0..frequencies_hz.len())
+        .filter(|&k| {
+            frequencies_hz[k] >= fmin_hz && frequencies_hz[k] <= fmax_hz && frequencies_hz[k] > 0.0
+        })
+        .collect();
+    let nm = poles.len();
+    // Real unknowns: Re, Im of each residue, of L and of U.
+    let unknowns = 2 * nm + 4;
+    if 2 * lines.len() < unknowns {
+        return Err(LscfError::Data(format!(
+            "{} lines for {nm} modes: too few to fit the residues",
+            lines.len()
+        )));
+    }
+    let (a, scale) = design(frequencies_hz, &lines, poles);
+    let n = lines.len();
     let svd = a
         .try_svd(true, true, f64::EPSILON, 100 * unknowns)
         .ok_or_else(|| LscfError::Numerical("the LSFD SVD did not converge".into()))?;

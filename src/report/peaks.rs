@@ -1,6 +1,7 @@
 //! The measured modes of `peaks` as text, Markdown, CSV or JSON.
 
 use super::{Format, Table};
+use crate::modal::ModalEstimate;
 use crate::signal::analysis::{FileResult, MeasuredModes};
 use serde_json::json;
 
@@ -35,8 +36,23 @@ pub fn render(
     m: &MeasuredModes,
     format: Format,
 ) -> Result<String, serde_json::Error> {
+    render_with(files, m, None, format)
+}
+
+/// As [`render`], with the modal estimator's result (`peaks --method lscf`): JSON gains
+/// `lscf` (`band_hz`, `modes` with their shapes, `diagram` with every pole of every order),
+/// the other formats a table of the modes and their shapes.
+///
+/// # Errors
+/// Never in practice (JSON of plain numbers and strings).
+pub fn render_with(
+    files: &[FileResult],
+    m: &MeasuredModes,
+    estimate: Option<&ModalEstimate>,
+    format: Format,
+) -> Result<String, serde_json::Error> {
     if format == Format::Json {
-        let v = json!({
+        let mut v = json!({
             "frequencies_hz": m.frequencies_hz,
             "damping_ratios": m.damping_ratios,
             "spread_hz": m.spread_hz,
@@ -44,8 +60,67 @@ pub fn render(
             "sources": m.sources,
             "recordings": files.iter().map(file_json).collect::<Vec<_>>(),
         });
+        if let Some(e) = estimate {
+            v["lscf"] = serde_json::to_value(e)?;
+        }
         return Ok(serde_json::to_string_pretty(&v)? + "\n");
     }
+    let tables = render_tables(files, m, format);
+    Ok(match estimate {
+        None => tables,
+        Some(e) => {
+            let t = modes_table(e);
+            let body = match format {
+                Format::Markdown => t.markdown(),
+                Format::Csv => t.csv(),
+                _ => t.text(),
+            };
+            format!(
+                "{tables}\nModes and shapes (LSCF, {:.1} to {:.1} Hz; shape |φ|∠phase° per recording and channel)\n\n{body}",
+                e.band_hz.0, e.band_hz.1
+            )
+        }
+    })
+}
+
+/// One row per estimated mode: frequency, damping, spread across orders, MPC, the shape.
+fn modes_table(e: &ModalEstimate) -> Table {
+    let mut head: Vec<String> = ["mode", "frequency_hz", "damping_pct", "spread_hz", "mpc"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    if let Some(m) = e.modes.first() {
+        // The file's name is enough to tell the points of one test apart.
+        head.extend(m.shape.iter().map(|c| {
+            let file = std::path::Path::new(&c.recording)
+                .file_name()
+                .map_or(c.recording.clone(), |n| n.to_string_lossy().into_owned());
+            format!("{file} {}", c.channel)
+        }));
+    }
+    let mut t = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
+    for (i, md) in e.modes.iter().enumerate() {
+        let mut row = vec![
+            (i + 1).to_string(),
+            format!("{:.3}", md.frequency_hz),
+            format!("{:.3}", 100.0 * md.damping_ratio),
+            format!("{:.3}", md.frequency_spread_hz),
+            format!("{:.3}", md.mpc),
+        ];
+        row.extend(md.shape.iter().map(|c| {
+            format!(
+                "{:.3}∠{:+.0}",
+                c.re.hypot(c.im),
+                c.im.atan2(c.re).to_degrees()
+            )
+        }));
+        t.push(row);
+    }
+    t
+}
+
+/// The Table 2 row, the per-mode detail and each recording's peaks.
+fn render_tables(files: &[FileResult], m: &MeasuredModes, format: Format) -> String {
     let head: Vec<String> = (1..=m.frequencies_hz.len())
         .map(|i| format!("ω{i} (Hz)"))
         .collect();
@@ -68,7 +143,7 @@ pub fn render(
             format!("{}/{}", md.found_in.len(), m.sources.len()),
         ]);
     }
-    Ok(match format {
+    match format {
         Format::Markdown => format!(
             "Measured natural frequencies (Table 2 style)\n\n{}\n{}",
             row.markdown(),
@@ -100,5 +175,5 @@ pub fn render(
             out.push('\n');
             out
         }
-    })
+    }
 }

@@ -110,7 +110,7 @@ fn measured_frfs(path: &Path, frfs: Vec<MeasuredFrf>, o: &ChainOptions) -> FileR
 
 /// Without a given upper band limit, where the hammer's force spectrum has fallen 20 dB: above
 /// that H1 divides noise by next to nothing.
-fn force_band_limit(spectra: &Spectra) -> Option<f64> {
+pub fn force_band_limit(spectra: &Spectra) -> Option<f64> {
     let sff = spectra.force_power.as_ref()?;
     let n = sff.len();
     let k0 = (n / 200).max(1);

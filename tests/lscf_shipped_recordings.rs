@@ -1,0 +1,59 @@
+//! `peaks --method lscf` on the shipped hammer test (hits at A, B, C, response at C; made from
+//! the exciter model's mass-normalised shapes with Table 2's frequencies and 0.8 % damping)
+//! gives Table 2's frequencies, the damping the recordings were made with, and the model's
+//! shapes at the three points.
+mod common;
+use num_complex::Complex64;
+use rotormodal::modal::lsfd::mac;
+use rotormodal::model::ExactSolver;
+
+const TABLE2: [f64; 5] = [103.1, 173.4, 232.8, 389.1, 610.9];
+
+#[test]
+fn lscf_recovers_frequencies_damping_and_shapes_at_a_b_c() {
+    let v = common::cli_json(&[
+        "peaks",
+        &common::repo("recordings/exciter/hit-A.csv")
+            .display()
+            .to_string(),
+        &common::repo("recordings/exciter/hit-B.wav")
+            .display()
+            .to_string(),
+        &common::repo("recordings/exciter/hit-C.wav")
+            .display()
+            .to_string(),
+        "--fmax",
+        "1000",
+        "--method",
+        "lscf",
+        "--format",
+        "json",
+    ]);
+    let modes = v["lscf"]["modes"].as_array().expect("lscf modes");
+    assert_eq!(modes.len(), 5, "{modes:?}");
+    // The model's shapes at A, B, C (the recordings keep them; only the frequencies were
+    // replaced by Table 2's).
+    let rotor = common::load("models/exciter.toml", &[]);
+    let solver = ExactSolver::new(&rotor);
+    let model_f = common::first_modes(&rotor, 5);
+    for (k, m) in modes.iter().enumerate() {
+        let f = m["frequency_hz"].as_f64().unwrap();
+        let z = m["damping_ratio"].as_f64().unwrap();
+        assert!((f - TABLE2[k]).abs() / TABLE2[k] < 5e-4, "mode {k}: {f} Hz");
+        assert!((z - 0.008).abs() / 0.008 < 0.05, "mode {k}: ζ {z}");
+        let (_, w) = solver
+            .mode_shape_at(model_f[k], 300, &[0.02, 1.57, 3.12])
+            .unwrap();
+        // H_C,p ∝ φ(C) φ(p): the row of the FRF matrix measured is φ(C) times the shape.
+        let truth: Vec<Complex64> = w.iter().map(|x| Complex64::new(x * w[2], 0.0)).collect();
+        let shape: Vec<Complex64> = m["shape"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| Complex64::new(c["re"].as_f64().unwrap(), c["im"].as_f64().unwrap()))
+            .collect();
+        let mac = mac(&shape, &truth);
+        assert!(mac > 0.999, "mode {k}: MAC {mac} ({shape:?} vs {truth:?})");
+        assert!(m["mpc"].as_f64().unwrap() > 0.99);
+    }
+}
