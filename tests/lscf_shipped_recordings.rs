@@ -57,3 +57,28 @@ fn lscf_recovers_frequencies_damping_and_shapes_at_a_b_c() {
         assert!(m["mpc"].as_f64().unwrap() > 0.99);
     }
 }
+
+#[test]
+fn the_stabilization_diagram_is_drawn_and_goes_only_with_lscf() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("stab.svg");
+    let a = common::repo("recordings/exciter/hit-C.wav")
+        .display()
+        .to_string();
+    let (code, _, err) = common::cli(&[
+        "peaks",
+        &a,
+        "--fmax",
+        "1000",
+        "--method",
+        "lscf",
+        "--stabilization",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("<svg") && text.contains("Stabilization diagram (5 modes selected)"));
+    let (code, _, err) = common::cli(&["peaks", &a, "--stabilization", svg.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--method lscf"), "{err}");
+}

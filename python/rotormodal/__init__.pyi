@@ -97,8 +97,10 @@ def peaks(
     count: Optional[int] = None,
     min_prominence: Optional[float] = None,
     min_height: Optional[float] = None,
+    method: str = "peak",
 ) -> _Json:
-    """Measured natural frequencies and damping, as `peaks --format json`."""
+    """Measured natural frequencies and damping, as `peaks --format json`; method "lscf" adds
+    the modes of all FRFs together with their shapes (key `lscf`)."""
 
 def frf(
     recording: _Source,

@@ -11,6 +11,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing, Parameter};
+use rotormodal::modal::{analyze_test, StabilityOptions, TestFrfs};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
 use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorSpec, SearchLimit};
@@ -540,13 +541,14 @@ fn analyze(
 /// Measured natural frequencies and damping from hammer recordings (paper Table 2): the same
 /// dict as `peaks --format json`. `recordings` is a path, a `Recording`, a 2-D array
 /// (channels × samples, with `sample_rate`; unnamed channels: the first is the force unless
-/// `force` says otherwise) or a list of them.
+/// `force` says otherwise) or a list of them. `method="lscf"` adds `lscf`: the modes of all
+/// FRFs together with their shapes over the recordings (as `peaks --method lscf`).
 ///
 /// >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
 /// >>> [round(f, 1) for f in p["frequencies_hz"]]
 /// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
-#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None))]
+#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="peak"))]
 #[allow(clippy::too_many_arguments)]
 fn peaks<'py>(
     py: Python<'py>,
@@ -559,14 +561,44 @@ fn peaks<'py>(
     count: Option<usize>,
     min_prominence: Option<f64>,
     min_height: Option<f64>,
+    method: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let lscf = match method {
+        "peak" => false,
+        "lscf" => true,
+        m => {
+            return Err(input(format!(
+                "method: expected \"peak\" or \"lscf\", found \"{m}\""
+            )))
+        }
+    };
     let o = read_options(sample_rate, force, response, None)?;
     let chain = chain_options(fmin, fmax, min_prominence, min_height);
     let items = sources(recordings, sample_rate, &o)?;
     let text = py.detach(|| -> PyResult<String> {
-        let files = analyze(items, &o, &chain)?;
+        let paths: Option<Vec<PathBuf>> = items
+            .iter()
+            .map(|s| match s {
+                Source::Path(p) => Some(p.clone()),
+                Source::Recording(_) => None,
+            })
+            .collect();
+        let files = match (lscf, paths) {
+            // One frequency axis for the estimator: the shortest record for every file.
+            (true, Some(p)) => analyze_test(&p, &o, &chain).map_err(err)?,
+            _ => analyze(items, &o, &chain)?,
+        };
         let combined = combine_files(&files, count);
-        report::peaks::render(&files, &combined, Format::Json)
+        let estimate = if lscf {
+            Some(
+                TestFrfs::gather(&files)
+                    .and_then(|t| t.estimate(fmin, fmax, &StabilityOptions::default()))
+                    .map_err(err)?,
+            )
+        } else {
+            None
+        };
+        report::peaks::render_with(&files, &combined, estimate.as_ref(), Format::Json)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))
     })?;
     from_json(py, &text)

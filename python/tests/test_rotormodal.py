@@ -108,6 +108,14 @@ def test_peaks_of_the_campaign_equal_the_command_line():
     assert mine == theirs
 
 
+def test_lscf_peaks_equal_the_command_line():
+    files = [REC / "hit-A.csv", REC / "hit-B.wav", REC / "hit-C.wav"]
+    mine = rotormodal.peaks(files, fmax=1000, method="lscf")
+    theirs = cli_json("peaks", *files, "--fmax", 1000, "--method", "lscf", "--format", "json")
+    assert mine == theirs
+    assert len(mine["lscf"]["modes"]) == 5
+
+
 def test_frf_gives_h1_h2_and_coherence():
     f, h1, h2, g = rotormodal.frf(REC / "hit-C.wav")
     assert f.shape == h1.shape == h2.shape == g.shape

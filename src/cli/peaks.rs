@@ -22,6 +22,10 @@ pub struct PeaksArgs {
     /// SVG plot of the spectra (|H1| where there is a force) with the picked peaks.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// With --method lscf: SVG stabilization diagram (poles per model order over Σ|H|, the
+    /// selected modes marked).
+    #[arg(long, value_name = "FILE.svg")]
+    stabilization: Option<PathBuf>,
     /// Modal estimation: `peak` (the peak picker, one mode at a time) or `lscf` (in addition:
     /// poles of all FRFs together over model orders 4 to 60, stabilized and selected
     /// automatically, with mode shapes over the recordings' points; needs a force channel in
@@ -72,13 +76,19 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
+    if a.stabilization.is_some() && a.method != MethodArg::Lscf {
+        return Err(UsageError("--stabilization goes with --method lscf".into()).into());
+    }
     let estimate = match a.method {
         MethodArg::Peak => None,
-        MethodArg::Lscf => Some(TestFrfs::gather(&files)?.estimate(
-            a.signal.fmin,
-            a.signal.fmax,
-            &StabilityOptions::default(),
-        )?),
+        MethodArg::Lscf => {
+            let test = TestFrfs::gather(&files)?;
+            let e = test.estimate(a.signal.fmin, a.signal.fmax, &StabilityOptions::default())?;
+            if let Some(p) = &a.stabilization {
+                rotormodal::report::figures::stabilization(p, &test, &e)?;
+            }
+            Some(e)
+        }
     };
     super::emit(&peaks::render_with(
         &files,

@@ -285,3 +285,64 @@ pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<
         c.fmax_hz,
     )
 }
+
+/// The stabilization diagram of a modal estimate over the sum of the FRFs' magnitudes, the
+/// selected modes marked.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn stabilization(
+    path: &Path,
+    test: &crate::modal::TestFrfs,
+    e: &crate::modal::ModalEstimate,
+) -> Result<(), PlotError> {
+    use crate::modal::Stability;
+    let (f0, f1) = e.band_hz;
+    let max_order = e.diagram.iter().map(|p| p.order).max().unwrap_or(1) as f64;
+    let class = |s: Stability| -> Vec<(f64, f64)> {
+        e.diagram
+            .iter()
+            .filter(|p| p.stability == s)
+            .map(|p| (p.pole.frequency_hz, p.order as f64))
+            .collect()
+    };
+    let sum: Vec<(f64, f64)> = test
+        .frequencies_hz
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| **f >= f0 && **f <= f1)
+        .map(|(k, f)| {
+            (
+                *f,
+                test.frfs
+                    .iter()
+                    .map(|h| h[k].norm())
+                    .sum::<f64>()
+                    .max(1e-300)
+                    .log10(),
+            )
+        })
+        .collect();
+    let (lo, hi) = sum
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let background: Vec<(f64, f64)> = sum
+        .iter()
+        .map(|(f, v)| (*f, max_order * (v - lo) / (hi - lo).max(1e-12)))
+        .collect();
+    let selected: Vec<f64> = e.modes.iter().map(|m| m.frequency_hz).collect();
+    plot::stabilization(
+        path,
+        &format!("Stabilization diagram ({} modes selected)", e.modes.len()),
+        &[
+            ("new", 3, class(Stability::New)),
+            ("frequency stable", 1, class(Stability::Frequency)),
+            ("frequency and damping stable", 2, class(Stability::Stable)),
+        ],
+        &background,
+        &selected,
+        (f0, f1, max_order),
+    )
+}

@@ -388,3 +388,66 @@ fn draw_markers<'a, 'b: 'a>(
     }
     Ok(())
 }
+
+/// A stabilization diagram: for each class (label, colour index, points (frequency, order)),
+/// its markers; a background curve (frequency, value scaled to the order axis); selected
+/// frequencies as vertical lines.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn stabilization(
+    path: &Path,
+    title: &str,
+    classes: &[(&str, usize, Vec<(f64, f64)>)],
+    background: &[(f64, f64)],
+    selected: &[f64],
+    (f0, f1, max_order): (f64, f64, f64),
+) -> Result<(), PlotError> {
+    let root = SVGBackend::new(path, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(path, e))?;
+    let mut chart = axes(
+        &root,
+        (title, 20),
+        ("frequency (Hz)", "model order"),
+        (f0, f1),
+        (0.0, max_order * 1.05),
+        path,
+    )?;
+    chart
+        .draw_series(LineSeries::new(
+            background.iter().copied(),
+            RGBColor(160, 160, 160).stroke_width(1),
+        ))
+        .map_err(|e| err(path, e))?
+        .label("Σ|H| (log, scaled)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(160, 160, 160)));
+    for &f in selected {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(f, 0.0), (f, max_order * 1.05)],
+                BLACK.mix(0.4).stroke_width(1),
+            ))
+            .map_err(|e| err(path, e))?;
+    }
+    for (label, color, points) in classes {
+        let c = COLORS[*color % COLORS.len()];
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .map(|&(x, y)| Circle::new((x, y), 3, c.filled())),
+            )
+            .map_err(|e| err(path, e))?
+            .label(*label)
+            .legend(move |(x, y)| Circle::new((x + 8, y), 3, c.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .draw()
+        .map_err(|e| err(path, e))?;
+    root.present().map_err(|e| err(path, e))?;
+    Ok(())
+}
