@@ -389,6 +389,10 @@ fn draw_markers<'a, 'b: 'a>(
     Ok(())
 }
 
+/// One class of poles in a stabilization diagram: its legend, palette index and (frequency,
+/// order) points.
+pub type PoleClass<'a> = (&'a str, usize, Vec<(f64, f64)>);
+
 /// A stabilization diagram: for each class (label, colour index, points (frequency, order)),
 /// its markers; a background curve (frequency, value scaled to the order axis); selected
 /// frequencies as vertical lines.
@@ -398,7 +402,7 @@ fn draw_markers<'a, 'b: 'a>(
 pub fn stabilization(
     path: &Path,
     title: &str,
-    classes: &[(&str, usize, Vec<(f64, f64)>)],
+    classes: &[PoleClass],
     background: &[(f64, f64)],
     selected: &[f64],
     (f0, f1, max_order): (f64, f64, f64),
