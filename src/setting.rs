@@ -56,11 +56,13 @@ pub enum Setting {
     Hit,
     /// Modal damping ratios of a synthetic test.
     Damping,
+    /// Positions on the shaft where a mode shape is evaluated, m.
+    At,
 }
 
 impl Setting {
     /// Every setting.
-    pub const ALL: [Setting; 17] = [
+    pub const ALL: [Setting; 18] = [
         Setting::SampleRate,
         Setting::TimeUnit,
         Setting::Force,
@@ -78,6 +80,7 @@ impl Setting {
         Setting::Points,
         Setting::Hit,
         Setting::Damping,
+        Setting::At,
     ];
 
     /// The library's name for it (the campaign file's key where it has one).
@@ -100,6 +103,7 @@ impl Setting {
             Setting::Points => "points",
             Setting::Hit => "hit",
             Setting::Damping => "damping",
+            Setting::At => "at",
         }
     }
 }

@@ -32,3 +32,49 @@ fn deflection_at_points_agrees_with_the_sampled_shape() {
     }
     assert!(solver.mode_shape_at(f[0], 100, &[-0.1]).is_err());
 }
+
+#[test]
+fn modes_at_prints_the_deflection_at_the_points_and_refuses_points_off_the_shaft() {
+    let v = common::cli_json(&[
+        "modes",
+        &common::repo("models/exciter.toml").display().to_string(),
+        "--count",
+        "3",
+        "--at",
+        "0.02,1.57,3.12",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["at_m"], serde_json::json!([0.02, 1.57, 3.12]));
+    let rotor = common::load("models/exciter.toml", &[]);
+    let solver = ExactSolver::new(&rotor);
+    for (k, f) in common::first_modes(&rotor, 3).iter().enumerate() {
+        let (_, w) = solver.mode_shape_at(*f, 300, &[0.02, 1.57, 3.12]).unwrap();
+        let printed: Vec<f64> = v["w_at"][k]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        // The same evaluation; the frequencies may differ in their last bit between the
+        // command's search and this one.
+        for (a, b) in printed.iter().zip(&w) {
+            assert!(
+                (a - b).abs() < 1e-12,
+                "mode {}: {printed:?} vs {w:?}",
+                k + 1
+            );
+        }
+    }
+    let (code, _, err) = common::cli(&[
+        "modes",
+        &common::repo("models/exciter.toml").display().to_string(),
+        "--at",
+        "9",
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("--at: expected positions on the shaft"),
+        "{err}"
+    );
+}

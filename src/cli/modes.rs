@@ -49,6 +49,16 @@ pub struct ModesArgs {
     /// Plot the mode shapes as SVG (paper Fig. 8).
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Print each mode's deflection W at these positions on the shaft, m from its left end
+    /// (exact, normalised as the shapes: largest |W| along all bodies 1); JSON gains `at_m`
+    /// and `w_at` (one row per mode).
+    #[arg(
+        long,
+        value_name = "M[,M...]",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    at: Vec<f64>,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
 }
@@ -125,14 +135,56 @@ pub fn run(a: &ModesArgs) -> Result<()> {
             plot_shapes(p, &report.rotor, &shapes)?;
         }
     }
-    super::emit(&render(&report, a.format.into())?)?;
+    if a.at.is_empty() {
+        super::emit(&render(&report, a.format.into())?)?;
+        return Ok(());
+    }
+    print_with_points(a, &rotor, &report)
+}
+
+/// The modes and each one's deflection at the `--at` points.
+fn print_with_points(
+    a: &ModesArgs,
+    rotor: &rotormodal::model::Rotor,
+    report: &ModesReport,
+) -> Result<()> {
+    let solver = ExactSolver::new(rotor);
+    let w_at: Vec<Vec<f64>> = report
+        .frequencies_hz
+        .iter()
+        .map(|&f| Ok(solver.mode_shape_at(f, 300, &a.at)?.1))
+        .collect::<Result<_, rotormodal::model::ModelError>>()?;
+    let format: Format = a.format.into();
+    if format == Format::Json {
+        let mut v = serde_json::to_value(report)?;
+        v["at_m"] = serde_json::json!(a.at);
+        v["w_at"] = serde_json::json!(w_at);
+        return super::emit(&(serde_json::to_string_pretty(&v)? + "\n"));
+    }
+    let mut head = vec!["mode".to_string(), "frequency_hz".to_string()];
+    head.extend(a.at.iter().map(|x| format!("W({x} m)")));
+    let mut t = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
+    for (k, (f, w)) in report.frequencies_hz.iter().zip(&w_at).enumerate() {
+        let mut row = vec![(k + 1).to_string(), format!("{f:.4}")];
+        row.extend(w.iter().map(|x| format!("{x:+.4}")));
+        t.push(row);
+    }
+    let shapes = match format {
+        Format::Text => format!(
+            "\ndeflection at the points (largest |W| along all bodies = 1)\n\n{}",
+            t.text()
+        ),
+        _ => format!("\n{}", t.render(format)),
+    };
+    super::emit(&(render(report, format)? + &shapes))?;
     Ok(())
 }
 
 fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -> Result<()> {
-    if a.shapes.is_some() || a.plot.is_some() {
+    if a.shapes.is_some() || a.plot.is_some() || !a.at.is_empty() {
         return Err(UsageError(
-            "--shapes and --plot come from the exact solver; drop --method fe for them".into(),
+            "--shapes, --plot and --at come from the exact solver; drop --method fe for them"
+                .into(),
         )
         .into());
     }

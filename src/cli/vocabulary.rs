@@ -29,6 +29,7 @@ fn flag(s: Setting) -> &'static str {
         Setting::Points => "--points",
         Setting::Hit => "--hit",
         Setting::Damping => "--damping",
+        Setting::At => "--at",
     }
 }
 

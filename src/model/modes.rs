@@ -75,9 +75,9 @@ impl<'r> ExactSolver<'r> {
         let length = self.rotor().length_m();
         if let Some(x) = at_m.iter().find(|x| !(**x >= 0.0 && **x <= length)) {
             return Err(ModelError::setting(
-                crate::setting::Setting::Points,
+                crate::setting::Setting::At,
                 "",
-                format!("positions on the shaft, 0 to {length} m"),
+                format!("positions on the shaft, 0 to {length:.4} m"),
                 format!("{x} m"),
             ));
         }
