@@ -1,0 +1,96 @@
+//! How close the estimator comes to the Cramér–Rao bound: for one damped sinusoid in white
+//! noise (the spectrum of a 2 s record at 1 kHz fitted over 1–500 Hz), the RMS frequency error
+//! of LSCF + selection over 40 noise realisations against the bound computed here from the
+//! Fisher information of the four parameters (amplitude, decay rate, angular frequency,
+//! phase). Measured 1.78× (unit-weighted LSCF is not the maximum-likelihood estimator: the
+//! noise of the whole band enters the fit; per order 66× at order 6, 2.3× at 30, 1.7× at 60).
+//! Issue 16 asks for 1.5×, which needs a maximum-likelihood refinement of the selected poles;
+//! until then this test keeps the estimator within 2×.
+use nalgebra::{Matrix4, Vector4};
+use num_complex::Complex64;
+use realfft::RealFftPlanner;
+use rotormodal::modal::{select, stabilization, Lscf, StabilityOptions};
+use std::f64::consts::PI;
+
+const FS: f64 = 1000.0;
+const N: usize = 2000;
+const F0: f64 = 50.3;
+const ZETA: f64 = 0.01;
+const NOISE: f64 = 0.02;
+
+fn signal(t: f64) -> (f64, Vector4<f64>) {
+    // s = A e^{−σt} cos(ωt + φ), A = 1, φ = 0.3; derivatives by A, σ, ω, φ.
+    let w = 2.0 * PI * F0;
+    let sigma = ZETA * w;
+    let (a, phi) = (1.0, 0.3);
+    let e = (-sigma * t).exp();
+    let (c, s) = ((w * t + phi).cos(), (w * t + phi).sin());
+    (
+        a * e * c,
+        Vector4::new(e * c, -t * a * e * c, -t * a * e * s, -a * e * s),
+    )
+}
+
+/// √(F⁻¹)_ωω / 2π: the Cramér–Rao bound of the frequency, Hz.
+fn frequency_bound_hz() -> f64 {
+    let mut f = Matrix4::zeros();
+    for k in 0..N {
+        let (_, d) = signal(k as f64 / FS);
+        f += d * d.transpose();
+    }
+    f /= NOISE * NOISE;
+    let inv = f.try_inverse().expect("Fisher information invertible");
+    inv[(2, 2)].sqrt() / (2.0 * PI)
+}
+
+#[test]
+fn lscf_frequency_errors_stay_within_twice_the_cramer_rao_bound() {
+    let bound = frequency_bound_hz();
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fft = planner.plan_fft_forward(N);
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut gauss = move || {
+        let mut u = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (a, b) = (u().max(1e-300), u());
+        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
+    };
+    let freqs: Vec<f64> = (0..=N / 2).map(|k| k as f64 * FS / N as f64).collect();
+    // The default sweep: a noisy band needs over-modelling (the order-2 pole of one mode in
+    // 500 Hz of noise is biased to ζ 0.4; from order ~16 on it settles).
+    let o = StabilityOptions::default();
+    let runs = 40;
+    let mut sq = 0.0;
+
+    for _ in 0..runs {
+        let mut x: Vec<f64> = (0..N)
+            .map(|k| signal(k as f64 / FS).0 + NOISE * gauss())
+            .collect();
+        let mut spec = fft.make_output_vec();
+        fft.process(&mut x, &mut spec).unwrap();
+        let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
+        let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
+        let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
+        // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
+        let damped = modes
+            .iter()
+            .map(|m| m.pole.lambda().im / (2.0 * PI))
+            .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))
+            .expect("the mode is found");
+        sq += (damped - F0).powi(2);
+    }
+    let rms = (sq / runs as f64).sqrt();
+    eprintln!(
+        "RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.2}",
+        rms / bound
+    );
+    assert!(
+        rms <= 2.0 * bound,
+        "RMS frequency error {rms:.3e} Hz vs the Cramér–Rao bound {bound:.3e} Hz ({:.2}×)",
+        rms / bound
+    );
+}
