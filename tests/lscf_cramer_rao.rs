@@ -6,6 +6,7 @@
 //! noise of the whole band enters the fit; per order 66× at order 6, 2.3× at 30, 1.7× at 60).
 //! Issue 16 asks for 1.5×, which needs a maximum-likelihood refinement of the selected poles;
 //! until then this test keeps the estimator within 2×.
+mod common;
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
@@ -48,17 +49,7 @@ fn lscf_frequency_errors_stay_within_twice_the_cramer_rao_bound() {
     let bound = frequency_bound_hz();
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(N);
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut gauss = move || {
-        let mut u = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let (a, b) = (u().max(1e-300), u());
-        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
-    };
+    let mut gauss = common::gaussian(0x9e37_79b9_7f4a_7c15);
     let freqs: Vec<f64> = (0..=N / 2).map(|k| k as f64 * FS / N as f64).collect();
     // The default sweep: a noisy band needs over-modelling (the order-2 pole of one mode in
     // 500 Hz of noise is biased to ζ 0.4; from order ~16 on it settles).

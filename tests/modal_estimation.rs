@@ -3,6 +3,7 @@
 //! and with 1 % complex noise on every line (a signal-to-noise ratio of 40 dB at every
 //! frequency, as an averaged H1 of a hammer test has it; noise relative to the largest peak
 //! would bury the 6 %-damped mode, 66 dB below the 0.05 % one, in these receptances).
+mod common;
 use num_complex::Complex64;
 use rotormodal::modal::{mac, residues, select, stabilization, Lscf, StabilityOptions};
 use std::f64::consts::PI;
@@ -21,18 +22,7 @@ const MODES: &[(f64, f64, [f64; 3])] = &[
 /// 0.25 Hz lines to 1 kHz; `noise` is the complex noise's RMS relative to |H| at each line.
 fn frfs(noise: f64, seed: u64) -> (Vec<f64>, Vec<Vec<Complex64>>) {
     let f: Vec<f64> = (0..=4000).map(|k| 0.25 * k as f64).collect();
-    let mut state = seed.max(1);
-    let mut gauss = move || {
-        // xorshift64 + Box–Muller: reproducible noise.
-        let mut u = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let (a, b) = (u().max(1e-300), u());
-        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
-    };
+    let mut gauss = common::gaussian(seed.max(1));
     let h: Vec<Vec<Complex64>> = (0..3)
         .map(|p| {
             let clean: Vec<Complex64> = f

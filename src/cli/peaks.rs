@@ -48,6 +48,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if a.count == Some(0) {
         return Err(UsageError("--count must be at least 1".into()).into());
     }
+    if a.stabilization.is_some() && a.method != MethodArg::Lscf {
+        return Err(UsageError("--stabilization goes with --method lscf".into()).into());
+    }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
     let files = match a.method {
@@ -75,9 +78,6 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
-    }
-    if a.stabilization.is_some() && a.method != MethodArg::Lscf {
-        return Err(UsageError("--stabilization goes with --method lscf".into()).into());
     }
     let estimate = match a.method {
         MethodArg::Peak => None,

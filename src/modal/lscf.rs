@@ -202,6 +202,8 @@ impl Lscf {
         let schur = Schur::try_new(c, f64::EPSILON, 100 * n.max(1)).ok_or_else(|| {
             LscfError::Numerical(format!("the order-{n} companion matrix did not converge"))
         })?;
+        // Only reads the converged quasi-triangular factor: the iteration, with its limit, is
+        // `try_new` above.
         let roots: DVector<Complex64> = schur.complex_eigenvalues();
         let mut poles: Vec<Pole> = roots
             .iter()

@@ -68,10 +68,10 @@ pub struct ModalEstimate {
     pub diagram: Vec<StablePole>,
 }
 
-/// The recordings of one test analysed on common frequency lines: each file through the
-/// chain, and where their records came out of different lengths (the record is cut where each
-/// response has decayed), all again with the shortest record, so that their FRFs share one
-/// axis. Files with measured FRFs are taken as they are.
+/// The recordings of one test analysed on common frequency lines: each file read once, and
+/// where their records would come out of different lengths (the record is cut where each
+/// response has decayed), all analysed with the shortest, so that their FRFs share one axis.
+/// Files with measured FRFs are taken as they are.
 ///
 /// # Errors
 /// As [`analyze_file`](crate::signal::analysis::analyze_file).
@@ -80,32 +80,33 @@ pub fn analyze_test(
     read: &crate::signal::io::ReadOptions,
     chain: &crate::signal::analysis::ChainOptions,
 ) -> Result<Vec<FileResult>, crate::signal::SignalError> {
-    use crate::signal::analysis::analyze_file;
+    use crate::signal::analysis::analyze_input;
+    use crate::signal::hits::find_hits;
+    use crate::signal::io::{read as read_file, Input};
     use crate::signal::spectrum::Analyzer;
-    let mut analyzer = Analyzer::new();
-    let first: Vec<FileResult> = paths
+    let inputs: Vec<Input> = paths
         .iter()
-        .map(|p| analyze_file(p, read, chain, &mut analyzer))
+        .map(|p| read_file(p, read))
         .collect::<Result<_, _>>()?;
-    let records: Vec<f64> = first
-        .iter()
-        .filter_map(|f| match &f.data {
-            ChainData::Spectra(s) => {
-                Some((s.record_len as f64 / s.sample_rate_hz, s.sample_rate_hz))
-            }
-            ChainData::Frf(_) => None,
-        })
-        .map(|(t, fs)| t - (chain.hits.pretrigger_s * fs).round() / fs)
-        .collect();
-    let shortest = records.iter().copied().fold(f64::INFINITY, f64::min);
-    if records.iter().all(|r| (r - shortest).abs() < 1e-12) || chain.hits.record_s.is_some() {
-        return Ok(first);
+    // The record after the pre-trigger that each recording's hits would get, s.
+    let mut records = Vec::new();
+    for input in &inputs {
+        if let Input::Time(rec) = input {
+            let fs = rec.sample_rate_hz;
+            let pre = (chain.hits.pretrigger_s * fs).round();
+            records.push((find_hits(rec, &chain.hits)?.record_len as f64 - pre) / fs);
+        }
     }
+    let shortest = records.iter().copied().fold(f64::INFINITY, f64::min);
     let mut common = *chain;
-    common.hits.record_s = Some(shortest);
+    if chain.hits.record_s.is_none() && records.iter().any(|r| (r - shortest).abs() >= 1e-12) {
+        common.hits.record_s = Some(shortest);
+    }
+    let mut analyzer = Analyzer::new();
     paths
         .iter()
-        .map(|p| analyze_file(p, read, &common, &mut analyzer))
+        .zip(inputs)
+        .map(|(p, input)| analyze_input(p, input, &common, &mut analyzer))
         .collect()
 }
 
@@ -223,9 +224,10 @@ impl TestFrfs {
         let modes = selected
             .iter()
             .zip(shapes)
-            .map(|(m, s)| EstimatedMode {
-                frequency_hz: corrected(m.pole).0,
-                damping_ratio: corrected(m.pole).1,
+            .map(|(m, s)| (m, s, corrected(m.pole)))
+            .map(|(m, s, (frequency_hz, damping_ratio))| EstimatedMode {
+                frequency_hz,
+                damping_ratio,
                 frequency_spread_hz: m.frequency_spread_hz,
                 damping_spread: m.damping_spread,
                 orders: m.orders,

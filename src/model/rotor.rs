@@ -290,22 +290,7 @@ impl Rotor {
     /// [`ModelError::Unsupported`] for overlapping sleeves.
     pub fn from_parts(parts: RotorParts) -> Result<Rotor, ModelError> {
         parts.check()?;
-        let RotorParts {
-            name,
-            materials,
-            shaft,
-            sleeves,
-            stations,
-            theory,
-        } = parts;
-        Ok(Rotor {
-            name,
-            materials,
-            shaft,
-            sleeves,
-            stations,
-            theory,
-        })
+        Ok(Rotor::unchecked(parts))
     }
 
     /// The parts, to edit and rebuild with [`Rotor::from_parts`].
@@ -324,6 +309,10 @@ impl Rotor {
     /// file's own terms; the SI invariants are asserted in debug builds.
     pub(crate) fn assemble(parts: RotorParts) -> Rotor {
         debug_assert!(parts.check().is_ok(), "{:?}", parts.check());
+        Rotor::unchecked(parts)
+    }
+
+    fn unchecked(parts: RotorParts) -> Rotor {
         let RotorParts {
             name,
             materials,

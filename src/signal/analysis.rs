@@ -70,7 +70,21 @@ pub fn analyze_file(
     o: &ChainOptions,
     analyzer: &mut Analyzer,
 ) -> Result<FileResult, SignalError> {
-    match read(path, read_options)? {
+    analyze_input(path, read(path, read_options)?, o, analyzer)
+}
+
+/// The chain on what a file held: peaks of measured FRFs as read, or hits, spectra and peaks
+/// of time histories.
+///
+/// # Errors
+/// As [`analyze_recording`].
+pub fn analyze_input(
+    path: &Path,
+    input: Input,
+    o: &ChainOptions,
+    analyzer: &mut Analyzer,
+) -> Result<FileResult, SignalError> {
+    match input {
         Input::Frf(frfs) => Ok(measured_frfs(path, frfs, o)),
         Input::Time(rec) => analyze_recording(rec, o, analyzer),
     }

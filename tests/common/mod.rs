@@ -112,3 +112,19 @@ pub fn edited(rotor: &Rotor, f: impl FnOnce(&mut rotormodal::model::RotorParts))
     f(&mut parts);
     Rotor::from_parts(parts).expect("the edited rotor is valid")
 }
+
+/// Seeded standard-normal samples (xorshift64 and Box–Muller): reproducible noise for tests.
+/// `state` must not be 0.
+#[allow(dead_code)]
+pub fn gaussian(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
+        let mut u = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (a, b) = (u().max(1e-300), u());
+        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    }
+}
