@@ -1,16 +1,15 @@
 //! How close the estimator comes to the Cramér–Rao bound: for one damped sinusoid in white
 //! noise (the spectrum of a 2 s record at 1 kHz fitted over 1–500 Hz), the RMS frequency error
-//! of LSCF + selection over 40 noise realisations against the bound computed here from the
-//! Fisher information of the four parameters (amplitude, decay rate, angular frequency,
-//! phase). Measured 1.78× (unit-weighted LSCF is not the maximum-likelihood estimator: the
-//! noise of the whole band enters the fit; per order 66× at order 6, 2.3× at 30, 1.7× at 60).
-//! Issue 16 asks for 1.5×, which needs a maximum-likelihood refinement of the selected poles;
-//! until then this test keeps the estimator within 2×.
+//! of LSCF + selection + the maximum-likelihood refinement over 40 noise realisations against
+//! the bound computed here from the Fisher information of the four parameters (amplitude,
+//! decay rate, angular frequency, phase). Measured 0.93× (40 realisations: the RMS itself
+//! scatters by ±11 %); LSCF's poles alone gave 1.78× (its linearised error weights the lines
+//! by |A(z)|², so it is not the least-squares estimator).
 mod common;
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
-use rotormodal::modal::{select, stabilization, Lscf, StabilityOptions};
+use rotormodal::modal::{refine, select, stabilization, Lscf, StabilityOptions};
 use std::f64::consts::PI;
 
 const FS: f64 = 1000.0;
@@ -45,7 +44,7 @@ fn frequency_bound_hz() -> f64 {
 }
 
 #[test]
-fn lscf_frequency_errors_stay_within_twice_the_cramer_rao_bound() {
+fn refined_frequency_errors_stay_within_one_and_a_half_times_the_cramer_rao_bound() {
     let bound = frequency_bound_hz();
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(N);
@@ -66,10 +65,13 @@ fn lscf_frequency_errors_stay_within_twice_the_cramer_rao_bound() {
         let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
         let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
         let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
+        let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
+        let refined = refine(&freqs, &[&spec], &poles, 1.0, FS / 2.0).unwrap();
         // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
-        let damped = modes
+        let damped = refined
+            .poles
             .iter()
-            .map(|m| m.pole.lambda().im / (2.0 * PI))
+            .map(|p| p.lambda().im / (2.0 * PI))
             .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))
             .expect("the mode is found");
         sq += (damped - F0).powi(2);
@@ -79,8 +81,9 @@ fn lscf_frequency_errors_stay_within_twice_the_cramer_rao_bound() {
         "RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.2}",
         rms / bound
     );
+    // Below 0.6× would mean the bound is wrong (40 realisations scatter the RMS by ±11 %).
     assert!(
-        rms <= 2.0 * bound,
+        rms <= 1.5 * bound && rms >= 0.6 * bound,
         "RMS frequency error {rms:.3e} Hz vs the Cramér–Rao bound {bound:.3e} Hz ({:.2}×)",
         rms / bound
     );

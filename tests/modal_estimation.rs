@@ -5,7 +5,9 @@
 //! would bury the 6 %-damped mode, 66 dB below the 0.05 % one, in these receptances).
 mod common;
 use num_complex::Complex64;
-use rotormodal::modal::{mac, residues, select, stabilization, Lscf, StabilityOptions};
+use rotormodal::modal::{
+    analyze_test, mac, residues, select, stabilization, Lscf, StabilityOptions, TestFrfs,
+};
 use std::f64::consts::PI;
 
 /// (frequency Hz, damping ratio, shape at the three points): a light and a heavy mode, two
@@ -102,28 +104,24 @@ fn the_pyuff_measured_frfs_give_six_stable_modes_with_shapes_over_the_three_poin
         eprintln!("notice: {} is absent; skipping", p.display());
         return;
     }
-    let rotormodal::signal::io::Input::Frf(frfs) =
-        rotormodal::signal::io::read(&p, &Default::default()).unwrap()
-    else {
-        panic!("FRFs expected")
-    };
-    let f = &frfs[0].frequencies_hz;
-    let refs: Vec<&[Complex64]> = frfs.iter().map(|x| x.values.as_slice()).collect();
-    let o = StabilityOptions::default();
-    let lscf = Lscf::new(f, &refs, 20.0, 990.0, *o.orders.last().unwrap()).unwrap();
-    let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
-    let found: Vec<f64> = modes.iter().map(|m| m.pole.frequency_hz).collect();
-    for target in [52.0, 142.0, 279.0, 460.0, 687.0, 959.0] {
-        assert!(
-            found.iter().any(|g| (g - target).abs() < 3.0),
-            "{target} in {found:?}"
-        );
+    let files = analyze_test(
+        &[p],
+        &Default::default(),
+        &rotormodal::signal::analysis::ChainOptions::default(),
+    )
+    .unwrap();
+    let test = TestFrfs::gather(&files).unwrap();
+    let e = test
+        .estimate(Some(20.0), Some(990.0), &StabilityOptions::default())
+        .unwrap();
+    let found: Vec<f64> = e.modes.iter().map(|m| m.frequency_hz).collect();
+    assert_eq!(found.len(), 6, "six modes, no spurious one: {found:?}");
+    for (g, target) in found.iter().zip([51.5, 142.2, 278.7, 460.4, 687.2, 958.5]) {
+        assert!((g - target).abs() < 1.0, "{target} Hz found at {g}");
     }
-    let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
-    let shapes = residues(f, &refs, &poles, 20.0, 990.0).unwrap();
-    assert_eq!(shapes.len(), modes.len(), "no spurious mode: {found:?}");
-    for s in &shapes {
+    for m in &e.modes {
         // Lightly damped bending modes of a beam are real: MPC near 1 at all three points.
-        assert!(s.mpc > 0.98, "{:.1} Hz: MPC {}", s.pole.frequency_hz, s.mpc);
+        assert!(m.mpc > 0.98, "{:.1} Hz: MPC {}", m.frequency_hz, m.mpc);
+        assert_eq!(m.shape.len(), 3, "a component at each of the three points");
     }
 }

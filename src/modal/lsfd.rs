@@ -5,7 +5,7 @@
 //! solved per FRF by a bounded SVD.
 
 use super::lscf::{LscfError, Pole};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -20,32 +20,57 @@ pub struct ModeShapeEstimate {
     pub shape: Vec<Complex64>,
     /// Modal phase collinearity (1: a real, normal mode; Pappa, Elliott and Schenk 1993).
     pub mpc: f64,
+    /// The mode's peak |R| / σ over the RMS misfit of the whole model within ±2 % of its
+    /// frequency (at least ±5 lines), in the FRF where that ratio is largest: how far the
+    /// mode stands out of what the model cannot explain. A pole that fits noise stands at a
+    /// few; a measured mode at 20 dB stands at tens.
+    pub peak_to_misfit: f64,
+}
+
+/// The complex basis functions of the LSFD model at the Laplace variables `s` (iω of each
+/// line): per line, Re and Im of each residue, of L and of U (2 × modes + 4 columns).
+pub(crate) fn design_basis(s: &[Complex64], lambdas: &[Complex64]) -> Vec<Vec<Complex64>> {
+    let nm = lambdas.len();
+    let i = Complex64::new(0.0, 1.0);
+    s.iter()
+        .map(|&s| {
+            let mut row = vec![Complex64::new(0.0, 0.0); 2 * nm + 4];
+            for (r, l) in lambdas.iter().enumerate() {
+                let a = 1.0 / (s - l);
+                let b = 1.0 / (s - l.conj());
+                // R = x + iy: R/(s−λ) + R*/(s−λ*) = x (a + b) + y i (a − b).
+                row[2 * r] = a + b;
+                row[2 * r + 1] = i * (a - b);
+            }
+            row[2 * nm] = 1.0 / (s * s);
+            row[2 * nm + 1] = i / (s * s);
+            row[2 * nm + 2] = Complex64::new(1.0, 0.0);
+            row[2 * nm + 3] = i;
+            row
+        })
+        .collect()
+}
+
+/// The lines of `frequencies_hz` in [fmin_hz, fmax_hz] above 0 Hz.
+pub(crate) fn band_lines(frequencies_hz: &[f64], fmin_hz: f64, fmax_hz: f64) -> Vec<usize> {
+    (0..frequencies_hz.len())
+        .filter(|&k| {
+            frequencies_hz[k] >= fmin_hz && frequencies_hz[k] <= fmax_hz && frequencies_hz[k] > 0.0
+        })
+        .collect()
 }
 
 /// The real design matrix of the LSFD fit (rows: real then imaginary parts at each line;
 /// columns: Re and Im of each residue, of L and of U), its columns scaled to unit norm (the
 /// residual terms and the residues differ by many decades), and the scales.
 fn design(frequencies_hz: &[f64], lines: &[usize], poles: &[Pole]) -> (DMatrix<f64>, Vec<f64>) {
-    let nm = poles.len();
-    let unknowns = 2 * nm + 4;
+    let unknowns = 2 * poles.len() + 4;
     let lambdas: Vec<Complex64> = poles.iter().map(|p| p.lambda()).collect();
-    let i = Complex64::new(0.0, 1.0);
-    // Columns: the complex basis function of each real unknown, at each line.
-    let mut basis = vec![vec![Complex64::new(0.0, 0.0); unknowns]; lines.len()];
-    for (row, &k) in lines.iter().enumerate() {
-        let s = i * 2.0 * PI * frequencies_hz[k];
-        for (r, l) in lambdas.iter().enumerate() {
-            let a = 1.0 / (s - l);
-            let b = 1.0 / (s - l.conj());
-            // R = x + iy: R/(s−λ) + R*/(s−λ*) = x (a + b) + y i (a − b).
-            basis[row][2 * r] = a + b;
-            basis[row][2 * r + 1] = i * (a - b);
-        }
-        basis[row][2 * nm] = 1.0 / (s * s);
-        basis[row][2 * nm + 1] = i / (s * s);
-        basis[row][2 * nm + 2] = Complex64::new(1.0, 0.0);
-        basis[row][2 * nm + 3] = i;
-    }
+    let s: Vec<Complex64> = lines
+        .iter()
+        .map(|&k| Complex64::new(0.0, 2.0 * PI * frequencies_hz[k]))
+        .collect();
+    let basis = design_basis(&s, &lambdas);
     let n = lines.len();
     let a = DMatrix::from_fn(2 * n, unknowns, |row, col| {
         let c = basis[row % n][col];
@@ -77,11 +102,22 @@ pub fn residues(
     fmin_hz: f64,
     fmax_hz: f64,
 ) -> Result<Vec<ModeShapeEstimate>, LscfError> {
-    let lines: Vec<usize> = (0..frequencies_hz.len())
-        .filter(|&k| {
-            frequencies_hz[k] >= fmin_hz && frequencies_hz[k] <= fmax_hz && frequencies_hz[k] > 0.0
-        })
-        .collect();
+    Ok(fit(frequencies_hz, frfs, poles, fmin_hz, fmax_hz)?.0)
+}
+
+/// As [`residues`], with what the model leaves of each FRF (measured − fitted on the band's
+/// lines, 0 elsewhere), where modes the poles missed still stand out.
+///
+/// # Errors
+/// As [`residues`].
+pub fn fit(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    poles: &[Pole],
+    fmin_hz: f64,
+    fmax_hz: f64,
+) -> Result<(Vec<ModeShapeEstimate>, Vec<Vec<Complex64>>), LscfError> {
+    let lines = band_lines(frequencies_hz, fmin_hz, fmax_hz);
     let nm = poles.len();
     // Real unknowns: Re, Im of each residue, of L and of U.
     let unknowns = 2 * nm + 4;
@@ -94,11 +130,14 @@ pub fn residues(
     let (a, scale) = design(frequencies_hz, &lines, poles);
     let n = lines.len();
     let svd = a
+        .clone()
         .try_svd(true, true, f64::EPSILON, 100 * unknowns)
         .ok_or_else(|| LscfError::Numerical("the LSFD SVD did not converge".into()))?;
     let mut per_mode: Vec<Vec<Complex64>> = vec![Vec::with_capacity(frfs.len()); nm];
+    let mut standout = vec![0.0f64; nm];
+    let mut left = Vec::with_capacity(frfs.len());
     for h in frfs {
-        let b = nalgebra::DVector::from_fn(2 * n, |row, _| {
+        let b = DVector::from_fn(2 * n, |row, _| {
             let v = h[lines[row % n]];
             if row < n {
                 v.re
@@ -109,17 +148,25 @@ pub fn residues(
         let x = svd
             .solve(&b, 1e-12)
             .map_err(|e| LscfError::Numerical(format!("LSFD: {e}")))?;
+        let misfit = &b - &a * &x;
+        let mut rest = vec![Complex64::new(0.0, 0.0); h.len()];
+        for (row, &k) in lines.iter().enumerate() {
+            rest[k] = Complex64::new(misfit[row], misfit[row + n]);
+        }
+        left.push(rest);
         for r in 0..nm {
-            per_mode[r].push(Complex64::new(
-                x[2 * r] / scale[2 * r],
-                x[2 * r + 1] / scale[2 * r + 1],
-            ));
+            let res = Complex64::new(x[2 * r] / scale[2 * r], x[2 * r + 1] / scale[2 * r + 1]);
+            let rms = local_rms(frequencies_hz, &lines, &misfit, poles[r].frequency_hz);
+            let sigma = -poles[r].lambda().re;
+            standout[r] = standout[r].max(res.norm() / sigma / rms.max(f64::MIN_POSITIVE));
+            per_mode[r].push(res);
         }
     }
-    Ok(poles
+    let shapes = poles
         .iter()
         .zip(per_mode)
-        .map(|(p, res)| {
+        .zip(standout)
+        .map(|((p, res), peak_to_misfit)| {
             let big = res
                 .iter()
                 .copied()
@@ -131,9 +178,34 @@ pub fn residues(
                 mpc: mpc(&shape),
                 residues: res,
                 shape,
+                peak_to_misfit,
             }
         })
-        .collect())
+        .collect();
+    Ok((shapes, left))
+}
+
+/// RMS of the stacked `misfit` (real parts, then imaginary, on `lines`) within ±2 % of
+/// `f_hz`, or over the 11 lines around it where ±2 % holds fewer.
+fn local_rms(frequencies_hz: &[f64], lines: &[usize], misfit: &DVector<f64>, f_hz: f64) -> f64 {
+    let n = lines.len();
+    let near: Vec<usize> = (0..n)
+        .filter(|&k| (frequencies_hz[lines[k]] - f_hz).abs() <= 0.02 * f_hz)
+        .collect();
+    let centre = lines
+        .partition_point(|&k| frequencies_hz[k] < f_hz)
+        .min(n - 1);
+    let span: Vec<usize> = if near.len() >= 11 {
+        near
+    } else {
+        (centre.saturating_sub(5)..(centre + 6).min(n)).collect()
+    };
+    (span
+        .iter()
+        .map(|&k| misfit[k].powi(2) + misfit[k + n].powi(2))
+        .sum::<f64>()
+        / span.len().max(1) as f64)
+        .sqrt()
 }
 
 /// Modal phase collinearity of a complex shape: ((λ₁ − λ₂)/(λ₁ + λ₂))² of the 2 × 2 matrix of

@@ -2,17 +2,25 @@
 //! stabilization and automatic selection, residues and mode shapes at the measured points
 //! (LSFD). Beside `signal/`, which gives the FRFs; it knows nothing of rotors or reports.
 //!
-//! `peaks --method lscf` runs it on the FRFs of all recordings; it is not yet the default nor
-//! in `run` (issue 16 continues).
+//! A test's FRFs ([`TestFrfs`]) → sub-band LSCF sweeps (sub-bands) → stabilization and
+//! clustering ([`mod@stabilization`]) → maximum-likelihood refinement ([`mod@refine`]) → LSFD residues
+//! and shapes ([`lsfd`]) → screening ([`screen`]) → a second sweep over the misfit
+//! ([`estimate`]). `peaks --method lscf` runs it on the FRFs of all recordings.
 
+mod bands;
+pub mod estimate;
 pub mod lscf;
 pub mod lsfd;
+pub mod refine;
+pub mod screen;
 pub mod stabilization;
 pub mod test_frfs;
 
+pub use estimate::{EstimatedMode, ModalEstimate, ShapeComponent};
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, residues, ModeShapeEstimate};
+pub use refine::{refine, Refined};
 pub use stabilization::{
     select, stabilization, SelectedMode, Stability, StabilityOptions, StablePole,
 };
-pub use test_frfs::{analyze_test, EstimatedMode, ModalEstimate, ShapeComponent, TestFrfs};
+pub use test_frfs::{analyze_inputs, analyze_test, TestFrfs};

@@ -75,15 +75,27 @@ pub struct SelectedMode {
     pub orders: usize,
 }
 
-/// The poles of every order of the sweep with their labels.
+/// The poles of every order of the sweep with their labels; the sweep ends early at an order
+/// whose normal equations cannot be solved.
 ///
 /// # Errors
-/// As [`Lscf::poles`].
+/// As [`Lscf::poles`], for the first order of the sweep.
 pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole>, LscfError> {
     let mut out = Vec::new();
     let mut previous: Vec<Pole> = Vec::new();
-    for &order in o.orders.iter().filter(|&&n| n <= lscf.max_order()) {
-        let poles = lscf.poles(order)?;
+    for (k, &order) in o
+        .orders
+        .iter()
+        .filter(|&&n| n <= lscf.max_order())
+        .enumerate()
+    {
+        // The basis of a band that starts well above 0 Hz (a sub-band) grows ill-conditioned
+        // with the order: the sweep ends at the first order it cannot solve.
+        let poles = match lscf.poles(order) {
+            Ok(p) => p,
+            Err(LscfError::Numerical(_)) if k > 0 => break,
+            Err(e) => return Err(e),
+        };
         for p in &poles {
             let near = previous.iter().min_by(|a, b| {
                 (a.frequency_hz - p.frequency_hz)
@@ -141,27 +153,32 @@ pub fn select(diagram: &[StablePole], o: &StabilityOptions) -> Vec<SelectedMode>
         v.dedup();
         v.len().max(1)
     };
-    let mut stable: Vec<Pole> = diagram
+    let mut stable: Vec<StablePole> = diagram
         .iter()
-        .filter(|p| p.stability == Stability::Stable && p.pole.damping_ratio < o.max_damping)
-        .map(|p| p.pole)
+        .filter(|p| p.stability != Stability::New && p.pole.damping_ratio < o.max_damping)
+        .copied()
         .collect();
-    stable.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    let mut clusters: Vec<Vec<Pole>> = Vec::new();
+    stable.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
+    let mut chains: Vec<Vec<StablePole>> = Vec::new();
     for p in stable {
-        match clusters.last_mut() {
+        match chains.last_mut() {
             Some(c)
-                if p.frequency_hz - c[c.len() - 1].frequency_hz
-                    <= o.cluster_gap * p.frequency_hz =>
+                if p.pole.frequency_hz - c[c.len() - 1].pole.frequency_hz
+                    <= o.cluster_gap * p.pole.frequency_hz =>
             {
                 c.push(p)
             }
-            _ => clusters.push(vec![p]),
+            _ => chains.push(vec![p]),
         }
+    }
+    let needed = o.min_fraction * orders as f64;
+    let mut clusters: Vec<Vec<Pole>> = Vec::new();
+    for c in chains {
+        split_close_modes(c, needed, &mut clusters);
     }
     clusters
         .into_iter()
-        .filter(|c| c.len() as f64 >= o.min_fraction * orders as f64)
+        .filter(|c| c.len() as f64 >= needed)
         .map(|c| {
             let mut f: Vec<f64> = c.iter().map(|p| p.frequency_hz).collect();
             let mut z: Vec<f64> = c.iter().map(|p| p.damping_ratio).collect();
@@ -177,4 +194,39 @@ pub fn select(diagram: &[StablePole], o: &StabilityOptions) -> Vec<SelectedMode>
             }
         })
         .collect()
+}
+
+/// Puts `chain` (stable poles sorted by frequency, each within the gap of the next) into
+/// `out` as one cluster, or as two where it holds two modes: close modes (two 1 % apart at
+/// 40 dB scatter over the gap between them across orders) chain into one run, but then many
+/// orders have two poles in it. Split at the cut that leaves the least spread on either side
+/// (Otsu's rule), when each side is stable in enough orders on its own; recursively.
+fn split_close_modes(chain: Vec<StablePole>, needed: f64, out: &mut Vec<Vec<Pole>>) {
+    let mut orders: Vec<usize> = chain.iter().map(|p| p.order).collect();
+    orders.sort_unstable();
+    let doubled = orders.windows(2).filter(|w| w[0] == w[1]).count();
+    let n = chain.len();
+    if (doubled as f64) < needed || n < 4 {
+        out.push(chain.into_iter().map(|p| p.pole).collect());
+        return;
+    }
+    let f: Vec<f64> = chain.iter().map(|p| p.pole.frequency_hz).collect();
+    let spread = |v: &[f64]| {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        v.iter().map(|x| (x - m) * (x - m)).sum::<f64>()
+    };
+    let best = (1..n)
+        .filter(|&k| k as f64 >= needed && (n - k) as f64 >= needed)
+        .min_by(|&a, &b| {
+            (spread(&f[..a]) + spread(&f[a..])).total_cmp(&(spread(&f[..b]) + spread(&f[b..])))
+        });
+    match best {
+        Some(k) => {
+            let mut left = chain;
+            let right = left.split_off(k);
+            split_close_modes(left, needed, out);
+            split_close_modes(right, needed, out);
+        }
+        None => out.push(chain.into_iter().map(|p| p.pole).collect()),
+    }
 }

@@ -1,10 +1,9 @@
 //! The FRFs of a whole test, gathered from the signal chain's results for the estimator: H1 of
-//! every response channel of every recording (or the FRFs a UFF file holds), on one
-//! frequency axis, each labelled by its recording and channel.
+//! every response channel of every recording (the free-decay spectra of response-only ones,
+//! or the FRFs a UFF file holds), on one frequency axis, each labelled by its recording and
+//! channel.
 
-use super::lscf::{Lscf, LscfError};
-use super::lsfd::residues;
-use super::stabilization::{select, stabilization, StabilityOptions, StablePole};
+use super::lscf::LscfError;
 use crate::signal::analysis::{force_band_limit, ChainData, FileResult};
 use num_complex::Complex64;
 
@@ -23,55 +22,29 @@ pub struct TestFrfs {
     /// The decay rate the exponential response window adds to every pole, 1/s (the same for
     /// every recording on a common record; 0 for measured FRFs).
     pub added_decay_rate: f64,
+    /// True when the recordings have no force: the "FRFs" are free-decay spectra, whose
+    /// residues carry each hit's unknown force, so shape components compare only within one
+    /// recording.
+    pub response_only: bool,
+    /// The coherence γ² of each H1 (none for free decays and measured FRFs).
+    pub coherence: Vec<Option<Vec<f64>>>,
 }
 
-/// One component of an estimated mode shape.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct ShapeComponent {
-    /// The recording as given.
-    pub recording: String,
-    /// Its response channel.
-    pub channel: String,
-    /// Real part of the normalised shape.
-    pub re: f64,
-    /// Imaginary part.
-    pub im: f64,
-}
+/// Fewest frequency lines (to the Nyquist frequency) the estimator's records give, where the
+/// hits allow.
+pub const MIN_LINES: usize = 4096;
 
-/// A mode estimated from the whole test.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct EstimatedMode {
-    /// Median over the orders where it is stable, Hz.
-    pub frequency_hz: f64,
-    /// Median damping ratio.
-    pub damping_ratio: f64,
-    /// Spread of the frequency across orders (standard deviation), Hz.
-    pub frequency_spread_hz: f64,
-    /// Spread of the damping ratio across orders.
-    pub damping_spread: f64,
-    /// Orders in which it is stable.
-    pub orders: usize,
-    /// Modal phase collinearity of its shape.
-    pub mpc: f64,
-    /// The shape over the test's FRFs: largest component 1, its phase 0.
-    pub shape: Vec<ShapeComponent>,
-}
+/// Longest record the estimator takes after each hit, s.
+pub const RECORD_CAP_S: f64 = 30.0;
 
-/// The estimator's result for a test.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct ModalEstimate {
-    /// The band fitted, Hz.
-    pub band_hz: (f64, f64),
-    /// The selected modes, ascending.
-    pub modes: Vec<EstimatedMode>,
-    /// Every pole of every order, for a stabilization diagram or one's own selection.
-    pub diagram: Vec<StablePole>,
-}
-
-/// The recordings of one test analysed on common frequency lines: each file read once, and
-/// where their records would come out of different lengths (the record is cut where each
-/// response has decayed), all analysed with the shortest, so that their FRFs share one axis.
-/// Files with measured FRFs are taken as they are.
+/// The recordings of one test analysed on common frequency lines: each file read once, one
+/// record length for all hits of all recordings, so that their FRFs share one axis: 1.5
+/// times the ringing time of the longest-ringing component of any recording
+/// ([`ringing_time_s`](crate::signal::ringing::ringing_time_s)), within what the hits allow
+/// and [`RECORD_CAP_S`]. (The peak picker's record ends where the response's envelope has
+/// decayed into the noise; the envelope follows the strongest modes, often the quickest to
+/// decay, and can leave too few lines for the lowest.) Files with measured FRFs are taken as
+/// they are.
 ///
 /// # Errors
 /// As [`analyze_file`](crate::signal::analysis::analyze_file).
@@ -80,33 +53,61 @@ pub fn analyze_test(
     read: &crate::signal::io::ReadOptions,
     chain: &crate::signal::analysis::ChainOptions,
 ) -> Result<Vec<FileResult>, crate::signal::SignalError> {
+    let inputs = paths
+        .iter()
+        .map(|p| Ok((p.clone(), crate::signal::io::read(p, read)?)))
+        .collect::<Result<Vec<_>, crate::signal::SignalError>>()?;
+    analyze_inputs(inputs, chain)
+}
+
+/// As [`analyze_test`], on what the files held (or recordings made from arrays), each with the
+/// path it is reported under.
+///
+/// # Errors
+/// As [`analyze_input`](crate::signal::analysis::analyze_input).
+pub fn analyze_inputs(
+    inputs: Vec<(std::path::PathBuf, crate::signal::io::Input)>,
+    chain: &crate::signal::analysis::ChainOptions,
+) -> Result<Vec<FileResult>, crate::signal::SignalError> {
     use crate::signal::analysis::analyze_input;
     use crate::signal::hits::find_hits;
-    use crate::signal::io::{read as read_file, Input};
+    use crate::signal::io::Input;
+    use crate::signal::ringing::ringing_time_s;
     use crate::signal::spectrum::Analyzer;
-    let inputs: Vec<Input> = paths
-        .iter()
-        .map(|p| read_file(p, read))
-        .collect::<Result<_, _>>()?;
-    // The record after the pre-trigger that each recording's hits would get, s.
-    let mut records = Vec::new();
-    for input in &inputs {
+    // The record after the pre-trigger, s: as long as the longest-ringing component of any
+    // recording needs (1.5 times its ringing time: the lowest modes, which the response's
+    // envelope does not follow), at most as long as the hits of every recording allow (and
+    // RECORD_CAP_S), unless the user gave it.
+    let mut available = f64::INFINITY;
+    let mut needed: f64 = 0.0;
+    let mut hits = chain.hits;
+    hits.record_s = Some(hits.record_s.unwrap_or(RECORD_CAP_S));
+    for (_, input) in &inputs {
         if let Input::Time(rec) = input {
             let fs = rec.sample_rate_hz;
-            let pre = (chain.hits.pretrigger_s * fs).round();
-            records.push((find_hits(rec, &chain.hits)?.record_len as f64 - pre) / fs);
+            let found = find_hits(rec, &hits)?;
+            let pre = (chain.hits.pretrigger_s * fs).round() as usize;
+            let length = (found.record_len - pre) as f64 / fs;
+            available = available.min(length);
+            let first = found.accepted().next().or(found.hits.first());
+            let ring = first.zip(rec.responses().next()).and_then(|(h, r)| {
+                let end = h.start + found.record_len;
+                ringing_time_s(&r.samples[h.trigger..end], fs)
+            });
+            // At least MIN_LINES lines to the Nyquist frequency: the window's added decay
+            // (ln 20 over the record) stays small against the modes' own.
+            let floor = (2 * MIN_LINES) as f64 / fs;
+            needed = needed.max(ring.map_or(length, |t| (1.5 * t).max(floor)));
         }
     }
-    let shortest = records.iter().copied().fold(f64::INFINITY, f64::min);
     let mut common = *chain;
-    if chain.hits.record_s.is_none() && records.iter().any(|r| (r - shortest).abs() >= 1e-12) {
-        common.hits.record_s = Some(shortest);
+    if available.is_finite() && chain.hits.record_s.is_none() {
+        common.hits.record_s = Some(needed.min(available));
     }
     let mut analyzer = Analyzer::new();
-    paths
-        .iter()
-        .zip(inputs)
-        .map(|(p, input)| analyze_input(p, input, &common, &mut analyzer))
+    inputs
+        .into_iter()
+        .map(|(p, input)| analyze_input(&p, input, &common, &mut analyzer))
         .collect()
 }
 
@@ -114,50 +115,35 @@ impl TestFrfs {
     /// The H1s (or measured FRFs) of `files`.
     ///
     /// # Errors
-    /// [`LscfError::Data`] when a recording has no force (no FRF to fit; response-only
-    /// estimation is not built yet) or the recordings' frequency lines differ.
+    /// [`LscfError::Data`] when some recordings have a force and others not, or the
+    /// recordings' frequency lines differ.
     pub fn gather(files: &[FileResult]) -> Result<TestFrfs, LscfError> {
         let mut axis: Option<Vec<f64>> = None;
         let mut frfs = Vec::new();
+        let mut coherence = Vec::new();
         let mut labels = Vec::new();
         let mut top = f64::INFINITY;
         let mut decay: Option<f64> = None;
+        // Whether the recordings have a force (they must agree).
+        let mut kind: Option<bool> = None;
         for f in files {
-            let (freq, items): (&[f64], Vec<(String, Vec<Complex64>)>) = match &f.data {
+            let (freq, items): (&[f64], Vec<Item>) = match &f.data {
                 ChainData::Frf(m) => {
                     let axis0 = m.first().map_or(&[][..], |x| x.frequencies_hz.as_slice());
                     top = top.min(axis0.last().copied().unwrap_or(0.0));
                     (
                         axis0,
                         m.iter()
-                            .map(|x| (x.name.clone(), x.values.clone()))
+                            .map(|x| (x.name.clone(), x.values.clone(), None))
                             .collect(),
                     )
                 }
                 ChainData::Spectra(s) => {
                     top = top.min(force_band_limit(s).unwrap_or(s.sample_rate_hz / 2.0));
-                    match decay {
-                        Some(d) if (d - s.added_decay_rate).abs() > 1e-9 * d.abs().max(1.0) => {
-                            return Err(LscfError::Data(format!(
-                                "{}: its response window adds another decay rate ({} 1/s, the first recording's {d} 1/s); give every recording the same record length",
-                                f.source, s.added_decay_rate
-                            )))
-                        }
-                        _ => decay = Some(s.added_decay_rate),
-                    }
-                    let items = s
-                        .responses
-                        .iter()
-                        .map(|c| {
-                            c.h1.clone().map(|h| (c.name.clone(), h)).ok_or_else(|| {
-                                LscfError::Data(format!(
-                                    "{}: no force channel, so no FRF; the modal estimator needs one (response-only estimation is not built yet)",
-                                    f.source
-                                ))
-                            })
-                        })
-                        .collect::<Result<_, _>>()?;
-                    (s.frequencies_hz.as_slice(), items)
+                    (
+                        s.frequencies_hz.as_slice(),
+                        spectra_items(&f.source, s, &mut decay, &mut kind)?,
+                    )
                 }
             };
             match &axis {
@@ -171,9 +157,10 @@ impl TestFrfs {
                     )))
                 }
             }
-            for (channel, h) in items {
+            for (channel, h, g) in items {
                 labels.push((f.source.clone(), channel));
                 frfs.push(h);
+                coherence.push(g);
             }
         }
         Ok(TestFrfs {
@@ -182,73 +169,50 @@ impl TestFrfs {
             labels,
             band_top_hz: top,
             added_decay_rate: decay.unwrap_or(0.0),
+            response_only: kind == Some(false),
+            coherence,
         })
     }
+}
 
-    /// Poles over the orders of `o`, the selected modes and their shapes, on
-    /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
-    ///
-    /// # Errors
-    /// As [`Lscf::new`], [`Lscf::poles`] and [`residues`].
-    pub fn estimate(
-        &self,
-        fmin_hz: Option<f64>,
-        fmax_hz: Option<f64>,
-        o: &StabilityOptions,
-    ) -> Result<ModalEstimate, LscfError> {
-        let first = self
-            .frequencies_hz
-            .iter()
-            .copied()
-            .find(|f| *f > 0.0)
-            .unwrap_or(0.0);
-        let lo = fmin_hz.unwrap_or(first).max(first);
-        let hi = fmax_hz
-            .unwrap_or(self.band_top_hz)
-            .min(self.band_top_hz.max(lo));
-        let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
-        let max_order = o.orders.iter().copied().max().unwrap_or(2);
-        let lscf = Lscf::new(&self.frequencies_hz, &refs, lo, hi, max_order)?;
-        let diagram = stabilization(&lscf, o)?;
-        let selected = select(&diagram, o);
-        let poles: Vec<_> = selected.iter().map(|m| m.pole).collect();
-        let shapes = residues(&self.frequencies_hz, &refs, &poles, lo, hi)?;
-        // The window's decay is in the data (and so in the poles LSFD fits with); the modes
-        // report the structure's: σ = ζω_n less the added rate.
-        let corrected = |p: super::lscf::Pole| {
-            let l = p.lambda();
-            let true_l = num_complex::Complex64::new(l.re + self.added_decay_rate, l.im);
-            let w = true_l.norm();
-            (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
-        };
-        let modes = selected
-            .iter()
-            .zip(shapes)
-            .map(|(m, s)| (m, s, corrected(m.pole)))
-            .map(|(m, s, (frequency_hz, damping_ratio))| EstimatedMode {
-                frequency_hz,
-                damping_ratio,
-                frequency_spread_hz: m.frequency_spread_hz,
-                damping_spread: m.damping_spread,
-                orders: m.orders,
-                mpc: s.mpc,
-                shape: self
-                    .labels
-                    .iter()
-                    .zip(&s.shape)
-                    .map(|((rec, ch), c)| ShapeComponent {
-                        recording: rec.clone(),
-                        channel: ch.clone(),
-                        re: c.re,
-                        im: c.im,
-                    })
-                    .collect(),
-            })
-            .collect();
-        Ok(ModalEstimate {
-            band_hz: (lo, hi),
-            modes,
-            diagram,
-        })
+/// A response channel's name, its FRF (or free-decay spectrum) and coherence.
+type Item = (String, Vec<Complex64>, Option<Vec<f64>>);
+
+/// The FRFs of one recording's spectra: H1 with a force, the free decays without; checked
+/// against the recordings before for the window's decay rate and for having a force.
+fn spectra_items(
+    source: &str,
+    s: &crate::signal::spectrum::Spectra,
+    decay: &mut Option<f64>,
+    kind: &mut Option<bool>,
+) -> Result<Vec<Item>, LscfError> {
+    match *decay {
+        Some(d) if (d - s.added_decay_rate).abs() > 1e-9 * d.abs().max(1.0) => {
+            return Err(LscfError::Data(format!(
+                "{source}: its response window adds another decay rate ({} 1/s, the first recording's {d} 1/s); give every recording the same record length",
+                s.added_decay_rate
+            )))
+        }
+        _ => *decay = Some(s.added_decay_rate),
     }
+    let forced = s.responses.iter().any(|c| c.h1.is_some());
+    match *kind {
+        Some(k) if k != forced => {
+            return Err(LscfError::Data(format!(
+                "{source}: {} a force channel and {} not; fit recordings with a force and response-only recordings separately",
+                if forced { "has" } else { "has no" },
+                if forced { "the first recording does" } else { "the first recording has" }
+            )))
+        }
+        _ => *kind = Some(forced),
+    }
+    // Without a force, the free decays: the same poles, shapes within a hit.
+    Ok(s.responses
+        .iter()
+        .filter_map(|c| {
+            c.h1.clone()
+                .or_else(|| c.free_decay.clone())
+                .map(|h| (c.name.clone(), h, c.coherence.clone()))
+        })
+        .collect())
 }

@@ -123,17 +123,18 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
     let noise = 1.4826 * median(&mag);
     let level = (o.trigger_fraction * peak).max(NOISE_MULTIPLE * noise);
     let mut triggers = Vec::new();
-    let mut i = 0;
-    while i < n {
-        if mag[i] >= level {
-            triggers.push(i);
-            if !is_force {
-                break; // Response onset: one free decay.
+    if is_force {
+        let mut i = 0;
+        while i < n {
+            if mag[i] >= level {
+                triggers.push(i);
+                i += sep;
+            } else {
+                i += 1;
             }
-            i += sep;
-        } else {
-            i += 1;
         }
+    } else {
+        triggers = response_onsets(&mag, fs, level, noise, sep);
     }
     if is_force {
         // A force that is "hit" everywhere (noise of the same size as the peak) has no hits.
@@ -331,6 +332,56 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         record_len,
         warnings,
     })
+}
+
+/// A new hit on a response: its 1 ms RMS envelope jumps to at least this many times the
+/// largest envelope of the 20 ms before (a free decay, beating modes included, changes by a
+/// few per cent from one millisecond to the next; an impact raises it from the ring-down of
+/// the last hit at once).
+const ONSET_JUMP: f64 = 3.0;
+
+/// The hits of a response-only recording: onsets of its envelope (1 ms RMS windows) that reach
+/// the trigger level of their own hit (`level` scaled to the envelope) and jump by
+/// [`ONSET_JUMP`] over the 20 ms before, at least `sep` samples apart. The trigger is the
+/// first sample of the onset where |x| reaches `level` relative to that hit's peak, as for a
+/// single free decay.
+fn response_onsets(mag: &[f64], fs: f64, level: f64, noise: f64, sep: usize) -> Vec<usize> {
+    let n = mag.len();
+    let w = ((0.001 * fs).round() as usize).max(4);
+    let env: Vec<f64> = (0..n / w)
+        .map(|j| (mag[j * w..(j + 1) * w].iter().map(|v| v * v).sum::<f64>() / w as f64).sqrt())
+        .collect();
+    let peak = mag.iter().copied().fold(0.0, f64::max);
+    // The level on the envelope: a sinusoid's RMS is its peak over √2; the strongest hit sets
+    // the fraction, the noise the floor.
+    let env_level = (level / 2f64.sqrt()).max(NOISE_MULTIPLE * noise);
+    let look = ((0.02 * fs) as usize / w).max(2);
+    let mut onsets = Vec::new();
+    let mut j = 0;
+    while j < env.len() {
+        let before = env[j.saturating_sub(look + 1)..j.saturating_sub(1)]
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
+        if env[j] >= env_level && env[j] >= ONSET_JUMP * before {
+            // The trigger: the first sample from the window before that reaches the level,
+            // taken relative to this hit's own peak (the next 20 ms).
+            let from = j.saturating_sub(1) * w;
+            let to = ((j + look) * w).min(n);
+            let hit_peak = mag[from..to].iter().copied().fold(0.0, f64::max);
+            let own = (level / peak * hit_peak).max(NOISE_MULTIPLE * noise);
+            let t = (from..to).find(|&k| mag[k] >= own).unwrap_or(j * w);
+            onsets.push(t);
+            j = (t + sep) / w + 1;
+        } else {
+            j += 1;
+        }
+    }
+    if onsets.is_empty() {
+        // No clean onset (a record that starts mid-decay): the first sample at the level.
+        onsets.extend((0..n).find(|&k| mag[k] >= level));
+    }
+    onsets
 }
 
 /// The sample after `trigger` where the first response's envelope (RMS over 10 ms) has fallen

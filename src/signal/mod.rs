@@ -10,6 +10,7 @@ pub mod hits;
 pub mod io;
 pub mod peaks;
 mod recording;
+pub mod ringing;
 pub mod spectrum;
 pub mod window;
 

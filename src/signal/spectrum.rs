@@ -50,6 +50,12 @@ pub struct ChannelSpectrum {
     pub h2: Option<Vec<Complex64>>,
     /// Coherence γ² = H1 / H2 (with a force).
     pub coherence: Option<Vec<f64>>,
+    /// Without a force: the average over the hits of the spectrum of the free decay (the
+    /// record from where the impact is over, windowed as the responses are). A free decay is
+    /// a sum of the structure's exponentials, so its spectrum has the poles of the FRF and,
+    /// over channels of one hit, residues in proportion to the mode shapes; the average over
+    /// hits keeps both whatever each hit's strength and timing.
+    pub free_decay: Option<Vec<Complex64>>,
 }
 
 /// The spectra of one recording.
@@ -121,7 +127,11 @@ impl Analyzer {
          -> Vec<Complex64> {
             let mean = offset;
             for (i, v) in input.iter_mut().enumerate() {
-                *v = if i < len { (x[i] - mean) * w[i] } else { 0.0 };
+                *v = if i < x.len() {
+                    (x[i] - mean) * w[i]
+                } else {
+                    0.0
+                };
             }
             // Lengths always match the plan, so this cannot fail.
             let _ = plan.process_with_scratch(input, output, &mut scratch);
@@ -144,6 +154,9 @@ impl Analyzer {
                 h1: force.map(|_| vec![Complex64::new(0.0, 0.0); nbins]), // holds S_fx until the end
                 h2: force.map(|_| vec![Complex64::new(0.0, 0.0); nbins]),
                 coherence: None,
+                free_decay: force
+                    .is_none()
+                    .then(|| vec![Complex64::new(0.0, 0.0); nbins]),
             })
             .collect();
         let mut count = 0;
@@ -165,9 +178,28 @@ impl Analyzer {
                     *a += b.norm_sqr();
                 }
             }
+            // Without a force, the free decay starts once the impact is over: twice the time
+            // from the trigger to the largest response of the first 20 ms (the middle of a
+            // half-sine pulse, or later), taken on the first response.
+            let free_from = match (force, responses.first()) {
+                (None, Some(r)) => {
+                    let t = h.trigger;
+                    let to = (t + (0.02 * fs) as usize).min(s + len);
+                    let top = (t..to)
+                        .max_by(|a, b| r.samples[*a].abs().total_cmp(&r.samples[*b].abs()))
+                        .unwrap_or(t);
+                    Some((t + 2 * (top - t) + 1).min(s + len - 8))
+                }
+                _ => None,
+            };
             for (spec, ch) in out.iter_mut().zip(&responses) {
                 let seg = &ch.samples[s..s + len];
                 let mean = seg.iter().sum::<f64>() / len as f64;
+                if let (Some(from), Some(acc)) = (free_from, spec.free_decay.as_mut()) {
+                    let tail = &ch.samples[from..s + len];
+                    let y = transform(tail, mean, &resp_window, &mut input, &mut output);
+                    acc.iter_mut().zip(&y).for_each(|(a, v)| *a += v);
+                }
                 let x = transform(seg, mean, &resp_window, &mut input, &mut output);
                 for (k, xk) in x.iter().enumerate().take(nbins) {
                     spec.power[k] += xk.norm_sqr();
@@ -190,6 +222,9 @@ impl Analyzer {
         for spec in &mut out {
             spec.power.iter_mut().for_each(|v| *v /= c);
             spec.mean.iter_mut().for_each(|v| *v /= c);
+            if let Some(d) = spec.free_decay.as_mut() {
+                d.iter_mut().for_each(|v| *v /= c);
+            }
             if let Some(sff) = &sff {
                 let sfx: Vec<Complex64> = spec
                     .h1

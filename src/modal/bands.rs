@@ -1,0 +1,90 @@
+//! Stabilization and selection over sub-bands of a wide band.
+
+use super::lscf::{Lscf, LscfError};
+use super::stabilization::{select, stabilization, SelectedMode, StabilityOptions, StablePole};
+use num_complex::Complex64;
+
+/// Sub-bands wider than this frequency ratio are split: the modes of a wide band differ in
+/// level by decades (an accelerance rises with ω²), and one common denominator over them all
+/// needs orders far above the number of modes before the weakest settle.
+const MAX_BAND_RATIO: f64 = 3.0;
+/// Neighbouring sub-bands overlap by this factor on each side; a sub-band keeps only the modes
+/// of its middle (its edges are fitted by residual terms, not by the modes beside them).
+const BAND_OVERLAP: f64 = 1.25;
+/// Sub-bands with fewer lines than this are not fitted (below the lowest line of a record, a
+/// mode cannot be resolved).
+const MIN_BAND_LINES: usize = 24;
+
+/// Stabilization and selection in sub-bands of ratio about [`MAX_BAND_RATIO`] that tile
+/// [lo, hi], their inner edges moved to the lowest Σ|H| nearby: each fitted over its middle
+/// widened by [`BAND_OVERLAP`], with the orders of `o` that its lines allow; the modes of its
+/// middle kept, and every pole of every sub-band in the diagram.
+pub(crate) fn sub_band_modes(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    lo: f64,
+    hi: f64,
+    o: &StabilityOptions,
+) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
+    let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
+        .ceil()
+        .max(1.0) as usize;
+    let ratio = (hi / lo).powf(1.0 / count as f64);
+    // Inner edges where Σ|H| is lowest within ±15 % of the geometric ones: an edge through a
+    // strong mode leaves its skirt to be fitted by spurious poles beside it.
+    let sum: Vec<f64> = (0..frequencies_hz.len())
+        .map(|k| frfs.iter().map(|h| h[k].norm()).sum())
+        .collect();
+    let mut edges = vec![lo];
+    for b in 1..count {
+        let e = lo * ratio.powi(b as i32);
+        let low = (0..frequencies_hz.len())
+            .filter(|&k| frequencies_hz[k] >= e / 1.15 && frequencies_hz[k] <= e * 1.15)
+            .min_by(|&a, &b| sum[a].total_cmp(&sum[b]))
+            .map_or(e, |k| frequencies_hz[k]);
+        edges.push(low);
+    }
+    edges.push(hi);
+    let mut diagram = Vec::new();
+    let mut modes = Vec::new();
+    let mut fitted = 0;
+    for b in 0..count {
+        let (mid_lo, mid_hi) = (edges[b], edges[b + 1]);
+        let (band_lo, band_hi) = (
+            (mid_lo / BAND_OVERLAP).max(lo),
+            (mid_hi * BAND_OVERLAP).min(hi),
+        );
+        let lines = frequencies_hz
+            .iter()
+            .filter(|f| **f >= band_lo && **f <= band_hi)
+            .count();
+        if lines < MIN_BAND_LINES {
+            continue;
+        }
+        let top = o
+            .orders
+            .iter()
+            .copied()
+            .filter(|n| 2 * n + 2 <= lines)
+            .max();
+        let Some(top) = top else { continue };
+        let mut band_o = o.clone();
+        band_o.orders.retain(|n| *n <= top);
+        let lscf = Lscf::new(frequencies_hz, frfs, band_lo, band_hi, top)?;
+        let d = stabilization(&lscf, &band_o)?;
+        let last = b + 1 == count;
+        modes.extend(select(&d, &band_o).into_iter().filter(|m| {
+            let f = m.pole.frequency_hz;
+            f >= mid_lo && (f < mid_hi || (last && f <= mid_hi))
+        }));
+        diagram.extend(d);
+        fitted += 1;
+    }
+    if fitted == 0 {
+        return Err(LscfError::Data(format!(
+            "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band or lengthen the records"
+        )));
+    }
+    modes.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
+    Ok((diagram, modes))
+}

@@ -1,0 +1,196 @@
+//! The estimator on a test: poles by LSCF in sub-bands, stabilized and selected, refined by
+//! maximum likelihood, residues and shapes by LSFD, screened, and a second sweep over what the
+//! model leaves for modes hidden beside stronger ones.
+
+use super::bands::sub_band_modes;
+use super::lscf::LscfError;
+use super::lsfd::{fit, ModeShapeEstimate};
+use super::refine::refine;
+use super::screen::{line_spacing, screen};
+use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
+use super::test_frfs::TestFrfs;
+use num_complex::Complex64;
+
+/// One component of an estimated mode shape.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ShapeComponent {
+    /// The recording as given.
+    pub recording: String,
+    /// Its response channel.
+    pub channel: String,
+    /// Real part of the normalised shape.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+/// A mode estimated from the whole test.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct EstimatedMode {
+    /// Natural frequency, Hz: the cluster's median refined by maximum likelihood over all FRFs.
+    pub frequency_hz: f64,
+    /// Damping ratio (refined likewise; the response window's added decay removed).
+    pub damping_ratio: f64,
+    /// Spread of the frequency across orders (standard deviation), Hz.
+    pub frequency_spread_hz: f64,
+    /// Spread of the damping ratio across orders.
+    pub damping_spread: f64,
+    /// Orders in which it is stable.
+    pub orders: usize,
+    /// Modal phase collinearity of its shape.
+    pub mpc: f64,
+    /// The shape over the test's FRFs: largest component 1, its phase 0.
+    pub shape: Vec<ShapeComponent>,
+}
+
+/// The estimator's result for a test.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ModalEstimate {
+    /// The band fitted, Hz.
+    pub band_hz: (f64, f64),
+    /// The selected modes, ascending.
+    pub modes: Vec<EstimatedMode>,
+    /// Every pole of every order, for a stabilization diagram or one's own selection.
+    pub diagram: Vec<StablePole>,
+}
+
+impl TestFrfs {
+    /// Refines `selected` by maximum likelihood, fits their residues, drops the poles that are
+    /// not modes ([`screen`]) and fits the rest again.
+    /// Returns the modes kept, their shapes and what the model leaves of each FRF.
+    #[allow(clippy::type_complexity)]
+    fn fit_and_screen(
+        &self,
+        refs: &[&[Complex64]],
+        mut selected: Vec<SelectedMode>,
+        lo: f64,
+        hi: f64,
+    ) -> Result<
+        (
+            Vec<SelectedMode>,
+            Vec<ModeShapeEstimate>,
+            Vec<Vec<Complex64>>,
+        ),
+        LscfError,
+    > {
+        let f = &self.frequencies_hz;
+        for _ in 0..2 {
+            let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
+            let poles = refine(f, refs, &clustered, lo, hi)?.poles;
+            let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
+            let keep = screen(&shapes, line_spacing(f), self.added_decay_rate);
+            if keep.iter().all(|k| *k) {
+                return Ok((selected, shapes, left));
+            }
+            selected = selected
+                .into_iter()
+                .zip(&keep)
+                .filter_map(|(m, k)| k.then_some(m))
+                .collect();
+        }
+        let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
+        let poles = refine(f, refs, &clustered, lo, hi)?.poles;
+        let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
+        Ok((selected, shapes, left))
+    }
+
+    /// The sub-band sweeps, the joint fit and screening, then one more sweep over what the
+    /// model leaves: a weak mode beside a strong one (1 % apart, a fifth of its residue) hides
+    /// in its skirt, and in the misfit stands alone; its new modes are fitted with the others
+    /// and screened alike. The diagram holds the poles of both sweeps.
+    #[allow(clippy::type_complexity)]
+    fn sweep_fit_and_sweep_again(
+        &self,
+        refs: &[&[Complex64]],
+        lo: f64,
+        hi: f64,
+        o: &StabilityOptions,
+    ) -> Result<(Vec<StablePole>, Vec<SelectedMode>, Vec<ModeShapeEstimate>), LscfError> {
+        let f = &self.frequencies_hz;
+        let (mut diagram, selected) = sub_band_modes(f, refs, lo, hi, o)?;
+        let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
+        let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
+        let (extra_diagram, extra) = sub_band_modes(f, &rest, lo, hi, o)?;
+        let new: Vec<SelectedMode> = extra
+            .into_iter()
+            .filter(|m| {
+                kept.iter().all(|k| {
+                    (k.pole.frequency_hz - m.pole.frequency_hz).abs()
+                        > 2.0 * o.cluster_gap * m.pole.frequency_hz
+                })
+            })
+            .collect();
+        if new.is_empty() {
+            return Ok((diagram, kept, shapes));
+        }
+        diagram.extend(extra_diagram);
+        let mut selected = kept;
+        selected.extend(new);
+        selected.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
+        let (kept, shapes, _) = self.fit_and_screen(refs, selected, lo, hi)?;
+        Ok((diagram, kept, shapes))
+    }
+
+    /// Poles over the orders of `o`, the selected modes and their shapes, on
+    /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
+    ///
+    /// # Errors
+    /// As [`Lscf::new`](super::Lscf::new), [`Lscf::poles`](super::Lscf::poles) and
+    /// [`residues`](super::residues).
+    pub fn estimate(
+        &self,
+        fmin_hz: Option<f64>,
+        fmax_hz: Option<f64>,
+        o: &StabilityOptions,
+    ) -> Result<ModalEstimate, LscfError> {
+        let first = self
+            .frequencies_hz
+            .iter()
+            .copied()
+            .find(|f| *f > 0.0)
+            .unwrap_or(0.0);
+        let lo = fmin_hz.unwrap_or(first).max(first);
+        let hi = fmax_hz
+            .unwrap_or(self.band_top_hz)
+            .min(self.band_top_hz.max(lo));
+        let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
+        let (diagram, selected, shapes) = self.sweep_fit_and_sweep_again(&refs, lo, hi, o)?;
+        // The window's decay is in the data (and so in the poles LSFD fits with); the modes
+        // report the structure's: σ = ζω_n less the added rate.
+        let corrected = |p: super::lscf::Pole| {
+            let l = p.lambda();
+            let true_l = num_complex::Complex64::new(l.re + self.added_decay_rate, l.im);
+            let w = true_l.norm();
+            (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
+        };
+        let modes = selected
+            .iter()
+            .zip(shapes)
+            .map(|(m, s)| (m, corrected(s.pole), s))
+            .map(|(m, (frequency_hz, damping_ratio), s)| EstimatedMode {
+                frequency_hz,
+                damping_ratio,
+                frequency_spread_hz: m.frequency_spread_hz,
+                damping_spread: m.damping_spread,
+                orders: m.orders,
+                mpc: s.mpc,
+                shape: self
+                    .labels
+                    .iter()
+                    .zip(&s.shape)
+                    .map(|((rec, ch), c)| ShapeComponent {
+                        recording: rec.clone(),
+                        channel: ch.clone(),
+                        re: c.re,
+                        im: c.im,
+                    })
+                    .collect(),
+            })
+            .collect();
+        Ok(ModalEstimate {
+            band_hz: (lo, hi),
+            modes,
+            diagram,
+        })
+    }
+}

@@ -1,0 +1,348 @@
+//! Maximum-likelihood refinement of the selected poles: the rational model of [`residues`]
+//! (poles, residues, lower and upper residuals) fitted to every FRF at once by nonlinear least
+//! squares in the poles alone, the residues eliminated by variable projection (Golub and
+//! Pereyra 1973, Kaufman's Jacobian 1975), Levenberg–Marquardt steps with a fixed limit.
+//!
+//! LSCF's linearised error B − HA weights each line by |A(z)|², so its poles are not the
+//! least-squares ones and the noise of the whole band enters them; the output-error fit here
+//! is the maximum-likelihood estimate for independent complex Gaussian noise on each line
+//! (each FRF weighted by the inverse of its own residual variance at the start), and so
+//! reaches the Cramér–Rao bound of a damped sinusoid in white noise (`tests/lscf_cramer_rao.rs`).
+//!
+//! [`residues`]: super::lsfd::residues
+
+use super::lscf::{LscfError, Pole};
+use super::lsfd::{band_lines, design_basis};
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// Levenberg–Marquardt iterations at most; a fit of well-started poles needs 3–8.
+pub const MAX_ITERATIONS: usize = 40;
+
+/// How a refinement ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refined {
+    /// The refined poles, in the order given (the input's where the fit could not improve).
+    pub poles: Vec<Pole>,
+    /// Weighted squared residual before and after.
+    pub cost_before: f64,
+    /// … after.
+    pub cost_after: f64,
+    /// Iterations taken.
+    pub iterations: usize,
+}
+
+/// The projection of the FRFs on the model of `lambdas`: per FRF the residual (stacked real
+/// and imaginary parts) and the linear parameters, with the thin QR that made them.
+struct Projection {
+    q: DMatrix<f64>,
+    residuals: Vec<DVector<f64>>,
+    /// Linear parameters in the unscaled basis, per FRF.
+    linear: Vec<DVector<f64>>,
+}
+
+fn stack(v: &[Complex64]) -> DVector<f64> {
+    let n = v.len();
+    DVector::from_fn(
+        2 * n,
+        |row, _| {
+            if row < n {
+                v[row].re
+            } else {
+                v[row - n].im
+            }
+        },
+    )
+}
+
+fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Option<Projection> {
+    let basis = design_basis(s, lambdas);
+    let n = s.len();
+    let p = basis[0].len();
+    let mut a = DMatrix::from_fn(2 * n, p, |row, col| {
+        let c = basis[row % n][col];
+        if row < n {
+            c.re
+        } else {
+            c.im
+        }
+    });
+    let scale: Vec<f64> = (0..p).map(|c| a.column(c).norm().max(1e-300)).collect();
+    for (c, sc) in scale.iter().enumerate() {
+        a.column_mut(c).unscale_mut(*sc);
+    }
+    let qr = a.qr();
+    let r = qr.r();
+    // A nearly singular R: two poles have met, or a pole left the band; stop there.
+    let diag: Vec<f64> = (0..p).map(|i| r[(i, i)].abs()).collect();
+    let big = diag.iter().copied().fold(0.0, f64::max);
+    if diag.iter().any(|d| *d <= 1e-10 * big) {
+        return None;
+    }
+    let q = qr.q();
+    let mut residuals = Vec::with_capacity(data.len());
+    let mut linear = Vec::with_capacity(data.len());
+    for b in data {
+        let qtb = q.transpose() * b;
+        let mut x = r.solve_upper_triangular(&qtb)?;
+        for (i, sc) in scale.iter().enumerate() {
+            x[i] /= sc;
+        }
+        residuals.push(b - &q * qtb);
+        linear.push(x);
+    }
+    Some(Projection {
+        q,
+        residuals,
+        linear,
+    })
+}
+
+fn lambdas_of(theta: &[f64]) -> Vec<Complex64> {
+    theta
+        .chunks(2)
+        .map(|c| Complex64::new(-c[0], c[1]))
+        .collect()
+}
+
+fn cost(p: &Projection, weights: &[f64]) -> f64 {
+    p.residuals
+        .iter()
+        .zip(weights)
+        .map(|(r, w)| w * r.norm_squared())
+        .sum()
+}
+
+/// Kaufman's Jacobian of the weighted, stacked residuals in θ = (σ_r, ω_r) per mode
+/// (λ_r = −σ_r + iω_r): column k is −P⊥ (∂A/∂θ_k) x_o per FRF o.
+fn jacobian(
+    s: &[Complex64],
+    lambdas: &[Complex64],
+    proj: &Projection,
+    weights: &[f64],
+) -> DMatrix<f64> {
+    let n = s.len();
+    let frfs = proj.linear.len();
+    let mut j = DMatrix::<f64>::zeros(2 * n * frfs, 2 * lambdas.len());
+    let i = Complex64::new(0.0, 1.0);
+    for (r, l) in lambdas.iter().enumerate() {
+        // a = 1/(s − λ), b = 1/(s − λ*); columns a + b and i(a − b) carry Re R and Im R.
+        let sq: Vec<(Complex64, Complex64)> = s
+            .iter()
+            .map(|sk| {
+                let a = 1.0 / (sk - l);
+                let b = 1.0 / (sk - l.conj());
+                (a * a, b * b)
+            })
+            .collect();
+        for (o, x) in proj.linear.iter().enumerate() {
+            let (xr, xi) = (x[2 * r], x[2 * r + 1]);
+            let w = weights[o].sqrt();
+            for (k, deriv) in [
+                // ∂/∂σ: dλ = −1, dλ* = −1.
+                |a2: Complex64, b2: Complex64, xr: f64, xi: f64, i: Complex64| {
+                    -(a2 + b2) * xr - i * (a2 - b2) * xi
+                },
+                // ∂/∂ω: dλ = i, dλ* = −i.
+                |a2: Complex64, b2: Complex64, xr: f64, xi: f64, i: Complex64| {
+                    i * (a2 - b2) * xr - (a2 + b2) * xi
+                },
+            ]
+            .iter()
+            .enumerate()
+            {
+                let v: Vec<Complex64> = sq
+                    .iter()
+                    .map(|(a2, b2)| deriv(*a2, *b2, xr, xi, i))
+                    .collect();
+                let v = stack(&v);
+                let perp = &v - &proj.q * (proj.q.transpose() * &v);
+                let col = 2 * r + k;
+                j.view_mut((2 * n * o, col), (2 * n, 1))
+                    .copy_from(&(-perp * w));
+            }
+        }
+    }
+    j
+}
+
+/// Refines `poles` on the FRFs' lines in [fmin_hz, fmax_hz] (the band [`residues`] uses).
+/// Poles that would leave 0 < ζ < 1 or move further than 0.4 of the way to a neighbour
+/// end the refinement at the last good step.
+///
+/// # Errors
+/// [`LscfError::Data`] for fewer lines than unknowns.
+///
+/// [`residues`]: super::lsfd::residues
+pub fn refine(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    poles: &[Pole],
+    fmin_hz: f64,
+    fmax_hz: f64,
+) -> Result<Refined, LscfError> {
+    let lines = band_lines(frequencies_hz, fmin_hz, fmax_hz);
+    let unchanged = |c: f64| Refined {
+        poles: poles.to_vec(),
+        cost_before: c,
+        cost_after: c,
+        iterations: 0,
+    };
+    if poles.is_empty() || frfs.is_empty() {
+        return Ok(unchanged(0.0));
+    }
+    if 2 * lines.len() < 2 * poles.len() + 4 + 2 * poles.len() {
+        return Err(LscfError::Data(format!(
+            "{} lines for {} modes: too few to refine the poles",
+            lines.len(),
+            poles.len()
+        )));
+    }
+    let s: Vec<Complex64> = lines
+        .iter()
+        .map(|&k| Complex64::new(0.0, 2.0 * PI * frequencies_hz[k]))
+        .collect();
+    let data: Vec<DVector<f64>> = frfs
+        .iter()
+        .map(|h| stack(&lines.iter().map(|&k| h[k]).collect::<Vec<_>>()))
+        .collect();
+    let theta: Vec<f64> = poles
+        .iter()
+        .flat_map(|p| {
+            let l = p.lambda();
+            [-l.re, l.im]
+        })
+        .collect();
+    let Some(proj) = project(&s, &lambdas_of(&theta), &data) else {
+        return Ok(unchanged(f64::NAN));
+    };
+    // Each FRF weighted by the inverse of its residual variance: FRFs of different units or
+    // noise count by their information, not their size.
+    let dof = (data[0].len() as f64 - proj.q.ncols() as f64).max(1.0);
+    let weights: Vec<f64> = proj
+        .residuals
+        .iter()
+        .map(|r| dof / r.norm_squared().max(1e-300))
+        .collect();
+    let start = cost(&proj, &weights);
+    let reach = reach(poles);
+    let problem = Problem {
+        s: &s,
+        data: &data,
+        weights: &weights,
+    };
+    let (theta, current, iterations) = problem.levenberg_marquardt(theta, proj, start, &reach);
+    Ok(Refined {
+        poles: lambdas_of(&theta)
+            .iter()
+            .map(|l| {
+                let w = l.norm();
+                Pole {
+                    frequency_hz: w / (2.0 * PI),
+                    damping_ratio: -l.re / w,
+                }
+            })
+            .collect(),
+        cost_before: start,
+        cost_after: current,
+        iterations,
+    })
+}
+
+/// How far each pole may move, rad/s: 0.4 of the distance to its nearest neighbour (and a
+/// tenth of its own frequency where that is nearer), so that refinement never swaps or
+/// merges modes.
+fn reach(poles: &[Pole]) -> Vec<f64> {
+    poles
+        .iter()
+        .enumerate()
+        .map(|(r, p)| {
+            let w = 2.0 * PI * p.frequency_hz;
+            poles
+                .iter()
+                .enumerate()
+                .filter(|(q, _)| *q != r)
+                .map(|(_, o)| (2.0 * PI * o.frequency_hz - w).abs())
+                .fold(0.25 * w, f64::min)
+                * 0.4
+        })
+        .collect()
+}
+
+/// The data of one refinement: Laplace variables of the lines, stacked FRFs, their weights.
+struct Problem<'a> {
+    s: &'a [Complex64],
+    data: &'a [DVector<f64>],
+    weights: &'a [f64],
+}
+
+impl Problem<'_> {
+    /// Levenberg–Marquardt on θ from `theta` (projection `proj`, cost `start`), at most
+    /// [`MAX_ITERATIONS`] steps and 12 damping increases per step, each pole kept within its
+    /// `reach` of the start and at 0 < ζ < 1: the final θ, its cost and the steps taken.
+    fn levenberg_marquardt(
+        &self,
+        mut theta: Vec<f64>,
+        mut proj: Projection,
+        start: f64,
+        reach: &[f64],
+    ) -> (Vec<f64>, f64, usize) {
+        let origin = theta.clone();
+        let mut current = start;
+        let mut mu = 1e-3;
+        let mut iterations = 0;
+        while iterations < MAX_ITERATIONS {
+            iterations += 1;
+            let jac = jacobian(self.s, &lambdas_of(&theta), &proj, self.weights);
+            let res = DVector::from_iterator(
+                jac.nrows(),
+                proj.residuals
+                    .iter()
+                    .zip(self.weights)
+                    .flat_map(|(r, w)| r.iter().map(move |v| v * w.sqrt())),
+            );
+            let jtj = jac.transpose() * &jac;
+            let g = jac.transpose() * &res;
+            let mut improved = false;
+            for _ in 0..12 {
+                let mut m = jtj.clone();
+                for d in 0..m.nrows() {
+                    m[(d, d)] += mu * jtj[(d, d)].max(1e-300);
+                }
+                let Some(step) = m.cholesky().map(|c| c.solve(&(-&g))) else {
+                    mu *= 10.0;
+                    continue;
+                };
+                let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, d)| t + d).collect();
+                let inside =
+                    trial
+                        .chunks(2)
+                        .zip(origin.chunks(2))
+                        .zip(reach)
+                        .all(|((t, o), reach)| {
+                            t[0] > 0.0 && t[1] > t[0] * 1e-3 && (t[1] - o[1]).abs() <= *reach
+                        });
+                let candidate = inside
+                    .then(|| project(self.s, &lambdas_of(&trial), self.data))
+                    .flatten();
+                match candidate {
+                    Some(p) if cost(&p, self.weights) < current => {
+                        let c = cost(&p, self.weights);
+                        improved = (current - c) / current > 1e-12;
+                        theta = trial;
+                        proj = p;
+                        current = c;
+                        mu = (mu / 3.0).max(1e-12);
+                        break;
+                    }
+                    _ => mu *= 10.0,
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+        (theta, current, iterations)
+    }
+}

@@ -1,0 +1,322 @@
+//! The modal estimator (LSCF + stabilization + ML refinement + LSFD) with default options on
+//! simulated hammer tests whose modes and shapes are known, one test per class of issue 16:
+//! no missed and no spurious mode; frequencies within 0.05 % at 40 dB (0.2 % at 10 dB),
+//! damping within 10 % (30 % at 10 dB), shapes with MAC ≥ 0.99 against the truth at 40 dB.
+//!
+//! A test is a roving hammer: hits at points P0, P1, P2 (one recording each, five hits), an
+//! accelerometer at P2 (the paper's test); the residue of mode r for a hit at p is
+//! φ_r(p) φ_r(P2), so the shape over the recordings is φ_r at the hit points. Noise levels
+//! are in dB below each channel's peak (as `synth --noise-db`), drawn per channel.
+mod common;
+use num_complex::Complex64;
+use rotormodal::modal::{analyze_inputs, mac, ModalEstimate, StabilityOptions, TestFrfs};
+use rotormodal::signal::analysis::ChainOptions;
+use rotormodal::signal::io::{recording_from_arrays, ForceChannel, Input, ReadOptions};
+use rotormodal::synth::{simulate, HammerTest, ModalTerm};
+use std::path::PathBuf;
+
+/// A mode of the simulated structure: frequency Hz, damping ratio, shape at P0, P1, P2.
+type Mode = (f64, f64, [f64; 3]);
+
+#[derive(Clone)]
+struct Case {
+    modes: Vec<Mode>,
+    sample_rate_hz: f64,
+    pulse_s: f64,
+    hits: usize,
+    force_db: Option<f64>,
+    response_db: Option<f64>,
+    /// Accelerometers at all three points, one hit point (P2), no force channel.
+    response_only: bool,
+}
+
+fn case(modes: &[Mode]) -> Case {
+    Case {
+        modes: modes.to_vec(),
+        sample_rate_hz: 5120.0,
+        pulse_s: 0.0008,
+        hits: 5,
+        force_db: Some(40.0),
+        response_db: Some(40.0),
+        response_only: false,
+    }
+}
+
+/// Table 2's frequencies with assorted damping and shapes.
+const BASE: &[Mode] = &[
+    (103.1, 0.010, [1.0, 0.6, -0.4]),
+    (173.4, 0.008, [0.5, -1.0, 0.8]),
+    (232.8, 0.012, [1.0, 0.3, 0.7]),
+    (389.1, 0.006, [0.3, 1.0, -0.9]),
+    (610.9, 0.010, [-0.8, 0.9, 1.0]),
+];
+
+fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64) {
+    if let Some(db) = db {
+        let peak = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let s = peak * 10f64.powf(-db / 20.0);
+        x.iter_mut().for_each(|v| *v += s * gauss());
+    }
+}
+
+fn terms(c: &Case, hit: usize, response: usize) -> Vec<ModalTerm> {
+    c.modes
+        .iter()
+        .map(|(f, z, s)| ModalTerm {
+            frequency_hz: *f,
+            damping_ratio: *z,
+            residue_per_kg: 1e-3 * s[hit] * s[response],
+        })
+        .collect()
+}
+
+fn simulate_case(c: &Case, seed: u64) -> Vec<(PathBuf, Input)> {
+    let spacing = 4.0;
+    let t = HammerTest {
+        sample_rate_hz: c.sample_rate_hz,
+        duration_s: 0.5 + spacing * c.hits as f64,
+        hit_times_s: (0..c.hits).map(|k| 0.5 + spacing * k as f64).collect(),
+        pulse_s: c.pulse_s,
+        peak_force_n: 500.0,
+        double_hit: None,
+        clip_fraction: None,
+        noise_db: None,
+        seed,
+    };
+    // A small seed would start the xorshift generator near 0 and its first draw 6σ out.
+    let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let (hit_points, response_points): (Vec<usize>, Vec<usize>) = if c.response_only {
+        (vec![2], vec![0, 1, 2])
+    } else {
+        (vec![0, 1, 2], vec![2])
+    };
+    let read = ReadOptions {
+        force: if c.response_only {
+            ForceChannel::None
+        } else {
+            ForceChannel::Auto
+        },
+        ..ReadOptions::default()
+    };
+    hit_points
+        .iter()
+        .map(|&p| {
+            let mut channels = Vec::new();
+            for &q in &response_points {
+                let s = simulate(&terms(c, p, q), &t);
+                if channels.is_empty() && !c.response_only {
+                    let mut f = s.force_n.clone();
+                    add_noise(&mut f, c.force_db, &mut gauss);
+                    channels.push(("force".to_string(), "N".to_string(), f));
+                }
+                let mut a = s.acceleration_m_s2;
+                add_noise(&mut a, c.response_db, &mut gauss);
+                channels.push((format!("acc_p{q}"), "m/s^2".to_string(), a));
+            }
+            let name = format!("hit_p{p}.csv");
+            let rec = recording_from_arrays(&name, c.sample_rate_hz, channels, &read).unwrap();
+            (PathBuf::from(name), Input::Time(rec))
+        })
+        .collect()
+}
+
+fn estimate(c: &Case, seed: u64) -> ModalEstimate {
+    let files = analyze_inputs(simulate_case(c, seed), &ChainOptions::default()).unwrap();
+    for f in &files {
+        // Every hit found, from the force or (response-only) from the response's onsets.
+        assert_eq!(f.hits.len(), c.hits, "{}: hits", f.source);
+    }
+    let test = TestFrfs::gather(&files).unwrap();
+    assert_eq!(test.response_only, c.response_only);
+    test.estimate(None, None, &StabilityOptions::default())
+        .unwrap()
+}
+
+/// The shape of mode `m` over the test's FRFs (hit points, or response points).
+fn truth_shape(c: &Case, m: usize) -> Vec<Complex64> {
+    c.modes[m]
+        .2
+        .iter()
+        .map(|v| Complex64::new(*v, 0.0))
+        .collect()
+}
+
+fn check(name: &str, c: &Case, seeds: &[u64], f_tol: f64, z_tol: f64, mac_min: f64) {
+    let (mut worst_f, mut worst_z, mut worst_mac) = (0.0f64, 0.0f64, 1.0f64);
+    for &seed in seeds {
+        let e = estimate(c, seed);
+        let list: Vec<String> = e
+            .modes
+            .iter()
+            .map(|m| format!("{:.3} Hz ζ {:.5}", m.frequency_hz, m.damping_ratio))
+            .collect();
+        // Modes of the truth inside the fitted band.
+        let inside: Vec<usize> = (0..c.modes.len())
+            .filter(|&m| c.modes[m].0 >= e.band_hz.0 && c.modes[m].0 <= e.band_hz.1)
+            .collect();
+        assert_eq!(
+            inside.len(),
+            c.modes.len(),
+            "{name}: the band {:?} leaves out modes",
+            e.band_hz
+        );
+        assert_eq!(
+            e.modes.len(),
+            c.modes.len(),
+            "{name} seed {seed}: found {list:?}"
+        );
+        for (m, (got, (f, z, _))) in e.modes.iter().zip(&c.modes).enumerate() {
+            let df = (got.frequency_hz - f).abs() / f;
+            let dz = (got.damping_ratio - z).abs() / z;
+            assert!(
+                df <= f_tol,
+                "{name} seed {seed}: {f} Hz found at {:.4} ({:.3} %; {list:?})",
+                got.frequency_hz,
+                100.0 * df
+            );
+            assert!(
+                dz <= z_tol,
+                "{name} seed {seed}: {f} Hz ζ {:.5} vs {z} ({:.1} %)",
+                got.damping_ratio,
+                100.0 * dz
+            );
+            let shape: Vec<Complex64> = got
+                .shape
+                .iter()
+                .map(|s| Complex64::new(s.re, s.im))
+                .collect();
+            let m_ac = mac(&shape, &truth_shape(c, m));
+            assert!(
+                m_ac >= mac_min,
+                "{name} seed {seed}: {f} Hz shape MAC {m_ac:.4}"
+            );
+            worst_f = worst_f.max(df);
+            worst_z = worst_z.max(dz);
+            worst_mac = worst_mac.min(m_ac);
+        }
+    }
+    // For the record (`cargo test --test hammer_cases -- --nocapture`).
+    eprintln!(
+        "{name}: worst frequency error {:.4} %, damping {:.1} %, MAC {:.4} over {} seeds",
+        100.0 * worst_f,
+        100.0 * worst_z,
+        worst_mac,
+        seeds.len()
+    );
+}
+
+const SEEDS: &[u64] = &[1, 2, 3];
+
+#[test]
+fn five_separated_modes_at_40_db_are_found_with_their_shapes() {
+    check("base", &case(BASE), SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn two_modes_one_percent_apart_with_equal_residues_are_resolved() {
+    let c = case(&[
+        (150.0, 0.010, [1.0, 0.5, 0.8]),
+        (300.0, 0.010, [1.0, -0.6, 0.9]),
+        (303.0, 0.010, [0.4, 1.0, 0.9]),
+        (500.0, 0.010, [0.7, 0.2, -1.0]),
+    ]);
+    check("close, equal", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn two_modes_one_percent_apart_with_unequal_residues_are_resolved() {
+    let c = case(&[
+        (150.0, 0.010, [1.0, 0.5, 0.8]),
+        (300.0, 0.010, [1.0, -0.6, 1.0]),
+        (303.0, 0.010, [0.2, 0.5, 0.4]),
+        (500.0, 0.010, [0.7, 0.2, -1.0]),
+    ]);
+    check("close, unequal", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn a_six_percent_and_a_five_hundredths_percent_damped_mode_are_found() {
+    let c = case(&[
+        (120.0, 0.010, [1.0, 0.5, 0.8]),
+        (150.0, 0.0005, [0.5, -1.0, 0.8]),
+        (400.0, 0.020, [1.0, 0.3, 0.7]),
+        (700.0, 0.060, [-0.8, 0.9, 1.0]),
+    ]);
+    check("ζ 0.05 % and 6 %", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn a_weak_mode_without_antiresonance_near_the_hammer_roll_off_is_found() {
+    // Residues of opposite sign at P2 for the pair at 1.25 and 1.33 kHz: no antiresonance
+    // between them; the second 8 times weaker, where the 0.8 ms pulse is 10–12 dB down.
+    let c = case(&[
+        (300.0, 0.010, [1.0, 0.5, 0.8]),
+        (700.0, 0.010, [0.6, -0.8, 1.0]),
+        (1250.0, 0.008, [1.0, 0.7, 1.0]),
+        (1330.0, 0.008, [-0.25, 0.4, 0.35]),
+    ]);
+    check("no antiresonance", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn twelve_modes_over_two_decades_are_all_found() {
+    // 50 Hz to 3 kHz (the issue's case) at 12.8 kHz with a 0.2 ms (steel-tip) pulse. The
+    // accelerance of the lowest mode is 71 dB below the highest's, so 40 dB below the
+    // record's peak leaves the 50 Hz mode little over the noise.
+    let freqs = [
+        50.0, 85.0, 135.0, 205.0, 300.0, 430.0, 610.0, 850.0, 1160.0, 1560.0, 2150.0, 2950.0,
+    ];
+    let modes: Vec<Mode> = freqs
+        .iter()
+        .enumerate()
+        .map(|(k, &f)| {
+            let a = 0.7 * k as f64 + 0.3;
+            (f, 0.01, [a.sin(), (1.7 * a).cos(), 1.0])
+        })
+        .collect();
+    let mut c = case(&modes);
+    c.sample_rate_hz = 12800.0;
+    c.pulse_s = 0.0002;
+    check("twelve modes", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn a_roving_hammer_with_a_point_at_a_node_gives_the_node_in_the_shape() {
+    let mut modes = BASE.to_vec();
+    modes[2].2[1] = 0.0; // 232.8 Hz has a node at P1
+    modes[4].2[0] = 0.0; // 610.9 Hz at P0
+    check("node", &case(&modes), SEEDS, 5e-4, 0.10, 0.99);
+}
+
+#[test]
+fn twenty_db_response_noise_with_a_40_db_force_keeps_modes_within_0_2_and_30_percent() {
+    let mut c = case(BASE);
+    c.response_db = Some(20.0);
+    check("20 dB response", &c, SEEDS, 2e-3, 0.30, 0.95);
+}
+
+#[test]
+fn ten_db_response_noise_with_a_40_db_force_and_40_hits_keeps_modes_within_0_2_and_30_percent() {
+    // 10 dB below the response's peak is noise at a third of it; five hits leave the
+    // stabilization nothing stable (poles wander by 2 % between orders); twenty find every
+    // mode but leave the first 0.28 % off; forty meet the tolerances.
+    let mut c = case(BASE);
+    c.response_db = Some(10.0);
+    c.hits = 40;
+    check("10 dB response", &c, SEEDS, 2e-3, 0.30, 0.8);
+}
+
+#[test]
+fn twenty_db_noise_on_both_channels_keeps_modes_within_0_2_and_30_percent() {
+    let mut c = case(BASE);
+    c.response_db = Some(20.0);
+    c.force_db = Some(20.0);
+    check("20 dB both", &c, SEEDS, 2e-3, 0.30, 0.9);
+}
+
+#[test]
+fn a_response_only_test_with_several_hits_gives_modes_and_shapes_over_the_accelerometers() {
+    let mut c = case(BASE);
+    c.response_only = true;
+    check("response only", &c, SEEDS, 5e-4, 0.10, 0.99);
+}
