@@ -1,8 +1,10 @@
 //! The modal estimator on 3 FRFs × 4000 lines: LSCF over orders 4 to 80, stabilization and
-//! selection, then LSFD residues (issue 16's budget: ≤ 50 ms; sdypy-EMA takes 0.6–0.9 s).
+//! selection, then LSFD residues (issue 16's budget: ≤ 50 ms; sdypy-EMA takes 0.6–0.9 s); and
+//! the whole of `TestFrfs::estimate` as `peaks --method lscf` runs it (sub-band sweeps to
+//! order 80, maximum-likelihood refinement, screening, the second sweep over the misfit).
 use criterion::{criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
-use rotormodal::modal::{residues, select, stabilization, Lscf, StabilityOptions};
+use rotormodal::modal::{residues, select, stabilization, Lscf, StabilityOptions, TestFrfs};
 use std::f64::consts::PI;
 
 fn frfs() -> (Vec<f64>, Vec<Vec<Complex64>>) {
@@ -55,5 +57,28 @@ fn bench(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, bench);
+fn bench_estimate(c: &mut Criterion) {
+    let (f, h) = frfs();
+    let test = TestFrfs {
+        labels: (0..h.len())
+            .map(|p| ("bench".into(), format!("p{p}")))
+            .collect(),
+        coherence: vec![None; h.len()],
+        frequencies_hz: f,
+        frfs: h,
+        band_top_hz: 950.0,
+        added_decay_rate: 0.0,
+        response_only: false,
+    };
+    let o = StabilityOptions {
+        orders: (4..=80).step_by(2).collect(),
+        ..StabilityOptions::default()
+    };
+    c.bench_function(
+        "TestFrfs::estimate to order 80 (sub-bands, ML refinement, screening, second sweep), 3 FRFs x 4000 lines",
+        |b| b.iter(|| test.estimate(Some(50.0), Some(950.0), &o).unwrap()),
+    );
+}
+
+criterion_group!(benches, bench, bench_estimate);
 criterion_main!(benches);

@@ -3,6 +3,7 @@
 use super::lscf::{Lscf, LscfError};
 use super::stabilization::{select, stabilization, SelectedMode, StabilityOptions, StablePole};
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 /// Sub-bands wider than this frequency ratio are split: the modes of a wide band differ in
 /// level by decades (an accelerance rises with ω²), and one common denominator over them all
@@ -45,40 +46,48 @@ pub(crate) fn sub_band_modes(
         edges.push(low);
     }
     edges.push(hi);
-    let mut diagram = Vec::new();
-    let mut modes = Vec::new();
-    let mut fitted = 0;
-    for b in 0..count {
-        let (mid_lo, mid_hi) = (edges[b], edges[b + 1]);
-        let (band_lo, band_hi) = (
-            (mid_lo / BAND_OVERLAP).max(lo),
-            (mid_hi * BAND_OVERLAP).min(hi),
-        );
-        let lines = frequencies_hz
-            .iter()
-            .filter(|f| **f >= band_lo && **f <= band_hi)
-            .count();
-        if lines < MIN_BAND_LINES {
-            continue;
-        }
-        let top = o
-            .orders
-            .iter()
-            .copied()
-            .filter(|n| 2 * n + 2 <= lines)
-            .max();
-        let Some(top) = top else { continue };
-        let mut band_o = o.clone();
-        band_o.orders.retain(|n| *n <= top);
-        let lscf = Lscf::new(frequencies_hz, frfs, band_lo, band_hi, top)?;
-        let d = stabilization(&lscf, &band_o)?;
-        let last = b + 1 == count;
-        modes.extend(select(&d, &band_o).into_iter().filter(|m| {
-            let f = m.pole.frequency_hz;
-            f >= mid_lo && (f < mid_hi || (last && f <= mid_hi))
-        }));
+    // The sub-bands are independent: both cores.
+    let results: Vec<Option<(Vec<StablePole>, Vec<SelectedMode>)>> = (0..count)
+        .into_par_iter()
+        .map(|b| {
+            let (mid_lo, mid_hi) = (edges[b], edges[b + 1]);
+            let (band_lo, band_hi) = (
+                (mid_lo / BAND_OVERLAP).max(lo),
+                (mid_hi * BAND_OVERLAP).min(hi),
+            );
+            let lines = frequencies_hz
+                .iter()
+                .filter(|f| **f >= band_lo && **f <= band_hi)
+                .count();
+            let top = o
+                .orders
+                .iter()
+                .copied()
+                .filter(|n| 2 * n + 2 <= lines)
+                .max();
+            let Some(top) = top.filter(|_| lines >= MIN_BAND_LINES) else {
+                return Ok(None);
+            };
+            let mut band_o = o.clone();
+            band_o.orders.retain(|n| *n <= top);
+            let lscf = Lscf::new(frequencies_hz, frfs, band_lo, band_hi, top)?;
+            let d = stabilization(&lscf, &band_o)?;
+            let last = b + 1 == count;
+            let modes: Vec<SelectedMode> = select(&d, &band_o)
+                .into_iter()
+                .filter(|m| {
+                    let f = m.pole.frequency_hz;
+                    f >= mid_lo && (f < mid_hi || (last && f <= mid_hi))
+                })
+                .collect();
+            Ok(Some((d, modes)))
+        })
+        .collect::<Result<_, LscfError>>()?;
+    let fitted = results.iter().flatten().count();
+    let (mut diagram, mut modes) = (Vec::new(), Vec::new());
+    for (d, m) in results.into_iter().flatten() {
         diagram.extend(d);
-        fitted += 1;
+        modes.extend(m);
     }
     if fitted == 0 {
         return Err(LscfError::Data(format!(

@@ -6,10 +6,13 @@ use super::bands::sub_band_modes;
 use super::lscf::LscfError;
 use super::lsfd::{fit, ModeShapeEstimate};
 use super::refine::refine;
-use super::screen::{line_spacing, screen};
+use super::screen::{line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
 use num_complex::Complex64;
+
+/// Highest order of the second sweep, over the misfit.
+const SECOND_SWEEP_MAX_ORDER: usize = 40;
 
 /// One component of an estimated mode shape.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -110,8 +113,11 @@ impl TestFrfs {
         let (mut diagram, selected) = sub_band_modes(f, refs, lo, hi, o)?;
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
-        let (extra_diagram, extra) = sub_band_modes(f, &rest, lo, hi, o)?;
-        let new: Vec<SelectedMode> = extra
+        // What is left holds few modes: orders to 40 suffice.
+        let mut second = o.clone();
+        second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
+        let (extra_diagram, extra) = sub_band_modes(f, &rest, lo, hi, &second)?;
+        let mut new: Vec<SelectedMode> = extra
             .into_iter()
             .filter(|m| {
                 kept.iter().all(|k| {
@@ -120,6 +126,23 @@ impl TestFrfs {
                 })
             })
             .collect();
+        // Only candidates that stand out in a fit with the modes kept (poles as the sweep
+        // gave them; half the final screen's margin) go on to the refined joint fit: on
+        // noise-free data the misfit is rounding, and its stable poles are many.
+        if !new.is_empty() {
+            let mut poles: Vec<_> = kept.iter().map(|m| m.pole).collect();
+            poles.extend(new.iter().map(|m| m.pole));
+            let (joint, _) = fit(f, refs, &poles, lo, hi)?;
+            let standing: Vec<bool> = joint[kept.len()..]
+                .iter()
+                .map(|s| s.peak_to_misfit >= 0.5 * MIN_PEAK_TO_MISFIT)
+                .collect();
+            new = new
+                .into_iter()
+                .zip(standing)
+                .filter_map(|(m, k)| k.then_some(m))
+                .collect();
+        }
         if new.is_empty() {
             return Ok((diagram, kept, shapes));
         }

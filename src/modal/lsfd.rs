@@ -156,7 +156,10 @@ pub fn fit(
         left.push(rest);
         for r in 0..nm {
             let res = Complex64::new(x[2 * r] / scale[2 * r], x[2 * r + 1] / scale[2 * r + 1]);
-            let rms = local_rms(frequencies_hz, &lines, &misfit, poles[r].frequency_hz);
+            // The misfit is floored at 1e-6 of the data there: below that it is rounding,
+            // and poles "standing out" of rounding are not modes.
+            let at = |v: &DVector<f64>| local_rms(frequencies_hz, &lines, v, poles[r].frequency_hz);
+            let rms = at(&misfit).max(1e-6 * at(&b));
             let sigma = -poles[r].lambda().re;
             standout[r] = standout[r].max(res.norm() / sigma / rms.max(f64::MIN_POSITIVE));
             per_mode[r].push(res);

@@ -329,7 +329,10 @@ impl Problem<'_> {
                 match candidate {
                     Some(p) if cost(&p, self.weights) < current => {
                         let c = cost(&p, self.weights);
-                        improved = (current - c) / current > 1e-12;
+                        // Converged when a step gains less than 1e-8 of the cost or moves the
+                        // poles by less than 1e-10 of themselves.
+                        let size = step.norm() / theta.iter().map(|t| t * t).sum::<f64>().sqrt();
+                        improved = (current - c) / current > 1e-12 && size > 1e-12;
                         theta = trial;
                         proj = p;
                         current = c;
