@@ -40,8 +40,10 @@ fn five_modes(out: &std::process::Output) {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8_lossy(&out.stdout);
+    // The recording as read gives its three hits and Table 2 (the estimator's modes).
+    assert!(text.contains("H1], 3 hit(s): "), "{text}");
     assert!(
-        text.contains("H1], 3 hit(s): 103.10, 173.41, 232.80, 389.10, 610.88"),
+        text.contains("  103.1    173.4    232.8    389.1    610.9\n"),
         "{text}"
     );
 }

@@ -98,8 +98,9 @@ fn a_recording_stopped_just_after_its_last_hit_keeps_the_complete_hits_and_says_
     let cut = dir.path().join("cut.csv");
     std::fs::write(&cut, out).unwrap();
     let (out, err) = peaks_text(&cut);
+    assert!(out.contains("H1], 2 hit(s): "), "{out}");
     assert!(
-        out.contains("2 hit(s): 103.10, 173.41, 232.81, 389.10, 610.88"),
+        out.contains("  103.1    173.4    232.8    389.1    610.9\n"),
         "{out}"
     );
     assert!(

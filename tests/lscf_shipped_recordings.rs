@@ -24,13 +24,16 @@ fn lscf_recovers_frequencies_damping_and_shapes_at_a_b_c() {
             .to_string(),
         "--fmax",
         "1000",
-        "--method",
-        "lscf",
         "--format",
         "json",
     ]);
-    let modes = v["lscf"]["modes"].as_array().expect("lscf modes");
+    // The estimator is the default: its modes are the JSON's `modes`, in the order of
+    // `frequencies_hz`.
+    let modes = v["modes"].as_array().expect("modes");
     assert_eq!(modes.len(), 5, "{modes:?}");
+    for (m, f) in modes.iter().zip(v["frequencies_hz"].as_array().unwrap()) {
+        assert_eq!(m["frequency_hz"], *f);
+    }
     // The model's shapes at A, B, C (the recordings keep them; only the frequencies were
     // replaced by Table 2's).
     let rotor = common::load("models/exciter.toml", &[]);
@@ -39,7 +42,7 @@ fn lscf_recovers_frequencies_damping_and_shapes_at_a_b_c() {
     for (k, m) in modes.iter().enumerate() {
         let f = m["frequency_hz"].as_f64().unwrap();
         let z = m["damping_ratio"].as_f64().unwrap();
-        assert!((f - TABLE2[k]).abs() / TABLE2[k] < 5e-4, "mode {k}: {f} Hz");
+        assert!((f - TABLE2[k]).abs() / TABLE2[k] < 1e-4, "mode {k}: {f} Hz");
         assert!((z - 0.008).abs() / 0.008 < 0.05, "mode {k}: ζ {z}");
         let (_, w) = solver
             .mode_shape_at(model_f[k], 300, &[0.02, 1.57, 3.12])
@@ -59,7 +62,7 @@ fn lscf_recovers_frequencies_damping_and_shapes_at_a_b_c() {
 }
 
 #[test]
-fn the_stabilization_diagram_is_drawn_and_goes_only_with_lscf() {
+fn the_stabilization_diagram_is_drawn_and_is_refused_with_the_peak_picker() {
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("stab.svg");
     let a = common::repo("recordings/exciter/hit-C.wav")
@@ -70,15 +73,20 @@ fn the_stabilization_diagram_is_drawn_and_goes_only_with_lscf() {
         &a,
         "--fmax",
         "1000",
-        "--method",
-        "lscf",
         "--stabilization",
         svg.to_str().unwrap(),
     ]);
     assert_eq!(code, Some(0), "{err}");
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("<svg") && text.contains("Stabilization diagram (5 modes selected)"));
-    let (code, _, err) = common::cli(&["peaks", &a, "--stabilization", svg.to_str().unwrap()]);
+    let (code, _, err) = common::cli(&[
+        "peaks",
+        &a,
+        "--method",
+        "peak",
+        "--stabilization",
+        svg.to_str().unwrap(),
+    ]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("--method lscf"), "{err}");
 }

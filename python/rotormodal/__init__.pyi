@@ -97,10 +97,11 @@ def peaks(
     count: Optional[int] = None,
     min_prominence: Optional[float] = None,
     min_height: Optional[float] = None,
-    method: str = "peak",
+    method: str = "lscf",
 ) -> _Json:
-    """Measured natural frequencies and damping, as `peaks --format json`; method "lscf" adds
-    the modes of all FRFs together with their shapes (key `lscf`)."""
+    """Measured natural frequencies, damping and mode shapes, as `peaks --format json`: method
+    "lscf" (the default) the modes of all FRFs together with their shapes (`modes`) and the
+    stabilization diagram (`lscf`); "peak" the peak picker's."""
 
 def frf(
     recording: _Source,

@@ -11,7 +11,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing, Parameter};
-use rotormodal::modal::{analyze_test, StabilityOptions, TestFrfs};
+use rotormodal::modal::{analyze_inputs, estimate_files};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
 use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorSpec, SearchLimit};
@@ -541,14 +541,15 @@ fn analyze(
 /// Measured natural frequencies and damping from hammer recordings (paper Table 2): the same
 /// dict as `peaks --format json`. `recordings` is a path, a `Recording`, a 2-D array
 /// (channels × samples, with `sample_rate`; unnamed channels: the first is the force unless
-/// `force` says otherwise) or a list of them. `method="lscf"` adds `lscf`: the modes of all
-/// FRFs together with their shapes over the recordings (as `peaks --method lscf`).
+/// `force` says otherwise) or a list of them. `method="lscf"` (the default, as on the command
+/// line) gives the modes of all FRFs together with their shapes over the recordings, and
+/// `lscf` with the stabilization diagram; `method="peak"` the peak picker's.
 ///
 /// >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
 /// >>> [round(f, 1) for f in p["frequencies_hz"]]
 /// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
-#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="peak"))]
+#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
 #[allow(clippy::too_many_arguments)]
 fn peaks<'py>(
     py: Python<'py>,
@@ -576,25 +577,28 @@ fn peaks<'py>(
     let chain = chain_options(fmin, fmax, min_prominence, min_height);
     let items = sources(recordings, sample_rate, &o)?;
     let text = py.detach(|| -> PyResult<String> {
-        let paths: Option<Vec<PathBuf>> = items
-            .iter()
-            .map(|s| match s {
-                Source::Path(p) => Some(p.clone()),
-                Source::Recording(_) => None,
-            })
-            .collect();
-        let files = match (lscf, paths) {
-            // One frequency axis for the estimator: the shortest record for every file.
-            (true, Some(p)) => analyze_test(&p, &o, &chain).map_err(err)?,
-            _ => analyze(items, &o, &chain)?,
+        let files = if lscf {
+            // One frequency axis for the estimator: one record length for every recording.
+            let inputs = items
+                .into_iter()
+                .map(|s| match s {
+                    Source::Path(p) => Ok((p.clone(), read(&p, &o).map_err(err)?)),
+                    Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            analyze_inputs(inputs, &chain).map_err(err)?
+        } else {
+            analyze(items, &o, &chain)?
         };
         let combined = combine_files(&files, count);
         let estimate = if lscf {
-            Some(
-                TestFrfs::gather(&files)
-                    .and_then(|t| t.estimate(fmin, fmax, &StabilityOptions::default()))
-                    .map_err(err)?,
-            )
+            match estimate_files(&files, fmin, fmax, count) {
+                Ok((_, e)) => Some(e),
+                // As the command line: a test the estimator cannot take gets the peak
+                // picker's modes (the dict says so: no `lscf`, no "method").
+                Err(e) if e.is_input_error() => None,
+                Err(e) => return Err(err(e)),
+            }
         } else {
             None
         };

@@ -113,7 +113,7 @@ def test_lscf_peaks_equal_the_command_line():
     mine = rotormodal.peaks(files, fmax=1000, method="lscf")
     theirs = cli_json("peaks", *files, "--fmax", 1000, "--method", "lscf", "--format", "json")
     assert mine == theirs
-    assert len(mine["lscf"]["modes"]) == 5
+    assert len(mine["modes"]) == 5 and mine["method"] == "lscf"
 
 
 def test_frf_gives_h1_h2_and_coherence():

@@ -2,7 +2,7 @@ use super::signal_args::SignalArgs;
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
-use rotormodal::modal::{analyze_test, StabilityOptions, TestFrfs};
+use rotormodal::modal::{analyze_test, estimate_files};
 use rotormodal::report::peaks;
 use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
@@ -22,15 +22,15 @@ pub struct PeaksArgs {
     /// SVG plot of the spectra (|H1| where there is a force) with the picked peaks.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
-    /// With --method lscf: SVG stabilization diagram (poles per model order over Σ|H|, the
-    /// selected modes marked).
+    /// SVG stabilization diagram (poles per model order over Σ|H|, the selected modes marked).
     #[arg(long, value_name = "FILE.svg")]
     stabilization: Option<PathBuf>,
-    /// Modal estimation: `peak` (the peak picker, one mode at a time) or `lscf` (in addition:
-    /// poles of all FRFs together over model orders 4 to 60, stabilized and selected
-    /// automatically, with mode shapes over the recordings' points; needs a force channel in
-    /// every recording and the same frequency lines in all).
-    #[arg(long, value_enum, default_value_t = MethodArg::Peak)]
+    /// Modal estimation: `lscf` (poles of all FRFs together over model orders 4 to 60 in
+    /// sub-bands, stabilized, selected and refined automatically, with mode shapes over the
+    /// recordings' points; response-only recordings by their free decays) or `peak` (the peak
+    /// picker, one mode at a time: the better tool for one very lightly damped mode). Where
+    /// the estimator cannot run, the peak picker's modes are given with a warning.
+    #[arg(long, value_enum, default_value_t = MethodArg::Lscf)]
     method: MethodArg,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
@@ -61,7 +61,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
                 .map(|f| analyze_file(f, &read, &chain, &mut analyzer))
                 .collect::<Result<Vec<_>, _>>()?
         }
-        // One frequency axis for all FRFs: the shortest record for every recording.
+        // One frequency axis for all FRFs: one record length for every recording.
         MethodArg::Lscf => analyze_test(&a.files, &read, &chain)?,
     };
     for f in &files {
@@ -73,7 +73,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         }
     }
     let combined = combine_files(&files, a.count);
-    if combined.frequencies_hz.is_empty() {
+    if combined.frequencies_hz.is_empty() && a.method == MethodArg::Peak {
         eprintln!("warning: no peak in any recording; check the band (--fmin/--fmax) and lower --min-prominence/--min-height");
     }
     if let Some(p) = &a.plot {
@@ -82,12 +82,24 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     let estimate = match a.method {
         MethodArg::Peak => None,
         MethodArg::Lscf => {
-            let test = TestFrfs::gather(&files)?;
-            let e = test.estimate(a.signal.fmin, a.signal.fmax, &StabilityOptions::default())?;
-            if let Some(p) = &a.stabilization {
-                rotormodal::report::figures::stabilization(p, &test, &e)?;
+            match estimate_files(&files, a.signal.fmin, a.signal.fmax, a.count) {
+                Ok((test, e)) => {
+                    if let Some(p) = &a.stabilization {
+                        rotormodal::report::figures::stabilization(p, &test, &e)?;
+                    }
+                    if e.modes.is_empty() {
+                        eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
+                    }
+                    Some(e)
+                }
+                // A test the estimator cannot take (too few lines, recordings with and
+                // without force) still gets the peak picker's modes.
+                Err(err) if err.is_input_error() && a.stabilization.is_none() => {
+                    eprintln!("warning: the modal estimator cannot run ({err}); the peak picker's modes are given");
+                    None
+                }
+                Err(err) => return Err(err.into()),
             }
-            Some(e)
         }
     };
     super::emit(&peaks::render_with(

@@ -42,6 +42,9 @@ pub struct EstimatedMode {
     pub orders: usize,
     /// Modal phase collinearity of its shape.
     pub mpc: f64,
+    /// How far its peak stands out of what the model leaves unexplained around it
+    /// ([`ModeShapeEstimate::peak_to_misfit`]).
+    pub peak_to_misfit: f64,
     /// The shape over the test's FRFs: largest component 1, its phase 0.
     pub shape: Vec<ShapeComponent>,
 }
@@ -55,6 +58,34 @@ pub struct ModalEstimate {
     pub modes: Vec<EstimatedMode>,
     /// Every pole of every order, for a stabilization diagram or one's own selection.
     pub diagram: Vec<StablePole>,
+    /// Fitted on free-decay spectra (no force): shape components compare only within one
+    /// recording.
+    pub response_only: bool,
+}
+
+impl ModalEstimate {
+    /// Keeps the `count` modes that stand out most ([`EstimatedMode::peak_to_misfit`]), in
+    /// ascending frequency.
+    pub fn keep_strongest(&mut self, count: usize) {
+        if self.modes.len() <= count {
+            return;
+        }
+        let mut by: Vec<usize> = (0..self.modes.len()).collect();
+        by.sort_by(|&a, &b| {
+            self.modes[b]
+                .peak_to_misfit
+                .total_cmp(&self.modes[a].peak_to_misfit)
+        });
+        let mut keep: Vec<usize> = by.into_iter().take(count).collect();
+        keep.sort_unstable();
+        let modes = std::mem::take(&mut self.modes);
+        self.modes = modes
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| keep.binary_search(i).is_ok())
+            .map(|(_, m)| m)
+            .collect();
+    }
 }
 
 impl TestFrfs {
@@ -197,6 +228,7 @@ impl TestFrfs {
                 damping_spread: m.damping_spread,
                 orders: m.orders,
                 mpc: s.mpc,
+                peak_to_misfit: s.peak_to_misfit,
                 shape: self
                     .labels
                     .iter()
@@ -214,6 +246,29 @@ impl TestFrfs {
             band_hz: (lo, hi),
             modes,
             diagram,
+            response_only: self.response_only,
         })
     }
+}
+
+/// The estimator on a test's analysed recordings, as `peaks` runs it: their FRFs gathered
+/// ([`TestFrfs::gather`]), the modes estimated on [fmin_hz, fmax_hz] with the default
+/// stability options, and with `count` the strongest kept.
+///
+/// # Errors
+/// As [`TestFrfs::gather`] and [`TestFrfs::estimate`]; input errors
+/// ([`LscfError::is_input_error`]) mean a test the estimator cannot take, where the peak
+/// picker's modes are the answer.
+pub fn estimate_files(
+    files: &[crate::signal::analysis::FileResult],
+    fmin_hz: Option<f64>,
+    fmax_hz: Option<f64>,
+    count: Option<usize>,
+) -> Result<(TestFrfs, ModalEstimate), LscfError> {
+    let test = TestFrfs::gather(files)?;
+    let mut e = test.estimate(fmin_hz, fmax_hz, &StabilityOptions::default())?;
+    if let Some(n) = count {
+        e.keep_strongest(n);
+    }
+    Ok((test, e))
 }

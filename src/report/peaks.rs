@@ -39,9 +39,14 @@ pub fn render(
     render_with(files, m, None, format)
 }
 
-/// As [`render`], with the modal estimator's result (`peaks --method lscf`): JSON gains
-/// `lscf` (`band_hz`, `modes` with their shapes, `diagram` with every pole of every order),
-/// the other formats a table of the modes and their shapes.
+/// As [`render`], with the modal estimator's result (`peaks`, its default method): then the
+/// estimator's modes are the test's, in JSON `frequencies_hz`, `damping_ratios`, `spread_hz`
+/// and `modes` (each `frequency_hz`, `damping_ratio`, spreads, `orders`, `mpc`,
+/// `peak_to_misfit` and `shape: [{recording, channel, re, im}]`), with `lscf` (`band_hz`,
+/// `response_only`, `diagram`: every pole of every order) and `peak_picker` (the peak
+/// picker's combined modes, for comparison); `recordings` keeps every recording's picked
+/// peaks. The other formats give the Table 2 row of the estimator's modes and, under it, the
+/// modes with their shapes.
 ///
 /// # Errors
 /// Never in practice (JSON of plain numbers and strings).
@@ -51,35 +56,84 @@ pub fn render_with(
     estimate: Option<&ModalEstimate>,
     format: Format,
 ) -> Result<String, serde_json::Error> {
+    let Some(e) = estimate else {
+        if format == Format::Json {
+            let v = json!({
+                "frequencies_hz": m.frequencies_hz,
+                "damping_ratios": m.damping_ratios,
+                "spread_hz": m.spread_hz,
+                "modes": m.modes,
+                "sources": m.sources,
+                "recordings": files.iter().map(file_json).collect::<Vec<_>>(),
+            });
+            return Ok(serde_json::to_string_pretty(&v)? + "\n");
+        }
+        return Ok(render_tables(files, m, format));
+    };
     if format == Format::Json {
-        let mut v = json!({
+        return Ok(serde_json::to_string_pretty(&estimate_json(files, m, e))? + "\n");
+    }
+    let t = modes_table(e);
+    let head: Vec<String> = (1..=e.modes.len()).map(|i| format!("ω{i} (Hz)")).collect();
+    let mut row = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
+    row.push(
+        e.modes
+            .iter()
+            .map(|x| format!("{:.1}", x.frequency_hz))
+            .collect(),
+    );
+    let title = format!(
+        "Modes and shapes (LSCF, {:.1} to {:.1} Hz; shape |φ|∠phase° per recording and channel{})",
+        e.band_hz.0,
+        e.band_hz.1,
+        if e.response_only {
+            "; response-only: components compare within a recording"
+        } else {
+            ""
+        }
+    );
+    Ok(match format {
+        Format::Csv => t.csv(),
+        Format::Markdown => format!(
+            "Measured natural frequencies (Table 2 style)\n\n{}\n{title}\n\n{}",
+            row.markdown(),
+            t.markdown()
+        ),
+        _ => {
+            let mut out = format!(
+                "Measured natural frequencies (Table 2 style)\n\n{}\n{title}\n\n{}",
+                row.text(),
+                t.text()
+            );
+            out.push_str("\nPeaks picked per recording (for comparison):");
+            out.push_str(&peak_lines(files));
+            out.push('\n');
+            out
+        }
+    })
+}
+
+/// The JSON of `peaks` with the estimator's result (see [`render_with`]).
+fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> serde_json::Value {
+    json!({
+        "method": "lscf",
+        "frequencies_hz": e.modes.iter().map(|x| x.frequency_hz).collect::<Vec<_>>(),
+        "damping_ratios": e.modes.iter().map(|x| x.damping_ratio).collect::<Vec<_>>(),
+        "spread_hz": e.modes.iter().map(|x| x.frequency_spread_hz).collect::<Vec<_>>(),
+        "modes": e.modes,
+        "sources": m.sources,
+        "lscf": {
+            "band_hz": e.band_hz,
+            "response_only": e.response_only,
+            "diagram": e.diagram,
+        },
+        "peak_picker": {
             "frequencies_hz": m.frequencies_hz,
             "damping_ratios": m.damping_ratios,
             "spread_hz": m.spread_hz,
             "modes": m.modes,
-            "sources": m.sources,
-            "recordings": files.iter().map(file_json).collect::<Vec<_>>(),
-        });
-        if let Some(e) = estimate {
-            v["lscf"] = serde_json::to_value(e)?;
-        }
-        return Ok(serde_json::to_string_pretty(&v)? + "\n");
-    }
-    let tables = render_tables(files, m, format);
-    Ok(match estimate {
-        None => tables,
-        Some(e) => {
-            let t = modes_table(e);
-            let body = match format {
-                Format::Markdown => t.markdown(),
-                Format::Csv => t.csv(),
-                _ => t.text(),
-            };
-            format!(
-                "{tables}\nModes and shapes (LSCF, {:.1} to {:.1} Hz; shape |φ|∠phase° per recording and channel)\n\n{body}",
-                e.band_hz.0, e.band_hz.1
-            )
-        }
+        },
+        "recordings": files.iter().map(file_json).collect::<Vec<_>>(),
     })
 }
 
@@ -155,25 +209,32 @@ fn render_tables(files: &[FileResult], m: &MeasuredModes, format: Format) -> Str
             out.push_str(&row.text());
             out.push('\n');
             out.push_str(&detail.text());
-            for f in files {
-                for c in &f.channels {
-                    let list: Vec<String> = c
-                        .peaks
-                        .iter()
-                        .map(|p| format!("{:.2}", p.frequency_hz))
-                        .collect();
-                    out.push_str(&format!(
-                        "\n{} [{} {}], {} hit(s): {}",
-                        f.source,
-                        c.channel,
-                        c.kind,
-                        f.hits.iter().filter(|h| h.accepted).count(),
-                        list.join(", ")
-                    ));
-                }
-            }
+            out.push_str(&peak_lines(files));
             out.push('\n');
             out
         }
     }
+}
+
+/// Each recording's channels with the frequencies picked on them, one line each.
+fn peak_lines(files: &[FileResult]) -> String {
+    let mut out = String::new();
+    for f in files {
+        for c in &f.channels {
+            let list: Vec<String> = c
+                .peaks
+                .iter()
+                .map(|p| format!("{:.2}", p.frequency_hz))
+                .collect();
+            out.push_str(&format!(
+                "\n{} [{} {}], {} hit(s): {}",
+                f.source,
+                c.channel,
+                c.kind,
+                f.hits.iter().filter(|h| h.accepted).count(),
+                list.join(", ")
+            ));
+        }
+    }
+    out
 }
