@@ -22,6 +22,10 @@ pub struct PeaksArgs {
     /// SVG plot of the spectra (|H1| where there is a force) with the picked peaks.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Universal File of the test: its FRFs as datasets 58 and the estimated modes as
+    /// datasets 55 (point k of the shapes is FRF k), for other modal tools.
+    #[arg(long, value_name = "FILE.uff")]
+    uff: Option<PathBuf>,
     /// SVG stabilization diagram (poles per model order over Σ|H|, the selected modes marked).
     #[arg(long, value_name = "FILE.svg")]
     stabilization: Option<PathBuf>,
@@ -50,6 +54,12 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     if a.stabilization.is_some() && a.method != MethodArg::Lscf {
         return Err(UsageError("--stabilization goes with --method lscf".into()).into());
+    }
+    if a.uff.is_some() && a.method != MethodArg::Lscf {
+        return Err(UsageError(
+            "--uff goes with --method lscf (the modes it writes are the estimator's)".into(),
+        )
+        .into());
     }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
@@ -87,6 +97,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
                     if let Some(p) = &a.stabilization {
                         rotormodal::report::figures::stabilization(p, &test, &e)?;
                     }
+                    if let Some(p) = &a.uff {
+                        rotormodal::report::uff::write_uff(p, &test, &e)?;
+                    }
                     if e.modes.is_empty() {
                         eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
                     }
@@ -94,7 +107,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
                 }
                 // A test the estimator cannot take (too few lines, recordings with and
                 // without force) still gets the peak picker's modes.
-                Err(err) if err.is_input_error() && a.stabilization.is_none() => {
+                Err(err)
+                    if err.is_input_error() && a.stabilization.is_none() && a.uff.is_none() =>
+                {
                     eprintln!("warning: the modal estimator cannot run ({err}); the peak picker's modes are given");
                     None
                 }

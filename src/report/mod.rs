@@ -10,6 +10,7 @@ pub mod peaks;
 pub mod plot;
 pub mod spectrum;
 pub mod table;
+pub mod uff;
 
 pub use plot::PlotError;
 pub use table::{Format, Table};

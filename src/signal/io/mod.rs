@@ -4,6 +4,7 @@ mod csv_text;
 mod lvm;
 mod npy;
 mod uff;
+mod uff55;
 mod wav;
 
 use super::error::SignalError;
@@ -11,6 +12,7 @@ use super::recording::{Channel, MeasuredFrf, Recording, Role};
 use crate::setting::Setting;
 use std::path::Path;
 
+pub use uff55::{read_uff_modes, UffMode};
 pub use wav::{write_wav, WavFormat};
 
 /// A channel named on the command line, by name or 0-based index.
