@@ -19,7 +19,7 @@ pub mod test_frfs;
 pub use estimate::{estimate_files, EstimatedMode, ModalEstimate, ShapeComponent};
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, residues, ModeShapeEstimate};
-pub use refine::{refine, refine_with, Refined};
+pub use refine::{refine, Refined};
 pub use stabilization::{
     select, stabilization, SelectedMode, Stability, StabilityOptions, StablePole,
 };

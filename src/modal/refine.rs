@@ -182,29 +182,6 @@ pub fn refine(
     fmin_hz: f64,
     fmax_hz: f64,
 ) -> Result<Refined, LscfError> {
-    refine_with(frequencies_hz, frfs, poles, &[], fmin_hz, fmax_hz)
-}
-
-/// As [`refine`], with `fixed` poles in the model as well (their residues fitted, the poles
-/// not moved): a band's modes refined on the band's lines, the neighbours that reach into
-/// it held where they are.
-///
-/// # Errors
-/// As [`refine`].
-pub fn refine_with(
-    frequencies_hz: &[f64],
-    frfs: &[&[Complex64]],
-    poles: &[Pole],
-    fixed: &[Pole],
-    fmin_hz: f64,
-    fmax_hz: f64,
-) -> Result<Refined, LscfError> {
-    let fixed: Vec<Complex64> = fixed.iter().map(|p| p.lambda()).collect();
-    let with_fixed = |theta: &[f64]| {
-        let mut l = lambdas_of(theta);
-        l.extend(&fixed);
-        l
-    };
     let lines = band_lines(frequencies_hz, fmin_hz, fmax_hz);
     let unchanged = |c: f64| Refined {
         poles: poles.to_vec(),
@@ -215,7 +192,7 @@ pub fn refine_with(
     if poles.is_empty() || frfs.is_empty() {
         return Ok(unchanged(0.0));
     }
-    if 2 * lines.len() < 4 * poles.len() + 2 * fixed.len() + 4 {
+    if 2 * lines.len() < 4 * poles.len() + 4 {
         return Err(LscfError::Data(format!(
             "{} lines for {} modes: too few to refine the poles",
             lines.len(),
@@ -237,7 +214,7 @@ pub fn refine_with(
             [-l.re, l.im]
         })
         .collect();
-    let Some(proj) = project(&s, &with_fixed(&theta), &data) else {
+    let Some(proj) = project(&s, &lambdas_of(&theta), &data) else {
         return Ok(unchanged(f64::NAN));
     };
     // Each FRF weighted by the inverse of its residual variance: FRFs of different units or
@@ -254,7 +231,6 @@ pub fn refine_with(
         s: &s,
         data: &data,
         weights: &weights,
-        fixed: &fixed,
     };
     let (theta, current, iterations) = problem.levenberg_marquardt(theta, proj, start, &reach);
     Ok(Refined {
@@ -294,14 +270,11 @@ fn reach(poles: &[Pole]) -> Vec<f64> {
         .collect()
 }
 
-/// The data of one refinement: Laplace variables of the lines, stacked FRFs, their weights,
-/// the poles held fixed (after the free ones in the design, so that the Jacobian's columns
-/// are the free ones').
+/// The data of one refinement: Laplace variables of the lines, stacked FRFs, their weights.
 struct Problem<'a> {
     s: &'a [Complex64],
     data: &'a [DVector<f64>],
     weights: &'a [f64],
-    fixed: &'a [Complex64],
 }
 
 impl Problem<'_> {
@@ -351,11 +324,7 @@ impl Problem<'_> {
                             t[0] > 0.0 && t[1] > t[0] * 1e-3 && (t[1] - o[1]).abs() <= *reach
                         });
                 let candidate = inside
-                    .then(|| {
-                        let mut l = lambdas_of(&trial);
-                        l.extend(self.fixed);
-                        project(self.s, &l, self.data)
-                    })
+                    .then(|| project(self.s, &lambdas_of(&trial), self.data))
                     .flatten();
                 match candidate {
                     Some(p) if cost(&p, self.weights) < current => {
