@@ -128,3 +128,32 @@ fn recordings_with_and_without_a_force_get_the_peak_pickers_modes_and_a_warning(
     assert!(v.get("method").is_none() && v.get("lscf").is_none());
     assert_eq!(v["frequencies_hz"].as_array().unwrap().len(), 5);
 }
+
+#[test]
+fn the_modes_resynthesise_each_frf_within_a_few_percent_and_the_plot_shows_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("resynthesis.svg");
+    let mut args = vec!["peaks"];
+    args.extend(FILES);
+    let svg_arg = svg.to_str().unwrap().to_string();
+    args.extend([
+        "--fmax",
+        "1000",
+        "--format",
+        "json",
+        "--resynthesis",
+        &svg_arg,
+    ]);
+    let v = common::cli_json(&args);
+    let fit = v["lscf"]["fit"].as_array().unwrap();
+    assert_eq!(fit.len(), 3);
+    for (x, file) in fit.iter().zip(FILES) {
+        assert_eq!(x["recording"], file);
+        // 40 dB recordings: the model of five modes and two residuals leaves the noise, a
+        // few per cent of |H| over the band.
+        let e = x["error_pct"].as_f64().unwrap();
+        assert!(e > 0.0 && e < 5.0, "{file}: {e} %");
+    }
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("<svg") && text.contains("resynthesis") && text.contains("% error"));
+}

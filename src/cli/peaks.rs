@@ -26,6 +26,10 @@ pub struct PeaksArgs {
     /// datasets 55 (point k of the shapes is FRF k), for other modal tools.
     #[arg(long, value_name = "FILE.uff")]
     uff: Option<PathBuf>,
+    /// SVG of the measured FRFs and their resynthesis from the estimated modes (with each
+    /// FRF's fit error).
+    #[arg(long, value_name = "FILE.svg")]
+    resynthesis: Option<PathBuf>,
     /// SVG stabilization diagram (poles per model order over Σ|H|, the selected modes marked).
     #[arg(long, value_name = "FILE.svg")]
     stabilization: Option<PathBuf>,
@@ -54,6 +58,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     if a.stabilization.is_some() && a.method != MethodArg::Lscf {
         return Err(UsageError("--stabilization goes with --method lscf".into()).into());
+    }
+    if a.resynthesis.is_some() && a.method != MethodArg::Lscf {
+        return Err(UsageError("--resynthesis goes with --method lscf".into()).into());
     }
     if a.uff.is_some() && a.method != MethodArg::Lscf {
         return Err(UsageError(
@@ -96,6 +103,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
                 Ok((test, e)) => {
                     if let Some(p) = &a.stabilization {
                         rotormodal::report::figures::stabilization(p, &test, &e)?;
+                    }
+                    if let Some(p) = &a.resynthesis {
+                        rotormodal::report::figures::resynthesis(p, &test, &e)?;
                     }
                     if let Some(p) = &a.uff {
                         rotormodal::report::uff::write_uff(p, &test, &e)?;

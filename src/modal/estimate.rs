@@ -61,7 +61,32 @@ pub struct ModalEstimate {
     /// Fitted on free-decay spectra (no force): shape components compare only within one
     /// recording.
     pub response_only: bool,
+    /// How well the modal model resynthesises each FRF over the band.
+    pub fit: Vec<FrfFit>,
+    /// What the model leaves of each FRF (measured − resynthesised on the band's lines, 0
+    /// elsewhere): the resynthesised FRF is the measured one less this.
+    #[serde(skip)]
+    pub misfit: Vec<Vec<Complex64>>,
 }
+
+/// The fit of the modal model to one FRF.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrfFit {
+    /// The recording as given.
+    pub recording: String,
+    /// Its response channel.
+    pub channel: String,
+    /// ‖H − Ĥ‖ / ‖H‖ over the band's lines, %.
+    pub error_pct: f64,
+}
+
+/// The sweeps' diagram, the modes kept, their shapes and the final misfit of each FRF.
+type Swept = (
+    Vec<StablePole>,
+    Vec<SelectedMode>,
+    Vec<ModeShapeEstimate>,
+    Vec<Vec<Complex64>>,
+);
 
 impl ModalEstimate {
     /// Keeps the `count` modes that stand out most ([`EstimatedMode::peak_to_misfit`]), in
@@ -128,6 +153,27 @@ impl TestFrfs {
         Ok((selected, shapes, left))
     }
 
+    /// The relative misfit of each FRF over [lo, hi], %.
+    fn fit_errors(&self, misfit: &[Vec<Complex64>], lo: f64, hi: f64) -> Vec<FrfFit> {
+        let band: Vec<usize> = (0..self.frequencies_hz.len())
+            .filter(|&k| self.frequencies_hz[k] >= lo && self.frequencies_hz[k] <= hi)
+            .collect();
+        self.frfs
+            .iter()
+            .zip(misfit)
+            .zip(&self.labels)
+            .map(|((h, m), (recording, channel))| {
+                let e: f64 = band.iter().map(|&k| m[k].norm_sqr()).sum();
+                let d: f64 = band.iter().map(|&k| h[k].norm_sqr()).sum();
+                FrfFit {
+                    recording: recording.clone(),
+                    channel: channel.clone(),
+                    error_pct: 100.0 * (e / d.max(f64::MIN_POSITIVE)).sqrt(),
+                }
+            })
+            .collect()
+    }
+
     /// The sub-band sweeps, the joint fit and screening, then one more sweep over what the
     /// model leaves: a weak mode beside a strong one (1 % apart, a fifth of its residue) hides
     /// in its skirt, and in the misfit stands alone; its new modes are fitted with the others
@@ -139,7 +185,7 @@ impl TestFrfs {
         lo: f64,
         hi: f64,
         o: &StabilityOptions,
-    ) -> Result<(Vec<StablePole>, Vec<SelectedMode>, Vec<ModeShapeEstimate>), LscfError> {
+    ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
         let (mut diagram, selected) = sub_band_modes(f, refs, lo, hi, o)?;
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
@@ -175,14 +221,14 @@ impl TestFrfs {
                 .collect();
         }
         if new.is_empty() {
-            return Ok((diagram, kept, shapes));
+            return Ok((diagram, kept, shapes, left));
         }
         diagram.extend(extra_diagram);
         let mut selected = kept;
         selected.extend(new);
         selected.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
-        let (kept, shapes, _) = self.fit_and_screen(refs, selected, lo, hi)?;
-        Ok((diagram, kept, shapes))
+        let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
+        Ok((diagram, kept, shapes, left))
     }
 
     /// Poles over the orders of `o`, the selected modes and their shapes, on
@@ -208,7 +254,9 @@ impl TestFrfs {
             .unwrap_or(self.band_top_hz)
             .min(self.band_top_hz.max(lo));
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
-        let (diagram, selected, shapes) = self.sweep_fit_and_sweep_again(&refs, lo, hi, o)?;
+        let (diagram, selected, shapes, misfit) =
+            self.sweep_fit_and_sweep_again(&refs, lo, hi, o)?;
+        let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
         let corrected = |p: super::lscf::Pole| {
@@ -247,6 +295,8 @@ impl TestFrfs {
             modes,
             diagram,
             response_only: self.response_only,
+            fit,
+            misfit,
         })
     }
 }

@@ -16,7 +16,7 @@ pub mod screen;
 pub mod stabilization;
 pub mod test_frfs;
 
-pub use estimate::{estimate_files, EstimatedMode, ModalEstimate, ShapeComponent};
+pub use estimate::{estimate_files, EstimatedMode, FrfFit, ModalEstimate, ShapeComponent};
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};

@@ -346,3 +346,61 @@ pub fn stabilization(
         (f0, f1, max_order),
     )
 }
+
+/// The measured FRFs (solid) and those resynthesised from the estimated modes (dashed), |H| in
+/// dB over the fitted band, with each FRF's fit error in its label and the modes marked.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn resynthesis(
+    path: &Path,
+    test: &crate::modal::TestFrfs,
+    e: &crate::modal::ModalEstimate,
+) -> Result<(), PlotError> {
+    let (f0, f1) = e.band_hz;
+    let band: Vec<usize> = (0..test.frequencies_hz.len())
+        .filter(|&k| test.frequencies_hz[k] >= f0 && test.frequencies_hz[k] <= f1)
+        .collect();
+    let db = |v: num_complex::Complex64| 20.0 * v.norm().max(1e-300).log10();
+    let mut curves: Vec<(String, Vec<(f64, f64)>, bool)> = Vec::new();
+    for (k, h) in test.frfs.iter().enumerate() {
+        let name = std::path::Path::new(&test.labels[k].0)
+            .file_name()
+            .map_or(test.labels[k].0.clone(), |n| {
+                n.to_string_lossy().into_owned()
+            });
+        let label = format!("{name} {}", test.labels[k].1);
+        let measured = band
+            .iter()
+            .map(|&i| (test.frequencies_hz[i], db(h[i])))
+            .collect();
+        let model = band
+            .iter()
+            .map(|&i| (test.frequencies_hz[i], db(h[i] - e.misfit[k][i])))
+            .collect();
+        let err = e.fit.get(k).map_or(f64::NAN, |x| x.error_pct);
+        curves.push((label.clone(), measured, false));
+        curves.push((format!("{label}: model ({err:.2} % error)"), model, true));
+    }
+    let series: Vec<plot::Series> = curves
+        .iter()
+        .map(|(label, points, dashed)| plot::Series {
+            label: label.clone(),
+            points,
+            dashed: *dashed,
+        })
+        .collect();
+    let markers: Vec<(f64, String)> = e
+        .modes
+        .iter()
+        .map(|m| (m.frequency_hz, format!("{:.1}", m.frequency_hz)))
+        .collect();
+    plot::lines(
+        path,
+        "Measured FRFs and their resynthesis from the modes",
+        "frequency (Hz)",
+        "|H| (dB)",
+        &series,
+        &markers,
+    )
+}

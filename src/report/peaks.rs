@@ -105,6 +105,22 @@ pub fn render_with(
                 row.text(),
                 t.text()
             );
+            let fits: Vec<String> = e
+                .fit
+                .iter()
+                .map(|x| {
+                    format!(
+                        "{} {} {:.2} %",
+                        file_name(&x.recording),
+                        x.channel,
+                        x.error_pct
+                    )
+                })
+                .collect();
+            out.push_str(&format!(
+                "\nFRFs resynthesised from the modes, error over the band: {}\n",
+                fits.join(", ")
+            ));
             out.push_str("\nPeaks picked per recording (for comparison):");
             out.push_str(&peak_lines(files));
             out.push('\n');
@@ -125,6 +141,7 @@ fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> 
         "lscf": {
             "band_hz": e.band_hz,
             "response_only": e.response_only,
+            "fit": e.fit,
             "diagram": e.diagram,
         },
         "peak_picker": {
@@ -145,12 +162,11 @@ fn modes_table(e: &ModalEstimate) -> Table {
         .collect();
     if let Some(m) = e.modes.first() {
         // The file's name is enough to tell the points of one test apart.
-        head.extend(m.shape.iter().map(|c| {
-            let file = std::path::Path::new(&c.recording)
-                .file_name()
-                .map_or(c.recording.clone(), |n| n.to_string_lossy().into_owned());
-            format!("{file} {}", c.channel)
-        }));
+        head.extend(
+            m.shape
+                .iter()
+                .map(|c| format!("{} {}", file_name(&c.recording), c.channel)),
+        );
     }
     let mut t = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
     for (i, md) in e.modes.iter().enumerate() {
@@ -237,4 +253,11 @@ fn peak_lines(files: &[FileResult]) -> String {
         }
     }
     out
+}
+
+/// The file's name alone: enough to tell the points of one test apart.
+fn file_name(path: &str) -> String {
+    std::path::Path::new(path)
+        .file_name()
+        .map_or(path.to_string(), |n| n.to_string_lossy().into_owned())
 }
