@@ -138,6 +138,15 @@ print(f"\n{m['n']} rotormodal models in {m['ours_s']:.2f} s (building them {m['o
 PY
 fi
 
+# 6. The modal estimator against sdypy-EMA on the simulated hammer tests (SKIP=ema leaves it
+# out; needs sdypy-EMA and pyuff in the venv).
+if ! skip ema; then
+  "$VENV/bin/pip" install --quiet sdypy-EMA pyuff >/dev/null 2>&1 || true
+  rm -rf target/hammer-cases
+  HAMMER_CASES_OUT=target/hammer-cases cargo test --release --quiet --test hammer_cases export -- --ignored >/dev/null
+  "$VENV/bin/python" scripts/bench-ema-compare.py target/hammer-cases 2>/dev/null > target/bench-ema.md
+fi
+
 # 3. Signal chain, 4. Campbell.
 case " $SKIP " in *" signal "*) ;; *) RUNS=$RUNS bash scripts/bench-signal.sh >/dev/null ;; esac
 case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null ;; esac
@@ -152,5 +161,6 @@ case " $SKIP " in *" campbell "*) ;; *) bash scripts/campbell-ross.sh >/dev/null
   case " $SKIP " in *" signal "*) ;; *) echo "## Signal chain: rotormodal \`peaks\` vs numpy/scipy/pandas"; echo; cat target/bench-signal.md; echo ;; esac
   case " $SKIP " in *" campbell "*) ;; *) echo "## Campbell diagram: rotormodal \`campbell\` vs ROSS"; echo; cat target/campbell-ross.md ;; esac
   skip python || { echo; cat target/bench-python.md; }
+  skip ema || { echo; echo "## Modal estimation: rotormodal vs sdypy-EMA (LSCF + LSFD), simulated hammer tests"; echo; cat target/bench-ema.md; }
 } > target/bench-compare.md
 cat target/bench-compare.md

@@ -207,116 +207,236 @@ fn check(name: &str, c: &Case, seeds: &[u64], f_tol: f64, z_tol: f64, mac_min: f
 
 const SEEDS: &[u64] = &[1, 2, 3];
 
+/// Every case by name (also what `export_cases_for_the_side_by_side` writes).
+fn cases() -> Vec<(&'static str, Case)> {
+    let twelve: Vec<Mode> = [
+        50.0, 85.0, 135.0, 205.0, 300.0, 430.0, 610.0, 850.0, 1160.0, 1560.0, 2150.0, 2950.0,
+    ]
+    .iter()
+    .enumerate()
+    .map(|(k, &f)| {
+        let a = 0.7 * k as f64 + 0.3;
+        (f, 0.01, [a.sin(), (1.7 * a).cos(), 1.0])
+    })
+    .collect();
+    let mut node = BASE.to_vec();
+    node[2].2[1] = 0.0; // 232.8 Hz has a node at P1
+    node[4].2[0] = 0.0; // 610.9 Hz at P0
+    let with = |modes: &[Mode], edit: &dyn Fn(&mut Case)| {
+        let mut c = case(modes);
+        edit(&mut c);
+        c
+    };
+    vec![
+        ("base", case(BASE)),
+        (
+            "close, equal",
+            case(&[
+                (150.0, 0.010, [1.0, 0.5, 0.8]),
+                (300.0, 0.010, [1.0, -0.6, 0.9]),
+                (303.0, 0.010, [0.4, 1.0, 0.9]),
+                (500.0, 0.010, [0.7, 0.2, -1.0]),
+            ]),
+        ),
+        (
+            "close, unequal",
+            case(&[
+                (150.0, 0.010, [1.0, 0.5, 0.8]),
+                (300.0, 0.010, [1.0, -0.6, 1.0]),
+                (303.0, 0.010, [0.2, 0.5, 0.4]),
+                (500.0, 0.010, [0.7, 0.2, -1.0]),
+            ]),
+        ),
+        (
+            "ζ 0.05 % and 6 %",
+            case(&[
+                (120.0, 0.010, [1.0, 0.5, 0.8]),
+                (150.0, 0.0005, [0.5, -1.0, 0.8]),
+                (400.0, 0.020, [1.0, 0.3, 0.7]),
+                (700.0, 0.060, [-0.8, 0.9, 1.0]),
+            ]),
+        ),
+        // Residues of opposite sign at P2 for the pair at 1.25 and 1.33 kHz: no antiresonance
+        // between them; the second 8 times weaker, where the 0.8 ms pulse is 10–12 dB down.
+        (
+            "no antiresonance",
+            case(&[
+                (300.0, 0.010, [1.0, 0.5, 0.8]),
+                (700.0, 0.010, [0.6, -0.8, 1.0]),
+                (1250.0, 0.008, [1.0, 0.7, 1.0]),
+                (1330.0, 0.008, [-0.25, 0.4, 0.35]),
+            ]),
+        ),
+        // 50 Hz to 3 kHz (the case) at 12.8 kHz with a 0.2 ms (steel-tip) pulse. The
+        // accelerance of the lowest mode is 71 dB below the highest's, so 40 dB below the
+        // record's peak leaves the 50 Hz mode little over the noise.
+        (
+            "twelve modes",
+            with(&twelve, &|c| {
+                c.sample_rate_hz = 12800.0;
+                c.pulse_s = 0.0002;
+            }),
+        ),
+        ("node", case(&node)),
+        (
+            "20 dB response",
+            with(BASE, &|c| c.response_db = Some(20.0)),
+        ),
+        // 10 dB below the response's peak is noise at a third of it; five hits leave the
+        // stabilization nothing stable (poles wander by 2 % between orders); twenty find every
+        // mode but leave the first 0.28 % off; forty meet the tolerances.
+        (
+            "10 dB response",
+            with(BASE, &|c| {
+                c.response_db = Some(10.0);
+                c.hits = 40;
+            }),
+        ),
+        (
+            "20 dB both",
+            with(BASE, &|c| {
+                c.response_db = Some(20.0);
+                c.force_db = Some(20.0);
+            }),
+        ),
+        ("response only", with(BASE, &|c| c.response_only = true)),
+    ]
+}
+
+fn named(name: &str) -> Case {
+    cases()
+        .into_iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, c)| c)
+        .expect("a case of that name")
+}
+
 #[test]
 fn five_separated_modes_at_40_db_are_found_with_their_shapes() {
-    check("base", &case(BASE), SEEDS, 5e-4, 0.10, 0.99);
+    check("base", &named("base"), SEEDS, 5e-4, 0.10, 0.99);
 }
 
 #[test]
 fn two_modes_one_percent_apart_with_equal_residues_are_resolved() {
-    let c = case(&[
-        (150.0, 0.010, [1.0, 0.5, 0.8]),
-        (300.0, 0.010, [1.0, -0.6, 0.9]),
-        (303.0, 0.010, [0.4, 1.0, 0.9]),
-        (500.0, 0.010, [0.7, 0.2, -1.0]),
-    ]);
-    check("close, equal", &c, SEEDS, 5e-4, 0.10, 0.99);
+    check(
+        "close, equal",
+        &named("close, equal"),
+        SEEDS,
+        5e-4,
+        0.10,
+        0.99,
+    );
 }
 
 #[test]
 fn two_modes_one_percent_apart_with_unequal_residues_are_resolved() {
-    let c = case(&[
-        (150.0, 0.010, [1.0, 0.5, 0.8]),
-        (300.0, 0.010, [1.0, -0.6, 1.0]),
-        (303.0, 0.010, [0.2, 0.5, 0.4]),
-        (500.0, 0.010, [0.7, 0.2, -1.0]),
-    ]);
-    check("close, unequal", &c, SEEDS, 5e-4, 0.10, 0.99);
+    check(
+        "close, unequal",
+        &named("close, unequal"),
+        SEEDS,
+        5e-4,
+        0.10,
+        0.99,
+    );
 }
 
 #[test]
 fn a_six_percent_and_a_five_hundredths_percent_damped_mode_are_found() {
-    let c = case(&[
-        (120.0, 0.010, [1.0, 0.5, 0.8]),
-        (150.0, 0.0005, [0.5, -1.0, 0.8]),
-        (400.0, 0.020, [1.0, 0.3, 0.7]),
-        (700.0, 0.060, [-0.8, 0.9, 1.0]),
-    ]);
-    check("ζ 0.05 % and 6 %", &c, SEEDS, 5e-4, 0.10, 0.99);
+    let n = "ζ 0.05 % and 6 %";
+    check(n, &named(n), SEEDS, 5e-4, 0.10, 0.99);
 }
 
 #[test]
 fn a_weak_mode_without_antiresonance_near_the_hammer_roll_off_is_found() {
-    // Residues of opposite sign at P2 for the pair at 1.25 and 1.33 kHz: no antiresonance
-    // between them; the second 8 times weaker, where the 0.8 ms pulse is 10–12 dB down.
-    let c = case(&[
-        (300.0, 0.010, [1.0, 0.5, 0.8]),
-        (700.0, 0.010, [0.6, -0.8, 1.0]),
-        (1250.0, 0.008, [1.0, 0.7, 1.0]),
-        (1330.0, 0.008, [-0.25, 0.4, 0.35]),
-    ]);
-    check("no antiresonance", &c, SEEDS, 5e-4, 0.10, 0.99);
+    let n = "no antiresonance";
+    check(n, &named(n), SEEDS, 5e-4, 0.10, 0.99);
 }
 
 #[test]
 fn twelve_modes_over_two_decades_are_all_found() {
-    // 50 Hz to 3 kHz (the case) at 12.8 kHz with a 0.2 ms (steel-tip) pulse. The
-    // accelerance of the lowest mode is 71 dB below the highest's, so 40 dB below the
-    // record's peak leaves the 50 Hz mode little over the noise.
-    let freqs = [
-        50.0, 85.0, 135.0, 205.0, 300.0, 430.0, 610.0, 850.0, 1160.0, 1560.0, 2150.0, 2950.0,
-    ];
-    let modes: Vec<Mode> = freqs
-        .iter()
-        .enumerate()
-        .map(|(k, &f)| {
-            let a = 0.7 * k as f64 + 0.3;
-            (f, 0.01, [a.sin(), (1.7 * a).cos(), 1.0])
-        })
-        .collect();
-    let mut c = case(&modes);
-    c.sample_rate_hz = 12800.0;
-    c.pulse_s = 0.0002;
-    check("twelve modes", &c, SEEDS, 5e-4, 0.10, 0.99);
+    check(
+        "twelve modes",
+        &named("twelve modes"),
+        SEEDS,
+        5e-4,
+        0.10,
+        0.99,
+    );
 }
 
 #[test]
 fn a_roving_hammer_with_a_point_at_a_node_gives_the_node_in_the_shape() {
-    let mut modes = BASE.to_vec();
-    modes[2].2[1] = 0.0; // 232.8 Hz has a node at P1
-    modes[4].2[0] = 0.0; // 610.9 Hz at P0
-    check("node", &case(&modes), SEEDS, 5e-4, 0.10, 0.99);
+    check("node", &named("node"), SEEDS, 5e-4, 0.10, 0.99);
 }
 
 #[test]
 fn twenty_db_response_noise_with_a_40_db_force_keeps_modes_within_0_2_and_30_percent() {
-    let mut c = case(BASE);
-    c.response_db = Some(20.0);
-    check("20 dB response", &c, SEEDS, 2e-3, 0.30, 0.95);
+    let n = "20 dB response";
+    check(n, &named(n), SEEDS, 2e-3, 0.30, 0.95);
 }
 
 #[test]
 fn ten_db_response_noise_with_a_40_db_force_and_40_hits_keeps_modes_within_0_2_and_30_percent() {
-    // 10 dB below the response's peak is noise at a third of it; five hits leave the
-    // stabilization nothing stable (poles wander by 2 % between orders); twenty find every
-    // mode but leave the first 0.28 % off; forty meet the tolerances.
-    let mut c = case(BASE);
-    c.response_db = Some(10.0);
-    c.hits = 40;
-    check("10 dB response", &c, SEEDS, 2e-3, 0.30, 0.8);
+    let n = "10 dB response";
+    check(n, &named(n), SEEDS, 2e-3, 0.30, 0.8);
 }
 
 #[test]
 fn twenty_db_noise_on_both_channels_keeps_modes_within_0_2_and_30_percent() {
-    let mut c = case(BASE);
-    c.response_db = Some(20.0);
-    c.force_db = Some(20.0);
-    check("20 dB both", &c, SEEDS, 2e-3, 0.30, 0.9);
+    check("20 dB both", &named("20 dB both"), SEEDS, 2e-3, 0.30, 0.9);
 }
 
 #[test]
 fn a_response_only_test_with_several_hits_gives_modes_and_shapes_over_the_accelerometers() {
-    let mut c = case(BASE);
-    c.response_only = true;
-    check("response only", &c, SEEDS, 5e-4, 0.10, 0.99);
+    let n = "response only";
+    check(n, &named(n), SEEDS, 5e-4, 0.10, 0.99);
+}
+
+/// For `scripts/bench-ema-compare.py` (run by `scripts/bench-compare.sh`): with
+/// `HAMMER_CASES_OUT=DIR`, each case's FRFs (seed 1) as `DIR/<case>.uff` (rotormodal's
+/// modes in its datasets 55) and the truth as `DIR/<case>.json`.
+#[test]
+#[ignore]
+fn export_cases_for_the_side_by_side() {
+    let Ok(dir) = std::env::var("HAMMER_CASES_OUT") else {
+        return;
+    };
+    let dir = PathBuf::from(dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, c) in cases() {
+        let slug: String = name
+            .chars()
+            .map(|ch| if ch.is_ascii_alphanumeric() { ch } else { '_' })
+            .collect();
+        let files = analyze_inputs(simulate_case(&c, 1), &ChainOptions::default()).unwrap();
+        let test = TestFrfs::gather(&files).unwrap();
+        let t0 = std::time::Instant::now();
+        let e = test
+            .estimate(None, None, &StabilityOptions::default())
+            .unwrap();
+        let seconds = t0.elapsed().as_secs_f64();
+        std::fs::write(
+            dir.join(format!("{slug}.uff")),
+            rotormodal::report::uff::uff_text(&test, &e),
+        )
+        .unwrap();
+        let truth = serde_json::json!({
+            "name": name,
+            "band_hz": e.band_hz,
+            "added_decay_rate": test.added_decay_rate,
+            "response_only": c.response_only,
+            "modes": c.modes.iter().map(|(f, z, s)| serde_json::json!({
+                "frequency_hz": f, "damping_ratio": z,
+                "shape": s.to_vec(),
+            })).collect::<Vec<_>>(),
+            "rotormodal": {
+                "seconds": seconds,
+                "modes": e.modes.iter().map(|m| serde_json::json!({
+                    "frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio,
+                    "shape": m.shape.iter().map(|x| [x.re, x.im]).collect::<Vec<_>>(),
+                })).collect::<Vec<_>>(),
+            },
+        });
+        std::fs::write(dir.join(format!("{slug}.json")), truth.to_string()).unwrap();
+    }
 }

@@ -98,34 +98,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     let estimate = match a.method {
         MethodArg::Peak => None,
-        MethodArg::Lscf => {
-            match estimate_files(&files, a.signal.fmin, a.signal.fmax, a.count) {
-                Ok((test, e)) => {
-                    if let Some(p) = &a.stabilization {
-                        rotormodal::report::figures::stabilization(p, &test, &e)?;
-                    }
-                    if let Some(p) = &a.resynthesis {
-                        rotormodal::report::figures::resynthesis(p, &test, &e)?;
-                    }
-                    if let Some(p) = &a.uff {
-                        rotormodal::report::uff::write_uff(p, &test, &e)?;
-                    }
-                    if e.modes.is_empty() {
-                        eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
-                    }
-                    Some(e)
-                }
-                // A test the estimator cannot take (too few lines, recordings with and
-                // without force) still gets the peak picker's modes.
-                Err(err)
-                    if err.is_input_error() && a.stabilization.is_none() && a.uff.is_none() =>
-                {
-                    eprintln!("warning: the modal estimator cannot run ({err}); the peak picker's modes are given");
-                    None
-                }
-                Err(err) => return Err(err.into()),
-            }
-        }
+        MethodArg::Lscf => estimate(a, &files)?,
     };
     super::emit(&peaks::render_with(
         &files,
@@ -139,4 +112,41 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
 /// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
 pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> {
     Ok(rotormodal::report::figures::spectra(path, files)?)
+}
+
+/// The modal estimator on the analysed recordings, with its figures and UFF file; `None` with
+/// a warning where it cannot take the test (the peak picker's modes are then printed).
+fn estimate(
+    a: &PeaksArgs,
+    files: &[FileResult],
+) -> Result<Option<rotormodal::modal::ModalEstimate>> {
+    match estimate_files(files, a.signal.fmin, a.signal.fmax, a.count) {
+        Ok((test, e)) => {
+            if let Some(p) = &a.stabilization {
+                rotormodal::report::figures::stabilization(p, &test, &e)?;
+            }
+            if let Some(p) = &a.resynthesis {
+                rotormodal::report::figures::resynthesis(p, &test, &e)?;
+            }
+            if let Some(p) = &a.uff {
+                rotormodal::report::uff::write_uff(p, &test, &e)?;
+            }
+            if e.modes.is_empty() {
+                eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
+            }
+            Ok(Some(e))
+        }
+        // A test the estimator cannot take (too few lines, recordings with and without
+        // force) still gets the peak picker's modes.
+        Err(err)
+            if err.is_input_error()
+                && a.stabilization.is_none()
+                && a.uff.is_none()
+                && a.resynthesis.is_none() =>
+        {
+            eprintln!("warning: the modal estimator cannot run ({err}); the peak picker's modes are given");
+            Ok(None)
+        }
+        Err(err) => Err(err.into()),
+    }
 }

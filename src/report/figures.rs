@@ -362,7 +362,9 @@ pub fn resynthesis(
         .filter(|&k| test.frequencies_hz[k] >= f0 && test.frequencies_hz[k] <= f1)
         .collect();
     let db = |v: num_complex::Complex64| 20.0 * v.norm().max(1e-300).log10();
-    let mut curves: Vec<(String, Vec<(f64, f64)>, bool)> = Vec::new();
+    // (label, points, dashed)
+    type Curve = (String, Vec<(f64, f64)>, bool);
+    let mut curves: Vec<Curve> = Vec::new();
     for (k, h) in test.frfs.iter().enumerate() {
         let name = std::path::Path::new(&test.labels[k].0)
             .file_name()
