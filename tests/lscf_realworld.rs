@@ -7,19 +7,7 @@ use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::signal::io::ReadOptions;
 use std::path::PathBuf;
 
-fn data(rel: &str) -> Option<PathBuf> {
-    let p = common::repo("../shared/data/realworld").join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("notice: {} is absent; skipping", p.display());
-        None
-    }
-}
-
-fn near(found: &[f64], f: f64, tol: f64) -> bool {
-    found.iter().any(|g| (g - f).abs() <= tol)
-}
+use common::{near, realworld as data};
 
 #[test]
 fn the_pyfrf_hammer_records_give_the_stable_modes_with_shapes_over_the_five_records() {

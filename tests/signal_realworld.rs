@@ -4,21 +4,8 @@ mod common;
 use rotormodal::signal::analysis::{analyze_file, combine_files, ChainOptions};
 use rotormodal::signal::io::ReadOptions;
 use rotormodal::signal::spectrum::Analyzer;
-use std::path::PathBuf;
 
-fn data(rel: &str) -> Option<PathBuf> {
-    let p = common::repo("../shared/data/realworld").join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("notice: {} is absent; skipping", p.display());
-        None
-    }
-}
-
-fn near(found: &[f64], f: f64, tol: f64) -> bool {
-    found.iter().any(|g| (g - f).abs() <= tol)
-}
+use common::{near, realworld as data};
 
 #[test]
 fn arts_lab_cantilever_gives_the_frequencies_of_its_record() {

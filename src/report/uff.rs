@@ -84,26 +84,20 @@ fn frf_dataset(
         df,
         0.0
     );
-    let _ = writeln!(
-        out,
-        "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
-        18, 0, 0, 0, "Frequency", "Hz"
-    );
-    let _ = writeln!(
-        out,
-        "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
-        12, 0, 0, 0, "Response", "response unit"
-    );
-    let _ = writeln!(
-        out,
-        "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
-        13, 0, 0, 0, "Force", "N"
-    );
-    let _ = writeln!(
-        out,
-        "{:>10}{:>5}{:>5}{:>5} {:<20} {:<20}",
-        0, 0, 0, 0, "NONE", "NONE"
-    );
+    // Records 8 to 11: abscissa (18 frequency), numerator (12 acceleration), denominator (13
+    // excitation force), z axis (none).
+    for (kind, axis, unit) in [
+        (18, "Frequency", "Hz"),
+        (12, "Response", "response unit"),
+        (13, "Force", "N"),
+        (0, "NONE", "NONE"),
+    ] {
+        let _ = writeln!(
+            out,
+            "{kind:>10}{:>5}{:>5}{:>5} {axis:<20} {unit:<20}",
+            0, 0, 0
+        );
+    }
     for pair in h.chunks(2) {
         for v in pair {
             let _ = write!(out, "{:>20.11E}{:>20.11E}", v.re, v.im);

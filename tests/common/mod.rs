@@ -128,3 +128,19 @@ pub fn gaussian(mut state: u64) -> impl FnMut() -> f64 {
         (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
     }
 }
+
+/// A file of `../shared/data/realworld/`, or `None` with a notice where it is absent.
+pub fn realworld(rel: &str) -> Option<PathBuf> {
+    let p = repo("../shared/data/realworld").join(rel);
+    if p.exists() {
+        Some(p)
+    } else {
+        eprintln!("notice: {} is absent; skipping", p.display());
+        None
+    }
+}
+
+/// Whether one of `found` lies within `tol` of `f`.
+pub fn near(found: &[f64], f: f64, tol: f64) -> bool {
+    found.iter().any(|g| (g - f).abs() <= tol)
+}
