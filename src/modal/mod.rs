@@ -5,7 +5,7 @@
 //! A test's FRFs ([`TestFrfs`]) → sub-band LSCF sweeps (sub-bands) → stabilization and
 //! clustering ([`mod@stabilization`]) → maximum-likelihood refinement ([`mod@refine`]) → LSFD residues
 //! and shapes ([`lsfd`]) → screening ([`screen`]) → a second sweep over the misfit
-//! ([`estimate`]). `peaks --method lscf` runs it on the FRFs of all recordings.
+//! ([`estimate`]). `peaks` runs it (its default method) on the FRFs of all recordings.
 
 mod bands;
 pub mod estimate;
