@@ -94,12 +94,7 @@ fn a_response_only_recording_gives_every_hit_and_the_modes_from_its_free_decays(
     ]);
     assert_eq!(v["recordings"][0]["hits"], 3, "{}", v["recordings"][0]);
     assert_eq!(v["lscf"]["response_only"], true);
-    let f: Vec<f64> = v["frequencies_hz"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let f = common::floats(&v["frequencies_hz"]);
     assert_eq!(f.len(), 5, "{f:?}");
     for (g, t) in f.iter().zip([103.1, 173.4, 232.8, 389.1, 610.9]) {
         assert!((g - t).abs() / t < 5e-4, "{t} Hz found at {g}");

@@ -144,3 +144,12 @@ pub fn realworld(rel: &str) -> Option<PathBuf> {
 pub fn near(found: &[f64], f: f64, tol: f64) -> bool {
     found.iter().any(|g| (g - f).abs() <= tol)
 }
+
+/// A JSON array of numbers.
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .expect("a JSON array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
