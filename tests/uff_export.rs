@@ -92,3 +92,20 @@ fn uff_goes_only_with_the_estimator() {
     assert_eq!(code, Some(2));
     assert!(err.contains("--uff goes with --method lscf"), "{err}");
 }
+
+#[test]
+fn a_node_with_more_values_than_record_6_says_is_refused_by_line_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("odd.uff");
+    // Three complex translations per node (6 values), but the node gives 7.
+    std::fs::write(
+        &p,
+        "    -1\n    55\nid1\nid2\nid3\nid4\nid5\n         1         3         2         8         5         3\n         2         6         1         1\n  -5.0E0  6.4E2  0.0  0.0  0.0  0.0\n         1\n 0.0 0.0 0.0 0.0 1.0 0.0 2.0\n    -1\n",
+    )
+    .unwrap();
+    let e = read_uff_modes(&p).unwrap_err().to_string();
+    assert!(
+        e.contains("odd.uff") && e.contains("7 values; record 6 says 6"),
+        "{e}"
+    );
+}

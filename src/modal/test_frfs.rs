@@ -87,7 +87,7 @@ pub fn analyze_inputs(
             let fs = rec.sample_rate_hz;
             let found = find_hits(rec, &hits)?;
             let pre = (chain.hits.pretrigger_s * fs).round() as usize;
-            let length = (found.record_len - pre) as f64 / fs;
+            let length = found.record_len.saturating_sub(pre) as f64 / fs;
             available = available.min(length);
             let first = found.accepted().next().or(found.hits.first());
             let ring = first.zip(rec.responses().next()).and_then(|(h, r)| {

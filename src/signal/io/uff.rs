@@ -89,7 +89,7 @@ fn header58(lines: &[&str], h: usize, name: &str) -> Result<Header58, SignalErro
     };
     let r7: Vec<&str> = rec(7)?.split_whitespace().collect();
     let parse = |s: Option<&&str>, what: &str| -> Result<f64, SignalError> {
-        s.and_then(|v| v.replace(['D', 'd'], "E").parse::<f64>().ok())
+        s.and_then(|v| fortran_number(v))
             .ok_or_else(|| SignalError::line(name, h + 6, format!("record 7: expected {what}")))
     };
     let ord = parse(r7.first(), "the ordinate data type")? as i64;
@@ -231,7 +231,7 @@ fn dataset58(
     let mut j = h + 11;
     while j < lines.len() && lines[j].trim() != "-1" {
         for tok in lines[j].split_whitespace() {
-            let v: f64 = tok.replace(['D', 'd'], "E").parse().map_err(|_| {
+            let v: f64 = fortran_number(tok).ok_or_else(|| {
                 SignalError::line(name, j + 1, format!("expected a number, found `{tok}`"))
             })?;
             values.push(v);
@@ -259,14 +259,24 @@ fn dataset58(
     Ok((d, j))
 }
 
-/// Reads the ASCII datasets 58 of a UFF file (other datasets are skipped): FRFs, or time
-/// responses that make one recording.
-pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
-    let text = std::fs::read(path).map_err(|e| SignalError::Io {
+/// A number of a UFF field, Fortran's `1.0D+02` exponents included.
+pub(super) fn fortran_number(token: &str) -> Option<f64> {
+    token.replace(['D', 'd'], "E").parse().ok()
+}
+
+/// The text of a UFF file (bytes that are not UTF-8 replaced: only ASCII fields are read).
+pub(super) fn read_text(path: &Path, name: &str) -> Result<String, SignalError> {
+    let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
         path: name.to_string(),
         source: e,
     })?;
-    let text = String::from_utf8_lossy(&text);
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// Reads the ASCII datasets 58 of a UFF file (other datasets are skipped): FRFs, or time
+/// responses that make one recording.
+pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
+    let text = read_text(path, name)?;
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     let mut times: Vec<TimeData> = Vec::new();

@@ -6,6 +6,7 @@
 //! hysteretic damping; complex eigenvalue: Re λ, Im λ in rad/s, modal A and B); then a node
 //! number and its values for each node, to the closing `-1`.
 
+use super::uff::{fortran_number, read_text};
 use crate::signal::error::SignalError;
 use num_complex::Complex64;
 use std::path::Path;
@@ -26,7 +27,7 @@ pub struct UffMode {
 fn numbers(line: &str, name: &str, at: usize) -> Result<Vec<f64>, SignalError> {
     line.split_whitespace()
         .map(|t| {
-            t.replace(['D', 'd'], "E").parse::<f64>().map_err(|_| {
+            fortran_number(t).ok_or_else(|| {
                 SignalError::line(name, at + 1, format!("expected a number, found `{t}`"))
             })
         })
@@ -40,11 +41,7 @@ fn numbers(line: &str, name: &str, at: usize) -> Result<Vec<f64>, SignalError> {
 /// analysis type other than normal modes (2) or complex eigenvalues (3), no dataset 55.
 pub fn read_uff_modes(path: &Path) -> Result<Vec<UffMode>, SignalError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
-        path: name.clone(),
-        source: e,
-    })?;
-    let text = String::from_utf8_lossy(&bytes);
+    let text = read_text(path, &name)?;
     let lines: Vec<&str> = text.lines().collect();
     let mut modes = Vec::new();
     let mut i = 0;
@@ -120,6 +117,17 @@ fn dataset55(lines: &[&str], h: usize, name: &str) -> Result<(UffMode, usize), S
             })?;
             values.extend(numbers(row, name, j)?);
             j += 1;
+        }
+        if values.len() != width {
+            return Err(SignalError::line(
+                name,
+                j,
+                format!(
+                    "dataset 55: node {:?} has {} values; record 6 says {width}",
+                    node.first(),
+                    values.len()
+                ),
+            ));
         }
         let v: Vec<Complex64> = if complex {
             values
