@@ -21,8 +21,11 @@ pub struct UffMode {
     /// Viscous damping ratio (0 where the dataset gives none).
     pub damping_ratio: f64,
     /// Per node: its number and its values (one per direction; real data have Im 0).
-    pub nodes: Vec<(i64, Vec<Complex64>)>,
+    pub nodes: Vec<Node>,
 }
+
+/// A node's number and its values.
+pub type Node = (i64, Vec<Complex64>);
 
 fn numbers(line: &str, name: &str, at: usize) -> Result<Vec<f64>, SignalError> {
     line.split_whitespace()
@@ -97,8 +100,29 @@ fn dataset55(lines: &[&str], h: usize, name: &str) -> Result<(UffMode, usize), S
             ))
         }
     };
+    let (nodes, j) = node_values(lines, h + 8, per_node, complex, name)?;
+    Ok((
+        UffMode {
+            number: r7[3] as i64,
+            frequency_hz,
+            damping_ratio,
+            nodes,
+        },
+        j,
+    ))
+}
+
+/// The node blocks of a dataset 55 from `lines[from]` to its closing `-1`: each a node number
+/// and `per_node` values (pairs where `complex`); the nodes and the index of the `-1`.
+fn node_values(
+    lines: &[&str],
+    from: usize,
+    per_node: usize,
+    complex: bool,
+    name: &str,
+) -> Result<(Vec<Node>, usize), SignalError> {
     let mut nodes = Vec::new();
-    let mut j = h + 8;
+    let mut j = from;
     let width = per_node * if complex { 2 } else { 1 };
     while j < lines.len() && lines[j].trim() != "-1" {
         let node = numbers(lines[j], name, j)?;
@@ -139,13 +163,5 @@ fn dataset55(lines: &[&str], h: usize, name: &str) -> Result<(UffMode, usize), S
         };
         nodes.push((node.first().copied().unwrap_or(0.0) as i64, v));
     }
-    Ok((
-        UffMode {
-            number: r7[3] as i64,
-            frequency_hz,
-            damping_ratio,
-            nodes,
-        },
-        j,
-    ))
+    Ok((nodes, j))
 }
