@@ -284,12 +284,14 @@ fn cases() -> Vec<(&'static str, Case)> {
         ),
         // 10 dB below the response's peak is noise at a third of it; five hits leave the
         // stabilization nothing stable (poles wander by 2 % between orders); twenty find every
-        // mode but leave the first 0.28 % off; forty meet the tolerances.
+        // mode but leave the first 0.28 % off; forty find the first (3 % of the peak
+        // accelerance) in 9 of seeds 1 to 10, its poles wandering by ±1 % across orders; sixty
+        // in all ten.
         (
             "10 dB response",
             with(BASE, &|c| {
                 c.response_db = Some(10.0);
-                c.hits = 40;
+                c.hits = 60;
             }),
         ),
         (
@@ -376,7 +378,7 @@ fn twenty_db_response_noise_with_a_40_db_force_keeps_modes_within_0_2_and_30_per
 }
 
 #[test]
-fn ten_db_response_noise_with_a_40_db_force_and_40_hits_keeps_modes_within_0_2_and_30_percent() {
+fn ten_db_response_noise_with_a_40_db_force_and_60_hits_keeps_modes_within_0_2_and_30_percent() {
     let n = "10 dB response";
     check(n, &named(n), SEEDS, 2e-3, 0.30, 0.8);
 }

@@ -2,19 +2,19 @@
 //! their peaks combined into the measured list (Table 2), the free parameters identified
 //! (Table 5) and measured and model frequencies compared (Table 6).
 
+mod modal;
+mod recordings;
+mod shapes;
 mod spec;
 
-pub use spec::{CampaignSpec, IdentifySpec, RecordingSpec, SignalSpec};
+pub use modal::CampaignModal;
+pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
+pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
 
 use crate::identify::{identify, Identification, IdentifyOptions, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
-use crate::signal::analysis::{
-    analyze_file, combine_files, ChainOptions, FileResult, MeasuredModes,
-};
-use crate::signal::io::{ForceChannel, ReadOptions, Selector};
-use crate::signal::spectrum::Analyzer;
-use crate::signal::window::WindowKind;
+use crate::signal::analysis::{combine_files, FileResult, MeasuredModes};
 use crate::signal::SignalError;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -91,8 +91,15 @@ pub struct CampaignResult {
     pub rotor: RotorSpec,
     /// Every recording in file order.
     pub recordings: Vec<RecordingOutcome>,
-    /// Table 2: the peaks of the recordings combined.
-    pub measured: MeasuredModes,
+    /// How the measured modes were found (the peak picker where the estimator could not run).
+    pub method: EstimationMethod,
+    /// Table 2: the measured natural frequencies, ascending, Hz (the estimator's modes, or the
+    /// picked peaks combined): what the identification fits.
+    pub measured_hz: Vec<f64>,
+    /// The modal estimator's result, with the shapes at the points.
+    pub modal: Option<CampaignModal>,
+    /// The peaks of the recordings combined (the measured list with `method = "peak"`).
+    pub picked: MeasuredModes,
     /// Tables 5 and 6, when the campaign has an `[identify]` table.
     pub identification: Option<Identification>,
     /// The model the campaign ends with, solved.
@@ -111,7 +118,8 @@ pub struct VerifiedModel {
     pub frequencies_hz: Vec<f64>,
     /// The band solved: 1.25 × the highest measured frequency (500 Hz without one).
     pub top_hz: f64,
-    /// Mode shapes of the first modes, as many as were measured (at least one), 300 points.
+    /// Mode shapes of the first modes, as many as were measured and as far as the highest
+    /// paired one (at least one), 300 points.
     pub shapes: Vec<ModeShape>,
 }
 
@@ -119,14 +127,17 @@ impl VerifiedModel {
     fn solve(
         spec: &RotorSpec,
         id: Option<&Identification>,
-        measured: &MeasuredModes,
+        measured_hz: &[f64],
     ) -> Result<VerifiedModel, ModelError> {
         let mut spec = spec.clone();
         for p in id.map_or(&[][..], |i| &i.parameters) {
             spec.set_number(&p.path, p.value)?;
         }
         let rotor = spec.build()?;
-        let top_hz = measured.frequencies_hz.last().copied().unwrap_or(500.0) * 1.25;
+        // As many shapes as were measured, and every model mode a measured one is paired with.
+        let paired = id.map_or(0, |i| i.pairs.iter().map(|p| p.model_mode).max().unwrap_or(0));
+        let shape_count = measured_hz.len().max(paired).max(1);
+        let top_hz = measured_hz.last().copied().unwrap_or(500.0) * 1.25;
         let solver = ExactSolver::new(&rotor);
         let frequencies_hz = solver
             .natural_frequencies(SearchLimit::Band {
@@ -136,7 +147,7 @@ impl VerifiedModel {
             .frequencies_hz;
         let shapes = frequencies_hz
             .iter()
-            .take(measured.frequencies_hz.len().max(1))
+            .take(shape_count)
             .map(|f| solver.mode_shape(*f, 300))
             .collect::<Result<_, _>>()?;
         Ok(VerifiedModel {
@@ -172,7 +183,8 @@ pub fn run(
     let rotor_path = dir.join(&spec.rotor);
     let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
     let mut warnings = Vec::new();
-    let outcomes = analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let outcomes =
+        recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
     let good: Vec<FileResult> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
@@ -183,36 +195,42 @@ pub fn run(
             message: "no recording could be analysed".into(),
         });
     }
-    progress("combining peaks into the measured list");
-    let measured = combine_files(&good, spec.signal.count);
-    for (i, m) in measured.modes.iter().enumerate() {
-        if m.found_in.len() * 2 < measured.sources.len() {
-            warnings.push(format!(
-                "mode {} ({:.2} Hz) is weak: found in {} of {} recordings",
-                i + 1,
-                m.frequency_hz,
-                m.found_in.len(),
-                measured.sources.len()
-            ));
+    let picked = combine_files(&good, spec.signal.count);
+    let modal = match spec.signal.method {
+        EstimationMethod::Lscf => {
+            progress("modal estimation: poles, stabilization, shapes at the points");
+            modal::estimate_step(&outcomes, &spec.points, &spec.signal, &mut warnings)
         }
-    }
+        EstimationMethod::Peak => None,
+    };
+    let (method, measured_hz) = match &modal {
+        Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
+        None => {
+            progress("combining peaks into the measured list");
+            warn_weak_peaks(&picked, &mut warnings);
+            (EstimationMethod::Peak, picked.frequencies_hz.clone())
+        }
+    };
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
-            let r = identify_step(id, &rotor, &measured, progress)?;
+            let r = identify_step(id, &rotor, &measured_hz, progress)?;
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
     };
     progress("solving the verified model");
-    let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured)?;
+    let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured_hz)?;
     Ok(CampaignResult {
         model,
         name: spec.name.clone(),
         rotor_path,
         rotor,
         recordings: outcomes,
-        measured,
+        method,
+        measured_hz,
+        modal,
+        picked,
         identification,
         warnings,
     })
@@ -243,71 +261,32 @@ fn rotor_with_points(
     Ok(rotor)
 }
 
-/// Every recording through the signal chain, in file order; with `keep_going` a recording
-/// that fails is kept with its error and a warning, else the first failure ends the campaign.
-fn analyze_recordings(
-    spec: &CampaignSpec,
-    dir: &Path,
-    keep_going: bool,
-    warnings: &mut Vec<String>,
-    progress: &mut dyn FnMut(&str),
-) -> Result<Vec<RecordingOutcome>, CampaignError> {
-    let chain = chain_options(&spec.signal);
-    let mut analyzer = Analyzer::new();
-    let mut outcomes = Vec::new();
-    for r in &spec.recordings {
-        let path = dir.join(&r.file);
-        progress(&format!(
-            "signal: {} (hit {}, response {})",
-            r.file, r.hit, r.response
-        ));
-        let read = ReadOptions {
-            time_unit: None,
-            sample_rate_hz: r.sample_rate,
-            force: r
-                .force_channel
-                .as_deref()
-                .map_or(ForceChannel::Auto, ForceChannel::parse),
-            response: r
-                .response_channel
-                .iter()
-                .map(|s| Selector::parse(s))
-                .collect(),
-            scale: Vec::new(),
-        };
-        let result = analyze_file(&path, &read, &chain, &mut analyzer).map_err(Arc::new);
-        match &result {
-            Ok(f) => warnings.extend(f.warnings.iter().cloned()),
-            Err(e) if keep_going => warnings.push(format!("recording {} left out: {e}", r.file)),
-            Err(e) => {
-                return Err(CampaignError::Recording {
-                    file: r.file.clone(),
-                    hit: r.hit.clone(),
-                    response: r.response.clone(),
-                    source: Arc::clone(e),
-                })
-            }
+/// A picked mode seen in fewer than half the recordings' channels.
+fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
+    for (i, m) in picked.modes.iter().enumerate() {
+        if m.found_in.len() * 2 < picked.sources.len() {
+            warnings.push(format!(
+                "mode {} ({:.2} Hz) is weak: found in {} of {} recordings",
+                i + 1,
+                m.frequency_hz,
+                m.found_in.len(),
+                picked.sources.len()
+            ));
         }
-        outcomes.push(RecordingOutcome {
-            spec: r.clone(),
-            path,
-            result,
-        });
     }
-    Ok(outcomes)
 }
 
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
     id: &IdentifySpec,
     rotor: &RotorSpec,
-    measured: &MeasuredModes,
+    measured_hz: &[f64],
     progress: &mut dyn FnMut(&str),
 ) -> Result<Identification, CampaignError> {
     progress(&format!(
         "identify: {} parameter(s) from {} frequencies, {} starts",
         id.free.len(),
-        measured.frequencies_hz.len(),
+        measured_hz.len(),
         id.starts
     ));
     let mut s = rotor.clone();
@@ -325,24 +304,9 @@ fn identify_step(
     Ok(identify(
         rotor,
         &params,
-        &measured.frequencies_hz,
+        measured_hz,
         &o,
         &mut |_, _| {},
     )?)
 }
 
-fn chain_options(s: &SignalSpec) -> ChainOptions {
-    let mut o = ChainOptions::default();
-    o.peaks.fmin_hz = s.fmin;
-    o.peaks.fmax_hz = s.fmax;
-    if let Some(p) = s.min_prominence {
-        o.peaks.min_prominence_db = p;
-    }
-    if let Some(h) = s.min_height {
-        o.peaks.min_height_db = h;
-    }
-    if let Some(e) = s.exp_end {
-        o.spectrum.window = WindowKind::Exponential { end_value: e };
-    }
-    o
-}

@@ -62,8 +62,23 @@ pub struct SignalSpec {
     pub min_prominence: Option<f64>,
     /// Least height of a peak above the noise floor, dB.
     pub min_height: Option<f64>,
-    /// End value of the exponential response window (default 0.01).
+    /// End value of the exponential response window (default 0.05).
     pub exp_end: Option<f64>,
+    /// How the measured modes are found (default `lscf`).
+    #[serde(default)]
+    pub method: EstimationMethod,
+}
+
+/// `[signal] method`: how a campaign's measured modes are found.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EstimationMethod {
+    /// The modal estimator on every FRF of the campaign together: poles by LSCF over model
+    /// orders, stabilized and refined, shapes at the points by LSFD ([`crate::modal`]).
+    #[default]
+    Lscf,
+    /// The peak picker, one mode at a time per recording, the peaks combined across them.
+    Peak,
 }
 
 #[derive(Debug, Clone, Deserialize)]

@@ -25,6 +25,11 @@ pub struct ShapeComponent {
     pub re: f64,
     /// Imaginary part.
     pub im: f64,
+    /// Real part of the residue as fitted, in the FRF's unit × rad/s (the scale the
+    /// normalised shape drops, for modal scaling at a driving point: [`super::scaling`]).
+    pub residue_re: f64,
+    /// Its imaginary part.
+    pub residue_im: f64,
 }
 
 /// A mode estimated from the whole test.
@@ -87,6 +92,24 @@ type Swept = (
     Vec<ModeShapeEstimate>,
     Vec<Vec<Complex64>>,
 );
+
+impl EstimatedMode {
+    /// The structure's pole −ζω_n + iω_n√(1 − ζ²), rad/s (the response window's decay
+    /// removed, as the frequency and damping ratio are).
+    pub fn lambda(&self) -> Complex64 {
+        let wn = 2.0 * std::f64::consts::PI * self.frequency_hz;
+        let z = self.damping_ratio;
+        Complex64::new(-z * wn, wn * (1.0 - z * z).max(0.0).sqrt())
+    }
+
+    /// The fitted residues over the test's FRFs, in their order.
+    pub fn residues(&self) -> Vec<Complex64> {
+        self.shape
+            .iter()
+            .map(|c| Complex64::new(c.residue_re, c.residue_im))
+            .collect()
+    }
+}
 
 impl ModalEstimate {
     /// Keeps the `count` modes that stand out most ([`EstimatedMode::peak_to_misfit`]), in
@@ -280,12 +303,14 @@ impl TestFrfs {
                 shape: self
                     .labels
                     .iter()
-                    .zip(&s.shape)
-                    .map(|((rec, ch), c)| ShapeComponent {
+                    .zip(s.shape.iter().zip(&s.residues))
+                    .map(|((rec, ch), (c, r))| ShapeComponent {
                         recording: rec.clone(),
                         channel: ch.clone(),
                         re: c.re,
                         im: c.im,
+                        residue_re: r.re,
+                        residue_im: r.im,
                     })
                     .collect(),
             })

@@ -12,6 +12,7 @@ pub mod estimate;
 pub mod lscf;
 pub mod lsfd;
 pub mod refine;
+pub mod scaling;
 pub mod screen;
 pub mod stabilization;
 pub mod test_frfs;
@@ -20,7 +21,8 @@ pub use estimate::{estimate_files, EstimatedMode, FrfFit, ModalEstimate, ShapeCo
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};
+pub use scaling::{mass_normalised, FrfKind};
 pub use stabilization::{
     select, stabilization, SelectedMode, Stability, StabilityOptions, StablePole,
 };
-pub use test_frfs::{analyze_inputs, analyze_test, TestFrfs};
+pub use test_frfs::{analyze_inputs, analyze_test, common_record, TestFrfs};

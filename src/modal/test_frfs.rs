@@ -70,10 +70,25 @@ pub fn analyze_inputs(
     chain: &crate::signal::analysis::ChainOptions,
 ) -> Result<Vec<FileResult>, crate::signal::SignalError> {
     use crate::signal::analysis::analyze_input;
+    use crate::signal::spectrum::Analyzer;
+    let common = common_record(inputs.iter().map(|(_, i)| i), chain);
+    let mut analyzer = Analyzer::new();
+    inputs
+        .into_iter()
+        .map(|(p, input)| analyze_input(&p, input, &common, &mut analyzer))
+        .collect()
+}
+
+/// `chain` with the one record length [`analyze_test`] gives every hit of every recording of
+/// `inputs` (unchanged where the user gave one, or where no input is a time recording). An
+/// input whose hits cannot be found is passed over: its own analysis says why.
+pub fn common_record<'a>(
+    inputs: impl IntoIterator<Item = &'a crate::signal::io::Input>,
+    chain: &crate::signal::analysis::ChainOptions,
+) -> crate::signal::analysis::ChainOptions {
     use crate::signal::hits::find_hits;
     use crate::signal::io::Input;
     use crate::signal::ringing::ringing_time_s;
-    use crate::signal::spectrum::Analyzer;
     // The record after the pre-trigger, s: as long as the longest-ringing component of any
     // recording needs (1.5 times its ringing time: the lowest modes, which the response's
     // envelope does not follow), at most as long as the hits of every recording allow (and
@@ -82,10 +97,12 @@ pub fn analyze_inputs(
     let mut needed: f64 = 0.0;
     let mut hits = chain.hits;
     hits.record_s = Some(hits.record_s.unwrap_or(RECORD_CAP_S));
-    for (_, input) in &inputs {
+    for input in inputs {
         if let Input::Time(rec) = input {
             let fs = rec.sample_rate_hz;
-            let found = find_hits(rec, &hits)?;
+            let Ok(found) = find_hits(rec, &hits) else {
+                continue;
+            };
             let pre = (chain.hits.pretrigger_s * fs).round() as usize;
             let length = found.record_len.saturating_sub(pre) as f64 / fs;
             available = available.min(length);
@@ -104,11 +121,7 @@ pub fn analyze_inputs(
     if available.is_finite() && chain.hits.record_s.is_none() {
         common.hits.record_s = Some(needed.min(available));
     }
-    let mut analyzer = Analyzer::new();
-    inputs
-        .into_iter()
-        .map(|(p, input)| analyze_input(&p, input, &common, &mut analyzer))
-        .collect()
+    common
 }
 
 impl TestFrfs {

@@ -7,8 +7,17 @@ use super::table::Table;
 use crate::campaign::CampaignResult;
 use std::path::Path;
 
-/// Table 2: the measured natural frequencies.
+/// Table 2: the measured natural frequencies (the estimator's modes with their shapes at the
+/// points, or the picked peaks combined).
 pub fn table2(r: &CampaignResult) -> Table {
+    match &r.modal {
+        Some(m) => super::campaign_modal::table2(m),
+        None => picked_table(&r.picked),
+    }
+}
+
+/// The peak picker's list: each mode's spread and damping over the recordings where found.
+fn picked_table(picked: &crate::signal::analysis::MeasuredModes) -> Table {
     let mut t = Table::new(&[
         "mode",
         "measured_hz",
@@ -16,14 +25,14 @@ pub fn table2(r: &CampaignResult) -> Table {
         "damping_pct",
         "found_in",
     ]);
-    for (i, m) in r.measured.modes.iter().enumerate() {
+    for (i, m) in picked.modes.iter().enumerate() {
         t.push(vec![
             format!("ω{}", i + 1),
             format!("{:.2}", m.frequency_hz),
             format!("{:.3}", m.spread_hz),
             m.damping_ratio
                 .map_or("-".into(), |z| format!("{:.2}", 100.0 * z)),
-            format!("{}/{}", m.found_in.len(), r.measured.sources.len()),
+            format!("{}/{}", m.found_in.len(), picked.sources.len()),
         ]);
     }
     t
@@ -48,10 +57,24 @@ pub fn verdict(r: &CampaignResult) -> Vec<String> {
     let mut v = Vec::new();
     let ok = r.recordings.iter().filter(|o| o.result.is_ok()).count();
     v.push(format!(
-        "{} of {} recordings analysed; {} modes measured.",
+        "{} of {} recordings analysed; {} modes measured ({}).",
         ok,
         r.recordings.len(),
-        r.measured.frequencies_hz.len()
+        r.measured_hz.len(),
+        match &r.modal {
+            Some(m) => format!(
+                "modal estimator: poles of {} FRFs together, worst fit error {:.2} %{}",
+                m.test.frfs.len(),
+                m.estimate.fit.iter().map(|f| f.error_pct).fold(0.0, f64::max),
+                match &m.shapes {
+                    Ok(s) if s.modes.iter().all(|x| x.mass_normalised.is_some()) =>
+                        format!("; mass-normalised shapes at {}", s.points.join(", ")),
+                    Ok(s) => format!("; shapes at {}", s.points.join(", ")),
+                    Err(_) => String::new(),
+                }
+            ),
+            None => "peak picker, peaks combined across recordings".into(),
+        }
     ));
     if let Some(id) = &r.identification {
         let within = |t: f64| id.pairs.iter().filter(|p| p.error_pct.abs() <= t).count();
@@ -91,6 +114,13 @@ fn summary(
         r.name,
         table(&table2(r))
     );
+    if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
+        s.push_str(&format!(
+            "\n{section}Mode shapes at the points (reference {})\n\n{}",
+            shapes.reference,
+            table(&super::campaign_modal::shapes_table(shapes))
+        ));
+    }
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         s.push_str(&format!(
             "\n{section}Table 5 - identified parameters\n\n{}\n{section}Table 6 - measured vs model\n\n{}",
@@ -166,11 +196,27 @@ pub fn json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> 
             })
         })
         .collect();
-    let m = &r.measured;
+    let m = &r.picked;
+    let picked = serde_json::json!({ "frequencies_hz": m.frequencies_hz, "damping_ratios": m.damping_ratios, "spread_hz": m.spread_hz, "modes": m.modes, "sources": m.sources });
+    let table2 = match &r.modal {
+        Some(x) => serde_json::json!({
+            "method": "lscf",
+            "frequencies_hz": r.measured_hz,
+            "damping_ratios": x.estimate.modes.iter().map(|e| e.damping_ratio).collect::<Vec<_>>(),
+            "spread_hz": x.estimate.modes.iter().map(|e| e.frequency_spread_hz).collect::<Vec<_>>(),
+        }),
+        None => {
+            let mut t = picked.clone();
+            t["method"] = "peak".into();
+            t
+        }
+    };
     Ok(serde_json::json!({
         "name": r.name,
         "rotor": r.rotor_path.display().to_string(),
-        "table2": { "frequencies_hz": m.frequencies_hz, "damping_ratios": m.damping_ratios, "spread_hz": m.spread_hz, "modes": m.modes, "sources": m.sources },
+        "table2": table2,
+        "modal": r.modal.as_ref().map(super::campaign_modal::json),
+        "peak_picker": picked,
         "identification": serde_json::to_value(&r.identification)?,
         "recordings": recordings,
         "verdict": verdict(r),
@@ -222,6 +268,9 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
         std::fs::write(dir.join(name), text).map_err(io("write", &dir.join(name)))
     };
     w("table2.csv", &table2(r).csv())?;
+    if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
+        w("shapes.csv", &super::campaign_modal::shapes_table(shapes).csv())?;
+    }
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         w("table5.csv", &t5.csv())?;
         w("table6.csv", &t6.csv())?;
@@ -247,6 +296,9 @@ fn write_figures(
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
         .collect();
+    if let Some(m) = &r.modal {
+        figs.extend(super::campaign_modal::write_figures(r, m, dir)?);
+    }
     figures::spectra(&dir.join("spectra.svg"), &good)?;
     figs.push((
         "spectra.svg",
@@ -324,6 +376,13 @@ fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String,
         "<h2>Table 2 - measured natural frequencies</h2>{}",
         table_html(&table2(r))
     ));
+    if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
+        html.push_str(&format!(
+            "<h2>Mode shapes at the points (reference {})</h2>{}",
+            esc(&shapes.reference),
+            table_html(&super::campaign_modal::shapes_table(shapes))
+        ));
+    }
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         html.push_str(&format!(
             "<h2>Table 5 - identified parameters</h2>{}<h2>Table 6 - measured vs model</h2>{}",

@@ -406,3 +406,82 @@ pub fn resynthesis(
         &markers,
     )
 }
+
+/// The measured shapes at the measuring points (dots, labelled with the point) over the paired
+/// model shapes along shaft (solid) and sleeves (dashed), one panel per measured mode (Fig. 8
+/// with the test points on it). Mass-normalised shapes are drawn as they are (model
+/// W/√m_modal, 1/√kg); otherwise the measured real parts are scaled by least squares onto the
+/// model at the points. `model_of[i]` is the model shape paired with measured mode i.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn measured_shapes(
+    path: &Path,
+    title: &str,
+    model: &[crate::model::ModeShape],
+    measured: &crate::campaign::MeasuredShapes,
+    model_of: &[Option<usize>],
+) -> Result<(), PlotError> {
+    type Lines = Vec<(String, Vec<(f64, f64)>, bool)>;
+    let mut data: Vec<(String, Lines, Vec<(f64, f64, String)>)> = Vec::new();
+    for (i, m) in measured.modes.iter().enumerate() {
+        let Some(s) = model_of.get(i).copied().flatten().and_then(|k| model.get(k)) else {
+            continue;
+        };
+        let at: Vec<f64> = measured
+            .positions_m
+            .iter()
+            .map(|x| s.shaft_deflection_at(*x))
+            .collect();
+        let (scale, values) = match &m.mass_normalised {
+            Some(phi) => (1.0 / s.modal_mass_kg.sqrt(), phi.clone()),
+            None => {
+                let re: Vec<f64> = m.shape.iter().map(|c| c[0]).collect();
+                let mm: f64 = re.iter().map(|v| v * v).sum();
+                let mw: f64 = re.iter().zip(&at).map(|(a, b)| a * b).sum();
+                (1.0, re.iter().map(|v| v * mw / mm.max(1e-300)).collect())
+            }
+        };
+        // The global sign of a mode is free: the measured one follows the model's.
+        let dot: f64 = values.iter().zip(&at).map(|(a, b)| a * b * scale).sum();
+        let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+        let mut lines: Lines = vec![(
+            "model: shaft".into(),
+            s.shaft.iter().map(|p| (p.x_m, p.w * scale)).collect(),
+            false,
+        )];
+        for (n, pts) in &s.sleeves {
+            let curve = pts.iter().map(|p| (p.x_m, p.w * scale)).collect();
+            lines.push((format!("model: {n}"), curve, true));
+        }
+        let marks = measured
+            .points
+            .iter()
+            .zip(&measured.positions_m)
+            .zip(&values)
+            .map(|((p, x), v)| (*x, sign * v, p.clone()))
+            .collect();
+        let head = format!(
+            "measured {:.2} Hz · model mode {}: {:.2} Hz",
+            m.frequency_hz,
+            model_of[i].map_or(0, |k| k + 1),
+            s.frequency_hz
+        );
+        data.push((head, lines, marks));
+    }
+    let panels: Vec<plot::MarkedPanel> = data
+        .iter()
+        .map(|(name, lines, marks)| {
+            let series = lines
+                .iter()
+                .map(|(l, p, d)| Series {
+                    label: l.clone(),
+                    points: p,
+                    dashed: *d,
+                })
+                .collect();
+            (name.clone(), series, marks.clone())
+        })
+        .collect();
+    plot::panels_marked(path, title, "x (m)", &panels)
+}

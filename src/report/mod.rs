@@ -2,6 +2,7 @@
 //! (text, Markdown, CSV, JSON, SVG). Knows the library's result types, never the command line.
 
 pub mod campaign;
+pub mod campaign_modal;
 pub mod campbell;
 pub mod compare;
 pub mod figures;

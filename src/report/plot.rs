@@ -53,6 +53,37 @@ pub fn panels(
     x_label: &str,
     panels: &[(String, Vec<Series>)],
 ) -> Result<(), PlotError> {
+    let marked: Vec<MarkedPanel> = panels
+        .iter()
+        .map(|(name, series)| {
+            let copy = series
+                .iter()
+                .map(|s| Series {
+                    label: s.label.clone(),
+                    points: s.points,
+                    dashed: s.dashed,
+                })
+                .collect();
+            (name.clone(), copy, Vec::new())
+        })
+        .collect();
+    panels_marked(path, title, x_label, &marked)
+}
+
+/// A panel of [`panels_marked`]: its title, its lines and its labelled points (x, y, label).
+pub type MarkedPanel<'a> = (String, Vec<Series<'a>>, Vec<(f64, f64, String)>);
+
+/// As [`panels`], each panel with labelled points over its lines (measured values at the
+/// measuring points over a model's curve).
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn panels_marked(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    panels: &[MarkedPanel],
+) -> Result<(), PlotError> {
     let height = 60 + 170 * panels.len().max(1) as u32;
     let root = SVGBackend::new(path, (900, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(path, e))?;
@@ -61,25 +92,30 @@ pub fn panels(
         .map_err(|e| err(path, e))?;
     let areas = root.split_evenly((panels.len().max(1), 1));
     let (mut xmin, mut xmax) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (_, ss) in panels {
+    for (_, ss, marks) in panels {
         for s in ss {
             for &(x, _) in s.points {
                 xmin = xmin.min(x);
                 xmax = xmax.max(x);
             }
         }
+        for &(x, _, _) in marks {
+            xmin = xmin.min(x);
+            xmax = xmax.max(x);
+        }
     }
     if !(xmin < xmax) {
         xmin = 0.0;
         xmax = 1.0;
     }
-    for (area, (name, series)) in areas.iter().zip(panels) {
+    for (area, (name, series, marks)) in areas.iter().zip(panels) {
         let ymax = series
             .iter()
             .flat_map(|s| s.points.iter().map(|p| p.1.abs()))
+            .chain(marks.iter().map(|m| m.1.abs()))
             .fold(0.0f64, f64::max)
             .max(1e-12)
-            * 1.1;
+            * 1.15;
         let mut chart = ChartBuilder::on(area)
             .caption(name, ("sans-serif", 15))
             .margin(8)
@@ -94,6 +130,18 @@ pub fn panels(
             .draw()
             .map_err(|e| err(path, e))?;
         draw_lines(&mut chart, series, 2, SeriesLabelPosition::UpperRight, path)?;
+        for (x, y, label) in marks {
+            chart
+                .draw_series(std::iter::once(Circle::new((*x, *y), 5, BLACK.filled())))
+                .map_err(|e| err(path, e))?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    (*x, *y + 0.08 * ymax),
+                    ("sans-serif", 12),
+                )))
+                .map_err(|e| err(path, e))?;
+        }
     }
     root.present().map_err(|e| err(path, e))?;
     Ok(())

@@ -71,6 +71,8 @@ pub struct Spectra {
     pub df_hz: f64,
     /// Averaged auto spectrum of the force (with a force).
     pub force_power: Option<Vec<f64>>,
+    /// The force channel's unit (with a force).
+    pub force_unit: Option<String>,
     /// Per response channel.
     pub responses: Vec<ChannelSpectrum>,
     /// Number of hits averaged.
@@ -113,7 +115,11 @@ impl Analyzer {
         let plan = self.plan(nfft);
         let nbins = nfft / 2 + 1;
         let dt = 1.0 / fs;
-        let resp_window = o.window.values(len, fs);
+        // The response window by the trigger's place in the record (the same for every hit
+        // but one cut short at the recording's start).
+        let mut resp_window: (usize, Vec<f64>) = (usize::MAX, Vec::new());
+        // A free decay's window starts with it.
+        let decay_window = o.window.values(len, fs);
         let mut input = plan.make_input_vec();
         let mut output = plan.make_output_vec();
         let mut scratch = plan.make_scratch_vec();
@@ -163,6 +169,11 @@ impl Analyzer {
         for h in hits.accepted() {
             count += 1;
             let s = h.start;
+            if resp_window.0 != h.trigger - h.start {
+                let at = h.trigger - h.start;
+                resp_window = (at, o.window.values_from_trigger(len, fs, at));
+            }
+            let resp_window = &resp_window.1;
             let fx = force.map(|f| {
                 let end = (h.trigger - h.start) + h.pulse_samples + h.pulse_samples.max(4);
                 let w = force_window(len, end.min(len - 1), h.pulse_samples.max(4));
@@ -197,10 +208,10 @@ impl Analyzer {
                 let mean = seg.iter().sum::<f64>() / len as f64;
                 if let (Some(from), Some(acc)) = (free_from, spec.free_decay.as_mut()) {
                     let tail = &ch.samples[from..s + len];
-                    let y = transform(tail, mean, &resp_window, &mut input, &mut output);
+                    let y = transform(tail, mean, &decay_window, &mut input, &mut output);
                     acc.iter_mut().zip(&y).for_each(|(a, v)| *a += v);
                 }
-                let x = transform(seg, mean, &resp_window, &mut input, &mut output);
+                let x = transform(seg, mean, resp_window, &mut input, &mut output);
                 for (k, xk) in x.iter().enumerate().take(nbins) {
                     spec.power[k] += xk.norm_sqr();
                     spec.mean[k] += *xk;
@@ -266,6 +277,7 @@ impl Analyzer {
             frequencies_hz: (0..nbins).map(|k| k as f64 * fs / nfft as f64).collect(),
             df_hz: fs / nfft as f64,
             force_power: sff,
+            force_unit: rec.force().map(|c| c.unit.clone()),
             responses: out,
             averages: count,
             added_decay_rate: o.window.added_decay_rate(len as f64 / fs),

@@ -71,6 +71,27 @@ impl WindowKind {
     }
 }
 
+impl WindowKind {
+    /// As [`WindowKind::values`], an exponential window starting at sample `trigger` (1 over
+    /// the pre-trigger): its decay then starts with the response, so that it scales no FRF but
+    /// only adds its decay rate. (Decaying from the record's start, it would scale every
+    /// residue by e^(−pre-trigger/τ), 0.5 % with the defaults: a bias in mass-normalised
+    /// shapes.) The other windows are symmetric over the record and unchanged.
+    pub fn values_from_trigger(&self, n: usize, sample_rate_hz: f64, trigger: usize) -> Vec<f64> {
+        match *self {
+            WindowKind::Exponential { .. } => {
+                let tau = self
+                    .tau_s(n as f64 / sample_rate_hz)
+                    .unwrap_or(f64::INFINITY);
+                (0..n)
+                    .map(|i| (-(i.saturating_sub(trigger) as f64) / sample_rate_hz / tau).exp())
+                    .collect()
+            }
+            _ => self.values(n, sample_rate_hz),
+        }
+    }
+}
+
 /// The force window: 1 over the pulse (up to `end` samples), then a short cosine taper to 0,
 /// so that noise on the hammer channel after the impact does not enter the FRF.
 pub fn force_window(n: usize, end: usize, taper: usize) -> Vec<f64> {

@@ -1,5 +1,3 @@
-use crate::model::expm::expm;
-use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::PI;
 
 /// One mode as seen from the hit point to the response point: the residue φ_hit φ_resp / m_r
@@ -98,55 +96,28 @@ fn force(t: &HammerTest, n: usize) -> Vec<f64> {
     f
 }
 
-/// Force and acceleration of the test. Each mode's modal coordinate is integrated exactly for
-/// a force that is linear between samples (first-order hold, through the matrix exponential of
-/// the augmented system), so the only approximation is the force's interpolation.
+/// How many decay times τ = 1/(ζω) of the longest-ringing mode the synthesis period extends
+/// past the recording: its wrap-around is e^(−40) ≈ 4e-18 of the response.
+const DECAYS_PADDED: f64 = 40.0;
+
+/// Longest synthesis period, as a multiple of the recording: a mode that rings longer than
+/// this allows (ζ of 1e-5 and less) wraps its end into the start, as a structure still ringing
+/// from an earlier test would.
+const MAX_PERIOD_RECORDINGS: usize = 16;
+
+/// Force and acceleration of the test, as a data acquisition with anti-aliasing filters
+/// records them: the force samples are those of the half-sine pulses, the structure responds to
+/// their band-limited interpolation, so that in the band the sampled response is exactly the
+/// modal accelerance Σ R (iω)² / (ω_r² − ω² + 2iζω_rω) applied to the sampled force. The
+/// response is synthesised in the frequency domain over a period padded with DECAYS_PADDED
+/// decay times of the longest-ringing mode (a real FFT, planned once). (An exact time-domain
+/// integration for a force linear between samples, as this synthesis once did, drives the
+/// structure with a force whose spectrum is the samples' times sinc²(πf/fs): every FRF then
+/// comes out sinc²-low, 17 % at a quarter of the sample rate.)
 pub fn simulate(modes: &[ModalTerm], t: &HammerTest) -> Simulated {
     let n = (t.duration_s * t.sample_rate_hz).round() as usize;
-    let dt = 1.0 / t.sample_rate_hz;
     let f = force(t, n);
-    let mut a = vec![0.0; n];
-    for m in modes {
-        if m.frequency_hz == 0.0 {
-            // A rigid-body mode accelerates only while the hammer pushes.
-            for (ai, fi) in a.iter_mut().zip(&f) {
-                *ai += m.residue_per_kg * fi;
-            }
-            continue;
-        }
-        let w = 2.0 * PI * m.frequency_hz;
-        let z = m.damping_ratio;
-        // Augmented state [q, v, f, ḟ]: q' = v, v' = f − 2ζωv − ω²q, f' = ḟ, ḟ' = 0.
-        let aug = Matrix4::new(
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-            -w * w,
-            -2.0 * z * w,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-        ) * dt;
-        let e = expm(&aug);
-        let (mut q, mut v) = (0.0, 0.0);
-        for k in 0..n {
-            a[k] += m.residue_per_kg * (f[k] - 2.0 * z * w * v - w * w * q);
-            if k + 1 < n {
-                let slope = (f[k + 1] - f[k]) / dt;
-                let s = e * Vector4::new(q, v, f[k], slope);
-                q = s[0];
-                v = s[1];
-            }
-        }
-    }
+    let mut a = accelerance_response(modes, &f, t.sample_rate_hz);
     if let Some(c) = t.clip_fraction {
         let peak = a.iter().map(|x| x.abs()).fold(0.0, f64::max);
         let lim = c * peak;
@@ -165,4 +136,57 @@ pub fn simulate(modes: &[ModalTerm], t: &HammerTest) -> Simulated {
         force_n,
         acceleration_m_s2: a,
     }
+}
+
+/// The response to `f` (sampled at `fs`) of the modal accelerance of `modes`, through a real FFT
+/// over the padded period.
+fn accelerance_response(modes: &[ModalTerm], f: &[f64], fs: f64) -> Vec<f64> {
+    use num_complex::Complex64;
+    let n = f.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let tau_s = modes
+        .iter()
+        .filter(|m| m.frequency_hz > 0.0)
+        .map(|m| 1.0 / (m.damping_ratio * 2.0 * PI * m.frequency_hz))
+        .fold(0.0, f64::max);
+    let pad = ((DECAYS_PADDED * tau_s * fs).ceil() as usize).min(MAX_PERIOD_RECORDINGS * n);
+    // Even, with small prime factors: RustFFT is fastest there.
+    let period = (n + pad.max(2)).next_multiple_of(1024);
+    let mut planner = realfft::RealFftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(period);
+    let inverse = planner.plan_fft_inverse(period);
+    let mut buffer = forward.make_input_vec();
+    buffer[..n].copy_from_slice(f);
+    let mut spectrum = forward.make_output_vec();
+    forward
+        .process(&mut buffer, &mut spectrum)
+        .expect("buffer lengths come from the plan");
+    let last = spectrum.len() - 1;
+    for (k, x) in spectrum.iter_mut().enumerate() {
+        let w = 2.0 * PI * k as f64 * fs / period as f64;
+        let h: Complex64 = modes
+            .iter()
+            .map(|m| {
+                if m.frequency_hz == 0.0 {
+                    // A rigid-body mode: a = F/m while the hammer pushes.
+                    return Complex64::new(m.residue_per_kg, 0.0);
+                }
+                let wr = 2.0 * PI * m.frequency_hz;
+                let d = Complex64::new(wr * wr - w * w, 2.0 * m.damping_ratio * wr * w);
+                m.residue_per_kg * (-w * w) / d
+            })
+            .sum();
+        *x *= h / period as f64;
+        // The inverse of a real signal's spectrum has real ends.
+        if k == 0 || (k == last && period % 2 == 0) {
+            x.im = 0.0;
+        }
+    }
+    inverse
+        .process(&mut spectrum, &mut buffer)
+        .expect("buffer lengths come from the plan");
+    buffer.truncate(n);
+    buffer
 }

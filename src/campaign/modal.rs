@@ -1,0 +1,134 @@
+//! The modal estimator on a campaign: every FRF of every recording fitted together
+//! ([`crate::modal`]), the modes' shapes placed at the campaign's points.
+
+use super::shapes::{shapes_at_points, FrfPoints, MeasuredShapes};
+use super::RecordingOutcome;
+use crate::modal::{estimate_files, FrfKind, ModalEstimate, TestFrfs};
+use crate::signal::analysis::{ChainData, FileResult};
+use std::collections::BTreeMap;
+
+/// The estimator's result on a campaign.
+#[derive(Debug, Clone)]
+pub struct CampaignModal {
+    /// The FRFs fitted.
+    pub test: TestFrfs,
+    /// Poles, diagram, modes with their shapes over the FRFs, the fit.
+    pub estimate: ModalEstimate,
+    /// The modes at the campaign's points, or why the FRFs give none.
+    pub shapes: Result<MeasuredShapes, String>,
+}
+
+impl CampaignModal {
+    /// The measured natural frequencies, ascending, Hz.
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.estimate.modes.iter().map(|m| m.frequency_hz).collect()
+    }
+}
+
+/// The estimator on the recordings that were analysed; `None` with a warning where it cannot
+/// take the test (the peak picker's list is then the measured one).
+pub(super) fn estimate_step(
+    outcomes: &[RecordingOutcome],
+    points: &BTreeMap<String, f64>,
+    signal: &super::SignalSpec,
+    warnings: &mut Vec<String>,
+) -> Option<CampaignModal> {
+    let good: Vec<(&RecordingOutcome, &FileResult)> = outcomes
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok().map(|f| (o, f)))
+        .collect();
+    let files: Vec<FileResult> = good.iter().map(|(_, f)| (*f).clone()).collect();
+    let (test, estimate) = match estimate_files(&files, signal.fmin, signal.fmax, signal.count) {
+        Ok(x) => x,
+        Err(e) => {
+            warnings.push(format!(
+                "the modal estimator cannot run ({e}); the measured modes are the peak picker's"
+            ));
+            return None;
+        }
+    };
+    if estimate.modes.is_empty() {
+        warnings.push(
+            "the modal estimator found no stable mode; the measured modes are the peak picker's (check [signal] fmin/fmax)"
+                .into(),
+        );
+        return None;
+    }
+    let frfs = frf_points(&test, &good, warnings);
+    let shapes = if points.is_empty() {
+        Err("the campaign names no [points]".into())
+    } else {
+        shapes_at_points(&estimate, &frfs, points)
+    };
+    match &shapes {
+        Ok(s) => {
+            warnings.extend(s.notes.iter().cloned());
+            warn_nodes(s, warnings);
+        }
+        Err(why) => warnings.push(format!("no mode shapes at the points: {why}")),
+    }
+    Some(CampaignModal {
+        test,
+        estimate,
+        shapes,
+    })
+}
+
+/// Where each FRF of `test` was hit and measured: a recording's first response channel is at
+/// its `response` point; further channels have no point of their own in the campaign file.
+fn frf_points(
+    test: &TestFrfs,
+    good: &[(&RecordingOutcome, &FileResult)],
+    warnings: &mut Vec<String>,
+) -> Vec<Option<FrfPoints>> {
+    test.labels
+        .iter()
+        .map(|(source, channel)| {
+            let (o, f) = good.iter().find(|(_, f)| &f.source == source)?;
+            let first = f.channels.first().map(|c| &c.channel);
+            if first != Some(channel) {
+                warnings.push(format!(
+                    "{}: channel {channel} is left out of the shapes (the recording names one response point, {}, for its first channel)",
+                    o.spec.file, o.spec.response
+                ));
+                return None;
+            }
+            let kind = match &f.data {
+                ChainData::Spectra(s) => s
+                    .responses
+                    .iter()
+                    .find(|c| &c.name == channel)
+                    .zip(s.force_unit.as_deref())
+                    .and_then(|(c, fu)| FrfKind::from_si_units(&c.unit, fu)),
+                ChainData::Frf(_) => None,
+            };
+            Some(FrfPoints {
+                hit: o.spec.hit.clone(),
+                response: o.spec.response.clone(),
+                kind,
+            })
+        })
+        .collect()
+}
+
+/// A mode with a point at (or near) its node: there its residue, and so its frequency and
+/// shape, rest on the other points.
+fn warn_nodes(s: &MeasuredShapes, warnings: &mut Vec<String>) {
+    for (i, m) in s.modes.iter().enumerate() {
+        let near: Vec<String> = s
+            .points
+            .iter()
+            .zip(&m.shape)
+            .filter(|(_, c)| (c[0] * c[0] + c[1] * c[1]).sqrt() < 0.05)
+            .map(|(p, c)| format!("{p} (|φ| = {:.3})", (c[0] * c[0] + c[1] * c[1]).sqrt()))
+            .collect();
+        if !near.is_empty() {
+            warnings.push(format!(
+                "mode {} ({:.2} Hz) has a node at point {}: measured from the other points",
+                i + 1,
+                m.frequency_hz,
+                near.join(", ")
+            ));
+        }
+    }
+}

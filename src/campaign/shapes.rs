@@ -1,0 +1,181 @@
+//! The estimated modes' shapes at the campaign's named points: each FRF is between a hit point
+//! and a response point, and the residues of the FRFs that share one point (the accelerometer
+//! of a roving-hammer test, the hammer of a roving-accelerometer test) are one row of the FRF
+//! matrix, so one mode's residues over them are its shape at the other points
+//! (H_jk = H_kj by reciprocity, so either role serves).
+
+use crate::modal::{mass_normalised, FrfKind, ModalEstimate};
+use num_complex::Complex64;
+use std::collections::BTreeMap;
+
+/// Where one FRF of the test was hit and measured.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrfPoints {
+    /// Hit point (a name under `[points]`).
+    pub hit: String,
+    /// Response point.
+    pub response: String,
+    /// The FRF's kind where its units are SI (for mass normalisation).
+    pub kind: Option<FrfKind>,
+}
+
+/// One mode's shape at the points.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PointShape {
+    /// The estimated mode's frequency, Hz.
+    pub frequency_hz: f64,
+    /// Its damping ratio.
+    pub damping_ratio: f64,
+    /// The shape at each point of [`MeasuredShapes::points`]: largest component 1 with phase
+    /// 0, as (re, im).
+    pub shape: Vec<[f64; 2]>,
+    /// Modal phase collinearity over the points.
+    pub mpc: f64,
+    /// Mass-normalised shape (real parts), 1/√kg, where the test has a driving point and SI
+    /// units.
+    pub mass_normalised: Option<Vec<f64>>,
+}
+
+/// The estimated modes at the campaign's points.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MeasuredShapes {
+    /// The point every FRF used shares.
+    pub reference: String,
+    /// The points the shapes are given at, along the shaft.
+    pub points: Vec<String>,
+    /// Their positions, m from the shaft's left end.
+    pub positions_m: Vec<f64>,
+    /// One per estimated mode, ascending.
+    pub modes: Vec<PointShape>,
+    /// What was left out and why (FRFs without the reference, units that are not SI).
+    pub notes: Vec<String>,
+}
+
+/// The shapes at the points of `estimate`'s modes, `frfs[k]` saying where FRF k was hit and
+/// measured (`None`: not a point of the campaign). `Err` says why no shape at the points can
+/// be formed (response-only spectra, no point common to the FRFs).
+///
+/// # Errors
+/// A sentence for the report: why the test's FRFs give no row of the FRF matrix.
+pub fn shapes_at_points(
+    estimate: &ModalEstimate,
+    frfs: &[Option<FrfPoints>],
+    positions_m: &BTreeMap<String, f64>,
+) -> Result<MeasuredShapes, String> {
+    if estimate.response_only {
+        return Err("the recordings have no force: their free-decay spectra carry each hit's unknown force, so shapes compare only within one recording".into());
+    }
+    let reference = common_point(frfs).ok_or_else(|| {
+        "no point is shared by the FRFs (neither one response point nor one hit point), so they do not form a row of the FRF matrix".to_string()
+    })?;
+    let mut notes = Vec::new();
+    // Point → the FRFs between it and the reference.
+    let mut rows: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
+    for (k, p) in frfs.iter().enumerate() {
+        let Some(p) = p else { continue };
+        let other = if p.response == reference {
+            &p.hit
+        } else if p.hit == reference {
+            &p.response
+        } else {
+            notes.push(format!(
+                "FRF {} ({} → {}) does not involve point {reference} and is left out of the shapes",
+                k + 1,
+                p.hit,
+                p.response
+            ));
+            continue;
+        };
+        rows.entry(other.as_str()).or_default().push(k);
+    }
+    let mut points: Vec<&str> = rows.keys().copied().collect();
+    points.sort_by(|a, b| positions_m[*a].total_cmp(&positions_m[*b]));
+    let driving = points.iter().position(|p| *p == reference);
+    let kind = uniform_kind(frfs, &rows);
+    if driving.is_none() {
+        notes.push(format!("no driving point (hit and response both at {reference}): the shapes are not mass-normalised"));
+    } else if kind.is_none() {
+        notes.push("the FRFs are not all in SI units of one kind (m, m/s or m/s² per N): the shapes are not mass-normalised".into());
+    }
+    let modes = estimate
+        .modes
+        .iter()
+        .map(|m| {
+            let all = m.residues();
+            // Several FRFs at one point (repeated hits there): their mean residue.
+            let row: Vec<Complex64> = points
+                .iter()
+                .map(|p| {
+                    let ks = &rows[p];
+                    ks.iter().map(|&k| all[k]).sum::<Complex64>() / ks.len() as f64
+                })
+                .collect();
+            let normal = normalise(&row);
+            PointShape {
+                frequency_hz: m.frequency_hz,
+                damping_ratio: m.damping_ratio,
+                shape: normal.iter().map(|c| [c.re, c.im]).collect(),
+                mpc: crate::modal::mpc(&row),
+                mass_normalised: driving.zip(kind).and_then(|(d, kind)| {
+                    mass_normalised(&row, d, m.lambda(), kind)
+                        .map(|phi| phi.iter().map(|c| c.re).collect())
+                }),
+            }
+        })
+        .collect();
+    Ok(MeasuredShapes {
+        reference: reference.clone(),
+        positions_m: points.iter().map(|p| positions_m[*p]).collect(),
+        points: points.iter().map(ToString::to_string).collect(),
+        modes,
+        notes,
+    })
+}
+
+/// The point in most FRFs (as hit or response), if it is in at least half of them (ties: the
+/// response point of the first FRF, then by name).
+fn common_point(frfs: &[Option<FrfPoints>]) -> Option<String> {
+    let mut count: BTreeMap<&str, usize> = BTreeMap::new();
+    let known: Vec<&FrfPoints> = frfs.iter().flatten().collect();
+    for p in &known {
+        *count.entry(p.response.as_str()).or_default() += 1;
+        if p.hit != p.response {
+            *count.entry(p.hit.as_str()).or_default() += 1;
+        }
+    }
+    let first = known.first()?.response.as_str();
+    let best = count.values().copied().max()?;
+    if 2 * best < known.len() || (known.len() > 1 && best < 2) {
+        return None;
+    }
+    let pick = if count[first] == best {
+        first
+    } else {
+        count.iter().find(|(_, c)| **c == best).map(|(p, _)| *p)?
+    };
+    Some(pick.to_string())
+}
+
+/// The one SI kind of every FRF used, if they agree.
+fn uniform_kind(frfs: &[Option<FrfPoints>], rows: &BTreeMap<&str, Vec<usize>>) -> Option<FrfKind> {
+    let kinds: Vec<Option<FrfKind>> = rows
+        .values()
+        .flatten()
+        .map(|&k| frfs[k].as_ref().and_then(|p| p.kind))
+        .collect();
+    let first = (*kinds.first()?)?;
+    kinds.iter().all(|k| *k == Some(first)).then_some(first)
+}
+
+/// Largest component 1 with phase 0.
+fn normalise(row: &[Complex64]) -> Vec<Complex64> {
+    let big = row
+        .iter()
+        .copied()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .unwrap_or(Complex64::new(1.0, 0.0));
+    if big.norm() == 0.0 {
+        return row.to_vec();
+    }
+    row.iter().map(|c| c / big).collect()
+}
