@@ -69,6 +69,7 @@ fn bench_estimate(c: &mut Criterion) {
         band_top_hz: 950.0,
         added_decay_rate: 0.0,
         response_only: false,
+        rows: (0..3).map(|k| vec![k]).collect(),
     };
     let o = StabilityOptions {
         orders: (4..=80).step_by(2).collect(),

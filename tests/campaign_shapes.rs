@@ -89,7 +89,11 @@ fn synth_noise(dir: &Path, name: &str, hit_m: f64, response_m: f64, seed: u64, n
         &seed.to_string(),
         "--out",
         dir.join(name).to_str().unwrap(),
-        if noise_db == "none" { "--hits" } else { noise[0] },
+        if noise_db == "none" {
+            "--hits"
+        } else {
+            noise[0]
+        },
         if noise_db == "none" { "3" } else { noise[1] },
     ]);
     assert_eq!(code, Some(0), "{err}");
@@ -126,7 +130,11 @@ fn a_roving_accelerometer_test_gives_the_same_shapes_by_reciprocity() {
         }
         let r = quiet(&campaign(
             dir.path(),
-            &[("a.csv", "A", "A"), ("b.csv", "A", "B"), ("c.csv", "A", "C")],
+            &[
+                ("a.csv", "A", "A"),
+                ("b.csv", "A", "B"),
+                ("c.csv", "A", "C"),
+            ],
             "",
         ));
         let s = r.modal.as_ref().unwrap().shapes.as_ref().unwrap();
@@ -167,14 +175,11 @@ fn a_response_only_campaign_says_why_it_has_no_shapes_at_the_points() {
     let dir = tempfile::tempdir().unwrap();
     synth(dir.path(), "a.wav", 0.02, 3.12, 61);
     synth(dir.path(), "c.wav", 3.12, 3.12, 62);
-    let p = campaign(
-        dir.path(),
-        &[("a.wav", "A", "C"), ("c.wav", "C", "C")],
-        "",
+    let p = campaign(dir.path(), &[("a.wav", "A", "C"), ("c.wav", "C", "C")], "");
+    let text = std::fs::read_to_string(&p).unwrap().replace(
+        "response = \"C\"\n",
+        "response = \"C\"\nforce_channel = \"none\"\n",
     );
-    let text = std::fs::read_to_string(&p)
-        .unwrap()
-        .replace("response = \"C\"\n", "response = \"C\"\nforce_channel = \"none\"\n");
     std::fs::write(&p, text).unwrap();
     let r = quiet(&p);
     let m = r.modal.as_ref().expect("free decays still give the poles");
@@ -189,7 +194,11 @@ fn a_response_only_campaign_says_why_it_has_no_shapes_at_the_points() {
 fn method_peak_keeps_the_peak_picker_and_its_table() {
     let dir = tempfile::tempdir().unwrap();
     synth(dir.path(), "a.wav", 0.02, 3.12, 71);
-    let r = quiet(&campaign(dir.path(), &[("a.wav", "A", "C")], "method = \"peak\""));
+    let r = quiet(&campaign(
+        dir.path(),
+        &[("a.wav", "A", "C")],
+        "method = \"peak\"",
+    ));
     assert_eq!(r.method, EstimationMethod::Peak);
     assert!(r.modal.is_none());
     assert_eq!(r.measured_hz, r.picked.frequencies_hz);

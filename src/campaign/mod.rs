@@ -135,7 +135,9 @@ impl VerifiedModel {
         }
         let rotor = spec.build()?;
         // As many shapes as were measured, and every model mode a measured one is paired with.
-        let paired = id.map_or(0, |i| i.pairs.iter().map(|p| p.model_mode).max().unwrap_or(0));
+        let paired = id.map_or(0, |i| {
+            i.pairs.iter().map(|p| p.model_mode).max().unwrap_or(0)
+        });
         let shape_count = measured_hz.len().max(paired).max(1);
         let top_hz = measured_hz.last().copied().unwrap_or(500.0) * 1.25;
         let solver = ExactSolver::new(&rotor);
@@ -183,8 +185,7 @@ pub fn run(
     let rotor_path = dir.join(&spec.rotor);
     let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
     let mut warnings = Vec::new();
-    let outcomes =
-        recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let outcomes = recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
     let good: Vec<FileResult> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
@@ -301,12 +302,5 @@ fn identify_step(
         starts: id.starts,
         ..IdentifyOptions::default()
     };
-    Ok(identify(
-        rotor,
-        &params,
-        measured_hz,
-        &o,
-        &mut |_, _| {},
-    )?)
+    Ok(identify(rotor, &params, measured_hz, &o, &mut |_, _| {})?)
 }
-

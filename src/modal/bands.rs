@@ -19,10 +19,12 @@ const MIN_BAND_LINES: usize = 24;
 /// Stabilization and selection in sub-bands of ratio about [`MAX_BAND_RATIO`] that tile
 /// [lo, hi], their inner edges moved to the lowest Σ|H| nearby: each fitted over its middle
 /// widened by [`BAND_OVERLAP`], with the orders of `o` that its lines allow; the modes of its
-/// middle kept, and every pole of every sub-band in the diagram.
+/// middle kept, and every pole of every sub-band in the diagram. `rows` is the FRF matrix
+/// (each row an output's FRF indices over the references: [`Lscf::poly_reference`]).
 pub(crate) fn sub_band_modes(
     frequencies_hz: &[f64],
     frfs: &[&[Complex64]],
+    rows: &[Vec<usize>],
     lo: f64,
     hi: f64,
     o: &StabilityOptions,
@@ -31,21 +33,12 @@ pub(crate) fn sub_band_modes(
         .ceil()
         .max(1.0) as usize;
     let ratio = (hi / lo).powf(1.0 / count as f64);
-    // Inner edges where Σ|H| is lowest within ±15 % of the geometric ones: an edge through a
-    // strong mode leaves its skirt to be fitted by spurious poles beside it.
-    let sum: Vec<f64> = (0..frequencies_hz.len())
-        .map(|k| frfs.iter().map(|h| h[k].norm()).sum())
-        .collect();
-    let mut edges = vec![lo];
-    for b in 1..count {
-        let e = lo * ratio.powi(b as i32);
-        let low = (0..frequencies_hz.len())
-            .filter(|&k| frequencies_hz[k] >= e / 1.15 && frequencies_hz[k] <= e * 1.15)
-            .min_by(|&a, &b| sum[a].total_cmp(&sum[b]))
-            .map_or(e, |k| frequencies_hz[k]);
-        edges.push(low);
-    }
+    let mut edges = inner_edges(frequencies_hz, frfs, lo, ratio, count);
     edges.push(hi);
+    let matrix: Vec<Vec<&[Complex64]>> = rows
+        .iter()
+        .map(|r| r.iter().map(|&k| frfs[k]).collect())
+        .collect();
     // The sub-bands are independent: both cores.
     let results: Vec<Option<(Vec<StablePole>, Vec<SelectedMode>)>> = (0..count)
         .into_par_iter()
@@ -70,7 +63,7 @@ pub(crate) fn sub_band_modes(
             };
             let mut band_o = o.clone();
             band_o.orders.retain(|n| *n <= top);
-            let lscf = Lscf::new(frequencies_hz, frfs, band_lo, band_hi, top)?;
+            let lscf = Lscf::poly_reference(frequencies_hz, &matrix, band_lo, band_hi, top)?;
             let d = stabilization(&lscf, &band_o)?;
             let last = b + 1 == count;
             let modes: Vec<SelectedMode> = select(&d, &band_o)
@@ -96,4 +89,29 @@ pub(crate) fn sub_band_modes(
     }
     modes.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
     Ok((diagram, modes))
+}
+
+/// `lo` and the inner edges of `count` sub-bands of `ratio`: where Σ|H| is lowest within ±15 %
+/// of the geometric ones (an edge through a strong mode leaves its skirt to be fitted by
+/// spurious poles beside it).
+fn inner_edges(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    lo: f64,
+    ratio: f64,
+    count: usize,
+) -> Vec<f64> {
+    let sum: Vec<f64> = (0..frequencies_hz.len())
+        .map(|k| frfs.iter().map(|h| h[k].norm()).sum())
+        .collect();
+    let mut edges = vec![lo];
+    for b in 1..count {
+        let e = lo * ratio.powi(b as i32);
+        let low = (0..frequencies_hz.len())
+            .filter(|&k| frequencies_hz[k] >= e / 1.15 && frequencies_hz[k] <= e * 1.15)
+            .min_by(|&a, &b| sum[a].total_cmp(&sum[b]))
+            .map_or(e, |k| frequencies_hz[k]);
+        edges.push(low);
+    }
+    edges
 }

@@ -210,13 +210,13 @@ impl TestFrfs {
         o: &StabilityOptions,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
-        let (mut diagram, selected) = sub_band_modes(f, refs, lo, hi, o)?;
+        let (mut diagram, selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
         // What is left holds few modes: orders to 40 suffice.
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
-        let (extra_diagram, extra) = sub_band_modes(f, &rest, lo, hi, &second)?;
+        let (extra_diagram, extra) = sub_band_modes(f, &rest, &self.rows, lo, hi, &second)?;
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
             .filter(|m| {

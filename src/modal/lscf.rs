@@ -1,15 +1,22 @@
 //! Poles of a set of FRFs by the least-squares complex frequency-domain estimator (LSCF;
 //! Guillaume, Verboven, Vanlanduit, Van der Auweraer and Peeters, "A poly-reference
-//! implementation of the least-squares complex frequency-domain estimator", IMAC XXI, 2003;
-//! its single-reference form here): one common denominator A(z) = Σ_j α_j z^j for every FRF,
-//! z = exp(iωΔt) with Δt = 1/(2 f_top), numerators B_o(z) per FRF, fitted by linear least
-//! squares on the error B_o − H_o A.
+//! implementation of the least-squares complex frequency-domain estimator", IMAC XXI, 2003,
+//! the method of PolyMAX): the FRF matrix H (outputs × references) as a right matrix fraction
+//! H(z) = B(z) A(z)⁻¹, the denominator A(z) = Σ_j α_j z^j a polynomial of references ×
+//! references matrices common to every output, z = exp(iωΔt) with Δt = 1/(2 f_top), the
+//! numerator rows B_o(z) per output, fitted by linear least squares on the error B_o − H_o A.
+//! With one reference (every FRF its own row) A is a scalar: the common-denominator LSCF.
+//! With several (a roving hammer read through two or more accelerometers: by reciprocity the
+//! accelerometers are the references) the poles are the roots of det A(z), eigenvalues of a
+//! block companion matrix, and two modes at one frequency with different participation are
+//! two poles.
 //!
 //! Unit weighting makes every block of the normal equations a real Toeplitz matrix of sums
 //! Σ_k w_k z_k^m (m = −n … n), so one pass over the data at the largest order gives the
 //! normal equations of every order as leading blocks: the sweep over orders costs
-//! O(outputs × order³) after one O(lines × outputs × order) pass. The numerators are
-//! eliminated (the reduced normal equations M = Σ_o T_o − S_oᵀ R⁻¹ S_o) and α_n = 1.
+//! O(outputs × (order × references)³) after one O(lines × FRFs × references × order) pass.
+//! The numerators are eliminated (the reduced normal equations M = Σ_o T_o − S_oᵀ R⁻¹ S_o;
+//! every column of α meets the same M) and α_n = I.
 
 use nalgebra::{Cholesky, DMatrix, DVector, Schur};
 use num_complex::Complex64;
@@ -33,6 +40,73 @@ impl Pole {
     }
 }
 
+/// Sums over lines of z^m, H z^m and H* H z^m.
+type Sums = (
+    Vec<Complex64>,
+    Vec<Vec<Vec<Complex64>>>,
+    Vec<Vec<Vec<Vec<Complex64>>>>,
+);
+
+/// The sums r, g, t of [`Lscf`] over `lines`, lags −n … n, in one pass over the data.
+fn toeplitz_sums(
+    frequencies_hz: &[f64],
+    rows: &[Vec<&[Complex64]>],
+    lines: &[usize],
+    dt_s: f64,
+    n: usize,
+) -> Sums {
+    let refs = rows.first().map_or(0, Vec::len);
+    let zero = Complex64::new(0.0, 0.0);
+    let lags = 2 * n + 1;
+    let mut r = vec![zero; lags];
+    let mut g = vec![vec![vec![zero; lags]; refs]; rows.len()];
+    let mut t = vec![vec![vec![vec![zero; lags]; refs]; refs]; rows.len()];
+    let mut pw = Vec::with_capacity(lags);
+    for &k in lines {
+        let z = Complex64::from_polar(1.0, 2.0 * PI * frequencies_hz[k] * dt_s);
+        // Powers z^m for m = 0 … 2n by recurrence (|z| = 1: no growth).
+        pw.clear();
+        let mut p = Complex64::new(1.0, 0.0);
+        for _ in 0..lags {
+            pw.push(p);
+            p *= z;
+        }
+        for (rm, pm) in r.iter_mut().zip(&pw) {
+            *rm += pm;
+        }
+        for (o, row) in rows.iter().enumerate() {
+            for (p, h) in row.iter().enumerate() {
+                let hk = h[k];
+                // m ≥ 0 at index n + m, its negative at n − m (z^−m = conj z^m).
+                for m in 0..=n {
+                    g[o][p][n + m] += hk * pw[m];
+                }
+                for m in 1..=n {
+                    g[o][p][n - m] += hk * pw[m].conj();
+                }
+                // t_pq(−m) = conj t_qp(m): the lags m ≥ 0 of every pair suffice.
+                for (q, hq) in row.iter().enumerate() {
+                    let c = hk.conj() * hq[k];
+                    for m in 0..=n {
+                        t[o][p][q][n + m] += c * pw[m];
+                    }
+                }
+            }
+        }
+    }
+    for to in t.iter_mut() {
+        let positive = to.clone();
+        for (p, tp) in to.iter_mut().enumerate() {
+            for (q, tpq) in tp.iter_mut().enumerate() {
+                for m in 1..=n {
+                    tpq[n - m] = positive[q][p][n + m].conj();
+                }
+            }
+        }
+    }
+    (r, g, t)
+}
+
 /// The data of an LSCF sweep, prepared once.
 #[derive(Debug, Clone)]
 pub struct Lscf {
@@ -40,11 +114,14 @@ pub struct Lscf {
     fmin_hz: f64,
     fmax_hz: f64,
     max_order: usize,
+    /// References (columns of the FRF matrix).
+    refs: usize,
     /// r(m) = Σ_k z_k^m, m = 0 … 2n (the negative lags are conjugates).
     r: Vec<Complex64>,
-    /// Per FRF: g(m) = Σ_k H_k z_k^m and t(m) = Σ_k |H_k|² z_k^m, m = −n … n (index m + n).
-    g: Vec<Vec<Complex64>>,
-    t: Vec<Vec<Complex64>>,
+    /// Per output o and reference p: g(m) = Σ_k H_op,k z_k^m, m = −n … n (index m + n).
+    g: Vec<Vec<Vec<Complex64>>>,
+    /// Per output o and references p, q: t(m) = Σ_k conj(H_op,k) H_oq,k z_k^m, m = −n … n.
+    t: Vec<Vec<Vec<Vec<Complex64>>>>,
 }
 
 /// Why poles could not be estimated.
@@ -66,8 +143,8 @@ impl LscfError {
 }
 
 impl Lscf {
-    /// Prepares the sums for `frfs` (each sampled at `frequencies_hz`) on the band
-    /// [fmin_hz, fmax_hz], for orders up to `max_order`.
+    /// Prepares the sums for `frfs` (each sampled at `frequencies_hz`, each its own output of
+    /// one reference) on the band [fmin_hz, fmax_hz], for orders up to `max_order`.
     ///
     /// # Errors
     /// [`LscfError::Data`] for no FRFs, FRFs not as long as the frequency axis, a band with
@@ -79,9 +156,32 @@ impl Lscf {
         fmax_hz: f64,
         max_order: usize,
     ) -> Result<Lscf, LscfError> {
-        if frfs.is_empty() || frfs.iter().any(|h| h.len() != frequencies_hz.len()) {
+        let rows: Vec<Vec<&[Complex64]>> = frfs.iter().map(|h| vec![*h]).collect();
+        Lscf::poly_reference(frequencies_hz, &rows, fmin_hz, fmax_hz, max_order)
+    }
+
+    /// As [`Lscf::new`] for an FRF matrix: `rows[o][p]` the FRF of output o and reference p
+    /// (every row as long as the first).
+    ///
+    /// # Errors
+    /// As [`Lscf::new`], and [`LscfError::Data`] for rows of different lengths.
+    pub fn poly_reference(
+        frequencies_hz: &[f64],
+        rows: &[Vec<&[Complex64]>],
+        fmin_hz: f64,
+        fmax_hz: f64,
+        max_order: usize,
+    ) -> Result<Lscf, LscfError> {
+        let refs = rows.first().map_or(0, Vec::len);
+        if refs == 0
+            || rows.iter().any(|r| r.len() != refs)
+            || rows
+                .iter()
+                .flatten()
+                .any(|h| h.len() != frequencies_hz.len())
+        {
             return Err(LscfError::Data(
-                "expected one or more FRFs, each as long as the frequency axis".into(),
+                "expected one or more FRFs, each as long as the frequency axis, and as many references in every output".into(),
             ));
         }
         if !(fmin_hz >= 0.0 && fmax_hz > fmin_hz) {
@@ -100,45 +200,13 @@ impl Lscf {
             )));
         }
         let dt_s = 1.0 / (2.0 * fmax_hz);
-        let n = max_order;
-        let mut r = vec![Complex64::new(0.0, 0.0); 2 * n + 1];
-        let mut g = vec![vec![Complex64::new(0.0, 0.0); 2 * n + 1]; frfs.len()];
-        let mut t = vec![vec![Complex64::new(0.0, 0.0); 2 * n + 1]; frfs.len()];
-        for &k in &lines {
-            let z = Complex64::from_polar(1.0, 2.0 * PI * frequencies_hz[k] * dt_s);
-            // Powers z^m for m = 0 … 2n by recurrence (|z| = 1: no growth).
-            let mut p = Complex64::new(1.0, 0.0);
-            let mut pw = Vec::with_capacity(2 * n + 1);
-            for _ in 0..=2 * n {
-                pw.push(p);
-                p *= z;
-            }
-            for m in 0..=2 * n {
-                r[m] += pw[m];
-            }
-            for (o, h) in frfs.iter().enumerate() {
-                let hk = h[k];
-                let a2 = hk.norm_sqr();
-                // m ≥ 0 at index n + m, its negative at n − m (z^−m = conj z^m).
-                for m in 0..=n {
-                    g[o][n + m] += hk * pw[m];
-                    t[o][n + m] += a2 * pw[m];
-                }
-                for m in 1..=n {
-                    g[o][n - m] += hk * pw[m].conj();
-                }
-            }
-        }
-        for to in t.iter_mut() {
-            for m in 1..=n {
-                to[n - m] = to[n + m].conj();
-            }
-        }
+        let (r, g, t) = toeplitz_sums(frequencies_hz, rows, &lines, dt_s, max_order);
         Ok(Lscf {
             dt_s,
             fmin_hz,
             fmax_hz,
-            max_order: n,
+            max_order,
+            refs,
             r,
             g,
             t,
@@ -162,8 +230,10 @@ impl Lscf {
             return Ok(Vec::new());
         }
         let big = self.max_order;
+        let ni = self.refs;
         let size = n + 1;
-        // R[j][l] = Re r(l − j), S_o[j][l] = −Re g_o(l − j), T_o[j][l] = Re t_o(l − j).
+        // R[j][l] = Re r(l − j); S_o[j][(l, p)] = −Re g_op(l − j);
+        // T_o[(j, p)][(l, q)] = Re t_opq(l − j); unknowns of α ordered (power, reference).
         let r_at = |d: isize| {
             if d >= 0 {
                 self.r[d as usize].re
@@ -177,29 +247,52 @@ impl Lscf {
                 "the order-{n} basis matrix is not positive definite"
             ))
         })?;
-        let mut m = DMatrix::<f64>::zeros(size, size);
+        let lag = |v: &Vec<Complex64>, d: isize| v[(big as isize + d) as usize].re;
+        let mut m = DMatrix::<f64>::zeros(size * ni, size * ni);
         for o in 0..self.g.len() {
-            let at = |v: &Vec<Complex64>, d: isize| v[(big as isize + d) as usize].re;
-            let s = DMatrix::from_fn(size, size, |j, l| -at(&self.g[o], l as isize - j as isize));
-            let t = DMatrix::from_fn(size, size, |j, l| at(&self.t[o], l as isize - j as isize));
+            let s = DMatrix::from_fn(size, size * ni, |j, c| {
+                let (l, p) = (c / ni, c % ni);
+                -lag(&self.g[o][p], l as isize - j as isize)
+            });
+            let t = DMatrix::from_fn(size * ni, size * ni, |a, c| {
+                let (j, p, l, q) = (a / ni, a % ni, c / ni, c % ni);
+                lag(&self.t[o][p][q], l as isize - j as isize)
+            });
             let rs = chol.solve(&s);
             m += t - s.transpose() * rs;
         }
-        // α_n = 1: M[..n, ..n] α = −M[..n, n].
-        let a = m.view((0, 0), (n, n)).into_owned();
-        let b = -m.view((0, n), (n, 1)).into_owned();
+        // α_n = I: M[..nN, ..nN] α = −M[..nN, nN..].
+        let k = n * ni;
+        let a = m.view((0, 0), (k, k)).into_owned();
+        let b = -m.view((0, k), (k, ni)).into_owned();
         let alpha = a.lu().solve(&b).ok_or_else(|| {
             LscfError::Numerical(format!("the order-{n} normal equations are singular"))
         })?;
-        // Companion matrix of the monic z^n + α_{n−1} z^{n−1} + … + α_0.
-        let mut c = DMatrix::<f64>::zeros(n, n);
-        for i in 1..n {
-            c[(i, i - 1)] = 1.0;
+        self.roots(&alpha, n)
+    }
+
+    /// The poles in the band of the monic matrix polynomial whose lower coefficients are the
+    /// blocks of `alpha` (order `n`).
+    ///
+    /// # Errors
+    /// [`LscfError::Numerical`] when the companion matrix's Schur form does not converge.
+    fn roots(&self, alpha: &DMatrix<f64>, n: usize) -> Result<Vec<Pole>, LscfError> {
+        let ni = self.refs;
+        let k = n * ni;
+        // Block companion matrix of A(z) = z^n I + α_{n−1} z^{n−1} + … + α_0 (α_j the rows
+        // j·N … j·N + N of `alpha`): identities below the diagonal, −α_j in the last block
+        // column; its eigenvalues are the z where A(z) u = 0 for some u (u: the pole's
+        // participation over the references).
+        let mut c = DMatrix::<f64>::zeros(k, k);
+        for i in ni..k {
+            c[(i, i - ni)] = 1.0;
         }
-        for i in 0..n {
-            c[(i, n - 1)] = -alpha[i];
+        for i in 0..k {
+            for q in 0..ni {
+                c[(i, k - ni + q)] = -alpha[(i, q)];
+            }
         }
-        let schur = Schur::try_new(c, f64::EPSILON, 100 * n.max(1)).ok_or_else(|| {
+        let schur = Schur::try_new(c, f64::EPSILON, 100 * k.max(1)).ok_or_else(|| {
             LscfError::Numerical(format!("the order-{n} companion matrix did not converge"))
         })?;
         // Only reads the converged quasi-triangular factor: the iteration, with its limit, is

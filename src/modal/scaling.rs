@@ -71,7 +71,8 @@ pub fn mass_normalised(
         return None;
     }
     // φ_j φ_k = 2iω_d R_jk / λ^p for an FRF of kind s^p H_x.
-    let to_product = |r: Complex64| Complex64::new(0.0, 2.0 * omega_d) * r / lambda.powi(kind.power());
+    let to_product =
+        |r: Complex64| Complex64::new(0.0, 2.0 * omega_d) * r / lambda.powi(kind.power());
     let phi_ref = to_product(a_dd).sqrt();
     // The principal root has a non-negative real part; a driving-point product that is
     // negative real (a residue of the wrong sign: a non-physical pole) gives an imaginary root,
@@ -103,8 +104,14 @@ mod tests {
 
     #[test]
     fn only_si_units_name_a_kind() {
-        assert_eq!(FrfKind::from_si_units("m/s^2", "N"), Some(FrfKind::Accelerance));
-        assert_eq!(FrfKind::from_si_units(" [m/s²] ", "n"), Some(FrfKind::Accelerance));
+        assert_eq!(
+            FrfKind::from_si_units("m/s^2", "N"),
+            Some(FrfKind::Accelerance)
+        );
+        assert_eq!(
+            FrfKind::from_si_units(" [m/s²] ", "n"),
+            Some(FrfKind::Accelerance)
+        );
         assert_eq!(FrfKind::from_si_units("m/s", "N"), Some(FrfKind::Mobility));
         assert_eq!(FrfKind::from_si_units("g", "N"), None);
         assert_eq!(FrfKind::from_si_units("m/s^2", "lbf"), None);
@@ -123,6 +130,8 @@ mod tests {
         let got = mass_normalised(&residues, 0, lambda, FrfKind::Receptance).unwrap();
         assert!((got[1].re - 0.25).abs() < 1e-15);
         assert!(mass_normalised(&residues, 2, lambda, FrfKind::Receptance).is_none());
-        assert!(mass_normalised(&residues, 0, Complex64::new(-1.0, 0.0), FrfKind::Mobility).is_none());
+        assert!(
+            mass_normalised(&residues, 0, Complex64::new(-1.0, 0.0), FrfKind::Mobility).is_none()
+        );
     }
 }

@@ -28,6 +28,12 @@ pub struct TestFrfs {
     pub response_only: bool,
     /// The coherence γ² of each H1 (none for free decays and measured FRFs).
     pub coherence: Vec<Option<Vec<f64>>>,
+    /// The FRF matrix the poles are fitted on: each row an output, its FRF indices over the
+    /// references ([`Lscf::poly_reference`](super::Lscf::poly_reference)). Where every
+    /// recording with a force has the same two or more response channels, the smaller of
+    /// recordings and channels are the references (a roving hammer read by two accelerometers:
+    /// by reciprocity the accelerometers); otherwise each FRF is its own row of one reference.
+    pub rows: Vec<Vec<usize>>,
 }
 
 /// Fewest frequency lines (to the Nyquist frequency) the estimator's records give, where the
@@ -176,7 +182,9 @@ impl TestFrfs {
                 coherence.push(g);
             }
         }
+        let rows = frf_matrix(&labels, kind == Some(true));
         Ok(TestFrfs {
+            rows,
             frequencies_hz: axis.unwrap_or_default(),
             frfs,
             labels,
@@ -185,6 +193,41 @@ impl TestFrfs {
             response_only: kind == Some(false),
             coherence,
         })
+    }
+}
+
+/// The rows of the FRF matrix of FRFs labelled (recording, channel), as [`TestFrfs::rows`].
+fn frf_matrix(labels: &[(String, String)], forced: bool) -> Vec<Vec<usize>> {
+    let single = || (0..labels.len()).map(|k| vec![k]).collect();
+    let mut recordings: Vec<&str> = Vec::new();
+    for (r, _) in labels {
+        if !recordings.contains(&r.as_str()) {
+            recordings.push(r);
+        }
+    }
+    let channels: Vec<&str> = labels
+        .iter()
+        .filter(|(r, _)| r == recordings[0])
+        .map(|(_, c)| c.as_str())
+        .collect();
+    let index = |r: &str, c: &str| labels.iter().position(|(a, b)| a == r && b == c);
+    let full = recordings.len() * channels.len() == labels.len()
+        && recordings
+            .iter()
+            .all(|r| channels.iter().all(|c| index(r, c).is_some()));
+    if !forced || !full || channels.len() < 2 || recordings.len() < 2 {
+        return single();
+    }
+    if channels.len() <= recordings.len() {
+        recordings
+            .iter()
+            .map(|r| channels.iter().filter_map(|c| index(r, c)).collect())
+            .collect()
+    } else {
+        channels
+            .iter()
+            .map(|c| recordings.iter().filter_map(|r| index(r, c)).collect())
+            .collect()
     }
 }
 

@@ -65,7 +65,11 @@ pub fn verdict(r: &CampaignResult) -> Vec<String> {
             Some(m) => format!(
                 "modal estimator: poles of {} FRFs together, worst fit error {:.2} %{}",
                 m.test.frfs.len(),
-                m.estimate.fit.iter().map(|f| f.error_pct).fold(0.0, f64::max),
+                m.estimate
+                    .fit
+                    .iter()
+                    .map(|f| f.error_pct)
+                    .fold(0.0, f64::max),
                 match &m.shapes {
                     Ok(s) if s.modes.iter().all(|x| x.mass_normalised.is_some()) =>
                         format!("; mass-normalised shapes at {}", s.points.join(", ")),
@@ -269,7 +273,10 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
     };
     w("table2.csv", &table2(r).csv())?;
     if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
-        w("shapes.csv", &super::campaign_modal::shapes_table(shapes).csv())?;
+        w(
+            "shapes.csv",
+            &super::campaign_modal::shapes_table(shapes).csv(),
+        )?;
     }
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         w("table5.csv", &t5.csv())?;

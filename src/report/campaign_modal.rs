@@ -2,8 +2,8 @@
 //! shapes at the points, the shapes table, the JSON object, and the figures (stabilization
 //! diagram, FRF resynthesis, measured shapes over the model's) and the test as a UFF file.
 
-use super::figures;
 use super::campaign::ReportError;
+use super::figures;
 use super::table::Table;
 use crate::campaign::{CampaignModal, CampaignResult, MeasuredShapes};
 use std::path::Path;
@@ -86,11 +86,7 @@ pub fn json(m: &CampaignModal) -> serde_json::Value {
 fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
     match &r.identification {
         Some(id) => (0..modes)
-            .map(|i| {
-                id.pairs
-                    .get(i)
-                    .map(|p| p.model_mode.saturating_sub(1))
-            })
+            .map(|i| id.pairs.get(i).map(|p| p.model_mode.saturating_sub(1)))
             .collect(),
         None => (0..modes).map(Some).collect(),
     }

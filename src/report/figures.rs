@@ -423,9 +423,15 @@ pub fn measured_shapes(
     model_of: &[Option<usize>],
 ) -> Result<(), PlotError> {
     type Lines = Vec<(String, Vec<(f64, f64)>, bool)>;
-    let mut data: Vec<(String, Lines, Vec<(f64, f64, String)>)> = Vec::new();
+    type Marks = Vec<(f64, f64, String)>;
+    let mut data: Vec<(String, Lines, Marks)> = Vec::new();
     for (i, m) in measured.modes.iter().enumerate() {
-        let Some(s) = model_of.get(i).copied().flatten().and_then(|k| model.get(k)) else {
+        let Some(s) = model_of
+            .get(i)
+            .copied()
+            .flatten()
+            .and_then(|k| model.get(k))
+        else {
             continue;
         };
         let at: Vec<f64> = measured
