@@ -93,6 +93,16 @@ type Swept = (
     Vec<Vec<Complex64>>,
 );
 
+/// Whether a selected pole's resonance, f (1 ± 2ζ) (twice its half-power bandwidth), lies
+/// inside the fitted band [lo, hi]: one whose resonance runs past an edge cannot be told from
+/// the residual terms that stand for the modes outside (the denominator of a poly-reference
+/// fit, with references × order poles, otherwise puts well-damped poles on the edge's
+/// curvature that pass every other test).
+fn inside_band(p: super::lscf::Pole, lo: f64, hi: f64) -> bool {
+    let (f, z) = (p.frequency_hz, p.damping_ratio);
+    f * (1.0 - 2.0 * z) >= lo && f * (1.0 + 2.0 * z) <= hi
+}
+
 impl EstimatedMode {
     /// The structure's pole −ζω_n + iω_n√(1 − ζ²), rad/s (the response window's decay
     /// removed, as the frequency and damping ratio are).
@@ -160,7 +170,11 @@ impl TestFrfs {
             let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
             let poles = refine(f, refs, &clustered, lo, hi)?.poles;
             let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
-            let keep = screen(&shapes, line_spacing(f), self.added_decay_rate);
+            let keep: Vec<bool> = screen(&shapes, line_spacing(f), self.added_decay_rate)
+                .into_iter()
+                .zip(&shapes)
+                .map(|(k, s)| k && inside_band(s.pole, lo, hi))
+                .collect();
             if keep.iter().all(|k| *k) {
                 return Ok((selected, shapes, left));
             }
@@ -210,13 +224,15 @@ impl TestFrfs {
         o: &StabilityOptions,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
-        let (mut diagram, selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
+        let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
+        selected.retain(|m| inside_band(m.pole, lo, hi));
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
         // What is left holds few modes: orders to 40 suffice.
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
-        let (extra_diagram, extra) = sub_band_modes(f, &rest, &self.rows, lo, hi, &second)?;
+        let (extra_diagram, mut extra) = sub_band_modes(f, &rest, &self.rows, lo, hi, &second)?;
+        extra.retain(|m| inside_band(m.pole, lo, hi));
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
             .filter(|m| {

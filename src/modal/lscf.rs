@@ -74,21 +74,23 @@ fn toeplitz_sums(
         for (rm, pm) in r.iter_mut().zip(&pw) {
             *rm += pm;
         }
+        let (pos_pw, neg_pw) = (&pw[..=n], &pw[1..=n]);
         for (o, row) in rows.iter().enumerate() {
             for (p, h) in row.iter().enumerate() {
                 let hk = h[k];
                 // m ≥ 0 at index n + m, its negative at n − m (z^−m = conj z^m).
-                for m in 0..=n {
-                    g[o][p][n + m] += hk * pw[m];
+                let (neg, pos) = g[o][p].split_at_mut(n);
+                for (x, w) in pos.iter_mut().zip(pos_pw) {
+                    *x += hk * w;
                 }
-                for m in 1..=n {
-                    g[o][p][n - m] += hk * pw[m].conj();
+                for (x, w) in neg.iter_mut().rev().zip(neg_pw) {
+                    *x += hk * w.conj();
                 }
                 // t_pq(−m) = conj t_qp(m): the lags m ≥ 0 of every pair suffice.
                 for (q, hq) in row.iter().enumerate() {
                     let c = hk.conj() * hq[k];
-                    for m in 0..=n {
-                        t[o][p][q][n + m] += c * pw[m];
+                    for (x, w) in t[o][p][q][n..].iter_mut().zip(pos_pw) {
+                        *x += c * w;
                     }
                 }
             }
@@ -247,6 +249,7 @@ impl Lscf {
                 "the order-{n} basis matrix is not positive definite"
             ))
         })?;
+        let l = chol.l();
         let lag = |v: &Vec<Complex64>, d: isize| v[(big as isize + d) as usize].re;
         let mut m = DMatrix::<f64>::zeros(size * ni, size * ni);
         for o in 0..self.g.len() {
@@ -258,8 +261,11 @@ impl Lscf {
                 let (j, p, l, q) = (a / ni, a % ni, c / ni, c % ni);
                 lag(&self.t[o][p][q], l as isize - j as isize)
             });
-            let rs = chol.solve(&s);
-            m += t - s.transpose() * rs;
+            // Sᵀ R⁻¹ S = (L⁻¹S)ᵀ (L⁻¹S) with R = L Lᵀ: one triangular solve, not two.
+            let ls = l.solve_lower_triangular(&s).ok_or_else(|| {
+                LscfError::Numerical(format!("the order-{n} basis factor is singular"))
+            })?;
+            m += t - ls.tr_mul(&ls);
         }
         // α_n = I: M[..nN, ..nN] α = −M[..nN, nN..].
         let k = n * ni;

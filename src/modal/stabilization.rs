@@ -81,17 +81,23 @@ pub struct SelectedMode {
 /// # Errors
 /// As [`Lscf::poles`], for the first order of the sweep.
 pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole>, LscfError> {
-    let mut out = Vec::new();
-    let mut previous: Vec<Pole> = Vec::new();
-    for (k, &order) in o
+    use rayon::prelude::*;
+    let orders: Vec<usize> = o
         .orders
         .iter()
-        .filter(|&&n| n <= lscf.max_order())
-        .enumerate()
-    {
+        .copied()
+        .filter(|&n| n <= lscf.max_order())
+        .collect();
+    // Every order from the same prepared sums: independent, so on every core (the companion
+    // matrices' eigenvalues are most of the sweep's time).
+    let solved: Vec<Result<Vec<Pole>, LscfError>> =
+        orders.par_iter().map(|&n| lscf.poles(n)).collect();
+    let mut out = Vec::new();
+    let mut previous: Vec<Pole> = Vec::new();
+    for (k, (&order, poles)) in orders.iter().zip(solved).enumerate() {
         // The basis of a band that starts well above 0 Hz (a sub-band) grows ill-conditioned
         // with the order: the sweep ends at the first order it cannot solve.
-        let poles = match lscf.poles(order) {
+        let poles = match poles {
             Ok(p) => p,
             Err(LscfError::Numerical(_)) if k > 0 => break,
             Err(e) => return Err(e),
