@@ -442,3 +442,59 @@ fn export_cases_for_the_side_by_side() {
         std::fs::write(dir.join(format!("{slug}.json")), truth.to_string()).unwrap();
     }
 }
+/// Two modes 0.3 % apart beside two others, both of damping `zeta`.
+fn pair_0_3_percent(zeta: f64) -> Case {
+    case(&[
+        (150.0, 0.010, [1.0, 0.5, 0.8]),
+        (300.0, zeta, [1.0, -0.6, 0.9]),
+        (300.9, zeta, [0.4, 1.0, 0.9]),
+        (500.0, 0.010, [0.7, 0.2, -1.0]),
+    ])
+}
+
+#[test]
+fn two_modes_a_sixth_of_their_bandwidth_apart_are_one_mode_whose_spread_covers_both() {
+    // 0.9 Hz apart with half-power bandwidths of 6 Hz (ζ 1 %) on 0.625 Hz lines: no order
+    // separates them. Measured: 300.43 Hz ± 0.45 to 0.56 Hz (the spread across orders).
+    for seed in SEEDS {
+        let e = estimate(&pair_0_3_percent(0.010), *seed);
+        let near: Vec<_> = e
+            .modes
+            .iter()
+            .filter(|m| (m.frequency_hz - 300.45).abs() < 3.0)
+            .collect();
+        assert_eq!(near.len(), 1, "seed {seed}: one mode, not a wrong pair");
+        let m = near[0];
+        for f in [300.0, 300.9] {
+            assert!(
+                (m.frequency_hz - f).abs() <= 2.0 * m.frequency_spread_hz,
+                "seed {seed}: {f} Hz outside {:.3} ± 2 × {:.3} Hz",
+                m.frequency_hz,
+                m.frequency_spread_hz
+            );
+        }
+    }
+}
+
+#[test]
+fn two_modes_half_their_bandwidth_apart_are_two_modes_each_within_twice_its_spread() {
+    // ζ 0.3 %: bandwidths of 1.8 Hz, twice the spacing. Measured: errors of 0.09 to 0.22 Hz,
+    // spreads of 0.14 to 0.48 Hz.
+    for seed in SEEDS {
+        let e = estimate(&pair_0_3_percent(0.003), *seed);
+        let near: Vec<_> = e
+            .modes
+            .iter()
+            .filter(|m| (m.frequency_hz - 300.45).abs() < 3.0)
+            .collect();
+        assert_eq!(near.len(), 2, "seed {seed}");
+        for (m, f) in near.iter().zip([300.0, 300.9]) {
+            assert!(
+                (m.frequency_hz - f).abs() <= 2.0 * m.frequency_spread_hz,
+                "seed {seed}: {f} Hz found at {:.3} ± {:.3} Hz",
+                m.frequency_hz,
+                m.frequency_spread_hz
+            );
+        }
+    }
+}

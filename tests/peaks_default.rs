@@ -152,3 +152,35 @@ fn the_modes_resynthesise_each_frf_within_a_few_percent_and_the_plot_shows_it() 
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("<svg") && text.contains("resynthesis") && text.contains("% error"));
 }
+
+#[test]
+fn records_cut_short_by_close_hits_are_said_to_limit_the_line_spacing() {
+    // ζ 0.1 % at 103 Hz rings for seconds; ten hits 0.55 s apart leave half a second each.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("close-hits.wav");
+    let (code, _, err) = common::cli(&[
+        "synth",
+        common::repo("models/exciter.toml").to_str().unwrap(),
+        "--hit",
+        "0.02",
+        "--response",
+        "3.12",
+        "--damping",
+        "0.001",
+        "--duration",
+        "6",
+        "--hits",
+        "10",
+        "--noise-db",
+        "50",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let (code, _, err) = common::cli(&["peaks", out.to_str().unwrap(), "--fmax", "700"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("as the time between hits allows") && err.contains("Hz apart"),
+        "{err}"
+    );
+}

@@ -32,7 +32,9 @@ pub(super) fn analyze_recordings(
     let mut chain = chain_options(&spec.signal);
     if spec.signal.method == EstimationMethod::Lscf {
         let good = read_in.iter().filter_map(|(_, i)| i.as_ref().ok());
-        chain = crate::modal::common_record(good, &chain);
+        let (common, limit) = crate::modal::common_record(good, &chain);
+        chain = common;
+        warnings.extend(limit);
     }
     let mut analyzer = Analyzer::new();
     let mut outcomes = Vec::new();

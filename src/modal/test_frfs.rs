@@ -77,21 +77,27 @@ pub fn analyze_inputs(
 ) -> Result<Vec<FileResult>, crate::signal::SignalError> {
     use crate::signal::analysis::analyze_input;
     use crate::signal::spectrum::Analyzer;
-    let common = common_record(inputs.iter().map(|(_, i)| i), chain);
+    let (common, limit) = common_record(inputs.iter().map(|(_, i)| i), chain);
     let mut analyzer = Analyzer::new();
-    inputs
+    let mut files = inputs
         .into_iter()
         .map(|(p, input)| analyze_input(&p, input, &common, &mut analyzer))
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    if let (Some(note), Some(first)) = (limit, files.first_mut()) {
+        first.notes.push(note);
+    }
+    Ok(files)
 }
 
 /// `chain` with the one record length [`analyze_test`] gives every hit of every recording of
-/// `inputs` (unchanged where the user gave one, or where no input is a time recording). An
-/// input whose hits cannot be found is passed over: its own analysis says why.
+/// `inputs` (unchanged where the user gave one, or where no input is a time recording), and,
+/// where the time between hits keeps the records shorter than the ringing asks for, a note
+/// saying so with the line spacing it leaves. An input whose hits cannot be found is passed
+/// over: its own analysis says why.
 pub fn common_record<'a>(
     inputs: impl IntoIterator<Item = &'a crate::signal::io::Input>,
     chain: &crate::signal::analysis::ChainOptions,
-) -> crate::signal::analysis::ChainOptions {
+) -> (crate::signal::analysis::ChainOptions, Option<String>) {
     use crate::signal::hits::find_hits;
     use crate::signal::io::Input;
     use crate::signal::ringing::ringing_time_s;
@@ -124,10 +130,17 @@ pub fn common_record<'a>(
         }
     }
     let mut common = *chain;
+    let mut limit = None;
     if available.is_finite() && chain.hits.record_s.is_none() {
         common.hits.record_s = Some(needed.min(available));
+        if needed > 1.05 * available {
+            limit = Some(format!(
+                "the records are {available:.2} s long, as the time between hits allows ({needed:.2} s would let the longest-ringing mode decay): frequency lines {:.3} Hz apart; two modes closer than about their half-power bandwidth come out as one, with a spread that covers both",
+                1.0 / available
+            ));
+        }
     }
-    common
+    (common, limit)
 }
 
 impl TestFrfs {
