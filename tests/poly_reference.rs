@@ -4,7 +4,10 @@
 //! with different participation at the two accelerometers (the split x/y bending pair of a
 //! slightly asymmetric rotor) are two poles of it.
 mod common;
-use rotormodal::modal::{analyze_inputs, Lscf, TestFrfs};
+use num_complex::Complex64;
+use rotormodal::modal::{
+    analyze_inputs, mac, stabilization, Lscf, Stability, StabilityOptions, TestFrfs,
+};
 use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::signal::io::{recording_from_arrays, Input, ReadOptions};
 use rotormodal::synth::{simulate, HammerTest, ModalTerm};
@@ -93,8 +96,8 @@ fn a_roving_hammer_read_by_two_accelerometers_is_an_frf_matrix_of_two_references
 
 /// The poles of one LSCF order over [150, 370] Hz, with the FRF matrix's rows or one FRF per row.
 fn poles_near_the_pair(t: &TestFrfs, poly: bool, order: usize) -> Vec<f64> {
-    let refs: Vec<&[num_complex::Complex64]> = t.frfs.iter().map(|h| h.as_slice()).collect();
-    let rows: Vec<Vec<&[num_complex::Complex64]>> = if poly {
+    let refs: Vec<&[Complex64]> = t.frfs.iter().map(|h| h.as_slice()).collect();
+    let rows: Vec<Vec<&[Complex64]>> = if poly {
         t.rows
             .iter()
             .map(|r| r.iter().map(|&k| refs[k]).collect())
@@ -155,4 +158,52 @@ fn the_estimator_resolves_the_pair_on_the_frf_matrix() {
             );
         }
     }
+}
+
+#[test]
+fn each_pole_of_the_pair_participates_as_its_mode_does_at_the_two_accelerometers() {
+    // The residue of mode r at hit h and accelerometer a is φ_r(h) φ_r(a): its participation
+    // over the references is φ_r at the accelerometers, [1, 0.25] and [0.3, 1].
+    let truth = [[1.0, 0.25], [0.3, 1.0]];
+    let t = test_frfs(PAIR, 40.0, 1);
+    let refs: Vec<&[Complex64]> = t.frfs.iter().map(|h| h.as_slice()).collect();
+    let rows: Vec<Vec<&[Complex64]>> = t
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|&k| refs[k]).collect())
+        .collect();
+    let lscf = Lscf::poly_reference(&t.frequencies_hz, &rows, 150.0, 370.0, 24).unwrap();
+    for order in [8, 16, 24] {
+        let pair: Vec<_> = lscf
+            .poles_with_participation(order)
+            .unwrap()
+            .into_iter()
+            .filter(|(p, _)| (199.0..=201.5).contains(&p.frequency_hz))
+            .collect();
+        assert_eq!(pair.len(), 2, "order {order}");
+        for ((p, w), want) in pair.iter().zip(truth) {
+            let want: Vec<Complex64> = want.iter().map(|v| Complex64::new(*v, 0.0)).collect();
+            let m = mac(w, &want);
+            assert!(
+                m > 0.99,
+                "order {order}, {:.3} Hz: participation MAC {m:.4}",
+                p.frequency_hz
+            );
+        }
+    }
+    // In the diagram the pair's poles are labelled stable in participation too.
+    let o = StabilityOptions {
+        orders: (4..=24).step_by(2).collect(),
+        ..StabilityOptions::default()
+    };
+    let d = stabilization(&lscf, &o).unwrap();
+    let labelled = d
+        .iter()
+        .filter(|p| (199.9..=200.4).contains(&p.pole.frequency_hz))
+        .filter(|p| p.stability == Stability::Participation)
+        .count();
+    assert!(
+        labelled >= 12,
+        "{labelled} participation-stable poles of the pair in 11 orders"
+    );
 }

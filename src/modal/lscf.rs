@@ -227,6 +227,24 @@ impl Lscf {
     /// [`LscfError::Numerical`] when the normal equations are singular or the companion
     /// matrix's Schur form does not converge (bounded at 100 sweeps per row).
     pub fn poles(&self, order: usize) -> Result<Vec<Pole>, LscfError> {
+        Ok(self
+            .poles_with_participation(order)?
+            .into_iter()
+            .map(|(p, _)| p)
+            .collect())
+    }
+
+    /// As [`Lscf::poles`], each with its participation over the references: the left null
+    /// vector w of A(z) at the pole (wᵀ A(z) = 0: near a pole A⁻¹ ≈ v wᵀ / (z − z_r), so the
+    /// FRF matrix's residue there is (B v) wᵀ, shape times participation). `[1]` with one
+    /// reference.
+    ///
+    /// # Errors
+    /// As [`Lscf::poles`].
+    pub fn poles_with_participation(
+        &self,
+        order: usize,
+    ) -> Result<Vec<(Pole, Vec<Complex64>)>, LscfError> {
         let n = order.min(self.max_order);
         if n == 0 {
             return Ok(Vec::new());
@@ -282,7 +300,11 @@ impl Lscf {
     ///
     /// # Errors
     /// [`LscfError::Numerical`] when the companion matrix's Schur form does not converge.
-    fn roots(&self, alpha: &DMatrix<f64>, n: usize) -> Result<Vec<Pole>, LscfError> {
+    fn roots(
+        &self,
+        alpha: &DMatrix<f64>,
+        n: usize,
+    ) -> Result<Vec<(Pole, Vec<Complex64>)>, LscfError> {
         let ni = self.refs;
         let k = n * ni;
         // Block companion matrix of A(z) = z^n I + α_{n−1} z^{n−1} + … + α_0 (α_j the rows
@@ -304,7 +326,7 @@ impl Lscf {
         // Only reads the converged quasi-triangular factor: the iteration, with its limit, is
         // `try_new` above.
         let roots: DVector<Complex64> = schur.complex_eigenvalues();
-        let mut poles: Vec<Pole> = roots
+        let mut poles: Vec<(Pole, Complex64)> = roots
             .iter()
             .filter_map(|z| {
                 let lambda = z.ln() / self.dt_s;
@@ -318,10 +340,46 @@ impl Lscf {
                     && p.damping_ratio < 1.0
                     && p.frequency_hz >= self.fmin_hz
                     && p.frequency_hz <= self.fmax_hz)
-                    .then_some(p)
+                    .then_some((p, *z))
             })
             .collect();
-        poles.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        Ok(poles)
+        poles.sort_by(|a, b| a.0.frequency_hz.total_cmp(&b.0.frequency_hz));
+        Ok(poles
+            .into_iter()
+            .map(|(p, z)| (p, self.participation(alpha, n, z)))
+            .collect())
+    }
+
+    /// The left null vector of A(z) = z^n I + Σ_j α_j z^j (unit norm; `[1]` for one reference),
+    /// from its smallest singular triple. (A singular value decomposition that does not
+    /// converge, bounded at 100 sweeps, leaves the first unit vector.)
+    fn participation(&self, alpha: &DMatrix<f64>, n: usize, z: Complex64) -> Vec<Complex64> {
+        let ni = self.refs;
+        if ni == 1 {
+            return vec![Complex64::new(1.0, 0.0)];
+        }
+        let mut a = DMatrix::<Complex64>::identity(ni, ni) * z.powu(n as u32);
+        let mut zj = Complex64::new(1.0, 0.0);
+        for j in 0..n {
+            for p in 0..ni {
+                for q in 0..ni {
+                    a[(p, q)] += alpha[(j * ni + p, q)] * zj;
+                }
+            }
+            zj *= z;
+        }
+        let fallback = || {
+            let mut e = vec![Complex64::new(0.0, 0.0); ni];
+            e[0] = Complex64::new(1.0, 0.0);
+            e
+        };
+        let Some(svd) = nalgebra::SVD::try_new(a, true, false, f64::EPSILON, 100) else {
+            return fallback();
+        };
+        let (Some(u), k) = (svd.u, svd.singular_values.imin()) else {
+            return fallback();
+        };
+        // uᴴ A = σ vᴴ ≈ 0: w = conj(u).
+        u.column(k).iter().map(|c| c.conj()).collect()
     }
 }

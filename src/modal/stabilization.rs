@@ -4,6 +4,10 @@
 //! spread across orders as its uncertainty (in the spirit of AutoEMA and pyOMA2's clustering).
 
 use super::lscf::{Lscf, LscfError, Pole};
+use num_complex::Complex64;
+
+/// A pole with its participation over the references.
+type Participating = (Pole, Vec<Complex64>);
 
 /// Tolerances of the diagram and the selection.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,6 +20,9 @@ pub struct StabilityOptions {
     /// … and stable in damping when its damping ratio is within this relative distance too
     /// (default 5 %).
     pub damping_tolerance: f64,
+    /// … and, with several references, stable in participation when 1 − MAC of its
+    /// participation vector against the previous order's pole is at most this (default 0.05).
+    pub participation_tolerance: f64,
     /// Stable poles further apart than this relative frequency gap start a new cluster
     /// (default 0.3 %).
     pub cluster_gap: f64,
@@ -32,6 +39,7 @@ impl Default for StabilityOptions {
             orders: (4..=60).step_by(2).collect(),
             frequency_tolerance: 0.01,
             damping_tolerance: 0.05,
+            participation_tolerance: 0.05,
             cluster_gap: 0.003,
             min_fraction: 0.3,
             max_damping: 0.2,
@@ -49,6 +57,8 @@ pub enum Stability {
     Frequency,
     /// Frequency and damping stable.
     Stable,
+    /// Frequency, damping and participation stable (a fit with several references).
+    Participation,
 }
 
 /// One pole of the diagram.
@@ -90,10 +100,12 @@ pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole
         .collect();
     // Every order from the same prepared sums: independent, so on every core (the companion
     // matrices' eigenvalues are most of the sweep's time).
-    let solved: Vec<Result<Vec<Pole>, LscfError>> =
-        orders.par_iter().map(|&n| lscf.poles(n)).collect();
+    let solved: Vec<Result<Vec<Participating>, LscfError>> = orders
+        .par_iter()
+        .map(|&n| lscf.poles_with_participation(n))
+        .collect();
     let mut out = Vec::new();
-    let mut previous: Vec<Pole> = Vec::new();
+    let mut previous: Vec<Participating> = Vec::new();
     for (k, (&order, poles)) in orders.iter().zip(solved).enumerate() {
         // The basis of a band that starts well above 0 Hz (a sub-band) grows ill-conditioned
         // with the order: the sweep ends at the first order it cannot solve.
@@ -102,36 +114,43 @@ pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole
             Err(LscfError::Numerical(_)) if k > 0 => break,
             Err(e) => return Err(e),
         };
-        for p in &poles {
+        for (p, u) in &poles {
             let near = previous.iter().min_by(|a, b| {
-                (a.frequency_hz - p.frequency_hz)
+                (a.0.frequency_hz - p.frequency_hz)
                     .abs()
-                    .total_cmp(&(b.frequency_hz - p.frequency_hz).abs())
+                    .total_cmp(&(b.0.frequency_hz - p.frequency_hz).abs())
             });
-            let stability = match near {
-                Some(q)
-                    if (q.frequency_hz - p.frequency_hz).abs()
-                        <= o.frequency_tolerance * p.frequency_hz =>
-                {
-                    if (q.damping_ratio - p.damping_ratio).abs()
-                        <= o.damping_tolerance * p.damping_ratio
-                    {
-                        Stability::Stable
-                    } else {
-                        Stability::Frequency
-                    }
-                }
-                _ => Stability::New,
-            };
             out.push(StablePole {
                 order,
                 pole: *p,
-                stability,
+                stability: label(p, u, near, o),
             });
         }
         previous = poles;
     }
     Ok(out)
+}
+
+/// How pole `p` (participation `u`) compares with the nearest pole of the previous order.
+fn label(
+    p: &Pole,
+    u: &[Complex64],
+    near: Option<&Participating>,
+    o: &StabilityOptions,
+) -> Stability {
+    let Some((q, uq)) = near.filter(|(q, _)| {
+        (q.frequency_hz - p.frequency_hz).abs() <= o.frequency_tolerance * p.frequency_hz
+    }) else {
+        return Stability::New;
+    };
+    if (q.damping_ratio - p.damping_ratio).abs() > o.damping_tolerance * p.damping_ratio {
+        return Stability::Frequency;
+    }
+    if u.len() > 1 && 1.0 - super::lsfd::mac(u, uq) <= o.participation_tolerance {
+        Stability::Participation
+    } else {
+        Stability::Stable
+    }
 }
 
 fn median(v: &mut [f64]) -> f64 {

@@ -340,6 +340,11 @@ pub fn stabilization(
             ("new", 3, class(Stability::New)),
             ("frequency stable", 1, class(Stability::Frequency)),
             ("frequency and damping stable", 2, class(Stability::Stable)),
+            (
+                "frequency, damping and participation stable",
+                4,
+                class(Stability::Participation),
+            ),
         ],
         &background,
         &selected,
