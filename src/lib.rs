@@ -56,6 +56,7 @@
 #![warn(missing_docs)]
 
 pub mod campaign;
+pub mod correlate;
 pub mod error;
 pub mod freqlist;
 pub mod identify;

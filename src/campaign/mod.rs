@@ -2,11 +2,13 @@
 //! their peaks combined into the measured list (Table 2), the free parameters identified
 //! (Table 5) and measured and model frequencies compared (Table 6).
 
+mod correlation;
 mod modal;
 mod recordings;
 mod shapes;
 mod spec;
 
+pub use correlation::{Correlation, AUTO_MAC_WARNING};
 pub use modal::CampaignModal;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
@@ -104,6 +106,9 @@ pub struct CampaignResult {
     pub identification: Option<Identification>,
     /// The model the campaign ends with, solved.
     pub model: VerifiedModel,
+    /// The measured shapes at the points against the verified model's (MAC), where the
+    /// estimator gave shapes at the points.
+    pub correlation: Option<Correlation>,
     /// What the reader should know: weak modes, recordings left out, the identification's warnings.
     pub warnings: Vec<String>,
 }
@@ -222,8 +227,21 @@ pub fn run(
     };
     progress("solving the verified model");
     let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured_hz)?;
+    let correlation = match modal.as_ref().map(|m| &m.shapes) {
+        Some(Ok(shapes)) => {
+            progress("correlating measured and model shapes (MAC)");
+            let c = Correlation::new(shapes, &model)?;
+            let by_frequency: Option<Vec<usize>> = identification
+                .as_ref()
+                .map(|id| id.pairs.iter().map(|p| p.model_mode - 1).collect());
+            warnings.extend(c.warnings(by_frequency.as_deref()));
+            Some(c)
+        }
+        _ => None,
+    };
     Ok(CampaignResult {
         model,
+        correlation,
         name: spec.name.clone(),
         rotor_path,
         rotor,

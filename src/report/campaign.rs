@@ -44,12 +44,18 @@ pub fn table5(r: &CampaignResult) -> Option<Table> {
     Some(super::identification::parameters(id, "inf"))
 }
 
-/// Table 6: measured vs model.
+/// Table 6: measured vs model, with the MAC of each pair where the campaign has shapes at
+/// its points.
 pub fn table6(r: &CampaignResult) -> Option<Table> {
     let id = r.identification.as_ref()?;
-    Some(super::identification::measured_vs_model(id, |m| {
-        format!("ω{m}")
-    }))
+    let mut t = super::identification::measured_vs_model(id, |m| format!("ω{m}"));
+    if let Some(c) = &r.correlation {
+        t.header.push("mac".into());
+        for (i, (row, p)) in t.rows.iter_mut().zip(&id.pairs).enumerate() {
+            row.push(format!("{:.3}", c.mac_of(i, p.model_mode - 1)));
+        }
+    }
+    Some(t)
 }
 
 /// A few sentences: which modes agree within what, what to watch out for.
@@ -130,6 +136,13 @@ fn summary(
             "\n{section}Table 5 - identified parameters\n\n{}\n{section}Table 6 - measured vs model\n\n{}",
             table(&t5),
             table(&t6)
+        ));
+    }
+    if let Some(c) = &r.correlation {
+        s.push_str(&format!(
+            "\n{section}MAC - measured against model shapes at {}\n\n{}",
+            c.points.join(", "),
+            table(&super::campaign_modal::mac_table(c))
         ));
     }
     s.push_str(&format!("\n{section}Verdict\n\n"));
@@ -220,12 +233,31 @@ pub fn json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> 
         "rotor": r.rotor_path.display().to_string(),
         "table2": table2,
         "modal": r.modal.as_ref().map(super::campaign_modal::json),
+        "mac": r.correlation.as_ref().map(super::campaign_modal::mac_json),
         "peak_picker": picked,
-        "identification": serde_json::to_value(&r.identification)?,
+        "identification": identification_json(r)?,
         "recordings": recordings,
         "verdict": verdict(r),
         "warnings": r.warnings,
     }))
+}
+
+/// The identification as `identify --format json` prints it, each Table 6 pair with its MAC
+/// where the campaign has shapes at its points.
+fn identification_json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> {
+    let mut v = serde_json::to_value(&r.identification)?;
+    if let (Some(c), Some(pairs)) = (&r.correlation, v["pairs"].as_array_mut()) {
+        for (i, p) in pairs.iter_mut().enumerate() {
+            let k = p["model_mode"].as_u64().unwrap_or(0) as usize;
+            let mac = c.mac_of(i, k.wrapping_sub(1));
+            p["mac"] = if mac.is_finite() {
+                mac.into()
+            } else {
+                serde_json::Value::Null
+            };
+        }
+    }
+    Ok(v)
 }
 
 /// What can go wrong writing a report folder.
@@ -305,6 +337,9 @@ fn write_figures(
         .collect();
     if let Some(m) = &r.modal {
         figs.extend(super::campaign_modal::write_figures(r, m, dir)?);
+    }
+    if let Some(c) = &r.correlation {
+        figs.extend(super::campaign_modal::write_mac_figures(c, dir)?);
     }
     figures::spectra(&dir.join("spectra.svg"), &good)?;
     figs.push((
@@ -395,6 +430,13 @@ fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String,
             "<h2>Table 5 - identified parameters</h2>{}<h2>Table 6 - measured vs model</h2>{}",
             table_html(&t5),
             table_html(&t6)
+        ));
+    }
+    if let Some(c) = &r.correlation {
+        html.push_str(&format!(
+            "<h2>MAC - measured against model shapes at {}</h2>{}",
+            esc(&c.points.join(", ")),
+            table_html(&super::campaign_modal::mac_table(c))
         ));
     }
     let list = |title: &str, items: &[String]| {

@@ -5,7 +5,7 @@
 use super::campaign::ReportError;
 use super::figures;
 use super::table::Table;
-use crate::campaign::{CampaignModal, CampaignResult, MeasuredShapes};
+use crate::campaign::{CampaignModal, CampaignResult, Correlation, MeasuredShapes};
 use std::path::Path;
 
 /// Table 2 from the estimator: frequency, its spread across model orders, damping, MPC and
@@ -127,4 +127,91 @@ pub fn write_figures(
     }
     super::uff::write_uff(&dir.join("test.uff"), &m.test, &m.estimate)?;
     Ok(figs)
+}
+
+/// The MAC matrix: measured modes (rows, Table 2 order) against model modes (columns,
+/// ascending), with each measured mode's partner by shape.
+pub fn mac_table(c: &Correlation) -> Table {
+    let mut header = vec!["measured".to_string()];
+    header.extend(
+        c.model_hz
+            .iter()
+            .enumerate()
+            .map(|(k, f)| format!("model {} ({f:.1} Hz)", k + 1)),
+    );
+    header.push("by_shape".into());
+    let mut t = Table {
+        header,
+        rows: Vec::new(),
+    };
+    for (i, row) in c.matrix.iter().enumerate() {
+        let mut cells = vec![format!("ω{} ({:.2} Hz)", i + 1, c.measured_hz[i])];
+        cells.extend(row.iter().map(|v| format!("{v:.3}")));
+        cells.push(
+            c.pairs[i]
+                .model
+                .map_or("none".into(), |k| format!("model {}", k + 1)),
+        );
+        t.push(cells);
+    }
+    t
+}
+
+/// `report.json`'s `mac` object.
+pub fn mac_json(c: &Correlation) -> serde_json::Value {
+    serde_json::json!({
+        "points": c.points,
+        "measured_hz": c.measured_hz,
+        "model_hz": c.model_hz,
+        "matrix": c.matrix,
+        "auto_mac": c.auto_mac,
+        "pairs": c.pairs,
+        "threshold": c.threshold,
+    })
+}
+
+/// The MAC matrix and the AutoMAC as SVG figures; their captions.
+///
+/// # Errors
+/// [`ReportError`] when a figure cannot be drawn.
+pub fn write_mac_figures(
+    c: &Correlation,
+    dir: &Path,
+) -> Result<Vec<(&'static str, &'static str)>, ReportError> {
+    let rows: Vec<String> = c
+        .measured_hz
+        .iter()
+        .enumerate()
+        .map(|(i, f)| format!("ω{} {f:.1} Hz", i + 1))
+        .collect();
+    let columns: Vec<String> = c
+        .model_hz
+        .iter()
+        .enumerate()
+        .map(|(k, f)| format!("{} {f:.0} Hz", k + 1))
+        .collect();
+    super::plot::matrix(
+        &dir.join("mac.svg"),
+        &format!("MAC at points {}", c.points.join(", ")),
+        ("measured", &rows),
+        ("model mode", &columns),
+        &c.matrix,
+    )?;
+    super::plot::matrix(
+        &dir.join("automac.svg"),
+        &format!("AutoMAC of the measured shapes at {}", c.points.join(", ")),
+        ("measured", &rows),
+        ("measured", &rows),
+        &c.auto_mac,
+    )?;
+    Ok(vec![
+        (
+            "mac.svg",
+            "MAC of the measured shapes against the model's at the points",
+        ),
+        (
+            "automac.svg",
+            "AutoMAC: how well the points tell the measured modes apart",
+        ),
+    ])
 }
