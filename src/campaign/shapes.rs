@@ -31,6 +31,8 @@ pub struct PointShape {
     pub shape: Vec<[f64; 2]>,
     /// Modal phase collinearity over the points.
     pub mpc: f64,
+    /// Mean phase deviation over the points, degrees.
+    pub mpd_deg: f64,
     /// Mass-normalised shape (real parts), 1/√kg, where the test has a driving point and SI
     /// units.
     pub mass_normalised: Option<Vec<f64>>,
@@ -116,6 +118,7 @@ pub fn shapes_at_points(
                 damping_ratio: m.damping_ratio,
                 shape: normal.iter().map(|c| [c.re, c.im]).collect(),
                 mpc: crate::modal::mpc(&row),
+                mpd_deg: crate::modal::lsfd::mpd_deg(&row),
                 mass_normalised: driving.zip(kind).and_then(|(d, kind)| {
                     mass_normalised(&row, d, m.lambda(), kind)
                         .map(|phi| phi.iter().map(|c| c.re).collect())

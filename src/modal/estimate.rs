@@ -47,6 +47,8 @@ pub struct EstimatedMode {
     pub orders: usize,
     /// Modal phase collinearity of its shape.
     pub mpc: f64,
+    /// Mean phase deviation of its shape, degrees (0 for a normal mode).
+    pub mpd_deg: f64,
     /// How far its peak stands out of what the model leaves unexplained around it
     /// ([`ModeShapeEstimate::peak_to_misfit`]).
     pub peak_to_misfit: f64,
@@ -315,6 +317,7 @@ impl TestFrfs {
                 damping_spread: m.damping_spread,
                 orders: m.orders,
                 mpc: s.mpc,
+                mpd_deg: s.mpd_deg,
                 peak_to_misfit: s.peak_to_misfit,
                 shape: self
                     .labels

@@ -20,6 +20,8 @@ pub struct ModeShapeEstimate {
     pub shape: Vec<Complex64>,
     /// Modal phase collinearity (1: a real, normal mode; Pappa, Elliott and Schenk 1993).
     pub mpc: f64,
+    /// Mean phase deviation, degrees ([`mpd_deg`]).
+    pub mpd_deg: f64,
     /// The mode's peak |R| / σ over the RMS misfit of the whole model within ±2 % of its
     /// frequency (at least ±5 lines), in the FRF where that ratio is largest: how far the
     /// mode stands out of what the model cannot explain. A pole that fits noise stands at a
@@ -179,6 +181,7 @@ pub fn fit(
             ModeShapeEstimate {
                 pole: *p,
                 mpc: mpc(&shape),
+                mpd_deg: mpd_deg(&shape),
                 residues: res,
                 shape,
                 peak_to_misfit,
@@ -225,10 +228,59 @@ pub fn mpc(shape: &[Complex64]) -> f64 {
     (disc / tr).powi(2)
 }
 
+/// Mean phase deviation of a complex shape, degrees: the magnitude-weighted mean angle between
+/// its components and the straight line through the origin that fits them best in the complex
+/// plane (the principal axis of the 2 × 2 matrix of [`mpc`]; Reynders, Houbrechts and De
+/// Roeck, "Fully automated (operational) modal analysis", MSSP 29, 2012). 0 for a real
+/// (normal) mode, up to 45° for scattered phases.
+pub fn mpd_deg(shape: &[Complex64]) -> f64 {
+    let sxx: f64 = shape.iter().map(|c| c.re * c.re).sum();
+    let syy: f64 = shape.iter().map(|c| c.im * c.im).sum();
+    let sxy: f64 = shape.iter().map(|c| c.re * c.im).sum();
+    // The principal axis's angle.
+    let theta = 0.5 * (2.0 * sxy).atan2(sxx - syy);
+    let axis = Complex64::from_polar(1.0, theta);
+    let (mut weighted, mut total) = (0.0, 0.0);
+    for c in shape {
+        let m = c.norm();
+        if m == 0.0 {
+            continue;
+        }
+        // The angle to the line (either direction along it), in [0, π/2].
+        let along = ((c * axis.conj()).re / m).abs().min(1.0);
+        weighted += m * along.acos();
+        total += m;
+    }
+    if total == 0.0 {
+        return 0.0;
+    }
+    (weighted / total).to_degrees()
+}
+
 /// The modal assurance criterion of two shapes: |φᴴψ|² / (φᴴφ ψᴴψ).
 pub fn mac(phi: &[Complex64], psi: &[Complex64]) -> f64 {
     let dot: Complex64 = phi.iter().zip(psi).map(|(a, b)| a.conj() * b).sum();
     let na: f64 = phi.iter().map(|a| a.norm_sqr()).sum();
     let nb: f64 = psi.iter().map(|b| b.norm_sqr()).sum();
     dot.norm_sqr() / (na * nb)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two equal components 30° apart: the best line bisects them, each 15° off it.
+    #[test]
+    fn the_mean_phase_deviation_of_two_components_30_degrees_apart_is_15() {
+        let s = [
+            Complex64::from_polar(1.0, 0.0),
+            Complex64::from_polar(1.0, 30f64.to_radians()),
+        ];
+        assert!((mpd_deg(&s) - 15.0).abs() < 1e-12, "{}", mpd_deg(&s));
+        // A real shape of mixed signs (a normal mode) has none, at any global phase.
+        let c = Complex64::from_polar(2.0, 1.1);
+        let real = [c * 1.0, c * -0.4, c * 0.7];
+        assert!(mpd_deg(&real) < 1e-9);
+        assert!((mpc(&real) - 1.0).abs() < 1e-12);
+    }
 }

@@ -19,7 +19,7 @@ pub mod test_frfs;
 
 pub use estimate::{estimate_files, EstimatedMode, FrfFit, ModalEstimate, ShapeComponent};
 pub use lscf::{Lscf, LscfError, Pole};
-pub use lsfd::{mac, mpc, residues, ModeShapeEstimate};
+pub use lsfd::{mac, mpc, mpd_deg, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};
 pub use scaling::{mass_normalised, FrfKind};
 pub use stabilization::{

@@ -15,7 +15,14 @@ pub fn table2(m: &CampaignModal) -> Table {
         Ok(s) => s.points.iter().map(|p| format!("phi_{p}")).collect(),
         Err(_) => Vec::new(),
     };
-    let mut header = vec!["mode", "measured_hz", "spread_hz", "damping_pct", "mpc"];
+    let mut header = vec![
+        "mode",
+        "measured_hz",
+        "spread_hz",
+        "damping_pct",
+        "mpc",
+        "mpd_deg",
+    ];
     header.extend(points.iter().map(String::as_str));
     let mut t = Table::new(&header);
     for (i, e) in m.estimate.modes.iter().enumerate() {
@@ -28,9 +35,13 @@ pub fn table2(m: &CampaignModal) -> Table {
         match &m.shapes {
             Ok(s) => {
                 row.push(format!("{:.3}", s.modes[i].mpc));
+                row.push(format!("{:.1}", s.modes[i].mpd_deg));
                 row.extend(s.modes[i].shape.iter().map(|c| format!("{:+.3}", c[0])));
             }
-            Err(_) => row.push(format!("{:.3}", e.mpc)),
+            Err(_) => {
+                row.push(format!("{:.3}", e.mpc));
+                row.push(format!("{:.1}", e.mpd_deg));
+            }
         }
         t.push(row);
     }

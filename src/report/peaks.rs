@@ -156,10 +156,17 @@ fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> 
 
 /// One row per estimated mode: frequency, damping, spread across orders, MPC, the shape.
 fn modes_table(e: &ModalEstimate) -> Table {
-    let mut head: Vec<String> = ["mode", "frequency_hz", "damping_pct", "spread_hz", "mpc"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut head: Vec<String> = [
+        "mode",
+        "frequency_hz",
+        "damping_pct",
+        "spread_hz",
+        "mpc",
+        "mpd_deg",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     if let Some(m) = e.modes.first() {
         // The file's name is enough to tell the points of one test apart.
         head.extend(
@@ -176,6 +183,7 @@ fn modes_table(e: &ModalEstimate) -> Table {
             format!("{:.3}", 100.0 * md.damping_ratio),
             format!("{:.3}", md.frequency_spread_hz),
             format!("{:.3}", md.mpc),
+            format!("{:.1}", md.mpd_deg),
         ];
         row.extend(md.shape.iter().map(|c| {
             format!(
