@@ -58,11 +58,13 @@ pub enum Setting {
     Damping,
     /// Positions on the shaft where a mode shape is evaluated, m.
     At,
+    /// How measured and model modes are paired in an identification.
+    Pairing,
 }
 
 impl Setting {
     /// Every setting.
-    pub const ALL: [Setting; 18] = [
+    pub const ALL: [Setting; 19] = [
         Setting::SampleRate,
         Setting::TimeUnit,
         Setting::Force,
@@ -81,6 +83,7 @@ impl Setting {
         Setting::Hit,
         Setting::Damping,
         Setting::At,
+        Setting::Pairing,
     ];
 
     /// The library's name for it (the campaign file's key where it has one).
@@ -104,6 +107,7 @@ impl Setting {
             Setting::Hit => "hit",
             Setting::Damping => "damping",
             Setting::At => "at",
+            Setting::Pairing => "pairing",
         }
     }
 }

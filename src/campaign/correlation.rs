@@ -96,6 +96,17 @@ impl Correlation {
                 ));
             }
         }
+        // A model mode inside the measured band that no measured shape is: missed by the test
+        // (a node at every point, not excited) or not in the structure.
+        let top = self.measured_hz.iter().copied().fold(0.0, f64::max);
+        for (k, f) in self.model_hz.iter().enumerate() {
+            if *f < top && self.pairs.iter().all(|p| p.model != Some(k)) {
+                w.push(format!(
+                    "model mode {} ({f:.2} Hz) is inside the measured band but no measured mode has its shape at {points}",
+                    k + 1
+                ));
+            }
+        }
         for (i, &k) in paired_by.unwrap_or(&[]).iter().enumerate() {
             let Some(by_shape) = self.pairs.get(i).and_then(|p| p.model) else {
                 continue;

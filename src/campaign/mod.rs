@@ -13,7 +13,7 @@ pub use modal::CampaignModal;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
 
-use crate::identify::{identify, Identification, IdentifyOptions, Parameter};
+use crate::identify::{identify, Identification, IdentifyOptions, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::signal::analysis::{combine_files, FileResult, MeasuredModes};
@@ -220,7 +220,8 @@ pub fn run(
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
-            let r = identify_step(id, &rotor, &measured_hz, progress)?;
+            let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
+            let r = identify_step(id, &rotor, &measured_hz, shapes, progress)?;
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -300,13 +301,41 @@ fn identify_step(
     id: &IdentifySpec,
     rotor: &RotorSpec,
     measured_hz: &[f64],
+    shapes: Option<&MeasuredShapes>,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Identification, CampaignError> {
+    let shapes = shapes.map(|s| crate::identify::PointShapes {
+        positions_m: s.positions_m.clone(),
+        shapes: s
+            .modes
+            .iter()
+            .map(|m| {
+                m.shape
+                    .iter()
+                    .map(|c| num_complex::Complex64::new(c[0], c[1]))
+                    .collect()
+            })
+            .collect(),
+    });
+    // By order unless the campaign asks otherwise (`pairing = "mac"` pairs by shape inside the
+    // loop; not yet the default: see the README on what it does to the shipped campaign).
+    let pairing = id.pairing.unwrap_or(Pairing::Order);
+    if pairing == Pairing::Mac && shapes.is_none() {
+        return Err(CampaignError::Invalid {
+            path: "[identify]".into(),
+            message: "identify.pairing: expected shapes at the campaign's points for pairing = \"mac\" (recordings with a force, hit and response at named [points]), found none".into(),
+        });
+    }
     progress(&format!(
-        "identify: {} parameter(s) from {} frequencies, {} starts",
+        "identify: {} parameter(s) from {} frequencies, {} starts, pairing by {}",
         id.free.len(),
         measured_hz.len(),
-        id.starts
+        id.starts,
+        match pairing {
+            Pairing::Order => "order",
+            Pairing::Auto => "nearest frequency",
+            Pairing::Mac => "MAC",
+        }
     ));
     let mut s = rotor.clone();
     let params: Vec<Parameter> = id
@@ -316,8 +345,9 @@ fn identify_step(
         .collect::<Result<_, _>>()?;
     let o = IdentifyOptions {
         objective: id.objective,
-        pairing: id.pairing,
+        pairing,
         starts: id.starts,
+        shapes,
         ..IdentifyOptions::default()
     };
     Ok(identify(rotor, &params, measured_hz, &o, &mut |_, _| {})?)

@@ -96,9 +96,10 @@ pub struct IdentifySpec {
     /// What is minimised (default frequency).
     #[serde(default)]
     pub objective: Objective,
-    /// How measured and model modes are paired (default order).
+    /// How measured and model modes are paired (default `order`; `mac` needs shapes at the
+    /// points).
     #[serde(default)]
-    pub pairing: Pairing,
+    pub pairing: Option<Pairing>,
 }
 
 fn default_starts() -> usize {

@@ -30,6 +30,7 @@ fn flag(s: Setting) -> &'static str {
         Setting::Hit => "--hit",
         Setting::Damping => "--damping",
         Setting::At => "--at",
+        Setting::Pairing => "--pairing",
     }
 }
 

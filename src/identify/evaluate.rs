@@ -6,7 +6,9 @@
 //! Jacobian of the frequency residuals is analytic (implicit differentiation of det K at each
 //! root, `ExactSolver::frequency_derivatives`), so no root set is solved for it.
 
-use super::objective::{condition_residuals, pair, Objective, Pairing, EXTRA_MODES};
+use super::objective::{
+    condition_residuals, pair, pair_by_shape, Objective, Pairing, PointShapes, EXTRA_MODES,
+};
 use crate::model::{ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit};
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -23,6 +25,8 @@ pub(crate) struct Problem<'a> {
     pub measured: &'a [f64],
     pub objective: Objective,
     pub pairing: Pairing,
+    /// The measured shapes, for pairing by MAC.
+    pub shapes: Option<&'a PointShapes>,
     /// Model evaluations (root sets or indicator sweeps), over every start.
     pub evaluations: &'a AtomicUsize,
 }
@@ -31,7 +35,7 @@ impl Problem<'_> {
     /// Model modes computed per evaluation: the measured count, plus spares for pairing.
     pub fn model_modes(&self) -> usize {
         self.measured.len()
-            + if self.pairing == Pairing::Auto {
+            + if matches!(self.pairing, Pairing::Auto | Pairing::Mac) {
                 EXTRA_MODES
             } else {
                 0
@@ -114,11 +118,16 @@ impl Problem<'_> {
         Ok(d)
     }
 
-    /// Which model mode each measured frequency is paired with.
-    pub fn pairs(&self, f: &[f64]) -> Result<Vec<usize>, ModelError> {
-        pair(self.measured, f, self.pairing).ok_or_else(|| {
+    /// Which model mode each measured frequency is paired with (`None`: no model mode's
+    /// shape is its, with pairing by MAC), the rotor at `u` having the frequencies `f`.
+    pub fn pairs(&self, u: &[f64], f: &[f64]) -> Result<Vec<Option<usize>>, ModelError> {
+        if let (Pairing::Mac, Some(shapes)) = (self.pairing, self.shapes) {
+            return pair_by_shape(&self.rotor(u)?, f, self.measured, shapes);
+        }
+        let idx = pair(self.measured, f, self.pairing).ok_or_else(|| {
             ModelError::Numerical("fewer model modes than measured frequencies".into())
-        })
+        })?;
+        Ok(idx.into_iter().map(Some).collect())
     }
 }
 
@@ -194,14 +203,15 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                     }
                 });
                 let f = p.frequencies(u, guesses.as_deref())?;
-                let idx = p.pairs(&f)?;
+                let idx = p.pairs(u, &f)?;
                 Ok(Point {
                     u: u.to_vec(),
+                    // An unpaired measured mode (by MAC) adds nothing.
                     residuals: p
                         .measured
                         .iter()
                         .zip(idx)
-                        .map(|(m, j)| (f[j] - m) / m)
+                        .map(|(m, j)| j.map_or(0.0, |j| (f[j] - m) / m))
                         .collect(),
                     frequencies: f,
                 })
@@ -227,9 +237,9 @@ impl<'p, 'a> Evaluator<'p, 'a> {
             }
             Objective::Frequency => {
                 let d = p.frequency_jacobian(&x.u, &x.frequencies)?;
-                let idx = p.pairs(&x.frequencies)?;
+                let idx = p.pairs(&x.u, &x.frequencies)?;
                 let j = DMatrix::from_fn(x.residuals.len(), x.u.len(), |i, k| {
-                    d[(idx[i], k)] / p.measured[i]
+                    idx[i].map_or(0.0, |m| d[(m, k)] / p.measured[i])
                 });
                 self.anchor = Some((x.u.clone(), x.frequencies.clone(), d));
                 Ok(j)

@@ -1,6 +1,6 @@
 use super::evaluate::{Evaluator, Problem};
 use super::lm::{minimise, Outcome};
-use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES};
+use super::objective::{model_frequencies, pair, Objective, Pairing, PointShapes, EXTRA_MODES};
 use super::parameters::Parameter;
 use super::result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};
 use crate::model::{ModelError, RotorSpec};
@@ -21,6 +21,9 @@ pub struct IdentifyOptions {
     pub seed: u64,
     /// Levenberg–Marquardt iterations per start.
     pub max_iterations: usize,
+    /// The measured shapes at the points, one per measured frequency (needed by
+    /// [`Pairing::Mac`]).
+    pub shapes: Option<PointShapes>,
 }
 
 impl Default for IdentifyOptions {
@@ -31,6 +34,7 @@ impl Default for IdentifyOptions {
             starts: 8,
             seed: 2026,
             max_iterations: 200,
+            shapes: None,
         }
     }
 }
@@ -206,7 +210,8 @@ fn rms_pct(errors: impl ExactSizeIterator<Item = f64>) -> f64 {
     (errors.map(|e| e * e).sum::<f64>() / n).sqrt()
 }
 
-/// Each measured frequency with its model mode, for the parameter `values`.
+/// Each measured frequency with its model mode, for the parameter `values` (a measured mode
+/// that pairing by MAC leaves unpaired: model mode 0, NaN frequency and error).
 fn pairs_at(
     p: &Problem,
     values: &[f64],
@@ -214,16 +219,32 @@ fn pairs_at(
     extra: usize,
 ) -> Result<Vec<Pair>, ModelError> {
     let f = model_frequencies(p.base, &p.paths, values, p.measured.len() + extra)?;
-    let idx = pair(p.measured, &f, pairing)
-        .unwrap_or_else(|| (0..p.measured.len().min(f.len())).collect());
+    let u: Vec<f64> = values.iter().map(|v| v.ln()).collect();
+    let idx: Vec<Option<usize>> = if pairing == p.pairing {
+        p.pairs(&u, &f)?
+    } else {
+        pair(p.measured, &f, pairing)
+            .unwrap_or_else(|| (0..p.measured.len().min(f.len())).collect())
+            .into_iter()
+            .map(Some)
+            .collect()
+    };
     Ok(p.measured
         .iter()
         .zip(&idx)
-        .map(|(mf, &j)| Pair {
-            measured_hz: *mf,
-            model_hz: f[j],
-            error_pct: 100.0 * (f[j] - mf) / mf,
-            model_mode: j + 1,
+        .map(|(mf, j)| match j {
+            Some(j) => Pair {
+                measured_hz: *mf,
+                model_hz: f[*j],
+                error_pct: 100.0 * (f[*j] - mf) / mf,
+                model_mode: j + 1,
+            },
+            None => Pair {
+                measured_hz: *mf,
+                model_hz: f64::NAN,
+                error_pct: f64::NAN,
+                model_mode: 0,
+            },
         })
         .collect())
 }
@@ -239,20 +260,17 @@ fn alternatives(
         .iter()
         .map(|(u, objective, starts)| {
             let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
-            let rms_error_pct =
-                model_frequencies(p.base, &p.paths, &values, p.measured.len() + EXTRA_MODES)
-                    .ok()
-                    .and_then(|f| {
-                        pair(p.measured, &f, pairing).map(|idx| {
-                            rms_pct(
-                                p.measured
-                                    .iter()
-                                    .zip(idx)
-                                    .map(|(mf, j)| 100.0 * (f[j] - mf) / mf),
-                            )
-                        })
-                    })
-                    .unwrap_or(f64::NAN);
+            let rms_error_pct = pairs_at(p, &values, pairing, EXTRA_MODES)
+                .ok()
+                .and_then(|pairs| {
+                    let errors: Vec<f64> = pairs
+                        .iter()
+                        .map(|x| x.error_pct)
+                        .filter(|e| e.is_finite())
+                        .collect();
+                    (!errors.is_empty()).then(|| rms_pct(errors.into_iter()))
+                })
+                .unwrap_or(f64::NAN);
             Alternative {
                 values,
                 rms_error_pct,
@@ -382,7 +400,22 @@ fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warn
     }
 }
 
-fn check_inputs(params: &[Parameter], measured: &[f64]) -> Result<(), ModelError> {
+fn check_inputs(
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+) -> Result<(), ModelError> {
+    if o.pairing == Pairing::Mac {
+        let n = o.shapes.as_ref().map_or(0, |s| s.shapes.len());
+        if n != measured.len() {
+            return Err(ModelError::setting(
+                Setting::Pairing,
+                "",
+                format!("a measured shape at the points for each of the {} measured frequencies (pairing by MAC: a campaign with shapes at its points)", measured.len()),
+                format!("{n} shapes"),
+            ));
+        }
+    }
     if params.is_empty() {
         return Err(ModelError::setting(
             Setting::Free,
@@ -414,7 +447,7 @@ fn final_pairing(o: &IdentifyOptions) -> Pairing {
 
 /// Model modes computed beyond the measured count, for automatic pairing.
 fn extra_modes(o: &IdentifyOptions) -> usize {
-    if o.pairing == Pairing::Auto || o.objective == Objective::Condition {
+    if matches!(o.pairing, Pairing::Auto | Pairing::Mac) || o.objective == Objective::Condition {
         EXTRA_MODES
     } else {
         0
@@ -434,7 +467,7 @@ pub fn identify(
     o: &IdentifyOptions,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Identification, ModelError> {
-    check_inputs(params, measured)?;
+    check_inputs(params, measured, o)?;
     let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
@@ -442,6 +475,7 @@ pub fn identify(
         measured,
         objective: o.objective,
         pairing: o.pairing,
+        shapes: o.shapes.as_ref(),
         evaluations: &evaluations,
     };
     let lo: Vec<f64> = params.iter().map(|x| x.lower.ln()).collect();
@@ -475,8 +509,20 @@ pub fn identify(
         parameters,
         correlation: cov.correlation,
         singular_values: cov.singular_values,
-        rms_error_pct: rms_pct(pairs.iter().map(|x| x.error_pct)),
-        max_error_pct: pairs.iter().map(|x| x.error_pct.abs()).fold(0.0, f64::max),
+        // Over the paired modes (pairing by MAC may leave one unpaired).
+        rms_error_pct: rms_pct(
+            pairs
+                .iter()
+                .map(|x| x.error_pct)
+                .filter(|e| e.is_finite())
+                .collect::<Vec<_>>()
+                .into_iter(),
+        ),
+        max_error_pct: pairs
+            .iter()
+            .map(|x| x.error_pct.abs())
+            .filter(|e| e.is_finite())
+            .fold(0.0, f64::max),
         pairs,
         objective: best.point.cost(),
         converged: best.converged,

@@ -11,6 +11,6 @@ mod parameters;
 mod result;
 
 pub use fit::{identify, IdentifyOptions};
-pub use objective::{Objective, Pairing};
+pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};
 pub use result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};

@@ -23,6 +23,46 @@ pub enum Pairing {
     /// squared relative errors (a model mode may stay unmatched: a mode at a node of every
     /// measuring point).
     Auto,
+    /// Each measured mode with the model mode of highest MAC at the measuring points (at
+    /// least [`DEFAULT_MAC_THRESHOLD`](crate::correlate::DEFAULT_MAC_THRESHOLD), frequency
+    /// deciding between MACs within 0.02), re-decided at every evaluation so that pairs follow
+    /// modes that swap order as the parameters move; a measured mode with no partner adds no
+    /// residual. Needs the measured shapes ([`PointShapes`]: a campaign).
+    Mac,
+}
+
+/// Measured mode shapes at points on the shaft, for [`Pairing::Mac`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointShapes {
+    /// The points, m from the shaft's left end.
+    pub positions_m: Vec<f64>,
+    /// One complex shape per measured frequency, a component per point.
+    pub shapes: Vec<Vec<num_complex::Complex64>>,
+}
+
+/// The model mode (if any) paired by MAC with each measured mode, for the rotor and its
+/// frequencies `model_hz`.
+pub(crate) fn pair_by_shape(
+    rotor: &crate::model::Rotor,
+    model_hz: &[f64],
+    measured_hz: &[f64],
+    shapes: &PointShapes,
+) -> Result<Vec<Option<usize>>, ModelError> {
+    let solver = ExactSolver::new(rotor);
+    let model = model_hz
+        .iter()
+        .map(|f| Ok(solver.mode_shape_at(*f, 2, &shapes.positions_m)?.1))
+        .collect::<Result<Vec<_>, ModelError>>()?;
+    let mac = crate::correlate::mac_matrix(&shapes.shapes, &model);
+    Ok(crate::correlate::pair_by_mac(
+        &mac,
+        measured_hz,
+        model_hz,
+        crate::correlate::DEFAULT_MAC_THRESHOLD,
+    )
+    .into_iter()
+    .map(|p| p.model)
+    .collect())
 }
 
 /// Extra model modes computed for automatic pairing.
@@ -74,7 +114,8 @@ pub(crate) fn pair(measured: &[f64], model: &[f64], pairing: Pairing) -> Option<
         return None;
     }
     match pairing {
-        Pairing::Order => Some((0..m).collect()),
+        // Pairs by shape need the rotor: `Problem::pairs`; by frequency alone, order.
+        Pairing::Order | Pairing::Mac => Some((0..m).collect()),
         Pairing::Auto => {
             // Order-preserving assignment by dynamic programming: cost[i][j] = best with measured
             // 0..=i assigned and measured i on model j.

@@ -52,7 +52,7 @@ pub fn table6(r: &CampaignResult) -> Option<Table> {
     if let Some(c) = &r.correlation {
         t.header.push("mac".into());
         for (i, (row, p)) in t.rows.iter_mut().zip(&id.pairs).enumerate() {
-            row.push(format!("{:.3}", c.mac_of(i, p.model_mode - 1)));
+            row.push(format!("{:.3}", c.mac_of(i, p.model_mode.wrapping_sub(1))));
         }
     }
     Some(t)

@@ -28,7 +28,12 @@ pub fn measured_vs_model(id: &Identification, mode: impl Fn(usize) -> String) ->
     let mut t = Table::new(&["mode", "measured_hz", "model_hz", "error_pct"]);
     for p in &id.pairs {
         t.push(vec![
-            mode(p.model_mode),
+            // Pairing by MAC leaves a measured mode without a model partner unpaired.
+            if p.model_mode == 0 {
+                "unpaired".into()
+            } else {
+                mode(p.model_mode)
+            },
             format!("{:.2}", p.measured_hz),
             format!("{:.2}", p.model_hz),
             format!("{:+.2}", p.error_pct),
