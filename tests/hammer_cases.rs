@@ -12,7 +12,7 @@ use num_complex::Complex64;
 use rotormodal::modal::{analyze_inputs, mac, ModalEstimate, StabilityOptions, TestFrfs};
 use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::signal::io::{recording_from_arrays, ForceChannel, Input, ReadOptions};
-use rotormodal::synth::{simulate, HammerTest, ModalTerm};
+use rotormodal::synth::{simulate, ModalTerm};
 use std::path::PathBuf;
 
 /// A mode of the simulated structure: frequency Hz, damping ratio, shape at P0, P1, P2.
@@ -51,14 +51,6 @@ const BASE: &[Mode] = &[
     (610.9, 0.010, [-0.8, 0.9, 1.0]),
 ];
 
-fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64) {
-    if let Some(db) = db {
-        let peak = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        let s = peak * 10f64.powf(-db / 20.0);
-        x.iter_mut().for_each(|v| *v += s * gauss());
-    }
-}
-
 fn terms(c: &Case, hit: usize, response: usize) -> Vec<ModalTerm> {
     c.modes
         .iter()
@@ -71,18 +63,7 @@ fn terms(c: &Case, hit: usize, response: usize) -> Vec<ModalTerm> {
 }
 
 fn simulate_case(c: &Case, seed: u64) -> Vec<(PathBuf, Input)> {
-    let spacing = 4.0;
-    let t = HammerTest {
-        sample_rate_hz: c.sample_rate_hz,
-        duration_s: 0.5 + spacing * c.hits as f64,
-        hit_times_s: (0..c.hits).map(|k| 0.5 + spacing * k as f64).collect(),
-        pulse_s: c.pulse_s,
-        peak_force_n: 500.0,
-        double_hit: None,
-        clip_fraction: None,
-        noise_db: None,
-        seed,
-    };
+    let t = common::hammer_test(c.sample_rate_hz, c.hits, 4.0, c.pulse_s, seed);
     // A small seed would start the xorshift generator near 0 and its first draw 6σ out.
     let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
     let (hit_points, response_points): (Vec<usize>, Vec<usize>) = if c.response_only {
@@ -106,11 +87,11 @@ fn simulate_case(c: &Case, seed: u64) -> Vec<(PathBuf, Input)> {
                 let s = simulate(&terms(c, p, q), &t);
                 if channels.is_empty() && !c.response_only {
                     let mut f = s.force_n.clone();
-                    add_noise(&mut f, c.force_db, &mut gauss);
+                    common::add_noise(&mut f, c.force_db, &mut gauss);
                     channels.push(("force".to_string(), "N".to_string(), f));
                 }
                 let mut a = s.acceleration_m_s2;
-                add_noise(&mut a, c.response_db, &mut gauss);
+                common::add_noise(&mut a, c.response_db, &mut gauss);
                 channels.push((format!("acc_p{q}"), "m/s^2".to_string(), a));
             }
             let name = format!("hit_p{p}.csv");
@@ -452,19 +433,23 @@ fn pair_0_3_percent(zeta: f64) -> Case {
     ])
 }
 
+/// The estimated modes within 3 Hz of the pair of [`pair_0_3_percent`].
+fn modes_near_the_pair(zeta: f64, seed: u64) -> Vec<rotormodal::modal::EstimatedMode> {
+    let e = estimate(&pair_0_3_percent(zeta), seed);
+    e.modes
+        .into_iter()
+        .filter(|m| (m.frequency_hz - 300.45).abs() < 3.0)
+        .collect()
+}
+
 #[test]
 fn two_modes_a_sixth_of_their_bandwidth_apart_are_one_mode_whose_spread_covers_both() {
     // 0.9 Hz apart with half-power bandwidths of 6 Hz (ζ 1 %) on 0.625 Hz lines: no order
     // separates them. Measured: 300.43 Hz ± 0.45 to 0.56 Hz (the spread across orders).
     for seed in SEEDS {
-        let e = estimate(&pair_0_3_percent(0.010), *seed);
-        let near: Vec<_> = e
-            .modes
-            .iter()
-            .filter(|m| (m.frequency_hz - 300.45).abs() < 3.0)
-            .collect();
+        let near = modes_near_the_pair(0.010, *seed);
         assert_eq!(near.len(), 1, "seed {seed}: one mode, not a wrong pair");
-        let m = near[0];
+        let m = &near[0];
         for f in [300.0, 300.9] {
             assert!(
                 (m.frequency_hz - f).abs() <= 2.0 * m.frequency_spread_hz,
@@ -481,12 +466,7 @@ fn two_modes_half_their_bandwidth_apart_are_two_modes_each_within_twice_its_spre
     // ζ 0.3 %: bandwidths of 1.8 Hz, twice the spacing. Measured: errors of 0.09 to 0.22 Hz,
     // spreads of 0.14 to 0.48 Hz.
     for seed in SEEDS {
-        let e = estimate(&pair_0_3_percent(0.003), *seed);
-        let near: Vec<_> = e
-            .modes
-            .iter()
-            .filter(|m| (m.frequency_hz - 300.45).abs() < 3.0)
-            .collect();
+        let near = modes_near_the_pair(0.003, *seed);
         assert_eq!(near.len(), 2, "seed {seed}");
         for (m, f) in near.iter().zip([300.0, 300.9]) {
             assert!(

@@ -10,7 +10,7 @@ use rotormodal::modal::{
 };
 use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::signal::io::{recording_from_arrays, Input, ReadOptions};
-use rotormodal::synth::{simulate, HammerTest, ModalTerm};
+use rotormodal::synth::{simulate, ModalTerm};
 use std::path::PathBuf;
 
 /// Frequency Hz, damping ratio, shape at points 0 to 3; the accelerometers are at 0 and 3.
@@ -20,22 +20,10 @@ const ACCELEROMETERS: [usize; 2] = [0, 3];
 
 fn recordings(modes: &[Mode], noise_db: f64, seed: u64) -> Vec<(PathBuf, Input)> {
     let fs = 2048.0;
-    let t = HammerTest {
-        sample_rate_hz: fs,
-        duration_s: 0.5 + 4.0 * 5.0,
-        hit_times_s: (0..5).map(|k| 0.5 + 4.0 * k as f64).collect(),
-        pulse_s: 0.001,
-        peak_force_n: 500.0,
-        double_hit: None,
-        clip_fraction: None,
-        noise_db: None,
-        seed,
-    };
+    let t = common::hammer_test(fs, 5, 4.0, 0.001, seed);
     let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
     let mut noisy = |mut x: Vec<f64>| {
-        let peak = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        let s = peak * 10f64.powf(-noise_db / 20.0);
-        x.iter_mut().for_each(|v| *v += s * gauss());
+        common::add_noise(&mut x, Some(noise_db), &mut gauss);
         x
     };
     (0..4)

@@ -153,3 +153,35 @@ pub fn floats(v: &serde_json::Value) -> Vec<f64> {
         .map(|x| x.as_f64().expect("a number"))
         .collect()
 }
+
+/// A simulated hammer test: `hits` hits `spacing_s` apart from 0.5 s, half-sine pulses of
+/// `pulse_s` and 500 N, no noise of its own (the tests add theirs per channel).
+pub fn hammer_test(
+    sample_rate_hz: f64,
+    hits: usize,
+    spacing_s: f64,
+    pulse_s: f64,
+    seed: u64,
+) -> rotormodal::synth::HammerTest {
+    rotormodal::synth::HammerTest {
+        sample_rate_hz,
+        duration_s: 0.5 + spacing_s * hits as f64,
+        hit_times_s: (0..hits).map(|k| 0.5 + spacing_s * k as f64).collect(),
+        pulse_s,
+        peak_force_n: 500.0,
+        double_hit: None,
+        clip_fraction: None,
+        noise_db: None,
+        seed,
+    }
+}
+
+/// Gaussian noise `db` below the peak of `x` added to it (none for `None`), as
+/// `synth --noise-db`.
+pub fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64) {
+    if let Some(db) = db {
+        let peak = x.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let s = peak * 10f64.powf(-db / 20.0);
+        x.iter_mut().for_each(|v| *v += s * gauss());
+    }
+}
