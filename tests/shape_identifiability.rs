@@ -104,3 +104,72 @@ fn shapes_at_a_b_c_determine_the_density_and_the_contact_but_not_the_armatures_y
     );
     assert!(with_abc[1..].iter().all(|s| *s < 0.15), "{with_abc:?}");
 }
+
+#[test]
+fn the_library_gives_the_same_standard_errors_as_this_tests_own_differences() {
+    let spec = RotorSpec::from_file(&common::repo("models/exciter.toml")).unwrap();
+    let free: Vec<String> = FREE.iter().map(|s| s.to_string()).collect();
+    let abc = [0.02, 1.57, 3.12];
+    let lib = rotormodal::correlate::standard_errors(
+        &spec,
+        &free,
+        MODES,
+        Some(&abc),
+        (SIGMA_F, SIGMA_SHAPE),
+    )
+    .unwrap();
+    let (own, _) = standard_errors(&abc, true);
+    for (l, o) in lib.iter().zip(&own) {
+        let l = l.expect("determined");
+        assert!((l - o).abs() <= 1e-9 * o, "{l} vs {o}");
+    }
+}
+
+#[test]
+fn proposed_points_tell_the_first_five_modes_apart_better_than_a_b_c() {
+    let rotor = common::load("models/exciter.toml", &[]);
+    let abc = rotormodal::correlate::evaluate_points(&rotor, MODES, &[0.02, 1.57, 3.12]).unwrap();
+    for count in [3, 4] {
+        let p = rotormodal::correlate::place_points(&rotor, MODES, count).unwrap();
+        assert_eq!(p.positions_m.len(), count);
+        assert!(p.positions_m.windows(2).all(|w| w[0] < w[1]));
+        // A, B, C: modes 2 and 4 are one shape there (0.995); the proposal separates all.
+        assert!(abc.worst > 0.99, "{}", abc.worst);
+        assert!(
+            p.worst < 0.65,
+            "{count} points: largest AutoMAC {}",
+            p.worst
+        );
+    }
+    let four = rotormodal::correlate::place_points(&rotor, MODES, 4).unwrap();
+    let three = rotormodal::correlate::place_points(&rotor, MODES, 3).unwrap();
+    assert!(
+        four.worst <= three.worst,
+        "a point more cannot make it worse (greedy)"
+    );
+}
+
+#[test]
+fn the_points_command_compares_its_proposal_with_the_current_points() {
+    let v = common::cli_json(&[
+        "points",
+        "models/exciter.toml",
+        "--count",
+        "4",
+        "--against",
+        "0.02,1.57,3.12",
+        "--free",
+        "materials.armature.youngs_modulus,sleeves.armature.contact.k_w",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["proposed"]["positions_m"].as_array().unwrap().len(), 4);
+    let worst = |k: &str| v[k]["worst"].as_f64().unwrap();
+    assert!(worst("proposed") < worst("against"));
+    let se = &v["standard_errors"];
+    let e_a = |k: &str| se[k][0].as_f64().unwrap();
+    assert!(e_a("proposed") < e_a("against") && e_a("against") < e_a("frequencies_only"));
+    let (code, _, err) = common::cli(&["points", "models/exciter.toml", "--count", "1"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("--count"), "{err}");
+}

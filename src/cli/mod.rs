@@ -5,6 +5,7 @@ mod compare;
 mod identify;
 mod modes;
 mod peaks;
+mod points;
 mod run;
 mod scan;
 mod signal_args;
@@ -49,6 +50,9 @@ enum Command {
     Synth(synth::SynthArgs),
     /// Whirl frequencies against running speed, critical speeds and a Campbell plot.
     Campbell(campbell::CampbellArgs),
+    /// Propose measuring points that tell a rotor's first modes apart (AutoMAC), and what
+    /// shapes there would tell about free parameters.
+    Points(points::PointsArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -148,6 +152,7 @@ pub fn main() -> i32 {
         Command::Peaks(a) => peaks::run(&a),
         Command::Identify(a) => identify::run(&a),
         Command::Synth(a) => synth::run(&a),
+        Command::Points(a) => points::run(&a),
     };
     match result {
         Ok(()) => 0,

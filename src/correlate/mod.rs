@@ -5,6 +5,8 @@
 
 pub mod mac;
 pub mod pairing;
+pub mod placement;
 
 pub use mac::{auto_mac, close_pairs, cross_mac, mac_matrix, mac_real};
 pub use pairing::{pair_by_mac, MacPair, DEFAULT_MAC_THRESHOLD};
+pub use placement::{evaluate_points, place_points, standard_errors, Placement};
