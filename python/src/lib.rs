@@ -166,19 +166,9 @@ impl Rotor {
         modes: usize,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let rows = py
-            .detach(|| {
-                let solver = ExactSolver::new(&self.rotor);
-                let f = solver
-                    .natural_frequencies(SearchLimit::Count {
-                        count: modes,
-                        fmax_hz: None,
-                    })?
-                    .frequencies_hz;
-                f.iter()
-                    .map(|fk| Ok(solver.mode_shape_at(*fk, 300, &x_m)?.1))
-                    .collect::<Result<Vec<Vec<f64>>, rotormodal::model::ModelError>>()
-            })
-            .map_err(err)?;
+            .detach(|| rotormodal::correlate::model_shapes_at(&self.rotor, modes, &x_m))
+            .map_err(err)?
+            .1;
         PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
     }
 

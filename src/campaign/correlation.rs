@@ -23,7 +23,8 @@ pub struct Correlation {
     pub measured_hz: Vec<f64>,
     /// The model modes (columns), ascending, Hz.
     pub model_hz: Vec<f64>,
-    /// The model's W at the points, one row per model mode (normalised as its shape).
+    /// The model's W at the points, one row per model mode (each mode's scale arbitrary: the
+    /// MAC does not see it).
     pub model_at_points: Vec<Vec<f64>>,
     /// MAC, measured rows × model columns.
     pub matrix: Vec<Vec<f64>>,

@@ -37,8 +37,12 @@ fn worst(auto: &[Vec<f64>]) -> f64 {
     w
 }
 
-/// The first `modes` flexible frequencies and the shapes W at `at_m` (one row per mode).
-fn shapes_at(
+/// The first `modes` flexible frequencies of `rotor` and each mode's W at `at_m` (one row per
+/// mode; exact, each mode normalised so that its largest |W| along all bodies is 1).
+///
+/// # Errors
+/// [`ModelError`] for positions off the shaft or shapes that cannot be computed.
+pub fn model_shapes_at(
     rotor: &Rotor,
     modes: usize,
     at_m: &[f64],
@@ -52,7 +56,7 @@ fn shapes_at(
         .frequencies_hz;
     let w = f
         .iter()
-        .map(|fr| Ok(solver.mode_shape_at(*fr, 2, at_m)?.1))
+        .map(|fr| Ok(solver.mode_shape_at(*fr, 300, at_m)?.1))
         .collect::<Result<Vec<_>, ModelError>>()?;
     Ok((f, w))
 }
@@ -68,7 +72,7 @@ fn as_complex(w: &[Vec<f64>], pick: &[usize]) -> Vec<Vec<Complex64>> {
 /// # Errors
 /// [`ModelError`] for positions off the shaft or shapes that cannot be computed.
 pub fn evaluate_points(rotor: &Rotor, modes: usize, at_m: &[f64]) -> Result<Placement, ModelError> {
-    let (f, w) = shapes_at(rotor, modes, at_m)?;
+    let (f, w) = model_shapes_at(rotor, modes, at_m)?;
     let all: Vec<usize> = (0..at_m.len()).collect();
     let auto = auto_mac(&as_complex(&w, &all));
     Ok(Placement {
@@ -100,7 +104,7 @@ pub fn place_points(rotor: &Rotor, modes: usize, count: usize) -> Result<Placeme
     let grid: Vec<f64> = (0..CANDIDATES)
         .map(|k| l * k as f64 / (CANDIDATES - 1) as f64)
         .collect();
-    let (_, w) = shapes_at(rotor, modes, &grid)?;
+    let (_, w) = model_shapes_at(rotor, modes, &grid)?;
     let score = |pick: &[usize]| {
         let a = auto_mac(&as_complex(&w, pick));
         let off: f64 = a
@@ -181,7 +185,7 @@ pub fn standard_errors(
                 })?;
             s.set_number(&free[k], v * d.exp())?;
         }
-        let (f, w) = shapes_at(&s.build()?, modes, at)?;
+        let (f, w) = model_shapes_at(&s.build()?, modes, at)?;
         // Unit norm, the largest component positive: the shape as a test measures it.
         let w = w
             .into_iter()
