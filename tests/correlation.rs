@@ -121,3 +121,37 @@ fn the_shipped_campaign_pairs_by_shape_as_the_paper_did_and_warns_where_three_po
     assert_eq!(v["mac"]["matrix"].as_array().unwrap().len(), 5);
     assert!(v["identification"]["pairs"][0]["mac"].as_f64().unwrap() > 0.99);
 }
+
+#[test]
+fn a_measured_mode_left_unpaired_by_the_identification_gets_no_pairing_warning_and_no_panic() {
+    use rotormodal::campaign::Correlation;
+    use rotormodal::correlate::MacPair;
+    let c = Correlation {
+        points: vec!["A".into(), "B".into()],
+        measured_hz: vec![100.0, 200.0],
+        model_hz: vec![101.0, 199.0],
+        model_at_points: vec![vec![1.0, 0.0], vec![0.0, 1.0]],
+        matrix: vec![vec![0.99, 0.01], vec![0.01, 0.99]],
+        auto_mac: vec![vec![1.0, 0.0], vec![0.0, 1.0]],
+        pairs: vec![
+            MacPair {
+                measured: 0,
+                model: Some(0),
+                mac: 0.99,
+            },
+            MacPair {
+                measured: 1,
+                model: Some(1),
+                mac: 0.99,
+            },
+        ],
+        threshold: 0.6,
+    };
+    // Measured mode 2 unpaired by the identification, mode 1 paired against its shape.
+    let w = c.warnings(Some(&[Some(1), None]));
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].contains("measured mode 1") && w[0].contains("model mode 2"),
+        "{w:?}"
+    );
+}

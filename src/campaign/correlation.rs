@@ -54,11 +54,7 @@ impl Correlation {
             .iter()
             .map(|f| Ok(solver.mode_shape_at(*f, 2, &shapes.positions_m)?.1))
             .collect::<Result<Vec<_>, ModelError>>()?;
-        let measured: Vec<Vec<Complex64>> = shapes
-            .modes
-            .iter()
-            .map(|m| m.shape.iter().map(|c| Complex64::new(c[0], c[1])).collect())
-            .collect();
+        let measured: Vec<Vec<Complex64>> = shapes.modes.iter().map(|m| m.complex()).collect();
         let measured_hz: Vec<f64> = shapes.modes.iter().map(|m| m.frequency_hz).collect();
         let matrix = mac_matrix(&measured, &model_at_points);
         let pairs = pair_by_mac(&matrix, &measured_hz, &model_hz, DEFAULT_MAC_THRESHOLD);
@@ -76,8 +72,8 @@ impl Correlation {
 
     /// What the reader should know: modes the points cannot tell apart, measured modes with
     /// no model partner, and pairs by frequency (`paired_by`: measured i → 0-based model
-    /// mode) that shapes contradict.
-    pub fn warnings(&self, paired_by: Option<&[usize]>) -> Vec<String> {
+    /// mode, `None` where it is unpaired) that shapes contradict.
+    pub fn warnings(&self, paired_by: Option<&[Option<usize>]>) -> Vec<String> {
         let mut w = Vec::new();
         let points = self.points.join(", ");
         for (i, j, v) in close_pairs(&self.auto_mac, AUTO_MAC_WARNING) {
@@ -108,8 +104,8 @@ impl Correlation {
                 ));
             }
         }
-        for (i, &k) in paired_by.unwrap_or(&[]).iter().enumerate() {
-            let Some(by_shape) = self.pairs.get(i).and_then(|p| p.model) else {
+        for (i, k) in paired_by.unwrap_or(&[]).iter().enumerate() {
+            let (Some(k), Some(by_shape)) = (*k, self.pairs.get(i).and_then(|p| p.model)) else {
                 continue;
             };
             if by_shape != k {

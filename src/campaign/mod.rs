@@ -221,7 +221,7 @@ pub fn run(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let r = identify_step(id, &rotor, &measured_hz, shapes, progress)?;
+            let r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -232,9 +232,13 @@ pub fn run(
         Some(Ok(shapes)) => {
             progress("correlating measured and model shapes (MAC)");
             let c = Correlation::new(shapes, &model)?;
-            let by_frequency: Option<Vec<usize>> = identification
-                .as_ref()
-                .map(|id| id.pairs.iter().map(|p| p.model_mode - 1).collect());
+            // Model mode 0: a measured mode pairing by MAC left unpaired.
+            let by_frequency: Option<Vec<Option<usize>>> = identification.as_ref().map(|id| {
+                id.pairs
+                    .iter()
+                    .map(|p| p.model_mode.checked_sub(1))
+                    .collect()
+            });
             warnings.extend(c.warnings(by_frequency.as_deref()));
             Some(c)
         }
@@ -298,6 +302,7 @@ fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
 
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
+    campaign: &Path,
     id: &IdentifySpec,
     rotor: &RotorSpec,
     measured_hz: &[f64],
@@ -306,23 +311,14 @@ fn identify_step(
 ) -> Result<Identification, CampaignError> {
     let shapes = shapes.map(|s| crate::identify::PointShapes {
         positions_m: s.positions_m.clone(),
-        shapes: s
-            .modes
-            .iter()
-            .map(|m| {
-                m.shape
-                    .iter()
-                    .map(|c| num_complex::Complex64::new(c[0], c[1]))
-                    .collect()
-            })
-            .collect(),
+        shapes: s.modes.iter().map(PointShape::complex).collect(),
     });
     // By order unless the campaign asks otherwise (`pairing = "mac"` pairs by shape inside the
     // loop; not yet the default: see the README on what it does to the shipped campaign).
     let pairing = id.pairing.unwrap_or(Pairing::Order);
     if pairing == Pairing::Mac && shapes.is_none() {
         return Err(CampaignError::Invalid {
-            path: "[identify]".into(),
+            path: campaign.display().to_string(),
             message: "identify.pairing: expected shapes at the campaign's points for pairing = \"mac\" (recordings with a force, hit and response at named [points]), found none".into(),
         });
     }

@@ -118,9 +118,10 @@ fn warn_nodes(s: &MeasuredShapes, warnings: &mut Vec<String>) {
         let near: Vec<String> = s
             .points
             .iter()
-            .zip(&m.shape)
-            .filter(|(_, c)| (c[0] * c[0] + c[1] * c[1]).sqrt() < 0.05)
-            .map(|(p, c)| format!("{p} (|φ| = {:.3})", (c[0] * c[0] + c[1] * c[1]).sqrt()))
+            .zip(m.complex())
+            .map(|(p, c)| (p, c.norm()))
+            .filter(|(_, a)| *a < 0.05)
+            .map(|(p, a)| format!("{p} (|φ| = {a:.3})"))
             .collect();
         if !near.is_empty() {
             warnings.push(format!(

@@ -38,6 +38,16 @@ pub struct PointShape {
     pub mass_normalised: Option<Vec<f64>>,
 }
 
+impl PointShape {
+    /// The normalised shape as complex numbers, a component per point.
+    pub fn complex(&self) -> Vec<Complex64> {
+        self.shape
+            .iter()
+            .map(|c| Complex64::new(c[0], c[1]))
+            .collect()
+    }
+}
+
 /// The estimated modes at the campaign's points.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MeasuredShapes {

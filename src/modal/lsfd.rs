@@ -214,12 +214,17 @@ fn local_rms(frequencies_hz: &[f64], lines: &[usize], misfit: &DVector<f64>, f_h
         .sqrt()
 }
 
+/// Σ re², Σ im², Σ re·im of a shape's components: its scatter in the complex plane.
+fn scatter(shape: &[Complex64]) -> (f64, f64, f64) {
+    shape.iter().fold((0.0, 0.0, 0.0), |(xx, yy, xy), c| {
+        (xx + c.re * c.re, yy + c.im * c.im, xy + c.re * c.im)
+    })
+}
+
 /// Modal phase collinearity of a complex shape: ((λ₁ − λ₂)/(λ₁ + λ₂))² of the 2 × 2 matrix of
 /// its real and imaginary parts' products.
 pub fn mpc(shape: &[Complex64]) -> f64 {
-    let sxx: f64 = shape.iter().map(|c| c.re * c.re).sum();
-    let syy: f64 = shape.iter().map(|c| c.im * c.im).sum();
-    let sxy: f64 = shape.iter().map(|c| c.re * c.im).sum();
+    let (sxx, syy, sxy) = scatter(shape);
     let tr = sxx + syy;
     if tr == 0.0 {
         return 0.0;
@@ -234,9 +239,7 @@ pub fn mpc(shape: &[Complex64]) -> f64 {
 /// Roeck, "Fully automated (operational) modal analysis", MSSP 29, 2012). 0 for a real
 /// (normal) mode, up to 45° for scattered phases.
 pub fn mpd_deg(shape: &[Complex64]) -> f64 {
-    let sxx: f64 = shape.iter().map(|c| c.re * c.re).sum();
-    let syy: f64 = shape.iter().map(|c| c.im * c.im).sum();
-    let sxy: f64 = shape.iter().map(|c| c.re * c.im).sum();
+    let (sxx, syy, sxy) = scatter(shape);
     // The principal axis's angle.
     let theta = 0.5 * (2.0 * sxy).atan2(sxx - syy);
     let axis = Complex64::from_polar(1.0, theta);

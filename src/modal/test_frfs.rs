@@ -212,6 +212,9 @@ impl TestFrfs {
 /// The rows of the FRF matrix of FRFs labelled (recording, channel), as [`TestFrfs::rows`].
 fn frf_matrix(labels: &[(String, String)], forced: bool) -> Vec<Vec<usize>> {
     let single = || (0..labels.len()).map(|k| vec![k]).collect();
+    if labels.is_empty() {
+        return Vec::new();
+    }
     let mut recordings: Vec<&str> = Vec::new();
     for (r, _) in labels {
         if !recordings.contains(&r.as_str()) {

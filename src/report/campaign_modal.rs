@@ -97,7 +97,7 @@ pub fn json(m: &CampaignModal) -> serde_json::Value {
 fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
     match &r.identification {
         Some(id) => (0..modes)
-            .map(|i| id.pairs.get(i).map(|p| p.model_mode.saturating_sub(1)))
+            .map(|i| id.pairs.get(i).and_then(|p| p.model_mode.checked_sub(1)))
             .collect(),
         None => (0..modes).map(Some).collect(),
     }

@@ -59,14 +59,7 @@ impl WindowKind {
                     })
                     .collect()
             }
-            WindowKind::Exponential { .. } => {
-                let tau = self
-                    .tau_s(n as f64 / sample_rate_hz)
-                    .unwrap_or(f64::INFINITY);
-                (0..n)
-                    .map(|i| (-(i as f64) / sample_rate_hz / tau).exp())
-                    .collect()
-            }
+            WindowKind::Exponential { .. } => self.values_from_trigger(n, sample_rate_hz, 0),
         }
     }
 }

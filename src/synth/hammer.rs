@@ -179,8 +179,8 @@ fn accelerance_response(modes: &[ModalTerm], f: &[f64], fs: f64) -> Vec<f64> {
             })
             .sum();
         *x *= h / period as f64;
-        // The inverse of a real signal's spectrum has real ends.
-        if k == 0 || (k == last && period % 2 == 0) {
+        // The inverse of a real signal's spectrum has real ends (the period is even).
+        if k == 0 || k == last {
             x.im = 0.0;
         }
     }
