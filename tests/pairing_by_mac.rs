@@ -5,7 +5,7 @@
 mod common;
 use num_complex::Complex64;
 use rotormodal::identify::{identify, IdentifyOptions, Pairing, Parameter, PointShapes};
-use rotormodal::model::{ExactSolver, RotorSpec};
+use rotormodal::model::{ExactSolver, RotorPoint, RotorSpec};
 
 const FREE: [&str; 2] = ["sleeves.armature.contact.k_w", "materials.armature.density"];
 /// Points A, B, C of the paper and a fourth, D, off the nodes that make modes 2 and 4 look
@@ -32,7 +32,7 @@ fn measured_without_mode_4() -> (Vec<f64>, PointShapes) {
     (
         keep.iter().map(|&k| f[k]).collect(),
         PointShapes {
-            positions_m: AT.to_vec(),
+            points: AT.iter().map(|x| RotorPoint::shaft(*x)).collect(),
             shapes,
         },
     )

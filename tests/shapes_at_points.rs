@@ -78,3 +78,54 @@ fn modes_at_prints_the_deflection_at_the_points_and_refuses_points_off_the_shaft
         "{err}"
     );
 }
+
+/// The sleeve's own deflection at its sample positions, and the sleeve's balance of forces in
+/// a free vibration: its ends are free, so the contact's total force equals its inertia,
+/// ω² ∫ρA_s W_s dx = ∫k_w (W_s − W) dx (paper eqs. 4–5 integrated along the sleeve).
+#[test]
+fn deflection_on_a_sleeve_is_the_sleeves_own_and_balances_the_contact_force() {
+    use rotormodal::model::RotorPoint;
+    let rotor = common::load("models/exciter.toml", &[]);
+    let solver = ExactSolver::new(&rotor);
+    let sleeve = &rotor.sleeves()[0];
+    let rho_a = rotor.properties(&sleeve.body.sections[0]).rho_a;
+    for f in common::first_modes(&rotor, 5) {
+        let (shape, _) = solver.mode_shape_at(f, 4000, &[]).unwrap();
+        let samples = &shape.sleeves[0].1;
+        let p = samples[samples.len() / 3];
+        let (_, w) = solver
+            .mode_shape_at_points(
+                f,
+                4000,
+                &[
+                    RotorPoint::sleeve(&sleeve.name, p.x_m),
+                    RotorPoint::shaft(p.x_m),
+                ],
+            )
+            .unwrap();
+        assert!((w[0] - p.w).abs() < 1e-12, "{f} Hz: {} vs {}", w[0], p.w);
+        assert!((w[1] - shape.shaft_deflection_at(p.x_m)).abs() < 2e-5);
+        let omega2 = (2.0 * std::f64::consts::PI * f).powi(2);
+        let (mut inertia, mut contact) = (0.0, 0.0);
+        for s in samples.windows(2) {
+            let dx = s[1].x_m - s[0].x_m;
+            let mid = |a: f64, b: f64| 0.5 * (a + b) * dx;
+            inertia += omega2 * rho_a * mid(s[0].w, s[1].w);
+            let gap = |q: &rotormodal::model::ShapePoint| q.w - shape.shaft_deflection_at(q.x_m);
+            contact += sleeve.contact.k_w * mid(gap(&s[0]), gap(&s[1]));
+        }
+        let scale = inertia.abs().max(contact.abs());
+        assert!(
+            (inertia - contact).abs() < 2e-3 * scale,
+            "{f} Hz: inertia {inertia:.6e} vs contact {contact:.6e}"
+        );
+    }
+    // A sleeve the rotor does not have, and a point beyond the sleeve's ends.
+    let f = common::first_modes(&rotor, 1)[0];
+    assert!(solver
+        .mode_shape_at_points(f, 100, &[RotorPoint::sleeve("rotor", 1.0)])
+        .is_err());
+    assert!(solver
+        .mode_shape_at_points(f, 100, &[RotorPoint::sleeve(&sleeve.name, 0.1)])
+        .is_err());
+}

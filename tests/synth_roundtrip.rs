@@ -1,7 +1,7 @@
 //! Recordings made from the model go back to the model: synth, then peaks, then identify.
 mod common;
 use rotormodal::identify::{identify, IdentifyOptions, Parameter};
-use rotormodal::model::{ExactSolver, RotorSpec, SearchLimit};
+use rotormodal::model::{ExactSolver, RotorPoint, RotorSpec, SearchLimit};
 use rotormodal::signal::analysis::{analyze_file, combine_files, ChainOptions};
 use rotormodal::signal::io::ReadOptions;
 use rotormodal::signal::spectrum::Analyzer;
@@ -29,7 +29,7 @@ fn hammer_test(
     path: &std::path::Path,
     an: &mut Analyzer,
 ) -> rotormodal::signal::analysis::FileResult {
-    let terms = modal_terms(rotor, hit_m, 3.12, 5, None, &[0.008]).unwrap();
+    let terms = modal_terms(rotor, &RotorPoint::shaft(hit_m), &RotorPoint::shaft(3.12), 5, None, &[0.008]).unwrap();
     let s = simulate(&terms, &test());
     write_recording(
         path,

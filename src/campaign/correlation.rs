@@ -52,7 +52,7 @@ impl Correlation {
             .collect();
         let model_at_points = model_hz
             .iter()
-            .map(|f| Ok(solver.mode_shape_at(*f, 2, &shapes.positions_m)?.1))
+            .map(|f| Ok(solver.mode_shape_at_points(*f, 2, &shapes.locations)?.1))
             .collect::<Result<Vec<_>, ModelError>>()?;
         let measured: Vec<Vec<Complex64>> = shapes.modes.iter().map(|m| m.complex()).collect();
         let measured_hz: Vec<f64> = shapes.modes.iter().map(|m| m.frequency_hz).collect();

@@ -205,7 +205,7 @@ pub fn run(
     let modal = match spec.signal.method {
         EstimationMethod::Lscf => {
             progress("modal estimation: poles, stabilization, shapes at the points");
-            modal::estimate_step(&outcomes, &spec.points, &spec.signal, &mut warnings)
+            modal::estimate_step(&outcomes, &spec.rotor_points(), &spec.signal, &mut warnings)
         }
         EstimationMethod::Peak => None,
     };
@@ -271,14 +271,25 @@ fn rotor_with_points(
     for (k, v) in &spec.set {
         rotor.set(k, &v.to_string())?;
     }
-    let length = rotor.build()?.length_m();
-    for (name, x) in &spec.points {
-        if !(x.is_finite() && *x >= 0.0 && *x <= length) {
+    let built = rotor.build()?;
+    let length = built.length_m();
+    for (name, point) in spec.rotor_points() {
+        let x = point.x_m;
+        let message = match built.locate(&point) {
+            _ if !x.is_finite() => Some(format!("expected a finite position in m, found {x}")),
+            Ok(_) => None,
+            Err(_) if point.sleeve_name().is_none() => Some(format!(
+                "expected a position on the shaft, 0 to {length:.4} m from its left end, found {x} m"
+            )),
+            Err(crate::model::ModelError::BadSetting {
+                expected, found, ..
+            }) => Some(format!("expected {expected}, found {found}")),
+            Err(e) => Some(e.to_string()),
+        };
+        if let Some(message) = message {
             return Err(CampaignError::Invalid {
                 path: campaign.display().to_string(),
-                message: format!(
-                    "points.{name}: expected a position on the shaft, 0 to {length:.4} m from its left end, found {x} m"
-                ),
+                message: format!("points.{name}: {message}"),
             });
         }
     }
@@ -310,7 +321,7 @@ fn identify_step(
     progress: &mut dyn FnMut(&str),
 ) -> Result<Identification, CampaignError> {
     let shapes = shapes.map(|s| crate::identify::PointShapes {
-        positions_m: s.positions_m.clone(),
+        points: s.locations.clone(),
         shapes: s.modes.iter().map(PointShape::complex).collect(),
     });
     // By order unless the campaign asks otherwise (`pairing = "mac"` pairs by shape inside the

@@ -29,7 +29,7 @@ impl CampaignModal {
 /// take the test (the peak picker's list is then the measured one).
 pub(super) fn estimate_step(
     outcomes: &[RecordingOutcome],
-    points: &BTreeMap<String, f64>,
+    points: &BTreeMap<String, crate::model::RotorPoint>,
     signal: &super::SignalSpec,
     warnings: &mut Vec<String>,
 ) -> Option<CampaignModal> {

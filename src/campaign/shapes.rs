@@ -4,6 +4,7 @@
 //! matrix, so one mode's residues over them are its shape at the other points
 //! (H_jk = H_kj by reciprocity, so either role serves).
 
+use crate::model::RotorPoint;
 use crate::modal::{mass_normalised, FrfKind, ModalEstimate};
 use num_complex::Complex64;
 use std::collections::BTreeMap;
@@ -57,6 +58,8 @@ pub struct MeasuredShapes {
     pub points: Vec<String>,
     /// Their positions, m from the shaft's left end.
     pub positions_m: Vec<f64>,
+    /// The points on the rotor (the shaft, or a sleeve), in the order of `points`.
+    pub locations: Vec<RotorPoint>,
     /// One per estimated mode, ascending.
     pub modes: Vec<PointShape>,
     /// What was left out and why (FRFs without the reference, units that are not SI).
@@ -72,7 +75,7 @@ pub struct MeasuredShapes {
 pub fn shapes_at_points(
     estimate: &ModalEstimate,
     frfs: &[Option<FrfPoints>],
-    positions_m: &BTreeMap<String, f64>,
+    locations: &BTreeMap<String, RotorPoint>,
 ) -> Result<MeasuredShapes, String> {
     if estimate.response_only {
         return Err("the recordings have no force: their free-decay spectra carry each hit's unknown force, so shapes compare only within one recording".into());
@@ -101,7 +104,7 @@ pub fn shapes_at_points(
         rows.entry(other.as_str()).or_default().push(k);
     }
     let mut points: Vec<&str> = rows.keys().copied().collect();
-    points.sort_by(|a, b| positions_m[*a].total_cmp(&positions_m[*b]));
+    points.sort_by(|a, b| locations[*a].x_m.total_cmp(&locations[*b].x_m));
     let driving = points.iter().position(|p| *p == reference);
     let kind = uniform_kind(frfs, &rows);
     if driving.is_none() {
@@ -138,7 +141,8 @@ pub fn shapes_at_points(
         .collect();
     Ok(MeasuredShapes {
         reference: reference.clone(),
-        positions_m: points.iter().map(|p| positions_m[*p]).collect(),
+        positions_m: points.iter().map(|p| locations[*p].x_m).collect(),
+        locations: points.iter().map(|p| locations[*p].clone()).collect(),
         points: points.iter().map(ToString::to_string).collect(),
         modes,
         notes,

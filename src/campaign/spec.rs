@@ -1,5 +1,6 @@
 use super::CampaignError;
 use crate::identify::{IdentifyOptions, Objective, Pairing};
+use crate::model::RotorPoint;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -17,9 +18,10 @@ pub struct CampaignSpec {
     /// Overrides of the rotor file, as `--set`.
     #[serde(default)]
     pub set: BTreeMap<String, f64>,
-    /// Measuring points: name → position on the shaft, m from its left end.
+    /// Measuring points: name → position on the shaft, m from its left end, or a point on a
+    /// sleeve (`{ body = "armature", x = 1.57 }`, x also from the shaft's left end).
     #[serde(default)]
-    pub points: BTreeMap<String, f64>,
+    pub points: BTreeMap<String, PointSpec>,
     /// The recordings, one per hit point (or more).
     pub recordings: Vec<RecordingSpec>,
     #[serde(default)]
@@ -27,6 +29,32 @@ pub struct CampaignSpec {
     pub signal: SignalSpec,
     /// `[identify]`: the parameters to fit, if any.
     pub identify: Option<IdentifySpec>,
+}
+
+/// A `[points]` entry.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum PointSpec {
+    /// On the shaft, m from its left end.
+    Shaft(f64),
+    /// On a body: `body = "shaft"` or a sleeve's name, `x` m from the shaft's left end.
+    On {
+        /// `shaft`, or the name of a `[[sleeves]]` entry.
+        body: String,
+        /// Position, m from the shaft's left end.
+        x: f64,
+    },
+}
+
+impl PointSpec {
+    /// The point on the rotor.
+    pub fn rotor_point(&self) -> RotorPoint {
+        match self {
+            PointSpec::Shaft(x) => RotorPoint::shaft(*x),
+            PointSpec::On { body, x } if body == "shaft" => RotorPoint::shaft(*x),
+            PointSpec::On { body, x } => RotorPoint::sleeve(body.clone(), *x),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -107,6 +135,14 @@ fn default_starts() -> usize {
 }
 
 impl CampaignSpec {
+    /// The `[points]` on the rotor, by name.
+    pub fn rotor_points(&self) -> BTreeMap<String, RotorPoint> {
+        self.points
+            .iter()
+            .map(|(k, v)| (k.clone(), v.rotor_point()))
+            .collect()
+    }
+
     /// Reads and checks a campaign file.
     ///
     /// # Errors

@@ -3,7 +3,7 @@ use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use rotormodal::model::analysis::natural_frequencies;
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
-use rotormodal::model::{ExactSolver, Indicator, ModeShape, ModesReport, SearchLimit};
+use rotormodal::model::{ExactSolver, Indicator, ModeShape, ModesReport, RotorPoint, SearchLimit};
 use rotormodal::report::{Format, Table};
 use std::path::PathBuf;
 
@@ -49,16 +49,17 @@ pub struct ModesArgs {
     /// Plot the mode shapes as SVG (paper Fig. 8).
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
-    /// Print each mode's deflection W at these positions on the shaft, m from its left end
-    /// (exact, normalised as the shapes: largest |W| along all bodies 1); JSON gains `at_m`
-    /// and `w_at` (one row per mode).
+    /// Print each mode's deflection W at these positions on the shaft, m from its left end, or
+    /// on a sleeve as `SLEEVE@M` (its own W, x also from the shaft's left end), exact and
+    /// normalised as the shapes (largest |W| along all bodies 1); JSON gains `at_m`, `at_body`
+    /// (`shaft` or the sleeve) and `w_at` (one row per mode).
     #[arg(
         long,
-        value_name = "M[,M...]",
+        value_name = "M|SLEEVE@M[,...]",
         value_delimiter = ',',
         allow_negative_numbers = true
     )]
-    at: Vec<f64>,
+    at: Vec<RotorPoint>,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
 }
@@ -152,17 +153,25 @@ fn print_with_points(
     let w_at: Vec<Vec<f64>> = report
         .frequencies_hz
         .iter()
-        .map(|&f| Ok(solver.mode_shape_at(f, 300, &a.at)?.1))
+        .map(|&f| Ok(solver.mode_shape_at_points(f, 300, &a.at)?.1))
         .collect::<Result<_, rotormodal::model::ModelError>>()?;
     let format: Format = a.format.into();
     if format == Format::Json {
         let mut v = serde_json::to_value(report)?;
-        v["at_m"] = serde_json::json!(a.at);
+        v["at_m"] = serde_json::json!(a.at.iter().map(|p| p.x_m).collect::<Vec<_>>());
+        v["at_body"] = serde_json::json!(a
+            .at
+            .iter()
+            .map(|p| p.sleeve_name().unwrap_or("shaft"))
+            .collect::<Vec<_>>());
         v["w_at"] = serde_json::json!(w_at);
         return super::emit(&(serde_json::to_string_pretty(&v)? + "\n"));
     }
     let mut head = vec!["mode".to_string(), "frequency_hz".to_string()];
-    head.extend(a.at.iter().map(|x| format!("W({x} m)")));
+    head.extend(a.at.iter().map(|p| match p.sleeve_name() {
+        None => format!("W({} m)", p.x_m),
+        Some(s) => format!("W({s}@{} m)", p.x_m),
+    }));
     let mut t = Table::new(&head.iter().map(String::as_str).collect::<Vec<_>>());
     for (k, (f, w)) in report.frequencies_hz.iter().zip(&w_at).enumerate() {
         let mut row = vec![(k + 1).to_string(), format!("{f:.4}")];

@@ -2,6 +2,7 @@ use super::{RotorArgs, UsageError};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use rotormodal::synth::{modal_terms, simulate, write_recording, HammerTest, OutputFormat};
+use rotormodal::model::RotorPoint;
 use std::path::PathBuf;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -16,12 +17,13 @@ pub enum SynthFormat {
 pub struct SynthArgs {
     #[command(flatten)]
     rotor: RotorArgs,
-    /// Hit position on the shaft, m from its left end.
-    #[arg(long, allow_negative_numbers = true, value_name = "M")]
-    hit: f64,
-    /// Response (accelerometer) position on the shaft, m from its left end.
-    #[arg(long, allow_negative_numbers = true, value_name = "M")]
-    response: f64,
+    /// Hit position on the shaft, m from its left end, or on a sleeve as `SLEEVE@M` (x also
+    /// from the shaft's left end).
+    #[arg(long, allow_negative_numbers = true, value_name = "M|SLEEVE@M")]
+    hit: RotorPoint,
+    /// Response (accelerometer) position, as --hit.
+    #[arg(long, allow_negative_numbers = true, value_name = "M|SLEEVE@M")]
+    response: RotorPoint,
     /// Replace the model's natural frequencies mode by mode (shapes kept), Hz.
     #[arg(long, value_delimiter = ',', value_name = "HZ,...")]
     frequencies: Option<Vec<f64>>,
@@ -75,8 +77,8 @@ pub fn run(a: &SynthArgs) -> Result<()> {
     check_ranges(a)?;
     let terms = modal_terms(
         &rotor,
-        a.hit,
-        a.response,
+        &a.hit,
+        &a.response,
         a.modes,
         a.frequencies.as_deref(),
         &a.damping,
@@ -86,7 +88,7 @@ pub fn run(a: &SynthArgs) -> Result<()> {
     let format = output_format(a)?;
     write_recording(&a.out, format, a.fs, &s.force_n, &s.acceleration_m_s2, None)?;
     eprintln!(
-        "wrote {}: {} hits, {} modes ({}), hit at {} m, response at {} m",
+        "wrote {}: {} hits, {} modes ({}), hit at {}, response at {}",
         a.out.display(),
         a.hits,
         terms.iter().filter(|t| t.frequency_hz > 0.0).count(),
@@ -96,10 +98,18 @@ pub fn run(a: &SynthArgs) -> Result<()> {
             .map(|t| format!("{:.1} Hz", t.frequency_hz))
             .collect::<Vec<_>>()
             .join(", "),
-        a.hit,
-        a.response
+        at(&a.hit),
+        at(&a.response)
     );
     Ok(())
+}
+
+/// `0.02 m` on the shaft, `armature@1.57 m` on a sleeve.
+fn at(p: &RotorPoint) -> String {
+    match p.sleeve_name() {
+        None => format!("{} m", p.x_m),
+        Some(s) => format!("{s}@{} m", p.x_m),
+    }
 }
 
 /// The options clap cannot check by itself.

@@ -34,8 +34,8 @@ pub enum Pairing {
 /// Measured mode shapes at points on the shaft, for [`Pairing::Mac`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointShapes {
-    /// The points, m from the shaft's left end.
-    pub positions_m: Vec<f64>,
+    /// The points (on the shaft or a sleeve).
+    pub points: Vec<crate::model::RotorPoint>,
     /// One complex shape per measured frequency, a component per point.
     pub shapes: Vec<Vec<num_complex::Complex64>>,
 }
@@ -51,7 +51,7 @@ pub(crate) fn pair_by_shape(
     let solver = ExactSolver::new(rotor);
     let model = model_hz
         .iter()
-        .map(|f| Ok(solver.mode_shape_at(*f, 2, &shapes.positions_m)?.1))
+        .map(|f| Ok(solver.mode_shape_at_points(*f, 2, &shapes.points)?.1))
         .collect::<Result<Vec<_>, ModelError>>()?;
     let mac = crate::correlate::mac_matrix(&shapes.shapes, &model);
     Ok(crate::correlate::pair_by_mac(

@@ -27,6 +27,7 @@ pub mod exact;
 pub mod fe;
 pub mod modes;
 pub mod paper;
+pub mod point;
 mod sensitivity;
 pub use sensitivity::RootGuess;
 
@@ -41,6 +42,7 @@ pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};
+pub use point::{Carrier, RotorPoint, RotorPointSyntax};
 pub use rotor::{Body, Contact, Rotor, RotorParts, Sleeve, Station};
 pub use section::{BeamProperties, Section, Theory};
 pub use spec::{

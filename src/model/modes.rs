@@ -4,6 +4,7 @@
 
 use super::error::ModelError;
 use super::exact::ExactSolver;
+use super::point::RotorPoint;
 use std::f64::consts::PI;
 
 /// One sample of a mode shape.
@@ -33,17 +34,35 @@ pub struct ModeShape {
 impl ModeShape {
     /// W at `x_m` on the shaft, by linear interpolation between samples.
     pub fn shaft_deflection_at(&self, x_m: f64) -> f64 {
-        let p = &self.shaft;
-        match p.iter().position(|s| s.x_m >= x_m) {
-            None => p.last().map_or(0.0, |s| s.w),
-            Some(0) => p[0].w,
-            Some(i) => {
-                let (a, b) = (p[i - 1], p[i]);
-                if b.x_m == a.x_m {
-                    b.w
-                } else {
-                    a.w + (b.w - a.w) * (x_m - a.x_m) / (b.x_m - a.x_m)
-                }
+        interpolate(&self.shaft, x_m)
+    }
+}
+
+impl ModeShape {
+    /// W at `point` (on the shaft or a sleeve), by linear interpolation between the body's
+    /// samples; `None` on a sleeve the shape does not have.
+    pub fn deflection_at(&self, point: &RotorPoint) -> Option<f64> {
+        match point.sleeve_name() {
+            None => Some(self.shaft_deflection_at(point.x_m)),
+            Some(name) => {
+                let (_, p) = self.sleeves.iter().find(|(n, _)| n == name)?;
+                Some(interpolate(p, point.x_m))
+            }
+        }
+    }
+}
+
+/// W at `x_m` by linear interpolation between samples (the end values beyond them).
+fn interpolate(p: &[ShapePoint], x_m: f64) -> f64 {
+    match p.iter().position(|s| s.x_m >= x_m) {
+        None => p.last().map_or(0.0, |s| s.w),
+        Some(0) => p[0].w,
+        Some(i) => {
+            let (a, b) = (p[i - 1], p[i]);
+            if b.x_m == a.x_m {
+                b.w
+            } else {
+                a.w + (b.w - a.w) * (x_m - a.x_m) / (b.x_m - a.x_m)
             }
         }
     }
@@ -72,15 +91,29 @@ impl<'r> ExactSolver<'r> {
         samples: usize,
         at_m: &[f64],
     ) -> Result<(ModeShape, Vec<f64>), ModelError> {
+        let points: Vec<RotorPoint> = at_m.iter().map(|x| RotorPoint::shaft(*x)).collect();
+        self.mode_shape_at_points(frequency_hz, samples, &points)
+    }
+
+    /// The mode shape as [`ExactSolver::mode_shape`], and the deflection W of the body each
+    /// point names (the shaft, or a sleeve's own W, which differs from the shaft's under it by
+    /// the contact layer's deflection), exact and normalised as the shape.
+    ///
+    /// # Errors
+    /// [`ModelError::BadSetting`] for a point off its body or on a sleeve the rotor does not
+    /// have; otherwise as [`ExactSolver::mode_shape`].
+    pub fn mode_shape_at_points(
+        &self,
+        frequency_hz: f64,
+        samples: usize,
+        points: &[RotorPoint],
+    ) -> Result<(ModeShape, Vec<f64>), ModelError> {
+        let body = points
+            .iter()
+            .map(|p| self.rotor().locate(p))
+            .collect::<Result<Vec<_>, _>>()?;
+        let at_m: Vec<f64> = points.iter().map(|p| p.x_m).collect();
         let length = self.rotor().length_m();
-        if let Some(x) = at_m.iter().find(|x| !(**x >= 0.0 && **x <= length)) {
-            return Err(ModelError::setting(
-                crate::setting::Setting::At,
-                "",
-                format!("positions on the shaft, 0 to {length:.4} m"),
-                format!("{x} m"),
-            ));
-        }
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
         let u = self.null_vector(&mesh, omega)?;
@@ -94,12 +127,19 @@ impl<'r> ExactSolver<'r> {
             .map(|s| (s.name.clone(), Vec::new()))
             .collect();
         let mut mass = 0.0;
+        let zone_sleeve = |z: usize| self.zones()[z].sleeve.as_ref().map(|(si, _, _)| *si);
         for e in &mesh.elements {
             // The asked positions inside this element (the first element that holds a point
             // on a boundary takes it: W is continuous there).
             let mine: Vec<usize> = (0..at_m.len())
                 .filter(|&i| {
-                    at_w[i].is_nan() && at_m[i] >= e.x0_m && at_m[i] <= e.x0_m + e.length_m
+                    at_w[i].is_nan()
+                        && at_m[i] >= e.x0_m
+                        && at_m[i] <= e.x0_m + e.length_m
+                        && match body[i] {
+                            None => true,
+                            Some(si) => zone_sleeve(e.zone) == Some(si),
+                        }
                 })
                 .collect();
             if !mine.is_empty() {
@@ -108,7 +148,12 @@ impl<'r> ExactSolver<'r> {
                     .map(|&i| ((at_m[i] - e.x0_m) / e.length_m).clamp(0.0, 1.0))
                     .collect();
                 for (k, st) in self.element_states(e, omega, &u, &xi)?.iter().enumerate() {
-                    at_w[mine[k]] = st[0];
+                    // The state is (W, Φ, …) of the shaft, then (W, Φ, …) of the sleeve.
+                    at_w[mine[k]] = if body[mine[k]].is_some() {
+                        st[2]
+                    } else {
+                        st[0]
+                    };
                 }
             }
             let n = per(e.length_m);
@@ -203,3 +248,4 @@ impl<'r> ExactSolver<'r> {
         ))
     }
 }
+

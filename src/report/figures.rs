@@ -439,10 +439,11 @@ pub fn measured_shapes(
         else {
             continue;
         };
+        // Each point on its own body: a point on a sleeve follows the sleeve's curve.
         let at: Vec<f64> = measured
-            .positions_m
+            .locations
             .iter()
-            .map(|x| s.shaft_deflection_at(*x))
+            .map(|p| s.deflection_at(p).unwrap_or(0.0))
             .collect();
         let (scale, values) = match &m.mass_normalised {
             Some(phi) => (1.0 / s.modal_mass_kg.sqrt(), phi.clone()),

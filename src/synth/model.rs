@@ -2,7 +2,7 @@
 //! mode shapes of the exact solver (and the rigid-body modes of a free rotor).
 
 use super::hammer::ModalTerm;
-use crate::model::{ExactSolver, ModelError, Rotor, SearchLimit};
+use crate::model::{ExactSolver, ModelError, Rotor, RotorPoint, SearchLimit};
 use crate::setting::Setting;
 
 /// Mass, centre of mass and diametral inertia about it of the whole rotor (shaft, sleeves,
@@ -34,33 +34,31 @@ fn rigid_properties(rotor: &Rotor) -> (f64, f64, f64) {
     (m, xc, j)
 }
 
-/// Modal terms between `hit_m` and `response_m` (positions on the shaft from its left end):
+/// Modal terms between `hit` and `response` (points on the shaft or a sleeve):
 /// the first `count` flexible modes, their frequencies replaced by `frequencies_hz` where
 /// given (shapes kept), damping ratios from `damping` (one value for all, or one per mode), and
 /// for a free rotor its two rigid-body modes.
 ///
 /// # Errors
-/// [`ModelError::BadSetting`] for a hit or response point off the shaft or damping ratios
+/// [`ModelError::BadSetting`] for a hit or response point off its body or damping ratios
 /// outside (0, 1); [`ModelError::Numerical`] when a mode shape cannot be computed.
 pub fn modal_terms(
     rotor: &Rotor,
-    hit_m: f64,
-    response_m: f64,
+    hit: &RotorPoint,
+    response: &RotorPoint,
     count: usize,
     frequencies_hz: Option<&[f64]>,
     damping: &[f64],
 ) -> Result<Vec<ModalTerm>, ModelError> {
-    let l = rotor.length_m();
-    for (name, x) in [(Setting::Hit, hit_m), (Setting::Response, response_m)] {
-        if !(x >= 0.0 && x <= l) {
-            return Err(ModelError::setting(
-                name,
-                "",
-                format!("a position on the shaft, 0 to {l:.4} m"),
-                format!("{x} m"),
-            ));
+    for (name, p) in [(Setting::Hit, hit), (Setting::Response, response)] {
+        if let Err(ModelError::BadSetting {
+            expected, found, ..
+        }) = rotor.locate(p)
+        {
+            return Err(ModelError::setting(name, "", expected, found));
         }
     }
+    let (hit_m, response_m) = (hit.x_m, response.x_m);
     if damping.is_empty() || damping.iter().any(|z| !(*z > 0.0 && *z < 1.0)) {
         return Err(ModelError::setting(
             Setting::Damping,
@@ -85,8 +83,9 @@ pub fn modal_terms(
     let mut out = Vec::new();
     for (k, &f_model) in nf.frequencies_hz.iter().enumerate().take(n) {
         let shape = solver.mode_shape(f_model, 600)?;
-        let residue = shape.shaft_deflection_at(hit_m) * shape.shaft_deflection_at(response_m)
-            / shape.modal_mass_kg;
+        // Both points were located on the rotor: the shape has their bodies.
+        let at = |p: &RotorPoint| shape.deflection_at(p).unwrap_or(0.0);
+        let residue = at(hit) * at(response) / shape.modal_mass_kg;
         let f = frequencies_hz.map_or(f_model, |v| v[k]);
         let z = if damping.len() == 1 {
             damping[0]

@@ -1,0 +1,147 @@
+//! Points on a rotor's bodies: where a test measures and where the model is evaluated.
+
+use super::error::ModelError;
+use super::rotor::Rotor;
+use crate::setting::Setting;
+use std::fmt;
+
+/// The body a point lies on.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Carrier {
+    /// The shaft (the beam the sleeves sit on).
+    Shaft,
+    /// The sleeve of this name (a `[[sleeves]]` entry), e.g. an armature one can hit.
+    Sleeve(String),
+}
+
+/// A point on the shaft or on a sleeve, `x_m` from the shaft's left end in both cases (so a
+/// point on a sleeve and the shaft point under it share one position).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RotorPoint {
+    /// The body.
+    pub on: Carrier,
+    /// Position, m from the shaft's left end.
+    pub x_m: f64,
+}
+
+impl RotorPoint {
+    /// A point on the shaft.
+    pub fn shaft(x_m: f64) -> Self {
+        RotorPoint {
+            on: Carrier::Shaft,
+            x_m,
+        }
+    }
+
+    /// A point on the sleeve `name`.
+    pub fn sleeve(name: impl Into<String>, x_m: f64) -> Self {
+        RotorPoint {
+            on: Carrier::Sleeve(name.into()),
+            x_m,
+        }
+    }
+
+    /// The sleeve's name, or `None` on the shaft.
+    pub fn sleeve_name(&self) -> Option<&str> {
+        match &self.on {
+            Carrier::Shaft => None,
+            Carrier::Sleeve(n) => Some(n),
+        }
+    }
+}
+
+impl serde::Serialize for RotorPoint {
+    /// `{"body": "shaft" | sleeve name, "x_m": …}`.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("RotorPoint", 2)?;
+        st.serialize_field("body", self.sleeve_name().unwrap_or("shaft"))?;
+        st.serialize_field("x_m", &self.x_m)?;
+        st.end()
+    }
+}
+
+impl fmt::Display for RotorPoint {
+    /// `1.570 m` on the shaft, `armature@1.570 m` on a sleeve.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.on {
+            Carrier::Shaft => write!(f, "{:.3} m", self.x_m),
+            Carrier::Sleeve(n) => write!(f, "{n}@{:.3} m", self.x_m),
+        }
+    }
+}
+
+/// A point written as text that is not `X` or `SLEEVE@X` (X in m).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected a position in m (`1.57`) or a sleeve and a position (`armature@1.57`), found `{0}`")]
+pub struct RotorPointSyntax(pub String);
+
+impl std::str::FromStr for RotorPoint {
+    type Err = RotorPointSyntax;
+
+    /// `1.57` (on the shaft) or `armature@1.57` (on the sleeve `armature`), m from the
+    /// shaft's left end.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bad = || RotorPointSyntax(s.to_string());
+        let (on, x) = match s.split_once('@') {
+            None => (Carrier::Shaft, s),
+            Some((name, x)) if !name.trim().is_empty() => {
+                (Carrier::Sleeve(name.trim().to_string()), x)
+            }
+            Some(_) => return Err(bad()),
+        };
+        let x_m: f64 = x.trim().parse().map_err(|_| bad())?;
+        if !x_m.is_finite() {
+            return Err(bad());
+        }
+        Ok(RotorPoint { on, x_m })
+    }
+}
+
+impl Rotor {
+    /// Where `point` is: `None` on the shaft, or the index of its sleeve in
+    /// [`Rotor::sleeves`].
+    ///
+    /// # Errors
+    /// [`ModelError::BadSetting`] for a point off its body or on a sleeve the rotor does not
+    /// have.
+    pub fn locate(&self, point: &RotorPoint) -> Result<Option<usize>, ModelError> {
+        let length = self.length_m();
+        let x = point.x_m;
+        match &point.on {
+            Carrier::Shaft if (0.0..=length).contains(&x) => Ok(None),
+            Carrier::Shaft => Err(ModelError::setting(
+                Setting::At,
+                "",
+                format!("positions on the shaft, 0 to {length:.4} m"),
+                format!("{x} m"),
+            )),
+            Carrier::Sleeve(name) => {
+                let Some(si) = self.sleeves.iter().position(|s| &s.name == name) else {
+                    let names: Vec<&str> = self.sleeves.iter().map(|s| s.name.as_str()).collect();
+                    return Err(ModelError::setting(
+                        Setting::At,
+                        "",
+                        format!("a sleeve of the rotor ({})", names.join(", ")),
+                        format!("\"{name}\""),
+                    ));
+                };
+                let s = &self.sleeves[si];
+                if (s.start_m..=s.end_m()).contains(&x) {
+                    Ok(Some(si))
+                } else {
+                    Err(ModelError::setting(
+                        Setting::At,
+                        "",
+                        format!(
+                            "positions on the sleeve {name}, {:.4} to {:.4} m",
+                            s.start_m,
+                            s.end_m()
+                        ),
+                        format!("{x} m"),
+                    ))
+                }
+            }
+        }
+    }
+}
