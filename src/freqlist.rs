@@ -71,6 +71,25 @@ pub fn read(path: &Path) -> Result<Vec<f64>, FrequencyListError> {
 fn from_json(text: &str, path: &Path) -> Result<Vec<f64>, FrequencyListError> {
     let v: serde_json::Value =
         serde_json::from_str(text).map_err(|e| fail(path, format!("invalid JSON: {e}")))?;
+    // Measured modes with shapes (a campaign's report.json, or its `modal.shapes`): their
+    // frequencies.
+    if let Some(modes) = v
+        .pointer("/modal/shapes/modes")
+        .or_else(|| v.get("locations").and(v.get("modes")))
+        .and_then(|m| m.as_array())
+    {
+        return modes
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                m.get("frequency_hz")
+                    .and_then(|x| x.as_f64())
+                    .ok_or_else(|| {
+                        fail(path, format!("modes[{i}].frequency_hz: expected a number"))
+                    })
+            })
+            .collect();
+    }
     let arr = match &v {
         serde_json::Value::Array(a) => a,
         serde_json::Value::Object(o) => o
@@ -151,4 +170,116 @@ fn from_text(text: &str, path: &Path) -> Result<Vec<f64>, FrequencyListError> {
         })?);
     }
     Ok(out)
+}
+
+#[derive(serde::Deserialize)]
+struct ShapeLocation {
+    body: String,
+    x_m: f64,
+}
+
+#[derive(serde::Deserialize)]
+struct ShapeMode {
+    frequency_hz: f64,
+    shape: Vec<[f64; 2]>,
+}
+
+/// A campaign's `modal.shapes`, as far as an identification needs it.
+#[derive(serde::Deserialize)]
+struct ShapesJson {
+    locations: Vec<ShapeLocation>,
+    modes: Vec<ShapeMode>,
+}
+
+/// Measured modes with their shapes at points: a campaign's `report.json` (its
+/// `modal.shapes`), or that object alone: `{"locations": [{"body": "shaft" | sleeve, "x_m"}],
+/// "modes": [{"frequency_hz", "shape": [[re, im], …]}]}`. Frequencies in Hz, ascending as
+/// the campaign lists them; one shape component per location.
+///
+/// # Errors
+/// [`FrequencyListError`] naming the field that is missing or wrong.
+pub fn read_with_shapes(
+    path: &Path,
+) -> Result<(Vec<f64>, crate::identify::PointShapes), FrequencyListError> {
+    let text = std::fs::read_to_string(path).map_err(|e| FrequencyListError::Io {
+        path: path.display().to_string(),
+        source: e,
+    })?;
+    if !text.trim_start().starts_with('{') {
+        return Err(fail(path, "expected measured shapes (a campaign's report.json, or an object with `locations` and `modes`), found a list of frequencies, which has none"));
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| fail(path, format!("invalid JSON: {e}")))?;
+    let (field, object) = match v.pointer("/modal/shapes") {
+        Some(s) => ("modal.shapes", s.clone()),
+        None if v.get("locations").is_some() => ("the object", v),
+        None => {
+            let why = v
+                .pointer("/modal/no_shapes_because")
+                .and_then(|x| x.as_str());
+            return Err(fail(
+                path,
+                match why {
+                    Some(w) => format!("expected measured shapes (`modal.shapes`), found none: {w}"),
+                    None => "expected measured shapes: a campaign's report.json (`modal.shapes`) or an object with `locations` and `modes`".into(),
+                },
+            ));
+        }
+    };
+    let s: ShapesJson =
+        serde_json::from_value(object).map_err(|e| fail(path, format!("{field}: {e}")))?;
+    point_shapes(&s, field, path)
+}
+
+/// The frequencies and shapes of `s`, each checked.
+fn point_shapes(
+    s: &ShapesJson,
+    field: &str,
+    path: &Path,
+) -> Result<(Vec<f64>, crate::identify::PointShapes), FrequencyListError> {
+    let points: Vec<crate::model::RotorPoint> = s
+        .locations
+        .iter()
+        .map(|l| match l.body.as_str() {
+            "shaft" => crate::model::RotorPoint::shaft(l.x_m),
+            name => crate::model::RotorPoint::sleeve(name, l.x_m),
+        })
+        .collect();
+    let mut freqs = Vec::with_capacity(s.modes.len());
+    let mut shapes = Vec::with_capacity(s.modes.len());
+    for (i, m) in s.modes.iter().enumerate() {
+        if !(m.frequency_hz.is_finite() && m.frequency_hz > 0.0) {
+            return Err(fail(
+                path,
+                format!(
+                    "{field}.modes[{i}].frequency_hz: expected a positive number of Hz, found {}",
+                    m.frequency_hz
+                ),
+            ));
+        }
+        if m.shape.len() != points.len() || m.shape.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(fail(
+                path,
+                format!(
+                    "{field}.modes[{i}].shape: expected {} finite [re, im] pairs (one per location), found {}",
+                    points.len(),
+                    m.shape.len()
+                ),
+            ));
+        }
+        freqs.push(m.frequency_hz);
+        shapes.push(
+            m.shape
+                .iter()
+                .map(|c| num_complex::Complex64::new(c[0], c[1]))
+                .collect(),
+        );
+    }
+    if freqs.is_empty() {
+        return Err(fail(
+            path,
+            format!("{field}.modes: expected at least one mode, found none"),
+        ));
+    }
+    Ok((freqs, crate::identify::PointShapes { points, shapes }))
 }

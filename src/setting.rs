@@ -60,11 +60,15 @@ pub enum Setting {
     At,
     /// How measured and model modes are paired in an identification.
     Pairing,
+    /// What an identification minimises.
+    Objective,
+    /// Weight of the shape residuals against the frequency errors in an identification.
+    ShapeWeight,
 }
 
 impl Setting {
     /// Every setting.
-    pub const ALL: [Setting; 19] = [
+    pub const ALL: [Setting; 21] = [
         Setting::SampleRate,
         Setting::TimeUnit,
         Setting::Force,
@@ -84,6 +88,8 @@ impl Setting {
         Setting::Damping,
         Setting::At,
         Setting::Pairing,
+        Setting::Objective,
+        Setting::ShapeWeight,
     ];
 
     /// The library's name for it (the campaign file's key where it has one).
@@ -108,6 +114,8 @@ impl Setting {
             Setting::Damping => "damping",
             Setting::At => "at",
             Setting::Pairing => "pairing",
+            Setting::Objective => "objective",
+            Setting::ShapeWeight => "shape_weight",
         }
     }
 }

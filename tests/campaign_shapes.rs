@@ -70,12 +70,26 @@ fn the_shipped_campaign_measures_table2_and_the_models_mass_normalised_shapes_at
 /// Writes a recording of the exciter model (Table 2's frequencies, its shapes) hit at `hit_m`
 /// and measured at `response_m`, noise 50 dB below each channel's peak.
 fn synth(dir: &Path, name: &str, hit_m: f64, response_m: f64, seed: u64) {
-    synth_at(dir, name, &hit_m.to_string(), &response_m.to_string(), seed, "50");
+    synth_at(
+        dir,
+        name,
+        &hit_m.to_string(),
+        &response_m.to_string(),
+        seed,
+        "50",
+    );
 }
 
 /// As [`synth`], the noise `noise_db` below the peaks ("none": only the WAV's 16-bit rounding).
 fn synth_noise(dir: &Path, name: &str, hit_m: f64, response_m: f64, seed: u64, noise_db: &str) {
-    synth_at(dir, name, &hit_m.to_string(), &response_m.to_string(), seed, noise_db);
+    synth_at(
+        dir,
+        name,
+        &hit_m.to_string(),
+        &response_m.to_string(),
+        seed,
+        noise_db,
+    );
 }
 
 /// As [`synth_noise`], the points as `synth --hit` takes them (`1.57`, `armature@1.57`).
@@ -233,7 +247,11 @@ fn a_point_on_the_armature_measures_the_sleeves_own_shape() {
     let r = quiet(&campaign_with(
         dir.path(),
         "B = { body = \"armature\", x = 1.57 }",
-        &[("a.wav", "A", "C"), ("b.wav", "B", "C"), ("c.wav", "C", "C")],
+        &[
+            ("a.wav", "A", "C"),
+            ("b.wav", "B", "C"),
+            ("c.wav", "C", "C"),
+        ],
         "",
     ));
     let s = r.modal.as_ref().unwrap().shapes.as_ref().unwrap();
@@ -241,7 +259,12 @@ fn a_point_on_the_armature_measures_the_sleeves_own_shape() {
     assert_mass_normalised_as_model(s, 0.02);
     let c = r.correlation.as_ref().expect("shapes and a model");
     for (i, row) in c.matrix.iter().enumerate() {
-        assert!(row[i] >= 0.99, "mode {}: MAC {:.4} on the diagonal", i + 1, row[i]);
+        assert!(
+            row[i] >= 0.99,
+            "mode {}: MAC {:.4} on the diagonal",
+            i + 1,
+            row[i]
+        );
     }
     // The shaft under the armature has another shape: a campaign that put B there would be
     // measurably off for some mode.
@@ -258,8 +281,14 @@ fn a_point_off_its_sleeve_or_on_a_sleeve_the_rotor_lacks_is_refused_by_name() {
     let dir = tempfile::tempdir().unwrap();
     synth_at(dir.path(), "a.wav", "0.02", "3.12", 61, "50");
     for (b, says) in [
-        ("B = { body = \"armature\", x = 0.3 }", "points.B: expected positions on the sleeve armature"),
-        ("B = { body = \"rotor\", x = 1.5 }", "points.B: expected a sleeve of the rotor (armature)"),
+        (
+            "B = { body = \"armature\", x = 0.3 }",
+            "points.B: expected positions on the sleeve armature",
+        ),
+        (
+            "B = { body = \"rotor\", x = 1.5 }",
+            "points.B: expected a sleeve of the rotor (armature)",
+        ),
     ] {
         let p = campaign_with(dir.path(), b, &[("a.wav", "A", "C")], "");
         let e = run(&p, false, &mut |_| {}).unwrap_err().to_string();

@@ -29,7 +29,15 @@ fn hammer_test(
     path: &std::path::Path,
     an: &mut Analyzer,
 ) -> rotormodal::signal::analysis::FileResult {
-    let terms = modal_terms(rotor, &RotorPoint::shaft(hit_m), &RotorPoint::shaft(3.12), 5, None, &[0.008]).unwrap();
+    let terms = modal_terms(
+        rotor,
+        &RotorPoint::shaft(hit_m),
+        &RotorPoint::shaft(3.12),
+        5,
+        None,
+        &[0.008],
+    )
+    .unwrap();
     let s = simulate(&terms, &test());
     write_recording(
         path,

@@ -13,7 +13,7 @@ pub use modal::CampaignModal;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
 
-use crate::identify::{identify, Identification, IdentifyOptions, Pairing, Parameter};
+use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::signal::analysis::{combine_files, FileResult, MeasuredModes};
@@ -324,19 +324,42 @@ fn identify_step(
         points: s.locations.clone(),
         shapes: s.modes.iter().map(PointShape::complex).collect(),
     });
-    // By order unless the campaign asks otherwise (`pairing = "mac"` pairs by shape inside the
-    // loop; not yet the default: see the README on what it does to the shipped campaign).
-    let pairing = id.pairing.unwrap_or(Pairing::Order);
-    if pairing == Pairing::Mac && shapes.is_none() {
-        return Err(CampaignError::Invalid {
-            path: campaign.display().to_string(),
-            message: "identify.pairing: expected shapes at the campaign's points for pairing = \"mac\" (recordings with a force, hit and response at named [points]), found none".into(),
-        });
+    // Shapes where the campaign has them: pairs by MAC inside the loop, and the shapes in the
+    // objective (by frequency alone the shipped campaign's best fit leaves out a model mode
+    // whose shape no measured mode has: see the README).
+    let pairing = id.pairing.unwrap_or(if shapes.is_some() {
+        Pairing::Mac
+    } else {
+        Pairing::Order
+    });
+    let objective = id.objective.unwrap_or(if shapes.is_some() {
+        Objective::FrequencyShape
+    } else {
+        Objective::Frequency
+    });
+    for (needs, what) in [
+        (pairing == Pairing::Mac, "pairing = \"mac\""),
+        (
+            objective == Objective::FrequencyShape,
+            "objective = \"frequency+shape\"",
+        ),
+    ] {
+        if needs && shapes.is_none() {
+            return Err(CampaignError::Invalid {
+                path: campaign.display().to_string(),
+                message: format!("identify: expected shapes at the campaign's points for {what} (recordings with a force, hit and response at named [points]), found none"),
+            });
+        }
     }
     progress(&format!(
-        "identify: {} parameter(s) from {} frequencies, {} starts, pairing by {}",
+        "identify: {} parameter(s) from {} frequencies{}, {} starts, pairing by {}",
         id.free.len(),
         measured_hz.len(),
+        if objective == Objective::FrequencyShape {
+            " and shapes"
+        } else {
+            ""
+        },
         id.starts,
         match pairing {
             Pairing::Order => "order",
@@ -351,10 +374,13 @@ fn identify_step(
         .map(|p| Parameter::new(&mut s, p, id.bounds.get(p).map(|b| (b[0], b[1]))))
         .collect::<Result<_, _>>()?;
     let o = IdentifyOptions {
-        objective: id.objective,
+        objective,
         pairing,
         starts: id.starts,
         shapes,
+        shape_weight: id
+            .shape_weight
+            .unwrap_or(IdentifyOptions::default().shape_weight),
         ..IdentifyOptions::default()
     };
     Ok(identify(rotor, &params, measured_hz, &o, &mut |_, _| {})?)

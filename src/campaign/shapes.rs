@@ -4,8 +4,8 @@
 //! matrix, so one mode's residues over them are its shape at the other points
 //! (H_jk = H_kj by reciprocity, so either role serves).
 
-use crate::model::RotorPoint;
 use crate::modal::{mass_normalised, FrfKind, ModalEstimate};
+use crate::model::RotorPoint;
 use num_complex::Complex64;
 use std::collections::BTreeMap;
 

@@ -121,13 +121,17 @@ pub struct IdentifySpec {
     #[serde(default = "default_starts")]
     /// Number of starts of the multi-start fit.
     pub starts: usize,
-    /// What is minimised (default frequency).
+    /// What is minimised (default `frequency+shape` where the campaign has shapes at its
+    /// points, else `frequency`).
     #[serde(default)]
-    pub objective: Objective,
-    /// How measured and model modes are paired (default `order`; `mac` needs shapes at the
-    /// points).
+    pub objective: Option<Objective>,
+    /// How measured and model modes are paired (default `mac` where the campaign has shapes
+    /// at its points, else `order`).
     #[serde(default)]
     pub pairing: Option<Pairing>,
+    /// With `objective = "frequency+shape"`: the weight of the shape residuals against the
+    /// relative frequency errors (σ_frequency/σ_shape; default 1).
+    pub shape_weight: Option<f64>,
 }
 
 fn default_starts() -> usize {

@@ -15,19 +15,29 @@ pub enum ObjectiveArg {
     Frequency,
     /// The paper's eq. (24): h(ω) at the measured frequencies.
     Condition,
+    /// The frequency errors and the shapes at the points (measured shapes in --measured: a
+    /// campaign's report.json), weighted by --shape-weight.
+    #[value(name = "frequency+shape")]
+    FrequencyShape,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PairingArg {
+    /// Measured mode i with model mode i.
     Order,
+    /// Each measured frequency with the nearest model mode, in order.
     Auto,
+    /// Each measured mode with the model mode of highest MAC at the points, re-decided at
+    /// every step (measured shapes in --measured: a campaign's report.json).
+    Mac,
 }
 
 #[derive(Args, Debug)]
 pub struct IdentifyArgs {
     #[command(flatten)]
     rotor: RotorArgs,
-    /// Measured frequencies: the JSON `peaks` prints, or a CSV/text list in Hz.
+    /// Measured frequencies: the JSON `peaks` prints, or a CSV/text list in Hz; with shapes
+    /// (for --pairing mac or --objective frequency+shape): a campaign's report.json.
     #[arg(long, value_name = "FILE")]
     measured: PathBuf,
     /// Free parameters, dotted paths as for --set (comma-separated or repeated).
@@ -45,6 +55,10 @@ pub struct IdentifyArgs {
     objective: ObjectiveArg,
     #[arg(long, value_enum, default_value_t = PairingArg::Order)]
     pairing: PairingArg,
+    /// With --objective frequency+shape: weight of a shape residual (a component of the unit
+    /// shape) against a relative frequency error, i.e. σ_frequency/σ_shape.
+    #[arg(long, default_value_t = IdentifyOptions::default().shape_weight)]
+    shape_weight: f64,
     /// Number of starts (the file's values, then seeded random points).
     #[arg(long, default_value_t = IdentifyOptions::default().starts)]
     starts: usize,
@@ -56,31 +70,14 @@ pub struct IdentifyArgs {
 
 pub fn run(a: &IdentifyArgs) -> Result<()> {
     let mut spec = a.rotor.spec()?;
-    let measured = rotormodal::freqlist::read(&a.measured)?;
-    let mut bounds = std::collections::BTreeMap::new();
-    for b in &a.bounds {
-        let (p, r) = b
-            .split_once('=')
-            .ok_or_else(|| UsageError(format!("--bounds {b}: expected PATH=LO:HI")))?;
-        let (lo, hi) = r
-            .split_once(':')
-            .ok_or_else(|| UsageError(format!("--bounds {b}: expected LO:HI after =")))?;
-        let num = |s: &str| {
-            s.trim()
-                .parse::<f64>()
-                .map_err(|_| UsageError(format!("--bounds {b}: `{s}` is not a number")))
-        };
-        bounds.insert(p.trim().to_string(), (num(lo)?, num(hi)?));
-    }
-    for k in bounds.keys() {
-        if !a.free.iter().any(|f| f.trim() == k) {
-            return Err(UsageError(format!(
-                "--bounds {k}: not among the --free parameters ({})",
-                a.free.join(", ")
-            ))
-            .into());
-        }
-    }
+    let with_shapes = a.pairing == PairingArg::Mac || a.objective == ObjectiveArg::FrequencyShape;
+    let (measured, shapes) = if with_shapes {
+        let (f, s) = rotormodal::freqlist::read_with_shapes(&a.measured)?;
+        (f, Some(s))
+    } else {
+        (rotormodal::freqlist::read(&a.measured)?, None)
+    };
+    let bounds = parse_bounds(a)?;
     let params: Vec<Parameter> = a
         .free
         .iter()
@@ -90,16 +87,18 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
         return Err(UsageError("--starts must be at least 1".into()).into());
     }
     let o = IdentifyOptions {
-        objective: if a.objective == ObjectiveArg::Condition {
-            Objective::Condition
-        } else {
-            Objective::Frequency
+        objective: match a.objective {
+            ObjectiveArg::Frequency => Objective::Frequency,
+            ObjectiveArg::Condition => Objective::Condition,
+            ObjectiveArg::FrequencyShape => Objective::FrequencyShape,
         },
-        pairing: if a.pairing == PairingArg::Auto {
-            Pairing::Auto
-        } else {
-            Pairing::Order
+        pairing: match a.pairing {
+            PairingArg::Order => Pairing::Order,
+            PairingArg::Auto => Pairing::Auto,
+            PairingArg::Mac => Pairing::Mac,
         },
+        shapes,
+        shape_weight: a.shape_weight,
         starts: a.starts,
         seed: a.seed,
         ..IdentifyOptions::default()
@@ -126,6 +125,35 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
     }
     super::emit(&render(&r, a.format.into())?)?;
     Ok(())
+}
+
+/// `--bounds PATH=LO:HI`, each path among the free parameters.
+fn parse_bounds(a: &IdentifyArgs) -> Result<std::collections::BTreeMap<String, (f64, f64)>> {
+    let mut bounds = std::collections::BTreeMap::new();
+    for b in &a.bounds {
+        let (p, r) = b
+            .split_once('=')
+            .ok_or_else(|| UsageError(format!("--bounds {b}: expected PATH=LO:HI")))?;
+        let (lo, hi) = r
+            .split_once(':')
+            .ok_or_else(|| UsageError(format!("--bounds {b}: expected LO:HI after =")))?;
+        let num = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| UsageError(format!("--bounds {b}: `{s}` is not a number")))
+        };
+        bounds.insert(p.trim().to_string(), (num(lo)?, num(hi)?));
+    }
+    for k in bounds.keys() {
+        if !a.free.iter().any(|f| f.trim() == k) {
+            return Err(UsageError(format!(
+                "--bounds {k}: not among the --free parameters ({})",
+                a.free.join(", ")
+            ))
+            .into());
+        }
+    }
+    Ok(bounds)
 }
 
 pub fn render(r: &Identification, format: Format) -> Result<String> {
@@ -176,12 +204,13 @@ pub fn render(r: &Identification, format: Format) -> Result<String> {
         .map(|v| format!("{v:.3e}"))
         .collect::<Vec<_>>()
         .join(", ");
+    let added = identification::shapes_added(r);
     Ok(match format {
-        Format::Markdown => format!("### Identified parameters (Table 5)\n\n{}\n### Measured vs model (Table 6)\n\n{}\nRMS {:.2} %, max {:.2} %\n\n### Optima reached by the starts\n\n{}", t5.markdown(), t6.markdown(), r.rms_error_pct, r.max_error_pct, alt.markdown()),
+        Format::Markdown => format!("### Identified parameters (Table 5)\n\n{}\n{}### Measured vs model (Table 6; {})\n\n{}\nRMS {:.2} %, max {:.2} %\n\n### Optima reached by the starts\n\n{}", t5.markdown(), added.map_or(String::new(), |(t, l)| format!("### What the shapes add (relative standard errors)\n\n{}\n{l}\n\n", t.markdown())), r.method(), t6.markdown(), r.rms_error_pct, r.max_error_pct, alt.markdown()),
         Format::Csv => t6.csv(),
         _ => format!(
-            "Identified parameters (Table 5 style)\n\n{}\n{}\nMeasured vs model frequencies (Table 6 style)\n\n{}\nRMS error {:.2} %, max {:.2} %; singular values of the Jacobian: {sv}\n\nOptima reached by the starts (best first)\n\n{}",
-            t5.text(), corr.text(), t6.text(), r.rms_error_pct, r.max_error_pct, alt.text()
+            "Identified parameters (Table 5 style)\n\n{}\n{}{}\nMeasured vs model frequencies (Table 6 style; {})\n\n{}\nRMS error {:.2} %, max {:.2} %; singular values of the Jacobian: {sv}\n\nOptima reached by the starts (best first)\n\n{}",
+            t5.text(), added.map_or(String::new(), |(t, l)| format!("What the shapes add: relative standard errors with them and from the frequencies alone\n\n{}{l}\n\n", t.text())), corr.text(), r.method(), t6.text(), r.rms_error_pct, r.max_error_pct, alt.text()
         ),
     })
 }

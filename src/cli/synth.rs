@@ -1,8 +1,8 @@
 use super::{RotorArgs, UsageError};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use rotormodal::synth::{modal_terms, simulate, write_recording, HammerTest, OutputFormat};
 use rotormodal::model::RotorPoint;
+use rotormodal::synth::{modal_terms, simulate, write_recording, HammerTest, OutputFormat};
 use std::path::PathBuf;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

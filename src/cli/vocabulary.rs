@@ -31,6 +31,8 @@ fn flag(s: Setting) -> &'static str {
         Setting::Damping => "--damping",
         Setting::At => "--at",
         Setting::Pairing => "--pairing",
+        Setting::Objective => "--objective",
+        Setting::ShapeWeight => "--shape-weight",
     }
 }
 

@@ -9,6 +9,7 @@
 use super::objective::{
     condition_residuals, pair, pair_by_shape, Objective, Pairing, PointShapes, EXTRA_MODES,
 };
+use super::shapes::residual_rows;
 use crate::model::{ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit};
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -25,8 +26,12 @@ pub(crate) struct Problem<'a> {
     pub measured: &'a [f64],
     pub objective: Objective,
     pub pairing: Pairing,
-    /// The measured shapes, for pairing by MAC.
+    /// The measured shapes, for pairing by MAC and for the shape objective.
     pub shapes: Option<&'a PointShapes>,
+    /// The measured shapes as real unit vectors, for the shape objective.
+    pub measured_units: Vec<Vec<f64>>,
+    /// Weight of the shape residuals against the relative frequency errors.
+    pub shape_weight: f64,
     /// Model evaluations (root sets or indicator sweeps), over every start.
     pub evaluations: &'a AtomicUsize,
 }
@@ -118,11 +123,71 @@ impl Problem<'_> {
         Ok(d)
     }
 
+    /// The shape residuals (a row per point, per measured mode; zeros for an unpaired one) of
+    /// the rotor at `u` with frequencies `f` paired as `idx`; `nudge` moves each paired
+    /// frequency first (the first-order prediction at a neighbouring `u`). `known` holds the
+    /// model's W at the points where already computed (pairing by MAC), a row per mode.
+    fn shape_rows(
+        &self,
+        u: &[f64],
+        f: &[f64],
+        idx: &[Option<usize>],
+        nudge: impl Fn(usize) -> f64,
+        known: Option<&[Vec<f64>]>,
+    ) -> Result<Vec<f64>, ModelError> {
+        let Some(shapes) = self.shapes else {
+            return Ok(Vec::new());
+        };
+        let rotor = self.rotor(u)?;
+        let solver = ExactSolver::new(&rotor);
+        let mut rows = Vec::with_capacity(idx.len() * shapes.points.len());
+        for (unit, j) in self.measured_units.iter().zip(idx) {
+            match (j, known) {
+                (Some(j), Some(w)) => rows.extend(residual_rows(unit, &w[*j], self.shape_weight)),
+                (Some(j), None) => {
+                    let w = solver.deflections_at(f[*j] + nudge(*j), &shapes.points)?;
+                    rows.extend(residual_rows(unit, &w, self.shape_weight));
+                }
+                (None, _) => rows.extend(std::iter::repeat_n(0.0, unit.len())),
+            }
+        }
+        Ok(rows)
+    }
+
+    /// d(shape rows)/du by central differences, each neighbour's shapes taken at its
+    /// first-order frequencies f ± (df/du)·h (the error of that prediction, O(h²), moves the
+    /// null vector by as little).
+    fn shape_jacobian(
+        &self,
+        u: &[f64],
+        f: &[f64],
+        d: &DMatrix<f64>,
+        idx: &[Option<usize>],
+    ) -> Result<DMatrix<f64>, ModelError> {
+        let mut cols = Vec::with_capacity(u.len());
+        for k in 0..u.len() {
+            let mut up = u.to_vec();
+            let mut dn = u.to_vec();
+            up[k] += LOG_STEP;
+            dn[k] -= LOG_STEP;
+            let rp = self.shape_rows(&up, f, idx, |j| d[(j, k)] * LOG_STEP, None)?;
+            let rm = self.shape_rows(&dn, f, idx, |j| -d[(j, k)] * LOG_STEP, None)?;
+            cols.push(
+                rp.iter()
+                    .zip(&rm)
+                    .map(|(a, b)| (a - b) / (2.0 * LOG_STEP))
+                    .collect::<Vec<_>>(),
+            );
+        }
+        let rows = cols.first().map_or(0, Vec::len);
+        Ok(DMatrix::from_fn(rows, u.len(), |i, k| cols[k][i]))
+    }
+
     /// Which model mode each measured frequency is paired with (`None`: no model mode's
     /// shape is its, with pairing by MAC), the rotor at `u` having the frequencies `f`.
     pub fn pairs(&self, u: &[f64], f: &[f64]) -> Result<Vec<Option<usize>>, ModelError> {
         if let (Pairing::Mac, Some(shapes)) = (self.pairing, self.shapes) {
-            return pair_by_shape(&self.rotor(u)?, f, self.measured, shapes);
+            return Ok(pair_by_shape(&self.rotor(u)?, f, self.measured, shapes)?.0);
         }
         let idx = pair(self.measured, f, self.pairing).ok_or_else(|| {
             ModelError::Numerical("fewer model modes than measured frequencies".into())
@@ -138,6 +203,8 @@ pub(crate) struct Point {
     pub residuals: Vec<f64>,
     /// Model frequencies at u (frequency objective), Hz.
     pub frequencies: Vec<f64>,
+    /// The model mode paired with each measured one at u (frequency objectives).
+    pub pairs: Vec<Option<usize>>,
 }
 
 impl Point {
@@ -172,9 +239,10 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                     u: u.to_vec(),
                     residuals: condition_residuals(p.base, &p.paths, &v, p.measured)?,
                     frequencies: Vec::new(),
+                    pairs: Vec::new(),
                 })
             }
-            Objective::Frequency => {
+            Objective::Frequency | Objective::FrequencyShape => {
                 let guesses = self.anchor.as_ref().map(|(ua, fa, d)| {
                     let du = DVector::from_iterator(u.len(), u.iter().zip(ua).map(|(a, b)| a - b));
                     let pred = d * du;
@@ -203,17 +271,28 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                     }
                 });
                 let f = p.frequencies(u, guesses.as_deref())?;
-                let idx = p.pairs(u, &f)?;
+                let (idx, known) = match (p.pairing, p.shapes) {
+                    (Pairing::Mac, Some(shapes)) => {
+                        let (idx, w) = pair_by_shape(&p.rotor(u)?, &f, p.measured, shapes)?;
+                        (idx, Some(w))
+                    }
+                    _ => (p.pairs(u, &f)?, None),
+                };
+                // An unpaired measured mode (by MAC) adds nothing.
+                let mut residuals: Vec<f64> = p
+                    .measured
+                    .iter()
+                    .zip(&idx)
+                    .map(|(m, j)| j.map_or(0.0, |j| (f[j] - m) / m))
+                    .collect();
+                if p.objective == Objective::FrequencyShape {
+                    residuals.extend(p.shape_rows(u, &f, &idx, |_| 0.0, known.as_deref())?);
+                }
                 Ok(Point {
                     u: u.to_vec(),
-                    // An unpaired measured mode (by MAC) adds nothing.
-                    residuals: p
-                        .measured
-                        .iter()
-                        .zip(idx)
-                        .map(|(m, j)| j.map_or(0.0, |j| (f[j] - m) / m))
-                        .collect(),
+                    residuals,
                     frequencies: f,
+                    pairs: idx,
                 })
             }
         }
@@ -235,12 +314,18 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                 }
                 Ok(j)
             }
-            Objective::Frequency => {
+            Objective::Frequency | Objective::FrequencyShape => {
                 let d = p.frequency_jacobian(&x.u, &x.frequencies)?;
-                let idx = p.pairs(&x.u, &x.frequencies)?;
-                let j = DMatrix::from_fn(x.residuals.len(), x.u.len(), |i, k| {
+                let idx = &x.pairs;
+                let nf = p.measured.len();
+                let mut j = DMatrix::from_fn(nf, x.u.len(), |i, k| {
                     idx[i].map_or(0.0, |m| d[(m, k)] / p.measured[i])
                 });
+                if p.objective == Objective::FrequencyShape {
+                    let js = p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?;
+                    j = j.resize_vertically(nf + js.nrows(), 0.0);
+                    j.rows_mut(nf, js.nrows()).copy_from(&js);
+                }
                 self.anchor = Some((x.u.clone(), x.frequencies.clone(), d));
                 Ok(j)
             }

@@ -1,43 +1,16 @@
 use super::evaluate::{Evaluator, Problem};
 use super::lm::{minimise, Outcome};
-use super::objective::{model_frequencies, pair, Objective, Pairing, PointShapes, EXTRA_MODES};
+use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES};
+use super::options::check_inputs;
+pub use super::options::IdentifyOptions;
 use super::parameters::Parameter;
-use super::result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};
+use super::result::{
+    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
+};
+use super::shapes::measured_unit;
 use crate::model::{ModelError, RotorSpec};
-use crate::setting::Setting;
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
-
-/// Identification options.
-#[derive(Debug, Clone, PartialEq)]
-pub struct IdentifyOptions {
-    /// What is minimised.
-    pub objective: Objective,
-    /// How measured frequencies are paired with model modes.
-    pub pairing: Pairing,
-    /// Number of starts: the file's values, then seeded random points in the log bounds.
-    pub starts: usize,
-    /// Seed of the random starts.
-    pub seed: u64,
-    /// Levenberg–Marquardt iterations per start.
-    pub max_iterations: usize,
-    /// The measured shapes at the points, one per measured frequency (needed by
-    /// [`Pairing::Mac`]).
-    pub shapes: Option<PointShapes>,
-}
-
-impl Default for IdentifyOptions {
-    fn default() -> Self {
-        IdentifyOptions {
-            objective: Objective::Frequency,
-            pairing: Pairing::Order,
-            starts: 8,
-            seed: 2026,
-            max_iterations: 200,
-            shapes: None,
-        }
-    }
-}
 
 /// The starting points: the file's values, then seeded uniform points in the log bounds.
 fn starting_points(
@@ -154,6 +127,25 @@ fn covariance(j: &DMatrix<f64>, r: &[f64], values: &[f64]) -> Result<Covariance,
     })
 }
 
+/// With shapes in the objective: what the frequencies alone would give at this optimum, from
+/// their rows (the first `m`) of the Jacobian.
+fn frequencies_only(
+    o: &IdentifyOptions,
+    j: &DMatrix<f64>,
+    r: &[f64],
+    values: &[f64],
+    m: usize,
+) -> Result<Option<FrequenciesOnly>, ModelError> {
+    if o.objective != Objective::FrequencyShape {
+        return Ok(None);
+    }
+    let c = covariance(&j.rows(0, m).into_owned(), &r[..m], values)?;
+    Ok(Some(FrequenciesOnly {
+        standard_errors: c.standard_errors,
+        singular_values: c.singular_values,
+    }))
+}
+
 fn cost(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
@@ -202,6 +194,15 @@ impl Starts {
             })
             .collect()
     }
+}
+
+/// The errors of the paired modes, % (pairing by MAC may leave one unpaired: NaN).
+fn paired_errors(pairs: &[Pair]) -> Vec<f64> {
+    pairs
+        .iter()
+        .map(|x| x.error_pct)
+        .filter(|e| e.is_finite())
+        .collect()
 }
 
 /// RMS of relative errors in %.
@@ -400,41 +401,6 @@ fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warn
     }
 }
 
-fn check_inputs(
-    params: &[Parameter],
-    measured: &[f64],
-    o: &IdentifyOptions,
-) -> Result<(), ModelError> {
-    if o.pairing == Pairing::Mac {
-        let n = o.shapes.as_ref().map_or(0, |s| s.shapes.len());
-        if n != measured.len() {
-            return Err(ModelError::setting(
-                Setting::Pairing,
-                "",
-                format!("a measured shape at the points for each of the {} measured frequencies (pairing by MAC: a campaign with shapes at its points)", measured.len()),
-                format!("{n} shapes"),
-            ));
-        }
-    }
-    if params.is_empty() {
-        return Err(ModelError::setting(
-            Setting::Free,
-            "",
-            "at least one parameter path",
-            "none",
-        ));
-    }
-    if measured.is_empty() {
-        return Err(ModelError::setting(
-            Setting::Measured,
-            "",
-            "at least one measured frequency",
-            "none",
-        ));
-    }
-    Ok(())
-}
-
 /// How the frequencies at the optimum are paired with the measured ones: the paper's
 /// condition objective has no pairing of its own, so it reports the automatic one.
 fn final_pairing(o: &IdentifyOptions) -> Pairing {
@@ -476,6 +442,10 @@ pub fn identify(
         objective: o.objective,
         pairing: o.pairing,
         shapes: o.shapes.as_ref(),
+        measured_units: o.shapes.as_ref().map_or(Vec::new(), |s| {
+            s.shapes.iter().map(|c| measured_unit(c)).collect()
+        }),
+        shape_weight: o.shape_weight,
         evaluations: &evaluations,
     };
     let lo: Vec<f64> = params.iter().map(|x| x.lower.ln()).collect();
@@ -495,6 +465,7 @@ pub fn identify(
     let j = ev.jacobian(&x)?;
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
     let cov = covariance(&j, &x.residuals, &values)?;
+    let frequencies_only = frequencies_only(o, &j, &x.residuals, &values, measured.len())?;
     let pairing = final_pairing(o);
     let pairs = pairs_at(&p, &values, pairing, extra_modes(o))?;
     let parameters = (0..u.len())
@@ -509,20 +480,13 @@ pub fn identify(
         parameters,
         correlation: cov.correlation,
         singular_values: cov.singular_values,
-        // Over the paired modes (pairing by MAC may leave one unpaired).
-        rms_error_pct: rms_pct(
-            pairs
-                .iter()
-                .map(|x| x.error_pct)
-                .filter(|e| e.is_finite())
-                .collect::<Vec<_>>()
-                .into_iter(),
-        ),
-        max_error_pct: pairs
+        frequencies_only,
+        minimised: o.objective,
+        pairing,
+        rms_error_pct: rms_pct(paired_errors(&pairs).into_iter()),
+        max_error_pct: paired_errors(&pairs)
             .iter()
-            .map(|x| x.error_pct.abs())
-            .filter(|e| e.is_finite())
-            .fold(0.0, f64::max),
+            .fold(0.0, |a, e| a.max(e.abs())),
         pairs,
         objective: best.point.cost(),
         converged: best.converged,

@@ -7,10 +7,14 @@ mod evaluate;
 mod fit;
 mod lm;
 mod objective;
+mod options;
 mod parameters;
 mod result;
+mod shapes;
 
 pub use fit::{identify, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};
-pub use result::{Alternative, FittedParameter, Identification, Pair, StartSummary, Warning};
+pub use result::{
+    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
+};

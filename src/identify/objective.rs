@@ -1,7 +1,8 @@
 use crate::model::{ExactSolver, ModelError, PaperMatrix, RotorSpec, SearchLimit};
 use std::f64::consts::PI;
 
-/// What is minimised (`objective = "frequency" | "condition"` in a campaign file).
+/// What is minimised (`objective = "frequency" | "frequency+shape" | "condition"` in a
+/// campaign file).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Objective {
@@ -10,6 +11,13 @@ pub enum Objective {
     Frequency,
     /// The paper's eq. (24): h(ω_i) at the measured frequencies, no root finding.
     Condition,
+    /// The relative frequency errors and, for each paired mode, the difference of the measured
+    /// and model shapes at the points as unit vectors, times
+    /// [`IdentifyOptions::shape_weight`](super::IdentifyOptions::shape_weight) (the ratio of the
+    /// frequencies' relative uncertainty to the shapes'). Needs the measured shapes
+    /// ([`PointShapes`]).
+    #[serde(rename = "frequency+shape")]
+    FrequencyShape,
 }
 
 /// How measured frequencies are paired with model modes (`pairing = "order" | "auto"`).
@@ -40,21 +48,24 @@ pub struct PointShapes {
     pub shapes: Vec<Vec<num_complex::Complex64>>,
 }
 
+/// Each measured mode's model mode (if any), and the model's W at the points, a row per mode.
+pub(crate) type ShapePairs = (Vec<Option<usize>>, Vec<Vec<f64>>);
+
 /// The model mode (if any) paired by MAC with each measured mode, for the rotor and its
-/// frequencies `model_hz`.
+/// frequencies `model_hz`; and the model's W at the points (arbitrary scale), a row per mode.
 pub(crate) fn pair_by_shape(
     rotor: &crate::model::Rotor,
     model_hz: &[f64],
     measured_hz: &[f64],
     shapes: &PointShapes,
-) -> Result<Vec<Option<usize>>, ModelError> {
+) -> Result<ShapePairs, ModelError> {
     let solver = ExactSolver::new(rotor);
     let model = model_hz
         .iter()
-        .map(|f| Ok(solver.mode_shape_at_points(*f, 2, &shapes.points)?.1))
+        .map(|f| solver.deflections_at(*f, &shapes.points))
         .collect::<Result<Vec<_>, ModelError>>()?;
     let mac = crate::correlate::mac_matrix(&shapes.shapes, &model);
-    Ok(crate::correlate::pair_by_mac(
+    let pairs = crate::correlate::pair_by_mac(
         &mac,
         measured_hz,
         model_hz,
@@ -62,7 +73,8 @@ pub(crate) fn pair_by_shape(
     )
     .into_iter()
     .map(|p| p.model)
-    .collect())
+    .collect();
+    Ok((pairs, model))
 }
 
 /// Extra model modes computed for automatic pairing.

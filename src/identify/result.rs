@@ -177,7 +177,7 @@ impl fmt::Display for Warning {
             ),
             Warning::PoorlyDetermined { parameters } => write!(
                 f,
-                "poorly determined by these frequencies: {}",
+                "poorly determined by these data: {}",
                 parameters
                     .iter()
                     .map(|(p, pct)| format!("{p} (±{pct:.0} %)"))
@@ -221,6 +221,16 @@ impl fmt::Display for Warning {
     }
 }
 
+/// With shapes in the objective: what the frequencies alone would say at the same optimum
+/// (their rows of the Jacobian, their own residual variance), to show what the shapes add.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequenciesOnly {
+    /// Standard error of each parameter, in parameter order (infinite where singular).
+    pub standard_errors: Vec<f64>,
+    /// Singular values of the frequency rows, largest first.
+    pub singular_values: Vec<f64>,
+}
+
 /// The identified parameters and how far to trust them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Identification {
@@ -231,6 +241,12 @@ pub struct Identification {
     /// Singular values of the Jacobian of the residuals with respect to ln(parameters),
     /// largest first.
     pub singular_values: Vec<f64>,
+    /// With shapes in the objective: the frequencies' own standard errors and singular values.
+    pub frequencies_only: Option<FrequenciesOnly>,
+    /// What was minimised.
+    pub minimised: super::Objective,
+    /// How the pairs below were formed.
+    pub pairing: super::Pairing,
     /// Each measured frequency with its model mode at the optimum.
     pub pairs: Vec<Pair>,
     /// RMS of the pairs' relative errors, %.
@@ -252,6 +268,24 @@ pub struct Identification {
 }
 
 impl Identification {
+    /// "paired by MAC; fitted to frequencies and shapes": the rule behind Table 6.
+    pub fn method(&self) -> String {
+        use super::{Objective, Pairing};
+        format!(
+            "paired by {}; fitted to {}",
+            match self.pairing {
+                Pairing::Order => "order",
+                Pairing::Auto => "nearest frequency",
+                Pairing::Mac => "MAC",
+            },
+            match self.minimised {
+                Objective::Frequency => "frequencies",
+                Objective::FrequencyShape => "frequencies and shapes",
+                Objective::Condition => "h(ω), eq. 24",
+            }
+        )
+    }
+
     /// The parameters' paths.
     pub fn paths(&self) -> Vec<&str> {
         self.parameters.iter().map(|p| p.path.as_str()).collect()
@@ -285,7 +319,7 @@ impl Serialize for Identification {
             .collect();
         let at_bound: Vec<bool> = self.parameters.iter().map(|p| p.at_bound).collect();
         let warnings: Vec<String> = self.warnings.iter().map(ToString::to_string).collect();
-        let mut m = s.serialize_map(Some(14))?;
+        let mut m = s.serialize_map(None)?;
         m.serialize_entry("parameters", &ByPath(&self.parameters, |p| Some(p.value)))?;
         m.serialize_entry(
             "standard_errors",
@@ -293,6 +327,20 @@ impl Serialize for Identification {
         )?;
         m.serialize_entry("correlation", &correlation)?;
         m.serialize_entry("singular_values", &self.singular_values)?;
+        if let Some(f) = &self.frequencies_only {
+            let se: serde_json::Map<String, serde_json::Value> = self
+                .parameters
+                .iter()
+                .zip(&f.standard_errors)
+                .map(|(p, e)| (p.path.clone(), serde_json::json!(finite(*e))))
+                .collect();
+            m.serialize_entry(
+                "frequencies_only",
+                &serde_json::json!({ "standard_errors": se, "singular_values": f.singular_values }),
+            )?;
+        }
+        m.serialize_entry("minimised", &self.minimised)?;
+        m.serialize_entry("pairing", &self.pairing)?;
         m.serialize_entry("pairs", &self.pairs)?;
         m.serialize_entry("rms_error_pct", &self.rms_error_pct)?;
         m.serialize_entry("max_error_pct", &self.max_error_pct)?;

@@ -112,12 +112,11 @@ impl<'r> ExactSolver<'r> {
             .iter()
             .map(|p| self.rotor().locate(p))
             .collect::<Result<Vec<_>, _>>()?;
-        let at_m: Vec<f64> = points.iter().map(|p| p.x_m).collect();
         let length = self.rotor().length_m();
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
         let u = self.null_vector(&mesh, omega)?;
-        let mut at_w = vec![f64::NAN; at_m.len()];
+        let mut at_w = vec![f64::NAN; points.len()];
         let per = |l: f64| (((samples.max(2) as f64) * l / length).ceil() as usize).max(2);
         let mut shaft = Vec::new();
         let mut sleeves: Vec<(String, Vec<ShapePoint>)> = self
@@ -127,35 +126,8 @@ impl<'r> ExactSolver<'r> {
             .map(|s| (s.name.clone(), Vec::new()))
             .collect();
         let mut mass = 0.0;
-        let zone_sleeve = |z: usize| self.zones()[z].sleeve.as_ref().map(|(si, _, _)| *si);
         for e in &mesh.elements {
-            // The asked positions inside this element (the first element that holds a point
-            // on a boundary takes it: W is continuous there).
-            let mine: Vec<usize> = (0..at_m.len())
-                .filter(|&i| {
-                    at_w[i].is_nan()
-                        && at_m[i] >= e.x0_m
-                        && at_m[i] <= e.x0_m + e.length_m
-                        && match body[i] {
-                            None => true,
-                            Some(si) => zone_sleeve(e.zone) == Some(si),
-                        }
-                })
-                .collect();
-            if !mine.is_empty() {
-                let xi: Vec<f64> = mine
-                    .iter()
-                    .map(|&i| ((at_m[i] - e.x0_m) / e.length_m).clamp(0.0, 1.0))
-                    .collect();
-                for (k, st) in self.element_states(e, omega, &u, &xi)?.iter().enumerate() {
-                    // The state is (W, Φ, …) of the shaft, then (W, Φ, …) of the sleeve.
-                    at_w[mine[k]] = if body[mine[k]].is_some() {
-                        st[2]
-                    } else {
-                        st[0]
-                    };
-                }
-            }
+            self.deflections_in(e, omega, &u, points, &body, &mut at_w)?;
             let n = per(e.length_m);
             let xi: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
             let states = self.element_states(e, omega, &u, &xi)?;
@@ -249,3 +221,69 @@ impl<'r> ExactSolver<'r> {
     }
 }
 
+impl ExactSolver<'_> {
+    /// W at each point of the mode at the natural frequency `frequency_hz`, in the null
+    /// vector's own scale (not normalised): for MAC and unit-shape comparisons, which ignore
+    /// the scale, at the cost of one null vector and the elements holding the points.
+    ///
+    /// # Errors
+    /// As [`ExactSolver::mode_shape_at_points`].
+    pub fn deflections_at(
+        &self,
+        frequency_hz: f64,
+        points: &[RotorPoint],
+    ) -> Result<Vec<f64>, ModelError> {
+        let body = points
+            .iter()
+            .map(|p| self.rotor().locate(p))
+            .collect::<Result<Vec<_>, _>>()?;
+        let omega = 2.0 * PI * frequency_hz;
+        let mesh = self.mesh(omega);
+        let u = self.null_vector(&mesh, omega)?;
+        let mut at_w = vec![f64::NAN; points.len()];
+        for e in &mesh.elements {
+            self.deflections_in(e, omega, &u, points, &body, &mut at_w)?;
+        }
+        Ok(at_w)
+    }
+
+    /// Fills `at_w` for the points inside element `e` not yet filled (the first element that
+    /// holds a point on a boundary takes it: W is continuous there), on the point's body
+    /// (`body`: `None` the shaft, or the sleeve's index).
+    fn deflections_in(
+        &self,
+        e: &super::mesh::Element,
+        omega: f64,
+        u: &nalgebra::DVector<f64>,
+        points: &[RotorPoint],
+        body: &[Option<usize>],
+        at_w: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let sleeve = self.zones()[e.zone].sleeve.as_ref().map(|(si, _, _)| *si);
+        let mine: Vec<usize> = (0..points.len())
+            .filter(|&i| {
+                let x = points[i].x_m;
+                at_w[i].is_nan()
+                    && x >= e.x0_m
+                    && x <= e.x0_m + e.length_m
+                    && (body[i].is_none() || body[i] == sleeve)
+            })
+            .collect();
+        if mine.is_empty() {
+            return Ok(());
+        }
+        let xi: Vec<f64> = mine
+            .iter()
+            .map(|&i| ((points[i].x_m - e.x0_m) / e.length_m).clamp(0.0, 1.0))
+            .collect();
+        for (k, st) in self.element_states(e, omega, u, &xi)?.iter().enumerate() {
+            // The state holds the shaft's W and Φ, then the sleeve's.
+            at_w[mine[k]] = if body[mine[k]].is_some() {
+                st[2]
+            } else {
+                st[0]
+            };
+        }
+        Ok(())
+    }
+}

@@ -73,7 +73,9 @@ impl fmt::Display for RotorPoint {
 
 /// A point written as text that is not `X` or `SLEEVE@X` (X in m).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("expected a position in m (`1.57`) or a sleeve and a position (`armature@1.57`), found `{0}`")]
+#[error(
+    "expected a position in m (`1.57`) or a sleeve and a position (`armature@1.57`), found `{0}`"
+)]
 pub struct RotorPointSyntax(pub String);
 
 impl std::str::FromStr for RotorPoint {

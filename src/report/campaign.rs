@@ -104,7 +104,7 @@ pub fn verdict(r: &CampaignResult) -> Vec<String> {
             .collect();
         if !loose.is_empty() {
             v.push(format!(
-                "Not determined by these frequencies (standard error above 50 %): {}.",
+                "Not determined by these data (standard error above 50 %): {}.",
                 loose.join(", ")
             ));
         }
@@ -131,10 +131,20 @@ fn summary(
             table(&super::campaign_modal::shapes_table(shapes))
         ));
     }
-    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+    if let (Some(t5), Some(t6), Some(id)) = (table5(r), table6(r), r.identification.as_ref()) {
         s.push_str(&format!(
-            "\n{section}Table 5 - identified parameters\n\n{}\n{section}Table 6 - measured vs model\n\n{}",
-            table(&t5),
+            "\n{section}Table 5 - identified parameters\n\n{}",
+            table(&t5)
+        ));
+        if let Some((t, line)) = super::identification::shapes_added(id) {
+            s.push_str(&format!(
+                "\n{section}What the shapes add: relative standard errors with them and from the frequencies alone\n\n{}\n{line}\n",
+                table(&t)
+            ));
+        }
+        s.push_str(&format!(
+            "\n{section}Table 6 - measured vs model ({})\n\n{}",
+            id.method(),
             table(&t6)
         ));
     }
@@ -425,10 +435,21 @@ fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String,
             table_html(&super::campaign_modal::shapes_table(shapes))
         ));
     }
-    if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
+    if let (Some(t5), Some(t6), Some(id)) = (table5(r), table6(r), r.identification.as_ref()) {
         html.push_str(&format!(
-            "<h2>Table 5 - identified parameters</h2>{}<h2>Table 6 - measured vs model</h2>{}",
-            table_html(&t5),
+            "<h2>Table 5 - identified parameters</h2>{}",
+            table_html(&t5)
+        ));
+        if let Some((t, line)) = super::identification::shapes_added(id) {
+            html.push_str(&format!(
+                "<h2>What the shapes add</h2><p>Relative standard errors with the shapes and from the frequencies alone.</p>{}<p>{}</p>",
+                table_html(&t),
+                esc(&line)
+            ));
+        }
+        html.push_str(&format!(
+            "<h2>Table 6 - measured vs model ({})</h2>{}",
+            esc(&id.method()),
             table_html(&t6)
         ));
     }

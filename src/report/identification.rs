@@ -41,3 +41,37 @@ pub fn measured_vs_model(id: &Identification, mode: impl Fn(usize) -> String) ->
     }
     t
 }
+
+/// With shapes in the objective: each parameter's relative standard error with the shapes and
+/// from the frequencies alone at the same optimum, and both sets of singular values (a line
+/// under the table). `None` for a frequency-only fit.
+pub fn shapes_added(id: &Identification) -> Option<(Table, String)> {
+    let f = id.frequencies_only.as_ref()?;
+    let pct = |se: f64, v: f64| {
+        if se.is_finite() {
+            format!("{:.1}", 100.0 * se / v)
+        } else {
+            "inf".into()
+        }
+    };
+    let mut t = Table::new(&["parameter", "with_shapes_pct", "frequencies_only_pct"]);
+    for (p, se) in id.parameters.iter().zip(&f.standard_errors) {
+        t.push(vec![
+            p.path.clone(),
+            pct(p.standard_error, p.value),
+            pct(*se, p.value),
+        ]);
+    }
+    let sv = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.3e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let line = format!(
+        "singular values with shapes: {}; frequencies only: {}",
+        sv(&id.singular_values),
+        sv(&f.singular_values)
+    );
+    Some((t, line))
+}
