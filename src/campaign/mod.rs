@@ -3,12 +3,14 @@
 //! (Table 5) and measured and model frequencies compared (Table 6).
 
 mod correlation;
+mod cross;
 mod modal;
 mod recordings;
 mod shapes;
 mod spec;
 
 pub use correlation::{Correlation, AUTO_MAC_WARNING};
+pub use cross::CrossMac;
 pub use modal::CampaignModal;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
@@ -185,38 +187,17 @@ pub fn run(
     keep_going: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<CampaignResult, CampaignError> {
-    let spec = CampaignSpec::from_file(campaign)?;
-    let dir = campaign.parent().unwrap_or(Path::new("."));
-    let rotor_path = dir.join(&spec.rotor);
-    let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
-    let mut warnings = Vec::new();
-    let outcomes = recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
-    let good: Vec<FileResult> = outcomes
-        .iter()
-        .filter_map(|o| o.result.as_ref().ok().cloned())
-        .collect();
-    if good.is_empty() {
-        return Err(CampaignError::Invalid {
-            path: campaign.display().to_string(),
-            message: "no recording could be analysed".into(),
-        });
-    }
-    let picked = combine_files(&good, spec.signal.count);
-    let modal = match spec.signal.method {
-        EstimationMethod::Lscf => {
-            progress("modal estimation: poles, stabilization, shapes at the points");
-            modal::estimate_step(&outcomes, &spec.rotor_points(), &spec.signal, &mut warnings)
-        }
-        EstimationMethod::Peak => None,
-    };
-    let (method, measured_hz) = match &modal {
-        Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
-        None => {
-            progress("combining peaks into the measured list");
-            warn_weak_peaks(&picked, &mut warnings);
-            (EstimationMethod::Peak, picked.frequencies_hz.clone())
-        }
-    };
+    let Measured {
+        spec,
+        rotor_path,
+        rotor,
+        recordings: outcomes,
+        picked,
+        modal,
+        method,
+        measured_hz,
+        mut warnings,
+    } = measure(campaign, keep_going, progress)?;
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
@@ -256,6 +237,84 @@ pub fn run(
         modal,
         picked,
         identification,
+        warnings,
+    })
+}
+
+/// A campaign's measured modes, before any identification.
+#[derive(Debug)]
+pub struct Measured {
+    /// The campaign file.
+    pub spec: CampaignSpec,
+    /// Its rotor file.
+    pub rotor_path: PathBuf,
+    /// The rotor with the campaign's overrides.
+    pub rotor: RotorSpec,
+    /// Every recording's analysis (or why it failed, with `keep_going`).
+    pub recordings: Vec<RecordingOutcome>,
+    /// The peak picker's combined list.
+    pub picked: MeasuredModes,
+    /// The modal estimator's result, where it ran.
+    pub modal: Option<CampaignModal>,
+    /// Which of the two the measured list is.
+    pub method: EstimationMethod,
+    /// The measured natural frequencies, Hz.
+    pub measured_hz: Vec<f64>,
+    /// What the reader should know so far.
+    pub warnings: Vec<String>,
+}
+
+/// Runs `campaign` up to its measured modes (recordings, modal estimation, shapes at the
+/// points), without identification or model: what comparing campaigns needs.
+///
+/// # Errors
+/// As [`run`], less the identification.
+pub fn measure(
+    campaign: &Path,
+    keep_going: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Measured, CampaignError> {
+    let spec = CampaignSpec::from_file(campaign)?;
+    let dir = campaign.parent().unwrap_or(Path::new("."));
+    let rotor_path = dir.join(&spec.rotor);
+    let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
+    let mut warnings = Vec::new();
+    let outcomes = recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let good: Vec<FileResult> = outcomes
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok().cloned())
+        .collect();
+    if good.is_empty() {
+        return Err(CampaignError::Invalid {
+            path: campaign.display().to_string(),
+            message: "no recording could be analysed".into(),
+        });
+    }
+    let picked = combine_files(&good, spec.signal.count);
+    let modal = match spec.signal.method {
+        EstimationMethod::Lscf => {
+            progress("modal estimation: poles, stabilization, shapes at the points");
+            modal::estimate_step(&outcomes, &spec.rotor_points(), &spec.signal, &mut warnings)
+        }
+        EstimationMethod::Peak => None,
+    };
+    let (method, measured_hz) = match &modal {
+        Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
+        None => {
+            progress("combining peaks into the measured list");
+            warn_weak_peaks(&picked, &mut warnings);
+            (EstimationMethod::Peak, picked.frequencies_hz.clone())
+        }
+    };
+    Ok(Measured {
+        spec,
+        rotor_path,
+        rotor,
+        recordings: outcomes,
+        picked,
+        modal,
+        method,
+        measured_hz,
         warnings,
     })
 }

@@ -3,6 +3,7 @@
 mod campbell;
 mod compare;
 mod identify;
+mod mac;
 mod modes;
 mod peaks;
 mod points;
@@ -53,6 +54,9 @@ enum Command {
     /// Propose measuring points that tell a rotor's first modes apart (AutoMAC), and what
     /// shapes there would tell about free parameters.
     Points(points::PointsArgs),
+    /// Cross-MAC of two campaigns' measured shapes at their shared points: which modes of a
+    /// later test are the baseline's, and how far each moved.
+    Mac(mac::MacArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -153,6 +157,7 @@ pub fn main() -> i32 {
         Command::Identify(a) => identify::run(&a),
         Command::Synth(a) => synth::run(&a),
         Command::Points(a) => points::run(&a),
+        Command::Mac(a) => mac::run(&a),
     };
     match result {
         Ok(()) => 0,
