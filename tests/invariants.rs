@@ -57,8 +57,8 @@ proptest! {
             scale_end(&mut scaled.shaft.left);
             scale_end(&mut scaled.shaft.right);
             for sl in &mut scaled.sleeves {
-                sl.contact.k_w *= s;
-                sl.contact.k_theta *= s;
+                sl.contact[0].k_w *= s;
+                sl.contact[0].k_theta *= s;
             }
             for st in &mut scaled.stations {
                 st.mass_kg *= s;
@@ -79,8 +79,8 @@ proptest! {
     fn sleeve_without_contact_gives_the_union_of_shaft_and_sleeve(r in arb_rotor(4, true)) {
         prop_assume!(!r.sleeves().is_empty());
         let free = common::edited(&r, |free| {
-            free.sleeves[0].contact.k_w = 0.0;
-            free.sleeves[0].contact.k_theta = 0.0;
+            free.sleeves[0].contact[0].k_w = 0.0;
+            free.sleeves[0].contact[0].k_theta = 0.0;
         });
         let shaft_only = common::edited(&r, |p| p.sleeves.clear());
         let sleeve_alone = common::edited(&r, |p| {
@@ -102,8 +102,8 @@ proptest! {
         same(&got, &union, 1e-9)?;
         // And a vanishing contact tends to the same union.
         let weak = common::edited(&free, |weak| {
-            weak.sleeves[0].contact.k_w = 1e-3;
-            weak.sleeves[0].contact.k_theta = 1e-3;
+            weak.sleeves[0].contact[0].k_w = 1e-3;
+            weak.sleeves[0].contact[0].k_theta = 1e-3;
         });
         let w = ExactSolver::new(&weak).natural_frequencies(band).unwrap().frequencies_hz;
         // The sleeve's rigid-body modes become very low modes on the weak springs; every
@@ -133,7 +133,7 @@ fn paper_indicator_has_ghost_dips_where_the_exact_solver_has_no_root() {
         .density_kg_m3
         * z.area_m2();
     let ra_s = 7800.0 * shaft.area_m2();
-    let fg = (r.sleeves()[0].contact.k_w * (1.0 / ra_s + 1.0 / ra_a)).sqrt() / (2.0 * PI);
+    let fg = (r.sleeves()[0].contact[0].k_w * (1.0 / ra_s + 1.0 / ra_a)).sqrt() / (2.0 * PI);
     assert!((fg - 204.08).abs() < 0.01, "ghost frequency {fg}");
     let h = |f: f64| p.indicators(2.0 * PI * f).unwrap().h;
     let dip = h(fg) / h(fg - 1.0).min(h(fg + 1.0));

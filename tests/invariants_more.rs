@@ -49,8 +49,8 @@ proptest! {
         let stiffer = common::edited(&r, |stiffer| match which {
             0 => bump(&mut stiffer.shaft.left),
             1 => bump(&mut stiffer.shaft.right),
-            2 => stiffer.sleeves[0].contact.k_w *= factor,
-            _ => stiffer.sleeves[0].contact.k_theta *= factor,
+            2 => stiffer.sleeves[0].contact[0].k_w *= factor,
+            _ => stiffer.sleeves[0].contact[0].k_theta *= factor,
         });
         let (a, b) = (all_modes(&r, 6), all_modes(&stiffer, 6));
         for (x, y) in a.iter().zip(&b) {

@@ -50,7 +50,28 @@ fn parts_that_break_an_invariant_are_refused_with_the_field_named() {
         ),
         (
             "sleeves[0].contact.k_w",
-            Box::new(|p| p.sleeves[0].contact.k_w = -1.0),
+            Box::new(|p| p.sleeves[0].contact[0].k_w = -1.0),
+        ),
+        (
+            "sleeves[0].contact",
+            Box::new(|p| p.sleeves[0].contact[0].length_m *= 0.5),
+        ),
+        (
+            "sleeves[0].contact.1.k_theta",
+            Box::new(|p| {
+                let z = p.sleeves[0].contact[0];
+                let half = rotormodal::model::ContactZone {
+                    length_m: 0.5 * z.length_m,
+                    ..z
+                };
+                p.sleeves[0].contact = vec![
+                    half,
+                    rotormodal::model::ContactZone {
+                        k_theta: f64::NAN,
+                        ..half
+                    },
+                ];
+            }),
         ),
         (
             "sleeves[0].start_m",

@@ -112,7 +112,7 @@ fn deflection_on_a_sleeve_is_the_sleeves_own_and_balances_the_contact_force() {
             let mid = |a: f64, b: f64| 0.5 * (a + b) * dx;
             inertia += omega2 * rho_a * mid(s[0].w, s[1].w);
             let gap = |q: &rotormodal::model::ShapePoint| q.w - shape.shaft_deflection_at(q.x_m);
-            contact += sleeve.contact.k_w * mid(gap(&s[0]), gap(&s[1]));
+            contact += sleeve.contact[0].k_w * mid(gap(&s[0]), gap(&s[1]));
         }
         let scale = inertia.abs().max(contact.abs());
         assert!(

@@ -43,10 +43,11 @@ pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};
 pub use point::{Carrier, RotorPoint, RotorPointSyntax};
-pub use rotor::{Body, Contact, Rotor, RotorParts, Sleeve, Station};
+pub use rotor::{Body, Contact, ContactZone, Rotor, RotorParts, Sleeve, Station};
 pub use section::{BeamProperties, Section, Theory};
 pub use spec::{
-    ContactSpec, EndSpec, EndWord, LengthUnit, MaterialSpec, RotorSpec, SectionSpec, SetValue,
-    ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec, UnitsSpec,
+    ContactSpec, ContactZoneSpec, EndSpec, EndWord, LengthUnit, MaterialSpec, RotorSpec,
+    SectionSpec, SetValue, ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec,
+    UniformContactSpec, UnitsSpec,
 };
 pub use zone::{Zone, ZoneBeam};

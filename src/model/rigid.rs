@@ -55,8 +55,11 @@ pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout, which: RigidMotio
     }
     for (i, s) in rotor.sleeves.iter().enumerate() {
         let b = 1 + i;
-        if s.contact.k_w > 0.0 {
-            for x in [s.start_m, s.end_m()] {
+        // Relative rigid motion is held by the springs of every zone that has them.
+        let cuts = s.contact_cuts();
+        for (k, z) in s.contact.iter().enumerate().filter(|(_, z)| z.k_w > 0.0) {
+            let _ = z;
+            for x in [cuts[k], cuts[k + 1]] {
                 let xi = x / length;
                 let mut r = vec![0.0; 2 * bodies];
                 r[0] = 1.0;
@@ -66,7 +69,7 @@ pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout, which: RigidMotio
                 rows.push(r);
             }
         }
-        if s.contact.k_theta > 0.0 {
+        if s.contact.iter().any(|z| z.k_theta > 0.0) {
             let mut r = vec![0.0; 2 * bodies];
             r[1] = 1.0;
             r[2 * b + 1] = -1.0;

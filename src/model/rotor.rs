@@ -42,6 +42,28 @@ pub struct Contact {
     pub k_theta: f64,
 }
 
+/// A stretch of a sleeve's contact layer with springs of its own (paper eq. 4-5, per metre;
+/// section 6's loosened joint is a zone whose springs dropped).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactZone {
+    /// Its length along the sleeve, m (the zones lie end to end from the sleeve's left end).
+    pub length_m: f64,
+    /// Translational stiffness per metre of contact, N/m².
+    pub k_w: f64,
+    /// Rotational stiffness per metre of contact, N m/rad per m.
+    pub k_theta: f64,
+}
+
+impl ContactZone {
+    /// Its springs.
+    pub fn law(&self) -> Contact {
+        Contact {
+            k_w: self.k_w,
+            k_theta: self.k_theta,
+        }
+    }
+}
+
 /// A coaxial part (the armature) joined to the shaft over its whole length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sleeve {
@@ -51,14 +73,45 @@ pub struct Sleeve {
     pub start_m: f64,
     /// Its sections and ends.
     pub body: Body,
-    /// The contact layer with the shaft.
-    pub contact: Contact,
+    /// The contact layer with the shaft: its zones from the sleeve's left end, lengths summing
+    /// to the sleeve's (one zone: the paper's uniform contact).
+    pub contact: Vec<ContactZone>,
 }
 
 impl Sleeve {
     /// Position of its right end on the shaft, m.
     pub fn end_m(&self) -> f64 {
         self.start_m + self.body.length_m()
+    }
+
+    /// The zones' boundaries on the shaft, m from its left end: start, …, end.
+    pub fn contact_cuts(&self) -> Vec<f64> {
+        let mut x = self.start_m;
+        let mut out = vec![x];
+        for z in &self.contact {
+            x += z.length_m;
+            out.push(x);
+        }
+        if let Some(last) = out.last_mut() {
+            // Exactly the sleeve's end, whatever the rounding of the lengths' sum.
+            *last = self.end_m();
+        }
+        out
+    }
+
+    /// The contact springs at `x_m` (m from the shaft's left end; the last zone beyond).
+    pub fn contact_at(&self, x_m: f64) -> Contact {
+        let cuts = self.contact_cuts();
+        let k = (0..self.contact.len())
+            .find(|&k| x_m < cuts[k + 1])
+            .unwrap_or(self.contact.len().saturating_sub(1));
+        self.contact.get(k).map_or(
+            Contact {
+                k_w: 0.0,
+                k_theta: 0.0,
+            },
+            ContactZone::law,
+        )
     }
 }
 
@@ -214,8 +267,7 @@ impl RotorParts {
         for (i, s) in self.sleeves.iter().enumerate() {
             let prefix = format!("sleeves[{i}]");
             check_body(&prefix, &s.body, n)?;
-            non_negative(format!("{prefix}.contact.k_w"), s.contact.k_w, true)?;
-            non_negative(format!("{prefix}.contact.k_theta"), s.contact.k_theta, true)?;
+            check_contact(&prefix, s)?;
             if !(s.start_m >= 0.0 && s.end_m() <= length + tol) {
                 return Err(ModelError::invalid(
                     format!("{prefix}.start_m"),
@@ -413,7 +465,7 @@ impl Rotor {
                     name: s.name.clone(),
                     start_m: l - s.end_m(),
                     body: flip(&s.body),
-                    contact: s.contact,
+                    contact: s.contact.iter().rev().copied().collect(),
                 })
                 .collect(),
             stations: self
@@ -428,4 +480,42 @@ impl Rotor {
             theory: self.theory,
         }
     }
+}
+
+/// A sleeve's contact zones: at least one, each of positive length and non-negative springs,
+/// their lengths summing to the sleeve's.
+fn check_contact(prefix: &str, s: &Sleeve) -> Result<(), ModelError> {
+    if s.contact.is_empty() {
+        return Err(ModelError::invalid(
+            format!("{prefix}.contact"),
+            "at least one contact zone",
+            "none",
+        ));
+    }
+    for (k, z) in s.contact.iter().enumerate() {
+        let zp = if s.contact.len() == 1 {
+            format!("{prefix}.contact")
+        } else {
+            format!("{prefix}.contact.{k}")
+        };
+        non_negative(format!("{zp}.k_w"), z.k_w, true)?;
+        non_negative(format!("{zp}.k_theta"), z.k_theta, true)?;
+        if !(z.length_m > 0.0 && z.length_m.is_finite()) {
+            return Err(ModelError::invalid(
+                format!("{zp}.length_m"),
+                "a positive length",
+                z.length_m,
+            ));
+        }
+    }
+    let total: f64 = s.contact.iter().map(|z| z.length_m).sum();
+    let length = s.body.length_m();
+    if (total - length).abs() > 1e-6 * length {
+        return Err(ModelError::invalid(
+            format!("{prefix}.contact"),
+            format!("zone lengths summing to the sleeve's length, {length} m"),
+            format!("{total} m"),
+        ));
+    }
+    Ok(())
 }

@@ -84,6 +84,7 @@ impl Layout {
         let mut cuts: Vec<f64> = rotor.shaft.boundaries();
         for s in &rotor.sleeves {
             cuts.extend(s.body.boundaries().iter().map(|b| s.start_m + b));
+            cuts.extend(s.contact_cuts());
         }
         cuts.extend(rotor.stations.iter().map(|s| s.position_m));
         cuts.sort_by(f64::total_cmp);
@@ -123,7 +124,7 @@ impl Layout {
                             props: rotor.properties(&s.body.sections[k]),
                             section: k,
                         },
-                        s.contact,
+                        s.contact_at(mid),
                     )
                 })
             });

@@ -105,7 +105,12 @@ pub fn modal_terms(
             residue_per_kg: residue,
         });
     }
-    if nf.rigid_body_modes == 2 && rotor.sleeves.iter().all(|s| s.contact.k_w > 0.0) {
+    if nf.rigid_body_modes == 2
+        && rotor
+            .sleeves
+            .iter()
+            .all(|s| s.contact.iter().any(|z| z.k_w > 0.0))
+    {
         let (m, xc, j) = rigid_properties(rotor);
         out.push(ModalTerm {
             frequency_hz: 0.0,

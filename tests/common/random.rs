@@ -1,7 +1,7 @@
 //! Random rotors for property tests.
 use proptest::prelude::*;
 use rotormodal::model::{
-    Body, Contact, EndCondition, Material, Rotor, RotorParts, Section, Sleeve, Station, Theory,
+    Body, ContactZone, EndCondition, Material, Rotor, RotorParts, Section, Sleeve, Station, Theory,
 };
 
 pub fn steel() -> Material {
@@ -129,10 +129,11 @@ pub fn arb_rotor_with(
                             left: EndCondition::Free,
                             right: EndCondition::Free,
                         },
-                        contact: Contact {
+                        contact: vec![ContactZone {
+                            length_m: host.length_m,
                             k_w: 10f64.powf(kw),
                             k_theta: 10f64.powf(kt),
-                        },
+                        }],
                     });
                 }
                 Rotor::from_parts(r).expect("the generator makes valid rotors")

@@ -106,6 +106,7 @@ impl FeMesh {
                 x += s.length_m;
                 cuts.push(x);
             }
+            cuts.extend(sl.contact_cuts());
         }
         cuts.extend(rotor.stations.iter().map(|s| s.position_m));
         cuts.sort_by(f64::total_cmp);
@@ -247,7 +248,7 @@ impl FeMesh {
                     length_m: nodes[i + 1] - nodes[i],
                     props: props_at(&sl.body, mid - sl.start_m),
                     dofs: [p[0], p[1], q[0], q[1]],
-                    contact: Some((i, sl.contact.k_w, sl.contact.k_theta)),
+                    contact: Some((i, sl.contact_at(mid).k_w, sl.contact_at(mid).k_theta)),
                 });
             }
         }

@@ -3,11 +3,13 @@
 //! `paths.rs`, messages that name the field's path, what was expected and what was found.
 
 use super::paths::{self, Check, Field};
-use super::{EndSpec, EndWord, LengthUnit, RotorSpec, SectionSpec, SleeveSpec, StationSpec};
+use super::{
+    ContactSpec, EndSpec, EndWord, LengthUnit, RotorSpec, SectionSpec, SleeveSpec, StationSpec,
+};
 use crate::model::boundary::EndCondition;
 use crate::model::error::ModelError;
 use crate::model::material::Material;
-use crate::model::rotor::{Body, Contact, Rotor, RotorParts, Sleeve, Station};
+use crate::model::rotor::{Body, ContactZone, Rotor, RotorParts, Sleeve, Station};
 use crate::model::section::{Section, Theory};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -193,6 +195,70 @@ impl Context<'_> {
         })
     }
 
+    /// The contact zones of a sleeve `length` m long, each checked; their lengths must sum to
+    /// the sleeve's.
+    fn contact(
+        &self,
+        prefix: &str,
+        c: &ContactSpec,
+        length: f64,
+    ) -> Result<Vec<ContactZone>, ModelError> {
+        let (u, unit) = (self.u, self.unit);
+        let field = format!("{prefix}.contact");
+        match c {
+            ContactSpec::Uniform(x) => {
+                check_table(&field, paths::CONTACT, x)?;
+                if x.zones == Some(0) || x.zones.is_some_and(|n| n > 1000) {
+                    return Err(ModelError::invalid(
+                        format!("{field}.zones"),
+                        "a number of equal zones from 1 to 1000",
+                        x.zones.unwrap_or(0),
+                    ));
+                }
+            }
+            ContactSpec::Zones(z) => {
+                if z.is_empty() {
+                    return Err(ModelError::invalid(
+                        &field,
+                        "at least one zone",
+                        "an empty list",
+                    ));
+                }
+                for (k, zone) in z.iter().enumerate() {
+                    let zf = format!("{field}[{k}]");
+                    check_table(&zf, paths::CONTACT_ZONE, zone)?;
+                    if !(zone.length > 0.0 && zone.length.is_finite()) {
+                        return Err(ModelError::invalid(
+                            format!("{zf}.length"),
+                            format!("a positive length in {}", unit.symbol()),
+                            num(zone.length),
+                        ));
+                    }
+                }
+                let total: f64 = z.iter().map(|x| x.length).sum();
+                if (total * u - length).abs() > 1e-6 * length {
+                    return Err(ModelError::invalid(
+                        field,
+                        format!(
+                            "zone lengths summing to the sleeve's length, {} {}",
+                            num(length / u),
+                            unit.symbol()
+                        ),
+                        format!("{} {}", num(total), unit.symbol()),
+                    ));
+                }
+            }
+        }
+        Ok(c.zones(length / u)
+            .into_iter()
+            .map(|(l, k_w, k_theta)| ContactZone {
+                length_m: l * u,
+                k_w,
+                k_theta,
+            })
+            .collect())
+    }
+
     /// Sleeve `i`, on a shaft `length` m long; `names` holds the names seen so far.
     fn sleeve(
         &self,
@@ -240,15 +306,12 @@ impl Context<'_> {
                 format!("start {} + length {} = {} {}", num(s.start), num(body.length_m() / u), num(end / u), unit.symbol()),
             ));
         }
-        check_table(&format!("{prefix}.contact"), paths::CONTACT, &s.contact)?;
+        let contact = self.contact(&prefix, &s.contact, body.length_m())?;
         Ok(Sleeve {
             name: s.name.clone(),
             start_m: start,
             body,
-            contact: Contact {
-                k_w: s.contact.k_w,
-                k_theta: s.contact.k_theta,
-            },
+            contact,
         })
     }
 

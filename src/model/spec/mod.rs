@@ -218,14 +218,85 @@ pub struct ShaftSpec {
     pub right: EndSpec,
 }
 
-/// The contact layer between a sleeve and the shaft (paper eq. 4–5), per metre of contact.
+/// The contact layer between a sleeve and the shaft (paper eq. 4–5), per metre of contact:
+/// `contact = { k_w, k_theta }` (uniform), `{ k_w, k_theta, zones = N }` (N equal zones with
+/// those springs, each addressable as `contact.I.k_w`), or `[ { length, k_w, k_theta }, … ]`
+/// (zones from the sleeve's left end, lengths in the file's unit summing to the sleeve's).
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum ContactSpec {
+    /// One law over the whole sleeve, optionally split into equal zones.
+    Uniform(UniformContactSpec),
+    /// Zones of their own lengths and springs.
+    Zones(Vec<ContactZoneSpec>),
+}
+
+/// `contact = { k_w, k_theta, zones = N }`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ContactSpec {
+pub struct UniformContactSpec {
     /// Translational stiffness per metre, N/m².
     pub k_w: f64,
     /// Rotational stiffness per metre, N m/rad per m.
     pub k_theta: f64,
+    /// Number of equal zones (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zones: Option<usize>,
+}
+
+/// One zone of `contact = [ … ]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactZoneSpec {
+    /// Its length along the sleeve, in the file's length unit.
+    pub length: f64,
+    /// Translational stiffness per metre, N/m².
+    pub k_w: f64,
+    /// Rotational stiffness per metre, N m/rad per m.
+    pub k_theta: f64,
+}
+
+impl<'de> Deserialize<'de> for ContactSpec {
+    /// A table is the uniform form, an array the zones; each with its own field errors.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = ContactSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(
+                    "a table { k_w, k_theta[, zones] } or an array of { length, k_w, k_theta }",
+                )
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                m: A,
+            ) -> Result<ContactSpec, A::Error> {
+                UniformContactSpec::deserialize(serde::de::value::MapAccessDeserializer::new(m))
+                    .map(ContactSpec::Uniform)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                s: A,
+            ) -> Result<ContactSpec, A::Error> {
+                Vec::<ContactZoneSpec>::deserialize(serde::de::value::SeqAccessDeserializer::new(s))
+                    .map(ContactSpec::Zones)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+impl ContactSpec {
+    /// The zones' (length in the file's unit, k_w, k_theta), for a sleeve `length` long.
+    pub fn zones(&self, length: f64) -> Vec<(f64, f64, f64)> {
+        match self {
+            ContactSpec::Uniform(u) => {
+                let n = u.zones.unwrap_or(1).max(1);
+                vec![(length / n as f64, u.k_w, u.k_theta); n]
+            }
+            ContactSpec::Zones(z) => z.iter().map(|z| (z.length, z.k_w, z.k_theta)).collect(),
+        }
+    }
 }
 
 /// `[[sleeves]]`: a coaxial body (the armature) joined to the shaft over its whole length.

@@ -8,8 +8,8 @@
 //! unchecked, or listed but sent to another field.
 
 use super::{
-    ContactSpec, EndSpec, EndWord, MaterialSpec, RotorSpec, SectionSpec, SleeveSpec, SpringsSpec,
-    StationSpec,
+    ContactSpec, ContactZoneSpec, EndSpec, EndWord, MaterialSpec, RotorSpec, SectionSpec,
+    SleeveSpec, SpringsSpec, StationSpec, UniformContactSpec,
 };
 use crate::model::error::ModelError;
 use crate::setting::Setting;
@@ -129,7 +129,13 @@ pub(super) const SPRINGS: &[Field<SpringsSpec>] = &[
     field!(k_theta, range(0.0, 1e20, "N m/rad", true)),
 ];
 
-pub(super) const CONTACT: &[Field<ContactSpec>] = &[
+pub(super) const CONTACT: &[Field<UniformContactSpec>] = &[
+    field!(k_w, range(0.0, 1e20, "", true)),
+    field!(k_theta, range(0.0, 1e20, "", true)),
+];
+
+pub(super) const CONTACT_ZONE: &[Field<ContactZoneSpec>] = &[
+    field!(length, Check::InContext),
     field!(k_w, range(0.0, 1e20, "", true)),
     field!(k_theta, range(0.0, 1e20, "", true)),
 ];
@@ -307,6 +313,62 @@ fn section_slot<'a>(
     number(s, SECTION, SECTION_WORDS, parts.get(1).copied(), path)
 }
 
+/// `contact.k_w` of a uniform contact, `contact.I.k_w` (or `.length`) of zone I (0-based); a
+/// uniform contact of N equal zones becomes N zones of their own when one of them is set.
+fn contact_slot<'a>(
+    s: &'a mut SleeveSpec,
+    parts: &[&str],
+    path: &str,
+) -> Result<Slot<'a>, ModelError> {
+    let first = parts.first().copied();
+    let index = first.and_then(|p| p.parse::<usize>().ok());
+    let length: f64 = s.sections.iter().map(|x| x.length).sum();
+    let count = s.contact.zones(length).len();
+    if let Some(i) = index {
+        if i >= count {
+            return Err(bad_set(
+                path,
+                format!(
+                    "contact zone {i} is out of range: the sleeve has {count} (0-based: 0 to {})",
+                    count - 1
+                ),
+            ));
+        }
+        if let ContactSpec::Uniform(_) = &s.contact {
+            if count > 1 {
+                s.contact = ContactSpec::Zones(
+                    s.contact
+                        .zones(length)
+                        .into_iter()
+                        .map(|(length, k_w, k_theta)| ContactZoneSpec {
+                            length,
+                            k_w,
+                            k_theta,
+                        })
+                        .collect(),
+                );
+            }
+        }
+        return match &mut s.contact {
+            ContactSpec::Uniform(u) => number(u, CONTACT, &[], parts.get(1).copied(), path),
+            ContactSpec::Zones(z) => {
+                number(&mut z[i], CONTACT_ZONE, &[], parts.get(1).copied(), path)
+            }
+        };
+    }
+    match &mut s.contact {
+        ContactSpec::Uniform(u) => number(u, CONTACT, &[], first, path),
+        ContactSpec::Zones(_) => Err(bad_set(
+            path,
+            format!(
+                "the contact has {count} zones: address one as contact.I.{} (I from 0 to {})",
+                first.unwrap_or("k_w"),
+                count - 1
+            ),
+        )),
+    }
+}
+
 fn end_slot<'a>(
     end: &'a mut EndSpec,
     field: Option<&str>,
@@ -363,7 +425,7 @@ impl RotorSpec {
                     .ok_or_else(|| bad_set(path, "expected a sleeve name after `sleeves`"))?;
                 let s = sleeve(&mut self.sleeves, key, path)?;
                 match part(2) {
-                    Some("contact") => number(&mut s.contact, CONTACT, &[], part(3), path),
+                    Some("contact") => contact_slot(s, &parts[3..], path),
                     Some("left") => end_slot(&mut s.left, part(3), path),
                     Some("right") => end_slot(&mut s.right, part(3), path),
                     Some("sections") => section_slot(&mut s.sections, &parts[3..], path),
@@ -447,7 +509,16 @@ impl RotorSpec {
         for s in &self.sleeves {
             let prefix = format!("sleeves.{}", s.name);
             push(&mut out, &prefix, SLEEVE);
-            push(&mut out, &format!("{prefix}.contact"), CONTACT);
+            let zones = match &s.contact {
+                ContactSpec::Uniform(u) => {
+                    push(&mut out, &format!("{prefix}.contact"), CONTACT);
+                    u.zones.filter(|n| *n > 1).unwrap_or(0)
+                }
+                ContactSpec::Zones(z) => z.len(),
+            };
+            for i in 0..zones {
+                push(&mut out, &format!("{prefix}.contact.{i}"), CONTACT_ZONE);
+            }
             body(&mut out, &prefix, s.sections.len(), [&s.left, &s.right]);
         }
         for i in 0..self.stations.len() {
