@@ -57,6 +57,7 @@
 
 pub mod campaign;
 pub mod correlate;
+pub mod diagnose;
 pub mod error;
 pub mod freqlist;
 pub mod identify;

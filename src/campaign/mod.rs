@@ -13,7 +13,9 @@ pub use correlation::{Correlation, AUTO_MAC_WARNING};
 pub use cross::CrossMac;
 pub use modal::CampaignModal;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
-pub use spec::{CampaignSpec, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec};
+pub use spec::{
+    CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
+};
 
 use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
@@ -113,6 +115,8 @@ pub struct CampaignResult {
     pub correlation: Option<Correlation>,
     /// What the reader should know: weak modes, recordings left out, the identification's warnings.
     pub warnings: Vec<String>,
+    /// How this test was done (`condition` in the campaign file).
+    pub condition: Condition,
 }
 
 /// The model a campaign ends with: the rotor file with the identified values (as written
@@ -238,6 +242,7 @@ pub fn run(
         picked,
         identification,
         warnings,
+        condition: spec.condition,
     })
 }
 

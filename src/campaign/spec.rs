@@ -29,6 +29,30 @@ pub struct CampaignSpec {
     pub signal: SignalSpec,
     /// `[identify]`: the parameters to fit, if any.
     pub identify: Option<IdentifySpec>,
+    /// `condition = { angle_deg = 90, support = "free" }`: how this test of the rotor differs
+    /// from its others (for `diagnose`).
+    #[serde(default)]
+    pub condition: Condition,
+}
+
+/// How a test of the rotor was done (paper section 6: angular positions, supports).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Condition {
+    /// The rotor's angular position about its axis, degrees.
+    pub angle_deg: Option<f64>,
+    /// How it was supported.
+    pub support: Option<Support>,
+}
+
+/// `support`: how the rotor was held in a test.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Support {
+    /// Suspended free-free.
+    Free,
+    /// On its bearings.
+    Bearings,
 }
 
 /// A `[points]` entry.

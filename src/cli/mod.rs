@@ -2,6 +2,7 @@
 
 mod campbell;
 mod compare;
+mod diagnose;
 mod identify;
 mod mac;
 mod modes;
@@ -57,6 +58,9 @@ enum Command {
     /// Cross-MAC of two campaigns' measured shapes at their shared points: which modes of a
     /// later test are the baseline's, and how far each moved.
     Mac(mac::MacArgs),
+    /// Compare later test campaigns with a baseline: significant frequency shifts, parameter
+    /// changes, shifts against the angle (paper section 6, Fig. 9).
+    Diagnose(diagnose::DiagnoseArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
@@ -143,7 +147,10 @@ pub fn main() -> i32 {
         }
     };
     // A campaign file's user thinks in its keys, everyone else in flags.
-    if !matches!(cli.command, Command::Run(_)) {
+    if !matches!(
+        cli.command,
+        Command::Run(_) | Command::Diagnose(_) | Command::Mac(_)
+    ) {
         vocabulary::use_flags();
     }
     let result = match cli.command {
@@ -158,6 +165,7 @@ pub fn main() -> i32 {
         Command::Synth(a) => synth::run(&a),
         Command::Points(a) => points::run(&a),
         Command::Mac(a) => mac::run(&a),
+        Command::Diagnose(a) => diagnose::run(&a),
     };
     match result {
         Ok(()) => 0,

@@ -18,3 +18,4 @@ pub use parameters::{default_bounds, Parameter};
 pub use result::{
     Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
 };
+pub use shapes::measured_unit as unit_real;

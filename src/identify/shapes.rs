@@ -14,7 +14,7 @@
 use num_complex::Complex64;
 
 /// The measured shape as a real unit vector (principal direction of its components).
-pub(crate) fn measured_unit(shape: &[Complex64]) -> Vec<f64> {
+pub fn measured_unit(shape: &[Complex64]) -> Vec<f64> {
     let s: Complex64 = shape.iter().map(|c| c * c).sum();
     let rot = Complex64::from_polar(1.0, -0.5 * s.arg());
     unit(&shape.iter().map(|c| (c * rot).re).collect::<Vec<_>>())

@@ -5,6 +5,7 @@ pub mod campaign;
 pub mod campaign_modal;
 pub mod campbell;
 pub mod compare;
+pub mod diagnosis;
 pub mod figures;
 pub mod identification;
 pub mod peaks;

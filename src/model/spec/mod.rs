@@ -381,6 +381,46 @@ pub struct RotorSpec {
 }
 
 impl RotorSpec {
+    /// Splits the contact of sleeve `name` into `zones` equal zones with its uniform springs
+    /// (the same rotor: zones add up), so that each can be set as `contact.I.k_w`; a contact
+    /// already in zones is left as it is when it has that many.
+    ///
+    /// # Errors
+    /// [`ModelError::BadSet`] for a sleeve the file lacks, zones out of 1 to 1000, or a contact
+    /// with another number of zones of its own.
+    pub fn split_contact(&mut self, name: &str, zones: usize) -> Result<(), ModelError> {
+        let path = format!("sleeves.{name}.contact");
+        let bad = |m: String| ModelError::BadSet {
+            path: path.clone(),
+            message: m,
+        };
+        if !(1..=1000).contains(&zones) {
+            return Err(bad(format!("expected 1 to 1000 zones, found {zones}")));
+        }
+        let names: Vec<String> = self.sleeves.iter().map(|s| s.name.clone()).collect();
+        let s = self
+            .sleeves
+            .iter_mut()
+            .find(|s| s.name == name)
+            .ok_or_else(|| {
+                bad(format!(
+                    "no sleeve named `{name}`; the file has {}",
+                    names.join(", ")
+                ))
+            })?;
+        match &mut s.contact {
+            ContactSpec::Uniform(u) if u.zones.unwrap_or(1) == 1 || u.zones == Some(zones) => {
+                u.zones = Some(zones);
+                Ok(())
+            }
+            ContactSpec::Zones(z) if z.len() == zones => Ok(()),
+            c => Err(bad(format!(
+                "the contact already has {} zones of its own; expected a uniform contact to split into {zones}",
+                c.zones(1.0).len()
+            ))),
+        }
+    }
+
     /// Reads a rotor file without validating its numbers.
     ///
     /// # Errors

@@ -1,0 +1,497 @@
+//! Fault diagnosis across test campaigns of one rotor (paper section 6, Fig. 9): each
+//! campaign run as `run` runs it, its modes paired with the baseline's by the cross-MAC of
+//! their shapes (by nearest frequency where a campaign has no shapes), every frequency shift
+//! with its confidence interval and verdict (`shifts.rs`), every identified parameter's change
+//! with its standard error, and across campaigns at several angular positions whether a shift
+//! moves with the angle (a direction-dependent change: a crack that opens) or not (a uniform
+//! one: looseness).
+
+mod locate;
+mod shifts;
+mod trend;
+
+pub use locate::{locate, Localisation, LocateInput, ZoneChange};
+pub use shifts::{estimates, shift, FrequencyEstimate};
+pub use trend::{angle_trends, AngleTrend};
+
+use crate::campaign::{run, CampaignError, CampaignResult, Condition, CrossMac};
+use std::path::{Path, PathBuf};
+
+/// One baseline mode against its partner in a later campaign.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Shift {
+    /// The baseline's mode, 1-based.
+    pub mode: usize,
+    /// The partner's mode in the later campaign, 1-based.
+    pub partner: usize,
+    /// The baseline frequency, Hz.
+    pub baseline_hz: f64,
+    /// The later frequency, Hz.
+    pub hz: f64,
+    /// 100 (later − baseline)/baseline.
+    pub shift_pct: f64,
+    /// Half-width of the shift's confidence interval, % of the baseline frequency.
+    pub uncertainty_pct: f64,
+    /// The shift's standard uncertainty, % (repeatability included).
+    pub sigma_pct: f64,
+    /// The shift lies outside its interval.
+    pub significant: bool,
+    /// Change of the damping ratio, percentage points, where both estimated it.
+    pub damping_change_pct: Option<f64>,
+    /// Cross-MAC of the pair (none where paired by frequency).
+    pub mac: Option<f64>,
+}
+
+/// One identified parameter of a later campaign against the baseline's.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ParameterChange {
+    /// Its dotted path.
+    pub path: String,
+    /// The baseline's value, file units.
+    pub baseline: f64,
+    /// The later campaign's value.
+    pub value: f64,
+    /// value / baseline.
+    pub ratio: f64,
+    /// The later value's standard error.
+    pub standard_error: f64,
+    /// The ratio's standard error (both campaigns' errors combined).
+    pub ratio_se: f64,
+}
+
+/// A later campaign against the baseline.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Comparison {
+    /// The campaign's name (its file where it has none).
+    pub name: String,
+    /// Its file.
+    pub path: PathBuf,
+    /// How it was done.
+    pub condition: Condition,
+    /// How its modes were paired with the baseline's: "MAC" or "frequency".
+    pub paired_by: String,
+    /// Each paired baseline mode.
+    pub shifts: Vec<Shift>,
+    /// Baseline modes without a partner, 1-based.
+    pub unpaired: Vec<usize>,
+    /// Each parameter both campaigns identified.
+    pub parameters: Vec<ParameterChange>,
+    /// Where along the sleeve the contact changed, when asked.
+    pub localisation: Option<Localisation>,
+}
+
+/// How campaigns are compared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiagnoseOptions {
+    /// Confidence of the intervals and verdicts (default 0.95).
+    pub confidence: f64,
+    /// Relative standard uncertainty of a frequency shift between tests of an unchanged rotor
+    /// (default 3e-4: a 2 K temperature difference on steel; see `shifts.rs`).
+    pub repeatability: f64,
+    /// Locate the change along this sleeve's contact in this many equal zones
+    /// (`locate.rs`), one factor per zone on both springs unless `separate`.
+    pub locate: Option<(String, usize, bool)>,
+    /// Standard uncertainty of a unit-shape component, for the localisation.
+    pub shape_noise: f64,
+}
+
+impl Default for DiagnoseOptions {
+    fn default() -> Self {
+        DiagnoseOptions {
+            confidence: 0.95,
+            repeatability: 3e-4,
+            locate: None,
+            shape_noise: 0.01,
+        }
+    }
+}
+
+/// The whole diagnosis.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Diagnosis {
+    /// The baseline's name.
+    pub baseline: String,
+    /// Confidence of the intervals and verdicts.
+    pub confidence: f64,
+    /// The test-to-test repeatability taken, relative.
+    pub repeatability: f64,
+    /// Each later campaign in the order given.
+    pub comparisons: Vec<Comparison>,
+    /// Per baseline mode, across campaigns at several angles: how its shift varies.
+    pub angle_trends: Vec<AngleTrend>,
+    /// What it says, most important first.
+    pub verdict: Vec<String>,
+}
+
+/// Runs the baseline and each campaign, and compares them.
+///
+/// # Errors
+/// [`CampaignError`] from any campaign's run.
+pub fn diagnose(
+    baseline: &Path,
+    campaigns: &[PathBuf],
+    o: &DiagnoseOptions,
+    progress: &mut dyn FnMut(&str),
+) -> Result<(CampaignResult, Vec<CampaignResult>, Diagnosis), CampaignError> {
+    progress(&format!("baseline {}", baseline.display()));
+    let base = run(baseline, false, progress)?;
+    let mut later = Vec::new();
+    for c in campaigns {
+        progress(&format!("campaign {}", c.display()));
+        later.push(run(c, false, progress)?);
+    }
+    let mut comparisons: Vec<Comparison> = later
+        .iter()
+        .zip(campaigns)
+        .map(|(r, p)| compare(&base, r, p, o))
+        .collect();
+    for (c, r) in comparisons.iter_mut().zip(&later) {
+        if o.locate.is_some() {
+            progress(&format!("locating the change of {}", c.name));
+        }
+        c.localisation = localise(&base, r, c, o)?;
+    }
+    let angle_trends = angle_trends(&comparisons, o.confidence);
+    let verdict = verdict(&comparisons, &angle_trends, o.confidence);
+    let d = Diagnosis {
+        baseline: name_of(&base, baseline),
+        confidence: o.confidence,
+        repeatability: o.repeatability,
+        comparisons,
+        angle_trends,
+        verdict,
+    };
+    Ok((base, later, d))
+}
+
+fn name_of(r: &CampaignResult, path: &Path) -> String {
+    if r.name.is_empty() {
+        path.display().to_string()
+    } else {
+        r.name.clone()
+    }
+}
+
+/// A baseline mode's partner in a later campaign (0-based) and the pair's MAC, if any.
+type Partner = Option<(usize, Option<f64>)>;
+
+/// Each baseline mode's partner in `r` (0-based) and the pair's MAC: by cross-MAC where both
+/// have shapes at two shared points, else by nearest frequency within 10 %.
+fn partners(base: &CampaignResult, r: &CampaignResult) -> (String, Vec<Partner>) {
+    fn shapes(x: &CampaignResult) -> Option<&crate::campaign::MeasuredShapes> {
+        x.modal.as_ref().and_then(|m| m.shapes.as_ref().ok())
+    }
+    if let (Some(a), Some(b)) = (shapes(base), shapes(r)) {
+        if let Ok(c) = CrossMac::new(a, b) {
+            return (
+                "MAC".into(),
+                c.pairs
+                    .iter()
+                    .map(|p| p.model.map(|j| (j, Some(p.mac))))
+                    .collect(),
+            );
+        }
+    }
+    let mut used = vec![false; r.measured_hz.len()];
+    let pairs = base
+        .measured_hz
+        .iter()
+        .map(|f| {
+            let j = (0..r.measured_hz.len())
+                .filter(|&j| !used[j] && (r.measured_hz[j] - f).abs() <= 0.1 * f)
+                .min_by(|&a, &b| {
+                    (r.measured_hz[a] - f)
+                        .abs()
+                        .total_cmp(&(r.measured_hz[b] - f).abs())
+                })?;
+            used[j] = true;
+            Some((j, None))
+        })
+        .collect();
+    ("frequency".into(), pairs)
+}
+
+fn compare(
+    base: &CampaignResult,
+    r: &CampaignResult,
+    path: &Path,
+    o: &DiagnoseOptions,
+) -> Comparison {
+    let (paired_by, pairs) = partners(base, r);
+    let (eb, er) = (estimates(base), estimates(r));
+    let mut shifts = Vec::new();
+    let mut unpaired = Vec::new();
+    for (i, p) in pairs.iter().enumerate() {
+        match (p, eb.get(i)) {
+            (Some((j, mac)), Some(a)) if *j < er.len() => {
+                let b = &er[*j];
+                let (shift_pct, uncertainty_pct, significant) =
+                    shift(a, b, o.confidence, o.repeatability);
+                let sigma_pct = 100.0
+                    * (a.sigma_hz.powi(2)
+                        + b.sigma_hz.powi(2)
+                        + (o.repeatability * a.frequency_hz).powi(2))
+                    .sqrt()
+                    / a.frequency_hz;
+                shifts.push(Shift {
+                    mode: i + 1,
+                    partner: j + 1,
+                    baseline_hz: a.frequency_hz,
+                    hz: b.frequency_hz,
+                    shift_pct,
+                    uncertainty_pct,
+                    sigma_pct,
+                    significant,
+                    damping_change_pct: a
+                        .damping_ratio
+                        .zip(b.damping_ratio)
+                        .map(|(x, y)| 100.0 * (y - x)),
+                    mac: *mac,
+                });
+            }
+            _ => unpaired.push(i + 1),
+        }
+    }
+    Comparison {
+        name: name_of(r, path),
+        path: path.to_path_buf(),
+        condition: r.condition,
+        paired_by,
+        shifts,
+        unpaired,
+        parameters: parameter_changes(base, r),
+        localisation: None,
+    }
+}
+
+/// The baseline's model (its identified values set) with the sleeve's contact in zones, and
+/// the localisation of `c`'s shifts and shape changes on it.
+fn localise(
+    base: &CampaignResult,
+    r: &CampaignResult,
+    c: &Comparison,
+    o: &DiagnoseOptions,
+) -> Result<Option<Localisation>, CampaignError> {
+    let Some((sleeve, zones, separate)) = &o.locate else {
+        return Ok(None);
+    };
+    let mut model = base.rotor.clone();
+    if let Some(id) = &base.identification {
+        for p in &id.parameters {
+            model.set_number(&p.path, p.value)?;
+        }
+    }
+    model.split_contact(sleeve, *zones)?;
+    // Baseline mode i is model mode (its pair in the baseline's Table 6, else i).
+    let model_mode = |i: usize| {
+        base.identification
+            .as_ref()
+            .and_then(|id| id.pairs.get(i))
+            .and_then(|p| p.model_mode.checked_sub(1))
+            .unwrap_or(i)
+    };
+    let shifts: Vec<(usize, f64, f64)> = c
+        .shifts
+        .iter()
+        .map(|s| {
+            (
+                model_mode(s.mode - 1),
+                s.shift_pct / 100.0,
+                s.sigma_pct / 100.0,
+            )
+        })
+        .collect();
+    let shapes = shared_shapes(base, r, c);
+    let input = LocateInput {
+        model: &model,
+        sleeve,
+        zones: *zones,
+        separate: *separate,
+        shifts,
+        shapes,
+        shape_noise: o.shape_noise,
+    };
+    Ok(Some(locate(&input)?))
+}
+
+/// The paired modes' shapes at the points both campaigns measured, baseline and later.
+fn shared_shapes(
+    base: &CampaignResult,
+    r: &CampaignResult,
+    c: &Comparison,
+) -> Option<(crate::identify::PointShapes, crate::identify::PointShapes)> {
+    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
+    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
+    let shared: Vec<(usize, usize)> = a
+        .points
+        .iter()
+        .enumerate()
+        .filter_map(|(i, n)| {
+            let j = b.points.iter().position(|m| m == n)?;
+            (a.locations[i] == b.locations[j]).then_some((i, j))
+        })
+        .collect();
+    if shared.len() < 2 {
+        return None;
+    }
+    let pick = |s: &crate::campaign::MeasuredShapes, mode: usize, first: bool| {
+        let z = s.modes.get(mode)?.complex();
+        Some(
+            shared
+                .iter()
+                .map(|k| z[if first { k.0 } else { k.1 }])
+                .collect::<Vec<_>>(),
+        )
+    };
+    let mut sa = Vec::new();
+    let mut sb = Vec::new();
+    for s in &c.shifts {
+        sa.push(pick(a, s.mode - 1, true)?);
+        sb.push(pick(b, s.partner - 1, false)?);
+    }
+    let points: Vec<crate::model::RotorPoint> =
+        shared.iter().map(|k| a.locations[k.0].clone()).collect();
+    Some((
+        crate::identify::PointShapes {
+            points: points.clone(),
+            shapes: sa,
+        },
+        crate::identify::PointShapes { points, shapes: sb },
+    ))
+}
+
+fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Vec<ParameterChange> {
+    let (Some(a), Some(b)) = (&base.identification, &r.identification) else {
+        return Vec::new();
+    };
+    b.parameters
+        .iter()
+        .filter_map(|q| {
+            let p = a.parameters.iter().find(|p| p.path == q.path)?;
+            let ratio = q.value / p.value;
+            let rel = ((q.standard_error / q.value).powi(2) + (p.standard_error / p.value).powi(2))
+                .sqrt();
+            Some(ParameterChange {
+                path: q.path.clone(),
+                baseline: p.value,
+                value: q.value,
+                ratio,
+                standard_error: q.standard_error,
+                ratio_se: ratio * rel,
+            })
+        })
+        .collect()
+}
+
+/// What the localisation says: the changed zones, then those the data cannot tell apart.
+fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
+    let n = l.zones.len();
+    let mut v: Vec<String> = l
+        .zones
+        .iter()
+        .filter(|z| z.changed)
+        .map(|z| {
+            let lost = 100.0 * (1.0 - z.k_w_ratio);
+            format!(
+                "{name}: contact zone {} of {n} ({:.2} to {:.2} m) {} {:.0} ± {:.0} % of its stiffness (k_w ratio {:.2} ± {:.2}).",
+                z.zone,
+                z.from_m,
+                z.to_m,
+                if lost >= 0.0 { "lost" } else { "gained" },
+                lost.abs(),
+                100.0 * z.k_w_ratio_se,
+                z.k_w_ratio,
+                z.k_w_ratio_se
+            )
+        })
+        .collect();
+    if !l.zones.iter().any(|z| z.changed) {
+        v.push(format!(
+            "{name}: no contact zone changed beyond twice its standard error."
+        ));
+    }
+    let loose: Vec<String> = l
+        .zones
+        .iter()
+        .filter(|z| !z.separable)
+        .map(|z| z.zone.to_string())
+        .collect();
+    if !loose.is_empty() {
+        v.push(format!(
+            "{name}: zone(s) {} cannot be determined with these points (standard error of ln k above 0.3): their values are the regularisation's; `rotormodal points` proposes points that would separate them.",
+            loose.join(", ")
+        ));
+    }
+    for (a, b) in &l.confused {
+        v.push(format!("{name}: zones {a} and {b} cannot be told apart with these points (their estimates correlate beyond 0.9)."));
+    }
+    v
+}
+
+/// The sentences, verdict first: significant shifts, then parameters, then angle trends.
+fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -> Vec<String> {
+    let mut v = Vec::new();
+    let level = format!("{:.0} %", 100.0 * confidence);
+    for c in comparisons {
+        let sig: Vec<&Shift> = c.shifts.iter().filter(|s| s.significant).collect();
+        if sig.is_empty() {
+            v.push(format!(
+                "{}: no significant frequency change at {level} confidence (largest {}).",
+                c.name,
+                c.shifts
+                    .iter()
+                    .max_by(|a, b| a.shift_pct.abs().total_cmp(&b.shift_pct.abs()))
+                    .map_or("none paired".into(), |s| format!(
+                        "mode {}: {:+.3} ± {:.3} %",
+                        s.mode, s.shift_pct, s.uncertainty_pct
+                    ))
+            ));
+        } else {
+            let list: Vec<String> = sig
+                .iter()
+                .map(|s| {
+                    format!(
+                        "mode {} {} {:.2} ± {:.2} %",
+                        s.mode,
+                        if s.shift_pct < 0.0 { "dropped" } else { "rose" },
+                        s.shift_pct.abs(),
+                        s.uncertainty_pct
+                    )
+                })
+                .collect();
+            v.push(format!(
+                "{}: {} (significant at {level}).",
+                c.name,
+                list.join(", ")
+            ));
+        }
+        for p in &c.parameters {
+            if (p.ratio - 1.0).abs() > 2.0 * p.ratio_se {
+                v.push(format!(
+                    "{}: {} is {:.0} ± {:.0} % of the baseline's.",
+                    c.name,
+                    p.path,
+                    100.0 * p.ratio,
+                    100.0 * p.ratio_se
+                ));
+            }
+        }
+        if let Some(l) = &c.localisation {
+            v.extend(zone_sentences(&c.name, l));
+        }
+        if !c.unpaired.is_empty() {
+            v.push(format!(
+                "{}: baseline mode(s) {} have no partner (by {}).",
+                c.name,
+                c.unpaired
+                    .iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                c.paired_by
+            ));
+        }
+    }
+    v.extend(trends.iter().map(|t| t.sentence.clone()));
+    v
+}

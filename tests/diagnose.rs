@@ -1,0 +1,193 @@
+//! `rotormodal diagnose`: synthetic campaigns at 40 dB made by `synth` from the exciter model
+//! with Table 2's frequencies, three hits at A, B, C each, the first mode moved by a known
+//! amount; their shifts, significance and angle trends; parameters identified in each.
+mod common;
+use std::path::{Path, PathBuf};
+
+const TABLE2: [f64; 5] = [103.1, 173.4, 232.8, 389.1, 610.9];
+
+/// A campaign in `dir`: mode 1 at `TABLE2[0] · (1 + shift)`, `extra` lines after `[signal]`
+/// (a condition, an `[identify]`), `sets` on the model the recordings come from.
+fn campaign(dir: &Path, shift: f64, seed: u64, extra: &str, sets: &[&str]) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let rotor = common::repo("models/exciter.toml").display().to_string();
+    let mut f = TABLE2;
+    f[0] *= 1.0 + shift;
+    let freqs: Vec<String> = f.iter().map(|x| format!("{x:.6}")).collect();
+    let mut text = format!(
+        "rotor = \"{rotor}\"\n{extra}\n[points]\nA = 0.02\nB = 1.57\nC = 3.12\n[signal]\nfmax = 1000.0\n"
+    );
+    for (k, (n, x)) in [("A", "0.02"), ("B", "1.57"), ("C", "3.12")]
+        .iter()
+        .enumerate()
+    {
+        let out = dir.join(format!("hit-{n}.wav"));
+        let mut args: Vec<String> = [
+            "synth",
+            &rotor,
+            "--hit",
+            x,
+            "--response",
+            "3.12",
+            "--noise-db",
+            "40",
+            "--seed",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        args.push((seed + k as u64).to_string());
+        args.extend(["--out".into(), out.display().to_string()]);
+        if sets.is_empty() {
+            args.extend(["--frequencies".into(), freqs.join(",")]);
+        } else {
+            args.extend(["--modes".into(), "5".into()]);
+        }
+        for s in sets {
+            args.extend(["--set".into(), s.to_string()]);
+        }
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, _, err) = common::cli(&refs);
+        assert_eq!(code, Some(0), "{err}");
+        text.push_str(&format!(
+            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"C\"\n"
+        ));
+    }
+    // `extra` may hold a table ([identify]): keep it last.
+    let (head, table) = text.split_once("\n[points]").unwrap();
+    let (cond, ident) = match head.split_once("[identify]") {
+        Some((a, b)) => (a.to_string(), format!("[identify]{b}")),
+        None => (head.to_string(), String::new()),
+    };
+    let text = format!("{cond}\n[points]{table}\n{ident}\n");
+    let p = dir.join("test.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn diagnose(args: &[&Path]) -> serde_json::Value {
+    let mut a: Vec<String> = vec!["diagnose".into()];
+    a.extend(args.iter().map(|p| p.display().to_string()));
+    a.extend(["--format".into(), "json".into(), "--quiet".into()]);
+    let refs: Vec<&str> = a.iter().map(String::as_str).collect();
+    common::cli_json(&refs)
+}
+
+#[test]
+fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_is_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = campaign(&dir.path().join("base"), 0.0, 10, "", &[]);
+    let same = campaign(&dir.path().join("same"), 0.0, 20, "", &[]);
+    let drop = campaign(&dir.path().join("drop"), -0.015, 30, "", &[]);
+    let small = campaign(&dir.path().join("small"), -0.0005, 40, "", &[]);
+    let v = diagnose(&[&base, &same, &drop, &small]);
+    let c = v["campaigns"].as_array().unwrap();
+    // New noise only: no mode moves significantly.
+    assert!(c[0]["shifts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|s| s["significant"] == false));
+    // Fig. 9's 1.5 %: significant, its value within its interval; the others unchanged.
+    let s = &c[1]["shifts"][0];
+    assert_eq!(s["significant"], true);
+    let shift = s["shift_pct"].as_f64().unwrap();
+    let u = s["uncertainty_pct"].as_f64().unwrap();
+    assert!((shift + 1.5).abs() < u && u < 0.3, "{shift} ± {u}");
+    assert!(c[1]["shifts"].as_array().unwrap()[1..]
+        .iter()
+        .all(|s| s["significant"] == false));
+    // 0.05 %: below what three hits at 40 dB resolve.
+    assert_eq!(c[2]["shifts"][0]["significant"], false);
+    // The top level is the first campaign's; the verdict comes first in the text.
+    assert_eq!(v["shifts"], c[0]["shifts"]);
+    let verdict: Vec<&str> = v["verdict"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert!(verdict[1].contains("mode 1 dropped 1.5"), "{verdict:?}");
+    for key in [
+        "baseline_hz",
+        "hz",
+        "shift_pct",
+        "uncertainty_pct",
+        "significant",
+    ] {
+        assert!(!s[key].is_null(), "{key}");
+    }
+}
+
+#[test]
+fn a_shift_that_moves_with_the_angle_is_told_apart_from_a_uniform_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = campaign(&dir.path().join("base"), 0.0, 10, "", &[]);
+    let at = |name: &str, angle: u32, shift: f64, seed: u64| {
+        campaign(
+            &dir.path().join(name),
+            shift,
+            seed,
+            &format!("condition = {{ angle_deg = {angle} }}"),
+            &[],
+        )
+    };
+    // A crack that opens with the angle: 0.5, 1.5, 2.5 %; a loose joint: 1.5 % at each.
+    let crack = [
+        at("c0", 0, -0.005, 50),
+        at("c90", 90, -0.015, 60),
+        at("c180", 180, -0.025, 70),
+    ];
+    let v = diagnose(&[&base, &crack[0], &crack[1], &crack[2]]);
+    let t = &v["angle_trends"][0];
+    assert_eq!(t["mode"], 1);
+    assert_eq!(t["direction_dependent"], true, "{t}");
+    let loose = [
+        at("l0", 0, -0.015, 80),
+        at("l90", 90, -0.015, 90),
+        at("l180", 180, -0.015, 100),
+    ];
+    let v = diagnose(&[&base, &loose[0], &loose[1], &loose[2]]);
+    let t = &v["angle_trends"][0];
+    assert_eq!(t["direction_dependent"], false, "{t}");
+    assert!(
+        (t["mean_shift_pct"].as_f64().unwrap() + 1.5).abs() < 0.1,
+        "{t}"
+    );
+}
+
+#[test]
+fn an_identified_parameter_change_is_reported_as_a_ratio_with_its_standard_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let ident = "[identify]\nfree = [\"sleeves.armature.contact.k_w\"]\nstarts = 1";
+    let base = campaign(&dir.path().join("base"), 0.0, 10, ident, &["name=x"]);
+    let after = campaign(
+        &dir.path().join("after"),
+        0.0,
+        20,
+        ident,
+        &["sleeves.armature.contact.k_w=289378554.5"],
+    );
+    let v = diagnose(&[&base, &after]);
+    let p = &v["parameters"][0];
+    assert_eq!(p["path"], "sleeves.armature.contact.k_w");
+    let ratio = p["ratio"].as_f64().unwrap();
+    let se = p["ratio_se"].as_f64().unwrap();
+    // The recordings' model had k_w at 70 % of the file's.
+    assert!(
+        (ratio - 0.7).abs() < 3.0 * se.max(0.002) && se < 0.05,
+        "{ratio} ± {se}"
+    );
+}
+
+#[test]
+fn diagnose_refuses_a_bad_confidence_and_a_missing_campaign_with_exit_2() {
+    let base = common::repo("recordings/exciter/test.toml");
+    let b = base.to_str().unwrap();
+    let (code, _, err) = common::cli(&["diagnose", b, b, "--confidence", "1.5"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--confidence"), "{err}");
+    let (code, _, err) = common::cli(&["diagnose", b, "/nonexistent/test.toml"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("/nonexistent/test.toml"), "{err}");
+}

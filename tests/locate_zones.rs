@@ -1,0 +1,182 @@
+//! `diagnose --locate sleeves.armature.contact --zones 5`: campaigns made by `synth` at 40 dB
+//! from the exciter with one contact zone of five loosened (both springs to 50 %, then 80 %),
+//! measured at A, B, C or at seven points, located against a baseline campaign of the intact
+//! rotor: the changed zone comes back with its ratio within its reported uncertainty, the
+//! others within theirs, and a repeat of the baseline (new noise only) changes no zone.
+mod common;
+use std::path::{Path, PathBuf};
+
+const UNIFORM: &str = "contact = { k_w = 413397935, k_theta = 311125997 }";
+const ABC: &[(&str, f64)] = &[("A", 0.02), ("B", 1.57), ("C", 3.12)];
+const SEVEN: &[(&str, f64)] = &[
+    ("A", 0.02),
+    ("B", 1.57),
+    ("C", 3.12),
+    ("D", 0.366),
+    ("E", 0.785),
+    ("F", 2.198),
+    ("G", 2.878),
+];
+
+/// The exciter with zone 2 of 5 at `factor` of its springs.
+fn loosened(dir: &Path, factor: f64) -> PathBuf {
+    let z = |f: f64| {
+        format!(
+            "{{ length = 272.2, k_w = {}, k_theta = {} }}",
+            413397935.0 * f,
+            311125997.0 * f
+        )
+    };
+    let zones: Vec<String> = (0..5)
+        .map(|i| z(if i == 2 { factor } else { 1.0 }))
+        .collect();
+    let text = std::fs::read_to_string(common::repo("models/exciter.toml"))
+        .unwrap()
+        .replace(UNIFORM, &format!("contact = [ {} ]", zones.join(", ")));
+    let p = dir.join(format!("loosened-{factor}.toml"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// A campaign of hits at `points`, response at C, recorded from `rotor`, analysed against the
+/// exciter model.
+fn campaign(dir: &Path, rotor: &Path, points: &[(&str, f64)], seed: u64) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let model = common::repo("models/exciter.toml").display().to_string();
+    let mut text = format!("rotor = \"{model}\"\n[points]\n");
+    for (n, x) in points {
+        text.push_str(&format!("{n} = {x}\n"));
+    }
+    text.push_str("[signal]\nfmax = 1000.0\n");
+    for (k, (n, x)) in points.iter().enumerate() {
+        let out = dir.join(format!("hit-{n}.wav"));
+        let (code, _, err) = common::cli(&[
+            "synth",
+            rotor.to_str().unwrap(),
+            "--hit",
+            &x.to_string(),
+            "--response",
+            "3.12",
+            "--modes",
+            "5",
+            "--noise-db",
+            "40",
+            "--seed",
+            &(seed + k as u64).to_string(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        text.push_str(&format!(
+            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"C\"\n"
+        ));
+    }
+    let p = dir.join("test.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn locate(base: &Path, later: &Path, extra: &[&str]) -> serde_json::Value {
+    let mut a = vec![
+        "diagnose",
+        base.to_str().unwrap(),
+        later.to_str().unwrap(),
+        "--locate",
+        "sleeves.armature.contact",
+        "--zones",
+        "5",
+        "--format",
+        "json",
+        "--quiet",
+    ];
+    a.extend_from_slice(extra);
+    common::cli_json(&a)
+}
+
+/// Zone 2 at `factor`, every other zone at 1, each within `k` of its standard errors.
+fn assert_found(v: &serde_json::Value, factor: f64, k: f64) {
+    let zones = v["zones"].as_array().unwrap();
+    assert_eq!(zones.len(), 5);
+    for (i, z) in zones.iter().enumerate() {
+        let r = z["k_w_ratio"].as_f64().unwrap();
+        let se = z["k_w_ratio_se"].as_f64().unwrap();
+        let truth = if i == 2 { factor } else { 1.0 };
+        assert!(
+            (r - truth).abs() <= k * se,
+            "zone {i}: {r:.3} ± {se:.3}, truth {truth}"
+        );
+        assert!(se < 0.15, "zone {i}: se {se}");
+        assert_eq!(z["k_theta_ratio"], z["k_w_ratio"], "one factor per zone");
+        assert_eq!(z["separable"], true, "zone {i}");
+        assert_eq!(z["changed"], i == 2 && factor < 0.9, "zone {i}: {z}");
+    }
+}
+
+#[test]
+fn half_the_stiffness_of_zone_2_is_found_with_a_b_c_and_with_seven_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let loose = loosened(dir.path(), 0.5);
+    for (name, points) in [("abc", ABC), ("seven", SEVEN)] {
+        let base = campaign(
+            &dir.path().join(format!("{name}-base")),
+            &intact,
+            points,
+            10,
+        );
+        let after = campaign(
+            &dir.path().join(format!("{name}-after")),
+            &loose,
+            points,
+            20,
+        );
+        let v = locate(&base, &after, &[]);
+        assert_found(&v, 0.5, 2.0);
+        let verdict = v["verdict"].to_string();
+        assert!(verdict.contains("contact zone 2 of 5"), "{verdict}");
+    }
+}
+
+#[test]
+fn a_fifth_off_zone_2_is_found_and_a_repeat_of_the_baseline_changes_no_zone() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let base = campaign(&dir.path().join("base"), &intact, ABC, 10);
+    let after = campaign(
+        &dir.path().join("after"),
+        &loosened(dir.path(), 0.8),
+        ABC,
+        20,
+    );
+    assert_found(&locate(&base, &after, &[]), 0.8, 2.0);
+    let repeat = campaign(&dir.path().join("repeat"), &intact, ABC, 30);
+    let v = locate(&base, &repeat, &[]);
+    assert_found(&v, 1.0, 2.0);
+    assert!(v["shifts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|s| s["significant"] == false));
+}
+
+#[test]
+fn with_k_w_and_k_theta_apart_the_zones_a_b_c_cannot_separate_are_reported_not_guessed() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let base = campaign(&dir.path().join("base"), &intact, ABC, 10);
+    let after = campaign(
+        &dir.path().join("after"),
+        &loosened(dir.path(), 0.5),
+        ABC,
+        20,
+    );
+    let v = locate(&base, &after, &["--separate"]);
+    let zones = v["zones"].as_array().unwrap();
+    let not: Vec<usize> = (0..5).filter(|&i| zones[i]["separable"] == false).collect();
+    assert!(not.len() >= 3, "{not:?}");
+    // A zone the data cannot determine is never called changed.
+    assert!(not.iter().all(|&i| zones[i]["changed"] == false));
+    assert!(v["verdict"]
+        .to_string()
+        .contains("cannot be determined with these points"));
+}
