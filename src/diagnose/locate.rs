@@ -73,10 +73,12 @@ pub struct Localisation {
     pub confused: Vec<(usize, usize)>,
     /// Data rows fitted (frequencies and shape components).
     pub data_rows: usize,
+    /// Where further points on the shaft would separate the zones (when some are not).
+    pub proposed_points: Vec<super::proposal::PointProposal>,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
-fn residuals(
+pub(super) fn residuals(
     inp: &LocateInput,
     base_f: &[f64],
     base_w: &[Vec<f64>],
@@ -115,7 +117,10 @@ fn aligned_unit(w: &[f64], like: &[f64]) -> Vec<f64> {
 }
 
 /// The model's first frequencies and their W at the points, zone factors e^u.
-fn model_at(inp: &LocateInput, u: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>), ModelError> {
+pub(super) fn model_at(
+    inp: &LocateInput,
+    u: &[f64],
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), ModelError> {
     let mut spec = inp.model.clone();
     for i in 0..inp.zones {
         let (uw, ut) = if inp.separate {
@@ -154,7 +159,7 @@ fn model_at(inp: &LocateInput, u: &[f64]) -> Result<(Vec<f64>, Vec<Vec<f64>>), M
 }
 
 /// Forward-difference Jacobian of the whitened residuals.
-fn jacobian(
+pub(super) fn jacobian(
     inp: &LocateInput,
     bf: &[f64],
     bw: &[Vec<f64>],
@@ -279,6 +284,30 @@ fn confused(m: &DMatrix<f64>, zones: usize) -> Vec<(usize, usize)> {
     out
 }
 
+/// Where further points would separate the zones, when some are not (`proposal.rs`):
+/// candidates every 1/40 of the shaft and every 1/10 of the sleeve on the sleeve itself.
+fn proposals(
+    inp: &LocateInput,
+    rotor: &crate::model::Rotor,
+    cuts: &[f64],
+    zones: &[ZoneChange],
+    confused: &[(usize, usize)],
+) -> Result<Vec<super::proposal::PointProposal>, ModelError> {
+    if zones.iter().all(|z| z.separable) && confused.is_empty() {
+        return Ok(Vec::new());
+    }
+    let l = rotor.length_m();
+    let mut grid: Vec<crate::model::RotorPoint> = (1..40)
+        .map(|k| crate::model::RotorPoint::shaft(l * k as f64 / 40.0))
+        .collect();
+    if let (Some(a), Some(b)) = (cuts.first(), cuts.last()) {
+        grid.extend((0..10).map(|k| {
+            crate::model::RotorPoint::sleeve(inp.sleeve, a + (b - a) * (k as f64 + 0.5) / 10.0)
+        }));
+    }
+    super::proposal::propose(inp, &grid, 2, 0.3)
+}
+
 /// Fits the zone factors (see the module's doc).
 ///
 /// # Errors
@@ -319,13 +348,9 @@ pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
             }
         })
     };
+    let rotor = inp.model.build()?;
     let cuts = {
-        let rotor = inp.model.build()?;
-        let s = rotor
-            .sleeves()
-            .iter()
-            .find(|s| s.name == inp.sleeve)
-            .cloned();
+        let s = rotor.sleeves().iter().find(|s| s.name == inp.sleeve);
         s.map(|s| s.contact_cuts()).unwrap_or_default()
     };
     let confused = fi.as_ref().map_or(Vec::new(), |m| confused(m, inp.zones));
@@ -350,10 +375,13 @@ pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
             }
         })
         .collect();
+    let zones: Vec<ZoneChange> = zones;
+    let proposed_points = proposals(inp, &rotor, &cuts, &zones, &confused)?;
     Ok(Localisation {
         zones,
         lambda,
         confused,
         data_rows: j.nrows(),
+        proposed_points,
     })
 }

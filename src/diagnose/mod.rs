@@ -7,10 +7,12 @@
 //! one: looseness).
 
 mod locate;
+mod proposal;
 mod shifts;
 mod trend;
 
 pub use locate::{locate, Localisation, LocateInput, ZoneChange};
+pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
@@ -418,8 +420,21 @@ fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         .collect();
     if !loose.is_empty() {
         v.push(format!(
-            "{name}: zone(s) {} cannot be determined with these points (standard error of ln k above 0.3): their values are the regularisation's; `rotormodal points` proposes points that would separate them.",
+            "{name}: zone(s) {} cannot be determined with these points (standard error of ln k above 0.3): their values are the regularisation's.",
             loose.join(", ")
+        ));
+    }
+    if let (Some(first), Some(last)) = (l.proposed_points.first(), l.proposed_points.last()) {
+        let at: Vec<String> = l
+            .proposed_points
+            .iter()
+            .map(|p| p.point.to_string())
+            .collect();
+        v.push(format!(
+            "{name}: shapes also at {} would bring the worst zone's standard error of ln k from {:.2} to {:.2}.",
+            at.join(" and "),
+            first.worst_se_before,
+            last.worst_se_after
         ));
     }
     for (a, b) in &l.confused {

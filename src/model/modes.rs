@@ -208,6 +208,12 @@ impl<'r> ExactSolver<'r> {
             p.w *= s;
             p.phi *= s;
         }
+        if let Some(i) = at_w.iter().position(|w| w.is_nan()) {
+            return Err(ModelError::Numerical(format!(
+                "the point {} lies in no element of its body",
+                points[i]
+            )));
+        }
         at_w.iter_mut().for_each(|w| *w *= s);
         Ok((
             ModeShape {
@@ -243,6 +249,13 @@ impl ExactSolver<'_> {
         let mut at_w = vec![f64::NAN; points.len()];
         for e in &mesh.elements {
             self.deflections_in(e, omega, &u, points, &body, &mut at_w)?;
+        }
+        // A point the elements' rounding left between two of them is no number to return.
+        if let Some(i) = at_w.iter().position(|w| w.is_nan()) {
+            return Err(ModelError::Numerical(format!(
+                "the point {} lies in no element of its body",
+                points[i]
+            )));
         }
         Ok(at_w)
     }
