@@ -4,7 +4,7 @@
 //! follows a loosened zone, and loosening any zone lowers every frequency (Rayleigh).
 mod common;
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
-use rotormodal::model::{ExactSolver, Rotor, RotorSpec, SearchLimit};
+use rotormodal::model::{Rotor, RotorSpec, SearchLimit};
 
 const UNIFORM: &str = "contact = { k_w = 413397935, k_theta = 311125997 }";
 
@@ -16,13 +16,7 @@ fn exciter_with(contact: &str) -> RotorSpec {
 }
 
 fn exact(r: &Rotor, n: usize) -> Vec<f64> {
-    ExactSolver::new(r)
-        .natural_frequencies(SearchLimit::Count {
-            count: n,
-            fmax_hz: None,
-        })
-        .unwrap()
-        .frequencies_hz
+    common::first_modes(r, n)
 }
 
 fn fe(r: &Rotor, n: usize) -> Vec<f64> {

@@ -191,3 +191,30 @@ fn diagnose_refuses_a_bad_confidence_and_a_missing_campaign_with_exit_2() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("/nonexistent/test.toml"), "{err}");
 }
+
+#[test]
+fn the_shipped_pair_writes_a_report_folder_with_the_verdict_first() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let (code, _, err) = common::cli(&[
+        "diagnose",
+        common::repo("recordings/exciter/test.toml").to_str().unwrap(),
+        common::repo("recordings/exciter-loosened/test.toml").to_str().unwrap(),
+        "--locate",
+        "sleeves.armature.contact",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    for f in ["report.html", "report.md", "report.json", "frfs.svg", "shifts.svg"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let verdict = html.find("Verdict").unwrap();
+    assert!(verdict < html.find("shifts (paired by").unwrap());
+    assert!(html.contains("contact zone 2 of 5"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    assert_eq!(v["zones"][2]["changed"], true);
+}

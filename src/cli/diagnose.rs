@@ -14,7 +14,7 @@ pub struct DiagnoseArgs {
     /// Later campaigns of the same rotor (other angles, supports, dates).
     #[arg(required = true)]
     campaigns: Vec<PathBuf>,
-    /// Write report.md, report.json and the figures (frfs.svg, shifts.svg) here.
+    /// Write report.html, report.md, report.json and the figures (frfs.svg, shifts.svg) here.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Confidence of the intervals and significance verdicts.
@@ -103,10 +103,11 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let captions = report::write_figures(dir, &base, &later, &d)?;
         let mut md = report::render(&d, Format::Markdown);
-        for (file, caption) in captions {
+        for (file, caption) in &captions {
             md.push_str(&format!("\n![{caption}]({file})\n"));
         }
         for (name, text) in [
+            ("report.html", report::html(&d, &captions)),
             ("report.md", md),
             ("report.json", serde_json::to_string_pretty(&json)? + "\n"),
         ] {

@@ -405,7 +405,7 @@ fn write_figures(
     Ok(figs)
 }
 
-fn table_html(t: &Table) -> String {
+pub(crate) fn table_html(t: &Table) -> String {
     let mut s = String::from("<table><tr>");
     for h in &t.header {
         s.push_str(&format!("<th>{}</th>", esc(h)));
@@ -483,7 +483,7 @@ fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String,
     Ok(html)
 }
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -267,3 +267,50 @@ fn shifts_figure(dir: &Path, d: &Diagnosis) -> Result<Option<(&'static str, Stri
     }
     Ok(None)
 }
+
+/// `report.html`: the verdict first, then each campaign's shifts, zones and parameters, then
+/// the figures.
+pub fn html(d: &Diagnosis, figures: &[(&str, String)]) -> String {
+    use super::campaign::{esc, table_html};
+    let mut h = format!(
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>Diagnosis</title></head><body><h1>Diagnosis against {}</h1><h2>Verdict</h2><ul>",
+        esc(&d.baseline)
+    );
+    for v in &d.verdict {
+        h.push_str(&format!("<li>{}</li>", esc(v)));
+    }
+    h.push_str("</ul>");
+    for c in &d.comparisons {
+        h.push_str(&format!(
+            "<h2>{}: shifts (paired by {}; {:.0} % intervals, repeatability {:.3} %)</h2>{}",
+            esc(&c.name),
+            esc(&c.paired_by),
+            100.0 * d.confidence,
+            100.0 * d.repeatability,
+            table_html(&shifts_table(c))
+        ));
+        if let Some(l) = &c.localisation {
+            h.push_str(&format!(
+                "<h2>{}: contact zones (Tikhonov, λ = {:.3} from the L-curve)</h2>{}",
+                esc(&c.name),
+                l.lambda,
+                table_html(&zones_table(l))
+            ));
+        }
+        if !c.parameters.is_empty() {
+            h.push_str(&format!(
+                "<h2>{}: identified parameters</h2>{}",
+                esc(&c.name),
+                table_html(&parameters_table(c))
+            ));
+        }
+    }
+    for (file, caption) in figures {
+        h.push_str(&format!(
+            "<figure><img src=\"{file}\" alt=\"{0}\"><figcaption>{0}</figcaption></figure>",
+            esc(caption)
+        ));
+    }
+    h.push_str("</body></html>\n");
+    h
+}
