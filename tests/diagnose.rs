@@ -198,8 +198,12 @@ fn the_shipped_pair_writes_a_report_folder_with_the_verdict_first() {
     let out = dir.path().join("out");
     let (code, _, err) = common::cli(&[
         "diagnose",
-        common::repo("recordings/exciter/test.toml").to_str().unwrap(),
-        common::repo("recordings/exciter-loosened/test.toml").to_str().unwrap(),
+        common::repo("recordings/exciter/test.toml")
+            .to_str()
+            .unwrap(),
+        common::repo("recordings/exciter-loosened/test.toml")
+            .to_str()
+            .unwrap(),
         "--locate",
         "sleeves.armature.contact",
         "--quiet",
@@ -207,7 +211,13 @@ fn the_shipped_pair_writes_a_report_folder_with_the_verdict_first() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(code, Some(0), "{err}");
-    for f in ["report.html", "report.md", "report.json", "frfs.svg", "shifts.svg"] {
+    for f in [
+        "report.html",
+        "report.md",
+        "report.json",
+        "frfs.svg",
+        "shifts.svg",
+    ] {
         assert!(out.join(f).exists(), "{f}");
     }
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();

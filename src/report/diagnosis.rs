@@ -123,7 +123,41 @@ pub fn render(d: &Diagnosis, format: Format) -> String {
             out.push_str(&parameters_table(c).render(format));
         }
     }
+    if !d.angle_trends.is_empty() {
+        out.push('\n');
+        out.push_str(&h(
+            "Shifts against the angle (χ² of the shifts about their weighted mean)",
+        ));
+        out.push_str(&angle_table(d).render(format));
+    }
     out
+}
+
+/// Each mode's shifts against the angle (campaigns that state `angle_deg`).
+pub fn angle_table(d: &Diagnosis) -> Table {
+    let mut t = Table::new(&[
+        "mode",
+        "angle_deg",
+        "shift_pct",
+        "uncertainty_pct",
+        "chi2",
+        "p_value",
+        "direction_dependent",
+    ]);
+    for a in &d.angle_trends {
+        for (angle, shift, u) in &a.points {
+            t.push(vec![
+                a.mode.to_string(),
+                format!("{angle:.0}"),
+                format!("{shift:+.3}"),
+                format!("{u:.3}"),
+                format!("{:.1}", a.chi2),
+                format!("{:.3}", a.p_value),
+                if a.direction_dependent { "yes" } else { "no" }.into(),
+            ]);
+        }
+    }
+    t
 }
 
 /// `diagnose --format json`: the first campaign's `shifts`, `parameters` and `zones` at the
