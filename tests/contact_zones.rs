@@ -130,3 +130,53 @@ fn zones_are_checked_and_addressed_by_name_with_clear_errors() {
         .to_string();
     assert!(e.contains("k_theta"), "{e}");
 }
+
+/// `campbell` sees the zones too: on the exciter on its bearings, zone 2 halved by path gives
+/// the explicit list's whirl lines, and lines below the intact rotor's.
+#[test]
+fn campbell_honours_a_loosened_zone() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(common::repo("models/exciter-bearings.toml")).unwrap();
+    assert!(text.contains(UNIFORM));
+    let write = |name: &str, contact: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text.replace(UNIFORM, contact)).unwrap();
+        p.display().to_string()
+    };
+    let zoned = write(
+        "zoned.toml",
+        "contact = { k_w = 413397935, k_theta = 311125997, zones = 5 }",
+    );
+    let z = |kw: &str, kt: &str| format!("{{ length = 272.2, k_w = {kw}, k_theta = {kt} }}");
+    let (full, half) = (z("413397935", "311125997"), z("206698967.5", "155562998.5"));
+    let list = write(
+        "list.toml",
+        &format!("contact = [ {full}, {full}, {half}, {full}, {full} ]"),
+    );
+    let run = |rotor: &str, sets: &[&str]| {
+        let mut a = vec![
+            "campbell", rotor, "--speeds", "0:3000:4", "--fmax", "400", "--format", "json",
+        ];
+        for s in sets {
+            a.extend(["--set", s]);
+        }
+        common::cli_json(&a)
+    };
+    let by_path = run(
+        &zoned,
+        &[
+            "sleeves.armature.contact.2.k_w=206698967.5",
+            "sleeves.armature.contact.2.k_theta=155562998.5",
+        ],
+    );
+    let by_list = run(&list, &[]);
+    let intact = run(
+        &common::repo("models/exciter-bearings.toml")
+            .display()
+            .to_string(),
+        &[],
+    );
+    let lines = |v: &serde_json::Value| v["lines"].to_string();
+    assert_eq!(lines(&by_path), lines(&by_list));
+    assert_ne!(lines(&by_path), lines(&intact));
+}
