@@ -130,7 +130,8 @@ pub(super) fn model_at(
         };
         for (field, x) in [("k_w", uw), ("k_theta", ut)] {
             let p = format!("sleeves.{}.contact.{i}.{field}", inp.sleeve);
-            let v = inp.model.clone().get(&p)?.unwrap_or(0.0);
+            // Each path is set once, so the copy still holds the baseline's value.
+            let v = spec.get(&p)?.unwrap_or(0.0);
             spec.set_number(&p, v * x.exp())?;
         }
     }

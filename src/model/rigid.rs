@@ -57,8 +57,7 @@ pub(crate) fn rigid_body_modes(rotor: &Rotor, layout: &Layout, which: RigidMotio
         let b = 1 + i;
         // Relative rigid motion is held by the springs of every zone that has them.
         let cuts = s.contact_cuts();
-        for (k, z) in s.contact.iter().enumerate().filter(|(_, z)| z.k_w > 0.0) {
-            let _ = z;
+        for (k, _) in s.contact.iter().enumerate().filter(|(_, z)| z.k_w > 0.0) {
             for x in [cuts[k], cuts[k + 1]] {
                 let xi = x / length;
                 let mut r = vec![0.0; 2 * bodies];

@@ -244,11 +244,12 @@ impl FeMesh {
             for i in a..b {
                 let mid = 0.5 * (nodes[i] + nodes[i + 1]);
                 let (p, q) = (dofs[i - a], dofs[i + 1 - a]);
+                let c = sl.contact_at(mid);
                 elements.push(FeElement {
                     length_m: nodes[i + 1] - nodes[i],
                     props: props_at(&sl.body, mid - sl.start_m),
                     dofs: [p[0], p[1], q[0], q[1]],
-                    contact: Some((i, sl.contact_at(mid).k_w, sl.contact_at(mid).k_theta)),
+                    contact: Some((i, c.k_w, c.k_theta)),
                 });
             }
         }
