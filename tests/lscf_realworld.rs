@@ -1,6 +1,6 @@
 //! The modal estimator (the default of `peaks`) on real hammer records from another lab
-//! (`../shared/data/realworld/`, read in place; each test says so and passes where the data
-//! are absent): stabilized modes where the peak picker finds its peaks, with shapes.
+//! (`../shared/data/realworld/`, read in place; a missing file fails the test unless
+//! `ROTORMODAL_SKIP_REAL_DATA=1` says to skip it): stabilized modes where the peak picker finds its peaks, with shapes.
 mod common;
 use rotormodal::modal::{analyze_test, estimate_files};
 use rotormodal::signal::analysis::ChainOptions;

@@ -98,12 +98,9 @@ fn frfs_with_40_db_noise_give_every_mode_within_the_field_s_tolerances() {
 
 #[test]
 fn the_pyuff_measured_frfs_give_six_stable_modes_with_shapes_over_the_three_points() {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data/realworld/ladisk-pyuff-measured-frf-uff58/measurement.uff");
-    if !p.exists() {
-        eprintln!("notice: {} is absent; skipping", p.display());
+    let Some(p) = common::realworld("ladisk-pyuff-measured-frf-uff58/measurement.uff") else {
         return;
-    }
+    };
     let files = analyze_test(
         &[p],
         &Default::default(),

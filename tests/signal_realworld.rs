@@ -1,5 +1,5 @@
-//! Real measurements from other labs (`../shared/data/realworld/`, read in place; each test
-//! prints a notice and passes when that folder is absent).
+//! Real measurements from other labs (`../shared/data/realworld/`, read in place; a missing
+//! file fails the test unless `ROTORMODAL_SKIP_REAL_DATA=1` says to skip it).
 mod common;
 use rotormodal::signal::analysis::{analyze_file, combine_files, ChainOptions};
 use rotormodal::signal::io::ReadOptions;

@@ -129,14 +129,45 @@ pub fn gaussian(mut state: u64) -> impl FnMut() -> f64 {
     }
 }
 
-/// A file of `../shared/data/realworld/`, or `None` with a notice where it is absent.
+/// The suite's seed `n` shifted by `ROTORMODAL_SEED_OFFSET` (0 when unset), so anyone can
+/// rerun every stochastic test on fresh draws: `ROTORMODAL_SEED_OFFSET=1000 cargo test`.
+/// Never 0 (the xorshift generators need a non-zero state).
+#[allow(dead_code)]
+pub fn seed(n: u64) -> u64 {
+    let offset = match std::env::var("ROTORMODAL_SEED_OFFSET") {
+        Ok(v) => v
+            .trim()
+            .parse::<u64>()
+            .unwrap_or_else(|_| panic!("ROTORMODAL_SEED_OFFSET: expected an integer, found `{v}`")),
+        Err(_) => 0,
+    };
+    match n.wrapping_add(offset) {
+        0 => 1,
+        s => s,
+    }
+}
+
+/// A file of `../shared/data/realworld/`. Where it is absent the test fails (CI always has
+/// `../shared`), unless `ROTORMODAL_SKIP_REAL_DATA=1` says explicitly that real-data checks
+/// may be skipped: then `None`, with a notice that nothing was checked.
+#[allow(dead_code)]
 pub fn realworld(rel: &str) -> Option<PathBuf> {
     let p = repo("../shared/data/realworld").join(rel);
     if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("notice: {} is absent; skipping", p.display());
+        return Some(p);
+    }
+    if std::env::var("ROTORMODAL_SKIP_REAL_DATA").is_ok_and(|v| v == "1") {
+        eprintln!(
+            "notice: {} is absent and ROTORMODAL_SKIP_REAL_DATA=1: this test checked nothing",
+            p.display()
+        );
         None
+    } else {
+        panic!(
+            "{} is absent: real-data tests need ../shared/data/realworld \
+             (set ROTORMODAL_SKIP_REAL_DATA=1 to skip them explicitly)",
+            p.display()
+        )
     }
 }
 
