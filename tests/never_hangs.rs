@@ -147,7 +147,7 @@ fn two_thousand_random_parameter_sets_across_the_default_bounds_all_finish() {
             }
         }
     });
-    let mut failures = 0;
+    let mut failures = Vec::new();
     let mut slowest = 0.0f64;
     for received in 0..sets.len() {
         // Each solve takes about a millisecond; a minute means it is stuck.
@@ -168,13 +168,20 @@ fn two_thousand_random_parameter_sets_across_the_default_bounds_all_finish() {
                     "set {i}: {f:?}"
                 );
             }
-            Err(_) => failures += 1,
+            Err(e) => failures.push(format!("set {i} {:?}: {e}", sets[i])),
         }
     }
     eprintln!(
-        "slowest of 2000 solves (5 modes + one h): {:.1} ms; {failures} errors",
-        1e3 * slowest
+        "slowest of 2000 solves (5 modes + one h): {:.1} ms; {} errors",
+        1e3 * slowest,
+        failures.len()
     );
-    // A clear error is allowed for extreme stiffness ratios; it must stay the exception.
-    assert!(failures <= 20, "{failures} of 2000 sets failed");
+    // Every set inside the default bounds is a rotor the identification may visit: each must
+    // give its five modes (none failed when the bound was set; an error here is a regression).
+    assert!(
+        failures.is_empty(),
+        "{} of 2000 sets failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
