@@ -66,17 +66,20 @@ pub(crate) fn continue_root<E>(
     start: Complex64,
     ln_f: &mut dyn FnMut(Complex64, f64) -> Result<Complex64, E>,
 ) -> Result<Result<Complex64, String>, E> {
-    let log_ref = ln_f(start, 0.0)?;
-    let mut f = |z: Complex64, tau: f64| -> Result<Complex64, E> {
-        let l = ln_f(z, tau)? - log_ref;
-        Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
-    };
     let mut mu = start;
     let (mut tau, mut step) = (0.0f64, 0.25f64);
     while tau < 1.0 {
         let next = (tau + step).min(1.0);
         let d = 1e-4 * mu.norm();
-        let mut g = |z: Complex64| f(z, next);
+        // Scaled by f at Muller's first point of this step, so the values Muller compares stay
+        // near 1. (Scaled by f at the undamped root, as before, they overflowed wherever the
+        // determinant there had come out some 1e-300 small: every value clamped to e^700,
+        // and Muller on a constant walked off by its starting spacing to a "root".)
+        let log_ref = ln_f(mu - d, next)?;
+        let mut g = |z: Complex64| -> Result<Complex64, E> {
+            let l = ln_f(z, next)? - log_ref;
+            Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
+        };
         match muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut g)? {
             Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
                 mu = z;
