@@ -14,6 +14,7 @@
 //! * [`campaign`]: a whole test campaign file: recordings → measured modes → identification.
 //! * [`report`]: tables, SVG figures and the report folder.
 //! * [`freqlist`]: lists of frequencies in text or JSON.
+//! * [`progress`]: what long computations report while they run (steps, starts done).
 //! * [`error`]: whose fault an error is (input or internal), for every error type.
 //! * [`setting`]: the names of the settings that messages ask for, shared by every front end.
 //!
@@ -63,6 +64,7 @@ pub mod freqlist;
 pub mod identify;
 pub mod modal;
 pub mod model;
+pub mod progress;
 pub mod report;
 pub(crate) mod rng;
 pub mod setting;

@@ -20,6 +20,7 @@ pub use spec::{
 use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
+use crate::progress::Progress;
 use crate::signal::analysis::{combine_files, FileResult, MeasuredModes};
 use crate::signal::SignalError;
 use std::path::{Path, PathBuf};
@@ -191,6 +192,19 @@ pub fn run(
     keep_going: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<CampaignResult, CampaignError> {
+    run_with_progress(campaign, keep_going, &mut &mut *progress)
+}
+
+/// As [`run`], with the identification's starts reported to `progress` as they finish.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with_progress(
+    campaign: &Path,
+    keep_going: bool,
+    progress: &mut dyn Progress,
+) -> Result<CampaignResult, CampaignError> {
+    let mut stage = |m: &str| progress.stage(m);
     let Measured {
         spec,
         rotor_path,
@@ -201,7 +215,7 @@ pub fn run(
         method,
         measured_hz,
         mut warnings,
-    } = measure(campaign, keep_going, progress)?;
+    } = measure(campaign, keep_going, &mut stage)?;
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
@@ -211,11 +225,11 @@ pub fn run(
             Some(r)
         }
     };
-    progress("solving the verified model");
+    progress.stage("solving the verified model");
     let model = VerifiedModel::solve(&rotor, identification.as_ref(), &measured_hz)?;
     let correlation = match modal.as_ref().map(|m| &m.shapes) {
         Some(Ok(shapes)) => {
-            progress("correlating measured and model shapes (MAC)");
+            progress.stage("correlating measured and model shapes (MAC)");
             let c = Correlation::new(shapes, &model)?;
             // Model mode 0: a measured mode pairing by MAC left unpaired.
             let by_frequency: Option<Vec<Option<usize>>> = identification.as_ref().map(|id| {
@@ -382,7 +396,7 @@ fn identify_step(
     rotor: &RotorSpec,
     measured_hz: &[f64],
     shapes: Option<&MeasuredShapes>,
-    progress: &mut dyn FnMut(&str),
+    progress: &mut dyn Progress,
 ) -> Result<Identification, CampaignError> {
     let shapes = shapes.map(|s| crate::identify::PointShapes {
         points: s.locations.clone(),
@@ -415,7 +429,7 @@ fn identify_step(
             });
         }
     }
-    progress(&format!(
+    progress.stage(&format!(
         "identify: {} parameter(s) from {} frequencies{}, {} starts, pairing by {}",
         id.free.len(),
         measured_hz.len(),
@@ -447,5 +461,6 @@ fn identify_step(
             .unwrap_or(IdentifyOptions::default().shape_weight),
         ..IdentifyOptions::default()
     };
-    Ok(identify(rotor, &params, measured_hz, &o, &mut |_, _| {})?)
+    let mut starts = |done: usize, total: usize| progress.advance(done, total);
+    Ok(identify(rotor, &params, measured_hz, &o, &mut starts)?)
 }

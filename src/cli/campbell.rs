@@ -1,14 +1,15 @@
+use super::paint::warn;
+use super::progress::Steps;
 use super::{FormatArg, RotorArgs, UsageError};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotormodal::model::campbell::{campbell, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{check_campbell, FeOptions};
 use rotormodal::model::{ExactSolver, SearchLimit};
+use rotormodal::progress::Progress;
 use rotormodal::report::{self, figures};
 use std::path::PathBuf;
 use std::sync::Mutex;
-use std::time::Instant;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AgainstArg {
@@ -107,42 +108,39 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
         fmax_hz,
         orders: a.orders.clone(),
     };
-    let bar =
-        ProgressBar::with_draw_target(Some(speeds.len() as u64), ProgressDrawTarget::hidden());
-    bar.set_style(
-        ProgressStyle::with_template("campbell {bar:30} {pos}/{len} speeds ({elapsed})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let t0 = Instant::now();
-    let shown = Mutex::new(false);
-    let progress = |done: usize, _total: usize| {
-        if let Ok(mut s) = shown.lock() {
-            if !*s && t0.elapsed().as_secs_f64() > 1.0 {
-                bar.set_draw_target(ProgressDrawTarget::stderr());
-                *s = true;
-            }
+    // A bar once a step has taken more than a second, on a terminal; the speeds finish on
+    // several threads.
+    let steps = Mutex::new(Steps::single("campbell", "speeds"));
+    let progress = |done: usize, total: usize| {
+        if let Ok(mut s) = steps.lock() {
+            s.advance(done, total);
         }
-        bar.set_position(done as u64);
     };
     let c = campbell(&rotor, &speeds, &options, &progress)?;
-    bar.finish_and_clear();
+    let mut steps = steps.into_inner().unwrap_or_else(|e| e.into_inner());
     let fe = match a.against {
-        Some(AgainstArg::Fe) => Some(check_campbell(
-            &rotor,
-            &c,
-            FeOptions {
-                element_length_m: a.element_length,
-            },
-        )?),
+        Some(AgainstArg::Fe) => Some({
+            steps.stage("campbell: FE cross-check at every speed");
+            check_campbell(
+                &rotor,
+                &c,
+                FeOptions {
+                    element_length_m: a.element_length,
+                },
+            )?
+        }),
         None => None,
     };
+    steps.finish();
     if let Some(f) = &fe {
         for m in &f.count_mismatch {
-            eprintln!("warning: {m} (a root at the band edge)");
+            warn(format_args!("{m} (a root at the band edge)"));
         }
     }
     if c.lines.is_empty() {
-        eprintln!("warning: no whirl frequency below {fmax_hz:.1} Hz at any speed; raise --fmax");
+        warn(format_args!(
+            "no whirl frequency below {fmax_hz:.1} Hz at any speed; raise --fmax"
+        ));
     }
     if let Some(p) = &a.plot {
         figures::campbell(p, rotor.name(), &c)?;

@@ -64,10 +64,10 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         a.format.into(),
     )?)?;
     if exact.len() < n {
-        eprintln!(
-            "warning: the exact solver found {} modes for {n} reference values",
+        super::paint::warn(format_args!(
+            "the exact solver found {} modes for {n} reference values",
             exact.len()
-        );
+        ));
     }
     let off: Vec<String> = estimate
         .iter()
@@ -82,10 +82,10 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         })
         .collect();
     if !off.is_empty() {
-        eprintln!(
-            "warning: the FE and exact solutions disagree beyond the FE's discretisation error: {}; one of the two is wrong for this rotor (extreme stiffness ratios?): check with --element-length and report the rotor file",
+        super::paint::warn(format_args!(
+            "the FE and exact solutions disagree beyond the FE's discretisation error: {}; one of the two is wrong for this rotor (extreme stiffness ratios?): check with --element-length and report the rotor file",
             off.join(", ")
-        );
+        ));
     }
     Ok(())
 }

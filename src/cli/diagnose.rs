@@ -1,11 +1,12 @@
+use super::progress::Steps;
 use super::{FormatArg, UsageError};
 use anyhow::{Context, Result};
 use clap::Args;
 use rotormodal::diagnose::DiagnoseOptions;
+use rotormodal::progress::Progress;
 use rotormodal::report::diagnosis as report;
 use rotormodal::report::Format;
 use std::path::PathBuf;
-use std::time::Instant;
 
 #[derive(Args, Debug)]
 pub struct DiagnoseArgs {
@@ -41,9 +42,6 @@ pub struct DiagnoseArgs {
     shape_noise: f64,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
-    /// No progress messages on stderr.
-    #[arg(long)]
-    quiet: bool,
 }
 
 pub fn run(a: &DiagnoseArgs) -> Result<()> {
@@ -54,13 +52,7 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
         ))
         .into());
     }
-    let t0 = Instant::now();
-    let quiet = a.quiet;
-    let mut progress = |m: &str| {
-        if !quiet {
-            eprintln!("[{:6.2} s] {m}", t0.elapsed().as_secs_f64());
-        }
-    };
+    let mut progress = Steps::with_lines();
     if !(a.repeatability >= 0.0 && a.repeatability < 100.0) {
         return Err(UsageError(format!(
             "--repeatability: expected a percentage from 0 (e.g. 0.03), found {}",
@@ -120,6 +112,6 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
         Format::Json => super::emit(&(serde_json::to_string_pretty(&json)? + "\n"))?,
         _ => super::emit(&report::render(&d, format))?,
     }
-    progress("done");
+    progress.stage("done");
     Ok(())
 }

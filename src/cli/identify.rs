@@ -1,13 +1,13 @@
+use super::progress::Steps;
 use super::{FormatArg, RotorArgs, UsageError};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotormodal::identify::{
     identify, Identification, IdentifyOptions, Objective, Pairing, Parameter,
 };
+use rotormodal::progress::Progress;
 use rotormodal::report::{identification, Format, Table};
 use std::path::PathBuf;
-use std::time::Instant;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ObjectiveArg {
@@ -103,25 +103,15 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
         seed: a.seed,
         ..IdentifyOptions::default()
     };
-    // A progress bar once the work has taken more than a second.
-    let bar = ProgressBar::with_draw_target(Some(a.starts as u64), ProgressDrawTarget::hidden());
-    bar.set_style(
-        ProgressStyle::with_template("identify {bar:30} {pos}/{len} starts ({elapsed})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let t0 = Instant::now();
-    let mut shown = false;
-    let mut progress = |done: usize, _total: usize| {
-        if !shown && t0.elapsed().as_secs_f64() > 1.0 {
-            bar.set_draw_target(ProgressDrawTarget::stderr());
-            shown = true;
-        }
-        bar.set_position(done as u64);
-    };
-    let r = identify(&spec, &params, &measured, &o, &mut progress)?;
-    bar.finish_and_clear();
+    // A bar once the work has taken more than a second, on a terminal.
+    let mut steps = Steps::single("identify", "starts");
+    steps.advance(0, a.starts);
+    let r = identify(&spec, &params, &measured, &o, &mut |d, t| {
+        steps.advance(d, t)
+    })?;
+    steps.finish();
     for w in &r.warnings {
-        eprintln!("warning: {w}");
+        super::paint::warn(w);
     }
     super::emit(&render(&r, a.format.into())?)?;
     Ok(())

@@ -46,7 +46,7 @@ pub fn run(a: &MacArgs) -> Result<()> {
     let (name_b, sb) = shapes_of(&a.second)?;
     let c = CrossMac::new(&sa, &sb).map_err(UsageError)?;
     for n in &c.notes {
-        eprintln!("note: {n}");
+        super::paint::note(format_args!("{n}"));
     }
     if let Some(p) = &a.plot {
         let label = |hz: &[f64]| -> Vec<String> {

@@ -6,8 +6,11 @@ mod diagnose;
 mod identify;
 mod mac;
 mod modes;
+pub mod paint;
 mod peaks;
 mod points;
+pub mod progress;
+mod reference;
 mod run;
 mod scan;
 mod signal_args;
@@ -28,6 +31,9 @@ use std::path::PathBuf;
     about = "Experimental modal testing of rotors: hammer recordings to measured natural frequencies, exact Timoshenko rotor models, parameter identification and a verified-model report"
 )]
 struct Cli {
+    /// No progress bars or step lines on stderr (warnings and errors are still printed).
+    #[arg(short, long, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -61,12 +67,17 @@ enum Command {
     /// Compare later test campaigns with a baseline: significant frequency shifts, parameter
     /// changes, shifts against the angle (paper section 6, Fig. 9).
     Diagnose(diagnose::DiagnoseArgs),
+    /// Print a shell completion script (bash, zsh, fish, powershell, elvish).
+    Completions(reference::CompletionsArgs),
+    /// Print the man page (roff), write one per subcommand with --out, or the Markdown
+    /// command reference with --markdown.
+    Man(reference::ManArgs),
 }
 
 /// The rotor file and its overrides, shared by every command that reads a rotor.
 #[derive(Args, Debug, Clone)]
 pub struct RotorArgs {
-    /// Rotor description (TOML; see the README for the format).
+    /// Rotor description (TOML; see docs/formats.md).
     pub rotor: PathBuf,
     /// Override a number by its dotted path, e.g. `--set materials.armature.density=6035`
     /// or `--set shaft.left.k_w=1e8` (lengths in the file's units). Repeatable.
@@ -80,10 +91,10 @@ impl RotorArgs {
     pub fn load(&self) -> Result<Rotor> {
         let rotor = self.load_with_damping()?;
         if rotor.is_damped() {
-            eprintln!(
-                "warning: {}: stations carry support damping (c_w, c_theta); only `campbell` uses it, these results are for the undamped rotor",
+            paint::warn(format_args!(
+                "{}: stations carry support damping (c_w, c_theta); only `campbell` uses it, these results are for the undamped rotor",
                 self.rotor.display()
-            );
+            ));
         }
         Ok(rotor)
     }
@@ -146,6 +157,7 @@ pub fn main() -> i32 {
             return if e.use_stderr() { 2 } else { 0 };
         }
     };
+    progress::set_quiet(cli.quiet);
     // A campaign file's user thinks in its keys, everyone else in flags.
     if !matches!(
         cli.command,
@@ -166,6 +178,10 @@ pub fn main() -> i32 {
         Command::Points(a) => points::run(&a),
         Command::Mac(a) => mac::run(&a),
         Command::Diagnose(a) => diagnose::run(&a),
+        Command::Completions(a) => {
+            reference::completions(&a, <Cli as clap::CommandFactory>::command())
+        }
+        Command::Man(a) => reference::man(&a, <Cli as clap::CommandFactory>::command()),
     };
     match result {
         Ok(()) => 0,
@@ -178,7 +194,7 @@ pub fn main() -> i32 {
             0
         }
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("{} {e:#}", paint::error_word());
             exit_code(&e)
         }
     }

@@ -108,18 +108,18 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     }
     let report = natural_frequencies(&rotor, limit, indicator)?;
     if report.missing > 0 {
-        eprintln!(
-            "warning: found {} of the {} modes asked for below {:.1} Hz; raise --fmax or lower --count",
+        super::paint::warn(format_args!(
+            "found {} of the {} modes asked for below {:.1} Hz; raise --fmax or lower --count",
             report.frequencies_hz.len(),
             report.frequencies_hz.len() + report.missing,
             report.searched_to_hz
-        );
+        ));
     }
     if report.frequencies_hz.is_empty() {
-        eprintln!(
-            "warning: no flexible mode in the band searched (up to {:.1} Hz)",
+        super::paint::warn(format_args!(
+            "no flexible mode in the band searched (up to {:.1} Hz)",
             report.searched_to_hz
-        );
+        ));
     }
     if a.shapes.is_some() || a.plot.is_some() {
         let solver = ExactSolver::new(&rotor);
@@ -204,10 +204,10 @@ fn run_fe(a: &ModesArgs, rotor: &rotormodal::model::Rotor, limit: SearchLimit) -
     let r = fe_natural_frequencies(rotor, options, limit)?;
     if let SearchLimit::Count { count, .. } = limit {
         if r.frequencies_hz.len() < count {
-            eprintln!(
-                "warning: the FE model has only {} flexible modes; shorten --element-length",
+            super::paint::warn(format_args!(
+                "the FE model has only {} flexible modes; shorten --element-length",
                 r.frequencies_hz.len()
-            );
+            ));
         }
     }
     let format: Format = a.format.into();

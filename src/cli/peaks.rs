@@ -1,8 +1,10 @@
+use super::progress::Steps;
 use super::signal_args::SignalArgs;
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
 use rotormodal::modal::{analyze_test, estimate_files};
+use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
 use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
@@ -70,6 +72,11 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
+    let mut steps = Steps::with_lines();
+    steps.stage(&format!(
+        "reading and analysing {} recording(s)",
+        a.files.len()
+    ));
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
@@ -83,23 +90,27 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     };
     for f in &files {
         for n in &f.notes {
-            eprintln!("note: {}: {n}", f.source);
+            super::paint::note(format_args!("{}: {n}", f.source));
         }
         for w in &f.warnings {
-            eprintln!("warning: {w}");
+            super::paint::warn(format_args!("{w}"));
         }
     }
     let combined = combine_files(&files, a.count);
     if combined.frequencies_hz.is_empty() && a.method == MethodArg::Peak {
-        eprintln!("warning: no peak in any recording; check the band (--fmin/--fmax) and lower --min-prominence/--min-height");
+        super::paint::warn(format_args!("no peak in any recording; check the band (--fmin/--fmax) and lower --min-prominence/--min-height"));
     }
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
     let estimate = match a.method {
         MethodArg::Peak => None,
-        MethodArg::Lscf => estimate(a, &files)?,
+        MethodArg::Lscf => {
+            steps.stage("modal estimation: poles, stabilization, shapes");
+            estimate(a, &files)?
+        }
     };
+    steps.finish();
     super::emit(&peaks::render_with(
         &files,
         &combined,
@@ -132,7 +143,7 @@ fn estimate(
                 rotormodal::report::uff::write_uff(p, &test, &e)?;
             }
             if e.modes.is_empty() {
-                eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
+                super::paint::warn(format_args!("the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak"));
             }
             Ok(Some(e))
         }
@@ -144,7 +155,9 @@ fn estimate(
                 && a.uff.is_none()
                 && a.resynthesis.is_none() =>
         {
-            eprintln!("warning: the modal estimator cannot run ({err}); the peak picker's modes are given");
+            super::paint::warn(format_args!(
+                "the modal estimator cannot run ({err}); the peak picker's modes are given"
+            ));
             Ok(None)
         }
         Err(err) => Err(err.into()),

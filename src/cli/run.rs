@@ -1,10 +1,11 @@
+use super::progress::Steps;
 use super::FormatArg;
 use anyhow::{Context, Result};
 use clap::Args;
+use rotormodal::progress::Progress;
 use rotormodal::report::campaign as report;
 use rotormodal::report::Format;
 use std::path::PathBuf;
-use std::time::Instant;
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -18,22 +19,13 @@ pub struct RunArgs {
     /// Go on when a recording cannot be read, and say so in the report.
     #[arg(long)]
     keep_going: bool,
-    /// No progress messages on stderr.
-    #[arg(long)]
-    quiet: bool,
 }
 
 pub fn run(a: &RunArgs) -> Result<()> {
-    let t0 = Instant::now();
-    let quiet = a.quiet;
-    let mut progress = |m: &str| {
-        if !quiet {
-            eprintln!("[{:6.2} s] {m}", t0.elapsed().as_secs_f64());
-        }
-    };
-    let r = rotormodal::campaign::run(&a.campaign, a.keep_going, &mut progress)?;
+    let mut progress = Steps::with_lines();
+    let r = rotormodal::campaign::run_with_progress(&a.campaign, a.keep_going, &mut progress)?;
     if let Some(dir) = &a.out {
-        progress(&format!("writing the report to {}", dir.display()));
+        progress.stage(&format!("writing the report to {}", dir.display()));
         report::write_folder(&r, dir)
             .with_context(|| format!("writing the report folder {}", dir.display()))?;
     }
@@ -46,6 +38,6 @@ pub fn run(a: &RunArgs) -> Result<()> {
         Format::Markdown => super::emit(&report::markdown(&r, &[]))?,
         _ => super::emit(&report::text(&r))?,
     }
-    progress("done");
+    progress.stage("done");
     Ok(())
 }

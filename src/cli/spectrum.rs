@@ -26,10 +26,10 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     let chain = a.signal.chain_options(None)?;
     let r = analyze_file(&a.file, &read, &chain, &mut Analyzer::new())?;
     for n in &r.notes {
-        eprintln!("note: {}: {n}", r.source);
+        super::paint::note(format_args!("{}: {n}", r.source));
     }
     for w in &r.warnings {
-        eprintln!("warning: {w}");
+        super::paint::warn(format_args!("{w}"));
     }
     let csv = rotormodal::report::spectrum::csv(&r.data);
     write_or_print(a.out.as_ref(), &csv)?;

@@ -16,7 +16,8 @@ pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
-use crate::campaign::{run, CampaignError, CampaignResult, Condition, CrossMac};
+use crate::campaign::{run_with_progress, CampaignError, CampaignResult, Condition, CrossMac};
+use crate::progress::Progress;
 use std::path::{Path, PathBuf};
 
 /// One baseline mode against its partner in a later campaign.
@@ -133,14 +134,14 @@ pub fn diagnose(
     baseline: &Path,
     campaigns: &[PathBuf],
     o: &DiagnoseOptions,
-    progress: &mut dyn FnMut(&str),
+    progress: &mut dyn Progress,
 ) -> Result<(CampaignResult, Vec<CampaignResult>, Diagnosis), CampaignError> {
-    progress(&format!("baseline {}", baseline.display()));
-    let base = run(baseline, false, progress)?;
+    progress.stage(&format!("baseline {}", baseline.display()));
+    let base = run_with_progress(baseline, false, progress)?;
     let mut later = Vec::new();
     for c in campaigns {
-        progress(&format!("campaign {}", c.display()));
-        later.push(run(c, false, progress)?);
+        progress.stage(&format!("campaign {}", c.display()));
+        later.push(run_with_progress(c, false, progress)?);
     }
     let mut comparisons: Vec<Comparison> = later
         .iter()
@@ -149,7 +150,7 @@ pub fn diagnose(
         .collect();
     for (c, r) in comparisons.iter_mut().zip(&later) {
         if o.locate.is_some() {
-            progress(&format!("locating the change of {}", c.name));
+            progress.stage(&format!("locating the change of {}", c.name));
         }
         c.localisation = localise(&base, r, c, o)?;
     }

@@ -1,0 +1,213 @@
+//! How the command line shows a long computation: on a terminal, a bar (or a spinner) below
+//! the step lines once a step has taken longer than a second; elsewhere (a pipe, a log file)
+//! plain step lines with the time since the start; nothing with `-q`.
+//!
+//! The library reports through [`rotormodal::progress::Progress`]; the terminal logic is
+//! here, in the binary.
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rotormodal::progress::Progress;
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// `-q`/`--quiet`, set once from the command line.
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// The bar on screen, if any, so that warnings printed meanwhile go above it.
+static LIVE: Mutex<Option<ProgressBar>> = Mutex::new(None);
+
+/// Sets `-q` for the whole run.
+pub fn set_quiet(quiet: bool) {
+    QUIET.store(quiet, Ordering::Relaxed);
+}
+
+/// Whether `-q` was given.
+pub fn quiet() -> bool {
+    QUIET.load(Ordering::Relaxed)
+}
+
+/// Runs `f` (which prints to stderr) with the live bar, if any, cleared meanwhile.
+pub fn above_bar(f: impl FnOnce()) {
+    let live = LIVE.lock().ok().and_then(|l| l.clone());
+    match live {
+        Some(bar) => bar.suspend(f),
+        None => f(),
+    }
+}
+
+/// How long a step runs before its bar appears: `ROTORMODAL_PROGRESS_AFTER_MS` (default
+/// 1000 ms; the terminal test sets 0 so that a short step shows its bar).
+fn reveal_after() -> Duration {
+    let ms = std::env::var("ROTORMODAL_PROGRESS_AFTER_MS")
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .unwrap_or(1000);
+    Duration::from_millis(ms)
+}
+
+/// Whether a bar is drawn at all: stderr is a terminal and `-q` was not given.
+fn on_terminal() -> bool {
+    !quiet() && std::io::stderr().is_terminal()
+}
+
+/// The bar of one command: its step lines, and the bar that follows each step.
+pub struct Steps {
+    t0: Instant,
+    /// Print a line per step where there is no bar (a pipe, a log); single-step commands
+    /// (`identify`, `campbell`) say nothing there.
+    lines: bool,
+    /// What counts within a step (`starts`, `speeds`).
+    unit: &'static str,
+    live: Option<Live>,
+}
+
+struct Live {
+    bar: ProgressBar,
+    /// When the current step began; the ticker reveals the bar `reveal_after` later.
+    step_start: Arc<Mutex<Option<Instant>>>,
+    stop: Arc<AtomicBool>,
+    ticker: Option<std::thread::JoinHandle<()>>,
+}
+
+const SPINNER: &str = "{spinner} {msg} ({elapsed})";
+
+fn bar_style(unit: &str) -> ProgressStyle {
+    ProgressStyle::with_template(&format!(
+        "{{msg}} {{bar:30}} {{pos}}/{{len}} {unit} ({{elapsed}})"
+    ))
+    .unwrap_or_else(|_| ProgressStyle::default_bar())
+}
+
+impl Steps {
+    /// Steps of a command with several (`run`, `diagnose`, `peaks`): step lines off a
+    /// terminal.
+    pub fn with_lines() -> Steps {
+        Steps::new(true, "done")
+    }
+
+    /// A single long step counted in `unit` (`identify`'s starts, `campbell`'s speeds): a bar
+    /// on a terminal, nothing elsewhere.
+    pub fn single(message: &str, unit: &'static str) -> Steps {
+        let mut s = Steps::new(false, unit);
+        s.stage(message);
+        s
+    }
+
+    fn new(lines: bool, unit: &'static str) -> Steps {
+        let live = on_terminal().then(|| Live::start(reveal_after()));
+        if let (Some(l), Ok(mut slot)) = (&live, LIVE.lock()) {
+            *slot = Some(l.bar.clone());
+        }
+        Steps {
+            t0: Instant::now(),
+            lines,
+            unit,
+            live,
+        }
+    }
+
+    /// Removes the bar from the screen; the step lines stay.
+    pub fn finish(&mut self) {
+        if let Some(mut l) = self.live.take() {
+            l.stop();
+            if let Ok(mut slot) = LIVE.lock() {
+                *slot = None;
+            }
+        }
+    }
+}
+
+impl Drop for Steps {
+    fn drop(&mut self) {
+        self.finish();
+    }
+}
+
+impl Progress for Steps {
+    fn stage(&mut self, message: &str) {
+        if quiet() {
+            return;
+        }
+        let line = format!("[{:6.2} s] {message}", self.t0.elapsed().as_secs_f64());
+        match &self.live {
+            Some(l) => {
+                if self.lines {
+                    l.bar.suspend(|| eprintln!("{line}"));
+                }
+                l.new_step(message);
+            }
+            None if self.lines => eprintln!("{line}"),
+            None => {}
+        }
+    }
+
+    fn advance(&mut self, done: usize, total: usize) {
+        if let Some(l) = &self.live {
+            if l.bar.length() != Some(total as u64) {
+                l.bar.set_style(bar_style(self.unit));
+                l.bar.set_length(total as u64);
+            }
+            l.bar.set_position(done as u64);
+        }
+    }
+}
+
+impl Live {
+    fn start(after: Duration) -> Live {
+        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+        bar.set_style(
+            ProgressStyle::with_template(SPINNER)
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        );
+        let step_start = Arc::new(Mutex::new(None::<Instant>));
+        let stop = Arc::new(AtomicBool::new(false));
+        let ticker = {
+            let (bar, step_start, stop) = (bar.clone(), step_start.clone(), stop.clone());
+            std::thread::spawn(move || {
+                while !stop.load(Ordering::Relaxed) {
+                    if let Ok(mut s) = step_start.lock() {
+                        if s.is_some_and(|t| t.elapsed() >= after) {
+                            *s = None;
+                            bar.set_draw_target(ProgressDrawTarget::stderr());
+                        }
+                    }
+                    bar.tick();
+                    std::thread::sleep(Duration::from_millis(100));
+                }
+            })
+        };
+        Live {
+            bar,
+            step_start,
+            stop,
+            ticker: Some(ticker),
+        }
+    }
+
+    /// A new step: the bar hidden again, a spinner with the step's message, revealed by the
+    /// ticker if the step lasts.
+    fn new_step(&self, message: &str) {
+        self.bar.set_draw_target(ProgressDrawTarget::hidden());
+        self.bar.set_style(
+            ProgressStyle::with_template(SPINNER)
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        );
+        self.bar.unset_length();
+        self.bar.set_position(0);
+        self.bar.reset_elapsed();
+        self.bar.set_message(message.to_string());
+        if let Ok(mut s) = self.step_start.lock() {
+            *s = Some(Instant::now());
+        }
+    }
+
+    fn stop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.ticker.take() {
+            let _ = t.join();
+        }
+        self.bar.finish_and_clear();
+    }
+}
