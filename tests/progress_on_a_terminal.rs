@@ -1,0 +1,170 @@
+//! Progress and colour go to a person at a terminal, never into a pipe: the same command is
+//! run with stderr on a pseudo-terminal (openpty) and on a pipe, and what each received is
+//! compared. The bar's delay is set to 0 ms (`ROTORMODAL_PROGRESS_AFTER_MS`) so that a short
+//! identification shows it; the default waits a second.
+mod common;
+
+use std::io::Read;
+use std::os::fd::{FromRawFd, OwnedFd};
+use std::process::{Command, Stdio};
+
+/// The identification of the paper's four unknowns from Table 2: 8 starts, and warnings
+/// (poorly determined parameters) to colour.
+const IDENTIFY: &[&str] = &[
+    "identify",
+    "models/exciter.toml",
+    "--measured",
+    "recordings/exciter/table2.csv",
+    "--free",
+    "materials.armature.youngs_modulus,materials.armature.density,sleeves.armature.contact.k_w,sleeves.armature.contact.k_theta",
+    "--bounds",
+    "materials.armature.youngs_modulus=10e9:130e9",
+    "--bounds",
+    "materials.armature.density=3000:9000",
+    "--objective",
+    "frequency",
+];
+
+fn command(args: &[&str], env: &[(&str, &str)]) -> Command {
+    let mut c = Command::new(assert_cmd::cargo::cargo_bin("rotormodal"));
+    c.args(args)
+        .current_dir(common::repo(""))
+        .env("ROTORMODAL_PROGRESS_AFTER_MS", "0")
+        .env_remove("NO_COLOR")
+        .stdout(Stdio::null())
+        .stdin(Stdio::null());
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c
+}
+
+/// Runs `args` with stderr on a new pseudo-terminal (100 columns); returns what the terminal
+/// received and whether the program succeeded.
+fn on_terminal(args: &[&str], env: &[(&str, &str)]) -> (bool, String) {
+    let (mut master, mut slave) = (-1, -1);
+    let size = libc::winsize {
+        ws_row: 40,
+        ws_col: 100,
+        ws_xpixel: 0,
+        ws_ypixel: 0,
+    };
+    // SAFETY: openpty writes two fresh descriptors into the integers given; the name buffer
+    // and termios are optional (null).
+    let rc = unsafe {
+        libc::openpty(
+            &mut master,
+            &mut slave,
+            std::ptr::null_mut(),
+            std::ptr::null(),
+            &size,
+        )
+    };
+    assert_eq!(rc, 0, "openpty: {}", std::io::Error::last_os_error());
+    // SAFETY: both descriptors were just opened by openpty and are owned by nothing else.
+    let (master, slave) = unsafe { (OwnedFd::from_raw_fd(master), OwnedFd::from_raw_fd(slave)) };
+    let mut child = command(args, env)
+        .stderr(Stdio::from(slave))
+        .spawn()
+        .expect("the binary starts");
+    // The parent's copy of the slave went into the Command and was closed at spawn, so the
+    // master reads until the child exits (then EIO on Linux).
+    let mut reader = std::fs::File::from(master);
+    let mut bytes = Vec::new();
+    let mut buf = [0u8; 4096];
+    loop {
+        match reader.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => bytes.extend_from_slice(&buf[..n]),
+        }
+    }
+    let ok = child.wait().expect("the child ends").success();
+    (ok, String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// Runs `args` with stderr on a pipe.
+fn on_pipe(args: &[&str], env: &[(&str, &str)]) -> (bool, String) {
+    let out = command(args, env)
+        .stderr(Stdio::piped())
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const ESC: char = '\u{1b}';
+
+#[test]
+fn a_terminal_gets_the_bar_and_coloured_warnings_and_a_pipe_gets_neither() {
+    let (ok, tty) = on_terminal(IDENTIFY, &[]);
+    assert!(ok, "{tty}");
+    assert!(tty.contains("/8 starts"), "no bar on the terminal: {tty:?}");
+    assert!(
+        tty.contains(&format!("{ESC}[1m{ESC}[33mwarning:")) || tty.contains("\u{1b}[33m"),
+        "warning not coloured on the terminal: {tty:?}"
+    );
+    let (ok, pipe) = on_pipe(IDENTIFY, &[]);
+    assert!(ok, "{pipe}");
+    assert!(!pipe.contains(ESC), "escape codes in a pipe: {pipe:?}");
+    assert!(!pipe.contains("starts"), "a bar in a pipe: {pipe:?}");
+    assert!(pipe.contains("warning: poorly determined"), "{pipe}");
+}
+
+#[test]
+fn no_color_keeps_the_terminal_plain_but_the_bar_stays() {
+    let (ok, tty) = on_terminal(IDENTIFY, &[("NO_COLOR", "1")]);
+    assert!(ok, "{tty}");
+    assert!(tty.contains("/8 starts"), "{tty:?}");
+    assert!(
+        tty.contains("\nwarning: poorly determined")
+            || tty.contains("\rwarning: poorly determined")
+            || tty.contains("Kwarning: poorly determined"),
+        "warning not plain with NO_COLOR: {tty:?}"
+    );
+    assert!(
+        !tty.contains("\u{1b}[33m"),
+        "colour despite NO_COLOR: {tty:?}"
+    );
+}
+
+#[test]
+fn quiet_leaves_only_the_warnings_on_a_terminal() {
+    let mut args = IDENTIFY.to_vec();
+    args.push("-q");
+    let (ok, tty) = on_terminal(&args, &[("NO_COLOR", "1")]);
+    assert!(ok, "{tty}");
+    assert!(!tty.contains("starts"), "a bar despite -q: {tty:?}");
+    assert!(tty.contains("warning: poorly determined"), "{tty:?}");
+}
+
+#[test]
+fn a_pipe_gets_plain_step_lines_of_a_several_step_command() {
+    let peaks = [
+        "peaks",
+        "recordings/exciter/hit-A.csv",
+        "recordings/exciter/hit-C.wav",
+        "--fmax",
+        "1000",
+    ];
+    let (ok, pipe) = on_pipe(&peaks, &[]);
+    assert!(ok, "{pipe}");
+    let steps: Vec<&str> = pipe.lines().filter(|l| l.starts_with('[')).collect();
+    assert!(
+        steps
+            .iter()
+            .any(|l| l.ends_with("] reading and analysing 2 recording(s)"))
+            && steps.iter().any(|l| l.contains("] modal estimation")),
+        "{pipe}"
+    );
+    assert!(!pipe.contains(ESC), "{pipe:?}");
+    let mut quiet = peaks.to_vec();
+    quiet.push("--quiet");
+    let (ok, pipe) = on_pipe(&quiet, &[]);
+    assert!(ok && pipe.is_empty(), "--quiet keeps stderr empty: {pipe}");
+    let (ok, tty) = on_terminal(&peaks, &[]);
+    assert!(ok, "{tty}");
+    assert!(tty.contains("modal estimation"), "{tty:?}");
+    assert!(tty.contains(ESC), "no bar drawing on the terminal: {tty:?}");
+}
