@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Files in src/ over 600 lines and functions over 80 lines (the README's architecture limits).
+"""Files in src/ over 600 lines and functions over 80 lines (docs/architecture.md's limits).
 
 Counts a function from its `fn` line to the brace that closes its body; tests modules are
-skipped. Functions listed in the README between `<!-- long-functions -->` markers (path under
+skipped. Functions listed in docs/architecture.md (or, for branches that still list them there,
+the README) between `<!-- long-functions -->` markers (path under
 src/, then the name) are allowed, and a listed function that is no longer long is reported so
 the list stays true. Exit code 1 when something is over a limit or the list is stale.
 """
@@ -10,8 +11,12 @@ import pathlib, re, sys
 
 MAX_FILE, MAX_FN = 600, 80
 root = pathlib.Path(__file__).resolve().parent.parent / "src"
-readme = (root.parent / "README.md").read_text()
-listed = readme.split("<!-- long-functions -->")[1].split("<!-- /long-functions -->")[0]
+listed = ""
+for doc in ("docs/architecture.md", "README.md"):
+    path = root.parent / doc
+    text = path.read_text() if path.exists() else ""
+    if "<!-- long-functions -->" in text:
+        listed += text.split("<!-- long-functions -->")[1].split("<!-- /long-functions -->")[0]
 allowed = set()
 for line in listed.splitlines():
     parts = line.split()
@@ -53,7 +58,7 @@ for path in sorted(root.rglob("*.rs")):
             continue
         i += 1
 for path, name in sorted(allowed - seen):
-    over.append(f"README lists src/{path} {name}, which is no longer over {MAX_FN} lines")
+    over.append(f"docs/architecture.md lists src/{path} {name}, which is no longer over {MAX_FN} lines")
 for o in over:
     print(o)
 sys.exit(1 if over else 0)

@@ -1,16 +1,34 @@
-//! The README's examples are the commands' output: every `$ rotormodal …` block is run and
-//! its printed lines compared (a line `...` stands for any lines, a line ending in `...` for
-//! any ending), so no figure in a tour can drift from what the program prints.
+//! The examples of the README and of every page in docs/ are the commands' output: every
+//! `$ rotormodal …` block is run and its printed lines compared (a line `...` stands for any
+//! lines, a line ending in `...` for any ending), so no figure in a tour can drift from what
+//! the program prints.
 mod common;
 
 struct Example {
+    file: String,
     line: usize,
     args: Vec<String>,
     expected: Vec<String>,
 }
 
-fn examples() -> Vec<Example> {
-    let text = std::fs::read_to_string(common::repo("README.md")).unwrap();
+/// README.md and every docs/*.md, in name order.
+fn documents() -> Vec<String> {
+    let mut docs: Vec<String> = std::fs::read_dir(common::repo("docs"))
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.ends_with(".md"))
+                .map(|n| format!("docs/{n}"))
+                .collect()
+        })
+        .unwrap_or_default();
+    docs.sort();
+    docs.insert(0, "README.md".to_string());
+    docs
+}
+
+fn examples(file: &str) -> Vec<Example> {
+    let text = std::fs::read_to_string(common::repo(file)).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     let mut i = 0;
@@ -34,6 +52,7 @@ fn examples() -> Vec<Example> {
                 expected.pop();
             }
             out.push(Example {
+                file: file.to_string(),
                 line,
                 args: cmd.split_whitespace().map(str::to_string).collect(),
                 expected,
@@ -79,9 +98,10 @@ fn matches(expected: &[String], actual: &[String]) -> Result<(), String> {
 }
 
 #[test]
-fn every_readme_example_prints_what_the_readme_says() {
+fn every_example_of_the_readme_and_docs_prints_what_they_say() {
     let mut checked = 0;
-    for ex in examples() {
+    let mut in_readme = 0;
+    for ex in documents().iter().flat_map(|d| examples(d)) {
         if ex.expected.is_empty() {
             continue; // a command shown without its output
         }
@@ -93,7 +113,8 @@ fn every_readme_example_prints_what_the_readme_says() {
             .unwrap();
         assert!(
             out.status.success(),
-            "README line {}: {}",
+            "{} line {}: {}",
+            ex.file,
             ex.line,
             String::from_utf8_lossy(&out.stderr)
         );
@@ -107,13 +128,16 @@ fn every_readme_example_prints_what_the_readme_says() {
         }
         if let Err(e) = matches(&ex.expected, &actual) {
             panic!(
-                "README line {} (`rotormodal {}`): {e}\n--- printed ---\n{}",
+                "{} line {} (`rotormodal {}`): {e}\n--- printed ---\n{}",
+                ex.file,
                 ex.line,
                 ex.args.join(" "),
                 actual.join("\n")
             );
         }
         checked += 1;
+        in_readme += usize::from(ex.file == "README.md");
     }
-    assert!(checked >= 5, "only {checked} README examples found");
+    assert!(checked >= 10, "only {checked} examples found");
+    assert!(in_readme >= 2, "only {in_readme} README examples found");
 }

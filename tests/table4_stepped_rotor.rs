@@ -129,27 +129,27 @@ fn soft_spring_case_has_the_rigid_bounce_mode_the_table_omits() {
         "bounce mode {f} Hz vs rigid estimate {expected} Hz"
     );
     assert_eq!(ExactSolver::new(&r).rigid_body_modes(), 0);
-    // The README states the figure; it must be this one (it once said 0.49 Hz).
-    let readme = std::fs::read_to_string(common::repo("README.md")).unwrap();
+    // docs/validation.md states the figure; it must be this one (it once said 0.49 Hz).
+    let readme = std::fs::read_to_string(common::repo("docs/validation.md")).unwrap();
     let stated = readme
         .split("bounces on its soft springs at ")
         .nth(1)
         .and_then(|t| t.split_whitespace().next())
         .and_then(|x| x.parse::<f64>().ok())
-        .expect("the README states the bounce frequency");
+        .expect("docs/validation.md states the bounce frequency");
     assert!(
         (stated - f).abs() < 0.0005,
-        "README says {stated} Hz, the solver {f:.4} Hz"
+        "docs/validation.md says {stated} Hz, the solver {f:.4} Hz"
     );
     let mass = readme
         .split("for its ")
         .nth(1)
         .and_then(|t| t.split_whitespace().next())
         .and_then(|x| x.parse::<f64>().ok())
-        .expect("the README states the mass");
+        .expect("docs/validation.md states the mass");
     assert!(
         (mass - r.mass_kg()).abs() < 0.5,
-        "README says {mass} kg, the rotor {:.1} kg",
+        "docs/validation.md says {mass} kg, the rotor {:.1} kg",
         r.mass_kg()
     );
 }
