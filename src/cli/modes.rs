@@ -1,3 +1,4 @@
+use super::progress::Steps;
 use super::{FormatArg, RotorArgs, UsageError};
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
@@ -106,7 +107,11 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     if a.element_length.is_some() {
         return Err(UsageError("--element-length goes with --method fe".into()).into());
     }
+    // A spinner if the roots take more than a second (the indicators on a long rotor can take
+    // minutes).
+    let mut steps = Steps::single("modes: exact roots", "");
     let report = natural_frequencies(&rotor, limit, indicator)?;
+    steps.finish();
     if report.missing > 0 {
         super::paint::warn(format_args!(
             "found {} of the {} modes asked for below {:.1} Hz; raise --fmax or lower --count",

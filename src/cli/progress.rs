@@ -63,28 +63,39 @@ pub struct Steps {
     live: Option<Live>,
 }
 
+/// The bar of the current step (a fresh one per step, so that the last step's is cleared
+/// from the screen) and the thread that reveals it once the step has lasted and ticks it.
 struct Live {
-    bar: ProgressBar,
-    /// When the current step began; the ticker reveals the bar `reveal_after` later.
+    bar: Arc<Mutex<ProgressBar>>,
+    /// When the current step began; cleared once its bar is revealed.
     step_start: Arc<Mutex<Option<Instant>>>,
     stop: Arc<AtomicBool>,
     ticker: Option<std::thread::JoinHandle<()>>,
 }
 
-const SPINNER: &str = "{spinner} {msg} ({elapsed})";
+/// The step's name last, cut to the terminal's width.
+const SPINNER: &str = "{spinner} ({elapsed}) {wide_msg}";
+
+fn spinner() -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+    bar.set_style(
+        ProgressStyle::with_template(SPINNER).unwrap_or_else(|_| ProgressStyle::default_spinner()),
+    );
+    bar
+}
 
 fn bar_style(unit: &str) -> ProgressStyle {
     ProgressStyle::with_template(&format!(
-        "{{msg}} {{bar:30}} {{pos}}/{{len}} {unit} ({{elapsed}})"
+        "{{bar:30}} {{pos}}/{{len}} {unit} ({{elapsed}}) {{wide_msg}}"
     ))
     .unwrap_or_else(|_| ProgressStyle::default_bar())
 }
 
 impl Steps {
     /// Steps of a command with several (`run`, `diagnose`, `peaks`): step lines off a
-    /// terminal.
+    /// terminal. What campaigns count within a step is the identification's starts.
     pub fn with_lines() -> Steps {
-        Steps::new(true, "done")
+        Steps::new(true, "starts")
     }
 
     /// A single long step counted in `unit` (`identify`'s starts, `campbell`'s speeds): a bar
@@ -96,15 +107,11 @@ impl Steps {
     }
 
     fn new(lines: bool, unit: &'static str) -> Steps {
-        let live = on_terminal().then(|| Live::start(reveal_after()));
-        if let (Some(l), Ok(mut slot)) = (&live, LIVE.lock()) {
-            *slot = Some(l.bar.clone());
-        }
         Steps {
             t0: Instant::now(),
             lines,
             unit,
-            live,
+            live: on_terminal().then(|| Live::start(reveal_after())),
         }
     }
 
@@ -112,9 +119,6 @@ impl Steps {
     pub fn finish(&mut self) {
         if let Some(mut l) = self.live.take() {
             l.stop();
-            if let Ok(mut slot) = LIVE.lock() {
-                *slot = None;
-            }
         }
     }
 }
@@ -132,12 +136,7 @@ impl Progress for Steps {
         }
         let line = format!("[{:6.2} s] {message}", self.t0.elapsed().as_secs_f64());
         match &self.live {
-            Some(l) => {
-                if self.lines {
-                    l.bar.suspend(|| eprintln!("{line}"));
-                }
-                l.new_step(message);
-            }
+            Some(l) => l.new_step(message, self.lines.then_some(&line)),
             None if self.lines => eprintln!("{line}"),
             None => {}
         }
@@ -145,36 +144,35 @@ impl Progress for Steps {
 
     fn advance(&mut self, done: usize, total: usize) {
         if let Some(l) = &self.live {
-            if l.bar.length() != Some(total as u64) {
-                l.bar.set_style(bar_style(self.unit));
-                l.bar.set_length(total as u64);
+            if let Ok(bar) = l.bar.lock() {
+                if bar.length() != Some(total as u64) {
+                    bar.set_style(bar_style(self.unit));
+                    bar.set_length(total as u64);
+                }
+                bar.set_position(done as u64);
             }
-            l.bar.set_position(done as u64);
         }
     }
 }
 
 impl Live {
     fn start(after: Duration) -> Live {
-        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
-        bar.set_style(
-            ProgressStyle::with_template(SPINNER)
-                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
-        );
+        let bar = Arc::new(Mutex::new(spinner()));
         let step_start = Arc::new(Mutex::new(None::<Instant>));
         let stop = Arc::new(AtomicBool::new(false));
         let ticker = {
             let (bar, step_start, stop) = (bar.clone(), step_start.clone(), stop.clone());
             std::thread::spawn(move || {
                 while !stop.load(Ordering::Relaxed) {
-                    if let Ok(mut s) = step_start.lock() {
+                    if let (Ok(bar), Ok(mut s)) = (bar.lock(), step_start.lock()) {
                         if s.is_some_and(|t| t.elapsed() >= after) {
                             *s = None;
                             bar.set_draw_target(ProgressDrawTarget::stderr());
                         }
+                        bar.tick();
                     }
-                    bar.tick();
-                    std::thread::sleep(Duration::from_millis(100));
+                    // Woken early by `stop`, so a short command does not wait for a tick.
+                    std::thread::park_timeout(Duration::from_millis(100));
                 }
             })
         };
@@ -186,18 +184,21 @@ impl Live {
         }
     }
 
-    /// A new step: the bar hidden again, a spinner with the step's message, revealed by the
-    /// ticker if the step lasts.
-    fn new_step(&self, message: &str) {
-        self.bar.set_draw_target(ProgressDrawTarget::hidden());
-        self.bar.set_style(
-            ProgressStyle::with_template(SPINNER)
-                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
-        );
-        self.bar.unset_length();
-        self.bar.set_position(0);
-        self.bar.reset_elapsed();
-        self.bar.set_message(message.to_string());
+    /// A new step: the last step's bar cleared, its line printed, and a hidden spinner with
+    /// the step's message that the ticker reveals if the step lasts.
+    fn new_step(&self, message: &str, line: Option<&str>) {
+        let Ok(mut bar) = self.bar.lock() else {
+            return;
+        };
+        bar.finish_and_clear();
+        if let Some(line) = line {
+            eprintln!("{line}");
+        }
+        *bar = spinner();
+        bar.set_message(message.to_string());
+        if let Ok(mut slot) = LIVE.lock() {
+            *slot = Some(bar.clone());
+        }
         if let Ok(mut s) = self.step_start.lock() {
             *s = Some(Instant::now());
         }
@@ -206,8 +207,14 @@ impl Live {
     fn stop(&mut self) {
         self.stop.store(true, Ordering::Relaxed);
         if let Some(t) = self.ticker.take() {
+            t.thread().unpark();
             let _ = t.join();
         }
-        self.bar.finish_and_clear();
+        if let Ok(bar) = self.bar.lock() {
+            bar.finish_and_clear();
+        }
+        if let Ok(mut slot) = LIVE.lock() {
+            *slot = None;
+        }
     }
 }
