@@ -139,8 +139,60 @@ fn quiet_leaves_only_the_warnings_on_a_terminal() {
     assert!(tty.contains("warning: poorly determined"), "{tty:?}");
 }
 
+/// The shipped campaign fitted by frequency and order (a fraction of a second), with absolute
+/// paths so that it can live in a scratch folder.
+fn fast_campaign(dir: &std::path::Path) -> std::path::PathBuf {
+    let rec = common::repo("recordings/exciter");
+    let text = std::fs::read_to_string(rec.join("test.toml"))
+        .unwrap()
+        .replace(
+            "\"../../models/",
+            &format!("\"{}/", common::repo("models").display()),
+        )
+        .replace("file = \"", &format!("file = \"{}/", rec.display()))
+        .replace(
+            "starts = 8",
+            "starts = 2\nobjective = \"frequency\"\npairing = \"order\"",
+        );
+    let path = dir.join("fast.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
 #[test]
-fn a_pipe_gets_plain_step_lines_of_a_several_step_command() {
+fn a_pipe_gets_plain_step_lines_of_a_campaign_and_a_terminal_its_bar() {
+    let dir = tempfile::tempdir().unwrap();
+    let campaign = fast_campaign(dir.path());
+    let run = ["run", campaign.to_str().unwrap()];
+    let (ok, pipe) = on_pipe(&run, &[]);
+    assert!(ok, "{pipe}");
+    let steps: Vec<&str> = pipe.lines().filter(|l| l.starts_with('[')).collect();
+    for step in [
+        "hit-A.csv (hit A, response C)",
+        "] modal estimation",
+        "] identify: 4 parameter(s)",
+        "] done",
+    ] {
+        assert!(
+            steps.iter().any(|l| l.contains(step)),
+            "no `{step}` line: {pipe}"
+        );
+    }
+    assert!(!pipe.contains(ESC), "{pipe:?}");
+    assert!(!pipe.contains("/2 starts"), "a bar in a pipe: {pipe:?}");
+    let (ok, pipe) = on_pipe(&["run", campaign.to_str().unwrap(), "--quiet"], &[]);
+    assert!(ok && pipe.is_empty(), "--quiet keeps stderr empty: {pipe}");
+    let (ok, tty) = on_terminal(&run, &[]);
+    assert!(ok, "{tty}");
+    assert!(tty.contains("] identify: 4 parameter(s)"), "{tty:?}");
+    assert!(
+        tty.contains("/2 starts"),
+        "no bar of the starts on the terminal: {tty:?}"
+    );
+}
+
+#[test]
+fn peaks_shows_its_steps_on_a_terminal_only() {
     let peaks = [
         "peaks",
         "recordings/exciter/hit-A.csv",
@@ -150,21 +202,15 @@ fn a_pipe_gets_plain_step_lines_of_a_several_step_command() {
     ];
     let (ok, pipe) = on_pipe(&peaks, &[]);
     assert!(ok, "{pipe}");
-    let steps: Vec<&str> = pipe.lines().filter(|l| l.starts_with('[')).collect();
     assert!(
-        steps
-            .iter()
-            .any(|l| l.ends_with("] reading and analysing 2 recording(s)"))
-            && steps.iter().any(|l| l.contains("] modal estimation")),
-        "{pipe}"
+        !pipe.contains("modal estimation") && !pipe.contains(ESC),
+        "{pipe:?}"
     );
-    assert!(!pipe.contains(ESC), "{pipe:?}");
-    let mut quiet = peaks.to_vec();
-    quiet.push("--quiet");
-    let (ok, pipe) = on_pipe(&quiet, &[]);
-    assert!(ok && pipe.is_empty(), "--quiet keeps stderr empty: {pipe}");
     let (ok, tty) = on_terminal(&peaks, &[]);
     assert!(ok, "{tty}");
-    assert!(tty.contains("modal estimation"), "{tty:?}");
-    assert!(tty.contains(ESC), "no bar drawing on the terminal: {tty:?}");
+    assert!(tty.contains("peaks: modal estimation"), "{tty:?}");
+    assert!(
+        tty.contains(ESC),
+        "no spinner drawing on the terminal: {tty:?}"
+    );
 }

@@ -72,11 +72,15 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
-    let mut steps = Steps::with_lines();
-    steps.stage(&format!(
-        "reading and analysing {} recording(s)",
-        a.files.len()
-    ));
+    // A spinner per step on a terminal; nothing on a pipe, where the outputs stay byte for
+    // byte what scripts/golden-outputs.sh compares.
+    let mut steps = Steps::single(
+        &format!(
+            "peaks: reading and analysing {} recording(s)",
+            a.files.len()
+        ),
+        "",
+    );
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
@@ -106,7 +110,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     let estimate = match a.method {
         MethodArg::Peak => None,
         MethodArg::Lscf => {
-            steps.stage("modal estimation: poles, stabilization, shapes");
+            steps.stage("peaks: modal estimation (poles, stabilization, shapes)");
             estimate(a, &files)?
         }
     };

@@ -92,14 +92,13 @@ fn bar_style(unit: &str) -> ProgressStyle {
 }
 
 impl Steps {
-    /// Steps of a command with several (`run`, `diagnose`, `peaks`): step lines off a
-    /// terminal. What campaigns count within a step is the identification's starts.
+    /// Steps of a command with several (`run`, `diagnose`): step lines off a terminal. What campaigns count within a step is the identification's starts.
     pub fn with_lines() -> Steps {
         Steps::new(true, "starts")
     }
 
-    /// A single long step counted in `unit` (`identify`'s starts, `campbell`'s speeds): a bar
-    /// on a terminal, nothing elsewhere.
+    /// A command whose steps (first `message`) are shown on a terminal only, as a spinner or
+    /// a bar counted in `unit` (`identify`'s starts, `campbell`'s speeds, `peaks`' steps).
     pub fn single(message: &str, unit: &'static str) -> Steps {
         let mut s = Steps::new(false, unit);
         s.stage(message);
