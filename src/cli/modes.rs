@@ -107,11 +107,9 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     if a.element_length.is_some() {
         return Err(UsageError("--element-length goes with --method fe".into()).into());
     }
-    // A spinner if the roots take more than a second (the indicators on a long rotor can take
-    // minutes).
-    let mut steps = Steps::single("modes: exact roots", "");
-    let report = natural_frequencies(&rotor, limit, indicator)?;
-    steps.finish();
+    // A spinner if the roots take over a second (the indicators of a long rotor: minutes).
+    let report = Steps::single("modes: exact roots", "")
+        .around(|| natural_frequencies(&rotor, limit, indicator))?;
     if report.missing > 0 {
         super::paint::warn(format_args!(
             "found {} of the {} modes asked for below {:.1} Hz; raise --fmax or lower --count",

@@ -114,6 +114,13 @@ impl Steps {
         }
     }
 
+    /// Runs `f` with these steps shown, and removes the bar when it returns.
+    pub fn around<T>(mut self, f: impl FnOnce() -> T) -> T {
+        let out = f();
+        self.finish();
+        out
+    }
+
     /// Removes the bar from the screen; the step lines stay.
     pub fn finish(&mut self) {
         if let Some(mut l) = self.live.take() {
