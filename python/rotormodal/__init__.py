@@ -1,8 +1,10 @@
 """rotormodal: experimental modal testing of rotors, from Python.
 
 The exact Timoshenko rotor model (natural frequencies, mode shapes, Campbell diagrams), the
-hammer-test signal chain (recordings to measured modes) and parameter identification, with
-numpy arrays in and out. Every number is computed by the Rust library, exactly as the
+hammer-test signal chain (recordings to measured modes), the modal estimator on FRFs in
+memory, parameter identification, diagnosis of later tests, with numpy arrays in and frozen
+result classes out (``to_dict()`` the command line's JSON, ``to_dataframe()`` with pandas,
+``plot()`` with matplotlib). Every number is computed by the Rust library, exactly as the
 ``rotormodal`` command line computes it; the GIL is released while it works.
 
 >>> import rotormodal
@@ -11,31 +13,410 @@ numpy arrays in and out. Every number is computed by the Rust library, exactly a
 [111.68, 168.5, 216.36, 387.32, 601.49]
 
 Units are SI (Hz, m, s, kg, Pa) except where the rotor file states its own length unit.
-Bad input raises :class:`InputError` (a ``ValueError``) with the library's message.
+Bad input raises :class:`InputError` (a ``ValueError``) with the library's message. Arrays
+follow the rule in ``rotormodal._arrays`` (any real dtype, 1-D one channel, channels ×
+samples). A :class:`Rotor` pickles (its validated rotor file travels), so multiprocessing,
+joblib, Dask and Ray can ship it to workers.
 """
 
-from ._rotormodal import (
-    InputError,
-    Recording,
-    Rotor,
-    frf,
-    identify,
-    load_rotor,
-    modes_many,
-    peaks,
-    read_recording,
-    run_campaign,
-)
+from __future__ import annotations
+
+import json as _json
+import os as _os
+from typing import Any, Dict, Literal, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as _np
+import numpy.typing as _npt
+
+from . import _rotormodal as _native
+from ._arrays import channels as _channels
+from ._arrays import checked as _checked
+from ._arrays import count as _count
+from ._arrays import real as _real
+from ._arrays import sources as _sources
+from ._results import Campaign, Campbell, Diagnosis, Frfs, Identification, Mac, Modes, Points
+from ._rotormodal import InputError, Recording, Rotor
+
+__version__: str = _native.__version__
+
+#: A path, a ``Recording`` or an array of samples (channels × samples, or 1-D one channel).
+Source = Union[str, "_os.PathLike[str]", Recording, _npt.ArrayLike]
+#: A path of a file.
+PathLike = Union[str, "_os.PathLike[str]"]
+#: The response windows (``--window``).
+Window = Literal["exp", "hann", "flattop", "rect"]
+
+_WINDOWS = ("exp", "hann", "flattop", "rect")
+
+
+def _signal(window: str, exp_end: float, zero_pad: int, record: Optional[float]) -> Dict[str, Any]:
+    return {"window": window, "exp_end": float(exp_end), "zero_pad": _count("zero_pad", zero_pad), "record": record}
+
+
+def _force(force: Optional[str], single: bool) -> Optional[str]:
+    # A one-channel array is a response without a force, unless the caller names one.
+    return "none" if force is None and single else force
+
+
+@_checked
+def load_rotor(path: PathLike, set: Optional[Mapping[str, Union[float, str]]] = None) -> Rotor:
+    """Reads and validates a rotor file; ``set`` overrides numbers by dotted path (as ``--set``).
+
+    >>> rotormodal.load_rotor("models/exciter.toml", set={"shaft.left": "clamped"}).rigid_body_modes
+    0
+    """
+    return _native.load_rotor(path, set)
+
+
+@_checked
+def modes_many(rotors: Sequence[Rotor], count: int = 5) -> _npt.NDArray[_np.float64]:
+    """The first ``count`` natural frequencies (Hz) of every rotor, on all cores: an array
+    (rotors × count).
+
+    >>> r = rotormodal.load_rotor("models/exciter.toml")
+    >>> rotormodal.modes_many([r, r.with_values({"materials.armature.density": 7000})], count=2).round(2).tolist()
+    [[111.68, 168.5], [110.09, 162.28]]
+    """
+    return _native.modes_many(list(rotors), _count("count", count))
+
+
+@_checked
+def read_recording(
+    path: PathLike,
+    sample_rate: Optional[float] = None,
+    force: Optional[str] = None,
+    response: Optional[Sequence[str]] = None,
+    time_unit: Optional[Literal["s", "ms", "us"]] = None,
+) -> Recording:
+    """Reads a recording (.csv .tsv .txt .dat .wav .lvm .npy .uff): ``sample_rate`` (Hz) for
+    files that do not state it, ``force`` a channel name or index or "none", ``response``
+    channel names or indices, ``time_unit`` "s", "ms" or "us" for a bare time column.
+
+    >>> rec = rotormodal.read_recording("recordings/exciter/hit-C.wav")
+    >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
+    (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
+    """
+    return _native.read_recording(path, sample_rate, force, None if response is None else list(response), time_unit)
+
+
+@_checked
+def peaks(
+    recordings: Union[Source, Sequence[Source]],
+    sample_rate: Optional[float] = None,
+    force: Optional[str] = None,
+    response: Optional[Sequence[str]] = None,
+    fmin: Optional[float] = None,
+    fmax: Optional[float] = None,
+    count: Optional[int] = None,
+    min_prominence: Optional[float] = None,
+    min_height: Optional[float] = None,
+    method: Literal["lscf", "peak"] = "lscf",
+    *,
+    scale: Optional[_npt.ArrayLike] = None,
+    window: Window = "exp",
+    exp_end: float = 0.05,
+    zero_pad: int = 1,
+    record: Optional[float] = None,
+) -> Modes:
+    """Measured natural frequencies, damping and shapes from hammer recordings (paper Table
+    2): a :class:`Modes`; ``to_dict()`` is ``peaks --format json``. ``recordings`` is a path,
+    a ``Recording``, an array (channels × samples with ``sample_rate``; 1-D one response
+    channel; any real dtype, integers times ``scale``; unnamed channels: the first is the
+    force unless ``force`` says otherwise) or a list or tuple of them. ``method="lscf"`` (the
+    default, as on the command line) the estimator's modes of all FRFs together with their
+    shapes; ``"peak"`` the peak picker's. ``window`` ("exp", "hann", "flattop", "rect"),
+    ``exp_end``, ``zero_pad`` and ``record`` (s) are ``--window``, ``--exp-end``,
+    ``--zero-pad`` and ``--record``.
+
+    >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
+    >>> p.frequencies_hz.round(1).tolist(), p.shapes.shape
+    ([103.1, 173.4, 232.8, 389.1, 610.9], (5, 1))
+    """
+    items, single = _sources("recordings", recordings, scale)
+    text = _native.peaks(
+        items,
+        _signal(window, exp_end, zero_pad, record),
+        sample_rate,
+        _force(force, single),
+        None if response is None else list(response),
+        fmin,
+        fmax,
+        _count("count", count, optional=True),
+        min_prominence,
+        min_height,
+        method,
+    )
+    return Modes.from_dict(text if isinstance(text, dict) else _json.loads(text))
+
+
+@_checked
+def frf(
+    recordings: Union[Source, Sequence[Source]],
+    sample_rate: Optional[float] = None,
+    force: Optional[str] = None,
+    response: Optional[Sequence[str]] = None,
+    *,
+    scale: Optional[_npt.ArrayLike] = None,
+    window: Window = "exp",
+    exp_end: float = 0.05,
+    zero_pad: int = 1,
+    record: Optional[float] = None,
+) -> Frfs:
+    """The FRFs the estimator fits for these recordings (one or a list, as ``peaks`` takes
+    them): one record length for all hits, H1 of every response channel. A :class:`Frfs`;
+    ``estimate_modes(r.frf, r.frequencies_hz, fmin=..., fmax=..., decay_rate=r.decay_rate)``
+    gives the modes ``peaks`` gives.
+
+    >>> r = rotormodal.frf("recordings/exciter/hit-C.wav")
+    >>> r.frf.shape == (1, len(r.frequencies_hz)), r.frf.dtype
+    (True, dtype('complex128'))
+    """
+    items, single = _sources("recordings", recordings, scale)
+    text = _native.frf(
+        items,
+        _signal(window, exp_end, zero_pad, record),
+        sample_rate,
+        _force(force, single),
+        None if response is None else list(response),
+    )
+    return Frfs.from_dict(_json.loads(text))
+
+
+@_checked
+def estimate_modes(
+    frf: _npt.ArrayLike,
+    frequency_hz: _npt.ArrayLike,
+    *,
+    fmin: float,
+    fmax: float,
+    reference: Optional[int] = None,
+    count: Optional[int] = None,
+    decay_rate: float = 0.0,
+    outputs: Optional[Sequence[str]] = None,
+    inputs: Optional[Sequence[str]] = None,
+) -> Modes:
+    """The modal estimator (LSCF, stabilization, maximum-likelihood refinement, LSFD: what
+    ``peaks`` runs) on FRFs in memory, as sdypy-EMA's ``Model(frf, freq)`` or pyFRF give
+    them: ``frf`` complex, FRFs × lines (each FRF its own output of one reference: a roving
+    hammer or one accelerometer) or outputs × inputs × lines (a poly-reference fit over the
+    inputs; ``reference=k`` fits input k alone); ``frequency_hz`` the lines (ascending Hz);
+    the band [fmin, fmax] Hz; ``count`` keeps the strongest; ``decay_rate`` (1/s) a response
+    window added to every pole (``Frfs.decay_rate``; 0 for FRFs not windowed). Shape columns
+    are named ``output:input`` (``outputs`` and ``inputs`` name them; default o0…, i0…).
+
+    >>> r = rotormodal.frf(["recordings/exciter/hit-A.csv", "recordings/exciter/hit-C.wav"])
+    >>> m = rotormodal.estimate_modes(r.frf, r.frequencies_hz, fmin=20, fmax=700, decay_rate=r.decay_rate)
+    >>> m.frequencies_hz.round(1).tolist()
+    [103.1, 173.4, 232.8, 389.1, 610.9]
+    """
+    h = _np.asarray(frf)
+    if h.dtype.kind not in "fiuc":
+        raise InputError(f"frf: expected complex (or real) numbers, found dtype {h.dtype}")
+    f = _real("frequency_hz", frequency_hz)
+    if f.ndim != 1:
+        raise InputError(f"frequency_hz: expected a 1-D array of lines, found {f.ndim}-D")
+    if h.ndim == 3 and reference is not None:
+        if not (isinstance(reference, (int, _np.integer)) and 0 <= reference < h.shape[1]):
+            raise InputError(f"reference: expected an input index 0 to {h.shape[1] - 1}, found {reference!r}")
+        h = h[:, reference : reference + 1, :]
+        inputs = None if inputs is None else [list(inputs)[reference]]
+    elif reference is not None:
+        raise InputError("reference: only for an outputs × inputs × lines array (this one is FRFs × lines)")
+    if h.ndim == 2:
+        h = h[:, None, :]
+    if h.ndim != 3:
+        raise InputError(f"frf: expected FRFs × lines or outputs × inputs × lines, found {h.ndim}-D")
+    if h.shape[-1] != len(f):
+        hint = " (lines × FRFs: transpose it, pass frf.T)" if h.shape[0] == len(f) else ""
+        raise InputError(f"frf: expected {len(f)} lines (as frequency_hz) on the last axis, found {h.shape[-1]}{hint}")
+    o, i = h.shape[0], h.shape[1]
+    names_o = [f"o{k}" for k in range(o)] if outputs is None else [str(x) for x in outputs]
+    names_i = [f"i{k}" for k in range(i)] if inputs is None else [str(x) for x in inputs]
+    if len(names_o) != o or len(names_i) != i:
+        raise InputError(f"outputs, inputs: expected {o} and {i} names, found {len(names_o)} and {len(names_i)}")
+    labels = [(a, b) for a in names_o for b in names_i]
+    matrix = _np.ascontiguousarray(h.reshape(o * i, len(f)), dtype=_np.complex128)
+    text = _native._estimate_matrix(
+        matrix, _np.ascontiguousarray(f), i, labels, float(fmin), float(fmax), _count("count", count, optional=True), float(decay_rate)
+    )
+    return Modes.from_dict(_json.loads(text))
+
+
+@_checked
+def identify(
+    rotor: Rotor,
+    measured_hz: _npt.ArrayLike,
+    free: Sequence[str],
+    bounds: Optional[Mapping[str, Tuple[float, float]]] = None,
+    starts: int = 8,
+    seed: int = 2026,
+    objective: Literal["frequency", "condition"] = "frequency",
+    pairing: Literal["order", "auto"] = "order",
+) -> Identification:
+    """Identifies rotor-file numbers from measured frequencies (paper section 5): an
+    :class:`Identification`; ``to_dict()`` is ``identify --format json``. ``free`` are dotted
+    paths; ``bounds`` maps a path to (lower, upper) in the file's units.
+
+    >>> r = rotormodal.load_rotor("models/exciter.toml")
+    >>> fit = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9],
+    ...     ["materials.armature.density", "sleeves.armature.contact.k_w"], starts=2)
+    >>> fit.rms_error_pct < 10, fit.free
+    (True, ('materials.armature.density', 'sleeves.armature.contact.k_w'))
+    """
+    f = _real("measured_hz", measured_hz)
+    d = _native.identify(
+        rotor, f.ravel().tolist(), list(free), None if bounds is None else dict(bounds), _count("starts", starts), seed, objective, pairing
+    )
+    return Identification.from_dict(d, list(free))
+
+
+@_checked
+def run_campaign(path: PathLike, out: Optional[PathLike] = None, keep_going: bool = False) -> Campaign:
+    """Runs a campaign file end to end (recordings → Table 2 → identification → Table 6): a
+    :class:`Campaign`; ``to_dict()`` is ``report.json``; with ``out``, writes the report
+    folder there too.
+
+    >>> report = rotormodal.run_campaign("recordings/exciter/test.toml")
+    >>> report.modes.frequencies_hz.round(1).tolist()
+    [103.1, 173.4, 232.8, 389.1, 610.9]
+    """
+    return Campaign.from_dict(_native.run_campaign(path, out, keep_going))
+
+
+@_checked
+def diagnose(
+    baseline: PathLike,
+    campaigns: Union[PathLike, Sequence[PathLike]],
+    *,
+    confidence: float = 0.95,
+    repeatability_pct: float = 0.03,
+    locate: Optional[str] = None,
+    zones: int = 5,
+    separate: bool = False,
+    shape_noise: float = 0.01,
+) -> Diagnosis:
+    """Later campaigns of a rotor against its baseline campaign, as ``rotormodal diagnose``
+    (``to_dict()`` its JSON): ``campaigns`` a path or a list of them; ``locate`` a sleeve's
+    contact (``"sleeves.armature.contact"``) to locate the change along in ``zones``."""
+    if not 0.5 < confidence < 1.0:
+        raise InputError(f"confidence: expected a probability between 0.5 and 1 (e.g. 0.95), found {confidence}")
+    if not 0.0 <= repeatability_pct < 100.0:
+        raise InputError(f"repeatability_pct: expected a percentage from 0 (e.g. 0.03), found {repeatability_pct}")
+    if not (shape_noise > 0 and _np.isfinite(shape_noise)):
+        raise InputError(f"shape_noise: expected a positive number (e.g. 0.01), found {shape_noise}")
+    name = None
+    if locate is not None:
+        parts = locate.split(".")
+        if len(parts) != 3 or parts[0] != "sleeves" or parts[2] != "contact":
+            raise InputError(f"locate: expected sleeves.NAME.contact (e.g. sleeves.armature.contact), found {locate}")
+        name = parts[1]
+    later = [campaigns] if isinstance(campaigns, (str, bytes)) or not isinstance(campaigns, (list, tuple)) else list(campaigns)
+    text = _native._diagnose(baseline, later, confidence, repeatability_pct / 100.0, name, _count("zones", zones), separate, shape_noise)
+    return Diagnosis.from_dict(_json.loads(text))
+
+
+@_checked
+def mac(first: PathLike, second: PathLike) -> Mac:
+    """Two campaigns' modes paired by the cross-MAC of their estimated shapes at their shared
+    points, as ``rotormodal mac`` (``to_dict()`` its JSON)."""
+    return Mac.from_dict(_json.loads(_native._mac(first, second)))
+
+
+@_checked
+def points(
+    rotor: Rotor,
+    count: int = 3,
+    modes: int = 5,
+    against: Optional[_npt.ArrayLike] = None,
+    free: Sequence[str] = (),
+    frequency_noise: float = 0.05,
+    shape_noise: float = 0.01,
+) -> Points:
+    """Measuring points that tell the first ``modes`` modes apart, as ``rotormodal points``
+    (``to_dict()`` its JSON): ``against`` the current points (m) to compare; ``free`` dotted
+    paths for the standard errors each set of points could give them.
+
+    >>> r = rotormodal.load_rotor("models/exciter.toml")
+    >>> len(rotormodal.points(r, count=3, modes=3).positions_m)
+    3
+    """
+    if count < 2:
+        raise InputError(f"count: expected at least 2 points, found {count}")
+    if not (frequency_noise > 0 and shape_noise > 0):
+        raise InputError("frequency_noise and shape_noise must be above 0")
+    at = None if against is None else _real("against", against).ravel().tolist()
+    text = _native._points(rotor, _count("count", count), _count("modes", modes), at, list(free), frequency_noise, shape_noise)
+    return Points.from_dict(_json.loads(text))
+
+
+@_checked
+def synth(
+    rotor: Rotor,
+    hit: Union[float, str],
+    response: Union[float, str],
+    *,
+    modes: int = 8,
+    frequencies: Optional[_npt.ArrayLike] = None,
+    damping: _npt.ArrayLike = 0.008,
+    sample_rate: float = 2560.0,
+    duration: float = 12.0,
+    hits: int = 3,
+    pulse_ms: float = 1.0,
+    force: float = 2000.0,
+    noise_db: Optional[float] = None,
+    clip: Optional[float] = None,
+    seed: int = 1,
+) -> Recording:
+    """A synthetic hammer test of the rotor, as ``rotormodal synth`` (without writing a file):
+    a ``Recording`` (force in N, acceleration in m/s²) for ``peaks``. ``hit`` and
+    ``response`` are positions (m from the shaft's left end) or ``"SLEEVE@M"``.
+
+    >>> r = rotormodal.load_rotor("models/exciter.toml")
+    >>> rec = rotormodal.synth(r, 0.02, 3.12, modes=3, duration=6)
+    >>> rec.roles, rotormodal.peaks(rec, fmax=300).frequencies_hz.round(1).tolist()
+    (['force', 'response'], [111.7, 168.5, 216.4])
+    """
+    checks = [
+        ("sample_rate", sample_rate, 100.0 <= sample_rate <= 1e6),
+        ("duration", duration, 0.5 < duration <= 3600.0),
+        ("pulse_ms", pulse_ms, 0.0 < pulse_ms < 100.0),
+        ("noise_db", noise_db, noise_db is None or (_np.isfinite(noise_db) and noise_db >= 0)),
+        ("clip", clip, clip is None or 0.0 < clip <= 1.0),
+    ]
+    for name, v, ok in checks:
+        if not ok:
+            raise InputError(f"{name}: {v} is out of range")
+    z = _real("damping", damping).ravel().tolist()
+    fr = None if frequencies is None else _real("frequencies", frequencies).ravel().tolist()
+    return _native._synth(
+        rotor, str(hit), str(response), _count("modes", modes), fr, z, float(sample_rate), float(duration),
+        _count("hits", hits), float(pulse_ms), float(force), noise_db, clip, seed,
+    )
+
 
 __all__ = [
+    "Campaign",
+    "Campbell",
+    "Diagnosis",
+    "Frfs",
+    "Identification",
     "InputError",
+    "Mac",
+    "Modes",
+    "Points",
     "Recording",
     "Rotor",
+    "__version__",
+    "diagnose",
+    "estimate_modes",
     "frf",
     "identify",
     "load_rotor",
+    "mac",
     "modes_many",
     "peaks",
+    "points",
     "read_recording",
     "run_campaign",
+    "synth",
 ]

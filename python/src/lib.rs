@@ -14,10 +14,10 @@ use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing,
 use rotormodal::modal::{analyze_inputs, estimate_files};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
-use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorSpec, SearchLimit};
+use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorPoint, RotorSpec, SearchLimit};
 use rotormodal::report::{self, Format};
 use rotormodal::signal::analysis::{
-    analyze_file, analyze_recording, combine_files, ChainData, ChainOptions, FileResult,
+    analyze_file, analyze_recording, combine_files, ChainOptions, FileResult,
 };
 use rotormodal::signal::io::{
     read, recording_from_arrays, ForceChannel, Input, ReadOptions, Selector, TimeUnit,
@@ -25,6 +25,8 @@ use rotormodal::signal::io::{
 use rotormodal::signal::spectrum::Analyzer;
 use rotormodal::signal::{Recording as RustRecording, Role};
 use std::path::PathBuf;
+
+mod more;
 
 create_exception!(
     rotormodal,
@@ -44,6 +46,27 @@ fn err<E: std::error::Error + 'static>(e: E) -> PyErr {
 
 fn input(message: impl Into<String>) -> PyErr {
     InputError::new_err(message.into())
+}
+
+/// A serialisable result as JSON text, for `from_json` or the result classes.
+fn json_text<T: serde::Serialize>(v: &T) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// `rotormodal._results.NAME.from_dict(d)`: a frozen result class over the dict of the JSON.
+fn result<'py>(py: Python<'py>, name: &str, d: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    py.import("rotormodal._results")?
+        .getattr(name)?
+        .call_method1("from_dict", (d,))
+}
+
+/// A count given as a Python int: at least 1, else `InputError` naming the argument (not the
+/// `OverflowError` of a negative int into an unsigned one).
+fn positive(name: &str, v: i64) -> PyResult<usize> {
+    if v < 1 {
+        return Err(input(format!("{name}: expected an integer of at least 1, found {v}")));
+    }
+    usize::try_from(v).map_err(|_| input(format!("{name}: {v} is too large")))
 }
 
 /// A JSON text as Python objects (dicts, lists, floats), through the standard `json` module.
@@ -89,6 +112,36 @@ fn exact_modes(
 
 #[pymethods]
 impl Rotor {
+    /// A rotor from the text of a rotor file (TOML), as `Rotor.from_toml`; what `pickle`
+    /// and `copy` call with `to_toml()`.
+    #[new]
+    fn new(text: &str) -> PyResult<Rotor> {
+        Rotor::from_toml(text)
+    }
+
+    /// The rotor file as validated, as TOML text (every number as the file gave it or
+    /// `with_values` set it): `Rotor(r.to_toml())` is the same rotor, bit for bit.
+    fn to_toml(&self) -> PyResult<String> {
+        toml::to_string(&self.spec).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// Pickling ships the rotor file's text: workers of multiprocessing, joblib, Dask or Ray
+    /// validate it again into the same rotor.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((slf.get_type().into_any(), (slf.get().to_toml()?,)))
+    }
+
+    fn __copy__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        // Frozen: a copy may be the rotor itself.
+        slf
+    }
+
+    fn __deepcopy__<'py>(
+        slf: PyRef<'py, Self>,
+        _memo: &Bound<'py, PyAny>,
+    ) -> PyResult<Rotor> {
+        build(slf.spec.clone())
+    }
     /// A rotor from the text of a rotor file (TOML).
     ///
     /// >>> text = open("models/exciter.toml").read()
@@ -129,12 +182,12 @@ impl Rotor {
     fn modes<'py>(
         &self,
         py: Python<'py>,
-        count: usize,
+        count: i64,
         fmin: Option<f64>,
         fmax: Option<f64>,
         method: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let limit = limit(count, fmin, fmax)?;
+        let limit = limit(positive("count", count)?, fmin, fmax)?;
         let f = match method {
             "exact" => py.detach(|| exact_modes(&self.rotor, limit)).map_err(err)?,
             "fe" => {
@@ -151,24 +204,45 @@ impl Rotor {
         Ok(PyArray1::from_vec(py, f))
     }
 
-    /// The shaft's deflection W at `x_m` (m from its left end) for each of the first `modes`
-    /// flexible modes: an array (modes × points), each mode normalised so that its largest
-    /// |W| along all bodies is 1.
+    /// The deflection W at `points` for each of the first `modes` flexible modes: an array
+    /// (modes × points), each mode normalised so that its largest |W| along all bodies is 1.
+    /// A point is a position on the shaft (m from its left end, a number) or on a sleeve,
+    /// `"armature@1.57"` (the sleeve's own W, x also from the shaft's left end), as `--at`.
     ///
     /// >>> r = rotormodal.load_rotor("models/exciter.toml")
     /// >>> r.shapes([0.02, 1.57, 3.12], modes=2).round(3).tolist()
     /// [[0.923, 0.077, 0.98], [0.972, 0.062, -0.871]]
-    #[pyo3(signature = (x_m, modes=5))]
+    /// >>> r.shapes(["armature@1.57", 1.57], modes=1).shape
+    /// (1, 2)
+    #[pyo3(signature = (points, modes=5))]
     fn shapes<'py>(
         &self,
         py: Python<'py>,
-        x_m: Vec<f64>,
-        modes: usize,
+        points: Vec<Bound<'py, PyAny>>,
+        modes: i64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let modes = positive("modes", modes)?;
+        let at = points
+            .iter()
+            .enumerate()
+            .map(|(k, p)| match p.extract::<f64>() {
+                Ok(x) => Ok(RotorPoint::shaft(x)),
+                Err(_) => p
+                    .extract::<String>()
+                    .map_err(|_| input(format!("points[{k}]: expected a number (m) or \"SLEEVE@M\", found {p}")))?
+                    .parse::<RotorPoint>()
+                    .map_err(|e| input(format!("points[{k}]: {e}"))),
+            })
+            .collect::<PyResult<Vec<_>>>()?;
         let rows = py
-            .detach(|| rotormodal::correlate::model_shapes_at(&self.rotor, modes, &x_m))
-            .map_err(err)?
-            .1;
+            .detach(|| {
+                let solver = ExactSolver::new(&self.rotor);
+                exact_modes(&self.rotor, SearchLimit::Count { count: modes, fmax_hz: None })?
+                    .iter()
+                    .map(|f| Ok(solver.mode_shape_at_points(*f, 300, &at)?.1))
+                    .collect::<Result<Vec<_>, rotormodal::model::ModelError>>()
+            })
+            .map_err(err)?;
         PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
     }
 
@@ -199,14 +273,14 @@ impl Rotor {
         self.spec.clone().get(path).map_err(err)
     }
 
-    /// Whirl frequencies against running speed (rpm): the dict of `campbell --format json`,
-    /// with `speeds_rpm`, `speeds_rad_s` and each line's `frequencies_hz` and
-    /// `damping_ratios` as numpy arrays (NaN where a line is absent), and `critical_speeds`.
+    /// Whirl frequencies against running speed (rpm, any sequence or array): a `Campbell`
+    /// with `speeds_rpm`, `labels` and `frequencies_hz` and `damping_ratios` as arrays (lines ×
+    /// speeds, NaN where a line is absent); `to_dict()` is `campbell --format json`.
     ///
     /// >>> r = rotormodal.load_rotor("models/exciter-bearings.toml")
     /// >>> c = r.campbell([0, 1800, 3600], fmax=150)
-    /// >>> c["lines"][0]["label"], c["speeds_rpm"].tolist()
-    /// ('F1', [0.0, 1800.0, 3600.0])
+    /// >>> c.labels[0], c.speeds_rpm.tolist(), c.frequencies_hz.shape[1]
+    /// ('F1', [0.0, 1800.0, 3600.0], 3)
     #[pyo3(signature = (speeds_rpm, fmax=None, orders=None))]
     fn campbell<'py>(
         &self,
@@ -243,24 +317,7 @@ impl Rotor {
             })
             .map_err(err)?
             .map_err(err)?;
-        let d = from_json(py, &text)?;
-        let np = py.import("numpy")?;
-        let array = |v: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
-            // JSON nulls (a line absent at a speed) become NaN.
-            np.call_method1("array", (v, "float64"))
-        };
-        for key in ["speeds_rpm", "speeds_rad_s"] {
-            d.set_item(key, array(d.get_item(key)?)?)?;
-        }
-        for line in d.get_item("lines")?.try_iter()? {
-            let line = line?;
-            for key in ["frequencies_hz", "damping_ratios"] {
-                if let Ok(v) = line.get_item(key) {
-                    line.set_item(key, array(v)?)?;
-                }
-            }
-        }
-        Ok(d)
+        result(py, "Campbell", from_json(py, &text)?)
     }
 
     fn __repr__(&self) -> String {
@@ -451,13 +508,46 @@ fn read_recording(
     }
 }
 
+/// The signal options of `peaks`, `frf` (`--window`, `--exp-end`, `--zero-pad`, `--record`).
+#[derive(FromPyObject)]
+struct SignalOptions {
+    window: String,
+    exp_end: f64,
+    zero_pad: usize,
+    record: Option<f64>,
+}
+
 fn chain_options(
     fmin: Option<f64>,
     fmax: Option<f64>,
     min_prominence: Option<f64>,
     min_height: Option<f64>,
-) -> ChainOptions {
+    s: &SignalOptions,
+) -> PyResult<ChainOptions> {
+    use rotormodal::signal::window::WindowKind;
     let mut o = ChainOptions::default();
+    if !(s.exp_end > 0.0 && s.exp_end <= 1.0) {
+        return Err(input(format!("exp_end: expected a fraction in (0, 1], found {}", s.exp_end)));
+    }
+    if s.zero_pad == 0 || s.zero_pad > 64 {
+        return Err(input(format!("zero_pad: expected 1 to 64, found {}", s.zero_pad)));
+    }
+    if let Some(r) = s.record.filter(|r| !(r.is_finite() && *r > 0.0)) {
+        return Err(input(format!("record: expected a positive number of s, found {r}")));
+    }
+    o.spectrum.window = match s.window.as_str() {
+        "exp" => WindowKind::Exponential { end_value: s.exp_end },
+        "hann" => WindowKind::Hann,
+        "flattop" => WindowKind::FlatTop,
+        "rect" => WindowKind::Rectangular,
+        w => {
+            return Err(input(format!(
+                "window: expected \"exp\", \"hann\", \"flattop\" or \"rect\", found \"{w}\""
+            )))
+        }
+    };
+    o.spectrum.zero_pad = s.zero_pad;
+    o.hits.record_s = s.record;
     o.peaks.fmin_hz = fmin;
     o.peaks.fmax_hz = fmax;
     if let Some(p) = min_prominence {
@@ -466,7 +556,7 @@ fn chain_options(
     if let Some(h) = min_height {
         o.peaks.min_height_db = h;
     }
-    o
+    Ok(o)
 }
 
 /// One item of `peaks`: a path, a `Recording`, or a 2-D array (channels × samples).
@@ -539,11 +629,12 @@ fn analyze(
 /// >>> [round(f, 1) for f in p["frequencies_hz"]]
 /// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
-#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
+#[pyo3(signature = (recordings, signal, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
 #[allow(clippy::too_many_arguments)]
 fn peaks<'py>(
     py: Python<'py>,
     recordings: &Bound<'py, PyAny>,
+    signal: SignalOptions,
     sample_rate: Option<f64>,
     force: Option<&str>,
     response: Option<Vec<String>>,
@@ -564,7 +655,7 @@ fn peaks<'py>(
         }
     };
     let o = read_options(sample_rate, force, response, None)?;
-    let chain = chain_options(fmin, fmax, min_prominence, min_height);
+    let chain = chain_options(fmin, fmax, min_prominence, min_height, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
     let text = py.detach(|| -> PyResult<String> {
         let files = if lscf {
@@ -598,54 +689,33 @@ fn peaks<'py>(
     from_json(py, &text)
 }
 
-/// Spectra of one recording: (frequencies_hz, H1, H2, coherence) for the first response
-/// channel with a force (H1 and H2 complex arrays), or (frequencies_hz, autospectrum, None,
-/// None) without one.
-///
-/// >>> f, h1, h2, coherence = rotormodal.frf("recordings/exciter/hit-C.wav")
-/// >>> f.shape == h1.shape == coherence.shape, h1.dtype
-/// (True, dtype('complex128'))
+/// The FRFs the estimator fits for these recordings, as `peaks` gathers them (one record
+/// length for all, H1 of every response channel): JSON for `rotormodal._results.Frfs`.
 #[pyfunction]
-#[pyo3(signature = (recording, sample_rate=None, force=None, response=None))]
-fn frf<'py>(
-    py: Python<'py>,
-    recording: &Bound<'py, PyAny>,
+#[pyo3(signature = (recordings, signal, sample_rate=None, force=None, response=None))]
+fn frf(
+    py: Python<'_>,
+    recordings: &Bound<'_, PyAny>,
+    signal: SignalOptions,
     sample_rate: Option<f64>,
     force: Option<&str>,
     response: Option<Vec<String>>,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<String> {
     let o = read_options(sample_rate, force, response, None)?;
-    let items = sources(recording, sample_rate, &o)?;
-    if items.len() != 1 {
-        return Err(input("frf() takes one recording"));
-    }
-    let chain = ChainOptions::default();
-    let files = py.detach(|| analyze(items, &o, &chain))?;
-    let ChainData::Spectra(s) = &files[0].data else {
-        return Err(input(
-            "the file holds measured FRFs; read them with peaks()",
-        ));
-    };
-    let c = s
-        .responses
-        .first()
-        .ok_or_else(|| input("the recording has no response channel"))?;
-    let f = PyArray1::from_vec(py, s.frequencies_hz.clone()).into_any();
-    let tuple = match (&c.h1, &c.h2, &c.coherence) {
-        (Some(h1), Some(h2), Some(g)) => (
-            f,
-            PyArray1::from_vec(py, h1.clone()).into_any(),
-            PyArray1::from_vec(py, h2.clone()).into_any(),
-            PyArray1::from_vec(py, g.clone()).into_any(),
-        ),
-        _ => (
-            f,
-            PyArray1::from_vec(py, c.power.clone()).into_any(),
-            py.None().into_bound(py),
-            py.None().into_bound(py),
-        ),
-    };
-    Ok(tuple.into_pyobject(py)?.into_any())
+    let chain = chain_options(None, None, None, None, &signal)?;
+    let items = sources(recordings, sample_rate, &o)?;
+    py.detach(|| {
+        let inputs = items
+            .into_iter()
+            .map(|s| match s {
+                Source::Path(p) => Ok((p.clone(), read(&p, &o).map_err(err)?)),
+                Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        let files = analyze_inputs(inputs, &chain).map_err(err)?;
+        let test = rotormodal::modal::TestFrfs::gather(&files).map_err(err)?;
+        more::test_frfs_json(&test, &files)
+    })
 }
 
 /// Identifies rotor-file numbers from measured frequencies (paper section 5): the same dict as
@@ -758,5 +828,11 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(frf, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(run_campaign, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_estimate_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_diagnose, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_mac, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_points, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_synth, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

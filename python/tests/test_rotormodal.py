@@ -94,8 +94,8 @@ def test_peaks_on_an_array_equal_peaks_on_the_same_data_as_a_wav():
     wav = REC / "hit-C.wav"
     rec = rotormodal.read_recording(wav)
     assert rec.roles == ["force", "response"] and rec.sample_rate == 2560
-    from_file = rotormodal.peaks(wav, fmax=1000)
-    from_array = rotormodal.peaks(rec.data, sample_rate=rec.sample_rate, fmax=1000)
+    from_file = rotormodal.peaks(wav, fmax=1000).to_dict()
+    from_array = rotormodal.peaks(rec.data, sample_rate=rec.sample_rate, fmax=1000).to_dict()
     assert from_array["frequencies_hz"] == from_file["frequencies_hz"]
     assert from_array["damping_ratios"] == from_file["damping_ratios"]
     assert from_array["recordings"][0]["channels"][0]["peaks"] == from_file["recordings"][0]["channels"][0]["peaks"]
@@ -103,21 +103,22 @@ def test_peaks_on_an_array_equal_peaks_on_the_same_data_as_a_wav():
 
 def test_peaks_of_the_campaign_equal_the_command_line():
     files = [REC / "hit-A.csv", REC / "hit-B.wav", REC / "hit-C.wav"]
-    mine = rotormodal.peaks(files, fmax=1000)
+    mine = rotormodal.peaks(files, fmax=1000).to_dict()
     theirs = cli_json("peaks", *files, "--fmax", 1000, "--format", "json")
     assert mine == theirs
 
 
 def test_lscf_peaks_equal_the_command_line():
     files = [REC / "hit-A.csv", REC / "hit-B.wav", REC / "hit-C.wav"]
-    mine = rotormodal.peaks(files, fmax=1000, method="lscf")
+    mine = rotormodal.peaks(files, fmax=1000, method="lscf").to_dict()
     theirs = cli_json("peaks", *files, "--fmax", 1000, "--method", "lscf", "--format", "json")
     assert mine == theirs
     assert len(mine["modes"]) == 5 and mine["method"] == "lscf"
 
 
 def test_frf_gives_h1_h2_and_coherence():
-    f, h1, h2, g = rotormodal.frf(REC / "hit-C.wav")
+    r = rotormodal.frf(REC / "hit-C.wav")
+    f, h1, h2, g = r.frequencies_hz, r.frf[0], r.h2[0], r.coherence[0]
     assert f.shape == h1.shape == h2.shape == g.shape
     assert np.iscomplexobj(h1) and np.all((g >= 0) & (g <= 1 + 1e-12))
     # Coherence is |H1| / |H2| by definition.
@@ -127,7 +128,7 @@ def test_frf_gives_h1_h2_and_coherence():
 
 def test_identify_equals_the_command_line():
     r = rotormodal.load_rotor(ROOT / "models/exciter.toml")
-    mine = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9], FREE, bounds=BOUNDS)
+    mine = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9], FREE, bounds=BOUNDS).to_dict()
     args = ["identify", "models/exciter.toml", "--measured", REC / "table2.csv", "--free", ",".join(FREE),
             "--bounds", f"{FREE[0]}=10e9:130e9", "--bounds", f"{FREE[1]}=3000:9000", "--format", "json"]
     theirs = cli_json(*args)
@@ -137,7 +138,7 @@ def test_identify_equals_the_command_line():
 
 
 def test_run_campaign_equals_report_json(tmp_path):
-    mine = rotormodal.run_campaign(REC / "test.toml", out=tmp_path / "report")
+    mine = rotormodal.run_campaign(REC / "test.toml", out=tmp_path / "report").to_dict()
     theirs = cli_json("run", REC / "test.toml", "--quiet", "--format", "json")
     mine.pop("rotor"), theirs.pop("rotor")
     assert mine == theirs
@@ -146,17 +147,12 @@ def test_run_campaign_equals_report_json(tmp_path):
 
 def test_campbell_equals_the_command_line():
     r = rotormodal.load_rotor(ROOT / "models/exciter-bearings.toml")
-    mine = r.campbell([0, 1200, 2400, 3600], fmax=300)
+    c = r.campbell(np.linspace(0, 3600, 4), fmax=300)
     theirs = cli_json("campbell", "models/exciter-bearings.toml", "--speeds", "0:3600:4", "--fmax", 300, "--format", "json")
-    assert isinstance(mine["speeds_rpm"], np.ndarray)
-
-    def plain(a):
-        return [None if np.isnan(x) else float(x) for x in a]
-
-    mine["speeds_rpm"], mine["speeds_rad_s"] = plain(mine["speeds_rpm"]), plain(mine["speeds_rad_s"])
-    for line in mine["lines"]:
-        line["frequencies_hz"], line["damping_ratios"] = plain(line["frequencies_hz"]), plain(line["damping_ratios"])
-    assert mine == theirs
+    assert c.to_dict() == theirs
+    assert isinstance(c.speeds_rpm, np.ndarray) and c.frequencies_hz.shape == (len(c.labels), 4)
+    for k, line in enumerate(theirs["lines"]):
+        assert [None if np.isnan(x) else x for x in c.frequencies_hz[k]] == line["frequencies_hz"]
 
 
 def test_every_docstring_example_runs(monkeypatch):

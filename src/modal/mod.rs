@@ -9,6 +9,7 @@
 
 mod bands;
 pub mod estimate;
+pub mod frf_matrix;
 pub mod lscf;
 pub mod lsfd;
 pub mod refine;
@@ -18,6 +19,7 @@ pub mod stabilization;
 pub mod test_frfs;
 
 pub use estimate::{estimate_files, EstimatedMode, FrfFit, ModalEstimate, ShapeComponent};
+pub use frf_matrix::FrfMatrix;
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, mpd_deg, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};

@@ -1,0 +1,113 @@
+"""Arrays as users pass them, converted for the library (conversion only, no computation).
+
+The rule, stated once:
+
+* Any real dtype. Floating arrays (float16, float32, float64, longdouble) are cast to float64
+  (exact for float16 and float32); integer arrays (ADC counts: int8 … uint64) are cast to
+  float64 and multiplied by ``scale`` (default 1: the counts as they are). Booleans, complex
+  numbers, strings and objects are refused.
+* ``scale`` multiplies the channels after the cast: one factor, or one per channel.
+* 1-D: one channel. 2-D: channels × samples. Lists and tuples of numbers are arrays too.
+  C- or Fortran-ordered arrays and strided views are all taken (copied where needed).
+* A 2-D array with more rows than columns cannot be channels × samples (a recording has more
+  samples than channels): it is refused with a message that says to transpose it.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from typing import Any, Callable, List, Optional, TypeVar
+
+import numpy as np
+import numpy.typing as npt
+
+from ._rotormodal import InputError, Recording
+
+_T = TypeVar("_T")
+
+
+def checked(fn: Callable[..., _T]) -> Callable[..., _T]:
+    """Raises ``InputError`` for an argument the native function cannot take (a negative
+    count, a string for a number), not the ``OverflowError`` or ``TypeError`` of the
+    conversion; the message names the argument."""
+
+    @functools.wraps(fn)
+    def call(*args: Any, **kwargs: Any) -> _T:
+        try:
+            return fn(*args, **kwargs)
+        except (OverflowError, TypeError) as e:
+            raise InputError(f"{fn.__name__}: {e}") from e
+
+    return call
+
+
+def count(name: str, value: Any, optional: bool = False) -> Optional[int]:
+    """A count: an int of at least 1 (None where optional)."""
+    if value is None and optional:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise InputError(f"{name}: expected an integer of at least 1, found {value!r}")
+    if value < 1:
+        raise InputError(f"{name}: expected an integer of at least 1, found {value}")
+    return int(value)
+
+
+def real(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
+    """``a`` as a float64 array by the rule of this module (any number of dimensions)."""
+    try:
+        x = np.asarray(a)
+    except (ValueError, TypeError) as e:
+        raise InputError(f"{name}: expected an array of numbers, found {type(a).__name__} ({e})") from e
+    if x.dtype.kind not in "fiu":
+        raise InputError(f"{name}: expected real numbers (float or integer), found dtype {x.dtype}")
+    y = x.astype(np.float64)
+    if scale is not None:
+        s = np.asarray(scale, dtype=np.float64)
+        if s.ndim == 1 and y.ndim == 2:
+            if len(s) != y.shape[0]:
+                raise InputError(f"scale: expected one factor or one per channel ({y.shape[0]}), found {len(s)}")
+            s = s[:, None]
+        elif s.ndim != 0:
+            raise InputError(f"scale: expected one factor or one per channel, found shape {s.shape}")
+        y = y * s
+    return y
+
+
+def channels(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
+    """A recording's samples as a C-ordered float64 array, channels × samples."""
+    x = real(name, a, scale)
+    if x.ndim == 1:
+        x = x[None, :]
+    if x.ndim != 2:
+        raise InputError(f"{name}: expected a 1-D (one channel) or 2-D (channels × samples) array, found {x.ndim}-D")
+    rows, cols = x.shape
+    if rows > cols:
+        raise InputError(
+            f"{name}: {rows} channels of {cols} samples; expected channels × samples. "
+            f"A samples × channels array: transpose it (pass a.T)"
+        )
+    return np.ascontiguousarray(x)
+
+
+def _is_source(x: Any) -> bool:
+    return isinstance(x, (str, os.PathLike, Recording, np.ndarray))
+
+
+def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
+    """``items`` as the list the native functions take (paths, Recordings, float64 arrays),
+    and whether some array has a single channel (response-only unless a force is named)."""
+    if isinstance(items, (list, tuple)) and items and all(_is_source(i) for i in items):
+        listed = list(items)
+    else:
+        listed = [items]
+    out: List[Any] = []
+    single = False
+    for k, item in enumerate(listed):
+        if isinstance(item, (str, os.PathLike, Recording)):
+            out.append(item)
+        else:
+            a = channels(f"{name}[{k}]" if len(listed) > 1 else name, item, scale)
+            single = single or a.shape[0] == 1
+            out.append(a)
+    return out, single
