@@ -32,6 +32,7 @@ from . import _rotormodal as _native
 from ._arrays import channels as _channels
 from ._arrays import checked as _checked
 from ._arrays import count as _count
+from ._arrays import optional_count as _optional_count
 from ._arrays import real as _real
 from ._arrays import sources as _sources
 from ._results import Campaign, Campbell, Diagnosis, Frfs, Identification, Mac, Modes, Points
@@ -141,7 +142,7 @@ def peaks(
         None if response is None else list(response),
         fmin,
         fmax,
-        _count("count", count, optional=True),
+        _optional_count("count", count),
         min_prominence,
         min_height,
         method,
@@ -237,7 +238,7 @@ def estimate_modes(
     labels = [(a, b) for a in names_o for b in names_i]
     matrix = _np.ascontiguousarray(h.reshape(o * i, len(f)), dtype=_np.complex128)
     text = _native._estimate_matrix(
-        matrix, _np.ascontiguousarray(f), i, labels, float(fmin), float(fmax), _count("count", count, optional=True), float(decay_rate)
+        matrix, _np.ascontiguousarray(f), i, labels, float(fmin), float(fmax), _optional_count("count", count), float(decay_rate)
     )
     return Modes.from_dict(_json.loads(text))
 

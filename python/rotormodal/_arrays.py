@@ -42,10 +42,13 @@ def checked(fn: Callable[..., _T]) -> Callable[..., _T]:
     return call
 
 
-def count(name: str, value: Any, optional: bool = False) -> Optional[int]:
-    """A count: an int of at least 1 (None where optional)."""
-    if value is None and optional:
-        return None
+def optional_count(name: str, value: Any) -> Optional[int]:
+    """A count or None."""
+    return None if value is None else count(name, value)
+
+
+def count(name: str, value: Any) -> int:
+    """A count: an int of at least 1."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise InputError(f"{name}: expected an integer of at least 1, found {value!r}")
     if value < 1:

@@ -66,7 +66,8 @@ class Modes(_Result):
 
     @classmethod
     def from_dict(cls, d: Dict[str, Any]) -> "Modes":
-        modes: List[Dict[str, Any]] = d.get("modes") or []
+        # The estimator's modes carry shapes; the peak picker's (method "peak") do not.
+        modes: List[Dict[str, Any]] = [m for m in d.get("modes") or [] if "shape" in m]
         if "frequencies_hz" in d:  # peaks: the modes of the method the dict names
             f, z = _floats(d["frequencies_hz"]), _floats(d["damping_ratios"])
         else:  # estimate_modes: the estimator's modes
@@ -260,11 +261,13 @@ class Campaign(_Result):
     @classmethod
     def from_dict(cls, d: Dict[str, Any]) -> "Campaign":
         ident = d.get("identification")
-        ok = isinstance(ident, dict) and "parameters" in ident and "rms_error_pct" in ident
+        fit = None
+        if isinstance(ident, dict) and "parameters" in ident and "rms_error_pct" in ident:
+            fit = Identification.from_dict(ident)
         return cls(
             d,
             Modes.from_dict(d["table2"]),
-            Identification.from_dict(ident) if ok else None,
+            fit,
             d.get("verdict"),
             tuple(str(w) for w in d.get("warnings") or ()),
         )

@@ -510,6 +510,7 @@ fn read_recording(
 
 /// The signal options of `peaks`, `frf` (`--window`, `--exp-end`, `--zero-pad`, `--record`).
 #[derive(FromPyObject)]
+#[pyo3(from_item_all)]
 struct SignalOptions {
     window: String,
     exp_end: f64,
