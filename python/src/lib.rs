@@ -64,7 +64,9 @@ fn result<'py>(py: Python<'py>, name: &str, d: Bound<'py, PyAny>) -> PyResult<Bo
 /// `OverflowError` of a negative int into an unsigned one).
 fn positive(name: &str, v: i64) -> PyResult<usize> {
     if v < 1 {
-        return Err(input(format!("{name}: expected an integer of at least 1, found {v}")));
+        return Err(input(format!(
+            "{name}: expected an integer of at least 1, found {v}"
+        )));
     }
     usize::try_from(v).map_err(|_| input(format!("{name}: {v} is too large")))
 }
@@ -136,10 +138,7 @@ impl Rotor {
         slf
     }
 
-    fn __deepcopy__<'py>(
-        slf: PyRef<'py, Self>,
-        _memo: &Bound<'py, PyAny>,
-    ) -> PyResult<Rotor> {
+    fn __deepcopy__<'py>(slf: PyRef<'py, Self>, _memo: &Bound<'py, PyAny>) -> PyResult<Rotor> {
         build(slf.spec.clone())
     }
     /// A rotor from the text of a rotor file (TOML).
@@ -229,7 +228,11 @@ impl Rotor {
                 Ok(x) => Ok(RotorPoint::shaft(x)),
                 Err(_) => p
                     .extract::<String>()
-                    .map_err(|_| input(format!("points[{k}]: expected a number (m) or \"SLEEVE@M\", found {p}")))?
+                    .map_err(|_| {
+                        input(format!(
+                            "points[{k}]: expected a number (m) or \"SLEEVE@M\", found {p}"
+                        ))
+                    })?
                     .parse::<RotorPoint>()
                     .map_err(|e| input(format!("points[{k}]: {e}"))),
             })
@@ -237,10 +240,16 @@ impl Rotor {
         let rows = py
             .detach(|| {
                 let solver = ExactSolver::new(&self.rotor);
-                exact_modes(&self.rotor, SearchLimit::Count { count: modes, fmax_hz: None })?
-                    .iter()
-                    .map(|f| Ok(solver.mode_shape_at_points(*f, 300, &at)?.1))
-                    .collect::<Result<Vec<_>, rotormodal::model::ModelError>>()
+                exact_modes(
+                    &self.rotor,
+                    SearchLimit::Count {
+                        count: modes,
+                        fmax_hz: None,
+                    },
+                )?
+                .iter()
+                .map(|f| Ok(solver.mode_shape_at_points(*f, 300, &at)?.1))
+                .collect::<Result<Vec<_>, rotormodal::model::ModelError>>()
             })
             .map_err(err)?;
         PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
@@ -528,16 +537,26 @@ fn chain_options(
     use rotormodal::signal::window::WindowKind;
     let mut o = ChainOptions::default();
     if !(s.exp_end > 0.0 && s.exp_end <= 1.0) {
-        return Err(input(format!("exp_end: expected a fraction in (0, 1], found {}", s.exp_end)));
+        return Err(input(format!(
+            "exp_end: expected a fraction in (0, 1], found {}",
+            s.exp_end
+        )));
     }
     if s.zero_pad == 0 || s.zero_pad > 64 {
-        return Err(input(format!("zero_pad: expected 1 to 64, found {}", s.zero_pad)));
+        return Err(input(format!(
+            "zero_pad: expected 1 to 64, found {}",
+            s.zero_pad
+        )));
     }
     if let Some(r) = s.record.filter(|r| !(r.is_finite() && *r > 0.0)) {
-        return Err(input(format!("record: expected a positive number of s, found {r}")));
+        return Err(input(format!(
+            "record: expected a positive number of s, found {r}"
+        )));
     }
     o.spectrum.window = match s.window.as_str() {
-        "exp" => WindowKind::Exponential { end_value: s.exp_end },
+        "exp" => WindowKind::Exponential {
+            end_value: s.exp_end,
+        },
         "hann" => WindowKind::Hann,
         "flattop" => WindowKind::FlatTop,
         "rect" => WindowKind::Rectangular,

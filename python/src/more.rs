@@ -4,8 +4,8 @@
 //! that `rotormodal/_results.py` turns into its frozen result classes.
 
 use crate::{err, input, json_text, Recording, Rotor};
-use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use numpy::Complex64;
+use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use rotormodal::modal::{FrfMatrix, TestFrfs};
@@ -30,7 +30,12 @@ pub fn _estimate_matrix(
 ) -> PyResult<String> {
     let m = FrfMatrix {
         frequencies_hz: frequency_hz.as_array().to_vec(),
-        frfs: frf.as_array().rows().into_iter().map(|r| r.to_vec()).collect(),
+        frfs: frf
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| r.to_vec())
+            .collect(),
         inputs,
         labels,
         added_decay_rate: decay_rate,
@@ -49,8 +54,12 @@ pub fn test_frfs_json(
 ) -> PyResult<String> {
     let split = |rows: &[Vec<Complex64>]| -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
         (
-            rows.iter().map(|r| r.iter().map(|c| c.re).collect()).collect(),
-            rows.iter().map(|r| r.iter().map(|c| c.im).collect()).collect(),
+            rows.iter()
+                .map(|r| r.iter().map(|c| c.re).collect())
+                .collect(),
+            rows.iter()
+                .map(|r| r.iter().map(|c| c.im).collect())
+                .collect(),
         )
     };
     // H2 beside H1 where every FRF is an H1 (the order is the one `gather` follows).
@@ -150,6 +159,7 @@ pub fn _mac(py: Python<'_>, first: PathBuf, second: PathBuf) -> PyResult<String>
 /// Measuring points that tell the modes apart, as `points --format json`.
 #[pyfunction]
 #[pyo3(signature = (rotor, count, modes, against, free, frequency_noise, shape_noise))]
+#[allow(clippy::too_many_arguments)]
 pub fn _points(
     py: Python<'_>,
     rotor: &Rotor,

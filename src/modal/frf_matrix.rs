@@ -78,7 +78,10 @@ impl FrfMatrix {
                     h.len()
                 ));
             }
-            if let Some(k) = h.iter().position(|x| !(x.re.is_finite() && x.im.is_finite())) {
+            if let Some(k) = h
+                .iter()
+                .position(|x| !(x.re.is_finite() && x.im.is_finite()))
+            {
                 return bad(format!(
                     "FRF {j}, line {k}: expected a finite value, found {}",
                     h[k]
@@ -147,7 +150,10 @@ mod tests {
         let mut m = matrix(8);
         m.frequencies_hz[3] = 1.0;
         let e = m.into_test().unwrap_err();
-        assert!(e.is_input_error() && e.to_string().contains("line 3"), "{e}");
+        assert!(
+            e.is_input_error() && e.to_string().contains("line 3"),
+            "{e}"
+        );
     }
 
     #[test]
