@@ -1,6 +1,10 @@
 //! `import rotormodal`: the library's entry points with numpy arrays in and out. Conversion
 //! only: every number is computed by the `rotormodal` crate, exactly as the command line does.
 //!
+//! The package's Python layer (`rotormodal/__init__.py`) wraps the module-level functions:
+//! it converts arrays and arguments, and turns the JSON these return into its result classes
+//! (`rotormodal/_results.py`); its docstrings carry the examples.
+//!
 //! The GIL is released while the library computes; `modes_many` spreads its rotors over the
 //! machine's cores. Errors of the input raise `rotormodal.InputError` (a `ValueError`) with
 //! the library's message; internal failures raise `RuntimeError`.
@@ -341,9 +345,6 @@ impl Rotor {
 }
 
 /// Reads and validates a rotor file; `set` overrides numbers by dotted path (as `--set`).
-///
-/// >>> rotormodal.load_rotor("models/exciter.toml", set={"shaft.left": "clamped"}).rigid_body_modes
-/// 0
 #[pyfunction]
 #[pyo3(signature = (path, set=None))]
 fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
@@ -357,10 +358,6 @@ fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor>
 
 /// The first `count` natural frequencies (Hz) of every rotor, on all cores: an array
 /// (rotors × count).
-///
-/// >>> r = rotormodal.load_rotor("models/exciter.toml")
-/// >>> rotormodal.modes_many([r, r.with_values({"materials.armature.density": 7000})], count=2).round(2).tolist()
-/// [[111.68, 168.5], [110.09, 162.28]]
 #[pyfunction]
 #[pyo3(signature = (rotors, count=5))]
 fn modes_many<'py>(
@@ -493,10 +490,6 @@ fn read_options(
 /// Reads a recording (.csv .tsv .txt .dat .wav .lvm .npy .uff): `sample_rate` (Hz) for files
 /// that do not state it, `force` a channel name or index or "none", `response` channel names
 /// or indices, `time_unit` "s", "ms" or "us" for a text file's bare time column.
-///
-/// >>> rec = rotormodal.read_recording("recordings/exciter/hit-C.wav")
-/// >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
-/// (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
 #[pyfunction]
 #[pyo3(signature = (path, sample_rate=None, force=None, response=None, time_unit=None))]
 fn read_recording(
@@ -644,10 +637,6 @@ fn analyze(
 /// `force` says otherwise) or a list of them. `method="lscf"` (the default, as on the command
 /// line) gives the modes of all FRFs together with their shapes over the recordings, and
 /// `lscf` with the stabilization diagram; `method="peak"` the peak picker's.
-///
-/// >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
-/// >>> [round(f, 1) for f in p["frequencies_hz"]]
-/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
 #[pyo3(signature = (recordings, signal, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
 #[allow(clippy::too_many_arguments)]
@@ -741,12 +730,6 @@ fn frf(
 /// Identifies rotor-file numbers from measured frequencies (paper section 5): the same dict as
 /// `identify --format json`. `free` are dotted paths; `bounds` maps a path to (lower, upper)
 /// in the file's units.
-///
-/// >>> r = rotormodal.load_rotor("models/exciter.toml")
-/// >>> fit = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9],
-/// ...     ["materials.armature.density", "sleeves.armature.contact.k_w"], starts=2)
-/// >>> round(fit["rms_error_pct"], 1) < 10
-/// True
 #[pyfunction]
 #[pyo3(signature = (rotor, measured_hz, free, bounds=None, starts=8, seed=2026, objective="frequency", pairing="order"))]
 #[allow(clippy::too_many_arguments)]
@@ -813,10 +796,6 @@ fn identify<'py>(
 
 /// Runs a campaign file end to end (recordings → Table 2 → identification → Table 6): the
 /// same dict as `report.json`; with `out`, writes the report folder there too.
-///
-/// >>> report = rotormodal.run_campaign("recordings/exciter/test.toml")
-/// >>> [round(f, 1) for f in report["table2"]["frequencies_hz"]]
-/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
 #[pyo3(signature = (path, out=None, keep_going=false))]
 fn run_campaign<'py>(
