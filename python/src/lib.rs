@@ -616,6 +616,23 @@ fn sources(
     Ok(out)
 }
 
+/// The sources analysed as the estimator's test: one frequency axis for all, one record
+/// length for every recording ([`analyze_inputs`]).
+fn analyze_test(
+    sources: Vec<Source>,
+    o: &ReadOptions,
+    chain: &ChainOptions,
+) -> PyResult<Vec<FileResult>> {
+    let inputs = sources
+        .into_iter()
+        .map(|s| match s {
+            Source::Path(p) => Ok((p.clone(), read(&p, o).map_err(err)?)),
+            Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    analyze_inputs(inputs, chain).map_err(err)
+}
+
 fn analyze(
     sources: Vec<Source>,
     o: &ReadOptions,
@@ -668,15 +685,7 @@ fn peaks<'py>(
     let items = sources(recordings, sample_rate, &o)?;
     let text = py.detach(|| -> PyResult<String> {
         let files = if lscf {
-            // One frequency axis for the estimator: one record length for every recording.
-            let inputs = items
-                .into_iter()
-                .map(|s| match s {
-                    Source::Path(p) => Ok((p.clone(), read(&p, &o).map_err(err)?)),
-                    Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
-                })
-                .collect::<PyResult<Vec<_>>>()?;
-            analyze_inputs(inputs, &chain).map_err(err)?
+            analyze_test(items, &o, &chain)?
         } else {
             analyze(items, &o, &chain)?
         };
@@ -714,14 +723,7 @@ fn frf(
     let chain = chain_options(None, None, None, None, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
     py.detach(|| {
-        let inputs = items
-            .into_iter()
-            .map(|s| match s {
-                Source::Path(p) => Ok((p.clone(), read(&p, &o).map_err(err)?)),
-                Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
-            })
-            .collect::<PyResult<Vec<_>>>()?;
-        let files = analyze_inputs(inputs, &chain).map_err(err)?;
+        let files = analyze_test(items, &o, &chain)?;
         let test = rotormodal::modal::TestFrfs::gather(&files).map_err(err)?;
         more::test_frfs_json(&test, &files)
     })
