@@ -250,7 +250,8 @@ class Identification(_Result):
 
 @dataclass(frozen=True)
 class Campaign(_Result):
-    """A campaign end to end: ``modes`` (Table 2, as ``peaks``), ``identification`` (None
+    """A campaign end to end: ``modes`` (Table 2, with the shapes at the campaign's points
+    where the estimator gave them: columns named by the points), ``identification`` (None
     where the campaign identifies nothing), ``verdict`` and ``warnings``."""
 
     modes: Modes
@@ -264,9 +265,17 @@ class Campaign(_Result):
         fit = None
         if isinstance(ident, dict) and "parameters" in ident and "rms_error_pct" in ident:
             fit = Identification.from_dict(ident)
+        table2 = Modes.from_dict(d["table2"])
+        # The shapes at the campaign's points (`modal.shapes`, components as [re, im]), in the
+        # one layout of `Modes`: modes × points, named by the points.
+        at = (d.get("modal") or {}).get("shapes") or {}
+        rows = at.get("modes") or []
+        if len(rows) == len(table2.frequencies_hz) and rows:
+            shapes = np.array([[complex(re, im) for re, im in m["shape"]] for m in rows], dtype=np.complex128)
+            table2 = Modes(d["table2"], table2.frequencies_hz, table2.damping_ratios, shapes, tuple(at["points"]), table2.method)
         return cls(
             d,
-            Modes.from_dict(d["table2"]),
+            table2,
             fit,
             d.get("verdict"),
             tuple(str(w) for w in d.get("warnings") or ()),

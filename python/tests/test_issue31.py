@@ -198,8 +198,14 @@ def test_results_are_frozen_classes_of_numpy_arrays_with_one_shape_of_data():
     assert np.allclose(np.abs(p.shapes).max(axis=1), 1.0)
     peak = rotormodal.peaks(FILES, fmax=1000, method="peak")
     assert peak.method == "peak" and peak.shapes.shape == (len(peak.frequencies_hz), 0)
-    # The campaign's Table 2 is the same class, the same numbers.
-    same_modes(rotormodal.run_campaign(REC / "test.toml").modes, p)
+    # The campaign's Table 2 is the same class, the same numbers; its shapes are the same
+    # modes at the campaign's points A, B, C (hit-A, hit-B, hit-C), the same layout.
+    campaign = rotormodal.run_campaign(REC / "test.toml")
+    same_modes(campaign.modes, p)
+    assert campaign.modes.points == ("A", "B", "C") and campaign.modes.shapes.shape == (5, 3)
+    rows = campaign.to_dict()["modal"]["shapes"]["modes"]
+    assert campaign.modes.shapes[1, 0] == complex(*rows[1]["shape"][0])
+    assert np.allclose(campaign.modes.shapes, p.shapes, atol=1e-9)
 
 
 def test_to_dataframe_and_plot_where_pandas_and_matplotlib_are_installed():
