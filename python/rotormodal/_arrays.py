@@ -17,29 +17,30 @@ from __future__ import annotations
 
 import functools
 import os
-from typing import Any, Callable, List, Optional, TypeVar
+from typing import Any, Callable, List, Optional, TypeVar, cast
 
 import numpy as np
 import numpy.typing as npt
 
 from ._rotormodal import InputError, Recording
 
-_T = TypeVar("_T")
+_F = TypeVar("_F", bound=Callable[..., Any])
 
 
-def checked(fn: Callable[..., _T]) -> Callable[..., _T]:
+def checked(fn: _F) -> _F:
     """Raises ``InputError`` for an argument the native function cannot take (a negative
     count, a string for a number), not the ``OverflowError`` or ``TypeError`` of the
     conversion; the message names the argument."""
 
     @functools.wraps(fn)
-    def call(*args: Any, **kwargs: Any) -> _T:
+    def call(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
         except (OverflowError, TypeError) as e:
             raise InputError(f"{fn.__name__}: {e}") from e
 
-    return call
+    # The signature stays the function's, for type checkers.
+    return cast(_F, call)
 
 
 def optional_count(name: str, value: Any) -> Optional[int]:

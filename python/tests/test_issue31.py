@@ -309,3 +309,21 @@ def test_the_installed_package_is_the_wheel_ci_built():
     assert pathlib.Path(wheel).is_file()
     assert pathlib.Path(wheel).name.startswith(f"rotormodal-{rotormodal.__version__}-")
     assert distribution("rotormodal").version == rotormodal.__version__
+
+
+def test_the_type_checkers_catch_a_wrong_call(tmp_path):
+    # The other side of the typing script: the signatures reach mypy (a required keyword
+    # missing, a method outside its Literal, an array taken for a string are all flagged).
+    pytest.importorskip("mypy")
+    bad = tmp_path / "bad.py"
+    bad.write_text(
+        "import numpy as np\nimport rotormodal\n"
+        "r = rotormodal.load_rotor('models/exciter.toml')\n"
+        "m = rotormodal.estimate_modes(np.zeros((2, 10), complex), np.arange(10.0), fmax=5)\n"
+        "p = rotormodal.peaks('x.wav', method='lsfc')\n"
+        "x: str = r.modes(count=3)\n"
+    )
+    out = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", str(bad)], capture_output=True, text=True)
+    assert out.returncode == 1, out.stdout
+    for line in (4, 5, 6):
+        assert f"bad.py:{line}: error" in out.stdout, out.stdout
