@@ -1,6 +1,10 @@
 //! `import rotormodal`: the library's entry points with numpy arrays in and out. Conversion
 //! only: every number is computed by the `rotormodal` crate, exactly as the command line does.
 //!
+//! The package's Python layer (`rotormodal/__init__.py`) wraps the module-level functions:
+//! it converts arrays and arguments, and turns the JSON these return into its result classes
+//! (`rotormodal/_results.py`); its docstrings carry the examples.
+//!
 //! The GIL is released while the library computes; `modes_many` spreads its rotors over the
 //! machine's cores. Errors of the input raise `rotormodal.InputError` (a `ValueError`) with
 //! the library's message; internal failures raise `RuntimeError`.
@@ -14,10 +18,10 @@ use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing,
 use rotormodal::modal::{analyze_inputs, estimate_files};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
-use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorSpec, SearchLimit};
+use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorPoint, RotorSpec, SearchLimit};
 use rotormodal::report::{self, Format};
 use rotormodal::signal::analysis::{
-    analyze_file, analyze_recording, combine_files, ChainData, ChainOptions, FileResult,
+    analyze_file, analyze_recording, combine_files, ChainOptions, FileResult,
 };
 use rotormodal::signal::io::{
     read, recording_from_arrays, ForceChannel, Input, ReadOptions, Selector, TimeUnit,
@@ -25,6 +29,8 @@ use rotormodal::signal::io::{
 use rotormodal::signal::spectrum::Analyzer;
 use rotormodal::signal::{Recording as RustRecording, Role};
 use std::path::PathBuf;
+
+mod more;
 
 create_exception!(
     rotormodal,
@@ -44,6 +50,29 @@ fn err<E: std::error::Error + 'static>(e: E) -> PyErr {
 
 fn input(message: impl Into<String>) -> PyErr {
     InputError::new_err(message.into())
+}
+
+/// A serialisable result as JSON text, for `from_json` or the result classes.
+fn json_text<T: serde::Serialize>(v: &T) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// `rotormodal._results.NAME.from_dict(d)`: a frozen result class over the dict of the JSON.
+fn result<'py>(py: Python<'py>, name: &str, d: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    py.import("rotormodal._results")?
+        .getattr(name)?
+        .call_method1("from_dict", (d,))
+}
+
+/// A count given as a Python int: at least 1, else `InputError` naming the argument (not the
+/// `OverflowError` of a negative int into an unsigned one).
+fn positive(name: &str, v: i64) -> PyResult<usize> {
+    if v < 1 {
+        return Err(input(format!(
+            "{name}: expected an integer of at least 1, found {v}"
+        )));
+    }
+    usize::try_from(v).map_err(|_| input(format!("{name}: {v} is too large")))
 }
 
 /// A JSON text as Python objects (dicts, lists, floats), through the standard `json` module.
@@ -89,6 +118,33 @@ fn exact_modes(
 
 #[pymethods]
 impl Rotor {
+    /// A rotor from the text of a rotor file (TOML), as `Rotor.from_toml`; what `pickle`
+    /// and `copy` call with `to_toml()`.
+    #[new]
+    fn new(text: &str) -> PyResult<Rotor> {
+        Rotor::from_toml(text)
+    }
+
+    /// The rotor file as validated, as TOML text (every number as the file gave it or
+    /// `with_values` set it): `Rotor(r.to_toml())` is the same rotor, bit for bit.
+    fn to_toml(&self) -> PyResult<String> {
+        toml::to_string(&self.spec).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// Pickling ships the rotor file's text: workers of multiprocessing, joblib, Dask or Ray
+    /// validate it again into the same rotor.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((slf.get_type().into_any(), (slf.get().to_toml()?,)))
+    }
+
+    fn __copy__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        // Frozen: a copy may be the rotor itself.
+        slf
+    }
+
+    fn __deepcopy__<'py>(slf: PyRef<'py, Self>, _memo: &Bound<'py, PyAny>) -> PyResult<Rotor> {
+        build(slf.spec.clone())
+    }
     /// A rotor from the text of a rotor file (TOML).
     ///
     /// >>> text = open("models/exciter.toml").read()
@@ -129,12 +185,12 @@ impl Rotor {
     fn modes<'py>(
         &self,
         py: Python<'py>,
-        count: usize,
+        count: i64,
         fmin: Option<f64>,
         fmax: Option<f64>,
         method: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let limit = limit(count, fmin, fmax)?;
+        let limit = limit(positive("count", count)?, fmin, fmax)?;
         let f = match method {
             "exact" => py.detach(|| exact_modes(&self.rotor, limit)).map_err(err)?,
             "fe" => {
@@ -151,24 +207,55 @@ impl Rotor {
         Ok(PyArray1::from_vec(py, f))
     }
 
-    /// The shaft's deflection W at `x_m` (m from its left end) for each of the first `modes`
-    /// flexible modes: an array (modes × points), each mode normalised so that its largest
-    /// |W| along all bodies is 1.
+    /// The deflection W at `points` for each of the first `modes` flexible modes: an array
+    /// (modes × points), each mode normalised so that its largest |W| along all bodies is 1.
+    /// A point is a position on the shaft (m from its left end, a number) or on a sleeve,
+    /// `"armature@1.57"` (the sleeve's own W, x also from the shaft's left end), as `--at`.
     ///
     /// >>> r = rotormodal.load_rotor("models/exciter.toml")
     /// >>> r.shapes([0.02, 1.57, 3.12], modes=2).round(3).tolist()
     /// [[0.923, 0.077, 0.98], [0.972, 0.062, -0.871]]
-    #[pyo3(signature = (x_m, modes=5))]
+    /// >>> r.shapes(["armature@1.57", 1.57], modes=1).shape
+    /// (1, 2)
+    #[pyo3(signature = (points, modes=5))]
     fn shapes<'py>(
         &self,
         py: Python<'py>,
-        x_m: Vec<f64>,
-        modes: usize,
+        points: Vec<Bound<'py, PyAny>>,
+        modes: i64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let modes = positive("modes", modes)?;
+        let at = points
+            .iter()
+            .enumerate()
+            .map(|(k, p)| match p.extract::<f64>() {
+                Ok(x) => Ok(RotorPoint::shaft(x)),
+                Err(_) => p
+                    .extract::<String>()
+                    .map_err(|_| {
+                        input(format!(
+                            "points[{k}]: expected a number (m) or \"SLEEVE@M\", found {p}"
+                        ))
+                    })?
+                    .parse::<RotorPoint>()
+                    .map_err(|e| input(format!("points[{k}]: {e}"))),
+            })
+            .collect::<PyResult<Vec<_>>>()?;
         let rows = py
-            .detach(|| rotormodal::correlate::model_shapes_at(&self.rotor, modes, &x_m))
-            .map_err(err)?
-            .1;
+            .detach(|| {
+                let solver = ExactSolver::new(&self.rotor);
+                exact_modes(
+                    &self.rotor,
+                    SearchLimit::Count {
+                        count: modes,
+                        fmax_hz: None,
+                    },
+                )?
+                .iter()
+                .map(|f| Ok(solver.mode_shape_at_points(*f, 300, &at)?.1))
+                .collect::<Result<Vec<_>, rotormodal::model::ModelError>>()
+            })
+            .map_err(err)?;
         PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
     }
 
@@ -199,14 +286,14 @@ impl Rotor {
         self.spec.clone().get(path).map_err(err)
     }
 
-    /// Whirl frequencies against running speed (rpm): the dict of `campbell --format json`,
-    /// with `speeds_rpm`, `speeds_rad_s` and each line's `frequencies_hz` and
-    /// `damping_ratios` as numpy arrays (NaN where a line is absent), and `critical_speeds`.
+    /// Whirl frequencies against running speed (rpm, any sequence or array): a `Campbell`
+    /// with `speeds_rpm`, `labels` and `frequencies_hz` and `damping_ratios` as arrays (lines ×
+    /// speeds, NaN where a line is absent); `to_dict()` is `campbell --format json`.
     ///
     /// >>> r = rotormodal.load_rotor("models/exciter-bearings.toml")
     /// >>> c = r.campbell([0, 1800, 3600], fmax=150)
-    /// >>> c["lines"][0]["label"], c["speeds_rpm"].tolist()
-    /// ('F1', [0.0, 1800.0, 3600.0])
+    /// >>> c.labels[0], c.speeds_rpm.tolist(), c.frequencies_hz.shape[1]
+    /// ('F1', [0.0, 1800.0, 3600.0], 3)
     #[pyo3(signature = (speeds_rpm, fmax=None, orders=None))]
     fn campbell<'py>(
         &self,
@@ -243,24 +330,7 @@ impl Rotor {
             })
             .map_err(err)?
             .map_err(err)?;
-        let d = from_json(py, &text)?;
-        let np = py.import("numpy")?;
-        let array = |v: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
-            // JSON nulls (a line absent at a speed) become NaN.
-            np.call_method1("array", (v, "float64"))
-        };
-        for key in ["speeds_rpm", "speeds_rad_s"] {
-            d.set_item(key, array(d.get_item(key)?)?)?;
-        }
-        for line in d.get_item("lines")?.try_iter()? {
-            let line = line?;
-            for key in ["frequencies_hz", "damping_ratios"] {
-                if let Ok(v) = line.get_item(key) {
-                    line.set_item(key, array(v)?)?;
-                }
-            }
-        }
-        Ok(d)
+        result(py, "Campbell", from_json(py, &text)?)
     }
 
     fn __repr__(&self) -> String {
@@ -275,9 +345,6 @@ impl Rotor {
 }
 
 /// Reads and validates a rotor file; `set` overrides numbers by dotted path (as `--set`).
-///
-/// >>> rotormodal.load_rotor("models/exciter.toml", set={"shaft.left": "clamped"}).rigid_body_modes
-/// 0
 #[pyfunction]
 #[pyo3(signature = (path, set=None))]
 fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
@@ -291,10 +358,6 @@ fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor>
 
 /// The first `count` natural frequencies (Hz) of every rotor, on all cores: an array
 /// (rotors × count).
-///
-/// >>> r = rotormodal.load_rotor("models/exciter.toml")
-/// >>> rotormodal.modes_many([r, r.with_values({"materials.armature.density": 7000})], count=2).round(2).tolist()
-/// [[111.68, 168.5], [110.09, 162.28]]
 #[pyfunction]
 #[pyo3(signature = (rotors, count=5))]
 fn modes_many<'py>(
@@ -427,10 +490,6 @@ fn read_options(
 /// Reads a recording (.csv .tsv .txt .dat .wav .lvm .npy .uff): `sample_rate` (Hz) for files
 /// that do not state it, `force` a channel name or index or "none", `response` channel names
 /// or indices, `time_unit` "s", "ms" or "us" for a text file's bare time column.
-///
-/// >>> rec = rotormodal.read_recording("recordings/exciter/hit-C.wav")
-/// >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
-/// (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
 #[pyfunction]
 #[pyo3(signature = (path, sample_rate=None, force=None, response=None, time_unit=None))]
 fn read_recording(
@@ -451,13 +510,57 @@ fn read_recording(
     }
 }
 
+/// The signal options of `peaks`, `frf` (`--window`, `--exp-end`, `--zero-pad`, `--record`).
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+struct SignalOptions {
+    window: String,
+    exp_end: f64,
+    zero_pad: usize,
+    record: Option<f64>,
+}
+
 fn chain_options(
     fmin: Option<f64>,
     fmax: Option<f64>,
     min_prominence: Option<f64>,
     min_height: Option<f64>,
-) -> ChainOptions {
+    s: &SignalOptions,
+) -> PyResult<ChainOptions> {
+    use rotormodal::signal::window::WindowKind;
     let mut o = ChainOptions::default();
+    if !(s.exp_end > 0.0 && s.exp_end <= 1.0) {
+        return Err(input(format!(
+            "exp_end: expected a fraction in (0, 1], found {}",
+            s.exp_end
+        )));
+    }
+    if s.zero_pad == 0 || s.zero_pad > 64 {
+        return Err(input(format!(
+            "zero_pad: expected 1 to 64, found {}",
+            s.zero_pad
+        )));
+    }
+    if let Some(r) = s.record.filter(|r| !(r.is_finite() && *r > 0.0)) {
+        return Err(input(format!(
+            "record: expected a positive number of s, found {r}"
+        )));
+    }
+    o.spectrum.window = match s.window.as_str() {
+        "exp" => WindowKind::Exponential {
+            end_value: s.exp_end,
+        },
+        "hann" => WindowKind::Hann,
+        "flattop" => WindowKind::FlatTop,
+        "rect" => WindowKind::Rectangular,
+        w => {
+            return Err(input(format!(
+                "window: expected \"exp\", \"hann\", \"flattop\" or \"rect\", found \"{w}\""
+            )))
+        }
+    };
+    o.spectrum.zero_pad = s.zero_pad;
+    o.hits.record_s = s.record;
     o.peaks.fmin_hz = fmin;
     o.peaks.fmax_hz = fmax;
     if let Some(p) = min_prominence {
@@ -466,7 +569,7 @@ fn chain_options(
     if let Some(h) = min_height {
         o.peaks.min_height_db = h;
     }
-    o
+    Ok(o)
 }
 
 /// One item of `peaks`: a path, a `Recording`, or a 2-D array (channels × samples).
@@ -513,6 +616,23 @@ fn sources(
     Ok(out)
 }
 
+/// The sources analysed as the estimator's test: one frequency axis for all, one record
+/// length for every recording ([`analyze_inputs`]).
+fn analyze_test(
+    sources: Vec<Source>,
+    o: &ReadOptions,
+    chain: &ChainOptions,
+) -> PyResult<Vec<FileResult>> {
+    let inputs = sources
+        .into_iter()
+        .map(|s| match s {
+            Source::Path(p) => Ok((p.clone(), read(&p, o).map_err(err)?)),
+            Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    analyze_inputs(inputs, chain).map_err(err)
+}
+
 fn analyze(
     sources: Vec<Source>,
     o: &ReadOptions,
@@ -534,16 +654,13 @@ fn analyze(
 /// `force` says otherwise) or a list of them. `method="lscf"` (the default, as on the command
 /// line) gives the modes of all FRFs together with their shapes over the recordings, and
 /// `lscf` with the stabilization diagram; `method="peak"` the peak picker's.
-///
-/// >>> p = rotormodal.peaks("recordings/exciter/hit-C.wav", fmax=1000)
-/// >>> [round(f, 1) for f in p["frequencies_hz"]]
-/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
-#[pyo3(signature = (recordings, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
+#[pyo3(signature = (recordings, signal, sample_rate=None, force=None, response=None, fmin=None, fmax=None, count=None, min_prominence=None, min_height=None, method="lscf"))]
 #[allow(clippy::too_many_arguments)]
 fn peaks<'py>(
     py: Python<'py>,
     recordings: &Bound<'py, PyAny>,
+    signal: SignalOptions,
     sample_rate: Option<f64>,
     force: Option<&str>,
     response: Option<Vec<String>>,
@@ -564,19 +681,11 @@ fn peaks<'py>(
         }
     };
     let o = read_options(sample_rate, force, response, None)?;
-    let chain = chain_options(fmin, fmax, min_prominence, min_height);
+    let chain = chain_options(fmin, fmax, min_prominence, min_height, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
     let text = py.detach(|| -> PyResult<String> {
         let files = if lscf {
-            // One frequency axis for the estimator: one record length for every recording.
-            let inputs = items
-                .into_iter()
-                .map(|s| match s {
-                    Source::Path(p) => Ok((p.clone(), read(&p, &o).map_err(err)?)),
-                    Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
-                })
-                .collect::<PyResult<Vec<_>>>()?;
-            analyze_inputs(inputs, &chain).map_err(err)?
+            analyze_test(items, &o, &chain)?
         } else {
             analyze(items, &o, &chain)?
         };
@@ -598,65 +707,31 @@ fn peaks<'py>(
     from_json(py, &text)
 }
 
-/// Spectra of one recording: (frequencies_hz, H1, H2, coherence) for the first response
-/// channel with a force (H1 and H2 complex arrays), or (frequencies_hz, autospectrum, None,
-/// None) without one.
-///
-/// >>> f, h1, h2, coherence = rotormodal.frf("recordings/exciter/hit-C.wav")
-/// >>> f.shape == h1.shape == coherence.shape, h1.dtype
-/// (True, dtype('complex128'))
+/// The FRFs the estimator fits for these recordings, as `peaks` gathers them (one record
+/// length for all, H1 of every response channel): JSON for `rotormodal._results.Frfs`.
 #[pyfunction]
-#[pyo3(signature = (recording, sample_rate=None, force=None, response=None))]
-fn frf<'py>(
-    py: Python<'py>,
-    recording: &Bound<'py, PyAny>,
+#[pyo3(signature = (recordings, signal, sample_rate=None, force=None, response=None))]
+fn frf(
+    py: Python<'_>,
+    recordings: &Bound<'_, PyAny>,
+    signal: SignalOptions,
     sample_rate: Option<f64>,
     force: Option<&str>,
     response: Option<Vec<String>>,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<String> {
     let o = read_options(sample_rate, force, response, None)?;
-    let items = sources(recording, sample_rate, &o)?;
-    if items.len() != 1 {
-        return Err(input("frf() takes one recording"));
-    }
-    let chain = ChainOptions::default();
-    let files = py.detach(|| analyze(items, &o, &chain))?;
-    let ChainData::Spectra(s) = &files[0].data else {
-        return Err(input(
-            "the file holds measured FRFs; read them with peaks()",
-        ));
-    };
-    let c = s
-        .responses
-        .first()
-        .ok_or_else(|| input("the recording has no response channel"))?;
-    let f = PyArray1::from_vec(py, s.frequencies_hz.clone()).into_any();
-    let tuple = match (&c.h1, &c.h2, &c.coherence) {
-        (Some(h1), Some(h2), Some(g)) => (
-            f,
-            PyArray1::from_vec(py, h1.clone()).into_any(),
-            PyArray1::from_vec(py, h2.clone()).into_any(),
-            PyArray1::from_vec(py, g.clone()).into_any(),
-        ),
-        _ => (
-            f,
-            PyArray1::from_vec(py, c.power.clone()).into_any(),
-            py.None().into_bound(py),
-            py.None().into_bound(py),
-        ),
-    };
-    Ok(tuple.into_pyobject(py)?.into_any())
+    let chain = chain_options(None, None, None, None, &signal)?;
+    let items = sources(recordings, sample_rate, &o)?;
+    py.detach(|| {
+        let files = analyze_test(items, &o, &chain)?;
+        let test = rotormodal::modal::TestFrfs::gather(&files).map_err(err)?;
+        more::test_frfs_json(&test, &files)
+    })
 }
 
 /// Identifies rotor-file numbers from measured frequencies (paper section 5): the same dict as
 /// `identify --format json`. `free` are dotted paths; `bounds` maps a path to (lower, upper)
 /// in the file's units.
-///
-/// >>> r = rotormodal.load_rotor("models/exciter.toml")
-/// >>> fit = rotormodal.identify(r, [103.1, 173.4, 232.8, 389.1, 610.9],
-/// ...     ["materials.armature.density", "sleeves.armature.contact.k_w"], starts=2)
-/// >>> round(fit["rms_error_pct"], 1) < 10
-/// True
 #[pyfunction]
 #[pyo3(signature = (rotor, measured_hz, free, bounds=None, starts=8, seed=2026, objective="frequency", pairing="order"))]
 #[allow(clippy::too_many_arguments)]
@@ -723,10 +798,6 @@ fn identify<'py>(
 
 /// Runs a campaign file end to end (recordings → Table 2 → identification → Table 6): the
 /// same dict as `report.json`; with `out`, writes the report folder there too.
-///
-/// >>> report = rotormodal.run_campaign("recordings/exciter/test.toml")
-/// >>> [round(f, 1) for f in report["table2"]["frequencies_hz"]]
-/// [103.1, 173.4, 232.8, 389.1, 610.9]
 #[pyfunction]
 #[pyo3(signature = (path, out=None, keep_going=false))]
 fn run_campaign<'py>(
@@ -758,5 +829,11 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(frf, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(run_campaign, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_estimate_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_diagnose, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_mac, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_points, m)?)?;
+    m.add_function(wrap_pyfunction!(more::_synth, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
