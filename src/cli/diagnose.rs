@@ -107,7 +107,10 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
             md.push_str(&format!("\n![{caption}]({file})\n"));
         }
         for (name, text) in [
-            ("report.html", report::html(&d, &captions)),
+            (
+                "report.html",
+                report::html(&d, dir, &captions, &provenance(a))?,
+            ),
             ("report.md", md),
             ("report.json", serde_json::to_string_pretty(&json)? + "\n"),
         ] {
@@ -122,4 +125,36 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
     }
     progress("done");
     Ok(())
+}
+
+/// The HTML header's inputs (each campaign with its files) and the options not at their
+/// defaults.
+fn provenance(a: &DiagnoseArgs) -> rotormodal::report::page::Provenance {
+    use rotormodal::report::page::Provenance;
+    let mut p = Provenance::default();
+    for c in std::iter::once(&a.baseline).chain(&a.campaigns) {
+        let one = Provenance::of_campaign(c);
+        p.inputs.extend(one.inputs);
+        let name = c.display();
+        p.settings
+            .extend(one.settings.iter().map(|s| format!("{name}: {s}")));
+    }
+    let d = DiagnoseOptions::default();
+    if a.confidence != d.confidence {
+        p.settings.push(format!("--confidence {}", a.confidence));
+    }
+    if a.repeatability != 100.0 * d.repeatability {
+        p.settings
+            .push(format!("--repeatability {}", a.repeatability));
+    }
+    if let Some(l) = &a.locate {
+        p.settings.push(format!("--locate {l} --zones {}", a.zones));
+    }
+    if a.separate {
+        p.settings.push("--separate".into());
+    }
+    if a.shape_noise != d.shape_noise {
+        p.settings.push(format!("--shape-noise {}", a.shape_noise));
+    }
+    p
 }

@@ -34,7 +34,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let r = rotormodal::campaign::run(&a.campaign, a.keep_going, &mut progress)?;
     if let Some(dir) = &a.out {
         progress(&format!("writing the report to {}", dir.display()));
-        report::write_folder(&r, dir)
+        report::write_folder_from(&r, dir, Some(&a.campaign))
             .with_context(|| format!("writing the report folder {}", dir.display()))?;
     }
     let format: Format = a.format.into();

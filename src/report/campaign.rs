@@ -1,8 +1,7 @@
 //! The report of a campaign: tables (text, Markdown, CSV, JSON) and the report folder with SVG
 //! figures and a self-contained HTML page.
 
-use super::figures;
-use super::plot::{self, Series};
+use super::plot;
 use super::table::Table;
 use crate::campaign::CampaignResult;
 use std::path::Path;
@@ -205,7 +204,7 @@ pub fn markdown(r: &CampaignResult, figures: &[(&str, &str)]) -> String {
     s
 }
 
-/// `report.json`: Table 2, the identification (the same object `identify --format json`
+/// `report.json` ([`super::schema::RunReport`]): the tool and schema versions, Table 2, the identification (the same object `identify --format json`
 /// prints), each recording's peaks or error, the verdict and the warnings.
 ///
 /// # Errors
@@ -238,18 +237,27 @@ pub fn json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> 
             t
         }
     };
-    Ok(serde_json::json!({
-        "name": r.name,
-        "rotor": r.rotor_path.display().to_string(),
-        "table2": table2,
-        "modal": r.modal.as_ref().map(super::campaign_modal::json),
-        "mac": r.correlation.as_ref().map(super::campaign_modal::mac_json),
-        "peak_picker": picked,
-        "identification": identification_json(r)?,
-        "recordings": recordings,
-        "verdict": verdict(r),
-        "warnings": r.warnings,
-    }))
+    use super::schema;
+    let identification = identification_json(r)?;
+    let report = schema::RunReport {
+        rotormodal_version: env!("CARGO_PKG_VERSION").into(),
+        schema_version: schema::SCHEMA_VERSION,
+        name: r.name.clone(),
+        rotor: r.rotor_path.display().to_string(),
+        table2: serde_json::from_value(table2)?,
+        modal: r
+            .modal
+            .as_ref()
+            .map(|m| serde_json::from_value(super::campaign_modal::json(m)))
+            .transpose()?,
+        mac: r.correlation.as_ref().map(super::campaign_modal::mac_json),
+        peak_picker: picked,
+        identification: Some(identification).filter(|v| !v.is_null()),
+        recordings: serde_json::from_value(recordings.into())?,
+        verdict: verdict(r),
+        warnings: r.warnings.clone(),
+    };
+    serde_json::to_value(&report)
 }
 
 /// The identification as `identify --format json` prints it, each Table 6 pair with its MAC
@@ -293,9 +301,12 @@ pub enum ReportError {
     /// `report.json` could not be formed.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// The HTML template could not be rendered.
+    #[error("cannot render the HTML report: {0}")]
+    Template(#[from] minijinja::Error),
 }
 
-fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> ReportError {
+pub(crate) fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> ReportError {
     let path = path.display().to_string();
     move |source| ReportError::Io {
         action,
@@ -304,16 +315,30 @@ fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> Repor
     }
 }
 
-/// Writes the report folder: report.html, report.md, tables as CSV and JSON, SVG figures.
+/// Writes the report folder: report.html, report.md, tables as CSV and JSON, SVG figures,
+/// with no campaign file to list in the HTML header (see [`write_folder_from`]).
 ///
 /// # Errors
 /// [`ReportError`] when a file cannot be written or a figure cannot be drawn.
 pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
+    write_folder_from(r, dir, None)
+}
+
+/// [`write_folder`] for the campaign file `campaign`: the HTML header lists it, its rotor and
+/// its recordings with their sha256 and the settings it makes; Table 5 shows its bounds.
+///
+/// # Errors
+/// [`ReportError`] when a file cannot be written or a figure cannot be drawn.
+pub fn write_folder_from(
+    r: &CampaignResult,
+    dir: &Path,
+    campaign: Option<&Path>,
+) -> Result<(), ReportError> {
     std::fs::create_dir_all(dir).map_err(io("create", dir))?;
     let w = |name: &str, text: &str| {
         std::fs::write(dir.join(name), text).map_err(io("write", &dir.join(name)))
     };
-    w("table2.csv", &table2(r).csv())?;
+    w("table2.csv", &integer_modes(table2(r)).csv())?;
     if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
         w(
             "shapes.csv",
@@ -322,165 +347,33 @@ pub fn write_folder(r: &CampaignResult, dir: &Path) -> Result<(), ReportError> {
     }
     if let (Some(t5), Some(t6)) = (table5(r), table6(r)) {
         w("table5.csv", &t5.csv())?;
-        w("table6.csv", &t6.csv())?;
+        w("table6.csv", &integer_modes(t6).csv())?;
     }
     w(
         "report.json",
         &(serde_json::to_string_pretty(&json(r)?)? + "\n"),
     )?;
-    let figs = write_figures(r, dir)?;
-    w("report.md", &markdown(r, &figs))?;
-    w("report.html", &html(r, dir, &figs)?)?;
+    let figs = super::campaign_html::write_figures(r, dir)?;
+    let captions: Vec<(&str, &str)> = figs.iter().map(|f| (f.0, f.2)).collect();
+    w("report.md", &markdown(r, &captions))?;
+    w(
+        "report.html",
+        &super::campaign_html::html(r, dir, &figs, campaign)?,
+    )?;
     Ok(())
 }
 
-/// The SVG figures, each with its caption.
-fn write_figures(
-    r: &CampaignResult,
-    dir: &Path,
-) -> Result<Vec<(&'static str, &'static str)>, ReportError> {
-    let mut figs = Vec::new();
-    let good: Vec<_> = r
-        .recordings
-        .iter()
-        .filter_map(|o| o.result.as_ref().ok().cloned())
-        .collect();
-    if let Some(m) = &r.modal {
-        figs.extend(super::campaign_modal::write_figures(r, m, dir)?);
-    }
-    if let Some(c) = &r.correlation {
-        figs.extend(super::campaign_modal::write_mac_figures(c, dir)?);
-    }
-    figures::spectra(&dir.join("spectra.svg"), &good)?;
-    figs.push((
-        "spectra.svg",
-        "Spectra (|H1|) per excitation point with the picked peaks",
-    ));
-    let model = &r.model;
-    figures::indicators(
-        &dir.join("indicators.svg"),
-        "h(ω) and q(ω) of the identified model (Fig. 6/7)",
-        &model.indicator_scan()?,
-        &model.frequencies_hz,
-    )?;
-    figs.push((
-        "indicators.svg",
-        "h(ω) and q(ω) of the identified model on log scales",
-    ));
-    figures::mode_shapes(
-        &dir.join("mode-shapes.svg"),
-        "Mode shapes of the identified model (Fig. 8)",
-        &model.shapes,
-    )?;
-    figs.push(("mode-shapes.svg", "Mode shapes along shaft and armature"));
-    if let Some(id) = &r.identification {
-        let points = |f: fn(&crate::identify::Pair) -> f64| -> Vec<(f64, f64)> {
-            id.pairs
-                .iter()
-                .map(|p| (p.model_mode as f64, f(p)))
-                .collect()
-        };
-        let (meas, model) = (points(|p| p.measured_hz), points(|p| p.model_hz));
-        plot::lines(
-            &dir.join("frequencies.svg"),
-            "Measured vs model natural frequencies",
-            "mode",
-            "frequency (Hz)",
-            &[
-                Series {
-                    label: "measured (Table 2)".into(),
-                    points: &meas,
-                    dashed: false,
-                },
-                Series {
-                    label: "identified model".into(),
-                    points: &model,
-                    dashed: true,
-                },
-            ],
-            &[],
-        )?;
-        figs.push(("frequencies.svg", "Measured vs model frequencies"));
-    }
-    Ok(figs)
-}
-
-pub(crate) fn table_html(t: &Table) -> String {
-    let mut s = String::from("<table><tr>");
-    for h in &t.header {
-        s.push_str(&format!("<th>{}</th>", esc(h)));
-    }
-    s.push_str("</tr>");
-    for row in &t.rows {
-        s.push_str("<tr>");
-        for c in row {
-            s.push_str(&format!("<td>{}</td>", esc(c)));
+/// The mode column as plain integers ("ω2" → "2"), as in `shapes.csv`: CSV readers get a
+/// number.
+fn integer_modes(mut t: Table) -> Table {
+    if t.header.first().is_some_and(|h| h == "mode") {
+        for row in &mut t.rows {
+            if let Some(c) = row.first_mut() {
+                *c = c.trim_start_matches('ω').to_string();
+            }
         }
-        s.push_str("</tr>");
     }
-    s + "</table>"
-}
-
-/// A self-contained HTML page: the tables and the SVGs (read back from `dir`) inline.
-fn html(r: &CampaignResult, dir: &Path, figs: &[(&str, &str)]) -> Result<String, ReportError> {
-    let mut html = format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{0}</title><style>body{{font-family:sans-serif;max-width:1050px;margin:2em auto;color:#222}}table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}th{{background:#eee}}li{{margin:.3em 0}}</style></head><body><h1>{0}</h1>", esc(&r.name));
-    html.push_str(&format!(
-        "<h2>Table 2 - measured natural frequencies</h2>{}",
-        table_html(&table2(r))
-    ));
-    if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
-        html.push_str(&format!(
-            "<h2>Mode shapes at the points (reference {})</h2>{}",
-            esc(&shapes.reference),
-            table_html(&super::campaign_modal::shapes_table(shapes))
-        ));
-    }
-    if let (Some(t5), Some(t6), Some(id)) = (table5(r), table6(r), r.identification.as_ref()) {
-        html.push_str(&format!(
-            "<h2>Table 5 - identified parameters</h2>{}",
-            table_html(&t5)
-        ));
-        if let Some((t, line)) = super::identification::shapes_added(id) {
-            html.push_str(&format!(
-                "<h2>What the shapes add</h2><p>Relative standard errors with the shapes and from the frequencies alone.</p>{}<p>{}</p>",
-                table_html(&t),
-                esc(&line)
-            ));
-        }
-        html.push_str(&format!(
-            "<h2>Table 6 - measured vs model ({})</h2>{}",
-            esc(&id.method()),
-            table_html(&t6)
-        ));
-    }
-    if let Some(c) = &r.correlation {
-        html.push_str(&format!(
-            "<h2>MAC - measured against model shapes at {}</h2>{}",
-            esc(&c.points.join(", ")),
-            table_html(&super::campaign_modal::mac_table(c))
-        ));
-    }
-    let list = |title: &str, items: &[String]| {
-        let li: String = items
-            .iter()
-            .map(|x| format!("<li>{}</li>", esc(x)))
-            .collect();
-        format!("<h2>{title}</h2><ul>{li}</ul>")
-    };
-    html.push_str(&list("Verdict", &verdict(r)));
-    if !r.warnings.is_empty() {
-        html.push_str(&list("Warnings", &r.warnings));
-    }
-    html.push_str("<h2>Figures</h2>");
-    for (file, caption) in figs {
-        let svg = std::fs::read_to_string(dir.join(file)).map_err(io("read", &dir.join(file)))?;
-        html.push_str(&format!(
-            "<figure>{svg}<figcaption>{}</figcaption></figure>",
-            esc(caption)
-        ));
-    }
-    html.push_str("</body></html>\n");
-    Ok(html)
+    t
 }
 
 pub(crate) fn esc(s: &str) -> String {

@@ -82,19 +82,26 @@ pub fn shapes_table(s: &MeasuredShapes) -> Table {
 /// over the FRFs, the shapes at the points (or why there are none) and every pole per order.
 pub fn json(m: &CampaignModal) -> serde_json::Value {
     let e = &m.estimate;
+    let mut shapes = serde_json::to_value(m.shapes.as_ref().ok()).unwrap_or_default();
+    // Each location with its point's name (the campaign's `[points]` key).
+    if let (Ok(s), Some(locs)) = (&m.shapes, shapes["locations"].as_array_mut()) {
+        for (l, p) in locs.iter_mut().zip(&s.points) {
+            l["point"] = p.clone().into();
+        }
+    }
     serde_json::json!({
         "band_hz": e.band_hz,
         "response_only": e.response_only,
         "modes": e.modes,
         "fit": e.fit,
-        "shapes": m.shapes.as_ref().ok(),
+        "shapes": shapes,
         "no_shapes_because": m.shapes.as_ref().err(),
         "diagram": e.diagram,
     })
 }
 
 /// The model mode drawn with measured mode i: the identification's pair, else the same order.
-fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
+pub(crate) fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
     match &r.identification {
         Some(id) => (0..modes)
             .map(|i| id.pairs.get(i).and_then(|p| p.model_mode.checked_sub(1)))
@@ -103,7 +110,8 @@ fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
     }
 }
 
-/// Writes the estimator's figures and `test.uff` into `dir`; the figures with their captions.
+/// Writes the estimator's figures and `test.uff` into `dir` (the FRFs in dB re 1 `unit`); the
+/// figures with their captions.
 ///
 /// # Errors
 /// [`ReportError`] when a figure cannot be drawn or the UFF file written.
@@ -111,17 +119,18 @@ pub fn write_figures(
     r: &CampaignResult,
     m: &CampaignModal,
     dir: &Path,
+    unit: &str,
 ) -> Result<Vec<(&'static str, &'static str)>, ReportError> {
     let mut figs = Vec::new();
     figures::stabilization(&dir.join("stabilization.svg"), &m.test, &m.estimate)?;
     figs.push((
         "stabilization.svg",
-        "Stabilization diagram: poles per model order over Σ|H|, the selected modes marked",
+        "Stabilization diagram: poles per model order over Σ|H|, the selected modes as dashed lines",
     ));
-    figures::resynthesis(&dir.join("resynthesis.svg"), &m.test, &m.estimate)?;
+    figures::frf(&dir.join("resynthesis.svg"), &m.test, &m.estimate, unit)?;
     figs.push((
         "resynthesis.svg",
-        "Measured FRFs and their resynthesis from the estimated modes",
+        "Measured FRFs (solid) and their resynthesis from the estimated modes (dashed): magnitude, phase, coherence",
     ));
     if let Ok(s) = &m.shapes {
         figures::measured_shapes(

@@ -2,7 +2,7 @@
 //! the angle trends; JSON for scripts; the Fig. 9-style figures.
 
 use super::campaign::ReportError;
-use super::plot::{self, Series};
+use super::plot;
 use super::{Format, Table};
 use crate::campaign::CampaignResult;
 use crate::diagnose::{Comparison, Diagnosis};
@@ -172,6 +172,8 @@ pub fn json(d: &Diagnosis) -> Result<serde_json::Value, ReportError> {
         }
     }
     v["campaigns"] = v["comparisons"].take();
+    v["rotormodal_version"] = env!("CARGO_PKG_VERSION").into();
+    v["schema_version"] = super::schema::SCHEMA_VERSION.into();
     if let Some(o) = v.as_object_mut() {
         o.remove("comparisons");
         o.entry("zones").or_insert(serde_json::json!([]));
@@ -197,7 +199,8 @@ pub fn write_figures(
         .get(1)
         .or(base.measured_hz.first())
         .copied();
-    let curves: Vec<(String, Vec<(f64, f64)>)> = std::iter::once(base)
+    // Per campaign: its first FRF over the whole band, and around the first modes.
+    let curves: Vec<Curves> = std::iter::once(base)
         .chain(later)
         .zip(
             std::iter::once(d.baseline.clone()).chain(d.comparisons.iter().map(|c| c.name.clone())),
@@ -206,38 +209,23 @@ pub fn write_figures(
             let m = r.modal.as_ref()?;
             let (lo, hi) = (0.8 * base.measured_hz.first()?, 1.2 * top?);
             let h = m.test.frfs.first()?;
-            let pts = m
-                .test
-                .frequencies_hz
-                .iter()
-                .zip(h)
-                .filter(|(f, _)| **f >= lo && **f <= hi)
-                .map(|(f, x)| (*f, 20.0 * x.norm().max(1e-300).log10()))
-                .collect();
-            Some((name, pts))
+            let (f0, f1) = m.estimate.band_hz;
+            let db =
+                |(f, x): (&f64, &num_complex::Complex64)| (*f, 20.0 * x.norm().max(1e-300).log10());
+            let pts = |a: f64, b: f64| {
+                m.test
+                    .frequencies_hz
+                    .iter()
+                    .zip(h)
+                    .filter(|(f, _)| **f >= a && **f <= b)
+                    .map(db)
+                    .collect()
+            };
+            Some((name, pts(f0, f1), pts(lo, hi)))
         })
         .collect();
     if curves.len() > 1 {
-        let series: Vec<Series> = curves
-            .iter()
-            .map(|(l, p)| Series {
-                label: l.clone(),
-                points: p,
-                dashed: false,
-            })
-            .collect();
-        plot::lines(
-            &dir.join("frfs.svg"),
-            "The first modes' FRFs of every campaign (paper Fig. 9)",
-            "frequency (Hz)",
-            "|H| (dB)",
-            &series,
-            &[],
-        )?;
-        captions.push((
-            "frfs.svg",
-            "every campaign's first FRF around the first modes".to_string(),
-        ));
+        captions.extend(frfs_figures(dir, &curves, &frf_unit(base))?);
     }
     if let Some(c) = shifts_figure(dir, d)? {
         captions.push(c);
@@ -245,106 +233,273 @@ pub fn write_figures(
     Ok(captions)
 }
 
-/// A labelled polyline, dashed or not.
-type Line = (String, Vec<(f64, f64)>, bool);
+/// A campaign's name, its first FRF over the band and around the first modes (Hz, dB).
+type Curves = (String, Vec<(f64, f64)>, Vec<(f64, f64)>);
 
-/// `shifts.svg`: the shifts against the mode, each interval a vertical segment.
-fn shifts_figure(dir: &Path, d: &Diagnosis) -> Result<Option<(&'static str, String)>, ReportError> {
-    let mut owned: Vec<Line> = Vec::new();
-    for (k, c) in d.comparisons.iter().enumerate() {
-        let dx = 0.08 * k as f64;
-        owned.push((
-            c.name.clone(),
-            c.shifts
-                .iter()
-                .map(|s| (s.mode as f64 + dx, s.shift_pct))
-                .collect(),
-            false,
-        ));
-        for s in &c.shifts {
-            let x = s.mode as f64 + dx;
-            owned.push((
-                String::new(),
-                vec![
-                    (x, s.shift_pct - s.uncertainty_pct),
-                    (x, s.shift_pct + s.uncertainty_pct),
-                ],
-                true,
-            ));
-        }
-    }
-    if !owned.is_empty() {
-        let series: Vec<Series> = owned
+/// `frfs.svg` and `frfs-zoom.svg` from every campaign's curves; their captions.
+fn frfs_figures(
+    dir: &Path,
+    curves: &[Curves],
+    unit: &str,
+) -> Result<Vec<(&'static str, String)>, ReportError> {
+    let mut out = Vec::new();
+    let frame = |title: &str, zoom: bool| plot::Frame {
+        title: title.into(),
+        y_label: format!("|H| (dB re 1 {unit})"),
+        curves: curves
             .iter()
-            .map(|(l, p, dashed)| Series {
-                label: l.clone(),
-                points: p,
-                dashed: *dashed,
+            .enumerate()
+            .map(|(k, c)| plot::Curve {
+                points: if zoom { &c.2 } else { &c.1 },
+                color: Some(k),
+                dashed: false,
             })
-            .collect();
-        plot::lines(
-            &dir.join("shifts.svg"),
-            &format!(
-                "Frequency shifts against {} ({:.0} % intervals)",
-                d.baseline,
-                100.0 * d.confidence
-            ),
-            "baseline mode",
-            "shift (%)",
-            &series,
-            &[],
-        )?;
-        return Ok(Some((
-            "shifts.svg",
-            "each mode's shift with its confidence interval".to_string(),
-        )));
-    }
-    Ok(None)
+            .collect(),
+        ..plot::Frame::default()
+    };
+    let legend = curves
+        .iter()
+        .enumerate()
+        .map(|(k, c)| plot::Key {
+            label: c.0.clone(),
+            color: Some(k),
+            style: plot::KeyStyle::Solid,
+        })
+        .collect();
+    plot::draw(
+        &dir.join("frfs.svg"),
+        &plot::Figure {
+            title: "Every campaign's first FRF (paper Fig. 9)".into(),
+            x_label: "frequency (Hz)".into(),
+            frames: vec![frame("over the band", false)],
+            legend,
+            frame_height: 280,
+            ..plot::Figure::default()
+        },
+    )?;
+    let zoom_legend = curves
+        .iter()
+        .enumerate()
+        .map(|(k, c)| plot::Key {
+            label: c.0.clone(),
+            color: Some(k),
+            style: plot::KeyStyle::Solid,
+        })
+        .collect();
+    plot::draw(
+        &dir.join("frfs-zoom.svg"),
+        &plot::Figure {
+            title: "Around the baseline's first two modes".into(),
+            x_label: "frequency (Hz)".into(),
+            frames: vec![frame("0.8 × mode 1 to 1.2 × mode 2", true)],
+            legend: zoom_legend,
+            frame_height: 280,
+            ..plot::Figure::default()
+        },
+    )?;
+    out.push((
+        "frfs.svg",
+        "every campaign's first FRF over the estimator's band".to_string(),
+    ));
+    out.push((
+        "frfs-zoom.svg",
+        "the same FRFs around the baseline's first two modes, where a loosened contact shows first"
+            .to_string(),
+    ));
+    Ok(out)
 }
 
-/// `report.html`: the verdict first, then each campaign's shifts, zones and parameters, then
-/// the figures.
-pub fn html(d: &Diagnosis, figures: &[(&str, String)]) -> String {
-    use super::campaign::{esc, table_html};
-    let mut h = format!(
-        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>Diagnosis</title></head><body><h1>Diagnosis against {}</h1><h2>Verdict</h2><ul>",
-        esc(&d.baseline)
-    );
-    for v in &d.verdict {
-        h.push_str(&format!("<li>{}</li>", esc(v)));
+/// The FRFs' unit ("(m/s^2)/N") of a campaign's first recording with a force channel.
+fn frf_unit(r: &CampaignResult) -> String {
+    r.recordings
+        .iter()
+        .filter_map(|o| o.result.as_ref().ok())
+        .find_map(|f| match &f.data {
+            crate::signal::analysis::ChainData::Spectra(s) => {
+                let resp = s.responses.first()?;
+                s.force_unit
+                    .as_ref()
+                    .map(|fu| format!("({})/{fu}", resp.unit))
+            }
+            crate::signal::analysis::ChainData::Frf(_) => None,
+        })
+        .unwrap_or_else(|| "SI unit of the FRF".into())
+}
+
+/// `shifts.svg`: each campaign's shifts against the baseline mode (an integer axis, dots side
+/// by side), each interval a bar in the campaign's colour, one labelled legend entry per
+/// campaign under the data.
+fn shifts_figure(dir: &Path, d: &Diagnosis) -> Result<Option<(&'static str, String)>, ReportError> {
+    let pts: Vec<Vec<(usize, f64, Option<f64>)>> = d
+        .comparisons
+        .iter()
+        .map(|c| {
+            c.shifts
+                .iter()
+                .map(|s| (s.mode, s.shift_pct, Some(s.uncertainty_pct)))
+                .collect()
+        })
+        .collect();
+    if pts.iter().all(Vec::is_empty) {
+        return Ok(None);
     }
-    h.push_str("</ul>");
-    for c in &d.comparisons {
-        h.push_str(&format!(
-            "<h2>{}: shifts (paired by {}; {:.0} % intervals, repeatability {:.3} %)</h2>{}",
-            esc(&c.name),
-            esc(&c.paired_by),
-            100.0 * d.confidence,
-            100.0 * d.repeatability,
-            table_html(&shifts_table(c))
-        ));
+    let series: Vec<plot::ModeSeries> = d
+        .comparisons
+        .iter()
+        .zip(&pts)
+        .enumerate()
+        .map(|(k, (c, p))| plot::ModeSeries {
+            label: format!("campaign {}: {}", k + 1, c.name),
+            points: p,
+        })
+        .collect();
+    plot::modes(
+        &dir.join("shifts.svg"),
+        &format!(
+            "Frequency shifts against the baseline ({:.0} % intervals)",
+            100.0 * d.confidence
+        ),
+        ("baseline mode", "shift (%)"),
+        &series,
+    )?;
+    Ok(Some((
+        "shifts.svg",
+        "each mode's shift with its confidence interval (bars)".to_string(),
+    )))
+}
+
+/// "1st", "2nd", "3rd", "4th" …
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (1, x) if x != 11 => "st",
+        (2, x) if x != 12 => "nd",
+        (3, x) if x != 13 => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
+}
+
+/// The zones for the page: numbered as in the verdict and the rotor-file paths
+/// (`sleeves.NAME.contact.I`, from 0) with the ordinal beside, whether the data
+/// determine each one, and which zones it cannot be told apart from (the verdict's pairs).
+fn zones_page_table(l: &crate::diagnose::Localisation) -> Table {
+    let mut t = Table::new(&[
+        "zone",
+        "from_m",
+        "to_m",
+        "k_w_ratio",
+        "k_w_ratio_se",
+        "k_theta_ratio",
+        "k_theta_ratio_se",
+        "identifiable",
+        "told_apart_from",
+        "changed",
+    ]);
+    let yes = |b: bool| if b { "yes" } else { "no" }.to_string();
+    for z in &l.zones {
+        let confused: Vec<String> = l
+            .confused
+            .iter()
+            .filter_map(|&(a, b)| match (a == z.zone, b == z.zone) {
+                (true, _) => Some(b),
+                (_, true) => Some(a),
+                _ => None,
+            })
+            .map(|k| k.to_string())
+            .collect();
+        t.push(vec![
+            format!("{} ({} of {})", z.zone, ordinal(z.zone + 1), l.zones.len()),
+            format!("{:.3}", z.from_m),
+            format!("{:.3}", z.to_m),
+            format!("{:.3}", z.k_w_ratio),
+            format!("{:.3}", z.k_w_ratio_se),
+            format!("{:.3}", z.k_theta_ratio),
+            format!("{:.3}", z.k_theta_ratio_se),
+            yes(z.separable),
+            if confused.is_empty() {
+                "-".into()
+            } else {
+                confused.join(", ")
+            },
+            yes(z.changed),
+        ]);
+    }
+    t
+}
+
+/// `report.html` on the one layout: the verdict first, then per campaign (numbered, its name
+/// once) the shifts, zones and parameters, the angle trends, the figures inline (`dir` holds
+/// them); `provenance` for the header.
+///
+/// # Errors
+/// [`ReportError`] when a figure cannot be read back or the page rendered.
+pub fn html(
+    d: &Diagnosis,
+    dir: &Path,
+    figures: &[(&str, String)],
+    provenance: &super::page::Provenance,
+) -> Result<String, ReportError> {
+    use super::page::{Block, Page, Section};
+    let mut sections = Vec::new();
+    for (k, c) in d.comparisons.iter().enumerate() {
+        let cond = match c.condition.angle_deg {
+            Some(a) => format!(" at {a}°"),
+            None => String::new(),
+        };
+        let mut b = vec![
+            Block::para(format!("{}{cond}.", c.name)),
+            Block::Heading { text: "Shifts against the baseline".into() },
+            Block::para(format!(
+                "Paired by {}; intervals at {:.0} % confidence; test-to-test repeatability {:.3} %.",
+                c.paired_by,
+                100.0 * d.confidence,
+                100.0 * d.repeatability
+            )),
+            Block::table(&shifts_table(c)),
+        ];
         if let Some(l) = &c.localisation {
-            h.push_str(&format!(
-                "<h2>{}: contact zones (Tikhonov, λ = {:.3} from the L-curve)</h2>{}",
-                esc(&c.name),
-                l.lambda,
-                table_html(&zones_table(l))
-            ));
+            b.push(Block::Heading {
+                text: "Contact zones".into(),
+            });
+            b.push(Block::para(format!(
+                "Tikhonov, λ = {:.3} from the L-curve; {} data rows. \"determined by the data\": unregularised standard error of ln k at most 0.3; zones whose estimates correlate beyond 0.9 are not told apart. Zones are numbered as in the verdict and the rotor-file paths (sleeves.NAME.contact.I), from 0 at the sleeve's left end.",
+                l.lambda, l.data_rows
+            )));
+            b.push(Block::table(&zones_page_table(l)));
         }
         if !c.parameters.is_empty() {
-            h.push_str(&format!(
-                "<h2>{}: identified parameters</h2>{}",
-                esc(&c.name),
-                table_html(&parameters_table(c))
-            ));
+            b.push(Block::Heading {
+                text: "Identified parameters against the baseline's".into(),
+            });
+            b.push(Block::table(&parameters_table(c)));
         }
+        sections.push(Section::new(format!("Campaign {}", k + 1), b));
     }
-    for (file, caption) in figures {
-        h.push_str(&format!(
-            "<figure><img src=\"{file}\" alt=\"{0}\"><figcaption>{0}</figcaption></figure>",
-            esc(caption)
+    if !d.angle_trends.is_empty() {
+        sections.push(Section::new(
+            "Shifts against the angle",
+            vec![
+                Block::para("χ² of the shifts about their weighted mean."),
+                Block::table(&angle_table(d)),
+            ],
         ));
     }
-    h.push_str("</body></html>\n");
-    h
+    let mut figs = Vec::new();
+    for (file, caption) in figures {
+        let p = dir.join(file);
+        let svg = std::fs::read_to_string(&p).map_err(super::campaign::io("read", &p))?;
+        figs.push(Block::figure(file.trim_end_matches(".svg"), &svg, caption));
+    }
+    if !figs.is_empty() {
+        sections.push(Section::new("Figures", figs));
+    }
+    let page = Page {
+        kind: "Diagnosis".into(),
+        title: format!("Diagnosis against {}", d.baseline),
+        summary_title: "Verdict".into(),
+        summary: d.verdict.clone(),
+        warnings: Vec::new(),
+        sections,
+    };
+    Ok(super::page::render(&page, provenance)? + "\n")
 }

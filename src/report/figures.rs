@@ -4,102 +4,138 @@ use super::plot::{self, PlotError, Series};
 use crate::signal::analysis::{ChainData, FileResult};
 use std::path::Path;
 
-/// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
+/// Per recording and channel, |H1| (or the response spectrum) in dB over the whole analysed
+/// band with the picked peaks, and the coherence γ² under it on a fixed 0–1 axis; every
+/// panel over the same frequency axis (0 to the highest analysed frequency).
 ///
 /// # Errors
 /// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
-    // Per recording: its label, |H| in dB against frequency, and its picked peaks.
-    type Curve = (String, Vec<(f64, f64)>, Vec<(f64, String)>);
+    // Per panel: its title, y label, y range, points and peaks.
+    type Curve = (
+        String,
+        String,
+        Option<(f64, f64)>,
+        Vec<(f64, f64)>,
+        Vec<(f64, String)>,
+    );
     let mut data: Vec<Curve> = Vec::new();
+    let mut top = 0.0f64;
     for f in files {
         for (k, c) in f.channels.iter().enumerate() {
-            let pts: Vec<(f64, f64)> = match &f.data {
+            let (pts, unit): (Vec<(f64, f64)>, String) = match &f.data {
                 ChainData::Spectra(s) => {
                     let r = &s.responses[k];
-                    let top = c
-                        .peaks
-                        .iter()
-                        .map(|p| p.frequency_hz)
-                        .fold(0.0, f64::max)
-                        .max(s.frequencies_hz.last().copied().unwrap_or(1.0) * 0.25);
-                    let fmax = (top * 1.3).min(*s.frequencies_hz.last().unwrap_or(&1.0));
-                    s.frequencies_hz
+                    let unit = match (&r.h1, &s.force_unit) {
+                        (Some(_), Some(fu)) => format!("|H1| (dB re 1 ({})/{})", r.unit, fu),
+                        (Some(_), None) => format!("|H1| (dB re 1 {}/force unit)", r.unit),
+                        (None, _) => format!("|X| (dB re 1 {}·s)", r.unit),
+                    };
+                    let pts = s
+                        .frequencies_hz
                         .iter()
                         .enumerate()
                         .skip(1)
-                        .filter(|(_, x)| **x <= fmax)
                         .map(|(i, x)| {
                             let v = r.h1.as_ref().map_or(r.power[i].sqrt(), |h| h[i].norm());
                             (*x, 20.0 * v.max(1e-300).log10())
                         })
-                        .collect()
+                        .collect();
+                    (pts, unit)
                 }
-                ChainData::Frf(frfs) => frfs[k]
-                    .frequencies_hz
-                    .iter()
-                    .zip(&frfs[k].values)
-                    .skip(1)
-                    .map(|(x, v)| (*x, 20.0 * v.norm().max(1e-300).log10()))
-                    .collect(),
+                ChainData::Frf(frfs) => (
+                    frfs[k]
+                        .frequencies_hz
+                        .iter()
+                        .zip(&frfs[k].values)
+                        .skip(1)
+                        .map(|(x, v)| (*x, 20.0 * v.norm().max(1e-300).log10()))
+                        .collect(),
+                    "|H| (dB re 1 in the file's FRF unit)".into(),
+                ),
             };
+            top = top.max(pts.last().map_or(0.0, |p| p.0));
             let markers: Vec<(f64, String)> = c
                 .peaks
                 .iter()
                 .map(|p| (p.frequency_hz, format!("{:.1}", p.frequency_hz)))
                 .collect();
-            let top = pts.last().map_or(0.0, |p| p.0);
+            let name = file_name(&f.source);
             data.push((
-                format!("{} [{}], {}", f.source, c.channel, c.kind),
+                format!("{name} [{}], {}", c.channel, c.kind),
+                unit,
+                None,
                 pts,
                 markers.clone(),
             ));
-            // With a force channel: the coherence under its FRF.
             if let ChainData::Spectra(s) = &f.data {
                 if let Some(g) = &s.responses[k].coherence {
-                    let coh: Vec<(f64, f64)> = s
+                    let coh = s
                         .frequencies_hz
                         .iter()
                         .zip(g)
                         .skip(1)
-                        .filter(|(x, _)| **x <= top)
                         .map(|(x, v)| (*x, *v))
                         .collect();
+                    let peaks = markers.iter().map(|m| (m.0, String::new())).collect();
                     data.push((
-                        format!("{} [{}], coherence", f.source, c.channel),
+                        format!("{name} [{}], coherence", c.channel),
+                        "γ²".into(),
+                        Some((0.0, 1.05)),
                         coh,
-                        markers,
+                        peaks,
                     ));
                 }
             }
         }
     }
-    let panels: Vec<plot::Panel> = data
+    let frames = data
         .iter()
-        .map(|(n, p, m)| {
-            (
-                n.clone(),
-                vec![Series {
-                    label: if n.ends_with("coherence") {
-                        "γ²".into()
-                    } else {
-                        "magnitude (dB)".into()
-                    },
-                    points: p,
-                    dashed: false,
-                }],
-                m.clone(),
-            )
+        .map(|(title, y_label, y_range, pts, markers)| plot::Frame {
+            title: title.clone(),
+            y_label: y_label.clone(),
+            y_range: *y_range,
+            curves: vec![plot::Curve {
+                points: pts,
+                color: Some(if y_range.is_some() { 2 } else { 0 }),
+                dashed: false,
+            }],
+            markers: markers.clone(),
+            ..plot::Frame::default()
         })
         .collect();
-    plot::stacked(
+    let key = |label: &str, color, style| plot::Key {
+        label: label.into(),
+        color,
+        style,
+    };
+    plot::draw(
         path,
-        "Spectra (|H1| in dB, coherence γ²) with picked peaks",
-        "frequency (Hz)",
-        "dB or γ²",
-        &panels,
-    )?;
-    Ok(())
+        &plot::Figure {
+            title: "Spectra and coherence per recording, picked peaks marked".into(),
+            x_label: "frequency (Hz)".into(),
+            x_range: Some((0.0, top.max(1.0))),
+            frames,
+            legend: vec![
+                key("magnitude", Some(0), plot::KeyStyle::Solid),
+                key(
+                    "coherence γ² (with a force channel)",
+                    Some(2),
+                    plot::KeyStyle::Solid,
+                ),
+                key("picked peaks (Hz)", None, plot::KeyStyle::Dashed),
+            ],
+            frame_height: 210,
+            ..plot::Figure::default()
+        },
+    )
+}
+
+/// The file name of a path, for labels.
+pub(crate) fn file_name(p: &str) -> String {
+    Path::new(p)
+        .file_name()
+        .map_or(p.to_string(), |n| n.to_string_lossy().into_owned())
 }
 
 /// Mode shapes W(x) along shaft (solid) and sleeves (dashed), one panel per mode (Fig. 8).
@@ -352,64 +388,36 @@ pub fn stabilization(
     )
 }
 
-/// The measured FRFs (solid) and those resynthesised from the estimated modes (dashed), |H| in
-/// dB over the fitted band, with each FRF's fit error in its label and the modes marked.
-///
-/// # Errors
-/// [`PlotError`] when the SVG cannot be drawn or written.
-pub fn resynthesis(
-    path: &Path,
-    test: &crate::modal::TestFrfs,
-    e: &crate::modal::ModalEstimate,
-) -> Result<(), PlotError> {
-    let (f0, f1) = e.band_hz;
-    let band: Vec<usize> = (0..test.frequencies_hz.len())
-        .filter(|&k| test.frequencies_hz[k] >= f0 && test.frequencies_hz[k] <= f1)
-        .collect();
-    let db = |v: num_complex::Complex64| 20.0 * v.norm().max(1e-300).log10();
-    // (label, points, dashed)
-    type Curve = (String, Vec<(f64, f64)>, bool);
-    let mut curves: Vec<Curve> = Vec::new();
-    for (k, h) in test.frfs.iter().enumerate() {
-        let name = std::path::Path::new(&test.labels[k].0)
-            .file_name()
-            .map_or(test.labels[k].0.clone(), |n| {
-                n.to_string_lossy().into_owned()
-            });
-        let label = format!("{name} {}", test.labels[k].1);
-        let measured = band
-            .iter()
-            .map(|&i| (test.frequencies_hz[i], db(h[i])))
-            .collect();
-        let model = band
-            .iter()
-            .map(|&i| (test.frequencies_hz[i], db(h[i] - e.misfit[k][i])))
-            .collect();
-        let err = e.fit.get(k).map_or(f64::NAN, |x| x.error_pct);
-        curves.push((label.clone(), measured, false));
-        curves.push((format!("{label}: model ({err:.2} % error)"), model, true));
-    }
-    let series: Vec<plot::Series> = curves
+pub use super::figures_frf::{frf, resynthesis};
+
+/// A measured mode beside model shape `s`: the factor that puts the model's W in the
+/// measured shape's units (1/√m_modal for mass-normalised shapes, else 1) and the measured
+/// values at the points in those units (mass-normalised as they are, else the real parts
+/// scaled by least squares onto the model at the points), signed to follow the model (the
+/// global sign of a mode is free). Each point on its own body: a point on a sleeve follows
+/// the sleeve's curve.
+pub(crate) fn on_model(
+    m: &crate::campaign::PointShape,
+    s: &crate::model::ModeShape,
+    measured: &crate::campaign::MeasuredShapes,
+) -> (f64, Vec<f64>) {
+    let at: Vec<f64> = measured
+        .locations
         .iter()
-        .map(|(label, points, dashed)| plot::Series {
-            label: label.clone(),
-            points,
-            dashed: *dashed,
-        })
+        .map(|p| s.deflection_at(p).unwrap_or(0.0))
         .collect();
-    let markers: Vec<(f64, String)> = e
-        .modes
-        .iter()
-        .map(|m| (m.frequency_hz, format!("{:.1}", m.frequency_hz)))
-        .collect();
-    plot::lines(
-        path,
-        "Measured FRFs and their resynthesis from the modes",
-        "frequency (Hz)",
-        "|H| (dB)",
-        &series,
-        &markers,
-    )
+    let (scale, values): (f64, Vec<f64>) = match &m.mass_normalised {
+        Some(phi) => (1.0 / s.modal_mass_kg.sqrt(), phi.clone()),
+        None => {
+            let re: Vec<f64> = m.shape.iter().map(|c| c[0]).collect();
+            let mm: f64 = re.iter().map(|v| v * v).sum();
+            let mw: f64 = re.iter().zip(&at).map(|(a, b)| a * b).sum();
+            (1.0, re.iter().map(|v| v * mw / mm.max(1e-300)).collect())
+        }
+    };
+    let dot: f64 = values.iter().zip(&at).map(|(a, b)| a * b * scale).sum();
+    let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    (scale, values.iter().map(|v| sign * v).collect())
 }
 
 /// The measured shapes at the measuring points (dots, labelled with the point) over the paired
@@ -439,24 +447,7 @@ pub fn measured_shapes(
         else {
             continue;
         };
-        // Each point on its own body: a point on a sleeve follows the sleeve's curve.
-        let at: Vec<f64> = measured
-            .locations
-            .iter()
-            .map(|p| s.deflection_at(p).unwrap_or(0.0))
-            .collect();
-        let (scale, values) = match &m.mass_normalised {
-            Some(phi) => (1.0 / s.modal_mass_kg.sqrt(), phi.clone()),
-            None => {
-                let re: Vec<f64> = m.shape.iter().map(|c| c[0]).collect();
-                let mm: f64 = re.iter().map(|v| v * v).sum();
-                let mw: f64 = re.iter().zip(&at).map(|(a, b)| a * b).sum();
-                (1.0, re.iter().map(|v| v * mw / mm.max(1e-300)).collect())
-            }
-        };
-        // The global sign of a mode is free: the measured one follows the model's.
-        let dot: f64 = values.iter().zip(&at).map(|(a, b)| a * b * scale).sum();
-        let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+        let (scale, signed) = on_model(m, s, measured);
         let mut lines: Lines = vec![(
             "model: shaft".into(),
             s.shaft.iter().map(|p| (p.x_m, p.w * scale)).collect(),
@@ -470,8 +461,8 @@ pub fn measured_shapes(
             .points
             .iter()
             .zip(&measured.positions_m)
-            .zip(&values)
-            .map(|((p, x), v)| (*x, sign * v, p.clone()))
+            .zip(&signed)
+            .map(|((p, x), v)| (*x, *v, p.clone()))
             .collect();
         let head = format!(
             "measured {:.2} Hz · model mode {}: {:.2} Hz",
@@ -481,6 +472,11 @@ pub fn measured_shapes(
         );
         data.push((head, lines, marks));
     }
+    let y_label = if measured.modes.iter().all(|m| m.mass_normalised.is_some()) {
+        "mass-normalised W (1/√kg)"
+    } else {
+        "W (model: max |W| = 1; measured scaled onto it)"
+    };
     let panels: Vec<plot::MarkedPanel> = data
         .iter()
         .map(|(name, lines, marks)| {
@@ -495,5 +491,5 @@ pub fn measured_shapes(
             (name.clone(), series, marks.clone())
         })
         .collect();
-    plot::panels_marked(path, title, "x (m)", &panels)
+    plot::panels_marked(path, title, ("x (m)", y_label), &panels)
 }

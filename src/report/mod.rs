@@ -1,15 +1,23 @@
 //! Tables, exports and plots of results: every format a result is printed or written in
 //! (text, Markdown, CSV, JSON, SVG). Knows the library's result types, never the command line.
 
+pub mod animation;
 pub mod campaign;
+mod campaign_html;
 pub mod campaign_modal;
 pub mod campbell;
+pub mod columns;
 pub mod compare;
 pub mod diagnosis;
 pub mod figures;
+mod figures_frf;
 pub mod identification;
+pub mod page;
 pub mod peaks;
 pub mod plot;
+mod plot_kinds;
+mod plot_matrix;
+pub mod schema;
 pub mod spectrum;
 pub mod table;
 pub mod uff;
