@@ -68,7 +68,7 @@ for (const spec of pages) {
   }
   console.log(`${name}: ${r.figures} figures, overflow ${r.overflow} px, ${errors.length} console errors`);
   fs.mkdirSync(outDir, { recursive: true });
-  await page.screenshot({ path: path.join(outDir, `report-${name}-800px.png`), fullPage: true });
+  await page.screenshot({ path: path.join(process.env.SHOTS_800 || outDir, `report-${name}-800px.png`), fullPage: true });
   await page.setViewportSize({ width: 1200, height: 1000 });
   await page.waitForTimeout(200);
   await page.screenshot({ path: path.join(outDir, `report-${name}.png`), fullPage: true });

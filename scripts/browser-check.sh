@@ -23,4 +23,4 @@ rm -rf "$work/run" "$work/diagnose"
 "$bin" diagnose recordings/exciter/test.toml recordings/exciter-loosened/test.toml \
   --locate sleeves.armature.contact --quiet --out "$work/diagnose" >/dev/null
 cp scripts/browser-check.mjs "$work/check.mjs"
-node "$work/check.mjs" "$shots" run="$work/run/report.html" diagnose="$work/diagnose/report.html"
+SHOTS_800=${SHOTS_800:-$work} node "$work/check.mjs" "$shots" run="$work/run/report.html" diagnose="$work/diagnose/report.html"

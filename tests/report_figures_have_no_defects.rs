@@ -120,18 +120,23 @@ fn the_legend_lies_under_the_plotting_area_not_over_the_data() {
         y > bottom + 20.0,
         "legend text at y = {y}, plotting area ends at {bottom}"
     );
-    // The last x tick (1000) fits inside the picture: its centre at least half its width
-    // (4 characters at 12 px, 0.6 em each) from the right edge.
+    // The last x tick fits inside the picture: its centre at least half its width (0.6 em
+    // a character at 12 px) from the right edge.
     let width = attr(&svg, "<svg", "width");
-    let x = svg
+    let (label, x) = svg
         .split("<text")
         .skip(1)
-        .find(|t| t[t.find('>').unwrap() + 1..].trim_start().starts_with("1000<"))
-        .map(|t| attr(t, "", "x"))
-        .expect("a 1000 tick");
+        .filter_map(|t| {
+            let body = t[t.find('>')? + 1..t.find("</text>")?].trim().to_string();
+            let y = attr(t, "", "y");
+            (body.parse::<f64>().is_ok() && y > bottom).then(|| (body, attr(t, "", "x")))
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("x ticks");
+    let half = 0.5 * 0.6 * 12.0 * label.chars().count() as f64;
     assert!(
-        x + 0.5 * 4.0 * 0.6 * 12.0 <= width,
-        "tick 1000 at x = {x} in a {width} px picture"
+        x + half <= width,
+        "tick {label} at x = {x} in a {width} px picture"
     );
     assert!(
         !texts(&svg)

@@ -49,7 +49,7 @@ fn band_top_hz(r: &CampaignResult) -> f64 {
 }
 
 /// The FRFs' unit ("(m/s^2)/N") from the first recording with a force channel.
-fn frf_unit(r: &CampaignResult) -> String {
+pub(crate) fn frf_unit(r: &CampaignResult) -> String {
     r.recordings
         .iter()
         .filter_map(|o| o.result.as_ref().ok())

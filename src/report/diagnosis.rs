@@ -225,7 +225,11 @@ pub fn write_figures(
         })
         .collect();
     if curves.len() > 1 {
-        captions.extend(frfs_figures(dir, &curves, &frf_unit(base))?);
+        captions.extend(frfs_figures(
+            dir,
+            &curves,
+            &super::campaign_html::frf_unit(base),
+        )?);
     }
     if let Some(c) = shifts_figure(dir, d)? {
         captions.push(c);
@@ -257,46 +261,41 @@ fn frfs_figures(
             .collect(),
         ..plot::Frame::default()
     };
-    let legend = curves
-        .iter()
-        .enumerate()
-        .map(|(k, c)| plot::Key {
-            label: c.0.clone(),
-            color: Some(k),
-            style: plot::KeyStyle::Solid,
-        })
-        .collect();
-    plot::draw(
-        &dir.join("frfs.svg"),
-        &plot::Figure {
-            title: "Every campaign's first FRF (paper Fig. 9)".into(),
-            x_label: "frequency (Hz)".into(),
-            frames: vec![frame("over the band", false)],
-            legend,
-            frame_height: 280,
-            ..plot::Figure::default()
-        },
-    )?;
-    let zoom_legend = curves
-        .iter()
-        .enumerate()
-        .map(|(k, c)| plot::Key {
-            label: c.0.clone(),
-            color: Some(k),
-            style: plot::KeyStyle::Solid,
-        })
-        .collect();
-    plot::draw(
-        &dir.join("frfs-zoom.svg"),
-        &plot::Figure {
-            title: "Around the baseline's first two modes".into(),
-            x_label: "frequency (Hz)".into(),
-            frames: vec![frame("0.8 × mode 1 to 1.2 × mode 2", true)],
-            legend: zoom_legend,
-            frame_height: 280,
-            ..plot::Figure::default()
-        },
-    )?;
+    for (file, title, sub, zoom) in [
+        (
+            "frfs.svg",
+            "Every campaign's first FRF (paper Fig. 9)",
+            "over the band",
+            false,
+        ),
+        (
+            "frfs-zoom.svg",
+            "Around the baseline's first two modes",
+            "0.8 × mode 1 to 1.2 × mode 2",
+            true,
+        ),
+    ] {
+        let legend = curves
+            .iter()
+            .enumerate()
+            .map(|(k, c)| plot::Key {
+                label: c.0.clone(),
+                color: Some(k),
+                style: plot::KeyStyle::Solid,
+            })
+            .collect();
+        plot::draw(
+            &dir.join(file),
+            &plot::Figure {
+                title: title.into(),
+                x_label: "frequency (Hz)".into(),
+                frames: vec![frame(sub, zoom)],
+                legend,
+                frame_height: 280,
+                ..plot::Figure::default()
+            },
+        )?;
+    }
     out.push((
         "frfs.svg",
         "every campaign's first FRF over the estimator's band".to_string(),
@@ -307,23 +306,6 @@ fn frfs_figures(
             .to_string(),
     ));
     Ok(out)
-}
-
-/// The FRFs' unit ("(m/s^2)/N") of a campaign's first recording with a force channel.
-fn frf_unit(r: &CampaignResult) -> String {
-    r.recordings
-        .iter()
-        .filter_map(|o| o.result.as_ref().ok())
-        .find_map(|f| match &f.data {
-            crate::signal::analysis::ChainData::Spectra(s) => {
-                let resp = s.responses.first()?;
-                s.force_unit
-                    .as_ref()
-                    .map(|fu| format!("({})/{fu}", resp.unit))
-            }
-            crate::signal::analysis::ChainData::Frf(_) => None,
-        })
-        .unwrap_or_else(|| "SI unit of the FRF".into())
 }
 
 /// `shifts.svg`: each campaign's shifts against the baseline mode (an integer axis, dots side
@@ -450,7 +432,7 @@ pub fn html(
             Block::para(format!("{}{cond}.", c.name)),
             Block::Heading { text: "Shifts against the baseline".into() },
             Block::para(format!(
-                "Paired by {}; intervals at {:.0} % confidence; test-to-test repeatability {:.3} %.",
+                "The shifts (paired by {}; intervals at {:.0} % confidence; test-to-test repeatability {:.3} %).",
                 c.paired_by,
                 100.0 * d.confidence,
                 100.0 * d.repeatability

@@ -48,7 +48,7 @@ pub fn frf(
         let err = e.fit.get(k).map_or(f64::NAN, |x| x.error_pct);
         legend.push(plot::Key {
             label: format!(
-                "{} {} ({err:.2} % fit error)",
+                "{} {} ({err:.2} % error)",
                 file_name(&test.labels[k].0),
                 test.labels[k].1
             ),
@@ -100,7 +100,7 @@ fn frames<'a>(
                 .enumerate()
                 .flat_map(|(k, c)| pair(&c.0, &c.1, k))
                 .collect(),
-            markers: markers.clone(),
+            markers: markers.to_vec(),
             ..plot::Frame::default()
         },
         plot::Frame {

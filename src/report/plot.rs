@@ -189,7 +189,9 @@ fn legend_rows(keys: &[Key], width: u32) -> Vec<Vec<usize>> {
             rows.push(Vec::new());
             x = 0.0;
         }
-        rows.last_mut().map(|r| r.push(i));
+        if let Some(r) = rows.last_mut() {
+            r.push(i);
+        }
         x += w;
     }
     rows
@@ -240,7 +242,7 @@ fn legend_svg(keys: &[Key], width: u32, top: u32) -> String {
 }
 
 /// The finite extent of a frame's data (x range, y range).
-pub(crate) fn extent(f: &Frame) -> ((f64, f64), (f64, f64)) {
+fn extent(f: &Frame) -> ((f64, f64), (f64, f64)) {
     let mut e = (
         f64::INFINITY,
         f64::NEG_INFINITY,

@@ -3,8 +3,7 @@
 //! the stabilization diagram, the Campbell diagram.
 
 use super::plot::{
-    draw, extent, x_range, Curve, Figure, Frame, Key, KeyStyle, MarkedPanel, Panel, PlotError,
-    Series,
+    draw, x_range, Curve, Figure, Frame, Key, KeyStyle, MarkedPanel, Panel, PlotError, Series,
 };
 use std::path::Path;
 
@@ -149,7 +148,7 @@ pub struct ModeSeries<'a> {
 }
 
 /// Values against the mode number: an integer axis, each series' values as dots (a little
-/// apart side by side, never joined by lines), their intervals as bars; a zero line.
+/// apart side by side, never joined by lines), their intervals as bars.
 ///
 /// # Errors
 /// [`PlotError`] when the SVG cannot be drawn or written.
@@ -188,10 +187,6 @@ pub fn modes(
     };
     for (k, p) in pts.iter().enumerate() {
         frame.scatter.push((p.as_slice(), Some(k)));
-    }
-    let (_, (lo, hi)) = extent(&frame);
-    if lo < 0.0 && hi > 0.0 {
-        frame.markers.clear();
     }
     let legend = series
         .iter()
