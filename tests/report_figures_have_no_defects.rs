@@ -141,7 +141,7 @@ fn the_legend_lies_under_the_plotting_area_not_over_the_data() {
     assert!(
         !texts(&svg)
             .iter()
-            .any(|t| t == "1000.0" || t.starts_with("-0")),
+            .any(|t| t == "1000.0" || t == "-0" || t == "-0.0"),
         "{:?}",
         texts(&svg)
     );

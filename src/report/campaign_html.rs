@@ -26,9 +26,12 @@ pub(crate) enum Part {
 /// A figure of the folder: its file, its place, its caption.
 pub(crate) type Fig = (&'static str, Part, &'static str);
 
-/// The campaign's band, Hz: 0 to the highest analysed frequency of its recordings (the
-/// estimator's band top, else the model's band, where none was analysed).
+/// The top of the campaign's band, Hz: the estimator's band (the campaign's `signal.fmax`),
+/// else the highest analysed frequency of its recordings, else the model's band.
 fn band_top_hz(r: &CampaignResult) -> f64 {
+    if let Some(m) = &r.modal {
+        return m.estimate.band_hz.1;
+    }
     let spectra = r
         .recordings
         .iter()
@@ -41,10 +44,10 @@ fn band_top_hz(r: &CampaignResult) -> f64 {
                 .reduce(f64::max),
         })
         .fold(0.0, f64::max);
-    let modal = r.modal.as_ref().map_or(0.0, |m| m.estimate.band_hz.1);
-    match spectra.max(modal) {
-        t if t > 0.0 => t,
-        _ => r.model.top_hz,
+    if spectra > 0.0 {
+        spectra
+    } else {
+        r.model.top_hz
     }
 }
 
@@ -88,10 +91,10 @@ pub(crate) fn write_figures(r: &CampaignResult, dir: &Path) -> Result<Vec<Fig>, 
             figs.push((file, Part::Mac, caption));
         }
     }
-    figures::spectra(&dir.join("spectra.svg"), &good)?;
+    let top = band_top_hz(r).max(2.0);
+    figures::spectra_over(&dir.join("spectra.svg"), &good, Some(top))?;
     figs.push(("spectra.svg", Part::Recordings, "Spectra (|H1|, dB) and coherence per recording over the analysed band, the picked peaks marked"));
     let model = &r.model;
-    let top = band_top_hz(r).max(2.0);
     let scan =
         crate::model::analysis::scan_for_plot(&model.rotor, 1.0, top, &model.frequencies_hz, 400)?;
     figures::indicators(

@@ -11,6 +11,18 @@ use std::path::Path;
 /// # Errors
 /// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
+    spectra_over(path, files, None)
+}
+
+/// [`spectra`] over 0 to `top_hz` (a campaign's band), or to the highest analysed frequency.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn spectra_over(
+    path: &Path,
+    files: &[FileResult],
+    top_hz: Option<f64>,
+) -> Result<(), PlotError> {
     // Per panel: its title, y label, y range, points and peaks.
     type Curve = (
         String,
@@ -114,7 +126,7 @@ pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
         &plot::Figure {
             title: "Spectra and coherence per recording, picked peaks marked".into(),
             x_label: "frequency (Hz)".into(),
-            x_range: Some((0.0, top.max(1.0))),
+            x_range: Some((0.0, top_hz.unwrap_or(top).max(1.0))),
             frames,
             legend: vec![
                 key("magnitude", Some(0), plot::KeyStyle::Solid),

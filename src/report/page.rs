@@ -182,18 +182,20 @@ impl Block {
         }
     }
 
-    /// A figure from an SVG file's text: its fixed size replaced by 100 % of the page width
-    /// (the viewBox keeps the aspect), so that it reflows with the page.
+    /// A figure from an SVG file's text: its fixed size replaced by 100 % of the page width up
+    /// to its natural width (the viewBox keeps the aspect), so that it reflows with the page.
     pub fn figure(id: &str, svg: &str, caption: &str) -> Block {
         let svg = match (svg.find("<svg"), svg.find("viewBox")) {
             (Some(a), Some(_)) => {
                 let end = svg[a..].find('>').map_or(svg.len(), |e| a + e);
                 let head = &svg[a..end];
+                let width = attr(head, "width");
                 let head = strip_attr(&strip_attr(head, "width"), "height");
                 format!(
-                    "{}{} role=\"img\" aria-label=\"{}\"{}",
+                    "{}{} style=\"max-width:{}px\" role=\"img\" aria-label=\"{}\"{}",
                     &svg[..a],
                     head,
+                    width.unwrap_or(1000),
                     super::campaign::esc(caption).replace('"', "&quot;"),
                     &svg[end..]
                 )
@@ -206,6 +208,14 @@ impl Block {
             caption: caption.into(),
         }
     }
+}
+
+/// The integer value of attribute `name` of `tag` (a figure's natural width, px: it is not
+/// drawn wider than that).
+fn attr(tag: &str, name: &str) -> Option<u32> {
+    let key = format!(" {name}=\"");
+    let rest = &tag[tag.find(&key)? + key.len()..];
+    rest[..rest.find('"')?].parse().ok()
 }
 
 /// `tag` without its first ` name="…"` attribute.
