@@ -152,7 +152,7 @@ fn mode_shape_panels_have_no_signed_zero_few_y_ticks_and_whole_end_dots() {
     let w: Vec<(f64, f64)> = (0..=50)
         .map(|i| {
             (
-                3.14 * i as f64 / 50.0,
+                3.12 * i as f64 / 50.0,
                 (std::f64::consts::PI * i as f64 / 50.0).cos(),
             )
         })
@@ -165,7 +165,7 @@ fn mode_shape_panels_have_no_signed_zero_few_y_ticks_and_whole_end_dots() {
                 points: &w,
                 dashed: false,
             }],
-            vec![(0.0, 1.0, "A".to_string()), (3.14, -1.0, "C".to_string())],
+            vec![(0.0, 1.0, "A".to_string()), (3.12, -1.0, "C".to_string())],
         )];
         plot::panels_marked(p, "shapes", ("x (m)", "W (normalised)"), &panels).unwrap()
     });

@@ -90,6 +90,9 @@ pub struct Key {
     pub style: KeyStyle,
 }
 
+/// A point cloud of a frame: its (x, y) points and palette index (`None`: grey).
+pub type Cloud<'a> = (&'a [(f64, f64)], Option<usize>);
+
 /// One panel of a [`Figure`].
 #[derive(Default)]
 pub struct Frame<'a> {
@@ -104,7 +107,7 @@ pub struct Frame<'a> {
     /// Its lines.
     pub curves: Vec<Curve<'a>>,
     /// Point clouds (palette index or grey), drawn as small dots.
-    pub scatter: Vec<(&'a [(f64, f64)], Option<usize>)>,
+    pub scatter: Vec<Cloud<'a>>,
     /// Labelled dots (x, y, label, palette index or black).
     pub dots: Vec<(f64, f64, String, Option<usize>)>,
     /// Vertical intervals (x, low, high, palette index): error bars.
@@ -425,8 +428,12 @@ fn draw_frame(
             filled: false,
             stroke_width: if c.color.is_none() { 1 } else { 2 },
         };
-        // A non-finite point breaks the line (a phase wrap, a gap).
-        for run in c.points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
+        // A non-finite point breaks the line (a phase wrap, a gap); points beyond the x range
+        // are left out rather than drawn onto its edge.
+        for run in c
+            .points
+            .split(|p| !(p.0.is_finite() && p.1.is_finite() && p.0 >= x0 && p.0 <= x1))
+        {
             let pts = run.iter().copied();
             if c.dashed {
                 chart.draw_series(DashedLineSeries::new(pts, 6, 4, style))
