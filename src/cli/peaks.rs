@@ -111,7 +111,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
 
 /// Log magnitude of |H1| (or the response spectrum) per recording, with the picked peaks.
 pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> {
-    Ok(rotormodal::report::figures::spectra(path, files)?)
+    Ok(rotormodal::report::figures::spectra(path, files, None)?)
 }
 
 /// The modal estimator on the analysed recordings, with its figures and UFF file; `None` with

@@ -92,7 +92,7 @@ pub(crate) fn write_figures(r: &CampaignResult, dir: &Path) -> Result<Vec<Fig>, 
         }
     }
     let top = band_top_hz(r).max(2.0);
-    figures::spectra_over(&dir.join("spectra.svg"), &good, Some(top))?;
+    figures::spectra(&dir.join("spectra.svg"), &good, Some(top))?;
     figs.push(("spectra.svg", Part::Recordings, "Spectra (|H1|, dB) and coherence per recording over the analysed band, the picked peaks marked"));
     let model = &r.model;
     let scan =

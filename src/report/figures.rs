@@ -6,23 +6,12 @@ use std::path::Path;
 
 /// Per recording and channel, |H1| (or the response spectrum) in dB over the whole analysed
 /// band with the picked peaks, and the coherence γ² under it on a fixed 0–1 axis; every
-/// panel over the same frequency axis (0 to the highest analysed frequency).
+/// panel over the same frequency axis: 0 to `top_hz` (a campaign's band), or to the highest
+/// analysed frequency.
 ///
 /// # Errors
 /// [`PlotError`] when the SVG cannot be drawn or written.
-pub fn spectra(path: &Path, files: &[FileResult]) -> Result<(), PlotError> {
-    spectra_over(path, files, None)
-}
-
-/// [`spectra`] over 0 to `top_hz` (a campaign's band), or to the highest analysed frequency.
-///
-/// # Errors
-/// [`PlotError`] when the SVG cannot be drawn or written.
-pub fn spectra_over(
-    path: &Path,
-    files: &[FileResult],
-    top_hz: Option<f64>,
-) -> Result<(), PlotError> {
+pub fn spectra(path: &Path, files: &[FileResult], top_hz: Option<f64>) -> Result<(), PlotError> {
     // Per panel: its title, y label, y range, points and peaks.
     type Curve = (
         String,
