@@ -16,6 +16,10 @@ pub struct CampaignModal {
     pub estimate: ModalEstimate,
     /// The modes at the campaign's points, or why the FRFs give none.
     pub shapes: Result<MeasuredShapes, String>,
+    /// Where each FRF of `test` was hit and measured (`None`: not at the campaign's points).
+    pub frf_points: Vec<Option<FrfPoints>>,
+    /// The campaign's `[points]`.
+    pub points: BTreeMap<String, crate::model::RotorPoint>,
 }
 
 impl CampaignModal {
@@ -71,11 +75,14 @@ pub(super) fn estimate_step(
         test,
         estimate,
         shapes,
+        frf_points: frfs,
+        points: points.clone(),
     })
 }
 
-/// Where each FRF of `test` was hit and measured: a recording's first response channel is at
-/// its `response` point; further channels have no point of their own in the campaign file.
+/// Where each FRF of `test` was hit and measured: each response channel at the point the
+/// recording's `response` gives it (one point: the first channel's; a list: by order or by
+/// channel name).
 fn frf_points(
     test: &TestFrfs,
     good: &[(&RecordingOutcome, &FileResult)],
@@ -85,14 +92,14 @@ fn frf_points(
         .iter()
         .map(|(source, channel)| {
             let (o, f) = good.iter().find(|(_, f)| &f.source == source)?;
-            let first = f.channels.first().map(|c| &c.channel);
-            if first != Some(channel) {
+            let index = f.channels.iter().position(|c| &c.channel == channel)?;
+            let Some(point) = o.spec.response.point_of(index, channel) else {
                 warnings.push(format!(
-                    "{}: channel {channel} is left out of the shapes (the recording names one response point, {}, for its first channel)",
+                    "{}: channel {channel} is left out of the shapes (`response` gives it no point: name one per response channel, response = [\"{}\", …])",
                     o.spec.file, o.spec.response
                 ));
                 return None;
-            }
+            };
             let kind = match &f.data {
                 ChainData::Spectra(s) => s
                     .responses
@@ -104,7 +111,7 @@ fn frf_points(
             };
             Some(FrfPoints {
                 hit: o.spec.hit.clone(),
-                response: o.spec.response.clone(),
+                response: point.to_string(),
                 kind,
             })
         })

@@ -49,7 +49,7 @@ pub(super) fn analyze_recordings(
                 return Err(CampaignError::Recording {
                     file: r.file.clone(),
                     hit: r.hit.clone(),
-                    response: r.response.clone(),
+                    response: r.response.to_string(),
                     source: Arc::clone(e),
                 })
             }
@@ -71,11 +71,20 @@ fn read_options(r: &RecordingSpec) -> ReadOptions {
             .force_channel
             .as_deref()
             .map_or(ForceChannel::Auto, ForceChannel::parse),
-        response: r
-            .response_channel
-            .iter()
-            .map(|s| Selector::parse(s))
-            .collect(),
+        // Channels named in the `response` list are the response channels where
+        // `response_channel` does not say.
+        response: if r.response_channel.is_empty() {
+            r.response
+                .named_channels()
+                .into_iter()
+                .map(|c| Selector::Name(c.to_string()))
+                .collect()
+        } else {
+            r.response_channel
+                .iter()
+                .map(|s| Selector::parse(s))
+                .collect()
+        },
         scale: Vec::new(),
     }
 }

@@ -89,8 +89,9 @@ pub struct RecordingSpec {
     pub file: String,
     /// Excitation point (a name under `[points]`).
     pub hit: String,
-    /// Response point.
-    pub response: String,
+    /// Response points: one (`"C"`, the first response channel's), one per response channel
+    /// in order (`["C", "D"]`), or by channel name (`[{ channel = "acc_y", point = "D" }]`).
+    pub response: Responses,
     /// The force channel by name or index, or `none` (default: recognised by name or pulses).
     pub force_channel: Option<String>,
     #[serde(default)]
@@ -98,6 +99,109 @@ pub struct RecordingSpec {
     pub response_channel: Vec<String>,
     /// Sample rate, Hz, for a file that does not state it.
     pub sample_rate: Option<f64>,
+}
+
+/// A recording's `response`: where its response channels were measured.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Responses {
+    /// One point, the first response channel's (further channels have none).
+    One(String),
+    /// A point per response channel.
+    Each(Vec<ResponseEntry>),
+}
+
+/// One entry of a `response` list.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum ResponseEntry {
+    /// The point of the response channel at this place in the list.
+    Point(String),
+    /// The point of the channel of this name.
+    Channel {
+        /// The channel as the file names it (case-insensitive).
+        channel: String,
+        /// Its point (a name under `[points]`).
+        point: String,
+    },
+}
+
+impl ResponseEntry {
+    /// The point's name.
+    pub fn point(&self) -> &str {
+        match self {
+            ResponseEntry::Point(p) | ResponseEntry::Channel { point: p, .. } => p,
+        }
+    }
+}
+
+impl Responses {
+    /// Every point named, in the file's order.
+    pub fn points(&self) -> Vec<&str> {
+        match self {
+            Responses::One(p) => vec![p.as_str()],
+            Responses::Each(e) => e.iter().map(ResponseEntry::point).collect(),
+        }
+    }
+
+    /// The first point (the recording's in one-line messages).
+    pub fn first(&self) -> &str {
+        self.points().first().copied().unwrap_or("")
+    }
+
+    /// The channels a list of `{ channel = … }` entries names, in order: the recording's
+    /// response channels where `response_channel` does not list them (empty where any entry
+    /// is a bare point, which counts the file's response channels by order).
+    pub fn named_channels(&self) -> Vec<&str> {
+        match self {
+            Responses::One(_) => Vec::new(),
+            Responses::Each(e) => e
+                .iter()
+                .map(|r| match r {
+                    ResponseEntry::Channel { channel, .. } => Some(channel.as_str()),
+                    ResponseEntry::Point(_) => None,
+                })
+                .collect::<Option<Vec<_>>>()
+                .unwrap_or_default(),
+        }
+    }
+
+    /// The point of response channel `channel` (named so in the file), the `index`-th of the
+    /// recording's response channels; `None` where the list gives it none.
+    pub fn point_of(&self, index: usize, channel: &str) -> Option<&str> {
+        match self {
+            Responses::One(p) => (index == 0).then_some(p.as_str()),
+            Responses::Each(e) => {
+                let by_name = e.iter().find_map(|r| match r {
+                    ResponseEntry::Channel { channel: c, point } if c.eq_ignore_ascii_case(channel) => {
+                        Some(point.as_str())
+                    }
+                    _ => None,
+                });
+                by_name.or_else(|| match e.get(index) {
+                    Some(ResponseEntry::Point(p)) => Some(p.as_str()),
+                    _ => None,
+                })
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for Responses {
+    /// `C`, or `C, D` for a list.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.points().join(", "))
+    }
+}
+
+impl serde::Serialize for Responses {
+    /// A string for one point, a list of the points for several.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Responses::One(p) => s.serialize_str(p),
+            Responses::Each(_) => self.points().serialize(s),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -193,7 +297,15 @@ impl CampaignSpec {
             });
         }
         for (i, r) in spec.recordings.iter().enumerate() {
-            for (what, name) in [("hit", &r.hit), ("response", &r.response)] {
+            if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
+                return Err(CampaignError::Invalid {
+                    path: p.clone(),
+                    message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
+                });
+            }
+            let names = std::iter::once(("hit", r.hit.as_str()))
+                .chain(r.response.points().into_iter().map(|n| ("response", n)));
+            for (what, name) in names {
                 if !spec.points.is_empty() && !spec.points.contains_key(name) {
                     return Err(CampaignError::Invalid {
                         path: p.clone(),

@@ -47,6 +47,7 @@ pub struct DiagnoseArgs {
 }
 
 pub fn run(a: &DiagnoseArgs) -> Result<()> {
+    super::refuse_csv("diagnose", a.format)?;
     if !(a.confidence > 0.5 && a.confidence < 1.0) {
         return Err(UsageError(format!(
             "--confidence: expected a probability between 0.5 and 1 (e.g. 0.95), found {}",

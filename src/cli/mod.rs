@@ -178,7 +178,7 @@ pub fn main() -> i32 {
             0
         }
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", error_text(&e));
             exit_code(&e)
         }
     }
@@ -200,18 +200,50 @@ pub fn emit(text: &str) -> Result<()> {
     }
 }
 
+/// The error and its causes joined by `: `, each said once: a library error that already
+/// quotes its source (`x.csv: cannot read the file: No such file`) is not followed by that
+/// source again, nor is an anyhow context that repeats its cause.
+pub fn error_text(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if text.is_empty() || out.contains(&text) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&text);
+    }
+    out
+}
+
 /// 2 when the first cause the library (or the command line) classifies is the input's fault,
-/// else 1.
+/// or an operating-system error (a file missing, a directory not writable: the user's to
+/// fix), else 1.
 fn exit_code(e: &anyhow::Error) -> i32 {
     let input = e.chain().find_map(|cause| {
         rotormodal::error::is_input_error(cause)
             .or_else(|| cause.downcast_ref::<UsageError>().map(|_| true))
+            .or_else(|| cause.downcast_ref::<std::io::Error>().map(|_| true))
     });
     if input == Some(true) {
         2
     } else {
         1
     }
+}
+
+/// `--format csv` for a command whose output is prose and several tables: refused before any
+/// work, naming the formats it has.
+pub fn refuse_csv(command: &str, format: FormatArg) -> Result<()> {
+    if format == FormatArg::Csv {
+        return Err(UsageError(format!(
+            "--format csv: `{command}` prints several tables and prose; its formats are text, json and markdown (json holds every table)"
+        ))
+        .into());
+    }
+    Ok(())
 }
 
 /// A command-line value that is wrong (exit code 2).

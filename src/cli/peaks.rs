@@ -4,6 +4,7 @@ use anyhow::Result;
 use clap::Args;
 use rotormodal::modal::{analyze_test, estimate_files};
 use rotormodal::report::peaks;
+use rotormodal::report::uff::{UffContent, UffEncoding};
 use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
 use std::path::PathBuf;
@@ -26,6 +27,10 @@ pub struct PeaksArgs {
     /// datasets 55 (point k of the shapes is FRF k), for other modal tools.
     #[arg(long, value_name = "FILE.uff")]
     uff: Option<PathBuf>,
+    /// With --uff: the FRFs as binary datasets 58b (little-endian doubles), as Testlab and
+    /// pyuff write large files.
+    #[arg(long, requires = "uff")]
+    uff_binary: bool,
     /// SVG of the measured FRFs and their resynthesis from the estimated modes (with each
     /// FRF's fit error).
     #[arg(long, value_name = "FILE.svg")]
@@ -129,7 +134,11 @@ fn estimate(
                 rotormodal::report::figures::resynthesis(p, &test, &e)?;
             }
             if let Some(p) = &a.uff {
-                rotormodal::report::uff::write_uff(p, &test, &e)?;
+                let mut content = UffContent::without_points(&test, &e, files);
+                if a.uff_binary {
+                    content.encoding = UffEncoding::Binary;
+                }
+                rotormodal::report::uff::write_uff(p, &content)?;
             }
             if e.modes.is_empty() {
                 eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");

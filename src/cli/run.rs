@@ -44,6 +44,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
             serde_json::to_string_pretty(&report::json(&r)?)?
         ))?,
         Format::Markdown => super::emit(&report::markdown(&r, &[]))?,
+        // The main table alone, as a CSV reader expects; the others are in --out's folder.
+        Format::Csv => super::emit(&report::table2(&r).csv())?,
         _ => super::emit(&report::text(&r))?,
     }
     progress("done");

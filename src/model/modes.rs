@@ -112,6 +112,8 @@ impl<'r> ExactSolver<'r> {
             .iter()
             .map(|p| self.rotor().locate(p))
             .collect::<Result<Vec<_>, _>>()?;
+        let points: Vec<RotorPoint> = points.iter().map(|p| self.rotor().snap(p)).collect();
+        let points = points.as_slice();
         let length = self.rotor().length_m();
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
@@ -243,6 +245,8 @@ impl ExactSolver<'_> {
             .iter()
             .map(|p| self.rotor().locate(p))
             .collect::<Result<Vec<_>, _>>()?;
+        let points: Vec<RotorPoint> = points.iter().map(|p| self.rotor().snap(p)).collect();
+        let points = points.as_slice();
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
         let u = self.null_vector(&mesh, omega)?;

@@ -100,8 +100,38 @@ impl std::str::FromStr for RotorPoint {
     }
 }
 
+/// How far past a body's end a point still counts as on it, m: a millionth of the finest
+/// length unit a rotor file may use (mm), so a point written at the end in the file's units
+/// (3.14 m on a 3140 mm shaft) is on it, whatever the rounding of the unit conversion and of
+/// the sum of the sections, and a point a measurable distance off is not.
+pub const END_TOLERANCE_M: f64 = 1e-9;
+
 impl Rotor {
-    /// Where `point` is: `None` on the shaft, or the index of its sleeve in
+    /// `point` moved onto its body's nearer end when it lies within [`END_TOLERANCE_M`]
+    /// beyond it (else unchanged): what the solvers evaluate.
+    pub fn snap(&self, point: &RotorPoint) -> RotorPoint {
+        let (a, b) = match &point.on {
+            Carrier::Shaft => (0.0, self.length_m()),
+            Carrier::Sleeve(name) => match self.sleeves.iter().find(|s| &s.name == name) {
+                Some(s) => (s.start_m, s.end_m()),
+                None => return point.clone(),
+            },
+        };
+        let x = point.x_m;
+        let x_m = if x < a && a - x <= END_TOLERANCE_M {
+            a
+        } else if x > b && x - b <= END_TOLERANCE_M {
+            b
+        } else {
+            x
+        };
+        RotorPoint {
+            on: point.on.clone(),
+            x_m,
+        }
+    }
+
+    /// Where `point` is (ends compared within [`END_TOLERANCE_M`]): `None` on the shaft, or the index of its sleeve in
     /// [`Rotor::sleeves`].
     ///
     /// # Errors
@@ -109,7 +139,7 @@ impl Rotor {
     /// have.
     pub fn locate(&self, point: &RotorPoint) -> Result<Option<usize>, ModelError> {
         let length = self.length_m();
-        let x = point.x_m;
+        let x = self.snap(point).x_m;
         match &point.on {
             Carrier::Shaft if (0.0..=length).contains(&x) => Ok(None),
             Carrier::Shaft => Err(ModelError::setting(

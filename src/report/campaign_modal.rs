@@ -136,7 +136,7 @@ pub fn write_figures(
             "Measured mode shapes at the points (dots) over the identified model's",
         ));
     }
-    super::uff::write_uff(&dir.join("test.uff"), &m.test, &m.estimate)?;
+    super::uff::write_uff(&dir.join("test.uff"), &uff_content(r, m))?;
     Ok(figs)
 }
 
@@ -225,4 +225,45 @@ pub fn write_mac_figures(
             "AutoMAC: how well the points tell the measured modes apart",
         ),
     ])
+}
+
+/// The campaign's UFF file: its points numbered along the shaft, each FRF between its hit and
+/// response points' nodes, the units of its channels, the shapes at the points.
+pub fn uff_content<'a>(
+    r: &'a CampaignResult,
+    m: &'a crate::campaign::CampaignModal,
+) -> super::uff::UffContent<'a> {
+    use super::uff::{frf_units, number_points, UffContent, UffFrf, UffNode};
+    let files = r.recordings.iter().filter_map(|o| o.result.as_ref().ok());
+    let units = frf_units(&m.test, files);
+    let positions: Vec<(String, f64)> = m.points.iter().map(|(k, p)| (k.clone(), p.x_m)).collect();
+    let mut content = UffContent::without_points(&m.test, &m.estimate, &[]);
+    content.points = number_points(&positions);
+    content.shapes = m.shapes.as_ref().ok();
+    let node = |name: &str| {
+        content.node_of(name).cloned().unwrap_or(UffNode {
+            number: 0,
+            name: name.to_string(),
+        })
+    };
+    let frfs: Vec<UffFrf> = content
+        .frfs
+        .iter()
+        .zip(&m.frf_points)
+        .zip(units)
+        .map(|((f, p), (response_unit, force_unit))| {
+            let (response, reference) = match p {
+                Some(p) => (node(&p.response), node(&p.hit)),
+                None => (f.response.clone(), f.reference.clone()),
+            };
+            UffFrf {
+                response,
+                reference,
+                response_unit,
+                force_unit,
+            }
+        })
+        .collect();
+    content.frfs = frfs;
+    content
 }

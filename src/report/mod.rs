@@ -13,6 +13,7 @@ pub mod plot;
 pub mod spectrum;
 pub mod table;
 pub mod uff;
+mod uff_records;
 
 pub use plot::PlotError;
 pub use table::{Format, Table};

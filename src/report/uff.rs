@@ -1,153 +1,321 @@
-//! The test's FRFs and the estimated modes as a Universal File (ASCII), so that other modal
-//! tools open them: one dataset 58 per FRF (function type 4, complex double ordinates on even
-//! frequency lines, numerator acceleration or the response's unit, denominator force) and one
-//! dataset 55 per mode (complex eigenvalue analysis, three complex translations per node, the
-//! measured one in z; as pyuff and other tools read them).
+//! The test's FRFs and the estimated modes as a Universal File, so that other modal tools
+//! (Simcenter Testlab, ME'scope, pyuff + sdypy-EMA) open them: dataset 164 (units: SI), 15
+//! (the points' coordinates, x along the shaft), one dataset 58 per FRF (function type 4,
+//! complex double ordinates on even frequency lines, numerator and denominator with their
+//! units) and one dataset 55 per mode, in the layouts pyuff reads and writes.
 //!
-//! The measured points are numbered 1, 2, … in the FRFs' order: dataset 58 number k has
-//! response node k and names its recording and channel in its first ID line; component k of
-//! every mode shape is node k's z. [`read_uff_modes`](crate::signal::io::read_uff_modes) reads the
-//! datasets 55 back.
+//! **Nodes.** In a campaign, node k is the k-th of its `[points]` along the shaft (by
+//! position, then name); an FRF's response node is its response point's and its reference
+//! node its hit point's, both named in record 6's entity names, so the driving point is the
+//! FRF whose two nodes are equal. Without a campaign (`peaks --uff`) node k is FRF k's
+//! response and the reference is node 0 (`hammer`). The mapping is also printed in every
+//! dataset 58's ID line 4 and dataset 15 holds only the campaign's points.
+//!
+//! **The exponential window.** The FRFs are exported without the response window's added
+//! decay: each estimated mode's term R/(iω − λ) + R*/(iω − λ*) is moved from the windowed
+//! pole λ − σ back to the structure's λ, the rest of the measured FRF (noise, residual terms,
+//! modes outside the band) kept as measured (an exponential window multiplies the impulse
+//! response by e^{−σt}: it shifts every pole by −σ and leaves the residues). ID line 2 says
+//! so and gives σ.
+//!
+//! **Modes.** Where the campaign's shapes at the points are mass-normalised, dataset 55 holds
+//! them as normal modes (analysis type 2, modal mass 1 kg, the viscous damping ratio): real,
+//! 1/√kg. Otherwise complex modes (analysis type 3, the eigenvalue), unit shapes, at the
+//! points or (without shapes at the points) at node 1000 + k for FRF k.
+//!
+//! `--uff-binary` writes the datasets 58 as 58b (little-endian IEEE doubles after the
+//! header, as Testlab and pyuff write them).
 
-use crate::modal::{ModalEstimate, TestFrfs};
+use super::uff_records::{
+    frf_dataset, geometry_dataset, mode_dataset, units_dataset, FrfRecord, ModeRecord,
+};
+use crate::campaign::MeasuredShapes;
+use crate::modal::{FrfKind, ModalEstimate, TestFrfs};
+use crate::signal::analysis::{ChainData, FileResult};
+use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::fmt::Write as _;
 
-/// The UFF text: datasets 58 for `test`'s FRFs, then datasets 55 for `estimate`'s modes.
-pub fn uff_text(test: &TestFrfs, estimate: &ModalEstimate) -> String {
-    let mut out = String::new();
-    let (f0, df) = match test.frequencies_hz.as_slice() {
+/// How the datasets 58 are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum UffEncoding {
+    /// ASCII dataset 58.
+    #[default]
+    Ascii,
+    /// Binary dataset 58b.
+    Binary,
+}
+
+/// A node of the file: its number and the name written beside it (a point, or `hammer`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UffNode {
+    /// Node number.
+    pub number: i64,
+    /// Point name (record 6's entity name, 10 characters at most there).
+    pub name: String,
+}
+
+/// Where one FRF was hit and measured, and its units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UffFrf {
+    /// Response node.
+    pub response: UffNode,
+    /// Reference (hit) node.
+    pub reference: UffNode,
+    /// The response channel's unit (`m/s^2`, `g`, or empty).
+    pub response_unit: String,
+    /// The force channel's unit (`N`, or empty).
+    pub force_unit: String,
+}
+
+/// A point of the geometry (dataset 15).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UffPoint {
+    /// Its node.
+    pub node: UffNode,
+    /// Position along the shaft, m from its left end.
+    pub x_m: f64,
+}
+
+/// Everything one UFF file of a test holds.
+#[derive(Debug, Clone)]
+pub struct UffContent<'a> {
+    /// The FRFs as fitted (with the window's decay, which the export removes).
+    pub test: &'a TestFrfs,
+    /// The modes.
+    pub estimate: &'a ModalEstimate,
+    /// Per FRF of `test`, its nodes and units.
+    pub frfs: Vec<UffFrf>,
+    /// The campaign's points (empty without a campaign).
+    pub points: Vec<UffPoint>,
+    /// The shapes at the points, where the campaign has them.
+    pub shapes: Option<&'a MeasuredShapes>,
+    /// ASCII or binary datasets 58.
+    pub encoding: UffEncoding,
+}
+
+/// The unit of each FRF's response channel and of its force, from the analysed recordings
+/// (empty where the file gives none, or for measured FRFs).
+pub fn frf_units<'f>(
+    test: &TestFrfs,
+    files: impl IntoIterator<Item = &'f FileResult> + Clone,
+) -> Vec<(String, String)> {
+    test.labels
+        .iter()
+        .map(|(source, channel)| {
+            let spectra = files.clone().into_iter().find_map(|f| match &f.data {
+                ChainData::Spectra(s) if &f.source == source => Some(s),
+                _ => None,
+            });
+            spectra
+                .map(|s| {
+                    let unit = s
+                        .responses
+                        .iter()
+                        .find(|c| &c.name == channel)
+                        .map(|c| c.unit.clone())
+                        .unwrap_or_default();
+                    (unit, s.force_unit.clone().unwrap_or_default())
+                })
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+impl<'a> UffContent<'a> {
+    /// A test without a campaign (`peaks --uff`): node k is FRF k's response, the reference
+    /// node 0; the units from `files`.
+    pub fn without_points(
+        test: &'a TestFrfs,
+        estimate: &'a ModalEstimate,
+        files: &[FileResult],
+    ) -> Self {
+        let frfs = frf_units(test, files)
+            .into_iter()
+            .enumerate()
+            .map(|(k, (response_unit, force_unit))| UffFrf {
+                response: UffNode {
+                    number: k as i64 + 1,
+                    name: format!("frf{}", k + 1),
+                },
+                reference: UffNode {
+                    number: 0,
+                    name: "hammer".into(),
+                },
+                response_unit,
+                force_unit,
+            })
+            .collect();
+        UffContent {
+            test,
+            estimate,
+            frfs,
+            points: Vec::new(),
+            shapes: None,
+            encoding: UffEncoding::Ascii,
+        }
+    }
+
+    /// The node of point `name` in [`UffContent::points`].
+    pub fn node_of(&self, name: &str) -> Option<&UffNode> {
+        self.points
+            .iter()
+            .map(|p| &p.node)
+            .find(|n| n.name == name)
+    }
+}
+
+/// The campaign's points numbered along the shaft (by position, then name) from node 1.
+pub fn number_points(points: &[(String, f64)]) -> Vec<UffPoint> {
+    let mut sorted: Vec<&(String, f64)> = points.iter().collect();
+    sorted.sort_by(|a, b| a.1.total_cmp(&b.1).then_with(|| a.0.cmp(&b.0)));
+    sorted
+        .into_iter()
+        .enumerate()
+        .map(|(k, (name, x))| UffPoint {
+            node: UffNode {
+                number: k as i64 + 1,
+                name: name.clone(),
+            },
+            x_m: *x,
+        })
+        .collect()
+}
+
+/// FRF `k` of `c.test` with the window's added decay taken out of every estimated mode's
+/// term (see the module's comment).
+pub fn without_window_decay(c: &UffContent, k: usize) -> Vec<Complex64> {
+    let sigma = c.test.added_decay_rate;
+    let h = &c.test.frfs[k];
+    if sigma == 0.0 {
+        return h.clone();
+    }
+    let term = |s: Complex64, r: Complex64, l: Complex64| r / (s - l) + r.conj() / (s - l.conj());
+    c.test
+        .frequencies_hz
+        .iter()
+        .zip(h)
+        .map(|(f, v)| {
+            let s = Complex64::new(0.0, 2.0 * PI * f);
+            c.estimate.modes.iter().fold(*v, |acc, m| {
+                let Some(r) = m.shape.get(k) else { return acc };
+                let r = Complex64::new(r.residue_re, r.residue_im);
+                let l = m.lambda();
+                acc + term(s, r, l) - term(s, r, l - sigma)
+            })
+        })
+        .collect()
+}
+
+/// The file's bytes: 164, 15 (campaign points), 58 per FRF, 55 per mode.
+pub fn uff_bytes(c: &UffContent) -> Vec<u8> {
+    let mut out: Vec<u8> = Vec::new();
+    units_dataset(&mut out);
+    if !c.points.is_empty() {
+        geometry_dataset(&mut out, &c.points);
+    }
+    let (f0, df) = match c.test.frequencies_hz.as_slice() {
         [a, b, ..] => (*a, b - a),
         [a] => (*a, 0.0),
         [] => (0.0, 0.0),
     };
-    for (k, (h, (rec, ch))) in test.frfs.iter().zip(&test.labels).enumerate() {
-        frf_dataset(&mut out, test, k + 1, h, &format!("{rec} {ch}"), f0, df);
+    let mapping = if c.points.is_empty() {
+        "nodes: node k is FRF k, reference node 0 the hammer".to_string()
+    } else {
+        let list: Vec<String> = c
+            .points
+            .iter()
+            .map(|p| format!("{}={}", p.node.number, p.node.name))
+            .collect();
+        format!("nodes: {}", list.join(" "))
+    };
+    for (k, ((rec, ch), info)) in c.test.labels.iter().zip(&c.frfs).enumerate() {
+        let values = without_window_decay(c, k);
+        let kind = FrfKind::from_si_units(&info.response_unit, &info.force_unit);
+        frf_dataset(
+            &mut out,
+            &FrfRecord {
+                label: format!("{rec} {ch}"),
+                note: format!(
+                    "rotormodal {}; exp. window decay {:.6e} 1/s removed",
+                    if c.test.response_only {
+                        "free decay (no force)"
+                    } else {
+                        "FRF H1"
+                    },
+                    c.test.added_decay_rate
+                ),
+                mapping: mapping.clone(),
+                info,
+                kind,
+                f0,
+                df,
+                values: &values,
+            },
+            c.encoding,
+        );
     }
-    for (r, m) in estimate.modes.iter().enumerate() {
-        mode_dataset(&mut out, r + 1, m);
+    for (r, m) in c.estimate.modes.iter().enumerate() {
+        mode_dataset(&mut out, &mode_record(c, r, m));
     }
     out
 }
 
-/// Writes [`uff_text`] to `path`.
+/// Mode `r`'s dataset 55 content: mass-normalised at the points, unit shapes at the points,
+/// or unit shapes over the FRFs.
+fn mode_record(c: &UffContent, r: usize, m: &crate::modal::EstimatedMode) -> ModeRecord {
+    let at_points = c.shapes.and_then(|s| {
+        let p = s.modes.get(r)?;
+        let nodes: Option<Vec<i64>> = s
+            .points
+            .iter()
+            .map(|n| c.node_of(n).map(|n| n.number))
+            .collect();
+        Some((p, nodes?))
+    });
+    let (nodes, values, mass_normalised) = match at_points {
+        Some((p, nodes)) => match &p.mass_normalised {
+            Some(mn) => (
+                nodes,
+                mn.iter().map(|v| Complex64::new(*v, 0.0)).collect(),
+                true,
+            ),
+            None => (nodes, p.complex(), false),
+        },
+        None => {
+            let nodes = if c.points.is_empty() {
+                (1..=m.shape.len() as i64).collect()
+            } else {
+                (1..=m.shape.len() as i64).map(|k| 1000 + k).collect()
+            };
+            (
+                nodes,
+                m.shape.iter().map(|s| Complex64::new(s.re, s.im)).collect(),
+                false,
+            )
+        }
+    };
+    ModeRecord {
+        number: r + 1,
+        frequency_hz: m.frequency_hz,
+        damping_ratio: m.damping_ratio,
+        mpc: m.mpc,
+        nodes,
+        values,
+        mass_normalised,
+    }
+}
+
+/// Writes [`uff_bytes`] to `path`.
 ///
 /// # Errors
 /// [`ReportError::Io`](super::campaign::ReportError::Io) when the file cannot be written.
 pub fn write_uff(
     path: &std::path::Path,
-    test: &TestFrfs,
-    estimate: &ModalEstimate,
+    content: &UffContent,
 ) -> Result<(), super::campaign::ReportError> {
-    std::fs::write(path, uff_text(test, estimate)).map_err(|e| super::campaign::ReportError::Io {
+    std::fs::write(path, uff_bytes(content)).map_err(|e| super::campaign::ReportError::Io {
         action: "write",
         path: path.display().to_string(),
         source: e,
     })
-}
-
-/// Dataset 58 of FRF `h` (point `node`, named `label`) on the even lines from `f0` by `df`.
-fn frf_dataset(
-    out: &mut String,
-    test: &TestFrfs,
-    node: usize,
-    h: &[num_complex::Complex64],
-    label: &str,
-    f0: f64,
-    df: f64,
-) {
-    // `write!` into a String cannot fail.
-    // The exponential window's decay is in the FRFs (the modes of the datasets 55 have
-    // it removed); ID line 2 says how much.
-    let _ = write!(
-        out,
-        "    -1\n    58\n{label}\nrotormodal {}; the response window adds {:.6e} 1/s to every pole\nNONE\nNONE\nNONE\n",
-        if test.response_only {
-            "free-decay spectrum (response-only)"
-        } else {
-            "FRF H1"
-        },
-        test.added_decay_rate
-    );
-    let _ = writeln!(
-        out,
-        "{:>5}{:>10}{:>5}{:>10} {:<10}{:>10}{:>4} {:<10}{:>10}{:>4}",
-        4, node, 1, 0, "point", node, 3, "hammer", 0, 3
-    );
-    let _ = writeln!(
-        out,
-        "{:>10}{:>10}{:>10}{:>13.5E}{:>13.5E}{:>13.5E}",
-        6,
-        h.len(),
-        1,
-        f0,
-        df,
-        0.0
-    );
-    // Records 8 to 11: abscissa (18 frequency), numerator (12 acceleration), denominator (13
-    // excitation force), z axis (none).
-    for (kind, axis, unit) in [
-        (18, "Frequency", "Hz"),
-        (12, "Response", "response unit"),
-        (13, "Force", "N"),
-        (0, "NONE", "NONE"),
-    ] {
-        let _ = writeln!(
-            out,
-            "{kind:>10}{:>5}{:>5}{:>5} {axis:<20} {unit:<20}",
-            0, 0, 0
-        );
-    }
-    for pair in h.chunks(2) {
-        for v in pair {
-            let _ = write!(out, "{:>20.11E}{:>20.11E}", v.re, v.im);
-        }
-        out.push('\n');
-    }
-    out.push_str("    -1\n");
-}
-
-/// Dataset 55 of mode `number`: its eigenvalue and its shape, node k's z from component k.
-fn mode_dataset(out: &mut String, number: usize, m: &crate::modal::EstimatedMode) {
-    let w = 2.0 * PI * m.frequency_hz;
-    let (re, im) = (
-        -m.damping_ratio * w,
-        w * (1.0 - m.damping_ratio.powi(2)).sqrt(),
-    );
-    let _ = writeln!(
-        out,
-        "    -1\n    55\nrotormodal mode {} {:.6} Hz\ndamping ratio {:.6e}, MPC {:.4}\nNONE\nNONE\nNONE",
-        number,
-        m.frequency_hz,
-        m.damping_ratio,
-        m.mpc
-    );
-    // Structural model, complex eigenvalue analysis, three translations per node (the
-    // measured direction is z, direction 3 of the datasets 58: what other tools read),
-    // displacement, complex single precision.
-    let _ = writeln!(
-        out,
-        "{:>10}{:>10}{:>10}{:>10}{:>10}{:>10}",
-        1, 3, 2, 8, 5, 3
-    );
-    let _ = writeln!(out, "{:>10}{:>10}{:>10}{:>10}", 2, 6, 1, number);
-    let _ = writeln!(
-        out,
-        "{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}",
-        re, im, 0.0, 0.0, 0.0, 0.0
-    );
-    for (k, c) in m.shape.iter().enumerate() {
-        let _ = writeln!(
-            out,
-            "{:>10}\n{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}{:>13.5E}",
-            k + 1,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            c.re,
-            c.im
-        );
-    }
-    out.push_str("    -1\n");
 }

@@ -58,7 +58,7 @@ pub fn modal_terms(
             return Err(ModelError::setting(name, "", expected, found));
         }
     }
-    let (hit_m, response_m) = (hit.x_m, response.x_m);
+    let (hit_m, response_m) = (rotor.snap(hit).x_m, rotor.snap(response).x_m);
     if damping.is_empty() || damping.iter().any(|z| !(*z > 0.0 && *z < 1.0)) {
         return Err(ModelError::setting(
             Setting::Damping,
