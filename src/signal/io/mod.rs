@@ -5,6 +5,7 @@ mod lvm;
 mod npy;
 mod uff;
 mod uff55;
+mod uff_binary;
 mod wav;
 
 use super::error::SignalError;

@@ -6,8 +6,10 @@
 //! data type (9 reaction force and 13 excitation force mark the hammer channel). FRFs are
 //! read as measured FRFs; time responses (Testlab and pyuff throughput exports) as a
 //! recording, one channel per dataset, named by its node and direction. Other functions
-//! (spectra, coherences) are refused. Binary 58b datasets are recognised and refused.
+//! (spectra, coherences) are refused. Binary 58b datasets are read alike
+//! ([`super::uff_binary`]).
 
+use super::uff_binary::{split_binary, MARK};
 use super::RawRecording;
 use crate::signal::error::SignalError;
 use crate::signal::recording::{Channel, MeasuredFrf};
@@ -225,11 +227,19 @@ fn dataset58(
     h: usize,
     index: usize,
     name: &str,
+    blocks: &[Vec<f64>],
 ) -> Result<(Dataset, usize), SignalError> {
     let head = header58(lines, h, name)?;
     let mut values: Vec<f64> = Vec::new();
     let mut j = h + 11;
     while j < lines.len() && lines[j].trim() != "-1" {
+        if let Some(k) = lines[j].strip_prefix(MARK) {
+            if let Some(b) = k.trim().parse::<usize>().ok().and_then(|k| blocks.get(k)) {
+                values.extend_from_slice(b);
+                j += 1;
+                continue;
+            }
+        }
         for tok in lines[j].split_whitespace() {
             let v: f64 = fortran_number(tok).ok_or_else(|| {
                 SignalError::line(name, j + 1, format!("expected a number, found `{tok}`"))
@@ -264,19 +274,20 @@ pub(super) fn fortran_number(token: &str) -> Option<f64> {
     token.replace(['D', 'd'], "E").parse().ok()
 }
 
-/// The text of a UFF file (bytes that are not UTF-8 replaced: only ASCII fields are read).
-pub(super) fn read_text(path: &Path, name: &str) -> Result<String, SignalError> {
+/// The text of a UFF file (bytes that are not UTF-8 replaced: only ASCII fields are read),
+/// each binary 58b's data replaced by a mark line, and the decoded binary blocks.
+pub(super) fn read_text(path: &Path, name: &str) -> Result<(String, Vec<Vec<f64>>), SignalError> {
     let bytes = std::fs::read(path).map_err(|e| SignalError::Io {
         path: name.to_string(),
         source: e,
     })?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    split_binary(&bytes, name)
 }
 
 /// Reads the ASCII datasets 58 of a UFF file (other datasets are skipped): FRFs, or time
 /// responses that make one recording.
 pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
-    let text = read_text(path, name)?;
+    let (text, blocks) = read_text(path, name)?;
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     let mut times: Vec<TimeData> = Vec::new();
@@ -290,14 +301,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             break;
         };
         let id = id_line.split_whitespace().next().unwrap_or("");
-        if id == "58b" {
-            return Err(SignalError::line(
-                name,
-                i + 2,
-                "binary UFF dataset 58b is not supported; export the FRFs as ASCII dataset 58",
-            ));
-        }
-        if id != "58" {
+        if id != "58" && id != "58b" {
             // Skip other datasets to their closing -1.
             let mut j = i + 2;
             while j < lines.len() && lines[j].trim() != "-1" {
@@ -306,7 +310,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             i = j + 1;
             continue;
         }
-        let (d, end) = dataset58(&lines, i + 2, out.len() + 1, name)?;
+        let (d, end) = dataset58(&lines, i + 2, out.len() + 1, name, &blocks)?;
         match d {
             Dataset::Time(t) => times.push(t),
             Dataset::Frf(f) => out.push(f),

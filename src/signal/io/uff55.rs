@@ -44,7 +44,7 @@ fn numbers(line: &str, name: &str, at: usize) -> Result<Vec<f64>, SignalError> {
 /// analysis type other than normal modes (2) or complex eigenvalues (3), no dataset 55.
 pub fn read_uff_modes(path: &Path) -> Result<Vec<UffMode>, SignalError> {
     let name = path.display().to_string();
-    let text = read_text(path, &name)?;
+    let (text, _) = read_text(path, &name)?;
     let lines: Vec<&str> = text.lines().collect();
     let mut modes = Vec::new();
     let mut i = 0;
