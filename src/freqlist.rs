@@ -1,6 +1,7 @@
 //! Lists of reference frequencies (a published table, a measured list): CSV or plain text with
 //! one frequency per line or a `frequency_hz` column, or JSON (an array of numbers, or an object
-//! with `frequencies_hz`, as `peaks` and `modes` print).
+//! with `frequencies_hz`, as `peaks` and `modes` print), or a Universal File's datasets 55
+//! (modes, as `run`'s test.uff and other modal tools write them).
 
 use std::path::Path;
 
@@ -39,12 +40,20 @@ fn fail(path: &Path, message: impl Into<String>) -> FrequencyListError {
 /// [`FrequencyListError`] when the file cannot be read or holds anything but positive,
 /// finite frequencies.
 pub fn read(path: &Path) -> Result<Vec<f64>, FrequencyListError> {
-    let text = std::fs::read_to_string(path).map_err(|e| FrequencyListError::Io {
+    let bytes = std::fs::read(path).map_err(|e| FrequencyListError::Io {
         path: path.display().to_string(),
         source: e,
     })?;
+    let text = String::from_utf8_lossy(&bytes);
     let trimmed = text.trim_start();
-    let values = if trimmed.starts_with('[') || trimmed.starts_with('{') {
+    let values = if trimmed.starts_with("-1") && trimmed.lines().next().map(str::trim) == Some("-1") {
+        // A Universal File: its modes' frequencies (datasets 55).
+        crate::signal::io::read_uff_modes(path)
+            .map_err(|e| fail(path, strip_path(&e.to_string(), path)))?
+            .iter()
+            .map(|m| m.frequency_hz)
+            .collect()
+    } else if trimmed.starts_with('[') || trimmed.starts_with('{') {
         from_json(&text, path)?
     } else {
         from_text(&text, path)?
@@ -64,6 +73,12 @@ pub fn read(path: &Path) -> Result<Vec<f64>, FrequencyListError> {
         }
     }
     Ok(values)
+}
+
+/// `message` without a leading `path: ` (the error adds it again).
+fn strip_path(message: &str, path: &Path) -> String {
+    let p = format!("{}: ", path.display());
+    message.strip_prefix(&p).unwrap_or(message).to_string()
 }
 
 /// A JSON array of numbers, or an object with a `frequencies_hz` array (as `modes` and

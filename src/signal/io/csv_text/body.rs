@@ -1,6 +1,7 @@
 //! The numeric body of delimited text: streamed in blocks cut at line ends, each block split
 //! by hand and parsed with `fast-float2` on every core.
 
+use super::cells::{parse_cell, CellRules};
 use super::{io_err, read_full, split, trim, Delim, BLOCK};
 use crate::signal::error::SignalError;
 
@@ -10,7 +11,7 @@ pub(super) fn stream_body(
     file: &mut std::fs::File,
     start: usize,
     size: usize,
-    delim: Delim,
+    (delim, rules): (Delim, CellRules),
     ncol: usize,
     first_line: usize,
     path: &str,
@@ -58,7 +59,15 @@ pub(super) fn stream_body(
             let rows = (size - start) / per_row + 16;
             columns.iter_mut().for_each(|c| c.reserve(rows));
         }
-        line += parse_body(&block[..end], delim, ncol, line, path, names, &mut columns)?;
+        line += parse_body(
+            &block[..end],
+            (delim, rules),
+            ncol,
+            line,
+            path,
+            names,
+            &mut columns,
+        )?;
         block.drain(..end);
         if n == 0 {
             break;
@@ -71,7 +80,7 @@ pub(super) fn stream_body(
 /// boundaries (the first chunk straight into `out`); returns the number of lines.
 pub(super) fn parse_body(
     body: &[u8],
-    delim: Delim,
+    (delim, rules): (Delim, CellRules),
     ncol: usize,
     first_line: usize,
     path: &str,
@@ -100,11 +109,12 @@ pub(super) fn parse_body(
                 s.spawn(move || {
                     let mut cols: Vec<Vec<f64>> =
                         vec![Vec::with_capacity(c.len() / (ncol * 10).max(1)); ncol];
-                    parse_chunk_into(c, delim, ncol, names, &mut cols).map(|n| (n, cols))
+                    parse_chunk_into(c, (delim, rules), ncol, names, &mut cols)
+                        .map(|n| (n, cols))
                 })
             })
             .collect();
-        let head = parse_chunk_into(first, delim, ncol, names, out);
+        let head = parse_chunk_into(first, (delim, rules), ncol, names, out);
         let tail: Vec<_> = handles
             .into_iter()
             .map(|h| {
@@ -136,7 +146,7 @@ pub(super) fn parse_body(
 /// and where it gives up, the careful one that names the line and the problem.
 fn parse_chunk_into(
     chunk: &[u8],
-    delim: Delim,
+    (delim, rules): (Delim, CellRules),
     ncol: usize,
     names: &[String],
     cols: &mut [Vec<f64>],
@@ -150,7 +160,7 @@ fn parse_chunk_into(
             c.truncate(l);
         }
     }
-    parse_chunk(chunk, delim, ncol, names, cols)?;
+    parse_chunk(chunk, (delim, rules), ncol, names, cols)?;
     Ok(chunk.iter().filter(|b| **b == b'\n').count())
 }
 
@@ -233,7 +243,7 @@ pub(super) fn parse_chunk_fast(chunk: &[u8], d: u8, cols: &mut [Vec<f64>]) -> Op
 
 pub(super) fn parse_chunk(
     chunk: &[u8],
-    delim: Delim,
+    (delim, rules): (Delim, CellRules),
     ncol: usize,
     names: &[String],
     cols: &mut [Vec<f64>],
@@ -255,7 +265,7 @@ pub(super) fn parse_chunk(
                     format!("expected {ncol} values like the header, found {n}"),
                 ));
             }
-            let v: f64 = fast_float2::parse(cell).map_err(|_| {
+            let v: f64 = parse_cell(cell, rules).ok_or_else(|| {
                 (
                     i,
                     format!(

@@ -6,8 +6,10 @@
 //! all of a recording, is split by hand and parsed with `fast-float2` on every core.
 
 mod body;
+mod cells;
 
 use super::{rate_from_time, RawRecording, ReadOptions};
+use cells::{is_timestamp, parse_cell, units_row, CellRules};
 use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
@@ -43,7 +45,7 @@ impl<'a> Iterator for Cells<'a> {
             return None;
         }
         match self.delim {
-            Delim::Byte(b) => match self.rest.iter().position(|c| *c == b) {
+            Delim::Byte(b) => match cell_end(self.rest, b) {
                 Some(p) => {
                     let cell = &self.rest[..p];
                     self.rest = &self.rest[p + 1..];
@@ -68,6 +70,17 @@ impl<'a> Iterator for Cells<'a> {
     }
 }
 
+/// Where the cell at the start of `rest` ends: the first `delim` outside double quotes (an
+/// Excel-quoted `"0,125"` keeps its comma).
+fn cell_end(rest: &[u8], delim: u8) -> Option<usize> {
+    let start = rest.iter().position(|c| *c != b' ' && *c != b'\t' || *c == delim)?;
+    if rest[start] != b'"' {
+        return rest.iter().position(|c| *c == delim);
+    }
+    let close = rest[start + 1..].iter().position(|c| *c == b'"')? + start + 1;
+    rest[close..].iter().position(|c| *c == delim).map(|p| p + close)
+}
+
 fn split(line: &[u8], delim: Delim) -> Cells<'_> {
     Cells {
         rest: line,
@@ -88,23 +101,26 @@ fn trim(s: &[u8]) -> &[u8] {
     &s[start..end.max(start)]
 }
 
+/// How the cells of a file delimited by `delim` are read: a comma is a decimal comma where
+/// it cannot separate cells.
+fn rules(delim: Delim) -> CellRules {
+    CellRules {
+        decimal_comma: delim != Delim::Byte(b','),
+    }
+}
+
 /// Whether a line is a row of numbers (an empty last field after a trailing delimiter
-/// allowed).
+/// allowed; quoted numbers, decimal commas and timestamps count).
 fn numeric_line(line: &str) -> bool {
-    let cells: Vec<&str> = match detect(line) {
-        Delim::Byte(b) => line.split(b as char).collect(),
-        Delim::Whitespace => line.split_whitespace().collect(),
-    };
+    let delim = detect(line);
+    let cells: Vec<&[u8]> = split(line.as_bytes(), delim).collect();
     let n = cells.len();
-    let cells = if n > 1 && cells[n - 1].trim().is_empty() {
+    let cells = if n > 1 && cells[n - 1].is_empty() {
         &cells[..n - 1]
     } else {
         &cells[..]
     };
-    !cells.is_empty()
-        && cells
-            .iter()
-            .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok())
+    !cells.is_empty() && cells.iter().all(|c| parse_cell(c, rules(delim)).is_some())
 }
 
 /// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`.
@@ -127,7 +143,22 @@ fn name_unit(cell: &str) -> (String, String) {
 fn time_factor(name: &str, unit: &str) -> Option<f64> {
     let n = name.to_ascii_lowercase();
     let u = unit.to_ascii_lowercase();
-    let base = ["time", "t", "x_value", "seconds", "sec"];
+    let base = [
+        "time",
+        "t",
+        "x_value",
+        "seconds",
+        "sec",
+        "x-axis",
+        "x axis",
+        "timestamp",
+        "time stamp",
+        "datetime",
+        "date/time",
+        "date time",
+        "date_time",
+        "zeit",
+    ];
     let (stem, suffix) = match n.rsplit_once('_') {
         Some((a, b)) if ["s", "ms", "us"].contains(&b) => (a.to_string(), b.to_string()),
         _ => (n.clone(), String::new()),
@@ -207,10 +238,11 @@ fn find_header<'a>(
     text: &'a str,
     name: &str,
     notes: &mut Vec<String>,
-) -> Result<Header<'a>, SignalError> {
+) -> Result<Found<'a>, SignalError> {
     let mut offset = 0;
     let mut first_text: Option<Header> = None;
     let mut last_text: Option<Header> = None;
+    let mut above: Option<Header> = None;
     let mut skipped = 0usize;
     let mut data: Option<Header> = None;
     for (i, line) in text.split_inclusive('\n').enumerate() {
@@ -231,15 +263,18 @@ fn find_header<'a>(
             if first_text.is_none() {
                 first_text = Some(Header { ..here });
             }
+            above = last_text.take();
             last_text = Some(here);
         }
         offset += line.len();
     }
+    let first_data = data.as_ref().map(|d| d.text);
     let chosen = match (data, last_text) {
         (Some(_), Some(h)) => Some(h),
         (Some(d), None) => Some(d),
         (None, _) => {
             skipped = 0;
+            above = None;
             first_text.as_ref().map(|h| Header { ..*h })
         }
     };
@@ -256,7 +291,19 @@ fn find_header<'a>(
                 .collect::<String>()
         ));
     }
-    Ok(header)
+    Ok(Found {
+        header,
+        above,
+        first_data,
+    })
+}
+
+/// The header row, the text line above it (the names, where the header row is a row of
+/// units) and the first row of numbers.
+struct Found<'a> {
+    header: Header<'a>,
+    above: Option<Header<'a>>,
+    first_data: Option<&'a str>,
 }
 
 /// The cells of the header line, a trailing empty field (a delimiter at the end of every
@@ -326,10 +373,50 @@ fn names_units(
     Ok((names, units))
 }
 
+/// Names and units from the header cells, or, where the header row is a row of units
+/// (`s,N,m/s^2` under the names: Testlab, catman), the names from the line above it and the
+/// units from this row (a unit in a name's brackets wins).
+fn names_and_units(
+    found: &Found,
+    cells: &[String],
+    delim: Delim,
+    name: &str,
+    notes: &mut Vec<String>,
+) -> Result<(Vec<String>, Vec<String>), SignalError> {
+    let above = match &found.above {
+        Some(a) if units_row(cells) => a,
+        _ => return names_units(cells, name, found.header.line),
+    };
+    let name_cells = header_cells(above, delim, name)?;
+    if name_cells.len() != cells.len() {
+        return names_units(cells, name, found.header.line);
+    }
+    let (names, own) = names_units(&name_cells, name, above.line)?;
+    let units = own
+        .into_iter()
+        .zip(cells)
+        .map(|(u, c)| {
+            if u.is_empty() {
+                name_unit(&format!("x [{}]", c.trim().trim_matches(['[', ']', '(', ')'])))
+                    .1
+            } else {
+                u
+            }
+        })
+        .collect();
+    // The names line is no metadata: drop the note that counted it as such.
+    notes.retain(|n| !n.starts_with("skipped 1 line(s)"));
+    notes.push(format!(
+        "line {}: a row of units under the channel names",
+        found.header.line
+    ));
+    Ok((names, units))
+}
+
 /// The sample rate: from the time column (in its stated unit, or `time_unit`), overridden by
 /// a given rate that differs from it (noted), or the given rate alone.
 fn sample_rate(
-    time: Option<usize>,
+    time: Option<(usize, bool)>,
     names: &[String],
     units: &[String],
     columns: &[Vec<f64>],
@@ -337,7 +424,7 @@ fn sample_rate(
     name: &str,
     notes: &mut Vec<String>,
 ) -> Result<f64, SignalError> {
-    let Some(t) = time else {
+    let Some((t, stamped)) = time else {
         return o.sample_rate_hz.ok_or_else(|| {
             SignalError::format(
                 name,
@@ -350,12 +437,20 @@ fn sample_rate(
         });
     };
     let stated = time_factor(&names[t], &units[t]).unwrap_or(1.0);
-    let f = o.time_unit.map_or(stated, |u| u.seconds());
-    let ts: Vec<f64> = columns[t].iter().map(|x| x * f).collect();
+    let f = if stamped {
+        1.0
+    } else {
+        o.time_unit.map_or(stated, |u| u.seconds())
+    };
+    // Timestamps count from 2000: from the first, so the spacing check's allowance for
+    // printed rounding (relative to the time) stays that of a recording's seconds.
+    let t0 = if stamped { columns[t][0] } else { 0.0 };
+    let ts: Vec<f64> = columns[t].iter().map(|x| (x - t0) * f).collect();
     let r = rate_from_time(&ts, name, &format!("time column `{}`", names[t]))?;
     // A bare `Time` column in milliseconds reads as a rate a thousand times too low, and no
     // impact test is sampled below 50 Hz.
-    let bare = o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
+    let bare =
+        !stamped && o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
     if bare && o.sample_rate_hz.is_none() && r < 50.0 && r * 1e3 >= 100.0 {
         return Err(SignalError::format(
             name,
@@ -387,22 +482,21 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     read_full(&mut file, &mut head).map_err(|e| io_err(name, e))?;
     let text = head_text(&head, name)?;
     let mut notes = Vec::new();
-    let header = find_header(text, name, &mut notes)?;
+    let found = find_header(text, name, &mut notes)?;
+    let header = &found.header;
     let offset = header.offset;
     if size > head.len() && !text[offset..].contains('\n') {
         return Err(SignalError::line(name, header.line, "the first line is longer than 1 MB; a recording's header row names its channels (this looks like far too many columns, or no line breaks)"));
     }
     let delim = detect(header.text);
-    let cells = header_cells(&header, delim, name)?;
-    let numeric = cells
-        .iter()
-        .all(|c| fast_float2::parse::<f64, _>(c.trim()).is_ok());
+    let cells = header_cells(header, delim, name)?;
+    let numeric = numeric_line(header.text);
     let (names, units, body_start, first_data_line) = if numeric {
         let n = cells.len();
         let names = (0..n).map(|i| format!("ch{i}")).collect();
         (names, vec![String::new(); n], offset, header.line)
     } else {
-        let (names, units) = names_units(&cells, name, header.line)?;
+        let (names, units) = names_and_units(&found, &cells, delim, name, &mut notes)?;
         let after = offset
             + text[offset..]
                 .find('\n')
@@ -413,7 +507,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         &mut file,
         body_start,
         size,
-        delim,
+        (delim, rules(delim)),
         names.len(),
         first_data_line,
         name,
@@ -422,11 +516,19 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
     if columns[0].is_empty() {
         return Err(SignalError::format(name, "a header but no data rows"));
     }
+    // A column of absolute timestamps is the time column whatever its name.
+    let stamps: Vec<bool> = found
+        .first_data
+        .map(|l| split(l.as_bytes(), delim).map(is_timestamp).collect())
+        .unwrap_or_default();
     let time = names
         .iter()
         .zip(&units)
-        .position(|(n, u)| time_factor(n, u).is_some());
-    let rate = sample_rate(time, &names, &units, &columns, o, name, &mut notes)?;
+        .position(|(n, u)| time_factor(n, u).is_some())
+        .or_else(|| stamps.iter().position(|s| *s));
+    let stamped = time.is_some_and(|t| stamps.get(t) == Some(&true));
+    let time_axis = time.map(|t| (t, stamped));
+    let rate = sample_rate(time_axis, &names, &units, &columns, o, name, &mut notes)?;
     let channels = names
         .into_iter()
         .zip(units)
@@ -459,7 +561,7 @@ mod tests {
         let text = "1.5, -2e-3 ,+3\r\n\n# note, 1, 2\n  4.25e+2,5,6 \r\n\r\n.5,-0.0,7E1\n8,9,10";
         let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
         let lines = parse_chunk_fast(text.as_bytes(), b',', &mut a).expect("fast path");
-        parse_chunk(text.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        parse_chunk(text.as_bytes(), (Delim::Byte(b','), CellRules::default()), 3, &names(3), &mut b).unwrap();
         assert_eq!(a, b);
         assert_eq!(a[0], vec![1.5, 425.0, 0.5, 8.0]);
         assert_eq!(lines, text.bytes().filter(|c| *c == b'\n').count());
@@ -467,7 +569,7 @@ mod tests {
         let trailing = "1,2,3,\n4,5,6, \r\n";
         let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
         parse_chunk_fast(trailing.as_bytes(), b',', &mut a).expect("fast path");
-        parse_chunk(trailing.as_bytes(), Delim::Byte(b','), 3, &names(3), &mut b).unwrap();
+        parse_chunk(trailing.as_bytes(), (Delim::Byte(b','), CellRules::default()), 3, &names(3), &mut b).unwrap();
         assert_eq!(a, b);
         assert_eq!(a[2], vec![3.0, 6.0]);
         // Anything else sends it back to the careful parser.
@@ -500,7 +602,7 @@ mod tests {
         let mut out = vec![Vec::new(); 3];
         let e = parse_body(
             body.as_bytes(),
-            Delim::Byte(b','),
+            (Delim::Byte(b','), CellRules::default()),
             3,
             2,
             "f.csv",
@@ -516,7 +618,7 @@ mod tests {
         let mut out = vec![Vec::new(); 3];
         let n = parse_body(
             body.as_bytes()[..body.len() - "5,oops,6\n7,8,9\n".len()].as_ref(),
-            Delim::Byte(b','),
+            (Delim::Byte(b','), CellRules::default()),
             3,
             2,
             "f.csv",
