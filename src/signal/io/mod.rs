@@ -239,7 +239,7 @@ fn looks_like_force(name: &str) -> bool {
             w == "f"
                 || w == "exc"
                 || w == "input"
-                || ["force", "hammer", "impact", "excitation", "load"]
+                || ["force", "hammer", "impact", "excitation", "load", "kraft"]
                     .iter()
                     .any(|k| w.starts_with(k))
         })
