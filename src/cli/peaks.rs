@@ -1,4 +1,4 @@
-use super::signal_args::SignalArgs;
+use super::signal_args::{with_stdin, InputFormat, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
@@ -17,6 +17,9 @@ pub struct PeaksArgs {
     files: Vec<PathBuf>,
     #[command(flatten)]
     signal: SignalArgs,
+    /// What the recording read from standard input (`-`) is.
+    #[arg(long, value_enum)]
+    input_format: Option<InputFormat>,
     /// Keep the N strongest modes.
     #[arg(long)]
     count: Option<usize>,
@@ -75,16 +78,17 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     }
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(a.count)?;
+    let (_stdin, paths) = with_stdin(&a.files, a.input_format)?;
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
-            a.files
+            paths
                 .iter()
                 .map(|f| analyze_file(f, &read, &chain, &mut analyzer))
                 .collect::<Result<Vec<_>, _>>()?
         }
         // One frequency axis for all FRFs: one record length for every recording.
-        MethodArg::Lscf => analyze_test(&a.files, &read, &chain)?,
+        MethodArg::Lscf => analyze_test(&paths, &read, &chain)?,
     };
     for f in &files {
         for n in &f.notes {

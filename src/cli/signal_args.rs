@@ -168,3 +168,54 @@ pub enum TimeUnitArg {
     Ms,
     Us,
 }
+
+/// `--input-format`: what a recording read from standard input (`-`) is.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InputFormat {
+    Csv,
+    Tsv,
+    Txt,
+    Wav,
+    Lvm,
+    Npy,
+    Uff,
+}
+
+/// `files` with a `-` replaced by a file holding standard input (in a folder that lives as
+/// long as the returned guard), named `stdin.EXT` by `format`, which `-` requires.
+pub fn with_stdin(
+    files: &[std::path::PathBuf],
+    format: Option<InputFormat>,
+) -> anyhow::Result<(Option<tempfile::TempDir>, Vec<std::path::PathBuf>)> {
+    use anyhow::Context;
+    if !files.iter().any(|f| f.as_os_str() == "-") {
+        return Ok((None, files.to_vec()));
+    }
+    let Some(format) = format else {
+        return Err(UsageError(
+            "`-` reads a recording from standard input: say what it is with --input-format (csv, tsv, txt, wav, lvm, npy, uff)".into(),
+        )
+        .into());
+    };
+    let ext = format
+        .to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default();
+    let dir = tempfile::tempdir().context("cannot make a folder for standard input")?;
+    let path = dir.path().join(format!("stdin.{ext}"));
+    let mut out = std::fs::File::create(&path)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    std::io::copy(&mut std::io::stdin().lock(), &mut out)
+        .context("cannot read standard input")?;
+    let files = files
+        .iter()
+        .map(|f| {
+            if f.as_os_str() == "-" {
+                path.clone()
+            } else {
+                f.clone()
+            }
+        })
+        .collect();
+    Ok((Some(dir), files))
+}
