@@ -1,0 +1,62 @@
+"""A campaign's test.uff read by pyuff: the report's modes, the true damping (0.8 %, what the
+exciter's recordings were made with), the campaign's point names and the channels' units."""
+
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+pyuff = pytest.importorskip("pyuff", reason="pyuff is not installed (pip install pyuff)")
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("ROTORMODAL_BIN", str(ROOT / "target" / "release" / "rotormodal"))
+REC = ROOT / "recordings" / "exciter"
+
+
+def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path):
+    campaign = tmp_path / "test.toml"
+    campaign.write_text(
+        f'rotor = "{ROOT / "models" / "exciter.toml"}"\n'
+        "[points]\nA = 0.02\nB = 1.57\nC = 3.12\n"
+        + "".join(
+            f'[[recordings]]\nfile = "{REC / f}"\nhit = "{h}"\nresponse = "C"\n'
+            for f, h in [("hit-A.csv", "A"), ("hit-B.wav", "B"), ("hit-C.wav", "C")]
+        )
+        + "[signal]\nfmax = 1000.0\n"
+    )
+    out = tmp_path / "report"
+    run = subprocess.run(
+        [BIN, "run", str(campaign), "--out", str(out), "--format", "json", "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    assert run.returncode == 0, run.stderr
+    report = json.loads(run.stdout)
+    sets = pyuff.UFF(str(out / "test.uff")).read_sets()
+    by_type = {}
+    for s in sets:
+        by_type.setdefault(s["type"], []).append(s)
+    # Geometry: the three points along the shaft, m (dataset 164: SI).
+    assert by_type[164][0]["length"] == 1.0
+    geo = by_type[15][0]
+    assert list(geo["node_nums"]) == [1, 2, 3]
+    assert np.allclose(geo["x"], [0.02, 1.57, 3.12])
+    # FRFs: response C (node 3), reference the hit point; the driving point findable.
+    frfs = by_type[58]
+    names = [(f["rsp_ent_name"].strip(), f["ref_ent_name"].strip()) for f in frfs]
+    assert names == [("C", "A"), ("C", "B"), ("C", "C")]
+    driving = [f for f in frfs if f["rsp_node"] == f["ref_node"]]
+    assert len(driving) == 1 and driving[0]["ref_ent_name"].strip() == "C"
+    for f in frfs:
+        assert f["ordinate_axis_units_lab"].strip() == "m/s^2"
+        assert f["orddenom_axis_units_lab"].strip() == "N"
+    # Modes: the report's frequencies, the true damping within 0.5 %.
+    modes = by_type[55]
+    freqs = [m["freq"] for m in modes]
+    assert np.allclose(freqs, report["table2"]["frequencies_hz"], rtol=1e-5)
+    for m in modes:
+        assert abs(m["modal_damp_vis"] - 0.008) / 0.008 < 0.005, m["modal_damp_vis"]
+        assert list(m["node_nums"]) == [1, 2, 3]
