@@ -46,7 +46,8 @@ pub fn read(path: &Path) -> Result<Vec<f64>, FrequencyListError> {
     })?;
     let text = String::from_utf8_lossy(&bytes);
     let trimmed = text.trim_start();
-    let values = if trimmed.starts_with("-1") && trimmed.lines().next().map(str::trim) == Some("-1") {
+    let values = if trimmed.starts_with("-1") && trimmed.lines().next().map(str::trim) == Some("-1")
+    {
         // A Universal File: its modes' frequencies (datasets 55).
         crate::signal::io::read_uff_modes(path)
             .map_err(|e| fail(path, strip_path(&e.to_string(), path)))?

@@ -7,7 +7,8 @@ use rotormodal::signal::Role;
 
 fn check(file: &str) {
     let path = common::repo(&format!("tests/exports/{file}"));
-    let Input::Time(rec) = read(&path, &Default::default()).unwrap_or_else(|e| panic!("{file}: {e}"))
+    let Input::Time(rec) =
+        read(&path, &Default::default()).unwrap_or_else(|e| panic!("{file}: {e}"))
     else {
         panic!("{file}: a recording expected")
     };

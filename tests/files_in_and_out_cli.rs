@@ -44,13 +44,26 @@ fn standard_input_is_read_with_its_format_and_refused_without() {
     assert!(err.contains("--input-format"), "{err}");
     let out = assert_cmd::Command::cargo_bin("rotormodal")
         .unwrap()
-        .args(["peaks", "-", "--input-format", "csv", "--fmax", "1000", "--format", "json"])
+        .args([
+            "peaks",
+            "-",
+            "--input-format",
+            "csv",
+            "--fmax",
+            "1000",
+            "--format",
+            "json",
+        ])
         .current_dir(common::repo(""))
         .pipe_stdin(common::repo("recordings/exciter/hit-A.csv"))
         .unwrap()
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // Table 2's first measured frequency, as from the file itself.
     let f = common::floats(&v["frequencies_hz"]);
@@ -86,8 +99,22 @@ fn compare_against_a_uff_reads_its_modes() {
 #[test]
 fn a_point_at_the_shafts_free_end_is_on_the_shaft() {
     // The exciter's shaft is 3140 mm long.
-    let (code, _, err) = common::cli(&["modes", "models/exciter.toml", "--count", "2", "--at", "3.14"]);
+    let (code, _, err) = common::cli(&[
+        "modes",
+        "models/exciter.toml",
+        "--count",
+        "2",
+        "--at",
+        "3.14",
+    ]);
     assert_eq!(code, Some(0), "{err}");
-    let (code, _, err) = common::cli(&["modes", "models/exciter.toml", "--count", "2", "--at", "3.1401"]);
+    let (code, _, err) = common::cli(&[
+        "modes",
+        "models/exciter.toml",
+        "--count",
+        "2",
+        "--at",
+        "3.1401",
+    ]);
     assert_eq!(code, Some(2), "{err}");
 }

@@ -400,7 +400,9 @@ fn export_cases_for_the_side_by_side() {
         let seconds = t0.elapsed().as_secs_f64();
         std::fs::write(
             dir.join(format!("{slug}.uff")),
-            rotormodal::report::uff::uff_text(&test, &e),
+            rotormodal::report::uff::uff_bytes(
+                &rotormodal::report::uff::UffContent::without_points(&test, &e, &files),
+            ),
         )
         .unwrap();
         let truth = serde_json::json!({

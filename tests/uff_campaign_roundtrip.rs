@@ -60,7 +60,11 @@ fn a_campaigns_uff_gives_back_its_modes_points_units_and_true_damping() {
     assert_eq!(modes.len(), report.len());
     for (m, r) in modes.iter().zip(report) {
         let f = r["frequency_hz"].as_f64().unwrap();
-        assert!((m.frequency_hz - f).abs() / f < 1e-5, "{} vs {f}", m.frequency_hz);
+        assert!(
+            (m.frequency_hz - f).abs() / f < 1e-5,
+            "{} vs {f}",
+            m.frequency_hz
+        );
         // Mass-normalised shapes at the three points (nodes 1, 2, 3 along the shaft).
         assert_eq!(
             m.nodes.iter().map(|n| n.0).collect::<Vec<_>>(),
@@ -93,7 +97,14 @@ fn a_campaigns_uff_gives_back_its_modes_points_units_and_true_damping() {
             ];
             let mut args: Vec<&str> = vec!["peaks"];
             args.extend(files.iter().map(|f| f.to_str().unwrap()));
-            args.extend(["--fmax", "1000", "--format", "json", "--uff-binary", "--uff"]);
+            args.extend([
+                "--fmax",
+                "1000",
+                "--format",
+                "json",
+                "--uff-binary",
+                "--uff",
+            ]);
             args.push(b.to_str().unwrap());
             common::cli_json(&args);
             assert!(std::fs::read(&b).unwrap().windows(4).any(|w| w == b"58b "));

@@ -173,7 +173,9 @@ impl Responses {
             Responses::One(p) => (index == 0).then_some(p.as_str()),
             Responses::Each(e) => {
                 let by_name = e.iter().find_map(|r| match r {
-                    ResponseEntry::Channel { channel: c, point } if c.eq_ignore_ascii_case(channel) => {
+                    ResponseEntry::Channel { channel: c, point }
+                        if c.eq_ignore_ascii_case(channel) =>
+                    {
                         Some(point.as_str())
                     }
                     _ => None,

@@ -203,10 +203,9 @@ pub fn with_stdin(
         .unwrap_or_default();
     let dir = tempfile::tempdir().context("cannot make a folder for standard input")?;
     let path = dir.path().join(format!("stdin.{ext}"));
-    let mut out = std::fs::File::create(&path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    std::io::copy(&mut std::io::stdin().lock(), &mut out)
-        .context("cannot read standard input")?;
+    let mut out =
+        std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
+    std::io::copy(&mut std::io::stdin().lock(), &mut out).context("cannot read standard input")?;
     let files = files
         .iter()
         .map(|f| {

@@ -157,10 +157,7 @@ impl<'a> UffContent<'a> {
 
     /// The node of point `name` in [`UffContent::points`].
     pub fn node_of(&self, name: &str) -> Option<&UffNode> {
-        self.points
-            .iter()
-            .map(|p| &p.node)
-            .find(|n| n.name == name)
+        self.points.iter().map(|p| &p.node).find(|n| n.name == name)
     }
 }
 

@@ -75,7 +75,11 @@ fn numerator(kind: Option<FrfKind>) -> (i32, i32) {
 }
 
 fn field(s: &str, width: usize) -> String {
-    let s = if s.trim().is_empty() { "NONE" } else { s.trim() };
+    let s = if s.trim().is_empty() {
+        "NONE"
+    } else {
+        s.trim()
+    };
     s.chars().take(width).collect()
 }
 

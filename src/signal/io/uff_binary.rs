@@ -54,6 +54,9 @@ pub(super) fn split_binary(
     Ok((text, blocks))
 }
 
+/// ((offset of the data, values), offset after the data, header lines read).
+type Block = ((usize, Vec<f64>), usize, usize);
+
 /// The 58b block whose header lines start at `pos`: ((offset of the data, values), offset
 /// after the data, header lines read).
 fn binary_block(
@@ -62,7 +65,7 @@ fn binary_block(
     type_line: &str,
     name: &str,
     line_no: usize,
-) -> Result<((usize, Vec<f64>), usize, usize), SignalError> {
+) -> Result<Block, SignalError> {
     let fields: Vec<i64> = type_line[3..]
         .split_whitespace()
         .filter_map(|t| t.parse().ok())

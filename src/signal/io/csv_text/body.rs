@@ -109,8 +109,7 @@ pub(super) fn parse_body(
                 s.spawn(move || {
                     let mut cols: Vec<Vec<f64>> =
                         vec![Vec::with_capacity(c.len() / (ncol * 10).max(1)); ncol];
-                    parse_chunk_into(c, (delim, rules), ncol, names, &mut cols)
-                        .map(|n| (n, cols))
+                    parse_chunk_into(c, (delim, rules), ncol, names, &mut cols).map(|n| (n, cols))
                 })
             })
             .collect();

@@ -102,8 +102,8 @@ pub(super) fn units_row(cells: &[String]) -> bool {
 
 fn is_unit(cell: &str) -> bool {
     const SYMBOLS: &[&str] = &[
-        "s", "ms", "us", "µs", "sec", "n", "kn", "m", "mm", "um", "µm", "g", "kg", "v", "mv",
-        "pa", "kpa", "hz", "rad", "deg", "°", "lbf", "in", "ft", "pc", "c", "°c", "k",
+        "s", "ms", "us", "µs", "sec", "n", "kn", "m", "mm", "um", "µm", "g", "kg", "v", "mv", "pa",
+        "kpa", "hz", "rad", "deg", "°", "lbf", "in", "ft", "pc", "c", "°c", "k",
     ];
     let c = cell.trim().trim_matches('"').trim();
     let c = c
@@ -142,8 +142,14 @@ mod tests {
             decimal_comma: true,
         };
         assert_eq!(parse_cell(b" 0,125 ", r), Some(0.125));
-        assert_eq!(parse_cell(b"\"1,5E-3\"", CellRules::default()), Some(1.5e-3));
-        assert_eq!(parse_cell(b"\"1,234.5\"", CellRules::default()), Some(1234.5));
+        assert_eq!(
+            parse_cell(b"\"1,5E-3\"", CellRules::default()),
+            Some(1.5e-3)
+        );
+        assert_eq!(
+            parse_cell(b"\"1,234.5\"", CellRules::default()),
+            Some(1234.5)
+        );
         assert_eq!(parse_cell(b"0,125", CellRules::default()), None);
         assert!(units_row(&["s".into(), "N".into(), "m/s^2".into()]));
         assert!(units_row(&["[s]".into(), "[N]".into(), "[g]".into()]));

@@ -9,10 +9,10 @@ mod body;
 mod cells;
 
 use super::{rate_from_time, RawRecording, ReadOptions};
-use cells::{is_timestamp, parse_cell, units_row, CellRules};
 use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
+use cells::{is_timestamp, parse_cell, units_row, CellRules};
 use std::io::Read;
 use std::path::Path;
 
@@ -73,12 +73,17 @@ impl<'a> Iterator for Cells<'a> {
 /// Where the cell at the start of `rest` ends: the first `delim` outside double quotes (an
 /// Excel-quoted `"0,125"` keeps its comma).
 fn cell_end(rest: &[u8], delim: u8) -> Option<usize> {
-    let start = rest.iter().position(|c| *c != b' ' && *c != b'\t' || *c == delim)?;
+    let start = rest
+        .iter()
+        .position(|c| *c != b' ' && *c != b'\t' || *c == delim)?;
     if rest[start] != b'"' {
         return rest.iter().position(|c| *c == delim);
     }
     let close = rest[start + 1..].iter().position(|c| *c == b'"')? + start + 1;
-    rest[close..].iter().position(|c| *c == delim).map(|p| p + close)
+    rest[close..]
+        .iter()
+        .position(|c| *c == delim)
+        .map(|p| p + close)
 }
 
 fn split(line: &[u8], delim: Delim) -> Cells<'_> {
@@ -397,8 +402,11 @@ fn names_and_units(
         .zip(cells)
         .map(|(u, c)| {
             if u.is_empty() {
-                name_unit(&format!("x [{}]", c.trim().trim_matches(['[', ']', '(', ')'])))
-                    .1
+                name_unit(&format!(
+                    "x [{}]",
+                    c.trim().trim_matches(['[', ']', '(', ')'])
+                ))
+                .1
             } else {
                 u
             }
@@ -449,8 +457,7 @@ fn sample_rate(
     let r = rate_from_time(&ts, name, &format!("time column `{}`", names[t]))?;
     // A bare `Time` column in milliseconds reads as a rate a thousand times too low, and no
     // impact test is sampled below 50 Hz.
-    let bare =
-        !stamped && o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
+    let bare = !stamped && o.time_unit.is_none() && units[t].is_empty() && !names[t].contains('_');
     if bare && o.sample_rate_hz.is_none() && r < 50.0 && r * 1e3 >= 100.0 {
         return Err(SignalError::format(
             name,
@@ -561,7 +568,14 @@ mod tests {
         let text = "1.5, -2e-3 ,+3\r\n\n# note, 1, 2\n  4.25e+2,5,6 \r\n\r\n.5,-0.0,7E1\n8,9,10";
         let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
         let lines = parse_chunk_fast(text.as_bytes(), b',', &mut a).expect("fast path");
-        parse_chunk(text.as_bytes(), (Delim::Byte(b','), CellRules::default()), 3, &names(3), &mut b).unwrap();
+        parse_chunk(
+            text.as_bytes(),
+            (Delim::Byte(b','), CellRules::default()),
+            3,
+            &names(3),
+            &mut b,
+        )
+        .unwrap();
         assert_eq!(a, b);
         assert_eq!(a[0], vec![1.5, 425.0, 0.5, 8.0]);
         assert_eq!(lines, text.bytes().filter(|c| *c == b'\n').count());
@@ -569,7 +583,14 @@ mod tests {
         let trailing = "1,2,3,\n4,5,6, \r\n";
         let (mut a, mut b) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
         parse_chunk_fast(trailing.as_bytes(), b',', &mut a).expect("fast path");
-        parse_chunk(trailing.as_bytes(), (Delim::Byte(b','), CellRules::default()), 3, &names(3), &mut b).unwrap();
+        parse_chunk(
+            trailing.as_bytes(),
+            (Delim::Byte(b','), CellRules::default()),
+            3,
+            &names(3),
+            &mut b,
+        )
+        .unwrap();
         assert_eq!(a, b);
         assert_eq!(a[2], vec![3.0, 6.0]);
         // Anything else sends it back to the careful parser.
