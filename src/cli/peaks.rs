@@ -1,11 +1,12 @@
 use super::progress::Steps;
-use super::signal_args::SignalArgs;
+use super::signal_args::{with_stdin, InputFormat, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
 use rotormodal::modal::{analyze_test, estimate_files};
 use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
+use rotormodal::report::uff::{UffContent, UffEncoding};
 use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
 use std::path::PathBuf;
@@ -18,6 +19,9 @@ pub struct PeaksArgs {
     files: Vec<PathBuf>,
     #[command(flatten)]
     signal: SignalArgs,
+    /// What the recording read from standard input (`-`) is.
+    #[arg(long, value_enum)]
+    input_format: Option<InputFormat>,
     /// Keep the N strongest modes.
     #[arg(long)]
     count: Option<usize>,
@@ -28,6 +32,10 @@ pub struct PeaksArgs {
     /// datasets 55 (point k of the shapes is FRF k), for other modal tools.
     #[arg(long, value_name = "FILE.uff")]
     uff: Option<PathBuf>,
+    /// With --uff: the FRFs as binary datasets 58b (little-endian doubles), as Testlab and
+    /// pyuff write large files.
+    #[arg(long, requires = "uff")]
+    uff_binary: bool,
     /// SVG of the measured FRFs and their resynthesis from the estimated modes (with each
     /// FRF's fit error).
     #[arg(long, value_name = "FILE.svg")]
@@ -81,16 +89,17 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         ),
         "",
     );
+    let (_stdin, paths) = with_stdin(&a.files, a.input_format)?;
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
-            a.files
+            paths
                 .iter()
                 .map(|f| analyze_file(f, &read, &chain, &mut analyzer))
                 .collect::<Result<Vec<_>, _>>()?
         }
         // One frequency axis for all FRFs: one record length for every recording.
-        MethodArg::Lscf => analyze_test(&a.files, &read, &chain)?,
+        MethodArg::Lscf => analyze_test(&paths, &read, &chain)?,
     };
     for f in &files {
         for n in &f.notes {
@@ -144,7 +153,11 @@ fn estimate(
                 rotormodal::report::figures::resynthesis(p, &test, &e)?;
             }
             if let Some(p) = &a.uff {
-                rotormodal::report::uff::write_uff(p, &test, &e)?;
+                let mut content = UffContent::without_points(&test, &e, files);
+                if a.uff_binary {
+                    content.encoding = UffEncoding::Binary;
+                }
+                rotormodal::report::uff::write_uff(p, &content)?;
             }
             if e.modes.is_empty() {
                 super::paint::warn(format_args!("the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak"));

@@ -237,7 +237,7 @@ fn recordings_table(r: &CampaignResult) -> Table {
         t.push(vec![
             o.spec.file.clone(),
             o.spec.hit.clone(),
-            o.spec.response.clone(),
+            o.spec.response.to_string(),
             hits,
             peaks,
         ]);

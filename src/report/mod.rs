@@ -21,6 +21,7 @@ pub mod schema;
 pub mod spectrum;
 pub mod table;
 pub mod uff;
+mod uff_records;
 
 pub use plot::PlotError;
 pub use table::{Format, Table};
