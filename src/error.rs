@@ -18,6 +18,9 @@ pub fn is_input_error(e: &(dyn Error + 'static)) -> Option<bool> {
     if let Some(l) = e.downcast_ref::<crate::modal::LscfError>() {
         return Some(l.is_input_error());
     }
+    if e.downcast_ref::<crate::order::OrderError>().is_some() {
+        return Some(true);
+    }
     if e.downcast_ref::<crate::freqlist::FrequencyListError>()
         .is_some()
     {

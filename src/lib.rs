@@ -8,6 +8,8 @@
 //!   cross-check, whirl at speed and Campbell diagrams.
 //! * [`signal`]: hammer-test recordings (CSV/TSV, WAV, LabVIEW LVM, UFF 58, .npy), hits,
 //!   windows, FRFs and peaks.
+//! * [`order`]: run-up and coast-down recordings: speed profile from the tachometer, computed
+//!   order tracking, critical speeds (API 684 amplification factor), forward/backward whirl.
 //! * [`identify`]: unknown rotor numbers from measured frequencies (the paper's section 5),
 //!   with uncertainty.
 //! * [`synth`]: hammer-test recordings made from a rotor model (modal superposition).
@@ -63,6 +65,7 @@ pub mod freqlist;
 pub mod identify;
 pub mod modal;
 pub mod model;
+pub mod order;
 pub mod report;
 pub(crate) mod rng;
 pub mod setting;

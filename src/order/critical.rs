@@ -1,0 +1,269 @@
+//! Critical speeds from one channel's order track (a Bode plot): the peak, the phase change
+//! through it, API 684's amplification factor by the half-power method with its uncertainty,
+//! and the separation margin from the operating speed.
+
+use super::error::OrderError;
+use super::margin::{required_margin_pct, separation_margin_pct};
+use num_complex::Complex64;
+
+/// How to look for criticals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CriticalOptions {
+    /// The operating speed for the separation margin, rpm.
+    pub operating_rpm: Option<f64>,
+    /// A critical is the largest amplitude within ± this share of its speed, %.
+    pub window_pct: f64,
+    /// Points averaged (complex phasors) before the peak search, odd.
+    pub smoothing_points: usize,
+}
+
+impl Default for CriticalOptions {
+    fn default() -> Self {
+        CriticalOptions {
+            operating_rpm: None,
+            window_pct: 3.0,
+            smoothing_points: 5,
+        }
+    }
+}
+
+/// A critical speed measured on one channel and order.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MeasuredCritical {
+    /// The excitation order (1 = synchronous).
+    pub order: f64,
+    /// Speed of the amplitude peak, rpm (vertex of a least-squares parabola through the
+    /// points within 90 % of the peak).
+    pub speed_rpm: f64,
+    /// Its standard error from the parabola's residuals, rpm.
+    pub speed_se_rpm: f64,
+    /// Peak amplitude, in the channel's unit.
+    pub peak_amplitude: f64,
+    /// Phase lag at the peak, degrees (after the keyphasor edge when it is referenced).
+    pub phase_deg: f64,
+    /// Phase lag change from N₁ to N₂, degrees (90° for a single mode).
+    pub phase_change_deg: Option<f64>,
+    /// Half-power speeds N₁, N₂, rpm, where the amplitude is the peak's 1/√2.
+    pub half_power_rpm: [Option<f64>; 2],
+    /// AF = N_c/(N₂ − N₁) (API 684).
+    pub amplification_factor: Option<f64>,
+    /// Standard error of the AF from the amplitude noise, propagated.
+    pub amplification_factor_se: Option<f64>,
+    /// |N_c − N_op|/N_op, %.
+    pub separation_margin_pct: Option<f64>,
+    /// The margin API 684 requires for this AF, %.
+    pub required_margin_pct: Option<f64>,
+    /// What could not be decided, and why.
+    pub notes: Vec<String>,
+}
+
+/// The criticals in `(speed_rpm, phasor)` points of one order (any order of points).
+///
+/// The amplitude noise σ is estimated from second differences of consecutive phasors
+/// (|Δ²a| is Rayleigh with scale σ√6 for independent noise); the standard errors follow
+/// from it. A peak is a critical when the amplitude falls to 1/√2 of it on at least one side
+/// before rising above it again; the AF needs both sides.
+///
+/// # Errors
+/// [`OrderError::Invalid`] for fewer than 12 points or options out of range.
+pub fn critical_speeds(
+    order: f64,
+    points: &[(f64, Complex64)],
+    options: &CriticalOptions,
+) -> Result<Vec<MeasuredCritical>, OrderError> {
+    if points.len() < 12 {
+        return Err(OrderError::invalid("order track", "at least 12 points", points.len()));
+    }
+    if options.smoothing_points % 2 == 0 || !(options.window_pct > 0.0) {
+        return Err(OrderError::invalid(
+            "critical-speed options",
+            "an odd smoothing count and a window > 0 %",
+            format!("{} points, {} %", options.smoothing_points, options.window_pct),
+        ));
+    }
+    let mut p = points.to_vec();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let speed: Vec<f64> = p.iter().map(|q| q.0).collect();
+    let raw: Vec<f64> = p.iter().map(|q| q.1.norm()).collect();
+    let smooth = smoothed(&p, options.smoothing_points);
+    let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
+    let sigma = noise(&p);
+    let lags = unwrapped_lags(&smooth);
+    let mut out = Vec::new();
+    for i in candidates(&speed, &amp, options.window_pct, sigma) {
+        let hp = [half_power(&speed, &amp, i, -1), half_power(&speed, &amp, i, 1)];
+        if hp[0].is_none() && hp[1].is_none() {
+            continue;
+        }
+        let sig_s = sigma / (options.smoothing_points as f64).sqrt();
+        out.push(measure(order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options));
+    }
+    Ok(out)
+}
+
+/// Centred moving average of the phasors over `w` points.
+fn smoothed(p: &[(f64, Complex64)], w: usize) -> Vec<Complex64> {
+    let h = w / 2;
+    (0..p.len())
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(h), (i + h + 1).min(p.len()));
+            p[a..b].iter().map(|q| q.1).sum::<Complex64>() / (b - a) as f64
+        })
+        .collect()
+}
+
+fn noise(p: &[(f64, Complex64)]) -> f64 {
+    let mut d: Vec<f64> = p.windows(3).map(|w| (w[0].1 - 2.0 * w[1].1 + w[2].1).norm()).collect();
+    let k = d.len() / 2;
+    let med = *d.select_nth_unstable_by(k, f64::total_cmp).1;
+    med / (2.0 * 2f64.ln()).sqrt() / 6f64.sqrt()
+}
+
+/// Phase lag −arg a, unwrapped along speed, degrees.
+fn unwrapped_lags(a: &[Complex64]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(a.len());
+    for c in a {
+        let mut v = -c.arg().to_degrees();
+        if let Some(&prev) = out.last() {
+            v += 360.0 * ((prev - v) / 360.0).round();
+        }
+        out.push(v);
+    }
+    out
+}
+
+/// Indices of local maxima within ± `window_pct` of their speed, standing 5σ above zero and
+/// not at the ends of the range.
+fn candidates(speed: &[f64], amp: &[f64], window_pct: f64, sigma: f64) -> Vec<usize> {
+    let n = speed.len();
+    (2..n.saturating_sub(2))
+        .filter(|&i| {
+            let w = speed[i] * window_pct / 100.0;
+            amp[i] > 5.0 * sigma
+                && (0..n)
+                    .filter(|&j| (speed[j] - speed[i]).abs() <= w && j != i)
+                    .all(|j| amp[j] < amp[i] || (amp[j] == amp[i] && j > i))
+        })
+        .filter(|&i| speed[i] - speed[0] > speed[i] * window_pct / 100.0 / 2.0)
+        .filter(|&i| speed[n - 1] - speed[i] > speed[i] * window_pct / 100.0 / 2.0)
+        .collect()
+}
+
+/// The half-power speed on side `dir` (−1 below, +1 above) of peak `i`, with the slope there
+/// (amplitude per rpm): linear interpolation of the smoothed amplitude; `None` when the data end
+/// or the amplitude rises above the peak first.
+fn half_power(speed: &[f64], amp: &[f64], i: usize, dir: isize) -> Option<(f64, f64)> {
+    let level = amp[i] / 2f64.sqrt();
+    let mut j = i as isize;
+    loop {
+        let k = j + dir;
+        if k < 0 || k as usize >= amp.len() || amp[k as usize] > amp[i] {
+            return None;
+        }
+        let (a, b) = (j as usize, k as usize);
+        if amp[b] < level {
+            let f = (amp[a] - level) / (amp[a] - amp[b]);
+            let slope = (amp[b] - amp[a]) / (speed[b] - speed[a]);
+            return Some((speed[a] + f * (speed[b] - speed[a]), slope));
+        }
+        j = k;
+    }
+}
+
+/// Least-squares parabola through the points within 90 % of the peak (at least 5): vertex,
+/// its standard error and the peak value.
+fn vertex(speed: &[f64], raw: &[f64], amp: &[f64], i: usize, sigma: f64) -> (f64, f64, f64) {
+    let (mut a, mut b) = (i, i);
+    while a > 0 && (amp[a - 1] >= 0.9 * amp[i] || i - a < 2) {
+        a -= 1;
+    }
+    while b + 1 < amp.len() && (amp[b + 1] >= 0.9 * amp[i] || b - i < 2) {
+        b += 1;
+    }
+    let x0 = speed[i];
+    let xs: Vec<f64> = speed[a..=b].iter().map(|s| s - x0).collect();
+    let m = nalgebra::DMatrix::from_fn(xs.len(), 3, |r, c| xs[r].powi(c as i32));
+    let y = nalgebra::DVector::from_column_slice(&raw[a..=b]);
+    let mtm = m.transpose() * &m;
+    let Some(inv) = mtm.clone().try_inverse() else {
+        return (x0, f64::NAN, amp[i]);
+    };
+    let c = &inv * m.transpose() * y;
+    if !(c[2] < 0.0) {
+        return (x0, f64::NAN, amp[i]);
+    }
+    let xv = -c[1] / (2.0 * c[2]);
+    // δxv = −δc1/(2c2) + c1 δc2/(2c2²).
+    let g = nalgebra::Vector3::new(0.0, -1.0 / (2.0 * c[2]), c[1] / (2.0 * c[2] * c[2]));
+    let var = sigma * sigma * (g.transpose() * inv * g)[0];
+    (x0 + xv, var.max(0.0).sqrt(), c[0] + c[1] * xv + c[2] * xv * xv)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn measure(
+    order: f64,
+    speed: &[f64],
+    raw: &[f64],
+    amp: &[f64],
+    lags: &[f64],
+    i: usize,
+    hp: [Option<(f64, f64)>; 2],
+    sigma: f64,
+    sigma_smooth: f64,
+    options: &CriticalOptions,
+) -> MeasuredCritical {
+    let (nc, nc_se, peak) = vertex(speed, raw, amp, i, sigma);
+    let mut notes = Vec::new();
+    let lag_at = |s: f64| interp(speed, lags, s);
+    let (af, af_se, dphi) = match hp {
+        [Some((n1, s1)), Some((n2, s2))] => {
+            let w = n2 - n1;
+            let (s1, s2) = (s1.abs().max(1e-300), s2.abs().max(1e-300));
+            let se_l = sigma / 2f64.sqrt();
+            let se_w = ((sigma_smooth / s1).powi(2)
+                + (sigma_smooth / s2).powi(2)
+                + (se_l * (1.0 / s1 + 1.0 / s2)).powi(2))
+            .sqrt();
+            let af = nc / w;
+            let se = af * ((nc_se / nc).powi(2) + (se_w / w).powi(2)).sqrt();
+            (Some(af), Some(se), Some(lag_at(n2) - lag_at(n1)))
+        }
+        _ => {
+            notes.push(format!(
+                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor",
+                if hp[0].is_none() { "below" } else { "above" }
+            ));
+            (None, None, None)
+        }
+    };
+    if let Some(d) = dphi {
+        if d.abs() < 45.0 {
+            notes.push(format!("the phase changes by only {d:.0}° between the half-power points (90° for a single mode): the peak may not be a resonance"));
+        }
+    }
+    let (sm, req) = match options.operating_rpm {
+        Some(op) => (Some(separation_margin_pct(nc, op)), required_margin_pct(af, nc, op)),
+        None => (None, None),
+    };
+    MeasuredCritical {
+        order,
+        speed_rpm: nc,
+        speed_se_rpm: nc_se,
+        peak_amplitude: peak,
+        phase_deg: lag_at(nc),
+        phase_change_deg: dphi,
+        half_power_rpm: [hp[0].map(|h| h.0), hp[1].map(|h| h.0)],
+        amplification_factor: af,
+        amplification_factor_se: af_se,
+        separation_margin_pct: sm,
+        required_margin_pct: req,
+        notes,
+    }
+}
+
+/// Linear interpolation of `y(x)` (x increasing), held at the ends.
+fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
+    let k = x.partition_point(|&v| v < at).clamp(1, x.len() - 1);
+    let f = ((at - x[k - 1]) / (x[k] - x[k - 1])).clamp(0.0, 1.0);
+    y[k - 1] + f * (y[k] - y[k - 1])
+}

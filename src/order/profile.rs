@@ -1,0 +1,136 @@
+//! The shaft's angle against time, from the tachometer's edge times.
+
+use std::f64::consts::PI;
+
+/// What the pulse clean-up changed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct PulseRepairs {
+    /// Pulses missing (an interval of two or more pulse periods, bridged).
+    pub missing: usize,
+    /// Extra edges dropped (an interval much shorter than the period).
+    pub doubled: usize,
+}
+
+/// The shaft angle θ(t) known at the tachometer's edges: `times_s[k]` is when the shaft
+/// reached `angles_rad[k]` (θ = 0 at the first keyphasor edge, increasing by 2π/N per pulse of
+/// an N-per-revolution tachometer, so the phase of an order is referred to that edge).
+///
+/// Between edges t(θ) is the cubic Hermite interpolant whose slopes are the derivatives of
+/// the quadratic through three neighbouring edges (exact for constant angular acceleration up
+/// to the curvature of t(θ), which is O(h⁴) small): this is the interpolation of computed order
+/// tracking (Fyfe & Munck 1997, "Analysis of computed order tracking", MSSP 11).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeedProfile {
+    /// Edge times, s, increasing.
+    pub times_s: Vec<f64>,
+    /// Shaft angle at each edge, rad, increasing.
+    pub angles_rad: Vec<f64>,
+    /// dt/dθ at each edge, s/rad.
+    slopes: Vec<f64>,
+    /// True when θ = 0 is a once-per-revolution mark (phases are absolute); false for an rpm
+    /// signal or a multi-pulse wheel without a reference (phases relative to the start).
+    pub referenced: bool,
+    /// The clean-up of the pulse train.
+    pub repairs: PulseRepairs,
+}
+
+impl SpeedProfile {
+    /// The profile through `(times_s, angles_rad)` (at least 3 points, both increasing).
+    pub(crate) fn new(
+        times_s: Vec<f64>,
+        angles_rad: Vec<f64>,
+        referenced: bool,
+        repairs: PulseRepairs,
+    ) -> SpeedProfile {
+        let slopes = slopes(&angles_rad, &times_s);
+        SpeedProfile {
+            times_s,
+            angles_rad,
+            slopes,
+            referenced,
+            repairs,
+        }
+    }
+
+    /// The speed at each edge, rpm.
+    pub fn speeds_rpm(&self) -> Vec<f64> {
+        self.slopes.iter().map(|s| 30.0 / (PI * s)).collect()
+    }
+
+    /// The times at which the shaft reaches each of `angles` (increasing, inside the
+    /// profile's angle range), s.
+    pub fn times_at(&self, angles: &[f64]) -> Vec<f64> {
+        let (a, t, s) = (&self.angles_rad, &self.times_s, &self.slopes);
+        let first = angles.first().copied().unwrap_or(a[0]);
+        let mut k = a.partition_point(|&x| x < first).saturating_sub(1).min(a.len() - 2);
+        angles
+            .iter()
+            .map(|&th| {
+                while k + 2 < a.len() && a[k + 1] < th {
+                    k += 1;
+                }
+                hermite(a[k], a[k + 1], t[k], t[k + 1], s[k], s[k + 1], th)
+            })
+            .collect()
+    }
+
+    /// The first and last angle covered, rad.
+    pub fn angle_range(&self) -> (f64, f64) {
+        (self.angles_rad[0], *self.angles_rad.last().expect("3 points"))
+    }
+}
+
+/// Cubic Hermite interpolation on [x0, x1].
+fn hermite(x0: f64, x1: f64, y0: f64, y1: f64, d0: f64, d1: f64, x: f64) -> f64 {
+    let h = x1 - x0;
+    let u = (x - x0) / h;
+    let (u2, u3) = (u * u, u * u * u);
+    (2.0 * u3 - 3.0 * u2 + 1.0) * y0
+        + (u3 - 2.0 * u2 + u) * h * d0
+        + (-2.0 * u3 + 3.0 * u2) * y1
+        + (u3 - u2) * h * d1
+}
+
+/// dy/dx at each point from the quadratic through it and its neighbours (one-sided at the
+/// ends).
+fn slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let quad = |i0: usize, at: usize| {
+        // Derivative at x[at] of the quadratic through points i0, i0+1, i0+2.
+        let (xa, xb, xc) = (x[i0], x[i0 + 1], x[i0 + 2]);
+        let (ya, yb, yc) = (y[i0], y[i0 + 1], y[i0 + 2]);
+        let t = x[at];
+        ya * ((t - xb) + (t - xc)) / ((xa - xb) * (xa - xc))
+            + yb * ((t - xa) + (t - xc)) / ((xb - xa) * (xb - xc))
+            + yc * ((t - xa) + (t - xb)) / ((xc - xa) * (xc - xb))
+    };
+    (0..n)
+        .map(|i| {
+            let i0 = i.saturating_sub(1).min(n - 3);
+            quad(i0, i)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constant_acceleration_is_followed_between_pulses() {
+        // θ(t) = ω0 t + α t²/2: t(θ) = (−ω0 + sqrt(ω0² + 2αθ))/α.
+        let (w0, alpha) = (2.0 * PI * 50.0, -2.0 * PI * 2.0);
+        let t_of = |th: f64| (-w0 + (w0 * w0 + 2.0 * alpha * th).sqrt()) / alpha;
+        let angles: Vec<f64> = (0..60).map(|k| 2.0 * PI * k as f64).collect();
+        let times: Vec<f64> = angles.iter().map(|&a| t_of(a)).collect();
+        let p = SpeedProfile::new(times, angles, true, PulseRepairs::default());
+        let probe: Vec<f64> = (0..500).map(|j| 0.1 + j as f64 * 0.7).collect();
+        for (th, t) in probe.iter().zip(p.times_at(&probe)) {
+            // 1e-8 s is 2e-4 degrees of shaft angle at 50 rev/s (the one-sided slope at the
+            // first edge is the worst place).
+            assert!((t - t_of(*th)).abs() < 1e-8, "{th}: {t} vs {}", t_of(*th));
+        }
+        let rpm = p.speeds_rpm();
+        assert!((rpm[0] - 3000.0).abs() < 0.01, "{}", rpm[0]);
+    }
+}
