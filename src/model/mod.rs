@@ -28,6 +28,7 @@ pub mod fe;
 pub mod modes;
 pub mod paper;
 pub mod point;
+pub mod unbalance;
 mod sensitivity;
 pub use sensitivity::RootGuess;
 
@@ -37,6 +38,7 @@ pub use campbell::{
     campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
 };
 pub use damped::DampedRoot;
+pub use unbalance::{unbalance_response, Unbalance};
 pub use error::ModelError;
 pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;

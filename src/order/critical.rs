@@ -33,9 +33,10 @@ pub struct MeasuredCritical {
     /// The excitation order (1 = synchronous).
     pub order: f64,
     /// Speed of the amplitude peak, rpm (vertex of a least-squares parabola through the
-    /// points within 90 % of the peak).
+    /// points within 95 % of the peak).
     pub speed_rpm: f64,
-    /// Its standard error from the parabola's residuals, rpm.
+    /// Its standard error, rpm: the parabola's from the amplitude noise, and at least half the
+    /// half-width of the top within two standard errors of the peak (a flat top's resolution).
     pub speed_se_rpm: f64,
     /// Peak amplitude, in the channel's unit.
     pub peak_amplitude: f64,
@@ -87,15 +88,15 @@ pub fn critical_speeds(
     let raw: Vec<f64> = p.iter().map(|q| q.1.norm()).collect();
     let smooth = smoothed(&p, options.smoothing_points);
     let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
-    let sigma = noise(&p);
+    let sigma = phasor_noise(&p);
     let lags = unwrapped_lags(&smooth);
     let mut out = Vec::new();
-    for i in candidates(&speed, &amp, options.window_pct, sigma) {
+    let sig_s = sigma / (options.smoothing_points as f64).sqrt();
+    for i in candidates(&speed, &amp, options.window_pct, sig_s) {
         let hp = [half_power(&speed, &amp, i, -1), half_power(&speed, &amp, i, 1)];
         if hp[0].is_none() && hp[1].is_none() {
             continue;
         }
-        let sig_s = sigma / (options.smoothing_points as f64).sqrt();
         out.push(measure(order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options));
     }
     Ok(out)
@@ -112,7 +113,9 @@ fn smoothed(p: &[(f64, Complex64)], w: usize) -> Vec<Complex64> {
         .collect()
 }
 
-fn noise(p: &[(f64, Complex64)]) -> f64 {
+/// The phasors' noise standard deviation per component, from the median of |Δ²a|
+/// (points in speed order).
+pub(crate) fn phasor_noise(p: &[(f64, Complex64)]) -> f64 {
     let mut d: Vec<f64> = p.windows(3).map(|w| (w[0].1 - 2.0 * w[1].1 + w[2].1).norm()).collect();
     let k = d.len() / 2;
     let med = *d.select_nth_unstable_by(k, f64::total_cmp).1;
@@ -132,14 +135,15 @@ fn unwrapped_lags(a: &[Complex64]) -> Vec<f64> {
     out
 }
 
-/// Indices of local maxima within ± `window_pct` of their speed, standing 5σ above zero and
-/// not at the ends of the range.
+/// Indices of local maxima within ± `window_pct` of their speed whose fall to the half-power
+/// level is at least 5 standard errors of the smoothed amplitude (`sigma`), not at the ends of
+/// the range.
 fn candidates(speed: &[f64], amp: &[f64], window_pct: f64, sigma: f64) -> Vec<usize> {
     let n = speed.len();
     (2..n.saturating_sub(2))
         .filter(|&i| {
             let w = speed[i] * window_pct / 100.0;
-            amp[i] > 5.0 * sigma
+            amp[i] * (1.0 - std::f64::consts::FRAC_1_SQRT_2) >= 5.0 * sigma
                 && (0..n)
                     .filter(|&j| (speed[j] - speed[i]).abs() <= w && j != i)
                     .all(|j| amp[j] < amp[i] || (amp[j] == amp[i] && j > i))
@@ -170,14 +174,23 @@ fn half_power(speed: &[f64], amp: &[f64], i: usize, dir: isize) -> Option<(f64, 
     }
 }
 
-/// Least-squares parabola through the points within 90 % of the peak (at least 5): vertex,
+/// Least-squares parabola through the points within 95 % of the peak (at least 5): vertex,
 /// its standard error and the peak value.
-fn vertex(speed: &[f64], raw: &[f64], amp: &[f64], i: usize, sigma: f64) -> (f64, f64, f64) {
+fn vertex(
+    speed: &[f64],
+    raw: &[f64],
+    amp: &[f64],
+    i: usize,
+    sigma: f64,
+    sigma_smooth: f64,
+) -> (f64, f64, f64) {
+    // Down the peak's own flanks only: a walk stops where the amplitude rises again by more
+    // than the noise (a neighbouring mode's flank).
     let (mut a, mut b) = (i, i);
-    while a > 0 && (amp[a - 1] >= 0.9 * amp[i] || i - a < 2) {
+    while a > 0 && ((amp[a - 1] >= 0.95 * amp[i] && amp[a - 1] <= amp[a] + 2.0 * sigma_smooth) || i - a < 2) {
         a -= 1;
     }
-    while b + 1 < amp.len() && (amp[b + 1] >= 0.9 * amp[i] || b - i < 2) {
+    while b + 1 < amp.len() && ((amp[b + 1] >= 0.95 * amp[i] && amp[b + 1] <= amp[b] + 2.0 * sigma_smooth) || b - i < 2) {
         b += 1;
     }
     let x0 = speed[i];
@@ -193,6 +206,10 @@ fn vertex(speed: &[f64], raw: &[f64], amp: &[f64], i: usize, sigma: f64) -> (f64
         return (x0, f64::NAN, amp[i]);
     }
     let xv = -c[1] / (2.0 * c[2]);
+    if !(xs[0]..=xs[xs.len() - 1]).contains(&xv) {
+        // A flat or lopsided top: the sampled maximum, uncertain by the span fitted.
+        return (x0, 0.5 * (xs[xs.len() - 1] - xs[0]), amp[i]);
+    }
     // δxv = −δc1/(2c2) + c1 δc2/(2c2²).
     let g = nalgebra::Vector3::new(0.0, -1.0 / (2.0 * c[2]), c[1] / (2.0 * c[2] * c[2]));
     let var = sigma * sigma * (g.transpose() * inv * g)[0];
@@ -212,7 +229,9 @@ fn measure(
     sigma_smooth: f64,
     options: &CriticalOptions,
 ) -> MeasuredCritical {
-    let (nc, nc_se, peak) = vertex(speed, raw, amp, i, sigma);
+    let (nc, fit_se, peak) = vertex(speed, raw, amp, i, sigma, sigma_smooth);
+    // A flat top places its peak no better than the span within noise of the maximum.
+    let nc_se = fit_se.max(0.5 * flat_half_width(speed, amp, i, 2.0 * sigma_smooth));
     let mut notes = Vec::new();
     let lag_at = |s: f64| interp(speed, lags, s);
     let (af, af_se, dphi) = match hp {
@@ -230,7 +249,7 @@ fn measure(
         }
         _ => {
             notes.push(format!(
-                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor",
+                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed (its standard error covers the noise only)",
                 if hp[0].is_none() { "below" } else { "above" }
             ));
             (None, None, None)
@@ -259,6 +278,18 @@ fn measure(
         required_margin_pct: req,
         notes,
     }
+}
+
+/// Half the span of speeds around peak `i` whose amplitude is within `tol` of it, rpm.
+fn flat_half_width(speed: &[f64], amp: &[f64], i: usize, tol: f64) -> f64 {
+    let (mut a, mut b) = (i, i);
+    while a > 0 && amp[a - 1] >= amp[i] - tol {
+        a -= 1;
+    }
+    while b + 1 < amp.len() && amp[b + 1] >= amp[i] - tol {
+        b += 1;
+    }
+    0.5 * (speed[b] - speed[a])
 }
 
 /// Linear interpolation of `y(x)` (x increasing), held at the ends.

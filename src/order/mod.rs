@@ -7,6 +7,7 @@
 //! This room sits beside [`crate::signal`] and knows no rotor: what a measured critical speed
 //! is compared with is the caller's business.
 
+mod analysis;
 mod critical;
 mod error;
 mod margin;
@@ -15,6 +16,7 @@ mod tach;
 mod track;
 mod whirl;
 
+pub use analysis::{analyze_runup, ChannelRunup, RunupAnalysis, RunupOptions};
 pub use critical::{critical_speeds, CriticalOptions, MeasuredCritical};
 pub use error::OrderError;
 pub use margin::{required_margin_pct, separation_margin_pct};

@@ -5,8 +5,10 @@
 
 mod hammer;
 mod model;
+mod runup;
 mod write;
 
 pub use hammer::{simulate, HammerTest, ModalTerm, Simulated};
 pub use model::modal_terms;
+pub use runup::{simulate_runup, Runup, RunupSignals};
 pub use write::{write_csv, write_recording, OutputFormat};

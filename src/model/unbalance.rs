@@ -1,0 +1,112 @@
+//! The forced response of the spinning rotor to a mass unbalance: at each running speed Ω
+//! the exact dynamic stiffness of forward whirl at ω = Ω, damping included, solved for the
+//! synchronous force, K_Ω(Ω) W = U Ω² e^{iβ} at the unbalance's node (W = W_x + iW_y, the
+//! complex whirl coordinate of `exact`; the unbalance force rotates with the shaft, so it
+//! excites forward whirl only on isotropic supports).
+
+use super::error::ModelError;
+use super::exact::{ExactSolver, Mesh, Whirl};
+use super::rotor::Rotor;
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+/// A mass unbalance on the shaft.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unbalance {
+    /// Position on the shaft, m from its left end (a station or a section end).
+    pub position_m: f64,
+    /// Mass × eccentricity, kg m.
+    pub amount_kg_m: f64,
+    /// Angle of the heavy spot after the keyphasor mark, against the rotation, degrees.
+    pub angle_deg: f64,
+}
+
+/// The synchronous response W(Ω) = W_x + iW_y, m, at each of `positions_m` (each a node of
+/// the rotor: a station or a section end) for each of `speeds_rad_s` (rows: speeds).
+/// The motion is Re(W e^{iΩt}) in x and Im(W e^{iΩt}) in y; the heavy spot is at
+/// angle β = −`angle_deg` at t = 0.
+///
+/// # Errors
+/// [`ModelError::Invalid`] for a position that is not a node, a negative speed or an
+/// unbalance that is not finite; [`ModelError::Numerical`] for a singular dynamic stiffness
+/// (an undamped rotor exactly at a critical speed).
+pub fn unbalance_response(
+    rotor: &Rotor,
+    unbalance: &Unbalance,
+    positions_m: &[f64],
+    speeds_rad_s: &[f64],
+) -> Result<Vec<Vec<Complex64>>, ModelError> {
+    if !(unbalance.amount_kg_m.is_finite() && unbalance.angle_deg.is_finite()) {
+        return Err(ModelError::invalid(
+            "unbalance",
+            "a finite amount (kg m) and angle (degrees)",
+            format!("{} kg m at {}°", unbalance.amount_kg_m, unbalance.angle_deg),
+        ));
+    }
+    speeds_rad_s
+        .iter()
+        .map(|&w| response_at(rotor, unbalance, positions_m, w))
+        .collect()
+}
+
+/// The shaft translation dof at `x_m` of `mesh`, `None` where the shaft is held there.
+fn node_dof(mesh: &Mesh, x_m: f64, what: &str) -> Result<Option<usize>, ModelError> {
+    mesh.nodes
+        .iter()
+        .find(|n| (n.x_m - x_m).abs() <= 1e-9 * (1.0 + x_m.abs()))
+        .map(|n| n.shaft[0])
+        .ok_or_else(|| {
+            let mut at: Vec<String> = mesh.nodes.iter().map(|n| format!("{:.4}", n.x_m)).collect();
+            at.dedup();
+            ModelError::invalid(
+                what,
+                format!("a node of the rotor (a station or a section end), m: {}", at.join(", ")),
+                format!("{x_m} m"),
+            )
+        })
+}
+
+fn response_at(
+    rotor: &Rotor,
+    unbalance: &Unbalance,
+    positions_m: &[f64],
+    speed_rad_s: f64,
+) -> Result<Vec<Complex64>, ModelError> {
+    let solver = ExactSolver::spinning(rotor, speed_rad_s, Whirl::Forward)?;
+    // Only the layout's nodes are wanted: a plan at the running speed places them all.
+    let mesh = solver.mesh(speed_rad_s.max(1.0) * 1.5);
+    let force_dof = node_dof(&mesh, unbalance.position_m, "unbalance position")?;
+    let dofs = positions_m
+        .iter()
+        .map(|&x| node_dof(&mesh, x, "response position"))
+        .collect::<Result<Vec<_>, _>>()?;
+    let Some(f) = force_dof else {
+        return Ok(vec![Complex64::new(0.0, 0.0); positions_m.len()]);
+    };
+    if speed_rad_s == 0.0 {
+        return Ok(vec![Complex64::new(0.0, 0.0); positions_m.len()]);
+    }
+    let k = solver
+        .stiffness_damped(&mesh, Complex64::new(speed_rad_s, 0.0), 1.0)?
+        .to_dense();
+    let mut rhs = DVector::<Complex64>::zeros(mesh.ndof);
+    rhs[f] = Complex64::from_polar(
+        unbalance.amount_kg_m * speed_rad_s * speed_rad_s,
+        -unbalance.angle_deg.to_radians(),
+    );
+    let x = solve(k, rhs).ok_or_else(|| {
+        ModelError::Numerical(format!(
+            "the dynamic stiffness is singular at {:.3} rpm (an undamped rotor at a critical speed: give the supports damping, c_w)",
+            speed_rad_s * 30.0 / std::f64::consts::PI
+        ))
+    })?;
+    Ok(dofs
+        .iter()
+        .map(|d| d.map_or(Complex64::new(0.0, 0.0), |i| x[i]))
+        .collect())
+}
+
+fn solve(k: DMatrix<Complex64>, rhs: DVector<Complex64>) -> Option<DVector<Complex64>> {
+    let x = k.lu().solve(&rhs)?;
+    x.iter().all(|v| v.re.is_finite() && v.im.is_finite()).then_some(x)
+}

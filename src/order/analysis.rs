@@ -1,0 +1,128 @@
+//! A whole run-up: the speed profile, every channel's order track and criticals, and the
+//! whirl of an X/Y pair.
+
+use super::critical::{critical_speeds, phasor_noise, CriticalOptions, MeasuredCritical};
+use super::error::OrderError;
+use super::profile::SpeedProfile;
+use super::tach::{speed_profile, TachOptions};
+use super::track::{track_orders, OrderTrack, TrackOptions};
+use super::whirl::{whirl_track, WhirlSummary};
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+/// What to do with a run-up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunupOptions {
+    /// The tachometer.
+    pub tach: TachOptions,
+    /// The tracking.
+    pub track: TrackOptions,
+    /// The critical-speed search.
+    pub critical: CriticalOptions,
+    /// Indices (into the response channels) of an X/Y probe pair, Y 90° from X in the
+    /// direction of rotation.
+    pub probes: Option<(usize, usize)>,
+}
+
+/// One response channel analysed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelRunup {
+    /// Its name.
+    pub name: String,
+    /// Its order track.
+    pub track: OrderTrack,
+    /// Per tracked order, the phasors' noise standard deviation (per component).
+    pub noise: Vec<f64>,
+    /// Criticals of every tracked order, by speed.
+    pub criticals: Vec<MeasuredCritical>,
+}
+
+/// A run-up analysed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunupAnalysis {
+    /// The speed profile.
+    pub profile: SpeedProfile,
+    /// The response channels.
+    pub channels: Vec<ChannelRunup>,
+    /// The whirl of the probe pair at 1×, when a pair is given.
+    pub whirl: Option<WhirlSummary>,
+}
+
+/// Analyses the response channels `channels` (name, samples) against the tachometer
+/// `tach` (name, samples), all sampled at `sample_rate_hz`.
+///
+/// # Errors
+/// [`OrderError`] from the tachometer, the tracking or the critical search, or a probe
+/// index out of range.
+pub fn analyze_runup(
+    tach: (&str, &[f64]),
+    channels: &[(&str, &[f64])],
+    sample_rate_hz: f64,
+    options: &RunupOptions,
+) -> Result<RunupAnalysis, OrderError> {
+    let profile = speed_profile(tach.0, tach.1, sample_rate_hz, &options.tach)?;
+    let results: Result<Vec<ChannelRunup>, OrderError> = channels
+        .par_iter()
+        .map(|(name, x)| channel(name, x, sample_rate_hz, &profile, options))
+        .collect();
+    let channels_out = results?;
+    let whirl = match options.probes {
+        None => None,
+        Some((ix, iy)) => {
+            let (Some(cx), Some(cy)) = (channels_out.get(ix), channels_out.get(iy)) else {
+                return Err(OrderError::invalid(
+                    "probes",
+                    format!("two of the {} response channels", channels_out.len()),
+                    format!("channels {ix} and {iy}"),
+                ));
+            };
+            let k = first_order(&cx.track)?;
+            let pick = |c: &ChannelRunup| -> Vec<Complex64> {
+                c.track.points.iter().map(|p| p.phasors[k]).collect()
+            };
+            let speeds: Vec<f64> = cx.track.points.iter().map(|p| p.speed_rpm).collect();
+            let sigma = cx.noise[k].max(cy.noise[k]);
+            Some(whirl_track(&speeds, &pick(cx), &pick(cy), sigma))
+        }
+    };
+    Ok(RunupAnalysis {
+        profile,
+        channels: channels_out,
+        whirl,
+    })
+}
+
+fn first_order(track: &OrderTrack) -> Result<usize, OrderError> {
+    track
+        .orders
+        .iter()
+        .position(|&n| (n - 1.0).abs() < 1e-12)
+        .ok_or_else(|| OrderError::invalid("orders", "1 among the orders for the whirl of a probe pair", format!("{:?}", track.orders)))
+}
+
+fn channel(
+    name: &str,
+    x: &[f64],
+    fs: f64,
+    profile: &SpeedProfile,
+    options: &RunupOptions,
+) -> Result<ChannelRunup, OrderError> {
+    let track = track_orders(x, fs, profile, &options.track)?;
+    let mut criticals = Vec::new();
+    let mut noise = Vec::new();
+    for (k, &n) in track.orders.iter().enumerate() {
+        let pts: Vec<(f64, Complex64)> =
+            track.points.iter().map(|p| (p.speed_rpm, p.phasors[k])).collect();
+        noise.push(if pts.len() >= 3 { phasor_noise(&pts) } else { f64::NAN });
+        if pts.len() >= 12 {
+            criticals.extend(critical_speeds(n, &pts, &options.critical)?);
+        }
+    }
+    criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    Ok(ChannelRunup {
+        name: name.to_string(),
+        track,
+        noise,
+        criticals,
+    })
+}
