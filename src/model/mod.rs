@@ -28,8 +28,8 @@ pub mod fe;
 pub mod modes;
 pub mod paper;
 pub mod point;
-pub mod unbalance;
 mod sensitivity;
+pub mod unbalance;
 pub use sensitivity::RootGuess;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
@@ -38,7 +38,6 @@ pub use campbell::{
     campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
 };
 pub use damped::DampedRoot;
-pub use unbalance::{unbalance_response, Unbalance};
 pub use error::ModelError;
 pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;
@@ -52,4 +51,5 @@ pub use spec::{
     SectionSpec, SetValue, ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec,
     UniformContactSpec, UnitsSpec,
 };
+pub use unbalance::{unbalance_response, Unbalance};
 pub use zone::{Zone, ZoneBeam};

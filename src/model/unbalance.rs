@@ -60,7 +60,10 @@ fn node_dof(mesh: &Mesh, x_m: f64, what: &str) -> Result<Option<usize>, ModelErr
             at.dedup();
             ModelError::invalid(
                 what,
-                format!("a node of the rotor (a station or a section end), m: {}", at.join(", ")),
+                format!(
+                    "a node of the rotor (a station or a section end), m: {}",
+                    at.join(", ")
+                ),
                 format!("{x_m} m"),
             )
         })
@@ -108,5 +111,7 @@ fn response_at(
 
 fn solve(k: DMatrix<Complex64>, rhs: DVector<Complex64>) -> Option<DVector<Complex64>> {
     let x = k.lu().solve(&rhs)?;
-    x.iter().all(|v| v.re.is_finite() && v.im.is_finite()).then_some(x)
+    x.iter()
+        .all(|v| v.re.is_finite() && v.im.is_finite())
+        .then_some(x)
 }

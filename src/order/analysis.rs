@@ -97,7 +97,13 @@ fn first_order(track: &OrderTrack) -> Result<usize, OrderError> {
         .orders
         .iter()
         .position(|&n| (n - 1.0).abs() < 1e-12)
-        .ok_or_else(|| OrderError::invalid("orders", "1 among the orders for the whirl of a probe pair", format!("{:?}", track.orders)))
+        .ok_or_else(|| {
+            OrderError::invalid(
+                "orders",
+                "1 among the orders for the whirl of a probe pair",
+                format!("{:?}", track.orders),
+            )
+        })
 }
 
 fn channel(
@@ -111,9 +117,16 @@ fn channel(
     let mut criticals = Vec::new();
     let mut noise = Vec::new();
     for (k, &n) in track.orders.iter().enumerate() {
-        let pts: Vec<(f64, Complex64)> =
-            track.points.iter().map(|p| (p.speed_rpm, p.phasors[k])).collect();
-        noise.push(if pts.len() >= 3 { phasor_noise(&pts) } else { f64::NAN });
+        let pts: Vec<(f64, Complex64)> = track
+            .points
+            .iter()
+            .map(|p| (p.speed_rpm, p.phasors[k]))
+            .collect();
+        noise.push(if pts.len() >= 3 {
+            phasor_noise(&pts)
+        } else {
+            f64::NAN
+        });
         if pts.len() >= 12 {
             criticals.extend(critical_speeds(n, &pts, &options.critical)?);
         }

@@ -73,13 +73,20 @@ pub fn critical_speeds(
     options: &CriticalOptions,
 ) -> Result<Vec<MeasuredCritical>, OrderError> {
     if points.len() < 12 {
-        return Err(OrderError::invalid("order track", "at least 12 points", points.len()));
+        return Err(OrderError::invalid(
+            "order track",
+            "at least 12 points",
+            points.len(),
+        ));
     }
     if options.smoothing_points % 2 == 0 || !(options.window_pct > 0.0) {
         return Err(OrderError::invalid(
             "critical-speed options",
             "an odd smoothing count and a window > 0 %",
-            format!("{} points, {} %", options.smoothing_points, options.window_pct),
+            format!(
+                "{} points, {} %",
+                options.smoothing_points, options.window_pct
+            ),
         ));
     }
     let mut p = points.to_vec();
@@ -93,11 +100,16 @@ pub fn critical_speeds(
     let mut out = Vec::new();
     let sig_s = sigma / (options.smoothing_points as f64).sqrt();
     for i in candidates(&speed, &amp, options.window_pct, sig_s) {
-        let hp = [half_power(&speed, &amp, i, -1), half_power(&speed, &amp, i, 1)];
+        let hp = [
+            half_power(&speed, &amp, i, -1),
+            half_power(&speed, &amp, i, 1),
+        ];
         if hp[0].is_none() && hp[1].is_none() {
             continue;
         }
-        out.push(measure(order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options));
+        out.push(measure(
+            order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options,
+        ));
     }
     Ok(out)
 }
@@ -116,7 +128,10 @@ fn smoothed(p: &[(f64, Complex64)], w: usize) -> Vec<Complex64> {
 /// The phasors' noise standard deviation per component, from the median of |Δ²a|
 /// (points in speed order).
 pub(crate) fn phasor_noise(p: &[(f64, Complex64)]) -> f64 {
-    let mut d: Vec<f64> = p.windows(3).map(|w| (w[0].1 - 2.0 * w[1].1 + w[2].1).norm()).collect();
+    let mut d: Vec<f64> = p
+        .windows(3)
+        .map(|w| (w[0].1 - 2.0 * w[1].1 + w[2].1).norm())
+        .collect();
     let k = d.len() / 2;
     let med = *d.select_nth_unstable_by(k, f64::total_cmp).1;
     med / (2.0 * 2f64.ln()).sqrt() / 6f64.sqrt()
@@ -187,10 +202,14 @@ fn vertex(
     // Down the peak's own flanks only: a walk stops where the amplitude rises again by more
     // than the noise (a neighbouring mode's flank).
     let (mut a, mut b) = (i, i);
-    while a > 0 && ((amp[a - 1] >= 0.95 * amp[i] && amp[a - 1] <= amp[a] + 2.0 * sigma_smooth) || i - a < 2) {
+    while a > 0
+        && ((amp[a - 1] >= 0.95 * amp[i] && amp[a - 1] <= amp[a] + 2.0 * sigma_smooth) || i - a < 2)
+    {
         a -= 1;
     }
-    while b + 1 < amp.len() && ((amp[b + 1] >= 0.95 * amp[i] && amp[b + 1] <= amp[b] + 2.0 * sigma_smooth) || b - i < 2) {
+    while b + 1 < amp.len()
+        && ((amp[b + 1] >= 0.95 * amp[i] && amp[b + 1] <= amp[b] + 2.0 * sigma_smooth) || b - i < 2)
+    {
         b += 1;
     }
     let x0 = speed[i];
@@ -213,7 +232,11 @@ fn vertex(
     // δxv = −δc1/(2c2) + c1 δc2/(2c2²).
     let g = nalgebra::Vector3::new(0.0, -1.0 / (2.0 * c[2]), c[1] / (2.0 * c[2] * c[2]));
     let var = sigma * sigma * (g.transpose() * inv * g)[0];
-    (x0 + xv, var.max(0.0).sqrt(), c[0] + c[1] * xv + c[2] * xv * xv)
+    (
+        x0 + xv,
+        var.max(0.0).sqrt(),
+        c[0] + c[1] * xv + c[2] * xv * xv,
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -261,7 +284,10 @@ fn measure(
         }
     }
     let (sm, req) = match options.operating_rpm {
-        Some(op) => (Some(separation_margin_pct(nc, op)), required_margin_pct(af, nc, op)),
+        Some(op) => (
+            Some(separation_margin_pct(nc, op)),
+            required_margin_pct(af, nc, op),
+        ),
         None => (None, None),
     };
     MeasuredCritical {

@@ -62,7 +62,10 @@ impl SpeedProfile {
     pub fn times_at(&self, angles: &[f64]) -> Vec<f64> {
         let (a, t, s) = (&self.angles_rad, &self.times_s, &self.slopes);
         let first = angles.first().copied().unwrap_or(a[0]);
-        let mut k = a.partition_point(|&x| x < first).saturating_sub(1).min(a.len() - 2);
+        let mut k = a
+            .partition_point(|&x| x < first)
+            .saturating_sub(1)
+            .min(a.len() - 2);
         angles
             .iter()
             .map(|&th| {
@@ -76,7 +79,10 @@ impl SpeedProfile {
 
     /// The first and last angle covered, rad.
     pub fn angle_range(&self) -> (f64, f64) {
-        (self.angles_rad[0], *self.angles_rad.last().expect("3 points"))
+        (
+            self.angles_rad[0],
+            *self.angles_rad.last().expect("3 points"),
+        )
     }
 }
 

@@ -89,7 +89,12 @@ fn edges(samples: &[f64], fs: f64, lo: f64, hi: f64) -> Vec<f64> {
     out
 }
 
-fn from_pulses(name: &str, samples: &[f64], fs: f64, ppr: usize) -> Result<SpeedProfile, OrderError> {
+fn from_pulses(
+    name: &str,
+    samples: &[f64],
+    fs: f64,
+    ppr: usize,
+) -> Result<SpeedProfile, OrderError> {
     let (lo, hi) = (percentile(samples, 0.02), percentile(samples, 0.98));
     if !(hi > lo) {
         return Err(OrderError::tach(
@@ -185,7 +190,11 @@ fn clean(name: &str, raw: &[f64]) -> Result<(Vec<f64>, Vec<usize>, PulseRepairs)
 
 /// θ(t) from an rpm channel by the trapezoidal rule, sampled every 1/8 revolution.
 fn from_rpm(name: &str, samples: &[f64], fs: f64) -> Result<SpeedProfile, OrderError> {
-    if let Some((i, v)) = samples.iter().enumerate().find(|(_, v)| !v.is_finite() || **v < 0.0) {
+    if let Some((i, v)) = samples
+        .iter()
+        .enumerate()
+        .find(|(_, v)| !v.is_finite() || **v < 0.0)
+    {
         return Err(OrderError::tach(
             name,
             format!("sample {i} is {v} rpm; expected a speed >= 0"),
@@ -210,17 +219,31 @@ fn from_rpm(name: &str, samples: &[f64], fs: f64) -> Result<SpeedProfile, OrderE
     if times.len() < 3 * 8 {
         return Err(OrderError::tach(
             name,
-            format!("the rpm signal covers {:.2} revolutions; at least 3 expected", theta / (2.0 * PI)),
+            format!(
+                "the rpm signal covers {:.2} revolutions; at least 3 expected",
+                theta / (2.0 * PI)
+            ),
         ));
     }
-    Ok(SpeedProfile::new(times, angles, false, PulseRepairs::default()))
+    Ok(SpeedProfile::new(
+        times,
+        angles,
+        false,
+        PulseRepairs::default(),
+    ))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn train(fs: f64, n: usize, period_s: f64, skip: Option<usize>, double: Option<usize>) -> Vec<f64> {
+    fn train(
+        fs: f64,
+        n: usize,
+        period_s: f64,
+        skip: Option<usize>,
+        double: Option<usize>,
+    ) -> Vec<f64> {
         let mut x = vec![0.0; n];
         for (i, v) in x.iter_mut().enumerate() {
             let t = i as f64 / fs;
@@ -240,9 +263,18 @@ mod tests {
     fn a_missing_and_a_doubled_pulse_are_repaired() {
         let fs = 10_000.0;
         let x = train(fs, 40_000, 0.02, Some(50), Some(120));
-        let o = TachOptions { pulses_per_rev: 1, kind: TachKind::Pulses };
+        let o = TachOptions {
+            pulses_per_rev: 1,
+            kind: TachKind::Pulses,
+        };
         let p = speed_profile("tach", &x, fs, &o).unwrap();
-        assert_eq!(p.repairs, PulseRepairs { missing: 1, doubled: 1 });
+        assert_eq!(
+            p.repairs,
+            PulseRepairs {
+                missing: 1,
+                doubled: 1
+            }
+        );
         let t0 = p.times_s[0];
         for (t, a) in p.times_s.iter().zip(&p.angles_rad) {
             // Edges of a square train at 10 kHz sit within a sample and a half of k·T.
@@ -255,11 +287,16 @@ mod tests {
         let mut state = 12345u64;
         let x: Vec<f64> = (0..5000)
             .map(|_| {
-                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
                 (state >> 11) as f64 / (1u64 << 53) as f64
             })
             .collect();
-        let o = TachOptions { pulses_per_rev: 1, kind: TachKind::Pulses };
+        let o = TachOptions {
+            pulses_per_rev: 1,
+            kind: TachKind::Pulses,
+        };
         let e = match speed_profile("tach", &x, 1000.0, &o) {
             Ok(_) => panic!("white noise gave a speed profile"),
             Err(e) => e.to_string(),

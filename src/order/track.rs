@@ -79,7 +79,9 @@ pub struct OrderTrack {
 /// when the recording was itself alias-free).
 fn samples_per_rev(profile: &SpeedProfile, fs: f64) -> usize {
     let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
-    ((fs / top_hz).ceil() as usize).next_power_of_two().clamp(16, 1 << 16)
+    ((fs / top_hz).ceil() as usize)
+        .next_power_of_two()
+        .clamp(16, 1 << 16)
 }
 
 /// Catmull–Rom cubic interpolation of uniformly sampled `x` at fractional index `u`.
@@ -94,7 +96,11 @@ fn interpolate(x: &[f64], u: f64) -> f64 {
 
 fn check(options: &TrackOptions, samples: usize) -> Result<(), OrderError> {
     if options.revs_per_block == 0 {
-        return Err(OrderError::invalid("revolutions per block", "at least 1", 0));
+        return Err(OrderError::invalid(
+            "revolutions per block",
+            "at least 1",
+            0,
+        ));
     }
     let b = options.revs_per_block as f64;
     for &n in &options.orders {
@@ -102,13 +108,20 @@ fn check(options: &TrackOptions, samples: usize) -> Result<(), OrderError> {
         if !(n > 0.0 && (k - k.round()).abs() < 1e-9) {
             return Err(OrderError::invalid(
                 "orders",
-                format!("orders > 0 that are multiples of 1/{} (the order resolution)", options.revs_per_block),
+                format!(
+                    "orders > 0 that are multiples of 1/{} (the order resolution)",
+                    options.revs_per_block
+                ),
                 n,
             ));
         }
     }
     if samples < 8 {
-        return Err(OrderError::invalid("recording", "at least 8 samples", samples));
+        return Err(OrderError::invalid(
+            "recording",
+            "at least 8 samples",
+            samples,
+        ));
     }
     Ok(())
 }
@@ -139,7 +152,11 @@ pub fn track_orders(
     let blocks = ((a1 - a0) / (2.0 * PI * b as f64)).floor() as usize;
     let dth = 2.0 * PI / s as f64;
     let map_cols = (options.map_max_order * b as f64).floor() as usize + 1;
-    let bins: Vec<usize> = options.orders.iter().map(|n| (n * b as f64).round() as usize).collect();
+    let bins: Vec<usize> = options
+        .orders
+        .iter()
+        .map(|n| (n * b as f64).round() as usize)
+        .collect();
     let mut points = Vec::with_capacity(blocks);
     let mut map = Vec::with_capacity(blocks);
     let mut planner = rustfft::FftPlanner::<f64>::new();
@@ -164,7 +181,11 @@ pub fn track_orders(
             .zip(&options.orders)
             .map(|(&q, &n)| buf[q] * scale * Complex64::from_polar(1.0, -n * start))
             .collect();
-        map.push((0..map_cols.min(n_block / 2)).map(|q| buf[q].norm() * scale).collect());
+        map.push(
+            (0..map_cols.min(n_block / 2))
+                .map(|q| buf[q].norm() * scale)
+                .collect(),
+        );
         let dur = times[n_block] - times[0];
         let speeds = profile_speed_span(&times, n_block, s);
         smear = smear.max(speeds);
@@ -192,7 +213,9 @@ pub fn track_orders(
             speed_step_rpm: step,
         },
         map: OrderMap {
-            orders: (0..map_cols.min(n_block / 2)).map(|q| q as f64 / b as f64).collect(),
+            orders: (0..map_cols.min(n_block / 2))
+                .map(|q| q as f64 / b as f64)
+                .collect(),
             amplitudes: map,
         },
     })
@@ -205,7 +228,10 @@ fn profile_speed_span(times: &[f64], n_block: usize, s: usize) -> f64 {
 }
 
 fn median_step(points: &[OrderPoint]) -> f64 {
-    let mut d: Vec<f64> = points.windows(2).map(|w| (w[1].speed_rpm - w[0].speed_rpm).abs()).collect();
+    let mut d: Vec<f64> = points
+        .windows(2)
+        .map(|w| (w[1].speed_rpm - w[0].speed_rpm).abs())
+        .collect();
     if d.is_empty() {
         return 0.0;
     }

@@ -43,7 +43,12 @@ pub struct WhirlSummary {
 /// rotation): with X = Re(a e^{inθ}) and Y = Re(b e^{inθ}), X + iY = W₊e^{inθ} + W₋e^{−inθ},
 /// W₊ = (a + ib)/2, W₋ = conj(a − ib)/2. `sigma` is the phasors' noise (per component), which
 /// makes each of |W±| uncertain by σ/√2.
-pub fn whirl_track(speeds_rpm: &[f64], x: &[Complex64], y: &[Complex64], sigma: f64) -> WhirlSummary {
+pub fn whirl_track(
+    speeds_rpm: &[f64],
+    x: &[Complex64],
+    y: &[Complex64],
+    sigma: f64,
+) -> WhirlSummary {
     let i = Complex64::new(0.0, 1.0);
     let mut points: Vec<WhirlPoint> = speeds_rpm
         .iter()
@@ -58,12 +63,20 @@ pub fn whirl_track(speeds_rpm: &[f64], x: &[Complex64], y: &[Complex64], sigma: 
             } else {
                 Direction::Backward
             };
-            WhirlPoint { speed_rpm: s, forward: f, backward: bw, direction }
+            WhirlPoint {
+                speed_rpm: s,
+                forward: f,
+                backward: bw,
+                direction,
+            }
         })
         .collect();
     points.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     let backward_ranges_rpm = ranges(&points);
-    WhirlSummary { points, backward_ranges_rpm }
+    WhirlSummary {
+        points,
+        backward_ranges_rpm,
+    }
 }
 
 fn ranges(points: &[WhirlPoint]) -> Vec<[f64; 2]> {

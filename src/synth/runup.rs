@@ -104,7 +104,9 @@ fn pulse(theta: f64, r: &Runup) -> f64 {
 pub fn simulate_runup(r: &Runup, responses: &[&dyn Fn(f64) -> Complex64]) -> RunupSignals {
     let n = r.len();
     let fs = r.sample_rate_hz;
-    let keyphasor: Vec<f64> = (0..n).map(|i| pulse(r.angle_rad(i as f64 / fs), r)).collect();
+    let keyphasor: Vec<f64> = (0..n)
+        .map(|i| pulse(r.angle_rad(i as f64 / fs), r))
+        .collect();
     let mut rng = XorShift64Star::from_seed(r.seed);
     let channels = responses
         .iter()
@@ -127,7 +129,10 @@ pub fn simulate_runup(r: &Runup, responses: &[&dyn Fn(f64) -> Complex64]) -> Run
             x
         })
         .collect();
-    RunupSignals { keyphasor, channels }
+    RunupSignals {
+        keyphasor,
+        channels,
+    }
 }
 
 /// A standard normal number (Box–Muller).
