@@ -196,11 +196,7 @@ pub fn track_orders(
         });
     }
     if points.is_empty() {
-        return Err(OrderError::invalid(
-            "recording",
-            format!("a tachometer covering at least {b} revolution(s) inside the recording"),
-            format!("{:.2} revolutions", (a1 - a0) / (2.0 * PI)),
-        ));
+        return Err(too_short(b, a1 - a0));
     }
     let step = median_step(&points);
     Ok(OrderTrack {
@@ -219,6 +215,14 @@ pub fn track_orders(
             amplitudes: map,
         },
     })
+}
+
+fn too_short(b: usize, span_rad: f64) -> OrderError {
+    OrderError::invalid(
+        "recording",
+        format!("a tachometer covering at least {b} revolution(s) inside the recording"),
+        format!("{:.2} revolutions", span_rad / (2.0 * PI)),
+    )
 }
 
 /// Speed change across a block: the speed over its first against its last angle step, rpm.
