@@ -29,6 +29,7 @@ pub mod modes;
 pub mod paper;
 pub mod point;
 mod sensitivity;
+pub mod unbalance;
 pub use sensitivity::RootGuess;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
@@ -50,4 +51,5 @@ pub use spec::{
     SectionSpec, SetValue, ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec,
     UniformContactSpec, UnitsSpec,
 };
+pub use unbalance::{unbalance_response, Unbalance};
 pub use zone::{Zone, ZoneBeam};
