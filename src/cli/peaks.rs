@@ -131,6 +131,9 @@ fn estimate(
             if let Some(p) = &a.uff {
                 rotormodal::report::uff::write_uff(p, &test, &e)?;
             }
+            for w in &e.warnings {
+                eprintln!("warning: {w}");
+            }
             if e.modes.is_empty() {
                 eprintln!("warning: the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak");
             }
