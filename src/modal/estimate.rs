@@ -299,18 +299,10 @@ impl TestFrfs {
         Ok((diagram, kept, shapes, left))
     }
 
-    /// Poles over the orders of `o`, the selected modes and their shapes, on
-    /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
-    ///
-    /// # Errors
-    /// As [`Lscf::new`](super::Lscf::new), [`Lscf::poles`](super::Lscf::poles) and
-    /// [`residues`](super::residues).
-    pub fn estimate(
-        &self,
-        fmin_hz: Option<f64>,
-        fmax_hz: Option<f64>,
-        o: &StabilityOptions,
-    ) -> Result<ModalEstimate, LscfError> {
+    /// The band asked for, [fmin_hz, fmax_hz] within the FRFs' lines (default: the first line
+    /// above 0 to the band top), and the band fitted: widened by [`EDGE_MARGIN`] (at least
+    /// [`EDGE_MARGIN_LINES`]) within the first line and the band top.
+    fn bands(&self, fmin_hz: Option<f64>, fmax_hz: Option<f64>) -> (f64, f64, f64, f64) {
         let first = self
             .frequencies_hz
             .iter()
@@ -327,6 +319,22 @@ impl TestFrfs {
             (lo - margin(lo)).max(first),
             (hi + margin(hi)).min(self.band_top_hz.max(hi)),
         );
+        (lo, hi, fit_lo, fit_hi)
+    }
+
+    /// Poles over the orders of `o`, the selected modes and their shapes, on
+    /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
+    ///
+    /// # Errors
+    /// As [`Lscf::new`](super::Lscf::new), [`Lscf::poles`](super::Lscf::poles) and
+    /// [`residues`](super::residues).
+    pub fn estimate(
+        &self,
+        fmin_hz: Option<f64>,
+        fmax_hz: Option<f64>,
+        o: &StabilityOptions,
+    ) -> Result<ModalEstimate, LscfError> {
+        let (lo, hi, fit_lo, fit_hi) = self.bands(fmin_hz, fmax_hz);
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
             self.sweep_fit_and_sweep_again(&refs, fit_lo, fit_hi, o)?;
@@ -339,16 +347,7 @@ impl TestFrfs {
             let w = true_l.norm();
             (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
         };
-        let warnings: Vec<String> = fit
-            .iter()
-            .filter(|x| x.error_pct > RESYNTHESIS_WARNING_PCT)
-            .map(|x| {
-                format!(
-                    "the modes of {lo:.1} to {hi:.1} Hz resynthesise {} {} with a {:.0} % error (over {RESYNTHESIS_WARNING_PCT:.0} %): modes may be missing or wrong there",
-                    x.recording, x.channel, x.error_pct
-                )
-            })
-            .collect();
+        let warnings = resynthesis_warnings(&fit, lo, hi);
         let doubtful = !warnings.is_empty();
         let modes = selected
             .iter()
@@ -391,6 +390,20 @@ impl TestFrfs {
             misfit,
         })
     }
+}
+
+/// A warning for each FRF that the modes of [lo, hi] resynthesise with an error over
+/// [`RESYNTHESIS_WARNING_PCT`], naming the band.
+fn resynthesis_warnings(fit: &[FrfFit], lo: f64, hi: f64) -> Vec<String> {
+    fit.iter()
+        .filter(|x| x.error_pct > RESYNTHESIS_WARNING_PCT)
+        .map(|x| {
+            format!(
+                "the modes of {lo:.1} to {hi:.1} Hz resynthesise {} {} with a {:.0} % error (over {RESYNTHESIS_WARNING_PCT:.0} %): modes may be missing or wrong there",
+                x.recording, x.channel, x.error_pct
+            )
+        })
+        .collect()
 }
 
 /// The estimator on a test's analysed recordings, as `peaks` runs it: their FRFs gathered
