@@ -17,7 +17,7 @@ const SECOND_SWEEP_MAX_ORDER: usize = 40;
 /// The band fitted extends past each edge of the band asked for by this fraction of the
 /// edge's frequency (and at least [`EDGE_MARGIN_LINES`] lines), where the FRFs have lines: a
 /// mode is kept only where its resonance f (1 ± 2ζ) lies inside the band fitted
-/// ([`inside_band`]), so a mode just inside an asked edge with ζ up to 5 % is fitted with
+/// (`inside_band`), so a mode just inside an asked edge with ζ up to 5 % is fitted with
 /// its whole resonance, and its skirt is not left to residual terms and spurious poles.
 pub const EDGE_MARGIN: f64 = 0.1;
 
