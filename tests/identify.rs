@@ -1,8 +1,10 @@
 //! Identification (paper section 5): Table 2 in, Tables 5 and 6 out, and recovery of known
 //! parameters from the model's own frequencies.
 mod common;
-use rotormodal::identify::{identify, IdentifyOptions, Objective, Parameter, Warning};
-use rotormodal::model::{ExactSolver, RotorSpec, SearchLimit};
+use rotormodal::identify::{
+    identify, IdentifyOptions, Objective, Pairing, Parameter, PointShapes, Warning,
+};
+use rotormodal::model::{ExactSolver, RotorPoint, RotorSpec, SearchLimit};
 
 const TABLE2: [f64; 5] = [103.1, 173.4, 232.8, 389.1, 610.9];
 const FREE: [&str; 4] = [
@@ -120,8 +122,9 @@ fn parameters_are_recovered_from_the_models_own_frequencies_or_flagged() {
         );
         for (k, name) in FREE.iter().enumerate() {
             let e = (r.parameters[k].value - truth[k]).abs() / truth[k];
+            // Only a warning that names the parameter excuses it.
             let flagged = r.warnings.iter().any(|w| match w {
-                Warning::IllConditioned { .. } => true,
+                Warning::IllConditioned { weak, .. } => weak.iter().any(|p| p == name),
                 Warning::PoorlyDetermined { parameters } => {
                     parameters.iter().any(|(p, _)| p == name)
                 }
@@ -203,4 +206,131 @@ fn identify_command_reads_peaks_json_and_prints_the_json_contract() {
     assert!(v["parameters"]["materials.armature.density"]
         .as_f64()
         .is_some());
+}
+
+/// The MAC of two real shapes.
+fn mac(a: &[f64], b: &[f64]) -> f64 {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    d * d / (a.iter().map(|x| x * x).sum::<f64>() * b.iter().map(|x| x * x).sum::<f64>())
+}
+
+#[test]
+fn a_measured_mode_no_model_mode_has_the_shape_of_stays_out_of_the_objective() {
+    // The model's own five modes at a known (density, k_w), their shapes at seven points, and
+    // a spurious 256 Hz mode (common-mode noise) whose shape no model mode has: paired by
+    // nearest frequency it would pull the fit; left out, the truth comes back exactly.
+    let mut s = spec();
+    let free = [FREE[1], FREE[2]];
+    let p: Vec<Parameter> = free
+        .iter()
+        .map(|x| Parameter::new(&mut s, x, None).unwrap())
+        .collect();
+    let truth = [6500.0, 5.0e8];
+    let mut t = s.clone();
+    for (x, v) in free.iter().zip(truth) {
+        t.set_number(x, v).unwrap();
+    }
+    let rotor = t.build().unwrap();
+    let solver = ExactSolver::new(&rotor);
+    let f = solver
+        .natural_frequencies(SearchLimit::Count {
+            count: 5,
+            fmax_hz: None,
+        })
+        .unwrap()
+        .frequencies_hz;
+    let points: Vec<RotorPoint> = [0.02, 0.4, 0.8, 1.57, 2.0, 2.6, 3.12]
+        .iter()
+        .map(|x| RotorPoint::shaft(*x))
+        .collect();
+    let mut shapes: Vec<Vec<f64>> = f
+        .iter()
+        .map(|x| solver.deflections_at(*x, &points).unwrap())
+        .collect();
+    // A shape at the seven points orthogonal to the five model modes' (Gram–Schmidt).
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for w in &shapes {
+        let mut v = w.clone();
+        for b in &basis {
+            let d: f64 = v.iter().zip(b).map(|(x, y)| x * y).sum();
+            v.iter_mut().zip(b).for_each(|(x, y)| *x -= d * y);
+        }
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        basis.push(v.iter().map(|x| x / n).collect());
+    }
+    let mut spurious = vec![1.0, -0.3, 0.5, 0.2, -0.7, 0.4, 1.0];
+    for b in &basis {
+        let d: f64 = spurious.iter().zip(b).map(|(x, y)| x * y).sum();
+        spurious.iter_mut().zip(b).for_each(|(x, y)| *x -= d * y);
+    }
+    // The premise: no model mode has the spurious shape (MAC below the 0.6 threshold).
+    assert!(shapes.iter().all(|w| mac(w, &spurious) < 0.6));
+    let at = f.iter().position(|x| *x > 256.0).unwrap();
+    let mut measured = f.clone();
+    measured.insert(at, 256.0);
+    shapes.insert(at, spurious);
+    let o = IdentifyOptions {
+        pairing: Pairing::Auto,
+        starts: 2,
+        shapes: Some(PointShapes {
+            points,
+            shapes: shapes
+                .iter()
+                .map(|w| {
+                    w.iter()
+                        .map(|x| num_complex::Complex64::new(*x, 0.0))
+                        .collect()
+                })
+                .collect(),
+        }),
+        ..IdentifyOptions::default()
+    };
+    let r = identify(&s, &p, &measured, &o, &mut |_, _| {}).unwrap();
+    assert_eq!(r.left_out, vec![at + 1], "{:?}", r.warnings);
+    assert_eq!(r.pairs[at].model_mode, 0);
+    assert!(r
+        .warnings
+        .iter()
+        .any(|w| matches!(w, Warning::LeftOut { .. })));
+    for (q, v) in r.parameters.iter().zip(truth) {
+        assert!(
+            (q.value - v).abs() / v < 1e-3,
+            "{}: {} vs {v}",
+            q.path,
+            q.value
+        );
+    }
+}
+
+#[test]
+fn failed_starts_are_kept_counted_and_warned_about() {
+    // The sleeve's start free between 800 and 3000 mm: beyond about 1780 mm the 1361 mm
+    // armature overhangs the 3140 mm shaft and the model cannot be built, so the random starts
+    // drawn there fail while the file's value (849.5 mm) runs.
+    let mut s = spec();
+    let p = vec![Parameter::new(&mut s, "sleeves.armature.start", Some((800.0, 3000.0))).unwrap()];
+    let o = IdentifyOptions {
+        starts: 8,
+        ..IdentifyOptions::default()
+    };
+    let r = identify(&s, &p, &TABLE2, &o, &mut |_, _| {}).unwrap();
+    assert_eq!(r.starts.len(), 8, "every start is in the result");
+    let failed = r.starts.iter().filter(|st| st.error.is_some()).count();
+    assert!(failed >= 1, "{:?}", r.starts);
+    assert!(r.starts[0].error.is_none());
+    assert!(
+        r.warnings.iter().any(
+            |w| matches!(w, Warning::StartsFailed { failed: n, starts: 8, .. } if *n == failed)
+        ),
+        "{:?}",
+        r.warnings
+    );
+    let v = serde_json::to_value(&r).unwrap();
+    let errors = v["starts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|st| st["error"].is_string())
+        .count();
+    assert_eq!(errors, failed);
 }

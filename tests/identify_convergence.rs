@@ -1,6 +1,12 @@
 //! The bounded Levenberg–Marquardt: every start converges on the paper's data, the optima it
 //! reports are converged ones, the analytic frequency derivatives equal central differences of
 //! whole root sets, and the parallel starts give the serial result.
+//!
+//! Which is which: the derivative and warm-root tests are validation (each compares with an
+//! independent computation: central differences, a cold root search). The optimum's values
+//! and standard errors in `every_start_converges_on_the_shipped_campaigns_frequencies` are a
+//! DRIFT GUARD, pinned to the program's own earlier output (no independent truth exists for
+//! the paper's data): they catch an unintended change of the fit, not an error in it.
 mod common;
 use rotormodal::identify::{identify, IdentifyOptions, Parameter};
 use rotormodal::model::{ExactSolver, Rotor, RotorSpec, SearchLimit};
@@ -30,6 +36,7 @@ fn every_start_converges_on_the_shipped_campaigns_frequencies() {
     let r = identify(&s, &p, &TABLE2, &IdentifyOptions::default(), &mut |_, _| {}).unwrap();
     assert_eq!(r.starts.len(), 8);
     for (i, st) in r.starts.iter().enumerate() {
+        assert_eq!(st.error, None, "start {i} failed");
         assert!(st.converged, "start {i} did not converge: {st:?}");
     }
     assert!(r.converged);
@@ -42,7 +49,8 @@ fn every_start_converges_on_the_shipped_campaigns_frequencies() {
                 .zip(&a.values)
                 .all(|(x, y)| (x / y).ln().abs() < 0.05)));
     }
-    // The best optimum of the RMS-5.01 % basin (session 1's figures, 1e-4 relative).
+    // Drift guard, not validation: the best optimum of the RMS-5.01 % basin as the program
+    // printed it in session 1 (1e-4 relative); the standard errors likewise.
     let before = [8.294140e10, 5.374744e3, 4.529183e8, 2.658193e8];
     for (p, b) in r.parameters.iter().zip(before) {
         let v = p.value;

@@ -445,6 +445,8 @@ fn identify_step(
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
+        // No weight in the file: the residuals' own scatter gives it.
+        estimate_shape_weight: id.shape_weight.is_none(),
         ..IdentifyOptions::default()
     };
     Ok(identify(rotor, &params, measured_hz, &o, &mut |_, _| {})?)

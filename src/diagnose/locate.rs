@@ -1,17 +1,22 @@
 //! Where along a sleeve the contact changed: the contact split into N equal zones, one
 //! looseness factor θ_i per zone scaling both k_w and k_θ there (or, `separate`, one factor
-//! each), fitted to the later campaign's changes against the baseline (relative frequency
+//! each), and one global factor g on every material's Young's modulus (a uniform change: the
+//! test's temperature, about −0.026 % per K on steel, is not a zone's), fitted to the later campaign's changes against the baseline (relative frequency
 //! shifts and the change of the unit shapes at the points, each over its standard
 //! uncertainty), from the baseline's model.
 //!
 //! Zone factors are not all determined by a few frequencies and shapes at shaft points, so the
-//! fit is regularised towards "no change" (Tikhonov: λ²‖ln θ‖² added), λ chosen from the data
+//! fit is regularised towards "no change" (Tikhonov: λ²‖ln θ‖² added; the global factor, which
+//! every frequency sees, is not regularised), λ chosen from the data
 //! at the corner of the L-curve (largest curvature of log‖data residual‖ against log‖ln θ‖
 //! over a grid of 13 λ from 1e-3 to 10). Each zone's identifiability is the unregularised
 //! Fisher information's standard error of ln θ_i: above 0.3 the zone is reported not
 //! separable (its value is then the regularisation's, not the data's); zones whose estimates
-//! correlate beyond 0.9 cannot be told apart by these points.
+//! correlate beyond 0.9 cannot be told apart by these points, and neither is separable.
+//! After the fit the whitened residuals are tested against their degrees of freedom
+//! (`adequacy.rs`): where the model does not explain the data no zone is called changed.
 
+use super::adequacy::Adequacy;
 use crate::identify::PointShapes;
 use crate::model::{ExactSolver, ModelError, RotorSpec, SearchLimit};
 use nalgebra::{DMatrix, DVector};
@@ -37,6 +42,42 @@ pub struct LocateInput<'a> {
     pub shape_noise: f64,
 }
 
+impl LocateInput<'_> {
+    /// Fitted parameters: ln θ per zone (k_w zones, then k_θ zones with `separate`), then
+    /// the global ln g.
+    pub fn parameters(&self) -> usize {
+        self.zones * if self.separate { 2 } else { 1 } + 1
+    }
+
+    /// Index of the global factor.
+    pub fn global_index(&self) -> usize {
+        self.parameters() - 1
+    }
+
+    /// The Tikhonov weights: 1 on each zone's factor, 0 on the global one.
+    fn penalty(&self) -> DMatrix<f64> {
+        let n = self.parameters();
+        DMatrix::from_fn(n, n, |i, j| {
+            if i == j && i != self.global_index() {
+                1.0
+            } else {
+                0.0
+            }
+        })
+    }
+}
+
+/// ‖P u‖: the zones' part of u.
+fn zone_norm(inp: &LocateInput, u: &[f64]) -> f64 {
+    let g = inp.global_index();
+    u.iter()
+        .enumerate()
+        .filter(|(k, _)| *k != g)
+        .map(|(_, v)| v * v)
+        .sum::<f64>()
+        .sqrt()
+}
+
 /// One zone's result.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ZoneChange {
@@ -54,11 +95,31 @@ pub struct ZoneChange {
     pub k_theta_ratio: f64,
     /// Its standard error.
     pub k_theta_ratio_se: f64,
-    /// The data determine the zone (unregularised standard error of ln k_w at most 0.3).
+    /// The data determine the zone: unregularised standard error of ln k_w (with `separate`,
+    /// of ln k_w or of ln k_θ) at most [`SEPARABLE_SE`], and its estimate not correlated beyond
+    /// 0.9 with another zone's.
     pub separable: bool,
     /// Unregularised standard error of ln k_w (infinite where not determined at all).
     pub identifiability_se: f64,
-    /// Changed beyond twice its standard error, and separable.
+    /// Unregularised standard error of ln k_θ (equal to `identifiability_se` with one factor
+    /// per zone).
+    pub k_theta_identifiability_se: f64,
+    /// Changed beyond twice its standard error (k_w, or with `separate` k_θ, each where the
+    /// data determine it), the zone separable and the fit explaining the data.
+    pub changed: bool,
+}
+
+/// The largest unregularised standard error of ln k for which a zone is determined.
+pub const SEPARABLE_SE: f64 = 0.3;
+
+/// The uniform factor on the moduli.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct GlobalChange {
+    /// E / E of the baseline, every material.
+    pub modulus_ratio: f64,
+    /// Its standard error.
+    pub modulus_ratio_se: f64,
+    /// Beyond twice its standard error (and the fit explaining the data).
     pub changed: bool,
 }
 
@@ -67,12 +128,23 @@ pub struct ZoneChange {
 pub struct Localisation {
     /// The zones.
     pub zones: Vec<ZoneChange>,
+    /// The uniform change of the moduli fitted beside the zones.
+    pub global: GlobalChange,
     /// The λ the L-curve chose.
     pub lambda: f64,
+    /// The regularisation's share of the misfit at that λ: λ²‖ln θ‖² / (χ² + λ²‖ln θ‖²).
+    /// Near 0 the zones are the data's; near 1 the penalty, not the data, holds them.
+    pub lambda_share: f64,
+    /// The χ² test of the fit: whether zone-wise looseness explains the data.
+    pub adequacy: Adequacy,
     /// Pairs of zones (0-based) whose estimates correlate beyond 0.9: not told apart.
     pub confused: Vec<(usize, usize)>,
     /// Data rows fitted (frequencies and shape components).
     pub data_rows: usize,
+    /// The shapes at the points entered the fit.
+    pub shapes_used: bool,
+    /// Baseline modes (1-based) left out: no model mode is theirs by MAC.
+    pub left_out: Vec<usize>,
     /// Where further points on the shaft would separate the zones (when some are not).
     pub proposed_points: Vec<super::proposal::PointProposal>,
 }
@@ -122,6 +194,13 @@ pub(super) fn model_at(
     u: &[f64],
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), ModelError> {
     let mut spec = inp.model.clone();
+    let g = u[inp.global_index()];
+    let materials: Vec<String> = spec.materials.keys().cloned().collect();
+    for m in materials {
+        let p = format!("materials.{m}.youngs_modulus");
+        let v = spec.get(&p)?.unwrap_or(0.0);
+        spec.set_number(&p, v * g.exp())?;
+    }
     for i in 0..inp.zones {
         let (uw, ut) = if inp.separate {
             (u[i], u[inp.zones + i])
@@ -198,14 +277,13 @@ fn solve(
     u0: &[f64],
     lambda: f64,
 ) -> Result<Fit, ModelError> {
-    let n = u0.len();
+    let pen = inp.penalty() * (lambda * lambda);
     let mut u = u0.to_vec();
     for _ in 0..20 {
         let r = residuals(inp, bf, bw, &u)?;
         let j = jacobian(inp, bf, bw, &u, &r)?;
-        let a = j.transpose() * &j + DMatrix::identity(n, n) * (lambda * lambda);
-        let g = j.transpose() * DVector::from_vec(r.clone())
-            + DVector::from_vec(u.clone()) * (lambda * lambda);
+        let a = j.transpose() * &j + &pen;
+        let g = j.transpose() * DVector::from_vec(r.clone()) + &pen * DVector::from_vec(u.clone());
         let Some(step) = a.lu().solve(&(-g)) else {
             break;
         };
@@ -245,7 +323,7 @@ fn l_curve(
     for &l in grid.iter().rev() {
         let (x, r, j) = solve(inp, bf, bw, &u, l)?;
         let rho = r.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-300);
-        let eta = x.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-300);
+        let eta = zone_norm(inp, &x).max(1e-300);
         path.push((l, rho.ln(), eta.ln(), x.clone(), j));
         u = x;
     }
@@ -309,80 +387,122 @@ fn proposals(
     super::proposal::propose(inp, &grid, 2, 0.3)
 }
 
+/// The unregularised Fisher information's inverse at no change (the points' and modes'
+/// property), and from it each parameter's identifiability standard error (infinite where
+/// the data do not see it at all).
+fn identifiability(f0: &DMatrix<f64>) -> (Option<DMatrix<f64>>, Vec<f64>) {
+    let fi = f0
+        .clone()
+        .pseudo_inverse(1e-12 * f0.norm().max(1e-300))
+        .ok();
+    let se = (0..f0.nrows())
+        .map(|i| {
+            fi.as_ref().map_or(f64::INFINITY, |m| {
+                let v = m[(i, i)];
+                if v > 0.0 && f0[(i, i)] > 1e-12 * f0.norm() {
+                    v.sqrt()
+                } else {
+                    f64::INFINITY
+                }
+            })
+        })
+        .collect();
+    (fi, se)
+}
+
+/// What the chosen fit says of each zone.
+struct ZoneEvidence<'a> {
+    u: &'a [f64],
+    cov: &'a DMatrix<f64>,
+    id_se: &'a [f64],
+    confused: &'a [(usize, usize)],
+    cuts: &'a [f64],
+    explained: bool,
+}
+
+fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
+    let sd = |k: usize| e.cov[(k, k)].max(0.0).sqrt();
+    let significant = |k: usize| e.id_se[k] <= SEPARABLE_SE && e.u[k].abs() > 2.0 * sd(k);
+    (0..inp.zones)
+        .map(|i| {
+            let it = if inp.separate { inp.zones + i } else { i };
+            let (rw, rt) = (e.u[i].exp(), e.u[it].exp());
+            let determined = e.id_se[i] <= SEPARABLE_SE || e.id_se[it] <= SEPARABLE_SE;
+            let alone = !e.confused.iter().any(|&(a, b)| a == i || b == i);
+            let separable = determined && alone;
+            ZoneChange {
+                zone: i,
+                from_m: e.cuts.get(i).copied().unwrap_or(f64::NAN),
+                to_m: e.cuts.get(i + 1).copied().unwrap_or(f64::NAN),
+                k_w_ratio: rw,
+                k_w_ratio_se: rw * sd(i),
+                k_theta_ratio: rt,
+                k_theta_ratio_se: rt * sd(it),
+                separable,
+                identifiability_se: e.id_se[i],
+                k_theta_identifiability_se: e.id_se[it],
+                changed: e.explained && separable && (significant(i) || significant(it)),
+            }
+        })
+        .collect()
+}
+
 /// Fits the zone factors (see the module's doc).
 ///
 /// # Errors
 /// [`ModelError`] when the model cannot be solved or has too few modes.
 pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
-    let n = if inp.separate {
-        2 * inp.zones
-    } else {
-        inp.zones
-    };
+    let n = inp.parameters();
     let zero = vec![0.0; n];
     let (bf, bw) = model_at(inp, &zero)?;
     let mut path = l_curve(inp, &bf, &bw, &zero)?;
     let pick = corner(&path);
     let (lambda, _, _, u, j) = path.swap_remove(pick);
-    // Identifiability is the points' and modes' property at the baseline (no change).
     let r0 = residuals(inp, &bf, &bw, &zero)?;
     let j0 = jacobian(inp, &bf, &bw, &zero, &r0)?;
-    let f0 = j0.transpose() * &j0;
     let f = j.transpose() * &j;
-    let a = &f + DMatrix::identity(n, n) * (lambda * lambda);
-    let ai = a
-        .clone()
+    let ai = (&f + inp.penalty() * (lambda * lambda))
         .try_inverse()
         .unwrap_or_else(|| DMatrix::from_element(n, n, f64::INFINITY));
     let cov = &ai * &f * &ai;
-    let fi = f0
-        .clone()
-        .pseudo_inverse(1e-12 * f0.norm().max(1e-300))
-        .ok();
-    let unreg = |i: usize| {
-        fi.as_ref().map_or(f64::INFINITY, |m| {
-            let v = m[(i, i)];
-            if v > 0.0 && f0[(i, i)] > 1e-12 * f0.norm() {
-                v.sqrt()
-            } else {
-                f64::INFINITY
-            }
-        })
-    };
+    let (fi, id_se) = identifiability(&(j0.transpose() * &j0));
+    let r = residuals(inp, &bf, &bw, &u)?;
+    let chi2: f64 = r.iter().map(|x| x * x).sum();
+    let penalty = (lambda * zone_norm(inp, &u)).powi(2);
+    let adequacy = Adequacy::new(chi2, r.len(), (&ai * &f).trace());
     let rotor = inp.model.build()?;
     let cuts = {
         let s = rotor.sleeves().iter().find(|s| s.name == inp.sleeve);
         s.map(|s| s.contact_cuts()).unwrap_or_default()
     };
     let confused = fi.as_ref().map_or(Vec::new(), |m| confused(m, inp.zones));
-    let zones = (0..inp.zones)
-        .map(|i| {
-            let it = if inp.separate { inp.zones + i } else { i };
-            let (rw, rt) = (u[i].exp(), u[it].exp());
-            let id_se = unreg(i);
-            let separable = id_se <= 0.3;
-            let se_w = rw * cov[(i, i)].max(0.0).sqrt();
-            ZoneChange {
-                zone: i,
-                from_m: cuts.get(i).copied().unwrap_or(f64::NAN),
-                to_m: cuts.get(i + 1).copied().unwrap_or(f64::NAN),
-                k_w_ratio: rw,
-                k_w_ratio_se: se_w,
-                k_theta_ratio: rt,
-                k_theta_ratio_se: rt * cov[(it, it)].max(0.0).sqrt(),
-                separable,
-                identifiability_se: id_se,
-                changed: separable && (u[i].abs() > 2.0 * cov[(i, i)].max(0.0).sqrt()),
-            }
-        })
-        .collect();
-    let zones: Vec<ZoneChange> = zones;
+    let evidence = ZoneEvidence {
+        u: &u,
+        cov: &cov,
+        id_se: &id_se,
+        confused: &confused,
+        cuts: &cuts,
+        explained: adequacy.explained,
+    };
+    let zones = zone_changes(inp, &evidence);
+    let g = inp.global_index();
+    let g_sd = cov[(g, g)].max(0.0).sqrt();
+    let global = GlobalChange {
+        modulus_ratio: u[g].exp(),
+        modulus_ratio_se: u[g].exp() * g_sd,
+        changed: adequacy.explained && u[g].abs() > 2.0 * g_sd,
+    };
     let proposed_points = proposals(inp, &rotor, &cuts, &zones, &confused)?;
     Ok(Localisation {
         zones,
+        global,
         lambda,
+        lambda_share: penalty / (chi2 + penalty).max(1e-300),
+        adequacy,
         confused,
         data_rows: j.nrows(),
+        shapes_used: inp.shapes.is_some(),
+        left_out: Vec::new(),
         proposed_points,
     })
 }

@@ -6,18 +6,24 @@
 //! moves with the angle (a direction-dependent change: a crack that opens) or not (a uniform
 //! one: looseness).
 
+mod adequacy;
+mod consistency;
 mod locate;
 mod proposal;
 mod shifts;
 mod trend;
+mod zone_verdict;
 
-pub use locate::{locate, Localisation, LocateInput, ZoneChange};
+pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
+pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
+pub use locate::{locate, GlobalChange, Localisation, LocateInput, ZoneChange, SEPARABLE_SE};
 pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
 use crate::campaign::{run, CampaignError, CampaignResult, Condition, CrossMac};
 use std::path::{Path, PathBuf};
+use zone_verdict::zone_sentences;
 
 /// One baseline mode against its partner in a later campaign.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -80,6 +86,12 @@ pub struct Comparison {
     pub parameters: Vec<ParameterChange>,
     /// Where along the sleeve the contact changed, when asked.
     pub localisation: Option<Localisation>,
+    /// Why the campaign is not of the baseline's rotor (geometry compared), if it is not:
+    /// then nothing of it is a diagnosis.
+    pub different_rotor: Option<String>,
+    /// Why the shapes could not be compared although both campaigns measured some (no two
+    /// points shared by name and position), if so.
+    pub shapes_unused: Option<String>,
 }
 
 /// How campaigns are compared.
@@ -263,6 +275,9 @@ fn compare(
         unpaired,
         parameters: parameter_changes(base, r),
         localisation: None,
+        different_rotor: different_rotor(&base.rotor, &r.rotor)
+            .unwrap_or_else(|e| Some(e.to_string())),
+        shapes_unused: shapes_unused(base, r),
     }
 }
 
@@ -277,6 +292,9 @@ fn localise(
     let Some((sleeve, zones, separate)) = &o.locate else {
         return Ok(None);
     };
+    if c.different_rotor.is_some() {
+        return Ok(None);
+    }
     let mut model = base.rotor.clone();
     if let Some(id) = &base.identification {
         for p in &id.parameters {
@@ -284,26 +302,30 @@ fn localise(
         }
     }
     model.split_contact(sleeve, *zones)?;
-    // Baseline mode i is model mode (its pair in the baseline's Table 6, else i).
-    let model_mode = |i: usize| {
-        base.identification
-            .as_ref()
-            .and_then(|id| id.pairs.get(i))
-            .and_then(|p| p.model_mode.checked_sub(1))
-            .unwrap_or(i)
-    };
-    let shifts: Vec<(usize, f64, f64)> = c
+    let mut kept = c.clone();
+    let mut left_out = Vec::new();
+    kept.shifts.retain(|s| {
+        let paired = model_mode(base, s.mode - 1).is_some();
+        if !paired {
+            left_out.push(s.mode);
+        }
+        paired
+    });
+    let shifts: Vec<(usize, f64, f64)> = kept
         .shifts
         .iter()
-        .map(|s| {
-            (
-                model_mode(s.mode - 1),
+        .filter_map(|s| {
+            Some((
+                model_mode(base, s.mode - 1)?,
                 s.shift_pct / 100.0,
                 s.sigma_pct / 100.0,
-            )
+            ))
         })
         .collect();
-    let shapes = shared_shapes(base, r, c);
+    if shifts.is_empty() {
+        return Ok(None);
+    }
+    let shapes = shared_shapes(base, r, &kept);
     let input = LocateInput {
         model: &model,
         sleeve,
@@ -313,7 +335,46 @@ fn localise(
         shapes,
         shape_noise: o.shape_noise,
     };
-    Ok(Some(locate(&input)?))
+    let mut l = locate(&input)?;
+    l.left_out = left_out;
+    Ok(Some(l))
+}
+
+/// Baseline mode i's model mode (0-based): its pair in the baseline's identification, else
+/// its partner by MAC in the baseline's correlation, else i where the baseline has neither.
+/// `None`: a measured mode with no model partner, which stays out of the localisation.
+fn model_mode(base: &CampaignResult, i: usize) -> Option<usize> {
+    if let Some(id) = &base.identification {
+        return id.pairs.get(i).and_then(|p| p.model_mode.checked_sub(1));
+    }
+    if let Some(c) = &base.correlation {
+        return c.pairs.get(i).and_then(|p| p.model);
+    }
+    Some(i)
+}
+
+/// Why the shapes of two campaigns that both measured some cannot be compared, if so.
+fn shapes_unused(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
+    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
+    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
+    let shared = a
+        .points
+        .iter()
+        .zip(&a.locations)
+        .filter(|(n, x)| {
+            b.points
+                .iter()
+                .zip(&b.locations)
+                .any(|(m, y)| m == *n && y == *x)
+        })
+        .count();
+    (shared < 2).then(|| {
+        format!(
+            "the shapes were not used: the campaigns share {shared} point(s) by name and position (the baseline's {}; this one's {}), two are needed",
+            a.points.join(", "),
+            b.points.join(", ")
+        )
+    })
 }
 
 /// The paired modes' shapes at the points both campaigns measured, baseline and later.
@@ -385,111 +446,27 @@ fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Vec<Parameter
         .collect()
 }
 
-/// What the localisation says: the changed zones, then those the data cannot tell apart.
-fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
-    let n = l.zones.len();
-    let mut v: Vec<String> = l
-        .zones
-        .iter()
-        .filter(|z| z.changed)
-        .map(|z| {
-            let lost = 100.0 * (1.0 - z.k_w_ratio);
-            format!(
-                "{name}: contact zone {} of {n} ({:.2} to {:.2} m) {} {:.0} ± {:.0} % of its stiffness (k_w ratio {:.2} ± {:.2}).",
-                z.zone,
-                z.from_m,
-                z.to_m,
-                if lost >= 0.0 { "lost" } else { "gained" },
-                lost.abs(),
-                100.0 * z.k_w_ratio_se,
-                z.k_w_ratio,
-                z.k_w_ratio_se
-            )
-        })
-        .collect();
-    if !l.zones.iter().any(|z| z.changed) {
-        v.push(format!(
-            "{name}: no contact zone changed beyond twice its standard error."
-        ));
-    }
-    let loose: Vec<String> = l
-        .zones
-        .iter()
-        .filter(|z| !z.separable)
-        .map(|z| z.zone.to_string())
-        .collect();
-    if !loose.is_empty() {
-        v.push(format!(
-            "{name}: zone(s) {} cannot be determined with these points (standard error of ln k above 0.3): their values are the regularisation's.",
-            loose.join(", ")
-        ));
-    }
-    if let (Some(first), Some(last)) = (l.proposed_points.first(), l.proposed_points.last()) {
-        let at: Vec<String> = l
-            .proposed_points
-            .iter()
-            .map(|p| p.point.to_string())
-            .collect();
-        v.push(format!(
-            "{name}: shapes also at {} would bring the worst zone's standard error of ln k from {:.2} to {:.2}.",
-            at.join(" and "),
-            first.worst_se_before,
-            last.worst_se_after
-        ));
-    }
-    for (a, b) in &l.confused {
-        v.push(format!("{name}: zones {a} and {b} cannot be told apart with these points (their estimates correlate beyond 0.9)."));
-    }
-    v
-}
+/// The largest relative standard error of a parameter's ratio for which the verdict states
+/// the change: beyond it the data do not determine the parameter well enough to compare.
+pub const PARAMETER_SE_LIMIT: f64 = 0.1;
 
-/// The sentences, verdict first: significant shifts, then parameters, then angle trends.
+/// The sentences, verdict first: per campaign its consistency, its significant shifts, then
+/// parameters, the localisation and unpaired modes; then angle trends.
 fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -> Vec<String> {
     let mut v = Vec::new();
     let level = format!("{:.0} %", 100.0 * confidence);
     for c in comparisons {
-        let sig: Vec<&Shift> = c.shifts.iter().filter(|s| s.significant).collect();
-        if sig.is_empty() {
+        if let Some(why) = &c.different_rotor {
             v.push(format!(
-                "{}: no significant frequency change at {level} confidence (largest {}).",
-                c.name,
-                c.shifts
-                    .iter()
-                    .max_by(|a, b| a.shift_pct.abs().total_cmp(&b.shift_pct.abs()))
-                    .map_or("none paired".into(), |s| format!(
-                        "mode {}: {:+.3} ± {:.3} %",
-                        s.mode, s.shift_pct, s.uncertainty_pct
-                    ))
+                "{}: not the baseline's rotor ({why}): nothing of it is compared.",
+                c.name
             ));
-        } else {
-            let list: Vec<String> = sig
-                .iter()
-                .map(|s| {
-                    format!(
-                        "mode {} {} {:.2} ± {:.2} %",
-                        s.mode,
-                        if s.shift_pct < 0.0 { "dropped" } else { "rose" },
-                        s.shift_pct.abs(),
-                        s.uncertainty_pct
-                    )
-                })
-                .collect();
-            v.push(format!(
-                "{}: {} (significant at {level}).",
-                c.name,
-                list.join(", ")
-            ));
+            continue;
         }
-        for p in &c.parameters {
-            if (p.ratio - 1.0).abs() > 2.0 * p.ratio_se {
-                v.push(format!(
-                    "{}: {} is {:.0} ± {:.0} % of the baseline's.",
-                    c.name,
-                    p.path,
-                    100.0 * p.ratio,
-                    100.0 * p.ratio_se
-                ));
-            }
+        v.push(shift_sentence(c, &level));
+        v.extend(parameter_sentences(c));
+        if let Some(why) = &c.shapes_unused {
+            v.push(format!("{}: {why}.", c.name));
         }
         if let Some(l) = &c.localisation {
             v.extend(zone_sentences(&c.name, l));
@@ -508,5 +485,70 @@ fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -
         }
     }
     v.extend(trends.iter().map(|t| t.sentence.clone()));
+    v
+}
+
+/// The significant shifts, or the largest one where none is.
+fn shift_sentence(c: &Comparison, level: &str) -> String {
+    let sig: Vec<&Shift> = c.shifts.iter().filter(|s| s.significant).collect();
+    if sig.is_empty() {
+        return format!(
+            "{}: no significant frequency change at {level} confidence (largest {}).",
+            c.name,
+            c.shifts
+                .iter()
+                .max_by(|a, b| a.shift_pct.abs().total_cmp(&b.shift_pct.abs()))
+                .map_or("none paired".into(), |s| format!(
+                    "mode {}: {:+.3} ± {:.3} %",
+                    s.mode, s.shift_pct, s.uncertainty_pct
+                ))
+        );
+    }
+    let list: Vec<String> = sig
+        .iter()
+        .map(|s| {
+            format!(
+                "mode {} {} {:.2} ± {:.2} %",
+                s.mode,
+                if s.shift_pct < 0.0 { "dropped" } else { "rose" },
+                s.shift_pct.abs(),
+                s.uncertainty_pct
+            )
+        })
+        .collect();
+    format!("{}: {} (significant at {level}).", c.name, list.join(", "))
+}
+
+/// A line per parameter that changed beyond twice its standard error, where the data
+/// determine it (ratio's relative standard error below [`PARAMETER_SE_LIMIT`]); one line
+/// naming those they do not.
+fn parameter_sentences(c: &Comparison) -> Vec<String> {
+    let mut v = Vec::new();
+    let mut loose = Vec::new();
+    for p in &c.parameters {
+        if !(p.ratio_se <= PARAMETER_SE_LIMIT * p.ratio) {
+            loose.push(format!(
+                "{} (± {:.0} %)",
+                p.path,
+                100.0 * p.ratio_se / p.ratio
+            ));
+        } else if (p.ratio - 1.0).abs() > 2.0 * p.ratio_se {
+            v.push(format!(
+                "{}: {} is {:.0} ± {:.0} % of the baseline's.",
+                c.name,
+                p.path,
+                100.0 * p.ratio,
+                100.0 * p.ratio_se
+            ));
+        }
+    }
+    if !loose.is_empty() {
+        v.push(format!(
+            "{}: {} not compared: the data determine the ratio to worse than {:.0} %.",
+            c.name,
+            loose.join(", "),
+            100.0 * PARAMETER_SE_LIMIT
+        ));
+    }
     v
 }

@@ -39,12 +39,7 @@ fn worst_se(f: &DMatrix<f64>, zones: usize) -> f64 {
 
 /// The Fisher information at no change with shapes at `points`.
 fn information(inp: &LocateInput, points: &[RotorPoint]) -> Result<DMatrix<f64>, ModelError> {
-    let n = if inp.separate {
-        2 * inp.zones
-    } else {
-        inp.zones
-    };
-    let zero = vec![0.0; n];
+    let zero = vec![0.0; inp.parameters()];
     // Measured shapes equal to the model's at no change: only the Jacobian matters here.
     let mut probe = inp.clone();
     probe.shapes = None;

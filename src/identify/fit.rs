@@ -8,6 +8,7 @@ use super::result::{
     Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
 };
 use super::shapes::measured_unit;
+use super::unpaired;
 use crate::model::{ModelError, RotorSpec};
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
@@ -183,16 +184,46 @@ impl Starts {
         self.points
             .iter()
             .zip(&self.outcomes)
-            .filter_map(|(u0, o)| {
-                o.as_ref().ok().map(|o| StartSummary {
-                    start: u0.iter().map(|x| x.exp()).collect(),
-                    values: o.point.u.iter().map(|x| x.exp()).collect(),
-                    objective: o.point.cost(),
-                    converged: o.converged,
-                    iterations: o.iterations,
-                })
+            .map(|(u0, o)| {
+                let start = u0.iter().map(|x| x.exp()).collect();
+                match o {
+                    Ok(o) => StartSummary {
+                        start,
+                        values: o.point.u.iter().map(|x| x.exp()).collect(),
+                        objective: o.point.cost(),
+                        converged: o.converged,
+                        iterations: o.iterations,
+                        error: None,
+                    },
+                    Err(e) => StartSummary {
+                        start,
+                        values: Vec::new(),
+                        objective: f64::NAN,
+                        converged: false,
+                        iterations: 0,
+                        error: Some(e.to_string()),
+                    },
+                }
             })
             .collect()
+    }
+
+    /// The first start that ran (1-based) and where it ended, ln space.
+    fn first_that_ran(&self) -> Option<(usize, &[f64])> {
+        self.outcomes
+            .iter()
+            .enumerate()
+            .find_map(|(k, o)| o.as_ref().ok().map(|o| (k + 1, o.point.u.as_slice())))
+    }
+
+    /// The failed starts' count and the first one's message.
+    fn failures(&self) -> Option<(usize, String)> {
+        let errors: Vec<&ModelError> = self
+            .outcomes
+            .iter()
+            .filter_map(|o| o.as_ref().err())
+            .collect();
+        errors.first().map(|e| (errors.len(), e.to_string()))
     }
 }
 
@@ -288,9 +319,17 @@ fn diagnose(
     id: &Identification,
     unconverged: usize,
     o: &IdentifyOptions,
-    from_file: Option<&[f64]>,
+    starts: &Starts,
 ) -> Vec<Warning> {
     let mut w = Vec::new();
+    if let Some((failed, first)) = starts.failures() {
+        w.push(Warning::StartsFailed {
+            failed,
+            starts: o.starts.max(1),
+            first,
+        });
+    }
+    let from_file = starts.first_that_ran();
     convergence(id, unconverged, o, &mut w);
     determination(id, &mut w);
     other_optima(id, from_file, &mut w);
@@ -348,6 +387,17 @@ fn determination(id: &Identification, w: &mut Vec<Warning>) {
             .collect();
         w.push(Warning::IllConditioned { ratio: cond, weak });
     }
+    if let Some(fo) = &id.frequencies_only {
+        let raised: Vec<(String, f64, f64)> = params
+            .iter()
+            .zip(&fo.standard_errors)
+            .filter(|(q, e)| q.standard_error > **e)
+            .map(|(q, e)| (q.path.clone(), q.relative_se_pct(), 100.0 * e / q.value))
+            .collect();
+        if !raised.is_empty() {
+            w.push(Warning::ShapesRaiseSe { parameters: raised });
+        }
+    }
     for (a, row) in id.correlation.iter().enumerate() {
         for (b, &rho) in row.iter().enumerate().skip(a + 1) {
             if rho.abs() > 0.95 {
@@ -363,7 +413,7 @@ fn determination(id: &Identification, w: &mut Vec<Warning>) {
 
 /// Optima other than the best: the one reached from the file's values, and any that fit
 /// about as well.
-fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warning>) {
+fn other_optima(id: &Identification, from_file: Option<(usize, &[f64])>, w: &mut Vec<Warning>) {
     let params = &id.parameters;
     let named = |values: &[f64]| -> Vec<(String, f64)> {
         params
@@ -373,7 +423,7 @@ fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warn
             .collect()
     };
     let best: Vec<f64> = params.iter().map(|q| q.value).collect();
-    if let Some(ff) = from_file {
+    if let Some((start, ff)) = from_file {
         if ff.iter().zip(&best).any(|(a, b)| (a - b.ln()).abs() > 0.2) {
             let here = id.alternatives.iter().find(|a| {
                 a.values
@@ -382,6 +432,7 @@ fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warn
                     .all(|(v, w)| (v.ln() - w).abs() < 0.05)
             });
             w.push(Warning::BestNotFromFile {
+                start,
                 rms_error_pct: id.rms_error_pct,
                 from_file_rms_pct: here.map(|h| h.rms_error_pct),
                 values: named(&best),
@@ -421,10 +472,13 @@ fn extra_modes(o: &IdentifyOptions) -> usize {
 }
 
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
-/// after each start with (done, total).
+/// after each start with (done, total). With shapes in the options, a measured mode that no
+/// model mode pairs with by MAC at the file's values stays out of the objective
+/// (`unpaired.rs`; [`Identification::left_out`], a warning).
 ///
 /// # Errors
-/// [`ModelError::Invalid`] for no parameters or no measured frequencies;
+/// [`ModelError::Invalid`] for no parameters or no measured frequencies, or when no measured
+/// mode has a model partner;
 /// [`ModelError::Numerical`] when every start fails or the Jacobian's SVD does not converge.
 pub fn identify(
     base: &RotorSpec,
@@ -434,6 +488,58 @@ pub fn identify(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Identification, ModelError> {
     check_inputs(params, measured, o)?;
+    let left_out = unpaired::partnerless(base, measured, o)?;
+    if left_out.is_empty() {
+        return weighted(base, params, measured, o, progress);
+    }
+    let (kept_hz, kept) = unpaired::without(measured, o, &left_out);
+    if kept_hz.is_empty() {
+        return Err(ModelError::setting(
+            crate::setting::Setting::Measured,
+            "",
+            "a measured mode whose shape at the points some model mode has (MAC)",
+            "none",
+        ));
+    }
+    let mut id = weighted(base, params, &kept_hz, &kept, progress)?;
+    unpaired::restore(&mut id, measured, &left_out);
+    Ok(id)
+}
+
+/// The fit, refitted with the shape weight the residuals give where asked (`weight.rs`).
+fn weighted(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
+    let mut id = fit(base, params, measured, o, progress)?;
+    if !(o.estimate_shape_weight && o.objective == Objective::FrequencyShape) {
+        return Ok(id);
+    }
+    let mut o = o.clone();
+    for _ in 0..super::weight::MAX_REFITS {
+        let Some(s) = id.residual_scatter else {
+            break;
+        };
+        if (s.weight / o.shape_weight).ln().abs() < 0.1 {
+            break;
+        }
+        o.shape_weight = s.weight;
+        id = fit(base, params, measured, &o, progress)?;
+    }
+    Ok(id)
+}
+
+/// The fit itself, every measured mode in the objective.
+fn fit(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
     let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
@@ -494,12 +600,13 @@ pub fn identify(
         warnings: Vec::new(),
         evaluations: evaluations.load(std::sync::atomic::Ordering::Relaxed),
         starts: starts.summaries(),
+        left_out: Vec::new(),
+        shape_weight: o.shape_weight,
+        residual_scatter: (o.objective == Objective::FrequencyShape)
+            .then(|| super::weight::scatter(&j, &x.residuals, measured.len(), o.shape_weight))
+            .flatten(),
     };
-    let from_file = starts.outcomes[0]
-        .as_ref()
-        .ok()
-        .map(|x| x.point.u.as_slice());
     let unconverged = results.len() - converged.len();
-    id.warnings = diagnose(&id, unconverged, o, from_file);
+    id.warnings = diagnose(&id, unconverged, o, &starts);
     Ok(id)
 }

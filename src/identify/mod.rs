@@ -11,6 +11,8 @@ mod options;
 mod parameters;
 mod result;
 mod shapes;
+mod unpaired;
+mod weight;
 
 pub use fit::{identify, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
@@ -19,3 +21,4 @@ pub use result::{
     Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
 };
 pub use shapes::measured_unit as unit_real;
+pub use weight::{ResidualScatter, MAX_REFITS, WEIGHT_RANGE};

@@ -25,6 +25,9 @@ pub struct IdentifyOptions {
     /// unit shape) against a relative frequency error, i.e. σ_frequency / σ_shape. 1: a shape
     /// off by 0.01 of its norm at a point weighs as a frequency off by 1 %.
     pub shape_weight: f64,
+    /// With [`Objective::FrequencyShape`]: take `shape_weight` as the first guess only and
+    /// refit with the weight the residuals' own scatter gives (`weight.rs`), until it settles.
+    pub estimate_shape_weight: bool,
 }
 
 impl Default for IdentifyOptions {
@@ -37,6 +40,7 @@ impl Default for IdentifyOptions {
             max_iterations: 200,
             shapes: None,
             shape_weight: 1.0,
+            estimate_shape_weight: false,
         }
     }
 }

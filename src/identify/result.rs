@@ -65,6 +65,9 @@ pub struct StartSummary {
     pub converged: bool,
     /// Levenberg–Marquardt iterations used.
     pub iterations: usize,
+    /// Why the start failed (the model could not be solved on its path), if it did: then
+    /// `values` is empty and `objective` NaN (`null` in JSON).
+    pub error: Option<String>,
 }
 
 /// Something the user should know about an identification; `Display` gives the sentence.
@@ -91,6 +94,28 @@ pub enum Warning {
         starts: usize,
         /// The iteration limit per start.
         max_iterations: usize,
+    },
+    /// Starts that failed with an error, kept in `starts` but out of the ranking.
+    StartsFailed {
+        /// How many failed.
+        failed: usize,
+        /// How many there were.
+        starts: usize,
+        /// The first failure's message.
+        first: String,
+    },
+    /// Measured modes left out of the objective: no model mode pairs with them by MAC at the
+    /// file's values.
+    LeftOut {
+        /// Each as (1-based measured mode, its frequency in Hz).
+        modes: Vec<(usize, f64)>,
+    },
+    /// With shapes in the objective, parameters whose standard error is larger than the
+    /// frequencies alone give at the same optimum: the shapes disagree with the frequencies
+    /// (a shape_weight too high for the shapes' real noise, or a model error the shapes see).
+    ShapesRaiseSe {
+        /// Each as (path, se with shapes, se from the frequencies alone), relative %.
+        parameters: Vec<(String, f64, f64)>,
     },
     /// Fewer measured frequencies than parameters.
     UnderDetermined {
@@ -121,8 +146,11 @@ pub enum Warning {
         /// Their correlation coefficient.
         rho: f64,
     },
-    /// The best optimum is not the one reached from the file's values.
+    /// The best optimum is not the one reached from the file's values (or, where that start
+    /// failed, from the first start that ran).
     BestNotFromFile {
+        /// The start compared with, 1-based (1: the file's values).
+        start: usize,
         /// RMS error of the best optimum, %.
         rms_error_pct: f64,
         /// RMS error of the optimum reached from the file's values, % (if it converged).
@@ -168,6 +196,29 @@ impl fmt::Display for Warning {
                 f,
                 "{unconverged} of {starts} starts did not converge in {max_iterations} iterations and are left out of the optima"
             ),
+            Warning::StartsFailed { failed, starts, first } => write!(
+                f,
+                "{failed} of {starts} starts failed and are left out of the ranking (first: {first})"
+            ),
+            Warning::LeftOut { modes } => write!(
+                f,
+                "measured mode(s) {} left out of the objective: no model mode has their shape at the points (MAC below {:.1} against every model mode at the file's values)",
+                modes
+                    .iter()
+                    .map(|(i, hz)| format!("{i} ({hz:.2} Hz)"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                crate::correlate::DEFAULT_MAC_THRESHOLD
+            ),
+            Warning::ShapesRaiseSe { parameters } => write!(
+                f,
+                "adding the shapes raises the standard error of {}: the shapes disagree with the frequencies (their weight may be too high for their noise); compare with objective = \"frequency\"",
+                parameters
+                    .iter()
+                    .map(|(p, a, b)| format!("{p} (±{a:.2} % with shapes, ±{b:.2} % without)"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             Warning::UnderDetermined {
                 measured,
                 parameters,
@@ -199,12 +250,18 @@ impl fmt::Display for Warning {
                 "{a} and {b} are strongly correlated (ρ = {rho:.3}): the data fix a combination of them, not each"
             ),
             Warning::BestNotFromFile {
+                start,
                 rms_error_pct,
                 from_file_rms_pct,
                 values,
             } => write!(
                 f,
-                "the best fit (RMS {rms_error_pct:.2} %) is not the optimum reached from the file's values{}: {}; check which is physically plausible and narrow the bounds to exclude the other",
+                "the best fit (RMS {rms_error_pct:.2} %) is not the optimum reached from {}{}: {}; check which is physically plausible and narrow the bounds to exclude the other",
+                if *start == 1 {
+                    "the file's values".to_string()
+                } else {
+                    format!("start {start}, the first that ran (the file's values failed)")
+                },
                 from_file_rms_pct.map_or(String::new(), |h| format!(" (RMS {h:.2} %)")),
                 assignments(values)
             ),
@@ -263,8 +320,14 @@ pub struct Identification {
     pub warnings: Vec<Warning>,
     /// Model evaluations used over all starts.
     pub evaluations: usize,
-    /// Every start in order (the first from the file's values); failed starts are left out.
+    /// Every start in order (the first from the file's values), failed ones with their error.
     pub starts: Vec<StartSummary>,
+    /// Measured modes (1-based) left out of the objective: no model partner by MAC.
+    pub left_out: Vec<usize>,
+    /// The shape weight of the final fit (with shapes in the objective).
+    pub shape_weight: f64,
+    /// With shapes in the objective: the residuals' scatter per group at the optimum.
+    pub residual_scatter: Option<super::weight::ResidualScatter>,
 }
 
 impl Identification {
@@ -351,6 +414,11 @@ impl Serialize for Identification {
         m.serialize_entry("warnings", &warnings)?;
         m.serialize_entry("evaluations", &self.evaluations)?;
         m.serialize_entry("starts", &self.starts)?;
+        m.serialize_entry("left_out", &self.left_out)?;
+        if self.minimised == super::Objective::FrequencyShape {
+            m.serialize_entry("shape_weight", &self.shape_weight)?;
+            m.serialize_entry("residual_scatter", &self.residual_scatter)?;
+        }
         m.end()
     }
 }

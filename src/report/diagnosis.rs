@@ -109,8 +109,8 @@ pub fn render(d: &Diagnosis, format: Format) -> String {
         if let Some(l) = &c.localisation {
             out.push('\n');
             out.push_str(&h(&format!(
-                "{}: contact zones against the baseline (Tikhonov, λ = {:.3} from the L-curve; {} data rows)",
-                c.name, l.lambda, l.data_rows
+                "{}: contact zones against the baseline (Tikhonov, λ = {:.3} from the L-curve, {:.0} % of the misfit; {} data rows, χ² = {:.1} for {:.1} degrees of freedom; moduli × {:.4} ± {:.4})",
+                c.name, l.lambda, 100.0 * l.lambda_share, l.data_rows, l.adequacy.chi2, l.adequacy.dof, l.global.modulus_ratio, l.global.modulus_ratio_se
             )));
             out.push_str(&zones_table(l).render(format));
         }
@@ -169,6 +169,9 @@ pub fn json(d: &Diagnosis) -> Result<serde_json::Value, ReportError> {
         v["parameters"] = serde_json::to_value(&first.parameters)?;
         if let Some(l) = &first.localisation {
             v["zones"] = serde_json::to_value(&l.zones)?;
+            v["global"] = serde_json::to_value(l.global)?;
+            v["adequacy"] = serde_json::to_value(l.adequacy)?;
+            v["lambda_share"] = serde_json::to_value(l.lambda_share)?;
         }
     }
     v["campaigns"] = v["comparisons"].take();

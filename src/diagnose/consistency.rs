@@ -1,0 +1,68 @@
+//! Whether two campaigns are of one rotor: their geometry compared (not their names), since a
+//! later test of another rotor compared as if it were the baseline gives confident nonsense.
+
+use crate::model::{ModelError, Rotor, RotorSpec};
+
+/// Relative difference beyond which a length or a volume is another rotor's.
+pub const GEOMETRY_TOLERANCE: f64 = 0.005;
+
+/// Volume of a body's sections, m³.
+fn volume(sections: &[crate::model::Section]) -> f64 {
+    sections
+        .iter()
+        .map(|s| {
+            std::f64::consts::FRAC_PI_4
+                * (s.outer_diameter_m.powi(2) - s.inner_diameter_m.powi(2))
+                * s.length_m
+        })
+        .sum()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs()).max(1e-300)
+}
+
+/// Why `later` is not `baseline`'s rotor (shaft length, shaft volume, sleeves and their
+/// volumes, stations compared within [`GEOMETRY_TOLERANCE`]), or `None` where it is.
+///
+/// # Errors
+/// [`ModelError`] where either rotor cannot be built.
+pub fn different_rotor(
+    baseline: &RotorSpec,
+    later: &RotorSpec,
+) -> Result<Option<String>, ModelError> {
+    let (a, b): (Rotor, Rotor) = (baseline.build()?, later.build()?);
+    if rel(a.length_m(), b.length_m()) > GEOMETRY_TOLERANCE {
+        return Ok(Some(format!(
+            "its shaft is {:.4} m long, the baseline's {:.4} m",
+            b.length_m(),
+            a.length_m()
+        )));
+    }
+    let (va, vb) = (volume(&a.shaft().sections), volume(&b.shaft().sections));
+    if rel(va, vb) > GEOMETRY_TOLERANCE {
+        return Ok(Some(format!(
+            "its shaft's volume is {:.5} m³, the baseline's {va:.5} m³",
+            vb
+        )));
+    }
+    if a.sleeves().len() != b.sleeves().len() || a.stations().len() != b.stations().len() {
+        return Ok(Some(format!(
+            "it has {} sleeve(s) and {} station(s), the baseline {} and {}",
+            b.sleeves().len(),
+            b.stations().len(),
+            a.sleeves().len(),
+            a.stations().len()
+        )));
+    }
+    for (sa, sb) in a.sleeves().iter().zip(b.sleeves()) {
+        let (x, y) = (volume(&sa.body.sections), volume(&sb.body.sections));
+        if rel(x, y) > GEOMETRY_TOLERANCE {
+            return Ok(Some(format!(
+                "its sleeve {} has a volume of {y:.5} m³, the baseline's {} {x:.5} m³",
+                sb.name, sa.name
+            )));
+        }
+    }
+    Ok(None)
+}

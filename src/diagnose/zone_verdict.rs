@@ -1,0 +1,130 @@
+//! What a localisation says, in sentences: first whether zone-wise looseness explains the
+//! data at all (the χ² test), then the uniform change, the changed zones, those the data
+//! cannot determine or tell apart, what the regularisation holds, and where more points
+//! would help.
+
+use super::locate::{Localisation, ZoneChange, SEPARABLE_SE};
+
+/// "lost 48 ± 6 % of its k_w" for a ratio and its standard error.
+fn change(what: &str, ratio: f64, se: f64) -> String {
+    let lost = 100.0 * (1.0 - ratio);
+    format!(
+        "{} {:.0} ± {:.0} % of its {what} (ratio {ratio:.2} ± {se:.2})",
+        if lost >= 0.0 { "lost" } else { "gained" },
+        lost.abs(),
+        100.0 * se
+    )
+}
+
+fn zone_sentence(name: &str, n: usize, z: &ZoneChange) -> String {
+    let springs = if (z.k_w_ratio - z.k_theta_ratio).abs() < 1e-12 {
+        change("stiffness, both springs", z.k_w_ratio, z.k_w_ratio_se)
+    } else {
+        format!(
+            "{}; {}",
+            change("k_w", z.k_w_ratio, z.k_w_ratio_se),
+            change("k_θ", z.k_theta_ratio, z.k_theta_ratio_se)
+        )
+    };
+    format!(
+        "{name}: contact zone {} of {n} ({:.2} to {:.2} m) {springs}.",
+        z.zone, z.from_m, z.to_m
+    )
+}
+
+/// The adequacy sentence where the fit does not explain the data.
+fn not_explained(name: &str, l: &Localisation) -> String {
+    let a = &l.adequacy;
+    format!(
+        "{name}: the change is not explained by zone-wise looseness{} and a uniform change of the moduli (χ² = {:.1} for {:.1} degrees of freedom, p = {:.1e}): no contact zone is called changed. The change may be of another kind, or the data noisier than assumed (--shape-noise); {}more points would tell.",
+        if l.zones.iter().any(|z| (z.k_w_ratio - z.k_theta_ratio).abs() > 1e-12) {
+            " of k_w and k_θ apart"
+        } else {
+            " of both springs together"
+        },
+        a.chi2,
+        a.dof,
+        a.p_value,
+        if l.zones.iter().any(|z| (z.k_w_ratio - z.k_theta_ratio).abs() > 1e-12) {
+            ""
+        } else {
+            "--separate or "
+        }
+    )
+}
+
+/// What the localisation says (see the module's doc).
+pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
+    let n = l.zones.len();
+    let mut v = Vec::new();
+    if !l.left_out.is_empty() {
+        v.push(format!(
+            "{name}: baseline mode(s) {} left out of the localisation: no model mode has their shape (MAC).",
+            l.left_out.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    if !l.adequacy.explained {
+        v.push(not_explained(name, l));
+    } else {
+        if l.global.changed {
+            v.push(format!(
+                "{name}: every modulus changed uniformly to {:.2} ± {:.2} % of the baseline's (a temperature difference, not a zone).",
+                100.0 * l.global.modulus_ratio,
+                100.0 * l.global.modulus_ratio_se
+            ));
+        }
+        v.extend(
+            l.zones
+                .iter()
+                .filter(|z| z.changed)
+                .map(|z| zone_sentence(name, n, z)),
+        );
+        if !l.zones.iter().any(|z| z.changed) {
+            v.push(format!(
+                "{name}: no contact zone changed beyond twice its standard error."
+            ));
+        }
+    }
+    v.push(format!(
+        "{name}: λ = {:.3} holds {:.0} % of the misfit (χ² = {:.1} of the data for {:.1} degrees of freedom{}): {}.",
+        l.lambda,
+        100.0 * l.lambda_share,
+        l.adequacy.chi2,
+        l.adequacy.dof,
+        if l.adequacy.testable { format!(", p = {:.2}", l.adequacy.p_value) } else { String::new() },
+        if l.lambda_share > 0.5 {
+            "the zones' values are mostly the regularisation's, not the data's"
+        } else {
+            "the zones' values are mostly the data's"
+        }
+    ));
+    let loose: Vec<String> = l
+        .zones
+        .iter()
+        .filter(|z| !z.separable)
+        .map(|z| z.zone.to_string())
+        .collect();
+    if !loose.is_empty() {
+        v.push(format!(
+            "{name}: zone(s) {} cannot be determined with these points (standard error of ln k above {SEPARABLE_SE}, or their estimates correlate beyond 0.9 with another zone's): their values are the regularisation's.",
+            loose.join(", ")
+        ));
+    }
+    for (a, b) in &l.confused {
+        v.push(format!("{name}: zones {a} and {b} cannot be told apart with these points (their estimates correlate beyond 0.9)."));
+    }
+    if let (Some(first), Some(last)) = (l.proposed_points.first(), l.proposed_points.last()) {
+        let at: Vec<String> = l
+            .proposed_points
+            .iter()
+            .map(|p| p.point.to_string())
+            .collect();
+        v.push(format!(
+            "{name}: shapes also at {} would bring the worst zone's standard error of ln k from {:.2} to {:.2}.",
+            at.join(" and "),
+            first.worst_se_before,
+            last.worst_se_after
+        ));
+    }
+    v
+}

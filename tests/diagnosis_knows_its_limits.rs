@@ -1,0 +1,192 @@
+//! `diagnose --locate` where its model of the change (zone-wise looseness of both springs)
+//! is not the truth, on synthetic campaigns at 40 dB whose truth is known (the exciter with
+//! one zone of five changed, or the whole rotor's moduli): the change is either located
+//! (right zone, right spring) or declared not explained, never read as another zone having
+//! "gained"; a uniform change of the moduli calls no zone; another rotor is refused; renamed
+//! points are reported as unused shapes.
+mod common;
+use std::path::{Path, PathBuf};
+
+const UNIFORM: &str = "contact = { k_w = 413397935, k_theta = 311125997 }";
+const ABC: &[(&str, f64)] = &[("A", 0.02), ("B", 1.57), ("C", 3.12)];
+const KW: f64 = 413397935.0;
+const KT: f64 = 311125997.0;
+
+/// The exciter with zone `zone` of 5 at `kw`, `kt` of its springs and every modulus times
+/// `modulus`.
+fn rotor(dir: &Path, zone: usize, kw: f64, kt: f64, modulus: f64) -> PathBuf {
+    let zones: Vec<String> = (0..5)
+        .map(|i| {
+            let (a, b) = if i == zone { (kw, kt) } else { (1.0, 1.0) };
+            format!(
+                "{{ length = 272.2, k_w = {}, k_theta = {} }}",
+                KW * a,
+                KT * b
+            )
+        })
+        .collect();
+    let text = std::fs::read_to_string(common::repo("models/exciter.toml"))
+        .unwrap()
+        .replace(UNIFORM, &format!("contact = [ {} ]", zones.join(", ")))
+        .replace(
+            "youngs_modulus = 210e9",
+            &format!("youngs_modulus = {}", 210e9 * modulus),
+        )
+        .replace(
+            "youngs_modulus = 76943391600",
+            &format!("youngs_modulus = {}", 76943391600.0 * modulus),
+        );
+    let p = dir.join(format!("rotor-{zone}-{kw}-{kt}-{modulus}.toml"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// A campaign of hits at `points`, response at the last point, recorded from `truth` at
+/// 40 dB, analysed against `model`.
+fn campaign(dir: &Path, truth: &Path, model: &Path, points: &[(&str, f64)], seed: u64) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let (rn, rx) = points[points.len() - 1];
+    let mut text = format!("rotor = \"{}\"\n[points]\n", model.display());
+    for (n, x) in points {
+        text.push_str(&format!("{n} = {x}\n"));
+    }
+    text.push_str("[signal]\nfmax = 1000.0\n");
+    for (k, (n, x)) in points.iter().enumerate() {
+        let out = dir.join(format!("hit-{n}.wav"));
+        let (code, _, err) = common::cli(&[
+            "synth",
+            truth.to_str().unwrap(),
+            "--hit",
+            &x.to_string(),
+            "--response",
+            &rx.to_string(),
+            "--modes",
+            "5",
+            "--noise-db",
+            "40",
+            "--seed",
+            &common::seed(seed + k as u64).to_string(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        text.push_str(&format!(
+            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"{rn}\"\n"
+        ));
+    }
+    let p = dir.join("test.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn diagnose(base: &Path, later: &Path, extra: &[&str]) -> serde_json::Value {
+    let mut a = vec![
+        "diagnose",
+        base.to_str().unwrap(),
+        later.to_str().unwrap(),
+        "--locate",
+        "sleeves.armature.contact",
+        "--zones",
+        "5",
+        "--format",
+        "json",
+        "--quiet",
+    ];
+    a.extend_from_slice(extra);
+    common::cli_json(&a)
+}
+
+/// No zone but `allowed` is called changed, no changed zone "gained", and either `allowed`
+/// is called changed or the verdict says the change is not explained.
+fn located_or_not_explained(v: &serde_json::Value, allowed: usize) {
+    let verdict = v["verdict"].to_string();
+    let zones = v["zones"].as_array().unwrap();
+    for (i, z) in zones.iter().enumerate() {
+        if i != allowed {
+            assert_eq!(z["changed"], false, "zone {i}: {z}\n{verdict}");
+        }
+    }
+    assert!(!verdict.contains("gained"), "{verdict}");
+    let located = zones[allowed]["changed"] == true;
+    assert!(
+        located || verdict.contains("not explained"),
+        "neither located nor declared not explained:\n{verdict}"
+    );
+}
+
+#[test]
+fn one_spring_of_zone_3_halved_is_located_or_declared_not_explained_never_gained() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let base = campaign(&dir.path().join("base"), &intact, &intact, ABC, 10);
+    for (kw, kt) in [(1.0, 0.5), (0.5, 1.0)] {
+        let truth = rotor(dir.path(), 3, kw, kt, 1.0);
+        let after = campaign(
+            &dir.path().join(format!("after-{kw}-{kt}")),
+            &truth,
+            &intact,
+            ABC,
+            20,
+        );
+        for extra in [&[][..], &["--separate"][..]] {
+            let v = diagnose(&base, &after, extra);
+            located_or_not_explained(&v, 3);
+        }
+    }
+}
+
+#[test]
+fn a_uniform_half_percent_softer_rotor_calls_no_zone_and_reads_as_a_uniform_change() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let base = campaign(&dir.path().join("base"), &intact, &intact, ABC, 10);
+    let warm = rotor(dir.path(), 0, 1.0, 1.0, 0.995);
+    let after = campaign(&dir.path().join("warm"), &warm, &intact, ABC, 20);
+    let v = diagnose(&base, &after, &[]);
+    let verdict = v["verdict"].to_string();
+    assert!(
+        v["zones"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|z| z["changed"] == false),
+        "{verdict}"
+    );
+    // The truth 0.995 within two of its standard errors, the error below 0.1 %.
+    let g = &v["global"];
+    let (r, se) = (
+        g["modulus_ratio"].as_f64().unwrap(),
+        g["modulus_ratio_se"].as_f64().unwrap(),
+    );
+    assert!((r - 0.995).abs() <= 2.0 * se && se < 1e-3, "{g}");
+    assert!(
+        verdict.contains("every modulus changed uniformly"),
+        "{verdict}"
+    );
+}
+
+#[test]
+fn another_rotor_is_refused_and_renamed_points_are_said_to_leave_the_shapes_unused() {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let base = campaign(&dir.path().join("base"), &intact, &intact, ABC, 10);
+    let longer = dir.path().join("longer.toml");
+    let text = std::fs::read_to_string(&intact).unwrap().replace(
+        "{ length = 95,    outer_diameter = 194 }",
+        "{ length = 195,    outer_diameter = 194 }",
+    );
+    std::fs::write(&longer, text).unwrap();
+    let other = campaign(&dir.path().join("other"), &longer, &longer, ABC, 20);
+    let v = diagnose(&base, &other, &[]);
+    let verdict = v["verdict"].to_string();
+    assert!(verdict.contains("not the baseline's rotor"), "{verdict}");
+    assert!(
+        !verdict.contains("no significant frequency change"),
+        "{verdict}"
+    );
+    let renamed = &[("P", 0.02), ("Q", 1.57), ("R", 3.12)];
+    let loose = rotor(dir.path(), 1, 0.5, 0.5, 1.0);
+    let after = campaign(&dir.path().join("renamed"), &loose, &intact, renamed, 30);
+    let verdict = diagnose(&base, &after, &[])["verdict"].to_string();
+    assert!(verdict.contains("the shapes were not used"), "{verdict}");
+}
