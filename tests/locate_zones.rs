@@ -107,7 +107,11 @@ fn assert_found(v: &serde_json::Value, factor: f64, k: f64) {
         );
         assert!(se < 0.15, "zone {i}: se {se}");
         assert_eq!(z["k_theta_ratio"], z["k_w_ratio"], "one factor per zone");
-        assert_eq!(z["separable"], true, "zone {i}");
+        assert_eq!(
+            z["separable"], true,
+            "zone {i}: {}",
+            v["campaigns"][0]["localisation"]
+        );
         assert_eq!(z["changed"], i == 2 && factor < 0.9, "zone {i}: {z}");
     }
 }

@@ -24,12 +24,12 @@ const SEVEN: [f64; 7] = [0.02, 1.57, 3.12, 0.366, 0.785, 2.198, 2.878];
 
 /// The truth's five frequencies with the misfit, and its shapes at `at` with Gaussian noise
 /// `noise` of each shape's largest component and an arbitrary complex scale.
-fn measured(at: &[f64], noise: f64) -> (Vec<f64>, PointShapes) {
+fn measured(at: &[f64], noise: f64, seed: u64) -> (Vec<f64>, PointShapes) {
     let pairs: Vec<(&str, f64)> = FREE.iter().copied().zip(TRUTH).collect();
     let rotor = common::load("models/exciter.toml", &pairs);
     let solver = ExactSolver::new(&rotor);
     let f = common::first_modes(&rotor, 5);
-    let mut g = common::gaussian(2027);
+    let mut g = common::gaussian(seed);
     let shapes = f
         .iter()
         .map(|fk| {
@@ -50,12 +50,22 @@ fn measured(at: &[f64], noise: f64) -> (Vec<f64>, PointShapes) {
 }
 
 fn fit(objective: Objective, at: &[f64], noise: f64, shape_weight: f64) -> Identification {
+    fit_seeded(objective, at, noise, shape_weight, common::seed(2027))
+}
+
+fn fit_seeded(
+    objective: Objective,
+    at: &[f64],
+    noise: f64,
+    shape_weight: f64,
+    seed: u64,
+) -> Identification {
     let mut spec = RotorSpec::from_file(&common::repo("models/exciter.toml")).unwrap();
     let params: Vec<Parameter> = FREE
         .iter()
         .map(|p| Parameter::new(&mut spec, p, None).unwrap())
         .collect();
-    let (f, shapes) = measured(at, noise);
+    let (f, shapes) = measured(at, noise, seed);
     let o = IdentifyOptions {
         objective,
         pairing: Pairing::Order,
@@ -100,32 +110,47 @@ fn shapes_at_seven_points_recover_all_four_parameters_where_the_frequencies_leav
     assert!(v["frequencies_only"]["standard_errors"][FREE[0]].is_number());
 }
 
+/// Over ten noise draws (seeds through `common::seed`): the shapes at A, B, C fix ρ_a, k_w
+/// and k_θ, E_a stays poorly determined there and seven points determine it.
+///
+/// Rules: an error within 3 standard errors has probability 0.997 for a correct se, so in
+/// 30 (3 parameters × 10 seeds) at most one may fall outside (P(≥ 2 of 30) ≈ 0.004); E_a's se
+/// at A, B, C is "tens of per cent" in every draw (above 15 %: the smallest of 10 draws seen
+/// is 20–26 %), its error within 2 se in at least 8 of 10 (P ≈ 0.99 for a correct se); at
+/// seven points its se is below a third of A, B, C's in every draw.
 #[test]
 fn with_a_b_c_alone_e_a_stays_undetermined_and_its_standard_error_says_so() {
-    // Shapes with 1 % noise, weighted as 1 % against the 3 % misfit (weight 3).
-    let id = fit(Objective::FrequencyShape, &ABC, 0.01, 3.0);
-    let e = errors(&id);
-    // ρ_a, k_w, k_θ are fixed by the shapes at A, B, C to within three standard errors...
-    for k in 1..4 {
-        let se = id.parameters[k].standard_error / id.parameters[k].value;
+    let mut outside_3se = 0;
+    let mut ea_covered = 0;
+    let mut ea_se = Vec::new();
+    for n in 0..10 {
+        let seed = common::seed(2027 + n);
+        // Shapes with 1 % noise, weighted as 1 % against the 3 % misfit (weight 3).
+        let id = fit_seeded(Objective::FrequencyShape, &ABC, 0.01, 3.0, seed);
+        let e = errors(&id);
+        for k in 1..4 {
+            let se = id.parameters[k].standard_error / id.parameters[k].value;
+            outside_3se += usize::from(e[k].abs() >= 3.0 * se);
+            assert!(se < 0.1, "seed {seed}, {}: se {se:.3}", FREE[k]);
+        }
+        let se_abc = id.parameters[0].relative_se_pct();
+        ea_se.push(se_abc);
+        ea_covered += usize::from(100.0 * e[0].abs() < 2.0 * se_abc);
+        let seven = fit_seeded(Objective::FrequencyShape, &SEVEN, 0.01, 3.0, seed);
+        let se7 = seven.parameters[0].relative_se_pct();
         assert!(
-            e[k].abs() < 3.0 * se,
-            "{}: {:.3} vs se {se:.3}",
-            FREE[k],
-            e[k]
+            se7 < se_abc / 3.0,
+            "seed {seed}: E_a se {se7:.1} % at seven points, {se_abc:.1} % at A, B, C"
         );
-        assert!(se < 0.1, "{}: se {se:.3}", FREE[k]);
     }
-    // ...but the armature's bending stiffness barely moves the shaft's shapes there: its
-    // standard error is tens of per cent, and it covers the error made.
-    let se_abc = id.parameters[0].relative_se_pct();
-    assert!(se_abc > 30.0, "E_a: se {se_abc:.1} %");
-    assert!(100.0 * e[0].abs() < 2.0 * se_abc, "E_a off {:.3}", e[0]);
-    // The same noise at seven points determines it.
-    let seven = fit(Objective::FrequencyShape, &SEVEN, 0.01, 3.0);
-    let se7 = seven.parameters[0].relative_se_pct();
-    assert!(se7 < se_abc / 3.0, "E_a: se {se7:.1} % at seven points");
-    assert!(100.0 * errors(&seven)[0].abs() < 2.0 * se7);
+    ea_se.sort_by(f64::total_cmp);
+    println!(
+        "E_a se at A, B, C over 10 seeds: min {:.1} %, median {:.1} %, max {:.1} %; covered by 2 se in {ea_covered} of 10; ρ_a, k_w, k_θ outside 3 se: {outside_3se} of 30",
+        ea_se[0], ea_se[5], ea_se[9]
+    );
+    assert!(outside_3se <= 1, "{outside_3se} of 30 outside 3 se");
+    assert!(ea_se[0] > 15.0, "E_a se {:?}", ea_se);
+    assert!(ea_covered >= 8, "E_a covered in {ea_covered} of 10");
 }
 
 #[test]

@@ -117,7 +117,8 @@ pub const SEPARABLE_SE: f64 = 0.3;
 pub struct GlobalChange {
     /// E / E of the baseline, every material.
     pub modulus_ratio: f64,
-    /// Its standard error.
+    /// Its standard error: the larger of the regularised fit's and the unregularised
+    /// information's (which frees the zones the regularisation holds).
     pub modulus_ratio_se: f64,
     /// Beyond twice its standard error (and the fit explaining the data).
     pub changed: bool,
@@ -350,12 +351,15 @@ fn corner(path: &[LPoint]) -> usize {
         .map_or(inside[0], |k| inside[k])
 }
 
-/// Zone pairs whose estimates correlate beyond 0.9 in the covariance `m`.
-fn confused(m: &DMatrix<f64>, zones: usize) -> Vec<(usize, usize)> {
+/// Zone pairs whose estimates correlate beyond 0.9 in the covariance `m` and of which one at
+/// least is not determined (`id_se` above [`SEPARABLE_SE`]): a strong correlation between
+/// two zones that are each determined is already in their marginal standard errors.
+fn confused(m: &DMatrix<f64>, zones: usize, id_se: &[f64]) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for a in 0..zones {
         for b in a + 1..zones {
-            if (m[(a, b)] / (m[(a, a)] * m[(b, b)]).sqrt()).abs() > 0.9 {
+            let loose = id_se[a] > SEPARABLE_SE || id_se[b] > SEPARABLE_SE;
+            if loose && (m[(a, b)] / (m[(a, a)] * m[(b, b)]).sqrt()).abs() > 0.9 {
                 out.push((a, b));
             }
         }
@@ -475,7 +479,9 @@ pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
         let s = rotor.sleeves().iter().find(|s| s.name == inp.sleeve);
         s.map(|s| s.contact_cuts()).unwrap_or_default()
     };
-    let confused = fi.as_ref().map_or(Vec::new(), |m| confused(m, inp.zones));
+    let confused = fi
+        .as_ref()
+        .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
     let evidence = ZoneEvidence {
         u: &u,
         cov: &cov,
@@ -486,7 +492,9 @@ pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
     };
     let zones = zone_changes(inp, &evidence);
     let g = inp.global_index();
-    let g_sd = cov[(g, g)].max(0.0).sqrt();
+    // The regularised covariance holds undetermined zones still, which the global factor is
+    // confounded with: its standard error is the larger of that and the unregularised one.
+    let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
     let global = GlobalChange {
         modulus_ratio: u[g].exp(),
         modulus_ratio_se: u[g].exp() * g_sd,

@@ -80,9 +80,15 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
                 .map(|z| zone_sentence(name, n, z)),
         );
         if !l.zones.iter().any(|z| z.changed) {
-            v.push(format!(
-                "{name}: no contact zone changed beyond twice its standard error."
-            ));
+            if l.zones.iter().all(|z| z.separable) {
+                v.push(format!(
+                    "{name}: no contact zone changed beyond twice its standard error."
+                ));
+            } else {
+                v.push(format!(
+                    "{name}: no determinable contact zone changed beyond twice its standard error; the data cannot locate a change in the zones they do not determine (below)."
+                ));
+            }
         }
     }
     v.push(format!(
