@@ -109,6 +109,11 @@ fn located_or_not_explained(v: &serde_json::Value, allowed: usize) {
     }
     assert!(!verdict.contains("gained"), "{verdict}");
     let located = zones[allowed]["changed"] == true;
+    println!(
+        "zone {allowed}: located {located}; not explained {}; cannot locate {}",
+        verdict.contains("not explained"),
+        verdict.contains("cannot locate")
+    );
     assert!(
         located || verdict.contains("not explained") || verdict.contains("cannot locate"),
         "neither located nor declared not explained or not locatable:\n{verdict}"

@@ -12,6 +12,7 @@ mod parameters;
 mod result;
 mod shapes;
 mod unpaired;
+mod warnings;
 mod weight;
 
 pub use fit::{identify, IdentifyOptions};

@@ -177,25 +177,10 @@ fn assignments(values: &[(String, f64)]) -> String {
         .join(", ")
 }
 
-impl fmt::Display for Warning {
-    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+impl Warning {
+    /// The sentences of the warnings about what entered the fit.
+    fn fmt_inputs(&self, f: &mut fmt::Formatter) -> fmt::Result {
         match self {
-            Warning::AtBound { path, value } => write!(
-                f,
-                "{path} ended at a bound ({value:.6e}); widen its bounds if that bound is not physical"
-            ),
-            Warning::NoStartConverged { max_iterations } => write!(
-                f,
-                "no start converged in {max_iterations} iterations; the values are the best point reached, not an optimum"
-            ),
-            Warning::StartsUnconverged {
-                unconverged,
-                starts,
-                max_iterations,
-            } => write!(
-                f,
-                "{unconverged} of {starts} starts did not converge in {max_iterations} iterations and are left out of the optima"
-            ),
             Warning::StartsFailed { failed, starts, first } => write!(
                 f,
                 "{failed} of {starts} starts failed and are left out of the ranking (first: {first})"
@@ -219,6 +204,33 @@ impl fmt::Display for Warning {
                     .collect::<Vec<_>>()
                     .join(", ")
             ),
+            _ => Ok(()),
+        }
+    }
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match self {
+            Warning::AtBound { path, value } => write!(
+                f,
+                "{path} ended at a bound ({value:.6e}); widen its bounds if that bound is not physical"
+            ),
+            Warning::NoStartConverged { max_iterations } => write!(
+                f,
+                "no start converged in {max_iterations} iterations; the values are the best point reached, not an optimum"
+            ),
+            Warning::StartsUnconverged {
+                unconverged,
+                starts,
+                max_iterations,
+            } => write!(
+                f,
+                "{unconverged} of {starts} starts did not converge in {max_iterations} iterations and are left out of the optima"
+            ),
+            Warning::StartsFailed { .. } | Warning::LeftOut { .. } | Warning::ShapesRaiseSe { .. } => {
+                self.fmt_inputs(f)
+            }
             Warning::UnderDetermined {
                 measured,
                 parameters,
