@@ -73,14 +73,33 @@ fn diagnose(args: &[&Path]) -> serde_json::Value {
     common::cli_json(&refs)
 }
 
+/// Fig. 9's 1.5 % drop over ten noise draws (seeds through `common::seed`), against one
+/// baseline; an unchanged repeat and a 0.05 % drop beside them.
+///
+/// Rules: a 1.5 % drop against an uncertainty below 0.3 % is more than 10 of its standard
+/// uncertainties, so it is significant in every draw; the 95 % interval covers the truth in
+/// at least 8 of 10 draws (P(≤ 7 of 10) ≈ 0.012 for a correct interval).
 #[test]
 fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_is_not() {
     let dir = tempfile::tempdir().unwrap();
-    let base = campaign(&dir.path().join("base"), 0.0, 10, "", &[]);
-    let same = campaign(&dir.path().join("same"), 0.0, 20, "", &[]);
-    let drop = campaign(&dir.path().join("drop"), -0.015, 30, "", &[]);
-    let small = campaign(&dir.path().join("small"), -0.0005, 40, "", &[]);
-    let v = diagnose(&[&base, &same, &drop, &small]);
+    let base = campaign(&dir.path().join("base"), 0.0, common::seed(10), "", &[]);
+    let same = campaign(&dir.path().join("same"), 0.0, common::seed(20), "", &[]);
+    let small = campaign(
+        &dir.path().join("small"),
+        -0.0005,
+        common::seed(40),
+        "",
+        &[],
+    );
+    let drops: Vec<PathBuf> = (0..10)
+        .map(|n| {
+            let d = dir.path().join(format!("drop-{n}"));
+            campaign(&d, -0.015, common::seed(100 + 10 * n), "", &[])
+        })
+        .collect();
+    let mut args: Vec<&Path> = vec![&base, &same, &small];
+    args.extend(drops.iter().map(PathBuf::as_path));
+    let v = diagnose(&args);
     let c = v["campaigns"].as_array().unwrap();
     // New noise only: no mode moves significantly.
     assert!(c[0]["shifts"]
@@ -88,35 +107,46 @@ fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_is_
         .unwrap()
         .iter()
         .all(|s| s["significant"] == false));
-    // Fig. 9's 1.5 %: significant, its value within its interval; the others unchanged.
-    let s = &c[1]["shifts"][0];
-    assert_eq!(s["significant"], true);
-    let shift = s["shift_pct"].as_f64().unwrap();
-    let u = s["uncertainty_pct"].as_f64().unwrap();
-    assert!((shift + 1.5).abs() < u && u < 0.3, "{shift} ± {u}");
-    assert!(c[1]["shifts"].as_array().unwrap()[1..]
-        .iter()
-        .all(|s| s["significant"] == false));
     // 0.05 %: below what three hits at 40 dB resolve.
-    assert_eq!(c[2]["shifts"][0]["significant"], false);
+    assert_eq!(c[1]["shifts"][0]["significant"], false);
+    let mut covered = 0;
+    let mut figures = Vec::new();
+    for d in &c[2..] {
+        let s = &d["shifts"][0];
+        assert_eq!(s["significant"], true, "{s}");
+        let shift = s["shift_pct"].as_f64().unwrap();
+        let u = s["uncertainty_pct"].as_f64().unwrap();
+        assert!(u < 0.3, "{shift} ± {u}");
+        covered += usize::from((shift + 1.5).abs() < u);
+        figures.push((shift, u));
+        // The other modes unchanged in every draw.
+        assert!(d["shifts"].as_array().unwrap()[1..]
+            .iter()
+            .all(|s| s["significant"] == false));
+        for key in [
+            "baseline_hz",
+            "hz",
+            "shift_pct",
+            "uncertainty_pct",
+            "significant",
+        ] {
+            assert!(!s[key].is_null(), "{key}");
+        }
+    }
+    figures.sort_by(|a, b| a.0.total_cmp(&b.0));
+    println!(
+        "1.5 % drop over 10 seeds: shift median {:.3} % (range {:.3} to {:.3}), interval half-width median {:.3} %; covered in {covered} of 10",
+        figures[5].0, figures[0].0, figures[9].0, {
+            let mut u: Vec<f64> = figures.iter().map(|x| x.1).collect();
+            u.sort_by(f64::total_cmp);
+            u[5]
+        }
+    );
+    assert!(covered >= 8, "covered in {covered} of 10: {figures:?}");
     // The top level is the first campaign's; the verdict comes first in the text.
     assert_eq!(v["shifts"], c[0]["shifts"]);
-    let verdict: Vec<&str> = v["verdict"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_str().unwrap())
-        .collect();
-    assert!(verdict[1].contains("mode 1 dropped 1.5"), "{verdict:?}");
-    for key in [
-        "baseline_hz",
-        "hz",
-        "shift_pct",
-        "uncertainty_pct",
-        "significant",
-    ] {
-        assert!(!s[key].is_null(), "{key}");
-    }
+    let verdict = v["verdict"].to_string();
+    assert!(verdict.contains("mode 1 dropped 1."), "{verdict}");
 }
 
 #[test]

@@ -9,4 +9,7 @@ pub mod placement;
 
 pub use mac::{auto_mac, close_pairs, cross_mac, mac_matrix, mac_real};
 pub use pairing::{pair_by_mac, MacPair, DEFAULT_MAC_THRESHOLD};
-pub use placement::{evaluate_points, model_shapes_at, place_points, standard_errors, Placement};
+pub use placement::{
+    evaluate_points, model_shapes_at, place_points, standard_errors, Placement,
+    MIN_SPACING_FRACTION,
+};

@@ -83,20 +83,142 @@ pub fn evaluate_points(rotor: &Rotor, modes: usize, at_m: &[f64]) -> Result<Plac
     })
 }
 
-/// `count` (≥ 2) points among 61 evenly spaced along the shaft that make the first `modes`
-/// model modes most distinguishable: the pair of smallest largest off-diagonal AutoMAC
-/// (exhaustively), then one point at a time, each the one that lowers it most (ties: the
-/// smallest sum of off-diagonal values).
+/// Points of a placement are never closer than this fraction of the shaft's length (three
+/// candidate steps): two points closer than that see nearly the same shape components.
+pub const MIN_SPACING_FRACTION: f64 = 0.05;
+
+/// Random starts of the exchange besides the greedy one.
+const RESTARTS: usize = 24;
+
+/// Exchange passes per start at most (each pass tries every point against every candidate).
+const MAX_PASSES: usize = 50;
+
+/// (worst off-diagonal AutoMAC, sum of off-diagonals) of the candidates `pick`, lower better.
+type Score = (f64, f64);
+
+fn better(a: Score, b: Score) -> bool {
+    a.0 < b.0 - 1e-12 || (a.0 <= b.0 + 1e-12 && a.1 < b.1 - 1e-12)
+}
+
+/// The placement search over the candidate grid: shapes `w` (a row per mode, a column per
+/// candidate), candidates closer than `gap` steps excluded from one set.
+struct Search<'a> {
+    w: &'a [Vec<f64>],
+    n: usize,
+    gap: usize,
+}
+
+impl Search<'_> {
+    fn score(&self, pick: &[usize]) -> Score {
+        let a = auto_mac(&as_complex(self.w, pick));
+        let off: f64 = a
+            .iter()
+            .enumerate()
+            .flat_map(|(i, r)| r.iter().enumerate().filter(move |(j, _)| *j != i))
+            .map(|(_, v)| *v)
+            .sum();
+        (worst(&a), off)
+    }
+
+    /// Candidate `k` keeps the minimum spacing from every point of `pick` but `skip`.
+    fn fits(&self, pick: &[usize], k: usize, skip: Option<usize>) -> bool {
+        pick.iter()
+            .enumerate()
+            .all(|(i, &p)| Some(i) == skip || p.abs_diff(k) >= self.gap)
+    }
+
+    /// Greedy: the best spaced pair exhaustively, then one point at a time.
+    fn greedy(&self, count: usize) -> Option<Vec<usize>> {
+        let mut best: Option<(Vec<usize>, Score)> = None;
+        for i in 0..self.n {
+            for j in i + self.gap..self.n {
+                let s = self.score(&[i, j]);
+                if best.as_ref().is_none_or(|b| better(s, b.1)) {
+                    best = Some((vec![i, j], s));
+                }
+            }
+        }
+        let mut pick = best?.0;
+        while pick.len() < count {
+            let k = (0..self.n)
+                .filter(|&k| self.fits(&pick, k, None))
+                .map(|k| {
+                    let mut t = pick.clone();
+                    t.push(k);
+                    (k, self.score(&t))
+                })
+                .reduce(|a, b| if better(b.1, a.1) { b } else { a })?
+                .0;
+            pick.push(k);
+        }
+        Some(pick)
+    }
+
+    /// A random spaced set of `count` candidates (`None` after 1000 failed draws).
+    fn random(&self, count: usize, rng: &mut crate::rng::XorShift64) -> Option<Vec<usize>> {
+        for _ in 0..1000 {
+            let mut pick = Vec::with_capacity(count);
+            for _ in 0..20 * count {
+                let k = ((rng.next_f64() * self.n as f64) as usize).min(self.n - 1);
+                if self.fits(&pick, k, None) {
+                    pick.push(k);
+                }
+                if pick.len() == count {
+                    return Some(pick);
+                }
+            }
+        }
+        None
+    }
+
+    /// Fedorov's exchange: replace any point by any spaced candidate while that improves the
+    /// score, at most [`MAX_PASSES`] passes.
+    fn exchange(&self, mut pick: Vec<usize>) -> (Vec<usize>, Score) {
+        let mut s = self.score(&pick);
+        for _ in 0..MAX_PASSES {
+            let mut improved = false;
+            for i in 0..pick.len() {
+                for k in 0..self.n {
+                    if pick.contains(&k) || !self.fits(&pick, k, Some(i)) {
+                        continue;
+                    }
+                    let mut t = pick.clone();
+                    t[i] = k;
+                    let st = self.score(&t);
+                    if better(st, s) {
+                        (pick, s, improved) = (t, st, true);
+                    }
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+        (pick, s)
+    }
+}
+
+/// `count` (≥ 2) points among 61 evenly spaced along the shaft, never closer than
+/// [`MIN_SPACING_FRACTION`] of its length, that make the first `modes` model modes most
+/// distinguishable (the smallest largest off-diagonal AutoMAC; ties: the smallest sum of
+/// off-diagonal values): the greedy set and [`RESTARTS`] seeded random sets, each improved by
+/// Fedorov's exchange (Fedorov, *Theory of Optimal Experiments*, 1972, §3.2) until no single
+/// swap helps; the best of them.
 ///
 /// # Errors
 /// [`ModelError`] when the shapes cannot be computed; [`ModelError::BadSetting`]-style
-/// invalid input for fewer than 2 points or no mode.
+/// invalid input for fewer than 2 points, no mode, or more points than fit at that spacing.
 pub fn place_points(rotor: &Rotor, modes: usize, count: usize) -> Result<Placement, ModelError> {
-    if count < 2 || modes == 0 {
+    let gap = (MIN_SPACING_FRACTION * (CANDIDATES - 1) as f64).round() as usize;
+    let fit = (CANDIDATES - 1) / gap + 1;
+    if count < 2 || modes == 0 || count > fit {
         return Err(ModelError::setting(
             crate::setting::Setting::Points,
             "",
-            "at least 2 points and 1 mode",
+            format!(
+                "at least 2 points (at most {fit}, {:.0} % of the shaft apart) and 1 mode",
+                100.0 * MIN_SPACING_FRACTION
+            ),
             format!("{count} points, {modes} modes"),
         ));
     }
@@ -105,41 +227,20 @@ pub fn place_points(rotor: &Rotor, modes: usize, count: usize) -> Result<Placeme
         .map(|k| l * k as f64 / (CANDIDATES - 1) as f64)
         .collect();
     let (_, w) = model_shapes_at(rotor, modes, &grid)?;
-    let score = |pick: &[usize]| {
-        let a = auto_mac(&as_complex(&w, pick));
-        let off: f64 = a
-            .iter()
-            .enumerate()
-            .flat_map(|(i, r)| r.iter().enumerate().filter(move |(j, _)| *j != i))
-            .map(|(_, v)| *v)
-            .sum();
-        (worst(&a), off)
+    let search = Search {
+        w: &w,
+        n: CANDIDATES,
+        gap,
     };
-    let better =
-        |a: (f64, f64), b: (f64, f64)| a.0 < b.0 - 1e-12 || (a.0 <= b.0 + 1e-12 && a.1 < b.1);
-    let mut best: (Vec<usize>, (f64, f64)) = (vec![0, CANDIDATES - 1], (f64::INFINITY, 0.0));
-    for i in 0..CANDIDATES {
-        for j in i + 1..CANDIDATES {
-            let s = score(&[i, j]);
-            if better(s, best.1) {
-                best = (vec![i, j], s);
-            }
-        }
-    }
-    let mut pick = best.0;
-    while pick.len() < count.min(CANDIDATES) {
-        let mut step: Option<(usize, (f64, f64))> = None;
-        for k in (0..CANDIDATES).filter(|k| !pick.contains(k)) {
-            let mut trial = pick.clone();
-            trial.push(k);
-            let s = score(&trial);
-            if step.is_none_or(|(_, b)| better(s, b)) {
-                step = Some((k, s));
-            }
-        }
-        let Some((k, _)) = step else { break };
-        pick.push(k);
-    }
+    let mut rng = crate::rng::XorShift64::from_seed(2026);
+    let mut starts: Vec<Vec<usize>> = search.greedy(count).into_iter().collect();
+    starts.extend((0..RESTARTS).filter_map(|_| search.random(count, &mut rng)));
+    let mut pick = starts
+        .into_iter()
+        .map(|p| search.exchange(p))
+        .reduce(|a, b| if better(b.1, a.1) { b } else { a })
+        .map(|x| x.0)
+        .unwrap_or_default();
     pick.sort_unstable();
     let at: Vec<f64> = pick.iter().map(|&k| grid[k]).collect();
     evaluate_points(rotor, modes, &at)

@@ -18,7 +18,15 @@ fn change(what: &str, ratio: f64, se: f64) -> String {
 
 fn zone_sentence(name: &str, n: usize, z: &ZoneChange) -> String {
     let springs = if (z.k_w_ratio - z.k_theta_ratio).abs() < 1e-12 {
-        change("stiffness, both springs", z.k_w_ratio, z.k_w_ratio_se)
+        let lost = 100.0 * (1.0 - z.k_w_ratio);
+        format!(
+            "{} {:.0} ± {:.0} % of its stiffness (k_w ratio {:.2} ± {:.2})",
+            if lost >= 0.0 { "lost" } else { "gained" },
+            lost.abs(),
+            100.0 * z.k_w_ratio_se,
+            z.k_w_ratio,
+            z.k_w_ratio_se
+        )
     } else {
         format!(
             "{}; {}",

@@ -5,7 +5,7 @@ use super::options::check_inputs;
 pub use super::options::IdentifyOptions;
 use super::parameters::Parameter;
 use super::result::{
-    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
+    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary,
 };
 use super::shapes::measured_unit;
 use super::unpaired;
