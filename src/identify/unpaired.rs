@@ -56,23 +56,19 @@ pub(super) fn without(
 /// `id` (fitted to the kept modes) with a pair for every measured mode again, the left-out
 /// ones unpaired (model mode 0), and the warning that names them.
 pub(super) fn restore(id: &mut Identification, measured: &[f64], left_out: &[usize]) {
+    let unpaired = |i: usize| Pair {
+        measured_hz: measured[i],
+        model_hz: f64::NAN,
+        error_pct: f64::NAN,
+        model_mode: 0,
+    };
     let mut kept = id.pairs.drain(..);
     let pairs: Vec<Pair> = (0..measured.len())
         .map(|i| {
             if left_out.contains(&i) {
-                Pair {
-                    measured_hz: measured[i],
-                    model_hz: f64::NAN,
-                    error_pct: f64::NAN,
-                    model_mode: 0,
-                }
+                unpaired(i)
             } else {
-                kept.next().unwrap_or(Pair {
-                    measured_hz: measured[i],
-                    model_hz: f64::NAN,
-                    error_pct: f64::NAN,
-                    model_mode: 0,
-                })
+                kept.next().unwrap_or_else(|| unpaired(i))
             }
         })
         .collect();
