@@ -201,7 +201,7 @@ impl Search<'_> {
 /// `count` (≥ 2) points among 61 evenly spaced along the shaft, never closer than
 /// [`MIN_SPACING_FRACTION`] of its length, that make the first `modes` model modes most
 /// distinguishable (the smallest largest off-diagonal AutoMAC; ties: the smallest sum of
-/// off-diagonal values): the greedy set and [`RESTARTS`] seeded random sets, each improved by
+/// off-diagonal values): the greedy set and 24 seeded random sets, each improved by
 /// Fedorov's exchange (Fedorov, *Theory of Optimal Experiments*, 1972, §3.2) until no single
 /// swap helps; the best of them.
 ///
