@@ -5,9 +5,11 @@ use super::options::check_inputs;
 pub use super::options::IdentifyOptions;
 use super::parameters::Parameter;
 use super::result::{
-    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
+    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary,
 };
 use super::shapes::measured_unit;
+use super::unpaired;
+use super::warnings::diagnose;
 use crate::model::{ModelError, RotorSpec};
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
@@ -183,16 +185,46 @@ impl Starts {
         self.points
             .iter()
             .zip(&self.outcomes)
-            .filter_map(|(u0, o)| {
-                o.as_ref().ok().map(|o| StartSummary {
-                    start: u0.iter().map(|x| x.exp()).collect(),
-                    values: o.point.u.iter().map(|x| x.exp()).collect(),
-                    objective: o.point.cost(),
-                    converged: o.converged,
-                    iterations: o.iterations,
-                })
+            .map(|(u0, o)| {
+                let start = u0.iter().map(|x| x.exp()).collect();
+                match o {
+                    Ok(o) => StartSummary {
+                        start,
+                        values: o.point.u.iter().map(|x| x.exp()).collect(),
+                        objective: o.point.cost(),
+                        converged: o.converged,
+                        iterations: o.iterations,
+                        error: None,
+                    },
+                    Err(e) => StartSummary {
+                        start,
+                        values: Vec::new(),
+                        objective: f64::NAN,
+                        converged: false,
+                        iterations: 0,
+                        error: Some(e.to_string()),
+                    },
+                }
             })
             .collect()
+    }
+
+    /// The first start that ran (1-based) and where it ended, ln space.
+    fn first_that_ran(&self) -> Option<(usize, &[f64])> {
+        self.outcomes
+            .iter()
+            .enumerate()
+            .find_map(|(k, o)| o.as_ref().ok().map(|o| (k + 1, o.point.u.as_slice())))
+    }
+
+    /// The failed starts' count and the first one's message.
+    fn failures(&self) -> Option<(usize, String)> {
+        let errors: Vec<&ModelError> = self
+            .outcomes
+            .iter()
+            .filter_map(|o| o.as_ref().err())
+            .collect();
+        errors.first().map(|e| (errors.len(), e.to_string()))
     }
 }
 
@@ -282,125 +314,6 @@ fn alternatives(
         .collect()
 }
 
-/// The warnings about a finished identification, in the order a reader needs them: bounds and
-/// convergence, then how well the data determine the parameters, then other optima.
-fn diagnose(
-    id: &Identification,
-    unconverged: usize,
-    o: &IdentifyOptions,
-    from_file: Option<&[f64]>,
-) -> Vec<Warning> {
-    let mut w = Vec::new();
-    convergence(id, unconverged, o, &mut w);
-    determination(id, &mut w);
-    other_optima(id, from_file, &mut w);
-    w
-}
-
-/// Parameters on a bound, starts that did not converge.
-fn convergence(id: &Identification, unconverged: usize, o: &IdentifyOptions, w: &mut Vec<Warning>) {
-    let params = &id.parameters;
-    for q in params.iter().filter(|q| q.at_bound) {
-        w.push(Warning::AtBound {
-            path: q.path.clone(),
-            value: q.value,
-        });
-    }
-    if !id.converged {
-        w.push(Warning::NoStartConverged {
-            max_iterations: o.max_iterations,
-        });
-    } else if unconverged > 0 {
-        w.push(Warning::StartsUnconverged {
-            unconverged,
-            starts: o.starts.max(1),
-            max_iterations: o.max_iterations,
-        });
-    }
-}
-
-/// How well the data determine the parameters: the count, the standard errors, the
-/// conditioning, the correlations.
-fn determination(id: &Identification, w: &mut Vec<Warning>) {
-    let params = &id.parameters;
-    let (m, n) = (id.pairs.len(), params.len());
-    let sv = &id.singular_values;
-    let cond = sv.first().copied().unwrap_or(0.0) / sv.last().copied().unwrap_or(0.0).max(1e-300);
-    if m < n {
-        w.push(Warning::UnderDetermined {
-            measured: m,
-            parameters: n,
-        });
-    }
-    let loose: Vec<(String, f64)> = params
-        .iter()
-        .filter(|q| !(q.standard_error <= 0.5 * q.value))
-        .map(|q| (q.path.clone(), q.relative_se_pct()))
-        .collect();
-    if !loose.is_empty() && cond <= 1e3 && m >= n {
-        w.push(Warning::PoorlyDetermined { parameters: loose });
-    }
-    if cond > 1e3 || m < n {
-        let weak = params
-            .iter()
-            .filter(|q| q.standard_error > 0.2 * q.value || !q.standard_error.is_finite())
-            .map(|q| q.path.clone())
-            .collect();
-        w.push(Warning::IllConditioned { ratio: cond, weak });
-    }
-    for (a, row) in id.correlation.iter().enumerate() {
-        for (b, &rho) in row.iter().enumerate().skip(a + 1) {
-            if rho.abs() > 0.95 {
-                w.push(Warning::Correlated {
-                    a: params[a].path.clone(),
-                    b: params[b].path.clone(),
-                    rho,
-                });
-            }
-        }
-    }
-}
-
-/// Optima other than the best: the one reached from the file's values, and any that fit
-/// about as well.
-fn other_optima(id: &Identification, from_file: Option<&[f64]>, w: &mut Vec<Warning>) {
-    let params = &id.parameters;
-    let named = |values: &[f64]| -> Vec<(String, f64)> {
-        params
-            .iter()
-            .zip(values)
-            .map(|(q, v)| (q.path.clone(), *v))
-            .collect()
-    };
-    let best: Vec<f64> = params.iter().map(|q| q.value).collect();
-    if let Some(ff) = from_file {
-        if ff.iter().zip(&best).any(|(a, b)| (a - b.ln()).abs() > 0.2) {
-            let here = id.alternatives.iter().find(|a| {
-                a.values
-                    .iter()
-                    .zip(ff)
-                    .all(|(v, w)| (v.ln() - w).abs() < 0.05)
-            });
-            w.push(Warning::BestNotFromFile {
-                rms_error_pct: id.rms_error_pct,
-                from_file_rms_pct: here.map(|h| h.rms_error_pct),
-                values: named(&best),
-            });
-        }
-    }
-    for alt in id.alternatives.iter().skip(1) {
-        if alt.objective <= 1.1 * id.objective.max(1e-300)
-            || alt.rms_error_pct <= 1.1 * id.rms_error_pct
-        {
-            w.push(Warning::SimilarOptimum {
-                rms_error_pct: alt.rms_error_pct,
-                best_rms_pct: id.rms_error_pct,
-                values: named(&alt.values),
-            });
-        }
-    }
-}
-
 /// How the frequencies at the optimum are paired with the measured ones: the paper's
 /// condition objective has no pairing of its own, so it reports the automatic one.
 fn final_pairing(o: &IdentifyOptions) -> Pairing {
@@ -421,10 +334,13 @@ fn extra_modes(o: &IdentifyOptions) -> usize {
 }
 
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
-/// after each start with (done, total).
+/// after each start with (done, total). With shapes in the options, a measured mode that no
+/// model mode pairs with by MAC at the file's values stays out of the objective
+/// (`unpaired.rs`; [`Identification::left_out`], a warning).
 ///
 /// # Errors
-/// [`ModelError::Invalid`] for no parameters or no measured frequencies;
+/// [`ModelError::Invalid`] for no parameters or no measured frequencies, or when no measured
+/// mode has a model partner;
 /// [`ModelError::Numerical`] when every start fails or the Jacobian's SVD does not converge.
 pub fn identify(
     base: &RotorSpec,
@@ -434,6 +350,70 @@ pub fn identify(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Identification, ModelError> {
     check_inputs(params, measured, o)?;
+    let left_out = unpaired::partnerless(base, measured, o)?;
+    if left_out.is_empty() {
+        return weighted(base, params, measured, o, progress);
+    }
+    let (kept_hz, kept) = unpaired::without(measured, o, &left_out);
+    if kept_hz.is_empty() {
+        return Err(ModelError::setting(
+            crate::setting::Setting::Measured,
+            "",
+            "a measured mode whose shape at the points some model mode has (MAC)",
+            "none",
+        ));
+    }
+    let mut id = weighted(base, params, &kept_hz, &kept, progress)?;
+    unpaired::restore(&mut id, measured, &left_out);
+    Ok(id)
+}
+
+/// The fit, refitted with the shape weight the residuals give where asked (`weight.rs`).
+fn weighted(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
+    let mut id = fit(base, params, measured, o, progress)?;
+    if !(o.estimate_shape_weight && o.objective == Objective::FrequencyShape) {
+        return Ok(id);
+    }
+    let mut o = o.clone();
+    for _ in 0..super::weight::MAX_REFITS {
+        let Some(s) = id.residual_scatter else {
+            break;
+        };
+        if (s.weight / o.shape_weight).ln().abs() < 0.1 {
+            break;
+        }
+        o.shape_weight = s.weight;
+        id = fit(base, params, measured, &o, progress)?;
+    }
+    Ok(id)
+}
+
+/// With shapes in the objective, the residuals' scatter group by group (`weight.rs`).
+fn scatter(
+    o: &IdentifyOptions,
+    j: &DMatrix<f64>,
+    r: &[f64],
+    m: usize,
+) -> Option<super::weight::ResidualScatter> {
+    (o.objective == Objective::FrequencyShape)
+        .then(|| super::weight::scatter(j, r, m, o.shape_weight))
+        .flatten()
+}
+
+/// The fit itself, every measured mode in the objective.
+fn fit(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
     let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
@@ -494,12 +474,11 @@ pub fn identify(
         warnings: Vec::new(),
         evaluations: evaluations.load(std::sync::atomic::Ordering::Relaxed),
         starts: starts.summaries(),
+        left_out: Vec::new(),
+        shape_weight: o.shape_weight,
+        residual_scatter: scatter(o, &j, &x.residuals, measured.len()),
     };
-    let from_file = starts.outcomes[0]
-        .as_ref()
-        .ok()
-        .map(|x| x.point.u.as_slice());
-    let unconverged = results.len() - converged.len();
-    id.warnings = diagnose(&id, unconverged, o, from_file);
+    let (failures, first) = (starts.failures(), starts.first_that_ran());
+    id.warnings = diagnose(&id, results.len() - converged.len(), o, failures, first);
     Ok(id)
 }
