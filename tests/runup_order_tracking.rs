@@ -155,7 +155,7 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
             let r = coastdown(3000.0, 1000.0, 60.0, Some(db), common::seed(20 + s));
             let res = analyse(&r, &[&h, &h2], &options(vec![1.0], None));
             // At 20 dB noise bumps low on the flank may pass as one-sided peaks without AF (a
-            // known weakness, see docs/notes/issue-33.md); the criticals with an AF are asserted.
+            // known weakness, see docs/runup.md); the criticals with an AF are asserted.
             let c: Vec<_> = res.channels[0]
                 .criticals
                 .iter()

@@ -60,8 +60,14 @@ mod tests {
     fn a_chi2_equal_to_its_degrees_of_freedom_is_explained_and_four_times_it_is_not() {
         let a = Adequacy::new(20.0, 25, 5.0);
         assert!(a.explained && (a.p_value - 0.4579).abs() < 1e-3, "{a:?}");
+        // For even ν the tail is closed: P(χ²_ν ≥ x) = e^{−x/2} Σ_{k<ν/2} (x/2)^k/k!, which for
+        // x = 80, ν = 20 is 3.92593e-9.
         let b = Adequacy::new(80.0, 25, 5.0);
-        assert!(!b.explained && b.p_value < 1e-9, "{b:?}");
+        let closed: f64 = (-40f64).exp()
+            * (0..10)
+                .map(|k| 40f64.powi(k) / (1..=k).map(f64::from).product::<f64>())
+                .sum::<f64>();
+        assert!(!b.explained && (b.p_value / closed - 1.0).abs() < 1e-6, "{b:?} vs {closed:e}");
     }
 
     #[test]
