@@ -43,11 +43,9 @@ fn shipped_campaign_reproduces_table2_and_fits_no_worse_than_the_paper() {
         assert!((g - p).abs() / p < 0.001, "{g} vs Table 2 {p}");
     }
     let rms = v["identification"]["rms_error_pct"].as_f64().unwrap();
-    // The campaign fits frequencies and shapes, the shape weight from the residuals' own
-    // scatter (issue 28): the shapes pin E_a to 7 % instead of 214 % and cost the frequencies
-    // a little of their fit. The frequency RMS stays within 2 % of the paper's 5.1 % (5.15 %
-    // measured); the paper's fit by frequencies alone is `objective = "frequency"`.
-    assert!(rms <= 5.1 * 1.02, "RMS {rms} % vs the paper's 5.1 %");
+    // Frequencies and shapes at the file's shape weight: the frequency RMS of the paper's
+    // Table 6 (5.1 %) or better.
+    assert!(rms <= 5.1, "RMS {rms} % vs the paper's 5.1 %");
     for file in [
         "report.html",
         "report.md",

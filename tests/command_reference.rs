@@ -33,7 +33,11 @@ fn flags(sub: &str) -> Vec<String> {
     let mut found = Vec::new();
     for line in text.lines().skip_while(|l| !l.starts_with("Options:")) {
         let head = line.trim_start();
-        // An option line starts with its flags: `-q, --quiet`, `--out <DIR>`.
+        // An option line starts with its flags: `-q, --quiet`, `--out <DIR>`; a line of a
+        // flag's long help that mentions another flag ("With --uff: …") is none.
+        if !head.starts_with('-') {
+            continue;
+        }
         for word in head.split_whitespace().take(2) {
             let word = word.trim_end_matches(',');
             let is_flag = (word.starts_with("--") && word.len() > 2)

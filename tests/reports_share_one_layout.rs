@@ -167,7 +167,11 @@ fn the_zone_table_agrees_with_the_verdict_on_zones_not_told_apart() {
         .unwrap();
     for pair in confused {
         let (a, b) = (pair[0].as_u64().unwrap(), pair[1].as_u64().unwrap());
-        assert!(html.contains(&format!("zones {a} and {b} cannot be told apart")));
+        assert!(html.contains(&format!(
+            "zones {} (contact.{a}) and {} (contact.{b}) cannot be told apart",
+            a + 1,
+            b + 1
+        )));
         // Zone a's row names b in its "not told apart from" cell.
         let row_start = html.find(&format!("<td>{a} (")).unwrap();
         let row = &html[row_start..row_start + html[row_start..].find("</tr>").unwrap()];

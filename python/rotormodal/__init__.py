@@ -30,7 +30,10 @@ import numpy.typing as _npt
 
 from . import _rotormodal as _native
 from ._arrays import channels as _channels
+from ._arrays import band as _band
 from ._arrays import checked as _checked
+from ._arrays import finite as _finite
+from ._arrays import names as _names
 from ._arrays import count as _count
 from ._arrays import optional_count as _optional_count
 from ._arrays import real as _real
@@ -97,7 +100,7 @@ def read_recording(
     >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
     (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
     """
-    return _native.read_recording(path, sample_rate, force, None if response is None else list(response), time_unit)
+    return _native.read_recording(path, sample_rate, force, _names("response", response), time_unit)
 
 
 @_checked
@@ -133,18 +136,18 @@ def peaks(
     >>> p.frequencies_hz.round(1).tolist(), p.shapes.shape
     ([103.1, 173.4, 232.8, 389.1, 610.9], (5, 1))
     """
+    sample_rate = _finite("sample_rate", sample_rate)
     items, single = _sources("recordings", recordings, scale)
     text = _native.peaks(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
         _force(force, single),
-        None if response is None else list(response),
-        fmin,
-        fmax,
+        _names("response", response),
+        *_band(fmin, fmax),
         _optional_count("count", count),
-        min_prominence,
-        min_height,
+        _finite("min_prominence", min_prominence),
+        _finite("min_height", min_height),
         method,
     )
     return Modes.from_dict(text if isinstance(text, dict) else _json.loads(text))
@@ -172,13 +175,14 @@ def frf(
     >>> r.frf.shape == (1, len(r.frequencies_hz)), r.frf.dtype
     (True, dtype('complex128'))
     """
+    sample_rate = _finite("sample_rate", sample_rate)
     items, single = _sources("recordings", recordings, scale)
     text = _native.frf(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
         _force(force, single),
-        None if response is None else list(response),
+        _names("response", response),
     )
     return Frfs.from_dict(_json.loads(text))
 
@@ -211,8 +215,15 @@ def estimate_modes(
     [103.1, 173.4, 232.8, 389.1, 610.9]
     """
     h = _np.asarray(frf)
-    if h.dtype.kind not in "fiuc":
-        raise InputError(f"frf: expected complex (or real) numbers, found dtype {h.dtype}")
+    if h.dtype.kind != "c":
+        # A real array is at best the real part or the magnitude of an FRF: the poles cannot
+        # be had from it, and fitting it as complex gives a confident wrong answer.
+        raise InputError(
+            f"frf: expected complex FRFs, found dtype {h.dtype} (pass the complex FRF, not its real part or magnitude)"
+        )
+    lo, hi = _band(fmin, fmax)
+    if lo is None or hi is None:
+        raise InputError("fmin, fmax: expected the band in Hz, found None")
     f = _real("frequency_hz", frequency_hz)
     if f.ndim != 1:
         raise InputError(f"frequency_hz: expected a 1-D array of lines, found {f.ndim}-D")
@@ -238,7 +249,7 @@ def estimate_modes(
     labels = [(a, b) for a in names_o for b in names_i]
     matrix = _np.ascontiguousarray(h.reshape(o * i, len(f)), dtype=_np.complex128)
     text = _native._estimate_matrix(
-        matrix, _np.ascontiguousarray(f), i, labels, float(fmin), float(fmax), _optional_count("count", count), float(decay_rate)
+        matrix, _np.ascontiguousarray(f), i, labels, lo, hi, _optional_count("count", count), _finite("decay_rate", decay_rate, minimum=0.0)
     )
     return Modes.from_dict(_json.loads(text))
 
@@ -265,10 +276,13 @@ def identify(
     (True, ('materials.armature.density', 'sleeves.armature.contact.k_w'))
     """
     f = _real("measured_hz", measured_hz)
+    if f.size == 0 or not _np.all(_np.isfinite(f)) or _np.any(f <= 0):
+        raise InputError(f"measured_hz: expected finite frequencies above 0 Hz, found {f.ravel().tolist()}")
+    free_paths = _names("free", free) or []
     d = _native.identify(
-        rotor, f.ravel().tolist(), list(free), None if bounds is None else dict(bounds), _count("starts", starts), seed, objective, pairing
+        rotor, f.ravel().tolist(), free_paths, None if bounds is None else dict(bounds), _count("starts", starts), seed, objective, pairing
     )
-    return Identification.from_dict(d, list(free))
+    return Identification.from_dict(d, free_paths)
 
 
 @_checked
@@ -346,7 +360,7 @@ def points(
     if not (frequency_noise > 0 and shape_noise > 0):
         raise InputError("frequency_noise and shape_noise must be above 0")
     at = None if against is None else _real("against", against).ravel().tolist()
-    text = _native._points(rotor, _count("count", count), _count("modes", modes), at, list(free), frequency_noise, shape_noise)
+    text = _native._points(rotor, _count("count", count), _count("modes", modes), at, _names("free", free) or [], frequency_noise, shape_noise)
     return Points.from_dict(_json.loads(text))
 
 

@@ -115,3 +115,45 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
             single = single or a.shape[0] == 1
             out.append(a)
     return out, single
+
+
+def names(name: str, value: Any) -> Optional[List[str]]:
+    """Channel or parameter names: one string is one name (not its characters), a list or
+    tuple of strings several; None stays None."""
+    if value is None:
+        return None
+    if isinstance(value, (str, os.PathLike)):
+        return [os.fspath(value)]
+    try:
+        items = list(value)
+    except TypeError:
+        raise InputError(f"{name}: expected a name or a list of names, found {value!r}") from None
+    for v in items:
+        if not isinstance(v, str):
+            raise InputError(f"{name}: expected names (strings), found {v!r}")
+    return items
+
+
+def finite(name: str, value: Any, *, minimum: Optional[float] = None) -> Optional[float]:
+    """A finite real number (at least ``minimum``), or None."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise InputError(f"{name}: expected a number, found {value!r}")
+    v = float(value)
+    if not np.isfinite(v):
+        raise InputError(f"{name}: expected a finite number, found {v}")
+    if minimum is not None and v < minimum:
+        raise InputError(f"{name}: expected at least {minimum:g}, found {v:g}")
+    return v
+
+
+def band(fmin: Any, fmax: Any) -> "tuple[Optional[float], Optional[float]]":
+    """A frequency band in Hz, either end open (None), as the command line's --fmin/--fmax."""
+    lo, hi = finite("fmin", fmin, minimum=0.0), finite("fmax", fmax, minimum=0.0)
+    if hi is not None and hi <= 0.0:
+        raise InputError(f"fmax: expected a frequency above 0 Hz, found {hi:g} Hz")
+    if lo is not None and hi is not None and lo >= hi:
+        raise InputError(f"fmin {lo:g} Hz must be below fmax {hi:g} Hz")
+    return lo, hi
+

@@ -30,6 +30,7 @@ use rotormodal::signal::spectrum::Analyzer;
 use rotormodal::signal::{Recording as RustRecording, Role};
 use std::path::PathBuf;
 
+mod fork;
 mod more;
 
 create_exception!(
@@ -192,11 +193,13 @@ impl Rotor {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let limit = limit(positive("count", count)?, fmin, fmax)?;
         let f = match method {
-            "exact" => py.detach(|| exact_modes(&self.rotor, limit)).map_err(err)?,
+            "exact" => crate::fork::detach(py, || exact_modes(&self.rotor, limit)).map_err(err)?,
             "fe" => {
-                py.detach(|| fe_natural_frequencies(&self.rotor, FeOptions::default(), limit))
-                    .map_err(err)?
-                    .frequencies_hz
+                crate::fork::detach(py, || {
+                    fe_natural_frequencies(&self.rotor, FeOptions::default(), limit)
+                })
+                .map_err(err)?
+                .frequencies_hz
             }
             other => {
                 return Err(input(format!(
@@ -368,18 +371,17 @@ fn modes_many<'py>(
     use rayon::prelude::*;
     let models: Vec<&RustRotor> = rotors.iter().map(|r| &r.rotor).collect();
     let limit = limit(count, None, None)?;
-    let rows = py
-        .detach(|| {
-            models
-                .par_iter()
-                .map(|r| {
-                    let mut f = exact_modes(r, limit)?;
-                    f.resize(count, f64::NAN);
-                    Ok(f)
-                })
-                .collect::<Result<Vec<Vec<f64>>, rotormodal::model::ModelError>>()
-        })
-        .map_err(err)?;
+    let rows = crate::fork::detach(py, || {
+        models
+            .par_iter()
+            .map(|r| {
+                let mut f = exact_modes(r, limit)?;
+                f.resize(count, f64::NAN);
+                Ok(f)
+            })
+            .collect::<Result<Vec<Vec<f64>>, rotormodal::model::ModelError>>()
+    })
+    .map_err(err)?;
     PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
 
@@ -501,7 +503,7 @@ fn read_recording(
     time_unit: Option<&str>,
 ) -> PyResult<Recording> {
     let o = read_options(sample_rate, force, response, time_unit)?;
-    match py.detach(|| read(&path, &o)).map_err(err)? {
+    match crate::fork::detach(py, || read(&path, &o)).map_err(err)? {
         Input::Time(rec) => Ok(Recording { rec }),
         Input::Frf(_) => Err(input(format!(
             "{}: holds measured FRFs, not time histories; give it to peaks()",
@@ -683,7 +685,7 @@ fn peaks<'py>(
     let o = read_options(sample_rate, force, response, None)?;
     let chain = chain_options(fmin, fmax, min_prominence, min_height, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
-    let text = py.detach(|| -> PyResult<String> {
+    let text = crate::fork::detach(py, || -> PyResult<String> {
         let files = if lscf {
             analyze_test(items, &o, &chain)?
         } else {
@@ -722,7 +724,7 @@ fn frf(
     let o = read_options(sample_rate, force, response, None)?;
     let chain = chain_options(None, None, None, None, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
-    py.detach(|| {
+    crate::fork::detach(py, || {
         let files = analyze_test(items, &o, &chain)?;
         let test = rotormodal::modal::TestFrfs::gather(&files).map_err(err)?;
         more::test_frfs_json(&test, &files)
@@ -787,7 +789,7 @@ fn identify<'py>(
         ..IdentifyOptions::default()
     };
     let base = &rotor.spec;
-    let text = py.detach(|| -> PyResult<String> {
+    let text = crate::fork::detach(py, || -> PyResult<String> {
         let r = fit(base, &params, &measured_hz, &o, &mut |_, _| {}).map_err(err)?;
         serde_json::to_value(&r)
             .and_then(|v| serde_json::to_string(&v))
@@ -806,7 +808,7 @@ fn run_campaign<'py>(
     out: Option<PathBuf>,
     keep_going: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let text = py.detach(|| -> PyResult<String> {
+    let text = crate::fork::detach(py, || -> PyResult<String> {
         let r = rotormodal::campaign::run(&path, keep_going, &mut |_| {}).map_err(err)?;
         if let Some(dir) = &out {
             report::campaign::write_folder(&r, dir).map_err(err)?;
@@ -819,6 +821,7 @@ fn run_campaign<'py>(
 
 #[pymodule]
 fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    fork::register();
     m.add("InputError", m.py().get_type::<InputError>())?;
     m.add_class::<Rotor>()?;
     m.add_class::<Recording>()?;

@@ -40,7 +40,7 @@ pub fn _estimate_matrix(
         labels,
         added_decay_rate: decay_rate,
     };
-    py.detach(|| {
+    crate::fork::detach(py, || {
         let (_, e) = m.estimate(fmin, fmax, count).map_err(err)?;
         json_text(&e)
     })
@@ -114,7 +114,7 @@ pub fn _diagnose(
         locate: locate.map(|name| (name, zones, separate)),
         shape_noise,
     };
-    py.detach(|| {
+    crate::fork::detach(py, || {
         let (_, _, d) =
             rotormodal::diagnose::diagnose(&baseline, &campaigns, &o, &mut |_| {}).map_err(err)?;
         let v = rotormodal::report::diagnosis::json(&d)
@@ -126,7 +126,7 @@ pub fn _diagnose(
 /// Two campaigns' modes paired by the cross-MAC of their shapes, as `mac --format json`.
 #[pyfunction]
 pub fn _mac(py: Python<'_>, first: PathBuf, second: PathBuf) -> PyResult<String> {
-    py.detach(|| {
+    crate::fork::detach(py, || {
         let shapes = |p: &PathBuf| -> PyResult<(String, rotormodal::campaign::MeasuredShapes)> {
             let m = rotormodal::campaign::measure(p, false, &mut |_| {}).map_err(err)?;
             let name = if m.spec.name.is_empty() {
@@ -171,7 +171,7 @@ pub fn _points(
     shape_noise: f64,
 ) -> PyResult<String> {
     use rotormodal::correlate::{evaluate_points, place_points, standard_errors};
-    py.detach(|| {
+    crate::fork::detach(py, || {
         let proposed = place_points(&rotor.rotor, modes, count).map_err(err)?;
         let current = match &against {
             Some(x) => Some(evaluate_points(&rotor.rotor, modes, x).map_err(err)?),
@@ -237,7 +237,7 @@ pub fn _synth(
         noise_db,
         seed,
     };
-    let rec = py.detach(|| {
+    let rec = crate::fork::detach(py, || {
         let terms = modal_terms(
             &rotor.rotor,
             &hit,

@@ -459,8 +459,11 @@ fn identify_step(
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
-        // No weight in the file: the residuals' own scatter gives it.
-        estimate_shape_weight: id.shape_weight.is_none(),
+        // Not the residuals' own scatter (`estimate_shape_weight`) by default: on the shipped
+        // test, whose shapes were rebuilt from the model itself, their tiny residual scatter
+        // outweighs the frequencies ~100 times and the fit reports E_a to 7 %; the weight is
+        // to follow from measured shape uncertainties (issue 28), which are not there yet.
+        estimate_shape_weight: false,
         ..IdentifyOptions::default()
     };
     let mut starts = |done: usize, total: usize| progress.advance(done, total);

@@ -67,7 +67,10 @@ mod tests {
             * (0..10)
                 .map(|k| 40f64.powi(k) / (1..=k).map(f64::from).product::<f64>())
                 .sum::<f64>();
-        assert!(!b.explained && (b.p_value / closed - 1.0).abs() < 1e-6, "{b:?} vs {closed:e}");
+        assert!(
+            !b.explained && (b.p_value / closed - 1.0).abs() < 1e-6,
+            "{b:?} vs {closed:e}"
+        );
     }
 
     #[test]

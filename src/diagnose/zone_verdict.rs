@@ -35,8 +35,11 @@ fn zone_sentence(name: &str, n: usize, z: &ZoneChange) -> String {
         )
     };
     format!(
-        "{name}: contact zone {} of {n} ({:.2} to {:.2} m) {springs}.",
-        z.zone, z.from_m, z.to_m
+        "{name}: contact zone {} of {n} (contact.{}, {:.2} to {:.2} m) {springs}.",
+        z.zone + 1,
+        z.zone,
+        z.from_m,
+        z.to_m
     )
 }
 
@@ -116,7 +119,7 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         .zones
         .iter()
         .filter(|z| !z.separable)
-        .map(|z| z.zone.to_string())
+        .map(|z| ordinal(z.zone))
         .collect();
     if !loose.is_empty() {
         v.push(format!(
@@ -125,7 +128,11 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         ));
     }
     for (a, b) in &l.confused {
-        v.push(format!("{name}: zones {a} and {b} cannot be told apart with these points (their estimates correlate beyond 0.9)."));
+        v.push(format!(
+            "{name}: zones {} and {} cannot be told apart with these points (their estimates correlate beyond 0.9).",
+            ordinal(*a),
+            ordinal(*b)
+        ));
     }
     if let (Some(first), Some(last)) = (l.proposed_points.first(), l.proposed_points.last()) {
         let at: Vec<String> = l
@@ -141,4 +148,10 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         ));
     }
     v
+}
+
+/// A zone as a sentence names it: counted from 1 along the sleeve, with its rotor-file path
+/// index (`contact.I`, counted from 0) beside it.
+fn ordinal(zone: usize) -> String {
+    format!("{} (contact.{zone})", zone + 1)
 }

@@ -108,6 +108,16 @@ pub struct Location {
     pub x_m: f64,
 }
 
+/// A recording's response point, or its points one per response channel.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum ResponsePoints {
+    /// One response point (`response = "C"`).
+    One(String),
+    /// A point per response channel (`response = ["C", "D"]`).
+    Each(Vec<String>),
+}
+
 /// One recording.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 pub struct Recording {
@@ -115,8 +125,8 @@ pub struct Recording {
     pub file: String,
     /// The hit point.
     pub hit: String,
-    /// The response point.
-    pub response: String,
+    /// The response point, or one per response channel (a campaign's `response` list).
+    pub response: ResponsePoints,
     /// Why it was left out (null when analysed).
     pub error: Option<String>,
     /// Its first channel's peaks, Hz.
