@@ -67,13 +67,7 @@ fn not_explained(name: &str, l: &Localisation) -> String {
 /// What the localisation says (see the module's doc).
 pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
     let n = l.zones.len();
-    let mut v = Vec::new();
-    if !l.left_out.is_empty() {
-        v.push(format!(
-            "{name}: baseline mode(s) {} left out of the localisation: no model mode has their shape (MAC).",
-            l.left_out.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
-        ));
-    }
+    let mut v: Vec<String> = left_out(name, l).into_iter().collect();
     if !l.adequacy.explained {
         v.push(not_explained(name, l));
     } else {
@@ -127,13 +121,11 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
             loose.join(", ")
         ));
     }
-    for (a, b) in &l.confused {
-        v.push(format!(
-            "{name}: zones {} and {} cannot be told apart with these points (their estimates correlate beyond 0.9).",
-            ordinal(*a),
-            ordinal(*b)
-        ));
-    }
+    v.extend(l.confused.iter().map(|&(a, b)| format!(
+        "{name}: zones {} and {} cannot be told apart with these points (their estimates correlate beyond 0.9).",
+        ordinal(a),
+        ordinal(b)
+    )));
     if let (Some(first), Some(last)) = (l.proposed_points.first(), l.proposed_points.last()) {
         let at: Vec<String> = l
             .proposed_points
@@ -154,4 +146,14 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
 /// index (`contact.I`, counted from 0) beside it.
 fn ordinal(zone: usize) -> String {
     format!("{} (contact.{zone})", zone + 1)
+}
+
+/// The sentence on baseline modes left out of the localisation, if any.
+fn left_out(name: &str, l: &Localisation) -> Option<String> {
+    (!l.left_out.is_empty()).then(|| {
+        format!(
+            "{name}: baseline mode(s) {} left out of the localisation: no model mode has their shape (MAC).",
+            l.left_out.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+        )
+    })
 }

@@ -83,18 +83,8 @@ pub fn modal_terms(
     let mut out = Vec::new();
     for (k, &f_model) in nf.frequencies_hz.iter().enumerate().take(n) {
         let shape = solver.mode_shape(f_model, 600)?;
-        // Both points were located on the rotor, so the shape has their bodies; a shape
-        // without one is a solver fault, said as such rather than read as a node (0).
-        let at = |p: &RotorPoint| {
-            shape.deflection_at(p).ok_or_else(|| {
-                ModelError::Numerical(format!(
-                    "the mode shape at {f_model:.3} Hz has no body `{}` for the point at {} m",
-                    p.sleeve_name().unwrap_or("shaft"),
-                    p.x_m
-                ))
-            })
-        };
-        let residue = at(hit)? * at(response)? / shape.modal_mass_kg;
+        let residue = deflection(&shape, hit, f_model)? * deflection(&shape, response, f_model)?
+            / shape.modal_mass_kg;
         let f = frequencies_hz.map_or(f_model, |v| v[k]);
         let z = if damping.len() == 1 {
             damping[0]
@@ -128,4 +118,20 @@ pub fn modal_terms(
         });
     }
     Ok(out)
+}
+
+/// W of `shape` at `p`. Both points were located on the rotor, so the shape has their bodies;
+/// a shape without one is a solver fault, said as such rather than read as a node (0).
+fn deflection(
+    shape: &crate::model::ModeShape,
+    p: &RotorPoint,
+    f_model: f64,
+) -> Result<f64, ModelError> {
+    shape.deflection_at(p).ok_or_else(|| {
+        ModelError::Numerical(format!(
+            "the mode shape at {f_model:.3} Hz has no body `{}` for the point at {} m",
+            p.sleeve_name().unwrap_or("shaft"),
+            p.x_m
+        ))
+    })
 }
