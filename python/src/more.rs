@@ -116,7 +116,8 @@ pub fn _diagnose(
     };
     crate::fork::detach(py, || {
         let (_, _, d) =
-            rotormodal::diagnose::diagnose(&baseline, &campaigns, &o, &mut |_: &str| {}).map_err(err)?;
+            rotormodal::diagnose::diagnose(&baseline, &campaigns, &o, &mut |_: &str| {})
+                .map_err(err)?;
         let v = rotormodal::report::diagnosis::json(&d)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         json_text(&v)
