@@ -75,12 +75,14 @@ pub(crate) fn continue_root<E>(
         // near 1. (Scaled by f at the undamped root, as before, they overflowed wherever the
         // determinant there had come out some 1e-300 small: every value clamped to e^700,
         // and Muller on a constant walked off by its starting spacing to a "root".)
-        let log_ref = ln_f(mu - d, next)?;
+        let first = mu - d;
+        let log_ref = ln_f(first, next)?;
         let mut g = |z: Complex64| -> Result<Complex64, E> {
-            let l = ln_f(z, next)? - log_ref;
+            // Muller starts at `first`: its log-determinant is the one just computed.
+            let l = if z == first { log_ref } else { ln_f(z, next)? } - log_ref;
             Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
         };
-        match muller(mu - d, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut g)? {
+        match muller(first, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut g)? {
             Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
                 mu = z;
                 tau = next;
