@@ -25,6 +25,10 @@ fn modes() -> Vec<ModalTerm> {
 }
 
 fn test(noise_db: Option<f64>) -> HammerTest {
+    test_seeded(noise_db, common::seed(7))
+}
+
+fn test_seeded(noise_db: Option<f64>, seed: u64) -> HammerTest {
     HammerTest {
         sample_rate_hz: 5120.0,
         duration_s: 20.0,
@@ -34,7 +38,7 @@ fn test(noise_db: Option<f64>) -> HammerTest {
         double_hit: None,
         clip_fraction: None,
         noise_db,
-        seed: 7,
+        seed,
     }
 }
 
@@ -64,13 +68,14 @@ fn record_and_analyze(
     .unwrap()
 }
 
-fn check(format: OutputFormat, ext: &str, noise_db: Option<f64>, rel_tol: f64, zeta_tol: f64) {
+/// The worst relative frequency error and the worst relative damping error of one recording,
+/// after asserting that it gives every mode, nothing else, and coherence above 0.99.
+fn worst_errors(format: OutputFormat, ext: &str, t: &HammerTest) -> (f64, f64) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join(format!("hits.{ext}"));
-    let t = test(noise_db);
-    let r = record_and_analyze(&modes(), &t, format, &path);
-    assert_eq!(r.hits.len(), 5);
-    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    let r = record_and_analyze(&modes(), t, format, &path);
+    assert_eq!(r.hits.len(), 5, "seed {}", t.seed);
+    assert!(r.warnings.is_empty(), "seed {}: {:?}", t.seed, r.warnings);
     let peaks = &r.channels[0].peaks;
     let truth: Vec<ModalTerm> = modes()
         .into_iter()
@@ -79,68 +84,127 @@ fn check(format: OutputFormat, ext: &str, noise_db: Option<f64>, rel_tol: f64, z
     assert_eq!(
         peaks.len(),
         truth.len(),
-        "every mode and nothing else: {:?}",
+        "seed {}: every mode and nothing else: {:?}",
+        t.seed,
         peaks.iter().map(|p| p.frequency_hz).collect::<Vec<_>>()
     );
-    let df = t.sample_rate_hz / (4.0 * t.sample_rate_hz);
+    let (mut df, mut dz) = (0.0_f64, 0.0_f64);
     for (p, m) in peaks.iter().zip(truth) {
-        let tol = (rel_tol * m.frequency_hz).max(0.1 * df);
-        assert!(
-            (p.frequency_hz - m.frequency_hz).abs() <= tol,
-            "{} Hz vs {} Hz",
-            p.frequency_hz,
-            m.frequency_hz
-        );
+        df = df.max((p.frequency_hz - m.frequency_hz).abs() / m.frequency_hz);
         let z = p.damping_ratio.expect("damping estimated");
-        assert!(
-            (z - m.damping_ratio).abs() <= zeta_tol * m.damping_ratio,
-            "ζ {} vs {} at {} Hz",
-            z,
-            m.damping_ratio,
-            m.frequency_hz
-        );
-        assert!(p.coherence.unwrap() > 0.99);
+        dz = dz.max((z - m.damping_ratio).abs() / m.damping_ratio);
+        assert!(p.coherence.unwrap() > 0.99, "seed {}", t.seed);
     }
+    (df, dz)
+}
+
+/// Median and the 90 % range (5th to 95th percentile, nearest rank) of `x`.
+fn spread(x: &mut [f64]) -> (f64, f64, f64) {
+    x.sort_by(f64::total_cmp);
+    let at = |q: f64| x[((q * (x.len() - 1) as f64).round()) as usize];
+    (at(0.5), at(0.05), at(0.95))
+}
+
+/// Runs the chain on `seeds` noise draws and asserts that the worst frequency and damping
+/// errors of every draw stay within the tolerances (the rule: the claim holds on every seed,
+/// not on a median). Prints the median and 90 % range, the figures docs/validation.md quotes.
+fn check_over_seeds(
+    format: OutputFormat,
+    ext: &str,
+    noise_db: f64,
+    seeds: u64,
+    rel_tol: f64,
+    zeta_tol: f64,
+) {
+    let (mut f, mut z) = (Vec::new(), Vec::new());
+    for k in 0..seeds {
+        let t = test_seeded(Some(noise_db), common::seed(100 + k));
+        let (df, dz) = worst_errors(format, ext, &t);
+        f.push(df);
+        z.push(dz);
+    }
+    let (fm, f5, f95) = spread(&mut f);
+    let (zm, z5, z95) = spread(&mut z);
+    println!(
+        "{ext} at {noise_db} dB over {seeds} seeds: worst frequency error median {:.4} % \
+         (90 % range {:.4}-{:.4} %), worst damping error median {:.1} % ({:.1}-{:.1} %)",
+        100.0 * fm,
+        100.0 * f5,
+        100.0 * f95,
+        100.0 * zm,
+        100.0 * z5,
+        100.0 * z95
+    );
+    assert!(
+        f[f.len() - 1] <= rel_tol,
+        "worst frequency error {:e}",
+        f[f.len() - 1]
+    );
+    assert!(
+        z[z.len() - 1] <= zeta_tol,
+        "worst damping error {:e}",
+        z[z.len() - 1]
+    );
 }
 
 #[test]
 fn noiseless_wav_float_recording_gives_the_modes_exactly() {
-    check(OutputFormat::WavF32, "wav", None, 2e-6, 0.01);
+    let (df, dz) = worst_errors(OutputFormat::WavF32, "wav", &test(None));
+    // 2.5e-6 measured: the bias of the peak interpolation, no noise involved.
+    assert!(df <= 3e-6 && dz <= 0.01, "{df:e} {dz:e}");
 }
 
 #[test]
-fn sixteen_bit_wav_at_40_db_gives_frequencies_within_0_05_percent_and_damping_within_10_percent() {
-    check(OutputFormat::Wav16, "wav", Some(40.0), 5e-4, 0.10);
+fn sixteen_bit_wav_at_40_db_gives_frequencies_within_0_05_percent_and_damping_within_10_percent_on_every_one_of_ten_seeds(
+) {
+    check_over_seeds(OutputFormat::Wav16, "wav", 40.0, 10, 5e-4, 0.10);
 }
 
 #[test]
-fn csv_at_40_db_gives_frequencies_within_0_05_percent_and_damping_within_10_percent() {
-    check(OutputFormat::Csv, "csv", Some(40.0), 5e-4, 0.10);
+fn csv_at_40_db_gives_frequencies_within_0_05_percent_and_damping_within_10_percent_on_every_one_of_ten_seeds(
+) {
+    check_over_seeds(OutputFormat::Csv, "csv", 40.0, 10, 5e-4, 0.10);
 }
 
+/// Over ten noise draws (the rule: every draw, every mode within 0.05 %).
 #[test]
 fn response_only_recording_gives_the_modes_from_the_spectrum() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("free_decay.csv");
-    let mut t = test(Some(40.0));
-    t.hit_times_s = vec![0.5];
-    t.duration_s = 6.0;
-    let s = simulate(&modes(), &t);
-    // Only the response, as from an accelerometer without a hammer channel.
-    let mut csv = String::from("time_s,acc [m/s^2]\n");
-    for (k, a) in s.acceleration_m_s2.iter().enumerate() {
-        csv.push_str(&format!("{},{a:e}\n", k as f64 / t.sample_rate_hz));
+    let mut worst = Vec::new();
+    for k in 0..10 {
+        let mut t = test_seeded(Some(40.0), common::seed(200 + k));
+        t.hit_times_s = vec![0.5];
+        t.duration_s = 6.0;
+        let s = simulate(&modes(), &t);
+        // Only the response, as from an accelerometer without a hammer channel.
+        let mut csv = String::from("time_s,acc [m/s^2]\n");
+        for (k, a) in s.acceleration_m_s2.iter().enumerate() {
+            csv.push_str(&format!("{},{a:e}\n", k as f64 / t.sample_rate_hz));
+        }
+        std::fs::write(&path, csv).unwrap();
+        let mut o = ChainOptions::default();
+        o.peaks.fmax_hz = Some(1000.0);
+        let r = analyze_file(&path, &ReadOptions::default(), &o, &mut Analyzer::new()).unwrap();
+        let f: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
+        assert_eq!(r.channels[0].kind, "spectrum");
+        assert_eq!(f.len(), 5, "seed {}: {f:?}", t.seed);
+        let truth = [103.1, 173.4, 232.8, 389.1, 610.9];
+        worst.push(
+            f.iter()
+                .zip(truth)
+                .map(|(g, m)| (g - m).abs() / m)
+                .fold(0.0, f64::max),
+        );
     }
-    std::fs::write(&path, csv).unwrap();
-    let mut o = ChainOptions::default();
-    o.peaks.fmax_hz = Some(1000.0);
-    let r = analyze_file(&path, &ReadOptions::default(), &o, &mut Analyzer::new()).unwrap();
-    let f: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
-    assert_eq!(r.channels[0].kind, "spectrum");
-    assert_eq!(f.len(), 5, "{f:?}");
-    for (g, m) in f.iter().zip([103.1, 173.4, 232.8, 389.1, 610.9]) {
-        assert!((g - m).abs() / m < 5e-4, "{g} vs {m}");
-    }
+    let (m, lo, hi) = spread(&mut worst);
+    println!(
+        "response only at 40 dB over 10 seeds: worst frequency error median {:.4} % (90 % range {:.4}-{:.4} %)",
+        100.0 * m,
+        100.0 * lo,
+        100.0 * hi
+    );
+    assert!(worst[9] < 5e-4, "worst {:e}", worst[9]);
 }
 
 #[test]
