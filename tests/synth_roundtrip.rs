@@ -7,7 +7,7 @@ use rotormodal::signal::io::ReadOptions;
 use rotormodal::signal::spectrum::Analyzer;
 use rotormodal::synth::{modal_terms, simulate, write_recording, HammerTest, OutputFormat};
 
-fn test() -> HammerTest {
+fn test(seed: u64) -> HammerTest {
     HammerTest {
         sample_rate_hz: 2560.0,
         duration_s: 12.0,
@@ -17,7 +17,7 @@ fn test() -> HammerTest {
         double_hit: None,
         clip_fraction: None,
         noise_db: Some(50.0),
-        seed: 3,
+        seed,
     }
 }
 
@@ -28,6 +28,7 @@ fn hammer_test(
     hit_m: f64,
     path: &std::path::Path,
     an: &mut Analyzer,
+    seed: u64,
 ) -> rotormodal::signal::analysis::FileResult {
     let terms = modal_terms(
         rotor,
@@ -38,7 +39,7 @@ fn hammer_test(
         &[0.008],
     )
     .unwrap();
-    let s = simulate(&terms, &test());
+    let s = simulate(&terms, &test(seed));
     write_recording(
         path,
         OutputFormat::Wav16,
@@ -53,11 +54,11 @@ fn hammer_test(
     analyze_file(path, &ReadOptions::default(), &o, an).unwrap()
 }
 
-#[test]
-fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
+/// One draw: the recordings at A, B and C with noise `seed`, Table 2 from them, and the two
+/// parameters identified from 30 % off; returns their relative errors.
+fn roundtrip_errors(spec: &RotorSpec, seed: u64) -> [f64; 2] {
     // The truth: the shipped exciter model; identify two of its parameters back from
     // recordings at A, B and C, starting from values 30 % off.
-    let spec = RotorSpec::from_file(&common::repo("models/exciter.toml")).unwrap();
     let rotor = spec.build().unwrap();
     let dir = tempfile::tempdir().unwrap();
     let mut files = Vec::new();
@@ -68,6 +69,7 @@ fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
             *x,
             &dir.path().join(format!("hit{k}.wav")),
             &mut an,
+            seed,
         ));
     }
     let measured = combine_files(&files, None).frequencies_hz;
@@ -78,9 +80,12 @@ fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
         })
         .unwrap()
         .frequencies_hz;
-    assert_eq!(measured.len(), 5, "{measured:?}");
+    assert_eq!(measured.len(), 5, "seed {seed}: {measured:?}");
     for (m, e) in measured.iter().zip(&exact) {
-        assert!((m - e).abs() / e < 2e-4, "measured {m} vs model {e}");
+        assert!(
+            (m - e).abs() / e < 2e-4,
+            "seed {seed}: measured {m} vs model {e}"
+        );
     }
     let free = ["materials.armature.density", "sleeves.armature.contact.k_w"];
     let truth = [6035.0, 413397935.0];
@@ -103,16 +108,31 @@ fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
         &mut |_, _| {},
     )
     .unwrap();
-    for k in 0..2 {
-        let e = (r.parameters[k].value - truth[k]).abs() / truth[k];
-        assert!(
-            e < 0.01,
-            "{}: {} vs {} ({:.2} %)",
-            free[k],
-            r.parameters[k].value,
-            truth[k],
-            100.0 * e
+    [0, 1].map(|k| (r.parameters[k].value - truth[k]).abs() / truth[k])
+}
+
+/// Ten noise draws; the rule: every draw within 1 % (the spread is printed).
+#[test]
+fn synth_peaks_identify_recovers_the_models_parameters_within_1_percent() {
+    let spec = RotorSpec::from_file(&common::repo("models/exciter.toml")).unwrap();
+    let names = ["density", "k_w"];
+    let mut errors = [Vec::new(), Vec::new()];
+    for k in 0..10 {
+        let e = roundtrip_errors(&spec, common::seed(3 + k));
+        for j in 0..2 {
+            errors[j].push(e[j]);
+        }
+    }
+    for (j, e) in errors.iter_mut().enumerate() {
+        e.sort_by(f64::total_cmp);
+        println!(
+            "{}: error over 10 seeds median {:.3} %, range {:.3}-{:.3} %",
+            names[j],
+            100.0 * e[5],
+            100.0 * e[0],
+            100.0 * e[9]
         );
+        assert!(e[9] < 0.01, "{}: worst {:.2} %", names[j], 100.0 * e[9]);
     }
 }
 
@@ -149,6 +169,7 @@ fn a_hit_at_a_node_computed_from_the_mode_shape_gives_no_peak_for_that_mode() {
         node,
         &dir.path().join("node.wav"),
         &mut Analyzer::new(),
+        common::seed(3),
     );
     let found: Vec<f64> = r.channels[0].peaks.iter().map(|p| p.frequency_hz).collect();
     assert!(
