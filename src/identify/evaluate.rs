@@ -9,8 +9,10 @@
 use super::objective::{
     condition_residuals, pair, pair_by_shape, Objective, Pairing, PointShapes, EXTRA_MODES,
 };
-use super::shapes::residual_rows;
-use crate::model::{ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit};
+use super::shapes::{residual_derivative, residual_rows};
+use crate::model::{
+    ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit,
+};
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -82,18 +84,29 @@ impl Problem<'_> {
         Ok(nf.frequencies_hz)
     }
 
-    /// df/du: Hz per unit of ln(parameter), one row per model mode.
-    pub fn frequency_jacobian(&self, u: &[f64], f: &[f64]) -> Result<DMatrix<f64>, ModelError> {
+    /// The rotors at u ± h along each ln(parameter), for the derivatives.
+    fn perturbed(&self, u: &[f64]) -> Result<Vec<(Rotor, Rotor)>, ModelError> {
+        (0..u.len())
+            .map(|k| {
+                let mut up = u.to_vec();
+                let mut dn = u.to_vec();
+                up[k] += LOG_STEP;
+                dn[k] -= LOG_STEP;
+                Ok((self.rotor(&up)?, self.rotor(&dn)?))
+            })
+            .collect()
+    }
+
+    /// df/du: Hz per unit of ln(parameter), one row per model mode; `plus_minus` from
+    /// [`Problem::perturbed`].
+    pub fn frequency_jacobian(
+        &self,
+        u: &[f64],
+        f: &[f64],
+        plus_minus: &[(Rotor, Rotor)],
+    ) -> Result<DMatrix<f64>, ModelError> {
         let rotor = self.rotor(u)?;
         let solver = ExactSolver::new(&rotor);
-        let mut plus_minus = Vec::with_capacity(u.len());
-        for k in 0..u.len() {
-            let mut up = u.to_vec();
-            let mut dn = u.to_vec();
-            up[k] += LOG_STEP;
-            dn[k] -= LOG_STEP;
-            plus_minus.push((self.rotor(&up)?, self.rotor(&dn)?));
-        }
         let pairs: Vec<(&Rotor, &Rotor)> = plus_minus.iter().map(|(a, b)| (a, b)).collect();
         let steps = vec![LOG_STEP; u.len()];
         if let Some(d) = solver.frequency_derivatives(f, &pairs, &steps)? {
@@ -152,6 +165,44 @@ impl Problem<'_> {
             }
         }
         Ok(rows)
+    }
+
+    /// d(shape rows)/du from the shape derivatives of the paired modes (Nelson's method,
+    /// [`ExactSolver::shape_derivatives`]); `None` where those cannot be formed (then
+    /// [`Problem::shape_jacobian`]).
+    fn shape_jacobian_nelson(
+        &self,
+        u: &[f64],
+        f: &[f64],
+        idx: &[Option<usize>],
+        plus_minus: &[(Rotor, Rotor)],
+    ) -> Result<Option<DMatrix<f64>>, ModelError> {
+        let Some(shapes) = self.shapes else {
+            return Ok(Some(DMatrix::zeros(0, u.len())));
+        };
+        let rotor = self.rotor(u)?;
+        let solver = ExactSolver::new(&rotor);
+        let mut used: Vec<usize> = idx.iter().flatten().copied().collect();
+        used.sort_unstable();
+        used.dedup();
+        let modes: Vec<f64> = used.iter().map(|&j| f[j]).collect();
+        let pairs: Vec<(&Rotor, &Rotor)> = plus_minus.iter().map(|(a, b)| (a, b)).collect();
+        let steps = vec![LOG_STEP; u.len()];
+        let Some(sens) = solver.shape_derivatives(&modes, &pairs, &steps, &shapes.points)? else {
+            return Ok(None);
+        };
+        let np = shapes.points.len();
+        let mut js = DMatrix::zeros(idx.len() * np, u.len());
+        for (i, (unit, j)) in self.measured_units.iter().zip(idx).enumerate() {
+            let Some(j) = j else { continue };
+            let Ok(at) = used.binary_search(j) else {
+                continue;
+            };
+            let s = &sens[at];
+            let rows = residual_derivative(unit, &s.unit, &s.derivatives, self.shape_weight);
+            js.view_mut((i * np, 0), (np, u.len())).copy_from(&rows);
+        }
+        Ok(Some(js))
     }
 
     /// d(shape rows)/du by central differences, each neighbour's shapes taken at its
@@ -315,14 +366,20 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                 Ok(j)
             }
             Objective::Frequency | Objective::FrequencyShape => {
-                let d = p.frequency_jacobian(&x.u, &x.frequencies)?;
+                let plus_minus = p.perturbed(&x.u)?;
+                let d = p.frequency_jacobian(&x.u, &x.frequencies, &plus_minus)?;
                 let idx = &x.pairs;
                 let nf = p.measured.len();
                 let mut j = DMatrix::from_fn(nf, x.u.len(), |i, k| {
                     idx[i].map_or(0.0, |m| d[(m, k)] / p.measured[i])
                 });
                 if p.objective == Objective::FrequencyShape {
-                    let js = p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?;
+                    let nelson =
+                        p.shape_jacobian_nelson(&x.u, &x.frequencies, idx, &plus_minus)?;
+                    let js = match nelson {
+                        Some(js) => js,
+                        None => p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?,
+                    };
                     j = j.resize_vertically(nf + js.nrows(), 0.0);
                     j.rows_mut(nf, js.nrows()).copy_from(&js);
                 }

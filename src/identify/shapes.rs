@@ -11,6 +11,7 @@
 //! Jacobian is not zero at a perfect fit (a least-squares fit and a Fisher information need
 //! that).
 
+use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 /// The measured shape as a real unit vector (principal direction of its components).
@@ -40,6 +41,19 @@ pub(crate) fn residual_rows(measured_unit: &[f64], model_w: &[f64], weight: f64)
         .zip(measured_unit)
         .map(|(a, b)| weight * (sign * a - b))
         .collect()
+}
+
+/// d(residual_rows)/dθ for a model shape given as a unit vector and its derivatives (a row
+/// per point, a column per parameter): weight · sign · d(unit).
+pub(crate) fn residual_derivative(
+    measured_unit: &[f64],
+    model_unit: &[f64],
+    derivatives: &DMatrix<f64>,
+    weight: f64,
+) -> DMatrix<f64> {
+    let dot: f64 = model_unit.iter().zip(measured_unit).map(|(a, b)| a * b).sum();
+    let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    derivatives * (weight * sign)
 }
 
 #[cfg(test)]

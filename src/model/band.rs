@@ -81,6 +81,86 @@ impl<T: Scalar> SymmetricBand<T> {
     }
 }
 
+/// The LDLᵀ factors of a [`SymmetricBand`] (unpivoted, as [`SymmetricBand::eliminate`]),
+/// for solving K x = b in O(n · b) per right-hand side.
+#[derive(Debug, Clone)]
+pub(crate) struct BandLdlt<T: Scalar> {
+    /// Column k below the diagonal holds L_ik · D_kk (what the elimination leaves there).
+    band: SymmetricBand<T>,
+    pivots: Vec<T>,
+}
+
+impl<T: Scalar> SymmetricBand<T> {
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// Entry (i, i).
+    pub fn diagonal(&self, i: usize) -> T {
+        self.data[i * (self.bandwidth + 1)]
+    }
+
+    /// K x for a vector of order n.
+    pub fn mul_vec(&self, x: &[T]) -> Vec<T> {
+        let (n, stride) = (self.n, self.bandwidth + 1);
+        let mut y = vec![T::zero(); n];
+        for j in 0..n {
+            y[j] += self.data[j * stride] * x[j];
+            for i in j + 1..(j + stride).min(n) {
+                let a = self.data[j * stride + (i - j)];
+                y[i] += a * x[j];
+                y[j] += a * x[i];
+            }
+        }
+        y
+    }
+
+    /// Row and column `m` replaced by those of the identity (Nelson's method fixes one
+    /// component of a null-vector derivative this way, leaving a regular system).
+    pub fn pin(&mut self, m: usize) {
+        let stride = self.bandwidth + 1;
+        for i in m..(m + stride).min(self.n) {
+            self.data[m * stride + (i - m)] = T::zero();
+        }
+        for j in m.saturating_sub(self.bandwidth)..m {
+            self.data[j * stride + (m - j)] = T::zero();
+        }
+        self.data[m * stride] = T::from_real(1.0);
+    }
+
+    /// The LDLᵀ factors, for solves.
+    pub fn ldlt(mut self) -> BandLdlt<T> {
+        let mut pivots = Vec::with_capacity(self.n);
+        self.eliminate(|d| pivots.push(d));
+        BandLdlt { band: self, pivots }
+    }
+}
+
+impl<T: Scalar> BandLdlt<T> {
+    /// Solves K x = b in place (b becomes x).
+    pub fn solve(&self, b: &mut [T]) {
+        let a = &self.band;
+        let (n, stride) = (a.n, a.bandwidth + 1);
+        for k in 0..n {
+            let bk = b[k] / self.pivots[k];
+            for i in k + 1..(k + stride).min(n) {
+                b[i] -= a.data[k * stride + (i - k)] * bk;
+            }
+        }
+        for k in 0..n {
+            b[k] = b[k] / self.pivots[k];
+        }
+        for k in (0..n).rev() {
+            let mut s = b[k];
+            for i in k + 1..(k + stride).min(n) {
+                s -= a.data[k * stride + (i - k)] / self.pivots[k] * b[i];
+            }
+            b[k] = s;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -115,5 +195,29 @@ mod tests {
         });
         assert!((prod - det).abs() < 1e-10 * det.abs());
         assert_eq!(neg, negatives);
+    }
+
+    #[test]
+    fn the_band_solve_and_product_agree_with_the_dense_matrix() {
+        let (n, bw) = (11, 3);
+        let mut a = SymmetricBand::<f64>::zeros(n, bw);
+        for i in 0..n {
+            for j in i.saturating_sub(bw)..=i {
+                let v = if i == j {
+                    (i as f64 - 4.5) * 3.0
+                } else {
+                    0.7 / (1.0 + (i + 2 * j) as f64)
+                };
+                a.add(i, j, v);
+            }
+        }
+        let dense = a.to_dense();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() + 0.2).collect();
+        let b = a.mul_vec(&x);
+        let db = &dense * nalgebra::DVector::from_column_slice(&x);
+        assert!(b.iter().zip(db.iter()).all(|(p, q)| (p - q).abs() < 1e-13));
+        let mut y = b.clone();
+        a.ldlt().solve(&mut y);
+        assert!(y.iter().zip(&x).all(|(p, q)| (p - q).abs() < 1e-11), "{y:?}");
     }
 }

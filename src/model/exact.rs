@@ -302,12 +302,21 @@ impl<'r> ExactSolver<'r> {
         omega: f64,
         stiffness: &[Option<ElementStiffness<f64>>],
     ) -> Result<Factor, ModelError> {
+        Ok(Self::factor_of(self.stiffness_with(mesh, omega, stiffness)?))
+    }
+
+    /// K(ω) from the stretch stiffnesses at `omega` (see [`ExactSolver::stretch_matrices`]).
+    pub(crate) fn stiffness_with(
+        &self,
+        mesh: &Mesh,
+        omega: f64,
+        stiffness: &[Option<ElementStiffness<f64>>],
+    ) -> Result<SymmetricBand<f64>, ModelError> {
         let h = self.harmonic(omega);
-        let a = self.scatter(mesh, stiffness, |t| {
+        self.scatter(mesh, stiffness, |t| {
             let (m, d) = h.point(t.mass, t.inertia, t.polar);
             (t.k_w + m, t.k_theta + d)
-        })?;
-        Ok(Self::factor_of(a))
+        })
     }
 
     fn factor_of(mut a: SymmetricBand<f64>) -> Factor {
@@ -506,35 +515,42 @@ impl<'r> ExactSolver<'r> {
     }
 
     /// The null vector of K(ω) at a natural frequency (inverse iteration), in dof order.
+    ///
+    /// The shifted K is factorised in its band (unpivoted LDLᵀ, as for the counts): at a root
+    /// only the last leading minor is near zero, so the one small pivot is the last and the
+    /// solves keep their digits, at O(n · b²) instead of a dense LU's O(n³).
     pub(crate) fn null_vector(&self, mesh: &Mesh, omega: f64) -> Result<DVector<f64>, ModelError> {
-        let k = self.stiffness(mesh, omega)?.to_dense();
-        let n = mesh.ndof;
+        let k = self.stiffness(mesh, omega)?;
+        Self::null_vector_of(k)
+    }
+
+    /// The null vector of an assembled, numerically singular K (see
+    /// [`ExactSolver::null_vector`]).
+    pub(crate) fn null_vector_of(mut k: SymmetricBand<f64>) -> Result<DVector<f64>, ModelError> {
+        let n = k.order();
         if n == 0 {
             return Err(ModelError::Numerical(
                 "the rotor has no free degrees of freedom".into(),
             ));
         }
         // Shift by a tiny relative amount so that the matrix is not exactly singular.
-        let scale = (0..n).map(|i| k[(i, i)].abs()).fold(0.0, f64::max).max(1.0);
-        let mut shifted = k.clone();
+        let scale = (0..n).map(|i| k.diagonal(i).abs()).fold(0.0, f64::max).max(1.0);
         for i in 0..n {
-            shifted[(i, i)] += 1e-13 * scale;
+            k.add(i, i, 1e-13 * scale);
         }
-        let lu = shifted.lu();
-        let mut x = DVector::from_fn(n, |i, _| 1.0 + 0.1 * ((i * 7919) % 13) as f64);
+        let lu = k.ldlt();
+        let mut x: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * ((i * 7919) % 13) as f64).collect();
         for _ in 0..4 {
-            let y = lu.solve(&x).ok_or_else(|| {
-                ModelError::Numerical("singular LU in mode-shape inverse iteration".into())
-            })?;
-            let norm = y.norm();
+            lu.solve(&mut x);
+            let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
             if !norm.is_finite() || norm == 0.0 {
                 return Err(ModelError::Numerical(
                     "mode-shape inverse iteration diverged".into(),
                 ));
             }
-            x = y / norm;
+            x.iter_mut().for_each(|v| *v /= norm);
         }
-        Ok(x)
+        Ok(DVector::from_vec(x))
     }
 
     /// Physical states [W, Φ, V, M] (per beam, shaft first) along one element, given the dof

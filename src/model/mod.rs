@@ -29,8 +29,10 @@ pub mod modes;
 pub mod paper;
 pub mod point;
 mod sensitivity;
+mod shape_sensitivity;
 pub mod unbalance;
 pub use sensitivity::RootGuess;
+pub use shape_sensitivity::ShapeSensitivity;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;

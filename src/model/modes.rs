@@ -241,18 +241,53 @@ impl ExactSolver<'_> {
         frequency_hz: f64,
         points: &[RotorPoint],
     ) -> Result<Vec<f64>, ModelError> {
+        let omega = 2.0 * PI * frequency_hz;
+        let mesh = self.mesh(omega);
+        let u = self.null_vector(&mesh, omega)?;
+        self.deflections_with(&mesh, omega, &u, points)
+    }
+
+    /// [`ExactSolver::deflections_at`] for several natural frequencies at once: one mesh for
+    /// all (planned for the highest; its stretch counts cost an eigenvalue problem per zone),
+    /// the modes in parallel. The same shapes as one by one, to rounding.
+    ///
+    /// # Errors
+    /// As [`ExactSolver::deflections_at`].
+    pub fn deflections_of_modes(
+        &self,
+        frequencies_hz: &[f64],
+        points: &[RotorPoint],
+    ) -> Result<Vec<Vec<f64>>, ModelError> {
+        use rayon::prelude::*;
+        let top = 2.0 * PI * frequencies_hz.iter().copied().fold(0.0, f64::max);
+        let mesh = self.mesh(top);
+        frequencies_hz
+            .par_iter()
+            .map(|f| {
+                let omega = 2.0 * PI * f;
+                let u = self.null_vector(&mesh, omega)?;
+                self.deflections_with(&mesh, omega, &u, points)
+            })
+            .collect()
+    }
+
+    /// W at each point of the dof vector `u` of `mesh` at `omega` (linear in `u`).
+    pub(crate) fn deflections_with(
+        &self,
+        mesh: &super::mesh::Mesh,
+        omega: f64,
+        u: &nalgebra::DVector<f64>,
+        points: &[RotorPoint],
+    ) -> Result<Vec<f64>, ModelError> {
         let body = points
             .iter()
             .map(|p| self.rotor().locate(p))
             .collect::<Result<Vec<_>, _>>()?;
         let points: Vec<RotorPoint> = points.iter().map(|p| self.rotor().snap(p)).collect();
         let points = points.as_slice();
-        let omega = 2.0 * PI * frequency_hz;
-        let mesh = self.mesh(omega);
-        let u = self.null_vector(&mesh, omega)?;
         let mut at_w = vec![f64::NAN; points.len()];
         for e in &mesh.elements {
-            self.deflections_in(e, omega, &u, points, &body, &mut at_w)?;
+            self.deflections_in(e, omega, u, points, &body, &mut at_w)?;
         }
         // A point the elements' rounding left between two of them is no number to return.
         if let Some(i) = at_w.iter().position(|w| w.is_nan()) {

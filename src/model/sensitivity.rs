@@ -14,6 +14,7 @@
 
 use super::error::ModelError;
 use super::exact::{ExactSolver, Factor, Mesh};
+use super::field::ElementStiffness;
 use super::roots::brent;
 use super::rotor::Rotor;
 use nalgebra::DMatrix;
@@ -148,13 +149,74 @@ impl ExactSolver<'_> {
             return Ok(Some(out));
         }
         let top = 2.0 * PI * frequencies_hz.iter().copied().fold(0.0, f64::max) * 1.01;
+        let Some(Alike {
+            mesh,
+            others,
+            meshes,
+        }) = self.alike(perturbed, top)
+        else {
+            return Ok(None);
+        };
+        // One task per root (see `shape_derivatives`).
+        use rayon::prelude::*;
+        let rows = frequencies_hz
+            .par_iter()
+            .map(|f| -> Result<Vec<f64>, ModelError> {
+                let w = 2.0 * PI * f;
+                let dw = OMEGA_STEP * w;
+                let up = self.factor(&mesh, w + dw)?;
+                let log_ref = up.log_abs_det;
+                let scaled =
+                    |x: Factor| x.sign * (x.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
+                let d_omega = (up.sign - self.scaled_det(&mesh, w - dw, log_ref)?) / (2.0 * dw);
+                let here = self.stretch_matrices(&mesh, self.harmonic(w), w, |_| None)?;
+                let det_of = |s: &ExactSolver, m: &Mesh| -> Result<f64, ModelError> {
+                    let mats = self.stretches_like(&mesh, &here, s, m, w)?;
+                    Ok(scaled(s.factor_with(m, w, &mats)?))
+                };
+                others
+                    .iter()
+                    .zip(&meshes)
+                    .zip(steps)
+                    .map(|(((p, q), (mp, mq)), h)| {
+                        let d_theta = (det_of(p, mp)? - det_of(q, mq)?) / (2.0 * h);
+                        Ok(-d_theta / d_omega / (2.0 * PI))
+                    })
+                    .collect()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        for (i, row) in rows.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
+                out[(i, k)] = *x;
+            }
+        }
+        Ok(Some(out))
+    }
+}
+
+/// Rotors meshed like one: its mesh, the others' solvers and meshes (same dofs).
+pub(crate) struct Alike<'r> {
+    pub mesh: Mesh,
+    pub others: Vec<(ExactSolver<'r>, ExactSolver<'r>)>,
+    pub meshes: Vec<(Mesh, Mesh)>,
+}
+
+impl ExactSolver<'_> {
+    /// This rotor meshed for frequencies up to `top` (rad/s), and each pair of `perturbed`
+    /// rotors meshed with the same stretch counts; `None` when one differs in kind (zones or
+    /// dofs), so that its K(ω) cannot be compared entry by entry with this one's.
+    pub(crate) fn alike<'r>(
+        &self,
+        perturbed: &[(&'r Rotor, &'r Rotor)],
+        top: f64,
+    ) -> Option<Alike<'r>> {
         let counts = self.stretch_counts(top);
         let mesh = self.mesh_from(top, &counts);
-        let mut others: Vec<(ExactSolver, ExactSolver)> = Vec::with_capacity(perturbed.len());
+        let mut others = Vec::with_capacity(perturbed.len());
         for (plus, minus) in perturbed {
             let (p, q) = (ExactSolver::new(plus), ExactSolver::new(minus));
             if !same_kind(self, &p) || !same_kind(self, &q) {
-                return Ok(None);
+                return None;
             }
             others.push((p, q));
         }
@@ -166,33 +228,32 @@ impl ExactSolver<'_> {
             .iter()
             .any(|(a, b)| a.ndof != mesh.ndof || b.ndof != mesh.ndof)
         {
-            return Ok(None);
+            return None;
         }
-        for (i, f) in frequencies_hz.iter().enumerate() {
-            let w = 2.0 * PI * f;
-            let dw = OMEGA_STEP * w;
-            let up = self.factor(&mesh, w + dw)?;
-            let log_ref = up.log_abs_det;
-            let scaled = |x: Factor| x.sign * (x.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
-            let d_omega = (up.sign - self.scaled_det(&mesh, w - dw, log_ref)?) / (2.0 * dw);
-            // A parameter changes only some zones (the armature's, the contact's): the
-            // perturbed rotors take the others' stretch stiffness from this rotor at ω.
-            let here = self.stretch_matrices(&mesh, self.harmonic(w), w, |_| None)?;
-            let det_of = |s: &ExactSolver, m: &Mesh| -> Result<f64, ModelError> {
-                let mats = s.stretch_matrices(m, s.harmonic(w), w, |kind| {
-                    (s.zones()[kind] == self.zones()[kind]
-                        && m.zone_kind[kind] == mesh.zone_kind[kind])
-                        .then(|| here[kind].clone())
-                        .flatten()
-                })?;
-                Ok(scaled(s.factor_with(m, w, &mats)?))
-            };
-            for (k, ((p, q), (mp, mq))) in others.iter().zip(&meshes).enumerate() {
-                let d_theta = (det_of(p, mp)? - det_of(q, mq)?) / (2.0 * steps[k]);
-                out[(i, k)] = -d_theta / d_omega / (2.0 * PI);
-            }
-        }
-        Ok(Some(out))
+        Some(Alike {
+            mesh,
+            others,
+            meshes,
+        })
+    }
+
+    /// The stretch stiffnesses of `other` (meshed as `m`, like this rotor's `mesh`) at `w`.
+    /// A parameter changes only some zones (the armature's, the contact's): `other` takes the
+    /// others' from this rotor's `here` (at the same ω), which also makes their difference
+    /// exactly zero.
+    pub(crate) fn stretches_like(
+        &self,
+        mesh: &Mesh,
+        here: &[Option<ElementStiffness<f64>>],
+        other: &ExactSolver,
+        m: &Mesh,
+        w: f64,
+    ) -> Result<Vec<Option<ElementStiffness<f64>>>, ModelError> {
+        other.stretch_matrices(m, other.harmonic(w), w, |kind| {
+            (other.zones()[kind] == self.zones()[kind] && m.zone_kind[kind] == mesh.zone_kind[kind])
+                .then(|| here[kind].clone())
+                .flatten()
+        })
     }
 }
 
