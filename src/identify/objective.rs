@@ -60,10 +60,7 @@ pub(crate) fn pair_by_shape(
     shapes: &PointShapes,
 ) -> Result<ShapePairs, ModelError> {
     let solver = ExactSolver::new(rotor);
-    let model = model_hz
-        .iter()
-        .map(|f| solver.deflections_at(*f, &shapes.points))
-        .collect::<Result<Vec<_>, ModelError>>()?;
+    let model = solver.deflections_of_modes(model_hz, &shapes.points)?;
     let mac = crate::correlate::mac_matrix(&shapes.shapes, &model);
     let pairs = crate::correlate::pair_by_mac(
         &mac,

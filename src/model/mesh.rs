@@ -68,13 +68,13 @@ fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
         // Bounded: the exact largest |Re λ| where the Schur iteration converges, else an upper
         // bound (more stretches, same roots).
         match &z.sleeve {
-            None => super::eigen::largest_real_part(&super::field::system_single(
+            None => remembered(super::field::system_single(
                 &z.shaft.props,
                 l,
                 ei,
                 Harmonic { omega: w, gyro },
             )),
-            Some((_, s, c)) => super::eigen::largest_real_part(&super::field::system_coupled(
+            Some((_, s, c)) => remembered(super::field::system_coupled(
                 &z.shaft.props,
                 &s.props,
                 *c,
@@ -90,6 +90,33 @@ fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
     } else {
         1
     }
+}
+
+/// Entries kept by [`remembered`] before it starts afresh.
+const REMEMBERED: usize = 4096;
+
+/// `largest_real_part(a)`, remembered per matrix (bit for bit): a fit solves hundreds of rotors
+/// that differ in a few zones, and meshes each for several bands, so most zones' matrices
+/// (at ω = 0 always, at the band's top often) have been seen before; a Schur decomposition per
+/// zone and mesh was a third of an identification's time. The value is a function of the
+/// matrix alone, so remembering it changes no result.
+fn remembered<const N: usize>(a: nalgebra::SMatrix<f64, N, N>) -> f64 {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static SEEN: OnceLock<Mutex<HashMap<Vec<u64>, f64>>> = OnceLock::new();
+    let key: Vec<u64> = a.iter().map(|x| x.to_bits()).collect();
+    let seen = SEEN.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(g) = seen.lock().ok().and_then(|m| m.get(&key).copied()) {
+        return g;
+    }
+    let g = super::eigen::largest_real_part(&a);
+    if let Ok(mut m) = seen.lock() {
+        if m.len() >= REMEMBERED {
+            m.clear();
+        }
+        m.insert(key, g);
+    }
+    g
 }
 
 impl ExactSolver<'_> {
