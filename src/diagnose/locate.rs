@@ -230,10 +230,7 @@ pub(super) fn model_at(
         ));
     }
     let w = match &inp.shapes {
-        Some((a, _)) => f
-            .iter()
-            .map(|x| solver.deflections_at(*x, &a.points))
-            .collect::<Result<Vec<_>, _>>()?,
+        Some((a, _)) => solver.deflections_of_modes(&f, &a.points)?,
         None => vec![Vec::new(); f.len()],
     };
     Ok((f, w))
@@ -248,11 +245,18 @@ pub(super) fn jacobian(
     r: &[f64],
 ) -> Result<DMatrix<f64>, ModelError> {
     const H: f64 = 1e-3;
+    // A column per task: both cores, the same numbers as on one.
+    use rayon::prelude::*;
+    let cols = (0..u.len())
+        .into_par_iter()
+        .map(|k| {
+            let mut up = u.to_vec();
+            up[k] += H;
+            residuals(inp, bf, bw, &up)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let mut j = DMatrix::zeros(r.len(), u.len());
-    for k in 0..u.len() {
-        let mut up = u.to_vec();
-        up[k] += H;
-        let rp = residuals(inp, bf, bw, &up)?;
+    for (k, rp) in cols.iter().enumerate() {
         for i in 0..r.len() {
             j[(i, k)] = (rp[i] - r[i]) / H;
         }
