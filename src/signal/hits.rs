@@ -73,8 +73,12 @@ fn median(v: &[f64]) -> f64 {
         .step_by((v.len() / 20000).max(1))
         .copied()
         .collect();
-    s.sort_by(f64::total_cmp);
-    s.get(s.len() / 2).copied().unwrap_or(0.0)
+    if s.is_empty() {
+        return 0.0;
+    }
+    // Selection, not a sort: the same element in O(n).
+    let mid = s.len() / 2;
+    *s.select_nth_unstable_by(mid, f64::total_cmp).1
 }
 
 /// Separate visits to within the noise of a record's extreme that make a flat top (clipping):

@@ -110,8 +110,8 @@ pub fn noise_floor_db(level_db: &[f64]) -> Vec<f64> {
             break;
         }
         let mut v: Vec<f64> = level_db[lo..hi].to_vec();
-        v.sort_by(f64::total_cmp);
-        values.push(v[v.len() / 10]);
+        let tenth = v.len() / 10;
+        values.push(*v.select_nth_unstable_by(tenth, f64::total_cmp).1);
         centers.push(0.5 * (lo + hi - 1) as f64);
     }
     (0..n)

@@ -179,9 +179,9 @@ impl Analyzer {
                 let w = force_window(len, end.min(len - 1), h.pulse_samples.max(4));
                 // The hammer's baseline is the median, not the mean, of its record.
                 let seg = &f.samples[s..s + len];
-                let mut sorted: Vec<f64> = seg.to_vec();
-                sorted.sort_by(f64::total_cmp);
-                let med = sorted[sorted.len() / 2];
+                let mut v: Vec<f64> = seg.to_vec();
+                let mid = v.len() / 2;
+                let med = *v.select_nth_unstable_by(mid, f64::total_cmp).1;
                 transform(seg, med, &w, &mut input, &mut output)
             });
             if let (Some(fx), Some(sff)) = (&fx, sff.as_mut()) {
