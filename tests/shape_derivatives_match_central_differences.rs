@@ -8,12 +8,7 @@
 mod common;
 use rotormodal::model::{ExactSolver, Rotor, RotorPoint, RotorSpec, SearchLimit};
 
-const FREE: [&str; 4] = [
-    "materials.armature.youngs_modulus",
-    "materials.armature.density",
-    "sleeves.armature.contact.k_w",
-    "sleeves.armature.contact.k_theta",
-];
+use common::EXCITER_FREE as FREE;
 const MODES: usize = 5;
 const H: f64 = 1e-4;
 
@@ -114,8 +109,15 @@ fn central_difference(k: usize, j: usize, points: &[RotorPoint], like: &[f64]) -
     let h = 1e-3;
     let d = |h: f64| -> Vec<f64> {
         let (up, dn) = (at(h), at(-h));
-        up.iter().zip(&dn).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+        up.iter()
+            .zip(&dn)
+            .map(|(a, b)| (a - b) / (2.0 * h))
+            .collect()
     };
     let (wide, narrow) = (d(2.0 * h), d(h));
-    narrow.iter().zip(&wide).map(|(n, w)| (4.0 * n - w) / 3.0).collect()
+    narrow
+        .iter()
+        .zip(&wide)
+        .map(|(n, w)| (4.0 * n - w) / 3.0)
+        .collect()
 }

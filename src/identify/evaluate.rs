@@ -10,9 +10,7 @@ use super::objective::{
     condition_residuals, pair, pair_by_shape, Objective, Pairing, PointShapes, EXTRA_MODES,
 };
 use super::shapes::{residual_derivative, residual_rows};
-use crate::model::{
-    ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit,
-};
+use crate::model::{ExactSolver, ModelError, RootGuess, Rotor, RotorSpec, SearchLimit};
 use nalgebra::{DMatrix, DVector};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -374,8 +372,7 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                     idx[i].map_or(0.0, |m| d[(m, k)] / p.measured[i])
                 });
                 if p.objective == Objective::FrequencyShape {
-                    let nelson =
-                        p.shape_jacobian_nelson(&x.u, &x.frequencies, idx, &plus_minus)?;
+                    let nelson = p.shape_jacobian_nelson(&x.u, &x.frequencies, idx, &plus_minus)?;
                     let js = match nelson {
                         Some(js) => js,
                         None => p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?,

@@ -51,7 +51,11 @@ pub(crate) fn residual_derivative(
     derivatives: &DMatrix<f64>,
     weight: f64,
 ) -> DMatrix<f64> {
-    let dot: f64 = model_unit.iter().zip(measured_unit).map(|(a, b)| a * b).sum();
+    let dot: f64 = model_unit
+        .iter()
+        .zip(measured_unit)
+        .map(|(a, b)| a * b)
+        .sum();
     let sign = if dot < 0.0 { -1.0 } else { 1.0 };
     derivatives * (weight * sign)
 }

@@ -142,21 +142,28 @@ impl<T: Scalar> BandLdlt<T> {
     pub fn solve(&self, b: &mut [T]) {
         let a = &self.band;
         let (n, stride) = (a.n, a.bandwidth + 1);
+        // Column k of L below the diagonal, times D_kk.
+        let below = |k: usize| {
+            let end = (k + stride).min(n);
+            (&a.data[k * stride + 1..k * stride + (end - k)], end)
+        };
         for k in 0..n {
             let bk = b[k] / self.pivots[k];
-            for i in k + 1..(k + stride).min(n) {
-                b[i] -= a.data[k * stride + (i - k)] * bk;
+            let (col, end) = below(k);
+            for (x, l) in b[k + 1..end].iter_mut().zip(col) {
+                *x -= *l * bk;
             }
         }
-        for k in 0..n {
-            b[k] = b[k] / self.pivots[k];
+        for (x, d) in b.iter_mut().zip(&self.pivots) {
+            *x /= *d;
         }
         for k in (0..n).rev() {
-            let mut s = b[k];
-            for i in k + 1..(k + stride).min(n) {
-                s -= a.data[k * stride + (i - k)] / self.pivots[k] * b[i];
-            }
-            b[k] = s;
+            let (col, end) = below(k);
+            let p = self.pivots[k];
+            b[k] = col
+                .iter()
+                .zip(&b[k + 1..end])
+                .fold(b[k], |s, (l, x)| s - *l / p * *x);
         }
     }
 }
@@ -165,21 +172,30 @@ impl<T: Scalar> BandLdlt<T> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn pivots_give_the_determinant_and_inertia_of_the_dense_matrix() {
-        let n = 9;
-        let bw = 3;
+    /// An indefinite band matrix: `diagonal(i)` on the diagonal, `off / (1 + i + 2j)` off it.
+    fn sample(
+        n: usize,
+        bw: usize,
+        diagonal: impl Fn(usize) -> f64,
+        off: f64,
+    ) -> SymmetricBand<f64> {
         let mut a = SymmetricBand::<f64>::zeros(n, bw);
         for i in 0..n {
             for j in i.saturating_sub(bw)..=i {
                 let v = if i == j {
-                    (i as f64 - 3.5) * 2.0
+                    diagonal(i)
                 } else {
-                    1.0 / (1.0 + (i + 2 * j) as f64)
+                    off / (1.0 + (i + 2 * j) as f64)
                 };
                 a.add(i, j, v);
             }
         }
+        a
+    }
+
+    #[test]
+    fn pivots_give_the_determinant_and_inertia_of_the_dense_matrix() {
+        let mut a = sample(9, 3, |i| (i as f64 - 3.5) * 2.0, 1.0);
         let dense = a.to_dense();
         let det = dense.determinant();
         let negatives = crate::model::eigen::symmetric_eigen(&dense)
@@ -199,18 +215,8 @@ mod tests {
 
     #[test]
     fn the_band_solve_and_product_agree_with_the_dense_matrix() {
-        let (n, bw) = (11, 3);
-        let mut a = SymmetricBand::<f64>::zeros(n, bw);
-        for i in 0..n {
-            for j in i.saturating_sub(bw)..=i {
-                let v = if i == j {
-                    (i as f64 - 4.5) * 3.0
-                } else {
-                    0.7 / (1.0 + (i + 2 * j) as f64)
-                };
-                a.add(i, j, v);
-            }
-        }
+        let n = 11;
+        let a = sample(n, 3, |i| (i as f64 - 4.5) * 3.0, 0.7);
         let dense = a.to_dense();
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() + 0.2).collect();
         let b = a.mul_vec(&x);
@@ -218,6 +224,9 @@ mod tests {
         assert!(b.iter().zip(db.iter()).all(|(p, q)| (p - q).abs() < 1e-13));
         let mut y = b.clone();
         a.ldlt().solve(&mut y);
-        assert!(y.iter().zip(&x).all(|(p, q)| (p - q).abs() < 1e-11), "{y:?}");
+        assert!(
+            y.iter().zip(&x).all(|(p, q)| (p - q).abs() < 1e-11),
+            "{y:?}"
+        );
     }
 }

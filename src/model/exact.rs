@@ -302,7 +302,9 @@ impl<'r> ExactSolver<'r> {
         omega: f64,
         stiffness: &[Option<ElementStiffness<f64>>],
     ) -> Result<Factor, ModelError> {
-        Ok(Self::factor_of(self.stiffness_with(mesh, omega, stiffness)?))
+        Ok(Self::factor_of(
+            self.stiffness_with(mesh, omega, stiffness)?,
+        ))
     }
 
     /// K(ω) from the stretch stiffnesses at `omega` (see [`ExactSolver::stretch_matrices`]).
@@ -534,12 +536,17 @@ impl<'r> ExactSolver<'r> {
             ));
         }
         // Shift by a tiny relative amount so that the matrix is not exactly singular.
-        let scale = (0..n).map(|i| k.diagonal(i).abs()).fold(0.0, f64::max).max(1.0);
+        let scale = (0..n)
+            .map(|i| k.diagonal(i).abs())
+            .fold(0.0, f64::max)
+            .max(1.0);
         for i in 0..n {
             k.add(i, i, 1e-13 * scale);
         }
         let lu = k.ldlt();
-        let mut x: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * ((i * 7919) % 13) as f64).collect();
+        let mut x: Vec<f64> = (0..n)
+            .map(|i| 1.0 + 0.1 * ((i * 7919) % 13) as f64)
+            .collect();
         for _ in 0..4 {
             lu.solve(&mut x);
             let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();

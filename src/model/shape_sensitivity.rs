@@ -122,11 +122,7 @@ impl ExactSolver<'_> {
             let mut rhs: Vec<f64> = kk.iter().zip(&kw).map(|(a, b)| -(a + w_k * b)).collect();
             rhs[pin] = 0.0;
             factors.solve(&mut rhs);
-            let ak = difference(
-                &at(p, mp, w, &phi)?,
-                &at(q, mq, w, &phi)?,
-                2.0 * steps[k],
-            );
+            let ak = difference(&at(p, mp, w, &phi)?, &at(q, mq, w, &phi)?, 2.0 * steps[k]);
             let a_dphi = at(self, mesh, w, &DVector::from_vec(rhs))?;
             for i in 0..n {
                 d_w[(i, k)] = a_dphi[i] + ak[i] + w_k * aw[i];

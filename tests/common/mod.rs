@@ -3,6 +3,14 @@ pub mod random;
 use rotormodal::model::{ExactSolver, Rotor, SearchLimit};
 use std::path::PathBuf;
 
+/// The exciter's four identified unknowns (paper Table 5), as dotted paths.
+pub const EXCITER_FREE: [&str; 4] = [
+    "materials.armature.youngs_modulus",
+    "materials.armature.density",
+    "sleeves.armature.contact.k_w",
+    "sleeves.armature.contact.k_theta",
+];
+
 pub fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
