@@ -126,6 +126,29 @@ fn the_man_page_names_every_subcommand_and_each_subcommand_page_every_flag() {
 }
 
 #[test]
+fn the_man_page_on_stdout_has_a_section_with_every_flag_of_every_subcommand() {
+    let (code, out, err) = common::cli(&["man"]);
+    assert_eq!(code, Some(0), "{err}");
+    let page = String::from_utf8(out).unwrap();
+    assert_eq!(page.matches(".TH ").count(), 1, "one page, one title");
+    for sub in subcommands() {
+        let head = format!(".SH \"ROTORMODAL {}\"", sub.to_uppercase());
+        let section = page
+            .split_once(&head)
+            .map(|(_, rest)| rest.split("\n.SH ").next().unwrap_or(rest))
+            .unwrap_or_else(|| panic!("`rotormodal man` has no section {head}"));
+        for flag in flags(&sub) {
+            let escaped = flag.replace('-', "\\-");
+            let global = ["-q", "--quiet"].contains(&flag.as_str());
+            assert!(
+                global || section.contains(&format!("\\fB{escaped}\\fR")),
+                "`rotormodal man`'s section of `{sub}` lacks {flag}"
+            );
+        }
+    }
+}
+
+#[test]
 fn bash_completion_loads_in_bash_and_completes_subcommands_and_flags() {
     let (code, script, err) = common::cli(&["completions", "bash"]);
     assert_eq!(code, Some(0), "{err}");

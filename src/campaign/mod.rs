@@ -17,7 +17,9 @@ pub use spec::{
     CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
 };
 
-use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
+use crate::identify::{
+    identify_with_progress, Identification, IdentifyOptions, Objective, Pairing, Parameter,
+};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::progress::Progress;
@@ -466,6 +468,11 @@ fn identify_step(
         estimate_shape_weight: false,
         ..IdentifyOptions::default()
     };
-    let mut starts = |done: usize, total: usize| progress.advance(done, total);
-    Ok(identify(rotor, &params, measured_hz, &o, &mut starts)?)
+    Ok(identify_with_progress(
+        rotor,
+        &params,
+        measured_hz,
+        &o,
+        progress,
+    )?)
 }

@@ -110,10 +110,10 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
     };
     // A bar once a step has taken more than a second, on a terminal; the speeds finish on
     // several threads.
-    let steps = Mutex::new(Steps::single("campbell", "speeds"));
+    let steps = Mutex::new(Steps::single("campbell"));
     let progress = |done: usize, total: usize| {
         if let Ok(mut s) = steps.lock() {
-            s.advance(done, total);
+            s.advance(done, total, "speeds");
         }
     };
     let c = campbell(&rotor, &speeds, &options, &progress)?;

@@ -3,9 +3,8 @@ use super::{FormatArg, RotorArgs, UsageError};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use rotormodal::identify::{
-    identify, Identification, IdentifyOptions, Objective, Pairing, Parameter,
+    identify_with_progress, Identification, IdentifyOptions, Objective, Pairing, Parameter,
 };
-use rotormodal::progress::Progress;
 use rotormodal::report::{identification, Format, Table};
 use std::path::PathBuf;
 
@@ -104,11 +103,8 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
         ..IdentifyOptions::default()
     };
     // A bar once the work has taken more than a second, on a terminal.
-    let mut steps = Steps::single("identify", "starts");
-    steps.advance(0, a.starts);
-    let r = identify(&spec, &params, &measured, &o, &mut |d, t| {
-        steps.advance(d, t)
-    })?;
+    let mut steps = Steps::single("identify");
+    let r = identify_with_progress(&spec, &params, &measured, &o, &mut steps)?;
     steps.finish();
     for w in &r.warnings {
         super::paint::warn(w);

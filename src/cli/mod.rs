@@ -31,9 +31,10 @@ use std::path::PathBuf;
     about = "Experimental modal testing of rotors: hammer recordings to measured natural frequencies, exact Timoshenko rotor models, parameter identification and a verified-model report"
 )]
 struct Cli {
-    /// No progress bars or step lines on stderr (warnings and errors are still printed).
-    #[arg(short, long, global = true)]
-    quiet: bool,
+    /// No progress bars or step lines on stderr (warnings and errors are still printed);
+    /// twice (`-qq`) no warnings or notes either: errors only.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    quiet: u8,
     #[command(subcommand)]
     command: Command,
 }

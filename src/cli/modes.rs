@@ -108,7 +108,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         return Err(UsageError("--element-length goes with --method fe".into()).into());
     }
     // A spinner if the roots take over a second (the indicators of a long rotor: minutes).
-    let report = Steps::single("modes: exact roots", "")
+    let report = Steps::single("modes: exact roots")
         .around(|| natural_frequencies(&rotor, limit, indicator))?;
     if report.missing > 0 {
         super::paint::warn(format_args!(

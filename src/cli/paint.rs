@@ -34,12 +34,20 @@ pub fn note_word() -> String {
     painted("note:", AnsiColor::Cyan.on_default())
 }
 
-/// Prints `warning: {message}` on stderr (above a progress bar, if one is drawn).
+/// Prints `warning: {message}` on stderr (above a progress bar, if one is drawn); nothing
+/// with `-qq`.
 pub fn warn(message: impl std::fmt::Display) {
+    if super::progress::silent() {
+        return;
+    }
     super::progress::above_bar(|| eprintln!("{} {message}", warning_word()));
 }
 
-/// Prints `note: {message}` on stderr (above a progress bar, if one is drawn).
+/// Prints `note: {message}` on stderr (above a progress bar, if one is drawn); nothing with
+/// `-qq`.
 pub fn note(message: impl std::fmt::Display) {
+    if super::progress::silent() {
+        return;
+    }
     super::progress::above_bar(|| eprintln!("{} {message}", note_word()));
 }

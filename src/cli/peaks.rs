@@ -3,7 +3,7 @@ use super::signal_args::{with_stdin, InputFormat, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
-use rotormodal::modal::{analyze_test, estimate_files};
+use rotormodal::modal::{analyze_test, estimate_files_with_progress};
 use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
 use rotormodal::report::uff::{UffContent, UffEncoding};
@@ -82,13 +82,10 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     let chain = a.signal.chain_options(a.count)?;
     // A spinner per step on a terminal; nothing on a pipe, where the outputs stay byte for
     // byte what scripts/golden-outputs.sh compares.
-    let mut steps = Steps::single(
-        &format!(
-            "peaks: reading and analysing {} recording(s)",
-            a.files.len()
-        ),
-        "",
-    );
+    let mut steps = Steps::single(&format!(
+        "peaks: reading and analysing {} recording(s)",
+        a.files.len()
+    ));
     let (_stdin, paths) = with_stdin(&a.files, a.input_format)?;
     let files = match a.method {
         MethodArg::Peak => {
@@ -120,7 +117,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         MethodArg::Peak => None,
         MethodArg::Lscf => {
             steps.stage("peaks: modal estimation (poles, stabilization, shapes)");
-            estimate(a, &files)?
+            estimate(a, &files, &mut steps)?
         }
     };
     steps.finish();
@@ -143,8 +140,9 @@ pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> 
 fn estimate(
     a: &PeaksArgs,
     files: &[FileResult],
+    steps: &mut Steps,
 ) -> Result<Option<rotormodal::modal::ModalEstimate>> {
-    match estimate_files(files, a.signal.fmin, a.signal.fmax, a.count) {
+    match estimate_files_with_progress(files, a.signal.fmin, a.signal.fmax, a.count, steps) {
         Ok((test, e)) => {
             if let Some(p) = &a.stabilization {
                 rotormodal::report::figures::stabilization(p, &test, &e)?;

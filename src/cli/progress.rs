@@ -1,6 +1,7 @@
 //! How the command line shows a long computation: on a terminal, a bar (or a spinner) below
 //! the step lines once a step has taken longer than a second; elsewhere (a pipe, a log file)
-//! plain step lines with the time since the start; nothing with `-q`.
+//! plain step lines with the time since the start; nothing with `-q`; with `-qq` not even
+//! warnings and notes (errors are always printed).
 //!
 //! The library reports through [`rotormodal::progress::Progress`]; the terminal logic is
 //! here, in the binary.
@@ -8,24 +9,29 @@
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotormodal::progress::Progress;
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// `-q`/`--quiet`, set once from the command line.
-static QUIET: AtomicBool = AtomicBool::new(false);
+/// How many `-q` were given, set once from the command line.
+static QUIET: AtomicU8 = AtomicU8::new(0);
 
 /// The bar on screen, if any, so that warnings printed meanwhile go above it.
 static LIVE: Mutex<Option<ProgressBar>> = Mutex::new(None);
 
-/// Sets `-q` for the whole run.
-pub fn set_quiet(quiet: bool) {
-    QUIET.store(quiet, Ordering::Relaxed);
+/// Sets the number of `-q` for the whole run.
+pub fn set_quiet(level: u8) {
+    QUIET.store(level, Ordering::Relaxed);
 }
 
-/// Whether `-q` was given.
+/// Whether `-q` was given: no bars, no step lines.
 pub fn quiet() -> bool {
-    QUIET.load(Ordering::Relaxed)
+    QUIET.load(Ordering::Relaxed) >= 1
+}
+
+/// Whether `-qq` was given: no warnings and notes either (errors are always printed).
+pub fn silent() -> bool {
+    QUIET.load(Ordering::Relaxed) >= 2
 }
 
 /// Runs `f` (which prints to stderr) with the live bar, if any, cleared meanwhile.
@@ -58,8 +64,10 @@ pub struct Steps {
     /// Print a line per step where there is no bar (a pipe, a log); single-step commands
     /// (`identify`, `campbell`) say nothing there.
     lines: bool,
-    /// What counts within a step (`starts`, `speeds`).
-    unit: &'static str,
+    /// The current step's message, to which a running count ([`Progress::tally`]) is added.
+    message: String,
+    /// What the bar counts now (`starts`, `fits`, `orders`), and of how many.
+    counting: Option<(String, usize)>,
     live: Option<Live>,
 }
 
@@ -92,24 +100,26 @@ fn bar_style(unit: &str) -> ProgressStyle {
 }
 
 impl Steps {
-    /// Steps of a command with several (`run`, `diagnose`): step lines off a terminal. What campaigns count within a step is the identification's starts.
+    /// Steps of a command with several (`run`, `diagnose`): step lines off a terminal.
     pub fn with_lines() -> Steps {
-        Steps::new(true, "starts")
+        Steps::new(true)
     }
 
     /// A command whose steps (first `message`) are shown on a terminal only, as a spinner or
-    /// a bar counted in `unit` (`identify`'s starts, `campbell`'s speeds, `peaks`' steps).
-    pub fn single(message: &str, unit: &'static str) -> Steps {
-        let mut s = Steps::new(false, unit);
+    /// a bar of what the library counts (`identify`'s starts, `campbell`'s speeds, `peaks`'
+    /// model orders).
+    pub fn single(message: &str) -> Steps {
+        let mut s = Steps::new(false);
         s.stage(message);
         s
     }
 
-    fn new(lines: bool, unit: &'static str) -> Steps {
+    fn new(lines: bool) -> Steps {
         Steps {
             t0: Instant::now(),
             lines,
-            unit,
+            message: String::new(),
+            counting: None,
             live: on_terminal().then(|| Live::start(reveal_after())),
         }
     }
@@ -140,6 +150,8 @@ impl Progress for Steps {
         if quiet() {
             return;
         }
+        message.clone_into(&mut self.message);
+        self.counting = None;
         let line = format!("[{:6.2} s] {message}", self.t0.elapsed().as_secs_f64());
         match &self.live {
             Some(l) => l.new_step(message, self.lines.then_some(&line)),
@@ -148,15 +160,24 @@ impl Progress for Steps {
         }
     }
 
-    fn advance(&mut self, done: usize, total: usize) {
-        if let Some(l) = &self.live {
-            if let Ok(bar) = l.bar.lock() {
-                if bar.length() != Some(total as u64) {
-                    bar.set_style(bar_style(self.unit));
-                    bar.set_length(total as u64);
-                }
-                bar.set_position(done as u64);
-            }
+    fn advance(&mut self, done: usize, total: usize, unit: &str) {
+        let Some(l) = &self.live else {
+            return;
+        };
+        let Ok(bar) = l.bar.lock() else {
+            return;
+        };
+        if self.counting.as_ref() != Some(&(unit.to_string(), total)) {
+            bar.set_style(bar_style(unit));
+            bar.set_length(total as u64);
+            self.counting = Some((unit.to_string(), total));
+        }
+        bar.set_position(done as u64);
+    }
+
+    fn tally(&mut self, count: usize, unit: &str) {
+        if let Some(Ok(bar)) = self.live.as_ref().map(|l| l.bar.lock()) {
+            bar.set_message(format!("{}, {count} {unit}", self.message));
         }
     }
 }

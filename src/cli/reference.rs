@@ -39,7 +39,7 @@ pub fn man(a: &ManArgs, cmd: Command) -> Result<()> {
         return super::emit(&markdown(cmd));
     }
     let Some(dir) = &a.out else {
-        return super::emit(&String::from_utf8_lossy(&roff(&cmd)?));
+        return super::emit(&String::from_utf8_lossy(&one_page(cmd)?));
     };
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let mut cmd = cmd;
@@ -57,6 +57,77 @@ pub fn man(a: &ManArgs, cmd: Command) -> Result<()> {
     for (file, bytes) in pages {
         let p = dir.join(&file);
         std::fs::write(&p, bytes).with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    Ok(())
+}
+
+/// The whole reference in one page (what `man` prints): rotormodal(1)'s sections, then a
+/// section per subcommand with its synopsis, description and every option, so that
+/// `rotormodal man | man -l -` documents every flag.
+fn one_page(mut cmd: Command) -> Result<Vec<u8>> {
+    cmd.build();
+    let main = clap_mangen::Man::new(cmd.clone());
+    let mut out = Vec::new();
+    let sections: [fn(&clap_mangen::Man, &mut dyn std::io::Write) -> std::io::Result<()>; 5] = [
+        clap_mangen::Man::render_title,
+        clap_mangen::Man::render_name_section,
+        clap_mangen::Man::render_synopsis_section,
+        clap_mangen::Man::render_description_section,
+        clap_mangen::Man::render_options_section,
+    ];
+    for render in sections {
+        part(&mut out, |w| render(&main, w), None)?;
+    }
+    part(&mut out, |w| main.render_subcommands_section(w), None)?;
+    for sub in visible_subcommands(&cmd) {
+        let name = format!("rotormodal {}", sub.get_name());
+        let page = clap_mangen::Man::new(
+            sub.clone()
+                .bin_name(name.clone())
+                .display_name(name.clone()),
+        );
+        out.extend_from_slice(format!(".SH \"{}\"\n", name.to_uppercase()).as_bytes());
+        part(
+            &mut out,
+            |w| page.render_synopsis_section(w),
+            Some("Synopsis"),
+        )?;
+        part(
+            &mut out,
+            |w| page.render_description_section(w),
+            Some("Description"),
+        )?;
+        part(
+            &mut out,
+            |w| page.render_options_section(w),
+            Some("Options"),
+        )?;
+    }
+    part(&mut out, |w| main.render_version_section(w), None)?;
+    Ok(out)
+}
+
+/// One rendered section appended to `out`, without the preamble each rendering repeats; with
+/// `sub`, its `.SH` heading becomes a `.SS` of that name (a part of a subcommand's section).
+fn part(
+    out: &mut Vec<u8>,
+    render: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+    sub: Option<&str>,
+) -> Result<()> {
+    let mut bytes = Vec::new();
+    render(&mut bytes).context("cannot render the man page")?;
+    let text = String::from_utf8_lossy(&bytes);
+    let preamble = !out.is_empty();
+    for line in text.lines() {
+        if preamble && (line.starts_with(".ie \\n(.g") || line.starts_with(".el .ds Aq")) {
+            continue;
+        }
+        let line = match (sub, line.strip_prefix(".SH ")) {
+            (Some(name), Some(_)) => format!(".SS {name}"),
+            _ => line.to_string(),
+        };
+        out.extend_from_slice(line.as_bytes());
+        out.push(b'\n');
     }
     Ok(())
 }

@@ -30,8 +30,8 @@ pub struct ScanArgs {
 
 pub fn run(a: &ScanArgs) -> Result<()> {
     let rotor = a.rotor.load()?;
-    let pts = Steps::single("scan: h(ω) and q(ω)", "")
-        .around(|| scan(&rotor, a.fmin, a.fmax, a.points))?;
+    let pts =
+        Steps::single("scan: h(ω) and q(ω)").around(|| scan(&rotor, a.fmin, a.fmax, a.points))?;
     let hmax = pts.iter().map(|p| p.h).fold(0.0, f64::max);
     let qmax = pts.iter().map(|p| p.q_abs).fold(0.0, f64::max);
     let lg = |x: f64, m: f64| {

@@ -19,6 +19,7 @@
 use super::adequacy::Adequacy;
 use crate::identify::PointShapes;
 use crate::model::{ExactSolver, ModelError, RotorSpec, SearchLimit};
+use crate::progress::Progress;
 use nalgebra::{DMatrix, DVector};
 
 /// What the fit is given.
@@ -317,11 +318,13 @@ fn l_curve(
     bf: &[f64],
     bw: &[Vec<f64>],
     zero: &[f64],
+    progress: &mut dyn Progress,
 ) -> Result<Vec<LPoint>, ModelError> {
     let grid: Vec<f64> = (0..13).map(|k| 10f64.powf(-3.0 + k as f64 / 3.0)).collect();
     let mut path = Vec::new();
     let mut u = zero.to_vec();
-    for &l in grid.iter().rev() {
+    for (k, &l) in grid.iter().rev().enumerate() {
+        progress.advance(k, grid.len(), "fits");
         let (x, r, j) = solve(inp, bf, bw, &u, l)?;
         let rho = r.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-300);
         let eta = zone_norm(inp, &x).max(1e-300);
@@ -456,10 +459,21 @@ fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
 /// # Errors
 /// [`ModelError`] when the model cannot be solved or has too few modes.
 pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
+    locate_with_progress(inp, &mut |_: &str| {})
+}
+
+/// As [`locate`], with the regularised fits of the L-curve counted to `progress` ("fits").
+///
+/// # Errors
+/// As [`locate`].
+pub fn locate_with_progress(
+    inp: &LocateInput,
+    progress: &mut dyn Progress,
+) -> Result<Localisation, ModelError> {
     let n = inp.parameters();
     let zero = vec![0.0; n];
     let (bf, bw) = model_at(inp, &zero)?;
-    let mut path = l_curve(inp, &bf, &bw, &zero)?;
+    let mut path = l_curve(inp, &bf, &bw, &zero, progress)?;
     let pick = corner(&path);
     let (lambda, _, _, u, j) = path.swap_remove(pick);
     let r0 = residuals(inp, &bf, &bw, &zero)?;

@@ -16,7 +16,9 @@ mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
-pub use locate::{locate, GlobalChange, Localisation, LocateInput, ZoneChange, SEPARABLE_SE};
+pub use locate::{
+    locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange, SEPARABLE_SE,
+};
 pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
@@ -164,7 +166,7 @@ pub fn diagnose(
         if o.locate.is_some() {
             progress.stage(&format!("locating the change of {}", c.name));
         }
-        c.localisation = localise(&base, r, c, o)?;
+        c.localisation = localise(&base, r, c, o, progress)?;
     }
     let angle_trends = angle_trends(&comparisons, o.confidence);
     let verdict = verdict(&comparisons, &angle_trends, o.confidence);
@@ -289,6 +291,7 @@ fn localise(
     r: &CampaignResult,
     c: &Comparison,
     o: &DiagnoseOptions,
+    progress: &mut dyn Progress,
 ) -> Result<Option<Localisation>, CampaignError> {
     let Some((sleeve, zones, separate)) = &o.locate else {
         return Ok(None);
@@ -336,7 +339,7 @@ fn localise(
         shapes,
         shape_noise: o.shape_noise,
     };
-    let mut l = locate(&input)?;
+    let mut l = locate_with_progress(&input, progress)?;
     l.left_out = left_out;
     Ok(Some(l))
 }

@@ -11,6 +11,7 @@ use super::shapes::measured_unit;
 use super::unpaired;
 use super::warnings::diagnose;
 use crate::model::{ModelError, RotorSpec};
+use crate::progress::{watch, Counter, Progress};
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
 
@@ -39,36 +40,36 @@ fn starting_points(
 
 /// Runs every start, in parallel over the machine's cores; the results are in start order and
 /// do not depend on the number of threads (each start is deterministic and independent).
+/// `progress` gets the starts finished and the Levenberg–Marquardt iterations so far.
 fn run_starts(
     p: &Problem,
     points: &[Vec<f64>],
     lo: &[f64],
     hi: &[f64],
     max_iterations: usize,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn Progress,
 ) -> Vec<Result<Outcome, ModelError>> {
     use rayon::prelude::*;
     let total = points.len();
-    let (tx, rx) = std::sync::mpsc::channel::<()>();
-    std::thread::scope(|scope| {
-        let work = scope.spawn(move || {
+    let (done, iterations) = (Counter::default(), Counter::default());
+    progress.advance(0, total, "starts");
+    watch(
+        || {
             points
                 .par_iter()
-                .map_with(tx, |tx, u0| {
+                .map(|u0| {
                     let mut ev = Evaluator::new(p);
-                    let out = minimise(&mut ev, u0, lo, hi, max_iterations);
-                    let _ = tx.send(());
+                    let out = minimise(&mut ev, u0, lo, hi, max_iterations, &iterations);
+                    done.tick();
                     out
                 })
                 .collect::<Vec<_>>()
-        });
-        let mut done = 0;
-        while rx.recv().is_ok() {
-            done += 1;
-            progress(done, total);
-        }
-        work.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
-    })
+        },
+        || {
+            progress.advance(done.get(), total, "starts");
+            progress.tally(iterations.get(), "LM iterations");
+        },
+    )
 }
 
 /// Distinct optima among the converged starts, best first: more than 5 % apart in some
@@ -333,6 +334,17 @@ fn extra_modes(o: &IdentifyOptions) -> usize {
     }
 }
 
+/// A `(done, total)` closure of the starts as a [`Progress`] (what [`identify`] takes).
+struct StartsOnly<'a>(&'a mut dyn FnMut(usize, usize));
+
+impl Progress for StartsOnly<'_> {
+    fn stage(&mut self, _: &str) {}
+
+    fn advance(&mut self, done: usize, total: usize, _: &str) {
+        (self.0)(done, total);
+    }
+}
+
 /// Identifies `params` of `base` from the `measured` frequencies (Hz). `progress` is called
 /// after each start with (done, total). With shapes in the options, a measured mode that no
 /// model mode pairs with by MAC at the file's values stays out of the objective
@@ -348,6 +360,21 @@ pub fn identify(
     measured: &[f64],
     o: &IdentifyOptions,
     progress: &mut dyn FnMut(usize, usize),
+) -> Result<Identification, ModelError> {
+    identify_with_progress(base, params, measured, o, &mut StartsOnly(progress))
+}
+
+/// As [`identify`], with the starts finished and the Levenberg–Marquardt iterations so far
+/// reported to `progress` ([`Progress::advance`] in "starts", [`Progress::tally`]).
+///
+/// # Errors
+/// As [`identify`].
+pub fn identify_with_progress(
+    base: &RotorSpec,
+    params: &[Parameter],
+    measured: &[f64],
+    o: &IdentifyOptions,
+    progress: &mut dyn Progress,
 ) -> Result<Identification, ModelError> {
     check_inputs(params, measured, o)?;
     let left_out = unpaired::partnerless(base, measured, o)?;
@@ -374,7 +401,7 @@ fn weighted(
     params: &[Parameter],
     measured: &[f64],
     o: &IdentifyOptions,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn Progress,
 ) -> Result<Identification, ModelError> {
     let mut id = fit(base, params, measured, o, progress)?;
     if !(o.estimate_shape_weight && o.objective == Objective::FrequencyShape) {
@@ -412,7 +439,7 @@ fn fit(
     params: &[Parameter],
     measured: &[f64],
     o: &IdentifyOptions,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn Progress,
 ) -> Result<Identification, ModelError> {
     let evaluations = AtomicUsize::new(0);
     let p = Problem {

@@ -36,13 +36,15 @@ fn on_bound(u: f64, lo: f64, hi: f64) -> (bool, bool) {
     (u - lo <= tol, hi - u <= tol)
 }
 
-/// Minimises the sum of squared residuals from `u0` within [lo, hi].
+/// Minimises the sum of squared residuals from `u0` within [lo, hi]; `iterations` is ticked
+/// once per iteration (for a progress display).
 pub(crate) fn minimise(
     ev: &mut Evaluator,
     u0: &[f64],
     lo: &[f64],
     hi: &[f64],
     max_iterations: usize,
+    iterations: &crate::progress::Counter,
 ) -> Result<Outcome, ModelError> {
     let n = u0.len();
     let clamp = |u: &mut [f64]| (0..n).for_each(|k| u[k] = u[k].clamp(lo[k], hi[k]));
@@ -62,6 +64,7 @@ pub(crate) fn minimise(
     let mut last: Option<(DVector<f64>, DMatrix<f64>, DVector<f64>)> = None;
     let mut crawling = 0usize;
     for it in 0..max_iterations {
+        iterations.tick();
         if c == 0.0 {
             return Ok(Outcome {
                 point: x,

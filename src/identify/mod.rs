@@ -15,7 +15,7 @@ mod unpaired;
 mod warnings;
 mod weight;
 
-pub use fit::{identify, IdentifyOptions};
+pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};
 pub use result::{

@@ -1,7 +1,10 @@
 //! Stabilization and selection over sub-bands of a wide band.
 
 use super::lscf::{Lscf, LscfError};
-use super::stabilization::{select, stabilization, SelectedMode, StabilityOptions, StablePole};
+use super::stabilization::{
+    select, stabilization_counted, SelectedMode, StabilityOptions, StablePole,
+};
+use crate::progress::Counter;
 use num_complex::Complex64;
 use rayon::prelude::*;
 
@@ -21,13 +24,14 @@ const MIN_BAND_LINES: usize = 24;
 /// widened by [`BAND_OVERLAP`], with the orders of `o` that its lines allow; the modes of its
 /// middle kept, and every pole of every sub-band in the diagram. `rows` is the FRF matrix
 /// (each row an output's FRF indices over the references: [`Lscf::poly_reference`]).
+/// `orders` counts the orders solved of those to solve (done, total), for a progress display.
 pub(crate) fn sub_band_modes(
     frequencies_hz: &[f64],
     frfs: &[&[Complex64]],
     rows: &[Vec<usize>],
-    lo: f64,
-    hi: f64,
+    (lo, hi): (f64, f64),
     o: &StabilityOptions,
+    orders: (&Counter, &Counter),
 ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
     let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
         .ceil()
@@ -64,7 +68,7 @@ pub(crate) fn sub_band_modes(
             let mut band_o = o.clone();
             band_o.orders.retain(|n| *n <= top);
             let lscf = Lscf::poly_reference(frequencies_hz, &matrix, band_lo, band_hi, top)?;
-            let d = stabilization(&lscf, &band_o)?;
+            let d = stabilization_counted(&lscf, &band_o, orders)?;
             let last = b + 1 == count;
             let modes: Vec<SelectedMode> = select(&d, &band_o)
                 .into_iter()

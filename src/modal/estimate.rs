@@ -9,6 +9,7 @@ use super::refine::refine;
 use super::screen::{line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
+use crate::progress::{watch, Counter, Progress};
 use num_complex::Complex64;
 
 /// Highest order of the second sweep, over the misfit.
@@ -224,16 +225,20 @@ impl TestFrfs {
         lo: f64,
         hi: f64,
         o: &StabilityOptions,
+        progress: &mut dyn Progress,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
-        let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
+        progress.stage("modal estimation: poles over the model orders");
+        let (mut diagram, mut selected) = self.sweep(refs, (lo, hi), o, progress)?;
         selected.retain(|m| inside_band(m.pole, lo, hi));
+        progress.stage("modal estimation: refining the modes and fitting their shapes");
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
         // What is left holds few modes: orders to 40 suffice.
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
-        let (extra_diagram, mut extra) = sub_band_modes(f, &rest, &self.rows, lo, hi, &second)?;
+        progress.stage("modal estimation: poles of what the modes leave");
+        let (extra_diagram, mut extra) = self.sweep(&rest, (lo, hi), &second, progress)?;
         extra.retain(|m| inside_band(m.pole, lo, hi));
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
@@ -268,8 +273,29 @@ impl TestFrfs {
         let mut selected = kept;
         selected.extend(new);
         selected.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
+        progress.stage("modal estimation: refining the modes found again");
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         Ok((diagram, kept, shapes, left))
+    }
+
+    /// [`sub_band_modes`] with the model orders solved counted to `progress` ("orders").
+    fn sweep(
+        &self,
+        refs: &[&[Complex64]],
+        band: (f64, f64),
+        o: &StabilityOptions,
+        progress: &mut dyn Progress,
+    ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
+        let (done, total) = (Counter::default(), Counter::default());
+        let f = &self.frequencies_hz;
+        watch(
+            || sub_band_modes(f, refs, &self.rows, band, o, (&done, &total)),
+            || {
+                if total.get() > 0 {
+                    progress.advance(done.get(), total.get(), "orders");
+                }
+            },
+        )
     }
 
     /// Poles over the orders of `o`, the selected modes and their shapes, on
@@ -284,6 +310,21 @@ impl TestFrfs {
         fmax_hz: Option<f64>,
         o: &StabilityOptions,
     ) -> Result<ModalEstimate, LscfError> {
+        self.estimate_with_progress(fmin_hz, fmax_hz, o, &mut |_: &str| {})
+    }
+
+    /// As [`estimate`](Self::estimate), its steps and the model orders of its sweeps reported
+    /// to `progress`.
+    ///
+    /// # Errors
+    /// As [`estimate`](Self::estimate).
+    pub fn estimate_with_progress(
+        &self,
+        fmin_hz: Option<f64>,
+        fmax_hz: Option<f64>,
+        o: &StabilityOptions,
+        progress: &mut dyn Progress,
+    ) -> Result<ModalEstimate, LscfError> {
         let first = self
             .frequencies_hz
             .iter()
@@ -296,7 +337,7 @@ impl TestFrfs {
             .min(self.band_top_hz.max(lo));
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
-            self.sweep_fit_and_sweep_again(&refs, lo, hi, o)?;
+            self.sweep_fit_and_sweep_again(&refs, lo, hi, o, progress)?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
@@ -359,8 +400,24 @@ pub fn estimate_files(
     fmax_hz: Option<f64>,
     count: Option<usize>,
 ) -> Result<(TestFrfs, ModalEstimate), LscfError> {
+    estimate_files_with_progress(files, fmin_hz, fmax_hz, count, &mut |_: &str| {})
+}
+
+/// As [`estimate_files`], its steps and the model orders of its sweeps reported to
+/// `progress`.
+///
+/// # Errors
+/// As [`estimate_files`].
+pub fn estimate_files_with_progress(
+    files: &[crate::signal::analysis::FileResult],
+    fmin_hz: Option<f64>,
+    fmax_hz: Option<f64>,
+    count: Option<usize>,
+    progress: &mut dyn Progress,
+) -> Result<(TestFrfs, ModalEstimate), LscfError> {
     let test = TestFrfs::gather(files)?;
-    let mut e = test.estimate(fmin_hz, fmax_hz, &StabilityOptions::default())?;
+    let mut e =
+        test.estimate_with_progress(fmin_hz, fmax_hz, &StabilityOptions::default(), progress)?;
     if let Some(n) = count {
         e.keep_strongest(n);
     }

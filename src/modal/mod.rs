@@ -18,7 +18,10 @@ pub mod screen;
 pub mod stabilization;
 pub mod test_frfs;
 
-pub use estimate::{estimate_files, EstimatedMode, FrfFit, ModalEstimate, ShapeComponent};
+pub use estimate::{
+    estimate_files, estimate_files_with_progress, EstimatedMode, FrfFit, ModalEstimate,
+    ShapeComponent,
+};
 pub use frf_matrix::FrfMatrix;
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, mpd_deg, residues, ModeShapeEstimate};

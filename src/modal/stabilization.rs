@@ -4,6 +4,7 @@
 //! spread across orders as its uncertainty (in the spirit of AutoEMA and pyOMA2's clustering).
 
 use super::lscf::{Lscf, LscfError, Pole};
+use crate::progress::Counter;
 use num_complex::Complex64;
 
 /// A pole with its participation over the references.
@@ -91,6 +92,20 @@ pub struct SelectedMode {
 /// # Errors
 /// As [`Lscf::poles`], for the first order of the sweep.
 pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole>, LscfError> {
+    let c = Counter::default();
+    stabilization_counted(lscf, o, (&c, &c))
+}
+
+/// As [`stabilization`], the orders of the sweep added to `total` and each solved one ticked
+/// on `done` (for a progress display).
+///
+/// # Errors
+/// As [`stabilization`].
+pub(crate) fn stabilization_counted(
+    lscf: &Lscf,
+    o: &StabilityOptions,
+    (done, total): (&Counter, &Counter),
+) -> Result<Vec<StablePole>, LscfError> {
     use rayon::prelude::*;
     let orders: Vec<usize> = o
         .orders
@@ -98,11 +113,16 @@ pub fn stabilization(lscf: &Lscf, o: &StabilityOptions) -> Result<Vec<StablePole
         .copied()
         .filter(|&n| n <= lscf.max_order())
         .collect();
+    total.add(orders.len());
     // Every order from the same prepared sums: independent, so on every core (the companion
     // matrices' eigenvalues are most of the sweep's time).
     let solved: Vec<Result<Vec<Participating>, LscfError>> = orders
         .par_iter()
-        .map(|&n| lscf.poles_with_participation(n))
+        .map(|&n| {
+            let poles = lscf.poles_with_participation(n);
+            done.tick();
+            poles
+        })
         .collect();
     let mut out = Vec::new();
     let mut previous: Vec<Participating> = Vec::new();
