@@ -34,7 +34,11 @@ from ._arrays import band as _band
 from ._arrays import checked as _checked
 from ._arrays import finite as _finite
 from ._arrays import names as _names
+from ._arrays import choice as _choice
 from ._arrays import count as _count
+from ._arrays import flag as _flag
+from ._arrays import path as _path
+from ._arrays import seed as _seed
 from ._arrays import optional_count as _optional_count
 from ._arrays import real as _real
 from ._arrays import sources as _sources
@@ -54,7 +58,23 @@ _WINDOWS = ("exp", "hann", "flattop", "rect")
 
 
 def _signal(window: str, exp_end: float, zero_pad: int, record: Optional[float]) -> Dict[str, Any]:
-    return {"window": window, "exp_end": float(exp_end), "zero_pad": _count("zero_pad", zero_pad), "record": record}
+    return {
+        "window": _choice("window", window, _WINDOWS),
+        "exp_end": _finite("exp_end", exp_end),
+        "zero_pad": _count("zero_pad", zero_pad),
+        "record": _finite("record", record),
+    }
+
+
+def _optional_name(name: str, value: Any) -> Optional[str]:
+    """A channel given by name or 0-based index (or "none"), as text for the library."""
+    if value is None:
+        return None
+    if isinstance(value, (int, _np.integer)) and not isinstance(value, bool) and value >= 0:
+        return str(int(value))
+    if not isinstance(value, str):
+        raise InputError(f"{name}: expected a channel name, a 0-based index or \"none\", found {value!r}")
+    return value
 
 
 def _force(force: Optional[str], single: bool) -> Optional[str]:
@@ -69,7 +89,9 @@ def load_rotor(path: PathLike, set: Optional[Mapping[str, Union[float, str]]] = 
     >>> rotormodal.load_rotor("models/exciter.toml", set={"shaft.left": "clamped"}).rigid_body_modes
     0
     """
-    return _native.load_rotor(path, set)
+    if set is not None and not isinstance(set, Mapping):
+        raise InputError(f"set: expected a dict of dotted paths to numbers, found {type(set).__name__} {set!r}")
+    return _native.load_rotor(_path("path", path), None if set is None else dict(set))
 
 
 @_checked
@@ -81,7 +103,16 @@ def modes_many(rotors: Sequence[Rotor], count: int = 5) -> _npt.NDArray[_np.floa
     >>> rotormodal.modes_many([r, r.with_values({"materials.armature.density": 7000})], count=2).round(2).tolist()
     [[111.68, 168.5], [110.09, 162.28]]
     """
-    return _native.modes_many(list(rotors), _count("count", count))
+    n = _count("count", count)
+    if isinstance(rotors, (str, Rotor)) or not isinstance(rotors, Sequence):
+        raise InputError(f"rotors: expected a list of Rotor, found {type(rotors).__name__}")
+    for k, r in enumerate(rotors):
+        if not isinstance(r, Rotor):
+            raise InputError(f"rotors[{k}]: expected a Rotor, found {type(r).__name__} {r!r}")
+    if not rotors:
+        # No rotors, no rows: still `count` columns, as for any other number of rotors.
+        return _np.empty((0, n), dtype=_np.float64)
+    return _native.modes_many(list(rotors), n)
 
 
 @_checked
@@ -100,7 +131,13 @@ def read_recording(
     >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
     (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
     """
-    return _native.read_recording(path, sample_rate, force, _names("response", response), time_unit)
+    rate = _finite("sample_rate", sample_rate)
+    if rate is not None and rate <= 0:
+        raise InputError(f"sample_rate: expected a rate above 0 Hz, found {rate:g}")
+    unit = None if time_unit is None else _choice("time_unit", time_unit, ("s", "ms", "us"))
+    return _native.read_recording(
+        _path("path", path), rate, _optional_name("force", force), _names("response", response), unit
+    )
 
 
 @_checked
@@ -137,12 +174,13 @@ def peaks(
     ([103.1, 173.4, 232.8, 389.1, 610.9], (5, 1))
     """
     sample_rate = _finite("sample_rate", sample_rate)
+    method = _choice("method", method, ("lscf", "peak"))
     items, single = _sources("recordings", recordings, scale)
     text = _native.peaks(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
-        _force(force, single),
+        _force(_optional_name("force", force), single),
         _names("response", response),
         *_band(fmin, fmax),
         _optional_count("count", count),
@@ -181,7 +219,7 @@ def frf(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
-        _force(force, single),
+        _force(_optional_name("force", force), single),
         _names("response", response),
     )
     return Frfs.from_dict(_json.loads(text))
@@ -242,6 +280,20 @@ def estimate_modes(
         hint = " (lines × FRFs: transpose it, pass frf.T)" if h.shape[0] == len(f) else ""
         raise InputError(f"frf: expected {len(f)} lines (as frequency_hz) on the last axis, found {h.shape[-1]}{hint}")
     o, i = h.shape[0], h.shape[1]
+    if h.size == 0:
+        raise InputError(f"frf: expected FRFs, found an empty array of shape {h.shape}")
+    if not _np.all(_np.isfinite(h)):
+        at = tuple(int(k) for k in _np.argwhere(~_np.isfinite(h))[0])
+        raise InputError(f"frf: expected finite values, found {h[at]} at index {at}")
+    silent = [k for k in range(o * i) if not _np.any(h.reshape(o * i, -1)[k])]
+    if silent:
+        which = "every FRF is" if len(silent) == o * i else f"FRF {silent[0]} (row {silent[0]} of outputs·inputs) is"
+        raise InputError(f"frf: {which} zero at every line; expected a measured FRF (nothing to fit in a zero)")
+    inside = _np.count_nonzero((f >= lo) & (f <= hi))
+    if inside == 0 or hi <= f[0] or lo >= f[-1]:
+        raise InputError(
+            f"fmin, fmax: expected a band inside the lines of frequency_hz ({f[0]:g} to {f[-1]:g} Hz), found {lo:g} to {hi:g} Hz"
+        )
     names_o = [f"o{k}" for k in range(o)] if outputs is None else [str(x) for x in outputs]
     names_i = [f"i{k}" for k in range(i)] if inputs is None else [str(x) for x in inputs]
     if len(names_o) != o or len(names_i) != i:
@@ -279,10 +331,39 @@ def identify(
     if f.size == 0 or not _np.all(_np.isfinite(f)) or _np.any(f <= 0):
         raise InputError(f"measured_hz: expected finite frequencies above 0 Hz, found {f.ravel().tolist()}")
     free_paths = _names("free", free) or []
+    if not free_paths:
+        raise InputError("free: expected at least one dotted path to identify, found none")
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
     d = _native.identify(
-        rotor, f.ravel().tolist(), free_paths, None if bounds is None else dict(bounds), _count("starts", starts), seed, objective, pairing
+        rotor,
+        f.ravel().tolist(),
+        free_paths,
+        _bounds(bounds),
+        _count("starts", starts),
+        _seed("seed", seed),
+        _choice("objective", objective, ("frequency", "condition")),
+        _choice("pairing", pairing, ("order", "auto")),
     )
     return Identification.from_dict(d, free_paths)
+
+
+def _bounds(bounds: Any) -> Optional[Dict[str, Tuple[float, float]]]:
+    """``{path: (lower, upper)}``, each a pair of finite numbers with lower < upper."""
+    if bounds is None:
+        return None
+    if not isinstance(bounds, Mapping):
+        raise InputError(f"bounds: expected a dict of dotted paths to (lower, upper), found {type(bounds).__name__}")
+    out: Dict[str, Tuple[float, float]] = {}
+    for k, v in bounds.items():
+        if not isinstance(v, (tuple, list, _np.ndarray)) or len(v) != 2:
+            raise InputError(f"bounds[{k!r}]: expected (lower, upper), found {v!r}")
+        lo, hi = _finite(f"bounds[{k!r}] lower", v[0]), _finite(f"bounds[{k!r}] upper", v[1])
+        assert lo is not None and hi is not None
+        if not 0 < lo < hi:
+            raise InputError(f"bounds[{k!r}]: expected 0 < lower < upper, found ({lo:g}, {hi:g})")
+        out[str(k)] = (lo, hi)
+    return out
 
 
 @_checked
@@ -295,7 +376,9 @@ def run_campaign(path: PathLike, out: Optional[PathLike] = None, keep_going: boo
     >>> report.modes.frequencies_hz.round(1).tolist()
     [103.1, 173.4, 232.8, 389.1, 610.9]
     """
-    return Campaign.from_dict(_native.run_campaign(path, out, keep_going))
+    return Campaign.from_dict(
+        _native.run_campaign(_path("path", path), None if out is None else _path("out", out), _flag("keep_going", keep_going))
+    )
 
 
 @_checked
@@ -313,6 +396,9 @@ def diagnose(
     """Later campaigns of a rotor against its baseline campaign, as ``rotormodal diagnose``
     (``to_dict()`` its JSON): ``campaigns`` a path or a list of them; ``locate`` a sleeve's
     contact (``"sleeves.armature.contact"``) to locate the change along in ``zones``."""
+    confidence = _finite("confidence", confidence) or 0.0
+    repeatability_pct = _finite("repeatability_pct", repeatability_pct) or 0.0
+    shape_noise = _finite("shape_noise", shape_noise) or 0.0
     if not 0.5 < confidence < 1.0:
         raise InputError(f"confidence: expected a probability between 0.5 and 1 (e.g. 0.95), found {confidence}")
     if not 0.0 <= repeatability_pct < 100.0:
@@ -325,8 +411,14 @@ def diagnose(
         if len(parts) != 3 or parts[0] != "sleeves" or parts[2] != "contact":
             raise InputError(f"locate: expected sleeves.NAME.contact (e.g. sleeves.armature.contact), found {locate}")
         name = parts[1]
-    later = [campaigns] if isinstance(campaigns, (str, bytes)) or not isinstance(campaigns, (list, tuple)) else list(campaigns)
-    text = _native._diagnose(baseline, later, confidence, repeatability_pct / 100.0, name, _count("zones", zones), separate, shape_noise)
+    later = [campaigns] if isinstance(campaigns, (str, _os.PathLike)) else campaigns
+    if not isinstance(later, (list, tuple)) or not later:
+        raise InputError(f"campaigns: expected a later campaign's path or a list of them, found {campaigns!r}")
+    later = [_path(f"campaigns[{k}]", c) for k, c in enumerate(later)]
+    text = _native._diagnose(
+        _path("baseline", baseline), later, confidence, repeatability_pct / 100.0, name,
+        _count("zones", zones), _flag("separate", separate), shape_noise,
+    )
     return Diagnosis.from_dict(_json.loads(text))
 
 
@@ -334,7 +426,7 @@ def diagnose(
 def mac(first: PathLike, second: PathLike) -> Mac:
     """Two campaigns' modes paired by the cross-MAC of their estimated shapes at their shared
     points, as ``rotormodal mac`` (``to_dict()`` its JSON)."""
-    return Mac.from_dict(_json.loads(_native._mac(first, second)))
+    return Mac.from_dict(_json.loads(_native._mac(_path("first", first), _path("second", second))))
 
 
 @_checked
@@ -355,10 +447,13 @@ def points(
     >>> len(rotormodal.points(r, count=3, modes=3).positions_m)
     3
     """
-    if count < 2:
-        raise InputError(f"count: expected at least 2 points, found {count}")
-    if not (frequency_noise > 0 and shape_noise > 0):
-        raise InputError("frequency_noise and shape_noise must be above 0")
+    count = _count("count", count, minimum=2)
+    for name, v in (("frequency_noise", frequency_noise), ("shape_noise", shape_noise)):
+        x = _finite(name, v)
+        if x is None or x <= 0:
+            raise InputError(f"{name}: expected a number above 0, found {v!r}")
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
     at = None if against is None else _real("against", against).ravel().tolist()
     text = _native._points(rotor, _count("count", count), _count("modes", modes), at, _names("free", free) or [], frequency_noise, shape_noise)
     return Points.from_dict(_json.loads(text))
@@ -391,6 +486,13 @@ def synth(
     >>> rec.roles, rotormodal.peaks(rec, fmax=300).frequencies_hz.round(1).tolist()
     (['force', 'response'], [111.7, 168.5, 216.4])
     """
+    if not isinstance(rotor, Rotor):
+        raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
+    for name, v in (("hit", hit), ("response", response)):
+        if isinstance(v, bool) or not isinstance(v, (str, int, float, _np.integer, _np.floating)):
+            raise InputError(f"{name}: expected a position in m (1.57) or \"SLEEVE@M\", found {v!r}")
+    sample_rate, duration, pulse_ms = (_finite(n, v) or 0.0 for n, v in (("sample_rate", sample_rate), ("duration", duration), ("pulse_ms", pulse_ms)))
+    force, noise_db, clip = _finite("force", force) or 0.0, _finite("noise_db", noise_db), _finite("clip", clip)
     checks = [
         ("sample_rate", sample_rate, 100.0 <= sample_rate <= 1e6),
         ("duration", duration, 0.5 < duration <= 3600.0),
@@ -400,12 +502,13 @@ def synth(
     ]
     for name, v, ok in checks:
         if not ok:
-            raise InputError(f"{name}: {v} is out of range")
+            ranges = {"sample_rate": "100 to 1e6 Hz", "duration": "above 0.5 to 3600 s", "pulse_ms": "above 0 to below 100 ms", "noise_db": "at least 0 dB", "clip": "above 0 to 1"}
+            raise InputError(f"{name}: expected {ranges[name]}, found {v}")
     z = _real("damping", damping).ravel().tolist()
     fr = None if frequencies is None else _real("frequencies", frequencies).ravel().tolist()
     return _native._synth(
         rotor, str(hit), str(response), _count("modes", modes), fr, z, float(sample_rate), float(duration),
-        _count("hits", hits), float(pulse_ms), float(force), noise_db, clip, seed,
+        _count("hits", hits), float(pulse_ms), float(force), noise_db, clip, _seed("seed", seed),
     )
 
 

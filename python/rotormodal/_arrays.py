@@ -48,13 +48,44 @@ def optional_count(name: str, value: Any) -> Optional[int]:
     return None if value is None else count(name, value)
 
 
-def count(name: str, value: Any) -> int:
-    """A count: an int of at least 1."""
+def count(name: str, value: Any, minimum: int = 1) -> int:
+    """A count: an int of at least ``minimum`` (1) that fits 64 bits."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise InputError(f"{name}: expected an integer of at least 1, found {value!r}")
-    if value < 1:
-        raise InputError(f"{name}: expected an integer of at least 1, found {value}")
+        raise InputError(f"{name}: expected an integer of at least {minimum}, found {type(value).__name__} {value!r}")
+    if value < minimum:
+        raise InputError(f"{name}: expected an integer of at least {minimum}, found {value}")
+    if value >= 2**63:
+        raise InputError(f"{name}: expected an integer of at least {minimum} that fits 64 bits, found {value}")
     return int(value)
+
+
+def seed(name: str, value: Any) -> int:
+    """A random seed: an int from 0 that fits 64 bits."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 0 <= value < 2**64:
+        raise InputError(f"{name}: expected an integer from 0 to 2**64 - 1, found {value!r}")
+    return int(value)
+
+
+def path(name: str, value: Any) -> Any:
+    """A path: a str or an os.PathLike."""
+    if not isinstance(value, (str, os.PathLike)):
+        raise InputError(f"{name}: expected a path (str or os.PathLike), found {type(value).__name__} {value!r}")
+    return value
+
+
+def choice(name: str, value: Any, options: "tuple[str, ...]") -> str:
+    """One of ``options``."""
+    if value not in options:
+        listed = ", ".join(f'"{o}"' for o in options)
+        raise InputError(f"{name}: expected one of {listed}, found {value!r}")
+    return str(value)
+
+
+def flag(name: str, value: Any) -> bool:
+    """A bool."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise InputError(f"{name}: expected True or False, found {value!r}")
+    return bool(value)
 
 
 def real(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
@@ -65,6 +96,10 @@ def real(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
         raise InputError(f"{name}: expected an array of numbers, found {type(a).__name__} ({e})") from e
     if x.dtype.kind not in "fiu":
         raise InputError(f"{name}: expected real numbers (float or integer), found dtype {x.dtype}")
+    if x.dtype.kind == "f" and not np.all(np.isfinite(x)):
+        at = tuple(int(i) for i in np.argwhere(~np.isfinite(x))[0])
+        where = f" at index {at[0] if len(at) == 1 else at}" if at else ""
+        raise InputError(f"{name}: expected finite numbers, found {x[at] if at else x}{where}")
     y = x.astype(np.float64)
     if scale is not None:
         s = np.asarray(scale, dtype=np.float64)
@@ -86,6 +121,8 @@ def channels(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
     if x.ndim != 2:
         raise InputError(f"{name}: expected a 1-D (one channel) or 2-D (channels × samples) array, found {x.ndim}-D")
     rows, cols = x.shape
+    if x.size == 0:
+        raise InputError(f"{name}: expected samples, found an empty array of shape {x.shape}")
     if rows > cols:
         raise InputError(
             f"{name}: {rows} channels of {cols} samples; expected channels × samples. "
@@ -101,7 +138,9 @@ def _is_source(x: Any) -> bool:
 def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     """``items`` as the list the native functions take (paths, Recordings, float64 arrays),
     and whether some array has a single channel (response-only unless a force is named)."""
-    if isinstance(items, (list, tuple)) and items and all(_is_source(i) for i in items):
+    if isinstance(items, (list, tuple)) and not items:
+        raise InputError(f"{name}: expected a path, a Recording or an array (or a list of them), found an empty {type(items).__name__}")
+    if isinstance(items, (list, tuple)) and all(_is_source(i) for i in items):
         listed = list(items)
     else:
         listed = [items]
@@ -110,6 +149,9 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     for k, item in enumerate(listed):
         if isinstance(item, (str, os.PathLike, Recording)):
             out.append(item)
+        elif item is None or isinstance(item, (bool, dict)):
+            what = f"{name}[{k}]" if len(listed) > 1 else name
+            raise InputError(f"{what}: expected a path, a Recording or an array of samples, found {item!r}")
         else:
             a = channels(f"{name}[{k}]" if len(listed) > 1 else name, item, scale)
             single = single or a.shape[0] == 1

@@ -9,6 +9,7 @@ names beside them. ``to_dict()`` gives the command line's ``--format json`` dict
 from __future__ import annotations
 
 import copy
+import os
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -37,14 +38,34 @@ def _axes(ax: Any) -> Any:
     return plt.subplots()[1]
 
 
+def _short(points: Tuple[str, ...]) -> List[str]:
+    """Point names for a plot's axis: ``recording:channel`` without the recording's folder
+    (``hit-A.csv:acceleration``), unless two points would then read the same."""
+    short = [os.path.basename(p.rsplit(":", 1)[0]) + (":" + p.rsplit(":", 1)[1] if ":" in p else "") for p in points]
+    return short if len(set(short)) == len(short) else list(points)
+
+
 def _floats(values: Any) -> _F:
     """A JSON list of numbers (null: NaN) as a float64 array."""
     return np.array([np.nan if v is None else v for v in values], dtype=np.float64)
 
 
+def _frozen(a: Any) -> Any:
+    """An array that cannot be written to (a result stays what the library computed)."""
+    if isinstance(a, np.ndarray):
+        a.flags.writeable = False
+    return a
+
+
 @dataclass(frozen=True)
 class _Result:
     _raw: Dict[str, Any] = field(repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # Frozen all the way down: the dataclass refuses new attributes, and its arrays
+        # refuse writes (a view or a copy of one is the caller's to change).
+        for name in self.__dataclass_fields__:
+            _frozen(getattr(self, name))
 
     def to_dict(self) -> Dict[str, Any]:
         """The command line's JSON of this result (a copy)."""
@@ -98,7 +119,7 @@ class Modes(_Result):
         if self.points:
             for k, f in enumerate(self.frequencies_hz):
                 ax.plot(range(len(self.points)), self.shapes[k].real, "o-", label=f"{f:.1f} Hz")
-            ax.set_xticks(range(len(self.points)), self.points, rotation=30, ha="right")
+            ax.set_xticks(range(len(self.points)), _short(self.points), rotation=30, ha="right")
             ax.set_ylabel("Re φ")
             ax.legend()
         else:

@@ -42,8 +42,13 @@ class Rotor:
         method: Literal["exact", "fe"] = "exact",
     ) -> npt.NDArray[np.float64]:
         """Flexible natural frequencies, Hz (the first `count`, or all in [fmin, fmax])."""
-    def shapes(self, points: Union[Sequence[Union[float, str]], npt.NDArray[np.floating[Any]]], modes: int = 5) -> npt.NDArray[np.float64]:
-        """W at `points` (m from the shaft's left end, or "SLEEVE@M") of the first `modes` modes: modes × points."""
+    def shapes(
+        self,
+        points: Union[float, str, Sequence[Union[float, str]], npt.NDArray[np.floating[Any]]],
+        modes: int = 5,
+    ) -> npt.NDArray[np.float64]:
+        """W at `points` (m from the shaft's left end, or "SLEEVE@M"; one alone is a list of
+        one) of the first `modes` modes: modes × points."""
     def with_values(self, values: Mapping[str, Union[float, str]]) -> "Rotor":
         """A new rotor with numbers replaced by dotted path (lengths in the file's units)."""
     def get(self, path: str) -> Optional[float]:

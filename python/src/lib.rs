@@ -13,7 +13,7 @@ use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyList;
 use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing, Parameter};
 use rotormodal::modal::{analyze_inputs, estimate_files};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
@@ -30,6 +30,7 @@ use rotormodal::signal::spectrum::Analyzer;
 use rotormodal::signal::{Recording as RustRecording, Role};
 use std::path::PathBuf;
 
+mod args;
 mod fork;
 mod more;
 
@@ -63,17 +64,6 @@ fn result<'py>(py: Python<'py>, name: &str, d: Bound<'py, PyAny>) -> PyResult<Bo
     py.import("rotormodal._results")?
         .getattr(name)?
         .call_method1("from_dict", (d,))
-}
-
-/// A count given as a Python int: at least 1, else `InputError` naming the argument (not the
-/// `OverflowError` of a negative int into an unsigned one).
-fn positive(name: &str, v: i64) -> PyResult<usize> {
-    if v < 1 {
-        return Err(input(format!(
-            "{name}: expected an integer of at least 1, found {v}"
-        )));
-    }
-    usize::try_from(v).map_err(|_| input(format!("{name}: {v} is too large")))
 }
 
 /// A JSON text as Python objects (dicts, lists, floats), through the standard `json` module.
@@ -122,7 +112,7 @@ impl Rotor {
     /// A rotor from the text of a rotor file (TOML), as `Rotor.from_toml`; what `pickle`
     /// and `copy` call with `to_toml()`.
     #[new]
-    fn new(text: &str) -> PyResult<Rotor> {
+    fn new(text: &Bound<'_, PyAny>) -> PyResult<Rotor> {
         Rotor::from_toml(text)
     }
 
@@ -152,8 +142,9 @@ impl Rotor {
     /// >>> rotormodal.Rotor.from_toml(text).rigid_body_modes
     /// 2
     #[staticmethod]
-    fn from_toml(text: &str) -> PyResult<Rotor> {
-        build(RotorSpec::from_toml_str(text, "<rotor>").map_err(err)?)
+    fn from_toml(text: &Bound<'_, PyAny>) -> PyResult<Rotor> {
+        let text = args::text("text", text)?;
+        build(RotorSpec::from_toml_str(&text, "<rotor>").map_err(err)?)
     }
 
     /// The rotor's name.
@@ -182,17 +173,21 @@ impl Rotor {
     /// [111.68, 168.5, 216.36]
     /// >>> r.modes(fmin=300, fmax=700).round(1).tolist()
     /// [387.3, 601.5]
-    #[pyo3(signature = (count=10, fmin=None, fmax=None, method="exact"))]
+    #[pyo3(signature = (count=None, fmin=None, fmax=None, method=None))]
     fn modes<'py>(
         &self,
         py: Python<'py>,
-        count: i64,
-        fmin: Option<f64>,
-        fmax: Option<f64>,
-        method: &str,
+        count: Option<&Bound<'py, PyAny>>,
+        fmin: Option<&Bound<'py, PyAny>>,
+        fmax: Option<&Bound<'py, PyAny>>,
+        method: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let limit = limit(positive("count", count)?, fmin, fmax)?;
-        let f = match method {
+        let count = count.map_or(Ok(10), |c| args::count("count", c))?;
+        let fmin = args::optional_number("fmin", fmin)?;
+        let fmax = args::optional_number("fmax", fmax)?;
+        let method = method.map_or(Ok("exact".to_string()), |m| args::text("method", m))?;
+        let limit = limit(count, fmin, fmax)?;
+        let f = match method.as_str() {
             "exact" => crate::fork::detach(py, || exact_modes(&self.rotor, limit)).map_err(err)?,
             "fe" => {
                 crate::fork::detach(py, || {
@@ -220,18 +215,31 @@ impl Rotor {
     /// [[0.923, 0.077, 0.98], [0.972, 0.062, -0.871]]
     /// >>> r.shapes(["armature@1.57", 1.57], modes=1).shape
     /// (1, 2)
-    #[pyo3(signature = (points, modes=5))]
+    #[pyo3(signature = (points, modes=None))]
     fn shapes<'py>(
         &self,
         py: Python<'py>,
-        points: Vec<Bound<'py, PyAny>>,
-        modes: i64,
+        points: &Bound<'py, PyAny>,
+        modes: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let modes = positive("modes", modes)?;
+        let modes = modes.map_or(Ok(5), |m| args::count("modes", m))?;
+        // One point alone (a number or "SLEEVE@M") is a list of one, as `--at` takes one.
+        let points = if points.is_instance_of::<pyo3::types::PyString>()
+            || args::number("points", points).is_ok()
+        {
+            vec![points.clone()]
+        } else {
+            args::items("points", points)?
+        };
+        if points.is_empty() {
+            return Err(input(
+                "points: expected at least one point (m from the shaft's left end, or \"SLEEVE@M\"), found none",
+            ));
+        }
         let at = points
             .iter()
             .enumerate()
-            .map(|(k, p)| match p.extract::<f64>() {
+            .map(|(k, p)| match args::number(&format!("points[{k}]"), p) {
                 Ok(x) => Ok(RotorPoint::shaft(x)),
                 Err(_) => p
                     .extract::<String>()
@@ -268,14 +276,9 @@ impl Rotor {
     /// >>> r = rotormodal.load_rotor("models/exciter.toml")
     /// >>> r.with_values({"materials.armature.density": 7000}).modes(count=1).round(2).tolist()
     /// [110.09]
-    fn with_values(&self, values: &Bound<'_, PyDict>) -> PyResult<Rotor> {
+    fn with_values(&self, values: &Bound<'_, PyAny>) -> PyResult<Rotor> {
         let mut spec = self.spec.clone();
-        for (k, v) in values.iter() {
-            let path: String = k.extract()?;
-            let text = match v.extract::<f64>() {
-                Ok(x) => format!("{x:?}"),
-                Err(_) => v.extract::<String>()?,
-            };
+        for (path, text) in args::values("values", values)? {
             spec.set(&path, &text).map_err(err)?;
         }
         build(spec)
@@ -285,8 +288,11 @@ impl Rotor {
     ///
     /// >>> rotormodal.load_rotor("models/exciter.toml").get("materials.armature.density")
     /// 6035.0
-    fn get(&self, path: &str) -> PyResult<Option<f64>> {
-        self.spec.clone().get(path).map_err(err)
+    fn get(&self, path: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+        self.spec
+            .clone()
+            .get(&args::text("path", path)?)
+            .map_err(err)
     }
 
     /// Whirl frequencies against running speed (rpm, any sequence or array): a `Campbell`
@@ -301,10 +307,26 @@ impl Rotor {
     fn campbell<'py>(
         &self,
         py: Python<'py>,
-        speeds_rpm: Vec<f64>,
-        fmax: Option<f64>,
-        orders: Option<Vec<f64>>,
+        speeds_rpm: &Bound<'py, PyAny>,
+        fmax: Option<&Bound<'py, PyAny>>,
+        orders: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let speeds_rpm = args::numbers("speeds_rpm", speeds_rpm)?;
+        if let Some(s) = speeds_rpm.iter().find(|s| **s < 0.0) {
+            return Err(input(format!(
+                "speeds_rpm: expected speeds of at least 0 rpm, found {s}"
+            )));
+        }
+        let fmax = args::optional_number("fmax", fmax)?;
+        if let Some(f) = fmax.filter(|f| *f <= 0.0) {
+            return Err(input(format!(
+                "fmax: expected a frequency above 0 Hz, found {f}"
+            )));
+        }
+        let orders = match orders {
+            Some(o) if !o.is_none() => Some(args::numbers("orders", o)?),
+            _ => None,
+        };
         let speeds: Vec<f64> = speeds_rpm.iter().map(|s| s * RAD_S_PER_RPM).collect();
         let text = py
             .detach(|| {
@@ -350,12 +372,12 @@ impl Rotor {
 /// Reads and validates a rotor file; `set` overrides numbers by dotted path (as `--set`).
 #[pyfunction]
 #[pyo3(signature = (path, set=None))]
-fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Rotor> {
+fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyAny>>) -> PyResult<Rotor> {
     let spec = RotorSpec::from_file(&path).map_err(err)?;
     let r = build(spec)?;
     match set {
-        Some(values) => r.with_values(values),
-        None => Ok(r),
+        Some(values) if !values.is_none() => r.with_values(values),
+        _ => Ok(r),
     }
 }
 
