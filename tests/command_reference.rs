@@ -39,7 +39,8 @@ fn flags(sub: &str) -> Vec<String> {
             continue;
         }
         for word in head.split_whitespace().take(2) {
-            let word = word.trim_end_matches(',');
+            // `-q, --quiet...`: a flag that may be repeated ends in an ellipsis.
+            let word = word.trim_end_matches(',').trim_end_matches("...");
             let is_flag = (word.starts_with("--") && word.len() > 2)
                 || (word.len() == 2 && word.starts_with('-'));
             if is_flag {

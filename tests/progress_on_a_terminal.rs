@@ -142,7 +142,12 @@ fn quiet_leaves_only_the_warnings_on_a_terminal() {
 /// The shipped campaign fitted by frequency and order (a fraction of a second), with absolute
 /// paths so that it can live in a scratch folder.
 fn fast_campaign(dir: &std::path::Path) -> std::path::PathBuf {
-    let rec = common::repo("recordings/exciter");
+    fast_copy(dir, "exciter", "fast.toml")
+}
+
+/// The campaign of `recordings/FOLDER/test.toml` fitted by frequency and order, at `name`.
+fn fast_copy(dir: &std::path::Path, folder: &str, name: &str) -> std::path::PathBuf {
+    let rec = common::repo(&format!("recordings/{folder}"));
     let text = std::fs::read_to_string(rec.join("test.toml"))
         .unwrap()
         .replace(
@@ -154,7 +159,7 @@ fn fast_campaign(dir: &std::path::Path) -> std::path::PathBuf {
             "starts = 8",
             "starts = 2\nobjective = \"frequency\"\npairing = \"order\"",
         );
-    let path = dir.join("fast.toml");
+    let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     path
 }
@@ -208,9 +213,112 @@ fn peaks_shows_its_steps_on_a_terminal_only() {
     );
     let (ok, tty) = on_terminal(&peaks, &[]);
     assert!(ok, "{tty}");
-    assert!(tty.contains("peaks: modal estimation"), "{tty:?}");
+    assert!(tty.contains("modal estimation: "), "{tty:?}");
     assert!(
         tty.contains(ESC),
         "no spinner drawing on the terminal: {tty:?}"
     );
+}
+
+/// The `done/total unit` of a bar, e.g. `3/8 starts`, found in what a terminal received.
+fn counted(tty: &str, unit: &str) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for (at, _) in tty.match_indices(&format!(" {unit}")) {
+        let head = &tty[..at];
+        let word = head
+            .rsplit(|c: char| !(c.is_ascii_digit() || c == '/'))
+            .next();
+        if let Some((d, t)) = word.and_then(|w| w.split_once('/')) {
+            if let (Ok(d), Ok(t)) = (d.parse(), t.parse()) {
+                out.push((d, t));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_identification_shows_its_starts_and_its_iterations_as_they_run_on_a_terminal() {
+    let (ok, tty) = on_terminal(IDENTIFY, &[("NO_COLOR", "1")]);
+    assert!(ok, "{tty}");
+    let starts = counted(&tty, "starts");
+    assert!(
+        starts.iter().all(|&(d, t)| t == 8 && d <= 8) && starts.contains(&(0, 8)),
+        "the bar counts the 8 starts from 0: {starts:?}"
+    );
+    // The running count of Levenberg–Marquardt iterations beside the bar, rising.
+    let iterations: Vec<usize> = tty
+        .match_indices(" LM iterations")
+        .filter_map(|(at, _)| tty[..at].rsplit(' ').next()?.parse().ok())
+        .collect();
+    assert!(!iterations.is_empty(), "no iteration count: {tty:?}");
+    assert!(
+        iterations.windows(2).all(|w| w[0] <= w[1]),
+        "the iteration count went down: {iterations:?}"
+    );
+    let (ok, pipe) = on_pipe(IDENTIFY, &[]);
+    assert!(ok && !pipe.contains("iterations"), "{pipe}");
+}
+
+#[test]
+fn the_localisation_counts_its_fits_on_a_terminal_and_says_its_step_on_a_pipe() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = fast_copy(dir.path(), "exciter", "base.toml");
+    let later = fast_copy(dir.path(), "exciter-loosened", "later.toml");
+    let args = [
+        "diagnose",
+        base.to_str().unwrap(),
+        later.to_str().unwrap(),
+        "--locate",
+        "sleeves.armature.contact",
+    ];
+    let (ok, tty) = on_terminal(&args, &[]);
+    assert!(ok, "{tty}");
+    let fits = counted(&tty, "fits");
+    assert!(
+        !fits.is_empty() && fits.iter().all(|&(d, t)| t == 13 && d < 13),
+        "no bar of the L-curve's 13 fits: {fits:?} in {tty:?}"
+    );
+    let (ok, pipe) = on_pipe(&args, &[]);
+    assert!(ok, "{pipe}");
+    assert!(pipe.contains("] locating the change of"), "{pipe}");
+    assert!(!pipe.contains(" fits") && !pipe.contains(ESC), "{pipe:?}");
+}
+
+#[test]
+fn the_estimator_counts_its_model_orders_on_a_terminal() {
+    let peaks = [
+        "peaks",
+        "recordings/exciter/hit-A.csv",
+        "recordings/exciter/hit-C.wav",
+        "--fmax",
+        "1000",
+    ];
+    let (ok, tty) = on_terminal(&peaks, &[]);
+    assert!(ok, "{tty}");
+    let orders = counted(&tty, "orders");
+    // The sweep's orders: 4 to 60 in steps of 2 per sub-band, less what a sub-band's lines
+    // allow; the bar never counts past its total.
+    assert!(
+        !orders.is_empty() && orders.iter().all(|&(d, t)| d <= t && t >= 28),
+        "no bar of the sweep's orders: {orders:?} in {tty:?}"
+    );
+}
+
+#[test]
+fn twice_quiet_silences_the_warnings_too_but_not_the_errors() {
+    let mut args = IDENTIFY.to_vec();
+    args.push("-qq");
+    let (ok, pipe) = on_pipe(&args, &[]);
+    assert!(ok && pipe.is_empty(), "-qq leaves stderr empty: {pipe}");
+    let mut args = IDENTIFY.to_vec();
+    args.extend(["-q", "-q"]);
+    let (ok, tty) = on_terminal(&args, &[("NO_COLOR", "1")]);
+    assert!(ok, "{tty}");
+    assert!(
+        !tty.contains("warning:") && !tty.contains("starts"),
+        "{tty:?}"
+    );
+    let (ok, pipe) = on_pipe(&["modes", "/nonexistent.toml", "-qq"], &[]);
+    assert!(!ok && pipe.contains("error: /nonexistent.toml"), "{pipe}");
 }
