@@ -17,9 +17,9 @@ pub use spec::{
     CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
 };
 
-use crate::identify::{
-    identify_with_progress, Identification, IdentifyOptions, Objective, Pairing, Parameter,
-};
+// The identification with its starts and iterations reported (as `run_with_progress` shows).
+use crate::identify::identify_with_progress as identify;
+use crate::identify::{Identification, IdentifyOptions, Objective, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::progress::Progress;
@@ -468,11 +468,5 @@ fn identify_step(
         estimate_shape_weight: false,
         ..IdentifyOptions::default()
     };
-    Ok(identify_with_progress(
-        rotor,
-        &params,
-        measured_hz,
-        &o,
-        progress,
-    )?)
+    Ok(identify(rotor, &params, measured_hz, &o, progress)?)
 }
