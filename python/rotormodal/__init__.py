@@ -289,10 +289,10 @@ def estimate_modes(
     if silent:
         which = "every FRF is" if len(silent) == o * i else f"FRF {silent[0]} (row {silent[0]} of outputs·inputs) is"
         raise InputError(f"frf: {which} zero at every line; expected a measured FRF (nothing to fit in a zero)")
-    inside = _np.count_nonzero((f >= lo) & (f <= hi))
-    if inside == 0 or hi <= f[0] or lo >= f[-1]:
+    # (min and max: a descending axis is the library's to name, line by line.)
+    if not _np.any((f >= lo) & (f <= hi)) or hi <= f.min() or lo >= f.max():
         raise InputError(
-            f"fmin, fmax: expected a band inside the lines of frequency_hz ({f[0]:g} to {f[-1]:g} Hz), found {lo:g} to {hi:g} Hz"
+            f"fmin, fmax: expected a band inside the lines of frequency_hz ({f.min():g} to {f.max():g} Hz), found {lo:g} to {hi:g} Hz"
         )
     names_o = [f"o{k}" for k in range(o)] if outputs is None else [str(x) for x in outputs]
     names_i = [f"i{k}" for k in range(i)] if inputs is None else [str(x) for x in inputs]

@@ -193,7 +193,7 @@ def test_bad_inputs_raise_input_error_with_the_command_lines_message(tmp_path):
         rotormodal.peaks(np.zeros((2, 100)))
     with pytest.raises(rotormodal.InputError, match="method"):
         r.modes(method="magic")
-    with pytest.raises(rotormodal.InputError, match="equal length|channels"):
+    with pytest.raises(rotormodal.InputError, match="empty array"):
         rotormodal.peaks(np.zeros((0, 10)), sample_rate=1000)
     with pytest.raises(rotormodal.InputError):
         rotormodal.read_recording(ROOT / "tests/bad-inputs/truncated.npy")
