@@ -61,6 +61,9 @@ pub fn man(a: &ManArgs, cmd: Command) -> Result<()> {
     Ok(())
 }
 
+/// One of clap_mangen's renderings of a section.
+type Section = fn(&clap_mangen::Man, &mut dyn std::io::Write) -> std::io::Result<()>;
+
 /// The whole reference in one page (what `man` prints): rotormodal(1)'s sections, then a
 /// section per subcommand with its synopsis, description and every option, so that
 /// `rotormodal man | man -l -` documents every flag.
@@ -68,7 +71,7 @@ fn one_page(mut cmd: Command) -> Result<Vec<u8>> {
     cmd.build();
     let main = clap_mangen::Man::new(cmd.clone());
     let mut out = Vec::new();
-    let sections: [fn(&clap_mangen::Man, &mut dyn std::io::Write) -> std::io::Result<()>; 5] = [
+    let sections: [Section; 5] = [
         clap_mangen::Man::render_title,
         clap_mangen::Man::render_name_section,
         clap_mangen::Man::render_synopsis_section,
