@@ -194,6 +194,11 @@ fn a_pipe_gets_plain_step_lines_of_a_campaign_and_a_terminal_its_bar() {
         tty.contains("/2 starts"),
         "no bar of the starts on the terminal: {tty:?}"
     );
+    let orders = counted(&tty, "orders");
+    assert!(
+        !orders.is_empty() && orders.iter().all(|&(d, t)| d <= t),
+        "no bar of the estimator's orders in the campaign: {tty:?}"
+    );
 }
 
 #[test]

@@ -206,7 +206,6 @@ pub fn run_with_progress(
     keep_going: bool,
     progress: &mut dyn Progress,
 ) -> Result<CampaignResult, CampaignError> {
-    let mut stage = |m: &str| progress.stage(m);
     let Measured {
         spec,
         rotor_path,
@@ -217,7 +216,7 @@ pub fn run_with_progress(
         method,
         measured_hz,
         mut warnings,
-    } = measure(campaign, keep_going, &mut stage)?;
+    } = measure_with_progress(campaign, keep_going, progress)?;
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
@@ -295,12 +294,26 @@ pub fn measure(
     keep_going: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Measured, CampaignError> {
+    measure_with_progress(campaign, keep_going, &mut |m: &str| progress(m))
+}
+
+/// As [`measure`], with the estimator's model orders counted to `progress` too.
+///
+/// # Errors
+/// As [`measure`].
+pub fn measure_with_progress(
+    campaign: &Path,
+    keep_going: bool,
+    progress: &mut dyn Progress,
+) -> Result<Measured, CampaignError> {
     let spec = CampaignSpec::from_file(campaign)?;
     let dir = campaign.parent().unwrap_or(Path::new("."));
     let rotor_path = dir.join(&spec.rotor);
     let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
     let mut warnings = Vec::new();
-    let outcomes = recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let mut stage = |m: &str| progress.stage(m);
+    let outcomes =
+        recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, &mut stage)?;
     let good: Vec<FileResult> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
@@ -314,15 +327,16 @@ pub fn measure(
     let picked = combine_files(&good, spec.signal.count);
     let modal = match spec.signal.method {
         EstimationMethod::Lscf => {
-            progress("modal estimation: poles, stabilization, shapes at the points");
-            modal::estimate_step(&outcomes, &spec.rotor_points(), &spec.signal, &mut warnings)
+            progress.stage("modal estimation: poles, stabilization, shapes at the points");
+            let points = spec.rotor_points();
+            modal::estimate_step(&outcomes, &points, &spec.signal, &mut warnings, progress)
         }
         EstimationMethod::Peak => None,
     };
     let (method, measured_hz) = match &modal {
         Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
         None => {
-            progress("combining peaks into the measured list");
+            progress.stage("combining peaks into the measured list");
             warn_weak_peaks(&picked, &mut warnings);
             (EstimationMethod::Peak, picked.frequencies_hz.clone())
         }

@@ -3,7 +3,7 @@
 
 use super::shapes::{shapes_at_points, FrfPoints, MeasuredShapes};
 use super::RecordingOutcome;
-use crate::modal::{estimate_files, FrfKind, ModalEstimate, TestFrfs};
+use crate::modal::{estimate_files_with_progress, FrfKind, ModalEstimate, TestFrfs};
 use crate::signal::analysis::{ChainData, FileResult};
 use std::collections::BTreeMap;
 
@@ -36,13 +36,15 @@ pub(super) fn estimate_step(
     points: &BTreeMap<String, crate::model::RotorPoint>,
     signal: &super::SignalSpec,
     warnings: &mut Vec<String>,
+    progress: &mut dyn crate::progress::Progress,
 ) -> Option<CampaignModal> {
     let good: Vec<(&RecordingOutcome, &FileResult)> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().map(|f| (o, f)))
         .collect();
     let files: Vec<FileResult> = good.iter().map(|(_, f)| (*f).clone()).collect();
-    let (test, estimate) = match estimate_files(&files, signal.fmin, signal.fmax, signal.count) {
+    let (fmin, fmax, count) = (signal.fmin, signal.fmax, signal.count);
+    let (test, estimate) = match estimate_files_with_progress(&files, fmin, fmax, count, progress) {
         Ok(x) => x,
         Err(e) => {
             warnings.push(format!(
