@@ -96,6 +96,15 @@ fn on_pipe(args: &[&str], env: &[(&str, &str)]) -> (bool, String) {
 
 const ESC: char = '\u{1b}';
 
+/// The estimator on two of the shipped recordings (a second or so).
+const PEAKS: [&str; 5] = [
+    "peaks",
+    "recordings/exciter/hit-A.csv",
+    "recordings/exciter/hit-C.wav",
+    "--fmax",
+    "1000",
+];
+
 #[test]
 fn a_terminal_gets_the_bar_and_coloured_warnings_and_a_pipe_gets_neither() {
     let (ok, tty) = on_terminal(IDENTIFY, &[]);
@@ -203,13 +212,7 @@ fn a_pipe_gets_plain_step_lines_of_a_campaign_and_a_terminal_its_bar() {
 
 #[test]
 fn peaks_shows_its_steps_on_a_terminal_only() {
-    let peaks = [
-        "peaks",
-        "recordings/exciter/hit-A.csv",
-        "recordings/exciter/hit-C.wav",
-        "--fmax",
-        "1000",
-    ];
+    let peaks = PEAKS;
     let (ok, pipe) = on_pipe(&peaks, &[]);
     assert!(ok, "{pipe}");
     assert!(
@@ -292,13 +295,7 @@ fn the_localisation_counts_its_fits_on_a_terminal_and_says_its_step_on_a_pipe() 
 
 #[test]
 fn the_estimator_counts_its_model_orders_on_a_terminal() {
-    let peaks = [
-        "peaks",
-        "recordings/exciter/hit-A.csv",
-        "recordings/exciter/hit-C.wav",
-        "--fmax",
-        "1000",
-    ];
+    let peaks = PEAKS;
     let (ok, tty) = on_terminal(&peaks, &[]);
     assert!(ok, "{tty}");
     let orders = counted(&tty, "orders");
