@@ -256,3 +256,16 @@ fn empty_and_missing_files_are_input_errors() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/rotor.toml"));
 }
+
+/// A count the search cannot reach in reasonable time (its cost grows as the count squared)
+/// is refused at once with the limit and the way to ask for more, not left to run for hours.
+#[test]
+fn a_million_modes_are_refused_at_once_with_the_limit_and_the_band_to_use_instead() {
+    rotormodal()
+        .args(["modes", "models/exciter.toml", "--count", "1000000"])
+        .assert()
+        .code(2)
+        .stderr(
+            predicate::str::contains("1 to 1000 modes").and(predicate::str::contains("1000000")),
+        );
+}

@@ -35,6 +35,7 @@ H, F = _one_mode_frf()
 BAD = [
     (lambda r: r.modes(count=1.5), "count", "integer"),
     (lambda r: r.modes(count=10**30), "count", "64 bits"),
+    (lambda r: r.modes(count=10**6), "count", "1 to 1000 modes"),
     (lambda r: r.modes(count=-1), "count", "at least 1"),
     (lambda r: r.modes(count=True), "count", "integer"),
     (lambda r: r.modes(count="3"), "count", "integer"),

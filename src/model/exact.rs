@@ -28,7 +28,7 @@ use super::rigid::{rigid_body_modes, RigidMotion};
 use super::roots::brent;
 use super::roots::BrentError;
 use super::rotor::Rotor;
-pub use super::search::{NaturalFrequencies, SearchLimit, Whirl};
+pub use super::search::{NaturalFrequencies, SearchLimit, Whirl, MAX_MODE_COUNT};
 use super::zone::{Layout, PointTerms, Zone};
 use crate::setting::Setting;
 use nalgebra::DVector;
@@ -378,7 +378,8 @@ impl<'r> ExactSolver<'r> {
     /// Natural frequencies of the flexible modes.
     ///
     /// # Errors
-    /// [`ModelError::Invalid`] for a band that is not 0 ≤ fmin < fmax; [`ModelError::Numerical`]
+    /// [`ModelError::Invalid`] for a band that is not 0 ≤ fmin < fmax or a count outside 1 to
+    /// [`MAX_MODE_COUNT`]; [`ModelError::Numerical`]
     /// when a root counted by the Sturm sequence cannot be located.
     pub fn natural_frequencies(
         &self,
@@ -396,6 +397,13 @@ impl<'r> ExactSolver<'r> {
                 (2.0 * PI * fmin_hz, 2.0 * PI * fmax_hz, None)
             }
             SearchLimit::Count { count, fmax_hz } => {
+                if !(1..=MAX_MODE_COUNT).contains(&count) {
+                    return Err(ModelError::invalid(
+                        "count",
+                        format!("1 to {MAX_MODE_COUNT} modes (for more, a band: --fmax)"),
+                        count.to_string(),
+                    ));
+                }
                 let target = self.rigid + count;
                 let cap = 2.0 * PI * fmax_hz.unwrap_or(1e7);
                 let mut hi = self.first_guess().min(cap);

@@ -41,7 +41,7 @@ pub use campbell::{
 };
 pub use damped::DampedRoot;
 pub use error::ModelError;
-pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
+pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl, MAX_MODE_COUNT};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};

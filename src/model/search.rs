@@ -1,5 +1,13 @@
 //! The vocabulary of a root search: where to look, what was found, which way the rotor whirls.
 
+/// The most modes a [`SearchLimit::Count`] may ask for. The search's cost grows with the
+/// square of the count (each root's bracket is bisected on a mesh fine enough for the highest
+/// one: 100 modes of the exciter take 0.15 s, 300 take 1 s), and a beam's thousandth mode lies
+/// far beyond the frequencies where Timoshenko theory describes a real rotor; a larger count
+/// is refused rather than left to run for hours. A band ([`SearchLimit::Band`]) has no such
+/// limit: its cost follows the modes it holds.
+pub const MAX_MODE_COUNT: usize = 1000;
+
 /// Where to look for natural frequencies.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SearchLimit {
@@ -10,7 +18,8 @@ pub enum SearchLimit {
         /// Upper end, Hz.
         fmax_hz: f64,
     },
-    /// The first `count` flexible modes, searching upward (at most to `fmax_hz`, if given).
+    /// The first `count` flexible modes (1 to [`MAX_MODE_COUNT`]), searching upward (at most
+    /// to `fmax_hz`, if given).
     Count {
         /// How many.
         count: usize,
