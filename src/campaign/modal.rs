@@ -3,7 +3,7 @@
 
 use super::shapes::{shapes_at_points, FrfPoints, MeasuredShapes};
 use super::RecordingOutcome;
-use crate::modal::{estimate_files, FrfKind, ModalEstimate, TestFrfs};
+use crate::modal::{FrfKind, ModalEstimate, StabilityOptions, TestFrfs};
 use crate::signal::analysis::{ChainData, FileResult};
 use std::collections::BTreeMap;
 
@@ -42,7 +42,21 @@ pub(super) fn estimate_step(
         .filter_map(|o| o.result.as_ref().ok().map(|f| (o, f)))
         .collect();
     let files: Vec<FileResult> = good.iter().map(|(_, f)| (*f).clone()).collect();
-    let (test, estimate) = match estimate_files(&files, signal.fmin, signal.fmax, signal.count) {
+    let gathered = TestFrfs::gather(&files).map(|mut test| {
+        let frfs = frf_points(&test, &good, &mut Vec::new());
+        if !channels_stay_put(&test, &frfs) {
+            test.rows = (0..test.labels.len()).map(|k| vec![k]).collect();
+        }
+        test
+    });
+    let estimated = gathered.and_then(|test| {
+        let mut e = test.estimate(signal.fmin, signal.fmax, &StabilityOptions::default())?;
+        if let Some(n) = signal.count {
+            e.keep_strongest(n);
+        }
+        Ok((test, e))
+    });
+    let (test, estimate) = match estimated {
         Ok(x) => x,
         Err(e) => {
             warnings.push(format!(
@@ -77,6 +91,18 @@ pub(super) fn estimate_step(
         shapes,
         frf_points: frfs,
         points: points.clone(),
+    })
+}
+
+/// True unless the campaign's points say a response channel moved between recordings. The
+/// estimator's FRF matrix takes a channel name for one accelerometer that stays put (a roving
+/// hammer read by fixed accelerometers: they are the references); beside a roving
+/// accelerometer (the hammer and one accelerometer fixed, a second moved from point to point)
+/// that matrix would mix outputs, and each FRF is then its own row.
+fn channels_stay_put(test: &TestFrfs, frfs: &[Option<FrfPoints>]) -> bool {
+    let mut at: BTreeMap<&str, &str> = BTreeMap::new();
+    test.labels.iter().zip(frfs).all(|((_, channel), p)| {
+        p.as_ref().is_none_or(|p| *at.entry(channel).or_insert(&p.response) == p.response)
     })
 }
 

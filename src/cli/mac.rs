@@ -1,5 +1,5 @@
 use super::{FormatArg, UsageError};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use rotormodal::campaign::{measure, CrossMac, MeasuredShapes};
 use rotormodal::report::{Format, Table};
@@ -61,8 +61,7 @@ pub fn run(a: &MacArgs) -> Result<()> {
             (&name_a, &label(&c.a_hz)),
             (&name_b, &label(&c.b_hz)),
             &c.matrix,
-        )
-        .with_context(|| format!("cannot draw {}", p.display()))?;
+        )?;
     }
     let format: Format = a.format.into();
     if format == Format::Json {

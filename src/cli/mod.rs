@@ -238,10 +238,15 @@ pub fn error_text(e: &anyhow::Error) -> String {
 /// or an operating-system error (a file missing, a directory not writable: the user's to
 /// fix), else 1.
 fn exit_code(e: &anyhow::Error) -> i32 {
+    // An operating-system cause anywhere in the chain decides, whatever a library error above
+    // it says (a recording that cannot be written is no bad input, but its folder is the
+    // user's to make).
+    if e.chain().any(|c| c.downcast_ref::<std::io::Error>().is_some()) {
+        return 2;
+    }
     let input = e.chain().find_map(|cause| {
         rotormodal::error::is_input_error(cause)
             .or_else(|| cause.downcast_ref::<UsageError>().map(|_| true))
-            .or_else(|| cause.downcast_ref::<std::io::Error>().map(|_| true))
     });
     if input == Some(true) {
         2

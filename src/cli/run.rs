@@ -1,9 +1,10 @@
 use super::progress::Steps;
 use super::FormatArg;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use rotormodal::progress::Progress;
 use rotormodal::report::campaign as report;
+use rotormodal::report::uff::UffEncoding;
 use rotormodal::report::Format;
 use std::path::PathBuf;
 
@@ -14,6 +15,10 @@ pub struct RunArgs {
     /// Write the report folder (report.html, report.md, tables as CSV/JSON, SVG figures).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// With --out: test.uff's FRFs as binary datasets 58b (little-endian doubles), as Testlab
+    /// and pyuff write large files; the geometry, units and modes stay ASCII.
+    #[arg(long, requires = "out")]
+    uff_binary: bool,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
     /// Go on when a recording cannot be read, and say so in the report.
@@ -26,8 +31,16 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let r = rotormodal::campaign::run_with_progress(&a.campaign, a.keep_going, &mut progress)?;
     if let Some(dir) = &a.out {
         progress.stage(&format!("writing the report to {}", dir.display()));
-        report::write_folder_from(&r, dir, Some(&a.campaign))
-            .with_context(|| format!("writing the report folder {}", dir.display()))?;
+        let options = report::FolderOptions {
+            campaign: Some(&a.campaign),
+            uff: if a.uff_binary {
+                UffEncoding::Binary
+            } else {
+                UffEncoding::Ascii
+            },
+        };
+        // The report's error names the file and its cause: no context that repeats them.
+        report::write_folder_with(&r, dir, options)?;
     }
     let format: Format = a.format.into();
     match format {

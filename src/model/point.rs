@@ -100,14 +100,31 @@ impl std::str::FromStr for RotorPoint {
     }
 }
 
-/// How far past a body's end a point still counts as on it, m: a millionth of the finest
-/// length unit a rotor file may use (mm), so a point written at the end in the file's units
-/// (3.14 m on a 3140 mm shaft) is on it, whatever the rounding of the unit conversion and of
-/// the sum of the sections, and a point a measurable distance off is not.
+/// The least distance past a body's end a point still counts as on it, m: the rounding of the
+/// rotor file's unit conversion and of the sum of its sections (a point at the end in the
+/// file's units, 3.14 m on a 3140 mm shaft, may come out 4e-16 m beyond the summed length).
 pub const END_TOLERANCE_M: f64 = 1e-9;
 
+/// The most a point is moved onto its body's end, m: half a millimetre, half the unit rotor
+/// files state their lengths in (and sensors are placed to), so no point is moved further
+/// than the files' own rounding, and one a millimetre beyond the end is refused.
+pub const END_TOLERANCE_MAX_M: f64 = 0.5e-3;
+
+/// How far past a body's end the position `x_m` may lie and still be on it: half a unit in
+/// its last stated decimal (the shortest decimal that reads back as `x_m`, what the campaign
+/// file, `--at` or Python gave: `3.14` is 3.14 ± 0.005 m, `3.1401` 3.1401 ± 0.00005 m),
+/// between [`END_TOLERANCE_M`] and [`END_TOLERANCE_MAX_M`].
+pub fn end_tolerance_m(x_m: f64) -> f64 {
+    let written = format!("{x_m:e}");
+    let (mantissa, exponent) = written.split_once('e').unwrap_or((&written, "0"));
+    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    let half_digit = 0.5 * 10f64.powi(exponent - decimals);
+    half_digit.clamp(END_TOLERANCE_M, END_TOLERANCE_MAX_M)
+}
+
 impl Rotor {
-    /// `point` moved onto its body's nearer end when it lies within [`END_TOLERANCE_M`]
+    /// `point` moved onto its body's nearer end when it lies within [`end_tolerance_m`]
     /// beyond it (else unchanged): what the solvers evaluate.
     pub fn snap(&self, point: &RotorPoint) -> RotorPoint {
         let (a, b) = match &point.on {
@@ -118,9 +135,10 @@ impl Rotor {
             },
         };
         let x = point.x_m;
-        let x_m = if x < a && a - x <= END_TOLERANCE_M {
+        let tolerance = end_tolerance_m(x);
+        let x_m = if x < a && a - x <= tolerance {
             a
-        } else if x > b && x - b <= END_TOLERANCE_M {
+        } else if x > b && x - b <= tolerance {
             b
         } else {
             x
@@ -131,8 +149,8 @@ impl Rotor {
         }
     }
 
-    /// Where `point` is (ends compared within [`END_TOLERANCE_M`]): `None` on the shaft, or the index of its sleeve in
-    /// [`Rotor::sleeves`].
+    /// Where `point` is (ends compared within [`end_tolerance_m`]): `None` on the shaft, or
+    /// the index of its sleeve in [`Rotor::sleeves`].
     ///
     /// # Errors
     /// [`ModelError::BadSetting`] for a point off its body or on a sleeve the rotor does not

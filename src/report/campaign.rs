@@ -334,6 +334,36 @@ pub fn write_folder_from(
     dir: &Path,
     campaign: Option<&Path>,
 ) -> Result<(), ReportError> {
+    write_folder_with(
+        r,
+        dir,
+        FolderOptions {
+            campaign,
+            ..FolderOptions::default()
+        },
+    )
+}
+
+/// How [`write_folder_with`] writes the report folder.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FolderOptions<'a> {
+    /// The campaign file: the HTML header lists it, its rotor and its recordings with their
+    /// sha256 and the settings it makes; Table 5 shows its bounds.
+    pub campaign: Option<&'a Path>,
+    /// How `test.uff`'s FRFs (datasets 58) are written: ASCII, or binary 58b.
+    pub uff: super::uff::UffEncoding,
+}
+
+/// [`write_folder`] with its options: the campaign file and the UFF encoding.
+///
+/// # Errors
+/// [`ReportError`] when a file cannot be written or a figure cannot be drawn.
+pub fn write_folder_with(
+    r: &CampaignResult,
+    dir: &Path,
+    options: FolderOptions,
+) -> Result<(), ReportError> {
+    let campaign = options.campaign;
     std::fs::create_dir_all(dir).map_err(io("create", dir))?;
     let w = |name: &str, text: &str| {
         std::fs::write(dir.join(name), text).map_err(io("write", &dir.join(name)))
@@ -354,6 +384,11 @@ pub fn write_folder_from(
         &(serde_json::to_string_pretty(&json(r)?)? + "\n"),
     )?;
     let figs = super::campaign_html::write_figures(r, dir)?;
+    if let Some(m) = &r.modal {
+        let mut content = super::campaign_modal::uff_content(r, m);
+        content.encoding = options.uff;
+        super::uff::write_uff(&dir.join("test.uff"), &content)?;
+    }
     let captions: Vec<(&str, &str)> = figs.iter().map(|f| (f.0, f.2)).collect();
     w("report.md", &markdown(r, &captions))?;
     w(

@@ -110,11 +110,11 @@ pub(crate) fn model_of(r: &CampaignResult, modes: usize) -> Vec<Option<usize>> {
     }
 }
 
-/// Writes the estimator's figures and `test.uff` into `dir` (the FRFs in dB re 1 `unit`); the
-/// figures with their captions.
+/// Writes the estimator's figures into `dir` (the FRFs in dB re 1 `unit`); the figures with
+/// their captions.
 ///
 /// # Errors
-/// [`ReportError`] when a figure cannot be drawn or the UFF file written.
+/// [`ReportError`] when a figure cannot be drawn.
 pub fn write_figures(
     r: &CampaignResult,
     m: &CampaignModal,
@@ -145,7 +145,6 @@ pub fn write_figures(
             "Measured mode shapes at the points (dots) over the identified model's",
         ));
     }
-    super::uff::write_uff(&dir.join("test.uff"), &uff_content(r, m))?;
     Ok(figs)
 }
 

@@ -12,20 +12,43 @@ use plotters::prelude::*;
 use std::path::Path;
 
 /// Errors from writing a plot.
+/// Why a figure could not be made: the plotting library refused to draw it, or the file could
+/// not be written (the operating system's cause kept, so that the command line can tell the
+/// user's fault, a folder missing or not writable, from ours).
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write the plot {path}: {message}")]
-pub struct PlotError {
-    /// The SVG file.
-    pub path: String,
-    /// What the plotting library said.
-    pub message: String,
+pub enum PlotError {
+    /// The plotting library failed while drawing into memory.
+    #[error("cannot draw the plot {path}: {message}")]
+    Draw {
+        /// The SVG file.
+        path: String,
+        /// What the plotting library said.
+        message: String,
+    },
+    /// The drawn SVG could not be written.
+    #[error("cannot write the plot {path}: {source}")]
+    Write {
+        /// The SVG file.
+        path: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
 }
 
-fn err(path: &Path, e: impl std::fmt::Display) -> PlotError {
-    PlotError {
+pub(crate) fn err(path: &Path, e: impl std::fmt::Display) -> PlotError {
+    PlotError::Draw {
         path: path.display().to_string(),
         message: e.to_string(),
     }
+}
+
+/// Writes a drawn SVG to `path`.
+pub(crate) fn write_svg(path: &Path, svg: &str) -> Result<(), PlotError> {
+    std::fs::write(path, svg).map_err(|source| PlotError::Write {
+        path: path.display().to_string(),
+        source,
+    })
 }
 
 const COLORS: [RGBColor; 6] = [
@@ -366,7 +389,7 @@ pub fn draw(path: &Path, fig: &Figure) -> Result<(), PlotError> {
     }
     let at = svg.rfind("</svg>").unwrap_or(svg.len());
     svg.insert_str(at, &overlay);
-    std::fs::write(path, svg).map_err(|e| err(path, e))
+    write_svg(path, &svg)
 }
 
 type PixelRange = (std::ops::Range<i32>, std::ops::Range<i32>);

@@ -1,15 +1,8 @@
 //! A matrix of values in [0, 1] as an SVG figure (MAC, AutoMAC).
 
-use super::plot::PlotError;
+use super::plot::{err, write_svg, PlotError};
 use plotters::prelude::*;
 use std::path::Path;
-
-fn err(path: &Path, e: impl std::fmt::Display) -> PlotError {
-    PlotError {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
-}
 
 /// A matrix of values in [0, 1] as shaded cells with the value written in each (a MAC
 /// matrix): rows top to bottom, columns left to right.
@@ -28,7 +21,23 @@ pub fn matrix(
         170 + cell * columns.len().max(1) as u32,
         110 + cell * rows.len().max(1) as u32,
     );
-    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        draw_matrix(&root, path, title, (row_title, rows), (column_title, columns), values)?;
+    }
+    write_svg(path, &svg)
+}
+
+fn draw_matrix(
+    root: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    path: &Path,
+    title: &str,
+    (row_title, rows): (&str, &[String]),
+    (column_title, columns): (&str, &[String]),
+    values: &[Vec<f64>],
+) -> Result<(), PlotError> {
+    let cell = 70u32;
     root.fill(&WHITE).map_err(|e| err(path, e))?;
     root.draw(&Text::new(title.to_string(), (10, 10), ("sans-serif", 18)))
         .map_err(|e| err(path, e))?;
