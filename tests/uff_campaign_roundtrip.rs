@@ -89,25 +89,30 @@ fn a_campaigns_uff_gives_back_its_modes_points_units_and_true_damping() {
     // The FRFs as written give the true damping back, ASCII and binary alike.
     for binary in [false, true] {
         let file = if binary {
-            let b = dir.path().join("b.uff");
-            let files = [
-                common::repo("recordings/exciter/hit-A.csv"),
-                common::repo("recordings/exciter/hit-B.wav"),
-                common::repo("recordings/exciter/hit-C.wav"),
-            ];
-            let mut args: Vec<&str> = vec!["peaks"];
-            args.extend(files.iter().map(|f| f.to_str().unwrap()));
-            args.extend([
-                "--fmax",
-                "1000",
+            // The same campaign, test.uff's FRFs as 58b: the same modes, nodes and units.
+            let out_b = dir.path().join("report-binary");
+            common::cli_json(&[
+                "run",
+                toml.to_str().unwrap(),
+                "--out",
+                out_b.to_str().unwrap(),
+                "--uff-binary",
                 "--format",
                 "json",
-                "--uff-binary",
-                "--uff",
+                "--quiet",
             ]);
-            args.push(b.to_str().unwrap());
-            common::cli_json(&args);
-            assert!(std::fs::read(&b).unwrap().windows(4).any(|w| w == b"58b "));
+            let b = out_b.join("test.uff");
+            let bytes = std::fs::read(&b).unwrap();
+            assert_eq!(bytes.windows(4).filter(|w| w == b"58b ").count(), 3);
+            let text_b = String::from_utf8_lossy(&bytes).into_owned();
+            assert!(text_b.contains("nodes: 1=A 2=B 3=C"));
+            assert_eq!(text_b.matches("Response             m/s^2").count(), 3);
+            let modes_b = read_uff_modes(&b).unwrap();
+            assert_eq!(modes_b.len(), modes.len());
+            for (a, m) in modes_b.iter().zip(&modes) {
+                assert_eq!(a.frequency_hz, m.frequency_hz);
+                assert_eq!(a.nodes, m.nodes);
+            }
             b
         } else {
             uff.clone()

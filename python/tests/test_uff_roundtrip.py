@@ -16,7 +16,8 @@ BIN = os.environ.get("ROTORMODAL_BIN", str(ROOT / "target" / "release" / "rotorm
 REC = ROOT / "recordings" / "exciter"
 
 
-def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path):
+@pytest.mark.parametrize("binary", [False, True], ids=["ascii", "binary-58b"])
+def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path, binary):
     campaign = tmp_path / "test.toml"
     campaign.write_text(
         f'rotor = "{ROOT / "models" / "exciter.toml"}"\n'
@@ -29,7 +30,8 @@ def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path):
     )
     out = tmp_path / "report"
     run = subprocess.run(
-        [BIN, "run", str(campaign), "--out", str(out), "--format", "json", "--quiet"],
+        [BIN, "run", str(campaign), "--out", str(out), "--format", "json", "--quiet"]
+        + (["--uff-binary"] if binary else []),
         capture_output=True,
         text=True,
     )
@@ -46,6 +48,8 @@ def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path):
     assert np.allclose(geo["x"], [0.02, 1.57, 3.12])
     # FRFs: response C (node 3), reference the hit point; the driving point findable.
     frfs = by_type[58]
+    assert len(frfs) == 3
+    assert all(f["binary"] == int(binary) for f in frfs), [f["binary"] for f in frfs]
     names = [(f["rsp_ent_name"].strip(), f["ref_ent_name"].strip()) for f in frfs]
     assert names == [("C", "A"), ("C", "B"), ("C", "C")]
     driving = [f for f in frfs if f["rsp_node"] == f["ref_node"]]
