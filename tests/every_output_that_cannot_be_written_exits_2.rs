@@ -27,8 +27,22 @@ const CASES: &[&[&str]] = &[
         "--plot",
         "{}",
     ],
-    &["modes", "models/exciter.toml", "--count", "2", "--shapes", "{}"],
-    &["modes", "models/exciter.toml", "--count", "2", "--plot", "{}"],
+    &[
+        "modes",
+        "models/exciter.toml",
+        "--count",
+        "2",
+        "--shapes",
+        "{}",
+    ],
+    &[
+        "modes",
+        "models/exciter.toml",
+        "--count",
+        "2",
+        "--plot",
+        "{}",
+    ],
     &[
         "campbell",
         "models/exciter.toml",
@@ -37,8 +51,22 @@ const CASES: &[&[&str]] = &[
         "--plot",
         "{}",
     ],
-    &["scan", "models/exciter.toml", "--fmax", "300", "--out", "{}"],
-    &["scan", "models/exciter.toml", "--fmax", "300", "--plot", "{}"],
+    &[
+        "scan",
+        "models/exciter.toml",
+        "--fmax",
+        "300",
+        "--out",
+        "{}",
+    ],
+    &[
+        "scan",
+        "models/exciter.toml",
+        "--fmax",
+        "300",
+        "--plot",
+        "{}",
+    ],
     &["spectrum", "recordings/exciter/hit-A.csv", "--out", "{}"],
     &["spectrum", "recordings/exciter/hit-A.csv", "--plot", "{}"],
     &[
@@ -105,7 +133,11 @@ fn every_output_flag_pointed_at_an_unwritable_path_exits_2_with_the_cause_once()
     let mut failures = Vec::new();
     for case in CASES {
         // A name each writer accepts (synth wants .wav or .csv; folders take any).
-        let name = if case[0] == "synth" { "out.wav" } else { "out.svg" };
+        let name = if case[0] == "synth" {
+            "out.wav"
+        } else {
+            "out.svg"
+        };
         let target = blocker.join(name);
         let target = target.to_str().unwrap();
         let args: Vec<&str> = case

@@ -102,7 +102,8 @@ pub(super) fn estimate_step(
 fn channels_stay_put(test: &TestFrfs, frfs: &[Option<FrfPoints>]) -> bool {
     let mut at: BTreeMap<&str, &str> = BTreeMap::new();
     test.labels.iter().zip(frfs).all(|((_, channel), p)| {
-        p.as_ref().is_none_or(|p| *at.entry(channel).or_insert(&p.response) == p.response)
+        p.as_ref()
+            .is_none_or(|p| *at.entry(channel).or_insert(&p.response) == p.response)
     })
 }
 

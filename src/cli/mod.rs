@@ -241,7 +241,9 @@ fn exit_code(e: &anyhow::Error) -> i32 {
     // An operating-system cause anywhere in the chain decides, whatever a library error above
     // it says (a recording that cannot be written is no bad input, but its folder is the
     // user's to make).
-    if e.chain().any(|c| c.downcast_ref::<std::io::Error>().is_some()) {
+    if e.chain()
+        .any(|c| c.downcast_ref::<std::io::Error>().is_some())
+    {
         return 2;
     }
     let input = e.chain().find_map(|cause| {

@@ -43,7 +43,9 @@ pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};
-pub use point::{end_tolerance_m, Carrier, RotorPoint, RotorPointSyntax, END_TOLERANCE_MAX_M, END_TOLERANCE_M};
+pub use point::{
+    end_tolerance_m, Carrier, RotorPoint, RotorPointSyntax, END_TOLERANCE_M, END_TOLERANCE_MAX_M,
+};
 pub use rotor::{Body, Contact, ContactZone, Rotor, RotorParts, Sleeve, Station};
 pub use section::{BeamProperties, Section, Theory};
 pub use spec::{

@@ -65,7 +65,7 @@ const NAMES: &[(&str, &str, Option<&str>)] = &[
     ("k_theta_ratio", "k_θ ratio to baseline", Some("–")),
     ("k_theta_ratio_se", "its standard error", Some("–")),
     ("identifiable", "determined by the data", None),
-    ("told_apart_from", "not told apart from zone", None),
+    ("not_told_apart_from", "not told apart from zone", None),
     ("changed", "changed", None),
     ("baseline", "baseline value", None),
     ("ratio", "ratio", Some("–")),

@@ -38,41 +38,20 @@ pub fn shifts_table(c: &Comparison) -> Table {
     t
 }
 
-/// The zones of a localisation.
-pub fn zones_table(l: &crate::diagnose::Localisation) -> Table {
-    let mut t = Table::new(&[
-        "zone",
-        "from_m",
-        "to_m",
-        "k_w_ratio",
-        "k_w_ratio_se",
-        "k_theta_ratio",
-        "k_theta_ratio_se",
-        "separable",
-        "changed",
-    ]);
-    for z in &l.zones {
-        t.push(vec![
-            z.zone.to_string(),
-            format!("{:.3}", z.from_m),
-            format!("{:.3}", z.to_m),
-            format!("{:.3}", z.k_w_ratio),
-            format!("{:.3}", z.k_w_ratio_se),
-            format!("{:.3}", z.k_theta_ratio),
-            format!("{:.3}", z.k_theta_ratio_se),
-            if z.separable { "yes" } else { "no" }.into(),
-            if z.changed { "yes" } else { "no" }.into(),
-        ]);
-    }
-    t
-}
-
 /// The parameter changes of one comparison.
 pub fn parameters_table(c: &Comparison) -> Table {
-    let mut t = Table::new(&["parameter", "baseline", "value", "ratio", "ratio_se"]);
+    let mut t = Table::new(&[
+        "parameter",
+        "unit",
+        "baseline",
+        "value",
+        "ratio",
+        "ratio_se",
+    ]);
     for p in &c.parameters {
         t.push(vec![
             p.path.clone(),
+            super::columns::parameter_unit(&p.path).into(),
             format!("{:.4e}", p.baseline),
             format!("{:.4e}", p.value),
             format!("{:.3}", p.ratio),
@@ -364,10 +343,12 @@ fn ordinal(n: usize) -> String {
     format!("{n}{suffix}")
 }
 
-/// The zones for the page: numbered as in the verdict and the rotor-file paths
-/// (`sleeves.NAME.contact.I`, from 0) with the ordinal beside, whether the data
-/// determine each one, and which zones it cannot be told apart from (the verdict's pairs).
-fn zones_page_table(l: &crate::diagnose::Localisation) -> Table {
+/// The zones of a localisation, for every format (the page, text, Markdown, JSON): numbered
+/// as in the verdict and the rotor-file paths (`sleeves.NAME.contact.I`, from 0) with the
+/// ordinal beside, whether the data determine each one, and which zones it cannot be told
+/// apart from (the verdict's pairs), so that no table says a zone stands alone where the
+/// verdict says it cannot be told apart.
+pub fn zones_table(l: &crate::diagnose::Localisation) -> Table {
     let mut t = Table::new(&[
         "zone",
         "from_m",
@@ -377,7 +358,7 @@ fn zones_page_table(l: &crate::diagnose::Localisation) -> Table {
         "k_theta_ratio",
         "k_theta_ratio_se",
         "identifiable",
-        "told_apart_from",
+        "not_told_apart_from",
         "changed",
     ]);
     let yes = |b: bool| if b { "yes" } else { "no" }.to_string();
@@ -450,7 +431,7 @@ pub fn html(
                 "Tikhonov, λ = {:.3} from the L-curve; {} data rows. \"determined by the data\": unregularised standard error of ln k at most 0.3; zones whose estimates correlate beyond 0.9 are not told apart. Zones are numbered as in the verdict and the rotor-file paths (sleeves.NAME.contact.I), from 0 at the sleeve's left end.",
                 l.lambda, l.data_rows
             )));
-            b.push(Block::table(&zones_page_table(l)));
+            b.push(Block::table(&zones_table(l)));
         }
         if !c.parameters.is_empty() {
             b.push(Block::Heading {

@@ -24,7 +24,14 @@ pub fn matrix(
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        draw_matrix(&root, path, title, (row_title, rows), (column_title, columns), values)?;
+        draw_matrix(
+            &root,
+            path,
+            title,
+            (row_title, rows),
+            (column_title, columns),
+            values,
+        )?;
     }
     write_svg(path, &svg)
 }
