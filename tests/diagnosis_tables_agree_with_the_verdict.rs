@@ -35,6 +35,9 @@ fn the_text_and_markdown_zone_and_parameter_tables_carry_the_pages_columns_and_u
             .find(|l| l.contains("ratio_se") && l.contains("baseline"))
             .expect("a parameter table");
         assert!(params.contains("unit"), "{format}: {params}");
-        assert!(text.contains("kg/m³") && text.contains("N/m²"), "{format}: {text}");
+        assert!(
+            text.contains("kg/m³") && text.contains("N/m²"),
+            "{format}: {text}"
+        );
     }
 }

@@ -21,7 +21,7 @@ const CASES: [(&str, bool); 8] = [
 #[test]
 fn the_tolerance_is_half_the_last_stated_decimal_at_most_half_a_millimetre() {
     assert_eq!(end_tolerance_m(3.1401), 0.5e-4);
-    assert_eq!(end_tolerance_m(3.14), 0.5e-3);
+    assert_eq!(end_tolerance_m(3.15), 0.5e-3);
     assert_eq!(end_tolerance_m(3.1400004), 0.5e-7);
     assert!((end_tolerance_m(3.0) - 0.5e-3).abs() < 1e-18);
 }

@@ -74,6 +74,8 @@ pub(crate) fn frf_unit(r: &CampaignResult) -> String {
 /// time the report folder takes; 240 rather than 400 keeps it inside its 0.3 s.
 const SCAN_POINTS: usize = 240;
 
+use crate::model::analysis::scan_for_plot;
+
 /// Writes the SVG figures into `dir`; each with its place and caption.
 pub(crate) fn write_figures(r: &CampaignResult, dir: &Path) -> Result<Vec<Fig>, ReportError> {
     let mut figs = Vec::new();
@@ -101,13 +103,7 @@ pub(crate) fn write_figures(r: &CampaignResult, dir: &Path) -> Result<Vec<Fig>, 
     figures::spectra(&dir.join("spectra.svg"), &good, Some(top))?;
     figs.push(("spectra.svg", Part::Recordings, "Spectra (|H1|, dB) and coherence per recording over the analysed band, the picked peaks marked"));
     let model = &r.model;
-    let scan = crate::model::analysis::scan_for_plot(
-        &model.rotor,
-        1.0,
-        top,
-        &model.frequencies_hz,
-        SCAN_POINTS,
-    )?;
+    let scan = scan_for_plot(&model.rotor, 1.0, top, &model.frequencies_hz, SCAN_POINTS)?;
     figures::indicators(
         &dir.join("indicators.svg"),
         "h(ω) and q(ω) of the identified model (Fig. 6/7)",
