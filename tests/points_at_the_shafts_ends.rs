@@ -48,6 +48,26 @@ fn modes_at_takes_the_ends_and_refuses_beyond() {
 }
 
 #[test]
+fn a_point_stated_to_the_centimetre_is_on_a_shaft_that_ends_within_half_a_millimetre_of_it() {
+    // The first section 0.4 mm shorter: the shaft ends at 3.1396 m. `3.14` (± 5 mm as written)
+    // is on its end; `3.1401` (± 0.05 mm) is 0.5 mm beyond and refused. With the former fixed
+    // 1 nm both were refused.
+    for (x, code) in [("3.14", 0), ("3.1401", 2)] {
+        let at = format!("--at={x}");
+        let (c, _, err) = common::cli(&[
+            "modes",
+            "models/exciter.toml",
+            "--set",
+            "shaft.sections.0.length=281.6",
+            "--count",
+            "1",
+            &at,
+        ]);
+        assert_eq!(c, Some(code), "{x}: {err}");
+    }
+}
+
+#[test]
 fn a_campaign_takes_a_point_at_the_end_and_refuses_one_beyond() {
     let dir = tempfile::tempdir().unwrap();
     for (x, on) in [("3.14", true), ("3.141", false)] {
