@@ -118,3 +118,27 @@ fn a_point_at_the_shafts_free_end_is_on_the_shaft() {
     ]);
     assert_eq!(code, Some(2), "{err}");
 }
+
+#[test]
+fn run_format_csv_is_table2_as_table2_csv_writes_it() {
+    let (code, out, err) = common::cli(&[
+        "run",
+        "recordings/exciter/test.toml",
+        "--format",
+        "csv",
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let text = String::from_utf8(out).unwrap();
+    let mut lines = text.lines();
+    assert!(
+        lines.next().unwrap().starts_with("mode,measured_hz,"),
+        "{text}"
+    );
+    for (k, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[0], (k + 1).to_string(), "{line}");
+        let f: f64 = cells[1].parse().unwrap();
+        assert!(f > 100.0 && f < 1000.0, "{line}");
+    }
+}

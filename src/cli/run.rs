@@ -50,7 +50,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         ))?,
         Format::Markdown => super::emit(&report::markdown(&r, &[]))?,
         // The main table alone, as a CSV reader expects; the others are in --out's folder.
-        Format::Csv => super::emit(&report::table2(&r).csv())?,
+        Format::Csv => super::emit(&report::integer_modes(report::table2(&r)).csv())?,
         _ => super::emit(&report::text(&r))?,
     }
     progress.stage("done");

@@ -399,8 +399,8 @@ pub fn write_folder_with(
 }
 
 /// The mode column as plain integers ("ω2" → "2"), as in `shapes.csv`: CSV readers get a
-/// number.
-fn integer_modes(mut t: Table) -> Table {
+/// number (`table2.csv`, `table6.csv`, `run --format csv`).
+pub fn integer_modes(mut t: Table) -> Table {
     if t.header.first().is_some_and(|h| h == "mode") {
         for row in &mut t.rows {
             if let Some(c) = row.first_mut() {
