@@ -571,3 +571,45 @@ fn nearest_line(
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .map_or_else(|| "?".to_string(), |(_, l)| l)
 }
+
+/// The critical speeds of `orders` between the first and last of `speeds_rad_s` (a grid fine
+/// enough that no whirl line meets an order line twice between neighbours), without the
+/// whirl lines of the full diagram: the same crossings as [`campbell`] (damped ones where the
+/// supports are damped), each with `line` empty. For a caller that needs only the criticals
+/// (an identification from measured critical speeds), at a fraction of the cost.
+///
+/// # Errors
+/// As [`campbell`].
+pub fn critical_speeds(
+    rotor: &Rotor,
+    speeds_rad_s: &[f64],
+    orders: &[f64],
+    fmax_hz: f64,
+) -> Result<Vec<CriticalSpeed>, ModelError> {
+    validate_speeds(speeds_rad_s)?;
+    let mut out = Vec::new();
+    for &order in orders {
+        if !(order.is_finite() && order > 0.0) {
+            return Err(ModelError::invalid("orders", "an excitation order > 0", order));
+        }
+        for whirl in [Whirl::Forward, Whirl::Backward] {
+            for (w, f) in crossings(rotor, speeds_rad_s, whirl, order, fmax_hz)? {
+                let (w, f) = if rotor.is_damped() {
+                    damped_crossing(rotor, whirl, order, w, f)?
+                } else {
+                    (w, f)
+                };
+                out.push(CriticalSpeed {
+                    line: String::new(),
+                    whirl,
+                    order,
+                    speed_rad_s: w,
+                    speed_rpm: w / RAD_S_PER_RPM,
+                    frequency_hz: f,
+                });
+            }
+        }
+    }
+    out.sort_by(|a, b| a.speed_rad_s.total_cmp(&b.speed_rad_s));
+    Ok(out)
+}

@@ -35,7 +35,8 @@ pub use sensitivity::RootGuess;
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;
 pub use campbell::{
-    campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
+    campbell, critical_speeds, Campbell, CampbellLine, CampbellOptions, CriticalSpeed,
+    RAD_S_PER_RPM,
 };
 pub use damped::DampedRoot;
 pub use error::ModelError;
