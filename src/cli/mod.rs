@@ -12,6 +12,7 @@ mod points;
 pub mod progress;
 mod reference;
 mod run;
+mod runup;
 mod scan;
 mod signal_args;
 mod spectrum;
@@ -54,6 +55,9 @@ enum Command {
     Peaks(peaks::PeaksArgs),
     /// Identify rotor parameters from measured frequencies (paper Tables 5 and 6).
     Identify(identify::IdentifyArgs),
+    /// Run-up and coast-down recordings: order tracking, Bode and polar data, critical speeds
+    /// with API 684 amplification factors and margins, whirl of a probe pair, against a model.
+    Runup(runup::RunupArgs),
     /// Make a hammer-test recording of a rotor model (modal superposition).
     Synth(synth::SynthArgs),
     /// Whirl frequencies against running speed, critical speeds and a Campbell plot.
@@ -174,6 +178,7 @@ pub fn main() -> i32 {
         Command::Spectrum(a) => spectrum::run(&a),
         Command::Peaks(a) => peaks::run(&a),
         Command::Identify(a) => identify::run(&a),
+        Command::Runup(a) => runup::run(&a),
         Command::Synth(a) => synth::run(&a),
         Command::Points(a) => points::run(&a),
         Command::Mac(a) => mac::run(&a),

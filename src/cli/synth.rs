@@ -19,11 +19,21 @@ pub struct SynthArgs {
     rotor: RotorArgs,
     /// Hit position on the shaft, m from its left end, or on a sleeve as `SLEEVE@M` (x also
     /// from the shaft's left end).
-    #[arg(long, allow_negative_numbers = true, value_name = "M|SLEEVE@M")]
-    hit: RotorPoint,
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "M|SLEEVE@M",
+        required_unless_present = "runup"
+    )]
+    hit: Option<RotorPoint>,
     /// Response (accelerometer) position, as --hit.
-    #[arg(long, allow_negative_numbers = true, value_name = "M|SLEEVE@M")]
-    response: RotorPoint,
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "M|SLEEVE@M",
+        required_unless_present = "runup"
+    )]
+    response: Option<RotorPoint>,
     /// Replace the model's natural frequencies mode by mode (shapes kept), Hz.
     #[arg(long, value_delimiter = ',', value_name = "HZ,...")]
     frequencies: Option<Vec<f64>>,
@@ -70,15 +80,26 @@ pub struct SynthArgs {
     /// Output file.
     #[arg(long)]
     out: PathBuf,
+    #[command(flatten)]
+    runup: super::runup::SynthRunupArgs,
 }
 
 pub fn run(a: &SynthArgs) -> Result<()> {
-    let rotor = a.rotor.load()?;
     check_ranges(a)?;
+    if a.runup.runup {
+        // The unbalance response needs the supports' damping: loaded with it.
+        let rotor = a.rotor.load_with_damping()?;
+        let acquisition = (a.fs, a.duration, a.noise_db, a.seed);
+        return super::runup::synth_runup(&rotor, &a.runup, acquisition, &a.out, output_format(a)?);
+    }
+    let rotor = a.rotor.load()?;
+    let (Some(hit), Some(response)) = (&a.hit, &a.response) else {
+        return Err(UsageError("--hit and --response are required without --runup".into()).into());
+    };
     let terms = modal_terms(
         &rotor,
-        &a.hit,
-        &a.response,
+        hit,
+        response,
         a.modes,
         a.frequencies.as_deref(),
         &a.damping,
@@ -98,8 +119,8 @@ pub fn run(a: &SynthArgs) -> Result<()> {
             .map(|t| format!("{:.1} Hz", t.frequency_hz))
             .collect::<Vec<_>>()
             .join(", "),
-        at(&a.hit),
-        at(&a.response)
+        at(hit),
+        at(response)
     );
     Ok(())
 }

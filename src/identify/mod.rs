@@ -3,6 +3,7 @@
 //! space within positive bounds by multi-start Levenberg–Marquardt, with standard errors,
 //! correlations, singular values and the alternative optima other starts reached.
 
+mod criticals;
 mod evaluate;
 mod fit;
 mod lm;
@@ -15,6 +16,11 @@ mod unpaired;
 mod warnings;
 mod weight;
 
+pub use criticals::{
+    compare_bode, identify_from_criticals, model_af, model_criticals, nearest_critical,
+    read_measured_criticals, BodeComparison, CriticalFit, CriticalPair, CriticalParameter,
+    MeasuredCriticalSpeed,
+};
 pub use fit::{identify, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};

@@ -240,6 +240,20 @@ pub fn indicators(
 /// # Errors
 /// [`PlotError`] when the SVG cannot be drawn or written.
 pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<(), PlotError> {
+    campbell_with(path, rotor, c, &[])
+}
+
+/// As [`campbell`], with `measured` points (rpm, Hz, label) beside the model's critical
+/// speeds: the critical speeds a run-up measured.
+///
+/// # Errors
+/// [`PlotError`] when the SVG cannot be drawn or written.
+pub fn campbell_with(
+    path: &Path,
+    rotor: &str,
+    c: &crate::model::Campbell,
+    measured: &[(f64, f64, String)],
+) -> Result<(), PlotError> {
     use crate::model::exact::Whirl;
     let rpm = c.speeds_rpm();
     // Per whirl line: its label, (rpm, Hz) points, dashed (backward), colour index.
@@ -310,6 +324,7 @@ pub fn campbell(path: &Path, rotor: &str, c: &crate::model::Campbell) -> Result<
     for (_, _, l) in &mut points {
         l.push_str(" rpm");
     }
+    points.extend(measured.iter().cloned());
     plot::lines_and_points(
         path,
         &format!(

@@ -10,5 +10,5 @@ mod write;
 
 pub use hammer::{simulate, HammerTest, ModalTerm, Simulated};
 pub use model::modal_terms;
-pub use runup::{simulate_runup, Runup, RunupSignals};
-pub use write::{write_csv, write_recording, OutputFormat};
+pub use runup::{model_runup, simulate_runup, Measure, ModelRunup, Runup, RunupSignals};
+pub use write::{write_channels, write_csv, write_recording, OutputFormat};

@@ -140,3 +140,90 @@ fn gauss(rng: &mut XorShift64Star) -> f64 {
     let (u1, u2) = (rng.next_open(), rng.next_open());
     (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
 }
+
+/// What a response channel of a model run-up measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Shaft displacement (proximity probes), m.
+    Displacement,
+    /// Acceleration (bearing-cap accelerometers), m/s²: −Ω² times the displacement phasor
+    /// (the quasi-static form leaves out the terms in dΩ/dt, which are small at run-up rates).
+    Acceleration,
+}
+
+/// A run-up of a rotor model: an unbalance, and X/Y channels at stations.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelRunup {
+    /// The unbalance.
+    pub unbalance: crate::model::Unbalance,
+    /// Where the X/Y pairs measure, m from the shaft's left end (nodes of the rotor).
+    pub positions_m: Vec<f64>,
+    /// What they measure.
+    pub measure: Measure,
+}
+
+/// Speeds of the response table: a step of at most 1 rpm (so that cubic interpolation
+/// between them is exact to ~1e-6 of the amplitude for a half-power band of 20 rpm or more).
+fn table_speeds(r: &Runup) -> Vec<f64> {
+    let (lo, hi) = (r.start_rpm.min(r.end_rpm), r.start_rpm.max(r.end_rpm));
+    let n = ((hi - lo).ceil() as usize).max(2) + 3;
+    (0..=n)
+        .map(|k| (lo - 1.0 + (hi - lo + 2.0) * k as f64 / n as f64).max(0.0) * PI / 30.0)
+        .collect()
+}
+
+/// Catmull–Rom interpolation of `table` (at `speeds`, uniform) at `w`.
+fn lookup(speeds: &[f64], table: &[Complex64], w: f64) -> Complex64 {
+    let h = speeds[1] - speeds[0];
+    let u = ((w - speeds[0]) / h).clamp(1.0, (speeds.len() - 3) as f64);
+    let i = u.floor() as usize;
+    let f = u - i as f64;
+    let (p0, p1, p2, p3) = (table[i - 1], table[i], table[i + 1], table[i + 2]);
+    p1 + (p2 - p0 + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3 + (p1 * 3.0 - p2 * 3.0 + p3 - p0) * f) * f)
+        * (0.5 * f)
+}
+
+/// A run-up of `rotor` with `m`'s unbalance: channel names (`x@M`, `y@M` per position), the
+/// recording. The 1× phasor of each pair is the exact unbalance response W(Ω) (x sees
+/// Re(W e^{iθ}), y sees Im(W e^{iθ}) = Re(−iW e^{iθ})), tabulated every rpm or less and
+/// interpolated.
+///
+/// # Errors
+/// As [`crate::model::unbalance_response`] (a position that is not a node, an undamped rotor
+/// at a critical speed).
+pub fn model_runup(
+    rotor: &crate::model::Rotor,
+    r: &Runup,
+    m: &ModelRunup,
+) -> Result<(Vec<String>, RunupSignals), crate::model::ModelError> {
+    use rayon::prelude::*;
+    let speeds = table_speeds(r);
+    let rows: Result<Vec<Vec<Complex64>>, _> = speeds
+        .par_chunks(64)
+        .map(|s| crate::model::unbalance_response(rotor, &m.unbalance, &m.positions_m, s))
+        .collect::<Result<Vec<_>, _>>()
+        .map(|v| v.into_iter().flatten().collect());
+    let rows = rows?;
+    let mut names = Vec::new();
+    let mut tables: Vec<Vec<Complex64>> = Vec::new();
+    for (j, x) in m.positions_m.iter().enumerate() {
+        for (axis, turn) in [("x", Complex64::new(1.0, 0.0)), ("y", Complex64::new(0.0, -1.0))] {
+            names.push(format!("{axis}@{x}"));
+            tables.push(
+                rows.iter()
+                    .zip(&speeds)
+                    .map(|(row, w)| match m.measure {
+                        Measure::Displacement => row[j] * turn,
+                        Measure::Acceleration => row[j] * turn * (-w * w),
+                    })
+                    .collect(),
+            );
+        }
+    }
+    let fns: Vec<Box<dyn Fn(f64) -> Complex64 + '_>> = tables
+        .iter()
+        .map(|t| Box::new(|w: f64| lookup(&speeds, t, w)) as Box<dyn Fn(f64) -> Complex64>)
+        .collect();
+    let refs: Vec<&dyn Fn(f64) -> Complex64> = fns.iter().map(|f| f.as_ref()).collect();
+    Ok((names, simulate_runup(r, &refs)))
+}

@@ -1,0 +1,502 @@
+use super::{FormatArg, UsageError};
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use rotormodal::identify::{compare_bode, model_criticals};
+use rotormodal::model::{Rotor, RotorSpec};
+use rotormodal::order::{
+    analyze_runup, CriticalOptions, RunupAnalysis, RunupOptions, TachKind, TachOptions,
+    TrackOptions,
+};
+use rotormodal::report::runup::{render, Against, RunupFile};
+use rotormodal::signal::io::{read, ForceChannel, Input, ReadOptions, Selector};
+use rotormodal::signal::{Recording, Role};
+use std::path::{Path, PathBuf};
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TachKindArg {
+    /// A pulse train (keyphasor notch, once-per-rev optical, toothed wheel).
+    Pulses,
+    /// The running speed itself, rpm.
+    Rpm,
+}
+
+#[derive(Args, Debug)]
+pub struct RunupArgs {
+    /// Run-up or coast-down recordings (any format `peaks` reads) with a tachometer channel and
+    /// response channels (proximity probes, accelerometers); each is analysed on its own.
+    #[arg(required = true, value_name = "FILE")]
+    files: Vec<PathBuf>,
+    /// The tachometer channel, by name or 0-based column (default: the channel named like
+    /// tach, keyphasor, kp, rpm or speed).
+    #[arg(long, value_name = "COL")]
+    tach: Option<String>,
+    /// What the tachometer carries (default: rpm for a channel named like rpm or speed,
+    /// else pulses).
+    #[arg(long, value_enum)]
+    tach_kind: Option<TachKindArg>,
+    /// Tachometer pulses per shaft revolution (1 for a keyphasor).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pulses_per_rev: usize,
+    /// Response channels, by name or column (default: every channel but the tachometer and
+    /// a time column).
+    #[arg(long, value_name = "COL", value_delimiter = ',')]
+    response: Vec<String>,
+    /// An X/Y probe pair among the response channels, by name (Y 90° from X in the direction
+    /// of rotation): forward and backward whirl from the full spectrum.
+    #[arg(long, value_name = "X,Y", value_delimiter = ',')]
+    probes: Option<Vec<String>>,
+    /// Orders to track (1 = once per revolution), each a multiple of 1/--revs-per-block.
+    #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "1")]
+    orders: Vec<f64>,
+    /// Revolutions per DFT block: order resolution 1/B, one point per B revolutions.
+    #[arg(long, default_value_t = 1, value_name = "B")]
+    revs_per_block: usize,
+    /// Operating speed, rpm, for the separation margins (API 684).
+    #[arg(long, allow_negative_numbers = true, value_name = "RPM")]
+    operating_rpm: Option<f64>,
+    /// Sample rate, Hz, for files that do not state it.
+    #[arg(long, allow_negative_numbers = true, value_name = "HZ")]
+    sample_rate: Option<f64>,
+    /// The rotor file of the machine (for --against and the Campbell figure).
+    #[arg(long, value_name = "ROTOR")]
+    rotor: Option<PathBuf>,
+    /// Override a number of the rotor file, as for the other commands. Repeatable.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    set: Vec<String>,
+    /// Compare the measured critical speeds with the model's (campbell's order lines) and,
+    /// with --unbalance, the model's unbalance response with the measured Bode data.
+    #[arg(long, requires = "rotor")]
+    against: bool,
+    /// Where the unbalance sits, m from the shaft's left end (a node of the rotor), for the
+    /// model's unbalance response (its amount and angle are fitted).
+    #[arg(long, allow_negative_numbers = true, value_name = "M", requires = "against")]
+    unbalance: Option<f64>,
+    /// Where a channel measures, m from the shaft's left end: COL=M (default: from a name
+    /// ending in `@M`, e.g. `x@3.14`). Repeatable.
+    #[arg(long, value_name = "COL=M")]
+    at: Vec<String>,
+    /// Write the figures into this directory: Bode, polar, order map, whirl of a probe pair,
+    /// and with --rotor the Campbell diagram with the measured critical speeds.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    format: FormatArg,
+}
+
+/// A tachometer by its name: a word of it (split at anything not a letter or digit).
+fn looks_like_tach(name: &str) -> Option<TachKind> {
+    let n = name.to_ascii_lowercase();
+    let words: Vec<&str> = n
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .collect();
+    if words.iter().any(|w| *w == "rpm" || w.starts_with("speed")) {
+        Some(TachKind::Rpm)
+    } else if words.iter().any(|w| {
+        ["tach", "keyphasor", "kp", "key", "once", "1prev", "trigger"]
+            .iter()
+            .any(|k| w.starts_with(k))
+    }) {
+        Some(TachKind::Pulses)
+    } else {
+        None
+    }
+}
+
+/// The recording with the tachometer as its one `Force`-role channel (the reader resolves a
+/// column index as for every command), its kind.
+fn read_runup(path: &Path, a: &RunupArgs) -> Result<(Recording, TachKind)> {
+    let mut options = ReadOptions {
+        sample_rate_hz: a.sample_rate,
+        force: ForceChannel::None,
+        response: a.response.iter().map(|s| Selector::parse(s)).collect(),
+        ..ReadOptions::default()
+    };
+    if let Some(t) = &a.tach {
+        options.force = ForceChannel::Channel(Selector::parse(t));
+    } else {
+        let Input::Time(rec) = read(path, &options)? else {
+            return Err(not_time(path));
+        };
+        let names: Vec<&str> = rec.channels.iter().map(|c| c.name.as_str()).collect();
+        let Some(c) = rec.channels.iter().find(|c| looks_like_tach(&c.name).is_some()) else {
+            return Err(UsageError(format!(
+                "{}: no tachometer channel: expected one named like tach, keyphasor, kp, rpm or speed, found {}; name it with --tach COL",
+                path.display(),
+                names.join(", ")
+            ))
+            .into());
+        };
+        options.force = ForceChannel::Channel(Selector::Name(c.name.clone()));
+    }
+    let Input::Time(rec) = read(path, &options)? else {
+        return Err(not_time(path));
+    };
+    let tach = rec.force().expect("the tachometer was asked for");
+    let kind = match a.tach_kind {
+        Some(TachKindArg::Pulses) => TachKind::Pulses,
+        Some(TachKindArg::Rpm) => TachKind::Rpm,
+        None => looks_like_tach(&tach.name).unwrap_or(TachKind::Pulses),
+    };
+    Ok((rec, kind))
+}
+
+fn not_time(path: &Path) -> anyhow::Error {
+    UsageError(format!(
+        "{}: holds FRFs, not time histories; a run-up needs the tachometer and responses sampled in time",
+        path.display()
+    ))
+    .into()
+}
+
+fn options(a: &RunupArgs, rec: &Recording, kind: TachKind) -> Result<RunupOptions> {
+    let responses: Vec<&str> = rec
+        .channels
+        .iter()
+        .filter(|c| c.role == Role::Response)
+        .map(|c| c.name.as_str())
+        .collect();
+    let probes = match &a.probes {
+        None => None,
+        Some(p) if p.len() == 2 => {
+            let find = |n: &str| {
+                responses
+                    .iter()
+                    .position(|r| r.eq_ignore_ascii_case(n.trim()))
+                    .ok_or_else(|| {
+                        UsageError(format!(
+                            "--probes: no response channel `{n}` in {}; the response channels are {}",
+                            rec.source,
+                            responses.join(", ")
+                        ))
+                    })
+            };
+            Some((find(&p[0])?, find(&p[1])?))
+        }
+        Some(p) => {
+            return Err(UsageError(format!(
+                "--probes: expected two channels X,Y, found {}",
+                p.len()
+            ))
+            .into())
+        }
+    };
+    if let Some(op) = a.operating_rpm {
+        if !(op.is_finite() && op > 0.0) {
+            return Err(UsageError(format!(
+                "--operating-rpm: expected a speed > 0 rpm, found {op}"
+            ))
+            .into());
+        }
+    }
+    Ok(RunupOptions {
+        tach: TachOptions {
+            pulses_per_rev: a.pulses_per_rev,
+            kind,
+        },
+        track: TrackOptions {
+            orders: a.orders.clone(),
+            revs_per_block: a.revs_per_block,
+            ..TrackOptions::default()
+        },
+        critical: CriticalOptions {
+            operating_rpm: a.operating_rpm,
+            ..CriticalOptions::default()
+        },
+        probes,
+    })
+}
+
+fn analyse(rec: &Recording, o: &RunupOptions) -> Result<RunupAnalysis> {
+    let tach = rec.force().expect("the tachometer");
+    let channels: Vec<(&str, &[f64])> = rec
+        .channels
+        .iter()
+        .filter(|c| c.role == Role::Response)
+        .map(|c| (c.name.as_str(), c.samples.as_slice()))
+        .collect();
+    if channels.is_empty() {
+        return Err(UsageError(format!(
+            "{}: no response channel beside the tachometer `{}`",
+            rec.source, tach.name
+        ))
+        .into());
+    }
+    Ok(
+        analyze_runup((&tach.name, &tach.samples), &channels, rec.sample_rate_hz, o)
+            .with_context(|| rec.source.clone())?,
+    )
+}
+
+fn load_rotor(a: &RunupArgs) -> Result<Option<Rotor>> {
+    let Some(path) = &a.rotor else {
+        return Ok(None);
+    };
+    let mut spec = RotorSpec::from_file(path)?;
+    for s in &a.set {
+        let (k, v) = s
+            .split_once('=')
+            .ok_or_else(|| UsageError(format!("--set {s}: expected PATH=VALUE")))?;
+        spec.set(k.trim(), v.trim())?;
+    }
+    Ok(Some(spec.build().with_context(|| path.display().to_string())?))
+}
+
+/// Where channel `name` measures: `--at NAME=M`, else a name ending in `@M`.
+fn position_of(a: &RunupArgs, name: &str) -> Result<Option<f64>> {
+    for s in &a.at {
+        let (k, v) = s
+            .split_once('=')
+            .ok_or_else(|| UsageError(format!("--at {s}: expected COL=M")))?;
+        if k.trim().eq_ignore_ascii_case(name) {
+            return Ok(Some(v.trim().parse().map_err(|_| {
+                UsageError(format!("--at {s}: `{v}` is not a number of metres"))
+            })?));
+        }
+    }
+    Ok(name.rsplit_once('@').and_then(|(_, m)| m.trim().parse().ok()))
+}
+
+fn against(
+    a: &RunupArgs,
+    rotor: &Rotor,
+    res: &RunupAnalysis,
+    probes_y: Option<usize>,
+) -> Result<Against> {
+    let top = res.profile.speeds_rpm().iter().fold(0.0_f64, |m, &v| m.max(v));
+    let model = model_criticals(rotor, &a.orders, top)?;
+    let mut notes = Vec::new();
+    let mut bode = Vec::new();
+    match a.unbalance {
+        None => notes.push("no model unbalance response: give --unbalance M (where the unbalance sits) to compare it with the measured Bode data".into()),
+        Some(u) => {
+            for (i, ch) in res.channels.iter().enumerate() {
+                let Some(x) = position_of(a, &ch.name)? else {
+                    notes.push(format!("channel `{}`: where it measures is not known (name it `NAME@M` or give --at {}=M): its Bode data is not compared", ch.name, ch.name));
+                    continue;
+                };
+                let k = ch.track.orders.iter().position(|n| (*n - 1.0).abs() < 1e-12);
+                let Some(k) = k else { break };
+                let pts: Vec<(f64, num_complex::Complex64)> = ch.track.points.iter().map(|p| (p.speed_rpm, p.phasors[k])).collect();
+                let y = probes_y == Some(i) || ch.name.to_ascii_lowercase().starts_with('y');
+                bode.push(compare_bode(rotor, &ch.name, (u, x), y, &pts, 160)?);
+            }
+        }
+    }
+    Ok(Against {
+        rotor: a.rotor.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+        model_critical_speeds: model,
+        bode,
+        notes,
+    })
+}
+
+fn campbell_figure(dir: &Path, stem: &str, rotor: &Rotor, res: &RunupAnalysis, orders: &[f64]) -> Result<PathBuf> {
+    use rotormodal::model::campbell::{campbell, CampbellOptions, RAD_S_PER_RPM};
+    let top = 1.15 * res.profile.speeds_rpm().iter().fold(0.0_f64, |m, &v| m.max(v));
+    let speeds: Vec<f64> = (0..=24).map(|k| top * RAD_S_PER_RPM * k as f64 / 24.0).collect();
+    let n_max = orders.iter().fold(1.0_f64, |m, &v| m.max(v));
+    let o = CampbellOptions {
+        fmax_hz: 1.3 * n_max * top / 60.0,
+        orders: orders.to_vec(),
+    };
+    let c = campbell(rotor, &speeds, &o, &|_, _| {})?;
+    let measured: Vec<(f64, f64, String)> = res
+        .channels
+        .iter()
+        .flat_map(|ch| ch.criticals.iter().filter(|k| k.amplification_factor.is_some()).map(move |k| (k.speed_rpm, k.order * k.speed_rpm / 60.0, format!("measured {} {:.0} rpm", ch.name, k.speed_rpm))))
+        .collect();
+    let p = dir.join(format!("{stem}-campbell.svg"));
+    rotormodal::report::figures::campbell_with(&p, rotor.name(), &c, &measured)?;
+    Ok(p)
+}
+
+pub fn run(a: &RunupArgs) -> Result<()> {
+    super::refuse_csv("runup", a.format)?;
+    let rotor = load_rotor(a)?;
+    if let Some(d) = &a.plot {
+        std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
+    }
+    let mut done = Vec::new();
+    for path in &a.files {
+        let (rec, kind) = read_runup(path, a)?;
+        let o = options(a, &rec, kind)?;
+        let res = analyse(&rec, &o)?;
+        let ag = match (&rotor, a.against) {
+            (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1))?),
+            _ => None,
+        };
+        if let Some(d) = &a.plot {
+            let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
+            let mut files = rotormodal::report::runup_figures(d, stem, &res, ag.as_ref())?;
+            if let Some(r) = &rotor {
+                files.push(campbell_figure(d, stem, r, &res, &a.orders)?);
+            }
+            for f in files {
+                if !super::progress::quiet() {
+                    eprintln!("wrote {}", f.display());
+                }
+            }
+        }
+        let units: Vec<String> = rec.channels.iter().filter(|c| c.role == Role::Response).map(|c| c.unit.clone()).collect();
+        let tach = rec.force().expect("the tachometer").name.clone();
+        done.push((rec.source.clone(), rec.sample_rate_hz, rec.duration_s(), tach, kind, units, res, ag));
+    }
+    let files: Vec<RunupFile> = done
+        .iter()
+        .map(|(file, fs, dur, tach, kind, units, res, ag)| RunupFile {
+            file: file.clone(),
+            sample_rate_hz: *fs,
+            duration_s: *dur,
+            tach_channel: tach.clone(),
+            tach_kind: *kind,
+            pulses_per_rev: a.pulses_per_rev,
+            units: units.clone(),
+            operating_rpm: a.operating_rpm,
+            analysis: res,
+            against: ag.clone(),
+        })
+        .collect();
+    super::emit(&render(&files, a.format.into())?)
+}
+
+/// `synth --runup`: the flags of a model's run-up or coast-down recording.
+#[derive(Args, Debug)]
+pub struct SynthRunupArgs {
+    /// Make a run-up or coast-down recording (keyphasor and X/Y channels) from the model's
+    /// exact unbalance response instead of a hammer test; needs --unbalance and --probe-at.
+    #[arg(long)]
+    pub runup: bool,
+    /// With --runup: the speed at the start and at the end, rpm (FROM > TO: a coast-down);
+    /// linear in time over --duration.
+    #[arg(long, value_name = "FROM:TO", default_value = "3600:300")]
+    pub rpm: String,
+    /// With --runup: the unbalance, M:KG_M[:DEG] (position m from the shaft's left end, a node
+    /// of the rotor; mass × eccentricity; heavy spot after the keyphasor mark, degrees).
+    #[arg(long, value_name = "M:KG_M[:DEG]")]
+    pub unbalance: Option<String>,
+    /// With --runup: positions of the X/Y pairs, m (nodes of the rotor: stations or section
+    /// ends); channels `x@M`, `y@M`.
+    #[arg(long, value_name = "M,...", value_delimiter = ',', allow_negative_numbers = true)]
+    pub probe_at: Vec<f64>,
+    /// With --runup: what the channels measure.
+    #[arg(long, value_enum, default_value_t = MeasureArg::Displacement)]
+    pub measure: MeasureArg,
+    /// With --runup: keyphasor pulses per revolution.
+    #[arg(long = "keyphasor-pulses", default_value_t = 1, value_name = "N")]
+    pub pulses_per_rev: usize,
+    /// With --runup: leave out keyphasor pulse K (0-based). Repeatable.
+    #[arg(long, value_name = "K")]
+    pub missing_pulse: Vec<usize>,
+    /// With --runup: add a spurious second pulse 0.4 pitch after pulse K. Repeatable.
+    #[arg(long, value_name = "K")]
+    pub doubled_pulse: Vec<usize>,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeasureArg {
+    /// Proximity probes: shaft displacement, m.
+    Displacement,
+    /// Accelerometers: m/s².
+    Acceleration,
+}
+
+fn parse_unbalance(s: &str) -> Result<rotormodal::model::Unbalance, UsageError> {
+    let bad = |why: &str| UsageError(format!("--unbalance {s}: {why}; expected M:KG_M[:DEG], e.g. 2.2105:0.002:0"));
+    let parts: Vec<f64> = s
+        .split(':')
+        .map(|p| p.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| bad("a field is not a number"))?;
+    if !(2..=3).contains(&parts.len()) {
+        return Err(bad(&format!("found {} field(s)", parts.len())));
+    }
+    if !(parts[1] > 0.0) {
+        return Err(bad("the amount must be > 0 kg m"));
+    }
+    Ok(rotormodal::model::Unbalance {
+        position_m: parts[0],
+        amount_kg_m: parts[1],
+        angle_deg: parts.get(2).copied().unwrap_or(0.0),
+    })
+}
+
+/// The run-up `synth --runup` describes, checked.
+fn synth_runup_spec(
+    r: &SynthRunupArgs,
+    (fs, duration, noise_db, seed): (f64, f64, Option<f64>, u64),
+) -> Result<(rotormodal::synth::Runup, rotormodal::synth::ModelRunup), UsageError> {
+    let (from, to) = r
+        .rpm
+        .split_once(':')
+        .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
+        .filter(|(a, b)| *a >= 0.0 && *b >= 0.0 && a != b && a.is_finite() && b.is_finite())
+        .ok_or_else(|| UsageError(format!("--rpm {}: expected FROM:TO, two different speeds >= 0 rpm", r.rpm)))?;
+    let unbalance = parse_unbalance(r.unbalance.as_deref().ok_or_else(|| {
+        UsageError("--runup needs --unbalance M:KG_M[:DEG]".into())
+    })?)?;
+    if r.probe_at.is_empty() {
+        return Err(UsageError("--runup needs --probe-at M[,M...] (where the X/Y pairs measure)".into()));
+    }
+    if r.pulses_per_rev == 0 {
+        return Err(UsageError("--keyphasor-pulses must be at least 1".into()));
+    }
+    // The keyphasor's edge is a twentieth of a pitch: at least 4 samples on it at the top speed.
+    let top_hz = from.max(to) / 60.0 * r.pulses_per_rev as f64;
+    if fs < 80.0 * top_hz {
+        return Err(UsageError(format!("--fs {fs}: expected at least 80 samples per keyphasor pitch at the top speed ({:.0} Hz)", 80.0 * top_hz)));
+    }
+    Ok((
+        rotormodal::synth::Runup {
+            start_rpm: from,
+            end_rpm: to,
+            duration_s: duration,
+            sample_rate_hz: fs,
+            pulses_per_rev: r.pulses_per_rev,
+            missing_pulses: r.missing_pulse.clone(),
+            doubled_pulses: r.doubled_pulse.clone(),
+            noise_db,
+            seed,
+        },
+        rotormodal::synth::ModelRunup {
+            unbalance,
+            positions_m: r.probe_at.clone(),
+            measure: match r.measure {
+                MeasureArg::Displacement => rotormodal::synth::Measure::Displacement,
+                MeasureArg::Acceleration => rotormodal::synth::Measure::Acceleration,
+            },
+        },
+    ))
+}
+
+/// Writes the run-up recording of `rotor` to `out`.
+pub fn synth_runup(
+    rotor: &Rotor,
+    r: &SynthRunupArgs,
+    acquisition: (f64, f64, Option<f64>, u64),
+    out: &Path,
+    format: rotormodal::synth::OutputFormat,
+) -> Result<()> {
+    let (spec, model) = synth_runup_spec(r, acquisition)?;
+    let (names, s) = rotormodal::synth::model_runup(rotor, &spec, &model)?;
+    let unit = match model.measure {
+        rotormodal::synth::Measure::Displacement => "m",
+        rotormodal::synth::Measure::Acceleration => "m/s^2",
+    };
+    let mut channels: Vec<(&str, &str, &[f64])> = vec![("keyphasor", "V", &s.keyphasor)];
+    for (n, x) in names.iter().zip(&s.channels) {
+        channels.push((n.as_str(), unit, x));
+    }
+    rotormodal::synth::write_channels(out, format, spec.sample_rate_hz, &channels)?;
+    eprintln!(
+        "wrote {}: {} s, {:.0} to {:.0} rpm, keyphasor and {} ({unit}), unbalance {} kg m at {} m",
+        out.display(),
+        spec.duration_s,
+        spec.start_rpm,
+        spec.end_rpm,
+        names.join(", "),
+        model.unbalance.amount_kg_m,
+        model.unbalance.position_m
+    );
+    Ok(())
+}

@@ -1,0 +1,436 @@
+//! Measured critical speeds against the model, and as data for identification: the model's
+//! critical speeds (the order lines of `campbell`), each measured critical paired with the
+//! model's of its order and whirl, the model's unbalance response fitted to a measured Bode
+//! plot, and bearing stiffness (and damping) fitted to measured criticals (and amplification
+//! factors) by Levenberg–Marquardt in log space.
+//!
+//! The model's amplification factor is 1/(2ζ) of its damped root at the critical, the
+//! half-power AF of a single mode (API 684's AF = N_c/(N₂ − N₁) → 1/(2ζ) for small ζ), so a
+//! damping parameter is identifiable only where the measured AF comes from a well-separated
+//! mode.
+
+use super::parameters::Parameter;
+use crate::model::campbell::{critical_speeds, CriticalSpeed, RAD_S_PER_RPM};
+use crate::model::{
+    unbalance_response, ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Unbalance, Whirl,
+};
+use crate::setting::Setting;
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use std::path::Path;
+
+/// A measured critical speed as identification data.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MeasuredCriticalSpeed {
+    /// Excitation order (1 = synchronous).
+    pub order: f64,
+    /// Peak speed, rpm.
+    pub speed_rpm: f64,
+    /// Its standard error, rpm.
+    pub speed_se_rpm: f64,
+    /// API 684 amplification factor, where both half-power points were measured.
+    pub amplification_factor: Option<f64>,
+    /// Its standard error.
+    pub amplification_factor_se: Option<f64>,
+    /// The whirl direction: backward only where a probe pair showed it.
+    pub whirl: Whirl,
+}
+
+/// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
+/// `critical_speeds`, or a top-level `critical_speeds` list).
+///
+/// # Errors
+/// [`ModelError::Io`] for an unreadable file; [`ModelError::BadSetting`] (measured) naming
+/// the entry for JSON that is not a run-up's, a speed that is not a positive number, or no
+/// critical speed at all.
+pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>, ModelError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+        path: path.display().to_string(),
+        source: e,
+    })?;
+    let name = path.display().to_string();
+    let bad = |what: String, found: String| {
+        ModelError::setting(Setting::Measured, format!(" {name}"), what, found)
+    };
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| bad("the JSON of `rotormodal runup --format json`".into(), e.to_string()))?;
+    let lists: Vec<&serde_json::Value> = match v.get("runups").and_then(|r| r.as_array()) {
+        Some(r) => r.iter().filter_map(|x| x.get("critical_speeds")).collect(),
+        None => v.get("critical_speeds").into_iter().collect(),
+    };
+    let mut out = Vec::new();
+    for (i, c) in lists.iter().flat_map(|l| l.as_array().into_iter().flatten()).enumerate() {
+        let num = |k: &str| c.get(k).and_then(serde_json::Value::as_f64);
+        let (Some(order), Some(speed)) = (num("order"), num("speed_rpm")) else {
+            return Err(bad(
+                format!("critical_speeds[{i}] with numbers `order` and `speed_rpm`"),
+                c.to_string(),
+            ));
+        };
+        if !(speed > 0.0 && speed.is_finite() && order > 0.0) {
+            return Err(bad(
+                format!("critical_speeds[{i}]: a positive speed_rpm and order"),
+                format!("{speed} rpm, order {order}"),
+            ));
+        }
+        let backward = c.get("whirl").and_then(|w| w.as_str()) == Some("backward");
+        out.push(MeasuredCriticalSpeed {
+            order,
+            speed_rpm: speed,
+            speed_se_rpm: num("speed_se_rpm").filter(|s| *s > 0.0).unwrap_or(1e-4 * speed),
+            amplification_factor: num("amplification_factor"),
+            amplification_factor_se: num("amplification_factor_se"),
+            whirl: if backward {
+                Whirl::Backward
+            } else {
+                Whirl::Forward
+            },
+        });
+    }
+    if out.is_empty() {
+        return Err(bad(
+            "at least one measured critical speed (`critical_speeds` of `rotormodal runup --format json`)".into(),
+            "none".into(),
+        ));
+    }
+    Ok(out)
+}
+
+/// The model's critical speeds of `orders` from rest to 1.15 × `top_rpm` (a 25-speed grid, the
+/// band up to the highest order line at the top speed).
+///
+/// # Errors
+/// As [`critical_speeds`].
+pub fn model_criticals(
+    rotor: &Rotor,
+    orders: &[f64],
+    top_rpm: f64,
+) -> Result<Vec<CriticalSpeed>, ModelError> {
+    let top = 1.15 * top_rpm * RAD_S_PER_RPM;
+    let speeds: Vec<f64> = (0..=24).map(|k| top * k as f64 / 24.0).collect();
+    let n_max = orders.iter().fold(1.0_f64, |a, &b| a.max(b));
+    critical_speeds(rotor, &speeds, orders, 1.05 * n_max * top / (2.0 * PI))
+}
+
+/// The model critical of `order` and `whirl` nearest `speed_rpm`.
+pub fn nearest_critical<'a>(
+    model: &'a [CriticalSpeed],
+    order: f64,
+    whirl: Whirl,
+    speed_rpm: f64,
+) -> Option<&'a CriticalSpeed> {
+    model
+        .iter()
+        .filter(|c| (c.order - order).abs() < 1e-9 && c.whirl == whirl)
+        .min_by(|a, b| {
+            (a.speed_rpm - speed_rpm)
+                .abs()
+                .total_cmp(&(b.speed_rpm - speed_rpm).abs())
+        })
+}
+
+/// The model's amplification factor at a critical: 1/(2ζ) of the damped root there (`None`
+/// for undamped supports).
+///
+/// # Errors
+/// [`ModelError::Numerical`] when the damped root cannot be found.
+pub fn model_af(rotor: &Rotor, c: &CriticalSpeed) -> Result<Option<f64>, ModelError> {
+    if !rotor.is_damped() {
+        return Ok(None);
+    }
+    let s = ExactSolver::spinning(rotor, c.speed_rad_s, c.whirl)?;
+    let nf = s.natural_frequencies(SearchLimit::Band {
+        fmin_hz: 0.0,
+        fmax_hz: 1.5 * c.frequency_hz,
+    })?;
+    let Some(u) = nf
+        .frequencies_hz
+        .iter()
+        .copied()
+        .min_by(|a, b| (a - c.frequency_hz).abs().total_cmp(&(b - c.frequency_hz).abs()))
+    else {
+        return Ok(None);
+    };
+    let z = s.damped_root(u)?.damping_ratio;
+    Ok((z > 0.0).then(|| 1.0 / (2.0 * z)))
+}
+
+/// The model's unbalance response fitted to one channel's measured 1× phasors.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct BodeComparison {
+    /// The channel.
+    pub channel: String,
+    /// Where it measures, m from the shaft's left end.
+    pub position_m: f64,
+    /// The unbalance (kg m) at the stated position that fits the measured phasors best in
+    /// least squares (the model's response is linear in it).
+    pub unbalance_kg_m: f64,
+    /// Its angle, degrees (heavy spot after the keyphasor mark, against the rotation).
+    pub unbalance_angle_deg: f64,
+    /// RMS of measured − fitted model phasors over the RMS of the measured ones, %.
+    pub residual_pct: f64,
+    /// The fitted model's amplitude at each compared speed: (rpm, amplitude, phase lag °).
+    pub model: Vec<(f64, f64, f64)>,
+}
+
+/// Fits the model's response at `position_m` to a unit unbalance at `unbalance_m` to
+/// `measured` (rpm, phasor), at most `max_points` of them evenly taken. A `y` channel sees
+/// Im(W e^{iθ}) = Re(−iW e^{iθ}).
+///
+/// # Errors
+/// As [`unbalance_response`].
+pub fn compare_bode(
+    rotor: &Rotor,
+    channel: &str,
+    (unbalance_m, position_m): (f64, f64),
+    y: bool,
+    measured: &[(f64, Complex64)],
+    max_points: usize,
+) -> Result<BodeComparison, ModelError> {
+    let step = measured.len().div_ceil(max_points.max(1)).max(1);
+    let pts: Vec<(f64, Complex64)> = measured.iter().step_by(step).copied().collect();
+    let speeds: Vec<f64> = pts.iter().map(|p| p.0 * RAD_S_PER_RPM).collect();
+    let unit = Unbalance {
+        position_m: unbalance_m,
+        amount_kg_m: 1.0,
+        angle_deg: 0.0,
+    };
+    let turn = if y {
+        Complex64::new(0.0, -1.0)
+    } else {
+        Complex64::new(1.0, 0.0)
+    };
+    let h: Vec<Complex64> = unbalance_response(rotor, &unit, &[position_m], &speeds)?
+        .into_iter()
+        .map(|r| r[0] * turn)
+        .collect();
+    let hh: f64 = h.iter().map(|z| z.norm_sqr()).sum();
+    let s = if hh > 0.0 {
+        h.iter().zip(&pts).map(|(z, p)| z.conj() * p.1).sum::<Complex64>() / hh
+    } else {
+        Complex64::new(0.0, 0.0)
+    };
+    let res: f64 = h.iter().zip(&pts).map(|(z, p)| (p.1 - s * z).norm_sqr()).sum();
+    let tot: f64 = pts.iter().map(|p| p.1.norm_sqr()).sum();
+    Ok(BodeComparison {
+        channel: channel.to_string(),
+        position_m,
+        unbalance_kg_m: s.norm(),
+        // The unbalance's force is U e^{−iβ}: its phasor's argument is −β.
+        unbalance_angle_deg: -s.arg().to_degrees(),
+        residual_pct: 100.0 * (res / tot.max(1e-300)).sqrt(),
+        model: h
+            .iter()
+            .zip(&pts)
+            .map(|(z, p)| (p.0, (s * z).norm(), -(s * z).arg().to_degrees()))
+            .collect(),
+    })
+}
+
+/// A fitted parameter.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CriticalParameter {
+    /// Its path.
+    pub path: String,
+    /// The fitted value, in the file's units.
+    pub value: f64,
+    /// Its standard error from the measured criticals' standard errors (linearised).
+    pub se: f64,
+    /// True where the fit ended on a bound (the standard error then means little).
+    pub at_bound: bool,
+}
+
+/// One measured critical against the fitted model.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CriticalPair {
+    /// The measured critical.
+    pub measured: MeasuredCriticalSpeed,
+    /// The model's of the same order and whirl nearest it, rpm.
+    pub model_rpm: f64,
+    /// (model − measured)/measured, %.
+    pub error_pct: f64,
+    /// The model's amplification factor there (damped supports).
+    pub model_af: Option<f64>,
+}
+
+/// The identification from measured critical speeds.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CriticalFit {
+    /// The parameters.
+    pub parameters: Vec<CriticalParameter>,
+    /// Each measured critical against the fitted model.
+    pub pairs: Vec<CriticalPair>,
+    /// χ² of the residuals weighted by their standard errors.
+    pub chi_squared: f64,
+    /// Its degrees of freedom (residuals − parameters).
+    pub degrees_of_freedom: usize,
+    /// Whether the amplification factors took part (a damping parameter is free).
+    pub uses_af: bool,
+    /// Iterations used; converged when a step moved every ln(parameter) by less than 1e-7.
+    pub iterations: usize,
+    /// True when converged within the iteration limit.
+    pub converged: bool,
+}
+
+struct CriticalProblem<'a> {
+    spec: RotorSpec,
+    params: &'a [Parameter],
+    measured: &'a [MeasuredCriticalSpeed],
+    uses_af: bool,
+    top_rpm: f64,
+}
+
+impl CriticalProblem<'_> {
+    fn rotor(&self, u: &[f64]) -> Result<Rotor, ModelError> {
+        let mut spec = self.spec.clone();
+        for (p, v) in self.params.iter().zip(u) {
+            spec.set(&p.path, &format!("{:?}", v.exp()))?;
+        }
+        spec.build()
+    }
+
+    /// Weighted residuals and the pairs at `u`.
+    fn residuals(&self, u: &[f64]) -> Result<(Vec<f64>, Vec<CriticalPair>), ModelError> {
+        let rotor = self.rotor(u)?;
+        let mut orders: Vec<f64> = self.measured.iter().map(|m| m.order).collect();
+        orders.sort_by(f64::total_cmp);
+        orders.dedup();
+        let model = model_criticals(&rotor, &orders, self.top_rpm)?;
+        let (mut r, mut pairs) = (Vec::new(), Vec::new());
+        for m in self.measured {
+            let c = nearest_critical(&model, m.order, m.whirl, m.speed_rpm).ok_or_else(|| {
+                ModelError::Numerical(format!(
+                    "the model has no {:?} critical speed of order {} below {:.0} rpm to pair with the measured one at {:.1} rpm",
+                    m.whirl, m.order, 1.15 * self.top_rpm, m.speed_rpm
+                ))
+            })?;
+            r.push((c.speed_rpm - m.speed_rpm) / m.speed_se_rpm);
+            let af = if self.uses_af { model_af(&rotor, c)? } else { None };
+            if let (Some(a), Some(ma), Some(se)) =
+                (af, m.amplification_factor, m.amplification_factor_se)
+            {
+                r.push((a - ma) / se.max(1e-6 * ma));
+            }
+            pairs.push(CriticalPair {
+                measured: m.clone(),
+                model_rpm: c.speed_rpm,
+                error_pct: 100.0 * (c.speed_rpm / m.speed_rpm - 1.0),
+                model_af: af,
+            });
+        }
+        Ok((r, pairs))
+    }
+
+    fn jacobian(&self, u: &[f64], r0: &[f64]) -> Result<DMatrix<f64>, ModelError> {
+        let h = 1e-4;
+        let mut j = DMatrix::zeros(r0.len(), u.len());
+        for k in 0..u.len() {
+            let mut v = u.to_vec();
+            v[k] += h;
+            let (r, _) = self.residuals(&v)?;
+            if r.len() != r0.len() {
+                return Err(ModelError::Numerical(
+                    "the model's amplification factors appear or vanish within a finite-difference step".into(),
+                ));
+            }
+            for i in 0..r0.len() {
+                j[(i, k)] = (r[i] - r0[i]) / h;
+            }
+        }
+        Ok(j)
+    }
+}
+
+/// Fits `params` of `spec` to the measured critical speeds (and, when a damping parameter —
+/// a path ending in `c_w` or `c_theta` — is free, the amplification factors): weighted least
+/// squares, r = (model − measured)/SE, in ln(parameter) within the bounds, from the file's
+/// values; at most `max_iterations` Levenberg–Marquardt steps.
+///
+/// # Errors
+/// [`ModelError`] for a path that is not a number of the file, no measured critical, more
+/// parameters than residuals, or a model with no critical to pair a measured one with.
+pub fn identify_from_criticals(
+    spec: &RotorSpec,
+    params: &[Parameter],
+    measured: &[MeasuredCriticalSpeed],
+    max_iterations: usize,
+) -> Result<CriticalFit, ModelError> {
+    let uses_af = params
+        .iter()
+        .any(|p| p.path.ends_with("c_w") || p.path.ends_with("c_theta"));
+    let top_rpm = measured.iter().fold(0.0_f64, |a, m| a.max(m.speed_rpm));
+    let mut spec = spec.clone();
+    let mut u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();
+    let (lo, hi): (Vec<f64>, Vec<f64>) = params.iter().map(|p| (p.lower.ln(), p.upper.ln())).unzip();
+    let problem = CriticalProblem {
+        spec,
+        params,
+        measured,
+        uses_af,
+        top_rpm,
+    };
+    let (mut r, _) = problem.residuals(&u)?;
+    if r.len() < params.len() {
+        return Err(ModelError::setting(
+            Setting::Free,
+            "",
+            format!("at most {} parameter(s): one per measured critical speed (and amplification factor)", r.len()),
+            params.len(),
+        ));
+    }
+    let cost = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
+    let (mut lambda, mut converged, mut iterations) = (1e-3, false, 0);
+    let mut j = problem.jacobian(&u, &r)?;
+    while iterations < max_iterations && !converged {
+        iterations += 1;
+        let jtj = j.transpose() * &j;
+        let g = j.transpose() * DVector::from_column_slice(&r);
+        let mut accepted = false;
+        for _ in 0..30 {
+            let mut a = jtj.clone();
+            for k in 0..u.len() {
+                a[(k, k)] += lambda * jtj[(k, k)].max(1e-12);
+            }
+            let Some(step) = a.lu().solve(&(-&g)) else { break };
+            let v: Vec<f64> = (0..u.len()).map(|k| (u[k] + step[k].clamp(-2.0, 2.0)).clamp(lo[k], hi[k])).collect();
+            let (rv, _) = problem.residuals(&v)?;
+            if rv.len() == r.len() && cost(&rv) <= cost(&r) {
+                let moved = (0..u.len()).map(|k| (v[k] - u[k]).abs()).fold(0.0, f64::max);
+                converged = moved < 1e-7 || cost(&r) - cost(&rv) <= 1e-12 * cost(&r);
+                (u, r, lambda, accepted) = (v, rv, lambda / 3.0, true);
+                break;
+            }
+            lambda *= 4.0;
+        }
+        if !accepted {
+            converged = true;
+            break;
+        }
+        j = problem.jacobian(&u, &r)?;
+    }
+    let (r, pairs) = problem.residuals(&u)?;
+    let cov = (j.transpose() * &j).try_inverse();
+    let parameters = params
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let value = u[k].exp();
+            CriticalParameter {
+                path: p.path.clone(),
+                value,
+                se: cov.as_ref().map_or(f64::NAN, |c| value * c[(k, k)].max(0.0).sqrt()),
+                at_bound: (u[k] - lo[k]).abs() < 1e-9 || (hi[k] - u[k]).abs() < 1e-9,
+            }
+        })
+        .collect();
+    Ok(CriticalFit {
+        parameters,
+        pairs,
+        chi_squared: cost(&r),
+        degrees_of_freedom: r.len() - params.len(),
+        uses_af,
+        iterations,
+        converged,
+    })
+}
