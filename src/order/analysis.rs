@@ -132,10 +132,38 @@ fn channel(
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    let criticals = without_leakage(criticals);
     Ok(ChannelRunup {
         name: name.to_string(),
         track,
         noise,
         criticals,
     })
+}
+
+/// Largest amplitude, relative to a 1× critical's peak, of another order's peak inside that
+/// critical's half-power band that is taken for leakage: a block's DFT of a 1× whose
+/// amplitude and speed change within the block spreads a little of it into the neighbouring
+/// orders (well under this share at the sweep rates the tracking resolves).
+const LEAKAGE_SHARE: f64 = 0.03;
+
+/// The criticals without other orders' peaks that are the leakage of a 1× critical.
+fn without_leakage(criticals: Vec<MeasuredCritical>) -> Vec<MeasuredCritical> {
+    let ones: Vec<MeasuredCritical> = criticals
+        .iter()
+        .filter(|c| (c.order - 1.0).abs() < 1e-12)
+        .cloned()
+        .collect();
+    criticals
+        .into_iter()
+        .filter(|c| {
+            (c.order - 1.0).abs() < 1e-12
+                || !ones.iter().any(|o| {
+                    let [lo, hi] = o.half_power_rpm;
+                    let (lo, hi) = (lo.unwrap_or(o.speed_rpm), hi.unwrap_or(o.speed_rpm));
+                    (lo..=hi).contains(&c.speed_rpm)
+                        && c.peak_amplitude < LEAKAGE_SHARE * o.peak_amplitude
+                })
+        })
+        .collect()
 }
