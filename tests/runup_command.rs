@@ -123,3 +123,42 @@ fn an_unusable_tachometer_and_missing_channels_are_clear_errors_with_exit_code_2
     let (code, _, err) = cli(&["runup", RECORDING, "--against"]);
     assert_eq!(code, Some(2), "{err}");
 }
+
+#[test]
+fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_within_its_standard_error(
+) {
+    // The coast-down was made with k_w = 1e9 N/m at both bearings; start the drive-end one
+    // 50 % off. The first critical moves by only 0.035 % per 1 % of this stiffness (a shaft
+    // bending mode on stiff bearings), so the probes' 0.1 % spread of peak speeds (other modes'
+    // shares differ from probe to probe) leaves it uncertain by about 5 %: asserted is that
+    // the truth is within two of the fit's standard errors, and that they say so.
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = vec!["runup", RECORDING, "--format", "json"];
+    let (code, json, err) = cli(&args);
+    assert_eq!(code, Some(0), "{err}");
+    let measured = dir.path().join("runup.json");
+    std::fs::write(&measured, json).unwrap();
+    let m = measured.display().to_string();
+    args = vec![
+        "identify",
+        "models/exciter-bearings.toml",
+        "--set",
+        "stations.0.k_w=1.5e9",
+        "--measured",
+        &m,
+        "--free",
+        "stations.0.k_w",
+        "--format",
+        "json",
+    ];
+    args.extend(DAMPING);
+    let v = cli_json(&args);
+    let p = &v["parameters"][0];
+    let (k, se) = (p["value"].as_f64().unwrap(), p["se"].as_f64().unwrap());
+    assert!(v["converged"].as_bool().unwrap());
+    assert!((k - 1e9).abs() < 2.0 * se, "{k} ± {se}");
+    assert!(se < 0.1 * k, "{k} ± {se}");
+    for q in v["pairs"].as_array().unwrap() {
+        assert!(q["error_pct"].as_f64().unwrap().abs() < 0.1, "{q}");
+    }
+}

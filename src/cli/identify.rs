@@ -37,7 +37,9 @@ pub struct IdentifyArgs {
     #[command(flatten)]
     rotor: RotorArgs,
     /// Measured frequencies: the JSON `peaks` prints, or a CSV/text list in Hz; with shapes
-    /// (for --pairing mac or --objective frequency+shape): a campaign's report.json.
+    /// (for --pairing mac or --objective frequency+shape): a campaign's report.json; or the
+    /// JSON `runup` prints: its measured critical speeds (and amplification factors, for a
+    /// free damping c_w or c_theta) against the model's.
     #[arg(long, value_name = "FILE")]
     measured: PathBuf,
     /// Free parameters, dotted paths as for --set (comma-separated or repeated).
@@ -70,6 +72,16 @@ pub struct IdentifyArgs {
 
 pub fn run(a: &IdentifyArgs) -> Result<()> {
     let mut spec = a.rotor.spec()?;
+    let bounds = parse_bounds(a)?;
+    let params: Vec<Parameter> = a
+        .free
+        .iter()
+        .map(|p| Parameter::new(&mut spec, p.trim(), bounds.get(p.trim()).copied()))
+        .collect::<Result<_, _>>()?;
+    // A run-up's measured critical speeds, not natural frequencies at rest.
+    if rotormodal::identify::is_runup_json(&a.measured) {
+        return super::runup::identify_criticals(&spec, &params, &a.measured, a.format);
+    }
     let with_shapes = a.pairing == PairingArg::Mac || a.objective == ObjectiveArg::FrequencyShape;
     let (measured, shapes) = if with_shapes {
         let (f, s) = rotormodal::freqlist::read_with_shapes(&a.measured)?;
@@ -77,12 +89,6 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
     } else {
         (rotormodal::freqlist::read(&a.measured)?, None)
     };
-    let bounds = parse_bounds(a)?;
-    let params: Vec<Parameter> = a
-        .free
-        .iter()
-        .map(|p| Parameter::new(&mut spec, p.trim(), bounds.get(p.trim()).copied()))
-        .collect::<Result<_, _>>()?;
     if a.starts == 0 {
         return Err(UsageError("--starts must be at least 1".into()).into());
     }

@@ -342,10 +342,72 @@ impl CriticalProblem<'_> {
     }
 }
 
+/// The state of the fit: ln(parameters), weighted residuals, their Jacobian.
+struct Iterate {
+    u: Vec<f64>,
+    r: Vec<f64>,
+    j: DMatrix<f64>,
+}
+
+fn cost(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum()
+}
+
+/// Levenberg–Marquardt from `x` within [lo, hi]: (iterations, converged).
+fn minimise(
+    problem: &CriticalProblem,
+    x: &mut Iterate,
+    (lo, hi): (&[f64], &[f64]),
+    max_iterations: usize,
+) -> Result<(usize, bool), ModelError> {
+    let n = x.u.len();
+    let mut lambda = 1e-3;
+    for it in 1..=max_iterations {
+        let jtj = x.j.transpose() * &x.j;
+        let g = x.j.transpose() * DVector::from_column_slice(&x.r);
+        let mut accepted = None;
+        // At most 30 trial steps, each with four times the damping of the last.
+        for _ in 0..30 {
+            let mut a = jtj.clone();
+            for k in 0..n {
+                a[(k, k)] += lambda * jtj[(k, k)].max(1e-12);
+            }
+            let Some(step) = a.lu().solve(&(-&g)) else {
+                break;
+            };
+            let v: Vec<f64> = (0..n)
+                .map(|k| (x.u[k] + step[k].clamp(-2.0, 2.0)).clamp(lo[k], hi[k]))
+                .collect();
+            let (rv, _) = problem.residuals(&v)?;
+            if rv.len() == x.r.len() && cost(&rv) <= cost(&x.r) {
+                accepted = Some((v, rv));
+                break;
+            }
+            lambda *= 4.0;
+        }
+        let Some((v, rv)) = accepted else {
+            return Ok((it, true));
+        };
+        let moved = (0..n).map(|k| (v[k] - x.u[k]).abs()).fold(0.0, f64::max);
+        let done = moved < 1e-7 || cost(&x.r) - cost(&rv) <= 1e-12 * cost(&x.r);
+        lambda /= 3.0;
+        x.j = problem.jacobian(&v, &rv)?;
+        (x.u, x.r) = (v, rv);
+        if done {
+            return Ok((it, true));
+        }
+    }
+    Ok((max_iterations, false))
+}
+
 /// Fits `params` of `spec` to the measured critical speeds (and, when a damping parameter —
 /// a path ending in `c_w` or `c_theta` — is free, the amplification factors): weighted least
 /// squares, r = (model − measured)/SE, in ln(parameter) within the bounds, from the file's
-/// values; at most `max_iterations` Levenberg–Marquardt steps.
+/// values; at most `max_iterations` Levenberg–Marquardt steps. Each measured critical is
+/// paired, at every step, with the model's of its order and whirl nearest it. The standard
+/// errors are the linearised ones, scaled by √(χ²/dof) where that exceeds 1 (the measured
+/// criticals' standard errors cover their noise, not the differences between probes that
+/// see other modes beside the critical one).
 ///
 /// # Errors
 /// [`ModelError`] for a path that is not a number of the file, no measured critical, more
@@ -361,8 +423,9 @@ pub fn identify_from_criticals(
         .any(|p| p.path.ends_with("c_w") || p.path.ends_with("c_theta"));
     let top_rpm = measured.iter().fold(0.0_f64, |a, m| a.max(m.speed_rpm));
     let mut spec = spec.clone();
-    let mut u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();
-    let (lo, hi): (Vec<f64>, Vec<f64>) = params.iter().map(|p| (p.lower.ln(), p.upper.ln())).unzip();
+    let u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();
+    let (lo, hi): (Vec<f64>, Vec<f64>) =
+        params.iter().map(|p| (p.lower.ln(), p.upper.ln())).unzip();
     let problem = CriticalProblem {
         spec,
         params,
@@ -370,7 +433,7 @@ pub fn identify_from_criticals(
         uses_af,
         top_rpm,
     };
-    let (mut r, _) = problem.residuals(&u)?;
+    let (r, _) = problem.residuals(&u)?;
     if r.len() < params.len() {
         return Err(ModelError::setting(
             Setting::Free,
@@ -379,58 +442,45 @@ pub fn identify_from_criticals(
             params.len(),
         ));
     }
-    let cost = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
-    let (mut lambda, mut converged, mut iterations) = (1e-3, false, 0);
-    let mut j = problem.jacobian(&u, &r)?;
-    while iterations < max_iterations && !converged {
-        iterations += 1;
-        let jtj = j.transpose() * &j;
-        let g = j.transpose() * DVector::from_column_slice(&r);
-        let mut accepted = false;
-        for _ in 0..30 {
-            let mut a = jtj.clone();
-            for k in 0..u.len() {
-                a[(k, k)] += lambda * jtj[(k, k)].max(1e-12);
-            }
-            let Some(step) = a.lu().solve(&(-&g)) else { break };
-            let v: Vec<f64> = (0..u.len()).map(|k| (u[k] + step[k].clamp(-2.0, 2.0)).clamp(lo[k], hi[k])).collect();
-            let (rv, _) = problem.residuals(&v)?;
-            if rv.len() == r.len() && cost(&rv) <= cost(&r) {
-                let moved = (0..u.len()).map(|k| (v[k] - u[k]).abs()).fold(0.0, f64::max);
-                converged = moved < 1e-7 || cost(&r) - cost(&rv) <= 1e-12 * cost(&r);
-                (u, r, lambda, accepted) = (v, rv, lambda / 3.0, true);
-                break;
-            }
-            lambda *= 4.0;
-        }
-        if !accepted {
-            converged = true;
-            break;
-        }
-        j = problem.jacobian(&u, &r)?;
-    }
-    let (r, pairs) = problem.residuals(&u)?;
-    let cov = (j.transpose() * &j).try_inverse();
+    let j = problem.jacobian(&u, &r)?;
+    let mut x = Iterate { u, r, j };
+    let (iterations, converged) = minimise(&problem, &mut x, (&lo, &hi), max_iterations)?;
+    let (_, pairs) = problem.residuals(&x.u)?;
+    let dof = x.r.len() - params.len();
+    let chi2 = cost(&x.r);
+    let birge = if dof > 0 { (chi2 / dof as f64).max(1.0) } else { 1.0 };
+    let cov = (x.j.transpose() * &x.j).try_inverse();
     let parameters = params
         .iter()
         .enumerate()
         .map(|(k, p)| {
-            let value = u[k].exp();
+            let value = x.u[k].exp();
             CriticalParameter {
                 path: p.path.clone(),
                 value,
-                se: cov.as_ref().map_or(f64::NAN, |c| value * c[(k, k)].max(0.0).sqrt()),
-                at_bound: (u[k] - lo[k]).abs() < 1e-9 || (hi[k] - u[k]).abs() < 1e-9,
+                se: cov
+                    .as_ref()
+                    .map_or(f64::NAN, |c| value * (birge * c[(k, k)]).max(0.0).sqrt()),
+                at_bound: (x.u[k] - lo[k]).abs() < 1e-9 || (hi[k] - x.u[k]).abs() < 1e-9,
             }
         })
         .collect();
     Ok(CriticalFit {
         parameters,
         pairs,
-        chi_squared: cost(&r),
-        degrees_of_freedom: r.len() - params.len(),
+        chi_squared: chi2,
+        degrees_of_freedom: dof,
         uses_af,
         iterations,
         converged,
     })
+}
+
+/// True when `path` holds the JSON of `rotormodal runup` (a `runups` or `critical_speeds`
+/// key near its start) rather than a list of natural frequencies.
+pub fn is_runup_json(path: &Path) -> bool {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .is_some_and(|v| v.get("runups").is_some() || v.get("critical_speeds").is_some())
 }

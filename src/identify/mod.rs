@@ -17,7 +17,7 @@ mod warnings;
 mod weight;
 
 pub use criticals::{
-    compare_bode, identify_from_criticals, model_af, model_criticals, nearest_critical,
+    compare_bode, identify_from_criticals, is_runup_json, model_af, model_criticals, nearest_critical,
     read_measured_criticals, BodeComparison, CriticalFit, CriticalPair, CriticalParameter,
     MeasuredCriticalSpeed,
 };
