@@ -66,7 +66,9 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("runup");
     g.sample_size(10);
     g.bench_function("coastdown_60s_4ch_25k6", |b| {
-        b.iter(|| analyze_runup(("keyphasor", &s.keyphasor), &channels, r.sample_rate_hz, &o).unwrap())
+        b.iter(|| {
+            analyze_runup(("keyphasor", &s.keyphasor), &channels, r.sample_rate_hz, &o).unwrap()
+        })
     });
     g.finish();
 }

@@ -6,12 +6,7 @@ mod common;
 use common::{cli, cli_json, repo};
 
 const RECORDING: &str = "recordings/exciter-runup/coastdown.wav";
-const DAMPING: [&str; 4] = [
-    "--set",
-    "stations.0.c_w=3e6",
-    "--set",
-    "stations.1.c_w=3e6",
-];
+const DAMPING: [&str; 4] = ["--set", "stations.0.c_w=3e6", "--set", "stations.1.c_w=3e6"];
 
 #[test]
 fn the_shipped_coastdown_is_regenerated_byte_for_byte_by_its_readme_command() {
@@ -30,7 +25,10 @@ fn the_shipped_coastdown_is_regenerated_byte_for_byte_by_its_readme_command() {
     assert_eq!(code, Some(0), "{err}");
     let made = std::fs::read(&out).unwrap();
     let shipped = std::fs::read(repo(RECORDING)).unwrap();
-    assert!(made == shipped, "the regenerated recording differs from the shipped one");
+    assert!(
+        made == shipped,
+        "the regenerated recording differs from the shipped one"
+    );
 }
 
 #[test]
@@ -110,7 +108,10 @@ fn an_unusable_tachometer_and_missing_channels_are_clear_errors_with_exit_code_2
     let f = noise_csv(dir.path());
     let (code, _, err) = cli(&["runup", &f]);
     assert_eq!(code, Some(2));
-    assert!(err.contains("no tachometer channel") && err.contains("--tach"), "{err}");
+    assert!(
+        err.contains("no tachometer channel") && err.contains("--tach"),
+        "{err}"
+    );
     let (code, _, err) = cli(&["runup", &f, "--tach", "a"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("tachometer channel `a`: unusable"), "{err}");

@@ -55,5 +55,8 @@ fn a_position_off_the_nodes_is_refused_with_the_nodes_listed() {
     let e = unbalance_response(&rotor, &u, &[0.5], &[100.0])
         .unwrap_err()
         .to_string();
-    assert!(e.contains("unbalance position") && e.contains("0.5000"), "{e}");
+    assert!(
+        e.contains("unbalance position") && e.contains("0.5000"),
+        "{e}"
+    );
 }

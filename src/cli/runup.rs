@@ -69,7 +69,12 @@ pub struct RunupArgs {
     against: bool,
     /// Where the unbalance sits, m from the shaft's left end (a node of the rotor), for the
     /// model's unbalance response (its amount and angle are fitted).
-    #[arg(long, allow_negative_numbers = true, value_name = "M", requires = "against")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "M",
+        requires = "against"
+    )]
     unbalance: Option<f64>,
     /// Where a channel measures, m from the shaft's left end: COL=M (default: from a name
     /// ending in `@M`, e.g. `x@3.14`). Repeatable.
@@ -119,7 +124,11 @@ fn read_runup(path: &Path, a: &RunupArgs) -> Result<(Recording, TachKind)> {
             return Err(not_time(path));
         };
         let names: Vec<&str> = rec.channels.iter().map(|c| c.name.as_str()).collect();
-        let Some(c) = rec.channels.iter().find(|c| looks_like_tach(&c.name).is_some()) else {
+        let Some(c) = rec
+            .channels
+            .iter()
+            .find(|c| looks_like_tach(&c.name).is_some())
+        else {
             return Err(UsageError(format!(
                 "{}: no tachometer channel: expected one named like tach, keyphasor, kp, rpm or speed, found {}; name it with --tach COL",
                 path.display(),
@@ -222,10 +231,13 @@ fn analyse(rec: &Recording, o: &RunupOptions) -> Result<RunupAnalysis> {
         ))
         .into());
     }
-    Ok(
-        analyze_runup((&tach.name, &tach.samples), &channels, rec.sample_rate_hz, o)
-            .with_context(|| rec.source.clone())?,
+    Ok(analyze_runup(
+        (&tach.name, &tach.samples),
+        &channels,
+        rec.sample_rate_hz,
+        o,
     )
+    .with_context(|| rec.source.clone())?)
 }
 
 fn load_rotor(a: &RunupArgs) -> Result<Option<Rotor>> {
@@ -239,7 +251,9 @@ fn load_rotor(a: &RunupArgs) -> Result<Option<Rotor>> {
             .ok_or_else(|| UsageError(format!("--set {s}: expected PATH=VALUE")))?;
         spec.set(k.trim(), v.trim())?;
     }
-    Ok(Some(spec.build().with_context(|| path.display().to_string())?))
+    Ok(Some(
+        spec.build().with_context(|| path.display().to_string())?,
+    ))
 }
 
 /// Where channel `name` measures: `--at NAME=M`, else a name ending in `@M`.
@@ -254,7 +268,9 @@ fn position_of(a: &RunupArgs, name: &str) -> Result<Option<f64>> {
             })?));
         }
     }
-    Ok(name.rsplit_once('@').and_then(|(_, m)| m.trim().parse().ok()))
+    Ok(name
+        .rsplit_once('@')
+        .and_then(|(_, m)| m.trim().parse().ok()))
 }
 
 fn against(
@@ -263,7 +279,11 @@ fn against(
     res: &RunupAnalysis,
     probes_y: Option<usize>,
 ) -> Result<Against> {
-    let top = res.profile.speeds_rpm().iter().fold(0.0_f64, |m, &v| m.max(v));
+    let top = res
+        .profile
+        .speeds_rpm()
+        .iter()
+        .fold(0.0_f64, |m, &v| m.max(v));
     let model = model_criticals(rotor, &a.orders, top)?;
     let mut notes = Vec::new();
     let mut bode = Vec::new();
@@ -284,17 +304,34 @@ fn against(
         }
     }
     Ok(Against {
-        rotor: a.rotor.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+        rotor: a
+            .rotor
+            .as_ref()
+            .map(|p| p.display().to_string())
+            .unwrap_or_default(),
         model_critical_speeds: model,
         bode,
         notes,
     })
 }
 
-fn campbell_figure(dir: &Path, stem: &str, rotor: &Rotor, res: &RunupAnalysis, orders: &[f64]) -> Result<PathBuf> {
+fn campbell_figure(
+    dir: &Path,
+    stem: &str,
+    rotor: &Rotor,
+    res: &RunupAnalysis,
+    orders: &[f64],
+) -> Result<PathBuf> {
     use rotormodal::model::campbell::{campbell, CampbellOptions, RAD_S_PER_RPM};
-    let top = 1.15 * res.profile.speeds_rpm().iter().fold(0.0_f64, |m, &v| m.max(v));
-    let speeds: Vec<f64> = (0..=24).map(|k| top * RAD_S_PER_RPM * k as f64 / 24.0).collect();
+    let top = 1.15
+        * res
+            .profile
+            .speeds_rpm()
+            .iter()
+            .fold(0.0_f64, |m, &v| m.max(v));
+    let speeds: Vec<f64> = (0..=24)
+        .map(|k| top * RAD_S_PER_RPM * k as f64 / 24.0)
+        .collect();
     let n_max = orders.iter().fold(1.0_f64, |m, &v| m.max(v));
     let o = CampbellOptions {
         fmax_hz: 1.3 * n_max * top / 60.0,
@@ -304,7 +341,18 @@ fn campbell_figure(dir: &Path, stem: &str, rotor: &Rotor, res: &RunupAnalysis, o
     let measured: Vec<(f64, f64, String)> = res
         .channels
         .iter()
-        .flat_map(|ch| ch.criticals.iter().filter(|k| k.amplification_factor.is_some()).map(move |k| (k.speed_rpm, k.order * k.speed_rpm / 60.0, format!("measured {} {:.0} rpm", ch.name, k.speed_rpm))))
+        .flat_map(|ch| {
+            ch.criticals
+                .iter()
+                .filter(|k| k.amplification_factor.is_some())
+                .map(move |k| {
+                    (
+                        k.speed_rpm,
+                        k.order * k.speed_rpm / 60.0,
+                        format!("measured {} {:.0} rpm", ch.name, k.speed_rpm),
+                    )
+                })
+        })
         .collect();
     let p = dir.join(format!("{stem}-campbell.svg"));
     rotormodal::report::figures::campbell_with(&p, rotor.name(), &c, &measured)?;
@@ -338,9 +386,23 @@ pub fn run(a: &RunupArgs) -> Result<()> {
                 }
             }
         }
-        let units: Vec<String> = rec.channels.iter().filter(|c| c.role == Role::Response).map(|c| c.unit.clone()).collect();
+        let units: Vec<String> = rec
+            .channels
+            .iter()
+            .filter(|c| c.role == Role::Response)
+            .map(|c| c.unit.clone())
+            .collect();
         let tach = rec.force().expect("the tachometer").name.clone();
-        done.push((rec.source.clone(), rec.sample_rate_hz, rec.duration_s(), tach, kind, units, res, ag));
+        done.push((
+            rec.source.clone(),
+            rec.sample_rate_hz,
+            rec.duration_s(),
+            tach,
+            kind,
+            units,
+            res,
+            ag,
+        ));
     }
     let files: Vec<RunupFile> = done
         .iter()
@@ -377,7 +439,12 @@ pub struct SynthRunupArgs {
     pub unbalance: Option<String>,
     /// With --runup: positions of the X/Y pairs, m (nodes of the rotor: stations or section
     /// ends); channels `x@M`, `y@M`.
-    #[arg(long, value_name = "M,...", value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "M,...",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
     pub probe_at: Vec<f64>,
     /// With --runup: what the channels measure.
     #[arg(long, value_enum, default_value_t = MeasureArg::Displacement)]
@@ -402,7 +469,11 @@ pub enum MeasureArg {
 }
 
 fn parse_unbalance(s: &str) -> Result<rotormodal::model::Unbalance, UsageError> {
-    let bad = |why: &str| UsageError(format!("--unbalance {s}: {why}; expected M:KG_M[:DEG], e.g. 2.2105:0.002:0"));
+    let bad = |why: &str| {
+        UsageError(format!(
+            "--unbalance {s}: {why}; expected M:KG_M[:DEG], e.g. 2.2105:0.002:0"
+        ))
+    };
     let parts: Vec<f64> = s
         .split(':')
         .map(|p| p.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
@@ -431,12 +502,21 @@ fn synth_runup_spec(
         .split_once(':')
         .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
         .filter(|(a, b)| *a >= 0.0 && *b >= 0.0 && a != b && a.is_finite() && b.is_finite())
-        .ok_or_else(|| UsageError(format!("--rpm {}: expected FROM:TO, two different speeds >= 0 rpm", r.rpm)))?;
-    let unbalance = parse_unbalance(r.unbalance.as_deref().ok_or_else(|| {
-        UsageError("--runup needs --unbalance M:KG_M[:DEG]".into())
-    })?)?;
+        .ok_or_else(|| {
+            UsageError(format!(
+                "--rpm {}: expected FROM:TO, two different speeds >= 0 rpm",
+                r.rpm
+            ))
+        })?;
+    let unbalance = parse_unbalance(
+        r.unbalance
+            .as_deref()
+            .ok_or_else(|| UsageError("--runup needs --unbalance M:KG_M[:DEG]".into()))?,
+    )?;
     if r.probe_at.is_empty() {
-        return Err(UsageError("--runup needs --probe-at M[,M...] (where the X/Y pairs measure)".into()));
+        return Err(UsageError(
+            "--runup needs --probe-at M[,M...] (where the X/Y pairs measure)".into(),
+        ));
     }
     if r.pulses_per_rev == 0 {
         return Err(UsageError("--keyphasor-pulses must be at least 1".into()));
@@ -526,7 +606,16 @@ pub fn identify_criticals(
             if q.at_bound { "yes" } else { "" }.into(),
         ]);
     }
-    let mut t = Table::new(&["order", "whirl", "measured_rpm", "se_rpm", "model_rpm", "error_pct", "AF", "model_AF"]);
+    let mut t = Table::new(&[
+        "order",
+        "whirl",
+        "measured_rpm",
+        "se_rpm",
+        "model_rpm",
+        "error_pct",
+        "AF",
+        "model_AF",
+    ]);
     for q in &fit.pairs {
         t.push(vec![
             format!("{}", q.measured.order),
@@ -535,7 +624,9 @@ pub fn identify_criticals(
             format!("{:.2}", q.measured.speed_se_rpm),
             format!("{:.2}", q.model_rpm),
             format!("{:+.3}", q.error_pct),
-            q.measured.amplification_factor.map_or("-".into(), |v| format!("{v:.2}")),
+            q.measured
+                .amplification_factor
+                .map_or("-".into(), |v| format!("{v:.2}")),
             q.model_af.map_or("-".into(), |v| format!("{v:.2}")),
         ]);
     }

@@ -53,14 +53,22 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
     let bad = |what: String, found: String| {
         ModelError::setting(Setting::Measured, format!(" {name}"), what, found)
     };
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| bad("the JSON of `rotormodal runup --format json`".into(), e.to_string()))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+        bad(
+            "the JSON of `rotormodal runup --format json`".into(),
+            e.to_string(),
+        )
+    })?;
     let lists: Vec<&serde_json::Value> = match v.get("runups").and_then(|r| r.as_array()) {
         Some(r) => r.iter().filter_map(|x| x.get("critical_speeds")).collect(),
         None => v.get("critical_speeds").into_iter().collect(),
     };
     let mut out = Vec::new();
-    for (i, c) in lists.iter().flat_map(|l| l.as_array().into_iter().flatten()).enumerate() {
+    for (i, c) in lists
+        .iter()
+        .flat_map(|l| l.as_array().into_iter().flatten())
+        .enumerate()
+    {
         let num = |k: &str| c.get(k).and_then(serde_json::Value::as_f64);
         let (Some(order), Some(speed)) = (num("order"), num("speed_rpm")) else {
             return Err(bad(
@@ -78,7 +86,9 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
         out.push(MeasuredCriticalSpeed {
             order,
             speed_rpm: speed,
-            speed_se_rpm: num("speed_se_rpm").filter(|s| *s > 0.0).unwrap_or(1e-4 * speed),
+            speed_se_rpm: num("speed_se_rpm")
+                .filter(|s| *s > 0.0)
+                .unwrap_or(1e-4 * speed),
             amplification_factor: num("amplification_factor"),
             amplification_factor_se: num("amplification_factor_se"),
             whirl: if backward {
@@ -144,12 +154,11 @@ pub fn model_af(rotor: &Rotor, c: &CriticalSpeed) -> Result<Option<f64>, ModelEr
         fmin_hz: 0.0,
         fmax_hz: 1.5 * c.frequency_hz,
     })?;
-    let Some(u) = nf
-        .frequencies_hz
-        .iter()
-        .copied()
-        .min_by(|a, b| (a - c.frequency_hz).abs().total_cmp(&(b - c.frequency_hz).abs()))
-    else {
+    let Some(u) = nf.frequencies_hz.iter().copied().min_by(|a, b| {
+        (a - c.frequency_hz)
+            .abs()
+            .total_cmp(&(b - c.frequency_hz).abs())
+    }) else {
         return Ok(None);
     };
     let z = s.damped_root(u)?.damping_ratio;
@@ -207,11 +216,19 @@ pub fn compare_bode(
         .collect();
     let hh: f64 = h.iter().map(|z| z.norm_sqr()).sum();
     let s = if hh > 0.0 {
-        h.iter().zip(&pts).map(|(z, p)| z.conj() * p.1).sum::<Complex64>() / hh
+        h.iter()
+            .zip(&pts)
+            .map(|(z, p)| z.conj() * p.1)
+            .sum::<Complex64>()
+            / hh
     } else {
         Complex64::new(0.0, 0.0)
     };
-    let res: f64 = h.iter().zip(&pts).map(|(z, p)| (p.1 - s * z).norm_sqr()).sum();
+    let res: f64 = h
+        .iter()
+        .zip(&pts)
+        .map(|(z, p)| (p.1 - s * z).norm_sqr())
+        .sum();
     let tot: f64 = pts.iter().map(|p| p.1.norm_sqr()).sum();
     Ok(BodeComparison {
         channel: channel.to_string(),
@@ -306,7 +323,11 @@ impl CriticalProblem<'_> {
                 ))
             })?;
             r.push((c.speed_rpm - m.speed_rpm) / m.speed_se_rpm);
-            let af = if self.uses_af { model_af(&rotor, c)? } else { None };
+            let af = if self.uses_af {
+                model_af(&rotor, c)?
+            } else {
+                None
+            };
             if let (Some(a), Some(ma), Some(se)) =
                 (af, m.amplification_factor, m.amplification_factor_se)
             {
@@ -448,7 +469,11 @@ pub fn identify_from_criticals(
     let (_, pairs) = problem.residuals(&x.u)?;
     let dof = x.r.len() - params.len();
     let chi2 = cost(&x.r);
-    let birge = if dof > 0 { (chi2 / dof as f64).max(1.0) } else { 1.0 };
+    let birge = if dof > 0 {
+        (chi2 / dof as f64).max(1.0)
+    } else {
+        1.0
+    };
     let cov = (x.j.transpose() * &x.j).try_inverse();
     let parameters = params
         .iter()

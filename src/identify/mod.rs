@@ -17,9 +17,9 @@ mod warnings;
 mod weight;
 
 pub use criticals::{
-    compare_bode, identify_from_criticals, is_runup_json, model_af, model_criticals, nearest_critical,
-    read_measured_criticals, BodeComparison, CriticalFit, CriticalPair, CriticalParameter,
-    MeasuredCriticalSpeed,
+    compare_bode, identify_from_criticals, is_runup_json, model_af, model_criticals,
+    nearest_critical, read_measured_criticals, BodeComparison, CriticalFit, CriticalPair,
+    CriticalParameter, MeasuredCriticalSpeed,
 };
 pub use fit::{identify, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};

@@ -590,7 +590,11 @@ pub fn critical_speeds(
     let mut out = Vec::new();
     for &order in orders {
         if !(order.is_finite() && order > 0.0) {
-            return Err(ModelError::invalid("orders", "an excitation order > 0", order));
+            return Err(ModelError::invalid(
+                "orders",
+                "an excitation order > 0",
+                order,
+            ));
         }
         for whirl in [Whirl::Forward, Whirl::Backward] {
             for (w, f) in crossings(rotor, speeds_rad_s, whirl, order, fmax_hz)? {

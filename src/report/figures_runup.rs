@@ -50,7 +50,12 @@ fn bode_data(ch: &ChannelRunup) -> Vec<Bode> {
         .collect()
 }
 
-fn bode(path: &Path, title: &str, a: &RunupAnalysis, ag: Option<&Against>) -> Result<(), PlotError> {
+fn bode(
+    path: &Path,
+    title: &str,
+    a: &RunupAnalysis,
+    ag: Option<&Against>,
+) -> Result<(), PlotError> {
     let mut data: Vec<Bode> = a.channels.iter().flat_map(bode_data).collect();
     let measured = data.len();
     if let Some(ag) = ag {
@@ -228,7 +233,12 @@ fn whirl(path: &Path, title: &str, w: &crate::order::WhirlSummary) -> Result<(),
             markers: w
                 .backward_ranges_rpm
                 .iter()
-                .flat_map(|r| [(r[0], "backward from".to_string()), (r[1], "to".to_string())])
+                .flat_map(|r| {
+                    [
+                        (r[0], "backward from".to_string()),
+                        (r[1], "to".to_string()),
+                    ]
+                })
                 .collect(),
             ..Frame::default()
         }],

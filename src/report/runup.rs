@@ -116,8 +116,7 @@ struct FileOut {
 /// Whether the separation margin meets API 684's: its evidence is the AF's standard error
 /// (the required margin at AF ± 2 SE on both sides of the margin: else "cannot tell").
 fn margin_verdict(c: &crate::order::MeasuredCritical, op: Option<f64>) -> &'static str {
-    let (Some(op), Some(sm), Some(af)) =
-        (op, c.separation_margin_pct, c.amplification_factor)
+    let (Some(op), Some(sm), Some(af)) = (op, c.separation_margin_pct, c.amplification_factor)
     else {
         return "cannot tell";
     };
@@ -137,7 +136,11 @@ fn margin_verdict(c: &crate::order::MeasuredCritical, op: Option<f64>) -> &'stat
 fn whirl_at(w: Option<&WhirlSummary>, rpm: f64) -> Option<Direction> {
     w?.points
         .iter()
-        .min_by(|a, b| (a.speed_rpm - rpm).abs().total_cmp(&(b.speed_rpm - rpm).abs()))
+        .min_by(|a, b| {
+            (a.speed_rpm - rpm)
+                .abs()
+                .total_cmp(&(b.speed_rpm - rpm).abs())
+        })
         .map(|p| p.direction)
 }
 
@@ -241,8 +244,18 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 
 fn critical_table(c: &[CriticalOut], against: bool) -> Table {
     let mut head = vec![
-        "channel", "order", "speed_rpm", "se_rpm", "AF", "AF_se", "N1_rpm", "N2_rpm", "phase_change_deg",
-        "margin_pct", "required_pct", "margin",
+        "channel",
+        "order",
+        "speed_rpm",
+        "se_rpm",
+        "AF",
+        "AF_se",
+        "N1_rpm",
+        "N2_rpm",
+        "phase_change_deg",
+        "margin_pct",
+        "required_pct",
+        "margin",
     ];
     if against {
         head.extend(["model_rpm", "model_error_pct"]);
@@ -320,7 +333,13 @@ fn against_text(ag: &Against, md: bool) -> String {
             format!("{:.3}", c.frequency_hz),
         ]);
     }
-    let mut b = Table::new(&["channel", "position_m", "unbalance_kg_m", "angle_deg", "residual_pct"]);
+    let mut b = Table::new(&[
+        "channel",
+        "position_m",
+        "unbalance_kg_m",
+        "angle_deg",
+        "residual_pct",
+    ]);
     for c in &ag.bode {
         b.push(vec![
             c.channel.clone(),
@@ -362,7 +381,10 @@ fn file_text(f: &FileOut, md: bool) -> String {
         ));
         for c in &f.critical_speeds {
             for n in &c.notes {
-                s.push_str(&format!("note ({} at {:.0} rpm): {n}\n", c.channel, c.speed_rpm));
+                s.push_str(&format!(
+                    "note ({} at {:.0} rpm): {n}\n",
+                    c.channel, c.speed_rpm
+                ));
             }
         }
     }
@@ -398,7 +420,15 @@ pub fn render(files: &[RunupFile], format: Format) -> Result<String, serde_json:
             let v = serde_json::json!({ "runups": out });
             serde_json::to_string_pretty(&serde_json::to_value(v)?)? + "\n"
         }
-        Format::Markdown => out.iter().map(|f| file_text(f, true)).collect::<Vec<_>>().join("\n"),
-        _ => out.iter().map(|f| file_text(f, false)).collect::<Vec<_>>().join("\n"),
+        Format::Markdown => out
+            .iter()
+            .map(|f| file_text(f, true))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        _ => out
+            .iter()
+            .map(|f| file_text(f, false))
+            .collect::<Vec<_>>()
+            .join("\n"),
     })
 }

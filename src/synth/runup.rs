@@ -207,7 +207,10 @@ pub fn model_runup(
     let mut names = Vec::new();
     let mut tables: Vec<Vec<Complex64>> = Vec::new();
     for (j, x) in m.positions_m.iter().enumerate() {
-        for (axis, turn) in [("x", Complex64::new(1.0, 0.0)), ("y", Complex64::new(0.0, -1.0))] {
+        for (axis, turn) in [
+            ("x", Complex64::new(1.0, 0.0)),
+            ("y", Complex64::new(0.0, -1.0)),
+        ] {
             names.push(format!("{axis}@{x}"));
             tables.push(
                 rows.iter()
