@@ -17,6 +17,7 @@ mod scan;
 mod signal_args;
 mod spectrum;
 mod synth;
+mod synth_runup;
 pub mod vocabulary;
 
 use anyhow::Result;

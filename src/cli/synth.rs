@@ -81,7 +81,7 @@ pub struct SynthArgs {
     #[arg(long)]
     out: PathBuf,
     #[command(flatten)]
-    runup: super::runup::SynthRunupArgs,
+    runup: super::synth_runup::SynthRunupArgs,
 }
 
 pub fn run(a: &SynthArgs) -> Result<()> {
@@ -90,7 +90,13 @@ pub fn run(a: &SynthArgs) -> Result<()> {
         // The unbalance response needs the supports' damping: loaded with it.
         let rotor = a.rotor.load_with_damping()?;
         let acquisition = (a.fs, a.duration, a.noise_db, a.seed);
-        return super::runup::synth_runup(&rotor, &a.runup, acquisition, &a.out, output_format(a)?);
+        return super::synth_runup::synth_runup(
+            &rotor,
+            &a.runup,
+            acquisition,
+            &a.out,
+            output_format(a)?,
+        );
     }
     let rotor = a.rotor.load()?;
     let (Some(hit), Some(response)) = (&a.hit, &a.response) else {

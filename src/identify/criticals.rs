@@ -124,12 +124,12 @@ pub fn model_criticals(
 }
 
 /// The model critical of `order` and `whirl` nearest `speed_rpm`.
-pub fn nearest_critical<'a>(
-    model: &'a [CriticalSpeed],
+pub fn nearest_critical(
+    model: &[CriticalSpeed],
     order: f64,
     whirl: Whirl,
     speed_rpm: f64,
-) -> Option<&'a CriticalSpeed> {
+) -> Option<&CriticalSpeed> {
     model
         .iter()
         .filter(|c| (c.order - order).abs() < 1e-9 && c.whirl == whirl)

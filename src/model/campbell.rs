@@ -301,28 +301,11 @@ pub fn campbell(
         }
         lines.extend(track(&series, whirl, options.fmax_hz));
     }
-    let mut critical_speeds = Vec::new();
-    for &order in &options.orders {
-        for whirl in [Whirl::Forward, Whirl::Backward] {
-            for (w, f) in crossings(rotor, speeds_rad_s, whirl, order, options.fmax_hz)? {
-                let (w, f) = if rotor.is_damped() {
-                    damped_crossing(rotor, whirl, order, w, f)?
-                } else {
-                    (w, f)
-                };
-                let line = nearest_line(&lines, speeds_rad_s, whirl, w, f);
-                critical_speeds.push(CriticalSpeed {
-                    line,
-                    whirl,
-                    order,
-                    speed_rad_s: w,
-                    speed_rpm: w / RAD_S_PER_RPM,
-                    frequency_hz: f,
-                });
-            }
-        }
+    let mut critical_speeds =
+        critical_speeds(rotor, speeds_rad_s, &options.orders, options.fmax_hz)?;
+    for c in &mut critical_speeds {
+        c.line = nearest_line(&lines, speeds_rad_s, c.whirl, c.speed_rad_s, c.frequency_hz);
     }
-    critical_speeds.sort_by(|a, b| a.speed_rad_s.total_cmp(&b.speed_rad_s));
     Ok(Campbell {
         speeds_rad_s: speeds_rad_s.to_vec(),
         fmax_hz: options.fmax_hz,
@@ -574,9 +557,7 @@ fn nearest_line(
 
 /// The critical speeds of `orders` between the first and last of `speeds_rad_s` (a grid fine
 /// enough that no whirl line meets an order line twice between neighbours), without the
-/// whirl lines of the full diagram: the same crossings as [`campbell`] (damped ones where the
-/// supports are damped), each with `line` empty. For a caller that needs only the criticals
-/// (an identification from measured critical speeds), at a fraction of the cost.
+/// whirl lines: the crossings of [`campbell`] (damped where the supports are), `line` empty.
 ///
 /// # Errors
 /// As [`campbell`].
