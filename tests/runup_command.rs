@@ -64,8 +64,15 @@ fn the_exciter_coastdown_finds_the_models_critical_within_a_fifth_of_a_percent()
     assert!(pt["speed_rpm"].as_f64().unwrap() > 600.0);
     assert_eq!(pt["orders"][1]["order"], 2.0);
     assert!(pt["orders"][0]["amplitude"].is_f64() && pt["orders"][0]["phase_deg"].is_f64());
-    let crit = r["critical_speeds"].as_array().unwrap();
-    // One critical (the forward first bending mode) seen by each of the four probes.
+    // One critical (the forward first bending mode) seen by each of the four probes, with
+    // its AF; noise bumps low on a flank may be listed beside it without an AF and with a
+    // note (docs/runup.md, known weaknesses), and are not asserted.
+    let crit: Vec<&serde_json::Value> = r["critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["amplification_factor"].is_f64())
+        .collect();
     assert_eq!(crit.len(), 4, "{crit:#?}");
     for c in crit {
         assert_eq!(c["order"], 1.0);

@@ -38,7 +38,8 @@ pub struct MeasuredCriticalSpeed {
 }
 
 /// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
-/// `critical_speeds`, or a top-level `critical_speeds` list).
+/// `critical_speeds`, or a top-level `critical_speeds` list) that carry an amplification
+/// factor (both half-power points measured, so the peak is bracketed).
 ///
 /// # Errors
 /// [`ModelError::Io`] for an unreadable file; [`ModelError::BadSetting`] (measured) naming
@@ -81,6 +82,11 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
                 format!("critical_speeds[{i}]: a positive speed_rpm and order"),
                 format!("{speed} rpm, order {order}"),
             ));
+        }
+        // A peak without both half-power points is not bracketed (a flank, or a noise bump):
+        // not data.
+        if num("amplification_factor").is_none() {
+            continue;
         }
         let backward = c.get("whirl").and_then(|w| w.as_str()) == Some("backward");
         out.push(MeasuredCriticalSpeed {

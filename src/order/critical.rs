@@ -6,10 +6,6 @@ use super::error::OrderError;
 use super::margin::{required_margin_pct, separation_margin_pct};
 use num_complex::Complex64;
 
-/// Least phase change from a one-sided peak to its half-power point, degrees (a single mode
-/// turns by 45°).
-const MIN_ONE_SIDED_TURN_DEG: f64 = 20.0;
-
 /// How to look for criticals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CriticalOptions {
@@ -110,13 +106,6 @@ pub fn critical_speeds(
         ];
         if hp[0].is_none() && hp[1].is_none() {
             continue;
-        }
-        // A one-sided peak is a resonance only if the phase turns towards its half-power
-        // point as a mode's does (45° for one mode); a noise bump on a flank does not turn it.
-        if let [None, Some((n, _))] | [Some((n, _)), None] = hp {
-            if (interp(&speed, &lags, n) - lags[i]).abs() < MIN_ONE_SIDED_TURN_DEG {
-                continue;
-            }
         }
         out.push(measure(
             order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options,
