@@ -308,7 +308,7 @@ def diagnose(
     locate: Optional[str] = None,
     zones: int = 5,
     separate: bool = False,
-    shape_noise: float = 0.01,
+    shape_noise: Optional[float] = None,
 ) -> Diagnosis:
     """Later campaigns of a rotor against its baseline campaign, as ``rotormodal diagnose``
     (``to_dict()`` its JSON): ``campaigns`` a path or a list of them; ``locate`` a sleeve's
@@ -317,7 +317,7 @@ def diagnose(
         raise InputError(f"confidence: expected a probability between 0.5 and 1 (e.g. 0.95), found {confidence}")
     if not 0.0 <= repeatability_pct < 100.0:
         raise InputError(f"repeatability_pct: expected a percentage from 0 (e.g. 0.03), found {repeatability_pct}")
-    if not (shape_noise > 0 and _np.isfinite(shape_noise)):
+    if shape_noise is not None and not (shape_noise > 0 and _np.isfinite(shape_noise)):
         raise InputError(f"shape_noise: expected a positive number (e.g. 0.01), found {shape_noise}")
     name = None
     if locate is not None:

@@ -106,7 +106,7 @@ pub fn _diagnose(
     locate: Option<String>,
     zones: usize,
     separate: bool,
-    shape_noise: f64,
+    shape_noise: Option<f64>,
 ) -> PyResult<String> {
     let o = rotormodal::diagnose::DiagnoseOptions {
         confidence,

@@ -6,12 +6,14 @@ mod correlation;
 mod cross;
 mod modal;
 mod recordings;
+mod shape_uncertainty;
 mod shapes;
 mod spec;
 
 pub use correlation::{Correlation, AUTO_MAC_WARNING};
 pub use cross::CrossMac;
 pub use modal::CampaignModal;
+pub use shape_uncertainty::frequency_sigma_hz;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{
     CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
@@ -220,7 +222,16 @@ pub fn run_with_progress(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            let measured = measured_uncertainty(modal.as_ref(), &picked, method);
+            let step = IdentifyStep {
+                campaign,
+                id,
+                rotor: &rotor,
+                measured_hz: &measured_hz,
+                shapes,
+                measured,
+            };
+            let r = identify_step(&step, progress)?;
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -389,15 +400,46 @@ fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
     }
 }
 
+/// The recordings' standard uncertainties of the measured frequencies (relative) and of the
+/// shapes' unit components, where both were measured.
+fn measured_uncertainty(
+    modal: Option<&CampaignModal>,
+    picked: &MeasuredModes,
+    method: EstimationMethod,
+) -> Option<crate::identify::MeasuredUncertainty> {
+    let shapes = modal?.shapes.as_ref().ok()?;
+    let f: Vec<f64> = crate::diagnose::estimates_of(modal, picked, method)
+        .iter()
+        .map(|e| e.sigma_hz / e.frequency_hz)
+        .collect();
+    let s: Vec<f64> = shapes.modes.iter().flat_map(|m| m.sigma.clone()).collect();
+    crate::identify::MeasuredUncertainty::new(&f, &s)
+}
+
+/// What the identification of a campaign is given.
+struct IdentifyStep<'a> {
+    campaign: &'a Path,
+    id: &'a IdentifySpec,
+    rotor: &'a RotorSpec,
+    measured_hz: &'a [f64],
+    shapes: Option<&'a MeasuredShapes>,
+    /// The recordings' uncertainties, for the shape weight's default.
+    measured: Option<crate::identify::MeasuredUncertainty>,
+}
+
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
-    campaign: &Path,
-    id: &IdentifySpec,
-    rotor: &RotorSpec,
-    measured_hz: &[f64],
-    shapes: Option<&MeasuredShapes>,
+    step: &IdentifyStep,
     progress: &mut dyn Progress,
 ) -> Result<Identification, CampaignError> {
+    let IdentifyStep {
+        campaign,
+        id,
+        rotor,
+        measured_hz,
+        shapes,
+        measured,
+    } = *step;
     let shapes = shapes.map(|s| crate::identify::PointShapes {
         points: s.locations.clone(),
         shapes: s.modes.iter().map(PointShape::complex).collect(),
@@ -456,16 +498,22 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
+        // The file's weight, else σ_f/σ_s of what the recordings measured, else 1. Not the
+        // residuals' own scatter (`estimate_shape_weight`): that charges the frequencies'
+        // model error to their noise (on the shipped test, whose shapes were rebuilt from the
+        // model, it weighted the shapes ~100 times too much).
         shape_weight: id
             .shape_weight
+            .or(measured.map(|m| m.weight()))
             .unwrap_or(IdentifyOptions::default().shape_weight),
-        // Not the residuals' own scatter (`estimate_shape_weight`) by default: on the shipped
-        // test, whose shapes were rebuilt from the model itself, their tiny residual scatter
-        // outweighs the frequencies ~100 times and the fit reports E_a to 7 %; the weight is
-        // to follow from measured shape uncertainties (issue 28), which are not there yet.
         estimate_shape_weight: false,
+        measured,
         ..IdentifyOptions::default()
     };
     let mut starts = |done: usize, total: usize| progress.advance(done, total);
-    Ok(identify(rotor, &params, measured_hz, &o, &mut starts)?)
+    let mut r = identify(rotor, &params, measured_hz, &o, &mut starts)?;
+    if id.shape_weight.is_none() {
+        r.measured_uncertainty = measured;
+    }
+    Ok(r)
 }

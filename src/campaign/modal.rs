@@ -62,7 +62,7 @@ pub(super) fn estimate_step(
     let shapes = if points.is_empty() {
         Err("the campaign names no [points]".into())
     } else {
-        shapes_at_points(&estimate, &frfs, points)
+        shapes_at_points(&test, &estimate, &frfs, points)
     };
     match &shapes {
         Ok(s) => {
@@ -100,19 +100,22 @@ fn frf_points(
                 ));
                 return None;
             };
-            let kind = match &f.data {
-                ChainData::Spectra(s) => s
-                    .responses
-                    .iter()
-                    .find(|c| &c.name == channel)
-                    .zip(s.force_unit.as_deref())
-                    .and_then(|(c, fu)| FrfKind::from_si_units(&c.unit, fu)),
-                ChainData::Frf(_) => None,
+            let (kind, averages) = match &f.data {
+                ChainData::Spectra(s) => (
+                    s.responses
+                        .iter()
+                        .find(|c| &c.name == channel)
+                        .zip(s.force_unit.as_deref())
+                        .and_then(|(c, fu)| FrfKind::from_si_units(&c.unit, fu)),
+                    s.averages,
+                ),
+                ChainData::Frf(_) => (None, 1),
             };
             Some(FrfPoints {
                 hit: o.spec.hit.clone(),
                 response: point.to_string(),
                 kind,
+                averages,
             })
         })
         .collect()

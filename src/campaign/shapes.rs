@@ -4,7 +4,8 @@
 //! matrix, so one mode's residues over them are its shape at the other points
 //! (H_jk = H_kj by reciprocity, so either role serves).
 
-use crate::modal::{mass_normalised, FrfKind, ModalEstimate};
+use super::shape_uncertainty::{point_variances, unit_sigmas};
+use crate::modal::{mass_normalised, FrfKind, ModalEstimate, TestFrfs};
 use crate::model::RotorPoint;
 use num_complex::Complex64;
 use std::collections::BTreeMap;
@@ -18,6 +19,8 @@ pub struct FrfPoints {
     pub response: String,
     /// The FRF's kind where its units are SI (for mass normalisation).
     pub kind: Option<FrfKind>,
+    /// Hits averaged into it (1 where unknown: a measured FRF), for its coherence's meaning.
+    pub averages: usize,
 }
 
 /// One mode's shape at the points.
@@ -37,6 +40,10 @@ pub struct PointShape {
     /// Mass-normalised shape (real parts), 1/√kg, where the test has a driving point and SI
     /// units.
     pub mass_normalised: Option<Vec<f64>>,
+    /// The standard uncertainty of each component of the real unit shape (the shape as the
+    /// identification and the localisation compare it), from the recordings
+    /// (`shape_uncertainty.rs`).
+    pub sigma: Vec<f64>,
 }
 
 impl PointShape {
@@ -67,12 +74,13 @@ pub struct MeasuredShapes {
 }
 
 /// The shapes at the points of `estimate`'s modes, `frfs[k]` saying where FRF k was hit and
-/// measured (`None`: not a point of the campaign). `Err` says why no shape at the points can
-/// be formed (response-only spectra, no point common to the FRFs).
+/// measured (`None`: not a point of the campaign), `test` the FRFs fitted. `Err` says why no
+/// shape at the points can be formed (response-only spectra, no point common to the FRFs).
 ///
 /// # Errors
 /// A sentence for the report: why the test's FRFs give no row of the FRF matrix.
 pub fn shapes_at_points(
+    test: &TestFrfs,
     estimate: &ModalEstimate,
     frfs: &[Option<FrfPoints>],
     locations: &BTreeMap<String, RotorPoint>,
@@ -126,10 +134,17 @@ pub fn shapes_at_points(
                 })
                 .collect();
             let normal = normalise(&row);
+            let at: Vec<&Vec<usize>> = points.iter().map(|p| &rows[p]).collect();
+            let averages: Vec<usize> = frfs
+                .iter()
+                .map(|p| p.as_ref().map_or(1, |p| p.averages))
+                .collect();
+            let var = point_variances(test, &estimate.misfit, &averages, m, &at);
             PointShape {
                 frequency_hz: m.frequency_hz,
                 damping_ratio: m.damping_ratio,
                 shape: normal.iter().map(|c| [c.re, c.im]).collect(),
+                sigma: unit_sigmas(&row, &var),
                 mpc: crate::modal::mpc(&row),
                 mpd_deg: crate::modal::lsfd::mpd_deg(&row),
                 mass_normalised: driving.zip(kind).and_then(|(d, kind)| {

@@ -37,9 +37,10 @@ pub struct DiagnoseArgs {
     /// which the data determine far better).
     #[arg(long)]
     separate: bool,
-    /// With --locate: standard uncertainty of a unit-shape component.
-    #[arg(long, default_value_t = DiagnoseOptions::default().shape_noise)]
-    shape_noise: f64,
+    /// With --locate: standard uncertainty of a unit-shape component, overriding the one the
+    /// recordings measured (default: measured per mode and point).
+    #[arg(long)]
+    shape_noise: Option<f64>,
     #[arg(long, value_enum, default_value_t = FormatArg::Text)]
     format: FormatArg,
 }
@@ -76,10 +77,9 @@ pub fn run(a: &DiagnoseArgs) -> Result<()> {
             }
         }
     };
-    if !(a.shape_noise > 0.0 && a.shape_noise.is_finite()) {
+    if let Some(x) = a.shape_noise.filter(|x| !(*x > 0.0 && x.is_finite())) {
         return Err(UsageError(format!(
-            "--shape-noise: expected a positive number (e.g. 0.01), found {}",
-            a.shape_noise
+            "--shape-noise: expected a positive number (e.g. 0.01), found {x}"
         ))
         .into());
     }
@@ -146,8 +146,8 @@ fn provenance(a: &DiagnoseArgs) -> rotormodal::report::page::Provenance {
     if a.separate {
         p.settings.push("--separate".into());
     }
-    if a.shape_noise != d.shape_noise {
-        p.settings.push(format!("--shape-noise {}", a.shape_noise));
+    if let Some(x) = a.shape_noise {
+        p.settings.push(format!("--shape-noise {x}"));
     }
     p
 }

@@ -38,8 +38,13 @@ pub struct LocateInput<'a> {
     /// The shapes of those modes at the points in the baseline and in the later campaign
     /// (same points, same order as `shifts`), if measured.
     pub shapes: Option<(PointShapes, PointShapes)>,
-    /// Standard uncertainty of a unit-shape component (0.01: 1 % of the shape's norm).
+    /// Standard uncertainty of a unit-shape component (0.01: 1 % of the shape's norm) in
+    /// each campaign, where `shape_sigma` gives none (points the data have no shape at: the
+    /// proposals).
     pub shape_noise: f64,
+    /// The standard uncertainty of each component's change between the campaigns (both
+    /// campaigns' measured uncertainties combined), per shift and point as in `shapes`.
+    pub shape_sigma: Option<Vec<Vec<f64>>>,
 }
 
 impl LocateInput<'_> {
@@ -148,6 +153,11 @@ pub struct Localisation {
     pub left_out: Vec<usize>,
     /// Where further points on the shaft would separate the zones (when some are not).
     pub proposed_points: Vec<super::proposal::PointProposal>,
+    /// The typical standard uncertainty of a unit-shape component taken (per campaign).
+    pub shape_noise: f64,
+    /// Each shape component was weighted by its measured uncertainty (else by
+    /// `shape_noise`, an override or the fallback).
+    pub shape_noise_measured: bool,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -163,15 +173,22 @@ pub(super) fn residuals(
         r.push((f[*j] / base_f[*j] - 1.0 - s) / sigma);
     }
     if let Some((a, b)) = &inp.shapes {
-        let noise = inp.shape_noise * 2f64.sqrt();
+        let fallback = inp.shape_noise * 2f64.sqrt();
         for (k, (j, _, _)) in inp.shifts.iter().enumerate() {
+            let noise = |i: usize| {
+                inp.shape_sigma
+                    .as_ref()
+                    .and_then(|s| s.get(k)?.get(i).copied())
+                    .unwrap_or(fallback)
+                    .max(1e-9)
+            };
             let ma = crate::identify::unit_real(&a.shapes[k]);
             let mb = crate::identify::unit_real(&b.shapes[k]);
             let w0 = aligned_unit(&base_w[*j], &ma);
             let w1 = aligned_unit(&w[*j], &ma);
             let mb = aligned_unit(&mb, &ma);
             for i in 0..ma.len() {
-                r.push(((w1[i] - w0[i]) - (mb[i] - ma[i])) / noise);
+                r.push(((w1[i] - w0[i]) - (mb[i] - ma[i])) / noise(i));
             }
         }
     }
@@ -512,5 +529,7 @@ pub fn locate(inp: &LocateInput) -> Result<Localisation, ModelError> {
         shapes_used: inp.shapes.is_some(),
         left_out: Vec::new(),
         proposed_points,
+        shape_noise: inp.shape_noise,
+        shape_noise_measured: inp.shape_sigma.is_some(),
     })
 }

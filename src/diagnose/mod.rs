@@ -18,7 +18,7 @@ pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
 pub use locate::{locate, GlobalChange, Localisation, LocateInput, ZoneChange, SEPARABLE_SE};
 pub use proposal::{propose, PointProposal};
-pub use shifts::{estimates, shift, FrequencyEstimate};
+pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
 use crate::campaign::{run_with_progress, CampaignError, CampaignResult, Condition, CrossMac};
@@ -106,9 +106,14 @@ pub struct DiagnoseOptions {
     /// Locate the change along this sleeve's contact in this many equal zones
     /// (`locate.rs`), one factor per zone on both springs unless `separate`.
     pub locate: Option<(String, usize, bool)>,
-    /// Standard uncertainty of a unit-shape component, for the localisation.
-    pub shape_noise: f64,
+    /// Standard uncertainty of a unit-shape component, for the localisation: an override of
+    /// the campaigns' measured ones (`campaign/shape_uncertainty.rs`); `None` takes those,
+    /// and [`FALLBACK_SHAPE_NOISE`] where a campaign measured none.
+    pub shape_noise: Option<f64>,
 }
+
+/// The unit-shape component's standard uncertainty taken where the recordings give none.
+pub const FALLBACK_SHAPE_NOISE: f64 = 0.01;
 
 impl Default for DiagnoseOptions {
     fn default() -> Self {
@@ -116,7 +121,7 @@ impl Default for DiagnoseOptions {
             confidence: 0.95,
             repeatability: 3e-4,
             locate: None,
-            shape_noise: 0.01,
+            shape_noise: None,
         }
     }
 }
@@ -326,7 +331,17 @@ fn localise(
     if shifts.is_empty() {
         return Ok(None);
     }
-    let shapes = shared_shapes(base, r, &kept);
+    let (shapes, measured) = match shared_shapes(base, r, &kept) {
+        Some((a, b, s)) => (Some((a, b)), Some(s)),
+        None => (None, None),
+    };
+    // The typical single campaign's component uncertainty: the measured differences' RMS
+    // over √2.
+    let typical = measured.as_ref().and_then(|s| {
+        let all: Vec<f64> = s.iter().flatten().copied().collect();
+        let ms = all.iter().map(|x| x * x).sum::<f64>() / all.len().max(1) as f64;
+        (ms > 0.0 && ms.is_finite()).then(|| (ms / 2.0).sqrt())
+    });
     let input = LocateInput {
         model: &model,
         sleeve,
@@ -334,10 +349,17 @@ fn localise(
         separate: *separate,
         shifts,
         shapes,
-        shape_noise: o.shape_noise,
+        shape_noise: o.shape_noise.or(typical).unwrap_or(FALLBACK_SHAPE_NOISE),
+        shape_sigma: if o.shape_noise.is_some() {
+            None
+        } else {
+            measured
+        },
     };
     let mut l = locate(&input)?;
     l.left_out = left_out;
+    l.shape_noise = input.shape_noise;
+    l.shape_noise_measured = input.shape_sigma.is_some();
     Ok(Some(l))
 }
 
@@ -379,11 +401,21 @@ fn shapes_unused(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
 }
 
 /// The paired modes' shapes at the points both campaigns measured, baseline and later.
+type SharedShapes = (
+    crate::identify::PointShapes,
+    crate::identify::PointShapes,
+    Vec<Vec<f64>>,
+);
+
+/// The paired modes' shapes at the points both campaigns measured, baseline and later, and
+/// the standard uncertainty of each component's change (the two campaigns' measured ones in
+/// quadrature; each measured on the unit shape over its campaign's points, which are the
+/// shared ones where the campaigns measured the same points).
 fn shared_shapes(
     base: &CampaignResult,
     r: &CampaignResult,
     c: &Comparison,
-) -> Option<(crate::identify::PointShapes, crate::identify::PointShapes)> {
+) -> Option<SharedShapes> {
     let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
     let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
     let shared: Vec<(usize, usize)> = a
@@ -409,9 +441,24 @@ fn shared_shapes(
     };
     let mut sa = Vec::new();
     let mut sb = Vec::new();
+    let mut sigma = Vec::new();
     for s in &c.shifts {
         sa.push(pick(a, s.mode - 1, true)?);
         sb.push(pick(b, s.partner - 1, false)?);
+        let (ma, mb) = (
+            &a.modes.get(s.mode - 1)?.sigma,
+            &b.modes.get(s.partner - 1)?.sigma,
+        );
+        sigma.push(
+            shared
+                .iter()
+                .map(|k| {
+                    let x = ma.get(k.0).copied().unwrap_or(FALLBACK_SHAPE_NOISE);
+                    let y = mb.get(k.1).copied().unwrap_or(FALLBACK_SHAPE_NOISE);
+                    x.hypot(y)
+                })
+                .collect(),
+        );
     }
     let points: Vec<crate::model::RotorPoint> =
         shared.iter().map(|k| a.locations[k.0].clone()).collect();
@@ -421,6 +468,7 @@ fn shared_shapes(
             shapes: sa,
         },
         crate::identify::PointShapes { points, shapes: sb },
+        sigma,
     ))
 }
 

@@ -43,6 +43,7 @@ fn information(inp: &LocateInput, points: &[RotorPoint]) -> Result<DMatrix<f64>,
     // Measured shapes equal to the model's at no change: only the Jacobian matters here.
     let mut probe = inp.clone();
     probe.shapes = None;
+    probe.shape_sigma = None;
     let (f0, _) = model_at(&probe, &zero)?;
     let pts = PointShapes {
         points: points.to_vec(),

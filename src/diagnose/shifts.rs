@@ -1,10 +1,14 @@
 //! A campaign's natural frequencies with their uncertainty, and the significance of a shift
 //! between two campaigns.
 //!
-//! Each frequency's variance has two parts: the estimator's own (the spread of the pole across
-//! model orders, ν = orders − 1) and the point-to-point spread (the same mode estimated from
-//! each recording on its own by the peak picker: hits at other points, other responses; the
-//! standard error of their mean, ν = n − 1). A shift is significant at confidence c when it
+//! With the modal estimator, a frequency's standard uncertainty is the least-squares pole's
+//! over every FRF under each FRF's own noise (the misfit, with its correlation across lines:
+//! [`crate::campaign::frequency_sigma_hz`]); over ten noise repeats of a synthetic test it is
+//! 0.71 (40 dB) and 0.75 (20 dB) of their scatter (`tests/uncertainties_match_the_scatter.rs`).
+//! The pole's spread across model orders is not taken: it is 8 times that scatter (the orders
+//! are not repeats). With the peak picker it is the point-to-point spread (the same mode
+//! picked from each recording on its own: the standard error of their mean, ν = n − 1).
+//! A shift is significant at confidence c when it
 //! exceeds the two-sided Student-t quantile for the Welch–Satterthwaite degrees of freedom
 //! times the combined standard uncertainty (Welch's test on the two campaigns' means).
 //!
@@ -14,7 +18,8 @@
 //! is a stated standard uncertainty of the shift, relative (default 0.03 %: a 2 K difference),
 //! added to the two campaigns' own.
 
-use crate::campaign::{CampaignResult, EstimationMethod};
+use crate::campaign::{frequency_sigma_hz, CampaignModal, CampaignResult, EstimationMethod};
+use crate::signal::analysis::MeasuredModes;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
 /// One measured mode of a campaign with its standard uncertainty.
@@ -35,18 +40,26 @@ const MANY: f64 = 1e6;
 
 /// Every measured mode of `r`, ascending.
 pub fn estimates(r: &CampaignResult) -> Vec<FrequencyEstimate> {
+    estimates_of(r.modal.as_ref(), &r.picked, r.method)
+}
+
+/// Every measured mode of a campaign's estimator result `modal` (the measured list where
+/// `method` is the estimator's) or its peak picker's `picked`, ascending.
+pub fn estimates_of(
+    modal: Option<&CampaignModal>,
+    picked: &MeasuredModes,
+    method: EstimationMethod,
+) -> Vec<FrequencyEstimate> {
     // The line spacing, for a floor where no spread can be measured (one recording, one
     // order): the frequency is then known to the spacing over √12 at best.
-    let df = r
-        .modal
-        .as_ref()
+    let df = modal
         .and_then(|m| {
             let f = &m.test.frequencies_hz;
             (f.len() > 1).then(|| f[1] - f[0])
         })
         .unwrap_or(0.0);
-    let picked = |f: f64| {
-        r.picked
+    let picked_at = |f: f64| {
+        picked
             .modes
             .iter()
             .filter(|m| (m.frequency_hz - f).abs() <= 0.01 * f && m.found_in.len() >= 2)
@@ -75,26 +88,22 @@ pub fn estimates(r: &CampaignResult) -> Vec<FrequencyEstimate> {
             dof,
         }
     };
-    match (&r.modal, r.method) {
+    match (modal, method) {
         (Some(m), EstimationMethod::Lscf) => m
             .estimate
             .modes
             .iter()
             .map(|e| {
-                let mut parts = vec![(
-                    e.frequency_spread_hz * e.frequency_spread_hz,
-                    (e.orders.max(2) - 1) as f64,
-                )];
-                parts.extend(picked(e.frequency_hz));
+                let ls = frequency_sigma_hz(&m.test, &m.estimate.misfit, e);
+                let parts = vec![(ls * ls, MANY)];
                 combine(e.frequency_hz, &parts, Some(e.damping_ratio))
             })
             .collect(),
-        _ => r
-            .picked
+        _ => picked
             .modes
             .iter()
             .map(|m| {
-                let parts: Vec<(f64, f64)> = picked(m.frequency_hz).into_iter().collect();
+                let parts: Vec<(f64, f64)> = picked_at(m.frequency_hz).into_iter().collect();
                 combine(m.frequency_hz, &parts, m.damping_ratio)
             })
             .collect(),

@@ -95,12 +95,31 @@ struct Covariance {
     singular_values: Vec<f64>,
 }
 
-fn covariance(j: &DMatrix<f64>, r: &[f64], values: &[f64]) -> Result<Covariance, ModelError> {
+/// The parameters' covariance from the Jacobian `j` at the optimum (residuals `r`). Without
+/// `row_var`: s² (JᵀJ)⁻¹, s² the residuals' mean square over the degrees of freedom. With
+/// each row's variance measured (`row_var`: the recordings' uncertainties, rows weighted
+/// as the fit weighted them): the sandwich (JᵀJ)⁻¹ Jᵀ V J (JᵀJ)⁻¹ of the weighted
+/// least-squares estimate, times the Birge ratio max(1, χ²/ν) where the residuals exceed
+/// what the uncertainties allow (a model error, or noise the recordings did not show).
+fn covariance(
+    j: &DMatrix<f64>,
+    r: &[f64],
+    values: &[f64],
+    row_var: Option<&[f64]>,
+) -> Result<Covariance, ModelError> {
     let (m, n) = (r.len(), values.len());
     let dof = if m > n { (m - n) as f64 } else { m as f64 };
-    let s2 = cost(r) / dof;
     let jtj = j.transpose() * j;
-    let cov = jtj.try_inverse().map(|i| i * s2);
+    let cov = match row_var.filter(|v| v.len() == m && v.iter().all(|x| *x > 0.0)) {
+        None => jtj.try_inverse().map(|i| i * (cost(r) / dof)),
+        Some(v) => {
+            let chi2: f64 = r.iter().zip(v).map(|(x, s)| x * x / s).sum();
+            let birge = (chi2 / dof).max(1.0);
+            let vj = DMatrix::from_fn(m, n, |i, k| v[i] * j[(i, k)]);
+            jtj.try_inverse()
+                .map(|i| &i * (j.transpose() * vj) * &i * birge)
+        }
+    };
     let standard_errors: Vec<f64> = (0..n)
         .map(|k| {
             cov.as_ref()
@@ -141,11 +160,29 @@ fn frequencies_only(
     if o.objective != Objective::FrequencyShape {
         return Ok(None);
     }
-    let c = covariance(&j.rows(0, m).into_owned(), &r[..m], values)?;
+    let var = row_variances(o, r.len(), m);
+    let c = covariance(
+        &j.rows(0, m).into_owned(),
+        &r[..m],
+        values,
+        var.as_deref().map(|v| &v[..m]),
+    )?;
     Ok(Some(FrequenciesOnly {
         standard_errors: c.standard_errors,
         singular_values: c.singular_values,
     }))
+}
+
+/// Each residual row's variance from the recordings' measured uncertainties, where given:
+/// σ_f² on the `m` relative frequency rows, (weight · σ_s)² on the shape rows.
+fn row_variances(o: &IdentifyOptions, rows: usize, m: usize) -> Option<Vec<f64>> {
+    let u = o.measured?;
+    let shape = (o.shape_weight * u.shape).powi(2);
+    Some(
+        (0..rows)
+            .map(|i| if i < m { u.frequency.powi(2) } else { shape })
+            .collect(),
+    )
 }
 
 fn cost(r: &[f64]) -> f64 {
@@ -444,7 +481,8 @@ fn fit(
     let x = ev.point(u)?;
     let j = ev.jacobian(&x)?;
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
-    let cov = covariance(&j, &x.residuals, &values)?;
+    let var = row_variances(o, x.residuals.len(), measured.len());
+    let cov = covariance(&j, &x.residuals, &values, var.as_deref())?;
     let frequencies_only = frequencies_only(o, &j, &x.residuals, &values, measured.len())?;
     let pairing = final_pairing(o);
     let pairs = pairs_at(&p, &values, pairing, extra_modes(o))?;
@@ -477,6 +515,7 @@ fn fit(
         left_out: Vec::new(),
         shape_weight: o.shape_weight,
         residual_scatter: scatter(o, &j, &x.residuals, measured.len()),
+        measured_uncertainty: None,
     };
     let (failures, first) = (starts.failures(), starts.first_that_ran());
     id.warnings = diagnose(&id, results.len() - converged.len(), o, failures, first);

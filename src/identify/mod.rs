@@ -22,4 +22,4 @@ pub use result::{
     Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
 };
 pub use shapes::measured_unit as unit_real;
-pub use weight::{ResidualScatter, MAX_REFITS, WEIGHT_RANGE};
+pub use weight::{MeasuredUncertainty, ResidualScatter, MAX_REFITS, WEIGHT_RANGE};

@@ -28,6 +28,9 @@ pub struct IdentifyOptions {
     /// With [`Objective::FrequencyShape`]: take `shape_weight` as the first guess only and
     /// refit with the weight the residuals' own scatter gives (`weight.rs`), until it settles.
     pub estimate_shape_weight: bool,
+    /// The recordings' measured standard uncertainties (relative frequency, unit-shape
+    /// component), where known: the standard errors then follow from them (`fit.rs`).
+    pub measured: Option<super::weight::MeasuredUncertainty>,
 }
 
 impl Default for IdentifyOptions {
@@ -41,6 +44,7 @@ impl Default for IdentifyOptions {
             shapes: None,
             shape_weight: 1.0,
             estimate_shape_weight: false,
+            measured: None,
         }
     }
 }

@@ -340,6 +340,9 @@ pub struct Identification {
     pub shape_weight: f64,
     /// With shapes in the objective: the residuals' scatter per group at the optimum.
     pub residual_scatter: Option<super::weight::ResidualScatter>,
+    /// The recordings' standard uncertainties the shape weight followed from, where it did
+    /// (a campaign with no `shape_weight` of its own).
+    pub measured_uncertainty: Option<super::weight::MeasuredUncertainty>,
 }
 
 impl Identification {
@@ -430,6 +433,7 @@ impl Serialize for Identification {
         if self.minimised == super::Objective::FrequencyShape {
             m.serialize_entry("shape_weight", &self.shape_weight)?;
             m.serialize_entry("residual_scatter", &self.residual_scatter)?;
+            m.serialize_entry("measured_uncertainty", &self.measured_uncertainty)?;
         }
         m.end()
     }

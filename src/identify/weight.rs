@@ -58,3 +58,34 @@ pub(super) fn scatter(
         weight: if w.is_finite() { w } else { weight },
     })
 }
+
+/// The recordings' own standard uncertainties, as the shape weight's default takes them:
+/// the shape weight σ_frequency/σ_shape from what the recordings measured, not from a fit.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct MeasuredUncertainty {
+    /// RMS over the modes of each frequency's relative standard uncertainty.
+    pub frequency: f64,
+    /// RMS over the modes and points of each unit-shape component's standard uncertainty.
+    pub shape: f64,
+}
+
+impl MeasuredUncertainty {
+    /// From each frequency's relative standard uncertainty and each shape component's;
+    /// `None` where either group is empty or not positive and finite (a weight cannot follow).
+    pub fn new(frequency_rel: &[f64], shape: &[f64]) -> Option<Self> {
+        let rms = |x: &[f64]| {
+            let ok = !x.is_empty() && x.iter().all(|v| v.is_finite() && *v >= 0.0);
+            let r = (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
+            (ok && r > 0.0).then_some(r)
+        };
+        Some(MeasuredUncertainty {
+            frequency: rms(frequency_rel)?,
+            shape: rms(shape)?,
+        })
+    }
+
+    /// σ_frequency / σ_shape, within [`WEIGHT_RANGE`].
+    pub fn weight(&self) -> f64 {
+        (self.frequency / self.shape).clamp(WEIGHT_RANGE.0, WEIGHT_RANGE.1)
+    }
+}
