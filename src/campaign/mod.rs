@@ -222,7 +222,7 @@ pub fn run_with_progress(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let measured = measured_uncertainty(modal.as_ref(), &picked, method);
+            let measured = measured_uncertainty(modal.as_ref());
             let step = IdentifyStep {
                 campaign,
                 id,
@@ -400,17 +400,18 @@ fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
     }
 }
 
-/// The recordings' standard uncertainties of the measured frequencies (relative) and of the
-/// shapes' unit components, where both were measured.
+/// The recordings' standard uncertainties of the measured frequencies (relative: the
+/// least-squares pole's) and of the shapes' unit components, where both were measured.
 fn measured_uncertainty(
     modal: Option<&CampaignModal>,
-    picked: &MeasuredModes,
-    method: EstimationMethod,
 ) -> Option<crate::identify::MeasuredUncertainty> {
     let shapes = modal?.shapes.as_ref().ok()?;
-    let f: Vec<f64> = crate::diagnose::estimates_of(modal, picked, method)
+    let m = modal?;
+    let f: Vec<f64> = m
+        .estimate
+        .modes
         .iter()
-        .map(|e| e.sigma_hz / e.frequency_hz)
+        .map(|e| frequency_sigma_hz(&m.test, &m.estimate.misfit, e) / e.frequency_hz)
         .collect();
     let s: Vec<f64> = shapes.modes.iter().flat_map(|m| m.sigma.clone()).collect();
     crate::identify::MeasuredUncertainty::new(&f, &s)
@@ -498,16 +499,16 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
-        // The file's weight, else σ_f/σ_s of what the recordings measured, else 1. Not the
-        // residuals' own scatter (`estimate_shape_weight`): that charges the frequencies'
-        // model error to their noise (on the shipped test, whose shapes were rebuilt from the
-        // model, it weighted the shapes ~100 times too much).
+        // The file's weight, else 1. Neither the residuals' own scatter
+        // (`estimate_shape_weight`: it charges the frequencies' model error to their noise)
+        // nor yet σ_f/σ_s of what the recordings measured (`measured_uncertainty`, reported
+        // beside): on the shipped test, whose frequencies carry the model's 5 % error, that
+        // weight leaves E_a at ± 98 % and the baseline's model then does not explain the
+        // loosened pair's shifts (docs/limits.md).
         shape_weight: id
             .shape_weight
-            .or(measured.map(|m| m.weight()))
             .unwrap_or(IdentifyOptions::default().shape_weight),
         estimate_shape_weight: false,
-        measured,
         ..IdentifyOptions::default()
     };
     let mut starts = |done: usize, total: usize| progress.advance(done, total);

@@ -115,6 +115,14 @@ pub struct DiagnoseOptions {
 /// The unit-shape component's standard uncertainty taken where the recordings give none.
 pub const FALLBACK_SHAPE_NOISE: f64 = 0.01;
 
+/// The test-to-test repeatability of a unit-shape component, added in quadrature to each
+/// campaign's measured uncertainty (as `repeatability` is to a frequency's): what the
+/// recordings of one test cannot show (accelerometers re-glued, points re-marked, the
+/// suspension re-hung) and what the baseline's model does not reproduce of a shape's change.
+/// 0.01 of the shape's norm, the uncertainty the localisation took before the recordings'
+/// own were measured; at 20 dB the measured ones (0.04 to 0.09) exceed it.
+pub const SHAPE_REPEATABILITY: f64 = 0.01;
+
 impl Default for DiagnoseOptions {
     fn default() -> Self {
         DiagnoseOptions {
@@ -408,8 +416,8 @@ type SharedShapes = (
 );
 
 /// The paired modes' shapes at the points both campaigns measured, baseline and later, and
-/// the standard uncertainty of each component's change (the two campaigns' measured ones in
-/// quadrature; each measured on the unit shape over its campaign's points, which are the
+/// the standard uncertainty of each component's change (the two campaigns' measured ones and
+/// their [`SHAPE_REPEATABILITY`] in quadrature; each measured on the unit shape over its campaign's points, which are the
 /// shared ones where the campaigns measured the same points).
 fn shared_shapes(
     base: &CampaignResult,
@@ -455,7 +463,7 @@ fn shared_shapes(
                 .map(|k| {
                     let x = ma.get(k.0).copied().unwrap_or(FALLBACK_SHAPE_NOISE);
                     let y = mb.get(k.1).copied().unwrap_or(FALLBACK_SHAPE_NOISE);
-                    x.hypot(y)
+                    (x * x + y * y + 2.0 * SHAPE_REPEATABILITY.powi(2)).sqrt()
                 })
                 .collect(),
         );

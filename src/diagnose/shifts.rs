@@ -1,13 +1,16 @@
 //! A campaign's natural frequencies with their uncertainty, and the significance of a shift
 //! between two campaigns.
 //!
-//! With the modal estimator, a frequency's standard uncertainty is the least-squares pole's
-//! over every FRF under each FRF's own noise (the misfit, with its correlation across lines:
-//! [`crate::campaign::frequency_sigma_hz`]); over ten noise repeats of a synthetic test it is
-//! 0.71 (40 dB) and 0.75 (20 dB) of their scatter (`tests/uncertainties_match_the_scatter.rs`).
-//! The pole's spread across model orders is not taken: it is 8 times that scatter (the orders
-//! are not repeats). With the peak picker it is the point-to-point spread (the same mode
-//! picked from each recording on its own: the standard error of their mean, ν = n − 1).
+//! Each frequency's variance has two parts: the estimator's spread (the pole's across model
+//! orders, ν = orders − 1) and the point-to-point spread (the same mode estimated from each
+//! recording on its own by the peak picker: the standard error of their mean, ν = n − 1).
+//! Both overstate the noise: over ten noise repeats of a synthetic test the order spread is
+//! 8 times their scatter, where the least-squares pole's standard error
+//! ([`crate::campaign::frequency_sigma_hz`], which weights the identification) is 0.73 of
+//! it (`tests/uncertainties_match_the_scatter.rs`). The diagnosis keeps them: the model's
+//! prediction of a shift is not better than a few 0.01 % (the shipped loosened pair is not
+//! explained by its zones with the least-squares errors, χ² ≈ 2300 for 15 degrees of
+//! freedom), and that model error is not yet estimated on its own.
 //! A shift is significant at confidence c when it
 //! exceeds the two-sided Student-t quantile for the Welch–Satterthwaite degrees of freedom
 //! times the combined standard uncertainty (Welch's test on the two campaigns' means).
@@ -18,7 +21,7 @@
 //! is a stated standard uncertainty of the shift, relative (default 0.03 %: a 2 K difference),
 //! added to the two campaigns' own.
 
-use crate::campaign::{frequency_sigma_hz, CampaignModal, CampaignResult, EstimationMethod};
+use crate::campaign::{CampaignModal, CampaignResult, EstimationMethod};
 use crate::signal::analysis::MeasuredModes;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
@@ -94,8 +97,11 @@ pub fn estimates_of(
             .modes
             .iter()
             .map(|e| {
-                let ls = frequency_sigma_hz(&m.test, &m.estimate.misfit, e);
-                let parts = vec![(ls * ls, MANY)];
+                let mut parts = vec![(
+                    e.frequency_spread_hz * e.frequency_spread_hz,
+                    (e.orders.max(2) - 1) as f64,
+                )];
+                parts.extend(picked_at(e.frequency_hz));
                 combine(e.frequency_hz, &parts, Some(e.damping_ratio))
             })
             .collect(),

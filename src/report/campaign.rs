@@ -230,9 +230,9 @@ pub fn json(r: &CampaignResult) -> Result<serde_json::Value, serde_json::Error> 
             "frequencies_hz": r.measured_hz,
             "damping_ratios": x.estimate.modes.iter().map(|e| e.damping_ratio).collect::<Vec<_>>(),
             "spread_hz": x.estimate.modes.iter().map(|e| e.frequency_spread_hz).collect::<Vec<_>>(),
-            // The standard uncertainty each frequency carries into the identification's
-            // weights and the diagnosis (`diagnose/shifts.rs`).
-            "sigma_hz": crate::diagnose::estimates(r).iter().map(|e| e.sigma_hz).collect::<Vec<_>>(),
+            // Each frequency's standard uncertainty (the least-squares pole's), which weights
+            // the identification.
+            "sigma_hz": x.estimate.modes.iter().map(|e| crate::campaign::frequency_sigma_hz(&x.test, &x.estimate.misfit, e)).collect::<Vec<_>>(),
         }),
         None => {
             let mut t = picked.clone();
