@@ -222,16 +222,10 @@ pub fn run_with_progress(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let measured = measured_uncertainty(modal.as_ref());
-            let step = IdentifyStep {
-                campaign,
-                id,
-                rotor: &rotor,
-                measured_hz: &measured_hz,
-                shapes,
-                measured,
-            };
-            let r = identify_step(&step, progress)?;
+            let mut r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            if id.shape_weight.is_none() {
+                r.measured_uncertainty = measured_uncertainty(modal.as_ref());
+            }
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -417,30 +411,15 @@ fn measured_uncertainty(
     crate::identify::MeasuredUncertainty::new(&f, &s)
 }
 
-/// What the identification of a campaign is given.
-struct IdentifyStep<'a> {
-    campaign: &'a Path,
-    id: &'a IdentifySpec,
-    rotor: &'a RotorSpec,
-    measured_hz: &'a [f64],
-    shapes: Option<&'a MeasuredShapes>,
-    /// The recordings' uncertainties, for the shape weight's default.
-    measured: Option<crate::identify::MeasuredUncertainty>,
-}
-
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
-    step: &IdentifyStep,
+    campaign: &Path,
+    id: &IdentifySpec,
+    rotor: &RotorSpec,
+    measured_hz: &[f64],
+    shapes: Option<&MeasuredShapes>,
     progress: &mut dyn Progress,
 ) -> Result<Identification, CampaignError> {
-    let IdentifyStep {
-        campaign,
-        id,
-        rotor,
-        measured_hz,
-        shapes,
-        measured,
-    } = *step;
     let shapes = shapes.map(|s| crate::identify::PointShapes {
         points: s.locations.clone(),
         shapes: s.modes.iter().map(PointShape::complex).collect(),
@@ -499,12 +478,8 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
-        // The file's weight, else 1. Neither the residuals' own scatter
-        // (`estimate_shape_weight`: it charges the frequencies' model error to their noise)
-        // nor yet σ_f/σ_s of what the recordings measured (`measured_uncertainty`, reported
-        // beside): on the shipped test, whose frequencies carry the model's 5 % error, that
-        // weight leaves E_a at ± 98 % and the baseline's model then does not explain the
-        // loosened pair's shifts (docs/limits.md).
+        // The file's weight, else 1: neither the residuals' scatter nor yet the measured
+        // σ_f/σ_s (`measured_uncertainty`; why not: docs/limits.md).
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
@@ -512,9 +487,5 @@ fn identify_step(
         ..IdentifyOptions::default()
     };
     let mut starts = |done: usize, total: usize| progress.advance(done, total);
-    let mut r = identify(rotor, &params, measured_hz, &o, &mut starts)?;
-    if id.shape_weight.is_none() {
-        r.measured_uncertainty = measured;
-    }
-    Ok(r)
+    Ok(identify(rotor, &params, measured_hz, &o, &mut starts)?)
 }

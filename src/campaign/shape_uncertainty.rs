@@ -71,15 +71,15 @@ impl LineNoise {
     }
 }
 
-/// The lines of the band (where the misfit is not zero) within `widths` half-power
-/// bandwidths of the pole, the pole's basis 1/(iω − λ) on them, the band, and the lag the
+/// The pole's basis 1/(iω − λ) on the band's lines (where the misfit is not zero) within ten
+/// half-power bandwidths of the pole, the band, and the lag the
 /// noise's correlation is followed to (sixteen bandwidths: the window's correlation across
 /// lines falls off only as 1/lag).
 fn near_lines(
     test: &TestFrfs,
     misfit: &[Complex64],
     m: &EstimatedMode,
-) -> Option<(Vec<usize>, Vec<Complex64>, Vec<usize>, usize)> {
+) -> Option<(Vec<Complex64>, Vec<usize>, usize)> {
     let f = &test.frequencies_hz;
     let lambda = m.lambda() - Complex64::new(test.added_decay_rate, 0.0);
     let band: Vec<usize> = (0..misfit.len().min(f.len()))
@@ -100,14 +100,14 @@ fn near_lines(
         .map(|&k| 1.0 / (Complex64::new(0.0, 2.0 * std::f64::consts::PI * f[k]) - lambda))
         .collect();
     let lag = ((16.0 * half_hz / df).ceil() as usize).clamp(1, 2000);
-    Some((lines, a, band, lag))
+    Some((a, band, lag))
 }
 
 /// The complex variance of mode `m`'s residue in one FRF (misfit `misfit`): the
 /// least-squares estimate Σ a* H / Σ |a|² over the lines near the mode, its variance
 /// E|Σ a* e|² / (Σ |a|²)² under the misfit's own covariance across lines.
 fn residue_variance(test: &TestFrfs, misfit: &[Complex64], m: &EstimatedMode) -> f64 {
-    let Some((_, a, band, lag)) = near_lines(test, misfit, m) else {
+    let Some((a, band, lag)) = near_lines(test, misfit, m) else {
         return 0.0;
     };
     let noise = LineNoise::new(&test.frequencies_hz, misfit, &band, m.frequency_hz, lag);
@@ -124,7 +124,7 @@ pub fn frequency_sigma_hz(test: &TestFrfs, misfit: &[Vec<Complex64>], m: &Estima
     let residues = m.residues();
     let (mut num, mut den) = (0.0, 0.0);
     for (j, e) in misfit.iter().enumerate() {
-        let Some((_, a, band, lag)) = near_lines(test, e, m) else {
+        let Some((a, band, lag)) = near_lines(test, e, m) else {
             continue;
         };
         let r = residues.get(j).copied().unwrap_or_default();
@@ -181,7 +181,7 @@ fn coherence_variance(test: &TestFrfs, k: usize, averages: usize, m: &EstimatedM
 /// The complex variance of the residue at each point of `rows` (the FRFs at that point):
 /// the mean of the FRFs' residues, its variance the larger of their least-squares one
 /// (misfit) and their coherence's, and, where two or more share the point, their spread's.
-pub(super) fn point_variances(
+fn point_variances(
     test: &TestFrfs,
     misfit: &[Vec<Complex64>],
     averages: &[usize],
@@ -210,7 +210,7 @@ pub(super) fn point_variances(
 
 /// The standard uncertainty of each component of the real unit shape of `row` (the residues
 /// at the points, complex variances `var`).
-pub(super) fn unit_sigmas(row: &[Complex64], var: &[f64]) -> Vec<f64> {
+fn unit_sigmas(row: &[Complex64], var: &[f64]) -> Vec<f64> {
     let s: Complex64 = row.iter().map(|c| c * c).sum();
     let rot = Complex64::from_polar(1.0, -0.5 * s.arg());
     let v: Vec<f64> = row.iter().map(|c| (c * rot).re).collect();
@@ -230,6 +230,23 @@ pub(super) fn unit_sigmas(row: &[Complex64], var: &[f64]) -> Vec<f64> {
             (s2 / norm2).sqrt()
         })
         .collect()
+}
+
+/// Each point's unit-shape component uncertainty for mode `m` (residues `row` at the
+/// points, `rows` the FRFs at each point, `frfs` where each FRF was hit and measured).
+pub(super) fn mode_sigmas(
+    test: &TestFrfs,
+    misfit: &[Vec<Complex64>],
+    frfs: &[Option<super::FrfPoints>],
+    m: &EstimatedMode,
+    row: &[Complex64],
+    rows: &[&Vec<usize>],
+) -> Vec<f64> {
+    let averages: Vec<usize> = frfs
+        .iter()
+        .map(|p| p.as_ref().map_or(1, |p| p.averages))
+        .collect();
+    unit_sigmas(row, &point_variances(test, misfit, &averages, m, rows))
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 //! matrix, so one mode's residues over them are its shape at the other points
 //! (H_jk = H_kj by reciprocity, so either role serves).
 
-use super::shape_uncertainty::{point_variances, unit_sigmas};
+use super::shape_uncertainty::mode_sigmas;
 use crate::modal::{mass_normalised, FrfKind, ModalEstimate, TestFrfs};
 use crate::model::RotorPoint;
 use num_complex::Complex64;
@@ -135,16 +135,11 @@ pub fn shapes_at_points(
                 .collect();
             let normal = normalise(&row);
             let at: Vec<&Vec<usize>> = points.iter().map(|p| &rows[p]).collect();
-            let averages: Vec<usize> = frfs
-                .iter()
-                .map(|p| p.as_ref().map_or(1, |p| p.averages))
-                .collect();
-            let var = point_variances(test, &estimate.misfit, &averages, m, &at);
             PointShape {
                 frequency_hz: m.frequency_hz,
                 damping_ratio: m.damping_ratio,
                 shape: normal.iter().map(|c| [c.re, c.im]).collect(),
-                sigma: unit_sigmas(&row, &var),
+                sigma: mode_sigmas(test, &estimate.misfit, frfs, m, &row, &at),
                 mpc: crate::modal::mpc(&row),
                 mpd_deg: crate::modal::lsfd::mpd_deg(&row),
                 mass_normalised: driving.zip(kind).and_then(|(d, kind)| {

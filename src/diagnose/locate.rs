@@ -114,6 +114,17 @@ pub struct ZoneChange {
     pub changed: bool,
 }
 
+/// The unit-shape component's standard uncertainty taken where the recordings give none.
+pub const FALLBACK_SHAPE_NOISE: f64 = 0.01;
+
+/// The test-to-test repeatability of a unit-shape component, added in quadrature to each
+/// campaign's measured uncertainty (as `repeatability` is to a frequency's): what the
+/// recordings of one test cannot show (accelerometers re-glued, points re-marked, the
+/// suspension re-hung) and what the baseline's model does not reproduce of a shape's change.
+/// 0.01 of the shape's norm, the uncertainty the localisation took before the recordings'
+/// own were measured; at 20 dB the measured ones (0.04 to 0.09) exceed it.
+pub const SHAPE_REPEATABILITY: f64 = 0.01;
+
 /// The largest unregularised standard error of ln k for which a zone is determined.
 pub const SEPARABLE_SE: f64 = 0.3;
 

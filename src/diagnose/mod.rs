@@ -16,7 +16,10 @@ mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
-pub use locate::{locate, GlobalChange, Localisation, LocateInput, ZoneChange, SEPARABLE_SE};
+pub use locate::{
+    locate, GlobalChange, Localisation, LocateInput, ZoneChange, FALLBACK_SHAPE_NOISE,
+    SEPARABLE_SE, SHAPE_REPEATABILITY,
+};
 pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
@@ -111,17 +114,6 @@ pub struct DiagnoseOptions {
     /// and [`FALLBACK_SHAPE_NOISE`] where a campaign measured none.
     pub shape_noise: Option<f64>,
 }
-
-/// The unit-shape component's standard uncertainty taken where the recordings give none.
-pub const FALLBACK_SHAPE_NOISE: f64 = 0.01;
-
-/// The test-to-test repeatability of a unit-shape component, added in quadrature to each
-/// campaign's measured uncertainty (as `repeatability` is to a frequency's): what the
-/// recordings of one test cannot show (accelerometers re-glued, points re-marked, the
-/// suspension re-hung) and what the baseline's model does not reproduce of a shape's change.
-/// 0.01 of the shape's norm, the uncertainty the localisation took before the recordings'
-/// own were measured; at 20 dB the measured ones (0.04 to 0.09) exceed it.
-pub const SHAPE_REPEATABILITY: f64 = 0.01;
 
 impl Default for DiagnoseOptions {
     fn default() -> Self {
@@ -343,10 +335,9 @@ fn localise(
         Some((a, b, s)) => (Some((a, b)), Some(s)),
         None => (None, None),
     };
-    // The typical single campaign's component uncertainty: the measured differences' RMS
-    // over √2.
+    // A single campaign's typical component uncertainty: the differences' RMS over √2.
     let typical = measured.as_ref().and_then(|s| {
-        let all: Vec<f64> = s.iter().flatten().copied().collect();
+        let all = s.concat();
         let ms = all.iter().map(|x| x * x).sum::<f64>() / all.len().max(1) as f64;
         (ms > 0.0 && ms.is_finite()).then(|| (ms / 2.0).sqrt())
     });
@@ -358,11 +349,7 @@ fn localise(
         shifts,
         shapes,
         shape_noise: o.shape_noise.or(typical).unwrap_or(FALLBACK_SHAPE_NOISE),
-        shape_sigma: if o.shape_noise.is_some() {
-            None
-        } else {
-            measured
-        },
+        shape_sigma: measured.filter(|_| o.shape_noise.is_none()),
     };
     let mut l = locate(&input)?;
     l.left_out = left_out;
@@ -408,7 +395,7 @@ fn shapes_unused(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
     })
 }
 
-/// The paired modes' shapes at the points both campaigns measured, baseline and later.
+/// Baseline shapes, later shapes, each component change's standard uncertainty.
 type SharedShapes = (
     crate::identify::PointShapes,
     crate::identify::PointShapes,
