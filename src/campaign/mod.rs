@@ -6,12 +6,14 @@ mod correlation;
 mod cross;
 mod modal;
 mod recordings;
+mod shape_uncertainty;
 mod shapes;
 mod spec;
 
 pub use correlation::{Correlation, AUTO_MAC_WARNING};
 pub use cross::CrossMac;
 pub use modal::CampaignModal;
+pub use shape_uncertainty::frequency_sigma_hz;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{
     CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
@@ -221,7 +223,10 @@ pub fn run_with_progress(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            let mut r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            if id.shape_weight.is_none() {
+                r.measured_uncertainty = measured_uncertainty(modal.as_ref());
+            }
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -405,6 +410,23 @@ fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
     }
 }
 
+/// The recordings' standard uncertainties of the measured frequencies (relative: the
+/// least-squares pole's) and of the shapes' unit components, where both were measured.
+fn measured_uncertainty(
+    modal: Option<&CampaignModal>,
+) -> Option<crate::identify::MeasuredUncertainty> {
+    let shapes = modal?.shapes.as_ref().ok()?;
+    let m = modal?;
+    let f: Vec<f64> = m
+        .estimate
+        .modes
+        .iter()
+        .map(|e| frequency_sigma_hz(&m.test, &m.estimate.misfit, e) / e.frequency_hz)
+        .collect();
+    let s: Vec<f64> = shapes.modes.iter().flat_map(|m| m.sigma.clone()).collect();
+    crate::identify::MeasuredUncertainty::new(&f, &s)
+}
+
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
     campaign: &Path,
@@ -472,13 +494,11 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
+        // The file's weight, else 1: neither the residuals' scatter nor yet the measured
+        // σ_f/σ_s (`measured_uncertainty`; why not: docs/limits.md).
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
-        // Not the residuals' own scatter (`estimate_shape_weight`) by default: on the shipped
-        // test, whose shapes were rebuilt from the model itself, their tiny residual scatter
-        // outweighs the frequencies ~100 times and the fit reports E_a to 7 %; the weight is
-        // to follow from measured shape uncertainties (issue 28), which are not there yet.
         estimate_shape_weight: false,
         ..IdentifyOptions::default()
     };

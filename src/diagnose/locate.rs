@@ -39,8 +39,13 @@ pub struct LocateInput<'a> {
     /// The shapes of those modes at the points in the baseline and in the later campaign
     /// (same points, same order as `shifts`), if measured.
     pub shapes: Option<(PointShapes, PointShapes)>,
-    /// Standard uncertainty of a unit-shape component (0.01: 1 % of the shape's norm).
+    /// Standard uncertainty of a unit-shape component (0.01: 1 % of the shape's norm) in
+    /// each campaign, where `shape_sigma` gives none (points the data have no shape at: the
+    /// proposals).
     pub shape_noise: f64,
+    /// The standard uncertainty of each component's change between the campaigns (both
+    /// campaigns' measured uncertainties combined), per shift and point as in `shapes`.
+    pub shape_sigma: Option<Vec<Vec<f64>>>,
 }
 
 impl LocateInput<'_> {
@@ -110,6 +115,17 @@ pub struct ZoneChange {
     pub changed: bool,
 }
 
+/// The unit-shape component's standard uncertainty taken where the recordings give none.
+pub const FALLBACK_SHAPE_NOISE: f64 = 0.01;
+
+/// The test-to-test repeatability of a unit-shape component, added in quadrature to each
+/// campaign's measured uncertainty (as `repeatability` is to a frequency's): what the
+/// recordings of one test cannot show (accelerometers re-glued, points re-marked, the
+/// suspension re-hung) and what the baseline's model does not reproduce of a shape's change.
+/// 0.01 of the shape's norm, the uncertainty the localisation took before the recordings'
+/// own were measured; at 20 dB the measured ones (0.04 to 0.09) exceed it.
+pub const SHAPE_REPEATABILITY: f64 = 0.01;
+
 /// The largest unregularised standard error of ln k for which a zone is determined.
 pub const SEPARABLE_SE: f64 = 0.3;
 
@@ -149,6 +165,11 @@ pub struct Localisation {
     pub left_out: Vec<usize>,
     /// Where further points on the shaft would separate the zones (when some are not).
     pub proposed_points: Vec<super::proposal::PointProposal>,
+    /// The typical standard uncertainty of a unit-shape component taken (per campaign).
+    pub shape_noise: f64,
+    /// Each shape component was weighted by its measured uncertainty (else by
+    /// `shape_noise`, an override or the fallback).
+    pub shape_noise_measured: bool,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -164,15 +185,22 @@ pub(super) fn residuals(
         r.push((f[*j] / base_f[*j] - 1.0 - s) / sigma);
     }
     if let Some((a, b)) = &inp.shapes {
-        let noise = inp.shape_noise * 2f64.sqrt();
+        let fallback = inp.shape_noise * 2f64.sqrt();
         for (k, (j, _, _)) in inp.shifts.iter().enumerate() {
+            let noise = |i: usize| {
+                inp.shape_sigma
+                    .as_ref()
+                    .and_then(|s| s.get(k)?.get(i).copied())
+                    .unwrap_or(fallback)
+                    .max(1e-9)
+            };
             let ma = crate::identify::unit_real(&a.shapes[k]);
             let mb = crate::identify::unit_real(&b.shapes[k]);
             let w0 = aligned_unit(&base_w[*j], &ma);
             let w1 = aligned_unit(&w[*j], &ma);
             let mb = aligned_unit(&mb, &ma);
             for i in 0..ma.len() {
-                r.push(((w1[i] - w0[i]) - (mb[i] - ma[i])) / noise);
+                r.push(((w1[i] - w0[i]) - (mb[i] - ma[i])) / noise(i));
             }
         }
     }
@@ -530,5 +558,7 @@ pub fn locate_with_progress(
         shapes_used: inp.shapes.is_some(),
         left_out: Vec::new(),
         proposed_points,
+        shape_noise: inp.shape_noise,
+        shape_noise_measured: inp.shape_sigma.is_some(),
     })
 }
