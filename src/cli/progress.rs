@@ -79,6 +79,8 @@ struct Live {
     step_start: Arc<Mutex<Option<Instant>>>,
     stop: Arc<AtomicBool>,
     ticker: Option<std::thread::JoinHandle<()>>,
+    /// How long a step runs before its bar appears (zero: at once).
+    after: Duration,
 }
 
 /// The step's name last, cut to the terminal's width.
@@ -208,6 +210,7 @@ impl Live {
             step_start,
             stop,
             ticker: Some(ticker),
+            after,
         }
     }
 
@@ -226,7 +229,11 @@ impl Live {
         if let Ok(mut slot) = LIVE.lock() {
             *slot = Some(bar.clone());
         }
-        if let Ok(mut s) = self.step_start.lock() {
+        if self.after.is_zero() {
+            // Shown at once: the ticker's 100 ms would miss a step shorter than a tick.
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+            bar.tick();
+        } else if let Ok(mut s) = self.step_start.lock() {
             *s = Some(Instant::now());
         }
     }
