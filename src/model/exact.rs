@@ -397,13 +397,7 @@ impl<'r> ExactSolver<'r> {
                 (2.0 * PI * fmin_hz, 2.0 * PI * fmax_hz, None)
             }
             SearchLimit::Count { count, fmax_hz } => {
-                if !(1..=MAX_MODE_COUNT).contains(&count) {
-                    return Err(ModelError::invalid(
-                        "count",
-                        format!("1 to {MAX_MODE_COUNT} modes (for more, a band: --fmax)"),
-                        count.to_string(),
-                    ));
-                }
+                super::search::check_count(count)?;
                 let target = self.rigid + count;
                 let cap = 2.0 * PI * fmax_hz.unwrap_or(1e7);
                 let mut hi = self.first_guess().min(cap);

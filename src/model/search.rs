@@ -8,6 +8,19 @@
 /// limit: its cost follows the modes it holds.
 pub const MAX_MODE_COUNT: usize = 1000;
 
+/// [`ModelError::Invalid`] for a count outside 1 to [`MAX_MODE_COUNT`].
+pub(crate) fn check_count(count: usize) -> Result<(), super::ModelError> {
+    if (1..=MAX_MODE_COUNT).contains(&count) {
+        Ok(())
+    } else {
+        Err(super::ModelError::invalid(
+            "count",
+            format!("1 to {MAX_MODE_COUNT} modes (for more, a band: --fmax)"),
+            count,
+        ))
+    }
+}
+
 /// Where to look for natural frequencies.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SearchLimit {
