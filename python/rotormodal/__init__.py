@@ -398,7 +398,8 @@ def diagnose(
     contact (``"sleeves.armature.contact"``) to locate the change along in ``zones``."""
     confidence = _finite("confidence", confidence) or 0.0
     repeatability_pct = _finite("repeatability_pct", repeatability_pct) or 0.0
-    shape_noise = _finite("shape_noise", shape_noise) or 0.0
+    if shape_noise is not None:
+        shape_noise = _finite("shape_noise", shape_noise)
     if not 0.5 < confidence < 1.0:
         raise InputError(f"confidence: expected a probability between 0.5 and 1 (e.g. 0.95), found {confidence}")
     if not 0.0 <= repeatability_pct < 100.0:

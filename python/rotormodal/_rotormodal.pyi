@@ -142,7 +142,7 @@ def _diagnose(
     locate: Optional[str],
     zones: int,
     separate: bool,
-    shape_noise: float,
+    shape_noise: Optional[float],
 ) -> str: ...
 def _mac(first: _Path, second: _Path) -> str: ...
 def _points(
