@@ -205,3 +205,36 @@ fn negative_numbers_are_taken_as_values_and_refused_where_invalid() {
         );
     }
 }
+
+/// A sample rate far beyond any DAQ (a unit or typing error) is refused before anything is
+/// sized from it: an allocation of gigabytes aborted the process (exit 134) before.
+#[test]
+fn an_absurd_sample_rate_is_refused_with_the_limit_not_allocated() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("x.csv");
+    let mut text = String::from("force,acc\n");
+    for k in 0..4096 {
+        let v = if k < 4 { 100.0 } else { 0.0 };
+        text.push_str(&format!("{v},{}\n", (k as f64 * 0.3).sin()));
+    }
+    std::fs::write(&csv, text).unwrap();
+    let (code, _, err) = common::cli(&["peaks", csv.to_str().unwrap(), "--sample-rate", "1e308"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("at most 1e7 Hz") && err.contains("found 1e308 Hz"),
+        "{err}"
+    );
+}
+
+/// Help and version written to a full disk are an output that failed: exit 2, as for every
+/// other output, not 0.
+#[test]
+fn help_to_a_full_disk_exits_2() {
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_rotormodal"))
+        .arg("--help")
+        .stdout(full)
+        .status()
+        .unwrap();
+    assert_eq!(status.code(), Some(2));
+}

@@ -159,7 +159,11 @@ pub fn main() -> i32 {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
-            let _ = e.print();
+            // Help and version go to stdout: a full disk or closed pipe there is an output
+            // the user can fix, as for every other output (exit 2).
+            if e.print().is_err() {
+                return 2;
+            }
             return if e.use_stderr() { 2 } else { 0 };
         }
     };

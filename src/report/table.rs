@@ -69,14 +69,22 @@ impl Table {
         out
     }
 
-    /// A Markdown table, columns right-aligned.
+    /// A Markdown table: columns of numbers right-aligned, columns of words left-aligned (a
+    /// column is numeric when every cell parses as a number or is `-` or empty).
     pub fn markdown(&self) -> String {
         let mut out = format!("| {} |\n", self.header.join(" | "));
+        let numeric = |k: usize| {
+            self.rows.iter().all(|r| {
+                r.get(k).is_none_or(|c| {
+                    let c = c.trim().trim_end_matches('%');
+                    c.is_empty() || c == "-" || c.parse::<f64>().is_ok()
+                })
+            })
+        };
         out.push_str(&format!(
             "|{}|\n",
-            self.header
-                .iter()
-                .map(|_| "---:")
+            (0..self.header.len())
+                .map(|k| if numeric(k) { "---:" } else { ":---" })
                 .collect::<Vec<_>>()
                 .join("|")
         ));
@@ -144,5 +152,14 @@ mod tests {
         let v: serde_json::Value = serde_json::from_str(&t.render(Format::Json)).unwrap();
         assert_eq!(v[1]["frequency_hz"], "173.40");
         assert_eq!(v.as_array().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn markdown_aligns_numbers_right_and_words_left() {
+        let mut t = Table::new(&["parameter", "value", "significant"]);
+        t.push(vec!["density".into(), "6034.5".into(), "yes".into()]);
+        t.push(vec!["k_w".into(), "-".into(), "no".into()]);
+        let md = t.render(Format::Markdown);
+        assert_eq!(md.lines().nth(1), Some("|:---|---:|:---|"), "{md}");
     }
 }

@@ -57,6 +57,20 @@ pub struct Recording {
     pub notes: Vec<String>,
 }
 
+/// The highest sample rate a recording may state, Hz. Vibration DAQs sample at up to a few
+/// hundred kHz; a rate far above that is a unit or typing error, and the spectra sized from
+/// it (lines per Hz of band) would ask for gigabytes: refused, not allocated.
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
+
+/// A stated rate as a user wrote it, in exponent form where the plain digits would run on.
+pub(crate) fn shown_rate(hz: f64) -> String {
+    if hz.abs() >= 1e9 {
+        format!("{hz:e}")
+    } else {
+        format!("{hz}")
+    }
+}
+
 impl Recording {
     /// Samples per channel.
     pub fn len(&self) -> usize {
@@ -90,12 +104,15 @@ impl Recording {
     /// [`SignalError`] naming the channel that is missing, empty or not finite.
     pub fn validate(&self) -> Result<(), SignalError> {
         let p = &self.source;
-        if !(self.sample_rate_hz.is_finite() && self.sample_rate_hz > 0.0) {
+        if !(self.sample_rate_hz.is_finite()
+            && self.sample_rate_hz > 0.0
+            && self.sample_rate_hz <= MAX_SAMPLE_RATE_HZ)
+        {
             return Err(SignalError::format(
                 p,
                 format!(
-                    "expected a positive sample rate, found {} Hz",
-                    self.sample_rate_hz
+                    "expected a sample rate above 0 and at most {MAX_SAMPLE_RATE_HZ:e} Hz, found {} Hz",
+                    shown_rate(self.sample_rate_hz)
                 ),
             ));
         }

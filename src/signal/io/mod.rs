@@ -181,12 +181,17 @@ pub fn recording_from_arrays(
     channels: Vec<(String, String, Vec<f64>)>,
     options: &ReadOptions,
 ) -> Result<Recording, SignalError> {
-    if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+    if !(sample_rate_hz.is_finite()
+        && sample_rate_hz > 0.0
+        && sample_rate_hz <= crate::signal::recording::MAX_SAMPLE_RATE_HZ)
+    {
         return Err(SignalError::format(
             source,
             format!(
-                "expected a positive {}, found {sample_rate_hz} Hz",
-                Setting::SampleRate
+                "expected a {} above 0 and at most {:e} Hz, found {} Hz",
+                Setting::SampleRate,
+                crate::signal::recording::MAX_SAMPLE_RATE_HZ,
+                crate::signal::recording::shown_rate(sample_rate_hz)
             ),
         ));
     }
