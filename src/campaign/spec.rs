@@ -227,6 +227,56 @@ pub struct SignalSpec {
     pub method: EstimationMethod,
 }
 
+impl SignalSpec {
+    /// The first key outside the range its command-line flag accepts (`--fmin`, `--fmax`,
+    /// `--count`, `--exp-end`, `--min-height`, `--min-prominence`), said as `signal.KEY:
+    /// expected …, found …`; `None` when every key is usable. A campaign is checked as its
+    /// flags are: a band of −5 Hz must not run to "0 modes measured" with exit 0.
+    fn problem(&self) -> Option<String> {
+        for (key, v) in [("fmin", self.fmin), ("fmax", self.fmax)] {
+            match v {
+                Some(f) if !(f.is_finite() && f >= 0.0) => {
+                    return Some(format!(
+                        "signal.{key}: expected a frequency of at least 0 Hz, found {f}"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        if let (Some(a), Some(b)) = (self.fmin, self.fmax) {
+            if a >= b {
+                return Some(format!(
+                    "signal.fmin: expected below signal.fmax ({b} Hz), found {a} Hz"
+                ));
+            }
+        }
+        if self.count == Some(0) {
+            return Some("signal.count: expected at least 1 mode, found 0".into());
+        }
+        if let Some(e) = self.exp_end {
+            if !(e > 0.0 && e <= 1.0) {
+                return Some(format!(
+                    "signal.exp_end: expected a fraction in (0, 1], found {e}"
+                ));
+            }
+        }
+        for (key, v) in [
+            ("min_height", self.min_height),
+            ("min_prominence", self.min_prominence),
+        ] {
+            match v {
+                Some(d) if !d.is_finite() => {
+                    return Some(format!(
+                        "signal.{key}: expected a finite number of dB, found {d}"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        None
+    }
+}
+
 /// `[signal] method`: how a campaign's measured modes are found.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -315,6 +365,9 @@ impl CampaignSpec {
                     });
                 }
             }
+        }
+        if let Some(message) = spec.signal.problem() {
+            return Err(CampaignError::Invalid { path: p, message });
         }
         if let Some(id) = &spec.identify {
             if id.starts == 0 {
