@@ -121,6 +121,19 @@ fn frf_points(
     good: &[(&RecordingOutcome, &FileResult)],
     warnings: &mut Vec<String>,
 ) -> Vec<Option<FrfPoints>> {
+    for (o, f) in good {
+        let named = o.spec.response.points();
+        if named.len() > f.channels.len() {
+            warnings.push(format!(
+                "{}: `response` names {} points ({}) for {} response channel(s); {} measured nothing and left out",
+                o.spec.file,
+                named.len(),
+                named.join(", "),
+                f.channels.len(),
+                named[f.channels.len()..].join(", ")
+            ));
+        }
+    }
     test.labels
         .iter()
         .map(|(source, channel)| {

@@ -355,6 +355,17 @@ impl CampaignSpec {
                     message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
                 });
             }
+            let listed = r.response.points();
+            if let Some(twice) = listed
+                .iter()
+                .enumerate()
+                .find_map(|(k, n)| listed[..k].contains(n).then_some(*n))
+            {
+                return Err(CampaignError::Invalid {
+                    path: p.clone(),
+                    message: format!("recordings[{i}].response: expected one point per response channel, found \"{twice}\" twice"),
+                });
+            }
             let names = std::iter::once(("hit", r.hit.as_str()))
                 .chain(r.response.points().into_iter().map(|n| ("response", n)));
             for (what, name) in names {
