@@ -327,6 +327,41 @@ impl CampaignSpec {
             .collect()
     }
 
+    /// Each recording's hit and response points: named in `[points]` (where it has any), a
+    /// response list neither empty nor naming a point twice.
+    fn check_recordings(&self, p: &str) -> Result<(), CampaignError> {
+        for (i, r) in self.recordings.iter().enumerate() {
+            if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
+                return Err(CampaignError::Invalid {
+                path: p.to_string(),
+                message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
+            });
+            }
+            let listed = r.response.points();
+            if let Some(twice) = listed
+                .iter()
+                .enumerate()
+                .find_map(|(k, n)| listed[..k].contains(n).then_some(*n))
+            {
+                return Err(CampaignError::Invalid {
+                path: p.to_string(),
+                message: format!("recordings[{i}].response: expected one point per response channel, found \"{twice}\" twice"),
+            });
+            }
+            let names = std::iter::once(("hit", r.hit.as_str()))
+                .chain(r.response.points().into_iter().map(|n| ("response", n)));
+            for (what, name) in names {
+                if !self.points.is_empty() && !self.points.contains_key(name) {
+                    return Err(CampaignError::Invalid {
+                    path: p.to_string(),
+                    message: format!("recordings[{i}].{what}: expected one of the [points] ({}), found \"{name}\"", self.points.keys().cloned().collect::<Vec<_>>().join(", ")),
+                });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Reads and checks a campaign file.
     ///
     /// # Errors
@@ -348,35 +383,7 @@ impl CampaignSpec {
                 message: "no [[recordings]]".into(),
             });
         }
-        for (i, r) in spec.recordings.iter().enumerate() {
-            if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
-                return Err(CampaignError::Invalid {
-                    path: p.clone(),
-                    message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
-                });
-            }
-            let listed = r.response.points();
-            if let Some(twice) = listed
-                .iter()
-                .enumerate()
-                .find_map(|(k, n)| listed[..k].contains(n).then_some(*n))
-            {
-                return Err(CampaignError::Invalid {
-                    path: p.clone(),
-                    message: format!("recordings[{i}].response: expected one point per response channel, found \"{twice}\" twice"),
-                });
-            }
-            let names = std::iter::once(("hit", r.hit.as_str()))
-                .chain(r.response.points().into_iter().map(|n| ("response", n)));
-            for (what, name) in names {
-                if !spec.points.is_empty() && !spec.points.contains_key(name) {
-                    return Err(CampaignError::Invalid {
-                        path: p.clone(),
-                        message: format!("recordings[{i}].{what}: expected one of the [points] ({}), found \"{name}\"", spec.points.keys().cloned().collect::<Vec<_>>().join(", ")),
-                    });
-                }
-            }
-        }
+        spec.check_recordings(&p)?;
         if let Some(message) = spec.signal.problem() {
             return Err(CampaignError::Invalid { path: p, message });
         }
