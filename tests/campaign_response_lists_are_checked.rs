@@ -4,12 +4,7 @@ mod common;
 
 /// The shipped campaign with point D = 2.5 m and the first recording's response `response`.
 fn campaign_with(dir: &std::path::Path, response: &str) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(common::repo("recordings/exciter/test.toml")).unwrap();
-    let rec = common::repo("recordings/exciter");
-    let models = common::repo("models");
-    let text = text
-        .replace("file = \"", &format!("file = \"{}/", rec.display()))
-        .replace("\"../../models", &format!("\"{}", models.display()))
+    let text = common::shipped_campaign_text("exciter")
         .replacen("response = \"C\"", &format!("response = {response}"), 1)
         .replacen("[points]", "[points]\nD = 2.5", 1);
     let p = dir.join("test.toml");

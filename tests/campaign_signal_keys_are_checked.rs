@@ -4,9 +4,7 @@ mod common;
 
 /// The shipped campaign with its `[signal]` table replaced by `signal`, paths made absolute.
 fn campaign_with(dir: &std::path::Path, signal: &str) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(common::repo("recordings/exciter/test.toml")).unwrap();
-    let rec = common::repo("recordings/exciter");
-    let models = common::repo("models");
+    let text = common::shipped_campaign_text("exciter");
     let mut out = String::new();
     let mut in_signal = false;
     for line in text.lines() {
@@ -19,10 +17,7 @@ fn campaign_with(dir: &std::path::Path, signal: &str) -> std::path::PathBuf {
         if in_signal {
             continue;
         }
-        let line = line
-            .replace("file = \"", &format!("file = \"{}/", rec.display()))
-            .replace("\"../../models", &format!("\"{}", models.display()));
-        out.push_str(&line);
+        out.push_str(line);
         out.push('\n');
     }
     let p = dir.join("test.toml");

@@ -156,18 +156,10 @@ fn fast_campaign(dir: &std::path::Path) -> std::path::PathBuf {
 
 /// The campaign of `recordings/FOLDER/test.toml` fitted by frequency and order, at `name`.
 fn fast_copy(dir: &std::path::Path, folder: &str, name: &str) -> std::path::PathBuf {
-    let rec = common::repo(&format!("recordings/{folder}"));
-    let text = std::fs::read_to_string(rec.join("test.toml"))
-        .unwrap()
-        .replace(
-            "\"../../models/",
-            &format!("\"{}/", common::repo("models").display()),
-        )
-        .replace("file = \"", &format!("file = \"{}/", rec.display()))
-        .replace(
-            "starts = 8",
-            "starts = 2\nobjective = \"frequency\"\npairing = \"order\"",
-        );
+    let text = common::shipped_campaign_text(folder).replace(
+        "starts = 8",
+        "starts = 2\nobjective = \"frequency\"\npairing = \"order\"",
+    );
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     path

@@ -224,3 +224,16 @@ pub fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64
         x.iter_mut().for_each(|v| *v += s * gauss());
     }
 }
+
+/// The text of `recordings/{folder}/test.toml` with its recordings and rotor file as absolute
+/// paths, so that a copy written anywhere runs.
+pub fn shipped_campaign_text(folder: &str) -> String {
+    let rec = repo(&format!("recordings/{folder}"));
+    std::fs::read_to_string(rec.join("test.toml"))
+        .expect("shipped campaign")
+        .replace(
+            "\"../../models/",
+            &format!("\"{}/", repo("models").display()),
+        )
+        .replace("file = \"", &format!("file = \"{}/", rec.display()))
+}
