@@ -20,14 +20,44 @@
 use super::expm::expm;
 use super::rotor::Contact;
 use super::section::BeamProperties;
+use super::transfer::transfer_single;
 use super::zone::Zone;
 use nalgebra::{ComplexField, SMatrix, SVector};
 use num_complex::Complex64;
 
 /// The scalar of a field computation: f64 for real frequencies, Complex64 for the damped
 /// (complex) whirl roots.
-pub(crate) trait Scalar: ComplexField<RealField = f64> + Copy {}
-impl<T: ComplexField<RealField = f64> + Copy> Scalar for T {}
+pub(crate) trait Scalar: ComplexField<RealField = f64> + Copy {
+    /// (C(μ), S(μ)) = (cosh √μ, sinh √μ / √μ), the even entire functions whose interpolant
+    /// at Â²'s eigenvalues is the transfer matrix ([`super::transfer`]); cos and sin/· for
+    /// real μ < 0.
+    fn even_pair(self) -> (Self, Self);
+}
+
+impl Scalar for f64 {
+    fn even_pair(self) -> (f64, f64) {
+        let r = self.abs().sqrt();
+        if r == 0.0 {
+            (1.0, 1.0)
+        } else if self > 0.0 {
+            (r.cosh(), r.sinh() / r)
+        } else {
+            let (sin, cos) = r.sin_cos();
+            (cos, sin / r)
+        }
+    }
+}
+
+impl Scalar for Complex64 {
+    fn even_pair(self) -> (Complex64, Complex64) {
+        let r = self.sqrt();
+        if r == Complex64::new(0.0, 0.0) {
+            (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0))
+        } else {
+            (r.cosh(), r.sinh() / r)
+        }
+    }
+}
 
 /// The harmonic motion the field equations are written for: whirl frequency ω > 0 and the
 /// signed spin γ (rad/s): γ = +Ω for forward whirl, −Ω for backward whirl, 0 at rest.
@@ -195,7 +225,8 @@ pub(crate) fn element_stiffness<T: Scalar>(
     let c = ei_ref / l.powi(3);
     match &zone.sleeve {
         None => {
-            let t = expm(&system_single(&zone.shaft.props, l, ei_ref, h));
+            let a = system_single(&zone.shaft.props, l, ei_ref, h);
+            let t = transfer_single(&a).unwrap_or_else(|| expm(&a));
             let mut k = stiffness_from_transfer::<T, 4, 2>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Single(k))

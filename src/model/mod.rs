@@ -19,6 +19,7 @@ mod rotor;
 mod search;
 mod section;
 mod spec;
+mod transfer;
 mod zone;
 
 pub mod analysis;
