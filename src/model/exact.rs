@@ -321,6 +321,15 @@ impl<'r> ExactSolver<'r> {
         })
     }
 
+    /// J(ω) on `mesh`: the negative pivots of K(ω) alone (what bisection needs; no logarithm
+    /// per pivot, which was a tenth of a long rotor's root search).
+    pub(crate) fn negatives(&self, mesh: &Mesh, omega: f64) -> Result<usize, ModelError> {
+        let mut a = self.stiffness(mesh, omega)?;
+        let mut negatives = 0;
+        a.eliminate(|d| negatives += usize::from(d < 0.0));
+        Ok(negatives)
+    }
+
     fn factor_of(mut a: SymmetricBand<f64>) -> Factor {
         let mut f = Factor {
             negatives: 0,
@@ -347,7 +356,7 @@ impl<'r> ExactSolver<'r> {
             return Ok(0);
         }
         let mesh = self.mesh(omega_rad_s);
-        Ok(self.factor(&mesh, omega_rad_s)?.negatives)
+        Ok(self.negatives(&mesh, omega_rad_s)?)
     }
 
     /// A sign-changing, continuous function of ω whose zeros are the natural frequencies:
@@ -415,7 +424,7 @@ impl<'r> ExactSolver<'r> {
             if w <= 0.0 {
                 Ok(self.rigid)
             } else {
-                Ok(self.factor(&mesh, w)?.negatives)
+                Ok(self.negatives(&mesh, w)?)
             }
         };
         let j_lo = if lo == 0.0 {
@@ -491,7 +500,7 @@ impl<'r> ExactSolver<'r> {
             // point that still has the same count.
             let mut t = 0.5 * b;
             loop {
-                let j = self.factor(mesh, t)?.negatives;
+                let j = self.negatives(mesh, t)?;
                 if j == ja {
                     a = t;
                     break;

@@ -213,7 +213,9 @@ fn stiffness_from_transfer<T: Scalar, const N: usize, const H: usize>(
 #[derive(Debug, Clone)]
 pub(crate) enum ElementStiffness<T: Scalar = f64> {
     Single(SMatrix<T, 4, 4>),
-    Coupled(SMatrix<T, 8, 8>),
+    /// Boxed: a long rotor's per-zone list is mostly single stretches, and an unboxed 8×8
+    /// made every entry four times the size (memory traffic in every Sturm count).
+    Coupled(Box<SMatrix<T, 8, 8>>),
 }
 
 pub(crate) fn element_stiffness<T: Scalar>(
@@ -242,7 +244,7 @@ pub(crate) fn element_stiffness<T: Scalar>(
             ));
             let mut k = stiffness_from_transfer::<T, 8, 4>(&t)?;
             unscale(&mut k, l, c);
-            Some(ElementStiffness::Coupled(k))
+            Some(ElementStiffness::Coupled(Box::new(k)))
         }
     }
 }

@@ -52,8 +52,9 @@ const INV_FACTORIAL: [f64; 2 * TERMS + 2] = {
     c
 };
 
-/// exp(Â) of a single beam's scaled system matrix (the layout above), or `None` where its
-/// two μ are too close to interpolate between (use [`super::expm::expm`] there).
+/// exp(Â) of a single beam's scaled system matrix, or `None` where its two μ are too close
+/// to interpolate between (use [`super::expm::expm`] there). Only the six entries of the
+/// layout above are read: `a` must be a [`super::field::system_single`] matrix.
 pub(crate) fn transfer_single<T: Scalar>(a: &SMatrix<T, 4, 4>) -> Option<SMatrix<T, 4, 4>> {
     let (sigma, q) = invariants(a);
     let (c0, s0, c1, s1) = if by_series(sigma, q) {
@@ -86,12 +87,28 @@ pub(crate) fn transfer_single<T: Scalar>(a: &SMatrix<T, 4, 4>) -> Option<SMatrix
             s1,
         )
     };
-    let a2 = a * a;
-    let a3 = a2 * a;
-    let mut t = a * s0 + a2 * c1 + a3 * s1;
-    for i in 0..4 {
-        t[(i, i)] += c0;
-    }
+    // c₀ I + s₀ Â + c₁ Â² + s₁ Â³ entry by entry: Â², Â³ of the six-entry pattern above
+    // (even i + j from I and Â², odd from Â and Â³).
+    let (s, e, c, d) = (a[(0, 2)], a[(1, 3)], a[(2, 0)], a[(3, 1)]);
+    let (sc, ed) = (s * c, e * d);
+    let t = SMatrix::<T, 4, 4>::new(
+        c0 + c1 * sc,
+        s0 + s1 * (sc + ed),
+        s0 * s + s1 * (s * sc - e),
+        c1 * e,
+        -(s1 * e * c),
+        c0 + c1 * ed,
+        -(c1 * e),
+        e * (s0 + s1 * ed),
+        c * (s0 + s1 * sc),
+        c1 * c,
+        c0 + c1 * sc,
+        s1 * c * e,
+        -(c1 * c),
+        s0 * d + s1 * (d * ed - c),
+        -(s0 + s1 * (sc + ed)),
+        c0 + c1 * ed,
+    );
     t.iter().all(|x| x.is_finite()).then_some(t)
 }
 
