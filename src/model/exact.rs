@@ -336,13 +336,26 @@ impl<'r> ExactSolver<'r> {
             log_abs_det: 0.0,
             sign: 1.0,
         };
+        // ln|det| = ln m + e ln 2 with the product of the |pivots| kept as m · 2^e, m in [1, 2):
+        // one logarithm per factorisation instead of one per pivot (a tenth of a long rotor's
+        // root search). Pivots whose product with m leaves the normal range (a nudged zero, a
+        // NaN) are taken by their own logarithm, as before.
+        let (mut mantissa, mut exponent) = (1.0f64, 0i64);
         a.eliminate(|d| {
             if d < 0.0 {
                 f.negatives += 1;
                 f.sign = -f.sign;
             }
-            f.log_abs_det += d.abs().ln();
+            let x = mantissa * d.abs();
+            if x.is_normal() {
+                let bits = x.to_bits();
+                exponent += ((bits >> 52) & 0x7ff) as i64 - 1023;
+                mantissa = f64::from_bits((bits & !(0x7ff << 52)) | (1023 << 52));
+            } else {
+                f.log_abs_det += d.abs().ln();
+            }
         });
+        f.log_abs_det += mantissa.ln() + exponent as f64 * std::f64::consts::LN_2;
         f
     }
 

@@ -32,11 +32,11 @@
 use super::field::Scalar;
 use nalgebra::SMatrix;
 
-/// Largest root modulus |μ| summed by the series (then |h_m| ≤ m + 1 and the 12 terms below
-/// leave a remainder under 1e-20).
+/// Largest root modulus |μ| summed by the series (then |h_m| ≤ m + 1).
 const SERIES_LIMIT: f64 = 1.0;
-/// Terms of the series (k = 1..=TERMS).
-const TERMS: usize = 12;
+/// Terms of the series (k = 1..=TERMS): the first left out is at most 10/20! = 4e-18, and
+/// the rest shrink faster, against c₀ ≈ 1, c₁ ≈ 1/2, s₁ ≈ 1/6.
+const TERMS: usize = 9;
 /// Smallest |μ₁ − μ₂| / max |μ| for the divided differences: each loses at most a factor
 /// 1/SEPARATION of digits relative to the terms it multiplies.
 const SEPARATION: f64 = 0.01;
