@@ -10,6 +10,7 @@ pub mod damped;
 pub(crate) mod eigen;
 mod error;
 pub(crate) mod expm;
+mod factor;
 mod field;
 mod material;
 mod mesh;
