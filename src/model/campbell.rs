@@ -463,7 +463,7 @@ fn crossings(
     let mesh = base.mesh(w_top.max(1e-6));
     let at = |spin: f64| base.with_gyro(whirl.signed(spin));
     let count =
-        |spin: f64| -> Result<usize, ModelError> { Ok(at(spin).negatives(&mesh, order * spin)?) };
+        |spin: f64| -> Result<usize, ModelError> { at(spin).negatives(&mesh, order * spin) };
     // From rest, start just above it: at Ω → 0 the rigid motions' roots (zero, or a
     // precession growing like Ω) sit at the rounding level of K, where the count is noise. A
     // thousandth of the first speed step keeps them resolved and misses only crossings below

@@ -292,7 +292,7 @@ impl<'r> ExactSolver<'r> {
             return Ok(0);
         }
         let mesh = self.mesh(omega_rad_s);
-        Ok(self.negatives(&mesh, omega_rad_s)?)
+        self.negatives(&mesh, omega_rad_s)
     }
 
     /// A sign-changing, continuous function of ω whose zeros are the natural frequencies:
@@ -360,7 +360,7 @@ impl<'r> ExactSolver<'r> {
             if w <= 0.0 {
                 Ok(self.rigid)
             } else {
-                Ok(self.negatives(&mesh, w)?)
+                self.negatives(&mesh, w)
             }
         };
         let j_lo = if lo == 0.0 {
