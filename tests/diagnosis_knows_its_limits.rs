@@ -8,93 +8,25 @@
 mod common;
 use std::path::{Path, PathBuf};
 
-const UNIFORM: &str = "contact = { k_w = 413397935, k_theta = 311125997 }";
-const ABC: &[(&str, f64)] = &[("A", 0.02), ("B", 1.57), ("C", 3.12)];
-const KW: f64 = 413397935.0;
-const KT: f64 = 311125997.0;
-
-/// The exciter with zone `zone` of 5 at `kw`, `kt` of its springs and every modulus times
-/// `modulus`.
-fn rotor(dir: &Path, zone: usize, kw: f64, kt: f64, modulus: f64) -> PathBuf {
-    let zones: Vec<String> = (0..5)
-        .map(|i| {
-            let (a, b) = if i == zone { (kw, kt) } else { (1.0, 1.0) };
-            format!(
-                "{{ length = 272.2, k_w = {}, k_theta = {} }}",
-                KW * a,
-                KT * b
-            )
-        })
-        .collect();
-    let text = std::fs::read_to_string(common::repo("models/exciter.toml"))
-        .unwrap()
-        .replace(UNIFORM, &format!("contact = [ {} ]", zones.join(", ")))
-        .replace(
-            "youngs_modulus = 210e9",
-            &format!("youngs_modulus = {}", 210e9 * modulus),
-        )
-        .replace(
-            "youngs_modulus = 76943391600",
-            &format!("youngs_modulus = {}", 76943391600.0 * modulus),
-        );
-    let p = dir.join(format!("rotor-{zone}-{kw}-{kt}-{modulus}.toml"));
-    std::fs::write(&p, text).unwrap();
-    p
-}
+use common::campaign::{exciter_variant as rotor, Synthetic, ABC};
 
 /// A campaign of hits at `points`, response at the last point, recorded from `truth` at
 /// 40 dB, analysed against `model`.
 fn campaign(dir: &Path, truth: &Path, model: &Path, points: &[(&str, f64)], seed: u64) -> PathBuf {
-    std::fs::create_dir_all(dir).unwrap();
-    let (rn, rx) = points[points.len() - 1];
-    let mut text = format!("rotor = \"{}\"\n[points]\n", model.display());
-    for (n, x) in points {
-        text.push_str(&format!("{n} = {x}\n"));
+    Synthetic {
+        truth,
+        model,
+        points,
+        response: points[points.len() - 1].0,
+        noise_db: 40.0,
+        seed,
+        extra: "",
     }
-    text.push_str("[signal]\nfmax = 1000.0\n");
-    for (k, (n, x)) in points.iter().enumerate() {
-        let out = dir.join(format!("hit-{n}.wav"));
-        let (code, _, err) = common::cli(&[
-            "synth",
-            truth.to_str().unwrap(),
-            "--hit",
-            &x.to_string(),
-            "--response",
-            &rx.to_string(),
-            "--modes",
-            "5",
-            "--noise-db",
-            "40",
-            "--seed",
-            &common::seed(seed + k as u64).to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, Some(0), "{err}");
-        text.push_str(&format!(
-            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"{rn}\"\n"
-        ));
-    }
-    let p = dir.join("test.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    .write(dir)
 }
 
 fn diagnose(base: &Path, later: &Path, extra: &[&str]) -> serde_json::Value {
-    let mut a = vec![
-        "diagnose",
-        base.to_str().unwrap(),
-        later.to_str().unwrap(),
-        "--locate",
-        "sleeves.armature.contact",
-        "--zones",
-        "5",
-        "--format",
-        "json",
-        "--quiet",
-    ];
-    a.extend_from_slice(extra);
-    common::cli_json(&a)
+    common::campaign::locate(base, &[later], 5, extra)
 }
 
 /// No zone but `allowed` is called changed, no changed zone "gained", and either `allowed`

@@ -6,8 +6,7 @@
 mod common;
 use std::path::{Path, PathBuf};
 
-const UNIFORM: &str = "contact = { k_w = 413397935, k_theta = 311125997 }";
-const ABC: &[(&str, f64)] = &[("A", 0.02), ("B", 1.57), ("C", 3.12)];
+use common::campaign::{exciter_variant, Synthetic, ABC};
 const SEVEN: &[(&str, f64)] = &[
     ("A", 0.02),
     ("B", 1.57),
@@ -20,77 +19,26 @@ const SEVEN: &[(&str, f64)] = &[
 
 /// The exciter with zone 2 of 5 at `factor` of its springs.
 fn loosened(dir: &Path, factor: f64) -> PathBuf {
-    let z = |f: f64| {
-        format!(
-            "{{ length = 272.2, k_w = {}, k_theta = {} }}",
-            413397935.0 * f,
-            311125997.0 * f
-        )
-    };
-    let zones: Vec<String> = (0..5)
-        .map(|i| z(if i == 2 { factor } else { 1.0 }))
-        .collect();
-    let text = std::fs::read_to_string(common::repo("models/exciter.toml"))
-        .unwrap()
-        .replace(UNIFORM, &format!("contact = [ {} ]", zones.join(", ")));
-    let p = dir.join(format!("loosened-{factor}.toml"));
-    std::fs::write(&p, text).unwrap();
-    p
+    exciter_variant(dir, 2, factor, factor, 1.0)
 }
 
-/// A campaign of hits at `points`, response at C, recorded from `rotor`, analysed against the
-/// exciter model.
+/// A campaign of hits at `points`, response at C, 40 dB, recorded from `rotor`, analysed
+/// against the exciter model.
 fn campaign(dir: &Path, rotor: &Path, points: &[(&str, f64)], seed: u64) -> PathBuf {
-    std::fs::create_dir_all(dir).unwrap();
-    let model = common::repo("models/exciter.toml").display().to_string();
-    let mut text = format!("rotor = \"{model}\"\n[points]\n");
-    for (n, x) in points {
-        text.push_str(&format!("{n} = {x}\n"));
+    Synthetic {
+        truth: rotor,
+        model: &common::repo("models/exciter.toml"),
+        points,
+        response: "C",
+        noise_db: 40.0,
+        seed,
+        extra: "",
     }
-    text.push_str("[signal]\nfmax = 1000.0\n");
-    for (k, (n, x)) in points.iter().enumerate() {
-        let out = dir.join(format!("hit-{n}.wav"));
-        let (code, _, err) = common::cli(&[
-            "synth",
-            rotor.to_str().unwrap(),
-            "--hit",
-            &x.to_string(),
-            "--response",
-            "3.12",
-            "--modes",
-            "5",
-            "--noise-db",
-            "40",
-            "--seed",
-            &(seed + k as u64).to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, Some(0), "{err}");
-        text.push_str(&format!(
-            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"C\"\n"
-        ));
-    }
-    let p = dir.join("test.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    .write(dir)
 }
 
 fn locate(base: &Path, later: &Path, extra: &[&str]) -> serde_json::Value {
-    let mut a = vec![
-        "diagnose",
-        base.to_str().unwrap(),
-        later.to_str().unwrap(),
-        "--locate",
-        "sleeves.armature.contact",
-        "--zones",
-        "5",
-        "--format",
-        "json",
-        "--quiet",
-    ];
-    a.extend_from_slice(extra);
-    common::cli_json(&a)
+    common::campaign::locate(base, &[later], 5, extra)
 }
 
 /// Zone 2 at `factor`, every other zone at 1, each within `k` of its standard errors.

@@ -27,37 +27,16 @@ fn one_draw(draw: u64) -> (f64, f64, f64, bool) {
     let dir = tempfile::tempdir().unwrap();
     let truth = with_mass(dir.path(), 40.0);
     let model = with_mass(dir.path(), 30.0);
-    let mut text = format!("rotor = \"{}\"\n[points]\n", model.display());
-    for (n, x) in POINTS {
-        text.push_str(&format!("{n} = {x}\n"));
+    let campaign = common::campaign::Synthetic {
+        truth: &truth,
+        model: &model,
+        points: POINTS,
+        response: "E",
+        noise_db: 40.0,
+        seed: 500 + 10 * draw,
+        extra: "[identify]\nfree = [\"stations.disk.mass\"]\nstarts = 2\n",
     }
-    text.push_str("[signal]\nfmax = 1000.0\n");
-    for (k, (n, x)) in POINTS.iter().enumerate() {
-        let out = dir.path().join(format!("hit-{n}.wav"));
-        let (code, _, err) = common::cli(&[
-            "synth",
-            truth.to_str().unwrap(),
-            "--hit",
-            &x.to_string(),
-            "--response",
-            "3.12",
-            "--modes",
-            "5",
-            "--noise-db",
-            "40",
-            "--seed",
-            &common::seed(500 + 10 * draw + k as u64).to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, Some(0), "{err}");
-        text.push_str(&format!(
-            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"E\"\n"
-        ));
-    }
-    text.push_str("[identify]\nfree = [\"stations.disk.mass\"]\nstarts = 2\n");
-    let campaign = dir.path().join("test.toml");
-    std::fs::write(&campaign, text).unwrap();
+    .write(dir.path());
     let out = dir.path().join("out");
     let v = common::cli_json(&[
         "run",

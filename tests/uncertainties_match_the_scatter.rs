@@ -16,40 +16,17 @@ const POINTS: &[(&str, f64)] = &[("A", 0.02), ("B", 1.57), ("C", 3.12)];
 const KW: &str = "sleeves.armature.contact.k_w";
 
 fn campaign(dir: &Path, noise_db: u32, seed: u64) -> PathBuf {
-    std::fs::create_dir_all(dir).unwrap();
     let rotor = common::repo("models/exciter.toml");
-    let mut text = format!("rotor = \"{}\"\n[points]\n", rotor.display());
-    for (n, x) in POINTS {
-        text.push_str(&format!("{n} = {x}\n"));
+    common::campaign::Synthetic {
+        truth: &rotor,
+        model: &rotor,
+        points: POINTS,
+        response: "C",
+        noise_db: f64::from(noise_db),
+        seed,
+        extra: &format!("[identify]\nfree = [\"{KW}\"]\nstarts = 1\n"),
     }
-    text.push_str("[signal]\nfmax = 1000.0\n");
-    for (k, (n, x)) in POINTS.iter().enumerate() {
-        let out = dir.join(format!("hit-{n}.wav"));
-        let (code, _, err) = common::cli(&[
-            "synth",
-            rotor.to_str().unwrap(),
-            "--hit",
-            &x.to_string(),
-            "--response",
-            "3.12",
-            "--modes",
-            "5",
-            "--noise-db",
-            &noise_db.to_string(),
-            "--seed",
-            &common::seed(seed + k as u64).to_string(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, Some(0), "{err}");
-        text.push_str(&format!(
-            "[[recordings]]\nfile = \"hit-{n}.wav\"\nhit = \"{n}\"\nresponse = \"C\"\n"
-        ));
-    }
-    text.push_str(&format!("[identify]\nfree = [\"{KW}\"]\nstarts = 1\n"));
-    let p = dir.join("test.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    .write(dir)
 }
 
 /// The measured shape as a real unit vector (principal direction), sign of `like`'s.

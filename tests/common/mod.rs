@@ -1,4 +1,5 @@
 #![allow(dead_code)]
+pub mod campaign;
 pub mod random;
 use rotormodal::model::{ExactSolver, Rotor, SearchLimit};
 use std::path::PathBuf;
