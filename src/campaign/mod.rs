@@ -223,10 +223,16 @@ pub fn run_with_progress(
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let mut r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
-            if id.shape_weight.is_none() {
-                r.measured_uncertainty = measured_uncertainty(modal.as_ref());
-            }
+            let measured = measured_uncertainty(modal.as_ref());
+            let step = IdentifyStep {
+                id,
+                rotor: &rotor,
+                measured_hz: &measured_hz,
+                shapes,
+                measured,
+            };
+            let mut r = identify_step(campaign, &step, progress)?;
+            r.measured_uncertainty = measured;
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -427,15 +433,29 @@ fn measured_uncertainty(
     crate::identify::MeasuredUncertainty::new(&f, &s)
 }
 
+/// What the identification of a campaign is given.
+struct IdentifyStep<'a> {
+    id: &'a IdentifySpec,
+    rotor: &'a RotorSpec,
+    measured_hz: &'a [f64],
+    shapes: Option<&'a MeasuredShapes>,
+    /// The recordings' uncertainties: the standard errors follow from them.
+    measured: Option<crate::identify::MeasuredUncertainty>,
+}
+
 /// The `[identify]` table's parameters fitted to the measured frequencies.
 fn identify_step(
     campaign: &Path,
-    id: &IdentifySpec,
-    rotor: &RotorSpec,
-    measured_hz: &[f64],
-    shapes: Option<&MeasuredShapes>,
+    step: &IdentifyStep,
     progress: &mut dyn Progress,
 ) -> Result<Identification, CampaignError> {
+    let IdentifyStep {
+        id,
+        rotor,
+        measured_hz,
+        shapes,
+        measured,
+    } = *step;
     let shapes = shapes.map(|s| crate::identify::PointShapes {
         points: s.locations.clone(),
         shapes: s.modes.iter().map(PointShape::complex).collect(),
@@ -494,12 +514,13 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
-        // The file's weight, else 1: neither the residuals' scatter nor yet the measured
-        // σ_f/σ_s (`measured_uncertainty`; why not: docs/limits.md).
+        // The file's weight, else the one each group's scatter gives (its residuals', at
+        // least its measured uncertainty: `identify/weight.rs`), from 1.
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
-        estimate_shape_weight: false,
+        estimate_shape_weight: id.shape_weight.is_none(),
+        measured,
         ..IdentifyOptions::default()
     };
     Ok(identify(rotor, &params, measured_hz, &o, progress)?)

@@ -66,3 +66,30 @@ pub fn different_rotor(
     }
     Ok(None)
 }
+
+/// Why the shapes of two campaigns that both measured some cannot be compared, if so.
+pub(super) fn shapes_unused(
+    base: &crate::campaign::CampaignResult,
+    r: &crate::campaign::CampaignResult,
+) -> Option<String> {
+    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
+    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
+    let shared = a
+        .points
+        .iter()
+        .zip(&a.locations)
+        .filter(|(n, x)| {
+            b.points
+                .iter()
+                .zip(&b.locations)
+                .any(|(m, y)| m == *n && y == *x)
+        })
+        .count();
+    (shared < 2).then(|| {
+        format!(
+            "the shapes were not used: the campaigns share {shared} point(s) by name and position (the baseline's {}; this one's {}), two are needed",
+            a.points.join(", "),
+            b.points.join(", ")
+        )
+    })
+}

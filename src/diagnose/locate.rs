@@ -170,6 +170,10 @@ pub struct Localisation {
     /// Each shape component was weighted by its measured uncertainty (else by
     /// `shape_noise`, an override or the fallback).
     pub shape_noise_measured: bool,
+    /// The relative error of a predicted frequency shift taken (the baseline model's
+    /// relative frequency error, `model_error.rs`): σ = this × |shift|, beside the measured
+    /// uncertainties and the repeatability.
+    pub frequency_model_error: f64,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -560,5 +564,6 @@ pub fn locate_with_progress(
         proposed_points,
         shape_noise: inp.shape_noise,
         shape_noise_measured: inp.shape_sigma.is_some(),
+        frequency_model_error: 0.0,
     })
 }

@@ -9,17 +9,21 @@
 mod adequacy;
 mod consistency;
 mod locate;
+mod model_error;
 mod proposal;
 mod shifts;
 mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
+use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
     FALLBACK_SHAPE_NOISE, SEPARABLE_SE, SHAPE_REPEATABILITY,
 };
+use model_error::row_sigma;
+pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
 pub use proposal::{propose, PointProposal};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
@@ -318,6 +322,7 @@ fn localise(
         }
         paired
     });
+    let model_error = relative_model_error(base);
     let shifts: Vec<(usize, f64, f64)> = kept
         .shifts
         .iter()
@@ -325,7 +330,7 @@ fn localise(
             Some((
                 model_mode(base, s.mode - 1)?,
                 s.shift_pct / 100.0,
-                s.sigma_pct / 100.0,
+                row_sigma(base, r, s, o, model_error),
             ))
         })
         .collect();
@@ -354,6 +359,7 @@ fn localise(
     };
     let mut l = locate_with_progress(&input, progress)?;
     l.left_out = left_out;
+    l.frequency_model_error = model_error;
     l.shape_noise = input.shape_noise;
     l.shape_noise_measured = input.shape_sigma.is_some();
     Ok(Some(l))
@@ -370,30 +376,6 @@ fn model_mode(base: &CampaignResult, i: usize) -> Option<usize> {
         return c.pairs.get(i).and_then(|p| p.model);
     }
     Some(i)
-}
-
-/// Why the shapes of two campaigns that both measured some cannot be compared, if so.
-fn shapes_unused(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
-    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
-    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
-    let shared = a
-        .points
-        .iter()
-        .zip(&a.locations)
-        .filter(|(n, x)| {
-            b.points
-                .iter()
-                .zip(&b.locations)
-                .any(|(m, y)| m == *n && y == *x)
-        })
-        .count();
-    (shared < 2).then(|| {
-        format!(
-            "the shapes were not used: the campaigns share {shared} point(s) by name and position (the baseline's {}; this one's {}), two are needed",
-            a.points.join(", "),
-            b.points.join(", ")
-        )
-    })
 }
 
 /// Baseline shapes, later shapes, each component change's standard uncertainty.

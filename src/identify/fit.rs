@@ -99,14 +99,17 @@ struct Covariance {
 /// The parameters' covariance from the Jacobian `j` at the optimum (residuals `r`). Without
 /// `row_var`: s² (JᵀJ)⁻¹, s² the residuals' mean square over the degrees of freedom. With
 /// each row's variance measured (`row_var`: the recordings' uncertainties, rows weighted
-/// as the fit weighted them): the sandwich (JᵀJ)⁻¹ Jᵀ V J (JᵀJ)⁻¹ of the weighted
-/// least-squares estimate, times the Birge ratio max(1, χ²/ν) where the residuals exceed
-/// what the uncertainties allow (a model error, or noise the recordings did not show).
+/// as the fit weighted them; the first `freq_rows` the frequencies): the sandwich
+/// (JᵀJ)⁻¹ Jᵀ V J (JᵀJ)⁻¹ of the weighted least-squares estimate, V each group's measured
+/// variance times its own Birge ratio max(1, χ²_g/ν_g) where its residuals exceed what the
+/// uncertainties allow (`weight::group_scaled`: the frequencies of a model a few % off carry
+/// that error, the shapes their own).
 fn covariance(
     j: &DMatrix<f64>,
     r: &[f64],
     values: &[f64],
     row_var: Option<&[f64]>,
+    freq_rows: usize,
 ) -> Result<Covariance, ModelError> {
     let (m, n) = (r.len(), values.len());
     let dof = if m > n { (m - n) as f64 } else { m as f64 };
@@ -114,11 +117,9 @@ fn covariance(
     let cov = match row_var.filter(|v| v.len() == m && v.iter().all(|x| *x > 0.0)) {
         None => jtj.try_inverse().map(|i| i * (cost(r) / dof)),
         Some(v) => {
-            let chi2: f64 = r.iter().zip(v).map(|(x, s)| x * x / s).sum();
-            let birge = (chi2 / dof).max(1.0);
+            let v = super::weight::group_scaled(j, r, v, freq_rows);
             let vj = DMatrix::from_fn(m, n, |i, k| v[i] * j[(i, k)]);
-            jtj.try_inverse()
-                .map(|i| &i * (j.transpose() * vj) * &i * birge)
+            jtj.try_inverse().map(|i| &i * (j.transpose() * vj) * &i)
         }
     };
     let standard_errors: Vec<f64> = (0..n)
@@ -167,6 +168,7 @@ fn frequencies_only(
         &r[..m],
         values,
         var.as_deref().map(|v| &v[..m]),
+        m,
     )?;
     Ok(Some(FrequenciesOnly {
         standard_errors: c.standard_errors,
@@ -466,7 +468,7 @@ fn scatter(
     m: usize,
 ) -> Option<super::weight::ResidualScatter> {
     (o.objective == Objective::FrequencyShape)
-        .then(|| super::weight::scatter(j, r, m, o.shape_weight))
+        .then(|| super::weight::scatter(j, r, m, o.shape_weight, o.measured))
         .flatten()
 }
 
@@ -509,7 +511,7 @@ fn fit(
     let j = ev.jacobian(&x)?;
     let values: Vec<f64> = u.iter().map(|x| x.exp()).collect();
     let var = row_variances(o, x.residuals.len(), measured.len());
-    let cov = covariance(&j, &x.residuals, &values, var.as_deref())?;
+    let cov = covariance(&j, &x.residuals, &values, var.as_deref(), measured.len())?;
     let frequencies_only = frequencies_only(o, &j, &x.residuals, &values, measured.len())?;
     let pairing = final_pairing(o);
     let pairs = pairs_at(&p, &values, pairing, extra_modes(o))?;

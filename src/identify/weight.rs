@@ -28,12 +28,16 @@ pub const WEIGHT_RANGE: (f64, f64) = (1e-4, 1e2);
 pub const MAX_REFITS: usize = 4;
 
 /// The scatter of the `m` frequency rows and the shape rows (divided by `weight`) of the
-/// residuals `r` with Jacobian `j`; `None` where a group has no degree of freedom.
+/// residuals `r` with Jacobian `j`, each at least the recordings' `floor` where measured (a
+/// group's residuals may be smaller than its noise by chance, or where the fit absorbs them:
+/// the measured uncertainty is the honest lower bound); `None` where a group has no degree
+/// of freedom.
 pub(super) fn scatter(
     j: &DMatrix<f64>,
     r: &[f64],
     m: usize,
     weight: f64,
+    floor: Option<MeasuredUncertainty>,
 ) -> Option<ResidualScatter> {
     let rows = r.len();
     if rows <= m {
@@ -50,7 +54,11 @@ pub(super) fn scatter(
     }
     let ss_f: f64 = r[..m].iter().map(|x| x * x).sum();
     let ss_s: f64 = r[m..].iter().map(|x| (x / weight).powi(2)).sum();
-    let (frequency, shape) = ((ss_f / dof_f).sqrt(), (ss_s / dof_s).sqrt());
+    let (lo_f, lo_s) = floor.map_or((0.0, 0.0), |u| (u.frequency, u.shape));
+    let (frequency, shape) = (
+        (ss_f / dof_f).sqrt().max(lo_f),
+        (ss_s / dof_s).sqrt().max(lo_s),
+    );
     let w = (frequency / shape.max(1e-300)).clamp(WEIGHT_RANGE.0, WEIGHT_RANGE.1);
     Some(ResidualScatter {
         frequency,
@@ -88,4 +96,42 @@ impl MeasuredUncertainty {
     pub fn weight(&self) -> f64 {
         (self.frequency / self.shape).clamp(WEIGHT_RANGE.0, WEIGHT_RANGE.1)
     }
+}
+
+/// Each row's variance `v` (the recordings' measured ones) scaled, group by group (the
+/// first `m` rows the frequencies, the rest the shapes), by that group's max(1, χ²_g/ν_g):
+/// χ²_g the group's sum of r²/v, ν_g its rows less its share Σ H_ii of the fitted parameters
+/// (as in [`scatter`]). Where a group's residuals exceed what its measured uncertainty allows
+/// (a model error, or noise the recordings did not show) its rows carry the residuals' own
+/// scatter; where they do not, the measured uncertainty stands (a floor that a few residuals
+/// cannot talk down). A group without a degree of freedom takes the whole fit's ratio.
+pub(super) fn group_scaled(j: &DMatrix<f64>, r: &[f64], v: &[f64], m: usize) -> Vec<f64> {
+    let rows = r.len();
+    let n = j.ncols();
+    let h: Vec<f64> = match (j.transpose() * j).try_inverse() {
+        Some(inv) => (0..rows)
+            .map(|i| (j.row(i) * &inv * j.row(i).transpose())[(0, 0)])
+            .collect(),
+        None => vec![n as f64 / rows.max(1) as f64; rows],
+    };
+    let chi2 = |a: usize, b: usize| (a..b).map(|i| r[i] * r[i] / v[i]).sum::<f64>();
+    let dof = |a: usize, b: usize| (b - a) as f64 - h[a..b].iter().sum::<f64>();
+    let whole = if rows > n {
+        (chi2(0, rows) / (rows - n) as f64).max(1.0)
+    } else {
+        1.0
+    };
+    let factor = |a: usize, b: usize| {
+        let d = dof(a, b);
+        if d >= 0.5 {
+            (chi2(a, b) / d).max(1.0)
+        } else {
+            whole
+        }
+    };
+    let m = m.min(rows);
+    let (ff, fs) = (factor(0, m), factor(m, rows));
+    (0..rows)
+        .map(|i| v[i] * if i < m { ff } else { fs })
+        .collect()
 }
