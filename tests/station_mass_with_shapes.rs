@@ -61,13 +61,13 @@ fn one_draw(draw: u64) -> (f64, f64, f64, bool) {
     (m, se, se_f, said)
 }
 
-/// Over ten noise draws. Rules: the truth within 2 se in at least 8 of 10 draws (P ≈ 0.99 for
-/// a correct se; the issue's "within 1 se" is a 68 % statement that one draw cannot test), and
-/// in every draw a standard error no larger than the frequencies' alone, or the report says why.
-/// Measured at seed offsets 0, 7 and 1000: 8 of 10 each, median |error|/se 0.92–1.27 where a
-/// correct se gives 0.67, so the reported se is too small by about 1.5–2× with shapes in the
-/// objective (issue 28's open item: the shape weight does not yet follow the measured
-/// uncertainties). This test guards the coverage; it does not validate the se.
+/// Over ten noise draws. Rules: the truth within 2 se in at least 9 of 10 draws (a correct se
+/// covers a draw with P = 0.954, so 9 or more of 10 with P ≈ 0.92; the issue's "within 1 se"
+/// is a 68 % statement that one draw cannot test), the median |error|/se (the 6th of 10) at most 1.3 (a
+/// correct se gives 0.67 and exceeds 1.3 with P ≈ 0.03, binomial over the half-normal; an se
+/// too small by 2× fails with P ≈ 0.66; the session-9 se gave 0.92–1.27), and in every draw a standard error
+/// no larger than the frequencies' alone, or the report says why. Measured (session 10, seed
+/// offset 0): 10 of 10, median 0.81.
 #[test]
 fn a_40_kg_station_mass_comes_back_within_its_standard_errors_with_shapes_in_the_objective() {
     let mut covered = 0;
@@ -84,5 +84,10 @@ fn a_40_kg_station_mass_comes_back_within_its_standard_errors_with_shapes_in_the
         "|error|/se over 10 draws: median {:.2}, max {:.2}; within 2 se in {covered} of 10",
         errors_in_se[5], errors_in_se[9]
     );
-    assert!(covered >= 8, "within 2 se in {covered} of 10");
+    assert!(covered >= 9, "within 2 se in {covered} of 10");
+    assert!(
+        errors_in_se[5] <= 1.3,
+        "median |error|/se {:.2}: the standard error is too small",
+        errors_in_se[5]
+    );
 }

@@ -1,5 +1,5 @@
 //! The standard uncertainties a campaign reports (each frequency's `sigma_hz`, each shape
-//! component's `sigma`; the identified parameter's standard error printed) against the scatter over ten noise repeats of the same
+//! component's `sigma`; the identified k_w's standard error) against the scatter over ten noise repeats of the same
 //! synthetic test (the exciter, hits at A, B, C, response at C, five modes; seeds through
 //! `common::seed`), at 40 and at 20 dB.
 //!
@@ -8,7 +8,10 @@
 //! right uncertainty falls outside the factor 1.5 in a single comparison about once in 20:
 //! each group (frequencies, shape components) is therefore compared pooled (the RMS of the
 //! reported over the RMS of the scatter across its members, 50 and more degrees of freedom),
-//! and no member understated by more than 2.5. The identified parameter's is printed only.
+//! and no member understated by more than 2.5. The identified k_w's standard error (RMS over
+//! the repeats) is one member with 9 degrees of freedom: a right one lies outside a factor
+//! 1.5 of the scatter with P ≈ 0.1 (χ²₉), outside a factor 2 with P ≈ 0.015, so it is
+//! asserted within 2 and its ratio printed against the 1.5.
 mod common;
 use std::path::{Path, PathBuf};
 
@@ -169,9 +172,10 @@ fn check(noise_db: u32) {
             "{what}: a member understated by more than 2.5: {each:.2?}"
         );
     }
-    // The identified k_w's standard error is printed, not asserted: the campaign's shape
-    // weight is still the file's (1), not yet the measured σ_f/σ_s (docs/limits.md).
-    let _ = kp;
+    assert!(
+        (0.5..=2.0).contains(&kp),
+        "k_w: reported se / scatter {kp:.2}"
+    );
 }
 
 #[test]

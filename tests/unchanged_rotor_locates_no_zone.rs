@@ -1,7 +1,8 @@
 //! Issue 28's false-alarm requirement: repeats of a test of an unchanged rotor (the exciter,
 //! hits at A, B, C, response at C; only the noise drawn anew) located against a baseline of
 //! the same rotor at the same noise level must call no contact zone changed, at 40, 30 and
-//! 20 dB ("cannot locate" and "not explained" are right answers; a located zone is not).
+//! 20 dB ("cannot tell", "cannot locate" and "not explained" are right answers; a located
+//! zone is not).
 //!
 //! Rule: 0 located zones in 10 repeats at each level (seeds through `common::seed`). A zone
 //! is called changed where its factor lies beyond 2 standard errors, so with honest errors
@@ -37,7 +38,7 @@ fn repeats_at(noise_db: f64) {
         .collect();
     let refs: Vec<&Path> = later.iter().map(PathBuf::as_path).collect();
     let v = locate(&base, &refs, 5, &[]);
-    let (mut located, mut unexplained, mut global) = (0, 0, 0);
+    let (mut located, mut unexplained, mut global, mut doubted) = (0, 0, 0, 0);
     for (n, c) in v["campaigns"].as_array().unwrap().iter().enumerate() {
         let l = &c["localisation"];
         let zones = l["zones"].as_array().unwrap();
@@ -47,6 +48,7 @@ fn repeats_at(noise_db: f64) {
         located += usize::from(!changed.is_empty());
         unexplained += usize::from(l["adequacy"]["explained"] == false);
         global += usize::from(l["global"]["changed"] == true);
+        doubted += usize::from(!l["quality_doubts"].as_array().unwrap().is_empty());
         println!(
             "{noise_db} dB, repeat {n}: zones changed {changed:?}; χ² {:.1} for {:.1} dof; modulus {:.4} ± {:.4}",
             l["adequacy"]["chi2"].as_f64().unwrap(),
@@ -56,7 +58,7 @@ fn repeats_at(noise_db: f64) {
         );
     }
     println!(
-        "{noise_db} dB: {located} of {REPEATS} repeats located a zone, {unexplained} not explained, {global} a uniform change"
+        "{noise_db} dB: {located} of {REPEATS} repeats located a zone, {unexplained} not explained, {doubted} below the shapes' quality gate, {global} a uniform change"
     );
     assert_eq!(
         located, 0,

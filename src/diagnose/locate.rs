@@ -174,6 +174,9 @@ pub struct Localisation {
     /// relative frequency error, `model_error.rs`): σ = this × |shift|, beside the measured
     /// uncertainties and the repeatability.
     pub frequency_model_error: f64,
+    /// Shapes below the data-quality gate (`quality.rs`): where any, no zone is called
+    /// changed and the verdict says that the recordings cannot support it.
+    pub quality_doubts: Vec<String>,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -565,5 +568,6 @@ pub fn locate_with_progress(
         shape_noise: inp.shape_noise,
         shape_noise_measured: inp.shape_sigma.is_some(),
         frequency_model_error: 0.0,
+        quality_doubts: Vec::new(),
     })
 }

@@ -11,6 +11,7 @@ mod consistency;
 mod locate;
 mod model_error;
 mod proposal;
+mod quality;
 mod shifts;
 mod trend;
 mod zone_verdict;
@@ -25,6 +26,7 @@ pub use locate::{
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
 pub use proposal::{propose, PointProposal};
+pub use quality::MPC_LIMIT;
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
@@ -330,7 +332,7 @@ fn localise(
             Some((
                 model_mode(base, s.mode - 1)?,
                 s.shift_pct / 100.0,
-                row_sigma(base, r, s, o, model_error),
+                row_sigma(s, model_error),
             ))
         })
         .collect();
@@ -360,6 +362,12 @@ fn localise(
     let mut l = locate_with_progress(&input, progress)?;
     l.left_out = left_out;
     l.frequency_model_error = model_error;
+    if input.shapes.is_some() {
+        l.quality_doubts = quality::doubts(base, r, &kept.shifts);
+    }
+    if !l.quality_doubts.is_empty() {
+        l.zones.iter_mut().for_each(|z| z.changed = false);
+    }
     l.shape_noise = input.shape_noise;
     l.shape_noise_measured = input.shape_sigma.is_some();
     Ok(Some(l))

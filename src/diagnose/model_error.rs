@@ -1,24 +1,26 @@
-//! The standard uncertainty of a frequency shift as the localisation fits it: what the
-//! recordings measured, what differs between tests of one rotor, and what the model cannot
-//! predict of a shift.
+//! The standard uncertainty of a frequency shift as the localisation fits it: what the shift
+//! verdict takes (both campaigns' uncertainties and the test-to-test repeatability,
+//! `shifts.rs`) and what the model cannot predict of a shift.
 //!
-//! - **Measured**: each campaign's least-squares pole error
-//!   ([`crate::campaign::frequency_sigma_hz`], 0.73–0.81 of the scatter over ten noise
-//!   repeats, `tests/uncertainties_match_the_scatter.rs`), not the spread across model orders
-//!   (8 times the scatter, which the shift verdict keeps: `shifts.rs`). The peak picker's
-//!   figure where the campaign has no estimator result.
-//! - **Repeatability**: the stated test-to-test relative uncertainty (`--repeatability`).
-//! - **Model error**: the model predicts a shift no better than it predicts a frequency: a
+//! - **Model error**: the model predicts a shift no better than it predicts a frequency: the
 //!   relative error e of the baseline's model frequencies (RMS over its modes paired with the
 //!   measured ones by MAC, else by the identification) is taken as the relative error of
 //!   every predicted shift, σ = e·|shift|. A model 5 % off in its frequencies is trusted with
 //!   a 1.5 % shift to ±0.075 %; an exact one (a synthetic test of its own rotor) to the
-//!   recordings' noise. A change the model cannot describe then still shows in the χ² test
-//!   (`adequacy.rs`) against honest uncertainties, instead of disappearing in the order spread.
+//!   recordings' noise. A change the model cannot describe beyond that shows in the χ² test
+//!   (`adequacy.rs`).
+//! - **Measured**: the shift verdict's figure (the spread across model orders, 8 times the
+//!   repeats' scatter), not the least-squares pole error ([`measured_sigma_hz`], 0.73–0.81 of
+//!   the scatter). Tried: with the least-squares errors one of ten repeats of an unchanged
+//!   rotor at 30 dB located a zone ("gained 13 ± 6 %", χ² 2.9 for 14 dof): a zone called
+//!   changed at 2 standard errors, three to five zones determined, gives a false zone in
+//!   about one repeat in seven with honest errors. The honest errors need a family-wise rule
+//!   (the quantile for the number of determined zones) before they can replace the order
+//!   spread; until then the localisation keeps the larger figure.
 //!
-//! The three add in quadrature with both campaigns' measured parts.
+//! The parts add in quadrature.
 
-use super::{DiagnoseOptions, Shift};
+use super::Shift;
 use crate::campaign::{frequency_sigma_hz, CampaignResult, EstimationMethod};
 
 /// The relative error of the baseline's model frequencies: RMS of (model − measured)/measured
@@ -76,24 +78,10 @@ pub fn shift_sigma(
         .sqrt()
 }
 
-/// A shift's relative standard uncertainty in the localisation (`model_error.rs`): both
-/// campaigns' least-squares pole errors, the repeatability and the model's error of a
-/// predicted shift; the shift verdict's figure where a campaign measured no pole error.
-pub(super) fn row_sigma(
-    base: &CampaignResult,
-    r: &CampaignResult,
-    s: &Shift,
-    o: &DiagnoseOptions,
-    model_error: f64,
-) -> f64 {
-    let a = measured_sigma_hz(base, s.mode - 1, s.baseline_hz);
-    let b = measured_sigma_hz(r, s.partner - 1, s.hz);
-    match (a, b) {
-        (Some(a), Some(b)) => {
-            shift_sigma((s.baseline_hz, a), (s.hz, b), o.repeatability, model_error)
-        }
-        _ => ((s.sigma_pct / 100.0).powi(2) + (model_error * s.shift_pct / 100.0).powi(2)).sqrt(),
-    }
+/// A shift's relative standard uncertainty in the localisation (the module's doc): the shift
+/// verdict's standard uncertainty and the model's error of a predicted shift in quadrature.
+pub(super) fn row_sigma(s: &Shift, model_error: f64) -> f64 {
+    ((s.sigma_pct / 100.0).powi(2) + (model_error * s.shift_pct / 100.0).powi(2)).sqrt()
 }
 
 #[cfg(test)]

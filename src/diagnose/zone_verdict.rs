@@ -4,6 +4,7 @@
 //! would help.
 
 use super::locate::{Localisation, ZoneChange, SEPARABLE_SE};
+use super::quality::MPC_LIMIT;
 
 /// "lost 48 ± 6 % of its k_w" for a ratio and its standard error.
 fn change(what: &str, ratio: f64, se: f64) -> String {
@@ -84,7 +85,12 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
                 .filter(|z| z.changed)
                 .map(|z| zone_sentence(name, n, z)),
         );
-        if !l.zones.iter().any(|z| z.changed) {
+        if !l.quality_doubts.is_empty() {
+            v.push(format!(
+                "{name}: cannot tell which contact zone changed: the recordings' shapes are below the quality a located change needs ({}; below {MPC_LIMIT:.2} a shape's phase is mostly noise): no contact zone is called changed.",
+                l.quality_doubts.join(", ")
+            ));
+        } else if !l.zones.iter().any(|z| z.changed) {
             if l.zones.iter().all(|z| z.separable) {
                 v.push(format!(
                     "{name}: no contact zone changed beyond twice its standard error."
