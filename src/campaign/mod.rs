@@ -514,8 +514,7 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
-        // The file's weight, else the one each group's scatter gives (its residuals', at
-        // least its measured uncertainty: `identify/weight.rs`), from 1.
+        // The file's weight, else each group's scatter's (`identify/weight.rs`), from 1.
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),

@@ -65,6 +65,14 @@ fn not_explained(name: &str, l: &Localisation) -> String {
     )
 }
 
+/// The data-quality gate's sentence (`quality.rs`).
+fn cannot_tell(name: &str, l: &Localisation) -> String {
+    format!(
+        "{name}: cannot tell which contact zone changed: the recordings' shapes are below the quality a located change needs ({}; below {MPC_LIMIT:.2} a shape's phase is mostly noise): no contact zone is called changed.",
+        l.quality_doubts.join(", ")
+    )
+}
+
 /// What the localisation says (see the module's doc).
 pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
     let n = l.zones.len();
@@ -86,10 +94,7 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
                 .map(|z| zone_sentence(name, n, z)),
         );
         if !l.quality_doubts.is_empty() {
-            v.push(format!(
-                "{name}: cannot tell which contact zone changed: the recordings' shapes are below the quality a located change needs ({}; below {MPC_LIMIT:.2} a shape's phase is mostly noise): no contact zone is called changed.",
-                l.quality_doubts.join(", ")
-            ));
+            v.push(cannot_tell(name, l));
         } else if !l.zones.iter().any(|z| z.changed) {
             if l.zones.iter().all(|z| z.separable) {
                 v.push(format!(
