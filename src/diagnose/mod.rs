@@ -9,18 +9,24 @@
 mod adequacy;
 mod consistency;
 mod locate;
+mod model_error;
 mod proposal;
+mod quality;
 mod shifts;
 mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
+use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
     FALLBACK_SHAPE_NOISE, SEPARABLE_SE, SHAPE_REPEATABILITY,
 };
+use model_error::row_sigma;
+pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
 pub use proposal::{propose, PointProposal};
+pub use quality::MPC_LIMIT;
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
@@ -318,6 +324,7 @@ fn localise(
         }
         paired
     });
+    let model_error = relative_model_error(base);
     let shifts: Vec<(usize, f64, f64)> = kept
         .shifts
         .iter()
@@ -325,7 +332,7 @@ fn localise(
             Some((
                 model_mode(base, s.mode - 1)?,
                 s.shift_pct / 100.0,
-                s.sigma_pct / 100.0,
+                row_sigma(s, model_error),
             ))
         })
         .collect();
@@ -354,6 +361,13 @@ fn localise(
     };
     let mut l = locate_with_progress(&input, progress)?;
     l.left_out = left_out;
+    l.frequency_model_error = model_error;
+    if input.shapes.is_some() {
+        l.quality_doubts = quality::doubts(base, r, &kept.shifts);
+    }
+    if !l.quality_doubts.is_empty() {
+        l.zones.iter_mut().for_each(|z| z.changed = false);
+    }
     l.shape_noise = input.shape_noise;
     l.shape_noise_measured = input.shape_sigma.is_some();
     Ok(Some(l))
@@ -370,30 +384,6 @@ fn model_mode(base: &CampaignResult, i: usize) -> Option<usize> {
         return c.pairs.get(i).and_then(|p| p.model);
     }
     Some(i)
-}
-
-/// Why the shapes of two campaigns that both measured some cannot be compared, if so.
-fn shapes_unused(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
-    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
-    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
-    let shared = a
-        .points
-        .iter()
-        .zip(&a.locations)
-        .filter(|(n, x)| {
-            b.points
-                .iter()
-                .zip(&b.locations)
-                .any(|(m, y)| m == *n && y == *x)
-        })
-        .count();
-    (shared < 2).then(|| {
-        format!(
-            "the shapes were not used: the campaigns share {shared} point(s) by name and position (the baseline's {}; this one's {}), two are needed",
-            a.points.join(", "),
-            b.points.join(", ")
-        )
-    })
 }
 
 /// Baseline shapes, later shapes, each component change's standard uncertainty.
