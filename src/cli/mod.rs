@@ -156,9 +156,13 @@ impl From<FormatArg> for Format {
 
 /// Runs the command line; returns the process exit code (0 ok, 2 bad input, 1 internal).
 pub fn main() -> i32 {
-    let cli = match Cli::try_parse() {
+    let cli = match parse() {
         Ok(c) => c,
-        Err(e) => {
+        Err(Parsed::NotFinite(e)) => {
+            eprintln!("{} {e}", paint::error_word());
+            return 2;
+        }
+        Err(Parsed::Clap(e)) => {
             // Help and version go to stdout: a full disk or closed pipe there is an output
             // the user can fix, as for every other output (exit 2).
             if e.print().is_err() {
@@ -209,6 +213,51 @@ pub fn main() -> i32 {
             exit_code(&e)
         }
     }
+}
+
+/// Why the command line was not parsed.
+enum Parsed {
+    /// Clap's own error (or help and version).
+    Clap(clap::Error),
+    /// A number flag given NaN or an infinity.
+    NotFinite(UsageError),
+}
+
+/// The command line, with every number flag finite: no flag means anything at NaN or ±inf
+/// (a band, a threshold, a rate), and clap's `f64` parser takes them.
+fn parse() -> Result<Cli, Parsed> {
+    use clap::{CommandFactory, FromArgMatches};
+    let command = Cli::command();
+    let matches = command.clone().try_get_matches().map_err(Parsed::Clap)?;
+    refuse_non_finite(&command, &matches).map_err(Parsed::NotFinite)?;
+    Cli::from_arg_matches(&matches).map_err(Parsed::Clap)
+}
+
+/// The first `f64` argument of `matches` (or of its subcommand) that is not finite, as an
+/// error naming its flag and the value.
+fn refuse_non_finite(
+    command: &clap::Command,
+    matches: &clap::ArgMatches,
+) -> Result<(), UsageError> {
+    for arg in command.get_arguments() {
+        let Ok(Some(values)) = matches.try_get_many::<f64>(arg.get_id().as_str()) else {
+            continue;
+        };
+        if let Some(v) = values.copied().find(|v| !v.is_finite()) {
+            let flag = arg
+                .get_long()
+                .map_or_else(|| format!("<{}>", arg.get_id()), |l| format!("--{l}"));
+            return Err(UsageError(format!(
+                "{flag}: expected a finite number, found {v}"
+            )));
+        }
+    }
+    if let Some((name, sub)) = matches.subcommand() {
+        if let Some(c) = command.find_subcommand(name) {
+            refuse_non_finite(c, sub)?;
+        }
+    }
+    Ok(())
 }
 
 /// Standard output was closed by its reader (a broken pipe).

@@ -3,11 +3,11 @@ use super::signal_args::{with_stdin, InputFormat, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
-use rotormodal::modal::{analyze_test, estimate_files_with_progress};
+use rotormodal::modal::{analyze_inputs, estimate_files_with_progress};
 use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
 use rotormodal::report::uff::{UffContent, UffEncoding};
-use rotormodal::signal::analysis::{analyze_file, combine_files, FileResult};
+use rotormodal::signal::analysis::{analyze_input, combine_files, FileResult};
 use rotormodal::signal::spectrum::Analyzer;
 use std::path::PathBuf;
 
@@ -86,17 +86,17 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         "peaks: reading and analysing {} recording(s)",
         a.files.len()
     ));
-    let (_stdin, paths) = with_stdin(&a.files, a.input_format)?;
+    let inputs = with_stdin(&a.files, a.input_format)?.read(&read)?;
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
-            paths
-                .iter()
-                .map(|f| analyze_file(f, &read, &chain, &mut analyzer))
+            inputs
+                .into_iter()
+                .map(|(f, input)| analyze_input(&f, input, &chain, &mut analyzer))
                 .collect::<Result<Vec<_>, _>>()?
         }
         // One frequency axis for all FRFs: one record length for every recording.
-        MethodArg::Lscf => analyze_test(&paths, &read, &chain)?,
+        MethodArg::Lscf => analyze_inputs(inputs, &chain)?,
     };
     for f in &files {
         for n in &f.notes {

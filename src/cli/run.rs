@@ -27,6 +27,16 @@ pub struct RunArgs {
 }
 
 pub fn run(a: &RunArgs) -> Result<()> {
+    // Checked before the campaign runs: a minute of analysis should not end in "File exists".
+    if let Some(dir) = &a.out {
+        if dir.exists() && !dir.is_dir() {
+            return Err(super::UsageError(format!(
+                "--out must be a directory, found a file: {}",
+                dir.display()
+            ))
+            .into());
+        }
+    }
     let mut progress = Steps::with_lines();
     let r = rotormodal::campaign::run_with_progress(&a.campaign, a.keep_going, &mut progress)?;
     if let Some(dir) = &a.out {

@@ -181,15 +181,64 @@ pub enum InputFormat {
     Uff,
 }
 
-/// `files` with a `-` replaced by a file holding standard input (in a folder that lives as
-/// long as the returned guard), named `stdin.EXT` by `format`, which `-` requires.
+/// The name standard input (`-`) has in outputs and messages.
+pub const STDIN_NAME: &str = "standard input";
+
+/// The recordings of a command line: each file to read and the name it goes by, with `-`
+/// copied to a file (in a folder that lives as long as this value) and named
+/// [`STDIN_NAME`].
+pub struct Recordings {
+    _stdin: Option<tempfile::TempDir>,
+    /// (file to read, name in outputs and messages).
+    pub files: Vec<(std::path::PathBuf, String)>,
+}
+
+impl Recordings {
+    /// Each recording read by `read`, under its name.
+    pub fn read(
+        &self,
+        read: &ReadOptions,
+    ) -> Result<
+        Vec<(std::path::PathBuf, rotormodal::signal::io::Input)>,
+        rotormodal::signal::SignalError,
+    > {
+        self.files
+            .iter()
+            .map(|(p, name)| {
+                let input = rotormodal::signal::io::read_as(p, name, read)?;
+                Ok((std::path::PathBuf::from(name), input))
+            })
+            .collect()
+    }
+}
+
+/// `files` with a `-` replaced by a file holding standard input, named `stdin.EXT` by
+/// `format`, which `-` requires. A file given twice (`-` included) is refused: its hits would
+/// count as two excitation points.
 pub fn with_stdin(
     files: &[std::path::PathBuf],
     format: Option<InputFormat>,
-) -> anyhow::Result<(Option<tempfile::TempDir>, Vec<std::path::PathBuf>)> {
+) -> anyhow::Result<Recordings> {
     use anyhow::Context;
+    for (i, f) in files.iter().enumerate() {
+        if files[..i].contains(f) {
+            let name = if f.as_os_str() == "-" {
+                format!("`-` ({STDIN_NAME})")
+            } else {
+                f.display().to_string()
+            };
+            return Err(UsageError(format!(
+                "{name} is given twice; each recording is read once (one excitation point)"
+            ))
+            .into());
+        }
+    }
+    let named = |f: &std::path::PathBuf| (f.clone(), f.display().to_string());
     if !files.iter().any(|f| f.as_os_str() == "-") {
-        return Ok((None, files.to_vec()));
+        return Ok(Recordings {
+            _stdin: None,
+            files: files.iter().map(named).collect(),
+        });
     }
     let Some(format) = format else {
         return Err(UsageError(
@@ -203,18 +252,21 @@ pub fn with_stdin(
         .unwrap_or_default();
     let dir = tempfile::tempdir().context("cannot make a folder for standard input")?;
     let path = dir.path().join(format!("stdin.{ext}"));
-    let mut out =
-        std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut out = std::fs::File::create(&path)
+        .with_context(|| format!("cannot make a file for {STDIN_NAME}"))?;
     std::io::copy(&mut std::io::stdin().lock(), &mut out).context("cannot read standard input")?;
     let files = files
         .iter()
         .map(|f| {
             if f.as_os_str() == "-" {
-                path.clone()
+                (path.clone(), STDIN_NAME.to_string())
             } else {
-                f.clone()
+                named(f)
             }
         })
         .collect();
-    Ok((Some(dir), files))
+    Ok(Recordings {
+        _stdin: Some(dir),
+        files,
+    })
 }

@@ -85,9 +85,38 @@ pub fn analyze_input(
     analyzer: &mut Analyzer,
 ) -> Result<FileResult, SignalError> {
     match input {
-        Input::Frf(frfs) => Ok(measured_frfs(path, frfs, o)),
+        Input::Frf(frfs) => {
+            let top = frfs
+                .iter()
+                .filter_map(|f| f.frequencies_hz.last().copied())
+                .fold(f64::NEG_INFINITY, f64::max);
+            let what = format!("the measured FRFs' last line, {top} Hz");
+            band_below_top(&path.display().to_string(), top, &what, o)?;
+            Ok(measured_frfs(path, frfs, o))
+        }
         Input::Time(rec) => analyze_recording(rec, o, analyzer),
     }
+}
+
+/// A band that starts at or above the highest frequency the input holds (the Nyquist
+/// frequency of a recording, the last line of measured FRFs) is refused: nothing could be
+/// found in it, and a warning that no peak was found would hide the mistyped flag.
+fn band_below_top(source: &str, top: f64, what: &str, o: &ChainOptions) -> Result<(), SignalError> {
+    let Some(fmin) = o.peaks.fmin_hz else {
+        return Ok(());
+    };
+    if fmin < top {
+        return Ok(());
+    }
+    let band = match o.peaks.fmax_hz {
+        Some(fmax) => format!("{fmin} to {fmax} Hz"),
+        None => format!("from {fmin} Hz up"),
+    };
+    Err(SignalError::Options(format!(
+        "{source}: {} {fmin}: the band {band} lies wholly above {what}; give a {} below it",
+        Setting::Fmin,
+        Setting::Fmin
+    )))
 }
 
 /// Peaks of FRFs measured elsewhere, picked on the FRFs as read.
@@ -138,12 +167,23 @@ pub fn force_band_limit(spectra: &Spectra) -> Option<f64> {
 /// arrays by [`recording_from_arrays`](super::io::recording_from_arrays)).
 ///
 /// # Errors
-/// [`SignalError::Analysis`] when no usable hit is found.
+/// [`SignalError::Analysis`] when no usable hit is found; [`SignalError::Options`] for a band
+/// wholly above the Nyquist frequency.
 pub fn analyze_recording(
     rec: Recording,
     o: &ChainOptions,
     analyzer: &mut Analyzer,
 ) -> Result<FileResult, SignalError> {
+    let nyquist = rec.sample_rate_hz / 2.0;
+    // A rate measured from a time column rounded to µs is off its nominal value in the
+    // seventh digit: shown to 1 mHz.
+    let shown = |hz: f64| (hz * 1e3).round() / 1e3;
+    let what = format!(
+        "the Nyquist frequency {} Hz (sample rate {} Hz)",
+        shown(nyquist),
+        shown(rec.sample_rate_hz)
+    );
+    band_below_top(&rec.source, nyquist, &what, o)?;
     let hits = find_hits(&rec, &o.hits)?;
     let mut warnings: Vec<String> = hits
         .hits

@@ -121,7 +121,16 @@ pub enum Input {
 /// [`SignalError`] naming the file and what is wrong: an unknown extension, a malformed
 /// file, a channel that is not there.
 pub fn read(path: &Path, options: &ReadOptions) -> Result<Input, SignalError> {
-    let name = path.display().to_string();
+    read_as(path, &path.display().to_string(), options)
+}
+
+/// As [`read`], with the recording named `name` in its messages and as its source (standard
+/// input copied to a file is named as what the user gave, not as the copy).
+///
+/// # Errors
+/// As [`read`].
+pub fn read_as(path: &Path, name: &str, options: &ReadOptions) -> Result<Input, SignalError> {
+    let name = name.to_string();
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
