@@ -56,8 +56,7 @@ pub enum Support {
 }
 
 /// A `[points]` entry.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PointSpec {
     /// On the shaft, m from its left end.
     Shaft(f64),
@@ -68,6 +67,51 @@ pub enum PointSpec {
         /// Position, m from the shaft's left end.
         x: f64,
     },
+}
+
+/// What a `[points]` entry may be, for the message when it is something else.
+const POINT_FORMS: &str = "a position on the shaft in m from its left end (a number, e.g. `A = 1.57`) or a table `{ body = \"armature\", x = 1.57 }` (body `shaft` or a sleeve's name, x in m from the shaft's left end)";
+
+impl<'de> Deserialize<'de> for PointSpec {
+    /// By hand rather than `untagged`, whose error ("did not match any variant") says
+    /// neither what a point may be nor what was found.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(PointVisitor)
+    }
+}
+
+struct PointVisitor;
+
+/// The table form, its keys checked.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PointOn {
+    body: String,
+    x: f64,
+}
+
+impl<'de> serde::de::Visitor<'de> for PointVisitor {
+    type Value = PointSpec;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(POINT_FORMS)
+    }
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<PointSpec, E> {
+        Ok(PointSpec::Shaft(v))
+    }
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<PointSpec, E> {
+        Ok(PointSpec::Shaft(v as f64))
+    }
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<PointSpec, E> {
+        Ok(PointSpec::Shaft(v as f64))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<PointSpec, A::Error> {
+        let on = PointOn::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+        Ok(PointSpec::On {
+            body: on.body,
+            x: on.x,
+        })
+    }
 }
 
 impl PointSpec {

@@ -316,7 +316,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         sample_rate_hz: rate,
         channels,
         named: true,
-        time: None,
+        axes: Vec::new(),
         notes,
     })
 }

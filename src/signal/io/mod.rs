@@ -222,7 +222,7 @@ pub fn recording_from_arrays(
             .map(|(n, u, x)| Channel::unassigned(n, u, x))
             .collect(),
         named,
-        time: None,
+        axes: Vec::new(),
         notes: Vec::new(),
     };
     let rec = assign_roles(raw, options)?;
@@ -237,9 +237,10 @@ pub(crate) struct RawRecording {
     pub channels: Vec<Channel>,
     /// Whether the names came from the file (CSV, LVM) or were made up (WAV, .npy).
     pub named: bool,
-    /// A time column kept in `channels` so that indices count every column of the file; it is
-    /// dropped after the roles are assigned.
-    pub time: Option<usize>,
+    /// The columns that are no signal (a time column, a sample-index column), kept in
+    /// `channels` so that indices count every column of the file; they are dropped after the
+    /// roles are assigned.
+    pub axes: Vec<usize>,
     pub notes: Vec<String>,
 }
 
@@ -263,7 +264,7 @@ fn looks_like_force(name: &str) -> bool {
 /// (under 0.5 % of the samples more than a tenth of its peak from the median), where every
 /// other channel is busy at least four times as long (a response rings for seconds after a
 /// hit).
-fn hammer_like(channels: &[Channel], time: Option<usize>) -> Option<usize> {
+fn hammer_like(channels: &[Channel], axes: &[usize]) -> Option<usize> {
     let busy = |x: &[f64]| -> f64 {
         if x.is_empty() {
             return 1.0;
@@ -282,7 +283,7 @@ fn hammer_like(channels: &[Channel], time: Option<usize>) -> Option<usize> {
         x.iter().filter(|v| (**v - mid).abs() > 0.1 * peak).count() as f64 / x.len() as f64
     };
     let duty: Vec<(usize, f64)> = (0..channels.len())
-        .filter(|&i| Some(i) != time)
+        .filter(|i| !axes.contains(i))
         .map(|i| (i, busy(&channels[i].samples)))
         .collect();
     let pulsed: Vec<&(usize, f64)> = duty.iter().filter(|(_, d)| *d < 0.005).collect();
@@ -325,18 +326,13 @@ fn find(channels: &[Channel], sel: &Selector, path: &str) -> Result<usize, Signa
     }
 }
 
-/// `i`, unless it is the time column (which `sel` must not select).
-fn not_time(
-    i: usize,
-    sel: &Selector,
-    time: Option<usize>,
-    source: &str,
-) -> Result<usize, SignalError> {
-    if Some(i) == time {
+/// `i`, unless it is the time or sample-index column (which `sel` must not select).
+fn not_time(i: usize, sel: &Selector, axes: &[usize], source: &str) -> Result<usize, SignalError> {
+    if axes.contains(&i) {
         Err(SignalError::channel(
             source,
             &sel.to_string(),
-            "that is the time column, not a signal",
+            "that is the time (or sample-index) column, not a signal",
         ))
     } else {
         Ok(i)
@@ -372,23 +368,23 @@ fn force_channel(
     o: &ReadOptions,
     source: &str,
     named: bool,
-    time: Option<usize>,
+    axes: &[usize],
     notes: &mut Vec<String>,
 ) -> Result<Option<usize>, SignalError> {
     Ok(match &o.force {
         ForceChannel::Channel(sel) => {
-            Some(not_time(find(channels, sel, source)?, sel, time, source)?)
+            Some(not_time(find(channels, sel, source)?, sel, axes, source)?)
         }
         ForceChannel::None => None,
         ForceChannel::Auto if named => {
             let by_name = channels
                 .iter()
                 .enumerate()
-                .position(|(i, c)| Some(i) != time && looks_like_force(&c.name));
-            let signals = channels.len() - usize::from(time.is_some());
+                .position(|(i, c)| !axes.contains(&i) && looks_like_force(&c.name));
+            let signals = channels.len() - axes.len();
             match by_name {
                 Some(i) => Some(i),
-                None if signals >= 2 => match hammer_like(channels, time) {
+                None if signals >= 2 => match hammer_like(channels, axes) {
                     Some(i) => {
                         notes.push(format!("no channel is named as the force; `{}` looks like a hammer (short pulses on a quiet baseline) and is taken as the force (name another with {f}, or {f} none)", channels[i].name, f = Setting::Force));
                         Some(i)
@@ -401,9 +397,9 @@ fn force_channel(
                 None => None,
             }
         }
-        ForceChannel::Auto if channels.len() - usize::from(time.is_some()) >= 2 => {
+        ForceChannel::Auto if channels.len() - axes.len() >= 2 => {
             notes.push(format!("the file names no channels: the first signal channel is taken as the force and the others as responses (use {f} / {} to change, {f} none for responses only)", Setting::Response, f = Setting::Force));
-            Some(if time == Some(0) { 1 } else { 0 })
+            (0..channels.len()).find(|i| !axes.contains(i))
         }
         ForceChannel::Auto => None,
     })
@@ -415,15 +411,15 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
         sample_rate_hz,
         mut channels,
         named,
-        time,
+        mut axes,
         mut notes,
     } = raw;
-    let not_time = |i: usize, sel: &Selector| not_time(i, sel, time, &source);
+    let not_time = |i: usize, sel: &Selector| not_time(i, sel, &axes, &source);
     apply_scales(&mut channels, o, &source)?;
-    let force = force_channel(&channels, o, &source, named, time, &mut notes)?;
+    let force = force_channel(&channels, o, &source, named, &axes, &mut notes)?;
     let responses: Vec<usize> = if o.response.is_empty() {
         (0..channels.len())
-            .filter(|&i| Some(i) != force && Some(i) != time)
+            .filter(|&i| Some(i) != force && !axes.contains(&i))
             .collect()
     } else {
         o.response
@@ -448,7 +444,8 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             Role::Ignored
         };
     }
-    if let Some(t) = time {
+    axes.sort_unstable();
+    for &t in axes.iter().rev() {
         channels.remove(t);
     }
     Ok(Recording {

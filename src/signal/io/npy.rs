@@ -232,7 +232,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         sample_rate_hz: rate,
         channels,
         named: false,
-        time,
+        axes: time.into_iter().collect(),
         notes: Vec::new(),
     })
 }

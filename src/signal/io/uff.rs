@@ -363,7 +363,7 @@ fn time_recording(name: &str, times: Vec<TimeData>) -> Result<RawRecording, Sign
         sample_rate_hz: 1.0 / step,
         channels: times.into_iter().map(|t| t.channel).collect(),
         named: true,
-        time: None,
+        axes: Vec::new(),
         notes: vec!["UFF 58 time responses: force and response channels from record 9's data type (9, 13: force)".into()],
     })
 }

@@ -278,7 +278,7 @@ fn recording(
         sample_rate_hz: sample_rate as f64,
         channels,
         named,
-        time: None,
+        axes: Vec::new(),
         notes: Vec::new(),
     }
 }

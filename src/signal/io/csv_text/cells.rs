@@ -54,13 +54,15 @@ pub(super) fn is_timestamp(cell: &[u8]) -> bool {
 }
 
 /// `YYYY-MM-DD hh:mm:ss(.fff)` (or with `T`, or `/` in the date), or `hh:mm:ss(.fff)` alone,
-/// as seconds since 2000-01-01 00:00:00 (a decimal comma in the seconds allowed).
+/// as seconds since 2000-01-01 00:00:00 (a decimal comma in the seconds allowed); ISO 8601's
+/// zone suffix (`Z`, `+01:00`, `-0530`, `+02`) is taken off, the time then counting in UTC.
 pub(super) fn timestamp_s(text: &str) -> Option<f64> {
     let t = text.trim();
     let (date, time) = match t.split_once([' ', 'T']) {
         Some((d, tm)) => (Some(d.trim()), tm.trim()),
         None => (None, t),
     };
+    let (time, offset_s) = zone(time)?;
     let days = match date {
         Some(d) => {
             let p: Vec<&str> = d.split(['-', '/']).collect();
@@ -80,7 +82,39 @@ pub(super) fn timestamp_s(text: &str) -> Option<f64> {
     if !(0..24).contains(&h) || !(0..60).contains(&mi) || !(0.0..61.0).contains(&s) {
         return None;
     }
-    Some(days as f64 * 86400.0 + (h * 3600 + mi * 60) as f64 + s)
+    Some(days as f64 * 86400.0 + (h * 3600 + mi * 60) as f64 + s - offset_s)
+}
+
+/// `time` without its zone suffix, and the zone's offset from UTC in seconds (0 without one).
+/// `None` for a suffix that is no zone.
+fn zone(time: &str) -> Option<(&str, f64)> {
+    if let Some(t) = time.strip_suffix(['Z', 'z']) {
+        return Some((t.trim_end(), 0.0));
+    }
+    // A sign after the seconds (not the first character: `-` there is no zone).
+    let Some(at) = time.rfind(['+', '-']).filter(|&i| i > 0) else {
+        return Some((time, 0.0));
+    };
+    let (clock, z) = (time[..at].trim_end(), &time[at + 1..]);
+    let sign = if time[at..].starts_with('-') {
+        -1.0
+    } else {
+        1.0
+    };
+    let digits: String = z.chars().filter(|c| *c != ':').collect();
+    if !digits.chars().all(|c| c.is_ascii_digit()) || !matches!(digits.len(), 2 | 4) {
+        return None;
+    }
+    let h: f64 = digits[..2].parse().ok()?;
+    let m: f64 = if digits.len() == 4 {
+        digits[2..].parse().ok()?
+    } else {
+        0.0
+    };
+    if h > 14.0 || m >= 60.0 {
+        return None;
+    }
+    Some((clock, sign * (h * 3600.0 + m * 60.0)))
 }
 
 /// Days from 1970-01-01 of a proleptic Gregorian date (Howard Hinnant's `days_from_civil`).
@@ -134,6 +168,11 @@ mod tests {
         assert_eq!(timestamp_s("00:00:01.5"), Some(1.5));
         assert_eq!(timestamp_s("1.5"), None);
         assert_eq!(timestamp_s("2026-13-01 00:00:00"), None);
+        // ISO 8601 with a zone: Z is UTC, +01:00 an hour ahead of it.
+        assert_eq!(timestamp_s("2026-03-01T10:15:02.125Z"), Some(t));
+        assert_eq!(timestamp_s("2026-03-01T11:15:02.125+01:00"), Some(t));
+        assert_eq!(timestamp_s("2026-03-01T05:45:02.125-0430"), Some(t));
+        assert_eq!(timestamp_s("2026-03-01T10:15:02.125+1:00"), None);
     }
 
     #[test]

@@ -7,12 +7,14 @@
 
 mod body;
 mod cells;
+mod columns;
 
 use super::{rate_from_time, RawRecording, ReadOptions};
 use crate::setting::Setting;
 use crate::signal::error::SignalError;
 use crate::signal::recording::Channel;
 use cells::{is_timestamp, parse_cell, units_row, CellRules};
+use columns::{index_column, sample_index_rate, time_factor, time_names};
 use std::io::Read;
 use std::path::Path;
 
@@ -144,40 +146,6 @@ fn name_unit(cell: &str) -> (String, String) {
     (cell.to_string(), String::new())
 }
 
-/// The factor to seconds if `name`/`unit` mark a time column.
-fn time_factor(name: &str, unit: &str) -> Option<f64> {
-    let n = name.to_ascii_lowercase();
-    let u = unit.to_ascii_lowercase();
-    let base = [
-        "time",
-        "t",
-        "x_value",
-        "seconds",
-        "sec",
-        "x-axis",
-        "x axis",
-        "timestamp",
-        "time stamp",
-        "datetime",
-        "date/time",
-        "date time",
-        "date_time",
-        "zeit",
-    ];
-    let (stem, suffix) = match n.rsplit_once('_') {
-        Some((a, b)) if ["s", "ms", "us"].contains(&b) => (a.to_string(), b.to_string()),
-        _ => (n.clone(), String::new()),
-    };
-    if !base.contains(&stem.as_str()) {
-        return None;
-    }
-    match (suffix.as_str(), u.as_str()) {
-        ("ms", _) | (_, "ms") => Some(1e-3),
-        ("us", _) | (_, "us") | (_, "µs") => Some(1e-6),
-        _ => Some(1.0),
-    }
-}
-
 /// Bytes read and parsed at a time: memory stays at the decoded samples plus two blocks.
 const BLOCK: usize = 16 << 20;
 
@@ -235,6 +203,23 @@ fn head_text<'a>(head: &'a [u8], name: &str) -> Result<&'a str, SignalError> {
     }
 }
 
+/// A comment line directly above the data that names as many columns as the data have, as
+/// numpy's `savetxt(header=...)` writes (`# time,force,acc`) or an export whose index column
+/// is `#` (`#,force,acc`): the header, without the comment mark unless a delimiter follows it.
+fn commented_names<'a>(comment: Option<Header<'a>>, data: &Header<'a>) -> Option<Header<'a>> {
+    let c = comment?;
+    let delim = detect(data.text);
+    let rest = c.text[1..].trim_start();
+    let text = if rest.starts_with([',', ';', '\t']) {
+        c.text
+    } else {
+        rest
+    };
+    let cells = |t: &str| split(t.as_bytes(), delim).count();
+    (!text.is_empty() && cells(text) == cells(data.text) && !numeric_line(text))
+        .then_some(Header { text, ..c })
+}
+
 /// The header is the last line that is not numbers before the first line that is: DAQ
 /// exports (Dewesoft, Testlab, NI) put metadata lines above it without a `#`. Without a
 /// numeric line in the first megabyte, the first line that is not blank or a comment. Notes
@@ -250,9 +235,17 @@ fn find_header<'a>(
     let mut above: Option<Header> = None;
     let mut skipped = 0usize;
     let mut data: Option<Header> = None;
+    // The comment line just above the first data line, if nothing else is between them.
+    let mut comment: Option<Header> = None;
     for (i, line) in text.split_inclusive('\n').enumerate() {
         let l = line.trim();
-        if !l.is_empty() && !l.starts_with('#') {
+        if l.starts_with('#') {
+            comment = Some(Header {
+                line: i + 1,
+                text: l,
+                offset,
+            });
+        } else if !l.is_empty() {
             let here = Header {
                 line: i + 1,
                 text: l,
@@ -262,6 +255,7 @@ fn find_header<'a>(
                 data = Some(here);
                 break;
             }
+            comment = None;
             if last_text.is_some() {
                 skipped += 1;
             }
@@ -276,7 +270,7 @@ fn find_header<'a>(
     let first_data = data.as_ref().map(|d| d.text);
     let chosen = match (data, last_text) {
         (Some(_), Some(h)) => Some(h),
-        (Some(d), None) => Some(d),
+        (Some(d), None) => Some(commented_names(comment, &d).unwrap_or(d)),
         (None, _) => {
             skipped = 0;
             above = None;
@@ -437,7 +431,8 @@ fn sample_rate(
             SignalError::format(
                 name,
                 format!(
-                    "no time column (one named time, t or time_s) and no {}; the columns are {}",
+                    "no time column (named {}) and no {}; the columns are {}",
+                    time_names(),
                     Setting::SampleRate,
                     names.join(", ")
                 ),
@@ -535,6 +530,10 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         .or_else(|| stamps.iter().position(|s| *s));
     let stamped = time.is_some_and(|t| stamps.get(t) == Some(&true));
     let time_axis = time.map(|t| (t, stamped));
+    let index = index_column(&names, &columns).filter(|i| Some(*i) != time);
+    if let (Some(i), None) = (index, time) {
+        sample_index_rate(&names[i], o, name, &mut notes)?;
+    }
     let rate = sample_rate(time_axis, &names, &units, &columns, o, name, &mut notes)?;
     let channels = names
         .into_iter()
@@ -547,7 +546,7 @@ pub(crate) fn read(path: &Path, name: &str, o: &ReadOptions) -> Result<RawRecord
         sample_rate_hz: rate,
         channels,
         named: !numeric,
-        time,
+        axes: time.into_iter().chain(index).collect(),
         notes,
     })
 }
