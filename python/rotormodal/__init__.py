@@ -289,6 +289,16 @@ def estimate_modes(
     if silent:
         which = "every FRF is" if len(silent) == o * i else f"FRF {silent[0]} (row {silent[0]} of outputs·inputs) is"
         raise InputError(f"frf: {which} zero at every line; expected a measured FRF (nothing to fit in a zero)")
+    if i > 1:
+        # A poly-reference fit solves for the inputs together: inputs whose FRFs are
+        # proportional (the same hit twice, a column copied) leave it singular.
+        sv = _np.linalg.svd(h.transpose(1, 0, 2).reshape(i, -1), compute_uv=False)
+        if sv[-1] <= 1e-9 * sv[0]:
+            rank = int(_np.sum(sv > 1e-9 * sv[0]))
+            raise InputError(
+                f"frf: expected linearly independent inputs (references) for a poly-reference fit, found {i} inputs of rank {rank} "
+                f"(one input's FRFs are a combination of the others'); drop the repeated input or fit one with reference=k"
+            )
     # (min and max: a descending axis is the library's to name, line by line.)
     if not _np.any((f >= lo) & (f <= hi)) or hi <= f.min() or lo >= f.max():
         raise InputError(
@@ -330,7 +340,7 @@ def identify(
     f = _real("measured_hz", measured_hz)
     if f.size == 0 or not _np.all(_np.isfinite(f)) or _np.any(f <= 0):
         raise InputError(f"measured_hz: expected finite frequencies above 0 Hz, found {f.ravel().tolist()}")
-    free_paths = _names("free", free) or []
+    free_paths = _names("free", free, allow_empty=True) or []
     if not free_paths:
         raise InputError("free: expected at least one dotted path to identify, found none")
     if not isinstance(rotor, Rotor):
@@ -456,7 +466,7 @@ def points(
     if not isinstance(rotor, Rotor):
         raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
     at = None if against is None else _real("against", against).ravel().tolist()
-    text = _native._points(rotor, _count("count", count), _count("modes", modes), at, _names("free", free) or [], frequency_noise, shape_noise)
+    text = _native._points(rotor, _count("count", count), _count("modes", modes), at, _names("free", free, allow_empty=True) or [], frequency_noise, shape_noise)
     return Points.from_dict(_json.loads(text))
 
 

@@ -96,13 +96,13 @@ def real(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
         raise InputError(f"{name}: expected an array of numbers, found {type(a).__name__} ({e})") from e
     if x.dtype.kind not in "fiu":
         raise InputError(f"{name}: expected real numbers (float or integer), found dtype {x.dtype}")
+    s = None if scale is None else factors(scale)
     if x.dtype.kind == "f" and not np.all(np.isfinite(x)):
         at = tuple(int(i) for i in np.argwhere(~np.isfinite(x))[0])
         where = f" at index {at[0] if len(at) == 1 else at}" if at else ""
         raise InputError(f"{name}: expected finite numbers, found {x[at] if at else x}{where}")
     y = x.astype(np.float64)
-    if scale is not None:
-        s = np.asarray(scale, dtype=np.float64)
+    if s is not None:
         if s.ndim == 1 and y.ndim == 2:
             if len(s) != y.shape[0]:
                 raise InputError(f"scale: expected one factor or one per channel ({y.shape[0]}), found {len(s)}")
@@ -111,6 +111,21 @@ def real(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
             raise InputError(f"scale: expected one factor or one per channel, found shape {s.shape}")
         y = y * s
     return y
+
+
+def factors(scale: Any) -> npt.NDArray[np.float64]:
+    """``scale`` as finite non-zero factors (one, or one per channel), checked before the
+    samples so that a bad factor is named as ``scale``, not as the data it would spoil."""
+    try:
+        s = np.asarray(scale, dtype=np.float64)
+    except (ValueError, TypeError):
+        raise InputError(f"scale: expected a number or one number per channel, found {scale!r}") from None
+    if s.ndim > 1:
+        raise InputError(f"scale: expected one factor or one per channel, found shape {s.shape}")
+    bad = [float(v) for v in np.atleast_1d(s) if not (np.isfinite(v) and v != 0.0)]
+    if bad:
+        raise InputError(f"scale: expected finite non-zero factors (units per count), found {bad[0]}")
+    return s
 
 
 def channels(name: str, a: Any, scale: Any = None) -> npt.NDArray[np.float64]:
@@ -147,6 +162,13 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     out: List[Any] = []
     single = False
     for k, item in enumerate(listed):
+        if isinstance(item, (str, os.PathLike, Recording)) and scale is not None:
+            what = f"{name}[{k}]" if len(listed) > 1 else name
+            kind = "a Recording" if isinstance(item, Recording) else f"the file {os.fspath(item)!r}"
+            raise InputError(
+                f"scale: multiplies arrays of samples (integer counts to units); {what} is {kind}, "
+                f"whose channels are read in the units it states (scale its samples: read_recording(...).data * factor)"
+            )
         if isinstance(item, (str, os.PathLike, Recording)):
             out.append(item)
         elif item is None or isinstance(item, (bool, dict)):
@@ -159,9 +181,10 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     return out, single
 
 
-def names(name: str, value: Any) -> Optional[List[str]]:
+def names(name: str, value: Any, allow_empty: bool = False) -> Optional[List[str]]:
     """Channel or parameter names: one string is one name (not its characters), a list or
-    tuple of strings several; None stays None."""
+    tuple of strings several; None stays None; an empty list is refused unless it means
+    something (``allow_empty``)."""
     if value is None:
         return None
     if isinstance(value, (str, os.PathLike)):
@@ -170,6 +193,9 @@ def names(name: str, value: Any) -> Optional[List[str]]:
         items = list(value)
     except TypeError:
         raise InputError(f"{name}: expected a name or a list of names, found {value!r}") from None
+    if not items and not allow_empty:
+        # An empty list would silently mean the default (every channel): say so instead.
+        raise InputError(f"{name}: expected one or more names (or None for the default), found an empty {type(value).__name__}")
     for v in items:
         if not isinstance(v, str):
             raise InputError(f"{name}: expected names (strings), found {v!r}")

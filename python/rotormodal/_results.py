@@ -67,6 +67,12 @@ class _Result:
         for name in self.__dataclass_fields__:
             _frozen(getattr(self, name))
 
+    def __setstate__(self, state: Dict[str, Any]) -> None:
+        # Unpickled (in a worker of multiprocessing, Dask or Ray): frozen again, arrays too.
+        for name, value in state.items():
+            object.__setattr__(self, name, value)
+        self.__post_init__()
+
     def to_dict(self) -> Dict[str, Any]:
         """The command line's JSON of this result (a copy)."""
         return copy.deepcopy(self._raw)

@@ -252,6 +252,21 @@ impl Rotor {
                     .map_err(|e| input(format!("points[{k}]: {e}"))),
             })
             .collect::<PyResult<Vec<_>>>()?;
+        // Located here so that a point off the rotor is named as this parameter, `points[k]`
+        // (the library names the command line's `at`).
+        for (k, p) in at.iter().enumerate() {
+            match self.rotor.locate(p) {
+                Err(rotormodal::model::ModelError::BadSetting {
+                    expected, found, ..
+                }) => {
+                    return Err(input(format!(
+                        "points[{k}]: expected {expected}, found {found}"
+                    )))
+                }
+                Err(e) => return Err(err(e)),
+                Ok(_) => {}
+            }
+        }
         let rows = py
             .detach(|| {
                 let solver = ExactSolver::new(&self.rotor);
@@ -471,6 +486,44 @@ impl Recording {
         self.rec.notes.clone()
     }
 
+    /// Pickling ships the samples and what the reader found (names, units, roles, notes), so
+    /// that workers of multiprocessing, Dask or Ray get the recording as read.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, RecordingState)> {
+        let rec = &slf.get().rec;
+        let channels = rec
+            .channels
+            .iter()
+            .map(|c| {
+                let role = match c.role {
+                    Role::Force => "force",
+                    Role::Response => "response",
+                    Role::Ignored => "ignored",
+                };
+                let bytes: Vec<u8> = c.samples.iter().flat_map(|x| x.to_le_bytes()).collect();
+                (
+                    c.name.clone(),
+                    c.unit.clone(),
+                    role.to_string(),
+                    bytes,
+                    c.full_scale,
+                )
+            })
+            .collect();
+        let rebuild = slf
+            .py()
+            .import("rotormodal._rotormodal")?
+            .getattr("_recording")?;
+        Ok((
+            rebuild,
+            (
+                rec.source.clone(),
+                rec.sample_rate_hz,
+                channels,
+                rec.notes.clone(),
+            ),
+        ))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Recording({:?}, {} Hz, channels {:?})",
@@ -479,6 +532,63 @@ impl Recording {
             self.channel_names()
         )
     }
+}
+
+/// A pickled [`Recording`]: source, sample rate, (name, unit, role, samples as little-endian
+/// doubles, full scale) per channel, notes.
+type RecordingState = (
+    String,
+    f64,
+    Vec<(String, String, String, Vec<u8>, Option<f64>)>,
+    Vec<String>,
+);
+
+/// A [`Recording`] from its pickled state (`Recording.__reduce__`), checked as it is rebuilt.
+#[pyfunction]
+fn _recording(
+    source: String,
+    sample_rate: f64,
+    channels: Vec<(String, String, String, Vec<u8>, Option<f64>)>,
+    notes: Vec<String>,
+) -> PyResult<Recording> {
+    let channels = channels
+        .into_iter()
+        .map(|(name, unit, role, bytes, full_scale)| {
+            let role = match role.as_str() {
+                "force" => Role::Force,
+                "response" => Role::Response,
+                "ignored" => Role::Ignored,
+                other => return Err(input(format!(
+                    "Recording state: expected a role force, response or ignored, found {other:?}"
+                ))),
+            };
+            if bytes.len() % 8 != 0 {
+                return Err(input(format!(
+                    "Recording state: expected samples as 8-byte doubles, found {} bytes",
+                    bytes.len()
+                )));
+            }
+            let samples = bytes
+                .chunks_exact(8)
+                .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+                .collect();
+            Ok(rotormodal::signal::Channel {
+                name,
+                unit,
+                role,
+                samples,
+                full_scale,
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let rec = RustRecording {
+        source,
+        sample_rate_hz: sample_rate,
+        channels,
+        notes,
+    };
+    rec.validate().map_err(err)?;
+    Ok(Recording { rec })
 }
 
 fn read_options(
@@ -847,6 +957,7 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", m.py().get_type::<InputError>())?;
     m.add_class::<Rotor>()?;
     m.add_class::<Recording>()?;
+    m.add_function(wrap_pyfunction!(_recording, m)?)?;
     m.add_function(wrap_pyfunction!(load_rotor, m)?)?;
     m.add_function(wrap_pyfunction!(modes_many, m)?)?;
     m.add_function(wrap_pyfunction!(read_recording, m)?)?;

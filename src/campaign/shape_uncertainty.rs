@@ -178,15 +178,17 @@ fn coherence_variance(test: &TestFrfs, k: usize, averages: usize, m: &EstimatedM
     rel * r.norm_sqr()
 }
 
-/// The complex variance of the residue at each point of `rows` (the FRFs at that point):
-/// the mean of the FRFs' residues, its variance the larger of their least-squares one
-/// (misfit) and their coherence's, and, where two or more share the point, their spread's.
+/// The complex variance of the component at each point of `rows` (the FRFs at that point,
+/// each with the gain that makes its residue the component: 1 for an FRF with the reference,
+/// the scaling through a driving point otherwise, whose own FRFs' noise is not counted): the
+/// mean of the scaled residues, its variance the larger of their least-squares one (misfit)
+/// and their coherence's, and, where two or more share the point, their spread's.
 fn point_variances(
     test: &TestFrfs,
     misfit: &[Vec<Complex64>],
     averages: &[usize],
     m: &EstimatedMode,
-    rows: &[&Vec<usize>],
+    rows: &[Vec<(usize, Complex64)>],
 ) -> Vec<f64> {
     let all = m.residues();
     rows.iter()
@@ -197,12 +199,16 @@ fn point_variances(
                 let n_avg = averages.get(k).copied().unwrap_or(1);
                 ls.max(coherence_variance(test, k, n_avg, m))
             };
-            let ls: f64 = ks.iter().map(|&k| each(k)).sum::<f64>() / (n * n);
+            let ls: f64 = ks.iter().map(|&(k, g)| each(k) * g.norm_sqr()).sum::<f64>() / (n * n);
             if ks.len() < 2 {
                 return ls;
             }
-            let mean = ks.iter().map(|&k| all[k]).sum::<Complex64>() / n;
-            let spread = ks.iter().map(|&k| (all[k] - mean).norm_sqr()).sum::<f64>() / (n - 1.0);
+            let mean = ks.iter().map(|&(k, g)| g * all[k]).sum::<Complex64>() / n;
+            let spread = ks
+                .iter()
+                .map(|&(k, g)| (g * all[k] - mean).norm_sqr())
+                .sum::<f64>()
+                / (n - 1.0);
             ls.max(spread / n)
         })
         .collect()
@@ -232,15 +238,16 @@ fn unit_sigmas(row: &[Complex64], var: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Each point's unit-shape component uncertainty for mode `m` (residues `row` at the
-/// points, `rows` the FRFs at each point, `frfs` where each FRF was hit and measured).
+/// Each point's unit-shape component uncertainty for mode `m` (components `row` at the
+/// points, `rows` the FRFs at each point with their gains, `frfs` where each FRF was hit and
+/// measured).
 pub(super) fn mode_sigmas(
     test: &TestFrfs,
     misfit: &[Vec<Complex64>],
     frfs: &[Option<super::FrfPoints>],
     m: &EstimatedMode,
     row: &[Complex64],
-    rows: &[&Vec<usize>],
+    rows: &[Vec<(usize, Complex64)>],
 ) -> Vec<f64> {
     let averages: Vec<usize> = frfs
         .iter()

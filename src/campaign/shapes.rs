@@ -92,29 +92,28 @@ pub fn shapes_at_points(
         "no point is shared by the FRFs (neither one response point nor one hit point), so they do not form a row of the FRF matrix".to_string()
     })?;
     let mut notes = Vec::new();
-    // Point → the FRFs between it and the reference.
+    // Point → the FRFs between it and the reference; the others, for scaling.
     let mut rows: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
+    let mut others = Vec::new();
     for (k, p) in frfs.iter().enumerate() {
         let Some(p) = p else { continue };
-        let other = if p.response == reference {
-            &p.hit
+        if p.response == reference {
+            rows.entry(p.hit.as_str()).or_default().push(k);
         } else if p.hit == reference {
-            &p.response
+            rows.entry(p.response.as_str()).or_default().push(k);
         } else {
-            notes.push(format!(
-                "FRF {} ({} → {}) does not involve point {reference} and is left out of the shapes",
-                k + 1,
-                p.hit,
-                p.response
-            ));
-            continue;
-        };
-        rows.entry(other.as_str()).or_default().push(k);
+            others.push(k);
+        }
     }
-    let mut points: Vec<&str> = rows.keys().copied().collect();
+    let scaled = scaled_frfs(frfs, &others, &rows, &reference, &mut notes);
+    let mut points: Vec<&str> = rows.keys().chain(scaled.keys()).copied().collect();
     points.sort_by(|a, b| locations[*a].x_m.total_cmp(&locations[*b].x_m));
     let driving = points.iter().position(|p| *p == reference);
-    let kind = uniform_kind(frfs, &rows);
+    let mut used = rows.clone();
+    for (p, s) in &scaled {
+        used.insert(p, s.iter().flat_map(|s| [s.frf]).collect());
+    }
+    let kind = uniform_kind(frfs, &used);
     if driving.is_none() {
         notes.push(format!("no driving point (hit and response both at {reference}): the shapes are not mass-normalised"));
     } else if kind.is_none() {
@@ -126,15 +125,27 @@ pub fn shapes_at_points(
         .map(|m| {
             let all = m.residues();
             // Several FRFs at one point (repeated hits there): their mean residue.
-            let row: Vec<Complex64> = points
+            let direct =
+                |ks: &[usize]| ks.iter().map(|&k| all[k]).sum::<Complex64>() / ks.len() as f64;
+            // Each point's FRFs with the gain that makes their residue its component.
+            let at: Vec<Vec<(usize, Complex64)>> = points
                 .iter()
-                .map(|p| {
-                    let ks = &rows[p];
-                    ks.iter().map(|&k| all[k]).sum::<Complex64>() / ks.len() as f64
+                .map(|p| match rows.get(p) {
+                    Some(ks) => ks.iter().map(|&k| (k, Complex64::new(1.0, 0.0))).collect(),
+                    None => scaled[p]
+                        .iter()
+                        .map(|s| (s.frf, s.gain(&rows, &reference, &direct)))
+                        .filter(|(_, g)| g.is_finite())
+                        .collect(),
+                })
+                .collect();
+            let row: Vec<Complex64> = at
+                .iter()
+                .map(|ks| {
+                    ks.iter().map(|&(k, g)| g * all[k]).sum::<Complex64>() / ks.len().max(1) as f64
                 })
                 .collect();
             let normal = normalise(&row);
-            let at: Vec<&Vec<usize>> = points.iter().map(|p| &rows[p]).collect();
             PointShape {
                 frequency_hz: m.frequency_hz,
                 damping_ratio: m.damping_ratio,
@@ -157,6 +168,103 @@ pub fn shapes_at_points(
         modes,
         notes,
     })
+}
+
+/// An FRF between two points other than the reference, scaled into a component at the one
+/// that has no FRF with the reference. With residues r = φ_j φ_k and the components
+/// ψ_p = r_pC = φ_C φ_p of the reference row: ψ_j = r_jq · ψ_C / ψ_q through the driving point
+/// at the reference (ψ_C = r_CC = φ_C²), or ψ_j = r_jq · ψ_q / r_qq through the driving point
+/// of the FRF's other point q.
+struct Scaled<'a> {
+    /// The FRF.
+    frf: usize,
+    /// Its point that has FRFs with the reference.
+    known: &'a str,
+    /// The driving-point FRFs at `known`, or none: through the reference's.
+    drive: Option<Vec<usize>>,
+}
+
+impl Scaled<'_> {
+    /// The factor that turns this FRF's residue into the component (not finite where a
+    /// residue it divides by is zero).
+    fn gain(
+        &self,
+        rows: &BTreeMap<&str, Vec<usize>>,
+        reference: &str,
+        direct: &dyn Fn(&[usize]) -> Complex64,
+    ) -> Complex64 {
+        let known = direct(&rows[self.known]);
+        match &self.drive {
+            None => direct(&rows[reference]) / known,
+            Some(d) => known / direct(d),
+        }
+    }
+}
+
+/// The FRFs of `others` (with neither point the reference) that give a component at a point
+/// with no FRF with the reference, by point; the others are noted as left out, saying which
+/// point lacks what.
+fn scaled_frfs<'a>(
+    frfs: &'a [Option<FrfPoints>],
+    others: &[usize],
+    rows: &BTreeMap<&str, Vec<usize>>,
+    reference: &str,
+    notes: &mut Vec<String>,
+) -> BTreeMap<&'a str, Vec<Scaled<'a>>> {
+    let drives = |q: &str| -> Vec<usize> {
+        others
+            .iter()
+            .copied()
+            .filter(|&k| {
+                frfs[k]
+                    .as_ref()
+                    .is_some_and(|p| p.hit == q && p.response == q)
+            })
+            .collect()
+    };
+    let mut scaled: BTreeMap<&str, Vec<Scaled>> = BTreeMap::new();
+    let mut through = BTreeMap::new();
+    for &k in others {
+        let Some(p) = frfs[k].as_ref() else { continue };
+        let (h, r) = (p.hit.as_str(), p.response.as_str());
+        let left_out =
+            |why: String| format!("FRF {} ({h} → {r}) is left out of the shapes: {why}", k + 1);
+        let (known, other) = match (rows.contains_key(h), rows.contains_key(r)) {
+            _ if h == r && rows.contains_key(h) => continue, // a driving point, for scaling
+            (true, false) => (h, r),
+            (false, true) => (r, h),
+            (true, true) => {
+                notes.push(left_out(format!(
+                    "both its points have FRFs with {reference}"
+                )));
+                continue;
+            }
+            (false, false) => {
+                notes.push(left_out(format!("neither {h} nor {r} has an FRF with the reference point {reference} to scale it by")));
+                continue;
+            }
+        };
+        let drive = if rows.contains_key(reference) {
+            None
+        } else {
+            let d = drives(known);
+            if d.is_empty() {
+                notes.push(left_out(format!("its component at {other} is scaled to the reference point {reference} through a driving point (an FRF hit and measured at one point) at {reference} or at {known}, and neither was recorded")));
+                continue;
+            }
+            Some(d)
+        };
+        through.insert(other, if drive.is_some() { known } else { reference });
+        scaled.entry(other).or_default().push(Scaled {
+            frf: k,
+            known,
+            drive,
+        });
+    }
+    for (point, via) in through {
+        notes.push(format!("the shapes at {point} have no FRF with {reference}: its components are scaled through the driving point at {via} (their σ counts the noise of the scaled FRFs, not that of the scaling ones)"));
+    }
+    scaled
 }
 
 /// The point in most FRFs (as hit or response), if it is in at least half of them (ties: the

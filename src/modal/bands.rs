@@ -88,7 +88,9 @@ pub(crate) fn sub_band_modes(
     }
     if fitted == 0 {
         return Err(LscfError::Data(format!(
-            "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band or lengthen the records"
+            "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band ({} / {}) or lengthen the records",
+            crate::setting::Setting::Fmin,
+            crate::setting::Setting::Fmax
         )));
     }
     modes.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
