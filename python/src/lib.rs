@@ -558,9 +558,11 @@ fn _recording(
                 "force" => Role::Force,
                 "response" => Role::Response,
                 "ignored" => Role::Ignored,
-                other => return Err(input(format!(
+                other => {
+                    return Err(input(format!(
                     "Recording state: expected a role force, response or ignored, found {other:?}"
-                ))),
+                )))
+                }
             };
             if bytes.len() % 8 != 0 {
                 return Err(input(format!(
