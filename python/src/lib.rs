@@ -33,6 +33,7 @@ use std::path::PathBuf;
 mod args;
 mod fork;
 mod more;
+mod recording_state;
 
 create_exception!(
     rotormodal,
@@ -488,7 +489,9 @@ impl Recording {
 
     /// Pickling ships the samples and what the reader found (names, units, roles, notes), so
     /// that workers of multiprocessing, Dask or Ray get the recording as read.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, RecordingState)> {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, recording_state::RecordingState)> {
         let rec = &slf.get().rec;
         let channels = rec
             .channels
@@ -532,65 +535,6 @@ impl Recording {
             self.channel_names()
         )
     }
-}
-
-/// A pickled [`Recording`]: source, sample rate, (name, unit, role, samples as little-endian
-/// doubles, full scale) per channel, notes.
-type RecordingState = (
-    String,
-    f64,
-    Vec<(String, String, String, Vec<u8>, Option<f64>)>,
-    Vec<String>,
-);
-
-/// A [`Recording`] from its pickled state (`Recording.__reduce__`), checked as it is rebuilt.
-#[pyfunction]
-fn _recording(
-    source: String,
-    sample_rate: f64,
-    channels: Vec<(String, String, String, Vec<u8>, Option<f64>)>,
-    notes: Vec<String>,
-) -> PyResult<Recording> {
-    let channels = channels
-        .into_iter()
-        .map(|(name, unit, role, bytes, full_scale)| {
-            let role = match role.as_str() {
-                "force" => Role::Force,
-                "response" => Role::Response,
-                "ignored" => Role::Ignored,
-                other => {
-                    return Err(input(format!(
-                    "Recording state: expected a role force, response or ignored, found {other:?}"
-                )))
-                }
-            };
-            if bytes.len() % 8 != 0 {
-                return Err(input(format!(
-                    "Recording state: expected samples as 8-byte doubles, found {} bytes",
-                    bytes.len()
-                )));
-            }
-            let samples = bytes
-                .chunks_exact(8)
-                .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
-                .collect();
-            Ok(rotormodal::signal::Channel {
-                name,
-                unit,
-                role,
-                samples,
-                full_scale,
-            })
-        })
-        .collect::<PyResult<Vec<_>>>()?;
-    let rec = RustRecording {
-        source,
-        sample_rate_hz: sample_rate,
-        channels,
-        notes,
-    };
-    rec.validate().map_err(err)?;
-    Ok(Recording { rec })
 }
 
 fn read_options(
@@ -959,7 +903,7 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", m.py().get_type::<InputError>())?;
     m.add_class::<Rotor>()?;
     m.add_class::<Recording>()?;
-    m.add_function(wrap_pyfunction!(_recording, m)?)?;
+    m.add_function(wrap_pyfunction!(recording_state::_recording, m)?)?;
     m.add_function(wrap_pyfunction!(load_rotor, m)?)?;
     m.add_function(wrap_pyfunction!(modes_many, m)?)?;
     m.add_function(wrap_pyfunction!(read_recording, m)?)?;

@@ -124,21 +124,7 @@ pub fn shapes_at_points(
         .iter()
         .map(|m| {
             let all = m.residues();
-            // Several FRFs at one point (repeated hits there): their mean residue.
-            let direct =
-                |ks: &[usize]| ks.iter().map(|&k| all[k]).sum::<Complex64>() / ks.len() as f64;
-            // Each point's FRFs with the gain that makes their residue its component.
-            let at: Vec<Vec<(usize, Complex64)>> = points
-                .iter()
-                .map(|p| match rows.get(p) {
-                    Some(ks) => ks.iter().map(|&k| (k, Complex64::new(1.0, 0.0))).collect(),
-                    None => scaled[p]
-                        .iter()
-                        .map(|s| (s.frf, s.gain(&rows, &reference, &direct)))
-                        .filter(|(_, g)| g.is_finite())
-                        .collect(),
-                })
-                .collect();
+            let at = gains(&all, &points, &rows, &scaled, &reference);
             let row: Vec<Complex64> = at
                 .iter()
                 .map(|ks| {
@@ -168,6 +154,30 @@ pub fn shapes_at_points(
         modes,
         notes,
     })
+}
+
+/// Each point's FRFs with the gain that makes their residue its component (1 for an FRF with
+/// the reference), for one mode's residues `all`.
+fn gains(
+    all: &[Complex64],
+    points: &[&str],
+    rows: &BTreeMap<&str, Vec<usize>>,
+    scaled: &BTreeMap<&str, Vec<Scaled>>,
+    reference: &str,
+) -> Vec<Vec<(usize, Complex64)>> {
+    // Several FRFs at one point (repeated hits there): their mean residue.
+    let direct = |ks: &[usize]| ks.iter().map(|&k| all[k]).sum::<Complex64>() / ks.len() as f64;
+    points
+        .iter()
+        .map(|p| match rows.get(p) {
+            Some(ks) => ks.iter().map(|&k| (k, Complex64::new(1.0, 0.0))).collect(),
+            None => scaled[p]
+                .iter()
+                .map(|s| (s.frf, s.gain(rows, reference, &direct)))
+                .filter(|(_, g)| g.is_finite())
+                .collect(),
+        })
+        .collect()
 }
 
 /// An FRF between two points other than the reference, scaled into a component at the one
