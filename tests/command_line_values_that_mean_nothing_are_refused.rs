@@ -4,32 +4,21 @@
 //! or read twice, `--out` naming a file.
 mod common;
 
+/// The number flags of the commands that read recordings.
+const SIGNAL_FLAGS: &[&str] = &[
+    "--fmin",
+    "--fmax",
+    "--exp-end",
+    "--min-prominence",
+    "--min-height",
+    "--record",
+    "--sample-rate",
+];
+
 /// Every number flag of every command, with the arguments the command needs to parse.
 const NUMBER_FLAGS: &[(&[&str], &[&str])] = &[
-    (
-        &["peaks", "x.csv"],
-        &[
-            "--fmin",
-            "--fmax",
-            "--exp-end",
-            "--min-prominence",
-            "--min-height",
-            "--record",
-            "--sample-rate",
-        ],
-    ),
-    (
-        &["spectrum", "x.csv"],
-        &[
-            "--fmin",
-            "--fmax",
-            "--exp-end",
-            "--min-prominence",
-            "--min-height",
-            "--record",
-            "--sample-rate",
-        ],
-    ),
+    (&["peaks", "x.csv"], SIGNAL_FLAGS),
+    (&["spectrum", "x.csv"], SIGNAL_FLAGS),
     (
         &["modes", "models/exciter.toml"],
         &["--fmin", "--fmax", "--element-length"],

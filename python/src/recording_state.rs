@@ -63,4 +63,3 @@ pub fn _recording(
     rec.validate().map_err(err)?;
     Ok(Recording { rec })
 }
-
