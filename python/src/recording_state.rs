@@ -7,19 +7,17 @@ use rotormodal::signal::{Recording as RustRecording, Role};
 
 /// A pickled [`Recording`]: source, sample rate, (name, unit, role, samples as little-endian
 /// doubles, full scale) per channel, notes.
-pub type RecordingState = (
-    String,
-    f64,
-    Vec<(String, String, String, Vec<u8>, Option<f64>)>,
-    Vec<String>,
-);
+pub type RecordingState = (String, f64, Vec<ChannelState>, Vec<String>);
+
+/// A pickled channel: name, unit, role, samples as little-endian doubles, full scale.
+pub type ChannelState = (String, String, String, Vec<u8>, Option<f64>);
 
 /// A [`Recording`] from its pickled state (`Recording.__reduce__`), checked as it is rebuilt.
 #[pyfunction]
 pub fn _recording(
     source: String,
     sample_rate: f64,
-    channels: Vec<(String, String, String, Vec<u8>, Option<f64>)>,
+    channels: Vec<ChannelState>,
     notes: Vec<String>,
 ) -> PyResult<Recording> {
     let channels = channels
