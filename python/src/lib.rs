@@ -33,6 +33,7 @@ use std::path::PathBuf;
 mod args;
 mod fork;
 mod more;
+mod recording_state;
 
 create_exception!(
     rotormodal,
@@ -252,6 +253,21 @@ impl Rotor {
                     .map_err(|e| input(format!("points[{k}]: {e}"))),
             })
             .collect::<PyResult<Vec<_>>>()?;
+        // Located here so that a point off the rotor is named as this parameter, `points[k]`
+        // (the library names the command line's `at`).
+        for (k, p) in at.iter().enumerate() {
+            match self.rotor.locate(p) {
+                Err(rotormodal::model::ModelError::BadSetting {
+                    expected, found, ..
+                }) => {
+                    return Err(input(format!(
+                        "points[{k}]: expected {expected}, found {found}"
+                    )))
+                }
+                Err(e) => return Err(err(e)),
+                Ok(_) => {}
+            }
+        }
         let rows = py
             .detach(|| {
                 let solver = ExactSolver::new(&self.rotor);
@@ -469,6 +485,46 @@ impl Recording {
     #[getter]
     fn notes(&self) -> Vec<String> {
         self.rec.notes.clone()
+    }
+
+    /// Pickling ships the samples and what the reader found (names, units, roles, notes), so
+    /// that workers of multiprocessing, Dask or Ray get the recording as read.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, recording_state::RecordingState)> {
+        let rec = &slf.get().rec;
+        let channels = rec
+            .channels
+            .iter()
+            .map(|c| {
+                let role = match c.role {
+                    Role::Force => "force",
+                    Role::Response => "response",
+                    Role::Ignored => "ignored",
+                };
+                let bytes: Vec<u8> = c.samples.iter().flat_map(|x| x.to_le_bytes()).collect();
+                (
+                    c.name.clone(),
+                    c.unit.clone(),
+                    role.to_string(),
+                    bytes,
+                    c.full_scale,
+                )
+            })
+            .collect();
+        let rebuild = slf
+            .py()
+            .import("rotormodal._rotormodal")?
+            .getattr("_recording")?;
+        Ok((
+            rebuild,
+            (
+                rec.source.clone(),
+                rec.sample_rate_hz,
+                channels,
+                rec.notes.clone(),
+            ),
+        ))
     }
 
     fn __repr__(&self) -> String {
@@ -847,6 +903,7 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", m.py().get_type::<InputError>())?;
     m.add_class::<Rotor>()?;
     m.add_class::<Recording>()?;
+    m.add_function(wrap_pyfunction!(recording_state::_recording, m)?)?;
     m.add_function(wrap_pyfunction!(load_rotor, m)?)?;
     m.add_function(wrap_pyfunction!(modes_many, m)?)?;
     m.add_function(wrap_pyfunction!(read_recording, m)?)?;
