@@ -108,9 +108,13 @@ fn closed_form_peaks(h: &dyn Fn(f64) -> Complex64) -> Vec<f64> {
         .collect()
 }
 
-/// Seeds per noise level; every one must pass (the 0.3 % and 10 % bounds are several standard
-/// errors wide at 20 dB).
-const SEEDS: u64 = 3;
+/// Seeds per noise level; every one must pass, at any `ROTORMODAL_SEED_OFFSET` (checked at
+/// unset, 7 and 1000). The 0.3 % and 10 % bounds are several standard errors wide at 20 dB;
+/// the significance tests that tell a critical from a noise bump (the lag's rise through an
+/// amplitude peak, ≥ 5 SE where resonances stand ≥ 20 and bumps ≤ 2; a phase turn without an
+/// amplitude peak, ≥ 8 SE where the 8 % mode stands ≥ 20 and noise ≤ 4.3) were set on 600
+/// simulated tracks of other seeds, so a failure here is a real change, not a rare draw.
+const SEEDS: u64 = 10;
 
 #[test]
 fn two_criticals_ten_percent_apart_are_found_to_a_third_of_a_percent_with_af_to_ten_percent() {
@@ -154,14 +158,10 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
         for s in 0..SEEDS {
             let r = coastdown(3000.0, 1000.0, 60.0, Some(db), common::seed(20 + s));
             let res = analyse(&r, &[&h, &h2], &options(vec![1.0], None));
-            // At 20 dB noise bumps low on the flank may pass as one-sided peaks without AF (a
-            // known weakness, see docs/runup.md); the criticals with an AF are asserted.
-            let c: Vec<_> = res.channels[0]
-                .criticals
-                .iter()
-                .filter(|c| c.amplification_factor.is_some())
-                .collect();
-            assert_eq!(c.len(), 1, "{c:#?}");
+            // Noise bumps low on the flank (whose amplitude falls to 1/√2 by the flank's own
+            // slope) are not criticals: the phase does not turn through them.
+            let c = &res.channels[0].criticals;
+            assert_eq!(c.len(), 1, "{db} dB seed {s}: {c:#?}");
             assert!(
                 (c[0].speed_rpm / truth[0] - 1.0).abs() < 0.003,
                 "{} vs {}",
@@ -171,9 +171,11 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
             let af = c[0].amplification_factor.unwrap();
             assert!((af / 6.25 - 1.0).abs() < 0.10, "{db} dB: AF {af}");
             // The 8 % mode 10 % above a 2 % one: its amplitude never falls to 1/√2 of its
-            // peak below it, so no AF is claimed for it, and a note says why.
+            // peak below it, and its top stands 1 % above the valley (about one standard error
+            // of the smoothed amplitude at 20 dB), so it is found by its phase turn or its
+            // one-sided peak; either way no AF is claimed for it, and a note says why.
             let c2 = &res.channels[1].criticals;
-            assert!(c2.len() >= 2, "{c2:#?}");
+            assert_eq!(c2.len(), 2, "{db} dB seed {s}: {c2:#?}");
             assert!(
                 (c2[0].speed_rpm / truth2[0] - 1.0).abs() < 0.003,
                 "{db} dB: {} vs {}",
@@ -181,21 +183,20 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
                 truth2[0]
             );
             assert!((c2[0].amplification_factor.unwrap() * 0.04 - 1.0).abs() < 0.10);
-            // The 8 % mode's top is flat to 1 % over ±50 rpm and has no half-power band: its
-            // peak speed wanders with the noise (and noise on the flat top may split it in
-            // two); whatever is found there claims no AF and says why.
-            for c in &c2[1..] {
-                assert!(
-                    c.speed_rpm > c2[0].speed_rpm * 1.05,
-                    "{} vs {}",
-                    c.speed_rpm,
-                    truth2[1]
-                );
-                assert!(
-                    c.amplification_factor.is_none() && !c.notes.is_empty(),
-                    "{c:#?}"
-                );
-            }
+            // The 8 % mode's top is flat to 1 % over ±50 rpm: its speed (amplitude peak or
+            // fastest phase turn, 2200 to 2300 rpm) is asserted within 5 % of the amplitude
+            // peak only; it claims no AF and says why.
+            let c = &c2[1];
+            assert!(
+                (c.speed_rpm / truth2[1] - 1.0).abs() < 0.05,
+                "{db} dB seed {s}: {} vs {}",
+                c.speed_rpm,
+                truth2[1]
+            );
+            assert!(
+                c.amplification_factor.is_none() && !c.notes.is_empty(),
+                "{c:#?}"
+            );
         }
     }
 }

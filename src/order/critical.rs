@@ -4,6 +4,7 @@
 
 use super::error::OrderError;
 use super::margin::{required_margin_pct, separation_margin_pct};
+use super::phase_turn::{phase_turns, PhaseTurn, FIT_PCT};
 use num_complex::Complex64;
 
 /// How to look for criticals.
@@ -63,7 +64,11 @@ pub struct MeasuredCritical {
 /// The amplitude noise σ is estimated from second differences of consecutive phasors
 /// (|Δ²a| is Rayleigh with scale σ√6 for independent noise); the standard errors follow
 /// from it. A peak is a critical when the amplitude falls to 1/√2 of it on at least one side
-/// before rising above it again; the AF needs both sides.
+/// before rising above it again, and the phase lag rises through it (from N₁, or the peak, to
+/// N₂, or the peak) by at least [`PHASE_RISE_Z`] standard errors: a resonance turns the
+/// phasor, a noise bump does not. The AF needs both sides. A resonance whose amplitude has no
+/// peak standing out of the noise (a well-damped mode beside a lightly damped one) is found
+/// by its phase turn (`phase_turn.rs`) and listed without AF, with a note.
 ///
 /// # Errors
 /// [`OrderError::Invalid`] for fewer than 12 points or options out of range.
@@ -104,14 +109,86 @@ pub fn critical_speeds(
             half_power(&speed, &amp, i, -1),
             half_power(&speed, &amp, i, 1),
         ];
-        if hp[0].is_none() && hp[1].is_none() {
+        if hp[0].is_none() && hp[1].is_none() || phase_rise_z(&speed, &amp, &lags, i, hp, sig_s) < PHASE_RISE_Z {
             continue;
         }
         out.push(measure(
             order, &speed, &raw, &amp, &lags, i, hp, sigma, sig_s, options,
         ));
     }
+    for turn in phase_turns(&speed, &lags, &amp, sigma) {
+        let s = speed[turn.index];
+        let inside = out.iter().any(|c: &MeasuredCritical| {
+            let w = c.speed_rpm * options.window_pct / 100.0;
+            let lo = c.half_power_rpm[0].unwrap_or(c.speed_rpm - w);
+            let hi = c.half_power_rpm[1].unwrap_or(c.speed_rpm + w);
+            (lo..=hi).contains(&s)
+        });
+        if !inside {
+            out.push(phase_turn_critical(order, &speed, &amp, &lags, turn, options));
+        }
+    }
+    out.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     Ok(out)
+}
+
+/// Significance of the phase-lag rise through an amplitude peak, standard errors, for it to
+/// count as a critical. A resonance turns the lag by 90° between its half-power points (45°
+/// from the peak to one of them), which on the tests' 20 dB coast-downs stands 20 or more
+/// standard errors; noise bumps on a flank, whose amplitude falls to 1/√2 by the flank's own
+/// slope, turn it by the noise only (within 2 standard errors over 600 simulated tracks).
+const PHASE_RISE_Z: f64 = 5.0;
+
+/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak) over its
+/// standard error (σ/a per point in radians, from the smoothed amplitudes there).
+fn phase_rise_z(
+    speed: &[f64],
+    amp: &[f64],
+    lags: &[f64],
+    i: usize,
+    hp: [Option<(f64, f64)>; 2],
+    sigma_smooth: f64,
+) -> f64 {
+    let lo = hp[0].map_or(speed[i], |h| h.0);
+    let hi = hp[1].map_or(speed[i], |h| h.0);
+    let rise = interp(speed, lags, hi) - interp(speed, lags, lo);
+    let se = (sigma_smooth / interp(speed, amp, lo))
+        .hypot(sigma_smooth / interp(speed, amp, hi))
+        .to_degrees();
+    rise / se
+}
+
+/// A critical found by its phase turn alone: no amplitude peak, no half-power band, no AF.
+fn phase_turn_critical(
+    order: f64,
+    speed: &[f64],
+    amp: &[f64],
+    lags: &[f64],
+    turn: PhaseTurn,
+    options: &CriticalOptions,
+) -> MeasuredCritical {
+    let i = turn.index;
+    let s = speed[i];
+    let sm = options.operating_rpm.map(|op| separation_margin_pct(s, op));
+    let req = options.operating_rpm.and_then(|op| required_margin_pct(None, s, op));
+    MeasuredCritical {
+        order,
+        speed_rpm: s,
+        // The lag rate is a 2 × FIT_PCT % wide average: its top is no narrower than that.
+        speed_se_rpm: turn.top_half_width_rpm.max(0.5 * s * FIT_PCT / 100.0),
+        peak_amplitude: amp[i],
+        phase_deg: lags[i],
+        phase_change_deg: None,
+        half_power_rpm: [None, None],
+        amplification_factor: None,
+        amplification_factor_se: None,
+        separation_margin_pct: sm,
+        required_margin_pct: req,
+        notes: vec![format!(
+            "found by its phase: the lag rises fastest here ({:.3}°/rpm, {:.0} standard errors above the slowest rise within ±15 %), but the amplitude has no peak standing out of the noise: the speed is where the phase turns fastest (a circle fit's natural frequency), not an amplitude peak, and no amplification factor is given",
+            turn.rate_deg_per_rpm, turn.z
+        )],
+    }
 }
 
 /// Centred moving average of the phasors over `w` points.

@@ -11,6 +11,7 @@ mod analysis;
 mod critical;
 mod error;
 mod margin;
+mod phase_turn;
 mod profile;
 mod tach;
 mod track;

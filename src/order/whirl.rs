@@ -39,10 +39,16 @@ pub struct WhirlSummary {
     pub backward_ranges_rpm: Vec<[f64; 2]>,
 }
 
+/// Phasors averaged (complex, centred, in speed order) before the direction is decided, as
+/// for the critical speeds: a single block's 3σ test flickers near where |W₊| = |W₋| and at
+/// low amplitudes.
+const SMOOTHING_POINTS: usize = 5;
+
 /// The whirl of X/Y phasors `x`, `y` (same blocks, the Y probe 90° from X in the direction of
 /// rotation): with X = Re(a e^{inθ}) and Y = Re(b e^{inθ}), X + iY = W₊e^{inθ} + W₋e^{−inθ},
 /// W₊ = (a + ib)/2, W₋ = conj(a − ib)/2. `sigma` is the phasors' noise (per component), which
-/// makes each of |W±| uncertain by σ/√2.
+/// makes each of |W±| uncertain by σ/√2 per block. The amplitudes and the direction are those
+/// of the phasors averaged over [`SMOOTHING_POINTS`] consecutive speeds (σ/√k for k averaged).
 pub fn whirl_track(
     speeds_rpm: &[f64],
     x: &[Complex64],
@@ -50,13 +56,22 @@ pub fn whirl_track(
     sigma: f64,
 ) -> WhirlSummary {
     let i = Complex64::new(0.0, 1.0);
-    let mut points: Vec<WhirlPoint> = speeds_rpm
+    let mut raw: Vec<(f64, Complex64, Complex64)> = speeds_rpm
         .iter()
         .zip(x.iter().zip(y))
-        .map(|(&s, (&a, &b))| {
+        .map(|(&s, (&a, &b))| (s, a, b))
+        .collect();
+    raw.sort_by(|p, q| p.0.total_cmp(&q.0));
+    let h = SMOOTHING_POINTS / 2;
+    let points: Vec<WhirlPoint> = (0..raw.len())
+        .map(|k| {
+            let (lo, hi) = (k.saturating_sub(h), (k + h + 1).min(raw.len()));
+            let m = (hi - lo) as f64;
+            let a = raw[lo..hi].iter().map(|p| p.1).sum::<Complex64>() / m;
+            let b = raw[lo..hi].iter().map(|p| p.2).sum::<Complex64>() / m;
             let (f, bw) = (((a + i * b) / 2.0).norm(), ((a - i * b) / 2.0).norm());
-            // |W₊| − |W₋| has standard error σ (two independent σ/√2).
-            let direction = if (f - bw).abs() < 3.0 * sigma {
+            // |W₊| − |W₋| has standard error σ/√m (two independent σ/√(2m)).
+            let direction = if (f - bw).abs() < 3.0 * sigma / m.sqrt() {
                 Direction::Undecided
             } else if f > bw {
                 Direction::Forward
@@ -64,14 +79,13 @@ pub fn whirl_track(
                 Direction::Backward
             };
             WhirlPoint {
-                speed_rpm: s,
+                speed_rpm: raw[k].0,
                 forward: f,
                 backward: bw,
                 direction,
             }
         })
         .collect();
-    points.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     let backward_ranges_rpm = ranges(&points);
     WhirlSummary {
         points,
@@ -79,8 +93,10 @@ pub fn whirl_track(
     }
 }
 
+/// Backward runs of at least three points; runs separated by undecided points only (no
+/// forward point between them) are one range.
 fn ranges(points: &[WhirlPoint]) -> Vec<[f64; 2]> {
-    let mut out = Vec::new();
+    let mut runs: Vec<(usize, usize)> = Vec::new();
     let mut start: Option<usize> = None;
     for (k, p) in points.iter().enumerate() {
         let back = p.direction == Direction::Backward;
@@ -88,7 +104,7 @@ fn ranges(points: &[WhirlPoint]) -> Vec<[f64; 2]> {
             (true, None) => start = Some(k),
             (false, Some(s)) => {
                 if k - s >= 3 {
-                    out.push([points[s].speed_rpm, points[k - 1].speed_rpm]);
+                    runs.push((s, k - 1));
                 }
                 start = None;
             }
@@ -97,10 +113,26 @@ fn ranges(points: &[WhirlPoint]) -> Vec<[f64; 2]> {
     }
     if let Some(s) = start {
         if points.len() - s >= 3 {
-            out.push([points[s].speed_rpm, points[points.len() - 1].speed_rpm]);
+            runs.push((s, points.len() - 1));
         }
     }
-    out
+    let mut merged: Vec<(usize, usize)> = Vec::new();
+    for (s, e) in runs {
+        match merged.last_mut() {
+            Some(last)
+                if points[last.1..s]
+                    .iter()
+                    .all(|p| p.direction != Direction::Forward) =>
+            {
+                last.1 = e
+            }
+            _ => merged.push((s, e)),
+        }
+    }
+    merged
+        .into_iter()
+        .map(|(s, e)| [points[s].speed_rpm, points[e].speed_rpm])
+        .collect()
 }
 
 #[cfg(test)]
