@@ -132,16 +132,28 @@ fn an_unusable_tachometer_and_missing_channels_are_clear_errors_with_exit_code_2
     assert_eq!(code, Some(2), "{err}");
 }
 
+/// The coast-down was made with k_w = 1e9 N/m at both bearings; the drive-end one starts
+/// 50 % off. The first critical moves by only 0.035 % per 1 % of this stiffness (a shaft
+/// bending mode on stiff bearings), so 2 % of stiffness is 0.07 % (1.5 rpm) of critical speed:
+/// the model's quantity must be what the probes measure, the peak of its unbalance response at
+/// each probe (the crossing of the order line differs from those by up to 0.09 %: 4.8 % off in
+/// stiffness). Asserted: within 2 % and within two of the fit's standard errors.
 #[test]
-fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_within_its_standard_error(
+fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_within_two_percent(
 ) {
-    // The coast-down was made with k_w = 1e9 N/m at both bearings; start the drive-end one
-    // 50 % off. The first critical moves by only 0.035 % per 1 % of this stiffness (a shaft
-    // bending mode on stiff bearings), so the probes' 0.1 % spread of peak speeds (other modes'
-    // shares differ from probe to probe) leaves it uncertain by about 5 %: asserted is that
-    // the truth is within two of the fit's standard errors, and that they say so.
     let dir = tempfile::tempdir().unwrap();
-    let mut args = vec!["runup", RECORDING, "--format", "json"];
+    let mut args = vec![
+        "runup",
+        RECORDING,
+        "--rotor",
+        "models/exciter-bearings.toml",
+        "--against",
+        "--unbalance",
+        "2.2105",
+        "--format",
+        "json",
+    ];
+    args.extend(DAMPING);
     let (code, json, err) = cli(&args);
     assert_eq!(code, Some(0), "{err}");
     let measured = dir.path().join("runup.json");
@@ -164,9 +176,12 @@ fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_w
     let p = &v["parameters"][0];
     let (k, se) = (p["value"].as_f64().unwrap(), p["se"].as_f64().unwrap());
     assert!(v["converged"].as_bool().unwrap());
+    assert!((k / 1e9 - 1.0).abs() < 0.02, "{k} ± {se}");
     assert!((k - 1e9).abs() < 2.0 * se, "{k} ± {se}");
-    assert!(se < 0.1 * k, "{k} ± {se}");
-    for q in v["pairs"].as_array().unwrap() {
-        assert!(q["error_pct"].as_f64().unwrap().abs() < 0.1, "{q}");
+    let pairs = v["pairs"].as_array().unwrap();
+    assert_eq!(pairs.len(), 4, "{pairs:?}");
+    for q in pairs {
+        assert!(q["response_peak"].as_bool().unwrap(), "{q}");
+        assert!(q["error_pct"].as_f64().unwrap().abs() < 0.05, "{q}");
     }
 }

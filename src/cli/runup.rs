@@ -310,6 +310,7 @@ fn against(
             .map(|p| p.display().to_string())
             .unwrap_or_default(),
         model_critical_speeds: model,
+        unbalance_m: a.unbalance,
         bode,
         notes,
     })
@@ -453,6 +454,7 @@ pub fn identify_criticals(
         "measured_rpm",
         "se_rpm",
         "model_rpm",
+        "model",
         "error_pct",
         "AF",
         "model_AF",
@@ -464,6 +466,10 @@ pub fn identify_criticals(
             format!("{:.2}", q.measured.speed_rpm),
             format!("{:.2}", q.measured.speed_se_rpm),
             format!("{:.2}", q.model_rpm),
+            match (q.response_peak, q.measured.position_m) {
+                (true, Some(x)) => format!("response peak at {x} m"),
+                _ => "order-line crossing".into(),
+            },
             format!("{:+.3}", q.error_pct),
             q.measured
                 .amplification_factor

@@ -11,6 +11,7 @@
 
 use super::parameters::Parameter;
 use crate::model::campbell::{critical_speeds, CriticalSpeed, RAD_S_PER_RPM};
+use crate::model::unbalance::response_peak;
 use crate::model::{
     unbalance_response, ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Unbalance, Whirl,
 };
@@ -35,6 +36,12 @@ pub struct MeasuredCriticalSpeed {
     pub amplification_factor_se: Option<f64>,
     /// The whirl direction: backward only where a probe pair showed it.
     pub whirl: Whirl,
+    /// Where the probe measured, m from the shaft's left end (its name `NAME@M`, or the
+    /// run-up's model comparison).
+    pub position_m: Option<f64>,
+    /// Where the unbalance sat, m (`runup --against --unbalance M`): with it and a position,
+    /// the model's critical is its unbalance-response peak at the probe, like the measured one.
+    pub unbalance_m: Option<f64>,
 }
 
 /// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
@@ -60,16 +67,16 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
             e.to_string(),
         )
     })?;
-    let lists: Vec<&serde_json::Value> = match v.get("runups").and_then(|r| r.as_array()) {
-        Some(r) => r.iter().filter_map(|x| x.get("critical_speeds")).collect(),
-        None => v.get("critical_speeds").into_iter().collect(),
+    let runups: Vec<&serde_json::Value> = match v.get("runups").and_then(|r| r.as_array()) {
+        Some(r) => r.iter().collect(),
+        None => vec![&v],
     };
     let mut out = Vec::new();
-    for (i, c) in lists
-        .iter()
-        .flat_map(|l| l.as_array().into_iter().flatten())
-        .enumerate()
-    {
+    let entries = runups.iter().flat_map(|r| {
+        let list = r.get("critical_speeds").and_then(|l| l.as_array());
+        list.into_iter().flatten().map(move |c| (*r, c))
+    });
+    for (i, (run, c)) in entries.enumerate() {
         let num = |k: &str| c.get(k).and_then(serde_json::Value::as_f64);
         let (Some(order), Some(speed)) = (num("order"), num("speed_rpm")) else {
             return Err(bad(
@@ -102,6 +109,10 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
             } else {
                 Whirl::Forward
             },
+            position_m: probe_position(run, c),
+            unbalance_m: run
+                .pointer("/against/unbalance_m")
+                .and_then(serde_json::Value::as_f64),
         });
     }
     if out.is_empty() {
@@ -111,6 +122,39 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
         ));
     }
     Ok(out)
+}
+
+/// Where the channel of critical `c` measured: the run-up's model comparison of that
+/// channel, else a name ending in `@M`.
+fn probe_position(run: &serde_json::Value, c: &serde_json::Value) -> Option<f64> {
+    let name = c.get("channel")?.as_str()?;
+    let bode = run.pointer("/against/bode").and_then(|b| b.as_array());
+    bode.into_iter()
+        .flatten()
+        .find(|b| b.get("channel").and_then(|n| n.as_str()) == Some(name))
+        .and_then(|b| b.get("position_m")?.as_f64())
+        .or_else(|| name.rsplit_once('@')?.1.trim().parse().ok())
+}
+
+/// The model's critical speed to set beside measured `m`, rpm, from the crossing `c` of its
+/// order and whirl: with the unbalance's and the probe's positions known, the peak of the
+/// model's unbalance response at the probe near the crossing (what the probe measures), else
+/// the crossing; and whether it is the response peak.
+pub fn model_peak_rpm(
+    rotor: &Rotor,
+    m: &MeasuredCriticalSpeed,
+    c: &CriticalSpeed,
+) -> Result<(f64, bool), ModelError> {
+    let (Some(u), Some(x), Whirl::Forward) = (m.unbalance_m, m.position_m, m.whirl) else {
+        return Ok((c.speed_rpm, false));
+    };
+    if (m.order - 1.0).abs() > 1e-12 {
+        return Ok((c.speed_rpm, false));
+    }
+    Ok(match response_peak(rotor, u, x, c.speed_rad_s, 0.03)? {
+        Some(w) => (w / RAD_S_PER_RPM, true),
+        None => (c.speed_rpm, false),
+    })
 }
 
 /// The model's critical speeds of `orders` from rest to 1.15 × `top_rpm` (a 25-speed grid, the
@@ -269,8 +313,12 @@ pub struct CriticalParameter {
 pub struct CriticalPair {
     /// The measured critical.
     pub measured: MeasuredCriticalSpeed,
-    /// The model's of the same order and whirl nearest it, rpm.
+    /// The model's of the same order and whirl nearest it, rpm: its unbalance-response
+    /// peak at the probe where the unbalance's and the probe's positions are known
+    /// (`response_peak`), else the crossing of its order line.
     pub model_rpm: f64,
+    /// Whether `model_rpm` is the unbalance-response peak at the probe.
+    pub response_peak: bool,
     /// (model − measured)/measured, %.
     pub error_pct: f64,
     /// The model's amplification factor there (damped supports).
@@ -328,7 +376,8 @@ impl CriticalProblem<'_> {
                     m.whirl, m.order, 1.15 * self.top_rpm, m.speed_rpm
                 ))
             })?;
-            r.push((c.speed_rpm - m.speed_rpm) / m.speed_se_rpm);
+            let (model_rpm, response_peak) = model_peak_rpm(&rotor, m, c)?;
+            r.push((model_rpm - m.speed_rpm) / m.speed_se_rpm);
             let af = if self.uses_af {
                 model_af(&rotor, c)?
             } else {
@@ -341,9 +390,10 @@ impl CriticalProblem<'_> {
             }
             pairs.push(CriticalPair {
                 measured: m.clone(),
-                model_rpm: c.speed_rpm,
-                error_pct: 100.0 * (c.speed_rpm / m.speed_rpm - 1.0),
+                model_rpm,
+                error_pct: 100.0 * (model_rpm / m.speed_rpm - 1.0),
                 model_af: af,
+                response_peak,
             });
         }
         Ok((r, pairs))

@@ -115,3 +115,58 @@ fn solve(k: DMatrix<Complex64>, rhs: DVector<Complex64>) -> Option<DVector<Compl
         .all(|v| v.re.is_finite() && v.im.is_finite())
         .then_some(x)
 }
+
+/// The speed (rad/s) of the peak of the unbalance response's amplitude |W| at `position_m`
+/// nearest `guess_rad_s` — what a run-up measures as a critical speed at a probe there, and
+/// not the same as the crossing of the damped whirl frequency with the order line: the other
+/// modes' shares at the probe move the peak (by up to 0.1 % on the exciter). A grid of 17
+/// speeds over ± `half_width` × `guess_rad_s` brackets the largest amplitude, which a
+/// golden-section search then places to 1e-10 of the guess (at most 60 steps). `None` when
+/// the largest amplitude on the grid is at its edge (no peak inside).
+///
+/// # Errors
+/// As [`unbalance_response`].
+pub fn response_peak(
+    rotor: &Rotor,
+    unbalance_m: f64,
+    position_m: f64,
+    guess_rad_s: f64,
+    half_width: f64,
+) -> Result<Option<f64>, ModelError> {
+    let unit = Unbalance {
+        position_m: unbalance_m,
+        amount_kg_m: 1.0,
+        angle_deg: 0.0,
+    };
+    let amp = |w: f64| -> Result<f64, ModelError> {
+        Ok(response_at(rotor, &unit, &[position_m], w)?[0].norm())
+    };
+    let n = 17;
+    let grid: Vec<f64> = (0..n)
+        .map(|k| guess_rad_s * (1.0 - half_width + 2.0 * half_width * k as f64 / (n - 1) as f64))
+        .collect();
+    let a = grid.iter().map(|&w| amp(w)).collect::<Result<Vec<_>, _>>()?;
+    let top = (0..n).max_by(|&i, &j| a[i].total_cmp(&a[j])).unwrap_or(0);
+    if top == 0 || top == n - 1 {
+        return Ok(None);
+    }
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut lo, mut hi) = (grid[top - 1], grid[top + 1]);
+    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut fc, mut fd) = (amp(c)?, amp(d)?);
+    for _ in 0..60 {
+        if hi - lo < 1e-10 * guess_rad_s {
+            break;
+        }
+        if fc > fd {
+            (hi, d, fd) = (d, c, fc);
+            c = hi - g * (hi - lo);
+            fc = amp(c)?;
+        } else {
+            (lo, c, fc) = (c, d, fd);
+            d = lo + g * (hi - lo);
+            fd = amp(d)?;
+        }
+    }
+    Ok(Some(0.5 * (lo + hi)))
+}

@@ -16,6 +16,8 @@ pub struct Against {
     pub rotor: String,
     /// The model's critical speeds of the tracked orders (campbell's order lines).
     pub model_critical_speeds: Vec<CriticalSpeed>,
+    /// Where the unbalance sits, m (`--unbalance`), when given.
+    pub unbalance_m: Option<f64>,
     /// The model's unbalance response fitted to each channel's Bode data.
     pub bode: Vec<BodeComparison>,
     /// What could not be compared, and why.
