@@ -24,6 +24,12 @@ pub struct RunArgs {
     /// Go on when a recording cannot be read, and say so in the report.
     #[arg(long)]
     keep_going: bool,
+    /// With --out: add a run-up section (critical speeds, Bode, polar, order map, Campbell
+    /// with the measured critical speeds) from `rotormodal runup`'s arguments, e.g.
+    /// 'coastdown.wav --probes x@2.95,y@2.95 --rotor models/exciter-bearings.toml --against
+    /// --unbalance 2.2105' (split at whitespace; figures in DIR/runup/). May be repeated.
+    #[arg(long, value_name = "RUNUP ARGS", requires = "out")]
+    runup: Vec<String>,
 }
 
 pub fn run(a: &RunArgs) -> Result<()> {
@@ -31,7 +37,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let r = rotormodal::campaign::run_with_progress(&a.campaign, a.keep_going, &mut progress)?;
     if let Some(dir) = &a.out {
         progress.stage(&format!("writing the report to {}", dir.display()));
+        let extra = a
+            .runup
+            .iter()
+            .map(|line| super::runup::report_section(line, dir))
+            .collect::<Result<Vec<_>>>()?;
         let options = report::FolderOptions {
+            extra: &extra,
             campaign: Some(&a.campaign),
             uff: if a.uff_binary {
                 UffEncoding::Binary

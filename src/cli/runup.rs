@@ -8,6 +8,7 @@ use rotormodal::order::{
     TrackOptions,
 };
 use rotormodal::report::runup::{render, Against, RunupFile};
+use rotormodal::report::runup_section::{runup_section, ExtraSection};
 use rotormodal::signal::io::{read, ForceChannel, Input, ReadOptions, Selector};
 use rotormodal::signal::{Recording, Role};
 use std::path::{Path, PathBuf};
@@ -360,13 +361,25 @@ fn campbell_figure(
     Ok(p)
 }
 
-pub fn run(a: &RunupArgs) -> Result<()> {
-    super::refuse_csv("runup", a.format)?;
+/// One recording analysed: what [`RunupFile`] borrows from.
+struct Done {
+    file: String,
+    sample_rate_hz: f64,
+    duration_s: f64,
+    tach: String,
+    kind: TachKind,
+    units: Vec<String>,
+    analysis: RunupAnalysis,
+    against: Option<Against>,
+}
+
+/// Every file of `a` analysed, the figures written into `plot` (when given).
+fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<PathBuf>)> {
     let rotor = load_rotor(a)?;
-    if let Some(d) = &a.plot {
+    if let Some(d) = plot {
         std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }
-    let mut done = Vec::new();
+    let (mut done, mut figures) = (Vec::new(), Vec::new());
     for path in &a.files {
         let (rec, kind) = read_runup(path, a)?;
         let o = options(a, &rec, kind)?;
@@ -375,52 +388,77 @@ pub fn run(a: &RunupArgs) -> Result<()> {
             (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1))?),
             _ => None,
         };
-        if let Some(d) = &a.plot {
+        if let Some(d) = plot {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
-            let mut files = rotormodal::report::runup_figures(d, stem, &res, ag.as_ref())?;
+            figures.extend(rotormodal::report::runup_figures(d, stem, &res, ag.as_ref())?);
             if let Some(r) = &rotor {
-                files.push(campbell_figure(d, stem, r, &res, &a.orders)?);
-            }
-            for f in files {
-                if !super::progress::quiet() {
-                    eprintln!("wrote {}", f.display());
-                }
+                figures.push(campbell_figure(d, stem, r, &res, &a.orders)?);
             }
         }
-        let units: Vec<String> = rec
-            .channels
-            .iter()
-            .filter(|c| c.role == Role::Response)
-            .map(|c| c.unit.clone())
-            .collect();
-        let tach = rec.force().expect("the tachometer").name.clone();
-        done.push((
-            rec.source.clone(),
-            rec.sample_rate_hz,
-            rec.duration_s(),
-            tach,
+        done.push(Done {
+            file: rec.source.clone(),
+            sample_rate_hz: rec.sample_rate_hz,
+            duration_s: rec.duration_s(),
+            tach: rec.force().expect("the tachometer").name.clone(),
             kind,
-            units,
-            res,
-            ag,
-        ));
-    }
-    let files: Vec<RunupFile> = done
-        .iter()
-        .map(|(file, fs, dur, tach, kind, units, res, ag)| RunupFile {
-            file: file.clone(),
-            sample_rate_hz: *fs,
-            duration_s: *dur,
-            tach_channel: tach.clone(),
-            tach_kind: *kind,
-            pulses_per_rev: a.pulses_per_rev,
-            units: units.clone(),
-            operating_rpm: a.operating_rpm,
+            units: rec
+                .channels
+                .iter()
+                .filter(|c| c.role == Role::Response)
+                .map(|c| c.unit.clone())
+                .collect(),
             analysis: res,
-            against: ag.clone(),
+            against: ag,
+        });
+    }
+    Ok((done, figures))
+}
+
+fn files_of<'a>(a: &RunupArgs, done: &'a [Done]) -> Vec<RunupFile<'a>> {
+    done.iter()
+        .map(|d| RunupFile {
+            file: d.file.clone(),
+            sample_rate_hz: d.sample_rate_hz,
+            duration_s: d.duration_s,
+            tach_channel: d.tach.clone(),
+            tach_kind: d.kind,
+            pulses_per_rev: a.pulses_per_rev,
+            units: d.units.clone(),
+            operating_rpm: a.operating_rpm,
+            analysis: &d.analysis,
+            against: d.against.clone(),
         })
-        .collect();
-    super::emit(&render(&files, a.format.into())?)
+        .collect()
+}
+
+pub fn run(a: &RunupArgs) -> Result<()> {
+    super::refuse_csv("runup", a.format)?;
+    let (done, figures) = analyse_all(a, a.plot.as_deref())?;
+    if !super::progress::quiet() {
+        for f in figures {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    super::emit(&render(&files_of(a, &done), a.format.into())?)
+}
+
+#[derive(clap::Parser, Debug)]
+#[command(name = "runup", no_binary_name = true)]
+struct RunupLine {
+    #[command(flatten)]
+    args: RunupArgs,
+}
+
+/// `run --runup 'FILE... [runup flags]'`: the run-up section of the report in `dir` (figures
+/// in `dir/runup/`). The line is split at whitespace (no quoting: paths without spaces).
+pub fn report_section(line: &str, dir: &Path) -> Result<ExtraSection> {
+    use clap::Parser;
+    let a = RunupLine::try_parse_from(line.split_whitespace())
+        .map_err(|e| UsageError(format!("--runup `{line}`: {e}")))?
+        .args;
+    let plot = dir.join("runup");
+    let (done, figures) = analyse_all(&a, Some(&plot))?;
+    Ok(runup_section(&files_of(&a, &done), &figures, dir)?)
 }
 
 /// `identify --measured runup.json`: the free parameters fitted to the measured criticals.

@@ -355,6 +355,8 @@ pub struct FolderOptions<'a> {
     pub campaign: Option<&'a Path>,
     /// How `test.uff`'s FRFs (datasets 58) are written: ASCII, or binary 58b.
     pub uff: super::uff::UffEncoding,
+    /// Sections added after the campaign's own (the run-up section of `run --runup`).
+    pub extra: &'a [super::runup_section::ExtraSection],
 }
 
 /// [`write_folder`] with its options: the campaign file and the UFF encoding.
@@ -393,10 +395,16 @@ pub fn write_folder_with(
         super::uff::write_uff(&dir.join("test.uff"), &content)?;
     }
     let captions: Vec<(&str, &str)> = figs.iter().map(|f| (f.0, f.2)).collect();
-    w("report.md", &markdown(r, &captions))?;
+    let mut md = markdown(r, &captions);
+    let mut extra = Vec::new();
+    for e in options.extra {
+        md.push_str(&e.markdown);
+        extra.push(e.section.clone());
+    }
+    w("report.md", &md)?;
     w(
         "report.html",
-        &super::campaign_html::html(r, dir, &figs, campaign)?,
+        &super::campaign_html::html(r, dir, &figs, campaign, extra)?,
     )?;
     Ok(())
 }

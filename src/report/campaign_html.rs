@@ -258,14 +258,17 @@ pub(crate) fn html(
     dir: &Path,
     figs: &[Fig],
     campaign: Option<&Path>,
+    extra: Vec<Section>,
 ) -> Result<String, ReportError> {
+    let mut sections = sections(r, dir, figs, campaign)?;
+    sections.extend(extra);
     let page = Page {
         kind: "Modal test report".into(),
         title: r.name.clone(),
         summary_title: "Verdict".into(),
         summary: verdict(r),
         warnings: r.warnings.clone(),
-        sections: sections(r, dir, figs, campaign)?,
+        sections,
     };
     let provenance = match campaign {
         Some(c) => Provenance::of_campaign(c),

@@ -19,6 +19,7 @@ pub mod plot;
 mod plot_kinds;
 mod plot_matrix;
 pub mod runup;
+pub mod runup_section;
 pub mod schema;
 pub mod spectrum;
 pub mod table;

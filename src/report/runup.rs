@@ -434,3 +434,10 @@ pub fn render(files: &[RunupFile], format: Format) -> Result<String, serde_json:
             .join("\n"),
     })
 }
+
+/// The critical-speed table of one run-up (as the text report prints it), for the `run`
+/// report's run-up section.
+pub fn critical_speed_table(f: &RunupFile) -> Table {
+    let out = file_out(f);
+    critical_table(&out.critical_speeds, out.against.is_some())
+}
