@@ -139,8 +139,8 @@ fn an_unusable_tachometer_and_missing_channels_are_clear_errors_with_exit_code_2
 /// each probe (the crossing of the order line differs from those by up to 0.09 %: 4.8 % off in
 /// stiffness). Asserted: within 2 % and within two of the fit's standard errors.
 #[test]
-fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_within_two_percent(
-) {
+fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_within_two_percent()
+{
     let dir = tempfile::tempdir().unwrap();
     let mut args = vec![
         "runup",

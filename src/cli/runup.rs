@@ -390,7 +390,12 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
         };
         if let Some(d) = plot {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
-            figures.extend(rotormodal::report::runup_figures(d, stem, &res, ag.as_ref())?);
+            figures.extend(rotormodal::report::runup_figures(
+                d,
+                stem,
+                &res,
+                ag.as_ref(),
+            )?);
             if let Some(r) = &rotor {
                 figures.push(campbell_figure(d, stem, r, &res, &a.orders)?);
             }

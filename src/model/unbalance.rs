@@ -145,7 +145,10 @@ pub fn response_peak(
     let grid: Vec<f64> = (0..n)
         .map(|k| guess_rad_s * (1.0 - half_width + 2.0 * half_width * k as f64 / (n - 1) as f64))
         .collect();
-    let a = grid.iter().map(|&w| amp(w)).collect::<Result<Vec<_>, _>>()?;
+    let a = grid
+        .iter()
+        .map(|&w| amp(w))
+        .collect::<Result<Vec<_>, _>>()?;
     let top = (0..n).max_by(|&i, &j| a[i].total_cmp(&a[j])).unwrap_or(0);
     if top == 0 || top == n - 1 {
         return Ok(None);

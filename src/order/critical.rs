@@ -109,7 +109,9 @@ pub fn critical_speeds(
             half_power(&speed, &amp, i, -1),
             half_power(&speed, &amp, i, 1),
         ];
-        if hp[0].is_none() && hp[1].is_none() || phase_rise_z(&speed, &amp, &lags, i, hp, sig_s) < PHASE_RISE_Z {
+        if hp[0].is_none() && hp[1].is_none()
+            || phase_rise_z(&speed, &amp, &lags, i, hp, sig_s) < PHASE_RISE_Z
+        {
             continue;
         }
         out.push(measure(
@@ -125,7 +127,9 @@ pub fn critical_speeds(
             (lo..=hi).contains(&s)
         });
         if !inside {
-            out.push(phase_turn_critical(order, &speed, &amp, &lags, turn, options));
+            out.push(phase_turn_critical(
+                order, &speed, &amp, &lags, turn, options,
+            ));
         }
     }
     out.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
@@ -170,7 +174,9 @@ fn phase_turn_critical(
     let i = turn.index;
     let s = speed[i];
     let sm = options.operating_rpm.map(|op| separation_margin_pct(s, op));
-    let req = options.operating_rpm.and_then(|op| required_margin_pct(None, s, op));
+    let req = options
+        .operating_rpm
+        .and_then(|op| required_margin_pct(None, s, op));
     MeasuredCritical {
         order,
         speed_rpm: s,

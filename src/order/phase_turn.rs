@@ -78,13 +78,7 @@ pub(crate) fn phase_turns(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64) 
 
 /// The lag's rate at point `i` (degrees per rpm) and its standard error, or `None` where the
 /// fit's span would leave the data.
-fn lag_rate(
-    speed: &[f64],
-    lags: &[f64],
-    amp: &[f64],
-    sigma: f64,
-    i: usize,
-) -> Option<(f64, f64)> {
+fn lag_rate(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64, i: usize) -> Option<(f64, f64)> {
     let h = speed[i] * FIT_PCT / 100.0;
     if speed[i] - h < speed[0] || speed[i] + h > speed[speed.len() - 1] {
         return None;
@@ -98,7 +92,10 @@ fn lag_rate(
     let sw: f64 = w.iter().sum();
     let xm = (lo..hi).zip(&w).map(|(j, w)| w * speed[j]).sum::<f64>() / sw;
     let ym = (lo..hi).zip(&w).map(|(j, w)| w * lags[j]).sum::<f64>() / sw;
-    let sxx: f64 = (lo..hi).zip(&w).map(|(j, w)| w * (speed[j] - xm).powi(2)).sum();
+    let sxx: f64 = (lo..hi)
+        .zip(&w)
+        .map(|(j, w)| w * (speed[j] - xm).powi(2))
+        .sum();
     let sxy: f64 = (lo..hi)
         .zip(&w)
         .map(|(j, w)| w * (speed[j] - xm) * (lags[j] - ym))

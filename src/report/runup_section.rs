@@ -2,9 +2,9 @@
 //! report as `rotormodal runup` prints it, and its figures (Bode, polar, order map, whirl,
 //! and with a rotor the Campbell diagram with the measured critical speeds on it).
 
+use super::campaign::ReportError;
 use super::page::{Block, Section};
 use super::runup::{critical_speed_table, render, RunupFile};
-use super::campaign::ReportError;
 use super::Format;
 use std::path::{Path, PathBuf};
 
