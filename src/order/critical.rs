@@ -65,7 +65,7 @@ pub struct MeasuredCritical {
 /// (|Δ²a| is Rayleigh with scale σ√6 for independent noise); the standard errors follow
 /// from it. A peak is a critical when the amplitude falls to 1/√2 of it on at least one side
 /// before rising above it again, and the phase lag rises through it (from N₁, or the peak, to
-/// N₂, or the peak) by at least [`PHASE_RISE_Z`] standard errors: a resonance turns the
+/// N₂, or the peak) by at least 5 standard errors: a resonance turns the
 /// phasor, a noise bump does not. The AF needs both sides. A resonance whose amplitude has no
 /// peak standing out of the noise (a well-damped mode beside a lightly damped one) is found
 /// by its phase turn (`phase_turn.rs`) and listed without AF, with a note.

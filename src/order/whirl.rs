@@ -48,7 +48,7 @@ const SMOOTHING_POINTS: usize = 5;
 /// rotation): with X = Re(a e^{inθ}) and Y = Re(b e^{inθ}), X + iY = W₊e^{inθ} + W₋e^{−inθ},
 /// W₊ = (a + ib)/2, W₋ = conj(a − ib)/2. `sigma` is the phasors' noise (per component), which
 /// makes each of |W±| uncertain by σ/√2 per block. The amplitudes and the direction are those
-/// of the phasors averaged over [`SMOOTHING_POINTS`] consecutive speeds (σ/√k for k averaged).
+/// of the phasors averaged over five consecutive speeds (σ/√k for k averaged).
 pub fn whirl_track(
     speeds_rpm: &[f64],
     x: &[Complex64],
