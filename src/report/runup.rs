@@ -16,6 +16,8 @@ pub struct Against {
     pub rotor: String,
     /// The model's critical speeds of the tracked orders (campbell's order lines).
     pub model_critical_speeds: Vec<CriticalSpeed>,
+    /// Where the unbalance sits, m (`--unbalance`), when given.
+    pub unbalance_m: Option<f64>,
     /// The model's unbalance response fitted to each channel's Bode data.
     pub bode: Vec<BodeComparison>,
     /// What could not be compared, and why.
@@ -431,4 +433,11 @@ pub fn render(files: &[RunupFile], format: Format) -> Result<String, serde_json:
             .collect::<Vec<_>>()
             .join("\n"),
     })
+}
+
+/// The critical-speed table of one run-up (as the text report prints it), for the `run`
+/// report's run-up section.
+pub fn critical_speed_table(f: &RunupFile) -> Table {
+    let out = file_out(f);
+    critical_table(&out.critical_speeds, out.against.is_some())
 }
