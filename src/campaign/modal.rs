@@ -57,6 +57,7 @@ pub(super) fn estimate_step(
             &StabilityOptions::default(),
             progress,
         )?;
+        crate::modal::set_aside(&files, &test, &mut e);
         if let Some(n) = signal.count {
             e.keep_strongest(n);
         }
@@ -78,6 +79,7 @@ pub(super) fn estimate_step(
         );
         return None;
     }
+    warnings.extend(estimate.set_aside.warnings.iter().cloned());
     let frfs = frf_points(&test, &good, warnings);
     let shapes = if points.is_empty() {
         Err("the campaign names no [points]".into())

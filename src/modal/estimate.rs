@@ -75,6 +75,9 @@ pub struct ModalEstimate {
     /// elsewhere): the resynthesised FRF is the measured one less this.
     #[serde(skip)]
     pub misfit: Vec<Vec<Complex64>>,
+    /// The poles set aside from `modes`: stationary lines, poles the force does not excite,
+    /// suspension modes ([`super::set_aside`]; empty until it runs).
+    pub set_aside: super::set_aside::SetAside,
 }
 
 /// The fit of the modal model to one FRF.
@@ -382,6 +385,7 @@ impl TestFrfs {
             response_only: self.response_only,
             fit,
             misfit,
+            set_aside: Default::default(),
         })
     }
 }
@@ -418,6 +422,7 @@ pub fn estimate_files_with_progress(
     let test = TestFrfs::gather(files)?;
     let mut e =
         test.estimate_with_progress(fmin_hz, fmax_hz, &StabilityOptions::default(), progress)?;
+    super::set_aside::set_aside(files, &test, &mut e);
     if let Some(n) = count {
         e.keep_strongest(n);
     }

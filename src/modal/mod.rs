@@ -9,13 +9,18 @@
 
 mod bands;
 pub mod estimate;
+pub mod excitation_screen;
 pub mod frf_matrix;
 pub mod lscf;
 pub mod lsfd;
+mod quiet;
 pub mod refine;
 pub mod scaling;
 pub mod screen;
+pub mod set_aside;
 pub mod stabilization;
+pub mod stationary_lines;
+pub mod suspension;
 pub mod test_frfs;
 
 pub use estimate::{
@@ -26,6 +31,7 @@ pub use frf_matrix::FrfMatrix;
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, mpd_deg, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};
+pub use set_aside::{set_aside, SetAside};
 pub use scaling::{mass_normalised, FrfKind};
 pub use stabilization::{
     select, stabilization, SelectedMode, Stability, StabilityOptions, StablePole,

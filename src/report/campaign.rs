@@ -123,6 +123,11 @@ fn summary(
         r.name,
         table(&table2(r))
     );
+    if let Some(m) = &r.modal {
+        for l in super::set_aside::lines(&m.estimate.set_aside) {
+            s.push_str(&format!("\n{l}\n"));
+        }
+    }
     if let Some(Ok(shapes)) = r.modal.as_ref().map(|m| &m.shapes) {
         s.push_str(&format!(
             "\n{section}Mode shapes at the points (reference {})\n\n{}",

@@ -20,6 +20,7 @@ mod plot_kinds;
 mod plot_matrix;
 pub mod runup;
 pub mod schema;
+pub mod set_aside;
 pub mod spectrum;
 pub mod table;
 pub mod uff;

@@ -42,7 +42,8 @@ pub fn render(
 /// As [`render`], with the modal estimator's result (`peaks`, its default method): then the
 /// estimator's modes are the test's, in JSON `frequencies_hz`, `damping_ratios`, `spread_hz`
 /// and `modes` (each `frequency_hz`, `damping_ratio`, spreads, `orders`, `mpc`,
-/// `peak_to_misfit` and `shape: [{recording, channel, re, im}]`), with `lscf` (`band_hz`,
+/// `peak_to_misfit` and `shape: [{recording, channel, re, im}]`), the poles set aside from them
+/// (`harmonics`, `not_excited`, `suspension_modes`: [`crate::modal::SetAside`]), with `lscf` (`band_hz`,
 /// `response_only`, `diagram`: every pole of every order) and `peak_picker` (the peak
 /// picker's combined modes, for comparison); `recordings` keeps every recording's picked
 /// peaks. The other formats give the Table 2 row of the estimator's modes and, under it, the
@@ -95,14 +96,16 @@ pub fn render_with(
     Ok(match format {
         Format::Csv => t.csv(),
         Format::Markdown => format!(
-            "Measured natural frequencies (Table 2 style)\n\n{}\n{title}\n\n{}",
+            "Measured natural frequencies (Table 2 style)\n\n{}\n{}{title}\n\n{}",
             row.markdown(),
+            set_aside_lines(e),
             t.markdown()
         ),
         _ => {
             let mut out = format!(
-                "Measured natural frequencies (Table 2 style)\n\n{}\n{title}\n\n{}",
+                "Measured natural frequencies (Table 2 style)\n\n{}\n{}{title}\n\n{}",
                 row.text(),
+                set_aside_lines(e),
                 t.text()
             );
             let fits: Vec<String> = e
@@ -129,6 +132,15 @@ pub fn render_with(
     })
 }
 
+/// The poles set aside from Table 2 ([`super::set_aside::lines`]), each line followed by a
+/// blank one; nothing when none was.
+fn set_aside_lines(e: &ModalEstimate) -> String {
+    super::set_aside::lines(&e.set_aside)
+        .iter()
+        .map(|l| format!("{l}\n\n"))
+        .collect()
+}
+
 /// The JSON of `peaks` with the estimator's result (see [`render_with`]).
 fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> serde_json::Value {
     json!({
@@ -137,6 +149,9 @@ fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> 
         "damping_ratios": e.modes.iter().map(|x| x.damping_ratio).collect::<Vec<_>>(),
         "spread_hz": e.modes.iter().map(|x| x.frequency_spread_hz).collect::<Vec<_>>(),
         "modes": e.modes,
+        "harmonics": e.set_aside.harmonics,
+        "not_excited": e.set_aside.not_excited,
+        "suspension_modes": e.set_aside.suspension_modes,
         "sources": m.sources,
         "lscf": {
             "band_hz": e.band_hz,

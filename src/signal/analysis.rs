@@ -57,6 +57,9 @@ pub struct FileResult {
     pub warnings: Vec<String>,
     /// What was decided for the user (channels taken, band limited).
     pub notes: Vec<String>,
+    /// The quiet stretch before the first hit and the decay tails (none for FRFs, or without
+    /// a quiet stretch): what the modal estimator's screens compare the poles with.
+    pub background: Option<super::background::Background>,
 }
 
 /// Runs the chain on `path`; `analyzer` keeps FFT plans across files.
@@ -119,6 +122,7 @@ fn measured_frfs(path: &Path, frfs: Vec<MeasuredFrf>, o: &ChainOptions) -> FileR
         data: ChainData::Frf(frfs),
         warnings: Vec::new(),
         notes: Vec::new(),
+        background: None,
     }
 }
 
@@ -161,6 +165,11 @@ pub fn analyze_recording(
         }
     }
     let delay = hits.accepted().next().map_or(0, |h| h.trigger - h.start);
+    let window = o
+        .spectrum
+        .window
+        .values_from_trigger(hits.record_len, rec.sample_rate_hz, delay);
+    let background = super::background::Background::of(&rec, &hits, &window);
     let channels = channel_peaks(&spectra, 1.0 / rec.sample_rate_hz, delay, &peak_options);
     for c in &channels {
         if c.peaks.is_empty() {
@@ -195,6 +204,7 @@ pub fn analyze_recording(
         data: ChainData::Spectra(spectra),
         warnings,
         notes,
+        background,
     })
 }
 

@@ -5,6 +5,7 @@
 //! Knows nothing of rotor models, reports or the command line.
 
 pub mod analysis;
+pub mod background;
 mod error;
 pub mod hits;
 pub mod io;

@@ -1,0 +1,137 @@
+//! Poles the force does not excite. Noise that several accelerometers share (a ground loop,
+//! a cable's pick-up, a floor's vibration) is the same in all their FRFs: a pole fitted to it
+//! is stable over the orders and its shape of MPC 1. What tells it from a mode is its size:
+//! H1 = S_fx / S_ff averages a noise uncorrelated with the force down to a variance
+//! E|N|² / (n S_ff) per line (n hits, E|N|² the noise's share of one hit's windowed spectrum),
+//! and the noise's spectrum is measured before the first hit
+//! ([`Background`](crate::signal::background::Background)). A pole whose peak in the FRFs,
+//! |R| / σ, stands less than [`MIN_PEAK_TO_NOISE`] above that noise is one the data cannot
+//! tell from the noise; a mode of the structure, excited by the hammer, stands far above it.
+
+use super::estimate::EstimatedMode;
+use super::quiet::Segment;
+use super::stationary_lines::nearest_line;
+use super::test_frfs::TestFrfs;
+use crate::signal::analysis::{ChainData, FileResult};
+
+/// A pole's peak power in the FRFs over the noise power the quiet stretch predicts there
+/// (pooled over the FRFs) below this (10 dB, a peak under 3.2 standard deviations of the
+/// noise) is not taken for a mode: a pole fitted to noise follows its largest few lines. (The
+/// modes of a hammer test with noise 20 dB below the response's peak stand 17 dB and more
+/// above it; at 40 dB, 30 dB and more.)
+pub const MIN_PEAK_TO_NOISE: f64 = 10.0;
+
+/// A pole set aside because the force does not excite it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct UnexcitedPole {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Damping ratio as estimated.
+    pub damping_ratio: f64,
+    /// Its shape's modal phase collinearity.
+    pub mpc: f64,
+    /// Its peak power in the FRFs over the noise's there, dB (pooled over the FRFs).
+    pub peak_to_noise_db: f64,
+    /// The coherence between the response channels before the first hit around its
+    /// frequency (the largest over the recordings with two or more): near 1 for noise the
+    /// channels share, what makes its shape collinear.
+    pub channel_coherence_before: Option<f64>,
+}
+
+/// The peak of `m` in each FRF against the noise the quiet stretches predict there, as a
+/// power ratio pooled over the FRFs; `None` where no FRF has a force and a quiet stretch.
+pub fn peak_to_noise(m: &EstimatedMode, files: &[FileResult], test: &TestFrfs) -> Option<f64> {
+    let k = nearest_line(&test.frequencies_hz, m.frequency_hz)?;
+    let w = 2.0 * std::f64::consts::PI * m.frequency_hz;
+    // The pole in the data: the window's decay added back.
+    let sigma = m.damping_ratio * w + test.added_decay_rate;
+    let (mut peak, mut noise) = (0.0, 0.0);
+    for (c, (recording, channel)) in m.shape.iter().zip(&test.labels) {
+        let Some(f) = files.iter().find(|f| &f.source == recording) else {
+            continue;
+        };
+        let (Some(b), ChainData::Spectra(s)) = (&f.background, &f.data) else {
+            continue;
+        };
+        let Some(sff) = s.force_power.as_ref().and_then(|p| p.get(k)) else {
+            continue;
+        };
+        let Some(q) = b
+            .channels
+            .iter()
+            .find(|x| &x.name == channel)
+            .and_then(|x| Segment::new(&x.before, b.sample_rate_hz).noise_power(m.frequency_hz))
+        else {
+            continue;
+        };
+        let dt = 1.0 / s.sample_rate_hz;
+        let variance = dt * dt * q * b.window_energy / (s.averages.max(1) as f64 * sff.max(f64::MIN_POSITIVE));
+        let r = num_complex::Complex64::new(c.residue_re, c.residue_im).norm() / sigma.max(f64::MIN_POSITIVE);
+        peak += r * r;
+        noise += variance;
+    }
+    (noise > 0.0).then(|| peak / noise)
+}
+
+/// The largest coherence between two response channels of one recording before its first
+/// hit, over the lines within [`FLOOR_BINS`](super::quiet::FLOOR_BINS)' reach of `f_hz`.
+pub(crate) fn channel_coherence_before(files: &[FileResult], f_hz: f64) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for b in files.iter().filter_map(|f| f.background.as_ref()) {
+        let segs: Vec<Segment> = b
+            .channels
+            .iter()
+            .map(|c| Segment::new(&c.before, b.sample_rate_hz))
+            .collect();
+        if segs.len() < 2 {
+            continue;
+        }
+        let bin = segs[0].bin_hz();
+        let lines: Vec<f64> = (-8..=8)
+            .map(|j| f_hz + j as f64 * bin)
+            .filter(|g| *g > bin && *g < 0.5 * b.sample_rate_hz - bin)
+            .collect();
+        let x: Vec<Vec<num_complex::Complex64>> = segs
+            .iter()
+            .map(|s| lines.iter().map(|g| s.projection(*g)).collect())
+            .collect();
+        for i in 0..x.len() {
+            for j in i + 1..x.len() {
+                let cross: num_complex::Complex64 =
+                    x[i].iter().zip(&x[j]).map(|(a, b)| a * b.conj()).sum();
+                let pi: f64 = x[i].iter().map(|a| a.norm_sqr()).sum();
+                let pj: f64 = x[j].iter().map(|a| a.norm_sqr()).sum();
+                let g = cross.norm_sqr() / (pi * pj).max(f64::MIN_POSITIVE);
+                best = Some(best.map_or(g, |v: f64| v.max(g)));
+            }
+        }
+    }
+    best
+}
+
+/// The modes of `modes` the force does not excite ([`MIN_PEAK_TO_NOISE`]), by index.
+pub(crate) fn find(
+    modes: &[EstimatedMode],
+    files: &[FileResult],
+    test: &TestFrfs,
+) -> Vec<(usize, UnexcitedPole)> {
+    modes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, m)| {
+            let z = peak_to_noise(m, files, test)?;
+            (z < MIN_PEAK_TO_NOISE).then(|| {
+                (
+                    i,
+                    UnexcitedPole {
+                        frequency_hz: m.frequency_hz,
+                        damping_ratio: m.damping_ratio,
+                        mpc: m.mpc,
+                        peak_to_noise_db: 10.0 * z.max(f64::MIN_POSITIVE).log10(),
+                        channel_coherence_before: channel_coherence_before(files, m.frequency_hz),
+                    },
+                )
+            })
+        })
+        .collect()
+}

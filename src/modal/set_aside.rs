@@ -1,0 +1,89 @@
+//! The estimator's poles that are not the structure's flexible modes, set aside from its
+//! modes (and so from Table 2 and the identification) with the evidence for each: stationary
+//! lines such as mains hum ([`super::stationary_lines`]), poles the force does not excite
+//! ([`super::excitation_screen`]) and the rotor's modes on its suspension
+//! ([`super::suspension`]). [`set_aside`] is called on an estimate of recordings (the quiet
+//! stretches before the hits are the evidence); measured FRFs keep every mode.
+
+use super::estimate::ModalEstimate;
+use super::excitation_screen::UnexcitedPole;
+use super::screen::line_spacing;
+use super::stationary_lines::StationaryLine;
+use super::suspension::SuspensionMode;
+use super::test_frfs::TestFrfs;
+use crate::signal::analysis::{combine_files, ChainData, FileResult};
+
+/// What was set aside from an estimate's modes.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct SetAside {
+    /// Stationary lines (present before the hit and in the decay tails at one level), each
+    /// with its fundamental.
+    pub harmonics: Vec<StationaryLine>,
+    /// Poles whose peak the noise before the hit explains.
+    pub not_excited: Vec<UnexcitedPole>,
+    /// Rigid-body modes on the suspension, each with its ratio to the first flexible mode.
+    pub suspension_modes: Vec<SuspensionMode>,
+    /// Suspension modes too close to the first flexible mode.
+    pub warnings: Vec<String>,
+    /// What could not be screened and why.
+    pub notes: Vec<String>,
+}
+
+impl SetAside {
+    /// Whether nothing was set aside and nothing is to be said.
+    pub fn is_empty(&self) -> bool {
+        self == &SetAside::default()
+    }
+}
+
+/// Moves the modes of `e` that are stationary lines, not excited by the force or suspension
+/// modes into `e.set_aside`. `files` are the recordings `test` was gathered from.
+pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
+    let mut out = SetAside::default();
+    let backgrounds: Vec<_> = files.iter().filter_map(|f| f.background.as_ref()).collect();
+    let timed = files
+        .iter()
+        .filter(|f| matches!(f.data, ChainData::Spectra(_)))
+        .count();
+    if backgrounds.len() < timed {
+        out.notes.push(format!(
+            "{} of {timed} recording(s) have no quiet stretch of {} s before their first hit: their lines and noise are not screened",
+            timed - backgrounds.len(),
+            crate::signal::background::MIN_SEGMENT_S
+        ));
+    }
+    if !backgrounds.is_empty() {
+        let lines = super::stationary_lines::find(&e.modes, &backgrounds, test);
+        let mut drop: Vec<usize> = lines.iter().map(|(i, _)| *i).collect();
+        out.harmonics = lines.into_iter().map(|(_, l)| l).collect();
+        if !test.response_only {
+            for (i, p) in super::excitation_screen::find(&e.modes, files, test) {
+                if !drop.contains(&i) {
+                    drop.push(i);
+                    out.not_excited.push(p);
+                }
+            }
+        }
+        let mut i = 0;
+        e.modes.retain(|_| {
+            i += 1;
+            !drop.contains(&(i - 1))
+        });
+    }
+    let aside: Vec<f64> = out
+        .harmonics
+        .iter()
+        .map(|l| l.frequency_hz)
+        .chain(out.not_excited.iter().map(|p| p.frequency_hz))
+        .collect();
+    let picked = combine_files(files, None);
+    out.suspension_modes = super::suspension::split(
+        &mut e.modes,
+        &picked,
+        &aside,
+        line_spacing(&test.frequencies_hz),
+        &backgrounds,
+    );
+    out.warnings = super::suspension::warnings(&out.suspension_modes);
+    e.set_aside = out;
+}

@@ -1,0 +1,146 @@
+//! Suspension (rigid-body) modes of a free-free test: the rotor bouncing, swaying and
+//! pitching on its soft supports. They are not the rotor's flexible modes (the model has no
+//! suspension) and do not go into Table 2; engineers check them against the first flexible
+//! mode, which the suspension leaves unchanged to within a per cent or so when the suspension
+//! modes lie at a tenth of it or below ([`RATIO_WARNING`]).
+//!
+//! The rule, for want of positions (the estimator knows no rotor): the modes below the first
+//! gap of at least [`SUSPENSION_GAP`] in frequency between neighbouring modes, where at most
+//! [`MAX_SUSPENSION_MODES`] (a rigid body's six) lie below it. A free-free beam's first two
+//! flexible modes are 2.8 apart, a rotor's with disks a little more: a gap of 4 is not theirs.
+//! Peaks the peak picker finds below the first flexible mode over that gap, in at least half
+//! its sources, are suspension modes too (a bounce of a few lines' bandwidth is often too
+//! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
+//! holds a line there already (the background's, not the rotor's).
+
+use super::estimate::EstimatedMode;
+use crate::signal::analysis::MeasuredModes;
+use crate::signal::background::Background;
+
+/// Suspension modes lie at least this factor below the first flexible mode.
+pub const SUSPENSION_GAP: f64 = 4.0;
+
+/// At most this many suspension modes (a rigid body's degrees of freedom).
+pub const MAX_SUSPENSION_MODES: usize = 6;
+
+/// A suspension mode above this fraction of the first flexible mode gets a warning: the
+/// suspension then stiffens the flexible modes measurably.
+pub const RATIO_WARNING: f64 = 0.1;
+
+/// Where a suspension mode was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SuspensionSource {
+    /// The modal estimator's mode.
+    Lscf,
+    /// The peak picker's (the estimator's sweeps did not give it).
+    PeakPicker,
+}
+
+/// A mode of the rotor on its suspension.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SuspensionMode {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Damping ratio, where estimated.
+    pub damping_ratio: Option<f64>,
+    /// Its frequency over the first flexible mode's.
+    pub ratio_to_first_flexible: f64,
+    /// The first flexible mode, Hz.
+    pub first_flexible_hz: f64,
+    /// Where it was found.
+    pub source: SuspensionSource,
+}
+
+/// How many of the ascending `modes` are suspension modes (see the module's rule).
+pub fn suspension_count(frequencies_hz: &[f64]) -> usize {
+    (1..frequencies_hz.len().min(MAX_SUSPENSION_MODES + 1))
+        .find(|&k| frequencies_hz[k] >= SUSPENSION_GAP * frequencies_hz[k - 1])
+        .unwrap_or(0)
+}
+
+/// The suspension modes among `modes` (removed from it) and among the peak picker's `picked`
+/// below the first flexible mode; empty where there is no flexible mode.
+pub(crate) fn split(
+    modes: &mut Vec<EstimatedMode>,
+    picked: &MeasuredModes,
+    set_aside_hz: &[f64],
+    line_spacing_hz: f64,
+    backgrounds: &[&Background],
+) -> Vec<SuspensionMode> {
+    let freqs: Vec<f64> = modes.iter().map(|m| m.frequency_hz).collect();
+    let n = suspension_count(&freqs);
+    let Some(first) = modes.get(n).map(|m| m.frequency_hz) else {
+        return Vec::new();
+    };
+    let mode = |frequency_hz: f64, damping_ratio: Option<f64>, source| SuspensionMode {
+        frequency_hz,
+        damping_ratio,
+        ratio_to_first_flexible: frequency_hz / first,
+        first_flexible_hz: first,
+        source,
+    };
+    let mut out: Vec<SuspensionMode> = modes
+        .drain(..n)
+        .map(|m| mode(m.frequency_hz, Some(m.damping_ratio), SuspensionSource::Lscf))
+        .collect();
+    let near = |a: f64, b: f64| (a - b).abs() <= (2.0 * line_spacing_hz).max(0.01 * a);
+    let sources = picked.sources.len().max(1);
+    for p in &picked.modes {
+        let f = p.frequency_hz;
+        let seen = 2 * p.found_in.len() >= sources;
+        if seen
+            && f * SUSPENSION_GAP <= first
+            && f > 2.0 * line_spacing_hz
+            && out.len() < MAX_SUSPENSION_MODES
+            && !out.iter().any(|s| near(s.frequency_hz, f))
+            && !set_aside_hz.iter().any(|g| near(*g, f))
+            && !there_before_the_hit(backgrounds, f)
+        {
+            out.push(mode(f, p.damping_ratio, SuspensionSource::PeakPicker));
+        }
+    }
+    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    out
+}
+
+/// Whether the quiet stretches before the hits hold a line at `f_hz`
+/// ([`LINE_OVER_FLOOR`](super::stationary_lines::LINE_OVER_FLOOR) over the floor beside it):
+/// a peak there is the background's (a floor's vibration, a machine), not the rotor bouncing
+/// after the hit.
+fn there_before_the_hit(backgrounds: &[&Background], f_hz: f64) -> bool {
+    super::stationary_lines::evidence(backgrounds, f_hz)
+        .is_some_and(|e| e.before >= super::stationary_lines::LINE_OVER_FLOOR * e.floor)
+}
+
+/// A warning for each suspension mode above [`RATIO_WARNING`] of the first flexible mode.
+pub fn warnings(modes: &[SuspensionMode]) -> Vec<String> {
+    modes
+        .iter()
+        .filter(|s| s.ratio_to_first_flexible > RATIO_WARNING)
+        .map(|s| {
+            format!(
+                "the suspension mode at {:.2} Hz is {:.2} of the first flexible mode ({:.1} Hz), above {RATIO_WARNING}: the suspension is stiff enough to shift the flexible modes; soften it (flexible modes should be at least 10 times the suspension's)",
+                s.frequency_hz, s.ratio_to_first_flexible, s.first_flexible_hz
+            )
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_modes_below_the_first_gap_of_four_are_the_suspensions() {
+        assert_eq!(suspension_count(&[1.5, 2.1, 103.0, 173.0]), 2);
+        assert_eq!(suspension_count(&[103.0, 173.0, 232.0]), 0);
+        // A free-free beam's first two flexible modes (2.76 apart) are not a gap.
+        assert_eq!(suspension_count(&[22.4, 61.7, 120.9]), 0);
+        // Seven modes below a gap are more than a rigid body has.
+        assert_eq!(
+            suspension_count(&[1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 50.0]),
+            0
+        );
+    }
+}
