@@ -60,7 +60,11 @@ pub fn peak_to_noise(m: &EstimatedMode, files: &[FileResult], test: &TestFrfs) -
             .channels
             .iter()
             .find(|x| &x.name == channel)
-            .and_then(|x| Segment::new(&x.before, b.sample_rate_hz).noise_power(m.frequency_hz))
+            .and_then(|x| {
+                let seg = Segment::new(&x.before, b.sample_rate_hz);
+                // The broadband floor, or a narrowband noise at the pole itself.
+                Some(seg.noise_power(m.frequency_hz)?.max(seg.power_at(m.frequency_hz)))
+            })
         else {
             continue;
         };

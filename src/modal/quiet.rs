@@ -90,6 +90,18 @@ impl<'a> Segment<'a> {
         Some(median / std::f64::consts::LN_2)
     }
 
+    /// The power per sample at `f_hz` itself (as [`noise_power`](Self::noise_power), over
+    /// the lines at f and half a bin either side): a narrowband noise's, which the floor
+    /// beside it misses.
+    pub fn power_at(&self, f_hz: f64) -> f64 {
+        let energy: f64 = self.window.iter().map(|h| h * h).sum();
+        [-0.5, 0.0, 0.5]
+            .iter()
+            .map(|k| self.projection(f_hz + k * self.bin_hz()).norm_sqr())
+            .sum::<f64>()
+            / (3.0 * energy.max(f64::MIN_POSITIVE))
+    }
+
     /// The floor beside `f_hz` in the units of [`line_power`](Self::line_power): what a
     /// noise-only line there shows on average.
     pub fn floor_line_power(&self, f_hz: f64) -> Option<f64> {

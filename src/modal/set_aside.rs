@@ -77,8 +77,10 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         .chain(out.not_excited.iter().map(|p| p.frequency_hz))
         .collect();
     let picked = combine_files(files, None);
+    let low = low_band_modes(files, test, e, &backgrounds);
     out.suspension_modes = super::suspension::split(
         &mut e.modes,
+        &low,
         &picked,
         &aside,
         line_spacing(&test.frequencies_hz),
@@ -86,4 +88,44 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
     );
     out.warnings = super::suspension::warnings(&out.suspension_modes);
     e.set_aside = out;
+}
+
+/// The modes of the band below the first flexible mode over
+/// [`SUSPENSION_GAP`](super::suspension::SUSPENSION_GAP), fitted alone, less those the screens
+/// set aside (stationary lines, poles the force does not excite) and those of scattered phase
+/// (MPC below 0.9: a rigid body moves every point in phase or opposite). None without a quiet
+/// stretch to screen them by, or where the band holds fewer than 8 lines.
+fn low_band_modes(
+    files: &[FileResult],
+    test: &TestFrfs,
+    e: &ModalEstimate,
+    backgrounds: &[&crate::signal::background::Background],
+) -> Vec<super::estimate::EstimatedMode> {
+    let Some(first) = super::suspension::first_flexible_hz(&e.modes) else {
+        return Vec::new();
+    };
+    let top = first / super::suspension::SUSPENSION_GAP;
+    let lines = test
+        .frequencies_hz
+        .iter()
+        .filter(|f| **f > 0.0 && **f <= top)
+        .count();
+    if backgrounds.is_empty() || lines < 8 || test.response_only {
+        return Vec::new();
+    }
+    let Ok(low) = test.estimate(None, Some(top), &super::StabilityOptions::default()) else {
+        return Vec::new();
+    };
+    let lines = super::stationary_lines::find(&low.modes, backgrounds, test);
+    let unexcited = super::excitation_screen::find(&low.modes, files, test);
+    low.modes
+        .into_iter()
+        .enumerate()
+        .filter(|(i, m)| {
+            m.mpc >= 0.9
+                && !lines.iter().any(|(j, _)| j == i)
+                && !unexcited.iter().any(|(j, _)| j == i)
+        })
+        .map(|(_, m)| m)
+        .collect()
 }

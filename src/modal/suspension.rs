@@ -52,6 +52,13 @@ pub struct SuspensionMode {
     pub source: SuspensionSource,
 }
 
+/// The first flexible mode of the ascending `modes`, Hz: the first above the suspension
+/// modes ([`suspension_count`]).
+pub fn first_flexible_hz(modes: &[EstimatedMode]) -> Option<f64> {
+    let freqs: Vec<f64> = modes.iter().map(|m| m.frequency_hz).collect();
+    freqs.get(suspension_count(&freqs)).copied()
+}
+
 /// How many of the ascending `modes` are suspension modes (see the module's rule).
 pub fn suspension_count(frequencies_hz: &[f64]) -> usize {
     (1..frequencies_hz.len().min(MAX_SUSPENSION_MODES + 1))
@@ -61,18 +68,21 @@ pub fn suspension_count(frequencies_hz: &[f64]) -> usize {
 
 /// The suspension modes among `modes` (removed from it) and among the peak picker's `picked`
 /// below the first flexible mode; empty where there is no flexible mode.
+/// `low` are the modes of a fit of the band below the first flexible mode over
+/// [`SUSPENSION_GAP`] alone (screened as the others), where the test's sweeps, over many more
+/// lines, pass a bounce by.
 pub(crate) fn split(
     modes: &mut Vec<EstimatedMode>,
+    low: &[EstimatedMode],
     picked: &MeasuredModes,
     set_aside_hz: &[f64],
     line_spacing_hz: f64,
     backgrounds: &[&Background],
 ) -> Vec<SuspensionMode> {
-    let freqs: Vec<f64> = modes.iter().map(|m| m.frequency_hz).collect();
-    let n = suspension_count(&freqs);
-    let Some(first) = modes.get(n).map(|m| m.frequency_hz) else {
+    let Some(first) = first_flexible_hz(modes) else {
         return Vec::new();
     };
+    let n = modes.iter().take_while(|m| m.frequency_hz < first).count();
     let mode = |frequency_hz: f64, damping_ratio: Option<f64>, source| SuspensionMode {
         frequency_hz,
         damping_ratio,
@@ -85,6 +95,16 @@ pub(crate) fn split(
         .map(|m| mode(m.frequency_hz, Some(m.damping_ratio), SuspensionSource::Lscf))
         .collect();
     let near = |a: f64, b: f64| (a - b).abs() <= (2.0 * line_spacing_hz).max(0.01 * a);
+    for m in low {
+        let f = m.frequency_hz;
+        if f * SUSPENSION_GAP <= first
+            && out.len() < MAX_SUSPENSION_MODES
+            && !out.iter().any(|s| near(s.frequency_hz, f))
+            && !set_aside_hz.iter().any(|g| near(*g, f))
+        {
+            out.push(mode(f, Some(m.damping_ratio), SuspensionSource::Lscf));
+        }
+    }
     let sources = picked.sources.len().max(1);
     for p in &picked.modes {
         let f = p.frequency_hz;
