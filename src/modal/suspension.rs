@@ -11,7 +11,8 @@
 //! Peaks the peak picker finds below the first flexible mode over that gap, in at least half
 //! its sources, are suspension modes too (a bounce of a few lines' bandwidth is often too
 //! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
-//! holds a line there already (the background's, not the rotor's).
+//! holds a line there already (the background's, not the rotor's: the rotor is at rest on
+//! its suspension before the hit); the modes of a fit of that band alone likewise.
 
 use super::estimate::EstimatedMode;
 use crate::signal::analysis::MeasuredModes;
@@ -101,6 +102,7 @@ pub(crate) fn split(
             && out.len() < MAX_SUSPENSION_MODES
             && !out.iter().any(|s| near(s.frequency_hz, f))
             && !set_aside_hz.iter().any(|g| near(*g, f))
+            && !there_before_the_hit(backgrounds, f)
         {
             out.push(mode(f, Some(m.damping_ratio), SuspensionSource::Lscf));
         }

@@ -125,7 +125,18 @@ pub fn recordings(modes: &[Mode], responses: &[usize], added: &Added, seed: u64)
 
 /// The test analysed and estimated as `peaks` does (its screens included).
 pub fn estimate(modes: &[Mode], responses: &[usize], added: &Added, seed: u64) -> (Vec<FileResult>, ModalEstimate) {
-    let files = analyze_inputs(recordings(modes, responses, added, seed), &ChainOptions::default()).unwrap();
+    estimate_with(modes, responses, added, seed, &ChainOptions::default())
+}
+
+/// As [`estimate`], with the signal chain's options `chain`.
+pub fn estimate_with(
+    modes: &[Mode],
+    responses: &[usize],
+    added: &Added,
+    seed: u64,
+    chain: &ChainOptions,
+) -> (Vec<FileResult>, ModalEstimate) {
+    let files = analyze_inputs(recordings(modes, responses, added, seed), chain).unwrap();
     let (_, e) = estimate_files(&files, None, None, None).unwrap();
     (files, e)
 }
