@@ -4,9 +4,9 @@
 //! pole that stands less than 10 dB above it is set aside (`not_excited`). Rule (every seed
 //! of four): no mode within 2 Hz of either resonance of the noise, every true mode within
 //! 0.1 %; and nothing of the noise listed as a suspension mode.
-mod common;
 #[path = "common/background.rs"]
 mod background;
+mod common;
 use background::{estimate, every_mode_found, listed, Added, BASE};
 
 #[test]

@@ -4,9 +4,9 @@
 //! at the level they keep in the decay tails. Rule (every seed of four): no mode within
 //! 0.2 Hz of a harmonic, every true mode within 0.1 %, at least one harmonic set aside and
 //! every one set aside on a multiple of the hum's fundamental (within 0.1 Hz).
-mod common;
 #[path = "common/background.rs"]
 mod background;
+mod common;
 use background::{estimate, every_mode_found, listed, Added, Mode, BASE};
 
 fn check(modes: &[Mode], f0: f64) {
@@ -34,13 +34,19 @@ fn check(modes: &[Mode], f0: f64) {
         assert!(!h.is_empty(), "seed {seed}: no harmonic set aside");
         for l in h {
             assert!(
-                (l.fundamental_hz - f0).abs() < 0.1 && (l.frequency_hz - l.order as f64 * f0).abs() < 0.1,
+                (l.fundamental_hz - f0).abs() < 0.1
+                    && (l.frequency_hz - l.order as f64 * f0).abs() < 0.1,
                 "seed {seed}: {l:?}"
             );
         }
         eprintln!(
             "seed {seed}: harmonics set aside {:?}",
-            h.iter().map(|l| format!("{:.2} (×{}, {:.0} dB)", l.frequency_hz, l.order, l.before_over_floor_db)).collect::<Vec<_>>()
+            h.iter()
+                .map(|l| format!(
+                    "{:.2} (×{}, {:.0} dB)",
+                    l.frequency_hz, l.order, l.before_over_floor_db
+                ))
+                .collect::<Vec<_>>()
         );
     }
 }

@@ -4,23 +4,32 @@
 //! was missing from every table). Rule (every seed of three): one suspension mode
 //! within 3 % of the bounce, its ratio to the first flexible mode (103.1 Hz) within 3 %, no
 //! mode under 50 Hz in Table 2, every flexible mode within 0.1 %.
-mod common;
 #[path = "common/background.rs"]
 mod background;
+mod common;
 use background::{estimate_with, every_mode_found, listed, Added, Mode, BASE};
-use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::report::{peaks, Format};
 use rotormodal::signal::analysis::combine_files;
+use rotormodal::signal::analysis::ChainOptions;
 
 fn check(bounce_hz: f64, warned: bool) {
     let mut modes: Vec<Mode> = vec![(bounce_hz, 0.02, [1.0, 1.0, 1.0])];
     modes.extend_from_slice(BASE);
     for n in 1..=3 {
         let seed = common::seed(n);
-        let (files, e) = estimate_with(&modes, &[2], &Added::default(), seed, &ChainOptions::default());
+        let (files, e) = estimate_with(
+            &modes,
+            &[2],
+            &Added::default(),
+            seed,
+            &ChainOptions::default(),
+        );
         let list = listed(&e);
         assert!(every_mode_found(&e, BASE, 1e-3), "seed {seed}: {list:?}");
-        assert!(e.modes.iter().all(|m| m.frequency_hz > 50.0), "seed {seed}: {list:?}");
+        assert!(
+            e.modes.iter().all(|m| m.frequency_hz > 50.0),
+            "seed {seed}: {list:?}"
+        );
         let s = &e.set_aside.suspension_modes;
         let low: Vec<String> = files
             .iter()
@@ -28,18 +37,31 @@ fn check(bounce_hz: f64, warned: bool) {
             .filter(|p| p.frequency_hz < 30.0)
             .map(|p| format!("{:.2}", p.frequency_hz))
             .collect();
-        assert_eq!(s.len(), 1, "seed {seed}: {s:?}; the peak picker's peaks under 30 Hz: {low:?}");
+        assert_eq!(
+            s.len(),
+            1,
+            "seed {seed}: {s:?}; the peak picker's peaks under 30 Hz: {low:?}"
+        );
         let ratio = bounce_hz / 103.1;
         assert!(
             (s[0].frequency_hz - bounce_hz).abs() <= 0.03 * bounce_hz
                 && (s[0].ratio_to_first_flexible - ratio).abs() <= 0.03 * ratio,
             "seed {seed}: {s:?}"
         );
-        assert_eq!(!e.set_aside.warnings.is_empty(), warned, "seed {seed}: {:?}", e.set_aside.warnings);
-        let text = peaks::render_with(&files, &combine_files(&files, None), Some(&e), Format::Text).unwrap();
+        assert_eq!(
+            !e.set_aside.warnings.is_empty(),
+            warned,
+            "seed {seed}: {:?}",
+            e.set_aside.warnings
+        );
+        let text = peaks::render_with(&files, &combine_files(&files, None), Some(&e), Format::Text)
+            .unwrap();
         assert!(text.contains("Suspension modes"), "{text}");
-        let json: serde_json::Value =
-            serde_json::from_str(&peaks::render_with(&files, &combine_files(&files, None), Some(&e), Format::Json).unwrap()).unwrap();
+        let json: serde_json::Value = serde_json::from_str(
+            &peaks::render_with(&files, &combine_files(&files, None), Some(&e), Format::Json)
+                .unwrap(),
+        )
+        .unwrap();
         assert_eq!(json["suspension_modes"].as_array().map(Vec::len), Some(1));
         eprintln!("seed {seed}: {s:?}");
     }

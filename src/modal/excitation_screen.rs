@@ -63,14 +63,19 @@ pub fn peak_to_noise(m: &EstimatedMode, files: &[FileResult], test: &TestFrfs) -
             .and_then(|x| {
                 let seg = Segment::new(&x.before, b.sample_rate_hz);
                 // The broadband floor, or a narrowband noise at the pole itself.
-                Some(seg.noise_power(m.frequency_hz)?.max(seg.power_at(m.frequency_hz)))
+                Some(
+                    seg.noise_power(m.frequency_hz)?
+                        .max(seg.power_at(m.frequency_hz)),
+                )
             })
         else {
             continue;
         };
         let dt = 1.0 / s.sample_rate_hz;
-        let variance = dt * dt * q * b.window_energy / (s.averages.max(1) as f64 * sff.max(f64::MIN_POSITIVE));
-        let r = num_complex::Complex64::new(c.residue_re, c.residue_im).norm() / sigma.max(f64::MIN_POSITIVE);
+        let variance =
+            dt * dt * q * b.window_energy / (s.averages.max(1) as f64 * sff.max(f64::MIN_POSITIVE));
+        let r = num_complex::Complex64::new(c.residue_re, c.residue_im).norm()
+            / sigma.max(f64::MIN_POSITIVE);
         peak += r * r;
         noise += variance;
     }

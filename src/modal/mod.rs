@@ -31,8 +31,8 @@ pub use frf_matrix::FrfMatrix;
 pub use lscf::{Lscf, LscfError, Pole};
 pub use lsfd::{mac, mpc, mpd_deg, residues, ModeShapeEstimate};
 pub use refine::{refine, Refined};
-pub use set_aside::{set_aside, SetAside};
 pub use scaling::{mass_normalised, FrfKind};
+pub use set_aside::{set_aside, SetAside};
 pub use stabilization::{
     select, stabilization, SelectedMode, Stability, StabilityOptions, StablePole,
 };

@@ -44,7 +44,10 @@ impl<'a> Segment<'a> {
     /// Σ x h e^(−iωt) at `f_hz` (a phasor rotated sample by sample, renormalised every 1024
     /// steps against drift).
     pub fn projection(&self, f_hz: f64) -> Complex64 {
-        let step = Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * f_hz / self.sample_rate_hz);
+        let step = Complex64::from_polar(
+            1.0,
+            -2.0 * std::f64::consts::PI * f_hz / self.sample_rate_hz,
+        );
         let mut z = Complex64::new(1.0, 0.0);
         let mut sum = Complex64::new(0.0, 0.0);
         for (i, (x, h)) in self.samples.iter().zip(&self.window).enumerate() {
@@ -124,7 +127,11 @@ mod tests {
             .map(|i| 0.3 * (2.0 * std::f64::consts::PI * 50.0 * i as f64 / fs + 0.4).sin())
             .collect();
         let s = Segment::new(&line, fs);
-        assert!((s.line_power(50.0) - 0.09).abs() < 1e-6, "{}", s.line_power(50.0));
+        assert!(
+            (s.line_power(50.0) - 0.09).abs() < 1e-6,
+            "{}",
+            s.line_power(50.0)
+        );
         // xorshift noise, uniform on (−√3, √3): variance 1.
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let noise: Vec<f64> = (0..n)

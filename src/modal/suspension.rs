@@ -93,7 +93,13 @@ pub(crate) fn split(
     };
     let mut out: Vec<SuspensionMode> = modes
         .drain(..n)
-        .map(|m| mode(m.frequency_hz, Some(m.damping_ratio), SuspensionSource::Lscf))
+        .map(|m| {
+            mode(
+                m.frequency_hz,
+                Some(m.damping_ratio),
+                SuspensionSource::Lscf,
+            )
+        })
         .collect();
     let near = |a: f64, b: f64| (a - b).abs() <= (2.0 * line_spacing_hz).max(0.01 * a);
     for m in low {

@@ -13,12 +13,19 @@ pub fn lines(s: &SetAside) -> Vec<String> {
         }
     }
     for f0 in fundamentals {
-        let of: Vec<_> = s.harmonics.iter().filter(|l| l.fundamental_hz == f0).collect();
+        let of: Vec<_> = s
+            .harmonics
+            .iter()
+            .filter(|l| l.fundamental_hz == f0)
+            .collect();
         let list: Vec<String> = of
             .iter()
             .map(|l| format!("{:.2} (×{})", l.frequency_hz, l.order))
             .collect();
-        let lo = of.iter().map(|l| l.before_over_floor_db).fold(f64::INFINITY, f64::min);
+        let lo = of
+            .iter()
+            .map(|l| l.before_over_floor_db)
+            .fold(f64::INFINITY, f64::min);
         let tail = of
             .iter()
             .map(|l| l.tail_to_before_db.abs())
@@ -33,9 +40,9 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             .not_excited
             .iter()
             .map(|p| {
-                let coherence = p
-                    .channel_coherence_before
-                    .map_or(String::new(), |g| format!(", channels' coherence before the hit {g:.2}"));
+                let coherence = p.channel_coherence_before.map_or(String::new(), |g| {
+                    format!(", channels' coherence before the hit {g:.2}")
+                });
                 format!(
                     "{:.2} Hz (peak {:.1} dB over the noise, MPC {:.3}{coherence})",
                     p.frequency_hz, p.peak_to_noise_db, p.mpc

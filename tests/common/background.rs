@@ -69,7 +69,12 @@ fn resonant_noise(n: usize, f_hz: f64, zeta: f64, gauss: &mut impl FnMut() -> f6
 }
 
 /// The recordings of the test of `modes` with `added`, accelerometers at `responses`.
-pub fn recordings(modes: &[Mode], responses: &[usize], added: &Added, seed: u64) -> Vec<(PathBuf, Input)> {
+pub fn recordings(
+    modes: &[Mode],
+    responses: &[usize],
+    added: &Added,
+    seed: u64,
+) -> Vec<(PathBuf, Input)> {
     let t = test(seed);
     let n = (t.duration_s * SAMPLE_RATE_HZ).round() as usize;
     let mut gauss = crate::common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
@@ -110,21 +115,29 @@ pub fn recordings(modes: &[Mode], responses: &[usize], added: &Added, seed: u64)
                         let tt = i as f64 / SAMPLE_RATE_HZ;
                         for k in 1..=harmonics {
                             let kf = k as f64;
-                            *v += amp / kf * (2.0 * std::f64::consts::PI * kf * f0 * tt + 0.3 * kf).sin();
+                            *v += amp / kf
+                                * (2.0 * std::f64::consts::PI * kf * f0 * tt + 0.3 * kf).sin();
                         }
                     }
                 }
                 channels.push((format!("acc_p{q}"), "m/s^2".to_string(), a));
             }
             let name = format!("hit_p{p}.csv");
-            let rec = recording_from_arrays(&name, SAMPLE_RATE_HZ, channels, &ReadOptions::default()).unwrap();
+            let rec =
+                recording_from_arrays(&name, SAMPLE_RATE_HZ, channels, &ReadOptions::default())
+                    .unwrap();
             (PathBuf::from(name), Input::Time(rec))
         })
         .collect()
 }
 
 /// The test analysed and estimated as `peaks` does (its screens included).
-pub fn estimate(modes: &[Mode], responses: &[usize], added: &Added, seed: u64) -> (Vec<FileResult>, ModalEstimate) {
+pub fn estimate(
+    modes: &[Mode],
+    responses: &[usize],
+    added: &Added,
+    seed: u64,
+) -> (Vec<FileResult>, ModalEstimate) {
     estimate_with(modes, responses, added, seed, &ChainOptions::default())
 }
 
@@ -145,7 +158,12 @@ pub fn estimate_with(
 pub fn listed(e: &ModalEstimate) -> Vec<String> {
     e.modes
         .iter()
-        .map(|m| format!("{:.2} Hz ζ {:.4} MPC {:.3}", m.frequency_hz, m.damping_ratio, m.mpc))
+        .map(|m| {
+            format!(
+                "{:.2} Hz ζ {:.4} MPC {:.3}",
+                m.frequency_hz, m.damping_ratio, m.mpc
+            )
+        })
         .collect()
 }
 
