@@ -78,6 +78,7 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         .collect();
     let picked = combine_files(files, None);
     let low = low_band_modes(files, test, e, &backgrounds);
+    let mut there_before = Vec::new();
     out.suspension_modes = super::suspension::split(
         &mut e.modes,
         &low,
@@ -85,7 +86,22 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         &aside,
         line_spacing(&test.frequencies_hz),
         &backgrounds,
+        &mut there_before,
     );
+    // Below the gap but there before the hit: the background's (a floor's vibration).
+    for m in there_before {
+        let z = super::excitation_screen::peak_to_noise(&m, files, test);
+        out.not_excited.push(UnexcitedPole {
+            frequency_hz: m.frequency_hz,
+            damping_ratio: m.damping_ratio,
+            mpc: m.mpc,
+            peak_to_noise_db: z.map_or(f64::NAN, |z| 10.0 * z.max(f64::MIN_POSITIVE).log10()),
+            channel_coherence_before: super::excitation_screen::channel_coherence_before(
+                files,
+                m.frequency_hz,
+            ),
+        });
+    }
     out.warnings = super::suspension::warnings(&out.suspension_modes);
     e.set_aside = out;
 }

@@ -8,8 +8,8 @@
 //! gap of at least [`SUSPENSION_GAP`] in frequency between neighbouring modes, where at most
 //! [`MAX_SUSPENSION_MODES`] (a rigid body's six) lie below it. A free-free beam's first two
 //! flexible modes are 2.8 apart, a rotor's with disks a little more: a gap of 4 is not theirs.
-//! Peaks the peak picker finds below the first flexible mode over that gap, in at least half
-//! its sources, are suspension modes too (a bounce of a few lines' bandwidth is often too
+//! Peaks the peak picker finds below the first flexible mode over that gap (in any of its
+//! sources) are suspension modes too (a bounce of a few lines' bandwidth is often too
 //! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
 //! holds a line there already (the background's, not the rotor's: the rotor is at rest on
 //! its suspension before the hit); the modes of a fit of that band alone likewise.
@@ -79,6 +79,7 @@ pub(crate) fn split(
     set_aside_hz: &[f64],
     line_spacing_hz: f64,
     backgrounds: &[&Background],
+    there_before: &mut Vec<EstimatedMode>,
 ) -> Vec<SuspensionMode> {
     let Some(first) = first_flexible_hz(modes) else {
         return Vec::new();
@@ -91,8 +92,14 @@ pub(crate) fn split(
         first_flexible_hz: first,
         source,
     };
-    let mut out: Vec<SuspensionMode> = modes
+    // A mode below the gap that was there before the hit is the background's, not the
+    // rotor's: it is returned apart.
+    let (before, below): (Vec<EstimatedMode>, Vec<EstimatedMode>) = modes
         .drain(..n)
+        .partition(|m| there_before_the_hit(backgrounds, m.frequency_hz));
+    *there_before = before;
+    let mut out: Vec<SuspensionMode> = below
+        .iter()
         .map(|m| {
             mode(
                 m.frequency_hz,
@@ -113,10 +120,9 @@ pub(crate) fn split(
             out.push(mode(f, Some(m.damping_ratio), SuspensionSource::Lscf));
         }
     }
-    let sources = picked.sources.len().max(1);
     for p in &picked.modes {
         let f = p.frequency_hz;
-        let seen = 2 * p.found_in.len() >= sources;
+        let seen = !p.found_in.is_empty();
         if seen
             && f * SUSPENSION_GAP <= first
             && f > 2.0 * line_spacing_hz
