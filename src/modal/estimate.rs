@@ -76,7 +76,7 @@ pub struct ModalEstimate {
     #[serde(skip)]
     pub misfit: Vec<Vec<Complex64>>,
     /// The poles set aside from `modes`: stationary lines, poles the force does not excite,
-    /// suspension modes ([`super::set_aside`]; empty until it runs).
+    /// suspension modes ([`mod@super::set_aside`]; empty until it runs).
     pub set_aside: super::set_aside::SetAside,
 }
 

@@ -3,7 +3,7 @@
 //! damping (a stationary sinusoid decays only as the response window makes it). Such a pole
 //! is a stationary line when the recordings show it before the first hit and at the same
 //! level in the decay tails, where the structure's modes are at rest and have decayed
-//! ([`is_stationary`]); the lines found are grouped on multiples of one fundamental
+//! (`is_stationary`); the lines found are grouped on multiples of one fundamental
 //! ([`fundamentals`]).
 
 use super::estimate::EstimatedMode;
@@ -12,7 +12,7 @@ use super::test_frfs::TestFrfs;
 use crate::signal::background::Background;
 
 /// A line before the hit stands this far (power ratio, 6 dB) above the noise floor beside
-/// it ([`FLOOR_BINS`](super::quiet::FLOOR_BINS)): a noise-only line's power is exponential
+/// it (`FLOOR_BINS`, 3 to 8 bins away): a noise-only line's power is exponential
 /// about the floor and exceeds 4 times it with probability e⁻⁴ ≈ 2 % on one channel (far less
 /// pooled over channels and recordings), and must pass the other three tests besides.
 pub const LINE_OVER_FLOOR: f64 = 4.0;

@@ -3,7 +3,7 @@
 //! both. Lines present before the hit at the level they keep in the decay tails are not the
 //! structure's (mains hum, machinery); the noise before the hit is what every FRF carries,
 //! common to the channels or not. The modal estimator's screens read them
-//! ([`crate::modal::set_aside`]).
+//! ([`mod@crate::modal::set_aside`]).
 
 use super::hits::Hits;
 use super::recording::{Recording, Role};
