@@ -21,6 +21,7 @@ mod plot_matrix;
 pub mod runup;
 pub mod runup_section;
 pub mod schema;
+pub mod set_aside;
 pub mod spectrum;
 pub mod table;
 pub mod uff;
