@@ -1,10 +1,12 @@
 //! How close the estimator comes to the Cramér–Rao bound: for one damped sinusoid in white
 //! noise (the spectrum of a 2 s record at 1 kHz fitted over 1–500 Hz), the RMS frequency error
-//! of LSCF + selection + the maximum-likelihood refinement over 40 noise realisations against
-//! the bound computed here from the Fisher information of the four parameters (amplitude,
-//! decay rate, angular frequency, phase). Measured 0.93× (40 realisations: the RMS itself
-//! scatters by ±11 %); LSCF's poles alone gave 1.78× (its linearised error weights the lines
-//! by |A(z)|², so it is not the least-squares estimator).
+//! of LSCF + selection + the maximum-likelihood refinement (the mode's pole refined alone once
+//! the sweep's noise poles are dropped) over 100 noise realisations at each
+//! of 10, 30 and 50 dB below the signal's peak, against the bound computed here from the
+//! Fisher information of the four parameters (amplitude, decay rate, angular frequency,
+//! phase). LSCF's poles alone gave 1.78× (its linearised error weights the lines by |A(z)|²,
+//! so it is not the least-squares estimator); the refinement of the poles the screen keeps
+//! reaches it (the ratios are printed).
 mod common;
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
@@ -16,7 +18,6 @@ const FS: f64 = 1000.0;
 const N: usize = 2000;
 const F0: f64 = 50.3;
 const ZETA: f64 = 0.01;
-const NOISE: f64 = 0.02;
 
 fn signal(t: f64) -> (f64, Vector4<f64>) {
     // s = A e^{−σt} cos(ωt + φ), A = 1, φ = 0.3; derivatives by A, σ, ω, φ.
@@ -31,60 +32,94 @@ fn signal(t: f64) -> (f64, Vector4<f64>) {
     )
 }
 
-/// √(F⁻¹)_ωω / 2π: the Cramér–Rao bound of the frequency, Hz.
-fn frequency_bound_hz() -> f64 {
+/// √(F⁻¹)_ωω / 2π: the Cramér–Rao bound of the frequency, Hz, for white noise of σ `noise`.
+fn frequency_bound_hz(noise: f64) -> f64 {
     let mut f = Matrix4::zeros();
     for k in 0..N {
         let (_, d) = signal(k as f64 / FS);
         f += d * d.transpose();
     }
-    f /= NOISE * NOISE;
+    f /= noise * noise;
     let inv = f.try_inverse().expect("Fisher information invertible");
     inv[(2, 2)].sqrt() / (2.0 * PI)
 }
 
-#[test]
-fn refined_frequency_errors_stay_within_one_and_a_half_times_the_cramer_rao_bound() {
-    let bound = frequency_bound_hz();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(N);
-    let mut gauss = common::gaussian(0x9e37_79b9_7f4a_7c15);
+/// The RMS error of the refined frequency over `runs` realisations of noise `noise` (σ per
+/// sample), realisation k drawn from seed `common::seed(1000 k + level)`.
+fn rms_frequency_error_hz(noise: f64, runs: usize, level: u64) -> f64 {
+    use rayon::prelude::*;
     let freqs: Vec<f64> = (0..=N / 2).map(|k| k as f64 * FS / N as f64).collect();
     // The default sweep: a noisy band needs over-modelling (the order-2 pole of one mode in
     // 500 Hz of noise is biased to ζ 0.4; from order ~16 on it settles).
     let o = StabilityOptions::default();
-    let runs = 40;
-    let mut sq = 0.0;
+    let sq: f64 = (0..runs)
+        .into_par_iter()
+        .map(|k| {
+            let mut planner = RealFftPlanner::<f64>::new();
+            let fft = planner.plan_fft_forward(N);
+            let seed = common::seed(1000 * k as u64 + level);
+            let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+            let mut x: Vec<f64> = (0..N)
+                .map(|k| signal(k as f64 / FS).0 + noise * gauss())
+                .collect();
+            let mut spec = fft.make_output_vec();
+            fft.process(&mut x, &mut spec).unwrap();
+            let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
+            let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
+            let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
+            let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
+            // The sweep's poles refined together, then the one of the mode (the nearest to
+            // the truth: the association, not the estimate) refined alone, as the estimator
+            // refines what its screen keeps: the noise poles beside the mode share its lines
+            // and inflate its variance (1.15–1.55× the bound when they stay in the fit).
+            let refined = refine(&freqs, &[&spec], &poles, 1.0, FS / 2.0).unwrap();
+            let kept: Vec<_> = refined
+                .poles
+                .iter()
+                .copied()
+                .min_by(|a, b| {
+                    (a.frequency_hz - F0)
+                        .abs()
+                        .total_cmp(&(b.frequency_hz - F0).abs())
+                })
+                .into_iter()
+                .collect();
+            let refined = refine(&freqs, &[&spec], &kept, 1.0, FS / 2.0).unwrap();
+            // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
+            let damped = refined
+                .poles
+                .iter()
+                .map(|p| p.lambda().im / (2.0 * PI))
+                .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))
+                .expect("the mode is found");
+            (damped - F0).powi(2)
+        })
+        .sum();
+    (sq / runs as f64).sqrt()
+}
 
-    for _ in 0..runs {
-        let mut x: Vec<f64> = (0..N)
-            .map(|k| signal(k as f64 / FS).0 + NOISE * gauss())
-            .collect();
-        let mut spec = fft.make_output_vec();
-        fft.process(&mut x, &mut spec).unwrap();
-        let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
-        let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
-        let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
-        let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
-        let refined = refine(&freqs, &[&spec], &poles, 1.0, FS / 2.0).unwrap();
-        // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
-        let damped = refined
-            .poles
-            .iter()
-            .map(|p| p.lambda().im / (2.0 * PI))
-            .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))
-            .expect("the mode is found");
-        sq += (damped - F0).powi(2);
+/// Realisations per noise level. The RMS of n realisations scatters by 1/√(2n) of itself
+/// (7 % at 100): at the 0.93× measured, the RMS stays under 1.1× the bound with probability
+/// 0.99 per level; below 0.75× would mean the bound is wrong.
+const RUNS: usize = 100;
+
+#[test]
+fn refined_frequency_errors_stay_within_1_1_times_the_cramer_rao_bound_at_10_30_and_50_db() {
+    let mut ratios = Vec::new();
+    for (level, db) in [10.0f64, 30.0, 50.0].into_iter().enumerate() {
+        let noise = 10f64.powf(-db / 20.0);
+        let bound = frequency_bound_hz(noise);
+        let rms = rms_frequency_error_hz(noise, RUNS, level as u64 + 1);
+        eprintln!(
+            "{db} dB: RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.3} over {RUNS} realisations",
+            rms / bound
+        );
+        ratios.push((db, rms / bound));
     }
-    let rms = (sq / runs as f64).sqrt();
-    eprintln!(
-        "RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.2}",
-        rms / bound
-    );
-    // Below 0.6× would mean the bound is wrong (40 realisations scatter the RMS by ±11 %).
-    assert!(
-        rms <= 1.5 * bound && rms >= 0.6 * bound,
-        "RMS frequency error {rms:.3e} Hz vs the Cramér–Rao bound {bound:.3e} Hz ({:.2}×)",
-        rms / bound
-    );
+    for (db, r) in ratios {
+        assert!(
+            (0.75..=1.1).contains(&r),
+            "{db} dB: RMS frequency error {r:.3}× the Cramér–Rao bound"
+        );
+    }
 }

@@ -49,4 +49,14 @@ fn the_ladisk_lvm_record_gives_stable_modes_at_both_accelerometers() {
         assert!(near(&f, t, 1.5), "{t} Hz in {f:?}");
     }
     assert!(e.modes.iter().all(|m| m.shape.len() == 2 && m.orders >= 5));
+    // The estimator's documented limit: a pole damped to ζ ≥ 0.2 is not a structure's mode
+    // (this record once gave one at 10.35 Hz with ζ 71 %, after refinement).
+    for m in &e.modes {
+        assert!(
+            m.damping_ratio < 0.2,
+            "{:.2} Hz listed as a mode with ζ {:.2}",
+            m.frequency_hz,
+            m.damping_ratio
+        );
+    }
 }

@@ -159,6 +159,9 @@ fn estimate(
                 }
                 rotormodal::report::uff::write_uff(p, &content)?;
             }
+            for w in &e.warnings {
+                eprintln!("warning: {w}");
+            }
             if e.modes.is_empty() {
                 super::paint::warn(format_args!("the modal estimator found no stable mode; check the band (--fmin/--fmax) or try --method peak"));
             }

@@ -14,6 +14,20 @@ use num_complex::Complex64;
 /// Highest order of the second sweep, over the misfit.
 const SECOND_SWEEP_MAX_ORDER: usize = 40;
 
+/// The band fitted extends past each edge of the band asked for by this fraction of the
+/// edge's frequency (and at least [`EDGE_MARGIN_LINES`] lines), where the FRFs have lines: a
+/// mode is kept only where its resonance f (1 ± 2ζ) lies inside the band fitted
+/// (`inside_band`), so a mode just inside an asked edge with ζ up to 5 % is fitted with
+/// its whole resonance, and its skirt is not left to residual terms and spurious poles.
+pub const EDGE_MARGIN: f64 = 0.1;
+
+/// At least this many lines of margin past an asked edge.
+pub const EDGE_MARGIN_LINES: f64 = 20.0;
+
+/// An FRF resynthesised from the modes with an error over the band above this, %, gets a
+/// warning naming the band, and the band's modes are flagged: its residual is not noise.
+pub const RESYNTHESIS_WARNING_PCT: f64 = 20.0;
+
 /// One component of an estimated mode shape.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ShapeComponent {
@@ -54,13 +68,22 @@ pub struct EstimatedMode {
     pub peak_to_misfit: f64,
     /// The shape over the test's FRFs: largest component 1, its phase 0.
     pub shape: Vec<ShapeComponent>,
+    /// Set where the modal model does not resynthesise the band's FRFs
+    /// ([`RESYNTHESIS_WARNING_PCT`]): the mode may be wrong.
+    pub doubtful: bool,
 }
 
 /// The estimator's result for a test.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModalEstimate {
-    /// The band fitted, Hz.
+    /// The band asked for (its modes are these), Hz.
     pub band_hz: (f64, f64),
+    /// The band fitted, Hz: the one asked for widened by [`EDGE_MARGIN`] where the FRFs
+    /// have lines.
+    pub fitted_band_hz: (f64, f64),
+    /// What the user must be told: a band whose resynthesis error exceeds
+    /// [`RESYNTHESIS_WARNING_PCT`].
+    pub warnings: Vec<String>,
     /// The selected modes, ascending.
     pub modes: Vec<EstimatedMode>,
     /// Every pole of every order, for a stabilization diagram or one's own selection.
@@ -226,6 +249,10 @@ impl TestFrfs {
         o: &StabilityOptions,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
+        let o = &StabilityOptions {
+            line_spacing_hz: line_spacing(f),
+            ..o.clone()
+        };
         let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
         selected.retain(|m| inside_band(m.pole, lo, hi));
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
@@ -240,7 +267,7 @@ impl TestFrfs {
             .filter(|m| {
                 kept.iter().all(|k| {
                     (k.pole.frequency_hz - m.pole.frequency_hz).abs()
-                        > 2.0 * o.cluster_gap * m.pole.frequency_hz
+                        > 2.0 * o.cluster_gap_hz(&k.pole, &m.pole)
                 })
             })
             .collect();
@@ -272,6 +299,29 @@ impl TestFrfs {
         Ok((diagram, kept, shapes, left))
     }
 
+    /// The band asked for, [fmin_hz, fmax_hz] within the FRFs' lines (default: the first line
+    /// above 0 to the band top), and the band fitted: widened by [`EDGE_MARGIN`] (at least
+    /// [`EDGE_MARGIN_LINES`]) within the first line and the band top.
+    fn bands(&self, fmin_hz: Option<f64>, fmax_hz: Option<f64>) -> (f64, f64, f64, f64) {
+        let first = self
+            .frequencies_hz
+            .iter()
+            .copied()
+            .find(|f| *f > 0.0)
+            .unwrap_or(0.0);
+        let lo = fmin_hz.unwrap_or(first).max(first);
+        let hi = fmax_hz
+            .unwrap_or(self.band_top_hz)
+            .min(self.band_top_hz.max(lo));
+        let df = line_spacing(&self.frequencies_hz);
+        let margin = |f: f64| (EDGE_MARGIN * f).max(EDGE_MARGIN_LINES * df);
+        let (fit_lo, fit_hi) = (
+            (lo - margin(lo)).max(first),
+            (hi + margin(hi)).min(self.band_top_hz.max(hi)),
+        );
+        (lo, hi, fit_lo, fit_hi)
+    }
+
     /// Poles over the orders of `o`, the selected modes and their shapes, on
     /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
     ///
@@ -284,19 +334,10 @@ impl TestFrfs {
         fmax_hz: Option<f64>,
         o: &StabilityOptions,
     ) -> Result<ModalEstimate, LscfError> {
-        let first = self
-            .frequencies_hz
-            .iter()
-            .copied()
-            .find(|f| *f > 0.0)
-            .unwrap_or(0.0);
-        let lo = fmin_hz.unwrap_or(first).max(first);
-        let hi = fmax_hz
-            .unwrap_or(self.band_top_hz)
-            .min(self.band_top_hz.max(lo));
+        let (lo, hi, fit_lo, fit_hi) = self.bands(fmin_hz, fmax_hz);
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
-            self.sweep_fit_and_sweep_again(&refs, lo, hi, o)?;
+            self.sweep_fit_and_sweep_again(&refs, fit_lo, fit_hi, o)?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
@@ -306,10 +347,13 @@ impl TestFrfs {
             let w = true_l.norm();
             (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
         };
+        let warnings = resynthesis_warnings(&fit, lo, hi);
+        let doubtful = !warnings.is_empty();
         let modes = selected
             .iter()
             .zip(shapes)
             .map(|(m, s)| (m, corrected(s.pole), s))
+            .filter(|(_, (f, _), _)| *f >= lo && *f <= hi)
             .map(|(m, (frequency_hz, damping_ratio), s)| EstimatedMode {
                 frequency_hz,
                 damping_ratio,
@@ -332,10 +376,13 @@ impl TestFrfs {
                         residue_im: r.im,
                     })
                     .collect(),
+                doubtful,
             })
             .collect();
         Ok(ModalEstimate {
             band_hz: (lo, hi),
+            fitted_band_hz: (fit_lo, fit_hi),
+            warnings,
             modes,
             diagram,
             response_only: self.response_only,
@@ -343,6 +390,20 @@ impl TestFrfs {
             misfit,
         })
     }
+}
+
+/// A warning for each FRF that the modes of [lo, hi] resynthesise with an error over
+/// [`RESYNTHESIS_WARNING_PCT`], naming the band.
+fn resynthesis_warnings(fit: &[FrfFit], lo: f64, hi: f64) -> Vec<String> {
+    fit.iter()
+        .filter(|x| x.error_pct > RESYNTHESIS_WARNING_PCT)
+        .map(|x| {
+            format!(
+                "the modes of {lo:.1} to {hi:.1} Hz resynthesise {} {} with a {:.0} % error (over {RESYNTHESIS_WARNING_PCT:.0} %): modes may be missing or wrong there",
+                x.recording, x.channel, x.error_pct
+            )
+        })
+        .collect()
 }
 
 /// The estimator on a test's analysed recordings, as `peaks` runs it: their FRFs gathered

@@ -1,8 +1,11 @@
 //! Residues and mode shapes at the measured points by least-squares frequency-domain fitting
 //! (LSFD): with the poles fixed, each FRF is linear in its residues,
-//! H(ω) = Σ_r [ R_r / (iω − λ_r) + R_r* / (iω − λ_r*) ] + L / (iω)² + U,
+//! H(ω) = Σ_r [ R_r / (iω − λ_r) + R_r* / (iω − λ_r*) ] + L / (iω)² + U + V iω,
 //! L and U the lower and upper residuals (modes below and above the band), all complex,
-//! solved per FRF by a bounded SVD.
+//! solved per FRF by a bounded SVD. V iω is what complex modes leave in an accelerance (or
+//! mobility): s² R/(s − λ) = λ²R/(s − λ) + λR + R s, and the pair's R s + R* s = 2 Re(R) s
+//! vanishes only for a normal mode (R imaginary). Without it a fit to complex modes forces
+//! them towards normal ones, biasing their damping (`tests/complex_modes.rs`).
 
 use super::lscf::{LscfError, Pole};
 use nalgebra::{DMatrix, DVector};
@@ -29,14 +32,18 @@ pub struct ModeShapeEstimate {
     pub peak_to_misfit: f64,
 }
 
+/// Real unknowns of the residual terms L, U and V (their real and imaginary parts).
+pub(crate) const RESIDUAL_TERMS: usize = 6;
+
 /// The complex basis functions of the LSFD model at the Laplace variables `s` (iω of each
-/// line): per line, Re and Im of each residue, of L and of U (2 × modes + 4 columns).
+/// line): per line, Re and Im of each residue, of L, of U and of V (2 × modes +
+/// [`RESIDUAL_TERMS`] columns).
 pub(crate) fn design_basis(s: &[Complex64], lambdas: &[Complex64]) -> Vec<Vec<Complex64>> {
     let nm = lambdas.len();
     let i = Complex64::new(0.0, 1.0);
     s.iter()
         .map(|&s| {
-            let mut row = vec![Complex64::new(0.0, 0.0); 2 * nm + 4];
+            let mut row = vec![Complex64::new(0.0, 0.0); 2 * nm + RESIDUAL_TERMS];
             for (r, l) in lambdas.iter().enumerate() {
                 let a = 1.0 / (s - l);
                 let b = 1.0 / (s - l.conj());
@@ -48,6 +55,8 @@ pub(crate) fn design_basis(s: &[Complex64], lambdas: &[Complex64]) -> Vec<Vec<Co
             row[2 * nm + 1] = i / (s * s);
             row[2 * nm + 2] = Complex64::new(1.0, 0.0);
             row[2 * nm + 3] = i;
+            row[2 * nm + 4] = s;
+            row[2 * nm + 5] = i * s;
             row
         })
         .collect()
@@ -66,7 +75,7 @@ pub(crate) fn band_lines(frequencies_hz: &[f64], fmin_hz: f64, fmax_hz: f64) -> 
 /// columns: Re and Im of each residue, of L and of U), its columns scaled to unit norm (the
 /// residual terms and the residues differ by many decades), and the scales.
 fn design(frequencies_hz: &[f64], lines: &[usize], poles: &[Pole]) -> (DMatrix<f64>, Vec<f64>) {
-    let unknowns = 2 * poles.len() + 4;
+    let unknowns = 2 * poles.len() + RESIDUAL_TERMS;
     let lambdas: Vec<Complex64> = poles.iter().map(|p| p.lambda()).collect();
     let s: Vec<Complex64> = lines
         .iter()
@@ -121,8 +130,8 @@ pub fn fit(
 ) -> Result<(Vec<ModeShapeEstimate>, Vec<Vec<Complex64>>), LscfError> {
     let lines = band_lines(frequencies_hz, fmin_hz, fmax_hz);
     let nm = poles.len();
-    // Real unknowns: Re, Im of each residue, of L and of U.
-    let unknowns = 2 * nm + 4;
+    // Real unknowns: Re, Im of each residue and of the residual terms.
+    let unknowns = 2 * nm + RESIDUAL_TERMS;
     if 2 * lines.len() < unknowns {
         return Err(LscfError::Data(format!(
             "{} lines for {nm} modes: too few to fit the residues",

@@ -12,7 +12,7 @@
 //! [`residues`]: super::lsfd::residues
 
 use super::lscf::{LscfError, Pole};
-use super::lsfd::{band_lines, design_basis};
+use super::lsfd::{band_lines, design_basis, RESIDUAL_TERMS};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -192,7 +192,7 @@ pub fn refine(
     if poles.is_empty() || frfs.is_empty() {
         return Ok(unchanged(0.0));
     }
-    if 2 * lines.len() < 4 * poles.len() + 4 {
+    if 2 * lines.len() < 4 * poles.len() + RESIDUAL_TERMS {
         return Err(LscfError::Data(format!(
             "{} lines for {} modes: too few to refine the poles",
             lines.len(),

@@ -23,9 +23,15 @@ pub struct StabilityOptions {
     /// … and, with several references, stable in participation when 1 − MAC of its
     /// participation vector against the previous order's pole is at most this (default 0.05).
     pub participation_tolerance: f64,
-    /// Stable poles further apart than this relative frequency gap start a new cluster
-    /// (default 0.3 %).
-    pub cluster_gap: f64,
+    /// Consecutive stable poles further apart than this fraction of their half-power
+    /// bandwidth 2ζf (the mean of the two) start a new cluster (default 0.25): the
+    /// resolution of the selection is the poles' own, so two modes half a bandwidth apart
+    /// are two clusters and two a sixth of it apart one, whatever their frequency.
+    pub cluster_gap_bandwidths: f64,
+    /// The FRFs' line spacing, Hz (the estimator sets it; default 0): consecutive stable
+    /// poles within one line of each other are never two clusters, as the lines cannot
+    /// tell them apart.
+    pub line_spacing_hz: f64,
     /// A cluster is a mode when it holds stable poles of at least this fraction of the orders
     /// (default 0.3).
     pub min_fraction: f64,
@@ -40,7 +46,8 @@ impl Default for StabilityOptions {
             frequency_tolerance: 0.01,
             damping_tolerance: 0.05,
             participation_tolerance: 0.05,
-            cluster_gap: 0.003,
+            cluster_gap_bandwidths: 0.25,
+            line_spacing_hz: 0.0,
             min_fraction: 0.3,
             max_damping: 0.2,
         }
@@ -169,8 +176,19 @@ fn std(v: &[f64]) -> f64 {
     (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / n).sqrt()
 }
 
+impl StabilityOptions {
+    /// The gap between two stable poles beyond which they are two clusters, Hz:
+    /// [`cluster_gap_bandwidths`](Self::cluster_gap_bandwidths) of their mean half-power
+    /// bandwidth, at least one line.
+    pub fn cluster_gap_hz(&self, a: &Pole, b: &Pole) -> f64 {
+        let bandwidth = a.damping_ratio * a.frequency_hz + b.damping_ratio * b.frequency_hz;
+        (self.cluster_gap_bandwidths * bandwidth).max(self.line_spacing_hz)
+    }
+}
+
 /// The modes of a diagram: its stable poles (ζ below the bound) sorted by frequency and cut
-/// into clusters where consecutive frequencies are more than `cluster_gap` apart; a cluster
+/// into clusters where consecutive poles are further apart than
+/// [`StabilityOptions::cluster_gap_hz`]; a cluster
 /// stable in at least `min_fraction` of the orders is one mode.
 pub fn select(diagram: &[StablePole], o: &StabilityOptions) -> Vec<SelectedMode> {
     let orders = {
@@ -189,7 +207,7 @@ pub fn select(diagram: &[StablePole], o: &StabilityOptions) -> Vec<SelectedMode>
         match chains.last_mut() {
             Some(c)
                 if p.pole.frequency_hz - c[c.len() - 1].pole.frequency_hz
-                    <= o.cluster_gap * p.pole.frequency_hz =>
+                    <= o.cluster_gap_hz(&p.pole, &c[c.len() - 1].pole) =>
             {
                 c.push(p)
             }

@@ -140,6 +140,8 @@ fn estimate_json(files: &[FileResult], m: &MeasuredModes, e: &ModalEstimate) -> 
         "sources": m.sources,
         "lscf": {
             "band_hz": e.band_hz,
+            "fitted_band_hz": e.fitted_band_hz,
+            "warnings": e.warnings,
             "response_only": e.response_only,
             "fit": e.fit,
             "diagram": e.diagram,

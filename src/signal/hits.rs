@@ -81,6 +81,83 @@ fn median(v: &[f64]) -> f64 {
 /// an unclipped decaying response reaches its peak once or twice (beating modes).
 const FLAT_TOP_VISITS: usize = 4;
 
+/// Whether the hit record `x` of a channel is clipped, with the evidence. Where the file
+/// states the converter's full scale (integer WAV), two samples at it are a clip, and the
+/// record's own maximum never is (a beating response 5 % below full scale comes back near
+/// its first peak in beat after beat). An amplifier overloaded before the converter leaves
+/// no sample at full scale but a flat top ([`flat_top`]), looked for in either case.
+fn clipping(x: &[f64], full_scale: Option<f64>) -> Option<String> {
+    if let Some(f) = full_scale {
+        let at = x.iter().filter(|v| v.abs() >= 0.999 * f).count();
+        if at >= 2 {
+            return Some(format!("{at} samples at full scale"));
+        }
+    }
+    flat_top(x)
+}
+
+/// A flat top: a clipped decaying response holds its extreme in cycle after cycle, where an
+/// unclipped one reaches near it a few times (beats, light damping). Visits: runs of samples
+/// within δ = 3σ of the extreme (σ the noise, robustly, from the record's last third, which
+/// the record length leaves mostly to the noise; a new visit only after leaving by more than
+/// 2δ), at least [`FLAT_TOP_VISITS`] of them, and flat: a sinusoid stays within δ of its
+/// peak A for a fraction √(2δ/A)/π of its period, a top clipped at c A for acos(c)/π, so the
+/// median visit must last twice the sinusoid's share of the time to the next visit. The test
+/// needs 3σ under 3 % of the peak to tell a top from noise.
+fn flat_top(x: &[f64]) -> Option<String> {
+    let (mx, mn) = x
+        .iter()
+        .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
+            (a.max(*v), b.min(*v))
+        });
+    let ext = if mx.abs() >= mn.abs() { mx } else { mn };
+    let tail = &x[x.len() * 2 / 3..];
+    let mid = median(tail);
+    let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
+    let delta = 3.0 * 1.4826 * median(&dev);
+    if ext == 0.0 || delta > 0.03 * ext.abs() {
+        return None;
+    }
+    // (first sample, samples within δ) of each visit.
+    let mut visits: Vec<(usize, usize)> = Vec::new();
+    let mut inside = false;
+    for (i, v) in x.iter().enumerate() {
+        let d = (*v - ext).abs();
+        if !inside && d <= delta {
+            visits.push((i, 0));
+            inside = true;
+        } else if inside && d > 2.0 * delta {
+            inside = false;
+        }
+        if let (true, Some(last)) = (inside && d <= delta, visits.last_mut()) {
+            last.1 += 1;
+        }
+    }
+    if visits.len() < FLAT_TOP_VISITS {
+        return None;
+    }
+    // The shortest time between visits is about one period of the oscillation that reaches
+    // the top (visits of a multi-mode response may skip cycles).
+    let period = visits
+        .windows(2)
+        .map(|w| w[1].0 - w[0].0)
+        .min()
+        .unwrap_or(1)
+        .max(1) as f64;
+    let mut share: Vec<f64> = visits.iter().map(|v| v.1 as f64 / period).collect();
+    share.sort_by(f64::total_cmp);
+    let held = share[share.len() / 2];
+    let sine = (2.0 * delta / ext.abs()).sqrt() / std::f64::consts::PI;
+    (held >= 2.0 * sine).then(|| {
+        format!(
+            "a flat top: {} separate visits within {delta:.2e} of its extreme {ext:.4e}, each held for {:.0} % of a period (a sinusoid's peak {:.0} %)",
+            visits.len(),
+            100.0 * held,
+            100.0 * sine
+        )
+    })
+}
+
 /// Trigger, pulse and double-hit levels stay this many noise deviations above the baseline.
 const NOISE_MULTIPLE: f64 = 6.0;
 
@@ -260,54 +337,7 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         }
         for c in rec.channels.iter().filter(|c| c.role != Role::Ignored) {
             let x = &c.samples[s..end];
-            let (mx, mn) = x
-                .iter()
-                .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
-                    (a.max(*v), b.min(*v))
-                });
-            // Known full scale (integer WAV): two samples at it. Otherwise a flat top: a
-            // clipped decaying response holds its extreme in cycle after cycle, so many
-            // samples sit within the noise of it, where an unclipped one reaches its peak
-            // once (the noise σ from the record's last third, which the record length leaves
-            // mostly to the noise; the test needs 3σ under 3 % of the peak to tell a top from
-            // noise).
-            let (clipped, detail) = match c.full_scale {
-                Some(f) if x.iter().filter(|v| v.abs() >= 0.999 * f).count() >= 2 => (
-                    true,
-                    format!(
-                        "{} samples at full scale",
-                        x.iter().filter(|v| v.abs() >= 0.999 * f).count()
-                    ),
-                ),
-                _ => {
-                    let ext = if mx.abs() >= mn.abs() { mx } else { mn };
-                    let tail = &x[x.len() * 2 / 3..];
-                    let mid = median(tail);
-                    let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
-                    let sigma = 1.4826 * median(&dev);
-                    let step = c.full_scale.map_or(0.0, |f| f / 32768.0);
-                    let delta = (3.0 * sigma).max(step);
-                    // Visits to the top: runs of samples within δ of the extreme, a new one
-                    // only after leaving by more than 2δ (noise does not split a visit).
-                    let (mut visits, mut inside) = (0usize, false);
-                    for v in x {
-                        let d = (*v - ext).abs();
-                        if !inside && d <= delta {
-                            visits += 1;
-                            inside = true;
-                        } else if inside && d > 2.0 * delta {
-                            inside = false;
-                        }
-                    }
-                    (
-                        ext != 0.0 && delta <= 0.03 * ext.abs() && visits >= FLAT_TOP_VISITS,
-                        format!(
-                            "a flat top: {visits} separate visits within {delta:.2e} of its extreme {ext:.4e}"
-                        ),
-                    )
-                }
-            };
-            if clipped {
+            if let Some(detail) = clipping(x, c.full_scale) {
                 h.warnings.push(format!(
                     "hit {}: channel `{}` clipped ({detail})",
                     h.number, c.name

@@ -216,3 +216,5 @@ pub fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64
         x.iter_mut().for_each(|v| *v += s * gauss());
     }
 }
+pub mod complex;
+pub mod roving;
