@@ -6,6 +6,18 @@
 use super::lscf::{Lscf, LscfError, Pole};
 use num_complex::Complex64;
 
+/// Two stable poles closer than this many lines are one cluster: a record of T resolves
+/// 1/T, one line.
+pub const RESOLUTION_LINES: f64 = 1.0;
+
+/// Two consecutive stable poles of which one has not settled in damping (stable in frequency
+/// alone) are one cluster within this fraction of their frequency: such a pole's damping,
+/// which moves by more than the tolerance between orders, says nothing of its bandwidth, and
+/// its frequency scatters across orders with it (the 1 s pyFRF records' mode at 5 031 Hz,
+/// ζ 0.02 %, under-resolved: its poles spread over 4 Hz, four lines, in 6 of 19 orders, none
+/// settled). The selection's gap before it followed the bandwidth.
+pub const UNSETTLED_GAP: f64 = 0.003;
+
 /// A pole with its participation over the references.
 type Participating = (Pole, Vec<Complex64>);
 
@@ -29,8 +41,8 @@ pub struct StabilityOptions {
     /// are two clusters and two a sixth of it apart one, whatever their frequency.
     pub cluster_gap_bandwidths: f64,
     /// The FRFs' line spacing, Hz (the estimator sets it; default 0): consecutive stable
-    /// poles within one line of each other are never two clusters, as the lines cannot
-    /// tell them apart.
+    /// poles within [`RESOLUTION_LINES`] lines of each other are never two clusters, as the
+    /// lines cannot tell them apart.
     pub line_spacing_hz: f64,
     /// A cluster is a mode when it holds stable poles of at least this fraction of the orders
     /// (default 0.3).
@@ -179,10 +191,28 @@ fn std(v: &[f64]) -> f64 {
 impl StabilityOptions {
     /// The gap between two stable poles beyond which they are two clusters, Hz:
     /// [`cluster_gap_bandwidths`](Self::cluster_gap_bandwidths) of their mean half-power
-    /// bandwidth, at least one line.
+    /// bandwidth, at least [`RESOLUTION_LINES`] lines.
     pub fn cluster_gap_hz(&self, a: &Pole, b: &Pole) -> f64 {
         let bandwidth = a.damping_ratio * a.frequency_hz + b.damping_ratio * b.frequency_hz;
-        (self.cluster_gap_bandwidths * bandwidth).max(self.line_spacing_hz)
+        (self.cluster_gap_bandwidths * bandwidth).max(RESOLUTION_LINES * self.line_spacing_hz)
+    }
+}
+
+/// The gap beyond which stable poles `a` and `b` start two clusters, Hz:
+/// [`StabilityOptions::cluster_gap_hz`] where both settled in damping (stable from the
+/// previous order), [`UNSETTLED_GAP`] of the frequency otherwise. Noise poles are mostly
+/// unsettled: past the last mode of `tests/modal_estimation.rs` (40 dB) 0–5 of each chain's
+/// 9–18 poles settle, where every mode's cluster holds 18–26 settled poles of 29 orders; their
+/// 2–3 % damping would, as a bandwidth, chain them 10 Hz apart into clusters.
+fn chain_gap(o: &StabilityOptions, a: &StablePole, b: &StablePole) -> f64 {
+    let settled = |p: &StablePole| {
+        matches!(p.stability, Stability::Stable | Stability::Participation)
+    };
+    if settled(a) && settled(b) {
+        o.cluster_gap_hz(&a.pole, &b.pole)
+    } else {
+        (UNSETTLED_GAP * a.pole.frequency_hz.max(b.pole.frequency_hz))
+            .max(RESOLUTION_LINES * o.line_spacing_hz)
     }
 }
 
@@ -207,7 +237,7 @@ pub fn select(diagram: &[StablePole], o: &StabilityOptions) -> Vec<SelectedMode>
         match chains.last_mut() {
             Some(c)
                 if p.pole.frequency_hz - c[c.len() - 1].pole.frequency_hz
-                    <= o.cluster_gap_hz(&p.pole, &c[c.len() - 1].pole) =>
+                    <= chain_gap(o, &p, &c[c.len() - 1]) =>
             {
                 c.push(p)
             }
