@@ -98,12 +98,15 @@ fn clipping(x: &[f64], full_scale: Option<f64>) -> Option<String> {
 
 /// A flat top: a clipped decaying response holds its extreme in cycle after cycle, where an
 /// unclipped one reaches near it a few times (beats, light damping). Visits: runs of samples
-/// within δ = 3σ of the extreme (σ the noise, robustly, from the record's last third, which
-/// the record length leaves mostly to the noise; a new visit only after leaving by more than
-/// 2δ), at least [`FLAT_TOP_VISITS`] of them, and flat: a sinusoid stays within δ of its
-/// peak A for a fraction √(2δ/A)/π of its period, a top clipped at c A for acos(c)/π, so the
-/// median visit must last twice the sinusoid's share of the time to the next visit. The test
-/// needs 3σ under 3 % of the peak to tell a top from noise.
+/// within a band 2δ of the extreme, δ = 3σ (σ the noise, robustly, from the record's last
+/// third; at most 3 % of the extreme, where that third still rings), a new visit only after
+/// leaving by more than 4δ, so the noise on a clipped top (whose level sits some σ below the
+/// record's noisy extreme) neither leaves the band nor splits a visit. At least
+/// [`FLAT_TOP_VISITS`] visits to either sign's extreme, and flat: a sinusoid stays within a band b of its peak A for a
+/// fraction √(2b/A)/π of its period, a top clipped at c A for acos(c)/π; the median visit,
+/// first to last sample in the band, must last twice the sinusoid's share of the shortest
+/// time between visits (about one period of what reaches the top). Without noise (δ = 0)
+/// a visit is a run of samples at exactly the extreme, which an unclipped record reaches once.
 fn flat_top(x: &[f64]) -> Option<String> {
     let (mx, mn) = x
         .iter()
@@ -111,51 +114,63 @@ fn flat_top(x: &[f64]) -> Option<String> {
             (a.max(*v), b.min(*v))
         });
     let ext = if mx.abs() >= mn.abs() { mx } else { mn };
+    if ext == 0.0 || !ext.is_finite() {
+        return None;
+    }
     let tail = &x[x.len() * 2 / 3..];
     let mid = median(tail);
     let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
-    let delta = 3.0 * 1.4826 * median(&dev);
-    if ext == 0.0 || delta > 0.03 * ext.abs() {
+    let delta = (3.0 * 1.4826 * median(&dev)).min(0.03 * ext.abs());
+    let band = 2.0 * delta;
+    // Both signs: a converter or an amplifier clips both, and the noise picks the side of the
+    // record's extreme.
+    let (mut count, mut share) = (0, Vec::new());
+    for level in [ext, -ext] {
+        let v = visits(x, level, band);
+        count += v.len();
+        // The shortest time between visits is about one period of what reaches the top.
+        let Some(period) = v.windows(2).map(|w| w[1].0 - w[0].0).min() else {
+            continue;
+        };
+        share.extend(
+            v.iter()
+                .map(|(a, b)| (b - a + 1) as f64 / period.max(1) as f64),
+        );
+    }
+    if count < FLAT_TOP_VISITS || share.is_empty() {
         return None;
     }
-    // (first sample, samples within δ) of each visit.
-    let mut visits: Vec<(usize, usize)> = Vec::new();
-    let mut inside = false;
-    for (i, v) in x.iter().enumerate() {
-        let d = (*v - ext).abs();
-        if !inside && d <= delta {
-            visits.push((i, 0));
-            inside = true;
-        } else if inside && d > 2.0 * delta {
-            inside = false;
-        }
-        if let (true, Some(last)) = (inside && d <= delta, visits.last_mut()) {
-            last.1 += 1;
-        }
-    }
-    if visits.len() < FLAT_TOP_VISITS {
-        return None;
-    }
-    // The shortest time between visits is about one period of the oscillation that reaches
-    // the top (visits of a multi-mode response may skip cycles).
-    let period = visits
-        .windows(2)
-        .map(|w| w[1].0 - w[0].0)
-        .min()
-        .unwrap_or(1)
-        .max(1) as f64;
-    let mut share: Vec<f64> = visits.iter().map(|v| v.1 as f64 / period).collect();
     share.sort_by(f64::total_cmp);
     let held = share[share.len() / 2];
-    let sine = (2.0 * delta / ext.abs()).sqrt() / std::f64::consts::PI;
+    let sine = (2.0 * band / ext.abs()).sqrt() / std::f64::consts::PI;
     (held >= 2.0 * sine).then(|| {
         format!(
-            "a flat top: {} separate visits within {delta:.2e} of its extreme {ext:.4e}, each held for {:.0} % of a period (a sinusoid's peak {:.0} %)",
-            visits.len(),
+            "a flat top: {count} separate visits within {band:.2e} of its extremes ±{:.4e}, each held for {:.0} % of a period (a sinusoid's peak {:.0} %)",
+            ext.abs(),
             100.0 * held,
             100.0 * sine
         )
     })
+}
+
+/// The visits of `x` to `level`: (first, last) sample of each run within `band` of it, a new
+/// run only after leaving by more than twice the band.
+fn visits(x: &[f64], level: f64, band: f64) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    let mut inside = false;
+    for (i, v) in x.iter().enumerate() {
+        let d = (*v - level).abs();
+        if d <= band {
+            match out.last_mut() {
+                Some(last) if inside => last.1 = i,
+                _ => out.push((i, i)),
+            }
+            inside = true;
+        } else if d > 2.0 * band {
+            inside = false;
+        }
+    }
+    out
 }
 
 /// Trigger, pulse and double-hit levels stay this many noise deviations above the baseline.
