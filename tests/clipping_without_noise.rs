@@ -1,5 +1,5 @@
 //! A noise-free response clipped at half its peak is a clip in every integer format at
-//! 25 600 Hz (its top is exactly flat: before, the noise estimate from the record's ringing
+//! 25 600 Hz, 12 s records (main warned 0 of 3 hits in wav16 and wav24: its top is exactly flat: before, the noise estimate from the record's ringing
 //! tail was larger than 3 % of the peak and the flat-top test gave up), and the unclipped
 //! noise-free recording is not.
 mod common;
@@ -12,7 +12,7 @@ fn clip_warnings(dir: &std::path::Path, format: &str, clip: Option<&str>) -> usi
         .arg(common::repo("models/exciter.toml"))
         .args(["--hit", "0.02", "--response", "3.12"])
         .args(["--frequencies", "103.1,173.4,232.8,389.1,610.9"])
-        .args(["--damping", "0.008", "--fs", "25600", "--duration", "6"])
+        .args(["--damping", "0.008", "--fs", "25600", "--duration", "12"])
         .args(["--hits", "3", "--seed", "3", "--format", format]);
     if let Some(c) = clip {
         cmd.args(["--clip", c]);
