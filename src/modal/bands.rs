@@ -17,16 +17,20 @@ const BAND_OVERLAP: f64 = 1.25;
 const MIN_BAND_LINES: usize = 24;
 
 /// Stabilization and selection in sub-bands of ratio about [`MAX_BAND_RATIO`] that tile
-/// [lo, hi], their inner edges moved to the lowest Σ|H| nearby: each fitted over its middle
-/// widened by [`BAND_OVERLAP`], with the orders of `o` that its lines allow; the modes of its
-/// middle kept, and every pole of every sub-band in the diagram. `rows` is the FRF matrix
-/// (each row an output's FRF indices over the references: [`Lscf::poly_reference`]).
+/// the band asked for, [lo, hi], their inner edges moved to the lowest Σ|H| nearby: each
+/// fitted over its middle widened by [`BAND_OVERLAP`], the outer two out to the band fitted
+/// [fit_lo, fit_hi] ⊇ [lo, hi], with the orders of `o` that its lines allow; the modes of its
+/// middle (the outer two's out to the fitted edges) kept, and every pole of every sub-band in
+/// the diagram. The tiling follows the asked band alone: the margins past its edges are
+/// there for the edge modes' skirts, and (a 20 Hz edge widened to 1 Hz) must not re-tile
+/// the interior. `rows` is the FRF matrix (each row an output's FRF indices over the
+/// references: [`Lscf::poly_reference`]).
 pub(crate) fn sub_band_modes(
     frequencies_hz: &[f64],
     frfs: &[&[Complex64]],
     rows: &[Vec<usize>],
-    lo: f64,
-    hi: f64,
+    (lo, hi): (f64, f64),
+    (fit_lo, fit_hi): (f64, f64),
     o: &StabilityOptions,
 ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
     let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
@@ -43,10 +47,12 @@ pub(crate) fn sub_band_modes(
     let results: Vec<Option<(Vec<StablePole>, Vec<SelectedMode>)>> = (0..count)
         .into_par_iter()
         .map(|b| {
-            let (mid_lo, mid_hi) = (edges[b], edges[b + 1]);
+            let (first, last) = (b == 0, b + 1 == count);
+            let mid_lo = if first { fit_lo } else { edges[b] };
+            let mid_hi = if last { fit_hi } else { edges[b + 1] };
             let (band_lo, band_hi) = (
-                (mid_lo / BAND_OVERLAP).max(lo),
-                (mid_hi * BAND_OVERLAP).min(hi),
+                (mid_lo / BAND_OVERLAP).max(fit_lo),
+                (mid_hi * BAND_OVERLAP).min(fit_hi),
             );
             let lines = frequencies_hz
                 .iter()
@@ -65,7 +71,6 @@ pub(crate) fn sub_band_modes(
             band_o.orders.retain(|n| *n <= top);
             let lscf = Lscf::poly_reference(frequencies_hz, &matrix, band_lo, band_hi, top)?;
             let d = stabilization(&lscf, &band_o)?;
-            let last = b + 1 == count;
             let modes: Vec<SelectedMode> = select(&d, &band_o)
                 .into_iter()
                 .filter(|m| {

@@ -244,8 +244,8 @@ impl TestFrfs {
     fn sweep_fit_and_sweep_again(
         &self,
         refs: &[&[Complex64]],
-        lo: f64,
-        hi: f64,
+        asked: (f64, f64),
+        (lo, hi): (f64, f64),
         o: &StabilityOptions,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
@@ -253,14 +253,15 @@ impl TestFrfs {
             line_spacing_hz: line_spacing(f),
             ..o.clone()
         };
-        let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, lo, hi, o)?;
+        let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, asked, (lo, hi), o)?;
         selected.retain(|m| inside_band(m.pole, lo, hi));
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
         // What is left holds few modes: orders to 40 suffice.
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
-        let (extra_diagram, mut extra) = sub_band_modes(f, &rest, &self.rows, lo, hi, &second)?;
+        let (extra_diagram, mut extra) =
+            sub_band_modes(f, &rest, &self.rows, asked, (lo, hi), &second)?;
         extra.retain(|m| inside_band(m.pole, lo, hi));
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
@@ -337,7 +338,7 @@ impl TestFrfs {
         let (lo, hi, fit_lo, fit_hi) = self.bands(fmin_hz, fmax_hz);
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
-            self.sweep_fit_and_sweep_again(&refs, fit_lo, fit_hi, o)?;
+            self.sweep_fit_and_sweep_again(&refs, (lo, hi), (fit_lo, fit_hi), o)?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.

@@ -205,9 +205,8 @@ impl StabilityOptions {
 /// 9–18 poles settle, where every mode's cluster holds 18–26 settled poles of 29 orders; their
 /// 2–3 % damping would, as a bandwidth, chain them 10 Hz apart into clusters.
 fn chain_gap(o: &StabilityOptions, a: &StablePole, b: &StablePole) -> f64 {
-    let settled = |p: &StablePole| {
-        matches!(p.stability, Stability::Stable | Stability::Participation)
-    };
+    let settled =
+        |p: &StablePole| matches!(p.stability, Stability::Stable | Stability::Participation);
     if settled(a) && settled(b) {
         o.cluster_gap_hz(&a.pole, &b.pole)
     } else {
