@@ -25,15 +25,29 @@ fn clip_warnings(dir: &std::path::Path, format: &str, clip: Option<&str>) -> usi
         .args(["--fmax", "1000", "--method", "peak"])
         .output()
         .unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    String::from_utf8_lossy(&run.stderr).matches("clipped").count()
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    String::from_utf8_lossy(&run.stderr)
+        .matches("clipped")
+        .count()
 }
 
 #[test]
 fn a_noise_free_response_clipped_at_half_its_peak_is_warned_in_every_hit() {
     let dir = tempfile::tempdir().unwrap();
     for format in ["wav16", "wav24", "csv"] {
-        assert_eq!(clip_warnings(dir.path(), format, Some("0.5")), 3, "{format}");
-        assert_eq!(clip_warnings(dir.path(), format, None), 0, "{format} unclipped");
+        assert_eq!(
+            clip_warnings(dir.path(), format, Some("0.5")),
+            3,
+            "{format}"
+        );
+        assert_eq!(
+            clip_warnings(dir.path(), format, None),
+            0,
+            "{format} unclipped"
+        );
     }
 }
