@@ -6,18 +6,22 @@ mod correlation;
 mod cross;
 mod modal;
 mod recordings;
+mod shape_uncertainty;
 mod shapes;
 mod spec;
 
 pub use correlation::{Correlation, AUTO_MAC_WARNING};
 pub use cross::CrossMac;
 pub use modal::CampaignModal;
+pub use shape_uncertainty::frequency_sigma_hz;
 pub use shapes::{shapes_at_points, FrfPoints, MeasuredShapes, PointShape};
 pub use spec::{
     CampaignSpec, Condition, EstimationMethod, IdentifySpec, RecordingSpec, SignalSpec, Support,
 };
 
-use crate::identify::{identify, Identification, IdentifyOptions, Objective, Pairing, Parameter};
+// The identification with its starts and iterations reported (as `run_with_progress` shows).
+use crate::identify::identify_with_progress as identify;
+use crate::identify::{Identification, IdentifyOptions, Objective, Pairing, Parameter};
 use crate::model::analysis::scan_for_plot;
 use crate::model::{ExactSolver, ModeShape, ModelError, Rotor, RotorSpec, ScanPoint, SearchLimit};
 use crate::progress::Progress;
@@ -204,7 +208,6 @@ pub fn run_with_progress(
     keep_going: bool,
     progress: &mut dyn Progress,
 ) -> Result<CampaignResult, CampaignError> {
-    let mut stage = |m: &str| progress.stage(m);
     let Measured {
         spec,
         rotor_path,
@@ -215,12 +218,15 @@ pub fn run_with_progress(
         method,
         measured_hz,
         mut warnings,
-    } = measure(campaign, keep_going, &mut stage)?;
+    } = measure_with_progress(campaign, keep_going, progress)?;
     let identification = match &spec.identify {
         None => None,
         Some(id) => {
             let shapes = modal.as_ref().and_then(|m| m.shapes.as_ref().ok());
-            let r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            let mut r = identify_step(campaign, id, &rotor, &measured_hz, shapes, progress)?;
+            if id.shape_weight.is_none() {
+                r.measured_uncertainty = measured_uncertainty(modal.as_ref());
+            }
             warnings.extend(r.warnings.iter().map(ToString::to_string));
             Some(r)
         }
@@ -293,12 +299,26 @@ pub fn measure(
     keep_going: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Measured, CampaignError> {
+    measure_with_progress(campaign, keep_going, &mut |m: &str| progress(m))
+}
+
+/// As [`measure`], with the estimator's model orders counted to `progress` too.
+///
+/// # Errors
+/// As [`measure`].
+pub fn measure_with_progress(
+    campaign: &Path,
+    keep_going: bool,
+    progress: &mut dyn Progress,
+) -> Result<Measured, CampaignError> {
     let spec = CampaignSpec::from_file(campaign)?;
     let dir = campaign.parent().unwrap_or(Path::new("."));
     let rotor_path = dir.join(&spec.rotor);
     let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
     let mut warnings = Vec::new();
-    let outcomes = recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, progress)?;
+    let mut stage = |m: &str| progress.stage(m);
+    let outcomes =
+        recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, &mut stage)?;
     let good: Vec<FileResult> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
@@ -312,15 +332,16 @@ pub fn measure(
     let picked = combine_files(&good, spec.signal.count);
     let modal = match spec.signal.method {
         EstimationMethod::Lscf => {
-            progress("modal estimation: poles, stabilization, shapes at the points");
-            modal::estimate_step(&outcomes, &spec.rotor_points(), &spec.signal, &mut warnings)
+            progress.stage("modal estimation: poles, stabilization, shapes at the points");
+            let points = spec.rotor_points();
+            modal::estimate_step(&outcomes, &points, &spec.signal, &mut warnings, progress)
         }
         EstimationMethod::Peak => None,
     };
     let (method, measured_hz) = match &modal {
         Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
         None => {
-            progress("combining peaks into the measured list");
+            progress.stage("combining peaks into the measured list");
             warn_weak_peaks(&picked, &mut warnings);
             (EstimationMethod::Peak, picked.frequencies_hz.clone())
         }
@@ -387,6 +408,23 @@ fn warn_weak_peaks(picked: &MeasuredModes, warnings: &mut Vec<String>) {
             ));
         }
     }
+}
+
+/// The recordings' standard uncertainties of the measured frequencies (relative: the
+/// least-squares pole's) and of the shapes' unit components, where both were measured.
+fn measured_uncertainty(
+    modal: Option<&CampaignModal>,
+) -> Option<crate::identify::MeasuredUncertainty> {
+    let shapes = modal?.shapes.as_ref().ok()?;
+    let m = modal?;
+    let f: Vec<f64> = m
+        .estimate
+        .modes
+        .iter()
+        .map(|e| frequency_sigma_hz(&m.test, &m.estimate.misfit, e) / e.frequency_hz)
+        .collect();
+    let s: Vec<f64> = shapes.modes.iter().flat_map(|m| m.sigma.clone()).collect();
+    crate::identify::MeasuredUncertainty::new(&f, &s)
 }
 
 /// The `[identify]` table's parameters fitted to the measured frequencies.
@@ -456,16 +494,13 @@ fn identify_step(
         pairing,
         starts: id.starts,
         shapes,
+        // The file's weight, else 1: neither the residuals' scatter nor yet the measured
+        // σ_f/σ_s (`measured_uncertainty`; why not: docs/limits.md).
         shape_weight: id
             .shape_weight
             .unwrap_or(IdentifyOptions::default().shape_weight),
-        // Not the residuals' own scatter (`estimate_shape_weight`) by default: on the shipped
-        // test, whose shapes were rebuilt from the model itself, their tiny residual scatter
-        // outweighs the frequencies ~100 times and the fit reports E_a to 7 %; the weight is
-        // to follow from measured shape uncertainties (issue 28), which are not there yet.
         estimate_shape_weight: false,
         ..IdentifyOptions::default()
     };
-    let mut starts = |done: usize, total: usize| progress.advance(done, total);
-    Ok(identify(rotor, &params, measured_hz, &o, &mut starts)?)
+    Ok(identify(rotor, &params, measured_hz, &o, progress)?)
 }

@@ -3,7 +3,7 @@
 
 use super::shapes::{shapes_at_points, FrfPoints, MeasuredShapes};
 use super::RecordingOutcome;
-use crate::modal::{estimate_files, FrfKind, ModalEstimate, TestFrfs};
+use crate::modal::{FrfKind, ModalEstimate, StabilityOptions, TestFrfs};
 use crate::signal::analysis::{ChainData, FileResult};
 use std::collections::BTreeMap;
 
@@ -36,13 +36,33 @@ pub(super) fn estimate_step(
     points: &BTreeMap<String, crate::model::RotorPoint>,
     signal: &super::SignalSpec,
     warnings: &mut Vec<String>,
+    progress: &mut dyn crate::progress::Progress,
 ) -> Option<CampaignModal> {
     let good: Vec<(&RecordingOutcome, &FileResult)> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().map(|f| (o, f)))
         .collect();
     let files: Vec<FileResult> = good.iter().map(|(_, f)| (*f).clone()).collect();
-    let (test, estimate) = match estimate_files(&files, signal.fmin, signal.fmax, signal.count) {
+    let gathered = TestFrfs::gather(&files).map(|mut test| {
+        let frfs = frf_points(&test, &good, &mut Vec::new());
+        if !channels_stay_put(&test, &frfs) {
+            test.rows = (0..test.labels.len()).map(|k| vec![k]).collect();
+        }
+        test
+    });
+    let estimated = gathered.and_then(|test| {
+        let mut e = test.estimate_with_progress(
+            signal.fmin,
+            signal.fmax,
+            &StabilityOptions::default(),
+            progress,
+        )?;
+        if let Some(n) = signal.count {
+            e.keep_strongest(n);
+        }
+        Ok((test, e))
+    });
+    let (test, estimate) = match estimated {
         Ok(x) => x,
         Err(e) => {
             warnings.push(format!(
@@ -62,7 +82,7 @@ pub(super) fn estimate_step(
     let shapes = if points.is_empty() {
         Err("the campaign names no [points]".into())
     } else {
-        shapes_at_points(&estimate, &frfs, points)
+        shapes_at_points(&test, &estimate, &frfs, points)
     };
     match &shapes {
         Ok(s) => {
@@ -80,6 +100,19 @@ pub(super) fn estimate_step(
     })
 }
 
+/// True unless the campaign's points say a response channel moved between recordings. The
+/// estimator's FRF matrix takes a channel name for one accelerometer that stays put (a roving
+/// hammer read by fixed accelerometers: they are the references); beside a roving
+/// accelerometer (the hammer and one accelerometer fixed, a second moved from point to point)
+/// that matrix would mix outputs, and each FRF is then its own row.
+fn channels_stay_put(test: &TestFrfs, frfs: &[Option<FrfPoints>]) -> bool {
+    let mut at: BTreeMap<&str, &str> = BTreeMap::new();
+    test.labels.iter().zip(frfs).all(|((_, channel), p)| {
+        p.as_ref()
+            .is_none_or(|p| *at.entry(channel).or_insert(&p.response) == p.response)
+    })
+}
+
 /// Where each FRF of `test` was hit and measured: each response channel at the point the
 /// recording's `response` gives it (one point: the first channel's; a list: by order or by
 /// channel name).
@@ -88,6 +121,19 @@ fn frf_points(
     good: &[(&RecordingOutcome, &FileResult)],
     warnings: &mut Vec<String>,
 ) -> Vec<Option<FrfPoints>> {
+    for (o, f) in good {
+        let named = o.spec.response.points();
+        if named.len() > f.channels.len() {
+            warnings.push(format!(
+                "{}: `response` names {} points ({}) for {} response channel(s); {} measured nothing and left out",
+                o.spec.file,
+                named.len(),
+                named.join(", "),
+                f.channels.len(),
+                named[f.channels.len()..].join(", ")
+            ));
+        }
+    }
     test.labels
         .iter()
         .map(|(source, channel)| {
@@ -100,19 +146,22 @@ fn frf_points(
                 ));
                 return None;
             };
-            let kind = match &f.data {
-                ChainData::Spectra(s) => s
-                    .responses
-                    .iter()
-                    .find(|c| &c.name == channel)
-                    .zip(s.force_unit.as_deref())
-                    .and_then(|(c, fu)| FrfKind::from_si_units(&c.unit, fu)),
-                ChainData::Frf(_) => None,
+            let (kind, averages) = match &f.data {
+                ChainData::Spectra(s) => (
+                    s.responses
+                        .iter()
+                        .find(|c| &c.name == channel)
+                        .zip(s.force_unit.as_deref())
+                        .and_then(|(c, fu)| FrfKind::from_si_units(&c.unit, fu)),
+                    s.averages,
+                ),
+                ChainData::Frf(_) => (None, 1),
             };
             Some(FrfPoints {
                 hit: o.spec.hit.clone(),
                 response: point.to_string(),
                 kind,
+                averages,
             })
         })
         .collect()

@@ -227,6 +227,56 @@ pub struct SignalSpec {
     pub method: EstimationMethod,
 }
 
+impl SignalSpec {
+    /// The first key outside the range its command-line flag accepts (`--fmin`, `--fmax`,
+    /// `--count`, `--exp-end`, `--min-height`, `--min-prominence`), said as `signal.KEY:
+    /// expected …, found …`; `None` when every key is usable. A campaign is checked as its
+    /// flags are: a band of −5 Hz must not run to "0 modes measured" with exit 0.
+    fn problem(&self) -> Option<String> {
+        for (key, v) in [("fmin", self.fmin), ("fmax", self.fmax)] {
+            match v {
+                Some(f) if !(f.is_finite() && f >= 0.0) => {
+                    return Some(format!(
+                        "signal.{key}: expected a frequency of at least 0 Hz, found {f}"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        if let (Some(a), Some(b)) = (self.fmin, self.fmax) {
+            if a >= b {
+                return Some(format!(
+                    "signal.fmin: expected below signal.fmax ({b} Hz), found {a} Hz"
+                ));
+            }
+        }
+        if self.count == Some(0) {
+            return Some("signal.count: expected at least 1 mode, found 0".into());
+        }
+        if let Some(e) = self.exp_end {
+            if !(e > 0.0 && e <= 1.0) {
+                return Some(format!(
+                    "signal.exp_end: expected a fraction in (0, 1], found {e}"
+                ));
+            }
+        }
+        for (key, v) in [
+            ("min_height", self.min_height),
+            ("min_prominence", self.min_prominence),
+        ] {
+            match v {
+                Some(d) if !d.is_finite() => {
+                    return Some(format!(
+                        "signal.{key}: expected a finite number of dB, found {d}"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        None
+    }
+}
+
 /// `[signal] method`: how a campaign's measured modes are found.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -277,6 +327,41 @@ impl CampaignSpec {
             .collect()
     }
 
+    /// Each recording's hit and response points: named in `[points]` (where it has any), a
+    /// response list neither empty nor naming a point twice.
+    fn check_recordings(&self, p: &str) -> Result<(), CampaignError> {
+        for (i, r) in self.recordings.iter().enumerate() {
+            if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
+                return Err(CampaignError::Invalid {
+                path: p.to_string(),
+                message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
+            });
+            }
+            let listed = r.response.points();
+            if let Some(twice) = listed
+                .iter()
+                .enumerate()
+                .find_map(|(k, n)| listed[..k].contains(n).then_some(*n))
+            {
+                return Err(CampaignError::Invalid {
+                path: p.to_string(),
+                message: format!("recordings[{i}].response: expected one point per response channel, found \"{twice}\" twice"),
+            });
+            }
+            let names = std::iter::once(("hit", r.hit.as_str()))
+                .chain(r.response.points().into_iter().map(|n| ("response", n)));
+            for (what, name) in names {
+                if !self.points.is_empty() && !self.points.contains_key(name) {
+                    return Err(CampaignError::Invalid {
+                    path: p.to_string(),
+                    message: format!("recordings[{i}].{what}: expected one of the [points] ({}), found \"{name}\"", self.points.keys().cloned().collect::<Vec<_>>().join(", ")),
+                });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Reads and checks a campaign file.
     ///
     /// # Errors
@@ -298,23 +383,9 @@ impl CampaignSpec {
                 message: "no [[recordings]]".into(),
             });
         }
-        for (i, r) in spec.recordings.iter().enumerate() {
-            if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
-                return Err(CampaignError::Invalid {
-                    path: p.clone(),
-                    message: format!("recordings[{i}].response: expected a point or a list of points, found an empty list"),
-                });
-            }
-            let names = std::iter::once(("hit", r.hit.as_str()))
-                .chain(r.response.points().into_iter().map(|n| ("response", n)));
-            for (what, name) in names {
-                if !spec.points.is_empty() && !spec.points.contains_key(name) {
-                    return Err(CampaignError::Invalid {
-                        path: p.clone(),
-                        message: format!("recordings[{i}].{what}: expected one of the [points] ({}), found \"{name}\"", spec.points.keys().cloned().collect::<Vec<_>>().join(", ")),
-                    });
-                }
-            }
+        spec.check_recordings(&p)?;
+        if let Some(message) = spec.signal.problem() {
+            return Err(CampaignError::Invalid { path: p, message });
         }
         if let Some(id) = &spec.identify {
             if id.starts == 0 {

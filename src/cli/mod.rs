@@ -12,10 +12,12 @@ mod points;
 pub mod progress;
 mod reference;
 mod run;
+mod runup;
 mod scan;
 mod signal_args;
 mod spectrum;
 mod synth;
+mod synth_runup;
 pub mod vocabulary;
 
 use anyhow::Result;
@@ -31,9 +33,10 @@ use std::path::PathBuf;
     about = "Experimental modal testing of rotors: hammer recordings to measured natural frequencies, exact Timoshenko rotor models, parameter identification and a verified-model report"
 )]
 struct Cli {
-    /// No progress bars or step lines on stderr (warnings and errors are still printed).
-    #[arg(short, long, global = true)]
-    quiet: bool,
+    /// No progress bars or step lines on stderr (warnings and errors are still printed);
+    /// twice (`-qq`) no warnings or notes either: errors only.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    quiet: u8,
     #[command(subcommand)]
     command: Command,
 }
@@ -54,6 +57,9 @@ enum Command {
     Peaks(peaks::PeaksArgs),
     /// Identify rotor parameters from measured frequencies (paper Tables 5 and 6).
     Identify(identify::IdentifyArgs),
+    /// Run-up and coast-down recordings: order tracking, Bode and polar data, critical speeds
+    /// with API 684 amplification factors and margins, whirl of a probe pair, against a model.
+    Runup(runup::RunupArgs),
     /// Make a hammer-test recording of a rotor model (modal superposition).
     Synth(synth::SynthArgs),
     /// Whirl frequencies against running speed, critical speeds and a Campbell plot.
@@ -153,7 +159,11 @@ pub fn main() -> i32 {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
-            let _ = e.print();
+            // Help and version go to stdout: a full disk or closed pipe there is an output
+            // the user can fix, as for every other output (exit 2).
+            if e.print().is_err() {
+                return 2;
+            }
             return if e.use_stderr() { 2 } else { 0 };
         }
     };
@@ -174,6 +184,7 @@ pub fn main() -> i32 {
         Command::Spectrum(a) => spectrum::run(&a),
         Command::Peaks(a) => peaks::run(&a),
         Command::Identify(a) => identify::run(&a),
+        Command::Runup(a) => runup::run(&a),
         Command::Synth(a) => synth::run(&a),
         Command::Points(a) => points::run(&a),
         Command::Mac(a) => mac::run(&a),
@@ -238,10 +249,17 @@ pub fn error_text(e: &anyhow::Error) -> String {
 /// or an operating-system error (a file missing, a directory not writable: the user's to
 /// fix), else 1.
 fn exit_code(e: &anyhow::Error) -> i32 {
+    // An operating-system cause anywhere in the chain decides, whatever a library error above
+    // it says (a recording that cannot be written is no bad input, but its folder is the
+    // user's to make).
+    if e.chain()
+        .any(|c| c.downcast_ref::<std::io::Error>().is_some())
+    {
+        return 2;
+    }
     let input = e.chain().find_map(|cause| {
         rotormodal::error::is_input_error(cause)
             .or_else(|| cause.downcast_ref::<UsageError>().map(|_| true))
-            .or_else(|| cause.downcast_ref::<std::io::Error>().map(|_| true))
     });
     if input == Some(true) {
         2

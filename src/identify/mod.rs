@@ -3,6 +3,7 @@
 //! space within positive bounds by multi-start Levenberg–Marquardt, with standard errors,
 //! correlations, singular values and the alternative optima other starts reached.
 
+mod criticals;
 mod evaluate;
 mod fit;
 mod lm;
@@ -15,11 +16,16 @@ mod unpaired;
 mod warnings;
 mod weight;
 
-pub use fit::{identify, IdentifyOptions};
+pub use criticals::{
+    compare_bode, identify_from_criticals, is_runup_json, model_af, model_criticals,
+    nearest_critical, read_measured_criticals, BodeComparison, CriticalFit, CriticalPair,
+    CriticalParameter, MeasuredCriticalSpeed,
+};
+pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};
 pub use result::{
     Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary, Warning,
 };
 pub use shapes::measured_unit as unit_real;
-pub use weight::{ResidualScatter, MAX_REFITS, WEIGHT_RANGE};
+pub use weight::{MeasuredUncertainty, ResidualScatter, MAX_REFITS, WEIGHT_RANGE};

@@ -1,7 +1,10 @@
 //! Stabilization and selection over sub-bands of a wide band.
 
 use super::lscf::{Lscf, LscfError};
-use super::stabilization::{select, stabilization, SelectedMode, StabilityOptions, StablePole};
+use super::stabilization::{
+    select, stabilization_counted, SelectedMode, StabilityOptions, StablePole,
+};
+use crate::progress::Counter;
 use num_complex::Complex64;
 use rayon::prelude::*;
 
@@ -24,7 +27,8 @@ const MIN_BAND_LINES: usize = 24;
 /// the diagram. The tiling follows the asked band alone: the margins past its edges are
 /// there for the edge modes' skirts, and (a 20 Hz edge widened to 1 Hz) must not re-tile
 /// the interior. `rows` is the FRF matrix (each row an output's FRF indices over the
-/// references: [`Lscf::poly_reference`]).
+/// references: [`Lscf::poly_reference`]). `orders` counts the orders solved of those to
+/// solve (done, total), for a progress display.
 pub(crate) fn sub_band_modes(
     frequencies_hz: &[f64],
     frfs: &[&[Complex64]],
@@ -32,6 +36,7 @@ pub(crate) fn sub_band_modes(
     (lo, hi): (f64, f64),
     (fit_lo, fit_hi): (f64, f64),
     o: &StabilityOptions,
+    orders: (&Counter, &Counter),
 ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
     let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
         .ceil()
@@ -70,7 +75,7 @@ pub(crate) fn sub_band_modes(
             let mut band_o = o.clone();
             band_o.orders.retain(|n| *n <= top);
             let lscf = Lscf::poly_reference(frequencies_hz, &matrix, band_lo, band_hi, top)?;
-            let d = stabilization(&lscf, &band_o)?;
+            let d = stabilization_counted(&lscf, &band_o, orders)?;
             let modes: Vec<SelectedMode> = select(&d, &band_o)
                 .into_iter()
                 .filter(|m| {

@@ -9,6 +9,7 @@ use super::refine::refine;
 use super::screen::{line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
+use crate::progress::{watch, Counter, Progress};
 use num_complex::Complex64;
 
 /// Highest order of the second sweep, over the misfit.
@@ -247,21 +248,24 @@ impl TestFrfs {
         asked: (f64, f64),
         (lo, hi): (f64, f64),
         o: &StabilityOptions,
+        progress: &mut dyn Progress,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
         let o = &StabilityOptions {
             line_spacing_hz: line_spacing(f),
             ..o.clone()
         };
-        let (mut diagram, mut selected) = sub_band_modes(f, refs, &self.rows, asked, (lo, hi), o)?;
+        progress.stage("modal estimation: poles over the model orders");
+        let (mut diagram, mut selected) = self.sweep(refs, asked, (lo, hi), o, progress)?;
         selected.retain(|m| inside_band(m.pole, lo, hi));
+        progress.stage("modal estimation: refining the modes and fitting their shapes");
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         let rest: Vec<&[Complex64]> = left.iter().map(|h| h.as_slice()).collect();
         // What is left holds few modes: orders to 40 suffice.
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
-        let (extra_diagram, mut extra) =
-            sub_band_modes(f, &rest, &self.rows, asked, (lo, hi), &second)?;
+        progress.stage("modal estimation: poles of what the modes leave");
+        let (extra_diagram, mut extra) = self.sweep(&rest, asked, (lo, hi), &second, progress)?;
         extra.retain(|m| inside_band(m.pole, lo, hi));
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
@@ -296,6 +300,7 @@ impl TestFrfs {
         let mut selected = kept;
         selected.extend(new);
         selected.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
+        progress.stage("modal estimation: refining the modes found again");
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
         Ok((diagram, kept, shapes, left))
     }
@@ -323,6 +328,27 @@ impl TestFrfs {
         (lo, hi, fit_lo, fit_hi)
     }
 
+    /// [`sub_band_modes`] with the model orders solved counted to `progress` ("orders").
+    fn sweep(
+        &self,
+        refs: &[&[Complex64]],
+        asked: (f64, f64),
+        fitted: (f64, f64),
+        o: &StabilityOptions,
+        progress: &mut dyn Progress,
+    ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
+        let (done, total) = (Counter::default(), Counter::default());
+        let f = &self.frequencies_hz;
+        watch(
+            || sub_band_modes(f, refs, &self.rows, asked, fitted, o, (&done, &total)),
+            || {
+                if total.get() > 0 {
+                    progress.advance(done.get(), total.get(), "orders");
+                }
+            },
+        )
+    }
+
     /// Poles over the orders of `o`, the selected modes and their shapes, on
     /// [fmin_hz, fmax_hz] (default: the first line above 0 to the band top).
     ///
@@ -335,10 +361,25 @@ impl TestFrfs {
         fmax_hz: Option<f64>,
         o: &StabilityOptions,
     ) -> Result<ModalEstimate, LscfError> {
+        self.estimate_with_progress(fmin_hz, fmax_hz, o, &mut |_: &str| {})
+    }
+
+    /// As [`estimate`](Self::estimate), its steps and the model orders of its sweeps reported
+    /// to `progress`.
+    ///
+    /// # Errors
+    /// As [`estimate`](Self::estimate).
+    pub fn estimate_with_progress(
+        &self,
+        fmin_hz: Option<f64>,
+        fmax_hz: Option<f64>,
+        o: &StabilityOptions,
+        progress: &mut dyn Progress,
+    ) -> Result<ModalEstimate, LscfError> {
         let (lo, hi, fit_lo, fit_hi) = self.bands(fmin_hz, fmax_hz);
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
-            self.sweep_fit_and_sweep_again(&refs, (lo, hi), (fit_lo, fit_hi), o)?;
+            self.sweep_fit_and_sweep_again(&refs, (lo, hi), (fit_lo, fit_hi), o, progress)?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
@@ -421,8 +462,24 @@ pub fn estimate_files(
     fmax_hz: Option<f64>,
     count: Option<usize>,
 ) -> Result<(TestFrfs, ModalEstimate), LscfError> {
+    estimate_files_with_progress(files, fmin_hz, fmax_hz, count, &mut |_: &str| {})
+}
+
+/// As [`estimate_files`], its steps and the model orders of its sweeps reported to
+/// `progress`.
+///
+/// # Errors
+/// As [`estimate_files`].
+pub fn estimate_files_with_progress(
+    files: &[crate::signal::analysis::FileResult],
+    fmin_hz: Option<f64>,
+    fmax_hz: Option<f64>,
+    count: Option<usize>,
+    progress: &mut dyn Progress,
+) -> Result<(TestFrfs, ModalEstimate), LscfError> {
     let test = TestFrfs::gather(files)?;
-    let mut e = test.estimate(fmin_hz, fmax_hz, &StabilityOptions::default())?;
+    let mut e =
+        test.estimate_with_progress(fmin_hz, fmax_hz, &StabilityOptions::default(), progress)?;
     if let Some(n) = count {
         e.keep_strongest(n);
     }

@@ -29,21 +29,26 @@ pub mod modes;
 pub mod paper;
 pub mod point;
 mod sensitivity;
+mod shape_sensitivity;
 pub mod unbalance;
 pub use sensitivity::RootGuess;
+pub use shape_sensitivity::ShapeSensitivity;
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;
 pub use campbell::{
-    campbell, Campbell, CampbellLine, CampbellOptions, CriticalSpeed, RAD_S_PER_RPM,
+    campbell, critical_speeds, Campbell, CampbellLine, CampbellOptions, CriticalSpeed,
+    RAD_S_PER_RPM,
 };
 pub use damped::DampedRoot;
 pub use error::ModelError;
-pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl};
+pub use exact::{ExactSolver, NaturalFrequencies, SearchLimit, Whirl, MAX_MODE_COUNT};
 pub use material::Material;
 pub use modes::{ModeShape, ShapePoint};
 pub use paper::{Indicators, PaperMatrix};
-pub use point::{Carrier, RotorPoint, RotorPointSyntax};
+pub use point::{
+    end_tolerance_m, Carrier, RotorPoint, RotorPointSyntax, END_TOLERANCE_M, END_TOLERANCE_MAX_M,
+};
 pub use rotor::{Body, Contact, ContactZone, Rotor, RotorParts, Sleeve, Station};
 pub use section::{BeamProperties, Section, Theory};
 pub use spec::{

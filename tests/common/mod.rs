@@ -3,6 +3,14 @@ pub mod random;
 use rotormodal::model::{ExactSolver, Rotor, SearchLimit};
 use std::path::PathBuf;
 
+/// The exciter's four identified unknowns (paper Table 5), as dotted paths.
+pub const EXCITER_FREE: [&str; 4] = [
+    "materials.armature.youngs_modulus",
+    "materials.armature.density",
+    "sleeves.armature.contact.k_w",
+    "sleeves.armature.contact.k_theta",
+];
+
 pub fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
@@ -215,6 +223,19 @@ pub fn add_noise(x: &mut [f64], db: Option<f64>, gauss: &mut impl FnMut() -> f64
         let s = peak * 10f64.powf(-db / 20.0);
         x.iter_mut().for_each(|v| *v += s * gauss());
     }
+}
+
+/// The text of `recordings/{folder}/test.toml` with its recordings and rotor file as absolute
+/// paths, so that a copy written anywhere runs.
+pub fn shipped_campaign_text(folder: &str) -> String {
+    let rec = repo(&format!("recordings/{folder}"));
+    std::fs::read_to_string(rec.join("test.toml"))
+        .expect("shipped campaign")
+        .replace(
+            "\"../../models/",
+            &format!("\"{}/", repo("models").display()),
+        )
+        .replace("file = \"", &format!("file = \"{}/", rec.display()))
 }
 pub mod complex;
 pub mod roving;
