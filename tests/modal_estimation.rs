@@ -96,8 +96,26 @@ fn frfs_with_40_db_noise_give_every_mode_within_the_field_s_tolerances() {
     }
 }
 
+/// RMS of what a cubic in iω leaves of `h` over the lines `k` (a background without a
+/// resonance): the estimator-independent check of the 901 Hz mode.
+fn cubic_background_rms(f: &[f64], h: &[Complex64], k: std::ops::Range<usize>) -> f64 {
+    let s: Vec<Complex64> = k.clone().map(|i| Complex64::new(0.0, f[i] / 1e3)).collect();
+    let a = nalgebra::DMatrix::from_fn(k.len(), 4, |r, c| s[r].powi(c as i32));
+    let b = nalgebra::DVector::from_iterator(k.len(), k.clone().map(|i| h[i]));
+    let svd = a.clone().svd(true, true);
+    let x = svd.solve(&b, 1e-12).unwrap();
+    ((&b - &a * &x).norm_squared() / k.len() as f64).sqrt()
+}
+
+/// The pyuff FRFs (a free-free beam, hammer roving over three points, one accelerometer) hold
+/// the beam's six bending modes and, at point 3 only, a seventh resonance at 901 Hz on the
+/// skirt of the 958 Hz mode: a circle in the Nyquist plane over 900-902 Hz (Re H from −0.43
+/// to −0.69, Im to −0.23 against a line-to-line scatter of 0.01), no |H| peak (the peak
+/// picker misses it), likely a torsional or in-plane mode excited off the beam's axis. It is
+/// checked here without the estimator: a cubic background over 880-924 Hz leaves 5× more at
+/// point 3 than at points 1 and 2.
 #[test]
-fn the_pyuff_measured_frfs_give_six_stable_modes_with_shapes_over_the_three_points() {
+fn the_pyuff_measured_frfs_give_the_six_bending_modes_and_the_weak_one_at_point_3() {
     let Some(p) = common::realworld("ladisk-pyuff-measured-frf-uff58/measurement.uff") else {
         return;
     };
@@ -108,17 +126,33 @@ fn the_pyuff_measured_frfs_give_six_stable_modes_with_shapes_over_the_three_poin
     )
     .unwrap();
     let test = TestFrfs::gather(&files).unwrap();
+    let f = &test.frequencies_hz;
+    let at = |i: usize| {
+        let k = f.partition_point(|x| *x < 880.0);
+        cubic_background_rms(f, &test.frfs[i], k..k + 45)
+    };
+    let (r1, r2, r3) = (at(0), at(1), at(2));
+    assert!(r3 > 5.0 * r1.max(r2), "background rms {r1} {r2} {r3}");
     let e = test
         .estimate(Some(20.0), Some(990.0), &StabilityOptions::default())
         .unwrap();
     let found: Vec<f64> = e.modes.iter().map(|m| m.frequency_hz).collect();
-    assert_eq!(found.len(), 6, "six modes, no spurious one: {found:?}");
-    for (g, target) in found.iter().zip([51.5, 142.2, 278.7, 460.4, 687.2, 958.5]) {
+    assert_eq!(found.len(), 7, "seven modes, no spurious one: {found:?}");
+    for (g, target) in found
+        .iter()
+        .zip([51.5, 142.2, 278.7, 460.4, 687.2, 901.0, 958.5])
+    {
         assert!((g - target).abs() < 1.0, "{target} Hz found at {g}");
     }
     for m in &e.modes {
-        // Lightly damped bending modes of a beam are real: MPC near 1 at all three points.
+        // Lightly damped modes of a beam are real: MPC near 1 at all three points.
         assert!(m.mpc > 0.98, "{:.1} Hz: MPC {}", m.frequency_hz, m.mpc);
         assert_eq!(m.shape.len(), 3, "a component at each of the three points");
     }
+    let weak = &e.modes[5].shape;
+    let norm = |c: &rotormodal::modal::ShapeComponent| c.re.hypot(c.im);
+    assert!(
+        norm(&weak[2]) > 0.99 && norm(&weak[0]).max(norm(&weak[1])) < 0.2,
+        "901 Hz: seen at point 3 only ({weak:?})"
+    );
 }
