@@ -9,6 +9,7 @@
 //! are in dB below each channel's peak (as `synth --noise-db`), drawn per channel.
 mod common;
 use num_complex::Complex64;
+use rayon::prelude::*;
 use rotormodal::modal::{analyze_inputs, mac, ModalEstimate, StabilityOptions, TestFrfs};
 use rotormodal::signal::analysis::ChainOptions;
 use rotormodal::signal::io::{recording_from_arrays, ForceChannel, Input, ReadOptions};
@@ -163,9 +164,13 @@ fn check(name: &str, c: &Case, f_tol: f64, z_tol: f64, mac_min: f64) {
 fn check_rate(name: &str, c: &Case, f_tol: f64, z_tol: f64, mac_min: f64, min_clean: usize) {
     let mut rows = Vec::new();
     let mut failures = Vec::new();
-    for &n in SEEDS {
-        let seed = common::seed(n);
-        let e = estimate(c, seed);
+    // The seeds are independent: estimated in parallel (the estimator's sub-bands share the
+    // pool), checked in order.
+    let estimates: Vec<(u64, ModalEstimate)> = SEEDS
+        .par_iter()
+        .map(|&n| (common::seed(n), estimate(c, common::seed(n))))
+        .collect();
+    for (seed, e) in estimates {
         let inside = c
             .modes
             .iter()
@@ -480,9 +485,11 @@ fn honest_about_the_pair(near: &[rotormodal::modal::EstimatedMode]) -> Option<bo
 /// (resolved, merged honestly, wrong) over the seeds, with each wrong seed's modes.
 fn pair_outcomes(zeta: f64) -> (usize, usize, Vec<String>) {
     let (mut resolved, mut merged, mut wrong) = (0, 0, Vec::new());
-    for &n in SEEDS {
-        let seed = common::seed(n);
-        let near = modes_near_the_pair(zeta, seed);
+    let near: Vec<(u64, Vec<rotormodal::modal::EstimatedMode>)> = SEEDS
+        .par_iter()
+        .map(|&n| (common::seed(n), modes_near_the_pair(zeta, common::seed(n))))
+        .collect();
+    for (seed, near) in near {
         match honest_about_the_pair(&near) {
             Some(true) => resolved += 1,
             Some(false) => merged += 1,

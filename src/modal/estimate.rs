@@ -6,7 +6,7 @@ use super::bands::sub_band_modes;
 use super::lscf::LscfError;
 use super::lsfd::{fit, ModeShapeEstimate};
 use super::refine::refine;
-use super::screen::{line_spacing, screen, MIN_PEAK_TO_MISFIT};
+use super::screen::{evidence, line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
 use crate::progress::{watch, Counter, Progress};
@@ -196,10 +196,12 @@ impl TestFrfs {
             let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
             let poles = refine(f, refs, &clustered, lo, hi)?.poles;
             let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
+            let warranted = evidence(f, refs, &poles, (lo, hi), &left, self.added_decay_rate)?;
             let keep: Vec<bool> = screen(&shapes, line_spacing(f), self.added_decay_rate)
                 .into_iter()
                 .zip(&shapes)
-                .map(|(k, s)| k && inside_band(s.pole, lo, hi))
+                .zip(warranted)
+                .map(|((k, s), w)| k && w && inside_band(s.pole, lo, hi))
                 .collect();
             if keep.iter().all(|k| *k) {
                 return Ok((selected, shapes, left));
@@ -272,7 +274,7 @@ impl TestFrfs {
             .filter(|m| {
                 kept.iter().all(|k| {
                     (k.pole.frequency_hz - m.pole.frequency_hz).abs()
-                        > 2.0 * o.cluster_gap_hz(&k.pole, &m.pole)
+                        > o.cluster_gap_hz(&k.pole, &m.pole)
                 })
             })
             .collect();

@@ -1,7 +1,12 @@
 //! Which fitted poles are modes of the structure: the physical and statistical checks after
 //! the joint fit.
 
-use super::lsfd::ModeShapeEstimate;
+use super::lscf::{LscfError, Pole};
+use super::lsfd::{band_lines, fit, ModeShapeEstimate};
+use num_complex::Complex64;
+use rustfft::FftPlanner;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+use std::f64::consts::{LN_2, PI};
 
 /// A selected pole whose peak stands less than this far out of the local misfit of the
 /// model is dropped ([`ModeShapeEstimate::peak_to_misfit`](super::lsfd::ModeShapeEstimate)).
@@ -69,6 +74,138 @@ pub(crate) fn screen(shapes: &[ModeShapeEstimate], df_hz: f64, added_decay_rate:
                 && own < MAX_DAMPING
                 && (s.shape.len() < 3 || s.mpc >= MIN_MPC)
                 && !shadowed
+        })
+        .collect()
+}
+
+/// Tail probability of the evidence test ([`evidence`]) over the whole band: a pole fitted
+/// to noise alone passes with this probability at most, wherever in the band it sits.
+pub const EVIDENCE_FALSE_ALARM: f64 = 0.01;
+
+/// Lines on either side of a line over which the noise floor is taken ([`evidence`]).
+const NOISE_HALF_WIDTH_LINES: usize = 20;
+
+/// Whether each of `poles` is warranted by the data: the extra-sum-of-squares test of the
+/// LSFD fit with and without it. Dropping pole r changes FRF j's model by d_j(k) at line k
+/// (the fit is least squares: its misfit grows by |d|²). Against the noise variance s²_j(k)
+/// of that FRF near that line (the median of |misfit|² over ±[`NOISE_HALF_WIDTH_LINES`]
+/// lines of the fit with every pole, / ln 2: a complex Gaussian's |e|² is exponential, and
+/// the median ignores the few lines a mode's model error dominates), χ²_j = Σ 2|d|²/s² / κ_j
+/// is χ² with 2 × FRFs + 2 degrees of freedom (the residues and the pole) summed over the
+/// FRFs, where the pole fits noise alone. κ_j = vᴴCv / vᴴv (v = d/s) is what the lines'
+/// noise correlation adds: the response window e^{−at} over the record T = 1/Δf correlates
+/// the noise of lines m apart by c(m) = 2a / (2a + i2πmΔf) (0.69 a line apart for a window
+/// ending at 5 %), and a pole whose bandwidth is the window's fits that correlated noise as
+/// if it were a resonance (κ 3-5). It is kept where that tail is below
+/// [`EVIDENCE_FALSE_ALARM`] over the band's lines (Bonferroni: the sweep chose where the
+/// pole sits among them). `misfit` is what the fit with every pole leaves;
+/// `added_decay_rate` is a, 1/s.
+///
+/// # Errors
+/// As [`fit`](super::lsfd::fit).
+pub(crate) fn evidence(
+    frequencies_hz: &[f64],
+    frfs: &[&[Complex64]],
+    poles: &[Pole],
+    (lo, hi): (f64, f64),
+    misfit: &[Vec<Complex64>],
+    added_decay_rate: f64,
+) -> Result<Vec<bool>, LscfError> {
+    let lines = band_lines(frequencies_hz, lo, hi);
+    let floor: Vec<Vec<f64>> = frfs
+        .iter()
+        .zip(misfit)
+        .map(|(h, m)| noise_floor(&lines, h, m))
+        .collect();
+    let dof = (2 * frfs.len() + 2) as f64;
+    let tail = EVIDENCE_FALSE_ALARM / lines.len().max(1) as f64;
+    let threshold = ChiSquared::new(dof).map_or(f64::INFINITY, |d| d.inverse_cdf(1.0 - tail));
+    let correlation = line_correlation(added_decay_rate, line_spacing(frequencies_hz), lines.len());
+    (0..poles.len())
+        .map(|r| {
+            let others: Vec<Pole> = (0..poles.len())
+                .filter(|&q| q != r)
+                .map(|q| poles[q])
+                .collect();
+            let (_, without) = fit(frequencies_hz, frfs, &others, lo, hi)?;
+            let chi2: f64 = (0..frfs.len())
+                .map(|j| {
+                    let v: Vec<Complex64> = lines
+                        .iter()
+                        .zip(&floor[j])
+                        .map(|(&k, s2)| (without[j][k] - misfit[j][k]) / s2.sqrt())
+                        .collect();
+                    let white: f64 = v.iter().map(|x| x.norm_sqr()).sum();
+                    2.0 * white / correlated_share(&v, &correlation).max(1.0)
+                })
+                .sum();
+            if std::env::var_os("ROTORMODAL_DEBUG_EVIDENCE").is_some() {
+                eprintln!(
+                    "evidence {:.3} Hz ζ {:.5}: χ² {chi2:.1} threshold {threshold:.1}",
+                    poles[r].frequency_hz, poles[r].damping_ratio
+                );
+            }
+            Ok(chi2 >= threshold)
+        })
+        .collect()
+}
+
+/// c(m) for m = 0 … n − 1 ([`evidence`]): the correlation of the noise of lines m apart
+/// after a window e^{−at} over the record 1/Δf.
+fn line_correlation(a: f64, df_hz: f64, n: usize) -> Vec<Complex64> {
+    (0..n)
+        .map(|m| {
+            if a > 0.0 {
+                2.0 * a / Complex64::new(2.0 * a, 2.0 * PI * m as f64 * df_hz)
+            } else {
+                Complex64::new(if m == 0 { 1.0 } else { 0.0 }, 0.0)
+            }
+        })
+        .collect()
+}
+
+/// vᴴCv / vᴴv for the Toeplitz C of `c` (C_kl = c(k − l), c(−m) = c(m)*): Σ_m c(m) ρ(m)
+/// with ρ the autocorrelation Σ_l v*_{l+m} v_l, by FFT.
+fn correlated_share(v: &[Complex64], c: &[Complex64]) -> f64 {
+    let n = v.len();
+    let size = (2 * n).next_power_of_two();
+    let mut planner = FftPlanner::<f64>::new();
+    let mut x = vec![Complex64::new(0.0, 0.0); size];
+    x[..n].copy_from_slice(v);
+    planner.plan_fft_forward(size).process(&mut x);
+    x.iter_mut().for_each(|z| *z = Complex64::new(z.norm_sqr(), 0.0));
+    planner.plan_fft_inverse(size).process(&mut x);
+    // x[m] / size = Σ_l v_{l+m} v*_l, so ρ(m) is its conjugate; x[size − m] gives ρ(−m).
+    let rho = |m: usize| x[m].conj() / size as f64;
+    let zero = rho(0).re;
+    if zero <= 0.0 {
+        return 1.0;
+    }
+    let mut q = c[0].re * zero;
+    for m in 1..n.min(c.len()) {
+        // c(m) ρ(m) + c(−m) ρ(−m) = 2 Re(c(m) ρ(m)), ρ(−m) = ρ(m)*.
+        q += 2.0 * (c[m] * rho(m)).re;
+    }
+    q / zero
+}
+
+/// The noise variance E|e|² of an FRF near each of `lines`: the median of the misfit's |e|²
+/// over ±[`NOISE_HALF_WIDTH_LINES`] lines, / ln 2, floored at (10⁻⁶ |H|)² there (below that
+/// is rounding).
+fn noise_floor(lines: &[usize], h: &[Complex64], m: &[Complex64]) -> Vec<f64> {
+    let n = lines.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (
+                i.saturating_sub(NOISE_HALF_WIDTH_LINES),
+                (i + NOISE_HALF_WIDTH_LINES + 1).min(n),
+            );
+            let mut e: Vec<f64> = lines[a..b].iter().map(|&k| m[k].norm_sqr()).collect();
+            e.sort_by(f64::total_cmp);
+            let data = lines[a..b].iter().map(|&k| h[k].norm_sqr()).sum::<f64>() / (b - a) as f64;
+            (e[e.len() / 2] / LN_2)
+                .max(1e-12 * data)
+                .max(f64::MIN_POSITIVE)
         })
         .collect()
 }
