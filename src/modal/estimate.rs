@@ -274,7 +274,7 @@ impl TestFrfs {
             .filter(|m| {
                 kept.iter().all(|k| {
                     (k.pole.frequency_hz - m.pole.frequency_hz).abs()
-                        > o.cluster_gap_hz(&k.pole, &m.pole)
+                        > 2.0 * o.cluster_gap_hz(&k.pole, &m.pole)
                 })
             })
             .collect();

@@ -139,12 +139,6 @@ pub(crate) fn evidence(
                     2.0 * white / correlated_share(&v, &correlation).max(1.0)
                 })
                 .sum();
-            if std::env::var_os("ROTORMODAL_DEBUG_EVIDENCE").is_some() {
-                eprintln!(
-                    "evidence {:.3} Hz ζ {:.5}: χ² {chi2:.1} threshold {threshold:.1}",
-                    poles[r].frequency_hz, poles[r].damping_ratio
-                );
-            }
             Ok(chi2 >= threshold)
         })
         .collect()
@@ -173,7 +167,8 @@ fn correlated_share(v: &[Complex64], c: &[Complex64]) -> f64 {
     let mut x = vec![Complex64::new(0.0, 0.0); size];
     x[..n].copy_from_slice(v);
     planner.plan_fft_forward(size).process(&mut x);
-    x.iter_mut().for_each(|z| *z = Complex64::new(z.norm_sqr(), 0.0));
+    x.iter_mut()
+        .for_each(|z| *z = Complex64::new(z.norm_sqr(), 0.0));
     planner.plan_fft_inverse(size).process(&mut x);
     // x[m] / size = Σ_l v_{l+m} v*_l, so ρ(m) is its conjugate; x[size − m] gives ρ(−m).
     let rho = |m: usize| x[m].conj() / size as f64;
