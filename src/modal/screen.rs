@@ -78,8 +78,9 @@ pub(crate) fn screen(shapes: &[ModeShapeEstimate], df_hz: f64, added_decay_rate:
         .collect()
 }
 
-/// Tail probability of the evidence test ([`evidence`]) over the whole band: a pole fitted
-/// to noise alone passes with this probability at most, wherever in the band it sits.
+/// Tail probability of the evidence test (the screen's extra-sum-of-squares test of each pole
+/// against the noise floor) over the whole band: a pole fitted to noise alone passes with this
+/// probability at most, wherever in the band it sits.
 pub const EVIDENCE_FALSE_ALARM: f64 = 0.01;
 
 /// Lines on either side of a line over which the noise floor is taken ([`evidence`]).
@@ -177,9 +178,9 @@ fn correlated_share(v: &[Complex64], c: &[Complex64]) -> f64 {
         return 1.0;
     }
     let mut q = c[0].re * zero;
-    for m in 1..n.min(c.len()) {
+    for (m, cm) in c.iter().enumerate().take(n).skip(1) {
         // c(m) ρ(m) + c(−m) ρ(−m) = 2 Re(c(m) ρ(m)), ρ(−m) = ρ(m)*.
-        q += 2.0 * (c[m] * rho(m)).re;
+        q += 2.0 * (cm * rho(m)).re;
     }
     q / zero
 }
