@@ -525,7 +525,8 @@ fn two_modes_a_sixth_of_their_bandwidth_apart_are_one_mode_whose_spread_covers_b
 fn two_modes_half_their_bandwidth_apart_are_two_modes_each_within_twice_its_spread() {
     // ζ 0.3 %: bandwidths of 1.8 Hz, twice the spacing, and a clustering gap of 0.45 Hz.
     // Measured over seeds 1–10: resolved in 7; in 3 a wrong answer (twice a spurious third
-    // mode between the two, once one mode with too small a spread). That is the estimator's
+    // mode between the two, once one mode with too small a spread); with the evidence screen
+    // (session 10) resolved in 10 (offset 7: 7, wrong 1; offset 1000: 9, wrong 1). That is the estimator's
     // limit today, not a pass: the rule asserts it does not get worse (resolved in at least
     // 6, wrong in at most 3; P(Bin(10, 0.7) ≥ 6) = 0.85, so a fresh seed offset may fail it).
     let (resolved, _, wrong) = pair_outcomes(0.003);
