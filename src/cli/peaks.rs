@@ -157,7 +157,7 @@ fn estimate(
                 }
                 rotormodal::report::uff::write_uff(p, &content)?;
             }
-            for w in &e.set_aside.warnings {
+            for w in e.warnings.iter().chain(&e.set_aside.warnings) {
                 super::paint::warn(format_args!("{w}"));
             }
             if e.modes.is_empty() {

@@ -6,7 +6,7 @@ use super::bands::sub_band_modes;
 use super::lscf::LscfError;
 use super::lsfd::{fit, ModeShapeEstimate};
 use super::refine::refine;
-use super::screen::{line_spacing, screen, MIN_PEAK_TO_MISFIT};
+use super::screen::{evidence, line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
 use crate::progress::{watch, Counter, Progress};
@@ -14,6 +14,20 @@ use num_complex::Complex64;
 
 /// Highest order of the second sweep, over the misfit.
 const SECOND_SWEEP_MAX_ORDER: usize = 40;
+
+/// The band fitted extends past each edge of the band asked for by this fraction of the
+/// edge's frequency (and at least [`EDGE_MARGIN_LINES`] lines), where the FRFs have lines: a
+/// mode is kept only where its resonance f (1 ± 2ζ) lies inside the band fitted
+/// (`inside_band`), so a mode just inside an asked edge with ζ up to 5 % is fitted with
+/// its whole resonance, and its skirt is not left to residual terms and spurious poles.
+pub const EDGE_MARGIN: f64 = 0.1;
+
+/// At least this many lines of margin past an asked edge.
+pub const EDGE_MARGIN_LINES: f64 = 20.0;
+
+/// An FRF resynthesised from the modes with an error over the band above this, %, gets a
+/// warning naming the band, and the band's modes are flagged: its residual is not noise.
+pub const RESYNTHESIS_WARNING_PCT: f64 = 20.0;
 
 /// One component of an estimated mode shape.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -55,13 +69,22 @@ pub struct EstimatedMode {
     pub peak_to_misfit: f64,
     /// The shape over the test's FRFs: largest component 1, its phase 0.
     pub shape: Vec<ShapeComponent>,
+    /// Set where the modal model does not resynthesise the band's FRFs
+    /// ([`RESYNTHESIS_WARNING_PCT`]): the mode may be wrong.
+    pub doubtful: bool,
 }
 
 /// The estimator's result for a test.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ModalEstimate {
-    /// The band fitted, Hz.
+    /// The band asked for (its modes are these), Hz.
     pub band_hz: (f64, f64),
+    /// The band fitted, Hz: the one asked for widened by [`EDGE_MARGIN`] where the FRFs
+    /// have lines.
+    pub fitted_band_hz: (f64, f64),
+    /// What the user must be told: a band whose resynthesis error exceeds
+    /// [`RESYNTHESIS_WARNING_PCT`].
+    pub warnings: Vec<String>,
     /// The selected modes, ascending.
     pub modes: Vec<EstimatedMode>,
     /// Every pole of every order, for a stabilization diagram or one's own selection.
@@ -176,10 +199,12 @@ impl TestFrfs {
             let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
             let poles = refine(f, refs, &clustered, lo, hi)?.poles;
             let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
+            let warranted = evidence(f, refs, &poles, (lo, hi), &left, self.added_decay_rate)?;
             let keep: Vec<bool> = screen(&shapes, line_spacing(f), self.added_decay_rate)
                 .into_iter()
                 .zip(&shapes)
-                .map(|(k, s)| k && inside_band(s.pole, lo, hi))
+                .zip(warranted)
+                .map(|((k, s), w)| k && w && inside_band(s.pole, lo, hi))
                 .collect();
             if keep.iter().all(|k| *k) {
                 return Ok((selected, shapes, left));
@@ -225,14 +250,18 @@ impl TestFrfs {
     fn sweep_fit_and_sweep_again(
         &self,
         refs: &[&[Complex64]],
-        lo: f64,
-        hi: f64,
+        asked: (f64, f64),
+        (lo, hi): (f64, f64),
         o: &StabilityOptions,
         progress: &mut dyn Progress,
     ) -> Result<Swept, LscfError> {
         let f = &self.frequencies_hz;
+        let o = &StabilityOptions {
+            line_spacing_hz: line_spacing(f),
+            ..o.clone()
+        };
         progress.stage("modal estimation: poles over the model orders");
-        let (mut diagram, mut selected) = self.sweep(refs, (lo, hi), o, progress)?;
+        let (mut diagram, mut selected) = self.sweep(refs, asked, (lo, hi), o, progress)?;
         selected.retain(|m| inside_band(m.pole, lo, hi));
         progress.stage("modal estimation: refining the modes and fitting their shapes");
         let (kept, shapes, left) = self.fit_and_screen(refs, selected, lo, hi)?;
@@ -241,14 +270,14 @@ impl TestFrfs {
         let mut second = o.clone();
         second.orders.retain(|n| *n <= SECOND_SWEEP_MAX_ORDER);
         progress.stage("modal estimation: poles of what the modes leave");
-        let (extra_diagram, mut extra) = self.sweep(&rest, (lo, hi), &second, progress)?;
+        let (extra_diagram, mut extra) = self.sweep(&rest, asked, (lo, hi), &second, progress)?;
         extra.retain(|m| inside_band(m.pole, lo, hi));
         let mut new: Vec<SelectedMode> = extra
             .into_iter()
             .filter(|m| {
                 kept.iter().all(|k| {
                     (k.pole.frequency_hz - m.pole.frequency_hz).abs()
-                        > 2.0 * o.cluster_gap * m.pole.frequency_hz
+                        > 2.0 * o.cluster_gap_hz(&k.pole, &m.pole)
                 })
             })
             .collect();
@@ -281,18 +310,42 @@ impl TestFrfs {
         Ok((diagram, kept, shapes, left))
     }
 
+    /// The band asked for, [fmin_hz, fmax_hz] within the FRFs' lines (default: the first line
+    /// above 0 to the band top), and the band fitted: widened by [`EDGE_MARGIN`] (at least
+    /// [`EDGE_MARGIN_LINES`]) within the first line and the band top.
+    fn bands(&self, fmin_hz: Option<f64>, fmax_hz: Option<f64>) -> (f64, f64, f64, f64) {
+        let first = self
+            .frequencies_hz
+            .iter()
+            .copied()
+            .find(|f| *f > 0.0)
+            .unwrap_or(0.0);
+        let lo = fmin_hz.unwrap_or(first).max(first);
+        let hi = fmax_hz
+            .unwrap_or(self.band_top_hz)
+            .min(self.band_top_hz.max(lo));
+        let df = line_spacing(&self.frequencies_hz);
+        let margin = |f: f64| (EDGE_MARGIN * f).max(EDGE_MARGIN_LINES * df);
+        let (fit_lo, fit_hi) = (
+            (lo - margin(lo)).max(first),
+            (hi + margin(hi)).min(self.band_top_hz.max(hi)),
+        );
+        (lo, hi, fit_lo, fit_hi)
+    }
+
     /// [`sub_band_modes`] with the model orders solved counted to `progress` ("orders").
     fn sweep(
         &self,
         refs: &[&[Complex64]],
-        band: (f64, f64),
+        asked: (f64, f64),
+        fitted: (f64, f64),
         o: &StabilityOptions,
         progress: &mut dyn Progress,
     ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
         let (done, total) = (Counter::default(), Counter::default());
         let f = &self.frequencies_hz;
         watch(
-            || sub_band_modes(f, refs, &self.rows, band, o, (&done, &total)),
+            || sub_band_modes(f, refs, &self.rows, asked, fitted, o, (&done, &total)),
             || {
                 if total.get() > 0 {
                     progress.advance(done.get(), total.get(), "orders");
@@ -328,19 +381,10 @@ impl TestFrfs {
         o: &StabilityOptions,
         progress: &mut dyn Progress,
     ) -> Result<ModalEstimate, LscfError> {
-        let first = self
-            .frequencies_hz
-            .iter()
-            .copied()
-            .find(|f| *f > 0.0)
-            .unwrap_or(0.0);
-        let lo = fmin_hz.unwrap_or(first).max(first);
-        let hi = fmax_hz
-            .unwrap_or(self.band_top_hz)
-            .min(self.band_top_hz.max(lo));
+        let (lo, hi, fit_lo, fit_hi) = self.bands(fmin_hz, fmax_hz);
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(|h| h.as_slice()).collect();
         let (diagram, selected, shapes, misfit) =
-            self.sweep_fit_and_sweep_again(&refs, lo, hi, o, progress)?;
+            self.sweep_fit_and_sweep_again(&refs, (lo, hi), (fit_lo, fit_hi), o, progress)?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
@@ -350,10 +394,13 @@ impl TestFrfs {
             let w = true_l.norm();
             (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
         };
+        let warnings = resynthesis_warnings(&fit, lo, hi);
+        let doubtful = !warnings.is_empty();
         let modes = selected
             .iter()
             .zip(shapes)
             .map(|(m, s)| (m, corrected(s.pole), s))
+            .filter(|(_, (f, _), _)| *f >= lo && *f <= hi)
             .map(|(m, (frequency_hz, damping_ratio), s)| EstimatedMode {
                 frequency_hz,
                 damping_ratio,
@@ -376,10 +423,13 @@ impl TestFrfs {
                         residue_im: r.im,
                     })
                     .collect(),
+                doubtful,
             })
             .collect();
         Ok(ModalEstimate {
             band_hz: (lo, hi),
+            fitted_band_hz: (fit_lo, fit_hi),
+            warnings,
             modes,
             diagram,
             response_only: self.response_only,
@@ -388,6 +438,20 @@ impl TestFrfs {
             set_aside: Default::default(),
         })
     }
+}
+
+/// A warning for each FRF that the modes of [lo, hi] resynthesise with an error over
+/// [`RESYNTHESIS_WARNING_PCT`], naming the band.
+fn resynthesis_warnings(fit: &[FrfFit], lo: f64, hi: f64) -> Vec<String> {
+    fit.iter()
+        .filter(|x| x.error_pct > RESYNTHESIS_WARNING_PCT)
+        .map(|x| {
+            format!(
+                "the modes of {lo:.1} to {hi:.1} Hz resynthesise {} {} with a {:.0} % error (over {RESYNTHESIS_WARNING_PCT:.0} %): modes may be missing or wrong there",
+                x.recording, x.channel, x.error_pct
+            )
+        })
+        .collect()
 }
 
 /// The estimator on a test's analysed recordings, as `peaks` runs it: their FRFs gathered

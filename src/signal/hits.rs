@@ -85,6 +85,98 @@ fn median(v: &[f64]) -> f64 {
 /// an unclipped decaying response reaches its peak once or twice (beating modes).
 const FLAT_TOP_VISITS: usize = 4;
 
+/// Whether the hit record `x` of a channel is clipped, with the evidence. Where the file
+/// states the converter's full scale (integer WAV), two samples at it are a clip, and the
+/// record's own maximum never is (a beating response 5 % below full scale comes back near
+/// its first peak in beat after beat). An amplifier overloaded before the converter leaves
+/// no sample at full scale but a flat top ([`flat_top`]), looked for in either case.
+fn clipping(x: &[f64], full_scale: Option<f64>) -> Option<String> {
+    if let Some(f) = full_scale {
+        let at = x.iter().filter(|v| v.abs() >= 0.999 * f).count();
+        if at >= 2 {
+            return Some(format!("{at} samples at full scale"));
+        }
+    }
+    flat_top(x)
+}
+
+/// A flat top: a clipped decaying response holds its extreme in cycle after cycle, where an
+/// unclipped one reaches near it a few times (beats, light damping). Visits: runs of samples
+/// within a band 2δ of the extreme, δ = 3σ (σ the noise, robustly, from the record's last
+/// third; at most 3 % of the extreme, where that third still rings), a new visit only after
+/// leaving by more than 4δ, so the noise on a clipped top (whose level sits some σ below the
+/// record's noisy extreme) neither leaves the band nor splits a visit. At least
+/// [`FLAT_TOP_VISITS`] visits to either sign's extreme, and flat: a sinusoid stays within a band b of its peak A for a
+/// fraction √(2b/A)/π of its period, a top clipped at c A for acos(c)/π; the median visit,
+/// first to last sample in the band, must last twice the sinusoid's share of the shortest
+/// time between visits (about one period of what reaches the top). Without noise (δ = 0)
+/// a visit is a run of samples at exactly the extreme, which an unclipped record reaches once.
+fn flat_top(x: &[f64]) -> Option<String> {
+    let (mx, mn) = x
+        .iter()
+        .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
+            (a.max(*v), b.min(*v))
+        });
+    let ext = if mx.abs() >= mn.abs() { mx } else { mn };
+    if ext == 0.0 || !ext.is_finite() {
+        return None;
+    }
+    let tail = &x[x.len() * 2 / 3..];
+    let mid = median(tail);
+    let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
+    let delta = (3.0 * 1.4826 * median(&dev)).min(0.03 * ext.abs());
+    let band = 2.0 * delta;
+    // Both signs: a converter or an amplifier clips both, and the noise picks the side of the
+    // record's extreme.
+    let (mut count, mut share) = (0, Vec::new());
+    for level in [ext, -ext] {
+        let v = visits(x, level, band);
+        count += v.len();
+        // The shortest time between visits is about one period of what reaches the top.
+        let Some(period) = v.windows(2).map(|w| w[1].0 - w[0].0).min() else {
+            continue;
+        };
+        share.extend(
+            v.iter()
+                .map(|(a, b)| (b - a + 1) as f64 / period.max(1) as f64),
+        );
+    }
+    if count < FLAT_TOP_VISITS || share.is_empty() {
+        return None;
+    }
+    share.sort_by(f64::total_cmp);
+    let held = share[share.len() / 2];
+    let sine = (2.0 * band / ext.abs()).sqrt() / std::f64::consts::PI;
+    (held >= 2.0 * sine).then(|| {
+        format!(
+            "a flat top: {count} separate visits within {band:.2e} of its extremes ±{:.4e}, each held for {:.0} % of a period (a sinusoid's peak {:.0} %)",
+            ext.abs(),
+            100.0 * held,
+            100.0 * sine
+        )
+    })
+}
+
+/// The visits of `x` to `level`: (first, last) sample of each run within `band` of it, a new
+/// run only after leaving by more than twice the band.
+fn visits(x: &[f64], level: f64, band: f64) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    let mut inside = false;
+    for (i, v) in x.iter().enumerate() {
+        let d = (*v - level).abs();
+        if d <= band {
+            match out.last_mut() {
+                Some(last) if inside => last.1 = i,
+                _ => out.push((i, i)),
+            }
+            inside = true;
+        } else if d > 2.0 * band {
+            inside = false;
+        }
+    }
+    out
+}
+
 /// Trigger, pulse and double-hit levels stay this many noise deviations above the baseline.
 const NOISE_MULTIPLE: f64 = 6.0;
 
@@ -264,54 +356,7 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         }
         for c in rec.channels.iter().filter(|c| c.role != Role::Ignored) {
             let x = &c.samples[s..end];
-            let (mx, mn) = x
-                .iter()
-                .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), v| {
-                    (a.max(*v), b.min(*v))
-                });
-            // Known full scale (integer WAV): two samples at it. Otherwise a flat top: a
-            // clipped decaying response holds its extreme in cycle after cycle, so many
-            // samples sit within the noise of it, where an unclipped one reaches its peak
-            // once (the noise σ from the record's last third, which the record length leaves
-            // mostly to the noise; the test needs 3σ under 3 % of the peak to tell a top from
-            // noise).
-            let (clipped, detail) = match c.full_scale {
-                Some(f) if x.iter().filter(|v| v.abs() >= 0.999 * f).count() >= 2 => (
-                    true,
-                    format!(
-                        "{} samples at full scale",
-                        x.iter().filter(|v| v.abs() >= 0.999 * f).count()
-                    ),
-                ),
-                _ => {
-                    let ext = if mx.abs() >= mn.abs() { mx } else { mn };
-                    let tail = &x[x.len() * 2 / 3..];
-                    let mid = median(tail);
-                    let dev: Vec<f64> = tail.iter().map(|v| (v - mid).abs()).collect();
-                    let sigma = 1.4826 * median(&dev);
-                    let step = c.full_scale.map_or(0.0, |f| f / 32768.0);
-                    let delta = (3.0 * sigma).max(step);
-                    // Visits to the top: runs of samples within δ of the extreme, a new one
-                    // only after leaving by more than 2δ (noise does not split a visit).
-                    let (mut visits, mut inside) = (0usize, false);
-                    for v in x {
-                        let d = (*v - ext).abs();
-                        if !inside && d <= delta {
-                            visits += 1;
-                            inside = true;
-                        } else if inside && d > 2.0 * delta {
-                            inside = false;
-                        }
-                    }
-                    (
-                        ext != 0.0 && delta <= 0.03 * ext.abs() && visits >= FLAT_TOP_VISITS,
-                        format!(
-                            "a flat top: {visits} separate visits within {delta:.2e} of its extreme {ext:.4e}"
-                        ),
-                    )
-                }
-            };
-            if clipped {
+            if let Some(detail) = clipping(x, c.full_scale) {
                 h.warnings.push(format!(
                     "hit {}: channel `{}` clipped ({detail})",
                     h.number, c.name

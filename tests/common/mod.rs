@@ -238,3 +238,5 @@ pub fn shipped_campaign_text(folder: &str) -> String {
         )
         .replace("file = \"", &format!("file = \"{}/", rec.display()))
 }
+pub mod complex;
+pub mod roving;
