@@ -39,3 +39,32 @@ fn a_list_longer_than_the_recordings_response_channels_is_warned_about() {
         "{out}"
     );
 }
+
+#[test]
+fn one_recording_listed_for_two_hits_is_refused_naming_both_entries() {
+    // The FRFs are keyed by their recording: listed for hits A and B, one file used to lose
+    // point B from Table 2 and the shapes without a word.
+    let dir = tempfile::tempdir().unwrap();
+    let text = common::shipped_campaign_text("exciter");
+    let first = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("file = "))
+        .unwrap()
+        .to_string();
+    let second = text
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("file = "))
+        .nth(1)
+        .unwrap()
+        .to_string();
+    let text = text.replacen(&second, &first, 1);
+    let p = dir.path().join("test.toml");
+    std::fs::write(&p, text).unwrap();
+    let (code, _, err) = common::cli(&["run", p.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("recordings[1].file: expected each recording once")
+            && err.contains("(it is recordings[0] already)"),
+        "{err}"
+    );
+}

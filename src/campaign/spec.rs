@@ -374,7 +374,23 @@ impl CampaignSpec {
     /// Each recording's hit and response points: named in `[points]` (where it has any), a
     /// response list neither empty nor naming a point twice.
     fn check_recordings(&self, p: &str) -> Result<(), CampaignError> {
+        // The FRFs are keyed by their recording: one file listed for two hits would silently
+        // lose one of its points.
+        fn same_file(a: &str) -> Vec<std::path::Component<'_>> {
+            Path::new(a)
+                .components()
+                .filter(|c| !matches!(c, std::path::Component::CurDir))
+                .collect()
+        }
         for (i, r) in self.recordings.iter().enumerate() {
+            if let Some(k) =
+                (0..i).find(|&k| same_file(&self.recordings[k].file) == same_file(&r.file))
+            {
+                return Err(CampaignError::Invalid {
+                    path: p.to_string(),
+                    message: format!("recordings[{i}].file: expected each recording once, found \"{}\" again (it is recordings[{k}] already)", r.file),
+                });
+            }
             if matches!(&r.response, Responses::Each(e) if e.is_empty()) {
                 return Err(CampaignError::Invalid {
                 path: p.to_string(),

@@ -40,12 +40,23 @@ impl SetAside {
 /// modes into `e.set_aside`. `files` are the recordings `test` was gathered from.
 pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
     let mut out = SetAside::default();
-    let backgrounds: Vec<_> = files.iter().filter_map(|f| f.background.as_ref()).collect();
     let timed = files
         .iter()
         .filter(|f| matches!(f.data, ChainData::Spectra(_)))
         .count();
-    if backgrounds.len() < timed {
+    // Without a force channel the hits are found on the response, and the stretch before
+    // the first one found may still ring from an earlier hit the record began after (the
+    // real ARTS cantilever's does): it is no evidence of what is there without a hit.
+    let backgrounds: Vec<_> = if test.response_only {
+        Vec::new()
+    } else {
+        files.iter().filter_map(|f| f.background.as_ref()).collect()
+    };
+    if test.response_only && timed > 0 {
+        out.notes.push(
+            "response-only recordings: the stretch before the first hit found may ring from an earlier hit, so lines, noise and suspension modes are not screened".to_string(),
+        );
+    } else if backgrounds.len() < timed {
         out.notes.push(format!(
             "{} of {timed} recording(s) have no quiet stretch of {} s before their first hit: their lines and noise are not screened",
             timed - backgrounds.len(),

@@ -7,7 +7,7 @@
 //! The rule, for want of positions (the estimator knows no rotor): the modes below the first
 //! gap of at least [`SUSPENSION_GAP`] in frequency between neighbouring modes, where at most
 //! [`MAX_SUSPENSION_MODES`] (a rigid body's six) lie below it. A free-free beam's first two
-//! flexible modes are 2.8 apart, a rotor's with disks a little more: a gap of 4 is not theirs.
+//! flexible modes are 2.8 apart, a rotor's with disks a little more: a gap of 8 is not theirs, nor a cantilever's 6.27.
 //! Peaks the peak picker finds below the first flexible mode over that gap (in any of its
 //! sources) are suspension modes too (a bounce of a few lines' bandwidth is often too
 //! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
@@ -18,8 +18,12 @@ use super::estimate::EstimatedMode;
 use crate::signal::analysis::MeasuredModes;
 use crate::signal::background::Background;
 
-/// Suspension modes lie at least this factor below the first flexible mode.
-pub const SUSPENSION_GAP: f64 = 4.0;
+/// Suspension modes lie at least this factor below the first flexible mode. Not less than 8:
+/// a clamped-free beam's first two modes are (4.694/1.875)² = 6.27 apart, so a smaller gap
+/// takes a cantilever's (or a shaft clamped in a fixture's) first bending mode for a bounce;
+/// 8 still takes the suspension modes engineers accept (a tenth of the first flexible mode,
+/// [`RATIO_WARNING`], and a little above, which is warned about).
+pub const SUSPENSION_GAP: f64 = 8.0;
 
 /// At most this many suspension modes (a rigid body's degrees of freedom).
 pub const MAX_SUSPENSION_MODES: usize = 6;
