@@ -85,3 +85,29 @@ fn a_bounce_at_1_6_hz_is_a_suspension_mode_not_a_flexible_one() {
 fn a_suspension_mode_above_a_tenth_of_the_first_flexible_mode_is_warned_about() {
     check(12.0, true);
 }
+
+#[test]
+fn a_mode_a_cantilevers_ratio_below_the_next_is_flexible_not_a_suspension_mode() {
+    // A clamped-free beam's first two modes are (4.694/1.875)² = 6.27 apart: a first mode at
+    // 103.1/6.27 = 16.4 Hz, hit and quiet before the hit, stays in the modes (a gap rule of 4
+    // took it for a bounce).
+    let mut modes: Vec<Mode> = vec![(16.44, 0.01, [1.0, 0.7, 0.4])];
+    modes.extend_from_slice(BASE);
+    for n in 1..=3 {
+        let seed = common::seed(n);
+        let (_, e) = estimate_with(
+            &modes,
+            &[2],
+            &Added::default(),
+            seed,
+            &ChainOptions::default(),
+        );
+        let list = listed(&e);
+        assert!(every_mode_found(&e, &modes, 1e-3), "seed {seed}: {list:?}");
+        assert!(
+            e.set_aside.suspension_modes.is_empty(),
+            "seed {seed}: {:?}",
+            e.set_aside.suspension_modes
+        );
+    }
+}

@@ -64,3 +64,44 @@ def test_pyuff_reads_the_campaigns_modes_points_and_units(tmp_path, binary):
     for m in modes:
         assert abs(m["modal_damp_vis"] - 0.008) / 0.008 < 0.005, m["modal_damp_vis"]
         assert list(m["node_nums"]) == [1, 2, 3]
+
+
+@pytest.mark.parametrize("spacing", ["even", "uneven"])
+def test_rotormodal_reads_the_complex_frfs_pyuff_writes_as_binary_58b(tmp_path, spacing):
+    # pyuff writes a 58b's byte count as points x 8 for complex ordinates too (half their
+    # length) and ignores it on reading; rotormodal reads the length from record 7 where the
+    # count's does not end at the dataset's closing -1. An FRF of one mode at 100 Hz, ζ 1 %.
+    f = np.linspace(1.0, 400.0, 800)
+    w, wn = 2 * np.pi * f, 2 * np.pi * 100.0
+    h = -(w**2) / (wn**2 - w**2 + 2j * 0.01 * wn * w)
+    data = pyuff.prepare_58(
+        binary=1,
+        func_type=4,
+        rsp_node=1,
+        rsp_dir=1,
+        ref_node=1,
+        ref_dir=1,
+        abscissa_spacing=1 if spacing == "even" else 0,
+        data=h,
+        x=f,
+        ordinate_axis_units_lab="m/s^2",
+        orddenom_axis_units_lab="N",
+        abscissa_axis_units_lab="Hz",
+        abscissa_spec_data_type=18,
+        ordinate_spec_data_type=12,
+        orddenom_spec_data_type=13,
+        rsp_ent_name="acc",
+        ref_ent_name="hammer",
+        id1="pyuff binary FRF",
+    )
+    path = tmp_path / "frf.uff"
+    pyuff.UFF(str(path)).write_sets([data], mode="add")
+    run = subprocess.run(
+        [BIN, "peaks", str(path), "--fmax", "400", "--format", "json", "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    assert run.returncode == 0, run.stderr
+    modes = json.loads(run.stdout)["modes"]
+    assert len(modes) == 1, modes
+    assert abs(modes[0]["frequency_hz"] - 100.0) < 0.05, modes

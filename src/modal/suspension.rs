@@ -25,6 +25,12 @@ use crate::signal::background::Background;
 /// [`RATIO_WARNING`], and a little above, which is warned about).
 pub const SUSPENSION_GAP: f64 = 8.0;
 
+/// Modes below the first gap of this factor are examined for a background: one that the
+/// quiet stretch before the hit already shows is the floor's, not the rotor's (a gap of 4
+/// is not a free-free beam's first two flexible modes', 2.8 apart). Of the others, only those
+/// [`SUSPENSION_GAP`] below the first flexible mode are suspension modes.
+pub const BACKGROUND_GAP: f64 = 4.0;
+
 /// At most this many suspension modes (a rigid body's degrees of freedom).
 pub const MAX_SUSPENSION_MODES: usize = 6;
 
@@ -67,7 +73,7 @@ pub fn first_flexible_hz(modes: &[EstimatedMode]) -> Option<f64> {
 /// How many of the ascending `modes` are suspension modes (see the module's rule).
 pub fn suspension_count(frequencies_hz: &[f64]) -> usize {
     (1..frequencies_hz.len().min(MAX_SUSPENSION_MODES + 1))
-        .find(|&k| frequencies_hz[k] >= SUSPENSION_GAP * frequencies_hz[k - 1])
+        .find(|&k| frequencies_hz[k] >= BACKGROUND_GAP * frequencies_hz[k - 1])
         .unwrap_or(0)
 }
 
@@ -85,10 +91,31 @@ pub(crate) fn split(
     backgrounds: &[&Background],
     there_before: &mut Vec<EstimatedMode>,
 ) -> Vec<SuspensionMode> {
-    let Some(first) = first_flexible_hz(modes) else {
+    let Some(gap_top) = first_flexible_hz(modes) else {
         return Vec::new();
     };
-    let n = modes.iter().take_while(|m| m.frequency_hz < first).count();
+    let n = modes
+        .iter()
+        .take_while(|m| m.frequency_hz < gap_top)
+        .count();
+    // A mode below the gap that was there before the hit is the background's, not the
+    // rotor's: it is returned apart. Of the rest, those less than SUSPENSION_GAP below the
+    // first flexible mode are flexible (a cantilever's first): they go back.
+    let (before, below): (Vec<EstimatedMode>, Vec<EstimatedMode>) = modes
+        .drain(..n)
+        .partition(|m| there_before_the_hit(backgrounds, m.frequency_hz));
+    *there_before = before;
+    // From the top down: a candidate less than SUSPENSION_GAP below the first flexible mode
+    // is flexible and becomes the first; the first that is not leaves all below it apart.
+    let mut below = below;
+    let mut first = gap_top;
+    let mut k = below.len();
+    while k > 0 && below[k - 1].frequency_hz * SUSPENSION_GAP > first {
+        k -= 1;
+        first = below[k].frequency_hz;
+    }
+    let flexible = below.split_off(k);
+    modes.splice(0..0, flexible);
     let mode = |frequency_hz: f64, damping_ratio: Option<f64>, source| SuspensionMode {
         frequency_hz,
         damping_ratio,
@@ -96,12 +123,6 @@ pub(crate) fn split(
         first_flexible_hz: first,
         source,
     };
-    // A mode below the gap that was there before the hit is the background's, not the
-    // rotor's: it is returned apart.
-    let (before, below): (Vec<EstimatedMode>, Vec<EstimatedMode>) = modes
-        .drain(..n)
-        .partition(|m| there_before_the_hit(backgrounds, m.frequency_hz));
-    *there_before = before;
     let mut out: Vec<SuspensionMode> = below
         .iter()
         .map(|m| {

@@ -109,7 +109,13 @@ fn binary_block(
             ))
         }
     };
-    let n = usize::try_from(n_bytes).unwrap_or(0);
+    let n = data_bytes(
+        bytes,
+        p,
+        usize::try_from(n_bytes).unwrap_or(0),
+        &record7,
+        width,
+    );
     let data = bytes.get(p..p + n).ok_or_else(|| {
         SignalError::line(
             name,
@@ -137,4 +143,43 @@ fn binary_block(
         next += 1;
     }
     Ok(((p, values), next, ascii_lines as usize))
+}
+
+/// The data's length in bytes: the type line's count, unless record 7's points and spacing
+/// give another length that the file's closing `-1` follows and the count's does not. pyuff's
+/// writer gives points × 8 for complex ordinates too (half their length), and its reader
+/// ignores the count; Testlab's count is right, and kept.
+fn data_bytes(bytes: &[u8], p: usize, stated: usize, record7: &str, width: usize) -> usize {
+    let ends_there = |n: usize| {
+        let Some(rest) = p.checked_add(n).and_then(|e| bytes.get(e..)) else {
+            return false;
+        };
+        let start = rest
+            .iter()
+            .position(|b| !matches!(b, b' ' | b'\n' | b'\r'))
+            .unwrap_or(rest.len());
+        rest[start..].starts_with(b"-1")
+    };
+    if ends_there(stated) {
+        return stated;
+    }
+    let f: Vec<i64> = record7
+        .split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect();
+    let (Some(&ord), Some(&points), Some(&even)) = (f.first(), f.get(1), f.get(2)) else {
+        return stated;
+    };
+    let per_point = match (matches!(ord, 5 | 6), even == 1) {
+        (false, true) => 1,
+        (true, true) | (false, false) => 2,
+        (true, false) => 3,
+    };
+    let expected = usize::try_from(points)
+        .ok()
+        .and_then(|n| n.checked_mul(per_point * width));
+    match expected {
+        Some(n) if ends_there(n) => n,
+        _ => stated,
+    }
 }
