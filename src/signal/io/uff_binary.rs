@@ -126,16 +126,7 @@ fn binary_block(
             ),
         )
     })?;
-    let little = order != 2;
-    let values = data
-        .chunks_exact(width)
-        .map(|c| match (width, little) {
-            (4, true) => f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
-            (4, false) => f64::from(f32::from_be_bytes([c[0], c[1], c[2], c[3]])),
-            (_, true) => f64::from_le_bytes(c.try_into().unwrap_or([0; 8])),
-            (_, false) => f64::from_be_bytes(c.try_into().unwrap_or([0; 8])),
-        })
-        .collect();
+    let values = decode(data, width, order != 2);
     // The closing `-1` follows the data directly (pyuff) or after a line break (Testlab):
     // resume at the next line start so either is read.
     let mut next = p + n;
@@ -182,4 +173,16 @@ fn data_bytes(bytes: &[u8], p: usize, stated: usize, record7: &str, width: usize
         Some(n) if ends_there(n) => n,
         _ => stated,
     }
+}
+
+/// The raw floats of a 58b block, `width` 4 or 8 bytes, little or big endian.
+fn decode(data: &[u8], width: usize, little: bool) -> Vec<f64> {
+    data.chunks_exact(width)
+        .map(|c| match (width, little) {
+            (4, true) => f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
+            (4, false) => f64::from(f32::from_be_bytes([c[0], c[1], c[2], c[3]])),
+            (_, true) => f64::from_le_bytes(c.try_into().unwrap_or([0; 8])),
+            (_, false) => f64::from_be_bytes(c.try_into().unwrap_or([0; 8])),
+        })
+        .collect()
 }
