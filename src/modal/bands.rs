@@ -38,6 +38,12 @@ pub(crate) fn sub_band_modes(
     o: &StabilityOptions,
     orders: (&Counter, &Counter),
 ) -> Result<(Vec<StablePole>, Vec<SelectedMode>), LscfError> {
+    // The margins past the asked edges are for its edge modes' skirts: a band asked for that
+    // holds too few lines is refused as it was before the margins (it gave no mode, silently).
+    let asked = frequencies_hz
+        .iter()
+        .filter(|f| (lo..=hi).contains(*f))
+        .count();
     let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
         .ceil()
         .max(1.0) as usize;
@@ -92,7 +98,7 @@ pub(crate) fn sub_band_modes(
         diagram.extend(d);
         modes.extend(m);
     }
-    if fitted == 0 {
+    if fitted == 0 || asked < MIN_BAND_LINES {
         return Err(LscfError::Data(format!(
             "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band ({} / {}) or lengthen the records",
             crate::setting::Setting::Fmin,
