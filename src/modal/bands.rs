@@ -44,6 +44,9 @@ pub(crate) fn sub_band_modes(
         .iter()
         .filter(|f| (lo..=hi).contains(*f))
         .count();
+    if asked < MIN_BAND_LINES {
+        return Err(too_few_lines(lo, hi));
+    }
     let count = ((hi / lo.max(f64::MIN_POSITIVE)).ln() / MAX_BAND_RATIO.ln())
         .ceil()
         .max(1.0) as usize;
@@ -98,12 +101,8 @@ pub(crate) fn sub_band_modes(
         diagram.extend(d);
         modes.extend(m);
     }
-    if fitted == 0 || asked < MIN_BAND_LINES {
-        return Err(LscfError::Data(format!(
-            "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band ({} / {}) or lengthen the records",
-            crate::setting::Setting::Fmin,
-            crate::setting::Setting::Fmax
-        )));
+    if fitted == 0 {
+        return Err(too_few_lines(lo, hi));
     }
     modes.sort_by(|a, b| a.pole.frequency_hz.total_cmp(&b.pole.frequency_hz));
     Ok((diagram, modes))
@@ -132,4 +131,13 @@ fn inner_edges(
         edges.push(low);
     }
     edges
+}
+
+/// The refusal of a band [lo, hi] that holds too few lines to fit, naming the flags.
+fn too_few_lines(lo: f64, hi: f64) -> LscfError {
+    LscfError::Data(format!(
+        "the band {lo:.2} to {hi:.2} Hz holds too few lines to fit (at least {MIN_BAND_LINES} needed); widen the band ({} / {}) or lengthen the records",
+        crate::setting::Setting::Fmin,
+        crate::setting::Setting::Fmax
+    ))
 }
