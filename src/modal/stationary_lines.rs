@@ -121,10 +121,35 @@ pub(crate) fn is_stationary(e: &LineEvidence, damping_ratio: f64) -> bool {
         && damping_ratio.abs() < MAX_LINE_DAMPING
 }
 
+/// The mains frequencies, Hz: a group of lines whose own fundamental is a multiple of one
+/// of them (and not of the other) is mains hum, its fundamental that frequency. Hum is the
+/// stationary line a hammer test meets most; where only its 9th harmonic rises above the
+/// floor, "540 Hz, order 1" would hide what it is.
+pub const MAINS_HZ: [f64; 2] = [50.0, 60.0];
+
 /// Each line's fundamental and order: the largest f₀ (a line's frequency over 1 to
 /// [`MAX_HARMONIC_ORDER`]) with the most lines on its multiples (within
-/// [`HARMONIC_TOLERANCE`]), those lines taken, and again for the rest.
+/// [`HARMONIC_TOLERANCE`]), those lines taken, and again for the rest; a group's f₀ then
+/// replaced by the one mains frequency ([`MAINS_HZ`]) it is a multiple of, where exactly one
+/// is (300 Hz, a multiple of both, stays itself: which mains it is cannot be told).
 pub fn fundamentals(frequencies_hz: &[f64]) -> Vec<(f64, usize)> {
+    let mut out = groups(frequencies_hz);
+    let multiple = |f0: f64, f: f64| {
+        let n = (f / f0).round();
+        n >= 1.0 && n <= MAX_HARMONIC_ORDER as f64 && (f - n * f0).abs() <= HARMONIC_TOLERANCE * f
+    };
+    for (k, &f) in frequencies_hz.iter().enumerate() {
+        let f0 = out[k].0;
+        let mains: Vec<f64> = MAINS_HZ.into_iter().filter(|&m| multiple(m, f0)).collect();
+        if let [m] = mains[..] {
+            out[k] = (m, (f / m).round() as usize);
+        }
+    }
+    out
+}
+
+/// [`fundamentals`]' grouping, before the mains frequencies are considered.
+fn groups(frequencies_hz: &[f64]) -> Vec<(f64, usize)> {
     let mut out = vec![(0.0, 0); frequencies_hz.len()];
     let mut left: Vec<usize> = (0..frequencies_hz.len()).collect();
     let on = |f0: f64, f: f64| {
@@ -228,5 +253,24 @@ mod tests {
                 assert_eq!(*n, (f[i] / 50.0f64).round() as usize);
             }
         }
+    }
+
+    #[test]
+    fn a_lone_line_on_a_multiple_of_one_mains_frequency_gets_that_mains() {
+        let got = fundamentals(&[540.02, 1000.3, 300.0, 37.3]);
+        assert_eq!(got[0].1, 9);
+        assert!((got[0].0 - 60.0).abs() < 1e-12);
+        assert_eq!(got[1].1, 20);
+        assert!((got[1].0 - 50.0).abs() < 1e-12);
+        // 300 Hz is the 6th of 50 and the 5th of 60: left itself.
+        assert_eq!(got[2], (300.0, 1));
+        assert_eq!(got[3], (37.3, 1));
+    }
+
+    #[test]
+    fn two_lines_on_even_multiples_of_fifty_are_mains_not_a_hundred() {
+        let got = fundamentals(&[100.0, 200.02]);
+        assert_eq!(got[0], (50.0, 2));
+        assert_eq!(got[1], (50.0, 4));
     }
 }
