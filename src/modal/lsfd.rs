@@ -72,9 +72,13 @@ pub(crate) fn band_lines(frequencies_hz: &[f64], fmin_hz: f64, fmax_hz: f64) -> 
 }
 
 /// The real design matrix of the LSFD fit (rows: real then imaginary parts at each line;
-/// columns: Re and Im of each residue, of L and of U), its columns scaled to unit norm (the
+/// columns: Re and Im of each residue, of L, of U and of V), its columns scaled to unit norm (the
 /// residual terms and the residues differ by many decades), and the scales.
-fn design(frequencies_hz: &[f64], lines: &[usize], poles: &[Pole]) -> (DMatrix<f64>, Vec<f64>) {
+pub(crate) fn design(
+    frequencies_hz: &[f64],
+    lines: &[usize],
+    poles: &[Pole],
+) -> (DMatrix<f64>, Vec<f64>) {
     let unknowns = 2 * poles.len() + RESIDUAL_TERMS;
     let lambdas: Vec<Complex64> = poles.iter().map(|p| p.lambda()).collect();
     let s: Vec<Complex64> = lines
@@ -99,6 +103,19 @@ fn design(frequencies_hz: &[f64], lines: &[usize], poles: &[Pole]) -> (DMatrix<f
         a.column_mut(c).unscale_mut(*s);
     }
     (a, scale)
+}
+
+/// An FRF's values at `lines`, stacked as the design's rows are: real parts, then imaginary.
+pub(crate) fn stacked(h: &[Complex64], lines: &[usize]) -> DVector<f64> {
+    let n = lines.len();
+    DVector::from_fn(2 * n, |row, _| {
+        let v = h[lines[row % n]];
+        if row < n {
+            v.re
+        } else {
+            v.im
+        }
+    })
 }
 
 /// Residues of `poles` in every FRF over [fmin_hz, fmax_hz], and the shapes they make.
@@ -148,14 +165,7 @@ pub fn fit(
     let mut standout = vec![0.0f64; nm];
     let mut left = Vec::with_capacity(frfs.len());
     for h in frfs {
-        let b = DVector::from_fn(2 * n, |row, _| {
-            let v = h[lines[row % n]];
-            if row < n {
-                v.re
-            } else {
-                v.im
-            }
-        });
+        let b = stacked(h, &lines);
         let x = svd
             .solve(&b, 1e-12)
             .map_err(|e| LscfError::Numerical(format!("LSFD: {e}")))?;

@@ -11,6 +11,7 @@ mod bands;
 pub mod estimate;
 pub mod excitation_screen;
 pub mod frf_matrix;
+mod leave_one_out;
 pub mod lscf;
 pub mod lsfd;
 mod quiet;

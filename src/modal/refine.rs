@@ -12,7 +12,7 @@
 //! [`residues`]: super::lsfd::residues
 
 use super::lscf::{LscfError, Pole};
-use super::lsfd::{band_lines, design_basis, RESIDUAL_TERMS};
+use super::lsfd::{band_lines, design_basis, stacked, RESIDUAL_TERMS};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -40,20 +40,6 @@ struct Projection {
     residuals: Vec<DVector<f64>>,
     /// Linear parameters in the unscaled basis, per FRF.
     linear: Vec<DVector<f64>>,
-}
-
-fn stack(v: &[Complex64]) -> DVector<f64> {
-    let n = v.len();
-    DVector::from_fn(
-        2 * n,
-        |row, _| {
-            if row < n {
-                v[row].re
-            } else {
-                v[row - n].im
-            }
-        },
-    )
 }
 
 fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Option<Projection> {
@@ -84,7 +70,7 @@ fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Opt
     let mut residuals = Vec::with_capacity(data.len());
     let mut linear = Vec::with_capacity(data.len());
     for b in data {
-        let qtb = q.transpose() * b;
+        let qtb = q.tr_mul(b);
         let mut x = r.solve_upper_triangular(&qtb)?;
         for (i, sc) in scale.iter().enumerate() {
             x[i] /= sc;
@@ -114,57 +100,53 @@ fn cost(p: &Projection, weights: &[f64]) -> f64 {
         .sum()
 }
 
-/// Kaufman's Jacobian of the weighted, stacked residuals in θ = (σ_r, ω_r) per mode
-/// (λ_r = −σ_r + iω_r): column k is −P⊥ (∂A/∂θ_k) x_o per FRF o.
-fn jacobian(
+/// The Gauss–Newton normal equations JᵀJ and Jᵀr of the weighted, stacked residuals r in
+/// θ = (σ_r, ω_r) per mode (λ_r = −σ_r + iω_r), with Kaufman's Jacobian: FRF o's block is
+/// −√w_o P⊥ (∂A/∂θ) x_o. ∂A/∂θ x_o = D T_o, D the stacked a² + b² and i(a² − b²) of each
+/// mode (a = 1/(s − λ), b = 1/(s − λ*)) and T_o 2 × 2 blocks of x_o's residue, so
+/// JᵀJ = Σ_o w_o T_oᵀ (P⊥D)ᵀ(P⊥D) T_o and Jᵀr = −Σ_o w_o T_oᵀ (P⊥D)ᵀ r_o: one projection of
+/// D for all FRFs, where projecting each FRF's columns costs FRFs times as much.
+fn normal_equations(
     s: &[Complex64],
     lambdas: &[Complex64],
     proj: &Projection,
     weights: &[f64],
-) -> DMatrix<f64> {
+) -> (DMatrix<f64>, DVector<f64>) {
     let n = s.len();
-    let frfs = proj.linear.len();
-    let mut j = DMatrix::<f64>::zeros(2 * n * frfs, 2 * lambdas.len());
+    let nm = lambdas.len();
     let i = Complex64::new(0.0, 1.0);
+    let mut d = DMatrix::<f64>::zeros(2 * n, 2 * nm);
     for (r, l) in lambdas.iter().enumerate() {
-        // a = 1/(s − λ), b = 1/(s − λ*); columns a + b and i(a − b) carry Re R and Im R.
-        let sq: Vec<(Complex64, Complex64)> = s
-            .iter()
-            .map(|sk| {
-                let a = 1.0 / (sk - l);
-                let b = 1.0 / (sk - l.conj());
-                (a * a, b * b)
-            })
-            .collect();
-        for (o, x) in proj.linear.iter().enumerate() {
-            let (xr, xi) = (x[2 * r], x[2 * r + 1]);
-            let w = weights[o].sqrt();
-            for (k, deriv) in [
-                // ∂/∂σ: dλ = −1, dλ* = −1.
-                |a2: Complex64, b2: Complex64, xr: f64, xi: f64, i: Complex64| {
-                    -(a2 + b2) * xr - i * (a2 - b2) * xi
-                },
-                // ∂/∂ω: dλ = i, dλ* = −i.
-                |a2: Complex64, b2: Complex64, xr: f64, xi: f64, i: Complex64| {
-                    i * (a2 - b2) * xr - (a2 + b2) * xi
-                },
-            ]
-            .iter()
-            .enumerate()
-            {
-                let v: Vec<Complex64> = sq
-                    .iter()
-                    .map(|(a2, b2)| deriv(*a2, *b2, xr, xi, i))
-                    .collect();
-                let v = stack(&v);
-                let perp = &v - &proj.q * (proj.q.transpose() * &v);
-                let col = 2 * r + k;
-                j.view_mut((2 * n * o, col), (2 * n, 1))
-                    .copy_from(&(-perp * w));
-            }
+        for (k, sk) in s.iter().enumerate() {
+            let a = 1.0 / (sk - l);
+            let b = 1.0 / (sk - l.conj());
+            let (a2, b2) = (a * a, b * b);
+            let (u, v) = (a2 + b2, i * (a2 - b2));
+            d[(k, 2 * r)] = u.re;
+            d[(k + n, 2 * r)] = u.im;
+            d[(k, 2 * r + 1)] = v.re;
+            d[(k + n, 2 * r + 1)] = v.im;
         }
     }
-    j
+    let perp = &d - &proj.q * proj.q.tr_mul(&d);
+    let gram = perp.tr_mul(&perp);
+    let mut jtj = DMatrix::<f64>::zeros(2 * nm, 2 * nm);
+    let mut g = DVector::<f64>::zeros(2 * nm);
+    for ((x, res), w) in proj.linear.iter().zip(&proj.residuals).zip(weights) {
+        // ∂/∂σ (dλ = dλ* = −1): −(a² + b²) Re R − i(a² − b²) Im R;
+        // ∂/∂ω (dλ = i, dλ* = −i): i(a² − b²) Re R − (a² + b²) Im R.
+        let mut t = DMatrix::<f64>::zeros(2 * nm, 2 * nm);
+        for r in 0..nm {
+            let (xr, xi) = (x[2 * r], x[2 * r + 1]);
+            t[(2 * r, 2 * r)] = -xr;
+            t[(2 * r + 1, 2 * r)] = -xi;
+            t[(2 * r, 2 * r + 1)] = -xi;
+            t[(2 * r + 1, 2 * r + 1)] = xr;
+        }
+        jtj += (t.tr_mul(&gram) * &t) * *w;
+        g -= t.tr_mul(&perp.tr_mul(res)) * *w;
+    }
+    (jtj, g)
 }
 
 /// Refines `poles` on the FRFs' lines in [fmin_hz, fmax_hz] (the band [`residues`] uses).
@@ -205,7 +187,7 @@ pub fn refine(
         .collect();
     let data: Vec<DVector<f64>> = frfs
         .iter()
-        .map(|h| stack(&lines.iter().map(|&k| h[k]).collect::<Vec<_>>()))
+        .map(|h| stacked(h, &lines))
         .collect();
     let theta: Vec<f64> = poles
         .iter()
@@ -294,16 +276,7 @@ impl Problem<'_> {
         let mut iterations = 0;
         while iterations < MAX_ITERATIONS {
             iterations += 1;
-            let jac = jacobian(self.s, &lambdas_of(&theta), &proj, self.weights);
-            let res = DVector::from_iterator(
-                jac.nrows(),
-                proj.residuals
-                    .iter()
-                    .zip(self.weights)
-                    .flat_map(|(r, w)| r.iter().map(move |v| v * w.sqrt())),
-            );
-            let jtj = jac.transpose() * &jac;
-            let g = jac.transpose() * &res;
+            let (jtj, g) = normal_equations(self.s, &lambdas_of(&theta), &proj, self.weights);
             let mut improved = false;
             for _ in 0..12 {
                 let mut m = jtj.clone();

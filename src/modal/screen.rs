@@ -2,7 +2,8 @@
 //! the joint fit.
 
 use super::lscf::{LscfError, Pole};
-use super::lsfd::{band_lines, fit, ModeShapeEstimate};
+use super::leave_one_out::LeaveOneOut;
+use super::lsfd::ModeShapeEstimate;
 use num_complex::Complex64;
 use rustfft::FftPlanner;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -100,7 +101,8 @@ const NOISE_HALF_WIDTH_LINES: usize = 20;
 /// if it were a resonance (κ 3-5). It is kept where that tail is below
 /// [`EVIDENCE_FALSE_ALARM`] over the band's lines (Bonferroni: the sweep chose where the
 /// pole sits among them). `misfit` is what the fit with every pole leaves;
-/// `added_decay_rate` is a, 1/s.
+/// `added_decay_rate` is a, 1/s. Each pole is dropped from one factorisation of the fit
+/// with all of them (`leave_one_out`), not by a refit.
 ///
 /// # Errors
 /// As [`fit`](super::lsfd::fit).
@@ -112,32 +114,29 @@ pub(crate) fn evidence(
     misfit: &[Vec<Complex64>],
     added_decay_rate: f64,
 ) -> Result<Vec<bool>, LscfError> {
-    let lines = band_lines(frequencies_hz, lo, hi);
+    let drop_one = LeaveOneOut::new(frequencies_hz, frfs, poles, (lo, hi));
+    let lines = drop_one.lines();
     let floor: Vec<Vec<f64>> = frfs
         .iter()
         .zip(misfit)
-        .map(|(h, m)| noise_floor(&lines, h, m))
+        .map(|(h, m)| noise_floor(lines, h, m))
         .collect();
     let dof = (2 * frfs.len() + 2) as f64;
     let tail = EVIDENCE_FALSE_ALARM / lines.len().max(1) as f64;
     let threshold = ChiSquared::new(dof).map_or(f64::INFINITY, |d| d.inverse_cdf(1.0 - tail));
     let correlation = line_correlation(added_decay_rate, line_spacing(frequencies_hz), lines.len());
+    let mut share = CorrelatedShare::new(lines.len());
     (0..poles.len())
         .map(|r| {
-            let others: Vec<Pole> = (0..poles.len())
-                .filter(|&q| q != r)
-                .map(|q| poles[q])
-                .collect();
-            let (_, without) = fit(frequencies_hz, frfs, &others, lo, hi)?;
-            let chi2: f64 = (0..frfs.len())
-                .map(|j| {
-                    let v: Vec<Complex64> = lines
-                        .iter()
-                        .zip(&floor[j])
-                        .map(|(&k, s2)| (without[j][k] - misfit[j][k]) / s2.sqrt())
-                        .collect();
+            let change = drop_one.change(r, misfit)?;
+            let chi2: f64 = change
+                .iter()
+                .zip(&floor)
+                .map(|(d, floor)| {
+                    let v: Vec<Complex64> =
+                        d.iter().zip(floor).map(|(d, s2)| d / s2.sqrt()).collect();
                     let white: f64 = v.iter().map(|x| x.norm_sqr()).sum();
-                    2.0 * white / correlated_share(&v, &correlation).max(1.0)
+                    2.0 * white / share.of(&v, &correlation).max(1.0)
                 })
                 .sum();
             Ok(chi2 >= threshold)
@@ -160,29 +159,48 @@ fn line_correlation(a: f64, df_hz: f64, n: usize) -> Vec<Complex64> {
 }
 
 /// vᴴCv / vᴴv for the Toeplitz C of `c` (C_kl = c(k − l), c(−m) = c(m)*): Σ_m c(m) ρ(m)
-/// with ρ the autocorrelation Σ_l v*_{l+m} v_l, by FFT.
-fn correlated_share(v: &[Complex64], c: &[Complex64]) -> f64 {
-    let n = v.len();
-    let size = (2 * n).next_power_of_two();
-    let mut planner = FftPlanner::<f64>::new();
-    let mut x = vec![Complex64::new(0.0, 0.0); size];
-    x[..n].copy_from_slice(v);
-    planner.plan_fft_forward(size).process(&mut x);
-    x.iter_mut()
-        .for_each(|z| *z = Complex64::new(z.norm_sqr(), 0.0));
-    planner.plan_fft_inverse(size).process(&mut x);
-    // x[m] / size = Σ_l v_{l+m} v*_l, so ρ(m) is its conjugate; x[size − m] gives ρ(−m).
-    let rho = |m: usize| x[m].conj() / size as f64;
-    let zero = rho(0).re;
-    if zero <= 0.0 {
-        return 1.0;
+/// with ρ the autocorrelation Σ_l v*_{l+m} v_l, by FFT (planned once for vectors of one
+/// length).
+struct CorrelatedShare {
+    forward: std::sync::Arc<dyn rustfft::Fft<f64>>,
+    inverse: std::sync::Arc<dyn rustfft::Fft<f64>>,
+    size: usize,
+}
+
+impl CorrelatedShare {
+    /// For vectors of `n` values.
+    fn new(n: usize) -> Self {
+        let size = (2 * n).next_power_of_two();
+        let mut planner = FftPlanner::<f64>::new();
+        CorrelatedShare {
+            forward: planner.plan_fft_forward(size),
+            inverse: planner.plan_fft_inverse(size),
+            size,
+        }
     }
-    let mut q = c[0].re * zero;
-    for (m, cm) in c.iter().enumerate().take(n).skip(1) {
-        // c(m) ρ(m) + c(−m) ρ(−m) = 2 Re(c(m) ρ(m)), ρ(−m) = ρ(m)*.
-        q += 2.0 * (cm * rho(m)).re;
+
+    /// vᴴCv / vᴴv.
+    fn of(&mut self, v: &[Complex64], c: &[Complex64]) -> f64 {
+        let (n, size) = (v.len(), self.size);
+        let mut x = vec![Complex64::new(0.0, 0.0); size];
+        x[..n].copy_from_slice(v);
+        self.forward.process(&mut x);
+        x.iter_mut()
+            .for_each(|z| *z = Complex64::new(z.norm_sqr(), 0.0));
+        self.inverse.process(&mut x);
+        // x[m] / size = Σ_l v_{l+m} v*_l, so ρ(m) is its conjugate; x[size − m] gives ρ(−m).
+        let rho = |m: usize| x[m].conj() / size as f64;
+        let zero = rho(0).re;
+        if zero <= 0.0 {
+            return 1.0;
+        }
+        let mut q = c[0].re * zero;
+        for (m, cm) in c.iter().enumerate().take(n).skip(1) {
+            // c(m) ρ(m) + c(−m) ρ(−m) = 2 Re(c(m) ρ(m)), ρ(−m) = ρ(m)*.
+            q += 2.0 * (cm * rho(m)).re;
+        }
+        q / zero
     }
-    q / zero
 }
 
 /// The noise variance E|e|² of an FRF near each of `lines`: the median of the misfit's |e|²
