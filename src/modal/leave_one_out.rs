@@ -49,10 +49,7 @@ impl<'a> LeaveOneOut<'a> {
                     return None;
                 }
                 let q = qr.q();
-                let y = frfs
-                    .iter()
-                    .map(|h| q.tr_mul(&stacked(h, &lines)))
-                    .collect();
+                let y = frfs.iter().map(|h| q.tr_mul(&stacked(h, &lines))).collect();
                 Some((q, r, y))
             });
         LeaveOneOut {

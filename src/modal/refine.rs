@@ -185,10 +185,7 @@ pub fn refine(
         .iter()
         .map(|&k| Complex64::new(0.0, 2.0 * PI * frequencies_hz[k]))
         .collect();
-    let data: Vec<DVector<f64>> = frfs
-        .iter()
-        .map(|h| stacked(h, &lines))
-        .collect();
+    let data: Vec<DVector<f64>> = frfs.iter().map(|h| stacked(h, &lines)).collect();
     let theta: Vec<f64> = poles
         .iter()
         .flat_map(|p| {

@@ -1,8 +1,8 @@
 //! Which fitted poles are modes of the structure: the physical and statistical checks after
 //! the joint fit.
 
-use super::lscf::{LscfError, Pole};
 use super::leave_one_out::LeaveOneOut;
+use super::lscf::{LscfError, Pole};
 use super::lsfd::ModeShapeEstimate;
 use num_complex::Complex64;
 use rustfft::FftPlanner;
