@@ -17,6 +17,9 @@ use super::lsfd::{band_lines, design, fit, stacked};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
+/// Q and R of a design and Qᵀb of each FRF.
+type Factors = (DMatrix<f64>, DMatrix<f64>, Vec<DVector<f64>>);
+
 /// The fit with every pole, factorised once, from which each pole is dropped.
 pub(crate) struct LeaveOneOut<'a> {
     frequencies_hz: &'a [f64],
@@ -26,7 +29,7 @@ pub(crate) struct LeaveOneOut<'a> {
     /// The lines of the band.
     lines: Vec<usize>,
     /// Q, R of the design and Qᵀb of each FRF; `None` where R is too near singular.
-    factors: Option<(DMatrix<f64>, DMatrix<f64>, Vec<DVector<f64>>)>,
+    factors: Option<Factors>,
 }
 
 impl<'a> LeaveOneOut<'a> {
