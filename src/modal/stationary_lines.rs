@@ -114,11 +114,7 @@ pub fn evidence(backgrounds: &[&Background], f_hz: f64) -> Option<LineEvidence> 
 /// [`TAIL_FACTOR`], the line before the hit on the pole within [`LOCATION_BINS`], and its
 /// damping below [`MAX_LINE_DAMPING`].
 pub(crate) fn is_stationary(e: &LineEvidence, damping_ratio: f64) -> bool {
-    let tail_ratio = e.tail / e.before.max(f64::MIN_POSITIVE);
-    e.before >= LINE_OVER_FLOOR * e.floor
-        && (1.0 / TAIL_FACTOR..=TAIL_FACTOR).contains(&tail_ratio)
-        && e.offset_bins.abs() <= LOCATION_BINS
-        && damping_ratio.abs() < MAX_LINE_DAMPING
+    e.offset_bins.abs() <= LOCATION_BINS && is_stationary_at_harmonic(e, damping_ratio)
 }
 
 /// The mains frequencies, Hz: a group of lines whose own fundamental is a multiple of one
@@ -146,6 +142,36 @@ pub fn fundamentals(frequencies_hz: &[f64]) -> Vec<(f64, usize)> {
         }
     }
     out
+}
+
+/// A pole on a multiple of a confirmed fundamental lies within this fraction of it: hum's
+/// harmonics are exact multiples, and the poles of stationary lines are sharp (the shipped
+/// hum tests put the 9th harmonic 4e-6 from 9 × the fundamental's pole).
+pub const HARMONIC_MATCH: f64 = 2e-4;
+
+/// The fundamentals that two or more lines lie on multiples of: a series of harmonics is
+/// there, and a pole on another of its multiples is one more of them.
+fn confirmed_fundamentals(frequencies_hz: &[f64]) -> Vec<f64> {
+    let groups = fundamentals(frequencies_hz);
+    let mut out: Vec<f64> = Vec::new();
+    for &(f0, _) in &groups {
+        let members = groups.iter().filter(|g| g.0 == f0).count();
+        if members >= 2 && !out.contains(&f0) {
+            out.push(f0);
+        }
+    }
+    out
+}
+
+/// [`is_stationary`] without the location test, for a pole on a multiple of a confirmed
+/// fundamental: at a line only a few times over the floor the noise moves the strongest bin
+/// of the 2 s before the hit by up to half a bin, and the harmonic series locates the line
+/// better than that bin does.
+fn is_stationary_at_harmonic(e: &LineEvidence, damping_ratio: f64) -> bool {
+    let tail_ratio = e.tail / e.before.max(f64::MIN_POSITIVE);
+    e.before >= LINE_OVER_FLOOR * e.floor
+        && (1.0 / TAIL_FACTOR..=TAIL_FACTOR).contains(&tail_ratio)
+        && damping_ratio.abs() < MAX_LINE_DAMPING
 }
 
 /// [`fundamentals`]' grouping, before the mains frequencies are considered.
@@ -189,12 +215,30 @@ pub(crate) fn find(
     test: &TestFrfs,
 ) -> Vec<(usize, StationaryLine)> {
     let db = |x: f64| 10.0 * x.max(f64::MIN_POSITIVE).log10();
-    let found: Vec<(usize, LineEvidence)> = modes
+    let evidences: Vec<Option<LineEvidence>> = modes
         .iter()
-        .enumerate()
-        .filter_map(|(i, m)| Some((i, evidence(backgrounds, m.frequency_hz)?)))
+        .map(|m| evidence(backgrounds, m.frequency_hz))
+        .collect();
+    let mut found: Vec<(usize, LineEvidence)> = (0..modes.len())
+        .filter_map(|i| Some((i, evidences[i]?)))
         .filter(|(i, e)| is_stationary(e, modes[*i].damping_ratio))
         .collect();
+    let freqs: Vec<f64> = found.iter().map(|(i, _)| modes[*i].frequency_hz).collect();
+    let confirmed = confirmed_fundamentals(&freqs);
+    for (i, m) in modes.iter().enumerate() {
+        let Some(e) = evidences[i] else { continue };
+        let on_harmonic = confirmed.iter().any(|&f0| {
+            let n = (m.frequency_hz / f0).round();
+            n >= 1.0 && (m.frequency_hz - n * f0).abs() <= HARMONIC_MATCH * m.frequency_hz
+        });
+        if on_harmonic
+            && !found.iter().any(|(j, _)| *j == i)
+            && is_stationary_at_harmonic(&e, m.damping_ratio)
+        {
+            found.push((i, e));
+        }
+    }
+    found.sort_by_key(|(i, _)| *i);
     let freqs: Vec<f64> = found.iter().map(|(i, _)| modes[*i].frequency_hz).collect();
     found
         .iter()
