@@ -72,6 +72,39 @@ fn run_starts(
     )
 }
 
+/// Runs every start again from where it ended (`previous`, in start order), for a refit at a
+/// changed shape weight: the weight moves each optimum within its basin, so a few iterations
+/// take a start to the new bottom where the first fit's random points took tens to a hundred.
+/// A start that failed stays failed with its error (as in the first fit); a start that ran
+/// reports the iterations of both fits together.
+fn refit_starts(
+    p: &Problem,
+    previous: Vec<Result<Outcome, ModelError>>,
+    lo: &[f64],
+    hi: &[f64],
+    max_iterations: usize,
+    progress: &mut dyn Progress,
+) -> Vec<Result<Outcome, ModelError>> {
+    let ended: Vec<Vec<f64>> = previous
+        .iter()
+        .filter_map(|o| o.as_ref().ok().map(|o| o.point.u.clone()))
+        .collect();
+    let mut again = run_starts(p, &ended, lo, hi, max_iterations, progress).into_iter();
+    previous
+        .into_iter()
+        .map(|before| {
+            let before = before?;
+            let after = again
+                .next()
+                .ok_or_else(|| ModelError::Numerical("a refit lost one of its starts".into()))?;
+            after.map(|mut o| {
+                o.iterations += before.iterations;
+                o
+            })
+        })
+        .collect()
+}
+
 /// Distinct optima among the converged starts, best first: more than 5 % apart in some
 /// parameter. Each with its cost and how many starts reached it.
 fn distinct_optima(converged: &[&Outcome]) -> Vec<(Vec<f64>, f64, usize)> {
@@ -442,7 +475,7 @@ fn weighted(
     o: &IdentifyOptions,
     progress: &mut dyn Progress,
 ) -> Result<Identification, ModelError> {
-    let mut id = fit(base, params, measured, o, progress)?;
+    let (mut id, mut starts) = fit(base, params, measured, o, progress, None)?;
     if !(o.estimate_shape_weight && o.objective == Objective::FrequencyShape) {
         return Ok(id);
     }
@@ -455,7 +488,8 @@ fn weighted(
             break;
         }
         o.shape_weight = s.weight;
-        id = fit(base, params, measured, &o, progress)?;
+        // Each start goes on from where the last fit left it (`refit_starts`).
+        (id, starts) = fit(base, params, measured, &o, progress, Some(starts))?;
     }
     Ok(id)
 }
@@ -472,14 +506,17 @@ fn scatter(
         .flatten()
 }
 
-/// The fit itself, every measured mode in the objective.
+/// The fit itself, every measured mode in the objective: from the seeded starting points, or
+/// with `warm` (a refit) each start from where that fit's start ended. Returns the starts with
+/// the identification, for a refit to go on from.
 fn fit(
     base: &RotorSpec,
     params: &[Parameter],
     measured: &[f64],
     o: &IdentifyOptions,
     progress: &mut dyn Progress,
-) -> Result<Identification, ModelError> {
+    warm: Option<Starts>,
+) -> Result<(Identification, Starts), ModelError> {
     let evaluations = AtomicUsize::new(0);
     let p = Problem {
         base,
@@ -498,9 +535,17 @@ fn fit(
     let hi: Vec<f64> = params.iter().map(|x| x.upper.ln()).collect();
     let mut spec = base.clone();
     let first: Vec<f64> = params.iter().map(|x| x.start(&mut spec).ln()).collect();
-    let points = starting_points(&first, &lo, &hi, o.starts.max(1), o.seed);
-    let outcomes = run_starts(&p, &points, &lo, &hi, o.max_iterations, progress);
-    let starts = Starts { points, outcomes };
+    let starts = match warm {
+        None => {
+            let points = starting_points(&first, &lo, &hi, o.starts.max(1), o.seed);
+            let outcomes = run_starts(&p, &points, &lo, &hi, o.max_iterations, progress);
+            Starts { points, outcomes }
+        }
+        Some(Starts { points, outcomes }) => {
+            let outcomes = refit_starts(&p, outcomes, &lo, &hi, o.max_iterations, progress);
+            Starts { points, outcomes }
+        }
+    };
     let results = starts.ranked()?;
     let converged: Vec<&Outcome> = results.iter().copied().filter(|x| x.converged).collect();
     // The best converged start; an unconverged one only when no start converged.
@@ -548,5 +593,5 @@ fn fit(
     };
     let (failures, first) = (starts.failures(), starts.first_that_ran());
     id.warnings = diagnose(&id, results.len() - converged.len(), o, failures, first);
-    Ok(id)
+    Ok((id, starts))
 }

@@ -63,7 +63,9 @@ pub struct StartSummary {
     pub objective: f64,
     /// True when it met the convergence test within the iteration limit.
     pub converged: bool,
-    /// Levenberg–Marquardt iterations used.
+    /// Levenberg–Marquardt iterations used: with the shape weight estimated from the residuals,
+    /// those of the first fit and of every refit together (a refit goes on from where the
+    /// start ended).
     pub iterations: usize,
     /// Why the start failed (the model could not be solved on its path), if it did: then
     /// `values` is empty and `objective` NaN (`null` in JSON).
