@@ -1,109 +1,18 @@
 use super::evaluate::{Evaluator, Problem};
-use super::lm::{minimise, Outcome};
+use super::lm::Outcome;
 use super::objective::{model_frequencies, pair, Objective, Pairing, EXTRA_MODES};
 use super::options::check_inputs;
 pub use super::options::IdentifyOptions;
 use super::parameters::Parameter;
-use super::result::{
-    Alternative, FittedParameter, FrequenciesOnly, Identification, Pair, StartSummary,
-};
+use super::result::{Alternative, FittedParameter, FrequenciesOnly, Identification, Pair};
 use super::shapes::measured_unit;
+use super::starts::{refit_starts, run_starts, starting_points, Starts};
 use super::unpaired;
 use super::warnings::diagnose;
 use crate::model::{ModelError, RotorSpec};
-use crate::progress::{watch, Counter, Progress};
+use crate::progress::Progress;
 use nalgebra::DMatrix;
 use std::sync::atomic::AtomicUsize;
-
-/// The starting points: the file's values, then seeded uniform points in the log bounds.
-fn starting_points(
-    first: &[f64],
-    lo: &[f64],
-    hi: &[f64],
-    starts: usize,
-    seed: u64,
-) -> Vec<Vec<f64>> {
-    let mut rng = crate::rng::XorShift64::from_seed(seed);
-    (0..starts)
-        .map(|s| {
-            if s == 0 {
-                first.to_vec()
-            } else {
-                lo.iter()
-                    .zip(hi)
-                    .map(|(a, b)| a + (b - a) * rng.next_f64())
-                    .collect()
-            }
-        })
-        .collect()
-}
-
-/// Runs every start, in parallel over the machine's cores; the results are in start order and
-/// do not depend on the number of threads (each start is deterministic and independent).
-/// `progress` gets the starts finished and the Levenberg–Marquardt iterations so far.
-fn run_starts(
-    p: &Problem,
-    points: &[Vec<f64>],
-    lo: &[f64],
-    hi: &[f64],
-    max_iterations: usize,
-    progress: &mut dyn Progress,
-) -> Vec<Result<Outcome, ModelError>> {
-    use rayon::prelude::*;
-    let total = points.len();
-    let (done, iterations) = (Counter::default(), Counter::default());
-    progress.advance(0, total, "starts");
-    watch(
-        || {
-            points
-                .par_iter()
-                .map(|u0| {
-                    let mut ev = Evaluator::new(p);
-                    let out = minimise(&mut ev, u0, lo, hi, max_iterations, &iterations);
-                    done.tick();
-                    out
-                })
-                .collect::<Vec<_>>()
-        },
-        || {
-            progress.advance(done.get(), total, "starts");
-            progress.tally(iterations.get(), "LM iterations");
-        },
-    )
-}
-
-/// Runs every start again from where it ended (`previous`, in start order), for a refit at a
-/// changed shape weight: the weight moves each optimum within its basin, so a few iterations
-/// take a start to the new bottom where the first fit's random points took tens to a hundred.
-/// A start that failed stays failed with its error (as in the first fit); a start that ran
-/// reports the iterations of both fits together.
-fn refit_starts(
-    p: &Problem,
-    previous: Vec<Result<Outcome, ModelError>>,
-    lo: &[f64],
-    hi: &[f64],
-    max_iterations: usize,
-    progress: &mut dyn Progress,
-) -> Vec<Result<Outcome, ModelError>> {
-    let ended: Vec<Vec<f64>> = previous
-        .iter()
-        .filter_map(|o| o.as_ref().ok().map(|o| o.point.u.clone()))
-        .collect();
-    let mut again = run_starts(p, &ended, lo, hi, max_iterations, progress).into_iter();
-    previous
-        .into_iter()
-        .map(|before| {
-            let before = before?;
-            let after = again
-                .next()
-                .ok_or_else(|| ModelError::Numerical("a refit lost one of its starts".into()))?;
-            after.map(|mut o| {
-                o.iterations += before.iterations;
-                o
-            })
-        })
-        .collect()
-}
 
 /// Distinct optima among the converged starts, best first: more than 5 % apart in some
 /// parameter. Each with its cost and how many starts reached it.
@@ -223,82 +132,6 @@ fn row_variances(o: &IdentifyOptions, rows: usize, m: usize) -> Option<Vec<f64>>
 
 fn cost(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
-}
-
-/// The multi-start fit's outcome: every start's result in start order, and the best.
-struct Starts {
-    points: Vec<Vec<f64>>,
-    outcomes: Vec<Result<Outcome, ModelError>>,
-}
-
-impl Starts {
-    /// The successful outcomes, best (lowest cost) first.
-    fn ranked(&self) -> Result<Vec<&Outcome>, ModelError> {
-        let mut results: Vec<&Outcome> = self
-            .outcomes
-            .iter()
-            .filter_map(|x| x.as_ref().ok())
-            .collect();
-        if results.is_empty() {
-            let failures: Vec<String> = self
-                .outcomes
-                .iter()
-                .filter_map(|x| x.as_ref().err().map(|e| e.to_string()))
-                .collect();
-            return Err(ModelError::Numerical(format!(
-                "every start of the identification failed: {}",
-                failures.join("; ")
-            )));
-        }
-        results.sort_by(|a, b| a.point.cost().total_cmp(&b.point.cost()));
-        Ok(results)
-    }
-
-    fn summaries(&self) -> Vec<StartSummary> {
-        self.points
-            .iter()
-            .zip(&self.outcomes)
-            .map(|(u0, o)| {
-                let start = u0.iter().map(|x| x.exp()).collect();
-                match o {
-                    Ok(o) => StartSummary {
-                        start,
-                        values: o.point.u.iter().map(|x| x.exp()).collect(),
-                        objective: o.point.cost(),
-                        converged: o.converged,
-                        iterations: o.iterations,
-                        error: None,
-                    },
-                    Err(e) => StartSummary {
-                        start,
-                        values: Vec::new(),
-                        objective: f64::NAN,
-                        converged: false,
-                        iterations: 0,
-                        error: Some(e.to_string()),
-                    },
-                }
-            })
-            .collect()
-    }
-
-    /// The first start that ran (1-based) and where it ended, ln space.
-    fn first_that_ran(&self) -> Option<(usize, &[f64])> {
-        self.outcomes
-            .iter()
-            .enumerate()
-            .find_map(|(k, o)| o.as_ref().ok().map(|o| (k + 1, o.point.u.as_slice())))
-    }
-
-    /// The failed starts' count and the first one's message.
-    fn failures(&self) -> Option<(usize, String)> {
-        let errors: Vec<&ModelError> = self
-            .outcomes
-            .iter()
-            .filter_map(|o| o.as_ref().err())
-            .collect();
-        errors.first().map(|e| (errors.len(), e.to_string()))
-    }
 }
 
 /// The errors of the paired modes, % (pairing by MAC may leave one unpaired: NaN).
@@ -506,6 +339,29 @@ fn scatter(
         .flatten()
 }
 
+/// The fit's view of the rotor for these options, counting its model evaluations.
+fn problem<'a>(
+    base: &'a RotorSpec,
+    params: &[Parameter],
+    measured: &'a [f64],
+    o: &'a IdentifyOptions,
+    evaluations: &'a AtomicUsize,
+) -> Problem<'a> {
+    Problem {
+        base,
+        paths: params.iter().map(|x| x.path.clone()).collect(),
+        measured,
+        objective: o.objective,
+        pairing: o.pairing,
+        shapes: o.shapes.as_ref(),
+        measured_units: o.shapes.as_ref().map_or(Vec::new(), |s| {
+            s.shapes.iter().map(|c| measured_unit(c)).collect()
+        }),
+        shape_weight: o.shape_weight,
+        evaluations,
+    }
+}
+
 /// The fit itself, every measured mode in the objective: from the seeded starting points, or
 /// with `warm` (a refit) each start from where that fit's start ended. Returns the starts with
 /// the identification, for a refit to go on from.
@@ -518,19 +374,7 @@ fn fit(
     warm: Option<Starts>,
 ) -> Result<(Identification, Starts), ModelError> {
     let evaluations = AtomicUsize::new(0);
-    let p = Problem {
-        base,
-        paths: params.iter().map(|x| x.path.clone()).collect(),
-        measured,
-        objective: o.objective,
-        pairing: o.pairing,
-        shapes: o.shapes.as_ref(),
-        measured_units: o.shapes.as_ref().map_or(Vec::new(), |s| {
-            s.shapes.iter().map(|c| measured_unit(c)).collect()
-        }),
-        shape_weight: o.shape_weight,
-        evaluations: &evaluations,
-    };
+    let p = problem(base, params, measured, o, &evaluations);
     let lo: Vec<f64> = params.iter().map(|x| x.lower.ln()).collect();
     let hi: Vec<f64> = params.iter().map(|x| x.upper.ln()).collect();
     let mut spec = base.clone();
@@ -541,10 +385,7 @@ fn fit(
             let outcomes = run_starts(&p, &points, &lo, &hi, o.max_iterations, progress);
             Starts { points, outcomes }
         }
-        Some(Starts { points, outcomes }) => {
-            let outcomes = refit_starts(&p, outcomes, &lo, &hi, o.max_iterations, progress);
-            Starts { points, outcomes }
-        }
+        Some(s) => refit_starts(&p, s, &lo, &hi, o.max_iterations, progress),
     };
     let results = starts.ranked()?;
     let converged: Vec<&Outcome> = results.iter().copied().filter(|x| x.converged).collect();

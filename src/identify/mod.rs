@@ -12,6 +12,7 @@ mod options;
 mod parameters;
 mod result;
 mod shapes;
+mod starts;
 mod unpaired;
 mod warnings;
 mod weight;
