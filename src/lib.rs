@@ -58,6 +58,25 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+/// The build stamp: the crate's version and a hash of the source it was compiled from
+/// (`0.1.0+src.3f9a1b2c4d5e`, made by `build.rs` over `src/`, `Cargo.toml`, `Cargo.lock`).
+/// Two builds of the same version give the same numbers only if their stamps are equal; the
+/// binary prints it with `--version`, the Python package as `rotormodal.build`.
+pub const BUILD: &str = env!("ROTORMODAL_BUILD");
+
+/// The git commit the build was made from (`+changes` when its sources differ from the
+/// commit; `unknown` outside a git checkout): where to find the source of [`BUILD`].
+pub const BUILD_COMMIT: &str = env!("ROTORMODAL_BUILD_COMMIT");
+
+/// What `rotormodal --version` prints after the program's name, and `rotormodal.build` is:
+/// the [`BUILD`] stamp and the [`BUILD_COMMIT`].
+pub const BUILD_LINE: &str = concat!(
+    env!("ROTORMODAL_BUILD"),
+    " (git ",
+    env!("ROTORMODAL_BUILD_COMMIT"),
+    ")"
+);
+
 pub mod campaign;
 pub mod correlate;
 pub mod diagnose;

@@ -39,13 +39,20 @@ from ._arrays import count as _count
 from ._arrays import flag as _flag
 from ._arrays import path as _path
 from ._arrays import seed as _seed
+from ._arrays import one_d as _one_d
 from ._arrays import optional_count as _optional_count
+from ._arrays import rate as _rate
 from ._arrays import real as _real
 from ._arrays import sources as _sources
 from ._results import Campaign, Campbell, Diagnosis, Frfs, Identification, Mac, Modes, Points
 from ._rotormodal import InputError, Recording, Rotor
 
 __version__: str = _native.__version__
+#: The build stamp: the version, a hash of the library's source and the git commit
+#: (``0.1.0+src.3f9a1b2c4d5e (git bf42a97d1)``), exactly what ``rotormodal --version`` prints
+#: after the program's name. A wheel and a binary give the same numbers when their ``+src.``
+#: hashes are equal; the same version alone does not say so.
+build: str = _native.build
 
 #: A path, a ``Recording`` or an array of samples (channels × samples, or 1-D one channel).
 Source = Union[str, "_os.PathLike[str]", Recording, _npt.ArrayLike]
@@ -77,6 +84,14 @@ def _optional_name(name: str, value: Any) -> Optional[str]:
     return value
 
 
+def _arrays_rated(recordings: Any, scale: Any, sample_rate: Optional[float]) -> Tuple[list, bool]:
+    """The sources of ``peaks`` and ``frf``; arrays need ``sample_rate`` (they do not state it)."""
+    items, single = _sources("recordings", recordings, scale)
+    if sample_rate is None and any(isinstance(i, _np.ndarray) for i in items):
+        raise InputError("sample_rate: expected the rate (Hz) of the array's samples (an array does not state it), found None")
+    return items, single
+
+
 def _force(force: Optional[str], single: bool) -> Optional[str]:
     # A one-channel array is a response without a force, unless the caller names one.
     return "none" if force is None and single else force
@@ -104,6 +119,8 @@ def modes_many(rotors: Sequence[Rotor], count: int = 5) -> _npt.NDArray[_np.floa
     [[111.68, 168.5], [110.09, 162.28]]
     """
     n = _count("count", count)
+    if n > _native._MAX_MODE_COUNT:
+        raise InputError(f"count: expected 1 to {_native._MAX_MODE_COUNT} modes, found {n}")
     if isinstance(rotors, (str, Rotor)) or not isinstance(rotors, Sequence):
         raise InputError(f"rotors: expected a list of Rotor, found {type(rotors).__name__}")
     for k, r in enumerate(rotors):
@@ -131,12 +148,10 @@ def read_recording(
     >>> rec.sample_rate, rec.channel_names, rec.roles, rec.data.shape
     (2560.0, ['force', 'acceleration'], ['force', 'response'], (2, 30720))
     """
-    rate = _finite("sample_rate", sample_rate)
-    if rate is not None and rate <= 0:
-        raise InputError(f"sample_rate: expected a rate above 0 Hz, found {rate:g}")
+    rate = _rate("sample_rate", sample_rate)
     unit = None if time_unit is None else _choice("time_unit", time_unit, ("s", "ms", "us"))
     return _native.read_recording(
-        _path("path", path), rate, _optional_name("force", force), _names("response", response), unit
+        _path("path", path), rate, _optional_name("force", force), _names("response", response, indices=True), unit
     )
 
 
@@ -173,15 +188,15 @@ def peaks(
     >>> p.frequencies_hz.round(1).tolist(), p.shapes.shape
     ([103.1, 173.4, 232.8, 389.1, 610.9], (5, 1))
     """
-    sample_rate = _finite("sample_rate", sample_rate)
+    sample_rate = _rate("sample_rate", sample_rate)
     method = _choice("method", method, ("lscf", "peak"))
-    items, single = _sources("recordings", recordings, scale)
+    items, single = _arrays_rated(recordings, scale, sample_rate)
     text = _native.peaks(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
         _force(_optional_name("force", force), single),
-        _names("response", response),
+        _names("response", response, indices=True),
         *_band(fmin, fmax),
         _optional_count("count", count),
         _finite("min_prominence", min_prominence),
@@ -213,14 +228,14 @@ def frf(
     >>> r.frf.shape == (1, len(r.frequencies_hz)), r.frf.dtype
     (True, dtype('complex128'))
     """
-    sample_rate = _finite("sample_rate", sample_rate)
-    items, single = _sources("recordings", recordings, scale)
+    sample_rate = _rate("sample_rate", sample_rate)
+    items, single = _arrays_rated(recordings, scale, sample_rate)
     text = _native.frf(
         items,
         _signal(window, exp_end, zero_pad, record),
         sample_rate,
         _force(_optional_name("force", force), single),
-        _names("response", response),
+        _names("response", response, indices=True),
     )
     return Frfs.from_dict(_json.loads(text))
 
@@ -253,6 +268,9 @@ def estimate_modes(
     [103.1, 173.4, 232.8, 389.1, 610.9]
     """
     h = _np.asarray(frf)
+    if h.size == 0:
+        # Before the dtype: an empty list has no complex dtype, and it is empty, not real.
+        raise InputError(f"frf: expected FRFs, found an empty array of shape {h.shape}")
     if h.dtype.kind != "c":
         # A real array is at best the real part or the magnitude of an FRF: the poles cannot
         # be had from it, and fitting it as complex gives a confident wrong answer.
@@ -265,6 +283,14 @@ def estimate_modes(
     f = _real("frequency_hz", frequency_hz)
     if f.ndim != 1:
         raise InputError(f"frequency_hz: expected a 1-D array of lines, found {f.ndim}-D")
+    if f.size == 0:
+        raise InputError("frequency_hz: expected the lines (Hz) of the FRFs, found an empty array")
+    names_given = {"outputs": _names("outputs", outputs), "inputs": _names("inputs", inputs)}
+    for name, n in (("outputs", h.shape[0]), ("inputs", h.shape[1] if h.ndim == 3 else 1)):
+        given = names_given[name]
+        if given is not None and len(given) != n:
+            raise InputError(f"{name}: expected {n} names (one per {name[:-1]} of frf), found {len(given)}")
+    outputs, inputs = names_given["outputs"], names_given["inputs"]
     if h.ndim == 3 and reference is not None:
         if not (isinstance(reference, (int, _np.integer)) and 0 <= reference < h.shape[1]):
             raise InputError(f"reference: expected an input index 0 to {h.shape[1] - 1}, found {reference!r}")
@@ -304,14 +330,12 @@ def estimate_modes(
         raise InputError(
             f"fmin, fmax: expected a band inside the lines of frequency_hz ({f.min():g} to {f.max():g} Hz), found {lo:g} to {hi:g} Hz"
         )
-    names_o = [f"o{k}" for k in range(o)] if outputs is None else [str(x) for x in outputs]
-    names_i = [f"i{k}" for k in range(i)] if inputs is None else [str(x) for x in inputs]
-    if len(names_o) != o or len(names_i) != i:
-        raise InputError(f"outputs, inputs: expected {o} and {i} names, found {len(names_o)} and {len(names_i)}")
+    names_o = [f"o{k}" for k in range(o)] if outputs is None else outputs
+    names_i = [f"i{k}" for k in range(i)] if inputs is None else inputs
     labels = [(a, b) for a in names_o for b in names_i]
     matrix = _np.ascontiguousarray(h.reshape(o * i, len(f)), dtype=_np.complex128)
     text = _native._estimate_matrix(
-        matrix, _np.ascontiguousarray(f), i, labels, lo, hi, _optional_count("count", count), _finite("decay_rate", decay_rate, minimum=0.0)
+        matrix, _np.ascontiguousarray(f), i, labels, lo, hi, _optional_count("count", count), _finite("decay_rate", decay_rate, minimum=0.0, unit="1/s")
     )
     return Modes.from_dict(_json.loads(text))
 
@@ -337,17 +361,18 @@ def identify(
     >>> fit.rms_error_pct < 10, fit.free
     (True, ('materials.armature.density', 'sleeves.armature.contact.k_w'))
     """
-    f = _real("measured_hz", measured_hz)
-    if f.size == 0 or not _np.all(_np.isfinite(f)) or _np.any(f <= 0):
-        raise InputError(f"measured_hz: expected finite frequencies above 0 Hz, found {f.ravel().tolist()}")
+    measured = _one_d("measured_hz", measured_hz, "measured frequencies", "Hz", above=0.0)
     free_paths = _names("free", free, allow_empty=True) or []
     if not free_paths:
         raise InputError("free: expected at least one dotted path to identify, found none")
+    twice = [p for k, p in enumerate(free_paths) if p in free_paths[:k]]
+    if twice:
+        raise InputError(f"free: expected each dotted path once, found {twice[0]!r} twice")
     if not isinstance(rotor, Rotor):
         raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
     d = _native.identify(
         rotor,
-        f.ravel().tolist(),
+        measured,
         free_paths,
         _bounds(bounds),
         _count("starts", starts),
@@ -418,6 +443,8 @@ def diagnose(
         raise InputError(f"shape_noise: expected a positive number (e.g. 0.01), found {shape_noise}")
     name = None
     if locate is not None:
+        if not isinstance(locate, str):
+            raise InputError(f"locate: expected sleeves.NAME.contact (e.g. sleeves.armature.contact), found {locate!r}")
         parts = locate.split(".")
         if len(parts) != 3 or parts[0] != "sleeves" or parts[2] != "contact":
             raise InputError(f"locate: expected sleeves.NAME.contact (e.g. sleeves.armature.contact), found {locate}")
@@ -465,7 +492,7 @@ def points(
             raise InputError(f"{name}: expected a number above 0, found {v!r}")
     if not isinstance(rotor, Rotor):
         raise InputError(f"rotor: expected a Rotor, found {type(rotor).__name__}")
-    at = None if against is None else _real("against", against).ravel().tolist()
+    at = None if against is None else _one_d("against", against, "positions (m from the shaft's left end)", "m", above=None)
     text = _native._points(rotor, _count("count", count), _count("modes", modes), at, _names("free", free, allow_empty=True) or [], frequency_noise, shape_noise)
     return Points.from_dict(_json.loads(text))
 
@@ -504,6 +531,8 @@ def synth(
             raise InputError(f"{name}: expected a position in m (1.57) or \"SLEEVE@M\", found {v!r}")
     sample_rate, duration, pulse_ms = (_finite(n, v) or 0.0 for n, v in (("sample_rate", sample_rate), ("duration", duration), ("pulse_ms", pulse_ms)))
     force, noise_db, clip = _finite("force", force) or 0.0, _finite("noise_db", noise_db), _finite("clip", clip)
+    if not force > 0:
+        raise InputError(f"force: expected a peak force above 0 N, found {force:g} N")
     checks = [
         ("sample_rate", sample_rate, 100.0 <= sample_rate <= 1e6),
         ("duration", duration, 0.5 < duration <= 3600.0),
@@ -516,7 +545,8 @@ def synth(
             ranges = {"sample_rate": "100 to 1e6 Hz", "duration": "above 0.5 to 3600 s", "pulse_ms": "above 0 to below 100 ms", "noise_db": "at least 0 dB", "clip": "above 0 to 1"}
             raise InputError(f"{name}: expected {ranges[name]}, found {v}")
     z = _real("damping", damping).ravel().tolist()
-    fr = None if frequencies is None else _real("frequencies", frequencies).ravel().tolist()
+    # Given, the frequencies replace the model's first len(frequencies) (``modes`` is then not used).
+    fr = None if frequencies is None else _one_d("frequencies", frequencies, "natural frequencies", "Hz", above=0.0)
     return _native._synth(
         rotor, str(hit), str(response), _count("modes", modes), fr, z, float(sample_rate), float(duration),
         _count("hits", hits), float(pulse_ms), float(force), noise_db, clip, _seed("seed", seed),

@@ -150,12 +150,22 @@ def _is_source(x: Any) -> bool:
     return isinstance(x, (str, os.PathLike, Recording, np.ndarray))
 
 
+def rate(name: str, value: Any) -> Optional[float]:
+    """A sample rate in Hz above 0, or None."""
+    r = finite(name, value)
+    if r is not None and r <= 0:
+        raise InputError(f"{name}: expected a rate above 0 Hz, found {r:g} Hz")
+    return r
+
+
 def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     """``items`` as the list the native functions take (paths, Recordings, float64 arrays),
     and whether some array has a single channel (response-only unless a force is named)."""
     if isinstance(items, (list, tuple)) and not items:
         raise InputError(f"{name}: expected a path, a Recording or an array (or a list of them), found an empty {type(items).__name__}")
-    if isinstance(items, (list, tuple)) and all(_is_source(i) for i in items):
+    # A list with a path, a Recording or an array in it is a list of sources (its other items
+    # are refused by index); a list of numbers alone is one channel of samples.
+    if isinstance(items, (list, tuple)) and any(_is_source(i) for i in items):
         listed = list(items)
     else:
         listed = [items]
@@ -171,7 +181,9 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
             )
         if isinstance(item, (str, os.PathLike, Recording)):
             out.append(item)
-        elif item is None or isinstance(item, (bool, dict)):
+        elif item is None or isinstance(item, (bool, dict)) or (
+            len(listed) > 1 and not isinstance(item, (list, tuple)) and not _is_source(item)
+        ):
             what = f"{name}[{k}]" if len(listed) > 1 else name
             raise InputError(f"{what}: expected a path, a Recording or an array of samples, found {item!r}")
         else:
@@ -181,14 +193,16 @@ def sources(name: str, items: Any, scale: Any = None) -> tuple[List[Any], bool]:
     return out, single
 
 
-def names(name: str, value: Any, allow_empty: bool = False) -> Optional[List[str]]:
+def names(name: str, value: Any, allow_empty: bool = False, indices: bool = False) -> Optional[List[str]]:
     """Channel or parameter names: one string is one name (not its characters), a list or
     tuple of strings several; None stays None; an empty list is refused unless it means
-    something (``allow_empty``)."""
+    something (``allow_empty``); with ``indices`` (channels), 0-based integers too, as text."""
     if value is None:
         return None
     if isinstance(value, (str, os.PathLike)):
         return [os.fspath(value)]
+    if indices and isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        value = [value]
     try:
         items = list(value)
     except TypeError:
@@ -196,14 +210,20 @@ def names(name: str, value: Any, allow_empty: bool = False) -> Optional[List[str
     if not items and not allow_empty:
         # An empty list would silently mean the default (every channel): say so instead.
         raise InputError(f"{name}: expected one or more names (or None for the default), found an empty {type(value).__name__}")
-    for v in items:
-        if not isinstance(v, str):
-            raise InputError(f"{name}: expected names (strings), found {v!r}")
-    return items
+    out: List[str] = []
+    for k, v in enumerate(items):
+        if indices and isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 0:
+            out.append(str(int(v)))
+        elif isinstance(v, str):
+            out.append(v)
+        else:
+            what = "channel names or 0-based indices" if indices else "names (strings)"
+            raise InputError(f"{name}[{k}]: expected {what}, found {v!r}")
+    return out
 
 
-def finite(name: str, value: Any, *, minimum: Optional[float] = None) -> Optional[float]:
-    """A finite real number (at least ``minimum``), or None."""
+def finite(name: str, value: Any, *, minimum: Optional[float] = None, unit: str = "") -> Optional[float]:
+    """A finite real number (at least ``minimum``, in ``unit`` for the message), or None."""
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
@@ -212,16 +232,33 @@ def finite(name: str, value: Any, *, minimum: Optional[float] = None) -> Optiona
     if not np.isfinite(v):
         raise InputError(f"{name}: expected a finite number, found {v}")
     if minimum is not None and v < minimum:
-        raise InputError(f"{name}: expected at least {minimum:g}, found {v:g}")
+        u = f" {unit}" if unit else ""
+        raise InputError(f"{name}: expected at least {minimum:g}{u}, found {v:g}{u}")
     return v
 
 
 def band(fmin: Any, fmax: Any) -> "tuple[Optional[float], Optional[float]]":
     """A frequency band in Hz, either end open (None), as the command line's --fmin/--fmax."""
-    lo, hi = finite("fmin", fmin, minimum=0.0), finite("fmax", fmax, minimum=0.0)
+    lo, hi = finite("fmin", fmin, minimum=0.0, unit="Hz"), finite("fmax", fmax, minimum=0.0, unit="Hz")
     if hi is not None and hi <= 0.0:
         raise InputError(f"fmax: expected a frequency above 0 Hz, found {hi:g} Hz")
     if lo is not None and hi is not None and lo >= hi:
-        raise InputError(f"fmin {lo:g} Hz must be below fmax {hi:g} Hz")
+        raise InputError(f"fmin, fmax: expected fmin below fmax, found fmin {lo:g} Hz, fmax {hi:g} Hz")
     return lo, hi
+
+
+def one_d(name: str, a: Any, what: str, unit: str, *, above: Optional[float] = None) -> List[float]:
+    """A 1-D list of ``what`` (finite, above ``above`` in ``unit`` if given), at least one:
+    empty, 2-D and out-of-range arrays refused by name and index."""
+    x = real(name, a)
+    if x.ndim > 1:
+        raise InputError(f"{name}: expected a 1-D list of {what}, found a {x.ndim}-D array of shape {x.shape}")
+    x = np.atleast_1d(x)
+    if x.size == 0:
+        raise InputError(f"{name}: expected one or more {what}, found an empty {type(a).__name__}")
+    if above is not None:
+        bad = np.flatnonzero(~(x > above))
+        if bad.size:
+            raise InputError(f"{name}[{bad[0]}]: expected {what} above {above:g} {unit}, found {x[bad[0]]:g} {unit}")
+    return [float(v) for v in x]
 

@@ -12,6 +12,8 @@ _Path = Union[str, "PathLike[str]"]
 _Point = Union[float, str]
 
 __version__: str
+build: str
+_MAX_MODE_COUNT: int
 
 class InputError(ValueError):
     """Bad input: a rotor file, recording, path or value that is wrong (the message says which)."""

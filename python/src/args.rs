@@ -4,7 +4,7 @@
 
 use crate::input;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
+use pyo3::types::{PyBool, PyComplex, PyDict, PyFloat, PyInt, PyString};
 
 /// What `v` is, for a message: its type and a short repr.
 fn found(v: &Bound<'_, PyAny>) -> String {
@@ -51,8 +51,25 @@ pub fn count(name: &str, v: &Bound<'_, PyAny>) -> PyResult<usize> {
     }
 }
 
-/// A finite real number (a Python or numpy int or float, not a bool or a string).
+/// Whether `v` is a complex number (Python's or numpy's, whose `__float__` would drop the
+/// imaginary part with a mere warning).
+fn is_complex(v: &Bound<'_, PyAny>) -> bool {
+    v.is_instance_of::<PyComplex>()
+        || v.getattr("dtype")
+            .and_then(|d| d.getattr("kind"))
+            .and_then(|k| k.extract::<String>())
+            .is_ok_and(|k| k == "c")
+}
+
+/// A finite real number (a Python or numpy int or float, not a bool, a complex number or a
+/// string).
 pub fn number(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if is_complex(v) {
+        return Err(input(format!(
+            "{name}: expected a real number, found {}",
+            found(v)
+        )));
+    }
     let numeric = !v.is_instance_of::<PyBool>()
         && !v.is_instance_of::<PyString>()
         && (v.is_instance_of::<PyFloat>() || is_integer(v) || v.hasattr("__float__")?);

@@ -34,6 +34,7 @@ mod args;
 mod fork;
 mod more;
 mod recording_state;
+mod rename;
 
 create_exception!(
     rotormodal,
@@ -84,16 +85,26 @@ fn build(spec: RotorSpec) -> PyResult<Rotor> {
     Ok(Rotor { spec, rotor })
 }
 
+/// Where `Rotor.modes` looks: the band [fmin, fmax] Hz when `fmax` is given, else the first
+/// `count`; refused in the parameters' names (both solvers take the band as it is given).
 fn limit(count: usize, fmin: Option<f64>, fmax: Option<f64>) -> PyResult<SearchLimit> {
     Ok(match (fmin, fmax) {
-        (_, Some(fmax_hz)) => SearchLimit::Band {
-            fmin_hz: fmin.unwrap_or(0.0),
-            fmax_hz,
-        },
-        (Some(_), None) => return Err(input("fmin needs fmax")),
-        (None, None) if count == 0 => return Err(input("count must be at least 1")),
+        (_, Some(fmax_hz)) => {
+            let fmin_hz = fmin.unwrap_or(0.0);
+            if !(fmin_hz >= 0.0 && fmin_hz < fmax_hz) {
+                return Err(input(format!(
+                    "fmin, fmax: expected a band 0 <= fmin < fmax (Hz), found fmin {fmin_hz} Hz, fmax {fmax_hz} Hz"
+                )));
+            }
+            SearchLimit::Band { fmin_hz, fmax_hz }
+        }
+        (Some(f), None) => {
+            return Err(input(format!(
+                "fmax: expected the band's upper end (Hz) with fmin {f} Hz, found None (for the first modes, pass count and no fmin)"
+            )))
+        }
         (None, None) => SearchLimit::Count {
-            count,
+            count: rename::mode_count("count", count, " (for more, a band: fmin=, fmax=)")?,
             fmax_hz: None,
         },
     })
@@ -106,6 +117,29 @@ fn exact_modes(
     Ok(ExactSolver::new(rotor)
         .natural_frequencies(limit)?
         .frequencies_hz)
+}
+
+impl Rotor {
+    /// A new rotor with the numbers of `values` set, refused as the parameter `name`
+    /// (`with_values`'s `values`, `load_rotor`'s `set`).
+    fn set_values(&self, name: &str, values: &Bound<'_, PyAny>) -> PyResult<Rotor> {
+        let mut spec = self.spec.clone();
+        for (path, text) in args::values(name, values)? {
+            spec.set(&path, &text).map_err(|e| bad_set(e, name))?;
+        }
+        build(spec)
+    }
+}
+
+/// A dotted path that names no number of the file, as the parameter `name` that gave it (the
+/// library names the command line's `--set`).
+fn bad_set(e: rotormodal::model::ModelError, name: &str) -> PyErr {
+    match e {
+        rotormodal::model::ModelError::BadSet { path, message } => {
+            input(format!("{name}[{path:?}]: {message}"))
+        }
+        e => err(e),
+    }
 }
 
 #[pymethods]
@@ -223,7 +257,11 @@ impl Rotor {
         points: &Bound<'py, PyAny>,
         modes: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let modes = modes.map_or(Ok(5), |m| args::count("modes", m))?;
+        let modes = rename::mode_count(
+            "modes",
+            modes.map_or(Ok(5), |m| args::count("modes", m))?,
+            "",
+        )?;
         // One point alone (a number or "SLEEVE@M") is a list of one, as `--at` takes one.
         let points = if points.is_instance_of::<pyo3::types::PyString>()
             || args::number("points", points).is_ok()
@@ -253,21 +291,7 @@ impl Rotor {
                     .map_err(|e| input(format!("points[{k}]: {e}"))),
             })
             .collect::<PyResult<Vec<_>>>()?;
-        // Located here so that a point off the rotor is named as this parameter, `points[k]`
-        // (the library names the command line's `at`).
-        for (k, p) in at.iter().enumerate() {
-            match self.rotor.locate(p) {
-                Err(rotormodal::model::ModelError::BadSetting {
-                    expected, found, ..
-                }) => {
-                    return Err(input(format!(
-                        "points[{k}]: expected {expected}, found {found}"
-                    )))
-                }
-                Err(e) => return Err(err(e)),
-                Ok(_) => {}
-            }
-        }
+        rename::locate_all(&self.rotor, "points", &at)?;
         let rows = py
             .detach(|| {
                 let solver = ExactSolver::new(&self.rotor);
@@ -293,11 +317,7 @@ impl Rotor {
     /// >>> r.with_values({"materials.armature.density": 7000}).modes(count=1).round(2).tolist()
     /// [110.09]
     fn with_values(&self, values: &Bound<'_, PyAny>) -> PyResult<Rotor> {
-        let mut spec = self.spec.clone();
-        for (path, text) in args::values("values", values)? {
-            spec.set(&path, &text).map_err(err)?;
-        }
-        build(spec)
+        self.set_values("values", values)
     }
 
     /// The number at a dotted path of the rotor file (None for an optional number not set).
@@ -308,7 +328,12 @@ impl Rotor {
         self.spec
             .clone()
             .get(&args::text("path", path)?)
-            .map_err(err)
+            .map_err(|e| match e {
+                rotormodal::model::ModelError::BadSet { path, message } => {
+                    input(format!("path: {path}: {message}"))
+                }
+                e => err(e),
+            })
     }
 
     /// Whirl frequencies against running speed (rpm, any sequence or array): a `Campbell`
@@ -369,7 +394,8 @@ impl Rotor {
                         .map_err(|e| rotormodal::model::ModelError::Numerical(e.to_string())),
                 )
             })
-            .map_err(err)?
+            // The diagram's own refusals (too few speeds, an order of 0) in the Python names.
+            .map_err(|e| rename::renamed(e, &[("speeds", "speeds_rpm"), ("orders", "orders")]))?
             .map_err(err)?;
         result(py, "Campbell", from_json(py, &text)?)
     }
@@ -392,7 +418,7 @@ fn load_rotor(path: PathBuf, set: Option<&Bound<'_, PyAny>>) -> PyResult<Rotor> 
     let spec = RotorSpec::from_file(&path).map_err(err)?;
     let r = build(spec)?;
     match set {
-        Some(values) if !values.is_none() => r.with_values(values),
+        Some(values) if !values.is_none() => r.set_values("set", values),
         _ => Ok(r),
     }
 }
@@ -408,6 +434,7 @@ fn modes_many<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     use rayon::prelude::*;
     let models: Vec<&RustRotor> = rotors.iter().map(|r| &r.rotor).collect();
+    let count = rename::mode_count("count", count, "")?;
     let limit = limit(count, None, None)?;
     let rows = crate::fork::detach(py, || {
         models
@@ -917,5 +944,9 @@ fn _rotormodal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(more::_points, m)?)?;
     m.add_function(wrap_pyfunction!(more::_synth, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The library's build stamp, as `rotormodal --version` prints it: the same for a wheel
+    // and a binary built from the same source.
+    m.add("build", rotormodal::BUILD_LINE)?;
+    m.add("_MAX_MODE_COUNT", rotormodal::model::MAX_MODE_COUNT)?;
     Ok(())
 }

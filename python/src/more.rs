@@ -9,7 +9,7 @@ use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use rotormodal::modal::{FrfMatrix, TestFrfs};
-use rotormodal::model::RotorPoint;
+use rotormodal::model::{ModelError, RotorPoint};
 use rotormodal::signal::analysis::ChainData;
 use std::path::PathBuf;
 
@@ -114,10 +114,30 @@ pub fn _diagnose(
         locate: locate.map(|name| (name, zones, separate)),
         shape_noise,
     };
+    let sleeve = o
+        .locate
+        .as_ref()
+        .map(|(name, _, _)| format!("sleeves.{name}.contact"));
     crate::fork::detach(py, || {
         let (_, _, d) =
-            rotormodal::diagnose::diagnose(&baseline, &campaigns, &o, &mut |_: &str| {})
-                .map_err(err)?;
+            rotormodal::diagnose::diagnose(&baseline, &campaigns, &o, &mut |_: &str| {}).map_err(
+                |e| match e {
+                    // `locate` and `zones` reach the library as an override of the sleeve's
+                    // contact (the command line's `--locate`): named here as the parameters.
+                    rotormodal::campaign::CampaignError::Model(ModelError::BadSet {
+                        path,
+                        message,
+                    }) if Some(&path) == sleeve.as_ref() => {
+                        let name = if message.contains(" zones") {
+                            "zones"
+                        } else {
+                            "locate"
+                        };
+                        input(format!("{name}: {message}"))
+                    }
+                    e => err(e),
+                },
+            )?;
         let v = rotormodal::report::diagnosis::json(&d)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         json_text(&v)
@@ -172,8 +192,15 @@ pub fn _points(
     shape_noise: f64,
 ) -> PyResult<String> {
     use rotormodal::correlate::{evaluate_points, place_points, standard_errors};
+    let modes = crate::rename::mode_count("modes", modes, "")?;
+    if let Some(x) = &against {
+        let at: Vec<RotorPoint> = x.iter().map(|x| RotorPoint::shaft(*x)).collect();
+        crate::rename::locate_all(&rotor.rotor, "against", &at)?;
+    }
     crate::fork::detach(py, || {
-        let proposed = place_points(&rotor.rotor, modes, count).map_err(err)?;
+        // The library's `points` is this function's `count` (how many to place).
+        let proposed = place_points(&rotor.rotor, modes, count)
+            .map_err(|e| crate::rename::renamed(e, &[("points", "count")]))?;
         let current = match &against {
             Some(x) => Some(evaluate_points(&rotor.rotor, modes, x).map_err(err)?),
             None => None,
@@ -226,6 +253,7 @@ pub fn _synth(
             .map_err(|e| input(format!("{name}: {e}")))
     };
     let (hit, response) = (point("hit", hit)?, point("response", response)?);
+    let modes = crate::rename::mode_count("modes", modes, "")?;
     let spacing = (duration - 0.5) / hits.max(1) as f64;
     let test = HammerTest {
         sample_rate_hz: sample_rate,

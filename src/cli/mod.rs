@@ -29,7 +29,7 @@ use std::path::PathBuf;
 #[derive(Parser)]
 #[command(
     name = "rotormodal",
-    version,
+    version = rotormodal::BUILD_LINE,
     about = "Experimental modal testing of rotors: hammer recordings to measured natural frequencies, exact Timoshenko rotor models, parameter identification and a verified-model report"
 )]
 struct Cli {
