@@ -18,7 +18,7 @@ EXCITER = ROOT / "models" / "exciter.toml"
 @pytest.mark.parametrize(
     "kwargs, says",
     [
-        ({"fmin": 500.0, "fmax": 100.0}, "must be below fmax"),
+        ({"fmin": 500.0, "fmax": 100.0}, "fmin, fmax: expected fmin below fmax, found fmin 500 Hz, fmax 100 Hz"),
         ({"fmax": float("nan")}, "fmax: expected a finite number"),
         ({"fmin": float("nan")}, "fmin: expected a finite number"),
         ({"fmin": -3.0}, "fmin: expected at least 0"),
@@ -56,7 +56,7 @@ def test_estimate_modes_refuses_a_real_frf_and_a_band_without_an_end():
         rotormodal.estimate_modes(h.real, f, fmin=0, fmax=500)
     with pytest.raises(rotormodal.InputError, match="fmin, fmax"):
         rotormodal.estimate_modes(h, f, fmin=None, fmax=500)
-    with pytest.raises(rotormodal.InputError, match="must be below"):
+    with pytest.raises(rotormodal.InputError, match="^fmin, fmax: expected fmin below fmax"):
         rotormodal.estimate_modes(h, f, fmin=400, fmax=100)
 
 

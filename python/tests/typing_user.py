@@ -17,7 +17,8 @@ rotor: rotormodal.Rotor = rotormodal.load_rotor("models/exciter.toml", set={"mat
 same = rotormodal.Rotor(rotor.to_toml())
 again: rotormodal.Rotor = pickle.loads(pickle.dumps(rotor))
 deep = copy.deepcopy(rotor)
-print(rotormodal.__version__, rotor.name, rotor.length_m, rotor.rigid_body_modes, rotor.get("materials.armature.density"))
+stamp: str = rotormodal.build
+print(rotormodal.__version__, stamp, rotor.name, rotor.length_m, rotor.rigid_body_modes, rotor.get("materials.armature.density"))
 f: npt.NDArray[np.float64] = rotor.modes(count=3, method="exact")
 band = same.modes(fmin=100.0, fmax=700.0, method="fe")
 w = again.shapes(np.array([0.02, 1.57]), modes=2)
