@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import rotormodal
+from test_every_argument_is_checked import F, H, rotor  # noqa: F401 (the module fixture)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("ROTORMODAL_BIN", str(ROOT / "target" / "release" / "rotormodal"))
@@ -23,19 +24,6 @@ CAMPAIGN = str(ROOT / "recordings" / "exciter" / "test.toml")
 NAN = float("nan")
 
 
-@pytest.fixture(scope="module")
-def rotor():
-    return rotormodal.load_rotor(EXCITER)
-
-
-def _one_mode_frf():
-    f = np.linspace(0.0, 500.0, 2001)
-    s = 2j * np.pi * f
-    lam = -2 * np.pi * 62 * 0.01 + 2j * np.pi * 62
-    return (1 / (s - lam) + 1 / (s - np.conj(lam)))[None, :], f
-
-
-H, F = _one_mode_frf()
 X = np.vstack([np.r_[np.zeros(100), 1.0, np.zeros(3000)], np.sin(np.arange(3101) * 0.3)])
 DENSITY = "materials.armature.density"
 
