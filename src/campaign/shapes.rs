@@ -119,6 +119,9 @@ pub fn shapes_at_points(
     } else if kind.is_none() {
         notes.push("the FRFs are not all in SI units of one kind (m, m/s or m/s² per N): the shapes are not mass-normalised".into());
     }
+    if let Some(mix) = mixed_kinds(frfs, &used) {
+        notes.push(format!("the FRFs at the points are of different kinds ({mix}): the shape's components compare numbers in different units; record every channel in one kind of unit"));
+    }
     let modes = estimate
         .modes
         .iter()
@@ -299,6 +302,30 @@ fn common_point(frfs: &[Option<FrfPoints>]) -> Option<String> {
         count.iter().find(|(_, c)| **c == best).map(|(p, _)| *p)?
     };
     Some(pick.to_string())
+}
+
+/// The kinds of the FRFs used where they differ (`accelerance at A, B; not SI at C`).
+fn mixed_kinds(frfs: &[Option<FrfPoints>], rows: &BTreeMap<&str, Vec<usize>>) -> Option<String> {
+    let mut by_kind: BTreeMap<String, Vec<&str>> = BTreeMap::new();
+    for (point, ks) in rows {
+        for &k in ks {
+            let kind = frfs[k]
+                .as_ref()
+                .and_then(|p| p.kind)
+                .map_or("not SI".to_string(), |k| format!("{k:?}").to_lowercase());
+            let at = by_kind.entry(kind).or_default();
+            if !at.contains(point) {
+                at.push(point);
+            }
+        }
+    }
+    (by_kind.len() > 1).then(|| {
+        by_kind
+            .iter()
+            .map(|(k, ps)| format!("{k} at {}", ps.join(", ")))
+            .collect::<Vec<_>>()
+            .join("; ")
+    })
 }
 
 /// The one SI kind of every FRF used, if they agree.

@@ -146,8 +146,7 @@ pub struct RecordingSpec {
 }
 
 /// A recording's `response`: where its response channels were measured.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Responses {
     /// One point, the first response channel's (further channels have none).
     One(String),
@@ -156,8 +155,7 @@ pub enum Responses {
 }
 
 /// One entry of a `response` list.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum ResponseEntry {
     /// The point of the response channel at this place in the list.
     Point(String),
@@ -168,6 +166,71 @@ pub enum ResponseEntry {
         /// Its point (a name under `[points]`).
         point: String,
     },
+}
+
+/// What a `response` may be, for the message when it is something else.
+const RESPONSE_FORMS: &str = "a point (`response = \"C\"`), a point per response channel in order (`response = [\"C\", \"D\"]`) or by channel name (`response = [{ channel = \"acc_y\", point = \"D\" }]`)";
+
+/// The table form of a list entry, its keys checked.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChannelPoint {
+    channel: String,
+    point: String,
+}
+
+/// By hand rather than `untagged`, whose error ("data did not match any variant of untagged
+/// enum") says neither what a response may be nor what was found.
+struct ResponsesVisitor;
+
+impl<'de> serde::de::Visitor<'de> for ResponsesVisitor {
+    type Value = Responses;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(RESPONSE_FORMS)
+    }
+    fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Responses, E> {
+        Ok(Responses::One(v.to_string()))
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Responses, A::Error> {
+        let mut entries = Vec::new();
+        while let Some(e) = seq.next_element::<ResponseEntry>()? {
+            entries.push(e);
+        }
+        Ok(Responses::Each(entries))
+    }
+}
+
+impl<'de> Deserialize<'de> for Responses {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(ResponsesVisitor)
+    }
+}
+
+struct EntryVisitor;
+
+impl<'de> serde::de::Visitor<'de> for EntryVisitor {
+    type Value = ResponseEntry;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "a list entry of {RESPONSE_FORMS}")
+    }
+    fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<ResponseEntry, E> {
+        Ok(ResponseEntry::Point(v.to_string()))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<ResponseEntry, A::Error> {
+        let c = ChannelPoint::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+        Ok(ResponseEntry::Channel {
+            channel: c.channel,
+            point: c.point,
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for ResponseEntry {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(EntryVisitor)
+    }
 }
 
 impl ResponseEntry {
@@ -407,6 +470,27 @@ impl CampaignSpec {
                 path: p.to_string(),
                 message: format!("recordings[{i}].response: expected one point per response channel, found \"{twice}\" twice"),
             });
+            }
+            let channels: Vec<&str> = match &r.response {
+                Responses::Each(e) => e
+                    .iter()
+                    .filter_map(|x| match x {
+                        ResponseEntry::Channel { channel, .. } => Some(channel.as_str()),
+                        ResponseEntry::Point(_) => None,
+                    })
+                    .collect(),
+                Responses::One(_) => Vec::new(),
+            };
+            if let Some(twice) = channels.iter().enumerate().find_map(|(k, n)| {
+                channels[..k]
+                    .iter()
+                    .find(|m| m.eq_ignore_ascii_case(n))
+                    .copied()
+            }) {
+                return Err(CampaignError::Invalid {
+                    path: p.to_string(),
+                    message: format!("recordings[{i}].response: expected each channel once (one point per channel), found channel \"{twice}\" twice"),
+                });
             }
             let names = std::iter::once(("hit", r.hit.as_str()))
                 .chain(r.response.points().into_iter().map(|n| ("response", n)));

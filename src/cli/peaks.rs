@@ -1,5 +1,5 @@
 use super::progress::Steps;
-use super::signal_args::{with_stdin, InputFormat, SignalArgs};
+use super::signal_args::{with_stdin, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
@@ -19,9 +19,6 @@ pub struct PeaksArgs {
     files: Vec<PathBuf>,
     #[command(flatten)]
     signal: SignalArgs,
-    /// What the recording read from standard input (`-`) is.
-    #[arg(long, value_enum)]
-    input_format: Option<InputFormat>,
     /// Keep the N strongest modes.
     #[arg(long)]
     count: Option<usize>,
@@ -86,7 +83,7 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         "peaks: reading and analysing {} recording(s)",
         a.files.len()
     ));
-    let inputs = with_stdin(&a.files, a.input_format)?.read(&read)?;
+    let inputs = with_stdin(&a.files, a.signal.input_format)?.read(&read)?;
     let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();

@@ -17,6 +17,9 @@ pub enum WindowArg {
 
 #[derive(Args, Debug, Clone)]
 pub struct SignalArgs {
+    /// What the recording read from standard input (`-`) is.
+    #[arg(long, value_enum)]
+    pub input_format: Option<InputFormat>,
     /// The force (hammer) channel, by name or 0-based column index, or `none` for a
     /// response-only recording (default: a channel named like force/hammer/F; for unnamed
     /// WAV/.npy channels the first).
@@ -220,12 +223,23 @@ pub fn with_stdin(
     format: Option<InputFormat>,
 ) -> anyhow::Result<Recordings> {
     use anyhow::Context;
+    // One file by two paths (`a.csv`, `./a.csv`, a link) is still one file.
+    let same = |f: &std::path::PathBuf| {
+        if f.as_os_str() == "-" {
+            f.clone()
+        } else {
+            std::fs::canonicalize(f).unwrap_or_else(|_| f.clone())
+        }
+    };
+    let keys: Vec<std::path::PathBuf> = files.iter().map(same).collect();
     for (i, f) in files.iter().enumerate() {
-        if files[..i].contains(f) {
+        if let Some(k) = keys[..i].iter().position(|k| *k == keys[i]) {
             let name = if f.as_os_str() == "-" {
                 format!("`-` ({STDIN_NAME})")
-            } else {
+            } else if files[k] == *f {
                 f.display().to_string()
+            } else {
+                format!("{} (the file {} is)", f.display(), files[k].display())
             };
             return Err(UsageError(format!(
                 "{name} is given twice; each recording is read once (one excitation point)"
@@ -235,6 +249,12 @@ pub fn with_stdin(
     }
     let named = |f: &std::path::PathBuf| (f.clone(), f.display().to_string());
     if !files.iter().any(|f| f.as_os_str() == "-") {
+        if format.is_some() {
+            return Err(UsageError(
+                "--input-format says what standard input (`-`) is, and no `-` is given; a file's type is its extension".into(),
+            )
+            .into());
+        }
         return Ok(Recordings {
             _stdin: None,
             files: files.iter().map(named).collect(),

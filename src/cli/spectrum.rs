@@ -1,14 +1,14 @@
-use super::signal_args::SignalArgs;
+use super::signal_args::{with_stdin, SignalArgs};
 use super::write_or_print;
 use anyhow::Result;
 use clap::Args;
-use rotormodal::signal::analysis::analyze_file;
+use rotormodal::signal::analysis::analyze_input;
 use rotormodal::signal::spectrum::Analyzer;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct SpectrumArgs {
-    /// One recording.
+    /// One recording (`-`: standard input, with --input-format).
     file: PathBuf,
     #[command(flatten)]
     signal: SignalArgs,
@@ -24,7 +24,10 @@ pub struct SpectrumArgs {
 pub fn run(a: &SpectrumArgs) -> Result<()> {
     let read = a.signal.read_options()?;
     let chain = a.signal.chain_options(None)?;
-    let r = analyze_file(&a.file, &read, &chain, &mut Analyzer::new())?;
+    let (path, input) = with_stdin(std::slice::from_ref(&a.file), a.signal.input_format)?
+        .read(&read)?
+        .remove(0);
+    let r = analyze_input(&path, input, &chain, &mut Analyzer::new())?;
     for n in &r.notes {
         super::paint::note(format_args!("{}: {n}", r.source));
     }

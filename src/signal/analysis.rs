@@ -122,8 +122,22 @@ fn band_below_top(source: &str, top: f64, what: &str, o: &ChainOptions) -> Resul
     )))
 }
 
+/// A band whose upper end lies above the highest frequency the input holds ends there: said,
+/// so that a `--fmax` past the Nyquist frequency is not taken as searched.
+fn band_above_top(source: &str, top: f64, what: &str, o: &ChainOptions) -> Option<String> {
+    let fmax = o.peaks.fmax_hz.filter(|f| *f > top)?;
+    Some(format!(
+        "{source}: {} {fmax} Hz lies above {what}: the band ends there",
+        Setting::Fmax
+    ))
+}
+
 /// Peaks of FRFs measured elsewhere, picked on the FRFs as read.
 fn measured_frfs(path: &Path, frfs: Vec<MeasuredFrf>, o: &ChainOptions) -> FileResult {
+    let top = frfs
+        .iter()
+        .filter_map(|f| f.frequencies_hz.last().copied())
+        .fold(0.0, f64::max);
     let channels = frfs
         .iter()
         .map(|f| {
@@ -149,7 +163,14 @@ fn measured_frfs(path: &Path, frfs: Vec<MeasuredFrf>, o: &ChainOptions) -> FileR
         hits: Vec::new(),
         channels,
         data: ChainData::Frf(frfs),
-        warnings: Vec::new(),
+        warnings: band_above_top(
+            &path.display().to_string(),
+            top,
+            &format!("the FRFs' last line, {top} Hz"),
+            o,
+        )
+        .into_iter()
+        .collect(),
         notes: Vec::new(),
         background: None,
     }
@@ -195,6 +216,7 @@ pub fn analyze_recording(
         .flat_map(|h| h.warnings.iter().cloned())
         .collect();
     warnings.extend(hits.warnings.iter().cloned());
+    warnings.extend(band_above_top(&rec.source, nyquist, &what, o));
     let spectra = analyzer.spectra(&rec, &hits, &o.spectrum);
     let mut peak_options = o.peaks;
     let mut notes = rec.notes.clone();

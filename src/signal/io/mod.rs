@@ -6,6 +6,8 @@ mod npy;
 mod uff;
 mod uff55;
 mod uff_binary;
+mod uff_units;
+mod units;
 mod wav;
 
 use super::error::SignalError;
@@ -344,9 +346,21 @@ fn apply_scales(
     channels: &mut [Channel],
     o: &ReadOptions,
     source: &str,
+    converted: &[bool],
+    notes: &mut Vec<String>,
 ) -> Result<(), SignalError> {
     for (sel, factor) in &o.scale {
         let i = find(channels, sel, source)?;
+        if converted.get(i) == Some(&true) {
+            // The file's unit was converted already: a factor meant as g to m/s² would
+            // apply twice.
+            notes.push(format!(
+                "{} {sel}={factor} multiplies `{}` in {} (the file's unit is converted on reading)",
+                Setting::Scale,
+                channels[i].name,
+                channels[i].unit
+            ));
+        }
         if !(factor.is_finite() && *factor != 0.0) {
             return Err(SignalError::Options(format!(
                 "{} {sel}={factor}: expected a finite non-zero factor",
@@ -415,7 +429,6 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
         mut notes,
     } = raw;
     let not_time = |i: usize, sel: &Selector| not_time(i, sel, &axes, &source);
-    apply_scales(&mut channels, o, &source)?;
     let force = force_channel(&channels, o, &source, named, &axes, &mut notes)?;
     let responses: Vec<usize> = if o.response.is_empty() {
         (0..channels.len())
@@ -444,6 +457,8 @@ fn assign_roles(raw: RawRecording, o: &ReadOptions) -> Result<Recording, SignalE
             Role::Ignored
         };
     }
+    let converted = units::channels_to_si(&mut channels, &source, &mut notes)?;
+    apply_scales(&mut channels, o, &source, &converted, &mut notes)?;
     axes.sort_unstable();
     for &t in axes.iter().rev() {
         channels.remove(t);

@@ -10,6 +10,7 @@
 //! ([`super::uff_binary`]).
 
 use super::uff_binary::{split_binary, MARK};
+use super::uff_units::{system_factors, AxisUnits};
 use super::RawRecording;
 use crate::signal::error::SignalError;
 use crate::signal::recording::{Channel, MeasuredFrf};
@@ -45,6 +46,10 @@ struct Header58 {
     dx: f64,
     /// Record 9's data type (9 reaction force, 13 excitation force).
     data_type: i64,
+    /// Records 9 and 10: the ordinate's (an FRF's numerator's) and the denominator's units.
+    axes: [AxisUnits; 2],
+    /// The file's unit system (dataset 164's length and force factors; 1 for SI).
+    system: (f64, f64),
     /// 1-based line of record 1.
     line: usize,
 }
@@ -52,7 +57,83 @@ struct Header58 {
 /// A dataset 58's content.
 enum Dataset {
     Time(TimeData),
-    Frf(MeasuredFrf),
+    Frf(MeasuredFrf, Option<Ends>),
+}
+
+/// An FRF's response and reference, each as record 6's (entity name, node): `None` for a
+/// name `NONE`.
+type Ends = [(Option<String>, String); 2];
+
+impl Header58 {
+    /// Record 6's response and reference (fields 5–7 and 8–10), where it has them.
+    fn ends(&self) -> Option<Ends> {
+        let r = &self.r6;
+        if r.len() < 10 {
+            return None;
+        }
+        let end = |name: &String, node: &String| {
+            let name = (!super::units::is_no_unit(name)).then(|| name.clone());
+            (name, node.clone())
+        };
+        Some([end(&r[4], &r[5]), end(&r[7], &r[8])])
+    }
+}
+
+/// Labels of one end of every FRF where they tell the FRFs apart: the entity names where
+/// each has one and no two are equal, else `node N` where the nodes differ.
+fn end_labels(ends: &[&(Option<String>, String)]) -> Option<Vec<String>> {
+    let distinct = |v: &[String]| {
+        let mut s = v.to_vec();
+        s.sort();
+        s.dedup();
+        s.len() == v.len()
+    };
+    let names: Option<Vec<String>> = ends.iter().map(|e| e.0.clone()).collect();
+    if let Some(n) = names.filter(|n| distinct(n)) {
+        return Some(n);
+    }
+    let nodes: Vec<String> = ends.iter().map(|e| format!("node {}", e.1)).collect();
+    distinct(&nodes).then_some(nodes)
+}
+
+/// The FRFs named by their points where record 6 tells them apart: by the response where
+/// they share the reference (a roving accelerometer read against a fixed hammer, or the
+/// reciprocal roving hammer as rotormodal writes it: each FRF is then named by the point
+/// its shape component is at), by the reference where they share the response, else
+/// `response/reference`. Titles are kept where the ends repeat.
+fn named_by_points(frfs: Vec<(MeasuredFrf, Option<Ends>)>) -> Vec<MeasuredFrf> {
+    let ends: Option<Vec<Ends>> = frfs.iter().map(|(_, e)| e.clone()).collect();
+    let names = ends.filter(|e| e.len() > 1).and_then(|e| {
+        let resp: Vec<_> = e.iter().map(|x| &x[0]).collect();
+        let refs: Vec<_> = e.iter().map(|x| &x[1]).collect();
+        let same = |v: &[&(Option<String>, String)]| v.iter().all(|x| *x == v[0]);
+        if same(&refs) {
+            end_labels(&resp)
+        } else if same(&resp) {
+            end_labels(&refs)
+        } else {
+            let label = |x: &(Option<String>, String)| {
+                x.0.clone().unwrap_or_else(|| format!("node {}", x.1))
+            };
+            let pairs: Vec<String> = e
+                .iter()
+                .map(|[a, b]| format!("{}/{}", label(a), label(b)))
+                .collect();
+            let mut unique = pairs.clone();
+            unique.sort();
+            unique.dedup();
+            (unique.len() == pairs.len()).then_some(pairs)
+        }
+    });
+    frfs.into_iter()
+        .enumerate()
+        .map(|(k, (mut f, _))| {
+            if let Some(n) = names.as_ref().map(|n| n[k].clone()) {
+                f.name = n;
+            }
+            f
+        })
+        .collect()
 }
 
 fn first_int(r: &str) -> Option<i64> {
@@ -62,7 +143,12 @@ fn first_int(r: &str) -> Option<i64> {
 }
 
 /// Records 1 to 9 of the dataset whose record 1 is `lines[h]`.
-fn header58(lines: &[&str], h: usize, name: &str) -> Result<Header58, SignalError> {
+fn header58(
+    lines: &[&str],
+    h: usize,
+    name: &str,
+    system: (f64, f64),
+) -> Result<Header58, SignalError> {
     let rec = |k: usize| {
         lines
             .get(h + k - 1)
@@ -123,6 +209,8 @@ fn header58(lines: &[&str], h: usize, name: &str) -> Result<Header58, SignalErro
         xmin,
         dx,
         data_type: first_int(rec(9)?).unwrap_or(0),
+        axes: [AxisUnits::parse(rec(9)?), AxisUnits::parse(rec(10)?)],
+        system,
         line: h,
     })
 }
@@ -161,14 +249,22 @@ impl Header58 {
             }
             (t0, step)
         };
-        let samples: Vec<f64> = (0..n).map(|k| values[k * per + per - 1]).collect();
+        // A label is converted with the other readers' units; without one, the file's unit
+        // system (dataset 164) says the scale.
+        let axis = &self.axes[0];
+        let (factor, _) = if axis.label.is_empty() {
+            axis.to_si(self.system, name, h + 8)?
+        } else {
+            (1.0, None)
+        };
+        let samples: Vec<f64> = (0..n).map(|k| values[k * per + per - 1] * factor).collect();
         let node = self.r6.get(5).map_or("?", String::as_str);
         let dir = self
             .r6
             .get(6)
             .and_then(|d| d.parse::<i64>().ok())
             .unwrap_or(0);
-        let axis = match dir {
+        let direction = match dir {
             1 => "+X",
             2 => "+Y",
             3 => "+Z",
@@ -183,15 +279,23 @@ impl Header58 {
             "response"
         };
         Ok(TimeData {
-            channel: Channel::unassigned(format!("{kind} {node}{axis}"), String::new(), samples),
+            channel: Channel::unassigned(
+                format!("{kind} {node}{direction}"),
+                self.axes[0].label.clone(),
+                samples,
+            ),
             start_s,
             step_s,
             line: h + 6,
         })
     }
 
-    fn frf(&self, values: &[f64], index: usize) -> MeasuredFrf {
+    /// The FRF in SI: its values times the numerator's factor over the denominator's.
+    fn frf(&self, values: &[f64], index: usize, name: &str) -> Result<MeasuredFrf, SignalError> {
         let per = self.per();
+        let (num, _) = self.axes[0].to_si(self.system, name, self.line + 8)?;
+        let (den, _) = self.axes[1].to_si(self.system, name, self.line + 9)?;
+        let scale = num / den;
         let mut f = Vec::with_capacity(self.n);
         let mut v = Vec::with_capacity(self.n);
         for k in 0..self.n {
@@ -202,13 +306,16 @@ impl Header58 {
                 (row[0], &row[1..])
             };
             f.push(x);
-            v.push(if self.complex {
-                Complex64::new(rest[0], rest[1])
-            } else {
-                Complex64::new(rest[0], 0.0)
-            });
+            v.push(
+                scale
+                    * if self.complex {
+                        Complex64::new(rest[0], rest[1])
+                    } else {
+                        Complex64::new(rest[0], 0.0)
+                    },
+            );
         }
-        MeasuredFrf {
+        Ok(MeasuredFrf {
             name: if self.title.is_empty() {
                 format!("dataset {index}")
             } else {
@@ -216,7 +323,7 @@ impl Header58 {
             },
             frequencies_hz: f,
             values: v,
-        }
+        })
     }
 }
 
@@ -228,8 +335,9 @@ fn dataset58(
     index: usize,
     name: &str,
     blocks: &[Vec<f64>],
+    system: (f64, f64),
 ) -> Result<(Dataset, usize), SignalError> {
-    let head = header58(lines, h, name)?;
+    let head = header58(lines, h, name, system)?;
     let mut values: Vec<f64> = Vec::new();
     let mut j = h + 11;
     while j < lines.len() && lines[j].trim() != "-1" {
@@ -264,7 +372,7 @@ fn dataset58(
     let d = if head.is_time {
         Dataset::Time(head.time_data(&values, name)?)
     } else {
-        Dataset::Frf(head.frf(&values, index))
+        Dataset::Frf(head.frf(&values, index, name)?, head.ends())
     };
     Ok((d, j))
 }
@@ -292,6 +400,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
     let mut out = Vec::new();
     let mut times: Vec<TimeData> = Vec::new();
     let mut i = 0;
+    let mut system = (1.0, 1.0);
     while i < lines.len() {
         if lines[i].trim() != "-1" {
             i += 1;
@@ -301,6 +410,9 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             break;
         };
         let id = id_line.split_whitespace().next().unwrap_or("");
+        if id == "164" {
+            system = system_factors(&lines, i + 2);
+        }
         if id != "58" && id != "58b" {
             // Skip other datasets to their closing -1.
             let mut j = i + 2;
@@ -310,10 +422,10 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             i = j + 1;
             continue;
         }
-        let (d, end) = dataset58(&lines, i + 2, out.len() + 1, name, &blocks)?;
+        let (d, end) = dataset58(&lines, i + 2, out.len() + 1, name, &blocks, system)?;
         match d {
             Dataset::Time(t) => times.push(t),
-            Dataset::Frf(f) => out.push(f),
+            Dataset::Frf(f, e) => out.push((f, e)),
         }
         i = end + 1;
     }
@@ -322,7 +434,7 @@ pub(crate) fn read(path: &Path, name: &str) -> Result<Uff, SignalError> {
             name,
             "no UFF dataset 58 found (expected blocks of `-1`, `58`, …, `-1`)",
         )),
-        (false, true) => Ok(Uff::Frfs(out)),
+        (false, true) => Ok(Uff::Frfs(named_by_points(out))),
         (false, false) => Err(SignalError::format(
             name,
             "the file mixes time responses and FRFs; give them in separate files",
