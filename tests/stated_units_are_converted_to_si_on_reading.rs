@@ -202,9 +202,10 @@ fn a_wav_channel_comment_in_g_is_applied() {
         assert!((fc.samples[k] - force(k) * 1e3).abs() < 0.061, "{k}");
         assert!((ac.samples[k] - accel(k) * G).abs() < 1.2e-3, "{k}");
     }
-    // The clipping check's full scale is converted with the samples.
+    // The clipping check's full scale is converted with the samples: the largest code,
+    // 32767/32768 of 2 kN.
     assert!(
-        (fc.full_scale.unwrap() - 2e3).abs() < 1e-9,
+        (fc.full_scale.unwrap() - 2e3 * 32767.0 / 32768.0).abs() < 1e-6,
         "{:?}",
         fc.full_scale
     );

@@ -133,9 +133,11 @@ impl<'a> UffContent<'a> {
             .into_iter()
             .enumerate()
             .map(|(k, (response_unit, force_unit))| UffFrf {
+                // No point is known: the entity name is `NONE`, and a reader keeps the
+                // FRF's title (its recording and channel) as its name.
                 response: UffNode {
                     number: k as i64 + 1,
-                    name: format!("frf{}", k + 1),
+                    name: String::new(),
                 },
                 reference: UffNode {
                     number: 0,

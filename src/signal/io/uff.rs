@@ -79,18 +79,23 @@ impl Header58 {
     }
 }
 
+fn distinct(v: &[String]) -> bool {
+    let mut s = v.to_vec();
+    s.sort();
+    s.dedup();
+    s.len() == v.len()
+}
+
 /// Labels of one end of every FRF where they tell the FRFs apart: the entity names where
-/// each has one and no two are equal, else `node N` where the nodes differ.
-fn end_labels(ends: &[&(Option<String>, String)]) -> Option<Vec<String>> {
-    let distinct = |v: &[String]| {
-        let mut s = v.to_vec();
-        s.sort();
-        s.dedup();
-        s.len() == v.len()
-    };
+/// each has one and no two are equal; else none where the titles do (`titles`); else
+/// `node N` where the nodes differ.
+fn end_labels(ends: &[&(Option<String>, String)], titles: bool) -> Option<Vec<String>> {
     let names: Option<Vec<String>> = ends.iter().map(|e| e.0.clone()).collect();
     if let Some(n) = names.filter(|n| distinct(n)) {
         return Some(n);
+    }
+    if titles {
+        return None;
     }
     let nodes: Vec<String> = ends.iter().map(|e| format!("node {}", e.1)).collect();
     distinct(&nodes).then_some(nodes)
@@ -100,17 +105,22 @@ fn end_labels(ends: &[&(Option<String>, String)]) -> Option<Vec<String>> {
 /// they share the reference (a roving accelerometer read against a fixed hammer, or the
 /// reciprocal roving hammer as rotormodal writes it: each FRF is then named by the point
 /// its shape component is at), by the reference where they share the response, else
-/// `response/reference`. Titles are kept where the ends repeat.
+/// `response/reference`. Where the entity names are `NONE`, distinct titles are kept (a
+/// recording and channel, as `peaks --uff` writes them), else `node N`; titles are kept
+/// where the ends repeat.
 fn named_by_points(frfs: Vec<(MeasuredFrf, Option<Ends>)>) -> Vec<MeasuredFrf> {
     let ends: Option<Vec<Ends>> = frfs.iter().map(|(_, e)| e.clone()).collect();
+    let titles = distinct(&frfs.iter().map(|(f, _)| f.name.clone()).collect::<Vec<_>>());
     let names = ends.filter(|e| e.len() > 1).and_then(|e| {
         let resp: Vec<_> = e.iter().map(|x| &x[0]).collect();
         let refs: Vec<_> = e.iter().map(|x| &x[1]).collect();
         let same = |v: &[&(Option<String>, String)]| v.iter().all(|x| *x == v[0]);
         if same(&refs) {
-            end_labels(&resp)
+            end_labels(&resp, titles)
         } else if same(&resp) {
-            end_labels(&refs)
+            end_labels(&refs, titles)
+        } else if titles && e.iter().flatten().any(|x| x.0.is_none()) {
+            None
         } else {
             let label = |x: &(Option<String>, String)| {
                 x.0.clone().unwrap_or_else(|| format!("node {}", x.1))
@@ -119,10 +129,7 @@ fn named_by_points(frfs: Vec<(MeasuredFrf, Option<Ends>)>) -> Vec<MeasuredFrf> {
                 .iter()
                 .map(|[a, b]| format!("{}/{}", label(a), label(b)))
                 .collect();
-            let mut unique = pairs.clone();
-            unique.sort();
-            unique.dedup();
-            (unique.len() == pairs.len()).then_some(pairs)
+            distinct(&pairs).then_some(pairs)
         }
     });
     frfs.into_iter()
