@@ -137,6 +137,7 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
             warn(format_args!("{m} (a root at the band edge)"));
         }
     }
+    unfollowed_warnings(&c);
     if c.lines.is_empty() {
         warn(format_args!(
             "no whirl frequency below {fmax_hz:.1} Hz at any speed; raise --fmax"
@@ -168,5 +169,29 @@ mod tests {
         ] {
             assert!(parse_speeds(bad).is_err(), "{bad}");
         }
+    }
+}
+
+/// One warning per root the damping could not be followed into, with the speeds at which it
+/// is left out.
+fn unfollowed_warnings(c: &rotormodal::model::Campbell) {
+    use rotormodal::model::Whirl;
+    for whirl in [Whirl::Forward, Whirl::Backward] {
+        let of: Vec<&rotormodal::model::campbell::UnfollowedRoot> =
+            c.unfollowed.iter().filter(|u| u.whirl == whirl).collect();
+        let Some(first) = of.first() else { continue };
+        let (lo, hi) = of.iter().fold((f64::MAX, f64::MIN), |(l, h), u| {
+            (l.min(u.speed_rpm), h.max(u.speed_rpm))
+        });
+        let mut speeds: Vec<f64> = of.iter().map(|u| u.speed_rpm).collect();
+        speeds.dedup();
+        warn(format_args!(
+            "{} {} whirl root(s) (undamped {:.1} Hz and up) could not be followed into the damping at {} speed(s) from {lo:.0} to {hi:.0} rpm: left out of the diagram there; the damping may make them overdamped (no whirl frequency). First: {}",
+            of.len(),
+            format!("{whirl:?}").to_lowercase(),
+            of.iter().map(|u| u.undamped_hz).fold(f64::MAX, f64::min),
+            speeds.len(),
+            first.why
+        ));
     }
 }

@@ -4,7 +4,7 @@ use clap::{Args, ValueEnum};
 use rotormodal::identify::{compare_bode, model_criticals};
 use rotormodal::model::{Rotor, RotorSpec};
 use rotormodal::order::{
-    analyze_runup, CriticalOptions, RunupAnalysis, RunupOptions, TachKind, TachOptions,
+    analyze_runup, CriticalOptions, Quantity, RunupAnalysis, RunupOptions, TachKind, TachOptions,
     TrackOptions,
 };
 use rotormodal::report::runup::{render, Against, RunupFile};
@@ -19,6 +19,16 @@ pub enum TachKindArg {
     Pulses,
     /// The running speed itself, rpm.
     Rpm,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuantityArg {
+    /// Shaft displacement (proximity probes).
+    Displacement,
+    /// Velocity (velocity pickups).
+    Velocity,
+    /// Acceleration (accelerometers).
+    Acceleration,
 }
 
 #[derive(Args, Debug)]
@@ -49,6 +59,12 @@ pub struct RunupArgs {
     /// Orders to track (1 = once per revolution), each a multiple of 1/--revs-per-block.
     #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "1")]
     orders: Vec<f64>,
+    /// What the response channels measure, where their unit does not say (a unit like m,
+    /// µm, mil; m/s, in/s; m/s^2, g says it, and its factor to SI): the model's response is
+    /// differentiated to match (--against). Overrides the units' quantity (their factor to SI
+    /// is kept; a unit that says nothing is taken as SI).
+    #[arg(long, value_enum, value_name = "QUANTITY")]
+    quantity: Option<QuantityArg>,
     /// Revolutions per DFT block: order resolution 1/B, one point per B revolutions.
     #[arg(long, default_value_t = 1, value_name = "B")]
     revs_per_block: usize,
@@ -257,6 +273,23 @@ fn load_rotor(a: &RunupArgs) -> Result<Option<Rotor>> {
     ))
 }
 
+/// What a response channel of unit `unit` measures and the unit's factor to SI: `--quantity`
+/// first, else the unit's; `None` when neither says.
+fn quantity_of(a: &RunupArgs, unit: &str) -> Option<(Quantity, f64)> {
+    let from_unit = Quantity::from_unit(unit);
+    match a.quantity {
+        None => from_unit,
+        Some(q) => Some((
+            match q {
+                QuantityArg::Displacement => Quantity::Displacement,
+                QuantityArg::Velocity => Quantity::Velocity,
+                QuantityArg::Acceleration => Quantity::Acceleration,
+            },
+            from_unit.map_or(1.0, |u| u.1),
+        )),
+    }
+}
+
 /// Where channel `name` measures: `--at NAME=M`, else a name ending in `@M`.
 fn position_of(a: &RunupArgs, name: &str) -> Result<Option<f64>> {
     for s in &a.at {
@@ -279,6 +312,7 @@ fn against(
     rotor: &Rotor,
     res: &RunupAnalysis,
     probes_y: Option<usize>,
+    units: &[String],
 ) -> Result<Against> {
     let top = res
         .profile
@@ -291,6 +325,7 @@ fn against(
     match a.unbalance {
         None => notes.push("no model unbalance response: give --unbalance M (where the unbalance sits) to compare it with the measured Bode data".into()),
         Some(u) => {
+            let away = undamped_exclusion(rotor, &model, &mut notes);
             for (i, ch) in res.channels.iter().enumerate() {
                 let Some(x) = position_of(a, &ch.name)? else {
                     notes.push(format!("channel `{}`: where it measures is not known (name it `NAME@M` or give --at {}=M): its Bode data is not compared", ch.name, ch.name));
@@ -298,9 +333,24 @@ fn against(
                 };
                 let k = ch.track.orders.iter().position(|n| (*n - 1.0).abs() < 1e-12);
                 let Some(k) = k else { break };
-                let pts: Vec<(f64, num_complex::Complex64)> = ch.track.points.iter().map(|p| (p.speed_rpm, p.phasors[k])).collect();
+                let unit = units.get(i).map_or("", String::as_str);
+                let Some((q, si)) = quantity_of(a, unit) else {
+                    notes.push(format!("channel `{}`: its unit `{unit}` does not say whether it measures displacement, velocity or acceleration: its Bode data is not compared (give --quantity)", ch.name));
+                    continue;
+                };
+                let pts: Vec<(f64, num_complex::Complex64)> = ch.track.points.iter().map(|p| (p.speed_rpm, p.phasors[k] * si)).filter(|p| away(p.0)).collect();
+                if pts.len() < 12 {
+                    notes.push(format!("channel `{}`: only {} point(s) away from the model's criticals: its Bode data is not compared", ch.name, pts.len()));
+                    continue;
+                }
                 let y = probes_y == Some(i) || ch.name.to_ascii_lowercase().starts_with('y');
-                bode.push(compare_bode(rotor, &ch.name, (u, x), y, &pts, 160)?);
+                let mut b = compare_bode(rotor, &ch.name, (u, x), (y, q.derivatives()), &pts, 160)
+                    .map_err(|e| UsageError(format!("--unbalance {u} / channel `{}` at {x} m (--at {}=M or its name `NAME@M`): {e}", ch.name, ch.name)))?;
+                // Drawn beside the measured curve, in the channel's unit.
+                for m in &mut b.model {
+                    m.1 /= si;
+                }
+                bode.push(b);
             }
         }
     }
@@ -315,6 +365,37 @@ fn against(
         bode,
         notes,
     })
+}
+
+/// Share of a model critical's speed around it left out of an undamped model's Bode fit.
+const UNDAMPED_GAP: f64 = 0.05;
+
+/// Which speeds (rpm) the model's unbalance response may be fitted at: all for a damped
+/// model; for an undamped one (no `c_w`, `c_theta`), whose response is unbounded at a critical,
+/// only those more than [`UNDAMPED_GAP`] from its 1× criticals, with a note saying so.
+fn undamped_exclusion(
+    rotor: &Rotor,
+    model: &[rotormodal::model::campbell::CriticalSpeed],
+    notes: &mut Vec<String>,
+) -> impl Fn(f64) -> bool {
+    let crit: Vec<f64> = if rotor.is_damped() {
+        Vec::new()
+    } else {
+        model
+            .iter()
+            .filter(|c| (c.order - 1.0).abs() < 1e-12)
+            .map(|c| c.speed_rpm)
+            .collect()
+    };
+    if !crit.is_empty() {
+        let at: Vec<String> = crit.iter().map(|c| format!("{c:.1}")).collect();
+        notes.push(format!(
+            "the model has no support damping (c_w, c_theta = 0): its unbalance response is unbounded at its critical speeds ({} rpm), so the unbalance was fitted to the speeds more than {:.0} % away from them only (the model's dashed curve is not computed there); give the bearings damping (--set stations.N.c_w=...) to compare through the criticals",
+            at.join(", "),
+            100.0 * UNDAMPED_GAP
+        ));
+    }
+    move |rpm: f64| crit.iter().all(|c| (rpm / c - 1.0).abs() > UNDAMPED_GAP)
 }
 
 fn campbell_figure(
@@ -369,6 +450,7 @@ struct Done {
     tach: String,
     kind: TachKind,
     units: Vec<String>,
+    quantities: Vec<Option<Quantity>>,
     analysis: RunupAnalysis,
     against: Option<Against>,
 }
@@ -377,15 +459,26 @@ struct Done {
 fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<PathBuf>)> {
     let rotor = load_rotor(a)?;
     if let Some(d) = plot {
-        std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
+        std::fs::create_dir_all(d).map_err(|e| {
+            UsageError(format!(
+                "--plot {}: cannot create the directory: {e}",
+                d.display()
+            ))
+        })?;
     }
     let (mut done, mut figures) = (Vec::new(), Vec::new());
     for path in &a.files {
         let (rec, kind) = read_runup(path, a)?;
         let o = options(a, &rec, kind)?;
         let res = analyse(&rec, &o)?;
+        let units: Vec<String> = rec
+            .channels
+            .iter()
+            .filter(|c| c.role == Role::Response)
+            .map(|c| c.unit.clone())
+            .collect();
         let ag = match (&rotor, a.against) {
-            (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1))?),
+            (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1), &units)?),
             _ => None,
         };
         if let Some(d) = plot {
@@ -406,12 +499,11 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
             duration_s: rec.duration_s(),
             tach: rec.force().expect("the tachometer").name.clone(),
             kind,
-            units: rec
-                .channels
+            quantities: units
                 .iter()
-                .filter(|c| c.role == Role::Response)
-                .map(|c| c.unit.clone())
+                .map(|u| quantity_of(a, u).map(|q| q.0))
                 .collect(),
+            units,
             analysis: res,
             against: ag,
         });
@@ -429,6 +521,7 @@ fn files_of<'a>(a: &RunupArgs, done: &'a [Done]) -> Vec<RunupFile<'a>> {
             tach_kind: d.kind,
             pulses_per_rev: a.pulses_per_rev,
             units: d.units.clone(),
+            quantities: d.quantities.clone(),
             operating_rpm: a.operating_rpm,
             analysis: &d.analysis,
             against: d.against.clone(),
@@ -462,7 +555,8 @@ pub fn report_section(line: &str, dir: &Path) -> Result<ExtraSection> {
         .map_err(|e| UsageError(format!("--runup `{line}`: {e}")))?
         .args;
     let plot = dir.join("runup");
-    let (done, figures) = analyse_all(&a, Some(&plot))?;
+    let (done, figures) =
+        analyse_all(&a, Some(&plot)).with_context(|| format!("--runup `{line}`"))?;
     Ok(runup_section(&files_of(&a, &done), &figures, dir)?)
 }
 
@@ -522,6 +616,9 @@ pub fn identify_criticals(
     }
     let md = format == FormatArg::Markdown;
     let tab = |t: &Table| if md { t.markdown() } else { t.text() };
+    for n in &fit.notes {
+        super::paint::warn(n);
+    }
     super::emit(&format!(
         "Identified from measured critical speeds{} ({} iterations, {}; χ² = {:.1} on {} degrees of freedom; standard errors scaled by √(χ²/dof) where it exceeds 1)\n\n{}\nMeasured against model critical speeds\n\n{}",
         if fit.uses_af { " and amplification factors" } else { "" },

@@ -48,6 +48,8 @@ pub struct SynthRunupArgs {
 pub enum MeasureArg {
     /// Proximity probes: shaft displacement, m.
     Displacement,
+    /// Velocity pickups: m/s.
+    Velocity,
     /// Accelerometers: m/s².
     Acceleration,
 }
@@ -105,6 +107,19 @@ fn synth_runup_spec(
     if r.pulses_per_rev == 0 {
         return Err(UsageError("--keyphasor-pulses must be at least 1".into()));
     }
+    // Pulses k = 0, 1, ... up to the last one the run holds (mean speed × duration).
+    let pulses = ((from + to) / 2.0 / 60.0 * duration * r.pulses_per_rev as f64).floor() as usize;
+    for (flag, list) in [
+        ("--missing-pulse", &r.missing_pulse),
+        ("--doubled-pulse", &r.doubled_pulse),
+    ] {
+        if let Some(k) = list.iter().find(|&&k| k >= pulses) {
+            return Err(UsageError(format!(
+                "{flag} {k}: the run has keyphasor pulses 0 to {} only (mean speed × duration × pulses per revolution)",
+                pulses.saturating_sub(1)
+            )));
+        }
+    }
     // The keyphasor's edge is a twentieth of a pitch: at least 4 samples on it at the top speed.
     let top_hz = from.max(to) / 60.0 * r.pulses_per_rev as f64;
     if fs < 80.0 * top_hz {
@@ -127,10 +142,42 @@ fn synth_runup_spec(
             positions_m: r.probe_at.clone(),
             measure: match r.measure {
                 MeasureArg::Displacement => rotormodal::synth::Measure::Displacement,
+                MeasureArg::Velocity => rotormodal::synth::Measure::Velocity,
                 MeasureArg::Acceleration => rotormodal::synth::Measure::Acceleration,
             },
         },
     ))
+}
+
+/// An undamped rotor's unbalance response is unbounded at a critical speed: a run-up through
+/// one would be the interpolation of huge numbers, not a recording. Refused, naming the
+/// damping that is missing.
+fn refuse_undamped_critical(rotor: &Rotor, spec: &rotormodal::synth::Runup) -> Result<()> {
+    if rotor.is_damped() {
+        return Ok(());
+    }
+    let (lo, hi) = (
+        spec.start_rpm.min(spec.end_rpm),
+        spec.start_rpm.max(spec.end_rpm),
+    );
+    let model = rotormodal::identify::model_criticals(rotor, &[1.0], hi)?;
+    let inside: Vec<String> = model
+        .iter()
+        .filter(|c| {
+            (lo..=hi).contains(&c.speed_rpm) && c.whirl == rotormodal::model::Whirl::Forward
+        })
+        .map(|c| format!("{:.1} rpm", c.speed_rpm))
+        .collect();
+    if inside.is_empty() {
+        return Ok(());
+    }
+    Err(UsageError(format!(
+        "--runup --rpm {}:{} crosses the rotor's critical speed(s) {} and the rotor has no support damping (every station's c_w and c_theta is 0): its unbalance response there is unbounded. Give the bearings damping, e.g. --set stations.0.c_w=3e6 (N s/m), or keep the speeds away from the criticals",
+        spec.start_rpm,
+        spec.end_rpm,
+        inside.join(", ")
+    ))
+    .into())
 }
 
 /// Writes the run-up recording of `rotor` to `out`.
@@ -142,9 +189,11 @@ pub fn synth_runup(
     format: rotormodal::synth::OutputFormat,
 ) -> Result<()> {
     let (spec, model) = synth_runup_spec(r, acquisition)?;
+    refuse_undamped_critical(rotor, &spec)?;
     let (names, s) = rotormodal::synth::model_runup(rotor, &spec, &model)?;
     let unit = match model.measure {
         rotormodal::synth::Measure::Displacement => "m",
+        rotormodal::synth::Measure::Velocity => "m/s",
         rotormodal::synth::Measure::Acceleration => "m/s^2",
     };
     let mut channels: Vec<(&str, &str, &[f64])> = vec![("keyphasor", "V", &s.keyphasor)];

@@ -42,6 +42,10 @@ pub struct MeasuredCriticalSpeed {
     /// Where the unbalance sat, m (`runup --against --unbalance M`): with it and a position,
     /// the model's critical is its unbalance-response peak at the probe, like the measured one.
     pub unbalance_m: Option<f64>,
+    /// Time derivatives of displacement the probe measured (0 displacement, 1 velocity, 2
+    /// acceleration; from the run-up's `quantity`, or its channel's unit), `None` when not
+    /// known: the model's response peak is then not used.
+    pub derivatives: Option<u32>,
 }
 
 /// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
@@ -110,6 +114,7 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
                 Whirl::Forward
             },
             position_m: probe_position(run, c),
+            derivatives: probe_derivatives(run, c),
             unbalance_m: run
                 .pointer("/against/unbalance_m")
                 .and_then(serde_json::Value::as_f64),
@@ -136,6 +141,24 @@ fn probe_position(run: &serde_json::Value, c: &serde_json::Value) -> Option<f64>
         .or_else(|| name.rsplit_once('@')?.1.trim().parse().ok())
 }
 
+/// What the channel of critical `c` measured, as time derivatives of displacement: the
+/// critical's `quantity`, else the unit of its channel in the run-up's `channels`.
+fn probe_derivatives(run: &serde_json::Value, c: &serde_json::Value) -> Option<u32> {
+    use crate::order::Quantity;
+    if let Some(q) = c.get("quantity").and_then(|q| q.as_str()) {
+        return Quantity::from_name(q).map(Quantity::derivatives);
+    }
+    let name = c.get("channel")?.as_str()?;
+    let unit = run
+        .get("channels")?
+        .as_array()?
+        .iter()
+        .find(|ch| ch.get("name").and_then(|n| n.as_str()) == Some(name))?
+        .get("unit")?
+        .as_str()?;
+    Quantity::from_unit(unit).map(|(q, _)| q.derivatives())
+}
+
 /// The model's critical speed to set beside measured `m`, rpm, from the crossing `c` of its
 /// order and whirl: with the unbalance's and the probe's positions known, the peak of the
 /// model's unbalance response at the probe near the crossing (what the probe measures), else
@@ -145,16 +168,20 @@ pub fn model_peak_rpm(
     m: &MeasuredCriticalSpeed,
     c: &CriticalSpeed,
 ) -> Result<(f64, bool), ModelError> {
-    let (Some(u), Some(x), Whirl::Forward) = (m.unbalance_m, m.position_m, m.whirl) else {
+    let (Some(u), Some(x), Whirl::Forward, Some(n)) =
+        (m.unbalance_m, m.position_m, m.whirl, m.derivatives)
+    else {
         return Ok((c.speed_rpm, false));
     };
     if (m.order - 1.0).abs() > 1e-12 {
         return Ok((c.speed_rpm, false));
     }
-    Ok(match response_peak(rotor, u, x, c.speed_rad_s, 0.03)? {
-        Some(w) => (w / RAD_S_PER_RPM, true),
-        None => (c.speed_rpm, false),
-    })
+    Ok(
+        match response_peak(rotor, (u, x), n, c.speed_rad_s, 0.03)? {
+            Some(w) => (w / RAD_S_PER_RPM, true),
+            None => (c.speed_rpm, false),
+        },
+    )
 }
 
 /// The model's critical speeds of `orders` from rest to 1.15 × `top_rpm` (a 25-speed grid, the
@@ -234,8 +261,10 @@ pub struct BodeComparison {
 }
 
 /// Fits the model's response at `position_m` to a unit unbalance at `unbalance_m` to
-/// `measured` (rpm, phasor), at most `max_points` of them evenly taken. A `y` channel sees
-/// Im(W e^{iθ}) = Re(−iW e^{iθ}).
+/// `measured` (rpm, phasor in SI: m, m/s or m/s² for `derivatives` 0, 1, 2), at most
+/// `max_points` of them evenly taken. A `y` channel sees Im(W e^{iθ}) = Re(−iW e^{iθ}); a
+/// velocity or acceleration probe (iΩ)ⁿ W (the derivative of Re(W e^{iθ}) at a quasi-steady
+/// speed).
 ///
 /// # Errors
 /// As [`unbalance_response`].
@@ -243,7 +272,7 @@ pub fn compare_bode(
     rotor: &Rotor,
     channel: &str,
     (unbalance_m, position_m): (f64, f64),
-    y: bool,
+    (y, derivatives): (bool, u32),
     measured: &[(f64, Complex64)],
     max_points: usize,
 ) -> Result<BodeComparison, ModelError> {
@@ -262,7 +291,8 @@ pub fn compare_bode(
     };
     let h: Vec<Complex64> = unbalance_response(rotor, &unit, &[position_m], &speeds)?
         .into_iter()
-        .map(|r| r[0] * turn)
+        .zip(&speeds)
+        .map(|(r, w)| r[0] * turn * Complex64::new(0.0, *w).powu(derivatives))
         .collect();
     let hh: f64 = h.iter().map(|z| z.norm_sqr()).sum();
     let s = if hh > 0.0 {
@@ -342,6 +372,67 @@ pub struct CriticalFit {
     pub iterations: usize,
     /// True when converged within the iteration limit.
     pub converged: bool,
+    /// What the fit could not use as given, and what it did instead.
+    pub notes: Vec<String>,
+}
+
+/// Probes of one position (X and Y of a bearing) whose criticals of one order and whirl lie
+/// within this share of each other see the same peak.
+const SAME_PEAK: f64 = 0.01;
+
+/// `measured` with each critical's standard errors widened by the scatter between the probes
+/// that see the same peak (same position, order and whirl, within [`SAME_PEAK`]): their
+/// sample standard deviation s is a measured uncertainty of any one of them (the noise's
+/// standard error leaves out what differs between probes: their alignment, their runout, the
+/// other modes' shares), so SE' = √(SE² + s²); the same for the AF. A note when any widened.
+fn with_probe_scatter(
+    measured: &[MeasuredCriticalSpeed],
+) -> (Vec<MeasuredCriticalSpeed>, Option<String>) {
+    let mut out = measured.to_vec();
+    let mut widest: f64 = 0.0;
+    let mut widened = 0;
+    for (i, m) in measured.iter().enumerate() {
+        let Some(x) = m.position_m else { continue };
+        let group: Vec<&MeasuredCriticalSpeed> = measured
+            .iter()
+            .filter(|o| {
+                o.position_m.is_some_and(|p| (p - x).abs() < 1e-9)
+                    && (o.order - m.order).abs() < 1e-12
+                    && o.whirl == m.whirl
+                    && (o.speed_rpm / m.speed_rpm - 1.0).abs() < SAME_PEAK
+            })
+            .collect();
+        if group.len() < 2 {
+            continue;
+        }
+        let sd = |v: Vec<f64>| -> f64 {
+            let n = v.len() as f64;
+            let mean = v.iter().sum::<f64>() / n;
+            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+        };
+        let s = sd(group.iter().map(|o| o.speed_rpm).collect());
+        let o = &mut out[i];
+        let se = o.speed_se_rpm.hypot(s);
+        if se > 1.5 * o.speed_se_rpm {
+            widened += 1;
+        }
+        widest = widest.max(se);
+        o.speed_se_rpm = se;
+        let afs: Vec<f64> = group
+            .iter()
+            .filter_map(|o| o.amplification_factor)
+            .collect();
+        if afs.len() == group.len() {
+            let s_af = sd(afs);
+            o.amplification_factor_se = o.amplification_factor_se.map(|e| e.hypot(s_af));
+        }
+    }
+    let note = (widened > 0).then(|| {
+        format!(
+            "the probes at one position disagree by more than their noise: {widened} critical speed(s)' standard errors widened by the scatter between them, to up to {widest:.2} rpm (SE' = √(SE² + s²), s the probes' sample standard deviation)"
+        )
+    });
+    (out, note)
 }
 
 struct CriticalProblem<'a> {
@@ -498,6 +589,20 @@ pub fn identify_from_criticals(
     let uses_af = params
         .iter()
         .any(|p| p.path.ends_with("c_w") || p.path.ends_with("c_theta"));
+    let (measured, scatter) = with_probe_scatter(measured);
+    let measured = measured.as_slice();
+    let mut notes: Vec<String> = scatter.into_iter().collect();
+    let unknown: Vec<String> = measured
+        .iter()
+        .filter(|m| m.derivatives.is_none() && m.position_m.is_some() && m.unbalance_m.is_some())
+        .map(|m| format!("{:.1} rpm", m.speed_rpm))
+        .collect();
+    if !unknown.is_empty() {
+        notes.push(format!(
+            "what the probe measured (displacement, velocity or acceleration: no `quantity`, and no unit that says) is not known for the critical(s) at {}: the model's order-line crossing was set beside them, not its response peak at the probe (run `runup --quantity ...`)",
+            unknown.join(", ")
+        ));
+    }
     let top_rpm = measured.iter().fold(0.0_f64, |a, m| a.max(m.speed_rpm));
     let mut spec = spec.clone();
     let u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();
@@ -554,6 +659,7 @@ pub fn identify_from_criticals(
         uses_af,
         iterations,
         converged,
+        notes,
     })
 }
 

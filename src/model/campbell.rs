@@ -50,7 +50,9 @@ pub struct CampbellLine {
 /// A speed at which a whirl line meets an excitation order.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriticalSpeed {
-    /// The line met, or `"?"` where no tracked line is near (should not happen).
+    /// The line met, or `"?"` where no tracked line is near (should not happen); empty (and
+    /// left out of JSON) where no lines were tracked (`critical_speeds` alone).
+    #[serde(skip_serializing_if = "String::is_empty")]
     pub line: String,
     /// The whirl direction of the line that meets the order line.
     pub whirl: Whirl,
@@ -79,6 +81,24 @@ pub struct Campbell {
     pub zero_roots: (usize, usize),
     /// True when the supports carry damping: frequencies are damped natural frequencies.
     pub damped: bool,
+    /// Undamped roots whose damped continuation could not be followed (a mode the damping
+    /// makes overdamped, or nearly): left out of the lines at those speeds.
+    pub unfollowed: Vec<UnfollowedRoot>,
+}
+
+/// A whirl root left out of the diagram at one speed: its continuation into the damping
+/// failed (the root's real part went to zero — an overdamped mode — or it could not be told
+/// from a neighbour's).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct UnfollowedRoot {
+    /// Running speed, rpm.
+    pub speed_rpm: f64,
+    /// The whirl direction.
+    pub whirl: Whirl,
+    /// The undamped root it was continued from, Hz.
+    pub undamped_hz: f64,
+    /// Why it could not be followed.
+    pub why: String,
 }
 
 impl Campbell {
@@ -161,10 +181,11 @@ fn mac(a: &[f64], b: &[f64]) -> f64 {
 /// Roots and fingerprints of one direction at one speed.
 struct Snapshot {
     /// (frequency, damping ratio) per root: undamped roots with ζ = 0, or their damped
-    /// continuations.
-    roots: Vec<(f64, f64)>,
+    /// continuations (`None` where it could not be followed).
+    roots: Vec<Option<(f64, f64)>>,
     prints: Vec<Vec<f64>>,
     zero_roots: usize,
+    unfollowed: Vec<UnfollowedRoot>,
 }
 
 fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snapshot, ModelError> {
@@ -175,20 +196,33 @@ fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snap
     })?;
     let mut prints = Vec::with_capacity(nf.frequencies_hz.len());
     let mut roots = Vec::with_capacity(nf.frequencies_hz.len());
+    let mut unfollowed = Vec::new();
     for &f in &nf.frequencies_hz {
         // Shapes of the undamped roots: tracking needs real, comparable fingerprints.
         prints.push(fingerprint(rotor, &solver.mode_shape(f, 96)?));
         roots.push(if rotor.is_damped() {
-            let d = solver.damped_root(f)?;
-            (d.frequency_hz, d.damping_ratio)
+            match solver.damped_root(f) {
+                Ok(d) => Some((d.frequency_hz, d.damping_ratio)),
+                Err(ModelError::Numerical(why)) => {
+                    unfollowed.push(UnfollowedRoot {
+                        speed_rpm: spin / RAD_S_PER_RPM,
+                        whirl,
+                        undamped_hz: f,
+                        why,
+                    });
+                    None
+                }
+                Err(e) => return Err(e),
+            }
         } else {
-            (f, 0.0)
+            Some((f, 0.0))
         });
     }
     Ok(Snapshot {
         roots,
         prints,
         zero_roots: nf.rigid_body_modes,
+        unfollowed,
     })
 }
 
@@ -290,6 +324,10 @@ pub fn campbell(
     for r in results {
         snaps.push(r.expect("every job ran")?);
     }
+    let unfollowed: Vec<UnfollowedRoot> = snaps
+        .iter()
+        .flat_map(|s| s.unfollowed.iter().cloned())
+        .collect();
     let mut lines = Vec::new();
     let mut zero_roots = (0, 0);
     for (d, whirl) in [Whirl::Forward, Whirl::Backward].into_iter().enumerate() {
@@ -313,6 +351,7 @@ pub fn campbell(
         critical_speeds,
         zero_roots,
         damped: rotor.is_damped(),
+        unfollowed,
     })
 }
 
@@ -408,7 +447,7 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
                     lines.len() - 1
                 }
             };
-            lines[li].0[k] = Some(f);
+            lines[li].0[k] = f;
             lines[li].1 = snap.prints[r].clone();
         }
     }

@@ -68,22 +68,43 @@ pub(crate) fn continue_root<E>(
 ) -> Result<Result<Complex64, String>, E> {
     let mut mu = start;
     let (mut tau, mut step) = (0.0f64, 0.25f64);
+    // The last accepted (τ, μ) before the current one: a secant predictor along the path, so
+    // a root that moves fast (heavy damping) is looked for where it is going, not where it was.
+    let mut before: Option<(f64, Complex64)> = None;
     while tau < 1.0 {
         let next = (tau + step).min(1.0);
-        let d = 1e-4 * mu.norm();
+        let predicted = match before {
+            Some((t0, m0)) if tau > t0 => {
+                let p = mu + (mu - m0) * ((next - tau) / (tau - t0));
+                if p.re > 0.0 && (p - mu).norm() <= 0.1 * mu.norm() {
+                    p
+                } else {
+                    mu
+                }
+            }
+            _ => mu,
+        };
+        let d = 1e-4 * predicted.norm();
         // Scaled by f at Muller's first point of this step, so the values Muller compares stay
         // near 1. (Scaled by f at the undamped root, as before, they overflowed wherever the
         // determinant there had come out some 1e-300 small: every value clamped to e^700,
         // and Muller on a constant walked off by its starting spacing to a "root".)
-        let first = mu - d;
+        let first = predicted - d;
         let log_ref = ln_f(first, next)?;
         let mut g = |z: Complex64| -> Result<Complex64, E> {
             // Muller starts at `first`: its log-determinant is the one just computed.
             let l = if z == first { log_ref } else { ln_f(z, next)? } - log_ref;
             Ok(Complex64::new(l.re.clamp(-700.0, 700.0), l.im).exp())
         };
-        match muller(first, mu + d, mu + Complex64::new(0.0, d), 1e-14, &mut g)? {
+        match muller(
+            first,
+            predicted + d,
+            predicted + Complex64::new(0.0, d),
+            1e-14,
+            &mut g,
+        )? {
             Ok(z) if (z - mu).norm() <= 0.1 * mu.norm() && z.re > 0.0 => {
+                before = Some((tau, mu));
                 mu = z;
                 tau = next;
                 step = (step * 1.5).min(0.5);

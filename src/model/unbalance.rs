@@ -56,7 +56,7 @@ fn node_dof(mesh: &Mesh, x_m: f64, what: &str) -> Result<Option<usize>, ModelErr
         .find(|n| (n.x_m - x_m).abs() <= 1e-9 * (1.0 + x_m.abs()))
         .map(|n| n.shaft[0])
         .ok_or_else(|| {
-            let mut at: Vec<String> = mesh.nodes.iter().map(|n| format!("{:.4}", n.x_m)).collect();
+            let mut at: Vec<String> = mesh.nodes.iter().map(|n| position_text(n.x_m)).collect();
             at.dedup();
             ModelError::invalid(
                 what,
@@ -67,6 +67,18 @@ fn node_dof(mesh: &Mesh, x_m: f64, what: &str) -> Result<Option<usize>, ModelErr
                 format!("{x_m} m"),
             )
         })
+}
+
+/// `x_m` with the fewest decimals (at least 4) that read back as the same node: within the
+/// tolerance [`node_dof`] matches positions by.
+pub fn position_text(x_m: f64) -> String {
+    (4..=15)
+        .map(|d| format!("{x_m:.d$}"))
+        .find(|t| {
+            t.parse::<f64>()
+                .is_ok_and(|v| (v - x_m).abs() <= 1e-9 * (1.0 + x_m.abs()))
+        })
+        .unwrap_or_else(|| format!("{x_m}"))
 }
 
 fn response_at(
@@ -122,14 +134,16 @@ fn solve(k: DMatrix<Complex64>, rhs: DVector<Complex64>) -> Option<DVector<Compl
 /// modes' shares at the probe move the peak (by up to 0.1 % on the exciter). A grid of 17
 /// speeds over ± `half_width` × `guess_rad_s` brackets the largest amplitude, which a
 /// golden-section search then places to 1e-10 of the guess (at most 60 steps). `None` when
-/// the largest amplitude on the grid is at its edge (no peak inside).
+/// the largest amplitude on the grid is at its edge (no peak inside). With `derivatives` n
+/// = 1 or 2 the amplitude is that of a velocity or an acceleration, Ωⁿ|W| (what a velocity
+/// pickup or an accelerometer peaks at: above the displacement's peak).
 ///
 /// # Errors
 /// As [`unbalance_response`].
 pub fn response_peak(
     rotor: &Rotor,
-    unbalance_m: f64,
-    position_m: f64,
+    (unbalance_m, position_m): (f64, f64),
+    derivatives: u32,
     guess_rad_s: f64,
     half_width: f64,
 ) -> Result<Option<f64>, ModelError> {
@@ -139,7 +153,7 @@ pub fn response_peak(
         angle_deg: 0.0,
     };
     let amp = |w: f64| -> Result<f64, ModelError> {
-        Ok(response_at(rotor, &unit, &[position_m], w)?[0].norm())
+        Ok(response_at(rotor, &unit, &[position_m], w)?[0].norm() * w.powi(derivatives as i32))
     };
     let n = 17;
     let grid: Vec<f64> = (0..n)
@@ -172,4 +186,26 @@ pub fn response_peak(
         }
     }
     Ok(Some(0.5 * (lo + hi)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::position_text;
+
+    #[test]
+    fn a_printed_position_reads_back_as_the_same_node() {
+        for x in [
+            0.0,
+            2.2105,
+            1.3032,
+            1.75683333333333,
+            5.27 / 3.0,
+            12.345678901234,
+        ] {
+            let t = position_text(x);
+            let v: f64 = t.parse().unwrap();
+            assert!((v - x).abs() <= 1e-9 * (1.0 + x), "{x} printed {t}");
+        }
+        assert_eq!(position_text(2.2105), "2.2105");
+    }
 }

@@ -1,7 +1,7 @@
 //! A whole run-up: the speed profile, every channel's order track and criticals, and the
 //! whirl of an X/Y pair.
 
-use super::critical::{critical_speeds, phasor_noise, CriticalOptions, MeasuredCritical};
+use super::critical::{critical_speeds, end_rise, phasor_noise, CriticalOptions, MeasuredCritical};
 use super::error::OrderError;
 use super::profile::SpeedProfile;
 use super::tach::{speed_profile, TachOptions};
@@ -35,6 +35,8 @@ pub struct ChannelRunup {
     pub noise: Vec<f64>,
     /// Criticals of every tracked order, by speed.
     pub criticals: Vec<MeasuredCritical>,
+    /// What could not be decided on this channel (a record that ends on a rising amplitude).
+    pub notes: Vec<String>,
 }
 
 /// A run-up analysed.
@@ -116,6 +118,7 @@ fn channel(
     let track = track_orders(x, fs, profile, &options.track)?;
     let mut criticals = Vec::new();
     let mut noise = Vec::new();
+    let mut notes = Vec::new();
     for (k, &n) in track.orders.iter().enumerate() {
         let pts: Vec<(f64, Complex64)> = track
             .points
@@ -129,6 +132,7 @@ fn channel(
         });
         if pts.len() >= 12 {
             criticals.extend(critical_speeds(n, &pts, &options.critical)?);
+            notes.extend(end_rise(n, &pts, &options.critical));
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
@@ -138,6 +142,7 @@ fn channel(
         track,
         noise,
         criticals,
+        notes,
     })
 }
 

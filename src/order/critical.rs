@@ -233,9 +233,12 @@ fn unwrapped_lags(a: &[Complex64]) -> Vec<f64> {
     out
 }
 
-/// Indices of local maxima within ± `window_pct` of their speed whose fall to the half-power
-/// level is at least 5 standard errors of the smoothed amplitude (`sigma`), not at the ends of
-/// the range.
+/// Indices of local maxima within ± `window_pct` of their speed (the window cut at the
+/// record's ends) whose fall to the half-power level is at least 5 standard errors of the
+/// smoothed amplitude (`sigma`), not among the two points at either end. A maximum nearer an
+/// end than half the window is a peak only where the amplitude falls from it to that end by
+/// [`END_FALL_Z`] standard errors: else the record may end on a rising flank
+/// ([`end_rise`] says so).
 fn candidates(speed: &[f64], amp: &[f64], window_pct: f64, sigma: f64) -> Vec<usize> {
     let n = speed.len();
     (2..n.saturating_sub(2))
@@ -246,9 +249,68 @@ fn candidates(speed: &[f64], amp: &[f64], window_pct: f64, sigma: f64) -> Vec<us
                     .filter(|&j| (speed[j] - speed[i]).abs() <= w && j != i)
                     .all(|j| amp[j] < amp[i] || (amp[j] == amp[i] && j > i))
         })
-        .filter(|&i| speed[i] - speed[0] > speed[i] * window_pct / 100.0 / 2.0)
-        .filter(|&i| speed[n - 1] - speed[i] > speed[i] * window_pct / 100.0 / 2.0)
+        .filter(|&i| {
+            let half = speed[i] * window_pct / 100.0 / 2.0;
+            let fell = |end: usize| amp[i] - amp[end] >= END_FALL_Z * sigma;
+            (speed[i] - speed[0] > half || fell(0))
+                && (speed[n - 1] - speed[i] > half || fell(n - 1))
+        })
         .collect()
+}
+
+/// Fall, in standard errors of the smoothed amplitude, from a maximum near an end of the
+/// record to that end for it to count as a peak (and not the top of a flank the record cuts).
+const END_FALL_Z: f64 = 3.0;
+
+/// Rise, in standard errors of the smoothed amplitude, over the last ± window of the record
+/// towards an end that says the amplitude is still climbing there.
+const END_RISE_Z: f64 = 5.0;
+
+/// Where the record ends on a rising amplitude: a note for each end whose amplitude is
+/// within [`END_FALL_Z`] standard errors of the largest over the window next to it and has
+/// risen by [`END_RISE_Z`] across that window — a critical at or just beyond that end cannot
+/// be told from a flank. Points as for [`critical_speeds`].
+pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptions) -> Vec<String> {
+    if points.len() < 12 {
+        return Vec::new();
+    }
+    let mut p = points.to_vec();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let speed: Vec<f64> = p.iter().map(|q| q.0).collect();
+    let amp: Vec<f64> = smoothed(&p, options.smoothing_points)
+        .iter()
+        .map(|c| c.norm())
+        .collect();
+    let sig_s = phasor_noise(&p) / (options.smoothing_points as f64).sqrt();
+    let n = speed.len();
+    let mut notes = Vec::new();
+    for (end, word) in [(0, "lowest"), (n - 1, "highest")] {
+        let w = speed[end] * options.window_pct / 100.0;
+        let near: Vec<usize> = (0..n)
+            .filter(|&j| (speed[j] - speed[end]).abs() <= w)
+            .collect();
+        let top = near.iter().map(|&j| amp[j]).fold(0.0, f64::max);
+        let far = near
+            .iter()
+            .copied()
+            .max_by(|&a, &b| {
+                (speed[a] - speed[end])
+                    .abs()
+                    .total_cmp(&(speed[b] - speed[end]).abs())
+            })
+            .unwrap_or(end);
+        let rise = amp[end] - amp[far];
+        if top - amp[end] < END_FALL_Z * sig_s && rise >= END_RISE_Z * sig_s {
+            notes.push(format!(
+                "the {order}× amplitude still rises at the record's {word} speed ({:.0} rpm: by {:.0} % over its last {:.0} rpm, {:.0} standard errors): the record ends too near a peak, or on its flank, to decide whether a critical lies there",
+                speed[end],
+                100.0 * rise / amp[far].max(1e-300),
+                (speed[far] - speed[end]).abs(),
+                rise / sig_s
+            ));
+        }
+    }
+    notes
 }
 
 /// The half-power speed on side `dir` (−1 below, +1 above) of peak `i`, with the slope there

@@ -37,17 +37,84 @@ fn bode_data(ch: &ChannelRunup) -> Vec<Bode> {
                 .collect();
             p.sort_by(|a, b| a.0.total_cmp(&b.0));
             let amp = p.iter().map(|(s, z)| (*s, z.norm())).collect();
-            let mut lag: Vec<(f64, f64)> = Vec::with_capacity(p.len());
-            for (s, z) in &p {
-                let mut v = -z.arg().to_degrees();
-                if let Some(&(_, prev)) = lag.last() {
-                    v += 360.0 * ((prev - v) / 360.0).round();
-                }
-                lag.push((*s, v));
-            }
-            (format!("{} {n}×", ch.name), amp, lag)
+            let sigma = ch.noise.get(k).copied().unwrap_or(f64::NAN);
+            (format!("{} {n}×", ch.name), amp, readable_lags(&p, sigma))
         })
         .collect()
+}
+
+/// Amplitude, in noise standard deviations per component, above which a phasor's phase is
+/// good to about 11° (σ/|a| rad) and is unwrapped from its neighbour's.
+const UNWRAP_SNR: f64 = 5.0;
+
+/// The phase lag −arg a of `p` (sorted by speed), degrees, for a figure: unwrapped from point
+/// to point only where the amplitude stands [`UNWRAP_SNR`] noise standard deviations (`sigma`
+/// per component) above zero; elsewhere (noise, whose phase is random) the lag is kept within
+/// ±180° of the last well-measured one, so noise does not accumulate turns. The curve is then
+/// shifted by whole turns to put its well-measured median within ±180°. A `sigma` that is not
+/// finite counts every point as well measured.
+pub(crate) fn readable_lags(p: &[(f64, num_complex::Complex64)], sigma: f64) -> Vec<(f64, f64)> {
+    let strong = |z: &num_complex::Complex64| !(z.norm() < UNWRAP_SNR * sigma);
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(p.len());
+    let mut anchor: Option<f64> = None;
+    for (s, z) in p {
+        let mut v = -z.arg().to_degrees();
+        let reference = if strong(z) {
+            out.last().map(|q| q.1)
+        } else {
+            anchor
+        };
+        if let Some(r) = reference {
+            v += 360.0 * ((r - v) / 360.0).round();
+        }
+        if strong(z) {
+            anchor = Some(v);
+        }
+        out.push((*s, v));
+    }
+    let mut good: Vec<f64> = p
+        .iter()
+        .zip(&out)
+        .filter(|(q, _)| strong(&q.1))
+        .map(|(_, o)| o.1)
+        .collect();
+    if !good.is_empty() {
+        let k = good.len() / 2;
+        let median = *good.select_nth_unstable_by(k, f64::total_cmp).1;
+        let shift = 360.0 * (median / 360.0).round();
+        for o in &mut out {
+            o.1 -= shift;
+        }
+    }
+    out
+}
+
+/// The model's lags (noise-free, unwrapped along speed) shifted by whole turns to lie nearest
+/// `measured`'s lag at the model's first speed.
+fn model_lags(model: &[(f64, f64, f64)], measured: Option<&[(f64, f64)]>) -> Vec<(f64, f64)> {
+    let p: Vec<(f64, num_complex::Complex64)> = model
+        .iter()
+        .map(|m| {
+            (
+                m.0,
+                num_complex::Complex64::from_polar(1.0, -m.2.to_radians()),
+            )
+        })
+        .collect();
+    let mut lags = readable_lags(&p, f64::NAN);
+    let target = measured.and_then(|m| {
+        let s0 = lags.first()?.0;
+        m.iter()
+            .min_by(|a, b| (a.0 - s0).abs().total_cmp(&(b.0 - s0).abs()))
+            .map(|q| q.1)
+    });
+    if let (Some(t), Some(first)) = (target, lags.first().map(|q| q.1)) {
+        let shift = 360.0 * ((t - first) / 360.0).round();
+        for q in &mut lags {
+            q.1 += shift;
+        }
+    }
+    lags
 }
 
 fn bode(
@@ -60,10 +127,14 @@ fn bode(
     let measured = data.len();
     if let Some(ag) = ag {
         for b in &ag.bode {
+            let measured_lags = data[..measured]
+                .iter()
+                .find(|d| d.0.starts_with(&format!("{} 1×", b.channel)))
+                .map(|d| d.2.clone());
             data.push((
                 format!("model {}", b.channel),
                 b.model.iter().map(|m| (m.0, m.1)).collect(),
-                b.model.iter().map(|m| (m.0, m.2)).collect(),
+                model_lags(&b.model, measured_lags.as_deref()),
             ));
         }
     }
@@ -280,4 +351,50 @@ pub fn runup_figures(
         out.push(p);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::readable_lags;
+    use num_complex::Complex64;
+
+    /// A resonance's lag turning by 180° over a strong stretch is kept whole, and noise-only
+    /// phasors (|a| ≈ σ) on either side stay within one turn of it instead of drifting by
+    /// their random phase steps.
+    #[test]
+    fn noise_does_not_wind_the_phase_lag_and_a_resonance_keeps_its_turn() {
+        let mut rng = rotormodal_test_rng(7);
+        let sigma = 1.0;
+        let mut p = Vec::new();
+        for i in 0..3000 {
+            let s = i as f64;
+            let strong = (1000..2000).contains(&i);
+            let z = if strong {
+                let lag = 170.0 + 180.0 * (i - 1000) as f64 / 1000.0;
+                Complex64::from_polar(100.0, -lag.to_radians())
+            } else {
+                Complex64::new(rng() * sigma, rng() * sigma)
+            };
+            p.push((s, z));
+        }
+        let l = readable_lags(&p, sigma);
+        let (lo, hi) = l
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), q| (a.min(q.1), b.max(q.1)));
+        assert!(hi - lo <= 540.0 + 1e-9, "range {lo:.0}° to {hi:.0}°");
+        let turn = l[1999].1 - l[1000].1;
+        assert!((turn - 180.0).abs() < 1.0, "resonance turned {turn:.1}°");
+        assert!(l.iter().all(|q| q.1.abs() <= 720.0), "{lo} {hi}");
+    }
+
+    /// A uniform number in [−1.7, 1.7] (variance ≈ 1) from a small xorshift.
+    fn rotormodal_test_rng(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as f64 / u64::MAX as f64 - 0.5) * 2.0 * 3f64.sqrt()
+        }
+    }
 }

@@ -6,7 +6,9 @@ use super::{Format, Table};
 use crate::identify::{nearest_critical, BodeComparison};
 use crate::model::campbell::CriticalSpeed;
 use crate::model::Whirl;
-use crate::order::{Direction, PulseRepairs, Resolution, RunupAnalysis, TachKind, WhirlSummary};
+use crate::order::{
+    Direction, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
+};
 use serde::Serialize;
 
 /// The model beside one recording.
@@ -41,6 +43,8 @@ pub struct RunupFile<'a> {
     pub pulses_per_rev: usize,
     /// Each response channel's unit (as the file states it).
     pub units: Vec<String>,
+    /// What each response channel measures (its unit's, or `--quantity`), `None` unknown.
+    pub quantities: Vec<Option<Quantity>>,
     /// The operating speed, rpm.
     pub operating_rpm: Option<f64>,
     /// The analysis.
@@ -67,12 +71,15 @@ struct PointOut {
 struct ChannelOut {
     name: String,
     unit: String,
+    quantity: Option<Quantity>,
     points: Vec<PointOut>,
+    notes: Vec<String>,
 }
 
 #[derive(Serialize)]
 struct CriticalOut {
     channel: String,
+    quantity: Option<Quantity>,
     order: f64,
     speed_rpm: f64,
     speed_se_rpm: f64,
@@ -149,7 +156,7 @@ fn whirl_at(w: Option<&WhirlSummary>, rpm: f64) -> Option<Direction> {
 fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
     let a = f.analysis;
     let mut out = Vec::new();
-    for ch in &a.channels {
+    for (k, ch) in a.channels.iter().enumerate() {
         for c in &ch.criticals {
             let whirl = whirl_at(a.whirl.as_ref(), c.speed_rpm);
             let model = f.against.as_ref().and_then(|ag| {
@@ -162,6 +169,7 @@ fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
             });
             out.push(CriticalOut {
                 channel: ch.name.clone(),
+                quantity: f.quantities.get(k).copied().flatten(),
                 order: c.order,
                 speed_rpm: c.speed_rpm,
                 speed_se_rpm: c.speed_se_rpm,
@@ -194,9 +202,11 @@ fn file_out(f: &RunupFile) -> FileOut {
         .channels
         .iter()
         .zip(&f.units)
-        .map(|(c, unit)| ChannelOut {
+        .enumerate()
+        .map(|(k, (c, unit))| ChannelOut {
             name: c.name.clone(),
             unit: unit.clone(),
+            quantity: f.quantities.get(k).copied().flatten(),
             points: c
                 .track
                 .points
@@ -217,6 +227,7 @@ fn file_out(f: &RunupFile) -> FileOut {
                         .collect(),
                 })
                 .collect(),
+            notes: c.notes.clone(),
         })
         .collect();
     FileOut {
@@ -293,7 +304,7 @@ fn heading(f: &FileOut) -> String {
         "{}: {:.1} s at {} Hz; tachometer `{}` ({}, {} per revolution), {:.0} to {:.0} rpm",
         f.file,
         f.duration_s,
-        f.sample_rate_hz,
+        rate_text(f.sample_rate_hz),
         f.tach.channel,
         match f.tach.kind {
             TachKind::Pulses => "pulses",
@@ -311,6 +322,12 @@ fn heading(f: &FileOut) -> String {
     }
     if !f.tach.referenced {
         s.push_str("; no once-per-revolution mark: phases are relative to the start");
+    } else if f.tach.pulses_per_rev > 1 {
+        s.push_str(&format!(
+            "; {} pulses per revolution and no distinguished mark: phases are referenced to the record's first pulse, so an angle (of the phase, of a fitted unbalance) is known only to a multiple of {}°",
+            f.tach.pulses_per_rev,
+            360.0 / f.tach.pulses_per_rev as f64
+        ));
     }
     if let Some(res) = &f.resolution {
         s.push_str(&format!(
@@ -323,6 +340,22 @@ fn heading(f: &FileOut) -> String {
         ));
     }
     s
+}
+
+/// A sample rate to 7 significant digits, trailing zeros dropped: a rate computed from a
+/// time column (printed to its own resolution) carries its rounding in the last digits
+/// (6000.0000066667 Hz from steps of 0.000166667 s).
+fn rate_text(hz: f64) -> String {
+    if !(hz.is_finite() && hz > 0.0) {
+        return format!("{hz}");
+    }
+    let digits = (6 - hz.log10().floor() as i32).max(0) as usize;
+    let t = format!("{hz:.digits$}");
+    if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        t
+    }
 }
 
 fn against_text(ag: &Against, md: bool) -> String {
@@ -373,7 +406,7 @@ fn file_text(f: &FileOut, md: bool) -> String {
         format!("{}\n\n", heading(f))
     };
     if f.critical_speeds.is_empty() {
-        s.push_str("no critical speed: no amplitude peak falls to 1/√2 on either side by more than 5 standard errors of the noise\n");
+        s.push_str("no critical speed inside the record: no amplitude peak falls to 1/√2 on either side by more than 5 standard errors of the noise, with the phase lag rising through it\n");
     } else {
         let t = critical_table(&f.critical_speeds, f.against.is_some());
         s.push_str(&format!(
@@ -388,6 +421,11 @@ fn file_text(f: &FileOut, md: bool) -> String {
                     c.channel, c.speed_rpm
                 ));
             }
+        }
+    }
+    for c in &f.channels {
+        for n in &c.notes {
+            s.push_str(&format!("note ({}): {n}\n", c.name));
         }
     }
     if let Some(w) = &f.whirl {
@@ -440,4 +478,15 @@ pub fn render(files: &[RunupFile], format: Format) -> Result<String, serde_json:
 pub fn critical_speed_table(f: &RunupFile) -> Table {
     let out = file_out(f);
     critical_table(&out.critical_speeds, out.against.is_some())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_sample_rate_from_a_time_column_is_printed_without_its_rounding() {
+        assert_eq!(super::rate_text(6000.0000066667), "6000");
+        assert_eq!(super::rate_text(5120.0), "5120");
+        assert_eq!(super::rate_text(25600.0), "25600");
+        assert_eq!(super::rate_text(1234.5678), "1234.568");
+    }
 }

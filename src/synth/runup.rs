@@ -146,6 +146,8 @@ fn gauss(rng: &mut XorShift64Star) -> f64 {
 pub enum Measure {
     /// Shaft displacement (proximity probes), m.
     Displacement,
+    /// Velocity (velocity pickups), m/s: iΩ times the displacement phasor (quasi-static).
+    Velocity,
     /// Acceleration (bearing-cap accelerometers), m/s²: −Ω² times the displacement phasor
     /// (the quasi-static form leaves out the terms in dΩ/dt, which are small at run-up rates).
     Acceleration,
@@ -217,6 +219,7 @@ pub fn model_runup(
                     .zip(&speeds)
                     .map(|(row, w)| match m.measure {
                         Measure::Displacement => row[j] * turn,
+                        Measure::Velocity => row[j] * turn * Complex64::new(0.0, *w),
                         Measure::Acceleration => row[j] * turn * (-w * w),
                     })
                     .collect(),
