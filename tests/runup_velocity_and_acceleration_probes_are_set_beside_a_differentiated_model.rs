@@ -231,3 +231,50 @@ fn every_node_position_an_error_prints_is_accepted_when_typed_back() {
             .unwrap_or_else(|e| panic!("{p} printed, refused when typed back: {e}"));
     }
 }
+
+/// The X and Y probes of one bearing see the same peak but differ by 1 rpm where their noise
+/// says 0.1: with both bearings' stiffness free (2 dof left), the noise alone gave 1.128e9 ±
+/// 0.027e9 (4.7 SE off). Rule: both stiffnesses within two of their standard errors of the
+/// truth, 1e9.
+#[test]
+fn identify_s_standard_errors_cover_the_disagreement_between_probes_of_one_bearing() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = vec![
+        "runup",
+        "recordings/exciter-runup/coastdown.wav",
+        "--rotor",
+        ROTOR,
+        "--against",
+        "--unbalance",
+        "2.2105",
+        "--format",
+        "json",
+    ];
+    a.extend(DAMPING);
+    let (code, json, err) = cli(&a);
+    assert_eq!(code, Some(0), "{err}");
+    let m = dir.path().join("runup.json");
+    std::fs::write(&m, json).unwrap();
+    let m = m.display().to_string();
+    let mut a = vec![
+        "identify",
+        ROTOR,
+        "--set",
+        "stations.0.k_w=1.5e9",
+        "--set",
+        "stations.1.k_w=1.5e9",
+        "--measured",
+        &m,
+        "--free",
+        "stations.0.k_w,stations.1.k_w",
+        "--format",
+        "json",
+    ];
+    a.extend(DAMPING);
+    let v = cli_json(&a);
+    for p in v["parameters"].as_array().unwrap() {
+        let (k, se) = (p["value"].as_f64().unwrap(), p["se"].as_f64().unwrap());
+        assert!((k - 1e9).abs() < 2.0 * se, "{p}");
+    }
+    assert!(v["notes"].to_string().contains("disagree"), "{v}");
+}
