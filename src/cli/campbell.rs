@@ -155,23 +155,6 @@ pub fn run(a: &CampbellArgs) -> Result<()> {
     Ok(())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn speeds_parse_in_rpm_and_come_out_in_rad_s() {
-        let s = parse_speeds("0:3000:3").unwrap();
-        assert_eq!(s.len(), 3);
-        assert!((s[2] - 3000.0 * std::f64::consts::PI / 30.0).abs() < 1e-12);
-        for bad in [
-            "0:3000", "a:1:2", "0:3000:1", "100:50:3", "-1:10:3", "0:10:x",
-        ] {
-            assert!(parse_speeds(bad).is_err(), "{bad}");
-        }
-    }
-}
-
 /// One warning per root the damping could not be followed into, with the speeds at which it
 /// is left out.
 fn unfollowed_warnings(c: &rotormodal::model::Campbell) {
@@ -193,5 +176,22 @@ fn unfollowed_warnings(c: &rotormodal::model::Campbell) {
             speeds.len(),
             first.why
         ));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speeds_parse_in_rpm_and_come_out_in_rad_s() {
+        let s = parse_speeds("0:3000:3").unwrap();
+        assert_eq!(s.len(), 3);
+        assert!((s[2] - 3000.0 * std::f64::consts::PI / 30.0).abs() < 1e-12);
+        for bad in [
+            "0:3000", "a:1:2", "0:3000:1", "100:50:3", "-1:10:3", "0:10:x",
+        ] {
+            assert!(parse_speeds(bad).is_err(), "{bad}");
+        }
     }
 }

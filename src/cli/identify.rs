@@ -79,7 +79,7 @@ pub fn run(a: &IdentifyArgs) -> Result<()> {
         .collect::<Result<_, _>>()?;
     // A run-up's measured critical speeds, not natural frequencies at rest.
     if rotormodal::identify::is_runup_json(&a.measured) {
-        return super::runup::identify_criticals(&spec, &params, &a.measured, a.format);
+        return super::runup_identify::identify_criticals(&spec, &params, &a.measured, a.format);
     }
     let with_shapes = a.pairing == PairingArg::Mac || a.objective == ObjectiveArg::FrequencyShape;
     let (measured, shapes) = if with_shapes {

@@ -10,14 +10,12 @@
 //! mode.
 
 use super::parameters::Parameter;
+use super::probe_scatter::with_probe_scatter;
 use crate::model::campbell::{critical_speeds, CriticalSpeed, RAD_S_PER_RPM};
 use crate::model::unbalance::response_peak;
-use crate::model::{
-    unbalance_response, ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Unbalance, Whirl,
-};
+use crate::model::{ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Whirl};
 use crate::setting::Setting;
 use nalgebra::{DMatrix, DVector};
-use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -242,89 +240,6 @@ pub fn model_af(rotor: &Rotor, c: &CriticalSpeed) -> Result<Option<f64>, ModelEr
     Ok((z > 0.0).then(|| 1.0 / (2.0 * z)))
 }
 
-/// The model's unbalance response fitted to one channel's measured 1× phasors.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct BodeComparison {
-    /// The channel.
-    pub channel: String,
-    /// Where it measures, m from the shaft's left end.
-    pub position_m: f64,
-    /// The unbalance (kg m) at the stated position that fits the measured phasors best in
-    /// least squares (the model's response is linear in it).
-    pub unbalance_kg_m: f64,
-    /// Its angle, degrees (heavy spot after the keyphasor mark, against the rotation).
-    pub unbalance_angle_deg: f64,
-    /// RMS of measured − fitted model phasors over the RMS of the measured ones, %.
-    pub residual_pct: f64,
-    /// The fitted model's amplitude at each compared speed: (rpm, amplitude, phase lag °).
-    pub model: Vec<(f64, f64, f64)>,
-}
-
-/// Fits the model's response at `position_m` to a unit unbalance at `unbalance_m` to
-/// `measured` (rpm, phasor in SI: m, m/s or m/s² for `derivatives` 0, 1, 2), at most
-/// `max_points` of them evenly taken. A `y` channel sees Im(W e^{iθ}) = Re(−iW e^{iθ}); a
-/// velocity or acceleration probe (iΩ)ⁿ W (the derivative of Re(W e^{iθ}) at a quasi-steady
-/// speed).
-///
-/// # Errors
-/// As [`unbalance_response`].
-pub fn compare_bode(
-    rotor: &Rotor,
-    channel: &str,
-    (unbalance_m, position_m): (f64, f64),
-    (y, derivatives): (bool, u32),
-    measured: &[(f64, Complex64)],
-    max_points: usize,
-) -> Result<BodeComparison, ModelError> {
-    let step = measured.len().div_ceil(max_points.max(1)).max(1);
-    let pts: Vec<(f64, Complex64)> = measured.iter().step_by(step).copied().collect();
-    let speeds: Vec<f64> = pts.iter().map(|p| p.0 * RAD_S_PER_RPM).collect();
-    let unit = Unbalance {
-        position_m: unbalance_m,
-        amount_kg_m: 1.0,
-        angle_deg: 0.0,
-    };
-    let turn = if y {
-        Complex64::new(0.0, -1.0)
-    } else {
-        Complex64::new(1.0, 0.0)
-    };
-    let h: Vec<Complex64> = unbalance_response(rotor, &unit, &[position_m], &speeds)?
-        .into_iter()
-        .zip(&speeds)
-        .map(|(r, w)| r[0] * turn * Complex64::new(0.0, *w).powu(derivatives))
-        .collect();
-    let hh: f64 = h.iter().map(|z| z.norm_sqr()).sum();
-    let s = if hh > 0.0 {
-        h.iter()
-            .zip(&pts)
-            .map(|(z, p)| z.conj() * p.1)
-            .sum::<Complex64>()
-            / hh
-    } else {
-        Complex64::new(0.0, 0.0)
-    };
-    let res: f64 = h
-        .iter()
-        .zip(&pts)
-        .map(|(z, p)| (p.1 - s * z).norm_sqr())
-        .sum();
-    let tot: f64 = pts.iter().map(|p| p.1.norm_sqr()).sum();
-    Ok(BodeComparison {
-        channel: channel.to_string(),
-        position_m,
-        unbalance_kg_m: s.norm(),
-        // The unbalance's force is U e^{−iβ}: its phasor's argument is −β.
-        unbalance_angle_deg: -s.arg().to_degrees(),
-        residual_pct: 100.0 * (res / tot.max(1e-300)).sqrt(),
-        model: h
-            .iter()
-            .zip(&pts)
-            .map(|(z, p)| (p.0, (s * z).norm(), -(s * z).arg().to_degrees()))
-            .collect(),
-    })
-}
-
 /// A fitted parameter.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriticalParameter {
@@ -374,65 +289,6 @@ pub struct CriticalFit {
     pub converged: bool,
     /// What the fit could not use as given, and what it did instead.
     pub notes: Vec<String>,
-}
-
-/// Probes of one position (X and Y of a bearing) whose criticals of one order and whirl lie
-/// within this share of each other see the same peak.
-const SAME_PEAK: f64 = 0.01;
-
-/// `measured` with each critical's standard errors widened by the scatter between the probes
-/// that see the same peak (same position, order and whirl, within [`SAME_PEAK`]): their
-/// sample standard deviation s is a measured uncertainty of any one of them (the noise's
-/// standard error leaves out what differs between probes: their alignment, their runout, the
-/// other modes' shares), so SE' = √(SE² + s²); the same for the AF. A note when any widened.
-fn with_probe_scatter(
-    measured: &[MeasuredCriticalSpeed],
-) -> (Vec<MeasuredCriticalSpeed>, Option<String>) {
-    let mut out = measured.to_vec();
-    let mut widest: f64 = 0.0;
-    let mut widened = 0;
-    for (i, m) in measured.iter().enumerate() {
-        let Some(x) = m.position_m else { continue };
-        let group: Vec<&MeasuredCriticalSpeed> = measured
-            .iter()
-            .filter(|o| {
-                o.position_m.is_some_and(|p| (p - x).abs() < 1e-9)
-                    && (o.order - m.order).abs() < 1e-12
-                    && o.whirl == m.whirl
-                    && (o.speed_rpm / m.speed_rpm - 1.0).abs() < SAME_PEAK
-            })
-            .collect();
-        if group.len() < 2 {
-            continue;
-        }
-        let sd = |v: Vec<f64>| -> f64 {
-            let n = v.len() as f64;
-            let mean = v.iter().sum::<f64>() / n;
-            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
-        };
-        let s = sd(group.iter().map(|o| o.speed_rpm).collect());
-        let o = &mut out[i];
-        let se = o.speed_se_rpm.hypot(s);
-        if se > 1.5 * o.speed_se_rpm {
-            widened += 1;
-        }
-        widest = widest.max(se);
-        o.speed_se_rpm = se;
-        let afs: Vec<f64> = group
-            .iter()
-            .filter_map(|o| o.amplification_factor)
-            .collect();
-        if afs.len() == group.len() {
-            let s_af = sd(afs);
-            o.amplification_factor_se = o.amplification_factor_se.map(|e| e.hypot(s_af));
-        }
-    }
-    let note = (widened > 0).then(|| {
-        format!(
-            "the probes at one position disagree by more than their noise: {widened} critical speed(s)' standard errors widened by the scatter between them, to up to {widest:.2} rpm (SE' = √(SE² + s²), s the probes' sample standard deviation)"
-        )
-    });
-    (out, note)
 }
 
 struct CriticalProblem<'a> {
@@ -589,20 +445,8 @@ pub fn identify_from_criticals(
     let uses_af = params
         .iter()
         .any(|p| p.path.ends_with("c_w") || p.path.ends_with("c_theta"));
-    let (measured, scatter) = with_probe_scatter(measured);
+    let (measured, notes) = with_probe_scatter(measured);
     let measured = measured.as_slice();
-    let mut notes: Vec<String> = scatter.into_iter().collect();
-    let unknown: Vec<String> = measured
-        .iter()
-        .filter(|m| m.derivatives.is_none() && m.position_m.is_some() && m.unbalance_m.is_some())
-        .map(|m| format!("{:.1} rpm", m.speed_rpm))
-        .collect();
-    if !unknown.is_empty() {
-        notes.push(format!(
-            "what the probe measured (displacement, velocity or acceleration: no `quantity`, and no unit that says) is not known for the critical(s) at {}: the model's order-line crossing was set beside them, not its response peak at the probe (run `runup --quantity ...`)",
-            unknown.join(", ")
-        ));
-    }
     let top_rpm = measured.iter().fold(0.0_f64, |a, m| a.max(m.speed_rpm));
     let mut spec = spec.clone();
     let u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();

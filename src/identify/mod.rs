@@ -3,6 +3,7 @@
 //! space within positive bounds by multi-start Levenberg–Marquardt, with standard errors,
 //! correlations, singular values and the alternative optima other starts reached.
 
+mod bode;
 mod criticals;
 mod evaluate;
 mod fit;
@@ -10,16 +11,17 @@ mod lm;
 mod objective;
 mod options;
 mod parameters;
+mod probe_scatter;
 mod result;
 mod shapes;
 mod unpaired;
 mod warnings;
 mod weight;
 
+pub use bode::{compare_bode, BodeComparison};
 pub use criticals::{
-    compare_bode, identify_from_criticals, is_runup_json, model_af, model_criticals,
-    nearest_critical, read_measured_criticals, BodeComparison, CriticalFit, CriticalPair,
-    CriticalParameter, MeasuredCriticalSpeed,
+    identify_from_criticals, is_runup_json, model_af, model_criticals, nearest_critical,
+    read_measured_criticals, CriticalFit, CriticalPair, CriticalParameter, MeasuredCriticalSpeed,
 };
 pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};

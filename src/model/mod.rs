@@ -25,6 +25,7 @@ mod zone;
 
 pub mod analysis;
 pub mod campbell;
+mod campbell_fingerprint;
 pub mod exact;
 pub mod fe;
 pub mod modes;
