@@ -239,20 +239,8 @@ fn every_node_position_an_error_prints_is_accepted_when_typed_back() {
 #[test]
 fn identify_s_standard_errors_cover_the_disagreement_between_probes_of_one_bearing() {
     let dir = tempfile::tempdir().unwrap();
-    let mut a = vec![
-        "runup",
-        "recordings/exciter-runup/coastdown.wav",
-        "--rotor",
-        ROTOR,
-        "--against",
-        "--unbalance",
-        "2.2105",
-        "--format",
-        "json",
-    ];
-    a.extend(DAMPING);
-    let (code, json, err) = cli(&a);
-    assert_eq!(code, Some(0), "{err}");
+    let v = against("recordings/exciter-runup/coastdown.wav", &[]);
+    let json = serde_json::to_string(&v).unwrap();
     let m = dir.path().join("runup.json");
     std::fs::write(&m, json).unwrap();
     let m = m.display().to_string();

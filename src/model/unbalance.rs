@@ -70,7 +70,7 @@ fn node_dof(mesh: &Mesh, x_m: f64, what: &str) -> Result<Option<usize>, ModelErr
 }
 
 /// `x_m` with the fewest decimals (at least 4) that read back as the same node: within the
-/// tolerance [`node_dof`] matches positions by.
+/// tolerance the node lookup matches positions by (1e-9 relative).
 pub fn position_text(x_m: f64) -> String {
     (4..=15)
         .map(|d| format!("{x_m:.d$}"))
