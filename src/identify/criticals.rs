@@ -10,14 +10,12 @@
 //! mode.
 
 use super::parameters::Parameter;
+use super::probe_scatter::with_probe_scatter;
 use crate::model::campbell::{critical_speeds, CriticalSpeed, RAD_S_PER_RPM};
 use crate::model::unbalance::response_peak;
-use crate::model::{
-    unbalance_response, ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Unbalance, Whirl,
-};
+use crate::model::{ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Whirl};
 use crate::setting::Setting;
 use nalgebra::{DMatrix, DVector};
-use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -42,6 +40,10 @@ pub struct MeasuredCriticalSpeed {
     /// Where the unbalance sat, m (`runup --against --unbalance M`): with it and a position,
     /// the model's critical is its unbalance-response peak at the probe, like the measured one.
     pub unbalance_m: Option<f64>,
+    /// Time derivatives of displacement the probe measured (0 displacement, 1 velocity, 2
+    /// acceleration; from the run-up's `quantity`, or its channel's unit), `None` when not
+    /// known: the model's response peak is then not used.
+    pub derivatives: Option<u32>,
 }
 
 /// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
@@ -110,6 +112,7 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
                 Whirl::Forward
             },
             position_m: probe_position(run, c),
+            derivatives: probe_derivatives(run, c),
             unbalance_m: run
                 .pointer("/against/unbalance_m")
                 .and_then(serde_json::Value::as_f64),
@@ -136,6 +139,24 @@ fn probe_position(run: &serde_json::Value, c: &serde_json::Value) -> Option<f64>
         .or_else(|| name.rsplit_once('@')?.1.trim().parse().ok())
 }
 
+/// What the channel of critical `c` measured, as time derivatives of displacement: the
+/// critical's `quantity`, else the unit of its channel in the run-up's `channels`.
+fn probe_derivatives(run: &serde_json::Value, c: &serde_json::Value) -> Option<u32> {
+    use crate::order::Quantity;
+    if let Some(q) = c.get("quantity").and_then(|q| q.as_str()) {
+        return Quantity::from_name(q).map(Quantity::derivatives);
+    }
+    let name = c.get("channel")?.as_str()?;
+    let unit = run
+        .get("channels")?
+        .as_array()?
+        .iter()
+        .find(|ch| ch.get("name").and_then(|n| n.as_str()) == Some(name))?
+        .get("unit")?
+        .as_str()?;
+    Quantity::from_unit(unit).map(|(q, _)| q.derivatives())
+}
+
 /// The model's critical speed to set beside measured `m`, rpm, from the crossing `c` of its
 /// order and whirl: with the unbalance's and the probe's positions known, the peak of the
 /// model's unbalance response at the probe near the crossing (what the probe measures), else
@@ -145,16 +166,20 @@ pub fn model_peak_rpm(
     m: &MeasuredCriticalSpeed,
     c: &CriticalSpeed,
 ) -> Result<(f64, bool), ModelError> {
-    let (Some(u), Some(x), Whirl::Forward) = (m.unbalance_m, m.position_m, m.whirl) else {
+    let (Some(u), Some(x), Whirl::Forward, Some(n)) =
+        (m.unbalance_m, m.position_m, m.whirl, m.derivatives)
+    else {
         return Ok((c.speed_rpm, false));
     };
     if (m.order - 1.0).abs() > 1e-12 {
         return Ok((c.speed_rpm, false));
     }
-    Ok(match response_peak(rotor, u, x, c.speed_rad_s, 0.03)? {
-        Some(w) => (w / RAD_S_PER_RPM, true),
-        None => (c.speed_rpm, false),
-    })
+    Ok(
+        match response_peak(rotor, (u, x), n, c.speed_rad_s, 0.03)? {
+            Some(w) => (w / RAD_S_PER_RPM, true),
+            None => (c.speed_rpm, false),
+        },
+    )
 }
 
 /// The model's critical speeds of `orders` from rest to 1.15 × `top_rpm` (a 25-speed grid, the
@@ -215,86 +240,6 @@ pub fn model_af(rotor: &Rotor, c: &CriticalSpeed) -> Result<Option<f64>, ModelEr
     Ok((z > 0.0).then(|| 1.0 / (2.0 * z)))
 }
 
-/// The model's unbalance response fitted to one channel's measured 1× phasors.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct BodeComparison {
-    /// The channel.
-    pub channel: String,
-    /// Where it measures, m from the shaft's left end.
-    pub position_m: f64,
-    /// The unbalance (kg m) at the stated position that fits the measured phasors best in
-    /// least squares (the model's response is linear in it).
-    pub unbalance_kg_m: f64,
-    /// Its angle, degrees (heavy spot after the keyphasor mark, against the rotation).
-    pub unbalance_angle_deg: f64,
-    /// RMS of measured − fitted model phasors over the RMS of the measured ones, %.
-    pub residual_pct: f64,
-    /// The fitted model's amplitude at each compared speed: (rpm, amplitude, phase lag °).
-    pub model: Vec<(f64, f64, f64)>,
-}
-
-/// Fits the model's response at `position_m` to a unit unbalance at `unbalance_m` to
-/// `measured` (rpm, phasor), at most `max_points` of them evenly taken. A `y` channel sees
-/// Im(W e^{iθ}) = Re(−iW e^{iθ}).
-///
-/// # Errors
-/// As [`unbalance_response`].
-pub fn compare_bode(
-    rotor: &Rotor,
-    channel: &str,
-    (unbalance_m, position_m): (f64, f64),
-    y: bool,
-    measured: &[(f64, Complex64)],
-    max_points: usize,
-) -> Result<BodeComparison, ModelError> {
-    let step = measured.len().div_ceil(max_points.max(1)).max(1);
-    let pts: Vec<(f64, Complex64)> = measured.iter().step_by(step).copied().collect();
-    let speeds: Vec<f64> = pts.iter().map(|p| p.0 * RAD_S_PER_RPM).collect();
-    let unit = Unbalance {
-        position_m: unbalance_m,
-        amount_kg_m: 1.0,
-        angle_deg: 0.0,
-    };
-    let turn = if y {
-        Complex64::new(0.0, -1.0)
-    } else {
-        Complex64::new(1.0, 0.0)
-    };
-    let h: Vec<Complex64> = unbalance_response(rotor, &unit, &[position_m], &speeds)?
-        .into_iter()
-        .map(|r| r[0] * turn)
-        .collect();
-    let hh: f64 = h.iter().map(|z| z.norm_sqr()).sum();
-    let s = if hh > 0.0 {
-        h.iter()
-            .zip(&pts)
-            .map(|(z, p)| z.conj() * p.1)
-            .sum::<Complex64>()
-            / hh
-    } else {
-        Complex64::new(0.0, 0.0)
-    };
-    let res: f64 = h
-        .iter()
-        .zip(&pts)
-        .map(|(z, p)| (p.1 - s * z).norm_sqr())
-        .sum();
-    let tot: f64 = pts.iter().map(|p| p.1.norm_sqr()).sum();
-    Ok(BodeComparison {
-        channel: channel.to_string(),
-        position_m,
-        unbalance_kg_m: s.norm(),
-        // The unbalance's force is U e^{−iβ}: its phasor's argument is −β.
-        unbalance_angle_deg: -s.arg().to_degrees(),
-        residual_pct: 100.0 * (res / tot.max(1e-300)).sqrt(),
-        model: h
-            .iter()
-            .zip(&pts)
-            .map(|(z, p)| (p.0, (s * z).norm(), -(s * z).arg().to_degrees()))
-            .collect(),
-    })
-}
-
 /// A fitted parameter.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriticalParameter {
@@ -342,6 +287,8 @@ pub struct CriticalFit {
     pub iterations: usize,
     /// True when converged within the iteration limit.
     pub converged: bool,
+    /// What the fit could not use as given, and what it did instead.
+    pub notes: Vec<String>,
 }
 
 struct CriticalProblem<'a> {
@@ -498,6 +445,8 @@ pub fn identify_from_criticals(
     let uses_af = params
         .iter()
         .any(|p| p.path.ends_with("c_w") || p.path.ends_with("c_theta"));
+    let (measured, notes) = with_probe_scatter(measured);
+    let measured = measured.as_slice();
     let top_rpm = measured.iter().fold(0.0_f64, |a, m| a.max(m.speed_rpm));
     let mut spec = spec.clone();
     let u: Vec<f64> = params.iter().map(|p| p.start(&mut spec).ln()).collect();
@@ -554,6 +503,7 @@ pub fn identify_from_criticals(
         uses_af,
         iterations,
         converged,
+        notes,
     })
 }
 

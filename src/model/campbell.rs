@@ -14,9 +14,9 @@
 //! nΩ changes by one at each, so bisection on that count between grid speeds isolates every
 //! crossing and Brent's method on the determinant locates it to rounding.
 
+use super::campbell_fingerprint::{fingerprint, mac};
 use super::error::ModelError;
 use super::exact::{ExactSolver, SearchLimit, Whirl};
-use super::modes::ModeShape;
 use super::roots::brent;
 use super::rotor::Rotor;
 use std::f64::consts::PI;
@@ -50,7 +50,9 @@ pub struct CampbellLine {
 /// A speed at which a whirl line meets an excitation order.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriticalSpeed {
-    /// The line met, or `"?"` where no tracked line is near (should not happen).
+    /// The line met, or `"?"` where no tracked line is near (should not happen); empty (and
+    /// left out of JSON) where no lines were tracked (`critical_speeds` alone).
+    #[serde(skip_serializing_if = "String::is_empty")]
     pub line: String,
     /// The whirl direction of the line that meets the order line.
     pub whirl: Whirl,
@@ -79,6 +81,24 @@ pub struct Campbell {
     pub zero_roots: (usize, usize),
     /// True when the supports carry damping: frequencies are damped natural frequencies.
     pub damped: bool,
+    /// Undamped roots whose damped continuation could not be followed (a mode the damping
+    /// makes overdamped, or nearly): left out of the lines at those speeds.
+    pub unfollowed: Vec<UnfollowedRoot>,
+}
+
+/// A whirl root left out of the diagram at one speed: its continuation into the damping
+/// failed (the root's real part went to zero — an overdamped mode — or it could not be told
+/// from a neighbour's).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct UnfollowedRoot {
+    /// Running speed, rpm.
+    pub speed_rpm: f64,
+    /// The whirl direction.
+    pub whirl: Whirl,
+    /// The undamped root it was continued from, Hz.
+    pub undamped_hz: f64,
+    /// Why it could not be followed.
+    pub why: String,
 }
 
 impl Campbell {
@@ -106,65 +126,14 @@ impl Campbell {
 /// Margin above the band within which lines are still tracked.
 const TRACK_MARGIN: f64 = 1.3;
 
-/// Samples of a fingerprint along the shaft and along each sleeve.
-const SHAFT_SAMPLES: usize = 48;
-const SLEEVE_SAMPLES: usize = 16;
-
-fn interpolate(points: &[super::modes::ShapePoint], x: f64) -> (f64, f64) {
-    match points.iter().position(|s| s.x_m >= x) {
-        None => points.last().map_or((0.0, 0.0), |s| (s.w, s.phi)),
-        Some(0) => (points[0].w, points[0].phi),
-        Some(i) => {
-            let (a, b) = (points[i - 1], points[i]);
-            if b.x_m == a.x_m {
-                (b.w, b.phi)
-            } else {
-                let t = (x - a.x_m) / (b.x_m - a.x_m);
-                (a.w + t * (b.w - a.w), a.phi + t * (b.phi - a.phi))
-            }
-        }
-    }
-}
-
-/// W and L·Φ at fixed points: comparable between speeds whatever mesh each used.
-fn fingerprint(rotor: &Rotor, shape: &ModeShape) -> Vec<f64> {
-    let length = rotor.length_m();
-    let mut v = Vec::with_capacity(2 * (SHAFT_SAMPLES + SLEEVE_SAMPLES * shape.sleeves.len()));
-    let mut push = |points: &[super::modes::ShapePoint], x0: f64, x1: f64, n: usize| {
-        for i in 0..n {
-            let x = x0 + (x1 - x0) * (i as f64 + 0.5) / n as f64;
-            let (w, phi) = interpolate(points, x);
-            v.push(w);
-            v.push(phi * length);
-        }
-    };
-    push(&shape.shaft, 0.0, length, SHAFT_SAMPLES);
-    for (name, points) in &shape.sleeves {
-        if let Some(s) = rotor.sleeves.iter().find(|s| &s.name == name) {
-            push(points, s.start_m, s.end_m(), SLEEVE_SAMPLES);
-        }
-    }
-    v
-}
-
-fn mac(a: &[f64], b: &[f64]) -> f64 {
-    let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
-    let aa: f64 = a.iter().map(|x| x * x).sum();
-    let bb: f64 = b.iter().map(|x| x * x).sum();
-    if aa == 0.0 || bb == 0.0 {
-        0.0
-    } else {
-        ab * ab / (aa * bb)
-    }
-}
-
 /// Roots and fingerprints of one direction at one speed.
 struct Snapshot {
     /// (frequency, damping ratio) per root: undamped roots with ζ = 0, or their damped
-    /// continuations.
-    roots: Vec<(f64, f64)>,
+    /// continuations (`None` where it could not be followed).
+    roots: Vec<Option<(f64, f64)>>,
     prints: Vec<Vec<f64>>,
     zero_roots: usize,
+    unfollowed: Vec<UnfollowedRoot>,
 }
 
 fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snapshot, ModelError> {
@@ -175,20 +144,33 @@ fn snapshot(rotor: &Rotor, spin: f64, whirl: Whirl, fmax_hz: f64) -> Result<Snap
     })?;
     let mut prints = Vec::with_capacity(nf.frequencies_hz.len());
     let mut roots = Vec::with_capacity(nf.frequencies_hz.len());
+    let mut unfollowed = Vec::new();
     for &f in &nf.frequencies_hz {
         // Shapes of the undamped roots: tracking needs real, comparable fingerprints.
         prints.push(fingerprint(rotor, &solver.mode_shape(f, 96)?));
         roots.push(if rotor.is_damped() {
-            let d = solver.damped_root(f)?;
-            (d.frequency_hz, d.damping_ratio)
+            match solver.damped_root(f) {
+                Ok(d) => Some((d.frequency_hz, d.damping_ratio)),
+                Err(ModelError::Numerical(why)) => {
+                    unfollowed.push(UnfollowedRoot {
+                        speed_rpm: spin / RAD_S_PER_RPM,
+                        whirl,
+                        undamped_hz: f,
+                        why,
+                    });
+                    None
+                }
+                Err(e) => return Err(e),
+            }
         } else {
-            (f, 0.0)
+            Some((f, 0.0))
         });
     }
     Ok(Snapshot {
         roots,
         prints,
         zero_roots: nf.rigid_body_modes,
+        unfollowed,
     })
 }
 
@@ -290,6 +272,10 @@ pub fn campbell(
     for r in results {
         snaps.push(r.expect("every job ran")?);
     }
+    let unfollowed: Vec<UnfollowedRoot> = snaps
+        .iter()
+        .flat_map(|s| s.unfollowed.iter().cloned())
+        .collect();
     let mut lines = Vec::new();
     let mut zero_roots = (0, 0);
     for (d, whirl) in [Whirl::Forward, Whirl::Backward].into_iter().enumerate() {
@@ -313,6 +299,7 @@ pub fn campbell(
         critical_speeds,
         zero_roots,
         damped: rotor.is_damped(),
+        unfollowed,
     })
 }
 
@@ -408,7 +395,7 @@ fn track(series: &[&Snapshot], whirl: Whirl, fmax_hz: f64) -> Vec<CampbellLine> 
                     lines.len() - 1
                 }
             };
-            lines[li].0[k] = Some(f);
+            lines[li].0[k] = f;
             lines[li].1 = snap.prints[r].clone();
         }
     }
