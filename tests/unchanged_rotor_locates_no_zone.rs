@@ -4,12 +4,15 @@
 //! 20 dB ("cannot tell", "cannot locate" and "not explained" are right answers; a located
 //! zone is not).
 //!
-//! Rule: 0 located zones in 10 repeats at each level (seeds through `common::seed`). A zone
-//! is called changed where its factor lies beyond 2 standard errors, so with honest errors
-//! and five zones a repeat would be a false alarm about 1 − 0.95⁵ ≈ 23 % of the time if the
-//! verdict were taken at face value: the localisation must know its limits (the adequacy
-//! test, the determined zones, the measured shape uncertainties) well enough that none of 30
-//! repeats does. The rates of each outcome are printed.
+//! Rule: 0 located zones in 10 repeats at each level (seeds through `common::seed`). Zones
+//! are called changed by Holm's rule at 5 % family-wise over the determined factors and the
+//! uniform one (at 2 standard errors each, five zones would raise a false zone in about
+//! 1 − 0.954⁶ ≈ 25 % of repeats). 5 % is the bound; a synthetic repeat carries neither the
+//! 0.03 % frequency repeatability nor the 0.01 shape repeatability the rows are weighted
+//! with, so its true rate is far below it (measured 0 of 30 with the least-squares frequency
+//! errors, χ² 1–14 for 14 dof at 40 and 30 dB): one false zone in 30 would already say the
+//! errors are not honest. At 20 dB "cannot tell" (the quality gate: MPC, coherence) is the
+//! expected answer. The rates of each outcome are printed.
 mod common;
 use common::campaign::{locate, Synthetic, ABC};
 use std::path::{Path, PathBuf};

@@ -17,6 +17,7 @@
 //! (`adequacy.rs`): where the model does not explain the data no zone is called changed.
 
 use super::adequacy::Adequacy;
+use super::identifiability::{confused, identifiability};
 use crate::identify::PointShapes;
 use crate::model::{ExactSolver, ModelError, RotorSpec, SearchLimit};
 use crate::progress::Progress;
@@ -46,6 +47,8 @@ pub struct LocateInput<'a> {
     /// The standard uncertainty of each component's change between the campaigns (both
     /// campaigns' measured uncertainties combined), per shift and point as in `shapes`.
     pub shape_sigma: Option<Vec<Vec<f64>>>,
+    /// The family-wise error rate of the "changed" calls (`family.rs`): 1 − the confidence.
+    pub family_level: f64,
 }
 
 impl LocateInput<'_> {
@@ -95,11 +98,12 @@ pub struct ZoneChange {
     pub to_m: f64,
     /// k_w / k_w of the baseline.
     pub k_w_ratio: f64,
-    /// Its standard error.
+    /// Its standard error: the larger of the regularised fit's (which leaves out the
+    /// penalty's bias) and the unregularised information's at the fit.
     pub k_w_ratio_se: f64,
     /// k_θ / k_θ of the baseline (equal to the k_w ratio with one factor per zone).
     pub k_theta_ratio: f64,
-    /// Its standard error.
+    /// Its standard error (as `k_w_ratio_se`).
     pub k_theta_ratio_se: f64,
     /// The data determine the zone: unregularised standard error of ln k_w (with `separate`,
     /// of ln k_w or of ln k_θ) at most [`SEPARABLE_SE`], and its estimate not correlated beyond
@@ -110,8 +114,9 @@ pub struct ZoneChange {
     /// Unregularised standard error of ln k_θ (equal to `identifiability_se` with one factor
     /// per zone).
     pub k_theta_identifiability_se: f64,
-    /// Changed beyond twice its standard error (k_w, or with `separate` k_θ, each where the
-    /// data determine it), the zone separable and the fit explaining the data.
+    /// Changed by Holm's family-wise rule over every determined factor and the global one
+    /// (`family.rs`; k_w, or with `separate` k_θ, each where the data determine it), the
+    /// zone separable and the fit explaining the data.
     pub changed: bool,
 }
 
@@ -137,7 +142,8 @@ pub struct GlobalChange {
     /// Its standard error: the larger of the regularised fit's and the unregularised
     /// information's (which frees the zones the regularisation holds).
     pub modulus_ratio_se: f64,
-    /// Beyond twice its standard error (and the fit explaining the data).
+    /// Changed by the family-wise rule the zones are called by (and the fit explaining the
+    /// data).
     pub changed: bool,
 }
 
@@ -150,6 +156,12 @@ pub struct Localisation {
     pub global: GlobalChange,
     /// The λ the L-curve chose.
     pub lambda: f64,
+    /// The family the "changed" calls are made in: the determined zone factors and the global
+    /// one, each tested at Holm's step-down level so that all together raise a false call
+    /// with probability at most `family_level`.
+    pub family_size: usize,
+    /// That family-wise error rate.
+    pub family_level: f64,
     /// The regularisation's share of the misfit at that λ: λ²‖ln θ‖² / (χ² + λ²‖ln θ‖²).
     /// Near 0 the zones are the data's; near 1 the penalty, not the data, holds them.
     pub lambda_share: f64,
@@ -174,6 +186,9 @@ pub struct Localisation {
     /// relative frequency error, `model_error.rs`): σ = this × |shift|, beside the measured
     /// uncertainties and the repeatability.
     pub frequency_model_error: f64,
+    /// A frequency shift the localisation was given is significant (the shift verdict's): a
+    /// change the zones must place, or say they cannot.
+    pub frequencies_changed: bool,
     /// Shapes below the data-quality gate (`quality.rs`): where any, no zone is called
     /// changed and the verdict says that the recordings cannot support it.
     pub quality_doubts: Vec<String>,
@@ -393,22 +408,6 @@ fn corner(path: &[LPoint]) -> usize {
         .map_or(inside[0], |k| inside[k])
 }
 
-/// Zone pairs whose estimates correlate beyond 0.9 in the covariance `m` and of which one at
-/// least is not determined (`id_se` above [`SEPARABLE_SE`]): a strong correlation between
-/// two zones that are each determined is already in their marginal standard errors.
-fn confused(m: &DMatrix<f64>, zones: usize, id_se: &[f64]) -> Vec<(usize, usize)> {
-    let mut out = Vec::new();
-    for a in 0..zones {
-        for b in a + 1..zones {
-            let loose = id_se[a] > SEPARABLE_SE || id_se[b] > SEPARABLE_SE;
-            if loose && (m[(a, b)] / (m[(a, a)] * m[(b, b)]).sqrt()).abs() > 0.9 {
-                out.push((a, b));
-            }
-        }
-    }
-    out
-}
-
 /// Where further points would separate the zones, when some are not (`proposal.rs`):
 /// candidates every 1/40 of the shaft and every 1/10 of the sleeve on the sleeve itself.
 fn proposals(
@@ -433,33 +432,13 @@ fn proposals(
     super::proposal::propose(inp, &grid, 2, 0.3)
 }
 
-/// The unregularised Fisher information's inverse at no change (the points' and modes'
-/// property), and from it each parameter's identifiability standard error (infinite where
-/// the data do not see it at all).
-fn identifiability(f0: &DMatrix<f64>) -> (Option<DMatrix<f64>>, Vec<f64>) {
-    let fi = f0
-        .clone()
-        .pseudo_inverse(1e-12 * f0.norm().max(1e-300))
-        .ok();
-    let se = (0..f0.nrows())
-        .map(|i| {
-            fi.as_ref().map_or(f64::INFINITY, |m| {
-                let v = m[(i, i)];
-                if v > 0.0 && f0[(i, i)] > 1e-12 * f0.norm() {
-                    v.sqrt()
-                } else {
-                    f64::INFINITY
-                }
-            })
-        })
-        .collect();
-    (fi, se)
-}
-
 /// What the chosen fit says of each zone.
 struct ZoneEvidence<'a> {
     u: &'a [f64],
-    cov: &'a DMatrix<f64>,
+    /// Holm's calls per parameter (`family.rs`).
+    rejected: &'a [bool],
+    /// Each parameter's standard error (`locate_with_progress`).
+    sd: &'a [f64],
     id_se: &'a [f64],
     confused: &'a [(usize, usize)],
     cuts: &'a [f64],
@@ -467,8 +446,8 @@ struct ZoneEvidence<'a> {
 }
 
 fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
-    let sd = |k: usize| e.cov[(k, k)].max(0.0).sqrt();
-    let significant = |k: usize| e.id_se[k] <= SEPARABLE_SE && e.u[k].abs() > 2.0 * sd(k);
+    let sd = |k: usize| e.sd[k];
+    let significant = |k: usize| e.rejected[k];
     (0..inp.zones)
         .map(|i| {
             let it = if inp.separate { inp.zones + i } else { i };
@@ -535,29 +514,54 @@ pub fn locate_with_progress(
     let confused = fi
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
+    let g = inp.global_index();
+    // The regularised covariance holds undetermined zones still, which the global factor is
+    // confounded with: its standard error is the larger of that and the unregularised one.
+    let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
+    // The regularised covariance leaves out the penalty's bias (a loss pulled towards no
+    // change and smeared into the neighbours): each zone's standard error is the larger of
+    // it and the unregularised information's at the fit, as the global factor's is.
+    let (_, at_fit) = identifiability(&f);
+    let sd: Vec<f64> = (0..n)
+        .map(|k| {
+            let reg = cov[(k, k)].max(0.0).sqrt();
+            if k == g {
+                g_sd
+            } else if at_fit[k].is_finite() {
+                reg.max(at_fit[k])
+            } else {
+                reg
+            }
+        })
+        .collect();
+    let p: Vec<Option<f64>> = (0..n)
+        .map(|k| {
+            (k == g || id_se[k] <= SEPARABLE_SE).then(|| super::family::two_sided(u[k] / sd[k]))
+        })
+        .collect();
+    let rejected = super::family::holm(&p, inp.family_level);
     let evidence = ZoneEvidence {
         u: &u,
-        cov: &cov,
+        rejected: &rejected,
+        sd: &sd,
         id_se: &id_se,
         confused: &confused,
         cuts: &cuts,
         explained: adequacy.explained,
     };
     let zones = zone_changes(inp, &evidence);
-    let g = inp.global_index();
-    // The regularised covariance holds undetermined zones still, which the global factor is
-    // confounded with: its standard error is the larger of that and the unregularised one.
-    let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
     let global = GlobalChange {
         modulus_ratio: u[g].exp(),
         modulus_ratio_se: u[g].exp() * g_sd,
-        changed: adequacy.explained && u[g].abs() > 2.0 * g_sd,
+        changed: adequacy.explained && rejected[g],
     };
     let proposed_points = proposals(inp, &rotor, &cuts, &zones, &confused)?;
     Ok(Localisation {
         zones,
         global,
         lambda,
+        family_size: p.iter().flatten().count(),
+        family_level: inp.family_level,
         lambda_share: penalty / (chi2 + penalty).max(1e-300),
         adequacy,
         confused,
@@ -568,6 +572,7 @@ pub fn locate_with_progress(
         shape_noise: inp.shape_noise,
         shape_noise_measured: inp.shape_sigma.is_some(),
         frequency_model_error: 0.0,
+        frequencies_changed: false,
         quality_doubts: Vec::new(),
     })
 }

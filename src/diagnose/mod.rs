@@ -8,8 +8,11 @@
 
 mod adequacy;
 mod consistency;
+mod family;
+mod identifiability;
 mod locate;
 mod model_error;
+mod parameters;
 mod proposal;
 mod quality;
 mod shifts;
@@ -25,8 +28,10 @@ pub use locate::{
 };
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
+pub use parameters::PARAMETER_SE_LIMIT;
+use parameters::{parameter_changes, parameter_sentences, parameters_unexplained};
 pub use proposal::{propose, PointProposal};
-pub use quality::MPC_LIMIT;
+pub use quality::{COHERENCE_LIMIT, MPC_LIMIT};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 
@@ -94,6 +99,10 @@ pub struct Comparison {
     pub unpaired: Vec<usize>,
     /// Each parameter both campaigns identified.
     pub parameters: Vec<ParameterChange>,
+    /// Why the parameters' changes are not stated although both campaigns identified them
+    /// (the later identification explains its data worse than the baseline's: the change is
+    /// not of the identified parameters' kind, `parameters.rs`), if so.
+    pub parameters_unexplained: Option<String>,
     /// Where along the sleeve the contact changed, when asked.
     pub localisation: Option<Localisation>,
     /// Why the campaign is not of the baseline's rotor (geometry compared), if it is not:
@@ -286,6 +295,7 @@ fn compare(
         shifts,
         unpaired,
         parameters: parameter_changes(base, r),
+        parameters_unexplained: parameters_unexplained(base, r),
         localisation: None,
         different_rotor: different_rotor(&base.rotor, &r.rotor)
             .unwrap_or_else(|e| Some(e.to_string())),
@@ -332,7 +342,7 @@ fn localise(
             Some((
                 model_mode(base, s.mode - 1)?,
                 s.shift_pct / 100.0,
-                row_sigma(s, model_error),
+                row_sigma(base, r, s, o.repeatability, model_error),
             ))
         })
         .collect();
@@ -358,10 +368,12 @@ fn localise(
         shapes,
         shape_noise: o.shape_noise.or(typical).unwrap_or(FALLBACK_SHAPE_NOISE),
         shape_sigma: measured.filter(|_| o.shape_noise.is_none()),
+        family_level: 1.0 - o.confidence,
     };
     let mut l = locate_with_progress(&input, progress)?;
     l.left_out = left_out;
     l.frequency_model_error = model_error;
+    l.frequencies_changed = kept.shifts.iter().any(|s| s.significant);
     if input.shapes.is_some() {
         l.quality_doubts = quality::doubts(base, r, &kept.shifts);
     }
@@ -458,33 +470,6 @@ fn shared_shapes(
     ))
 }
 
-fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Vec<ParameterChange> {
-    let (Some(a), Some(b)) = (&base.identification, &r.identification) else {
-        return Vec::new();
-    };
-    b.parameters
-        .iter()
-        .filter_map(|q| {
-            let p = a.parameters.iter().find(|p| p.path == q.path)?;
-            let ratio = q.value / p.value;
-            let rel = ((q.standard_error / q.value).powi(2) + (p.standard_error / p.value).powi(2))
-                .sqrt();
-            Some(ParameterChange {
-                path: q.path.clone(),
-                baseline: p.value,
-                value: q.value,
-                ratio,
-                standard_error: q.standard_error,
-                ratio_se: ratio * rel,
-            })
-        })
-        .collect()
-}
-
-/// The largest relative standard error of a parameter's ratio for which the verdict states
-/// the change: beyond it the data do not determine the parameter well enough to compare.
-pub const PARAMETER_SE_LIMIT: f64 = 0.1;
-
 /// The sentences, verdict first: per campaign its consistency, its significant shifts, then
 /// parameters, the localisation and unpaired modes; then angle trends.
 fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -> Vec<String> {
@@ -499,7 +484,7 @@ fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -
             continue;
         }
         v.push(shift_sentence(c, &level));
-        v.extend(parameter_sentences(c));
+        v.extend(parameter_sentences(c, 1.0 - confidence));
         if let Some(why) = &c.shapes_unused {
             v.push(format!("{}: {why}.", c.name));
         }
@@ -552,38 +537,4 @@ fn shift_sentence(c: &Comparison, level: &str) -> String {
         })
         .collect();
     format!("{}: {} (significant at {level}).", c.name, list.join(", "))
-}
-
-/// A line per parameter that changed beyond twice its standard error, where the data
-/// determine it (ratio's relative standard error below [`PARAMETER_SE_LIMIT`]); one line
-/// naming those they do not.
-fn parameter_sentences(c: &Comparison) -> Vec<String> {
-    let mut v = Vec::new();
-    let mut loose = Vec::new();
-    for p in &c.parameters {
-        if !(p.ratio_se <= PARAMETER_SE_LIMIT * p.ratio) {
-            loose.push(format!(
-                "{} (± {:.0} %)",
-                p.path,
-                100.0 * p.ratio_se / p.ratio
-            ));
-        } else if (p.ratio - 1.0).abs() > 2.0 * p.ratio_se {
-            v.push(format!(
-                "{}: {} is {:.0} ± {:.0} % of the baseline's.",
-                c.name,
-                p.path,
-                100.0 * p.ratio,
-                100.0 * p.ratio_se
-            ));
-        }
-    }
-    if !loose.is_empty() {
-        v.push(format!(
-            "{}: {} not compared: the data determine the ratio to worse than {:.0} %.",
-            c.name,
-            loose.join(", "),
-            100.0 * PARAMETER_SE_LIMIT
-        ));
-    }
-    v
 }

@@ -9,14 +9,13 @@
 //!   a 1.5 % shift to ±0.075 %; an exact one (a synthetic test of its own rotor) to the
 //!   recordings' noise. A change the model cannot describe beyond that shows in the χ² test
 //!   (`adequacy.rs`).
-//! - **Measured**: the shift verdict's figure (the spread across model orders, 8 times the
-//!   repeats' scatter), not the least-squares pole error ([`measured_sigma_hz`], 0.73–0.81 of
-//!   the scatter). Tried: with the least-squares errors one of ten repeats of an unchanged
-//!   rotor at 30 dB located a zone ("gained 13 ± 6 %", χ² 2.9 for 14 dof): a zone called
-//!   changed at 2 standard errors, three to five zones determined, gives a false zone in
-//!   about one repeat in seven with honest errors. The honest errors need a family-wise rule
-//!   (the quantile for the number of determined zones) before they can replace the order
-//!   spread; until then the localisation keeps the larger figure.
+//! - **Measured**: the least-squares pole errors of both campaigns ([`measured_sigma_hz`],
+//!   0.73–0.81 of the scatter over noise repeats) and the test-to-test repeatability, not the
+//!   shift verdict's spread across model orders (8 times the scatter: it hid a 40 % loss of
+//!   one zone at 30 dB). With honest errors a zone called changed at 2 standard errors, three
+//!   to five zones determined, gives a false zone in about one repeat of an unchanged rotor
+//!   in seven; the calls are therefore family-wise (Holm, `family.rs`). The order spread is
+//!   taken only where a campaign has no least-squares error (the peak picker's list).
 //!
 //! The parts add in quadrature.
 
@@ -78,10 +77,25 @@ pub fn shift_sigma(
         .sqrt()
 }
 
-/// A shift's relative standard uncertainty in the localisation (the module's doc): the shift
-/// verdict's standard uncertainty and the model's error of a predicted shift in quadrature.
-pub(super) fn row_sigma(s: &Shift, model_error: f64) -> f64 {
-    ((s.sigma_pct / 100.0).powi(2) + (model_error * s.shift_pct / 100.0).powi(2)).sqrt()
+/// A shift's relative standard uncertainty in the localisation (the module's doc): both
+/// campaigns' least-squares pole errors, the `repeatability` and the model's error of a
+/// predicted shift in quadrature; where either campaign has no least-squares error (the peak
+/// picker's frequencies), the shift verdict's standard uncertainty in place of the first two.
+pub(super) fn row_sigma(
+    base: &CampaignResult,
+    r: &CampaignResult,
+    s: &Shift,
+    repeatability: f64,
+    model_error: f64,
+) -> f64 {
+    let a = measured_sigma_hz(base, s.mode - 1, s.baseline_hz);
+    let b = measured_sigma_hz(r, s.partner - 1, s.hz);
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            shift_sigma((s.baseline_hz, a), (s.hz, b), repeatability, model_error)
+        }
+        _ => ((s.sigma_pct / 100.0).powi(2) + (model_error * s.shift_pct / 100.0).powi(2)).sqrt(),
+    }
 }
 
 #[cfg(test)]

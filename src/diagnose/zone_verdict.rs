@@ -4,7 +4,7 @@
 //! would help.
 
 use super::locate::{Localisation, ZoneChange, SEPARABLE_SE};
-use super::quality::MPC_LIMIT;
+use super::quality::{COHERENCE_LIMIT, MPC_LIMIT};
 
 /// "lost 48 ± 6 % of its k_w" for a ratio and its standard error.
 fn change(what: &str, ratio: f64, se: f64) -> String {
@@ -44,6 +44,44 @@ fn zone_sentence(name: &str, n: usize, z: &ZoneChange) -> String {
     )
 }
 
+/// Where no zone is called changed: that none changed where the zones' errors could have
+/// shown it, or that the change the frequencies show cannot be placed (`cannot tell`).
+fn none_changed(name: &str, l: &Localisation) -> String {
+    if l.frequencies_changed && !l.global.changed {
+        let rel: Vec<f64> = l
+            .zones
+            .iter()
+            .map(|z| z.k_w_ratio_se.max(z.k_theta_ratio_se) / z.k_w_ratio.min(z.k_theta_ratio))
+            .collect();
+        let (lo, hi) = rel
+            .iter()
+            .fold((f64::INFINITY, 0f64), |(a, b), x| (a.min(*x), b.max(*x)));
+        return format!(
+            "{name}: cannot tell which contact zone changed: the frequencies moved significantly, but no zone's factor is called changed ({}); the zones' factors are known to ± {:.0} to {:.0} % here, too wide to place the change with these points (more points would tell).",
+            family(l),
+            100.0 * lo,
+            100.0 * hi
+        );
+    }
+    if l.zones.iter().all(|z| z.separable) {
+        format!("{name}: no contact zone changed ({}).", family(l))
+    } else {
+        format!(
+            "{name}: no determinable contact zone changed ({}); the data cannot locate a change in the zones they do not determine (below).",
+            family(l)
+        )
+    }
+}
+
+/// The family-wise rule the calls were made by, for the sentences.
+fn family(l: &Localisation) -> String {
+    format!(
+        "Holm's rule over {} determined factor(s) and the uniform one, {:.0} % family-wise",
+        l.family_size.saturating_sub(1),
+        100.0 * l.family_level
+    )
+}
+
 /// The adequacy sentence where the fit does not explain the data.
 fn not_explained(name: &str, l: &Localisation) -> String {
     let a = &l.adequacy;
@@ -68,7 +106,7 @@ fn not_explained(name: &str, l: &Localisation) -> String {
 /// The data-quality gate's sentence (`quality.rs`).
 fn cannot_tell(name: &str, l: &Localisation) -> String {
     format!(
-        "{name}: cannot tell which contact zone changed: the recordings' shapes are below the quality a located change needs ({}; below {MPC_LIMIT:.2} a shape's phase is mostly noise): no contact zone is called changed.",
+        "{name}: cannot tell which contact zone changed: the recordings' shapes are below the quality a located change needs ({}; below MPC {MPC_LIMIT:.2} a shape's phase is mostly noise, below coherence {COHERENCE_LIMIT:.2} its H1s' random error exceeds what their linearised uncertainty describes): no contact zone is called changed.",
         l.quality_doubts.join(", ")
     )
 }
@@ -96,15 +134,7 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         if !l.quality_doubts.is_empty() {
             v.push(cannot_tell(name, l));
         } else if !l.zones.iter().any(|z| z.changed) {
-            if l.zones.iter().all(|z| z.separable) {
-                v.push(format!(
-                    "{name}: no contact zone changed beyond twice its standard error."
-                ));
-            } else {
-                v.push(format!(
-                    "{name}: no determinable contact zone changed beyond twice its standard error; the data cannot locate a change in the zones they do not determine (below)."
-                ));
-            }
+            v.push(none_changed(name, l));
         }
     }
     v.push(format!(

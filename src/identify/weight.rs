@@ -18,6 +18,11 @@ pub struct ResidualScatter {
     pub shape: f64,
     /// The weight those give, σ_frequency/σ_shape (within [`WEIGHT_RANGE`]).
     pub weight: f64,
+    /// The frequency group's degrees of freedom: its rows less its share Σ H_ii of the
+    /// parameters.
+    pub frequency_dof: f64,
+    /// The shape group's.
+    pub shape_dof: f64,
 }
 
 /// The weights an estimate may take: a group whose residuals vanish (exact data) would
@@ -64,6 +69,8 @@ pub(super) fn scatter(
         frequency,
         shape,
         weight: if w.is_finite() { w } else { weight },
+        frequency_dof: dof_f,
+        shape_dof: dof_s,
     })
 }
 

@@ -1,0 +1,118 @@
+//! Issue 28's "30 dB, zone 1 at 60 %" row and the data-quality gate's coherence: the exciter
+//! with contact zone 1 (0-based, `contact.1`) of five at 60 % of both springs, hits at A, B,
+//! C, recorded at 30 dB and at 20 dB, located against a baseline of the intact rotor at the
+//! same noise level (seeds through `common::seed`).
+//!
+//! Rules.
+//! - 30 dB, five repeats: in every repeat zone 1 is located or the verdict says it cannot
+//!   tell which zone changed (the frequencies moved by 1–3 %, but at A, B, C zone 1's factor
+//!   is known to ± 30–50 % only once the regularisation's bias is counted: the honest answer
+//!   is then "cannot tell"), and never "no contact zone changed"; another zone is called
+//!   changed in at most 1 of 5: the calls are Holm's at 5 % family-wise, so a repeat raises
+//!   a false zone with probability at most 0.05, and 2 or more of 5 with P ≤ 0.023.
+//! - 20 dB, two repeats: the shapes' coherence (0.6–0.85 at their strongest FRFs) is below
+//!   the gate's 0.9 in every repeat, so the verdict is "cannot tell" with the coherence named,
+//!   and no zone is called changed.
+mod common;
+use common::campaign::{exciter_variant, locate, Synthetic, ABC};
+use std::path::{Path, PathBuf};
+
+fn campaign(dir: &Path, truth: &Path, noise_db: f64, seed: u64) -> PathBuf {
+    Synthetic {
+        truth,
+        model: &common::repo("models/exciter.toml"),
+        points: ABC,
+        response: "C",
+        noise_db,
+        seed,
+        extra: "",
+    }
+    .write(dir)
+}
+
+/// The later campaigns' localisations against one baseline at `noise_db`.
+fn localisations(noise_db: f64, repeats: u64) -> serde_json::Value {
+    let dir = tempfile::tempdir().unwrap();
+    let intact = common::repo("models/exciter.toml");
+    let loose = exciter_variant(dir.path(), 1, 0.6, 0.6, 1.0);
+    let base = campaign(&dir.path().join("base"), &intact, noise_db, 9000);
+    let later: Vec<PathBuf> = (0..repeats)
+        .map(|n| {
+            campaign(
+                &dir.path().join(format!("r{n}")),
+                &loose,
+                noise_db,
+                9100 + 10 * n,
+            )
+        })
+        .collect();
+    let refs: Vec<&Path> = later.iter().map(PathBuf::as_path).collect();
+    locate(&base, &refs, 5, &[])
+}
+
+fn changed(l: &serde_json::Value) -> Vec<usize> {
+    let zones = l["zones"].as_array().unwrap();
+    (0..zones.len())
+        .filter(|&i| zones[i]["changed"] == true)
+        .collect()
+}
+
+#[test]
+fn zone_1_at_60_percent_at_30_db_is_located_or_said_not_placeable_and_no_other_zone_is_called() {
+    let v = localisations(30.0, 5);
+    let (mut found, mut wrong) = (0, 0);
+    let verdict: Vec<&str> = v["verdict"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|s| s.as_str())
+        .collect();
+    for (n, c) in v["campaigns"].as_array().unwrap().iter().enumerate() {
+        let l = &c["localisation"];
+        let z = changed(l);
+        found += usize::from(z.contains(&1));
+        wrong += usize::from(z.iter().any(|&i| i != 1));
+        let name = c["name"].as_str().unwrap();
+        let mine: Vec<&&str> = verdict.iter().filter(|s| s.starts_with(name)).collect();
+        let cannot_tell = mine
+            .iter()
+            .any(|s| s.contains("cannot tell which contact zone changed"));
+        assert!(
+            z.contains(&1) || cannot_tell,
+            "repeat {n}: zone 1 neither located nor said not to be placeable\n{mine:?}"
+        );
+        assert!(
+            !mine.iter().any(|s| s.contains("no contact zone changed")),
+            "{mine:?}"
+        );
+        let one = &l["zones"][1];
+        println!(
+            "repeat {n}: zones changed {z:?}; zone 1 ratio {:.3} ± {:.3}; χ² {:.1} for {:.1} dof",
+            one["k_w_ratio"].as_f64().unwrap(),
+            one["k_w_ratio_se"].as_f64().unwrap(),
+            l["adequacy"]["chi2"].as_f64().unwrap(),
+            l["adequacy"]["dof"].as_f64().unwrap()
+        );
+    }
+    println!(
+        "30 dB: zone 1 located in {found} of 5 (else \"cannot tell\"), another zone called in {wrong} of 5"
+    );
+    assert!(wrong <= 1, "a wrong zone in {wrong} of 5\n{}", v["verdict"]);
+}
+
+#[test]
+fn at_20_db_the_shapes_coherence_downgrades_the_verdict_to_cannot_tell() {
+    let v = localisations(20.0, 2);
+    for c in v["campaigns"].as_array().unwrap() {
+        let l = &c["localisation"];
+        let doubts = l["quality_doubts"].to_string();
+        println!("{doubts}");
+        assert!(doubts.contains("coherence"), "{doubts}");
+        assert!(changed(l).is_empty(), "{}", v["verdict"]);
+    }
+    let verdict = v["verdict"].to_string();
+    assert!(
+        verdict.contains("cannot tell which contact zone changed") && verdict.contains("coherence"),
+        "{verdict}"
+    );
+}
