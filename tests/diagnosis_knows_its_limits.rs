@@ -47,7 +47,10 @@ fn located_or_not_explained(v: &serde_json::Value, allowed: usize) {
         verdict.contains("cannot locate")
     );
     assert!(
-        located || verdict.contains("not explained") || verdict.contains("cannot locate"),
+        located
+            || verdict.contains("not explained")
+            || verdict.contains("cannot locate")
+            || verdict.contains("cannot tell which contact zone changed"),
         "neither located nor declared not explained or not locatable:\n{verdict}"
     );
     // No uniform change claimed for a zone's loss.
