@@ -472,6 +472,44 @@ fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
         .collect()
 }
 
+/// Each parameter's standard error and, for the determined ones and the global one, the
+/// two-sided p-value of its change.
+fn standard_errors(
+    inp: &LocateInput,
+    u: &[f64],
+    cov: &DMatrix<f64>,
+    f: &DMatrix<f64>,
+    id_se: &[f64],
+) -> (Vec<f64>, Vec<Option<f64>>) {
+    let n = inp.parameters();
+    let g = inp.global_index();
+    // The regularised covariance holds undetermined zones still, which the global factor is
+    // confounded with: its standard error is the larger of that and the unregularised one.
+    let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
+    // The regularised covariance leaves out the penalty's bias (a loss pulled towards no
+    // change and smeared into the neighbours): each zone's standard error is the larger of
+    // it and the unregularised information's at the fit, as the global factor's is.
+    let (_, at_fit) = identifiability(f);
+    let sd: Vec<f64> = (0..n)
+        .map(|k| {
+            let reg = cov[(k, k)].max(0.0).sqrt();
+            if k == g {
+                g_sd
+            } else if at_fit[k].is_finite() {
+                reg.max(at_fit[k])
+            } else {
+                reg
+            }
+        })
+        .collect();
+    let p: Vec<Option<f64>> = (0..n)
+        .map(|k| {
+            (k == g || id_se[k] <= SEPARABLE_SE).then(|| super::family::two_sided(u[k] / sd[k]))
+        })
+        .collect();
+    (sd, p)
+}
+
 /// Fits the zone factors (see the module's doc).
 ///
 /// # Errors
@@ -515,30 +553,8 @@ pub fn locate_with_progress(
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
     let g = inp.global_index();
-    // The regularised covariance holds undetermined zones still, which the global factor is
-    // confounded with: its standard error is the larger of that and the unregularised one.
-    let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
-    // The regularised covariance leaves out the penalty's bias (a loss pulled towards no
-    // change and smeared into the neighbours): each zone's standard error is the larger of
-    // it and the unregularised information's at the fit, as the global factor's is.
-    let (_, at_fit) = identifiability(&f);
-    let sd: Vec<f64> = (0..n)
-        .map(|k| {
-            let reg = cov[(k, k)].max(0.0).sqrt();
-            if k == g {
-                g_sd
-            } else if at_fit[k].is_finite() {
-                reg.max(at_fit[k])
-            } else {
-                reg
-            }
-        })
-        .collect();
-    let p: Vec<Option<f64>> = (0..n)
-        .map(|k| {
-            (k == g || id_se[k] <= SEPARABLE_SE).then(|| super::family::two_sided(u[k] / sd[k]))
-        })
-        .collect();
+    let (sd, p) = standard_errors(inp, &u, &cov, &f, &id_se);
+    let g_sd = sd[g];
     let rejected = super::family::holm(&p, inp.family_level);
     let evidence = ZoneEvidence {
         u: &u,
