@@ -372,3 +372,24 @@ fn a_force_channel_stated_in_an_acceleration_unit_is_kept_as_it_is_and_said() {
     );
     assert_eq!(rec.responses().next().unwrap().unit, "m/s^2");
 }
+
+#[test]
+fn words_in_a_names_brackets_are_part_of_its_name_not_a_unit() {
+    let d = tempfile::tempdir().unwrap();
+    let mut s = String::from("Time [s],Force [N],Accel (Point 3)\n");
+    for k in 0..64 {
+        s.push_str(&format!(
+            "{},{},{}\n",
+            k as f64 / 1024.0,
+            if k == 2 { 100.0 } else { 0.0 },
+            0.01 * k as f64
+        ));
+    }
+    let p = d.path().join("point3.csv");
+    std::fs::write(&p, s).unwrap();
+    let rec = recording(&p);
+    let a = rec.responses().next().unwrap();
+    assert_eq!(a.unit, "", "no unit taken from `(Point 3)`");
+    assert_eq!(a.name, "Accel (Point 3)");
+    assert!((a.samples[3] - 0.03).abs() < 1e-15, "numbers as they are");
+}

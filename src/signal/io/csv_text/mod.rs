@@ -130,12 +130,17 @@ fn numeric_line(line: &str) -> bool {
     !cells.is_empty() && cells.iter().all(|c| parse_cell(c, rules(delim)).is_some())
 }
 
-/// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`.
+/// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`. Words in brackets
+/// (`Accel (Point 3)`: blanks, no `/` or `^`) are part of the name, not a unit.
 fn name_unit(cell: &str) -> (String, String) {
     let cell = cell.trim().trim_matches('"').trim();
+    let words = |t: &str| {
+        let t = t.trim();
+        t.contains(char::is_whitespace) && !t.contains(['/', '^'])
+    };
     for (open, close) in [('[', ']'), ('(', ')')] {
         if let (Some(a), Some(b)) = (cell.find(open), cell.rfind(close)) {
-            if b > a {
+            if b > a && !words(&cell[a + 1..b]) {
                 return (
                     cell[..a].trim().to_string(),
                     cell[a + 1..b].trim().to_string(),
