@@ -64,11 +64,13 @@ pub enum Setting {
     Objective,
     /// Weight of the shape residuals against the frequency errors in an identification.
     ShapeWeight,
+    /// Number of starts of an identification.
+    Starts,
 }
 
 impl Setting {
     /// Every setting.
-    pub const ALL: [Setting; 21] = [
+    pub const ALL: [Setting; 22] = [
         Setting::SampleRate,
         Setting::TimeUnit,
         Setting::Force,
@@ -90,6 +92,7 @@ impl Setting {
         Setting::Pairing,
         Setting::Objective,
         Setting::ShapeWeight,
+        Setting::Starts,
     ];
 
     /// The library's name for it (the campaign file's key where it has one).
@@ -116,6 +119,7 @@ impl Setting {
             Setting::Pairing => "pairing",
             Setting::Objective => "objective",
             Setting::ShapeWeight => "shape_weight",
+            Setting::Starts => "starts",
         }
     }
 }

@@ -393,3 +393,27 @@ fn words_in_a_names_brackets_are_part_of_its_name_not_a_unit() {
     assert_eq!(a.name, "Accel (Point 3)");
     assert!((a.samples[3] - 0.03).abs() < 1e-15, "numbers as they are");
 }
+
+#[test]
+fn the_last_bracket_group_of_a_name_is_its_unit() {
+    let d = tempfile::tempdir().unwrap();
+    let mut s = String::from("X-axis (s),Force (Point 1) (kN),Accel (Point 3) (g)\n");
+    for k in 0..64 {
+        s.push_str(&format!(
+            "{},{},{}\n",
+            k as f64 / 1024.0,
+            if k == 2 { 0.1 } else { 0.0 },
+            0.01 * k as f64
+        ));
+    }
+    let p = d.path().join("bk.csv");
+    std::fs::write(&p, s).unwrap();
+    let rec = recording(&p);
+    let a = rec.responses().next().unwrap();
+    assert_eq!(a.unit, "m/s^2");
+    assert_eq!(a.name, "Accel (Point 3)");
+    assert!((a.samples[3] - 0.03 * 9.806_65).abs() < 1e-12);
+    let f = rec.force().unwrap();
+    assert_eq!(f.unit, "N");
+    assert!((f.samples[2] - 100.0).abs() < 1e-9);
+}

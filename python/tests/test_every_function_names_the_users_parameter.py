@@ -182,6 +182,7 @@ AUDIT = [
     ("identify bounds reversed", lambda r: rotormodal.identify(r, [100.0], [DENSITY], bounds={DENSITY: (9000, 5000)}), "bounds", ["lower < upper"]),
     ("identify bounds NaN", lambda r: rotormodal.identify(r, [100.0], [DENSITY], bounds={DENSITY: (NAN, 5000)}), "bounds", ["finite"]),
     ("identify starts negative", lambda r: rotormodal.identify(r, [100.0], [DENSITY], starts=-1), "starts", ["at least 1"]),
+    ("identify starts past the limit", lambda r: rotormodal.identify(r, [100.0], [DENSITY], starts=10**9), "starts", ["1 to 1000", "1000000000"]),
     # run_campaign, diagnose, mac
     ("run_campaign path dtype", lambda r: rotormodal.run_campaign(None), "path", ["path"]),
     ("diagnose empty", lambda r: rotormodal.diagnose(CAMPAIGN, []), "campaigns", ["later campaign"]),

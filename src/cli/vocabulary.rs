@@ -33,6 +33,7 @@ fn flag(s: Setting) -> &'static str {
         Setting::Pairing => "--pairing",
         Setting::Objective => "--objective",
         Setting::ShapeWeight => "--shape-weight",
+        Setting::Starts => "--starts",
     }
 }
 

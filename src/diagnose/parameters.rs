@@ -4,8 +4,10 @@
 //! A change is stated only where three things hold:
 //! - **the identification explains the later data as well as the baseline's**: each residual
 //!   group's scatter (frequencies, shapes: `identify::weight`) of the later fit against the
-//!   baseline's, F = (s_later / s_baseline)² against Fisher's F with the groups' degrees of
-//!   freedom (rows less their share of the parameters); beyond its upper
+//!   baseline's, each over its own campaign's measured uncertainty where both have one (a
+//!   noisier later test is not a worse-explained one), F = ((s/u)_later / (s/u)_baseline)²
+//!   against Fisher's F with the groups' degrees of freedom (rows less their share of the
+//!   parameters); beyond its upper
 //!   [`ADEQUACY_LEVEL`] tail the later data hold a change the identified parameters cannot
 //!   describe (one contact zone loosened, read by uniform parameters, moves the density), and
 //!   every parameter's change is then an artefact of fitting the wrong kind of change;
@@ -52,8 +54,15 @@ pub(super) fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Ve
 /// either fit has no group scatter (a frequency-only objective, a fixed shape weight): the
 /// test cannot be made.
 pub(super) fn parameters_unexplained(base: &CampaignResult, r: &CampaignResult) -> Option<String> {
-    let a = base.identification.as_ref()?.residual_scatter?;
-    let b = r.identification.as_ref()?.residual_scatter?;
+    let (ia, ib) = (base.identification.as_ref()?, r.identification.as_ref()?);
+    let (a, b) = (ia.residual_scatter?, ib.residual_scatter?);
+    // Each scatter over its own campaign's measured uncertainty where both have one: a later
+    // test that is only noisier scatters more by as much as its uncertainty says (a noisier
+    // copy of the same rotor gave F = 21, p = 7e-6, "not of the parameters' kind").
+    let (ua, ub) = match (ia.measured_uncertainty, ib.measured_uncertainty) {
+        (Some(ua), Some(ub)) => ((ua.frequency, ua.shape), (ub.frequency, ub.shape)),
+        _ => ((1.0, 1.0), (1.0, 1.0)),
+    };
     let groups = [
         (
             "frequencies",
@@ -61,6 +70,7 @@ pub(super) fn parameters_unexplained(base: &CampaignResult, r: &CampaignResult) 
             a.frequency_dof,
             b.frequency,
             b.frequency_dof,
+            (ua.0, ub.0),
             100.0,
             "%",
         ),
@@ -70,16 +80,17 @@ pub(super) fn parameters_unexplained(base: &CampaignResult, r: &CampaignResult) 
             a.shape_dof,
             b.shape,
             b.shape_dof,
+            (ua.1, ub.1),
             1.0,
             "",
         ),
     ];
-    groups.iter().find_map(|&(what, sa, na, sb, nb, scale, unit)| {
-        let f = (sb / sa).powi(2);
+    groups.iter().find_map(|&(what, sa, na, sb, nb, (ua, ub), scale, unit)| {
+        let f = ((sb / ub) / (sa / ua)).powi(2);
         let p = FisherSnedecor::new(nb, na).ok()?.sf(f);
         (p < ADEQUACY_LEVEL).then(|| {
             format!(
-                "the parameters' changes are not stated: the later test's identification explains its {what} worse than the baseline's does (residual scatter {:.3}{unit} against {:.3}{unit}, F = {f:.1} for ({nb:.1}, {na:.1}) degrees of freedom, p = {p:.1e}), so the change is not of the identified parameters' kind and their values are an artefact of fitting it (a local change: --locate)",
+                "the parameters' changes are not stated: the later test's identification explains its {what} worse than the baseline's does (residual scatter {:.3}{unit} against {:.3}{unit}, each over its measured uncertainty, F = {f:.1} for ({nb:.1}, {na:.1}) degrees of freedom, p = {p:.1e}), so the change is not of the identified parameters' kind and their values are an artefact of fitting it (a local change: --locate)",
                 scale * sb,
                 scale * sa
             )

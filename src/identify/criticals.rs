@@ -494,7 +494,16 @@ pub fn identify_from_criticals(
                 at_bound: (x.u[k] - lo[k]).abs() < 1e-9 || (hi[k] - x.u[k]).abs() < 1e-9,
             }
         })
-        .collect();
+        .collect::<Vec<CriticalParameter>>();
+    let mut notes = notes;
+    for (q, p) in parameters.iter().zip(params).filter(|(q, _)| q.at_bound) {
+        // A value on its bound is where the search stopped, not where the data put it: its
+        // standard error is that of a constrained point.
+        notes.push(format!(
+            "{} ended on its search bound ({:.6e}; bounds {:.6e} to {:.6e}): the data may put it beyond; widen them with --bounds {}=LOW:HIGH",
+            q.path, q.value, p.lower, p.upper, q.path
+        ));
+    }
     Ok(CriticalFit {
         parameters,
         pairs,

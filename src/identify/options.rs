@@ -50,6 +50,11 @@ impl Default for IdentifyOptions {
 }
 
 /// The options and inputs checked before any model is solved.
+/// The most starts an identification takes: each is a whole Levenberg–Marquardt fit (a few
+/// hundred model evaluations), so 1 000 starts is already minutes, and a count beyond it is a
+/// typo rather than a search.
+pub const MAX_STARTS: usize = 1000;
+
 pub(super) fn check_inputs(
     params: &[Parameter],
     measured: &[f64],
@@ -96,6 +101,14 @@ pub(super) fn check_inputs(
             "",
             "a positive shape weight",
             o.shape_weight,
+        ));
+    }
+    if !(1..=MAX_STARTS).contains(&o.starts) {
+        return Err(ModelError::setting(
+            Setting::Starts,
+            "",
+            format!("1 to {MAX_STARTS} starts"),
+            o.starts,
         ));
     }
     if params.is_empty() {

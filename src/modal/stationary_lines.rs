@@ -301,14 +301,12 @@ mod tests {
 
     #[test]
     fn a_lone_line_on_a_multiple_of_one_mains_frequency_gets_that_mains() {
-        let got = fundamentals(&[540.02, 1000.3, 300.0, 37.3]);
-        assert_eq!(got[0].1, 9);
-        assert!((got[0].0 - 60.0).abs() < 1e-12);
-        assert_eq!(got[1].1, 20);
-        assert!((got[1].0 - 50.0).abs() < 1e-12);
+        let lone = |f: f64| fundamentals(&[f])[0];
+        assert_eq!(lone(540.02), (60.0, 9));
+        assert_eq!(lone(1000.3), (50.0, 20));
         // 300 Hz is the 6th of 50 and the 5th of 60: left itself.
-        assert_eq!(got[2], (300.0, 1));
-        assert_eq!(got[3], (37.3, 1));
+        assert_eq!(lone(300.0), (300.0, 1));
+        assert_eq!(lone(37.3), (37.3, 1));
     }
 
     #[test]

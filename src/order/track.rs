@@ -145,6 +145,21 @@ pub fn track_orders(
 ) -> Result<OrderTrack, OrderError> {
     check(options, samples.len())?;
     let s = samples_per_rev(profile, sample_rate_hz);
+    // An order above the recording's Nyquist at the top speed is an alias there (and one past
+    // half the block's samples per revolution no bin at all).
+    let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
+    let highest = (0.5 * sample_rate_hz / top_hz).min(0.5 * s as f64);
+    if let Some(&n) = options.orders.iter().find(|&&n| n > highest) {
+        return Err(OrderError::invalid(
+            "orders",
+            format!(
+                "orders up to {highest:.1} (the recording's Nyquist {:.0} Hz over the top speed {:.0} rpm)",
+                0.5 * sample_rate_hz,
+                60.0 * top_hz
+            ),
+            n,
+        ));
+    }
     let b = options.revs_per_block;
     let n_block = s * b;
     let (a0, a1) = profile.angle_range();

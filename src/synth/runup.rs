@@ -169,8 +169,11 @@ pub struct ModelRunup {
 fn table_speeds(r: &Runup) -> Vec<f64> {
     let (lo, hi) = (r.start_rpm.min(r.end_rpm), r.start_rpm.max(r.end_rpm));
     let n = ((hi - lo).ceil() as usize).max(2) + 3;
+    // Uniform from 1 rpm below to 1 rpm above (not below 0: a run-up from rest would clamp
+    // the first nodes onto one speed, and the interpolation's spacing to zero).
+    let (from, to) = ((lo - 1.0).max(0.0), hi + 1.0);
     (0..=n)
-        .map(|k| (lo - 1.0 + (hi - lo + 2.0) * k as f64 / n as f64).max(0.0) * PI / 30.0)
+        .map(|k| (from + (to - from) * k as f64 / n as f64) * PI / 30.0)
         .collect()
 }
 

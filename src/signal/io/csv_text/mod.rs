@@ -130,8 +130,9 @@ fn numeric_line(line: &str) -> bool {
     !cells.is_empty() && cells.iter().all(|c| parse_cell(c, rules(delim)).is_some())
 }
 
-/// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`. Words in brackets
-/// (`Accel (Point 3)`: blanks, no `/` or `^`) are part of the name, not a unit.
+/// Name and unit of a header cell: `force [N]`, `time (s)`, `acc_g`; the last bracket group
+/// is the unit (`Accel (Point 3) (g)`). Words in brackets (`Accel (Point 3)`: blanks, no `/`
+/// or `^`) are part of the name, not a unit.
 fn name_unit(cell: &str) -> (String, String) {
     let cell = cell.trim().trim_matches('"').trim();
     let words = |t: &str| {
@@ -139,7 +140,10 @@ fn name_unit(cell: &str) -> (String, String) {
         t.contains(char::is_whitespace) && !t.contains(['/', '^'])
     };
     for (open, close) in [('[', ']'), ('(', ')')] {
-        if let (Some(a), Some(b)) = (cell.find(open), cell.rfind(close)) {
+        // The last bracket group is the unit: `Force (Point 1) (kN)` is in kN.
+        let b = cell.rfind(close);
+        let a = b.and_then(|b| cell[..b].rfind(open));
+        if let (Some(a), Some(b)) = (a, b) {
             if b > a && !words(&cell[a + 1..b]) {
                 return (
                     cell[..a].trim().to_string(),
