@@ -126,6 +126,30 @@ fn check(options: &TrackOptions, samples: usize) -> Result<(), OrderError> {
     Ok(())
 }
 
+/// An order above the recording's Nyquist at the top speed is an alias there (and one past
+/// half the block's `s` samples per revolution no bin at all): refused.
+fn check_nyquist(
+    options: &TrackOptions,
+    profile: &SpeedProfile,
+    sample_rate_hz: f64,
+    s: usize,
+) -> Result<(), OrderError> {
+    let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
+    let highest = (0.5 * sample_rate_hz / top_hz).min(0.5 * s as f64);
+    match options.orders.iter().find(|&&n| n > highest) {
+        Some(&n) => Err(OrderError::invalid(
+            "orders",
+            format!(
+                "orders up to {highest:.1} (the recording's Nyquist {:.0} Hz over the top speed {:.0} rpm)",
+                0.5 * sample_rate_hz,
+                60.0 * top_hz
+            ),
+            n,
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Tracks `options.orders` of `samples` (sampled at `sample_rate_hz`) along `profile`.
 ///
 /// Each block of B = `revs_per_block` revolutions, resampled at S samples per revolution
@@ -145,21 +169,7 @@ pub fn track_orders(
 ) -> Result<OrderTrack, OrderError> {
     check(options, samples.len())?;
     let s = samples_per_rev(profile, sample_rate_hz);
-    // An order above the recording's Nyquist at the top speed is an alias there (and one past
-    // half the block's samples per revolution no bin at all).
-    let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
-    let highest = (0.5 * sample_rate_hz / top_hz).min(0.5 * s as f64);
-    if let Some(&n) = options.orders.iter().find(|&&n| n > highest) {
-        return Err(OrderError::invalid(
-            "orders",
-            format!(
-                "orders up to {highest:.1} (the recording's Nyquist {:.0} Hz over the top speed {:.0} rpm)",
-                0.5 * sample_rate_hz,
-                60.0 * top_hz
-            ),
-            n,
-        ));
-    }
+    check_nyquist(options, profile, sample_rate_hz, s)?;
     let b = options.revs_per_block;
     let n_block = s * b;
     let (a0, a1) = profile.angle_range();
