@@ -8,6 +8,7 @@ use crate::signal::analysis::{analyze_input, ChainOptions};
 use crate::signal::io::{read, ForceChannel, ReadOptions, Selector};
 use crate::signal::spectrum::Analyzer;
 use crate::signal::window::WindowKind;
+use crate::signal::SignalError;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -29,6 +30,7 @@ pub(super) fn analyze_recordings(
         ));
         read_in.push((path.clone(), read(&path, &read_options(r))));
     }
+    warn_identical(&read_in, spec, warnings);
     let mut chain = chain_options(&spec.signal);
     if spec.signal.method == EstimationMethod::Lscf {
         let good = read_in.iter().filter_map(|(_, i)| i.as_ref().ok());
@@ -61,6 +63,36 @@ pub(super) fn analyze_recordings(
         });
     }
     Ok(outcomes)
+}
+
+/// A warning for each pair of recordings whose samples are the same: a file copied for
+/// another hit (the same path twice is refused by the campaign file's check) would give two
+/// points one shape component.
+fn warn_identical(
+    read_in: &[(
+        std::path::PathBuf,
+        Result<crate::signal::io::Input, SignalError>,
+    )],
+    spec: &super::CampaignSpec,
+    warnings: &mut Vec<String>,
+) {
+    use crate::signal::io::Input;
+    let all: Vec<Option<Vec<&Vec<f64>>>> = read_in
+        .iter()
+        .map(|(_, i)| match i {
+            Ok(Input::Time(r)) => Some(r.channels.iter().map(|c| &c.samples).collect()),
+            _ => None,
+        })
+        .collect();
+    for j in 0..all.len() {
+        let Some(b) = &all[j] else { continue };
+        if let Some(i) = (0..j).find(|&i| all[i].as_ref() == Some(b)) {
+            warnings.push(format!(
+                "recordings {} (hit {}) and {} (hit {}) hold the same samples: a copy given for another hit gives both points the same shape component",
+                spec.recordings[i].file, spec.recordings[i].hit, spec.recordings[j].file, spec.recordings[j].hit
+            ));
+        }
+    }
 }
 
 fn read_options(r: &RecordingSpec) -> ReadOptions {
