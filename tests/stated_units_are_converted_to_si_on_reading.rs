@@ -373,21 +373,23 @@ fn a_force_channel_stated_in_an_acceleration_unit_is_kept_as_it_is_and_said() {
     assert_eq!(rec.responses().next().unwrap().unit, "m/s^2");
 }
 
+/// A recording under `header`: 64 samples at 1024 Hz, a force pulse of `peak` at sample 2, a
+/// response ramp 0.01 per sample.
+fn pulse_and_ramp(header: &str, peak: f64) -> Recording {
+    let d = tempfile::tempdir().unwrap();
+    let mut s = format!("{header}\n");
+    for k in 0..64 {
+        let f = if k == 2 { peak } else { 0.0 };
+        s.push_str(&format!("{},{f},{}\n", k as f64 / 1024.0, 0.01 * k as f64));
+    }
+    let p = d.path().join("pulse.csv");
+    std::fs::write(&p, s).unwrap();
+    recording(&p)
+}
+
 #[test]
 fn words_in_a_names_brackets_are_part_of_its_name_not_a_unit() {
-    let d = tempfile::tempdir().unwrap();
-    let mut s = String::from("Time [s],Force [N],Accel (Point 3)\n");
-    for k in 0..64 {
-        s.push_str(&format!(
-            "{},{},{}\n",
-            k as f64 / 1024.0,
-            if k == 2 { 100.0 } else { 0.0 },
-            0.01 * k as f64
-        ));
-    }
-    let p = d.path().join("point3.csv");
-    std::fs::write(&p, s).unwrap();
-    let rec = recording(&p);
+    let rec = pulse_and_ramp("Time [s],Force [N],Accel (Point 3)", 100.0);
     let a = rec.responses().next().unwrap();
     assert_eq!(a.unit, "", "no unit taken from `(Point 3)`");
     assert_eq!(a.name, "Accel (Point 3)");
@@ -396,19 +398,7 @@ fn words_in_a_names_brackets_are_part_of_its_name_not_a_unit() {
 
 #[test]
 fn the_last_bracket_group_of_a_name_is_its_unit() {
-    let d = tempfile::tempdir().unwrap();
-    let mut s = String::from("X-axis (s),Force (Point 1) (kN),Accel (Point 3) (g)\n");
-    for k in 0..64 {
-        s.push_str(&format!(
-            "{},{},{}\n",
-            k as f64 / 1024.0,
-            if k == 2 { 0.1 } else { 0.0 },
-            0.01 * k as f64
-        ));
-    }
-    let p = d.path().join("bk.csv");
-    std::fs::write(&p, s).unwrap();
-    let rec = recording(&p);
+    let rec = pulse_and_ramp("X-axis (s),Force (Point 1) (kN),Accel (Point 3) (g)", 0.1);
     let a = rec.responses().next().unwrap();
     assert_eq!(a.unit, "m/s^2");
     assert_eq!(a.name, "Accel (Point 3)");
