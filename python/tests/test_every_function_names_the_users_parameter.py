@@ -97,6 +97,7 @@ AUDIT = [
     ("modes count too many", lambda r: r.modes(count=5000), "count", ["1 to 1000 modes", "fmax="]),
     ("modes fmin negative", lambda r: r.modes(fmin=-5, fmax=100), "fmin, fmax", ["fmin -5 Hz"]),
     ("modes fmax zero", lambda r: r.modes(fmax=0), "fmin, fmax", ["fmax 0 Hz"]),
+    ("modes band of millions", lambda r: r.modes(fmax=1e9), "fmin, fmax", ["at most 1000 modes"]),
     ("modes fmin alone", lambda r: r.modes(fmin=5), "fmax", ["fmin 5 Hz", "None"]),
     ("modes fmax NaN", lambda r: r.modes(fmax=NAN), "fmax", ["finite"]),
     ("modes count dtype", lambda r: r.modes(count=2.5), "count", ["integer"]),

@@ -369,6 +369,23 @@ impl<'r> ExactSolver<'r> {
             count(lo)?.max(self.rigid)
         };
         let j_hi = count(hi)?;
+        if want.is_none() && j_hi.saturating_sub(j_lo) > super::search::MAX_MODE_COUNT {
+            // Counted before any is located: a band of 10⁹ Hz would otherwise bisect for
+            // hours.
+            return Err(ModelError::invalid(
+                "band",
+                format!(
+                    "a band holding at most {} modes (lower fmax)",
+                    super::search::MAX_MODE_COUNT
+                ),
+                format!(
+                    "{} modes between {} and {} Hz",
+                    j_hi - j_lo,
+                    lo / (2.0 * PI),
+                    hi / (2.0 * PI)
+                ),
+            ));
+        }
         let mut roots = Vec::new();
         let mut isolated = Vec::new();
         let mut stack = vec![(lo, j_lo, hi, j_hi)];

@@ -4,8 +4,8 @@
 /// square of the count (each root's bracket is bisected on a mesh fine enough for the highest
 /// one: 100 modes of the exciter take 0.15 s, 300 take 1 s), and a beam's thousandth mode lies
 /// far beyond the frequencies where Timoshenko theory describes a real rotor; a larger count
-/// is refused rather than left to run for hours. A band ([`SearchLimit::Band`]) has no such
-/// limit: its cost follows the modes it holds.
+/// is refused rather than left to run for hours. A band ([`SearchLimit::Band`]) holding more
+/// is refused too, its modes counted (Sylvester's law) before any is located.
 pub const MAX_MODE_COUNT: usize = 1000;
 
 /// [`ModelError::Invalid`] for a count outside 1 to [`MAX_MODE_COUNT`].
