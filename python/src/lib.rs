@@ -223,7 +223,8 @@ impl Rotor {
         let method = method.map_or(Ok("exact".to_string()), |m| args::text("method", m))?;
         let limit = limit(count, fmin, fmax)?;
         let f = match method.as_str() {
-            "exact" => crate::fork::detach(py, || exact_modes(&self.rotor, limit)).map_err(err)?,
+            "exact" => crate::fork::detach(py, || exact_modes(&self.rotor, limit))
+                .map_err(|e| rename::renamed(e, &[("band", "fmin, fmax")]))?,
             "fe" => {
                 crate::fork::detach(py, || {
                     fe_natural_frequencies(&self.rotor, FeOptions::default(), limit)
