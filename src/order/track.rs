@@ -74,12 +74,16 @@ pub struct OrderTrack {
     pub map: OrderMap,
 }
 
+/// The profile's highest speed, revolutions per second.
+fn top_speed_hz(profile: &SpeedProfile) -> f64 {
+    profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0
+}
+
 /// Samples per revolution: a power of two at which the angle-domain rate at the top speed is
 /// at least the recording's, so resampling loses nothing the recording holds (no aliasing
 /// when the recording was itself alias-free).
 fn samples_per_rev(profile: &SpeedProfile, fs: f64) -> usize {
-    let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
-    ((fs / top_hz).ceil() as usize)
+    ((fs / top_speed_hz(profile)).ceil() as usize)
         .next_power_of_two()
         .clamp(16, 1 << 16)
 }
@@ -134,7 +138,7 @@ fn check_nyquist(
     sample_rate_hz: f64,
     s: usize,
 ) -> Result<(), OrderError> {
-    let top_hz = profile.speeds_rpm().iter().fold(0.0_f64, |a, &b| a.max(b)) / 60.0;
+    let top_hz = top_speed_hz(profile);
     let highest = (0.5 * sample_rate_hz / top_hz).min(0.5 * s as f64);
     match options.orders.iter().find(|&&n| n > highest) {
         Some(&n) => Err(OrderError::invalid(
