@@ -124,7 +124,7 @@ fn refits_from_where_the_starts_ended_reach_the_optimum_a_fresh_fit_at_the_final
 /// (the "identical") in every value, standard error and the weight, on each of three
 /// noise draws; bit for bit where the first start led the weight all along, to the stopping
 /// test's 1e-9 where another start led it until the others caught up. The first start must be
-/// the reported one on at least two draws, or the test checks little.
+/// at the reported optimum (to 1e-6) on at least two draws, or the test checks little.
 #[test]
 fn refitting_only_the_best_start_while_the_weight_moves_leaves_its_optimum() {
     let close = |a: f64, b: f64| (a / b - 1.0).abs() <= 1e-6;
@@ -133,7 +133,17 @@ fn refitting_only_the_best_start_while_the_weight_moves_leaves_its_optimum() {
         let seed = common::seed(2910 + n);
         let many = fit_with(seed, FIRST_WEIGHT, true, 4, true);
         let reported: Vec<f64> = many.parameters.iter().map(|p| p.value).collect();
-        if many.starts[0].values != reported {
+        // The first start reached the reported optimum (the same point to 1e-6: another start
+        // that also reached it may be the one reported, its values differing in the last
+        // digits the stopping test leaves).
+        let same = many.starts[0].values.len() == reported.len()
+            && many.starts[0]
+                .values
+                .iter()
+                .zip(&reported)
+                .all(|(a, b)| close(*a, *b));
+        if !same {
+            println!("seed {seed}: another optimum than the first start's was reported");
             continue;
         }
         compared += 1;

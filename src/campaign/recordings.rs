@@ -12,15 +12,18 @@ use crate::signal::SignalError;
 use std::path::Path;
 use std::sync::Arc;
 
-/// Every recording through the signal chain, in file order; with `keep_going` a recording
-/// that fails is kept with its error and a warning, else the first failure ends the campaign.
+/// Every recording through the signal chain, in file order, and the record length after each
+/// hit the modal estimator's recordings share (`record_s` where given); with `keep_going` a
+/// recording that fails is kept with its error and a warning, else the first failure ends
+/// the campaign.
 pub(super) fn analyze_recordings(
     spec: &super::CampaignSpec,
     dir: &Path,
     keep_going: bool,
+    record_s: Option<f64>,
     warnings: &mut Vec<String>,
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<RecordingOutcome>, CampaignError> {
+) -> Result<(Vec<RecordingOutcome>, Option<f64>), CampaignError> {
     let mut read_in = Vec::new();
     for r in &spec.recordings {
         let path = dir.join(&r.file);
@@ -32,6 +35,7 @@ pub(super) fn analyze_recordings(
     }
     warn_identical(&read_in, spec, warnings);
     let mut chain = chain_options(&spec.signal);
+    chain.hits.record_s = record_s;
     if spec.signal.method == EstimationMethod::Lscf {
         let good = read_in.iter().filter_map(|(_, i)| i.as_ref().ok());
         let (common, limit) = crate::modal::common_record(good, &chain);
@@ -62,7 +66,7 @@ pub(super) fn analyze_recordings(
             result,
         });
     }
-    Ok(outcomes)
+    Ok((outcomes, chain.hits.record_s))
 }
 
 /// A warning for each pair of recordings whose samples are the same: a file copied for

@@ -3,7 +3,6 @@ use super::signal_args::{with_stdin, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
-use rotormodal::modal::{analyze_inputs, estimate_files_with_progress};
 use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
 use rotormodal::report::uff::{UffContent, UffEncoding};
@@ -84,16 +83,26 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         a.files.len()
     ));
     let inputs = with_stdin(&a.files, a.signal.input_format)?.read(&read)?;
-    let files = match a.method {
+    let (files, estimated, shortened) = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
-            inputs
+            let files = inputs
                 .into_iter()
                 .map(|(f, input)| analyze_input(&f, input, &chain, &mut analyzer))
-                .collect::<Result<Vec<_>, _>>()?
+                .collect::<Result<Vec<_>, _>>()?;
+            (files, None, None)
         }
-        // One frequency axis for all FRFs: one record length for every recording.
-        MethodArg::Lscf => analyze_inputs(inputs, &chain)?,
+        MethodArg::Lscf => {
+            steps.stage("peaks: analysing the recordings for the modal estimator");
+            let (files, estimated, shortened) = rotormodal::modal::ringdown::estimate_inputs(
+                inputs,
+                &chain,
+                (a.signal.fmin, a.signal.fmax),
+                a.count,
+                &mut steps,
+            )?;
+            (files, Some(estimated), shortened)
+        }
     };
     for f in &files {
         for n in &f.notes {
@@ -103,6 +112,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
             super::paint::warn(format_args!("{w}"));
         }
     }
+    if let Some(n) = shortened {
+        super::paint::note(format_args!("{n}"));
+    }
     let combined = combine_files(&files, a.count);
     if combined.frequencies_hz.is_empty() && a.method == MethodArg::Peak {
         super::paint::warn(format_args!("no peak in any recording; check the band (--fmin/--fmax) and lower --min-prominence/--min-height"));
@@ -110,12 +122,9 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
-    let estimate = match a.method {
-        MethodArg::Peak => None,
-        MethodArg::Lscf => {
-            steps.stage("peaks: modal estimation (poles, stabilization, shapes)");
-            estimate(a, &files, &mut steps)?
-        }
+    let estimate = match estimated {
+        None => None,
+        Some(result) => present(a, &files, result)?,
     };
     steps.finish();
     super::emit(&peaks::render_with(
@@ -132,14 +141,14 @@ pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> 
     Ok(rotormodal::report::figures::spectra(path, files, None)?)
 }
 
-/// The modal estimator on the analysed recordings, with its figures and UFF file; `None` with
-/// a warning where it cannot take the test (the peak picker's modes are then printed).
-fn estimate(
+/// The modal estimate with its figures and UFF file; `None` with a warning where the
+/// estimator cannot take the test (the peak picker's modes are then printed).
+fn present(
     a: &PeaksArgs,
     files: &[FileResult],
-    steps: &mut Steps,
+    estimated: rotormodal::modal::ringdown::Estimated,
 ) -> Result<Option<rotormodal::modal::ModalEstimate>> {
-    match estimate_files_with_progress(files, a.signal.fmin, a.signal.fmax, a.count, steps) {
+    match estimated {
         Ok((test, e)) => {
             if let Some(p) = &a.stabilization {
                 rotormodal::report::figures::stabilization(p, &test, &e)?;
