@@ -83,25 +83,25 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         a.files.len()
     ));
     let inputs = with_stdin(&a.files, a.signal.input_format)?.read(&read)?;
-    let (files, estimated, shortened) = match a.method {
+    let (files, estimated) = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
             let files = inputs
                 .into_iter()
                 .map(|(f, input)| analyze_input(&f, input, &chain, &mut analyzer))
                 .collect::<Result<Vec<_>, _>>()?;
-            (files, None, None)
+            (files, None)
         }
         MethodArg::Lscf => {
             steps.stage("peaks: analysing the recordings for the modal estimator");
-            let (files, estimated, shortened) = rotormodal::modal::ringdown::estimate_inputs(
+            let (files, estimated, _) = rotormodal::modal::ringdown::estimate_inputs(
                 inputs,
                 &chain,
                 (a.signal.fmin, a.signal.fmax),
                 a.count,
                 &mut steps,
             )?;
-            (files, Some(estimated), shortened)
+            (files, Some(estimated))
         }
     };
     for f in &files {
@@ -111,9 +111,6 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         for w in &f.warnings {
             super::paint::warn(format_args!("{w}"));
         }
-    }
-    if let Some(n) = shortened {
-        super::paint::note(format_args!("{n}"));
     }
     let combined = combine_files(&files, a.count);
     if combined.frequencies_hz.is_empty() && a.method == MethodArg::Peak {

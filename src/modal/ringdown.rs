@@ -67,7 +67,8 @@ pub type Estimated = Result<(TestFrfs, ModalEstimate), LscfError>;
 /// ([`estimate_files_with_progress`](super::estimate_files_with_progress) with the band
 /// `fmin_hz`–`fmax_hz` and `count`), and, where every mode found rang out within a small part
 /// of the records ([`record_the_modes_need_s`]), the recordings analysed and estimated again
-/// on the shorter record with the note that says so. The second estimate is kept where it
+/// on the shorter record with the note that says so (also among the first recording's
+/// notes, where every output shows them). The second estimate is kept where it
 /// finds modes. Never shortened where `chain` gives the record length.
 ///
 /// # Errors
@@ -104,7 +105,12 @@ pub fn estimate_inputs(
         progress.stage("modal estimation on the shortened records");
         let second = estimate_files_with_progress(&files_short, fmin_hz, fmax_hz, count, progress);
         if second.as_ref().is_ok_and(|(_, e)| !e.modes.is_empty()) {
-            return Ok((files_short, second, Some(shortened_note(record, needed))));
+            let note = shortened_note(record, needed);
+            let mut files_short = files_short;
+            if let Some(first) = files_short.first_mut() {
+                first.notes.push(note.clone());
+            }
+            return Ok((files_short, second, Some(note)));
         }
     }
     Ok((files, first, None))
