@@ -213,7 +213,11 @@ mod tests {
     /// 40 lines at 1 %: x = ln 4000 = 8.29 times the mean, 78.7 times the floor, 19.0 dB.
     #[test]
     fn a_peak_clear_of_noise_stands_19_db_over_the_floor_on_40_lines() {
-        assert!((clear_of_noise_db(40.0) - 18.96).abs() < 0.01, "{}", clear_of_noise_db(40.0));
+        assert!(
+            (clear_of_noise_db(40.0) - 18.96).abs() < 0.01,
+            "{}",
+            clear_of_noise_db(40.0)
+        );
         assert!(clear_of_noise_db(400.0) > clear_of_noise_db(40.0));
     }
 
