@@ -165,42 +165,41 @@ impl Problem<'_> {
         Ok(rows)
     }
 
-    /// d(shape rows)/du from the shape derivatives of the paired modes (Nelson's method,
-    /// [`ExactSolver::shape_derivatives`]); `None` where those cannot be formed (then
-    /// [`Problem::shape_jacobian`]).
-    fn shape_jacobian_nelson(
+    /// df/du of every model mode and d(shape rows)/du from the shape derivatives of the
+    /// paired modes (Nelson's method), in one pass over the modes
+    /// ([`ExactSolver::frequency_and_shape_derivatives`]: df/du the numbers of
+    /// [`Problem::frequency_jacobian`]); `None` without measured shapes or where those cannot
+    /// be formed (then [`Problem::frequency_jacobian`] and [`Problem::shape_jacobian`]).
+    fn nelson_jacobians(
         &self,
         u: &[f64],
         f: &[f64],
         idx: &[Option<usize>],
         plus_minus: &[(Rotor, Rotor)],
-    ) -> Result<Option<DMatrix<f64>>, ModelError> {
+    ) -> Result<Option<(DMatrix<f64>, DMatrix<f64>)>, ModelError> {
         let Some(shapes) = self.shapes else {
-            return Ok(Some(DMatrix::zeros(0, u.len())));
+            return Ok(None);
         };
         let rotor = self.rotor(u)?;
         let solver = ExactSolver::new(&rotor);
-        let mut used: Vec<usize> = idx.iter().flatten().copied().collect();
-        used.sort_unstable();
-        used.dedup();
-        let modes: Vec<f64> = used.iter().map(|&j| f[j]).collect();
+        let shaped: Vec<bool> = (0..f.len()).map(|j| idx.contains(&Some(j))).collect();
         let pairs: Vec<(&Rotor, &Rotor)> = plus_minus.iter().map(|(a, b)| (a, b)).collect();
         let steps = vec![LOG_STEP; u.len()];
-        let Some(sens) = solver.shape_derivatives(&modes, &pairs, &steps, &shapes.points)? else {
+        let Some((d, sens)) =
+            solver.frequency_and_shape_derivatives(f, &shaped, &pairs, &steps, &shapes.points)?
+        else {
             return Ok(None);
         };
         let np = shapes.points.len();
         let mut js = DMatrix::zeros(idx.len() * np, u.len());
         for (i, (unit, j)) in self.measured_units.iter().zip(idx).enumerate() {
-            let Some(j) = j else { continue };
-            let Ok(at) = used.binary_search(j) else {
+            let Some(s) = j.and_then(|j| sens[j].as_ref()) else {
                 continue;
             };
-            let s = &sens[at];
             let rows = residual_derivative(unit, &s.unit, &s.derivatives, self.shape_weight);
             js.view_mut((i * np, 0), (np, u.len())).copy_from(&rows);
         }
-        Ok(Some(js))
+        Ok(Some((d, js)))
     }
 
     /// d(shape rows)/du by central differences, each neighbour's shapes taken at its
@@ -365,18 +364,32 @@ impl<'p, 'a> Evaluator<'p, 'a> {
             }
             Objective::Frequency | Objective::FrequencyShape => {
                 let plus_minus = p.perturbed(&x.u)?;
-                let d = p.frequency_jacobian(&x.u, &x.frequencies, &plus_minus)?;
                 let idx = &x.pairs;
+                let with_shapes = p.objective == Objective::FrequencyShape;
+                let nelson = if with_shapes {
+                    p.nelson_jacobians(&x.u, &x.frequencies, idx, &plus_minus)?
+                } else {
+                    None
+                };
+                let (d, js) = match nelson {
+                    Some((d, js)) => (d, Some(js)),
+                    None => {
+                        let d = p.frequency_jacobian(&x.u, &x.frequencies, &plus_minus)?;
+                        let js = match (with_shapes, p.shapes) {
+                            (false, _) => None,
+                            (true, None) => Some(DMatrix::zeros(0, x.u.len())),
+                            (true, Some(_)) => {
+                                Some(p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?)
+                            }
+                        };
+                        (d, js)
+                    }
+                };
                 let nf = p.measured.len();
                 let mut j = DMatrix::from_fn(nf, x.u.len(), |i, k| {
                     idx[i].map_or(0.0, |m| d[(m, k)] / p.measured[i])
                 });
-                if p.objective == Objective::FrequencyShape {
-                    let nelson = p.shape_jacobian_nelson(&x.u, &x.frequencies, idx, &plus_minus)?;
-                    let js = match nelson {
-                        Some(js) => js,
-                        None => p.shape_jacobian(&x.u, &x.frequencies, &d, idx)?,
-                    };
+                if let Some(js) = js {
                     j = j.resize_vertically(nf + js.nrows(), 0.0);
                     j.rows_mut(nf, js.nrows()).copy_from(&js);
                 }

@@ -21,7 +21,8 @@
 use super::band::SymmetricBand;
 use super::error::ModelError;
 use super::field::{
-    element_stiffness, states_along, ComplexHarmonic, ElementStiffness, Harmonic, Inertia, Scalar,
+    element_stiffness, states_along_each, ComplexHarmonic, ElementStiffness, Harmonic, Inertia,
+    Scalar,
 };
 pub(crate) use super::mesh::{Element, Mesh};
 use super::rigid::{rigid_body_modes, RigidMotion};
@@ -533,27 +534,49 @@ impl<'r> ExactSolver<'r> {
         u: &DVector<f64>,
         xi: &[f64],
     ) -> Result<Vec<Vec<f64>>, ModelError> {
+        Ok(self
+            .element_states_each(e, omega, &[u], xi)?
+            .pop()
+            .unwrap_or_default())
+    }
+
+    /// [`ExactSolver::element_states`] for several dof vectors at once: the stretch's
+    /// stiffness and exponentials formed once (the same numbers as one vector at a time).
+    pub(crate) fn element_states_each(
+        &self,
+        e: &Element,
+        omega: f64,
+        us: &[&DVector<f64>],
+        xi: &[f64],
+    ) -> Result<Vec<Vec<Vec<f64>>>, ModelError> {
         let zone = &self.layout.zones[e.zone];
-        let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
-        let h = ue.len() / 2;
         let ke = element_stiffness(zone, e.length_m, self.harmonic(omega))
             .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
-        let f: Vec<f64> = match &ke {
-            ElementStiffness::Single(m) => (0..4)
-                .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
-                .collect(),
-            ElementStiffness::Coupled(m) => (0..8)
-                .map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum())
-                .collect(),
-        };
-        // Left-end forces are −p(0).
-        let mut s0: Vec<f64> = ue[..h].to_vec();
-        s0.extend(f[..h].iter().map(|x| -x));
-        Ok(states_along(
+        let s0s: Vec<Vec<f64>> = us
+            .iter()
+            .map(|u| {
+                let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
+                let h = ue.len() / 2;
+                let f: Vec<f64> = match &ke {
+                    ElementStiffness::Single(m) => (0..4)
+                        .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
+                        .collect(),
+                    ElementStiffness::Coupled(m) => (0..8)
+                        .map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum())
+                        .collect(),
+                };
+                // Left-end forces are −p(0).
+                let mut s0: Vec<f64> = ue[..h].to_vec();
+                s0.extend(f[..h].iter().map(|x| -x));
+                s0
+            })
+            .collect();
+        let refs: Vec<&[f64]> = s0s.iter().map(Vec::as_slice).collect();
+        Ok(states_along_each(
             zone,
             e.length_m,
             self.harmonic(omega),
-            &s0,
+            &refs,
             xi,
         ))
     }

@@ -58,7 +58,7 @@ impl ExactSolver<'_> {
         Ok(negatives)
     }
 
-    fn factor_of(mut a: SymmetricBand<f64>) -> Factor {
+    pub(crate) fn factor_of(mut a: SymmetricBand<f64>) -> Factor {
         let mut f = Factor {
             negatives: 0,
             log_abs_det: 0.0,

@@ -260,17 +260,19 @@ fn unscale<T: Scalar, const N: usize>(k: &mut SMatrix<T, N, N>, l: f64, c: f64) 
     }
 }
 
-/// The physical state [W, Φ, V, M] (per beam, shaft first) at fractions `xi` of a stretch
-/// whose left-end physical state is `s0` (layout [u; p] as in the scaled system).
-pub(crate) fn states_along(
+/// The physical states [W, Φ, V, M] (per beam, shaft first) at fractions `xi` of a stretch,
+/// for each of the left-end physical states `s0s` (layout [u; p] as in the scaled system): each
+/// fraction's exponential is formed once and applied to every state, a list of states per
+/// entry of `s0s`.
+pub(crate) fn states_along_each(
     zone: &Zone,
     l: f64,
     harmonic: Harmonic,
-    s0: &[f64],
+    s0s: &[&[f64]],
     xi: &[f64],
-) -> Vec<Vec<f64>> {
+) -> Vec<Vec<Vec<f64>>> {
     let ei_ref = zone.shaft.props.ei;
-    let h = s0.len() / 2;
+    let h = s0s.first().map_or(0, |s| s.len() / 2);
     // Scale factors from physical to scaled state.
     let scale: Vec<f64> = (0..2 * h)
         .map(|i| {
@@ -288,26 +290,38 @@ pub(crate) fn states_along(
             }
         })
         .collect();
+    let mut out: Vec<Vec<Vec<f64>>> = s0s.iter().map(|_| Vec::with_capacity(xi.len())).collect();
     match &zone.sleeve {
         None => {
             let a = system_single(&zone.shaft.props, l, ei_ref, harmonic);
-            let z0 = SVector::<f64, 4>::from_iterator((0..4).map(|i| s0[i] * scale[i]));
-            xi.iter()
-                .map(|&x| {
-                    let z = expm(&(a * x)) * z0;
-                    (0..4).map(|i| z[i] / scale[i]).collect()
-                })
-                .collect()
+            apply_along::<4>(&a, s0s, xi, &scale, &mut out);
         }
         Some((_, sl, contact)) => {
             let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, harmonic);
-            let z0 = SVector::<f64, 8>::from_iterator((0..8).map(|i| s0[i] * scale[i]));
-            xi.iter()
-                .map(|&x| {
-                    let z = expm(&(a * x)) * z0;
-                    (0..8).map(|i| z[i] / scale[i]).collect()
-                })
-                .collect()
+            apply_along::<8>(&a, s0s, xi, &scale, &mut out);
+        }
+    }
+    out
+}
+
+/// exp(Â ξ) applied to each scaled left-end state, for each ξ (the body of
+/// [`states_along_each`]).
+fn apply_along<const N: usize>(
+    a: &SMatrix<f64, N, N>,
+    s0s: &[&[f64]],
+    xi: &[f64],
+    scale: &[f64],
+    out: &mut [Vec<Vec<f64>>],
+) {
+    let z0s: Vec<SVector<f64, N>> = s0s
+        .iter()
+        .map(|s0| SVector::<f64, N>::from_iterator((0..N).map(|i| s0[i] * scale[i])))
+        .collect();
+    for &x in xi {
+        let t = expm(&(a * x));
+        for (z0, o) in z0s.iter().zip(out.iter_mut()) {
+            let z = t * z0;
+            o.push((0..N).map(|i| z[i] / scale[i]).collect());
         }
     }
 }

@@ -118,7 +118,7 @@ impl<'r> ExactSolver<'r> {
         let omega = 2.0 * PI * frequency_hz;
         let mesh = self.mesh(omega);
         let u = self.null_vector(&mesh, omega)?;
-        let mut at_w = vec![f64::NAN; points.len()];
+        let mut at_w = vec![vec![f64::NAN; points.len()]];
         let per = |l: f64| (((samples.max(2) as f64) * l / length).ceil() as usize).max(2);
         let mut shaft = Vec::new();
         let mut sleeves: Vec<(String, Vec<ShapePoint>)> = self
@@ -129,7 +129,7 @@ impl<'r> ExactSolver<'r> {
             .collect();
         let mut mass = 0.0;
         for e in &mesh.elements {
-            self.deflections_in(e, omega, &u, points, &body, &mut at_w)?;
+            self.deflections_in(e, omega, &[&u], points, &body, &mut at_w)?;
             let n = per(e.length_m);
             let xi: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
             let states = self.element_states(e, omega, &u, &xi)?;
@@ -210,6 +210,7 @@ impl<'r> ExactSolver<'r> {
             p.w *= s;
             p.phi *= s;
         }
+        let mut at_w = at_w.pop().unwrap_or_default();
         if let Some(i) = at_w.iter().position(|w| w.is_nan()) {
             return Err(ModelError::Numerical(format!(
                 "the point {} lies in no element of its body",
@@ -279,43 +280,73 @@ impl ExactSolver<'_> {
         u: &nalgebra::DVector<f64>,
         points: &[RotorPoint],
     ) -> Result<Vec<f64>, ModelError> {
+        Ok(self
+            .deflections_each(mesh, omega, &[u], points, None)?
+            .pop()
+            .unwrap_or_default())
+    }
+
+    /// [`ExactSolver::deflections_with`] for several dof vectors at once (each stretch's
+    /// stiffness and exponentials formed once; the same numbers as one vector at a time), a
+    /// row of W per vector. With `wanted`, only the points marked are solved and the others
+    /// are 0.
+    pub(crate) fn deflections_each(
+        &self,
+        mesh: &super::mesh::Mesh,
+        omega: f64,
+        us: &[&nalgebra::DVector<f64>],
+        points: &[RotorPoint],
+        wanted: Option<&[bool]>,
+    ) -> Result<Vec<Vec<f64>>, ModelError> {
         let body = points
             .iter()
             .map(|p| self.rotor().locate(p))
             .collect::<Result<Vec<_>, _>>()?;
         let points: Vec<RotorPoint> = points.iter().map(|p| self.rotor().snap(p)).collect();
         let points = points.as_slice();
-        let mut at_w = vec![f64::NAN; points.len()];
+        let mut at: Vec<Vec<f64>> = us.iter().map(|_| vec![f64::NAN; points.len()]).collect();
+        if let Some(wanted) = wanted {
+            for row in &mut at {
+                for (x, w) in row.iter_mut().zip(wanted) {
+                    if !w {
+                        *x = 0.0;
+                    }
+                }
+            }
+        }
         for e in &mesh.elements {
-            self.deflections_in(e, omega, u, points, &body, &mut at_w)?;
+            self.deflections_in(e, omega, us, points, &body, &mut at)?;
         }
         // A point the elements' rounding left between two of them is no number to return.
-        if let Some(i) = at_w.iter().position(|w| w.is_nan()) {
+        if let Some(i) = at.first().and_then(|w| w.iter().position(|w| w.is_nan())) {
             return Err(ModelError::Numerical(format!(
                 "the point {} lies in no element of its body",
                 points[i]
             )));
         }
-        Ok(at_w)
+        Ok(at)
     }
 
-    /// Fills `at_w` for the points inside element `e` not yet filled (the first element that
-    /// holds a point on a boundary takes it: W is continuous there), on the point's body
-    /// (`body`: `None` the shaft, or the sleeve's index).
+    /// Fills `at[v]` (a row per vector of `us`) for the points inside element `e` not yet
+    /// filled (NaN; the first element that holds a point on a boundary takes it: W is
+    /// continuous there), on the point's body (`body`: `None` the shaft, or the sleeve's index).
     fn deflections_in(
         &self,
         e: &super::mesh::Element,
         omega: f64,
-        u: &nalgebra::DVector<f64>,
+        us: &[&nalgebra::DVector<f64>],
         points: &[RotorPoint],
         body: &[Option<usize>],
-        at_w: &mut [f64],
+        at: &mut [Vec<f64>],
     ) -> Result<(), ModelError> {
+        let Some(first) = at.first() else {
+            return Ok(());
+        };
         let sleeve = self.zones()[e.zone].sleeve.as_ref().map(|(si, _, _)| *si);
         let mine: Vec<usize> = (0..points.len())
             .filter(|&i| {
                 let x = points[i].x_m;
-                at_w[i].is_nan()
+                first[i].is_nan()
                     && x >= e.x0_m
                     && x <= e.x0_m + e.length_m
                     && (body[i].is_none() || body[i] == sleeve)
@@ -328,13 +359,16 @@ impl ExactSolver<'_> {
             .iter()
             .map(|&i| ((points[i].x_m - e.x0_m) / e.length_m).clamp(0.0, 1.0))
             .collect();
-        for (k, st) in self.element_states(e, omega, u, &xi)?.iter().enumerate() {
-            // The state holds the shaft's W and Φ, then the sleeve's.
-            at_w[mine[k]] = if body[mine[k]].is_some() {
-                st[2]
-            } else {
-                st[0]
-            };
+        let states = self.element_states_each(e, omega, us, &xi)?;
+        for (row, states) in at.iter_mut().zip(&states) {
+            for (k, st) in states.iter().enumerate() {
+                // The state holds the shaft's W and Φ, then the sleeve's.
+                row[mine[k]] = if body[mine[k]].is_some() {
+                    st[2]
+                } else {
+                    st[0]
+                };
+            }
         }
         Ok(())
     }

@@ -34,7 +34,7 @@ pub struct RootGuess {
 }
 
 /// Relative step in ω for ∂D/∂ω.
-const OMEGA_STEP: f64 = 1e-6;
+pub(crate) const OMEGA_STEP: f64 = 1e-6;
 
 impl ExactSolver<'_> {
     /// The flexible natural frequencies next to `guesses` (ascending, one guess per mode,
@@ -149,41 +149,14 @@ impl ExactSolver<'_> {
             return Ok(Some(out));
         }
         let top = 2.0 * PI * frequencies_hz.iter().copied().fold(0.0, f64::max) * 1.01;
-        let Some(Alike {
-            mesh,
-            others,
-            meshes,
-        }) = self.alike(perturbed, top)
-        else {
+        let Some(alike) = self.alike(perturbed, top) else {
             return Ok(None);
         };
         // One task per root (see `shape_derivatives`).
         use rayon::prelude::*;
         let rows = frequencies_hz
             .par_iter()
-            .map(|f| -> Result<Vec<f64>, ModelError> {
-                let w = 2.0 * PI * f;
-                let dw = OMEGA_STEP * w;
-                let up = self.factor(&mesh, w + dw)?;
-                let log_ref = up.log_abs_det;
-                let scaled =
-                    |x: Factor| x.sign * (x.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
-                let d_omega = (up.sign - self.scaled_det(&mesh, w - dw, log_ref)?) / (2.0 * dw);
-                let here = self.stretch_matrices(&mesh, self.harmonic(w), w, |_| None)?;
-                let det_of = |s: &ExactSolver, m: &Mesh| -> Result<f64, ModelError> {
-                    let mats = self.stretches_like(&mesh, &here, s, m, w)?;
-                    Ok(scaled(s.factor_with(m, w, &mats)?))
-                };
-                others
-                    .iter()
-                    .zip(&meshes)
-                    .zip(steps)
-                    .map(|(((p, q), (mp, mq)), h)| {
-                        let d_theta = (det_of(p, mp)? - det_of(q, mq)?) / (2.0 * h);
-                        Ok(-d_theta / d_omega / (2.0 * PI))
-                    })
-                    .collect()
-            })
+            .map(|f| self.frequency_row(&alike, *f, steps))
             .collect::<Result<Vec<_>, _>>()?;
         for (i, row) in rows.iter().enumerate() {
             for (k, x) in row.iter().enumerate() {
@@ -192,6 +165,44 @@ impl ExactSolver<'_> {
         }
         Ok(Some(out))
     }
+}
+
+impl ExactSolver<'_> {
+    /// One row of [`ExactSolver::frequency_derivatives`]: dω/dθ_k (Hz per unit of θ_k) at the
+    /// root `frequency_hz`, on the rotors meshed alike.
+    pub(crate) fn frequency_row(
+        &self,
+        alike: &Alike,
+        frequency_hz: f64,
+        steps: &[f64],
+    ) -> Result<Vec<f64>, ModelError> {
+        let mesh = &alike.mesh;
+        let w = 2.0 * PI * frequency_hz;
+        let dw = OMEGA_STEP * w;
+        let up = self.factor(mesh, w + dw)?;
+        let log_ref = up.log_abs_det;
+        let d_omega = (up.sign - self.scaled_det(mesh, w - dw, log_ref)?) / (2.0 * dw);
+        let here = self.stretch_matrices(mesh, self.harmonic(w), w, |_| None)?;
+        let det_of = |s: &ExactSolver, m: &Mesh| -> Result<f64, ModelError> {
+            let mats = self.stretches_like(mesh, &here, s, m, w)?;
+            Ok(scaled(s.factor_with(m, w, &mats)?, log_ref))
+        };
+        alike
+            .others
+            .iter()
+            .zip(&alike.meshes)
+            .zip(steps)
+            .map(|(((p, q), (mp, mq)), h)| {
+                let d_theta = (det_of(p, mp)? - det_of(q, mq)?) / (2.0 * h);
+                Ok(-d_theta / d_omega / (2.0 * PI))
+            })
+            .collect()
+    }
+}
+
+/// det K scaled by exp(−`log_ref`), from its factorisation (as [`ExactSolver::scaled_det`]).
+pub(crate) fn scaled(x: Factor, log_ref: f64) -> f64 {
+    x.sign * (x.log_abs_det - log_ref).clamp(-700.0, 700.0).exp()
 }
 
 /// Rotors meshed like one: its mesh, the others' solvers and meshes (same dofs).

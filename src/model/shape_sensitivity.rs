@@ -25,12 +25,9 @@ use super::error::ModelError;
 use super::exact::{ExactSolver, Mesh};
 use super::point::RotorPoint;
 use super::rotor::Rotor;
-use super::sensitivity::Alike;
+use super::sensitivity::{scaled, Alike, OMEGA_STEP};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
-
-/// Relative step in ω for ∂K/∂ω and ∂A/∂ω.
-const OMEGA_STEP: f64 = 1e-6;
 
 /// One mode's shape at the points as a unit vector, and its derivatives.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +38,10 @@ pub struct ShapeSensitivity {
     /// independent of how the mode is scaled).
     pub derivatives: DMatrix<f64>,
 }
+
+/// The frequency derivatives of every mode, and the shape derivatives of the modes asked
+/// for (`None` for the others), from [`ExactSolver::frequency_and_shape_derivatives`].
+pub(crate) type Derivatives = (DMatrix<f64>, Vec<Option<ShapeSensitivity>>);
 
 impl ExactSolver<'_> {
     /// The shapes at `points` of the modes at `frequencies_hz` (roots of this solver's rotor)
@@ -60,51 +61,91 @@ impl ExactSolver<'_> {
         steps: &[f64],
         points: &[RotorPoint],
     ) -> Result<Option<Vec<ShapeSensitivity>>, ModelError> {
-        if frequencies_hz.is_empty() {
-            return Ok(Some(Vec::new()));
+        let all = vec![true; frequencies_hz.len()];
+        Ok(self
+            .frequency_and_shape_derivatives(frequencies_hz, &all, perturbed, steps, points)?
+            .map(|(_, shapes)| shapes.into_iter().flatten().collect()))
+    }
+
+    /// [`ExactSolver::frequency_derivatives`] of every mode at `frequencies_hz` (the same
+    /// numbers) and, for the modes marked in `shaped`, [`ExactSolver::shape_derivatives`]
+    /// on the same mesh (planned for the highest of `frequencies_hz`): a shaped mode's
+    /// dynamic stiffnesses at ω ± δω and of the perturbed rotors are assembled once for both.
+    ///
+    /// # Errors
+    /// As [`ExactSolver::shape_derivatives`].
+    pub(crate) fn frequency_and_shape_derivatives(
+        &self,
+        frequencies_hz: &[f64],
+        shaped: &[bool],
+        perturbed: &[(&Rotor, &Rotor)],
+        steps: &[f64],
+        points: &[RotorPoint],
+    ) -> Result<Option<Derivatives>, ModelError> {
+        let m = frequencies_hz.len();
+        if m == 0 {
+            return Ok(Some((DMatrix::zeros(0, perturbed.len()), Vec::new())));
         }
         let top = 2.0 * PI * frequencies_hz.iter().copied().fold(0.0, f64::max) * 1.01;
         let Some(alike) = self.alike(perturbed, top) else {
             return Ok(None);
         };
+        let touched: Vec<Vec<bool>> = alike
+            .others
+            .iter()
+            .zip(&alike.meshes)
+            .map(|((p, q), (mp, mq))| touched_points(p, mp, q, mq, points))
+            .collect();
         // One task per mode: a fit's other starts keep the cores busy, and when the last start
         // runs alone its modes share them (the same numbers on any number of threads).
         use rayon::prelude::*;
-        frequencies_hz
+        let rows = frequencies_hz
             .par_iter()
-            .map(|f| self.shape_derivative(&alike, *f, steps, points))
-            .collect::<Result<Vec<_>, _>>()
-            .map(Some)
+            .zip(shaped)
+            .map(|(f, with_shape)| {
+                if *with_shape {
+                    self.shape_derivative(&alike, *f, steps, points, &touched)
+                        .map(|(row, s)| (row, Some(s)))
+                } else {
+                    self.frequency_row(&alike, *f, steps).map(|row| (row, None))
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let d = DMatrix::from_fn(m, perturbed.len(), |i, k| rows[i].0[k]);
+        Ok(Some((d, rows.into_iter().map(|(_, s)| s).collect())))
     }
 
-    /// [`ExactSolver::shape_derivatives`] for one mode.
+    /// One mode of [`ExactSolver::frequency_and_shape_derivatives`]: its frequency row (as
+    /// [`ExactSolver::frequency_row`], the same numbers) and its shape derivatives;
+    /// `touched[k][i]`: whether parameter k can change W at point i at fixed φ.
     fn shape_derivative(
         &self,
         alike: &Alike,
         frequency_hz: f64,
         steps: &[f64],
         points: &[RotorPoint],
-    ) -> Result<ShapeSensitivity, ModelError> {
+        touched: &[Vec<bool>],
+    ) -> Result<(Vec<f64>, ShapeSensitivity), ModelError> {
         let mesh = &alike.mesh;
         let w = 2.0 * PI * frequency_hz;
         let here = self.stretch_matrices(mesh, self.harmonic(w), w, |_| None)?;
         let k0 = self.stiffness_with(mesh, w, &here)?;
         let phi = Self::null_vector_of(k0.clone())?;
         let phi_s = phi.as_slice();
-        let at = |s: &ExactSolver, m: &Mesh, omega: f64, u: &DVector<f64>| {
-            s.deflections_with(m, omega, u, points)
-        };
-        let big_w = at(self, mesh, w, &phi)?;
-        // ∂K/∂ω φ and ∂A/∂ω φ.
+        // ∂K/∂ω φ and ∂A/∂ω φ; dD/dω from the same two matrices, factorised.
         let dw = OMEGA_STEP * w;
-        let kw = difference(
-            &self.stiffness(mesh, w + dw)?.mul_vec(phi_s),
-            &self.stiffness(mesh, w - dw)?.mul_vec(phi_s),
-            2.0 * dw,
-        );
+        let (k_up, k_dn) = (self.stiffness(mesh, w + dw)?, self.stiffness(mesh, w - dw)?);
+        let kw = difference(&k_up.mul_vec(phi_s), &k_dn.mul_vec(phi_s), 2.0 * dw);
+        let up = Self::factor_of(k_up);
+        let log_ref = up.log_abs_det;
+        let d_omega = (up.sign - scaled(Self::factor_of(k_dn), log_ref)) / (2.0 * dw);
+        let one = |m: &Mesh, omega: f64, wanted: Option<&[bool]>| {
+            self.deflections_each(m, omega, &[&phi], points, wanted)
+                .map(|mut v| v.pop().unwrap_or_default())
+        };
         let aw = difference(
-            &at(self, mesh, w + dw, &phi)?,
-            &at(self, mesh, w - dw, &phi)?,
+            &one(mesh, w + dw, None)?,
+            &one(mesh, w - dw, None)?,
             2.0 * dw,
         );
         // Nelson: φ' with its component at φ's largest dof held at zero.
@@ -112,24 +153,76 @@ impl ExactSolver<'_> {
         let mut pinned = k0;
         pinned.pin(pin);
         let factors = pinned.ldlt();
-        let n = big_w.len();
-        let mut d_w = DMatrix::zeros(n, steps.len());
+        let mut row = Vec::with_capacity(steps.len());
+        let mut d_phis = Vec::with_capacity(steps.len());
+        let mut aks = Vec::with_capacity(steps.len());
+        let mut w_ks = Vec::with_capacity(steps.len());
         for (k, ((p, q), (mp, mq))) in alike.others.iter().zip(&alike.meshes).enumerate() {
             let kp = p.stiffness_with(mp, w, &self.stretches_like(mesh, &here, p, mp, w)?)?;
             let kq = q.stiffness_with(mq, w, &self.stretches_like(mesh, &here, q, mq, w)?)?;
             let kk = difference(&kp.mul_vec(phi_s), &kq.mul_vec(phi_s), 2.0 * steps[k]);
+            let d_theta = (scaled(Self::factor_of(kp), log_ref)
+                - scaled(Self::factor_of(kq), log_ref))
+                / (2.0 * steps[k]);
+            row.push(-d_theta / d_omega / (2.0 * PI));
             let w_k = -dot(phi_s, &kk) / dot(phi_s, &kw);
             let mut rhs: Vec<f64> = kk.iter().zip(&kw).map(|(a, b)| -(a + w_k * b)).collect();
             rhs[pin] = 0.0;
             factors.solve(&mut rhs);
-            let ak = difference(&at(p, mp, w, &phi)?, &at(q, mq, w, &phi)?, 2.0 * steps[k]);
-            let a_dphi = at(self, mesh, w, &DVector::from_vec(rhs))?;
-            for i in 0..n {
-                d_w[(i, k)] = a_dphi[i] + ak[i] + w_k * aw[i];
-            }
+            d_phis.push(DVector::from_vec(rhs));
+            // Points in stretches the parameter leaves alone have ∂A/∂θ φ = 0 exactly.
+            let wanted = Some(touched[k].as_slice());
+            let at = |s: &ExactSolver, m: &Mesh| {
+                s.deflections_each(m, w, &[&phi], points, wanted)
+                    .map(|mut v| v.pop().unwrap_or_default())
+            };
+            aks.push(difference(&at(p, mp)?, &at(q, mq)?, 2.0 * steps[k]));
+            w_ks.push(w_k);
         }
-        Ok(unit_and_derivative(&big_w, &d_w))
+        // W = Aφ and A φ'_k with one set of the stretches' exponentials.
+        let mut vectors: Vec<&DVector<f64>> = vec![&phi];
+        vectors.extend(d_phis.iter());
+        let at_w = self.deflections_each(mesh, w, &vectors, points, None)?;
+        let big_w = &at_w[0];
+        let n = big_w.len();
+        let d_w = DMatrix::from_fn(n, steps.len(), |i, k| {
+            at_w[k + 1][i] + aks[k][i] + w_ks[k] * aw[i]
+        });
+        Ok((row, unit_and_derivative(big_w, &d_w)))
     }
+}
+
+/// Whether W at each point, for a fixed dof vector, can differ between the rotors `p` and
+/// `q` (meshed alike as `mp`, `mq`): it cannot where the point lies on the same carrier in
+/// both and every stretch that could hold it is the same stretch of the same zone in both
+/// (then both evaluate the same numbers and their difference is exactly 0).
+fn touched_points(
+    p: &ExactSolver,
+    mp: &Mesh,
+    q: &ExactSolver,
+    mq: &Mesh,
+    points: &[RotorPoint],
+) -> Vec<bool> {
+    points
+        .iter()
+        .map(|pt| {
+            let (sp, sq) = (p.rotor().snap(pt), q.rotor().snap(pt));
+            let same_place = sp == sq
+                && p.rotor().locate(pt).ok() == q.rotor().locate(pt).ok()
+                && p.harmonic(1.0) == q.harmonic(1.0)
+                && mp.elements.len() == mq.elements.len();
+            !same_place
+                || mp.elements.iter().zip(&mq.elements).any(|(a, b)| {
+                    let holds = |x: f64| x >= a.x0_m && x <= a.x0_m + a.length_m;
+                    let alike = a.x0_m == b.x0_m
+                        && a.length_m == b.length_m
+                        && a.zone == b.zone
+                        && a.dofs == b.dofs
+                        && p.zones()[a.zone] == q.zones()[b.zone];
+                    holds(sp.x_m) && !alike
+                })
+        })
+        .collect()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
