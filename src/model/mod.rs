@@ -35,7 +35,7 @@ mod sensitivity;
 mod shape_sensitivity;
 pub mod unbalance;
 pub use sensitivity::RootGuess;
-pub use shape_sensitivity::ShapeSensitivity;
+pub use shape_sensitivity::{Derivatives, ShapeSensitivity};
 
 pub use analysis::{Indicator, ModeResult, ModesReport, ScanPoint};
 pub use boundary::EndCondition;

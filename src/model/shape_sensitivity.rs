@@ -41,7 +41,7 @@ pub struct ShapeSensitivity {
 
 /// The frequency derivatives of every mode, and the shape derivatives of the modes asked
 /// for (`None` for the others), from [`ExactSolver::frequency_and_shape_derivatives`].
-pub(crate) type Derivatives = (DMatrix<f64>, Vec<Option<ShapeSensitivity>>);
+pub type Derivatives = (DMatrix<f64>, Vec<Option<ShapeSensitivity>>);
 
 impl ExactSolver<'_> {
     /// The shapes at `points` of the modes at `frequencies_hz` (roots of this solver's rotor)
@@ -74,7 +74,7 @@ impl ExactSolver<'_> {
     ///
     /// # Errors
     /// As [`ExactSolver::shape_derivatives`].
-    pub(crate) fn frequency_and_shape_derivatives(
+    pub fn frequency_and_shape_derivatives(
         &self,
         frequencies_hz: &[f64],
         shaped: &[bool],
