@@ -41,6 +41,13 @@ impl<T: Scalar> SymmetricBand<T> {
         self.data[k] += v;
     }
 
+    /// Adds `v` at position `at` of the stored band (`j·(b+1) + (i − j)` for entry (i, j),
+    /// i ≥ j).
+    #[inline]
+    pub fn add_at(&mut self, at: usize, v: T) {
+        self.data[at] += v;
+    }
+
     /// The full matrix (both triangles).
     pub fn to_dense(&self) -> DMatrix<T> {
         DMatrix::from_fn(self.n, self.n, |i, j| {

@@ -227,31 +227,15 @@ impl<'r> ExactSolver<'r> {
             let ke = stiffness[mesh.zone_kind[zi]]
                 .as_ref()
                 .expect("one stiffness per kind of zone");
+            let entries: &[T] = match ke {
+                ElementStiffness::Single(m) => m.as_slice(),
+                ElementStiffness::Coupled(m) => m.as_slice(),
+            };
             for e in &mesh.elements[first..first + n] {
-                // The lower triangle only: each symmetric pair is added once, from the entry
-                // whose row dof is the larger, so the sums are the dense assembly's.
-                let add = |k: &mut SymmetricBand<T>, i: usize, j: usize, v: T| {
-                    if let (Some(a), Some(b)) = (e.dofs[i], e.dofs[j]) {
-                        if a >= b {
-                            k.add(a, b, v);
-                        }
-                    }
-                };
-                match ke {
-                    ElementStiffness::Single(m) => {
-                        for i in 0..4 {
-                            for j in 0..4 {
-                                add(&mut k, i, j, m[(i, j)]);
-                            }
-                        }
-                    }
-                    ElementStiffness::Coupled(m) => {
-                        for i in 0..8 {
-                            for j in 0..8 {
-                                add(&mut k, i, j, m[(i, j)]);
-                            }
-                        }
-                    }
+                // The lower triangle only, each symmetric pair once (`Element::slots`), so the
+                // sums are the dense assembly's.
+                for &(local, at) in &e.slots {
+                    k.add_at(at, entries[local]);
                 }
             }
         }

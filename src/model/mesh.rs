@@ -23,6 +23,11 @@ pub(crate) struct Element {
     pub length_m: f64,
     /// [u(0); u(l)] dof indices (None where held).
     pub dofs: Vec<Option<usize>>,
+    /// Where the stretch stiffness goes in K's band: (entry of the stretch matrix, i + N j
+    /// column-major, and position in the band), the lower triangle's entries only, in the
+    /// order the assembly adds them (row i, then column j), so that K is summed as before
+    /// without a dof lookup per entry.
+    pub(crate) slots: Vec<(usize, usize)>,
 }
 
 /// The zones cut into stretches for a given top frequency, with the dof numbering.
@@ -230,6 +235,7 @@ impl ExactSolver<'_> {
                     x0_m: z.x0_m + k as f64 * l,
                     length_m: l,
                     dofs,
+                    slots: Vec::new(),
                 });
             }
         }
@@ -245,6 +251,9 @@ impl ExactSolver<'_> {
             })
             .max()
             .unwrap_or(0);
+        for e in &mut elements {
+            e.slots = band_slots(&e.dofs, bandwidth);
+        }
         let same = |a: usize, b: usize| {
             let (za, zb) = (&lay.zones[a], &lay.zones[b]);
             za.shaft.props == zb.shaft.props
@@ -275,4 +284,22 @@ impl ExactSolver<'_> {
             zone_kind,
         }
     }
+}
+
+/// [`Element::slots`] of a stretch with `dofs` in a band of half-width `bandwidth`: entry
+/// (i, j) of the stretch matrix goes to K's (a, b) = (dofs[i], dofs[j]) where both are free
+/// and a ≥ b (each symmetric pair once, from the entry whose row dof is the larger).
+fn band_slots(dofs: &[Option<usize>], bandwidth: usize) -> Vec<(usize, usize)> {
+    let n = dofs.len();
+    let mut slots = Vec::with_capacity(n * (n + 1) / 2);
+    for i in 0..n {
+        for j in 0..n {
+            if let (Some(a), Some(b)) = (dofs[i], dofs[j]) {
+                if a >= b {
+                    slots.push((i + n * j, b * (bandwidth + 1) + (a - b)));
+                }
+            }
+        }
+    }
+    slots
 }
