@@ -176,7 +176,7 @@ impl Problem<'_> {
         f: &[f64],
         idx: &[Option<usize>],
         plus_minus: &[(Rotor, Rotor)],
-    ) -> Result<Option<(DMatrix<f64>, DMatrix<f64>)>, ModelError> {
+    ) -> Result<Option<Jacobians>, ModelError> {
         let Some(shapes) = self.shapes else {
             return Ok(None);
         };
@@ -243,6 +243,9 @@ impl Problem<'_> {
         Ok(idx.into_iter().map(Some).collect())
     }
 }
+
+/// df/du (a row per model mode) and d(shape rows)/du.
+type Jacobians = (DMatrix<f64>, DMatrix<f64>);
 
 /// A point of the fit with everything the next step needs.
 #[derive(Debug, Clone)]
