@@ -519,29 +519,40 @@ impl<'r> ExactSolver<'r> {
         xi: &[f64],
     ) -> Result<Vec<Vec<f64>>, ModelError> {
         Ok(self
-            .element_states_each(e, omega, &[u], xi)?
+            .element_states_each(e, None, omega, &[u], xi)?
             .pop()
             .unwrap_or_default())
     }
 
     /// [`ExactSolver::element_states`] for several dof vectors at once: the stretch's
-    /// stiffness and exponentials formed once (the same numbers as one vector at a time).
+    /// stiffness and exponentials formed once (the same numbers as one vector at a time);
+    /// `known`: the stretch's stiffness at `omega` where already formed.
     pub(crate) fn element_states_each(
         &self,
         e: &Element,
+        known: Option<&ElementStiffness<f64>>,
         omega: f64,
         us: &[&DVector<f64>],
         xi: &[f64],
     ) -> Result<Vec<Vec<Vec<f64>>>, ModelError> {
         let zone = &self.layout.zones[e.zone];
-        let ke = element_stiffness(zone, e.length_m, self.harmonic(omega))
-            .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
+        let formed;
+        let ke = match known {
+            Some(k) => k,
+            None => {
+                formed =
+                    element_stiffness(zone, e.length_m, self.harmonic(omega)).ok_or_else(|| {
+                        ModelError::Numerical("singular element transfer matrix".into())
+                    })?;
+                &formed
+            }
+        };
         let s0s: Vec<Vec<f64>> = us
             .iter()
             .map(|u| {
                 let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
                 let h = ue.len() / 2;
-                let f: Vec<f64> = match &ke {
+                let f: Vec<f64> = match ke {
                     ElementStiffness::Single(m) => (0..4)
                         .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
                         .collect(),

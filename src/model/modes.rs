@@ -4,6 +4,7 @@
 
 use super::error::ModelError;
 use super::exact::ExactSolver;
+use super::field::ElementStiffness;
 use super::point::RotorPoint;
 use std::f64::consts::PI;
 
@@ -129,7 +130,7 @@ impl<'r> ExactSolver<'r> {
             .collect();
         let mut mass = 0.0;
         for e in &mesh.elements {
-            self.deflections_in(e, omega, &[&u], points, &body, &mut at_w)?;
+            self.deflections_in(e, None, omega, &[&u], points, &body, &mut at_w)?;
             let n = per(e.length_m);
             let xi: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
             let states = self.element_states(e, omega, &u, &xi)?;
@@ -281,7 +282,7 @@ impl ExactSolver<'_> {
         points: &[RotorPoint],
     ) -> Result<Vec<f64>, ModelError> {
         Ok(self
-            .deflections_each(mesh, omega, &[u], points, None)?
+            .deflections_each(mesh, omega, &[u], points, None, None)?
             .pop()
             .unwrap_or_default())
     }
@@ -289,7 +290,8 @@ impl ExactSolver<'_> {
     /// [`ExactSolver::deflections_with`] for several dof vectors at once (each stretch's
     /// stiffness and exponentials formed once; the same numbers as one vector at a time), a
     /// row of W per vector. With `wanted`, only the points marked are solved and the others
-    /// are 0.
+    /// are 0. `known`: the stretch stiffnesses of `mesh` at `omega` where already formed
+    /// ([`ExactSolver::stretch_matrices`]; the same numbers as forming them here).
     pub(crate) fn deflections_each(
         &self,
         mesh: &super::mesh::Mesh,
@@ -297,6 +299,7 @@ impl ExactSolver<'_> {
         us: &[&nalgebra::DVector<f64>],
         points: &[RotorPoint],
         wanted: Option<&[bool]>,
+        known: Option<&[Option<ElementStiffness<f64>>]>,
     ) -> Result<Vec<Vec<f64>>, ModelError> {
         let body = points
             .iter()
@@ -315,7 +318,8 @@ impl ExactSolver<'_> {
             }
         }
         for e in &mesh.elements {
-            self.deflections_in(e, omega, us, points, &body, &mut at)?;
+            let ke = known.and_then(|k| k[mesh.zone_kind[e.zone]].as_ref());
+            self.deflections_in(e, ke, omega, us, points, &body, &mut at)?;
         }
         // A point the elements' rounding left between two of them is no number to return.
         if let Some(i) = at.first().and_then(|w| w.iter().position(|w| w.is_nan())) {
@@ -330,9 +334,11 @@ impl ExactSolver<'_> {
     /// Fills `at[v]` (a row per vector of `us`) for the points inside element `e` not yet
     /// filled (NaN; the first element that holds a point on a boundary takes it: W is
     /// continuous there), on the point's body (`body`: `None` the shaft, or the sleeve's index).
+    #[allow(clippy::too_many_arguments)]
     fn deflections_in(
         &self,
         e: &super::mesh::Element,
+        ke: Option<&ElementStiffness<f64>>,
         omega: f64,
         us: &[&nalgebra::DVector<f64>],
         points: &[RotorPoint],
@@ -359,7 +365,7 @@ impl ExactSolver<'_> {
             .iter()
             .map(|&i| ((points[i].x_m - e.x0_m) / e.length_m).clamp(0.0, 1.0))
             .collect();
-        let states = self.element_states_each(e, omega, us, &xi)?;
+        let states = self.element_states_each(e, ke, omega, us, &xi)?;
         for (row, states) in at.iter_mut().zip(&states) {
             for (k, st) in states.iter().enumerate() {
                 // The state holds the shaft's W and Φ, then the sleeve's.

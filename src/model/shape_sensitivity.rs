@@ -23,6 +23,7 @@
 
 use super::error::ModelError;
 use super::exact::{ExactSolver, Mesh};
+use super::field::ElementStiffness;
 use super::point::RotorPoint;
 use super::rotor::Rotor;
 use super::sensitivity::{scaled, Alike, OMEGA_STEP};
@@ -134,18 +135,26 @@ impl ExactSolver<'_> {
         let phi_s = phi.as_slice();
         // ∂K/∂ω φ and ∂A/∂ω φ; dD/dω from the same two matrices, factorised.
         let dw = OMEGA_STEP * w;
-        let (k_up, k_dn) = (self.stiffness(mesh, w + dw)?, self.stiffness(mesh, w - dw)?);
+        let stretches_at =
+            |omega: f64| self.stretch_matrices(mesh, self.harmonic(omega), omega, |_| None);
+        let (s_up, s_dn) = (stretches_at(w + dw)?, stretches_at(w - dw)?);
+        let k_up = self.stiffness_with(mesh, w + dw, &s_up)?;
+        let k_dn = self.stiffness_with(mesh, w - dw, &s_dn)?;
         let kw = difference(&k_up.mul_vec(phi_s), &k_dn.mul_vec(phi_s), 2.0 * dw);
         let up = Self::factor_of(k_up);
         let log_ref = up.log_abs_det;
         let d_omega = (up.sign - scaled(Self::factor_of(k_dn), log_ref)) / (2.0 * dw);
-        let one = |m: &Mesh, omega: f64, wanted: Option<&[bool]>| {
-            self.deflections_each(m, omega, &[&phi], points, wanted)
+        let one = |s: &ExactSolver,
+                   m: &Mesh,
+                   omega: f64,
+                   wanted: Option<&[bool]>,
+                   known: &[Option<ElementStiffness<f64>>]| {
+            s.deflections_each(m, omega, &[&phi], points, wanted, Some(known))
                 .map(|mut v| v.pop().unwrap_or_default())
         };
         let aw = difference(
-            &one(mesh, w + dw, None)?,
-            &one(mesh, w - dw, None)?,
+            &one(self, mesh, w + dw, None, &s_up)?,
+            &one(self, mesh, w - dw, None, &s_dn)?,
             2.0 * dw,
         );
         // Nelson: φ' with its component at φ's largest dof held at zero.
@@ -158,8 +167,11 @@ impl ExactSolver<'_> {
         let mut aks = Vec::with_capacity(steps.len());
         let mut w_ks = Vec::with_capacity(steps.len());
         for (k, ((p, q), (mp, mq))) in alike.others.iter().zip(&alike.meshes).enumerate() {
-            let kp = p.stiffness_with(mp, w, &self.stretches_like(mesh, &here, p, mp, w)?)?;
-            let kq = q.stiffness_with(mq, w, &self.stretches_like(mesh, &here, q, mq, w)?)?;
+            let (sp, sq) = (
+                self.stretches_like(mesh, &here, p, mp, w)?,
+                self.stretches_like(mesh, &here, q, mq, w)?,
+            );
+            let (kp, kq) = (p.stiffness_with(mp, w, &sp)?, q.stiffness_with(mq, w, &sq)?);
             let kk = difference(&kp.mul_vec(phi_s), &kq.mul_vec(phi_s), 2.0 * steps[k]);
             let d_theta = (scaled(Self::factor_of(kp), log_ref)
                 - scaled(Self::factor_of(kq), log_ref))
@@ -172,17 +184,17 @@ impl ExactSolver<'_> {
             d_phis.push(DVector::from_vec(rhs));
             // Points in stretches the parameter leaves alone have ∂A/∂θ φ = 0 exactly.
             let wanted = Some(touched[k].as_slice());
-            let at = |s: &ExactSolver, m: &Mesh| {
-                s.deflections_each(m, w, &[&phi], points, wanted)
-                    .map(|mut v| v.pop().unwrap_or_default())
-            };
-            aks.push(difference(&at(p, mp)?, &at(q, mq)?, 2.0 * steps[k]));
+            aks.push(difference(
+                &one(p, mp, w, wanted, &sp)?,
+                &one(q, mq, w, wanted, &sq)?,
+                2.0 * steps[k],
+            ));
             w_ks.push(w_k);
         }
         // W = Aφ and A φ'_k with one set of the stretches' exponentials.
         let mut vectors: Vec<&DVector<f64>> = vec![&phi];
         vectors.extend(d_phis.iter());
-        let at_w = self.deflections_each(mesh, w, &vectors, points, None)?;
+        let at_w = self.deflections_each(mesh, w, &vectors, points, None, Some(&here))?;
         let big_w = &at_w[0];
         let n = big_w.len();
         let d_w = DMatrix::from_fn(n, steps.len(), |i, k| {
