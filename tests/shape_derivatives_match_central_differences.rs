@@ -46,12 +46,13 @@ fn unit_shape(r: &Rotor, f: f64, points: &[RotorPoint], like: &[f64]) -> Vec<f64
 
 #[test]
 fn shape_derivatives_by_nelsons_method_match_central_differences_of_whole_mode_shapes() {
-    // The test's three points and one more on the shaft.
+    // The test's three points, one more on the shaft and one on the armature.
     let points = vec![
         RotorPoint::shaft(0.02),
         RotorPoint::shaft(1.57),
         RotorPoint::shaft(3.12),
         RotorPoint::shaft(0.9),
+        RotorPoint::sleeve("armature", 1.57),
     ];
     let base = exciter().build().unwrap();
     let f0 = frequencies(&base);
@@ -120,4 +121,65 @@ fn central_difference(k: usize, j: usize, points: &[RotorPoint], like: &[f64]) -
         .zip(&wide)
         .map(|(n, w)| (4.0 * n - w) / 3.0)
         .collect()
+}
+
+/// The identification's Jacobian takes the frequency rows and the shape derivatives of the
+/// paired modes from one pass (`ExactSolver::frequency_and_shape_derivatives`, which assembles
+/// each shaped mode's K(ω ± δω) and perturbed-rotor K(ω) once for both, and reuses their
+/// stretch stiffnesses for the deflections). Its frequency rows must be
+/// `ExactSolver::frequency_derivatives`' numbers bit for bit (the same matrices, the same
+/// factorisations), whichever modes carry shapes, and its shape derivatives those of
+/// `ExactSolver::shape_derivatives` on the same mesh (the points a parameter leaves alone give
+/// an exact zero either way); the test above checks their accuracy against whole solutions.
+#[test]
+fn one_pass_gives_the_frequency_rows_and_the_shape_derivatives_bit_for_bit() {
+    // The campaign's three points (two in single zones, one under the armature), one more
+    // under the armature and one on it.
+    let points = vec![
+        RotorPoint::shaft(0.02),
+        RotorPoint::shaft(1.57),
+        RotorPoint::shaft(3.12),
+        RotorPoint::shaft(0.9),
+        RotorPoint::sleeve("armature", 1.57),
+    ];
+    let base = exciter().build().unwrap();
+    let solver = ExactSolver::new(&base);
+    // Seven modes, as the fit asks for five measured ones and two spares.
+    let f = solver
+        .natural_frequencies(SearchLimit::Count {
+            count: 7,
+            fmax_hz: None,
+        })
+        .unwrap()
+        .frequencies_hz;
+    let plus_minus: Vec<(Rotor, Rotor)> = (0..FREE.len())
+        .map(|k| (moved(k, H), moved(k, -H)))
+        .collect();
+    let pairs: Vec<(&Rotor, &Rotor)> = plus_minus.iter().map(|(a, b)| (a, b)).collect();
+    let steps = vec![H; FREE.len()];
+    let rows = solver
+        .frequency_derivatives(&f, &pairs, &steps)
+        .unwrap()
+        .expect("the exciter's parameters keep its zones");
+    let shapes = solver
+        .shape_derivatives(&f, &pairs, &steps, &points)
+        .unwrap()
+        .expect("the exciter's parameters keep its zones");
+    for shaped in [
+        vec![true; 7],
+        vec![true, true, false, true, true, true, false],
+        vec![false; 7],
+    ] {
+        let (d, sens) = solver
+            .frequency_and_shape_derivatives(&f, &shaped, &pairs, &steps, &points)
+            .unwrap()
+            .expect("the exciter's parameters keep its zones");
+        assert_eq!(d, rows, "frequency rows with shapes for {shaped:?}");
+        for (j, s) in sens.iter().enumerate() {
+            assert_eq!(s.is_some(), shaped[j], "mode {j}");
+            if let Some(s) = s {
+                assert_eq!(s, &shapes[j], "mode {j}'s shape derivatives");
+            }
+        }
+    }
 }
