@@ -53,6 +53,7 @@ fn shape_derivatives_by_nelsons_method_match_central_differences_of_whole_mode_s
         RotorPoint::shaft(3.12),
         RotorPoint::shaft(0.9),
         RotorPoint::sleeve("armature", 1.57),
+        RotorPoint::shaft(0.8495),
     ];
     let base = exciter().build().unwrap();
     let f0 = frequencies(&base);
@@ -141,6 +142,7 @@ fn one_pass_gives_the_frequency_rows_and_the_shape_derivatives_bit_for_bit() {
         RotorPoint::shaft(3.12),
         RotorPoint::shaft(0.9),
         RotorPoint::sleeve("armature", 1.57),
+        RotorPoint::shaft(0.8495),
     ];
     let base = exciter().build().unwrap();
     let solver = ExactSolver::new(&base);
