@@ -44,17 +44,22 @@ fn unit_shape(r: &Rotor, f: f64, points: &[RotorPoint], like: &[f64]) -> Vec<f64
     w.iter().map(|x| x * s).collect()
 }
 
-#[test]
-fn shape_derivatives_by_nelsons_method_match_central_differences_of_whole_mode_shapes() {
-    // The test's three points, one more on the shaft and one on the armature.
-    let points = vec![
+/// The campaign's three points (two in single zones, one under the armature), one more under
+/// the armature, one on it, and one on the boundary where the armature begins.
+fn points() -> Vec<RotorPoint> {
+    vec![
         RotorPoint::shaft(0.02),
         RotorPoint::shaft(1.57),
         RotorPoint::shaft(3.12),
         RotorPoint::shaft(0.9),
         RotorPoint::sleeve("armature", 1.57),
         RotorPoint::shaft(0.8495),
-    ];
+    ]
+}
+
+#[test]
+fn shape_derivatives_by_nelsons_method_match_central_differences_of_whole_mode_shapes() {
+    let points = points();
     let base = exciter().build().unwrap();
     let f0 = frequencies(&base);
     let solver = ExactSolver::new(&base);
@@ -134,16 +139,7 @@ fn central_difference(k: usize, j: usize, points: &[RotorPoint], like: &[f64]) -
 /// an exact zero either way); the test above checks their accuracy against whole solutions.
 #[test]
 fn one_pass_gives_the_frequency_rows_and_the_shape_derivatives_bit_for_bit() {
-    // The campaign's three points (two in single zones, one under the armature), one more
-    // under the armature and one on it.
-    let points = vec![
-        RotorPoint::shaft(0.02),
-        RotorPoint::shaft(1.57),
-        RotorPoint::shaft(3.12),
-        RotorPoint::shaft(0.9),
-        RotorPoint::sleeve("armature", 1.57),
-        RotorPoint::shaft(0.8495),
-    ];
+    let points = points();
     let base = exciter().build().unwrap();
     let solver = ExactSolver::new(&base);
     // Seven modes, as the fit asks for five measured ones and two spares.

@@ -133,30 +133,12 @@ impl ExactSolver<'_> {
         let k0 = self.stiffness_with(mesh, w, &here)?;
         let phi = Self::null_vector_of(k0.clone())?;
         let phi_s = phi.as_slice();
-        // ∂K/∂ω φ and ∂A/∂ω φ; dD/dω from the same two matrices, factorised.
-        let dw = OMEGA_STEP * w;
-        let stretches_at =
-            |omega: f64| self.stretch_matrices(mesh, self.harmonic(omega), omega, |_| None);
-        let (s_up, s_dn) = (stretches_at(w + dw)?, stretches_at(w - dw)?);
-        let k_up = self.stiffness_with(mesh, w + dw, &s_up)?;
-        let k_dn = self.stiffness_with(mesh, w - dw, &s_dn)?;
-        let kw = difference(&k_up.mul_vec(phi_s), &k_dn.mul_vec(phi_s), 2.0 * dw);
-        let up = Self::factor_of(k_up);
-        let log_ref = up.log_abs_det;
-        let d_omega = (up.sign - scaled(Self::factor_of(k_dn), log_ref)) / (2.0 * dw);
-        let one = |s: &ExactSolver,
-                   m: &Mesh,
-                   omega: f64,
-                   wanted: Option<&[bool]>,
-                   known: &[Option<ElementStiffness<f64>>]| {
-            s.deflections_each(m, omega, &[&phi], points, wanted, Some(known))
-                .map(|mut v| v.pop().unwrap_or_default())
-        };
-        let aw = difference(
-            &one(self, mesh, w + dw, None, &s_up)?,
-            &one(self, mesh, w - dw, None, &s_dn)?,
-            2.0 * dw,
-        );
+        let InOmega {
+            kw,
+            aw,
+            d_omega,
+            log_ref,
+        } = self.in_omega(mesh, w, &phi, points)?;
         // Nelson: φ' with its component at φ's largest dof held at zero.
         let pin = phi.iamax();
         let mut pinned = k0;
@@ -185,8 +167,8 @@ impl ExactSolver<'_> {
             // Points in stretches the parameter leaves alone have ∂A/∂θ φ = 0 exactly.
             let wanted = Some(touched[k].as_slice());
             aks.push(difference(
-                &one(p, mp, w, wanted, &sp)?,
-                &one(q, mq, w, wanted, &sq)?,
+                &deflection(p, mp, w, &phi, points, wanted, &sp)?,
+                &deflection(q, mq, w, &phi, points, wanted, &sq)?,
                 2.0 * steps[k],
             ));
             w_ks.push(w_k);
@@ -202,6 +184,68 @@ impl ExactSolver<'_> {
         });
         Ok((row, unit_and_derivative(big_w, &d_w)))
     }
+}
+
+/// The terms in ω of one mode's derivatives ([`ExactSolver::in_omega`]).
+struct InOmega {
+    /// ∂K/∂ω φ.
+    kw: Vec<f64>,
+    /// ∂A/∂ω φ at the points.
+    aw: Vec<f64>,
+    /// ∂D/∂ω, D = det K scaled by exp(−`log_ref`).
+    d_omega: f64,
+    /// ln |det K(ω + δω)|, the scale of every determinant of the frequency row.
+    log_ref: f64,
+}
+
+impl ExactSolver<'_> {
+    /// ∂K/∂ω φ and ∂A/∂ω φ by central differences in ω at the root `w` with shape `phi`, and
+    /// ∂D/∂ω from the same two matrices, factorised (as [`ExactSolver::frequency_row`]).
+    fn in_omega(
+        &self,
+        mesh: &Mesh,
+        w: f64,
+        phi: &DVector<f64>,
+        points: &[RotorPoint],
+    ) -> Result<InOmega, ModelError> {
+        let phi_s = phi.as_slice();
+        let dw = OMEGA_STEP * w;
+        let stretches_at =
+            |omega: f64| self.stretch_matrices(mesh, self.harmonic(omega), omega, |_| None);
+        let (s_up, s_dn) = (stretches_at(w + dw)?, stretches_at(w - dw)?);
+        let k_up = self.stiffness_with(mesh, w + dw, &s_up)?;
+        let k_dn = self.stiffness_with(mesh, w - dw, &s_dn)?;
+        let kw = difference(&k_up.mul_vec(phi_s), &k_dn.mul_vec(phi_s), 2.0 * dw);
+        let up = Self::factor_of(k_up);
+        let log_ref = up.log_abs_det;
+        let d_omega = (up.sign - scaled(Self::factor_of(k_dn), log_ref)) / (2.0 * dw);
+        let aw = difference(
+            &deflection(self, mesh, w + dw, phi, points, None, &s_up)?,
+            &deflection(self, mesh, w - dw, phi, points, None, &s_dn)?,
+            2.0 * dw,
+        );
+        Ok(InOmega {
+            kw,
+            aw,
+            d_omega,
+            log_ref,
+        })
+    }
+}
+
+/// W at `points` of the dof vector `phi` of `s` meshed as `m`, at `omega`, with the stretch
+/// stiffnesses `known` there ([`ExactSolver::deflections_each`]).
+fn deflection(
+    s: &ExactSolver,
+    m: &Mesh,
+    omega: f64,
+    phi: &DVector<f64>,
+    points: &[RotorPoint],
+    wanted: Option<&[bool]>,
+    known: &[Option<ElementStiffness<f64>>],
+) -> Result<Vec<f64>, ModelError> {
+    s.deflections_each(m, omega, &[phi], points, wanted, Some(known))
+        .map(|mut v| v.pop().unwrap_or_default())
 }
 
 /// Whether W at each point, for a fixed dof vector, can differ between the rotors `p` and
