@@ -21,7 +21,8 @@
 use super::band::SymmetricBand;
 use super::error::ModelError;
 use super::field::{
-    element_stiffness, states_along, ComplexHarmonic, ElementStiffness, Harmonic, Inertia, Scalar,
+    element_stiffness, states_along_each, ComplexHarmonic, ElementStiffness, Harmonic, Inertia,
+    Scalar,
 };
 pub(crate) use super::mesh::{Element, Mesh};
 use super::rigid::{rigid_body_modes, RigidMotion};
@@ -226,31 +227,15 @@ impl<'r> ExactSolver<'r> {
             let ke = stiffness[mesh.zone_kind[zi]]
                 .as_ref()
                 .expect("one stiffness per kind of zone");
+            let entries: &[T] = match ke {
+                ElementStiffness::Single(m) => m.as_slice(),
+                ElementStiffness::Coupled(m) => m.as_slice(),
+            };
             for e in &mesh.elements[first..first + n] {
-                // The lower triangle only: each symmetric pair is added once, from the entry
-                // whose row dof is the larger, so the sums are the dense assembly's.
-                let add = |k: &mut SymmetricBand<T>, i: usize, j: usize, v: T| {
-                    if let (Some(a), Some(b)) = (e.dofs[i], e.dofs[j]) {
-                        if a >= b {
-                            k.add(a, b, v);
-                        }
-                    }
-                };
-                match ke {
-                    ElementStiffness::Single(m) => {
-                        for i in 0..4 {
-                            for j in 0..4 {
-                                add(&mut k, i, j, m[(i, j)]);
-                            }
-                        }
-                    }
-                    ElementStiffness::Coupled(m) => {
-                        for i in 0..8 {
-                            for j in 0..8 {
-                                add(&mut k, i, j, m[(i, j)]);
-                            }
-                        }
-                    }
+                // The lower triangle only, each symmetric pair once (`Element::slots`), so the
+                // sums are the dense assembly's.
+                for &(local, at) in &e.slots {
+                    k.add_at(at, entries[local]);
                 }
             }
         }
@@ -533,27 +518,60 @@ impl<'r> ExactSolver<'r> {
         u: &DVector<f64>,
         xi: &[f64],
     ) -> Result<Vec<Vec<f64>>, ModelError> {
+        Ok(self
+            .element_states_each(e, None, omega, &[u], xi)?
+            .pop()
+            .unwrap_or_default())
+    }
+
+    /// [`ExactSolver::element_states`] for several dof vectors at once: the stretch's
+    /// stiffness and exponentials formed once (the same numbers as one vector at a time);
+    /// `known`: the stretch's stiffness at `omega` where already formed.
+    pub(crate) fn element_states_each(
+        &self,
+        e: &Element,
+        known: Option<&ElementStiffness<f64>>,
+        omega: f64,
+        us: &[&DVector<f64>],
+        xi: &[f64],
+    ) -> Result<Vec<Vec<Vec<f64>>>, ModelError> {
         let zone = &self.layout.zones[e.zone];
-        let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
-        let h = ue.len() / 2;
-        let ke = element_stiffness(zone, e.length_m, self.harmonic(omega))
-            .ok_or_else(|| ModelError::Numerical("singular element transfer matrix".into()))?;
-        let f: Vec<f64> = match &ke {
-            ElementStiffness::Single(m) => (0..4)
-                .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
-                .collect(),
-            ElementStiffness::Coupled(m) => (0..8)
-                .map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum())
-                .collect(),
+        let formed;
+        let ke = match known {
+            Some(k) => k,
+            None => {
+                formed =
+                    element_stiffness(zone, e.length_m, self.harmonic(omega)).ok_or_else(|| {
+                        ModelError::Numerical("singular element transfer matrix".into())
+                    })?;
+                &formed
+            }
         };
-        // Left-end forces are −p(0).
-        let mut s0: Vec<f64> = ue[..h].to_vec();
-        s0.extend(f[..h].iter().map(|x| -x));
-        Ok(states_along(
+        let s0s: Vec<Vec<f64>> = us
+            .iter()
+            .map(|u| {
+                let ue: Vec<f64> = e.dofs.iter().map(|d| d.map_or(0.0, |i| u[i])).collect();
+                let h = ue.len() / 2;
+                let f: Vec<f64> = match ke {
+                    ElementStiffness::Single(m) => (0..4)
+                        .map(|i| (0..4).map(|j| m[(i, j)] * ue[j]).sum())
+                        .collect(),
+                    ElementStiffness::Coupled(m) => (0..8)
+                        .map(|i| (0..8).map(|j| m[(i, j)] * ue[j]).sum())
+                        .collect(),
+                };
+                // Left-end forces are −p(0).
+                let mut s0: Vec<f64> = ue[..h].to_vec();
+                s0.extend(f[..h].iter().map(|x| -x));
+                s0
+            })
+            .collect();
+        let refs: Vec<&[f64]> = s0s.iter().map(Vec::as_slice).collect();
+        Ok(states_along_each(
             zone,
             e.length_m,
             self.harmonic(omega),
-            &s0,
+            &refs,
             xi,
         ))
     }
