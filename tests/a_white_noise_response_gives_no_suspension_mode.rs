@@ -10,8 +10,6 @@
 //! candidates are tested at 1 % together), and at 30 dB the flexible modes all found (within 0.5 %).
 mod common;
 use common::roving::{recordings_at, Mode};
-use rotormodal::modal::ringdown::estimate_inputs;
-use rotormodal::signal::analysis::ChainOptions;
 
 const MODES: &[Mode] = &[
     (80.0, 0.01, [1.0, 0.6, -0.4]),
@@ -26,15 +24,7 @@ fn white_noise_on_a_hammer_test_is_not_a_suspension_mode() {
         for n in 0..10 {
             let seed = common::seed(400 + n);
             let inputs = recordings_at(MODES, &[(2560.0, 4.0); 3], 1, db, seed, &|_, _| 0.0);
-            let (_, estimated, _) = estimate_inputs(
-                inputs,
-                &ChainOptions::default(),
-                (None, None),
-                None,
-                &mut |_: &str| {},
-            )
-            .expect("analysed");
-            let (_, e) = estimated.expect("estimated");
+            let (e, _) = common::roving::estimate(inputs);
             // At 20 dB one hit does not always give the 80 Hz mode (issue 27's 20 dB rows):
             // the modes are asked at 30 dB only.
             for (f, ..) in MODES.iter().filter(|_| db >= 30.0) {

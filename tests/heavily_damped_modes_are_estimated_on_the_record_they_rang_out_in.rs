@@ -9,8 +9,6 @@
 mod common;
 use common::roving::{recordings_at, Mode};
 use rotormodal::modal::mac;
-use rotormodal::modal::ringdown::estimate_inputs;
-use rotormodal::signal::analysis::ChainOptions;
 
 const MODES: &[Mode] = &[
     (100.0, 0.05, [1.0, 0.6, -0.4]),
@@ -24,15 +22,7 @@ fn three_modes_of_five_to_ten_percent_damping_are_found_on_the_shortened_records
     for n in 0..8 {
         let seed = common::seed(300 + n);
         let inputs = recordings_at(MODES, &[(2560.0, 2.0); 3], 3, 40.0, seed, &|_, _| 0.0);
-        let (_, estimated, note) = estimate_inputs(
-            inputs,
-            &ChainOptions::default(),
-            (None, None),
-            None,
-            &mut |_: &str| {},
-        )
-        .expect("analysed");
-        let (_, e) = estimated.expect("estimated");
+        let (e, note) = common::roving::estimate(inputs);
         assert!(
             note.as_deref().is_some_and(|n| n.contains("shortened")),
             "seed {seed}: the records were not shortened ({note:?})"
@@ -100,16 +90,8 @@ fn a_lightly_damped_mode_among_them_keeps_what_it_needs() {
             common::seed(1),
             &|_, _| 0.0,
         );
-        let (_, estimated, note) = estimate_inputs(
-            inputs,
-            &ChainOptions::default(),
-            (None, None),
-            None,
-            &mut |_: &str| {},
-        )
-        .expect("analysed");
+        let (e, note) = common::roving::estimate(inputs);
         assert_eq!(note.is_some(), shortened, "{f} Hz: {note:?}");
-        let (_, e) = estimated.expect("estimated");
         assert!(
             e.modes
                 .iter()
