@@ -5,8 +5,8 @@
 //! C, 40 dB, three noise draws each (seeds through `common::seed`), against a baseline of the
 //! intact rotor.
 //!
-//! Rule: a zone that holds none of the loose length is never called changed, and no zone
-//! is called to have gained (every truth here only loses); the zones that hold it may be
+//! Rule: a zone that holds none of the loose length is never called changed, nor the
+//! uniform factor on the moduli, and no zone is called to have gained (every truth here only loses); the zones that hold it may be
 //! called or not ("cannot tell" is a right answer). Zones are called by Holm's rule at 5 %
 //! family-wise, so an honest fit calls a wrong zone with P ≤ 0.05 per draw; 0 of 3 per case
 //! is asserted (P ≥ 0.86 for an honest one), the zones' ratios are printed.
@@ -29,7 +29,8 @@ fn exciter_pieces(dir: &Path, pieces: &[(f64, f64)]) -> PathBuf {
     p
 }
 
-/// Zones called changed (index, k_w ratio) in each of three draws of `truth`.
+/// Zones called changed (index, k_w ratio) in each of three draws of `truth`; with the
+/// uniform factor called changed, a zone `usize::MAX` at its ratio (no truth here has one).
 fn calls(truth_pieces: &[(f64, f64)], zones: usize) -> Vec<Vec<(usize, f64)>> {
     let dir = tempfile::tempdir().unwrap();
     let intact = common::repo("models/exciter.toml");
@@ -64,17 +65,26 @@ fn calls(truth_pieces: &[(f64, f64)], zones: usize) -> Vec<Vec<(usize, f64)>> {
                     )
                 })
                 .collect();
-            println!("draw {n}, --zones {zones}: {ratios:?}");
+            let l = &c["localisation"];
+            println!(
+                "draw {n}, --zones {zones}: {ratios:?}; offset grid disagrees at {}",
+                l["grid_disagreements"]
+            );
+            let g = &l["global"];
             (0..z.len())
                 .filter(|&i| z[i]["changed"] == true)
                 .map(|i| (i, z[i]["k_w_ratio"].as_f64().unwrap()))
+                .chain(
+                    (g["changed"] == true)
+                        .then(|| (usize::MAX, g["modulus_ratio"].as_f64().unwrap())),
+                )
                 .collect()
         })
         .collect()
 }
 
 #[test]
-#[ignore = "fails today (issue 28): zone 3 of 5 'gained 13 ± 3 %' in 1 of 3 draws; run with --ignored"]
+#[ignore = "fails (issue 28): zone 3 of 5 'gained 13 ± 3 %' in 1 of 3 draws; the grid offset by half a zone reads that stretch 0.99 ± 0.19 at A, B, C, too loose to contradict 1.13 ± 0.03 (grid_shift.rs); run with --ignored"]
 fn a_patch_straddling_two_zones_makes_no_neighbour_gain() {
     // Zones of 272.2 mm: the patch from 369.4 to 719.4 mm straddles the boundary of zones 1
     // and 2 (0-based) at 544.4 mm.
@@ -87,8 +97,11 @@ fn a_patch_straddling_two_zones_makes_no_neighbour_gain() {
     }
 }
 
+/// Session 12 put most of the loss in zone 1 of 3 (a third of the loose length, 0.798 ±
+/// 0.004; zone 0, two thirds, 0.916 ± 0.009) and the moduli at 99.00 ± 0.08 %; the grid
+/// offset by half a zone reads those stretches 0.85 and 0.86 ± 0.02 (z = +3.3, −3.0), so
+/// no zone and no uniform change is called ("cannot tell", the 0.45 m zone length stated).
 #[test]
-#[ignore = "fails today (issue 28): zone 1 of 3 (a third of the loose length) 0.798 ± 0.004, zone 0 (two thirds) 0.916 ± 0.009; run with --ignored"]
 fn a_truth_in_five_zones_located_in_three_puts_no_loss_where_there_was_none() {
     // Zone 1 of 5 (272.2 to 544.4 mm) at half: two thirds of it in zone 0 of 3 (to 453.7
     // mm), a third in zone 1; zone 2 of 3 holds none of it.

@@ -192,6 +192,9 @@ pub struct Localisation {
     /// Shapes below the data-quality gate (`quality.rs`): where any, no zone is called
     /// changed and the verdict says that the recordings cannot support it.
     pub quality_doubts: Vec<String>,
+    /// Called zones a grid offset by half a zone does not confirm (`grid_shift.rs`): not
+    /// called, the change not resolved at the zones' length.
+    pub grid_disagreements: Vec<super::grid_shift::GridDisagreement>,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -590,5 +593,6 @@ pub fn locate_with_progress(
         frequency_model_error: 0.0,
         frequencies_changed: false,
         quality_doubts: Vec::new(),
+        grid_disagreements: Vec::new(),
     })
 }

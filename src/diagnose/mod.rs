@@ -9,6 +9,7 @@
 mod adequacy;
 mod consistency;
 mod family;
+mod grid_shift;
 mod identifiability;
 mod locate;
 mod model_error;
@@ -20,6 +21,7 @@ mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
+pub use grid_shift::GridDisagreement;
 use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
 pub use locate::{
@@ -28,8 +30,8 @@ pub use locate::{
 };
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
-pub use parameters::PARAMETER_SE_LIMIT;
-use parameters::{parameter_changes, parameter_sentences, parameters_unexplained};
+pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
+use parameters::{mark_parameters, parameter_changes, parameter_sentences, parameters_unexplained};
 pub use proposal::{propose, PointProposal};
 pub use quality::{COHERENCE_LIMIT, MPC_LIMIT};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
@@ -80,6 +82,8 @@ pub struct ParameterChange {
     pub standard_error: f64,
     /// The ratio's standard error (both campaigns' errors combined).
     pub ratio_se: f64,
+    /// What the verdict says of it.
+    pub status: ParameterStatus,
 }
 
 /// A later campaign against the baseline.
@@ -317,6 +321,13 @@ fn compare(
             _ => unpaired.push(i + 1),
         }
     }
+    let parameters_unexplained = parameters_unexplained(base, r);
+    let mut parameters = parameter_changes(base, r);
+    mark_parameters(
+        &mut parameters,
+        parameters_unexplained.is_some(),
+        1.0 - o.confidence,
+    );
     Comparison {
         name: name_of(r, path),
         path: path.to_path_buf(),
@@ -324,8 +335,8 @@ fn compare(
         paired_by,
         shifts,
         unpaired,
-        parameters: parameter_changes(base, r),
-        parameters_unexplained: parameters_unexplained(base, r),
+        parameters,
+        parameters_unexplained,
         localisation: None,
         different_rotor: different_rotor(&base.rotor, &r.rotor)
             .unwrap_or_else(|e| Some(e.to_string())),
@@ -401,6 +412,15 @@ fn localise(
         family_level: 1.0 - o.confidence,
     };
     let mut l = locate_with_progress(&input, progress)?;
+    if let Some(d) = grid_shift::disagreements(&input, &l)? {
+        for g in &d {
+            l.zones[g.zone].changed = false;
+        }
+        // The uniform factor fitted beside zones that do not describe the change takes up
+        // part of it (the five-zone truth read in three: "moduli 99.00 ± 0.08 %").
+        l.global.changed &= d.is_empty();
+        l.grid_disagreements = d;
+    }
     l.left_out = left_out;
     l.frequency_model_error = model_error;
     l.frequencies_changed = kept.shifts.iter().any(|s| s.significant);
@@ -514,7 +534,7 @@ fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -
             continue;
         }
         v.push(shift_sentence(c, &level));
-        v.extend(parameter_sentences(c, 1.0 - confidence));
+        v.extend(parameter_sentences(c));
         if let Some(why) = &c.shapes_unused {
             v.push(format!("{}: {why}.", c.name));
         }

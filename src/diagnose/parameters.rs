@@ -25,6 +25,33 @@ use statrs::distribution::{ContinuousCDF, FisherSnedecor};
 /// the change: beyond it the data do not determine the parameter well enough to compare.
 pub const PARAMETER_SE_LIMIT: f64 = 0.1;
 
+/// What the verdict says of one identified parameter's change (`parameters.rs`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ParameterStatus {
+    /// Determined, and changed by Holm's rule at the family-wise level.
+    Changed,
+    /// Determined, and not significantly changed.
+    Unchanged,
+    /// Its relative standard error exceeds the limit: not compared.
+    Undetermined,
+    /// The later identification does not explain its data: every value is an artefact of
+    /// fitting a change of another kind.
+    Artefact,
+}
+
+impl ParameterStatus {
+    /// The word the parameter table prints.
+    pub fn word(self) -> &'static str {
+        match self {
+            Self::Changed => "changed",
+            Self::Unchanged => "unchanged",
+            Self::Undetermined => "undetermined",
+            Self::Artefact => "artefact",
+        }
+    }
+}
+
 /// Each parameter both campaigns identified, as a ratio with both standard errors combined.
 pub(super) fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Vec<ParameterChange> {
     let (Some(a), Some(b)) = (&base.identification, &r.identification) else {
@@ -44,6 +71,7 @@ pub(super) fn parameter_changes(base: &CampaignResult, r: &CampaignResult) -> Ve
                 ratio,
                 standard_error: q.standard_error,
                 ratio_se: ratio * rel,
+                status: ParameterStatus::Unchanged,
             })
         })
         .collect()
@@ -90,50 +118,79 @@ pub(super) fn parameters_unexplained(base: &CampaignResult, r: &CampaignResult) 
         let p = FisherSnedecor::new(nb, na).ok()?.sf(f);
         (p < ADEQUACY_LEVEL).then(|| {
             format!(
-                "the parameters' changes are not stated: the later test's identification explains its {what} worse than the baseline's does (residual scatter {:.3}{unit} against {:.3}{unit}, {:.2} and {:.2} times the measured uncertainty, F = {f:.1} for ({nb:.1}, {na:.1}) degrees of freedom, p = {p:.1e}), so the change is not of the identified parameters' kind and their values are an artefact of fitting it (a local change: --locate)",
-                scale * sb,
-                scale * sa,
+                "the parameters' changes are not stated: the later test's identification explains its {what} worse than the baseline's does (residual scatter {}{unit} against {}{unit}, {:.2} and {:.2} times each test's measured uncertainty of {}{unit} and {}{unit}, F = {f:.1} for ({nb:.1}, {na:.1}) degrees of freedom, p = {p:.1e}), so the change is not of the identified parameters' kind and their values are an artefact of fitting it (a local change: --locate)",
+                three_figures(scale * sb),
+                three_figures(scale * sa),
                 sb / ub,
-                sa / ua
+                sa / ua,
+                three_figures(scale * ub),
+                three_figures(scale * ua),
             )
         })
     })
 }
 
-/// A line per parameter whose change the data determine and Holm's rule at family-wise
-/// `alpha` calls significant; one naming those not determined; or the sentence saying why
-/// none is compared.
-pub(super) fn parameter_sentences(c: &Comparison, alpha: f64) -> Vec<String> {
+/// `x` to three significant figures in fixed notation: two scatters compared must show
+/// their difference (0.00213 against 0.00205, not 0.002 against 0.002).
+fn three_figures(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+/// Each parameter's status: an artefact where the later identification does not explain its
+/// data (`unexplained`), undetermined where its relative standard error exceeds
+/// [`PARAMETER_SE_LIMIT`], otherwise changed or unchanged by Holm's rule over the determined
+/// ones at family-wise `alpha`.
+pub(super) fn mark_parameters(p: &mut [ParameterChange], unexplained: bool, alpha: f64) {
+    let determined = |p: &ParameterChange| p.ratio_se <= PARAMETER_SE_LIMIT * p.ratio;
+    let pv: Vec<Option<f64>> = p
+        .iter()
+        .map(|p| determined(p).then(|| super::family::two_sided((p.ratio - 1.0) / p.ratio_se)))
+        .collect();
+    let changed = super::family::holm(&pv, alpha);
+    for (p, changed) in p.iter_mut().zip(changed) {
+        p.status = if unexplained {
+            ParameterStatus::Artefact
+        } else if !determined(p) {
+            ParameterStatus::Undetermined
+        } else if changed {
+            ParameterStatus::Changed
+        } else {
+            ParameterStatus::Unchanged
+        };
+    }
+}
+
+/// A line per parameter whose change the data determine and Holm's rule calls significant
+/// (the statuses of [`mark_parameters`]); one naming those not determined; or the sentence
+/// saying why none is compared.
+pub(super) fn parameter_sentences(c: &Comparison) -> Vec<String> {
     if let Some(why) = &c.parameters_unexplained {
         return (!c.parameters.is_empty())
             .then(|| format!("{}: {why}.", c.name))
             .into_iter()
             .collect();
     }
-    let determined = |p: &ParameterChange| p.ratio_se <= PARAMETER_SE_LIMIT * p.ratio;
-    let pv: Vec<Option<f64>> = c
-        .parameters
-        .iter()
-        .map(|p| determined(p).then(|| super::family::two_sided((p.ratio - 1.0) / p.ratio_se)))
-        .collect();
-    let changed = super::family::holm(&pv, alpha);
     let mut v = Vec::new();
     let mut loose = Vec::new();
-    for (p, changed) in c.parameters.iter().zip(changed) {
-        if !determined(p) {
-            loose.push(format!(
+    for p in &c.parameters {
+        match p.status {
+            ParameterStatus::Undetermined => loose.push(format!(
                 "{} (± {:.0} %)",
                 p.path,
                 100.0 * p.ratio_se / p.ratio
-            ));
-        } else if changed {
-            v.push(format!(
+            )),
+            ParameterStatus::Changed => v.push(format!(
                 "{}: {} is {:.0} ± {:.0} % of the baseline's.",
                 c.name,
                 p.path,
                 100.0 * p.ratio,
                 100.0 * p.ratio_se
-            ));
+            )),
+            ParameterStatus::Unchanged | ParameterStatus::Artefact => {}
         }
     }
     if !loose.is_empty() {
@@ -145,4 +202,18 @@ pub(super) fn parameter_sentences(c: &Comparison, alpha: f64) -> Vec<String> {
         ));
     }
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::three_figures;
+
+    #[test]
+    fn scatters_are_printed_to_three_significant_figures() {
+        assert_eq!(three_figures(0.0021349), "0.00213");
+        assert_eq!(three_figures(0.0020), "0.00200");
+        assert_eq!(three_figures(1.2345), "1.23");
+        assert_eq!(three_figures(123.45), "123");
+        assert_eq!(three_figures(0.0), "0");
+    }
 }

@@ -47,6 +47,12 @@ fn zone_sentence(name: &str, n: usize, z: &ZoneChange) -> String {
 /// Where no zone is called changed: that none changed where the zones' errors could have
 /// shown it, or that the change the frequencies show cannot be placed (`cannot tell`).
 fn none_changed(name: &str, l: &Localisation) -> String {
+    if !l.grid_disagreements.is_empty() {
+        return format!(
+            "{name}: cannot tell which contact zone changed: the zones' calls depend on where their boundaries fall (above), so the data do not resolve the change at the zones' length of {:.2} m.",
+            zone_length(l)
+        );
+    }
     if l.frequencies_changed && !l.global.changed {
         let rel: Vec<f64> = l
             .zones
@@ -71,6 +77,37 @@ fn none_changed(name: &str, l: &Localisation) -> String {
             family(l)
         )
     }
+}
+
+/// The zones' length, m.
+fn zone_length(l: &Localisation) -> f64 {
+    l.zones.first().map_or(f64::NAN, |z| z.to_m - z.from_m)
+}
+
+/// The sentence on called zones a grid offset by half a zone does not confirm.
+fn grid_sentence(name: &str, l: &Localisation) -> Option<String> {
+    let d = &l.grid_disagreements;
+    (!d.is_empty()).then(|| {
+        let each: Vec<String> = d
+            .iter()
+            .map(|g| {
+                format!(
+                    "zone {} reads {:.2} ± {:.2} here and {:.2} ± {:.2} on the offset zones (z = {:+.1})",
+                    ordinal(g.zone),
+                    g.ratio,
+                    g.ratio_se,
+                    g.offset_ratio,
+                    g.offset_ratio_se,
+                    g.z
+                )
+            })
+            .collect();
+        format!(
+            "{name}: no zone is called where, fitted again on zones offset by half a zone, the same stretch of contact reads otherwise beyond Bonferroni's level ({}): the change does not follow these zones' boundaries, and how it divides between neighbouring zones (and the uniform factor fitted beside them) is the grid's, not the data's (resolution no finer than the zones' {:.2} m; --zones with other counts would tell).",
+            each.join("; "),
+            zone_length(l)
+        )
+    })
 }
 
 /// The family-wise rule the calls were made by, for the sentences.
@@ -131,6 +168,7 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
                 .filter(|z| z.changed)
                 .map(|z| zone_sentence(name, n, z)),
         );
+        v.extend(grid_sentence(name, l));
         if !l.quality_doubts.is_empty() {
             v.push(cannot_tell(name, l));
         } else if !l.zones.iter().any(|z| z.changed) {

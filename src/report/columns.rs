@@ -70,6 +70,7 @@ const NAMES: &[(&str, &str, Option<&str>)] = &[
     ("baseline", "baseline value", None),
     ("ratio", "ratio", Some("–")),
     ("ratio_se", "ratio's standard error", Some("–")),
+    ("verdict", "verdict", None),
     ("angle_deg", "angle", Some("°")),
     ("chi2", "χ²", Some("–")),
     ("p_value", "p-value", Some("–")),

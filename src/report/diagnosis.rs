@@ -5,7 +5,7 @@ use super::campaign::ReportError;
 use super::plot;
 use super::{Format, Table};
 use crate::campaign::CampaignResult;
-use crate::diagnose::{Comparison, Diagnosis};
+use crate::diagnose::{Comparison, Diagnosis, ParameterStatus};
 use std::path::Path;
 
 /// The shifts of one comparison.
@@ -47,15 +47,24 @@ pub fn parameters_table(c: &Comparison) -> Table {
         "value",
         "ratio",
         "ratio_se",
+        "verdict",
     ]);
     for p in &c.parameters {
+        // A ratio the verdict does not state (undetermined, or an artefact of fitting a
+        // change of another kind) is not printed as if it were a measurement.
+        let stated = matches!(
+            p.status,
+            ParameterStatus::Changed | ParameterStatus::Unchanged
+        );
+        let shown = |x: f64| if stated { format!("{x:.3}") } else { "–".into() };
         t.push(vec![
             p.path.clone(),
             super::columns::parameter_unit(&p.path).into(),
             format!("{:.4e}", p.baseline),
             format!("{:.4e}", p.value),
-            format!("{:.3}", p.ratio),
-            format!("{:.3}", p.ratio_se),
+            shown(p.ratio),
+            shown(p.ratio_se),
+            p.status.word().into(),
         ]);
     }
     t

@@ -1,0 +1,134 @@
+//! Whether a localisation's calls are the rotor's or the zone grid's: the same data fitted
+//! again on zones offset by half a zone, and each called zone's factor compared with what
+//! the offset grid says of the same stretch of contact.
+//!
+//! N equal zones describe a change only where it follows their boundaries. A loose patch
+//! that straddles a boundary, or a truth in finer zones, is fitted by the nearest N-zone
+//! profile in the data's metric, which may give a neighbour a gain it never had or put most
+//! of a loss in the zone that holds least of it, at standard errors that cover the noise but
+//! not this bias (the χ² need not see it: the profile explains the data, only not where it
+//! says). The offset grid (a half zone at each end, N − 1 whole ones between, its inner
+//! boundaries at the N zones' midpoints) has its boundaries where the first has its middles,
+//! so a call that depends on where the boundaries fall comes out differently on it. The
+//! offset grid's value of zone i is the mean of its two halves' factors (the stiffness per
+//! metre averaged over the zone, to first order the equivalent uniform one), its standard
+//! error theirs combined as if independent; a called zone whose factor differs from it by
+//! more than Bonferroni's two-sided level over the called zones (at the localisation's
+//! family-wise rate) is not called: the data do not resolve the change at the zones' length.
+//! A zone the offset grid confirms stays called. The offset fit runs only where a zone is
+//! called.
+
+use super::locate::{locate, Localisation, LocateInput, ZoneChange};
+use crate::model::{ContactSpec, ContactZoneSpec, ModelError, RotorSpec};
+
+/// A called zone the offset grid does not confirm.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct GridDisagreement {
+    /// 0-based zone of the localisation's grid.
+    pub zone: usize,
+    /// Its factor (k_w, or with `separate` the spring that disagrees more).
+    pub ratio: f64,
+    /// Its standard error.
+    pub ratio_se: f64,
+    /// The offset grid's factor over the same stretch.
+    pub offset_ratio: f64,
+    /// Its standard error.
+    pub offset_ratio_se: f64,
+    /// The difference over the two combined.
+    pub z: f64,
+}
+
+/// The model with the sleeve's contact in N + 1 zones offset by half a zone (the module's
+/// doc), where the contact is N equal zones of one law; `None` otherwise (zones of their own
+/// springs or lengths: no offset grid of the same law exists).
+fn offset_model(model: &RotorSpec, sleeve: &str, zones: usize) -> Option<RotorSpec> {
+    let mut m = model.clone();
+    let s = m.sleeves.iter_mut().find(|s| s.name == sleeve)?;
+    let length: f64 = s.sections.iter().map(|x| x.length).sum();
+    let z = s.contact.zones(length);
+    let (l, kw, kt) = *z.first()?;
+    let same = z.len() == zones
+        && z.iter()
+            .all(|&(a, b, c)| (a - l).abs() <= 1e-9 * l && b == kw && c == kt);
+    if !same || zones < 2 {
+        return None;
+    }
+    let zone = |length: f64| ContactZoneSpec {
+        length,
+        k_w: kw,
+        k_theta: kt,
+    };
+    let mut v = vec![zone(l / 2.0)];
+    v.extend((1..zones).map(|_| zone(l)));
+    v.push(zone(l / 2.0));
+    s.contact = ContactSpec::Zones(v);
+    Some(m)
+}
+
+/// (ratio, se) of the offset grid over main zone `i` for k_w (`theta` false) or k_θ.
+fn offset_value(offset: &[ZoneChange], i: usize, theta: bool) -> Option<(f64, f64)> {
+    let (a, b) = (offset.get(i)?, offset.get(i + 1)?);
+    let v = |z: &ZoneChange| {
+        if theta {
+            (z.k_theta_ratio, z.k_theta_ratio_se)
+        } else {
+            (z.k_w_ratio, z.k_w_ratio_se)
+        }
+    };
+    let ((ra, sa), (rb, sb)) = (v(a), v(b));
+    Some(((ra + rb) / 2.0, (sa * sa + sb * sb).sqrt() / 2.0))
+}
+
+/// The called zones of `l` (fitted to `inp`) that the offset grid does not confirm, and
+/// whether the offset grid could be fitted at all (`None`: a contact of zones of their own,
+/// or nothing called).
+///
+/// # Errors
+/// [`ModelError`] when the offset model cannot be solved.
+pub(super) fn disagreements(
+    inp: &LocateInput,
+    l: &Localisation,
+) -> Result<Option<Vec<GridDisagreement>>, ModelError> {
+    let called: Vec<&ZoneChange> = l.zones.iter().filter(|z| z.changed).collect();
+    if called.is_empty() {
+        return Ok(None);
+    }
+    let Some(model) = offset_model(inp.model, inp.sleeve, inp.zones) else {
+        return Ok(None);
+    };
+    let offset_inp = LocateInput {
+        model: &model,
+        zones: inp.zones + 1,
+        ..inp.clone()
+    };
+    let offset = locate(&offset_inp)?;
+    let level = inp.family_level / called.len() as f64;
+    let mut out = Vec::new();
+    for z in called {
+        let springs: &[bool] = if inp.separate { &[false, true] } else { &[false] };
+        let worst = springs
+            .iter()
+            .filter_map(|&theta| {
+                let (r, se) = if theta {
+                    (z.k_theta_ratio, z.k_theta_ratio_se)
+                } else {
+                    (z.k_w_ratio, z.k_w_ratio_se)
+                };
+                let (o, ose) = offset_value(&offset.zones, z.zone, theta)?;
+                let d = (r - o) / (se * se + ose * ose).sqrt().max(1e-300);
+                Some(GridDisagreement {
+                    zone: z.zone,
+                    ratio: r,
+                    ratio_se: se,
+                    offset_ratio: o,
+                    offset_ratio_se: ose,
+                    z: d,
+                })
+            })
+            .max_by(|a, b| a.z.abs().total_cmp(&b.z.abs()));
+        if let Some(w) = worst.filter(|w| super::family::two_sided(w.z) < level) {
+            out.push(w);
+        }
+    }
+    Ok(Some(out))
+}
