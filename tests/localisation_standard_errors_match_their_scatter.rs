@@ -109,13 +109,25 @@ fn scatter_over_se(sigma_f: f64, sigma_s: f64, seed: u64) -> (f64, f64, usize) {
             .filter(|z| z.separable)
             .map(|z| (z.k_w_ratio.ln() - truth[z.zone].ln()) / (z.k_w_ratio_se / z.k_w_ratio))
             .collect();
-        ratios.push(l.global.modulus_ratio.ln() / (l.global.modulus_ratio_se / l.global.modulus_ratio));
+        ratios.push(
+            l.global.modulus_ratio.ln() / (l.global.modulus_ratio_se / l.global.modulus_ratio),
+        );
         let zs: Vec<String> = l
             .zones
             .iter()
-            .map(|z| format!("{:.3}±{:.3}{}", z.k_w_ratio, z.k_w_ratio_se, if z.separable { "" } else { "?" }))
+            .map(|z| {
+                format!(
+                    "{:.3}±{:.3}{}",
+                    z.k_w_ratio,
+                    z.k_w_ratio_se,
+                    if z.separable { "" } else { "?" }
+                )
+            })
             .collect();
-        println!("σ_f {sigma_f}, σ_s {sigma_s}: {zs:?}, E × {:.4} ± {:.4}", l.global.modulus_ratio, l.global.modulus_ratio_se);
+        println!(
+            "σ_f {sigma_f}, σ_s {sigma_s}: {zs:?}, E × {:.4} ± {:.4}",
+            l.global.modulus_ratio, l.global.modulus_ratio_se
+        );
         for r in ratios {
             sum += r * r;
             count += 1;

@@ -15,8 +15,10 @@
 //! error theirs combined as if independent; a called zone whose factor differs from it by
 //! more than Bonferroni's two-sided level over the called zones (at the localisation's
 //! family-wise rate) is not called: the data do not resolve the change at the zones' length.
-//! A zone the offset grid confirms stays called. The offset fit runs only where a zone is
-//! called.
+//! A zone the offset grid confirms stays called. The uniform factor on the moduli is
+//! compared the same way (the shipped loosened pair read in four zones, its loose zone cut
+//! in two, called "every modulus 100.59 ± 0.13 %"). The offset fit runs only where a zone or
+//! the uniform factor is called.
 
 use super::locate::{locate, Localisation, LocateInput, ZoneChange};
 use crate::model::{ContactSpec, ContactZoneSpec, ModelError, RotorSpec};
@@ -24,8 +26,8 @@ use crate::model::{ContactSpec, ContactZoneSpec, ModelError, RotorSpec};
 /// A called zone the offset grid does not confirm.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct GridDisagreement {
-    /// 0-based zone of the localisation's grid.
-    pub zone: usize,
+    /// 0-based zone of the localisation's grid; `None`: the uniform factor on the moduli.
+    pub zone: Option<usize>,
     /// Its factor (k_w, or with `separate` the spring that disagrees more).
     pub ratio: f64,
     /// Its standard error.
@@ -85,12 +87,12 @@ fn offset_value(offset: &[ZoneChange], i: usize, theta: bool) -> Option<(f64, f6
 ///
 /// # Errors
 /// [`ModelError`] when the offset model cannot be solved.
-pub(super) fn disagreements(
+fn disagreements(
     inp: &LocateInput,
     l: &Localisation,
 ) -> Result<Option<Vec<GridDisagreement>>, ModelError> {
     let called: Vec<&ZoneChange> = l.zones.iter().filter(|z| z.changed).collect();
-    if called.is_empty() {
+    if called.is_empty() && !l.global.changed {
         return Ok(None);
     }
     let Some(model) = offset_model(inp.model, inp.sleeve, inp.zones) else {
@@ -102,10 +104,29 @@ pub(super) fn disagreements(
         ..inp.clone()
     };
     let offset = locate(&offset_inp)?;
-    let level = inp.family_level / called.len() as f64;
+    let level = inp.family_level / (called.len() + usize::from(l.global.changed)) as f64;
     let mut out = Vec::new();
+    let (g, o) = (&l.global, &offset.global);
+    let d = (g.modulus_ratio - o.modulus_ratio)
+        / (g.modulus_ratio_se.powi(2) + o.modulus_ratio_se.powi(2))
+            .sqrt()
+            .max(1e-300);
+    if g.changed && super::family::two_sided(d) < level {
+        out.push(GridDisagreement {
+            zone: None,
+            ratio: g.modulus_ratio,
+            ratio_se: g.modulus_ratio_se,
+            offset_ratio: o.modulus_ratio,
+            offset_ratio_se: o.modulus_ratio_se,
+            z: d,
+        });
+    }
     for z in called {
-        let springs: &[bool] = if inp.separate { &[false, true] } else { &[false] };
+        let springs: &[bool] = if inp.separate {
+            &[false, true]
+        } else {
+            &[false]
+        };
         let worst = springs
             .iter()
             .filter_map(|&theta| {
@@ -117,7 +138,7 @@ pub(super) fn disagreements(
                 let (o, ose) = offset_value(&offset.zones, z.zone, theta)?;
                 let d = (r - o) / (se * se + ose * ose).sqrt().max(1e-300);
                 Some(GridDisagreement {
-                    zone: z.zone,
+                    zone: Some(z.zone),
                     ratio: r,
                     ratio_se: se,
                     offset_ratio: o,
@@ -131,4 +152,77 @@ pub(super) fn disagreements(
         }
     }
     Ok(Some(out))
+}
+
+/// Withdraws the calls of `l` that the offset grid does not confirm (the module's doc) and
+/// records them in `l.grid_disagreements`.
+///
+/// # Errors
+/// As [`disagreements`].
+pub(super) fn withdraw_unconfirmed(
+    inp: &LocateInput,
+    l: &mut Localisation,
+) -> Result<(), ModelError> {
+    let Some(d) = disagreements(inp, l)? else {
+        return Ok(());
+    };
+    for g in &d {
+        if let Some(z) = g.zone {
+            l.zones[z].changed = false;
+        }
+    }
+    // The uniform factor fitted beside zones that do not describe the change takes up part
+    // of it (the five-zone truth read in three: "moduli 99.00 ± 0.08 %").
+    l.global.changed &= d.is_empty();
+    l.grid_disagreements = d;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::offset_model;
+    use crate::model::RotorSpec;
+
+    #[test]
+    fn the_offset_grid_has_half_zones_at_the_ends_and_the_same_springs_and_length() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/exciter.toml");
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut s = RotorSpec::from_toml_str(&text, path).unwrap();
+        s.split_contact("armature", 5).unwrap();
+        let o = offset_model(&s, "armature", 5).unwrap();
+        let sleeve = |m: &RotorSpec| {
+            m.sleeves
+                .iter()
+                .find(|s| s.name == "armature")
+                .cloned()
+                .unwrap()
+        };
+        let length: f64 = sleeve(&s).sections.iter().map(|x| x.length).sum();
+        let a = sleeve(&s).contact.zones(length);
+        let b = sleeve(&o).contact.zones(length);
+        assert_eq!(b.len(), 6);
+        let l = a[0].0;
+        let lengths: Vec<f64> = b.iter().map(|z| z.0 / l).collect();
+        assert_eq!(lengths, vec![0.5, 1.0, 1.0, 1.0, 1.0, 0.5]);
+        assert!(b.iter().all(|z| z.1 == a[0].1 && z.2 == a[0].2));
+        // The same rotor: its frequencies agree.
+        let f = |m: &RotorSpec| {
+            let r = m.build().unwrap();
+            crate::model::ExactSolver::new(&r)
+                .natural_frequencies(crate::model::SearchLimit::Count {
+                    count: 5,
+                    fmax_hz: None,
+                })
+                .unwrap()
+                .frequencies_hz
+        };
+        for (x, y) in f(&s).iter().zip(f(&o)) {
+            assert!((x / y - 1.0).abs() < 1e-9, "{x} vs {y}");
+        }
+        // Zones of their own springs have no offset grid of the same law.
+        let mut z = o.clone();
+        assert!(offset_model(&z, "armature", 6).is_none());
+        z.set_number("sleeves.armature.contact.1.k_w", 1.0).unwrap();
+        assert!(offset_model(&z, "armature", 6).is_none());
+    }
 }

@@ -21,17 +21,17 @@ mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
-pub use grid_shift::GridDisagreement;
 use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
+pub use grid_shift::GridDisagreement;
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
     FALLBACK_SHAPE_NOISE, SEPARABLE_SE, SHAPE_REPEATABILITY,
 };
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
-pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
 use parameters::{mark_parameters, parameter_changes, parameter_sentences, parameters_unexplained};
+pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
 pub use proposal::{propose, PointProposal};
 pub use quality::{COHERENCE_LIMIT, MPC_LIMIT};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
@@ -412,15 +412,7 @@ fn localise(
         family_level: 1.0 - o.confidence,
     };
     let mut l = locate_with_progress(&input, progress)?;
-    if let Some(d) = grid_shift::disagreements(&input, &l)? {
-        for g in &d {
-            l.zones[g.zone].changed = false;
-        }
-        // The uniform factor fitted beside zones that do not describe the change takes up
-        // part of it (the five-zone truth read in three: "moduli 99.00 ± 0.08 %").
-        l.global.changed &= d.is_empty();
-        l.grid_disagreements = d;
-    }
+    grid_shift::withdraw_unconfirmed(&input, &mut l)?;
     l.left_out = left_out;
     l.frequency_model_error = model_error;
     l.frequencies_changed = kept.shifts.iter().any(|s| s.significant);

@@ -92,8 +92,8 @@ fn grid_sentence(name: &str, l: &Localisation) -> Option<String> {
             .iter()
             .map(|g| {
                 format!(
-                    "zone {} reads {:.2} ± {:.2} here and {:.2} ± {:.2} on the offset zones (z = {:+.1})",
-                    ordinal(g.zone),
+                    "{} reads {:.4} ± {:.4} here and {:.4} ± {:.4} on the offset zones (z = {:+.1})",
+                    g.zone.map_or("the uniform factor on the moduli".into(), |z| format!("zone {}", ordinal(z))),
                     g.ratio,
                     g.ratio_se,
                     g.offset_ratio,

@@ -56,7 +56,13 @@ pub fn parameters_table(c: &Comparison) -> Table {
             p.status,
             ParameterStatus::Changed | ParameterStatus::Unchanged
         );
-        let shown = |x: f64| if stated { format!("{x:.3}") } else { "–".into() };
+        let shown = |x: f64| {
+            if stated {
+                format!("{x:.3}")
+            } else {
+                "–".into()
+            }
+        };
         t.push(vec![
             p.path.clone(),
             super::columns::parameter_unit(&p.path).into(),
