@@ -131,4 +131,14 @@ fn another_rotor_is_refused_and_renamed_points_are_said_to_leave_the_shapes_unus
     let after = campaign(&dir.path().join("renamed"), &loose, &intact, renamed, 30);
     let verdict = diagnose(&base, &after, &[])["verdict"].to_string();
     assert!(verdict.contains("the shapes were not used"), "{verdict}");
+    // One point renamed: the shapes are compared at the two shared, and the verdict names
+    // the points left out.
+    let one = &[("A", 0.02), ("B", 1.57), ("Z", 3.12)];
+    let after = campaign(&dir.path().join("one-renamed"), &loose, &intact, one, 40);
+    let verdict = diagnose(&base, &after, &[])["verdict"].to_string();
+    assert!(
+        verdict.contains("compared at the 2 point(s)")
+            && verdict.contains("the baseline's C, this one's Z"),
+        "{verdict}"
+    );
 }

@@ -67,24 +67,58 @@ pub fn different_rotor(
     Ok(None)
 }
 
+/// Each campaign's shape points that the other lacks (by name and position), and the count
+/// shared; `None` where either measured no shapes.
+fn unshared(
+    base: &crate::campaign::CampaignResult,
+    r: &crate::campaign::CampaignResult,
+) -> Option<(Vec<String>, Vec<String>, usize)> {
+    let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
+    let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
+    let missing =
+        |p: &crate::campaign::MeasuredShapes, q: &crate::campaign::MeasuredShapes| -> Vec<String> {
+            p.points
+                .iter()
+                .zip(&p.locations)
+                .filter(|(n, x)| {
+                    !q.points
+                        .iter()
+                        .zip(&q.locations)
+                        .any(|(m, y)| m == *n && y == *x)
+                })
+                .map(|(n, _)| n.clone())
+                .collect()
+        };
+    let (ma, mb) = (missing(a, b), missing(b, a));
+    let shared = a.points.len() - ma.len();
+    Some((ma, mb, shared))
+}
+
+/// Where the shapes were compared at some of the points only: which each campaign has that
+/// the other lacks (a point renamed or moved), if any.
+pub(super) fn shapes_partly_shared(
+    base: &crate::campaign::CampaignResult,
+    r: &crate::campaign::CampaignResult,
+) -> Option<String> {
+    let (ma, mb, shared) = unshared(base, r)?;
+    (shared >= 2 && !(ma.is_empty() && mb.is_empty())).then(|| {
+        let none = || "none".to_string();
+        format!(
+            "the shapes were compared at the {shared} point(s) both campaigns have by name and position only; not shared: the baseline's {}, this one's {}",
+            if ma.is_empty() { none() } else { ma.join(", ") },
+            if mb.is_empty() { none() } else { mb.join(", ") }
+        )
+    })
+}
+
 /// Why the shapes of two campaigns that both measured some cannot be compared, if so.
 pub(super) fn shapes_unused(
     base: &crate::campaign::CampaignResult,
     r: &crate::campaign::CampaignResult,
 ) -> Option<String> {
+    let (_, _, shared) = unshared(base, r)?;
     let a = base.modal.as_ref()?.shapes.as_ref().ok()?;
     let b = r.modal.as_ref()?.shapes.as_ref().ok()?;
-    let shared = a
-        .points
-        .iter()
-        .zip(&a.locations)
-        .filter(|(n, x)| {
-            b.points
-                .iter()
-                .zip(&b.locations)
-                .any(|(m, y)| m == *n && y == *x)
-        })
-        .count();
     (shared < 2).then(|| {
         format!(
             "the shapes were not used: the campaigns share {shared} point(s) by name and position (the baseline's {}; this one's {}), two are needed",

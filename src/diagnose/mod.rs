@@ -21,8 +21,8 @@ mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
-use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
+use consistency::{shapes_partly_shared, shapes_unused};
 pub use grid_shift::GridDisagreement;
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
@@ -115,6 +115,8 @@ pub struct Comparison {
     /// Why the shapes could not be compared although both campaigns measured some (no two
     /// points shared by name and position), if so.
     pub shapes_unused: Option<String>,
+    /// The points the shapes were compared at where some of either campaign's are not shared.
+    pub shapes_partly_shared: Option<String>,
 }
 
 /// How campaigns are compared.
@@ -341,6 +343,7 @@ fn compare(
         different_rotor: different_rotor(&base.rotor, &r.rotor)
             .unwrap_or_else(|e| Some(e.to_string())),
         shapes_unused: shapes_unused(base, r),
+        shapes_partly_shared: shapes_partly_shared(base, r),
     }
 }
 
@@ -527,7 +530,7 @@ fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -
         }
         v.push(shift_sentence(c, &level));
         v.extend(parameter_sentences(c));
-        if let Some(why) = &c.shapes_unused {
+        if let Some(why) = c.shapes_unused.as_ref().or(c.shapes_partly_shared.as_ref()) {
             v.push(format!("{}: {why}.", c.name));
         }
         if let Some(l) = &c.localisation {
