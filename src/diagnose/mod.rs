@@ -9,6 +9,7 @@
 mod adequacy;
 mod consistency;
 mod family;
+mod grid_shift;
 mod identifiability;
 mod locate;
 mod model_error;
@@ -20,16 +21,17 @@ mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
-use consistency::shapes_unused;
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
+use consistency::{shapes_partly_shared, shapes_unused};
+pub use grid_shift::GridDisagreement;
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
     FALLBACK_SHAPE_NOISE, SEPARABLE_SE, SHAPE_REPEATABILITY,
 };
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
-pub use parameters::PARAMETER_SE_LIMIT;
-use parameters::{parameter_changes, parameter_sentences, parameters_unexplained};
+use parameters::{mark_parameters, parameter_changes, parameter_sentences, parameters_unexplained};
+pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
 pub use proposal::{propose, PointProposal};
 pub use quality::{COHERENCE_LIMIT, MPC_LIMIT};
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
@@ -80,6 +82,8 @@ pub struct ParameterChange {
     pub standard_error: f64,
     /// The ratio's standard error (both campaigns' errors combined).
     pub ratio_se: f64,
+    /// What the verdict says of it.
+    pub status: ParameterStatus,
 }
 
 /// A later campaign against the baseline.
@@ -111,6 +115,8 @@ pub struct Comparison {
     /// Why the shapes could not be compared although both campaigns measured some (no two
     /// points shared by name and position), if so.
     pub shapes_unused: Option<String>,
+    /// The points the shapes were compared at where some of either campaign's are not shared.
+    pub shapes_partly_shared: Option<String>,
 }
 
 /// How campaigns are compared.
@@ -317,6 +323,13 @@ fn compare(
             _ => unpaired.push(i + 1),
         }
     }
+    let parameters_unexplained = parameters_unexplained(base, r);
+    let mut parameters = parameter_changes(base, r);
+    mark_parameters(
+        &mut parameters,
+        parameters_unexplained.is_some(),
+        1.0 - o.confidence,
+    );
     Comparison {
         name: name_of(r, path),
         path: path.to_path_buf(),
@@ -324,12 +337,13 @@ fn compare(
         paired_by,
         shifts,
         unpaired,
-        parameters: parameter_changes(base, r),
-        parameters_unexplained: parameters_unexplained(base, r),
+        parameters,
+        parameters_unexplained,
         localisation: None,
         different_rotor: different_rotor(&base.rotor, &r.rotor)
             .unwrap_or_else(|e| Some(e.to_string())),
         shapes_unused: shapes_unused(base, r),
+        shapes_partly_shared: shapes_partly_shared(base, r),
     }
 }
 
@@ -401,6 +415,7 @@ fn localise(
         family_level: 1.0 - o.confidence,
     };
     let mut l = locate_with_progress(&input, progress)?;
+    grid_shift::withdraw_unconfirmed(&input, &mut l)?;
     l.left_out = left_out;
     l.frequency_model_error = model_error;
     l.frequencies_changed = kept.shifts.iter().any(|s| s.significant);
@@ -514,8 +529,8 @@ fn verdict(comparisons: &[Comparison], trends: &[AngleTrend], confidence: f64) -
             continue;
         }
         v.push(shift_sentence(c, &level));
-        v.extend(parameter_sentences(c, 1.0 - confidence));
-        if let Some(why) = &c.shapes_unused {
+        v.extend(parameter_sentences(c));
+        if let Some(why) = c.shapes_unused.as_ref().or(c.shapes_partly_shared.as_ref()) {
             v.push(format!("{}: {why}.", c.name));
         }
         if let Some(l) = &c.localisation {
