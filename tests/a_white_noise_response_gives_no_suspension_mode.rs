@@ -24,7 +24,7 @@ fn white_noise_on_a_hammer_test_is_not_a_suspension_mode() {
         for n in 0..10 {
             let seed = common::seed(400 + n);
             let inputs = recordings_at(MODES, &[(2560.0, 4.0); 3], 1, db, seed, &|_, _| 0.0);
-            let (e, _) = common::roving::estimate(inputs);
+            let e = common::roving::estimate(inputs);
             // At 20 dB one hit does not always give the 80 Hz mode (issue 27's 20 dB rows):
             // the modes are asked at 30 dB only.
             for (f, ..) in MODES.iter().filter(|_| db >= 30.0) {

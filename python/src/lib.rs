@@ -15,7 +15,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
 use rotormodal::identify::{identify as fit, IdentifyOptions, Objective, Pairing, Parameter};
-use rotormodal::modal::analyze_inputs;
+use rotormodal::modal::{analyze_inputs, estimate_files};
 use rotormodal::model::campbell::{campbell as campbell_diagram, CampbellOptions, RAD_S_PER_RPM};
 use rotormodal::model::fe::{fe_natural_frequencies, FeOptions};
 use rotormodal::model::{ExactSolver, Rotor as RustRotor, RotorPoint, RotorSpec, SearchLimit};
@@ -731,18 +731,14 @@ fn analyze_test(
     o: &ReadOptions,
     chain: &ChainOptions,
 ) -> PyResult<Vec<FileResult>> {
-    analyze_inputs(inputs(sources, o)?, chain).map_err(err)
-}
-
-/// The sources read (paths) or taken as they are (recordings).
-fn inputs(sources: Vec<Source>, o: &ReadOptions) -> PyResult<Vec<(PathBuf, Input)>> {
-    sources
+    let inputs = sources
         .into_iter()
         .map(|s| match s {
             Source::Path(p) => Ok((p.clone(), read(&p, o).map_err(err)?)),
             Source::Recording(r) => Ok((PathBuf::from(&r.source), Input::Time(r))),
         })
-        .collect()
+        .collect::<PyResult<Vec<_>>>()?;
+    analyze_inputs(inputs, chain).map_err(err)
 }
 
 fn analyze(
@@ -796,29 +792,22 @@ fn peaks<'py>(
     let chain = chain_options(fmin, fmax, min_prominence, min_height, &signal)?;
     let items = sources(recordings, sample_rate, &o)?;
     let text = crate::fork::detach(py, || -> PyResult<String> {
-        let (files, estimated) = if lscf {
-            // As the command line: one record for all, shortened where every mode found
-            // rang out within a small part of it.
-            let (files, estimated, _) = rotormodal::modal::ringdown::estimate_inputs(
-                inputs(items, &o)?,
-                &chain,
-                (fmin, fmax),
-                count,
-                &mut |_: &str| {},
-            )
-            .map_err(err)?;
-            (files, Some(estimated))
+        let files = if lscf {
+            analyze_test(items, &o, &chain)?
         } else {
-            (analyze(items, &o, &chain)?, None)
+            analyze(items, &o, &chain)?
         };
         let combined = combine_files(&files, count);
-        let estimate = match estimated {
-            Some(Ok((_, e))) => Some(e),
-            // As the command line: a test the estimator cannot take gets the peak
-            // picker's modes (the dict says so: no `lscf`, no "method").
-            Some(Err(e)) if e.is_input_error() => None,
-            Some(Err(e)) => return Err(err(e)),
-            None => None,
+        let estimate = if lscf {
+            match estimate_files(&files, fmin, fmax, count) {
+                Ok((_, e)) => Some(e),
+                // As the command line: a test the estimator cannot take gets the peak
+                // picker's modes (the dict says so: no `lscf`, no "method").
+                Err(e) if e.is_input_error() => None,
+                Err(e) => return Err(err(e)),
+            }
+        } else {
+            None
         };
         report::peaks::render_with(&files, &combined, estimate.as_ref(), Format::Json)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))

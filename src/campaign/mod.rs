@@ -323,38 +323,8 @@ pub fn measure_with_progress(
     let rotor = rotor_with_points(&spec, &rotor_path, campaign)?;
     let mut warnings = Vec::new();
     let mut stage = |m: &str| progress.stage(m);
-    let (mut outcomes, record_s) =
-        recordings::analyze_recordings(&spec, dir, keep_going, None, &mut warnings, &mut stage)?;
-    let points = spec.rotor_points();
-    let mut modal = match spec.signal.method {
-        EstimationMethod::Lscf => {
-            progress.stage("modal estimation: poles, stabilization, shapes at the points");
-            modal::estimate_step(&outcomes, &points, &spec.signal, &mut warnings, progress)
-        }
-        EstimationMethod::Peak => None,
-    };
-    // Where every mode found rang out within a small part of the records, the rest of them
-    // is noise: the recordings are analysed again on the record the modes need.
-    let needed = modal.as_ref().zip(record_s).and_then(|(m, record)| {
-        crate::modal::ringdown::record_the_modes_need_s(&m.estimate, record).map(|n| (record, n))
-    });
-    if let Some((record, needed)) = needed {
-        let mut again = Vec::new();
-        let mut stage = |m: &str| progress.stage(m);
-        let (short, _) = recordings::analyze_recordings(
-            &spec,
-            dir,
-            keep_going,
-            Some(needed),
-            &mut again,
-            &mut stage,
-        )?;
-        progress.stage("modal estimation on the shortened records");
-        if let Some(m) = modal::estimate_step(&short, &points, &spec.signal, &mut again, progress) {
-            again.push(crate::modal::ringdown::shortened_note(record, needed));
-            (outcomes, modal, warnings) = (short, Some(m), again);
-        }
-    }
+    let outcomes =
+        recordings::analyze_recordings(&spec, dir, keep_going, &mut warnings, &mut stage)?;
     let good: Vec<FileResult> = outcomes
         .iter()
         .filter_map(|o| o.result.as_ref().ok().cloned())
@@ -366,6 +336,14 @@ pub fn measure_with_progress(
         });
     }
     let picked = combine_files(&good, spec.signal.count);
+    let modal = match spec.signal.method {
+        EstimationMethod::Lscf => {
+            progress.stage("modal estimation: poles, stabilization, shapes at the points");
+            let points = spec.rotor_points();
+            modal::estimate_step(&outcomes, &points, &spec.signal, &mut warnings, progress)
+        }
+        EstimationMethod::Peak => None,
+    };
     let (method, measured_hz) = match &modal {
         Some(m) => (EstimationMethod::Lscf, m.frequencies_hz()),
         None => {

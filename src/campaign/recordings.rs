@@ -12,18 +12,15 @@ use crate::signal::SignalError;
 use std::path::Path;
 use std::sync::Arc;
 
-/// Every recording through the signal chain, in file order, and the record length after each
-/// hit the modal estimator's recordings share (`record_s` where given); with `keep_going` a
-/// recording that fails is kept with its error and a warning, else the first failure ends
-/// the campaign.
+/// Every recording through the signal chain, in file order; with `keep_going` a recording
+/// that fails is kept with its error and a warning, else the first failure ends the campaign.
 pub(super) fn analyze_recordings(
     spec: &super::CampaignSpec,
     dir: &Path,
     keep_going: bool,
-    record_s: Option<f64>,
     warnings: &mut Vec<String>,
     progress: &mut dyn FnMut(&str),
-) -> Result<(Vec<RecordingOutcome>, Option<f64>), CampaignError> {
+) -> Result<Vec<RecordingOutcome>, CampaignError> {
     let mut read_in = Vec::new();
     for r in &spec.recordings {
         let path = dir.join(&r.file);
@@ -35,7 +32,6 @@ pub(super) fn analyze_recordings(
     }
     warn_identical(&read_in, spec, warnings);
     let mut chain = chain_options(&spec.signal);
-    chain.hits.record_s = record_s;
     if spec.signal.method == EstimationMethod::Lscf {
         let good = read_in.iter().filter_map(|(_, i)| i.as_ref().ok());
         let (common, limit) = crate::modal::common_record(good, &chain);
@@ -66,7 +62,7 @@ pub(super) fn analyze_recordings(
             result,
         });
     }
-    Ok((outcomes, chain.hits.record_s))
+    Ok(outcomes)
 }
 
 /// A warning for each pair of recordings whose samples are the same: a file copied for

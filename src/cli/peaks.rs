@@ -3,6 +3,7 @@ use super::signal_args::{with_stdin, SignalArgs};
 use super::{FormatArg, UsageError};
 use anyhow::Result;
 use clap::Args;
+use rotormodal::modal::{analyze_inputs, estimate_files_with_progress};
 use rotormodal::progress::Progress;
 use rotormodal::report::peaks;
 use rotormodal::report::uff::{UffContent, UffEncoding};
@@ -83,26 +84,16 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
         a.files.len()
     ));
     let inputs = with_stdin(&a.files, a.signal.input_format)?.read(&read)?;
-    let (files, estimated) = match a.method {
+    let files = match a.method {
         MethodArg::Peak => {
             let mut analyzer = Analyzer::new();
-            let files = inputs
+            inputs
                 .into_iter()
                 .map(|(f, input)| analyze_input(&f, input, &chain, &mut analyzer))
-                .collect::<Result<Vec<_>, _>>()?;
-            (files, None)
+                .collect::<Result<Vec<_>, _>>()?
         }
-        MethodArg::Lscf => {
-            steps.stage("peaks: analysing the recordings for the modal estimator");
-            let (files, estimated, _) = rotormodal::modal::ringdown::estimate_inputs(
-                inputs,
-                &chain,
-                (a.signal.fmin, a.signal.fmax),
-                a.count,
-                &mut steps,
-            )?;
-            (files, Some(estimated))
-        }
+        // One frequency axis for all FRFs: one record length for every recording.
+        MethodArg::Lscf => analyze_inputs(inputs, &chain)?,
     };
     for f in &files {
         for n in &f.notes {
@@ -119,9 +110,12 @@ pub fn run(a: &PeaksArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         plot_spectra(p, &files)?;
     }
-    let estimate = match estimated {
-        None => None,
-        Some(result) => present(a, &files, result)?,
+    let estimate = match a.method {
+        MethodArg::Peak => None,
+        MethodArg::Lscf => {
+            steps.stage("peaks: modal estimation (poles, stabilization, shapes)");
+            estimate(a, &files, &mut steps)?
+        }
     };
     steps.finish();
     super::emit(&peaks::render_with(
@@ -138,14 +132,14 @@ pub fn plot_spectra(path: &std::path::Path, files: &[FileResult]) -> Result<()> 
     Ok(rotormodal::report::figures::spectra(path, files, None)?)
 }
 
-/// The modal estimate with its figures and UFF file; `None` with a warning where the
-/// estimator cannot take the test (the peak picker's modes are then printed).
-fn present(
+/// The modal estimator on the analysed recordings, with its figures and UFF file; `None` with
+/// a warning where it cannot take the test (the peak picker's modes are then printed).
+fn estimate(
     a: &PeaksArgs,
     files: &[FileResult],
-    estimated: rotormodal::modal::ringdown::Estimated,
+    steps: &mut Steps,
 ) -> Result<Option<rotormodal::modal::ModalEstimate>> {
-    match estimated {
+    match estimate_files_with_progress(files, a.signal.fmin, a.signal.fmax, a.count, steps) {
         Ok((test, e)) => {
             if let Some(p) = &a.stabilization {
                 rotormodal::report::figures::stabilization(p, &test, &e)?;

@@ -16,7 +16,6 @@ pub mod lscf;
 pub mod lsfd;
 mod quiet;
 pub mod refine;
-pub mod ringdown;
 pub mod scaling;
 pub mod screen;
 pub mod set_aside;

@@ -71,18 +71,10 @@ pub fn frfs(inputs: Vec<(PathBuf, Input)>) -> TestFrfs {
 }
 
 /// The estimator on the test's recordings as `peaks` runs it (default chain, one record for
-/// all, shortened where every mode found rang out early): the estimate and the note saying
-/// the records were shortened, if they were.
-pub fn estimate(
-    inputs: Vec<(PathBuf, Input)>,
-) -> (rotormodal::modal::ModalEstimate, Option<String>) {
-    let (_, estimated, note) = rotormodal::modal::ringdown::estimate_inputs(
-        inputs,
-        &ChainOptions::default(),
-        (None, None),
-        None,
-        &mut |_: &str| {},
-    )
-    .expect("analysed");
-    (estimated.expect("estimated").1, note)
+/// all), with the set-aside screens.
+pub fn estimate(inputs: Vec<(PathBuf, Input)>) -> rotormodal::modal::ModalEstimate {
+    let files = analyze_inputs(inputs, &ChainOptions::default()).expect("analysed");
+    rotormodal::modal::estimate_files(&files, None, None, None)
+        .expect("estimated")
+        .1
 }
