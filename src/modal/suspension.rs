@@ -9,7 +9,7 @@
 //! [`MAX_SUSPENSION_MODES`] (a rigid body's six) lie below it. A free-free beam's first two
 //! flexible modes are 2.8 apart, a rotor's with disks a little more: a gap of 8 is not theirs, nor a cantilever's 6.27.
 //! Peaks the peak picker finds below the first flexible mode over that gap (in any of its
-//! sources, clear of the noise: [`clear_of_noise_db`]) are suspension modes too (a bounce of a few lines' bandwidth is often too
+//! sources) are suspension modes too (a bounce of a few lines' bandwidth is often too
 //! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
 //! holds a line there already (the background's, not the rotor's: the rotor is at rest on
 //! its suspension before the hit); the modes of a fit of that band alone likewise.
@@ -145,12 +145,9 @@ pub(crate) fn split(
             out.push(mode(f, Some(m.damping_ratio), SuspensionSource::Lscf));
         }
     }
-    // Lines below the first flexible mode over the gap: where a noise peak may stand.
-    let searched = (first / SUSPENSION_GAP / line_spacing_hz.max(f64::MIN_POSITIVE)).max(1.0);
-    let clear = clear_of_noise_db(searched);
     for p in &picked.modes {
         let f = p.frequency_hz;
-        let seen = p.height_db.iter().any(|&h| h >= clear);
+        let seen = !p.found_in.is_empty();
         if seen
             && f * SUSPENSION_GAP <= first
             && f > 2.0 * line_spacing_hz
@@ -164,23 +161,6 @@ pub(crate) fn split(
     }
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     out
-}
-
-/// False-alarm probability of the peak picker's suspension candidates over the lines
-/// searched (1 %).
-pub const PEAK_FALSE_ALARM: f64 = 0.01;
-
-/// Height over the peak picker's floor (dB, of magnitude) that noise alone reaches on one of
-/// `lines` lines with probability [`PEAK_FALSE_ALARM`]. A line's noise power |N|² is
-/// exponential (one hit; averaging over hits only narrows it), so it exceeds x times its mean
-/// with probability e^{−x}, and on one of n lines with n e^{−x}: x = ln(n / P). The floor
-/// ([`noise_floor_db`](crate::signal::peaks::noise_floor_db)) is the 10th percentile,
-/// ln(1/0.9) = 0.105 of the mean. (The peak picker's own 15 dB over that floor is 5 dB over
-/// the noise's mean, which a white-noise response clears on dozens of lines at 20 dB: every
-/// recording of three then gave a "suspension mode" at 6–7 Hz.)
-pub fn clear_of_noise_db(lines: f64) -> f64 {
-    let x = (lines.max(1.0) / PEAK_FALSE_ALARM).ln();
-    10.0 * (x / (1.0f64 / 0.9).ln()).log10()
 }
 
 /// Whether the quiet stretches before the hits hold a line at `f_hz`
@@ -209,17 +189,6 @@ pub fn warnings(modes: &[SuspensionMode]) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// 40 lines at 1 %: x = ln 4000 = 8.29 times the mean, 78.7 times the floor, 19.0 dB.
-    #[test]
-    fn a_peak_clear_of_noise_stands_19_db_over_the_floor_on_40_lines() {
-        assert!(
-            (clear_of_noise_db(40.0) - 18.96).abs() < 0.01,
-            "{}",
-            clear_of_noise_db(40.0)
-        );
-        assert!(clear_of_noise_db(400.0) > clear_of_noise_db(40.0));
-    }
 
     #[test]
     fn the_modes_below_the_first_gap_of_four_are_the_suspensions() {

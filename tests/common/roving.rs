@@ -69,12 +69,3 @@ pub fn frfs(inputs: Vec<(PathBuf, Input)>) -> TestFrfs {
     let files = analyze_inputs(inputs, &ChainOptions::default()).unwrap();
     TestFrfs::gather(&files).unwrap()
 }
-
-/// The estimator on the test's recordings as `peaks` runs it (default chain, one record for
-/// all), with the set-aside screens.
-pub fn estimate(inputs: Vec<(PathBuf, Input)>) -> rotormodal::modal::ModalEstimate {
-    let files = analyze_inputs(inputs, &ChainOptions::default()).expect("analysed");
-    rotormodal::modal::estimate_files(&files, None, None, None)
-        .expect("estimated")
-        .1
-}
