@@ -13,6 +13,7 @@ pub mod progress;
 mod reference;
 mod run;
 mod runup;
+mod runup_campbell;
 mod runup_checks;
 mod runup_identify;
 mod scan;

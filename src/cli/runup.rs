@@ -410,50 +410,6 @@ fn undamped_exclusion(
     move |rpm: f64| crit.iter().all(|c| (rpm / c - 1.0).abs() > UNDAMPED_GAP)
 }
 
-fn campbell_figure(
-    dir: &Path,
-    stem: &str,
-    rotor: &Rotor,
-    res: &RunupAnalysis,
-    orders: &[f64],
-) -> Result<PathBuf> {
-    use rotormodal::model::campbell::{campbell, CampbellOptions, RAD_S_PER_RPM};
-    let top = 1.15
-        * res
-            .profile
-            .speeds_rpm()
-            .iter()
-            .fold(0.0_f64, |m, &v| m.max(v));
-    let speeds: Vec<f64> = (0..=24)
-        .map(|k| top * RAD_S_PER_RPM * k as f64 / 24.0)
-        .collect();
-    let n_max = orders.iter().fold(1.0_f64, |m, &v| m.max(v));
-    let o = CampbellOptions {
-        fmax_hz: 1.3 * n_max * top / 60.0,
-        orders: orders.to_vec(),
-    };
-    let c = campbell(rotor, &speeds, &o, &|_, _| {})?;
-    let measured: Vec<(f64, f64, String)> = res
-        .channels
-        .iter()
-        .flat_map(|ch| {
-            ch.criticals
-                .iter()
-                .filter(|k| k.amplification_factor.is_some())
-                .map(move |k| {
-                    (
-                        k.speed_rpm,
-                        k.order * k.speed_rpm / 60.0,
-                        format!("measured {} {:.0} rpm", ch.name, k.speed_rpm),
-                    )
-                })
-        })
-        .collect();
-    let p = dir.join(format!("{stem}-campbell.svg"));
-    rotormodal::report::figures::campbell_with(&p, rotor.name(), &c, &measured)?;
-    Ok(p)
-}
-
 /// One recording analysed: what [`RunupFile`] borrows from.
 struct Done {
     file: String,
@@ -493,6 +449,7 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
             (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1), &units)?),
             _ => None,
         };
+        super::runup_checks::warn_pulses_per_rev(&rec.source, a.pulses_per_rev, &res);
         if let Some(d) = plot {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
             figures.extend(rotormodal::report::runup_figures(
@@ -500,9 +457,12 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
                 stem,
                 &res,
                 ag.as_ref(),
+                &units,
             )?);
             if let Some(r) = &rotor {
-                figures.push(campbell_figure(d, stem, r, &res, &a.orders)?);
+                figures.push(super::runup_campbell::campbell_figure(
+                    d, stem, r, &res, &a.orders,
+                )?);
             }
         }
         done.push(Done {

@@ -73,3 +73,64 @@ pub(super) fn flag_of_position(
     }
     e.into()
 }
+
+/// A shaft speed above which a once-per-revolution reading is doubted, rpm: beyond the
+/// turbochargers' (up to about 100 000 rpm) a wheel of several marks read as one per
+/// revolution is the likelier cause.
+const IMPLAUSIBLE_RPM: f64 = 100_000.0;
+
+/// Least mean turn-free share Re Σ a_k ā_{k−1} / Σ |a_k|² of the first tracked order's
+/// phasor from one revolution to the next, on the best channel, for the speed to be taken as
+/// the shaft's: an order locked to the running speed turns by a few degrees per revolution
+/// (8° through the exciter's critical: 0.99); a speed k times the shaft's puts the 1× at
+/// order 1/k, which turns by 360°/k per revolution (k = 2: −1), and noise gives 0.
+const LOCKED: f64 = 0.5;
+
+/// A warning where the speed the tachometer gives looks like a multiple or a fraction of the
+/// shaft's: a top speed above [`IMPLAUSIBLE_RPM`], or the first tracked order not steady
+/// from one revolution to the next on any channel ([`LOCKED`]).
+pub(super) fn warn_pulses_per_rev(
+    source: &str,
+    pulses_per_rev: usize,
+    res: &rotormodal::order::RunupAnalysis,
+) {
+    if super::progress::quiet() {
+        return;
+    }
+    let top = res
+        .profile
+        .speeds_rpm()
+        .iter()
+        .fold(0.0_f64, |m, &v| m.max(v));
+    if top > IMPLAUSIBLE_RPM {
+        eprintln!(
+            "warning: {source}: the tachometer gives up to {top:.0} rpm with --pulses-per-rev {pulses_per_rev}: if its wheel has several marks, give their number with --pulses-per-rev N"
+        );
+    }
+    let locked = res
+        .channels
+        .iter()
+        .map(|ch| {
+            let a: Vec<num_complex::Complex64> = ch
+                .track
+                .points
+                .iter()
+                .filter_map(|p| p.phasors.first().copied())
+                .collect();
+            let lag: num_complex::Complex64 = a.windows(2).map(|w| w[1] * w[0].conj()).sum();
+            let power: f64 = a.iter().skip(1).map(|z| z.norm_sqr()).sum();
+            if power > 0.0 {
+                lag.re / power
+            } else {
+                1.0
+            }
+        })
+        .fold(f64::MIN, f64::max);
+    if res.channels.iter().all(|c| c.track.points.len() > 8) && locked < LOCKED {
+        eprintln!(
+            "warning: {source}: order {} is not steady from one revolution to the next on any channel (its phasor keeps {:.2} of itself per revolution; one locked to the speed keeps about 1): is --pulses-per-rev {pulses_per_rev} right for this tachometer (k marks read as one make the speed k times the shaft's)?",
+            res.channels.first().and_then(|c| c.track.orders.first()).copied().unwrap_or(1.0),
+            locked
+        );
+    }
+}

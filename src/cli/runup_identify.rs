@@ -21,7 +21,14 @@ pub fn identify_criticals(
         let v = serde_json::to_value(&fit)?;
         return super::emit(&(serde_json::to_string_pretty(&v)? + "\n"));
     }
-    let mut p = Table::new(&["parameter", "value", "se", "se_pct", "at_bound"]);
+    let mut p = Table::new(&[
+        "parameter",
+        "value",
+        "se",
+        "se_pct",
+        "at_bound",
+        "se_linear",
+    ]);
     for q in &fit.parameters {
         p.push(vec![
             q.path.clone(),
@@ -29,6 +36,7 @@ pub fn identify_criticals(
             format!("{:.3e}", q.se),
             format!("{:.2}", 100.0 * q.se / q.value),
             if q.at_bound { "yes" } else { "" }.into(),
+            if q.se_linear { "yes" } else { "no" }.into(),
         ]);
     }
     let mut t = Table::new(&[

@@ -251,6 +251,12 @@ pub struct CriticalParameter {
     pub se: f64,
     /// True where the fit ended on a bound (the standard error then means little).
     pub at_bound: bool,
+    /// Whether the linearised standard error describes the fit: one standard error along
+    /// each principal direction of the covariance (both ways) raised the χ² by between
+    /// [`LINEAR_RISE`] and its reciprocal times the 1 a linear model gives. Where not, the
+    /// criticals do not determine this parameter as its SE says (typically several
+    /// parameters that move the criticals alike, determined only in combination).
+    pub se_linear: bool,
 }
 
 /// One measured critical against the fitted model.
@@ -290,6 +296,19 @@ pub struct CriticalFit {
     /// What the fit could not use as given, and what it did instead.
     pub notes: Vec<String>,
 }
+
+/// Least share of the linear model's χ² rise that one standard error must give (and at most
+/// its reciprocal) for the linearised standard errors to stand: a factor 2 either way is a
+/// standard error wrong by √2 or more.
+pub const LINEAR_RISE: f64 = 0.5;
+
+/// Finite-difference step in ln(parameter). The model's response peak is found to about
+/// 1e-8 of its speed (a flat maximum located by comparing amplitudes), 2e-5 rpm on the
+/// exciter; a step of 1e-4 moved it by only 1e-3 rpm, and with two bearings' stiffness free
+/// (columns within 2 % of parallel) that noise made JᵀJ singular: standard errors of 4e12 N/m
+/// and steps that stalled in the valley. At 2e-3 the peak moves 0.02 rpm, 1000 times its
+/// noise, and central differences keep the curvature's error at O(h²).
+const JACOBIAN_STEP: f64 = 2e-3;
 
 struct CriticalProblem<'a> {
     spec: RotorSpec,
@@ -346,20 +365,25 @@ impl CriticalProblem<'_> {
         Ok((r, pairs))
     }
 
+    /// Central differences in ln(parameter), step [`JACOBIAN_STEP`].
     fn jacobian(&self, u: &[f64], r0: &[f64]) -> Result<DMatrix<f64>, ModelError> {
-        let h = 1e-4;
+        let h = JACOBIAN_STEP;
         let mut j = DMatrix::zeros(r0.len(), u.len());
         for k in 0..u.len() {
-            let mut v = u.to_vec();
-            v[k] += h;
-            let (r, _) = self.residuals(&v)?;
-            if r.len() != r0.len() {
-                return Err(ModelError::Numerical(
-                    "the model's amplification factors appear or vanish within a finite-difference step".into(),
-                ));
-            }
+            let at = |d: f64| -> Result<Vec<f64>, ModelError> {
+                let mut v = u.to_vec();
+                v[k] += d;
+                let (r, _) = self.residuals(&v)?;
+                if r.len() != r0.len() {
+                    return Err(ModelError::Numerical(
+                        "the model's amplification factors appear or vanish within a finite-difference step".into(),
+                    ));
+                }
+                Ok(r)
+            };
+            let (rp, rm) = (at(h)?, at(-h)?);
             for i in 0..r0.len() {
-                j[(i, k)] = (r[i] - r0[i]) / h;
+                j[(i, k)] = (rp[i] - rm[i]) / (2.0 * h);
             }
         }
         Ok(j)
@@ -480,6 +504,7 @@ pub fn identify_from_criticals(
         1.0
     };
     let cov = (x.j.transpose() * &x.j).try_inverse();
+    let (linear, nonlinear) = linear_directions(&problem, &x, (&lo, &hi));
     let parameters = params
         .iter()
         .enumerate()
@@ -492,10 +517,22 @@ pub fn identify_from_criticals(
                     .as_ref()
                     .map_or(f64::NAN, |c| value * (birge * c[(k, k)]).max(0.0).sqrt()),
                 at_bound: (x.u[k] - lo[k]).abs() < 1e-9 || (hi[k] - x.u[k]).abs() < 1e-9,
+                se_linear: linear[k],
             }
         })
         .collect::<Vec<CriticalParameter>>();
     let mut notes = notes;
+    if let Some(why) = &nonlinear {
+        notes.push(format!(
+            "the linearised standard errors of {} do not describe this fit: {why}; the criticals determine these parameters only in combination (or not at all), and the SEs printed are no confidence intervals",
+            parameters
+                .iter()
+                .filter(|q| !q.se_linear)
+                .map(|q| q.path.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
     for (q, p) in parameters.iter().zip(params).filter(|(q, _)| q.at_bound) {
         // A value on its bound is where the search stopped, not where the data put it: its
         // standard error is that of a constrained point.
@@ -523,4 +560,57 @@ pub fn is_runup_json(path: &Path) -> bool {
         .ok()
         .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
         .is_some_and(|v| v.get("runups").is_some() || v.get("critical_speeds").is_some())
+}
+
+/// Per parameter, whether the linearised standard errors describe the fit at `x`: along each
+/// principal direction v of (JᵀJ)⁻¹ (eigenvalue 1/λ), the step ±v/√λ raises a linear
+/// model's χ² by exactly 1; the model's own rise must lie within [`LINEAR_RISE`] and its
+/// reciprocal of that, both ways, for every direction a parameter takes part in (|v_k| >
+/// 0.1): the flags, and the first direction that failed, by its rises.
+fn linear_directions(
+    problem: &CriticalProblem,
+    x: &Iterate,
+    (lo, hi): (&[f64], &[f64]),
+) -> (Vec<bool>, Option<String>) {
+    let n = x.u.len();
+    let jtj = x.j.transpose() * &x.j;
+    let eig = nalgebra::SymmetricEigen::new(jtj);
+    let c0 = cost(&x.r);
+    let mut ok = vec![true; n];
+    let mut first = None;
+    for (i, &lambda) in eig.eigenvalues.iter().enumerate() {
+        let v = eig.eigenvectors.column(i);
+        let rises: Vec<Option<f64>> = [1.0, -1.0]
+            .iter()
+            .map(|sign| {
+                if !(lambda > 0.0) {
+                    return None;
+                }
+                let u: Vec<f64> = (0..n)
+                    .map(|k| x.u[k] + sign * v[k] / lambda.sqrt())
+                    .collect();
+                let inside = (0..n).all(|k| u[k] >= lo[k] && u[k] <= hi[k]);
+                let (r, _) = inside.then(|| problem.residuals(&u).ok()).flatten()?;
+                (r.len() == x.r.len()).then(|| cost(&r) - c0)
+            })
+            .collect();
+        let fine = rises
+            .iter()
+            .all(|r| r.is_some_and(|d| (LINEAR_RISE..=1.0 / LINEAR_RISE).contains(&d)));
+        if fine {
+            continue;
+        }
+        for k in (0..n).filter(|&k| v[k].abs() > 0.1) {
+            ok[k] = false;
+        }
+        first.get_or_insert_with(|| {
+            let show = |r: &Option<f64>| r.map_or("no value (past a bound or no model)".into(), |d| format!("{d:.2}"));
+            format!(
+                "one standard error either way along a principal direction of their covariance raises χ² by {} and {}, not 1",
+                show(&rises[0]),
+                show(&rises[1])
+            )
+        });
+    }
+    (ok, first)
 }

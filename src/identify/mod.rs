@@ -21,8 +21,9 @@ mod weight;
 
 pub use bode::{compare_bode, BodeComparison};
 pub use criticals::{
-    identify_from_criticals, is_runup_json, model_af, model_criticals, nearest_critical,
-    read_measured_criticals, CriticalFit, CriticalPair, CriticalParameter, MeasuredCriticalSpeed,
+    identify_from_criticals, is_runup_json, model_af, model_criticals, model_peak_rpm,
+    nearest_critical, read_measured_criticals, CriticalFit, CriticalPair, CriticalParameter,
+    MeasuredCriticalSpeed,
 };
 pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};

@@ -7,11 +7,20 @@ use super::criticals::MeasuredCriticalSpeed;
 /// within this share of each other see the same peak.
 const SAME_PEAK: f64 = 0.01;
 
+/// The scatter between probes beyond what their own noise explains: √max(0, s² − mean SE²).
+/// Independent noise alone gives a sample variance s² whose mean is the SEs' mean square, so
+/// widening by the whole s counted the noise twice (√2 × the SE on average).
+fn excess(s: f64, ses: impl Iterator<Item = f64>) -> f64 {
+    let (n, sum) = ses.fold((0.0, 0.0), |(n, t), e| (n + 1.0, t + e * e));
+    let noise = if n > 0.0 { sum / n } else { 0.0 };
+    (s * s - noise).max(0.0).sqrt()
+}
+
 /// `measured` with each critical's standard errors widened by the scatter between the probes
-/// that see the same peak (same position, order and whirl, within [`SAME_PEAK`]): their
-/// sample standard deviation s is a measured uncertainty of any one of them (the noise's
-/// standard error leaves out what differs between probes: their alignment, their runout, the
-/// other modes' shares), so SE' = √(SE² + s²); the same for the AF. A note when any widened,
+/// that see the same peak (same position, order and whirl, within [`SAME_PEAK`]) beyond their
+/// own noise: that excess s is a measured uncertainty of any one of them (the noise's standard
+/// error leaves out what differs between probes: their alignment, their runout, the other
+/// modes' shares), so SE' = √(SE² + s²); the same for the AF. A note when any widened,
 /// and one for the criticals whose probe quantity is not known (the model's order-line
 /// crossing is then set beside them).
 pub(crate) fn with_probe_scatter(
@@ -39,7 +48,10 @@ pub(crate) fn with_probe_scatter(
             let mean = v.iter().sum::<f64>() / n;
             (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
         };
-        let s = sd(group.iter().map(|o| o.speed_rpm).collect());
+        let s = excess(
+            sd(group.iter().map(|o| o.speed_rpm).collect()),
+            group.iter().map(|o| o.speed_se_rpm),
+        );
         let o = &mut out[i];
         let se = o.speed_se_rpm.hypot(s);
         if se > 1.5 * o.speed_se_rpm {
@@ -52,14 +64,19 @@ pub(crate) fn with_probe_scatter(
             .filter_map(|o| o.amplification_factor)
             .collect();
         if afs.len() == group.len() {
-            let s_af = sd(afs);
+            let s_af = excess(
+                sd(afs),
+                group
+                    .iter()
+                    .map(|o| o.amplification_factor_se.unwrap_or(0.0)),
+            );
             o.amplification_factor_se = o.amplification_factor_se.map(|e| e.hypot(s_af));
         }
     }
     let mut notes: Vec<String> = (widened > 0)
         .then(|| {
             format!(
-                "the probes at one position disagree by more than their noise: {widened} critical speed(s)' standard errors widened by the scatter between them, to up to {widest:.2} rpm (SE' = √(SE² + s²), s the probes' sample standard deviation)"
+                "the probes at one position disagree by more than their noise: {widened} critical speed(s)' standard errors widened by the scatter between them, to up to {widest:.2} rpm (SE' = √(SE² + s²), s the probes' scatter beyond their noise)"
             )
         })
         .into_iter()

@@ -364,28 +364,36 @@ struct Top {
 }
 
 /// Least-squares fits to the unsmoothed amplitudes at the top of peak `i`: its speed from a
-/// cubic through the points within 90 % of the peak, its amplitude from a parabola through
-/// those within 95 % (at least 5 points each), with standard errors propagated from the
-/// phasor noise `sigma`. A parabola's vertex sits off the peak by the resonance's own
-/// asymmetry (its cubic term: +0.066 rpm, one standard error at 40 dB, on the exciter's
-/// 1.75 % critical over the top 5 %); the cubic's is within 0.045 rpm over the top 10 %, for
-/// 1.4 times the parabola's standard error. The amplitude is the parabola's: over the top 10 %
-/// the resonance's quartic term lowers a fitted top by 0.2 %, which would lower the AF three
-/// times as much. Where a fit does not curve down at a stationary point inside its points (a
-/// flat or lopsided top), the sampled maximum, uncertain by half the span of the top within
-/// two standard errors of it.
+/// cubic through −1/a² of the points within 90 % of the peak, its amplitude from a parabola
+/// through those within 95 % (at least 5 points each), with standard errors propagated from
+/// the phasor noise `sigma` (σ of 1/a² is 2σ/a³, each point weighted by it). A single mode's
+/// 1/|a|² is a quadratic in speed near its peak (a Lorentzian's reciprocal), so a cubic of it
+/// leaves only the other modes' and the forcing's slow share unfitted; a cubic through a
+/// itself left the resonance's quintic and higher terms, which moved the peak by up to 0.3 rpm
+/// (1–3 standard errors at 40 dB on the exciter's 1.75 % critical) as the points fell on the
+/// speed grid, the scatter that set identify's two stiffnesses 3 standard errors off. The
+/// amplitude is the parabola's: over the top 10 % the resonance's quartic term lowers a
+/// fitted top by 0.2 %, which would lower the AF three times as much. Where a fit does not
+/// curve the right way at a stationary point inside its points (a flat or lopsided top), the
+/// sampled maximum, uncertain by half the span of the top within two standard errors of it.
 fn vertex(speed: &[f64], raw: &[f64], amp: &[f64], i: usize, sigma: f64, sigma_smooth: f64) -> Top {
     let x0 = speed[i];
-    let fit = |level: f64, degree: usize| {
+    let fit = |level: f64, degree: usize, reciprocal: bool| {
         let (a, b) = top_span(amp, i, level, sigma_smooth);
         let xs: Vec<f64> = speed[a..=b].iter().map(|s| s - x0).collect();
-        (
-            poly_top(&xs, &raw[a..=b], degree, sigma),
-            speed[b] - speed[a],
-        )
+        let pts = &raw[a..=b];
+        let (ys, sigmas): (Vec<f64>, Vec<f64>) = if reciprocal {
+            pts.iter()
+                .map(|&y| (-1.0 / (y * y), 2.0 * sigma / y.powi(3)))
+                .unzip()
+        } else {
+            (pts.to_vec(), vec![sigma; pts.len()])
+        };
+        let top = poly_top(&xs, &ys, degree, &sigmas);
+        (top, speed[b] - speed[a])
     };
-    let (cubic, span) = fit(0.90, 3);
-    let (parabola, _) = fit(0.95, 2);
+    let (cubic, span) = fit(0.90, 3, true);
+    let (parabola, _) = fit(0.95, 2, false);
     match (cubic, parabola) {
         (Some(c), Some(p)) => Top {
             speed_rpm: x0 + c.0,
@@ -423,16 +431,19 @@ fn top_span(amp: &[f64], i: usize, level: f64, sigma_smooth: f64) -> (usize, usi
 }
 
 /// The maximum of a least-squares polynomial of `degree` 2 or 3 through (`xs`, `ys`): (its
-/// abscissa, standard error, value, standard error) for noise `sigma` on each y; `None`
-/// without a stationary point that curves down inside the xs.
-fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigma: f64) -> Option<(f64, f64, f64, f64)> {
+/// abscissa, standard error, value, standard error) for independent noise `sigmas` on the
+/// ys (weighted least squares); `None` without a stationary point that curves down inside
+/// the xs.
+fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigmas: &[f64]) -> Option<(f64, f64, f64, f64)> {
     let k = degree + 1;
-    if xs.len() < 5 {
+    if xs.len() < 5 || sigmas.iter().any(|s| !(*s > 0.0 && s.is_finite())) {
         return None;
     }
-    let m = nalgebra::DMatrix::from_fn(xs.len(), k, |r, c| xs[r].powi(c as i32));
+    // Rows scaled by 1/σ: the weighted problem as an ordinary one with unit noise.
+    let m = nalgebra::DMatrix::from_fn(xs.len(), k, |r, c| xs[r].powi(c as i32) / sigmas[r]);
+    let y = nalgebra::DVector::from_fn(ys.len(), |r, _| ys[r] / sigmas[r]);
     let inv = (m.transpose() * &m).try_inverse()?;
-    let c = &inv * m.transpose() * nalgebra::DVector::from_column_slice(ys);
+    let c = &inv * m.transpose() * y;
     let c3 = if degree == 3 { c[3] } else { 0.0 };
     let curve = |x: f64| 2.0 * c[2] + 6.0 * c3 * x;
     let disc = c[2] * c[2] - 3.0 * c[1] * c3;
@@ -458,7 +469,7 @@ fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigma: f64) -> Option<(f64, f
         _ => j as f64 * xv.powi(j as i32 - 1),
     }) / -curve(xv);
     let h = nalgebra::DVector::from_fn(k, |j, _| xv.powi(j as i32));
-    let var = |g: &nalgebra::DVector<f64>| (sigma * sigma * (g.transpose() * &inv * g)[0]).max(0.0);
+    let var = |g: &nalgebra::DVector<f64>| (g.transpose() * &inv * g)[0].max(0.0);
     let value = (0..k).map(|j| c[j] * xv.powi(j as i32)).sum();
     Some((xv, var(&g).sqrt(), value, var(&h).sqrt()))
 }

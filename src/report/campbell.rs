@@ -79,6 +79,7 @@ pub fn render(
             "lines": c.lines,
             "critical_speeds": c.critical_speeds,
             "zero_frequency_roots": { "forward": c.zero_roots.0, "backward": c.zero_roots.1 },
+            "unfollowed": c.unfollowed,
         });
         if let Some(f) = fe {
             v["fe"] = serde_json::json!({
@@ -171,6 +172,12 @@ fn text(rotor: &str, c: &Campbell, fe: Option<&CampbellCheck>, md: bool) -> Stri
             f.per_speed_percent.iter().copied().fold(0.0, f64::max)
         );
     }
+    if !c.unfollowed.is_empty() {
+        s += &format!(
+            "\nroots left out of the diagram (their continuation from the undamped root into the support damping failed: the damping may make them overdamped, with no whirl frequency, or move them onto a neighbour's; not decided):\n\n{}",
+            table(&unfollowed_table(c))
+        );
+    }
     s += "\ncritical speeds (a whirl line meets order × running speed):\n\n";
     if c.critical_speeds.is_empty() {
         s += "none in the speed range and band\n";
@@ -178,4 +185,48 @@ fn text(rotor: &str, c: &Campbell, fe: Option<&CampbellCheck>, md: bool) -> Stri
         s += &table(&cs);
     }
     s
+}
+
+/// The roots the damping could not be followed into, one row per whirl direction and
+/// undamped root (roots within 2 % of each other over the speeds are one), with the speeds at
+/// which each is left out and the first reason.
+fn unfollowed_table(c: &Campbell) -> Table {
+    let mut t = Table::new(&[
+        "whirl",
+        "undamped_hz",
+        "speeds",
+        "from_rpm",
+        "to_rpm",
+        "why (first)",
+    ]);
+    let mut groups: Vec<Vec<&crate::model::campbell::UnfollowedRoot>> = Vec::new();
+    for u in &c.unfollowed {
+        match groups.iter_mut().find(|g| {
+            g[0].whirl == u.whirl && (g[0].undamped_hz / u.undamped_hz - 1.0).abs() < 0.02
+        }) {
+            Some(g) => g.push(u),
+            None => groups.push(vec![u]),
+        }
+    }
+    for g in &groups {
+        let (lo, hi) = g.iter().fold((f64::MAX, f64::MIN), |(l, h), u| {
+            (l.min(u.speed_rpm), h.max(u.speed_rpm))
+        });
+        let (flo, fhi) = g.iter().fold((f64::MAX, f64::MIN), |(l, h), u| {
+            (l.min(u.undamped_hz), h.max(u.undamped_hz))
+        });
+        t.push(vec![
+            g[0].whirl.name().into(),
+            if fhi - flo < 0.05 {
+                format!("{flo:.1}")
+            } else {
+                format!("{flo:.1}–{fhi:.1}")
+            },
+            g.len().to_string(),
+            format!("{lo:.1}"),
+            format!("{hi:.1}"),
+            g[0].why.clone(),
+        ]);
+    }
+    t
 }

@@ -122,6 +122,7 @@ fn bode(
     title: &str,
     a: &RunupAnalysis,
     ag: Option<&Against>,
+    unit: &str,
 ) -> Result<(), PlotError> {
     let mut data: Vec<Bode> = a.channels.iter().flat_map(bode_data).collect();
     let measured = data.len();
@@ -164,7 +165,7 @@ fn bode(
         x_label: "running speed (rpm)".into(),
         frames: vec![
             Frame {
-                y_label: "amplitude (channel unit)".into(),
+                y_label: format!("amplitude ({unit})"),
                 curves: curves(false),
                 markers,
                 ..Frame::default()
@@ -188,7 +189,7 @@ fn bode(
     draw(path, &fig)
 }
 
-fn polar(path: &Path, title: &str, a: &RunupAnalysis) -> Result<(), PlotError> {
+fn polar(path: &Path, title: &str, a: &RunupAnalysis, unit: &str) -> Result<(), PlotError> {
     let data: Vec<(String, Vec<(f64, f64)>)> = a
         .channels
         .iter()
@@ -204,9 +205,9 @@ fn polar(path: &Path, title: &str, a: &RunupAnalysis) -> Result<(), PlotError> {
         .collect();
     let fig = Figure {
         title: format!("{title}: polar plot of the first tracked order (Re, Im of the phasor)"),
-        x_label: "Re (channel unit)".into(),
+        x_label: format!("Re ({unit})"),
         frames: vec![Frame {
-            y_label: "Im (channel unit)".into(),
+            y_label: format!("Im ({unit})"),
             curves: data
                 .iter()
                 .enumerate()
@@ -281,14 +282,19 @@ fn order_map(path: &Path, title: &str, ch: &ChannelRunup) -> Result<(), PlotErro
     draw(path, &fig)
 }
 
-fn whirl(path: &Path, title: &str, w: &crate::order::WhirlSummary) -> Result<(), PlotError> {
+fn whirl(
+    path: &Path,
+    title: &str,
+    w: &crate::order::WhirlSummary,
+    unit: &str,
+) -> Result<(), PlotError> {
     let f: Vec<(f64, f64)> = w.points.iter().map(|p| (p.speed_rpm, p.forward)).collect();
     let b: Vec<(f64, f64)> = w.points.iter().map(|p| (p.speed_rpm, p.backward)).collect();
     let fig = Figure {
         title: format!("{title}: full spectrum of the probe pair at ±1×"),
         x_label: "running speed (rpm)".into(),
         frames: vec![Frame {
-            y_label: "amplitude (channel unit)".into(),
+            y_label: format!("amplitude ({unit})"),
             curves: vec![
                 Curve {
                     points: &f,
@@ -322,8 +328,27 @@ fn whirl(path: &Path, title: &str, w: &crate::order::WhirlSummary) -> Result<(),
     draw(path, &fig)
 }
 
+/// The amplitude axis's unit for channels of `units` (as the files state them): the one
+/// unit they share, each one where they differ, "channel unit" where none is stated.
+fn axis_unit(units: &[String]) -> String {
+    let mut u: Vec<&str> = units
+        .iter()
+        .map(|u| u.trim())
+        .filter(|u| !u.is_empty())
+        .collect();
+    u.sort_unstable();
+    u.dedup();
+    if u.is_empty() {
+        "channel unit".into()
+    } else {
+        u.join(", ")
+    }
+}
+
 /// Writes `{stem}-bode.svg`, `{stem}-polar.svg`, `{stem}-order-map.svg` (the first channel)
-/// and, with a probe pair, `{stem}-whirl.svg` into `dir`; returns the files written.
+/// and, with a probe pair, `{stem}-whirl.svg` into `dir`, the amplitudes labelled with the
+/// channels' `units` (one per channel, as the file states it; empty where it states none);
+/// returns the files written.
 ///
 /// # Errors
 /// [`PlotError`] when a figure cannot be drawn or written.
@@ -332,13 +357,15 @@ pub fn runup_figures(
     stem: &str,
     a: &RunupAnalysis,
     ag: Option<&Against>,
+    units: &[String],
 ) -> Result<Vec<PathBuf>, PlotError> {
+    let unit = axis_unit(units);
     let mut out = Vec::new();
     let p = dir.join(format!("{stem}-bode.svg"));
-    bode(&p, stem, a, ag)?;
+    bode(&p, stem, a, ag, &unit)?;
     out.push(p);
     let p = dir.join(format!("{stem}-polar.svg"));
-    polar(&p, stem, a)?;
+    polar(&p, stem, a, &unit)?;
     out.push(p);
     if let Some(ch) = a.channels.first() {
         let p = dir.join(format!("{stem}-order-map.svg"));
@@ -347,7 +374,7 @@ pub fn runup_figures(
     }
     if let Some(w) = &a.whirl {
         let p = dir.join(format!("{stem}-whirl.svg"));
-        whirl(&p, stem, w)?;
+        whirl(&p, stem, w, &unit)?;
         out.push(p);
     }
     Ok(out)

@@ -358,7 +358,7 @@ fn rate_text(hz: f64) -> String {
     }
 }
 
-fn against_text(ag: &Against, md: bool) -> String {
+fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
     let mut t = Table::new(&["whirl", "order", "model_rpm", "frequency_hz"]);
     for c in &ag.model_critical_speeds {
         t.push(vec![
@@ -385,11 +385,31 @@ fn against_text(ag: &Against, md: bool) -> String {
         ]);
     }
     let tab = |t: &Table| if md { t.markdown() } else { t.text() };
-    let mut s = format!(
-        "\nmodel ({}): critical speeds up to 1.15 × the top measured speed\n\n{}",
-        ag.rotor,
-        tab(&t)
-    );
+    let inside = ag
+        .model_critical_speeds
+        .iter()
+        .filter(|c| (lo..=hi).contains(&c.speed_rpm))
+        .count();
+    let mut s = if ag.model_critical_speeds.is_empty() {
+        format!(
+            "\nmodel ({}): no critical speed of the tracked orders from rest to {:.0} rpm (1.15 × the top measured speed): none to set beside the measured ones; check the rotor file, --set and --orders\n",
+            ag.rotor,
+            1.15 * hi
+        )
+    } else {
+        format!(
+            "\nmodel ({}): critical speeds up to 1.15 × the top measured speed{}\n\n{}",
+            ag.rotor,
+            if inside == 0 {
+                format!(
+                    " (none inside the measured {lo:.0} to {hi:.0} rpm: the record cannot confirm or refute them)"
+                )
+            } else {
+                String::new()
+            },
+            tab(&t)
+        )
+    };
     if !ag.bode.is_empty() {
         s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured)\n\n{}", tab(&b)));
     }
@@ -444,7 +464,7 @@ fn file_text(f: &FileOut, md: bool) -> String {
         ));
     }
     if let Some(ag) = &f.against {
-        s.push_str(&against_text(ag, md));
+        s.push_str(&against_text(ag, md, f.tach.speed_range_rpm));
     }
     s
 }

@@ -1,0 +1,69 @@
+//! `runup --plot DIR --rotor ROTOR`: the model's Campbell diagram with the measured critical
+//! speeds marked.
+
+use anyhow::Result;
+use rotormodal::model::Rotor;
+use rotormodal::order::RunupAnalysis;
+use std::path::{Path, PathBuf};
+
+/// Writes `{stem}-campbell.svg` into `dir`: the model's diagram from rest to 1.15 × the top
+/// measured speed, the measured criticals of `res` marked (one marker per critical the probes
+/// share).
+pub(super) fn campbell_figure(
+    dir: &Path,
+    stem: &str,
+    rotor: &Rotor,
+    res: &RunupAnalysis,
+    orders: &[f64],
+) -> Result<PathBuf> {
+    use rotormodal::model::campbell::{campbell, CampbellOptions, RAD_S_PER_RPM};
+    let top = 1.15
+        * res
+            .profile
+            .speeds_rpm()
+            .iter()
+            .fold(0.0_f64, |m, &v| m.max(v));
+    let speeds: Vec<f64> = (0..=24)
+        .map(|k| top * RAD_S_PER_RPM * k as f64 / 24.0)
+        .collect();
+    let n_max = orders.iter().fold(1.0_f64, |m, &v| m.max(v));
+    let o = CampbellOptions {
+        fmax_hz: 1.3 * n_max * top / 60.0,
+        orders: orders.to_vec(),
+    };
+    let c = campbell(rotor, &speeds, &o, &|_, _| {})?;
+    let mut each: Vec<(f64, f64, &str)> = res
+        .channels
+        .iter()
+        .flat_map(|ch| {
+            ch.criticals
+                .iter()
+                .filter(|k| k.amplification_factor.is_some())
+                .map(move |k| (k.order, k.speed_rpm, ch.name.as_str()))
+        })
+        .collect();
+    each.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    // The probes that see one critical (within 1 % of each other) are one marker with one
+    // label: a label per probe drew them on top of each other.
+    let mut measured: Vec<(f64, f64, String)> = Vec::new();
+    let mut i = 0;
+    while i < each.len() {
+        let (order, lo, name) = each[i];
+        let mut j = i + 1;
+        while j < each.len() && each[j].0 == order && each[j].1 <= 1.01 * lo {
+            j += 1;
+        }
+        let hi = each[j - 1].1;
+        let mean = each[i..j].iter().map(|e| e.1).sum::<f64>() / (j - i) as f64;
+        let label = if j - i == 1 {
+            format!("measured {name} {lo:.0} rpm")
+        } else {
+            format!("measured {lo:.0}–{hi:.0} rpm ({} channels)", j - i)
+        };
+        measured.push((mean, order * mean / 60.0, label));
+        i = j;
+    }
+    let p = dir.join(format!("{stem}-campbell.svg"));
+    rotormodal::report::figures::campbell_with(&p, rotor.name(), &c, &measured)?;
+    Ok(p)
+}
