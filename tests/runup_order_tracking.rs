@@ -75,6 +75,10 @@ fn a_pure_order_on_a_chirping_speed_has_its_amplitude_to_half_a_percent_and_phas
             p.phasors[1].norm()
         );
     }
+    eprintln!(
+        "pure order: worst amplitude {:.4} %, phase {worst_p:.3}°",
+        100.0 * worst_a
+    );
     assert!(worst_a < 0.005, "amplitude off by {:.4} %", 100.0 * worst_a);
     assert!(worst_p < 1.0, "phase off by {worst_p:.3}°");
 }
@@ -122,6 +126,7 @@ fn two_criticals_ten_percent_apart_are_found_to_a_third_of_a_percent_with_af_to_
     let h = modes_response(&modes, 50e-6);
     let truth = closed_form_peaks(&h);
     assert_eq!(truth.len(), 2);
+    let (mut worst_speed, mut worst_af) = (0.0_f64, 0.0_f64);
     for db in [40.0, 20.0] {
         for s in 0..SEEDS {
             let r = coastdown(3000.0, 1000.0, 60.0, Some(db), common::seed(10 + s));
@@ -138,12 +143,19 @@ fn two_criticals_ten_percent_apart_are_found_to_a_third_of_a_percent_with_af_to_
                 );
                 let af = m.amplification_factor.expect("both half-power points");
                 let want = 1.0 / (2.0 * modes[k].1);
+                worst_speed = worst_speed.max(err);
+                worst_af = worst_af.max((af / want - 1.0).abs());
                 assert!((af / want - 1.0).abs() < 0.10, "{db} dB: AF {af} vs {want}");
                 let dphi = m.phase_change_deg.unwrap();
                 assert!((dphi - 90.0).abs() < 25.0, "phase change {dphi}");
             }
         }
     }
+    eprintln!(
+        "two criticals 10 % apart: worst speed {:.3} %, AF {:.1} %",
+        100.0 * worst_speed,
+        100.0 * worst_af
+    );
 }
 
 #[test]
@@ -169,6 +181,11 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
                 truth[0]
             );
             let af = c[0].amplification_factor.unwrap();
+            eprintln!(
+                "8 % mode {db} dB seed {s}: speed {:.3} %, AF {:.1} %",
+                100.0 * (c[0].speed_rpm / truth[0] - 1.0),
+                100.0 * (af / 6.25 - 1.0)
+            );
             assert!((af / 6.25 - 1.0).abs() < 0.10, "{db} dB: AF {af}");
             // The 8 % mode 10 % above a 2 % one: its amplitude never falls to 1/√2 of its
             // peak below it, and its top stands 1 % above the valley (about one standard error

@@ -237,9 +237,11 @@ fn every_node_position_an_error_prints_is_accepted_when_typed_back() {
 /// The X and Y probes of one bearing see the same peak: they read it within their standard
 /// errors (they were 1 rpm and 0.9 in AF apart where the noise said 0.1 and 0.06, from the
 /// leak of the signal's mirror image into a one-revolution DFT, which turns with the probe's
-/// phase). With both bearings' stiffness free the pair is nearly degenerate (χ² 0.1 on 2 dof
-/// at the fit, about 2.3 more at the truth: inside the joint 68 % region), and the linearised
-/// standard errors are narrower than that region's extent: both stiffnesses within 3.5 of them.
+/// phase). With both bearings' stiffness free the pair is nearly degenerate (the two
+/// bearings' peak difference has a minimum near the truth): the fit lies along a curved
+/// valley, its linearised standard errors are marked as not describing it (`se_linear`
+/// false: one SE along the valley raises χ² by 2.6 and 3.7, not 1), and they still cover
+/// the truth within 3.5.
 /// Rule: every X/Y pair's critical speeds within 3 combined standard errors, AFs too.
 #[test]
 fn the_probes_of_one_bearing_agree_within_their_standard_errors_and_identify_covers_the_truth() {
@@ -289,5 +291,6 @@ fn the_probes_of_one_bearing_agree_within_their_standard_errors_and_identify_cov
     for p in v["parameters"].as_array().unwrap() {
         let (k, se) = (p["value"].as_f64().unwrap(), p["se"].as_f64().unwrap());
         assert!((k - 1e9).abs() < 3.5 * se, "{p}");
+        assert_eq!(p["se_linear"], false, "{p}");
     }
 }

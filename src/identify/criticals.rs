@@ -310,7 +310,7 @@ pub const LINEAR_RISE: f64 = 0.5;
 /// noise, and central differences keep the curvature's error at O(h²).
 const JACOBIAN_STEP: f64 = 2e-3;
 
-struct CriticalProblem<'a> {
+pub(super) struct CriticalProblem<'a> {
     spec: RotorSpec,
     params: &'a [Parameter],
     measured: &'a [MeasuredCriticalSpeed],
@@ -328,7 +328,7 @@ impl CriticalProblem<'_> {
     }
 
     /// Weighted residuals and the pairs at `u`.
-    fn residuals(&self, u: &[f64]) -> Result<(Vec<f64>, Vec<CriticalPair>), ModelError> {
+    pub(super) fn residuals(&self, u: &[f64]) -> Result<(Vec<f64>, Vec<CriticalPair>), ModelError> {
         let rotor = self.rotor(u)?;
         let mut orders: Vec<f64> = self.measured.iter().map(|m| m.order).collect();
         orders.sort_by(f64::total_cmp);
@@ -391,13 +391,13 @@ impl CriticalProblem<'_> {
 }
 
 /// The state of the fit: ln(parameters), weighted residuals, their Jacobian.
-struct Iterate {
-    u: Vec<f64>,
-    r: Vec<f64>,
-    j: DMatrix<f64>,
+pub(super) struct Iterate {
+    pub(super) u: Vec<f64>,
+    pub(super) r: Vec<f64>,
+    pub(super) j: DMatrix<f64>,
 }
 
-fn cost(r: &[f64]) -> f64 {
+pub(super) fn cost(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
 
@@ -504,7 +504,8 @@ pub fn identify_from_criticals(
         1.0
     };
     let cov = (x.j.transpose() * &x.j).try_inverse();
-    let (linear, nonlinear) = linear_directions(&problem, &x, (&lo, &hi));
+    let (linear, nonlinear) =
+        super::critical_linearity::linear_directions(&problem, &x, (&lo, &hi));
     let parameters = params
         .iter()
         .enumerate()
@@ -521,8 +522,28 @@ pub fn identify_from_criticals(
             }
         })
         .collect::<Vec<CriticalParameter>>();
-    let mut notes = notes;
-    if let Some(why) = &nonlinear {
+    let notes = fit_notes(notes, &parameters, params, nonlinear.as_deref());
+    Ok(CriticalFit {
+        parameters,
+        pairs,
+        chi_squared: chi2,
+        degrees_of_freedom: dof,
+        uses_af,
+        iterations,
+        converged,
+        notes,
+    })
+}
+
+/// The fit's notes: `notes` (the probe scatter's), a sentence where the linearised standard
+/// errors do not describe the fit (`nonlinear`, why), and one per parameter on a bound.
+fn fit_notes(
+    mut notes: Vec<String>,
+    parameters: &[CriticalParameter],
+    params: &[Parameter],
+    nonlinear: Option<&str>,
+) -> Vec<String> {
+    if let Some(why) = nonlinear {
         notes.push(format!(
             "the linearised standard errors of {} do not describe this fit: {why}; the criticals determine these parameters only in combination (or not at all), and the SEs printed are no confidence intervals",
             parameters
@@ -541,16 +562,7 @@ pub fn identify_from_criticals(
             q.path, q.value, p.lower, p.upper, q.path
         ));
     }
-    Ok(CriticalFit {
-        parameters,
-        pairs,
-        chi_squared: chi2,
-        degrees_of_freedom: dof,
-        uses_af,
-        iterations,
-        converged,
-        notes,
-    })
+    notes
 }
 
 /// True when `path` holds the JSON of `rotormodal runup` (a `runups` or `critical_speeds`
@@ -560,57 +572,4 @@ pub fn is_runup_json(path: &Path) -> bool {
         .ok()
         .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
         .is_some_and(|v| v.get("runups").is_some() || v.get("critical_speeds").is_some())
-}
-
-/// Per parameter, whether the linearised standard errors describe the fit at `x`: along each
-/// principal direction v of (JᵀJ)⁻¹ (eigenvalue 1/λ), the step ±v/√λ raises a linear
-/// model's χ² by exactly 1; the model's own rise must lie within [`LINEAR_RISE`] and its
-/// reciprocal of that, both ways, for every direction a parameter takes part in (|v_k| >
-/// 0.1): the flags, and the first direction that failed, by its rises.
-fn linear_directions(
-    problem: &CriticalProblem,
-    x: &Iterate,
-    (lo, hi): (&[f64], &[f64]),
-) -> (Vec<bool>, Option<String>) {
-    let n = x.u.len();
-    let jtj = x.j.transpose() * &x.j;
-    let eig = nalgebra::SymmetricEigen::new(jtj);
-    let c0 = cost(&x.r);
-    let mut ok = vec![true; n];
-    let mut first = None;
-    for (i, &lambda) in eig.eigenvalues.iter().enumerate() {
-        let v = eig.eigenvectors.column(i);
-        let rises: Vec<Option<f64>> = [1.0, -1.0]
-            .iter()
-            .map(|sign| {
-                if !(lambda > 0.0) {
-                    return None;
-                }
-                let u: Vec<f64> = (0..n)
-                    .map(|k| x.u[k] + sign * v[k] / lambda.sqrt())
-                    .collect();
-                let inside = (0..n).all(|k| u[k] >= lo[k] && u[k] <= hi[k]);
-                let (r, _) = inside.then(|| problem.residuals(&u).ok()).flatten()?;
-                (r.len() == x.r.len()).then(|| cost(&r) - c0)
-            })
-            .collect();
-        let fine = rises
-            .iter()
-            .all(|r| r.is_some_and(|d| (LINEAR_RISE..=1.0 / LINEAR_RISE).contains(&d)));
-        if fine {
-            continue;
-        }
-        for k in (0..n).filter(|&k| v[k].abs() > 0.1) {
-            ok[k] = false;
-        }
-        first.get_or_insert_with(|| {
-            let show = |r: &Option<f64>| r.map_or("no value (past a bound or no model)".into(), |d| format!("{d:.2}"));
-            format!(
-                "one standard error either way along a principal direction of their covariance raises χ² by {} and {}, not 1",
-                show(&rises[0]),
-                show(&rises[1])
-            )
-        });
-    }
-    (ok, first)
 }

@@ -4,6 +4,7 @@
 //! correlations, singular values and the alternative optima other starts reached.
 
 mod bode;
+mod critical_linearity;
 mod criticals;
 mod evaluate;
 mod fit;
