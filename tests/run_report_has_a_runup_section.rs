@@ -61,8 +61,9 @@ fn the_run_report_has_a_runup_section_with_its_figures_and_critical_speed_table(
     assert_eq!(rows.len(), 4, "{section}");
     // The Campbell figure marks the measured critical speeds.
     let campbell = std::fs::read_to_string(out.join("runup/coastdown-campbell.svg")).unwrap();
+    // One mark and label for the four probes' one critical.
     assert!(
-        campbell.contains("measured x@0.377 2209 rpm"),
+        campbell.contains("measured 2207–2209 rpm (4 channels)"),
         "no measured mark on the Campbell diagram"
     );
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
