@@ -253,7 +253,7 @@ pub struct CriticalParameter {
     pub at_bound: bool,
     /// Whether the linearised standard error describes the fit: one standard error along
     /// each principal direction of the covariance (both ways) raised the χ² by between
-    /// [`LINEAR_RISE`] and its reciprocal times the 1 a linear model gives. Where not, the
+    /// 0.5 and 2 times the 1 a linear model gives. Where not, the
     /// criticals do not determine this parameter as its SE says (typically several
     /// parameters that move the criticals alike, determined only in combination).
     pub se_linear: bool,
