@@ -9,6 +9,7 @@
 
 mod analysis;
 mod critical;
+mod edge_fit;
 mod error;
 mod margin;
 mod phase_turn;
@@ -20,6 +21,7 @@ mod whirl;
 
 pub use analysis::{analyze_runup, ChannelRunup, RunupAnalysis, RunupOptions};
 pub use critical::{critical_speeds, CriticalOptions, MeasuredCritical};
+pub use edge_fit::EdgeFit;
 pub use error::OrderError;
 pub use margin::{required_margin_pct, separation_margin_pct};
 pub use profile::{PulseRepairs, SpeedProfile};

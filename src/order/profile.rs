@@ -1,5 +1,6 @@
 //! The shaft's angle against time, from the tachometer's edge times.
 
+use super::edge_fit::EdgeFit;
 use std::f64::consts::PI;
 
 /// What the pulse clean-up changed.
@@ -32,6 +33,9 @@ pub struct SpeedProfile {
     pub referenced: bool,
     /// The clean-up of the pulse train.
     pub repairs: PulseRepairs,
+    /// The smoothing of edge times that carried no sub-sample timing (a square pulse), with
+    /// its resolution; `None` where the edges were used as interpolated.
+    pub edge_fit: Option<EdgeFit>,
 }
 
 impl SpeedProfile {
@@ -49,6 +53,27 @@ impl SpeedProfile {
             slopes,
             referenced,
             repairs,
+            edge_fit: None,
+        }
+    }
+
+    /// The profile through smoothed edges `(times_s, angles_rad)` with the fit's own dt/dθ
+    /// `slopes` (s/rad) at each.
+    pub(crate) fn smoothed(
+        times_s: Vec<f64>,
+        angles_rad: Vec<f64>,
+        slopes: Vec<f64>,
+        referenced: bool,
+        repairs: PulseRepairs,
+        fit: EdgeFit,
+    ) -> SpeedProfile {
+        SpeedProfile {
+            times_s,
+            angles_rad,
+            slopes,
+            referenced,
+            repairs,
+            edge_fit: Some(fit),
         }
     }
 

@@ -1,6 +1,7 @@
 //! The tachometer channel to a speed profile: pulse edges with sub-sample interpolation and a
 //! clean-up that bridges missing pulses and drops doubled ones; or an rpm signal integrated.
 
+use super::edge_fit::fit_edges;
 use super::error::OrderError;
 use super::profile::{PulseRepairs, SpeedProfile};
 use std::f64::consts::PI;
@@ -37,7 +38,11 @@ const MAX_REPAIRED_SHARE: f64 = 0.05;
 /// between the two samples that straddle the threshold by linear interpolation. An interval
 /// under half the local period (the median of its ten neighbours) is a doubled pulse: of its
 /// two edges the one farther from the period's prediction is dropped. An interval of m ≥ 2
-/// periods (within ±0.3) is m − 1 missing pulses: the angle steps by m pulse pitches.
+/// periods (within ±0.3) is m − 1 missing pulses: the angle steps by m pulse pitches. Where
+/// most edges jump across 80 % of the swing between two samples (a square pulse: the edge
+/// time is known only to the sample), the kept edges' times and slopes are those of a local
+/// quadratic fit against the pulse count, whose resolution is stated on the profile
+/// ([`super::edge_fit`], [`SpeedProfile::edge_fit`]).
 ///
 /// # Errors
 /// [`OrderError::Tachometer`] for a flat channel, fewer than 8 intervals, intervals that fit
@@ -67,15 +72,16 @@ fn percentile(samples: &[f64], q: f64) -> f64 {
     *v.select_nth_unstable_by(k, f64::total_cmp).1
 }
 
-/// Leading-edge times, s, by threshold crossing with hysteresis.
-fn edges(samples: &[f64], fs: f64, lo: f64, hi: f64) -> Vec<f64> {
+/// Leading-edge times, s, by threshold crossing with hysteresis, and how many of the edges
+/// jumped across most of the swing between two samples (vertical edges: no sub-sample timing).
+fn edges(samples: &[f64], fs: f64, lo: f64, hi: f64) -> (Vec<f64>, usize) {
     let thr = 0.5 * (lo + hi);
     let hyst = 0.1 * (hi - lo);
     let above = samples.iter().filter(|&&x| x > thr).count();
     // The pulse is the rarer state; flip so that pulses are high.
     let sign = if 2 * above > samples.len() { -1.0 } else { 1.0 };
     let (thr, mut armed) = (sign * thr, false);
-    let mut out = Vec::new();
+    let (mut out, mut full_swing) = (Vec::new(), 0usize);
     for i in 1..samples.len() {
         let (a, b) = (sign * samples[i - 1], sign * samples[i]);
         if b < thr - hyst {
@@ -83,10 +89,14 @@ fn edges(samples: &[f64], fs: f64, lo: f64, hi: f64) -> Vec<f64> {
         }
         if armed && a <= thr && b > thr {
             out.push((i as f64 - 1.0 + (thr - a) / (b - a)) / fs);
+            // A jump over most of the swing in one sample: no sample on the edge itself.
+            if b - a > 0.8 * (hi - lo) {
+                full_swing += 1;
+            }
             armed = false;
         }
     }
-    out
+    (out, full_swing)
 }
 
 fn from_pulses(
@@ -102,7 +112,7 @@ fn from_pulses(
             format!("the channel is flat ({lo} to {hi}); expected pulses"),
         ));
     }
-    let raw = edges(samples, fs, lo, hi);
+    let (raw, full_swing) = edges(samples, fs, lo, hi);
     if raw.len() < MIN_INTERVALS + 1 {
         return Err(OrderError::tach(
             name,
@@ -115,12 +125,26 @@ fn from_pulses(
     }
     let (kept, steps, repairs) = clean(name, &raw)?;
     let pitch = 2.0 * PI / ppr as f64;
-    let mut angles = Vec::with_capacity(kept.len());
+    let mut counts = Vec::with_capacity(kept.len());
     let mut count = 0usize;
-    angles.push(0.0);
+    counts.push(0.0);
     for s in &steps {
         count += s;
-        angles.push(count as f64 * pitch);
+        counts.push(count as f64);
+    }
+    let angles: Vec<f64> = counts.iter().map(|c| c * pitch).collect();
+    if 2 * full_swing > raw.len() {
+        if let Some((times, per_pulse, fit)) = fit_edges(&kept, &counts, fs) {
+            let slopes = per_pulse.iter().map(|s| s / pitch).collect();
+            return Ok(SpeedProfile::smoothed(
+                times,
+                angles,
+                slopes,
+                ppr == 1,
+                repairs,
+                fit,
+            ));
+        }
     }
     Ok(SpeedProfile::new(kept, angles, ppr == 1, repairs))
 }

@@ -1,0 +1,219 @@
+//! Sub-sample timing for a tachometer whose edges carry none: a pulse with vertical edges
+//! jumps from its low to its high level between two samples, so threshold interpolation puts
+//! every edge at the same fraction of a sample and the edge time is known only to ±½ sample
+//! (a uniform error of standard deviation 1/(fs√12)). Each revolution's period then carries
+//! up to a sample of error (0.7 % of the speed at 2000 rpm and 5120 Hz), which smears the
+//! Bode curve along the speed axis and the order phasors.
+//!
+//! The shaft's angle is smooth over many revolutions, so the edge times are smoothed against
+//! the pulse count by a local quadratic least-squares fit (Savitzky & Golay 1964, "Smoothing
+//! and differentiation of data by simplified least squares procedures", Anal. Chem. 36; here
+//! on the pulse count, whose steps are uneven where a missing pulse was bridged): at each edge
+//! the fit over the pulses within ±m of it gives the edge time and dt/dθ.
+//!
+//! The quantisation error is not white: while the period stays near a whole number of samples
+//! it is a slow sawtooth, whose one-sample jump inside a window tilts the fitted slope by at
+//! most 1.5/(2m + 1) samples per pitch (the least-squares slope of a unit step at the
+//! window's centre; at the first and last m edges, where the window cannot be centred and the
+//! slope is taken at its side, 4/(2m + 1)). That is the stated resolution: the speed is known
+//! to 1.5/((2m + 1) N)
+//! at N samples per pulse pitch (N at the record's fastest speed), and the half-width m is
+//! the smallest that brings it to 2e-4 (1/200 of a 2 % critical's half-power band). The bias
+//! of a quadratic over ±m pulses grows as m⁴ t''''(θ): where the median absolute residual of
+//! the fits exceeds twice the quantisation's own (¼ sample), the speed changes faster than a
+//! quadratic follows over that window, and m is halved (down to 2, the resolution stated
+//! with it).
+
+/// Worst-case relative speed error from the quantisation that the window is chosen for.
+const TARGET_SPEED_ERROR: f64 = 2e-4;
+/// Smallest and largest half-width, pulses.
+const MIN_HALF_WIDTH: usize = 2;
+const MAX_HALF_WIDTH: usize = 200;
+
+/// The smoothing applied to a tachometer's edge times.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct EdgeFit {
+    /// The narrowest and widest half-width used, pulses each side of an edge.
+    pub half_width_pulses: (usize, usize),
+    /// The largest relative speed error the edges' quantisation leaves after the fit away
+    /// from the record's ends, 1.5/((2m + 1) N) at the edge's N samples per pitch (2e-4
+    /// unless the bias check narrowed a window).
+    pub speed_error_relative: f64,
+    /// Edges whose window the bias check narrowed (the speed changing faster than a quadratic
+    /// follows over the window the resolution asked for).
+    pub narrowed: usize,
+}
+
+/// Smoothed edge times and dt/d(count) (s per pulse pitch) at each edge, for edges `times`
+/// at pulse counts `counts` (increasing; steps of 1, or more across a bridged missing pulse),
+/// sampled at `fs`. `None` when there are too few pulses for the smallest window.
+pub(crate) fn fit_edges(
+    times: &[f64],
+    counts: &[f64],
+    fs: f64,
+) -> Option<(Vec<f64>, Vec<f64>, EdgeFit)> {
+    let n = times.len();
+    let span = counts[n - 1] - counts[0];
+    if n < 2 * MIN_HALF_WIDTH + 1 || span < (4 * MIN_HALF_WIDTH) as f64 {
+        return None;
+    }
+    let limit = ((span / 4.0).floor() as usize).clamp(MIN_HALF_WIDTH, MAX_HALF_WIDTH);
+    let (mut out_t, mut out_s) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let mut fit = EdgeFit {
+        half_width_pulses: (usize::MAX, 0),
+        speed_error_relative: 0.0,
+        narrowed: 0,
+    };
+    for i in 0..n {
+        let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+        let samples_per_pulse = (times[b] - times[a]) / (counts[b] - counts[a]) * fs;
+        let wanted = (1.5 / (TARGET_SPEED_ERROR * samples_per_pulse) - 1.0) / 2.0;
+        let mut m = (wanted.ceil().max(0.0) as usize).clamp(MIN_HALF_WIDTH, limit);
+        let first_m = m;
+        // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. Quantisation alone leaves
+        // residuals within ±½ sample, so an RMS above ½ sample is the fit's bias.
+        let (t, slope) = loop {
+            let (t, slope, rms) = fit_one(times, counts, i, m);
+            if rms <= 0.5 / fs || m == MIN_HALF_WIDTH {
+                break (t, slope);
+            }
+            m = (m / 2).max(MIN_HALF_WIDTH);
+        };
+        if m < first_m {
+            fit.narrowed += 1;
+        }
+        let (lo, hi) = fit.half_width_pulses;
+        fit.half_width_pulses = (lo.min(m), hi.max(m));
+        if counts[i] - counts[0] >= m as f64 && counts[n - 1] - counts[i] >= m as f64 {
+            let e = 1.5 / ((2 * m + 1) as f64 * samples_per_pulse);
+            fit.speed_error_relative = fit.speed_error_relative.max(e);
+        }
+        out_t.push(t);
+        out_s.push(slope);
+    }
+    Some((out_t, out_s, fit))
+}
+
+/// Edge `i`'s local fit over ±m pulses (the window slid inward at the record's ends so that
+/// it spans 2m pitches throughout): its time, dt/d(count), and the window's residual RMS.
+fn fit_one(times: &[f64], counts: &[f64], i: usize, m: usize) -> (f64, f64, f64) {
+    let (w, c) = (m as f64, counts[i]);
+    let (first, last) = (counts[0], counts[counts.len() - 1]);
+    let from = (c - w).min(last - 2.0 * w).max(first);
+    let lo = counts.partition_point(|&x| x < from - 1e-9);
+    let hi = counts.partition_point(|&x| x <= from + 2.0 * w + 1e-9);
+    let (y, x) = (&times[lo..hi], &counts[lo..hi]);
+    let q = local_quadratic(y, x, times[i]);
+    let ss: f64 = y
+        .iter()
+        .zip(x)
+        .map(|(&yj, &xj)| (yj - q.value(xj)).powi(2))
+        .sum();
+    (q.value(c), q.slope(c), (ss / y.len() as f64).sqrt())
+}
+
+/// A quadratic in the centred, scaled abscissa, offset by `y0`.
+struct Quadratic {
+    centre: f64,
+    scale: f64,
+    y0: f64,
+    c: [f64; 3],
+}
+
+impl Quadratic {
+    fn value(&self, x: f64) -> f64 {
+        let u = (x - self.centre) / self.scale;
+        self.y0 + self.c[0] + (self.c[1] + self.c[2] * u) * u
+    }
+
+    fn slope(&self, x: f64) -> f64 {
+        let u = (x - self.centre) / self.scale;
+        (self.c[1] + 2.0 * self.c[2] * u) / self.scale
+    }
+}
+
+/// The least-squares quadratic through (x, y). The abscissae are
+/// centred on the window and scaled to [−1, 1], and `y0` (the edge's own time) subtracted, so
+/// that the normal equations stay well conditioned at the window's side.
+fn local_quadratic(y: &[f64], x: &[f64], y0: f64) -> Quadratic {
+    let (x_lo, x_hi) = (x[0], x[x.len() - 1]);
+    let (centre, scale) = (0.5 * (x_lo + x_hi), 0.5 * (x_hi - x_lo));
+    let mut s = [0.0_f64; 5];
+    let mut r = [0.0_f64; 3];
+    for (&yj, &xj) in y.iter().zip(x) {
+        let u = (xj - centre) / scale;
+        let v = yj - y0;
+        let mut p = 1.0;
+        for (k, sk) in s.iter_mut().enumerate() {
+            *sk += p;
+            if k < 3 {
+                r[k] += p * v;
+            }
+            p *= u;
+        }
+    }
+    // Solve [[s0 s1 s2][s1 s2 s3][s2 s3 s4]] c = r by Cramer's rule (3 × 3, positive definite
+    // for 3 or more distinct abscissae, which every window of 2m + 1 ≥ 5 pitches has).
+    let det3 = |a: [[f64; 3]; 3]| {
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    };
+    let mat = [[s[0], s[1], s[2]], [s[1], s[2], s[3]], [s[2], s[3], s[4]]];
+    let d = det3(mat);
+    let coef = |col: usize| {
+        let mut m = mat;
+        for k in 0..3 {
+            m[k][col] = r[k];
+        }
+        det3(m) / d
+    };
+    Quadratic {
+        centre,
+        scale,
+        y0,
+        c: [coef(0), coef(1), coef(2)],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantised_edges_of_a_decelerating_shaft_give_its_speed_to_the_stated_resolution() {
+        // t(k) of a speed falling linearly from 50 to 30 rev/s over 2000 revolutions, edges
+        // rounded down to a 5120 Hz sample grid (plus the half sample threshold interpolation
+        // adds to a vertical edge).
+        let fs = 5120.0;
+        let (f0, f1, revs) = (50.0_f64, 30.0_f64, 2000.0_f64);
+        let alpha = (f1 * f1 - f0 * f0) / (2.0 * revs);
+        let t_of = |k: f64| (-f0 + (f0 * f0 + 2.0 * alpha * k).sqrt()) / alpha;
+        let mut counts: Vec<f64> = (0..2000).map(f64::from).collect();
+        counts.remove(37);
+        let times: Vec<f64> = counts
+            .iter()
+            .map(|&k| ((t_of(k) * fs).floor() + 0.5) / fs)
+            .collect();
+        let (t, s, fit) = fit_edges(&times, &counts, fs).unwrap();
+        let mut worst: f64 = 0.0;
+        let m = fit.half_width_pulses.1;
+        for (i, ((&k, &tk), &sk)) in counts.iter().zip(&t).zip(&s).enumerate() {
+            let f_true = (f0 * f0 + 2.0 * alpha * k).sqrt();
+            let e = (1.0 / (sk * f_true) - 1.0).abs();
+            if i < m || i + m >= counts.len() {
+                assert!(e < 4.0 / 1.5 * fit.speed_error_relative, "{k}: {e}");
+            } else {
+                worst = worst.max(e);
+            }
+            assert!((tk - t_of(k)).abs() < 0.5 / fs, "{k}");
+        }
+        // The stated worst case holds at every edge (the raw edges' is 1/102, a sample in the
+        // 102 of the fastest revolution).
+        assert!(worst < fit.speed_error_relative, "{worst} {fit:?}");
+        assert!(
+            fit.speed_error_relative <= 2e-4 && fit.narrowed == 0,
+            "{fit:?}"
+        );
+    }
+}
