@@ -7,7 +7,7 @@ use crate::identify::{nearest_critical, BodeComparison};
 use crate::model::campbell::CriticalSpeed;
 use crate::model::Whirl;
 use crate::order::{
-    Direction, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
+    Direction, EdgeFit, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
 };
 use serde::Serialize;
 
@@ -106,6 +106,9 @@ struct TachOut {
     referenced: bool,
     repairs: PulseRepairs,
     speed_range_rpm: [f64; 2],
+    /// Square-pulse edges smoothed (absent where the edges were used as interpolated).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    edge_fit: Option<EdgeFit>,
 }
 
 #[derive(Serialize)]
@@ -241,6 +244,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             referenced: a.profile.referenced,
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
+            edge_fit: a.profile.edge_fit,
         },
         resolution: a.channels.first().map(|c| c.track.resolution),
         operating_rpm: f.operating_rpm,
@@ -318,6 +322,14 @@ fn heading(f: &FileOut) -> String {
         s.push_str(&format!(
             "; {} missing and {} doubled pulse(s) repaired",
             r.missing, r.doubled
+        ));
+    }
+    if let Some(e) = &f.tach.edge_fit {
+        s.push_str(&format!(
+            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} %",
+            e.half_width_pulses.0,
+            e.half_width_pulses.1,
+            100.0 * e.speed_error_relative
         ));
     }
     if !f.tach.referenced {
