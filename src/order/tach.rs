@@ -42,7 +42,7 @@ const MAX_REPAIRED_SHARE: f64 = 0.05;
 /// most edges jump across 80 % of the swing between two samples (a square pulse: the edge
 /// time is known only to the sample), the kept edges' times and slopes are those of a local
 /// quadratic fit against the pulse count, whose resolution is stated on the profile
-/// ([`super::edge_fit`], [`SpeedProfile::edge_fit`]).
+/// (the method in `order/edge_fit.rs`; [`SpeedProfile::edge_fit`]).
 ///
 /// # Errors
 /// [`OrderError::Tachometer`] for a flat channel, fewer than 8 intervals, intervals that fit
