@@ -67,14 +67,10 @@ impl SpeedProfile {
         repairs: PulseRepairs,
         fit: EdgeFit,
     ) -> SpeedProfile {
-        SpeedProfile {
-            times_s,
-            angles_rad,
-            slopes,
-            referenced,
-            repairs,
-            edge_fit: Some(fit),
-        }
+        let mut p = SpeedProfile::new(times_s, angles_rad, referenced, repairs);
+        p.slopes = slopes;
+        p.edge_fit = Some(fit);
+        p
     }
 
     /// The speed at each edge, rpm.
