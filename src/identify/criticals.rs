@@ -251,6 +251,12 @@ pub struct CriticalParameter {
     pub se: f64,
     /// True where the fit ended on a bound (the standard error then means little).
     pub at_bound: bool,
+    /// Whether the linearised standard error describes the fit: one standard error along
+    /// each principal direction of the covariance (both ways) raised the χ² by between
+    /// 0.5 and 2 times the 1 a linear model gives. Where not, the
+    /// criticals do not determine this parameter as its SE says (typically several
+    /// parameters that move the criticals alike, determined only in combination).
+    pub se_linear: bool,
 }
 
 /// One measured critical against the fitted model.
@@ -291,7 +297,20 @@ pub struct CriticalFit {
     pub notes: Vec<String>,
 }
 
-struct CriticalProblem<'a> {
+/// Least share of the linear model's χ² rise that one standard error must give (and at most
+/// its reciprocal) for the linearised standard errors to stand: a factor 2 either way is a
+/// standard error wrong by √2 or more.
+pub const LINEAR_RISE: f64 = 0.5;
+
+/// Finite-difference step in ln(parameter). The model's response peak is found to about
+/// 1e-8 of its speed (a flat maximum located by comparing amplitudes), 2e-5 rpm on the
+/// exciter; a step of 1e-4 moved it by only 1e-3 rpm, and with two bearings' stiffness free
+/// (columns within 2 % of parallel) that noise made JᵀJ singular: standard errors of 4e12 N/m
+/// and steps that stalled in the valley. At 2e-3 the peak moves 0.02 rpm, 1000 times its
+/// noise, and central differences keep the curvature's error at O(h²).
+const JACOBIAN_STEP: f64 = 2e-3;
+
+pub(super) struct CriticalProblem<'a> {
     spec: RotorSpec,
     params: &'a [Parameter],
     measured: &'a [MeasuredCriticalSpeed],
@@ -309,7 +328,7 @@ impl CriticalProblem<'_> {
     }
 
     /// Weighted residuals and the pairs at `u`.
-    fn residuals(&self, u: &[f64]) -> Result<(Vec<f64>, Vec<CriticalPair>), ModelError> {
+    pub(super) fn residuals(&self, u: &[f64]) -> Result<(Vec<f64>, Vec<CriticalPair>), ModelError> {
         let rotor = self.rotor(u)?;
         let mut orders: Vec<f64> = self.measured.iter().map(|m| m.order).collect();
         orders.sort_by(f64::total_cmp);
@@ -346,20 +365,25 @@ impl CriticalProblem<'_> {
         Ok((r, pairs))
     }
 
+    /// Central differences in ln(parameter), step [`JACOBIAN_STEP`].
     fn jacobian(&self, u: &[f64], r0: &[f64]) -> Result<DMatrix<f64>, ModelError> {
-        let h = 1e-4;
+        let h = JACOBIAN_STEP;
         let mut j = DMatrix::zeros(r0.len(), u.len());
         for k in 0..u.len() {
-            let mut v = u.to_vec();
-            v[k] += h;
-            let (r, _) = self.residuals(&v)?;
-            if r.len() != r0.len() {
-                return Err(ModelError::Numerical(
-                    "the model's amplification factors appear or vanish within a finite-difference step".into(),
-                ));
-            }
+            let at = |d: f64| -> Result<Vec<f64>, ModelError> {
+                let mut v = u.to_vec();
+                v[k] += d;
+                let (r, _) = self.residuals(&v)?;
+                if r.len() != r0.len() {
+                    return Err(ModelError::Numerical(
+                        "the model's amplification factors appear or vanish within a finite-difference step".into(),
+                    ));
+                }
+                Ok(r)
+            };
+            let (rp, rm) = (at(h)?, at(-h)?);
             for i in 0..r0.len() {
-                j[(i, k)] = (r[i] - r0[i]) / h;
+                j[(i, k)] = (rp[i] - rm[i]) / (2.0 * h);
             }
         }
         Ok(j)
@@ -367,13 +391,13 @@ impl CriticalProblem<'_> {
 }
 
 /// The state of the fit: ln(parameters), weighted residuals, their Jacobian.
-struct Iterate {
-    u: Vec<f64>,
-    r: Vec<f64>,
-    j: DMatrix<f64>,
+pub(super) struct Iterate {
+    pub(super) u: Vec<f64>,
+    pub(super) r: Vec<f64>,
+    pub(super) j: DMatrix<f64>,
 }
 
-fn cost(r: &[f64]) -> f64 {
+pub(super) fn cost(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
 
@@ -480,6 +504,8 @@ pub fn identify_from_criticals(
         1.0
     };
     let cov = (x.j.transpose() * &x.j).try_inverse();
+    let (linear, nonlinear) =
+        super::critical_linearity::linear_directions(&problem, &x, (&lo, &hi));
     let parameters = params
         .iter()
         .enumerate()
@@ -492,18 +518,11 @@ pub fn identify_from_criticals(
                     .as_ref()
                     .map_or(f64::NAN, |c| value * (birge * c[(k, k)]).max(0.0).sqrt()),
                 at_bound: (x.u[k] - lo[k]).abs() < 1e-9 || (hi[k] - x.u[k]).abs() < 1e-9,
+                se_linear: linear[k],
             }
         })
         .collect::<Vec<CriticalParameter>>();
-    let mut notes = notes;
-    for (q, p) in parameters.iter().zip(params).filter(|(q, _)| q.at_bound) {
-        // A value on its bound is where the search stopped, not where the data put it: its
-        // standard error is that of a constrained point.
-        notes.push(format!(
-            "{} ended on its search bound ({:.6e}; bounds {:.6e} to {:.6e}): the data may put it beyond; widen them with --bounds {}=LOW:HIGH",
-            q.path, q.value, p.lower, p.upper, q.path
-        ));
-    }
+    let notes = fit_notes(notes, &parameters, params, nonlinear.as_deref());
     Ok(CriticalFit {
         parameters,
         pairs,
@@ -514,6 +533,36 @@ pub fn identify_from_criticals(
         converged,
         notes,
     })
+}
+
+/// The fit's notes: `notes` (the probe scatter's), a sentence where the linearised standard
+/// errors do not describe the fit (`nonlinear`, why), and one per parameter on a bound.
+fn fit_notes(
+    mut notes: Vec<String>,
+    parameters: &[CriticalParameter],
+    params: &[Parameter],
+    nonlinear: Option<&str>,
+) -> Vec<String> {
+    if let Some(why) = nonlinear {
+        notes.push(format!(
+            "the linearised standard errors of {} do not describe this fit: {why}; the criticals determine these parameters only in combination (or not at all), and the SEs printed are no confidence intervals",
+            parameters
+                .iter()
+                .filter(|q| !q.se_linear)
+                .map(|q| q.path.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    for (q, p) in parameters.iter().zip(params).filter(|(q, _)| q.at_bound) {
+        // A value on its bound is where the search stopped, not where the data put it: its
+        // standard error is that of a constrained point.
+        notes.push(format!(
+            "{} ended on its search bound ({:.6e}; bounds {:.6e} to {:.6e}): the data may put it beyond; widen them with --bounds {}=LOW:HIGH",
+            q.path, q.value, p.lower, p.upper, q.path
+        ));
+    }
+    notes
 }
 
 /// True when `path` holds the JSON of `rotormodal runup` (a `runups` or `critical_speeds`

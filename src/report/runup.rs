@@ -7,7 +7,7 @@ use crate::identify::{nearest_critical, BodeComparison};
 use crate::model::campbell::CriticalSpeed;
 use crate::model::Whirl;
 use crate::order::{
-    Direction, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
+    Direction, EdgeFit, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
 };
 use serde::Serialize;
 
@@ -106,6 +106,9 @@ struct TachOut {
     referenced: bool,
     repairs: PulseRepairs,
     speed_range_rpm: [f64; 2],
+    /// Square-pulse edges smoothed (absent where the edges were used as interpolated).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    edge_fit: Option<EdgeFit>,
 }
 
 #[derive(Serialize)]
@@ -241,6 +244,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             referenced: a.profile.referenced,
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
+            edge_fit: a.profile.edge_fit,
         },
         resolution: a.channels.first().map(|c| c.track.resolution),
         operating_rpm: f.operating_rpm,
@@ -320,6 +324,14 @@ fn heading(f: &FileOut) -> String {
             r.missing, r.doubled
         ));
     }
+    if let Some(e) = &f.tach.edge_fit {
+        s.push_str(&format!(
+            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} %",
+            e.half_width_pulses.0,
+            e.half_width_pulses.1,
+            100.0 * e.speed_error_relative
+        ));
+    }
     if !f.tach.referenced {
         s.push_str("; no once-per-revolution mark: phases are relative to the start");
     } else if f.tach.pulses_per_rev > 1 {
@@ -358,7 +370,7 @@ fn rate_text(hz: f64) -> String {
     }
 }
 
-fn against_text(ag: &Against, md: bool) -> String {
+fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
     let mut t = Table::new(&["whirl", "order", "model_rpm", "frequency_hz"]);
     for c in &ag.model_critical_speeds {
         t.push(vec![
@@ -385,11 +397,31 @@ fn against_text(ag: &Against, md: bool) -> String {
         ]);
     }
     let tab = |t: &Table| if md { t.markdown() } else { t.text() };
-    let mut s = format!(
-        "\nmodel ({}): critical speeds up to 1.15 × the top measured speed\n\n{}",
-        ag.rotor,
-        tab(&t)
-    );
+    let inside = ag
+        .model_critical_speeds
+        .iter()
+        .filter(|c| (lo..=hi).contains(&c.speed_rpm))
+        .count();
+    let mut s = if ag.model_critical_speeds.is_empty() {
+        format!(
+            "\nmodel ({}): no critical speed of the tracked orders from rest to {:.0} rpm (1.15 × the top measured speed): none to set beside the measured ones; check the rotor file, --set and --orders\n",
+            ag.rotor,
+            1.15 * hi
+        )
+    } else {
+        format!(
+            "\nmodel ({}): critical speeds up to 1.15 × the top measured speed{}\n\n{}",
+            ag.rotor,
+            if inside == 0 {
+                format!(
+                    " (none inside the measured {lo:.0} to {hi:.0} rpm: the record cannot confirm or refute them)"
+                )
+            } else {
+                String::new()
+            },
+            tab(&t)
+        )
+    };
     if !ag.bode.is_empty() {
         s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured)\n\n{}", tab(&b)));
     }
@@ -444,7 +476,7 @@ fn file_text(f: &FileOut, md: bool) -> String {
         ));
     }
     if let Some(ag) = &f.against {
-        s.push_str(&against_text(ag, md));
+        s.push_str(&against_text(ag, md, f.tach.speed_range_rpm));
     }
     s
 }
