@@ -18,7 +18,7 @@
 //! purpose: a zone's standard error is the larger of the regularised and the unregularised
 //! one (`diagnose/locate.rs`), an upper bound by construction, and an overstated error makes
 //! the verdict "cannot tell" more often, never a wrong zone. Measured: 0.96 and 1.01 at
-//! seed offset 0; 1.00 and 0.60 at offset 7 (the 20 dB-like noise: the regularised error
+//! seed offset 0; 1.04 and 0.60 at offset 7 (the 20 dB-like noise: the regularised error
 //! taken where the unregularised one is smaller), so 1/1.5 did not hold on every seed.
 mod common;
 use num_complex::Complex64;
