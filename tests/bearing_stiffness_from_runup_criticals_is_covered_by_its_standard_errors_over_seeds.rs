@@ -8,8 +8,8 @@
 mod common;
 use common::{cli, cli_json, seed};
 
-const ROTOR: &str = "models/exciter-bearings.toml";
-const DAMPING: [&str; 4] = ["--set", "stations.0.c_w=3e6", "--set", "stations.1.c_w=3e6"];
+const ROTOR: &str = common::EXCITER_BEARINGS;
+const DAMPING: [&str; 4] = common::BEARING_DAMPING;
 const SEEDS: u64 = 6;
 
 type Fit = Vec<(f64, f64, bool)>;
@@ -19,27 +19,7 @@ type Fit = Vec<(f64, f64, bool)>;
 fn draw(s: u64, dir: &std::path::Path) -> (Fit, Fit) {
     let wav = dir.join(format!("c{s}.wav")).display().to_string();
     let seed = s.to_string();
-    let mut a = vec![
-        "synth",
-        ROTOR,
-        "--runup",
-        "--rpm",
-        "3600:600",
-        "--duration",
-        "24",
-        "--fs",
-        "5120",
-        "--unbalance",
-        "2.2105:0.002:30",
-        "--probe-at",
-        "0.377,2.95",
-        "--noise-db",
-        "40",
-        "--seed",
-        &seed,
-        "--out",
-        &wav,
-    ];
+    let mut a = common::exciter_coastdown(&seed, &wav);
     a.extend(DAMPING);
     let (code, _, err) = cli(&a);
     assert_eq!(code, Some(0), "{err}");

@@ -8,33 +8,12 @@
 mod common;
 use common::{cli, cli_json};
 
-const DAMPING: [&str; 4] = ["--set", "stations.0.c_w=3e6", "--set", "stations.1.c_w=3e6"];
-const ROTOR: &str = "models/exciter-bearings.toml";
+const DAMPING: [&str; 4] = common::BEARING_DAMPING;
+const ROTOR: &str = common::EXCITER_BEARINGS;
 
 fn synth(out: &str, measure: &str, damped: bool) -> (Option<i32>, String) {
-    let mut a = vec![
-        "synth",
-        ROTOR,
-        "--runup",
-        "--rpm",
-        "3600:600",
-        "--duration",
-        "24",
-        "--fs",
-        "5120",
-        "--unbalance",
-        "2.2105:0.002:30",
-        "--probe-at",
-        "0.377,2.95",
-        "--noise-db",
-        "40",
-        "--seed",
-        "5",
-        "--measure",
-        measure,
-        "--out",
-        out,
-    ];
+    let mut a = common::exciter_coastdown("5", out);
+    a.extend(["--measure", measure]);
     if damped {
         a.extend(DAMPING);
     }

@@ -240,3 +240,38 @@ pub fn shipped_campaign_text(folder: &str) -> String {
 }
 pub mod complex;
 pub mod roving;
+
+/// The exciter on damped bearings the run-up identification tests use.
+pub const EXCITER_BEARINGS: &str = "models/exciter-bearings.toml";
+
+/// Bearing damping for [`EXCITER_BEARINGS`] (its file has none: an undamped critical has no
+/// finite peak).
+pub const BEARING_DAMPING: [&str; 4] =
+    ["--set", "stations.0.c_w=3e6", "--set", "stations.1.c_w=3e6"];
+
+/// `synth` arguments of the exciter's 3600 → 600 rpm coast-down over 24 s at 5 120 Hz, the
+/// unbalance 0.002 kg m at the armature's middle, probes at both bearings, 40 dB, noise seed
+/// `seed`, written to `out` (no damping: add [`BEARING_DAMPING`]).
+pub fn exciter_coastdown<'a>(seed: &'a str, out: &'a str) -> Vec<&'a str> {
+    vec![
+        "synth",
+        EXCITER_BEARINGS,
+        "--runup",
+        "--rpm",
+        "3600:600",
+        "--duration",
+        "24",
+        "--fs",
+        "5120",
+        "--unbalance",
+        "2.2105:0.002:30",
+        "--probe-at",
+        "0.377,2.95",
+        "--noise-db",
+        "40",
+        "--seed",
+        seed,
+        "--out",
+        out,
+    ]
+}
