@@ -44,58 +44,72 @@ fn frequency_bound_hz(noise: f64) -> f64 {
     inv[(2, 2)].sqrt() / (2.0 * PI)
 }
 
-/// The RMS error of the refined frequency over `runs` realisations of noise `noise` (σ per
-/// sample), realisation k drawn from seed `common::seed(1000 k + level)`.
-fn rms_frequency_error_hz(noise: f64, runs: usize, level: u64) -> f64 {
-    use rayon::prelude::*;
+/// The refined damped frequency of one realisation of noise `noise` drawn from `seed`, Hz, or
+/// `None` where the estimator found no mode.
+fn refined_frequency_hz(noise: f64, seed: u64) -> Option<f64> {
     let freqs: Vec<f64> = (0..=N / 2).map(|k| k as f64 * FS / N as f64).collect();
     // The default sweep: a noisy band needs over-modelling (the order-2 pole of one mode in
     // 500 Hz of noise is biased to ζ 0.4; from order ~16 on it settles).
     let o = StabilityOptions::default();
-    let sq: f64 = (0..runs)
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fft = planner.plan_fft_forward(N);
+    let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let mut x: Vec<f64> = (0..N)
+        .map(|k| signal(k as f64 / FS).0 + noise * gauss())
+        .collect();
+    let mut spec = fft.make_output_vec();
+    fft.process(&mut x, &mut spec).unwrap();
+    let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
+    let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
+    let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
+    let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
+    if poles.is_empty() {
+        // A miss: counted (and refused by the test), not an error of zero.
+        return None;
+    }
+    // The sweep's poles refined together, then the one of the mode (the nearest to
+    // the truth: the association, not the estimate) refined alone, as the estimator
+    // refines what its screen keeps: the noise poles beside the mode share its lines
+    // and inflate its variance (1.15–1.55× the bound when they stay in the fit).
+    let refined = refine(&freqs, &[&spec], &poles, 1.0, FS / 2.0).unwrap();
+    let kept: Vec<_> = refined
+        .poles
+        .iter()
+        .copied()
+        .min_by(|a, b| {
+            (a.frequency_hz - F0)
+                .abs()
+                .total_cmp(&(b.frequency_hz - F0).abs())
+        })
+        .into_iter()
+        .collect();
+    let refined = refine(&freqs, &[&spec], &kept, 1.0, FS / 2.0).unwrap();
+    // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
+    let damped = refined
+        .poles
+        .iter()
+        .map(|p| p.lambda().im / (2.0 * PI))
+        .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))?;
+    Some(damped)
+}
+
+/// The RMS error of the refined frequency over the realisations (of `runs`, noise `noise`,
+/// σ per sample; realisation k drawn from seed `common::seed(1000 k + level)`) in which the
+/// estimator found the mode, and the number in which it found none.
+fn rms_frequency_error_hz(noise: f64, runs: usize, level: u64) -> (f64, usize) {
+    use rayon::prelude::*;
+    let found: Vec<f64> = (0..runs)
         .into_par_iter()
         .map(|k| {
-            let mut planner = RealFftPlanner::<f64>::new();
-            let fft = planner.plan_fft_forward(N);
             let seed = common::seed(1000 * k as u64 + level);
-            let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
-            let mut x: Vec<f64> = (0..N)
-                .map(|k| signal(k as f64 / FS).0 + noise * gauss())
-                .collect();
-            let mut spec = fft.make_output_vec();
-            fft.process(&mut x, &mut spec).unwrap();
-            let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
-            let lscf = Lscf::new(&freqs, &[&spec], 1.0, FS / 2.0, 60).unwrap();
-            let modes = select(&stabilization(&lscf, &o).unwrap(), &o);
-            let poles: Vec<_> = modes.iter().map(|m| m.pole).collect();
-            // The sweep's poles refined together, then the one of the mode (the nearest to
-            // the truth: the association, not the estimate) refined alone, as the estimator
-            // refines what its screen keeps: the noise poles beside the mode share its lines
-            // and inflate its variance (1.15–1.55× the bound when they stay in the fit).
-            let refined = refine(&freqs, &[&spec], &poles, 1.0, FS / 2.0).unwrap();
-            let kept: Vec<_> = refined
-                .poles
-                .iter()
-                .copied()
-                .min_by(|a, b| {
-                    (a.frequency_hz - F0)
-                        .abs()
-                        .total_cmp(&(b.frequency_hz - F0).abs())
-                })
-                .into_iter()
-                .collect();
-            let refined = refine(&freqs, &[&spec], &kept, 1.0, FS / 2.0).unwrap();
-            // The signal's ω is its damped angular frequency: compare with the pole's Im λ.
-            let damped = refined
-                .poles
-                .iter()
-                .map(|p| p.lambda().im / (2.0 * PI))
-                .min_by(|a, b| (a - F0).abs().total_cmp(&(b - F0).abs()))
-                .expect("the mode is found");
-            (damped - F0).powi(2)
+            refined_frequency_hz(noise, seed).map(|f| (f - F0).powi(2))
         })
-        .sum();
-    (sq / runs as f64).sqrt()
+        .collect::<Vec<Option<f64>>>()
+        .into_iter()
+        .flatten()
+        .collect();
+    let rms = (found.iter().sum::<f64>() / found.len().max(1) as f64).sqrt();
+    (rms, runs - found.len())
 }
 
 /// Realisations per noise level. The RMS of n realisations scatters by 1/√(2n) of itself
@@ -109,10 +123,19 @@ fn refined_frequency_errors_stay_within_1_1_times_the_cramer_rao_bound_at_10_30_
     for (level, db) in [10.0f64, 30.0, 50.0].into_iter().enumerate() {
         let noise = 10f64.powf(-db / 20.0);
         let bound = frequency_bound_hz(noise);
-        let rms = rms_frequency_error_hz(noise, RUNS, level as u64 + 1);
+        let (rms, missed) = rms_frequency_error_hz(noise, RUNS, level as u64 + 1);
         eprintln!(
-            "{db} dB: RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.3} over {RUNS} realisations",
-            rms / bound
+            "{db} dB: RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.3} over the {} of {RUNS} realisations that found the mode",
+            rms / bound,
+            RUNS - missed
+        );
+        // In the spectrum the mode stands ≥ 30 dB over the noise even at 10 dB per sample
+        // (2 000 samples): a miss is the estimator's defect, not the noise's. (One in 300 at
+        // seed offset 31337 was: nalgebra's Schur stalled at order 8 and ended the sweep;
+        // the transpose is now tried, `modal/lscf.rs`.)
+        assert!(
+            missed == 0,
+            "{db} dB: the mode was missed in {missed} of {RUNS} realisations"
         );
         ratios.push((db, rms / bound));
     }
@@ -122,4 +145,17 @@ fn refined_frequency_errors_stay_within_1_1_times_the_cramer_rao_bound_at_10_30_
             "{db} dB: RMS frequency error {r:.3}× the Cramér–Rao bound"
         );
     }
+}
+
+/// The realisation on which nalgebra's Schur stalled at order 8 (seed 94 339: offset 31 337,
+/// realisation 63 at 30 dB) ended the sweep there and lost the mode: with the transpose tried
+/// the mode is found, within 3 bounds of the truth.
+#[test]
+fn a_sweep_order_whose_schur_stalls_is_solved_from_the_transpose_and_the_mode_kept() {
+    let noise = 10f64.powf(-30.0 / 20.0);
+    let f = refined_frequency_hz(noise, 94_339).expect("the mode is found");
+    assert!(
+        (f - F0).abs() < 3.0 * frequency_bound_hz(noise),
+        "{f} Hz against {F0} Hz"
+    );
 }

@@ -320,9 +320,16 @@ impl Lscf {
                 c[(i, k - ni + q)] = -alpha[(i, q)];
             }
         }
-        let schur = Schur::try_new(c, f64::EPSILON, 100 * k.max(1)).ok_or_else(|| {
-            LscfError::Numerical(format!("the order-{n} companion matrix did not converge"))
-        })?;
+        // nalgebra's shifted QR stalls on an occasional matrix (1 realisation in 100 of one
+        // damped sinusoid at 30 dB, `tests/lscf_cramer_rao.rs`, at order 8): the transpose has
+        // the same eigenvalues and takes another path through the iteration, so it is tried
+        // before the order is given up.
+        let limit = 100 * k.max(1);
+        let schur = Schur::try_new(c.clone(), f64::EPSILON, limit)
+            .or_else(|| Schur::try_new(c.transpose(), f64::EPSILON, limit))
+            .ok_or_else(|| {
+                LscfError::Numerical(format!("the order-{n} companion matrix did not converge"))
+            })?;
         // Only reads the converged quasi-triangular factor: the iteration, with its limit, is
         // `try_new` above.
         let roots: DVector<Complex64> = schur.complex_eigenvalues();
