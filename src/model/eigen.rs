@@ -23,7 +23,10 @@ fn limit(n: usize) -> usize {
 pub(crate) fn complex_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
     // `Schur::complex_eigenvalues` only reads the converged quasi-triangular factor; the
     // iteration is the `try_new` above it, with its limit.
+    // Where the shifted QR stalls, the transpose (the same eigenvalues) takes another path
+    // through the iteration (the LSCF sweep met one such 8×8 matrix in 300 noise draws).
     Schur::try_new(a.clone(), f64::EPSILON, limit(a.nrows()))
+        .or_else(|| Schur::try_new(a.transpose(), f64::EPSILON, limit(a.nrows())))
         .map(|s| s.complex_eigenvalues().iter().copied().collect())
 }
 
