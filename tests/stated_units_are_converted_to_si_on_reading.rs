@@ -407,3 +407,32 @@ fn the_last_bracket_group_of_a_name_is_its_unit() {
     assert_eq!(f.unit, "N");
     assert!((f.samples[2] - 100.0).abs() < 1e-9);
 }
+
+/// A name's brackets and a units row under it that state different units for one column
+/// (`Disp [m]` above `um`: a factor 1e6) are refused naming the column and both units, since
+/// either could be the one the numbers are in; two spellings of one unit (`[m/s^2]` above
+/// `m/s²`, `[s]` above `sec`) read as that unit.
+#[test]
+fn a_names_unit_and_a_units_row_that_disagree_are_refused_naming_both() {
+    let d = tempfile::tempdir().unwrap();
+    let p = text(
+        d.path(),
+        "clash.csv",
+        "Time [s],Force [kN],Accel [g]\ns,N,g\n",
+        ",",
+        '.',
+    );
+    let e = read(&p, &ReadOptions::default()).expect_err("two units for one column");
+    let m = e.to_string();
+    for part in ["clash.csv", "line 2", "`Force`", "`kN`", "`N`"] {
+        assert!(m.contains(part), "{part} missing from: {m}");
+    }
+    let p = text(
+        d.path(),
+        "same.csv",
+        "Time [s],Force [kN],Accel [m/s^2]\nsec,kN,m/s²\n",
+        ",",
+        '.',
+    );
+    assert_si(&p, 1e3, "m/s^2", 1.0);
+}

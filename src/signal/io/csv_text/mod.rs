@@ -400,21 +400,29 @@ fn names_and_units(
         return names_units(cells, name, found.header.line);
     }
     let (names, own) = names_units(&name_cells, name, above.line)?;
-    let units = own
-        .into_iter()
-        .zip(cells)
-        .map(|(u, c)| {
-            if u.is_empty() {
-                name_unit(&format!(
-                    "x [{}]",
-                    c.trim().trim_matches(['[', ']', '(', ')'])
-                ))
-                .1
-            } else {
-                u
-            }
-        })
-        .collect();
+    let mut units = Vec::with_capacity(own.len());
+    for ((stated, cell), channel) in own.into_iter().zip(cells).zip(&names) {
+        let row = name_unit(&format!(
+            "x [{}]",
+            cell.trim().trim_matches(['[', ']', '(', ')'])
+        ))
+        .1;
+        if !stated.is_empty() && !row.is_empty() && !same_unit(&stated, &row) {
+            // Either could be the one the numbers are in, and they differ by a factor (`m`
+            // against `um` is 1e6): taking one silently would scale the channel wrongly.
+            return Err(SignalError::line(
+                name,
+                found.header.line,
+                format!(
+                    "column `{channel}`: its name (line {}) states the unit `{stated}` and the \
+                     units row states `{row}`; expected one unit or two spellings of it: \
+                     correct the header or drop one of the two",
+                    above.line
+                ),
+            ));
+        }
+        units.push(if stated.is_empty() { row } else { stated });
+    }
     // The names line is no metadata: drop the note that counted it as such.
     notes.retain(|n| !n.starts_with("skipped 1 line(s)"));
     notes.push(format!(
@@ -422,6 +430,28 @@ fn names_and_units(
         found.header.line
     ));
     Ok((names, units))
+}
+
+/// Whether two stated units are one unit: the same spelling, or the same SI factor and
+/// quantity (`m/s^2` and `m/s²`, `ms` and `msec`); units outside the table compare by spelling.
+fn same_unit(a: &str, b: &str) -> bool {
+    use super::units::to_si;
+    if a.trim().eq_ignore_ascii_case(b.trim()) {
+        return true;
+    }
+    let seconds = |u: &str| match u.trim().to_lowercase().as_str() {
+        "s" | "sec" | "second" | "seconds" => Some(1.0),
+        "ms" | "msec" => Some(1e-3),
+        "us" | "µs" | "usec" => Some(1e-6),
+        _ => None,
+    };
+    match (to_si(a), to_si(b), seconds(a), seconds(b)) {
+        (Some((fa, _, qa)), Some((fb, _, qb)), _, _) => {
+            qa == qb && (fa - fb).abs() <= 1e-12 * fa.abs()
+        }
+        (_, _, Some(sa), Some(sb)) => sa == sb,
+        _ => false,
+    }
 }
 
 /// The sample rate: from the time column (in its stated unit, or `time_unit`), overridden by
