@@ -192,12 +192,31 @@ fn refuse_undamped_critical(rotor: &Rotor, spec: &rotormodal::synth::Runup) -> R
         return Ok(());
     }
     Err(UsageError(format!(
-        "--runup --rpm {}:{} crosses the rotor's critical speed(s) {} and the rotor has no support damping (every station's c_w and c_theta is 0): its unbalance response there is unbounded. Give the bearings damping, e.g. --set stations.0.c_w=3e6 (N s/m), or keep the speeds away from the criticals",
+        "--runup --rpm {}:{} crosses the rotor's critical speed(s) {} and the rotor has no support damping (every station's c_w and c_theta is 0): its unbalance response there is unbounded. {}, or keep the speeds away from the criticals",
         spec.start_rpm,
         spec.end_rpm,
-        inside.join(", ")
+        inside.join(", "),
+        damping_hint(rotor)
     ))
     .into())
+}
+
+/// Where damping can be given: the stations that support the rotor (k_w > 0), by index and
+/// name; a damper at a disk or a free station would tie that mass to the ground, so none is
+/// suggested there. Supports that are the shaft ends' springs carry no damping field.
+fn damping_hint(rotor: &Rotor) -> String {
+    let supports: Vec<String> = rotor
+        .stations()
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.k_w > 0.0)
+        .map(|(i, s)| format!("--set stations.{i}.c_w=3e6 (`{}`, N s/m)", s.name))
+        .collect();
+    if supports.is_empty() {
+        "No station supports it (the bearings, if any, are the shaft ends' `left`/`right` springs, which carry no damping): describe each bearing as a station with k_w and c_w (docs/runup.md, models/exciter-bearings.toml)".to_string()
+    } else {
+        format!("Give the bearings damping, e.g. {}", supports.join(" and "))
+    }
 }
 
 /// Writes the run-up recording of `rotor` to `out`.
