@@ -73,6 +73,7 @@ const TABLE: &[(&str, f64, Quantity)] = &[
     ("nm", 1e-9, Quantity::Displacement),
     ("in", INCH, Quantity::Displacement),
     ("mil", 1e-3 * INCH, Quantity::Displacement),
+    ("mils", 1e-3 * INCH, Quantity::Displacement),
     ("ft", FOOT, Quantity::Displacement),
     ("v", 1.0, Quantity::Voltage),
     ("mv", 1e-3, Quantity::Voltage),

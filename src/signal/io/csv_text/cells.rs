@@ -144,7 +144,8 @@ fn is_unit(cell: &str) -> bool {
         .strip_prefix(['[', '('])
         .and_then(|x| x.strip_suffix([']', ')']))
         .unwrap_or(c);
-    if c.is_empty() {
+    if c.is_empty() || super::super::units::to_si(c).is_some() {
+        // Every unit the reader converts (`mil`, `ips`, `in/s^2`, `kgf`) is a unit here too.
         return true;
     }
     c.split(['/', '*', '·', '^', ' '])
@@ -193,5 +194,9 @@ mod tests {
         assert!(units_row(&["s".into(), "N".into(), "m/s^2".into()]));
         assert!(units_row(&["[s]".into(), "[N]".into(), "[g]".into()]));
         assert!(!units_row(&["time".into(), "force".into(), "acc".into()]));
+        // Every unit the reader converts is a unit of a units row (`mil` was read as names).
+        for u in ["mil", "mils", "ips", "kgf", "in/s^2", "mm/s²", "nm"] {
+            assert!(units_row(&["s".into(), "V".into(), u.into(), u.into()]), "{u}");
+        }
     }
 }
