@@ -107,6 +107,7 @@ pub(super) fn warn_pulses_per_rev(
             "warning: {source}: the tachometer gives up to {top:.0} rpm with --pulses-per-rev {pulses_per_rev}: if its wheel has several marks, give their number with --pulses-per-rev N"
         );
     }
+    warn_marks_too_many(source, pulses_per_rev, res);
     let locked = res
         .channels
         .iter()
@@ -132,5 +133,58 @@ pub(super) fn warn_pulses_per_rev(
             res.channels.first().and_then(|c| c.track.orders.first()).copied().unwrap_or(1.0),
             locked
         );
+    }
+}
+
+/// Least share of the synchronous content an integer order k > 1 (k dividing
+/// `--pulses-per-rev`) must hold over order 1 — power summed over the record and the
+/// channels — for the warning of [`warn_marks_too_many`]: 100 (20 dB). A shaft's 1× on a
+/// rotor with unbalance is rarely 20 dB below its own 2×, while N marks counted as kN put
+/// the whole 1× at order k and leave order 1 the leakage and noise (the trial's 4 marks read
+/// as 8: order 1 held 1/400 of order 2's power).
+const OVERCOUNTED: f64 = 100.0;
+
+/// A warning where `--pulses-per-rev N` looks too large: an integer order k > 1 dividing N
+/// holds [`OVERCOUNTED`] times the power of order 1 (N/k marks read as N halve the speed,
+/// and the shaft's 1× shows at order k).
+fn warn_marks_too_many(
+    source: &str,
+    pulses_per_rev: usize,
+    res: &rotormodal::order::RunupAnalysis,
+) {
+    if pulses_per_rev < 2 {
+        return;
+    }
+    let power_at = |order: usize| -> f64 {
+        res.channels
+            .iter()
+            .map(|ch| {
+                let map = &ch.track.map;
+                map.orders
+                    .iter()
+                    .position(|&o| (o - order as f64).abs() < 1e-9)
+                    .map_or(0.0, |q| {
+                        map.amplitudes
+                            .iter()
+                            .map(|r| r.get(q).map_or(0.0, |a| a * a))
+                            .sum()
+                    })
+            })
+            .sum()
+    };
+    let one = power_at(1);
+    let best = (2..=pulses_per_rev)
+        .filter(|k| pulses_per_rev % k == 0)
+        .map(|k| (k, power_at(k)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((k, p)) = best {
+        if p > OVERCOUNTED * one {
+            eprintln!(
+                "warning: {source}: order {k} holds {:.0} times the power of order 1 over the record: with --pulses-per-rev {pulses_per_rev} the shaft's 1× looks like order {k}, the speed {k} times too low; if the wheel has {} marks, give --pulses-per-rev {}",
+                p / one.max(1e-300),
+                pulses_per_rev / k,
+                pulses_per_rev / k
+            );
+        }
     }
 }

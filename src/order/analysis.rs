@@ -3,6 +3,7 @@
 
 use super::critical::{critical_speeds, end_rise, phasor_noise, CriticalOptions, MeasuredCritical};
 use super::error::OrderError;
+use super::leakage;
 use super::profile::SpeedProfile;
 use super::tach::{speed_profile, TachOptions};
 use super::track::{track_orders, OrderTrack, TrackOptions};
@@ -115,11 +116,21 @@ fn channel(
     profile: &SpeedProfile,
     options: &RunupOptions,
 ) -> Result<ChannelRunup, OrderError> {
-    let track = track_orders(x, fs, profile, &options.track)?;
+    let keep = options.track.orders.len();
+    let wide = TrackOptions {
+        orders: leakage::with_neighbours(&options.track.orders, options.track.revs_per_block),
+        ..options.track.clone()
+    };
+    // The neighbours bound the leakage into the requested orders; past the Nyquist they are
+    // not there to leak (the requested orders alone are then tracked, as asked).
+    let mut track = match track_orders(x, fs, profile, &wide) {
+        Ok(t) => t,
+        Err(_) => track_orders(x, fs, profile, &options.track)?,
+    };
     let mut criticals = Vec::new();
     let mut noise = Vec::new();
     let mut notes = Vec::new();
-    for (k, &n) in track.orders.iter().enumerate() {
+    for (k, &n) in track.orders.iter().enumerate().take(keep) {
         let pts: Vec<(f64, Complex64)> = track
             .points
             .iter()
@@ -136,6 +147,9 @@ fn channel(
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    let (criticals, leaks) = leakage::above_leakage(criticals, &track);
+    notes.extend(leaks);
+    leakage::keep_orders(&mut track, keep);
     let mut criticals = without_leakage(criticals);
     for c in &mut criticals {
         c.notes.extend(sweep_note(c, &track));

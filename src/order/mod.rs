@@ -11,6 +11,7 @@ mod analysis;
 mod critical;
 mod edge_fit;
 mod error;
+mod leakage;
 mod margin;
 mod phase_turn;
 mod profile;

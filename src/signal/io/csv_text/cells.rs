@@ -196,7 +196,10 @@ mod tests {
         assert!(!units_row(&["time".into(), "force".into(), "acc".into()]));
         // Every unit the reader converts is a unit of a units row (`mil` was read as names).
         for u in ["mil", "mils", "ips", "kgf", "in/s^2", "mm/s²", "nm"] {
-            assert!(units_row(&["s".into(), "V".into(), u.into(), u.into()]), "{u}");
+            assert!(
+                units_row(&["s".into(), "V".into(), u.into(), u.into()]),
+                "{u}"
+            );
         }
     }
 }
