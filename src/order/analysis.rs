@@ -147,8 +147,13 @@ fn channel(
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
-    let (criticals, leaks) = leakage::above_leakage(criticals, &track);
+    let (mut criticals, leaks) = leakage::above_leakage(criticals, &track);
     notes.extend(leaks);
+    if let Some(noise) = &profile.rpm_noise {
+        let (kept, dropped) = super::rpm_signal::with_rpm_noise(criticals, &track, noise);
+        criticals = kept;
+        notes.extend(dropped);
+    }
     leakage::keep_orders(&mut track, keep);
     let mut criticals = without_leakage(criticals);
     for c in &mut criticals {

@@ -36,6 +36,9 @@ pub struct SpeedProfile {
     /// The smoothing of edge times that carried no sub-sample timing (a square pulse), with
     /// its resolution; `None` where the edges were used as interpolated.
     pub edge_fit: Option<EdgeFit>,
+    /// The noise of an rpm signal and what it leaves (the speed's and the angle's); `None`
+    /// for pulses.
+    pub rpm_noise: Option<super::rpm_signal::RpmNoise>,
 }
 
 impl SpeedProfile {
@@ -54,6 +57,7 @@ impl SpeedProfile {
             referenced,
             repairs,
             edge_fit: None,
+            rpm_noise: None,
         }
     }
 

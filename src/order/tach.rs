@@ -59,7 +59,7 @@ pub fn speed_profile(
     }
     match options.kind {
         TachKind::Pulses => from_pulses(name, samples, sample_rate_hz, options.pulses_per_rev),
-        TachKind::Rpm => from_rpm(name, samples, sample_rate_hz),
+        TachKind::Rpm => super::rpm_signal::from_rpm(name, samples, sample_rate_hz),
     }
 }
 
@@ -210,51 +210,6 @@ fn clean(name: &str, raw: &[f64]) -> Result<(Vec<f64>, Vec<usize>, PulseRepairs)
         ));
     }
     Ok((kept, steps, rep))
-}
-
-/// θ(t) from an rpm channel by the trapezoidal rule, sampled every 1/8 revolution.
-fn from_rpm(name: &str, samples: &[f64], fs: f64) -> Result<SpeedProfile, OrderError> {
-    if let Some((i, v)) = samples
-        .iter()
-        .enumerate()
-        .find(|(_, v)| !v.is_finite() || **v < 0.0)
-    {
-        return Err(OrderError::tach(
-            name,
-            format!("sample {i} is {v} rpm; expected a speed >= 0"),
-        ));
-    }
-    let step = 2.0 * PI / 8.0;
-    let (mut theta, mut next) = (0.0_f64, 0.0_f64);
-    let (mut times, mut angles) = (Vec::new(), Vec::new());
-    for i in 1..samples.len() {
-        let (w0, w1) = (samples[i - 1] * PI / 30.0, samples[i] * PI / 30.0);
-        let dth = 0.5 * (w0 + w1) / fs;
-        while next <= theta + dth && dth > 0.0 {
-            // The angle grows almost linearly within one sample (the speed changes little
-            // over 1/fs), so the crossing is placed by linear interpolation of θ.
-            let frac = (next - theta) / dth;
-            times.push((i as f64 - 1.0 + frac) / fs);
-            angles.push(next);
-            next += step;
-        }
-        theta += dth;
-    }
-    if times.len() < 3 * 8 {
-        return Err(OrderError::tach(
-            name,
-            format!(
-                "the rpm signal covers {:.2} revolutions; at least 3 expected",
-                theta / (2.0 * PI)
-            ),
-        ));
-    }
-    Ok(SpeedProfile::new(
-        times,
-        angles,
-        false,
-        PulseRepairs::default(),
-    ))
 }
 
 #[cfg(test)]

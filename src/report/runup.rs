@@ -109,6 +109,9 @@ struct TachOut {
     /// Square-pulse edges smoothed (absent where the edges were used as interpolated).
     #[serde(skip_serializing_if = "Option::is_none")]
     edge_fit: Option<EdgeFit>,
+    /// An rpm signal's noise and what it leaves (absent for pulses).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rpm_noise: Option<crate::order::RpmNoise>,
 }
 
 #[derive(Serialize)]
@@ -245,6 +248,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
             edge_fit: a.profile.edge_fit,
+            rpm_noise: a.profile.rpm_noise,
         },
         resolution: a.channels.first().map(|c| c.track.resolution),
         operating_rpm: f.operating_rpm,
@@ -330,6 +334,15 @@ fn heading(f: &FileOut) -> String {
             e.half_width_pulses.0,
             e.half_width_pulses.1,
             100.0 * e.speed_error_relative
+        ));
+    }
+    if let Some(n) = f.tach.rpm_noise.filter(|n| n.speed_sd_rpm >= 0.005) {
+        s.push_str(&format!(
+            "; rpm noise {:.2} rpm per sample, smoothed over {:.2} s: speed to ±{:.2} rpm, phases drift by {:.2}° per √s (in the criticals' standard errors and their phase tests)",
+            n.sample_sd_rpm,
+            n.smoothing_s,
+            n.speed_sd_rpm,
+            n.angle_walk_rad_per_sqrt_s.to_degrees()
         ));
     }
     if !f.tach.referenced {
