@@ -188,3 +188,19 @@ fn warn_marks_too_many(
         }
     }
 }
+
+/// A warning where the tachometer leaves part of the record without a speed (it stops, or an
+/// rpm signal drops to 0): that part is not analysed, and a critical in it is not seen.
+pub(super) fn warn_left_out(source: &str, res: &rotormodal::order::RunupAnalysis, duration_s: f64) {
+    let [before, after] = res.profile.left_out_s(duration_s);
+    if super::progress::quiet() || before + after <= 0.0 {
+        return;
+    }
+    let (t0, t1) = (
+        res.profile.times_s.first().copied().unwrap_or(0.0),
+        res.profile.times_s.last().copied().unwrap_or(0.0),
+    );
+    eprintln!(
+        "warning: {source}: the tachometer gives a speed only from {t0:.2} s to {t1:.2} s of the {duration_s:.2} s record: {before:.2} s before and {after:.2} s after are not analysed (no pulses, or an rpm of 0, there), and a critical there is not seen"
+    );
+}

@@ -77,6 +77,27 @@ impl SpeedProfile {
         p
     }
 
+    /// The time of a `duration_s` record the profile leaves out, s, before its first edge and
+    /// after its last, counted only beyond two revolutions at the speed there (a keyphasor's
+    /// first edge comes up to a revolution after the start, and a block needs whole
+    /// revolutions): a tachometer that stops, or an rpm signal that drops to 0, leaves the
+    /// rest of the record without a speed, so it is not analysed.
+    pub fn left_out_s(&self, duration_s: f64) -> [f64; 2] {
+        let speeds = self.speeds_rpm();
+        let (Some(&t0), Some(&t1), Some(&n0), Some(&n1)) = (
+            self.times_s.first(),
+            self.times_s.last(),
+            speeds.first(),
+            speeds.last(),
+        ) else {
+            return [0.0, 0.0];
+        };
+        let slack = |rpm: f64| 2.0 * 60.0 / rpm.max(1e-9);
+        let before = if t0 > slack(n0) { t0 } else { 0.0 };
+        let after = if duration_s - t1 > slack(n1) { duration_s - t1 } else { 0.0 };
+        [before, after.max(0.0)]
+    }
+
     /// The speed at each edge, rpm.
     pub fn speeds_rpm(&self) -> Vec<f64> {
         self.slopes.iter().map(|s| 30.0 / (PI * s)).collect()

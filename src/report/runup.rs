@@ -112,6 +112,10 @@ struct TachOut {
     /// An rpm signal's noise and what it leaves (absent for pulses).
     #[serde(skip_serializing_if = "Option::is_none")]
     rpm_noise: Option<crate::order::RpmNoise>,
+    /// The span of the record the tachometer gives a speed for, s.
+    analysed_s: [f64; 2],
+    /// The time before and after that span left out, s (beyond two revolutions).
+    left_out_s: [f64; 2],
 }
 
 #[derive(Serialize)]
@@ -249,6 +253,11 @@ fn file_out(f: &RunupFile) -> FileOut {
             speed_range_rpm: [lo, hi],
             edge_fit: a.profile.edge_fit,
             rpm_noise: a.profile.rpm_noise,
+            analysed_s: [
+                a.profile.times_s.first().copied().unwrap_or(0.0),
+                a.profile.times_s.last().copied().unwrap_or(0.0),
+            ],
+            left_out_s: a.profile.left_out_s(f.duration_s),
         },
         resolution: a.channels.first().map(|c| c.track.resolution),
         operating_rpm: f.operating_rpm,
@@ -306,6 +315,25 @@ fn critical_table(c: &[CriticalOut], against: bool) -> Table {
     t
 }
 
+/// What of the record the tachometer leaves without a speed (and so unanalysed), or `None`.
+fn left_out_text(t: &TachOut, duration_s: f64) -> Option<String> {
+    let [before, after] = t.left_out_s;
+    (before + after > 0.0).then(|| {
+        format!(
+            "the tachometer gives a speed only from {:.2} s to {:.2} s: {:.2} s of the {duration_s:.2} s record ({:.0} %) {} not analysed (no pulses, or an rpm of 0, there)",
+            t.analysed_s[0],
+            t.analysed_s[1],
+            before + after,
+            100.0 * (before + after) / duration_s.max(1e-300),
+            match (before > 0.0, after > 0.0) {
+                (true, true) => "before and after it are",
+                (true, false) => "before it are",
+                _ => "after it are",
+            }
+        )
+    })
+}
+
 fn heading(f: &FileOut) -> String {
     let r = &f.tach.repairs;
     let mut s = format!(
@@ -335,6 +363,10 @@ fn heading(f: &FileOut) -> String {
             e.half_width_pulses.1,
             100.0 * e.speed_error_relative
         ));
+    }
+    if let Some(t) = left_out_text(&f.tach, f.duration_s) {
+        s.push_str("; ");
+        s.push_str(&t);
     }
     if let Some(n) = f.tach.rpm_noise.filter(|n| n.speed_sd_rpm >= 0.005) {
         s.push_str(&format!(
