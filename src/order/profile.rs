@@ -36,6 +36,9 @@ pub struct SpeedProfile {
     /// The smoothing of edge times that carried no sub-sample timing (a square pulse), with
     /// its resolution; `None` where the edges were used as interpolated.
     pub edge_fit: Option<EdgeFit>,
+    /// The noise of an rpm signal and what it leaves (the speed's and the angle's); `None`
+    /// for pulses.
+    pub rpm_noise: Option<super::rpm_signal::RpmNoise>,
 }
 
 impl SpeedProfile {
@@ -54,6 +57,7 @@ impl SpeedProfile {
             referenced,
             repairs,
             edge_fit: None,
+            rpm_noise: None,
         }
     }
 
@@ -71,6 +75,27 @@ impl SpeedProfile {
         p.slopes = slopes;
         p.edge_fit = Some(fit);
         p
+    }
+
+    /// The time of a `duration_s` record the profile leaves out, s, before its first edge and
+    /// after its last, counted only beyond two revolutions at the speed there (a keyphasor's
+    /// first edge comes up to a revolution after the start, and a block needs whole
+    /// revolutions): a tachometer that stops, or an rpm signal that drops to 0, leaves the
+    /// rest of the record without a speed, so it is not analysed.
+    pub fn left_out_s(&self, duration_s: f64) -> [f64; 2] {
+        let speeds = self.speeds_rpm();
+        let (Some(&t0), Some(&t1), Some(&n0), Some(&n1)) = (
+            self.times_s.first(),
+            self.times_s.last(),
+            speeds.first(),
+            speeds.last(),
+        ) else {
+            return [0.0, 0.0];
+        };
+        let slack = |rpm: f64| 2.0 * 60.0 / rpm.max(1e-9);
+        let before = if t0 > slack(n0) { t0 } else { 0.0 };
+        let after = if duration_s - t1 > slack(n1) { duration_s - t1 } else { 0.0 };
+        [before, after.max(0.0)]
     }
 
     /// The speed at each edge, rpm.
