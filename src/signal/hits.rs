@@ -243,10 +243,17 @@ pub fn find_hits(rec: &Recording, o: &HitOptions) -> Result<Hits, SignalError> {
         }
     }
     if triggers.is_empty() {
-        // Only possible on the force: the noise reaches the trigger's floor everywhere.
+        // The trigger's floor (NOISE_MULTIPLE noise deviations) is above every sample: noise
+        // only, on the force or, without one, on the response.
+        let excursion = peak / noise.max(f64::MIN_POSITIVE);
+        let message = if is_force {
+            format!("the force channel shows no distinct hit (its largest excursion is {excursion:.1} times its noise deviation); is it really the hammer?")
+        } else {
+            format!("no hit in the response `{}`: nothing rises above {NOISE_MULTIPLE} times its noise deviation (its largest excursion is {excursion:.1} times it), so no response decays after a hit and there is nothing to estimate; is it a hammer test?", rec.responses().next().map_or("", |c| c.name.as_str()))
+        };
         return Err(SignalError::Analysis {
             path: rec.source.clone(),
-            message: format!("the force channel shows no distinct hit (its largest excursion is {:.1} times its noise deviation); is it really the hammer?", peak / noise.max(f64::MIN_POSITIVE)),
+            message,
         });
     }
     let mut starts: Vec<usize> = triggers.iter().map(|t| t.saturating_sub(pre)).collect();
