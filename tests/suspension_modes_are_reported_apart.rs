@@ -111,3 +111,79 @@ fn a_mode_a_cantilevers_ratio_below_the_next_is_flexible_not_a_suspension_mode()
         );
     }
 }
+
+/// A clean record (noise 60 dB under the peak) of a rotor still bouncing at 4 Hz from a knock
+/// before the record began (its ring 60 dB under the response's peak at the record's start,
+/// 22–25 dB over the floor in the quiet stretch before the first hit): the hits raise it far
+/// over that level, so it is a suspension mode, not the background's (main filed such a
+/// bounce under "poles the force does not excite … less than 10 dB over the noise" beside its
+/// own figure, 104.6 dB). Rule (every seed of three): the line there before the hit, one
+/// suspension mode within 3 % of 4 Hz, nothing set aside under 10 Hz, and every pole set
+/// aside stands under the level its sentence states.
+#[test]
+fn a_bounce_still_ringing_from_an_earlier_knock_is_a_suspension_mode() {
+    use rotormodal::modal::excitation_screen::{
+        UnexcitedReason, MIN_PEAK_TO_NOISE, MIN_RAISE_OVER_BEFORE,
+    };
+    let mut modes: Vec<Mode> = vec![(4.0, 0.02, [1.0, 1.0, 1.0])];
+    modes.extend_from_slice(BASE);
+    let added = Added {
+        ring: Some((4.0, 0.02, 60.0)),
+        noise_db: Some(60.0),
+        ..Added::default()
+    };
+    for n in 1..=3 {
+        let seed = common::seed(n);
+        let (files, e) = estimate_with(&modes, &[2], &added, seed, &ChainOptions::default());
+        let s = &e.set_aside;
+        let low: Vec<String> = files
+            .iter()
+            .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
+            .filter(|p| p.frequency_hz < 30.0)
+            .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
+            .collect();
+        let raise = rotormodal::modal::excitation_screen::line_to_noise(4.0, &files)
+            .map(|z| 10.0 * z.log10());
+        let backgrounds: Vec<_> = files.iter().filter_map(|f| f.background.as_ref()).collect();
+        let before = rotormodal::modal::stationary_lines::evidence(&backgrounds, 4.0)
+            .map(|e| 10.0 * (e.before / e.floor).log10());
+        // The case main misfiled: the line there before the hit (6 dB over the floor).
+        assert!(
+            before.is_some_and(|b| b >= 6.0),
+            "seed {seed}: the ring before the hit stands {before:?} dB over the floor"
+        );
+        eprintln!(
+            "seed {seed}: {:?}; set aside {:?}; peaks under 30 Hz {low:?}; the line before the hit {before:?} dB over the floor, H1 at 4 Hz {raise:?} dB over the noise it predicts; modes {:?}",
+            s.suspension_modes,
+            s.not_excited,
+            listed(&e)
+        );
+        assert!(
+            every_mode_found(&e, BASE, 1e-3),
+            "seed {seed}: {:?}",
+            listed(&e)
+        );
+        assert!(
+            s.suspension_modes.len() == 1
+                && (s.suspension_modes[0].frequency_hz - 4.0).abs() <= 0.12,
+            "seed {seed}: {:?}; set aside {:?}",
+            s.suspension_modes,
+            s.not_excited
+        );
+        assert!(
+            s.not_excited.iter().all(|p| p.frequency_hz > 10.0),
+            "seed {seed}: {:?}",
+            s.not_excited
+        );
+        for p in &s.not_excited {
+            let limit = match p.reason {
+                UnexcitedReason::BelowNoise => MIN_PEAK_TO_NOISE,
+                UnexcitedReason::ThereBeforeTheHit => MIN_RAISE_OVER_BEFORE,
+            };
+            assert!(
+                !(p.peak_to_noise_db >= 10.0 * limit.log10()),
+                "seed {seed}: {p:?} contradicts its sentence"
+            );
+        }
+    }
+}

@@ -21,9 +21,35 @@ use crate::signal::analysis::{ChainData, FileResult};
 /// above it; at 40 dB, 30 dB and more.)
 pub const MIN_PEAK_TO_NOISE: f64 = 10.0;
 
+/// A pole below the first flexible mode that the quiet stretch before the first hit already
+/// shows is the background's (a floor's vibration, a machine) unless its peak in the FRFs
+/// stands this far (20 dB) over the noise that stretch predicts there, counting the line
+/// itself: the hit then raised it a hundredfold in power over what was there before, which a
+/// stationary background does not do (H1 averages it down, as any noise uncorrelated with the
+/// force) and a rotor still ringing on its suspension from an earlier knock does. (Floor
+/// vibrations shared by two accelerometers, `tests/common_mode_noise_is_not_a_mode.rs`, stand
+/// 5–10 dB over it; a 4 Hz bounce still ringing from an earlier knock 22–25 dB over the
+/// floor before the hit, 27–28 dB at its H1 line, `tests/suspension_modes_are_reported_apart.rs`;
+/// the same bounce in a noise-free record, 105 dB.)
+pub const MIN_RAISE_OVER_BEFORE: f64 = 100.0;
+
+/// Why a pole was set aside as not excited by the force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnexcitedReason {
+    /// Its peak stands less than [`MIN_PEAK_TO_NOISE`] over the noise before the first hit.
+    BelowNoise,
+    /// Below the first flexible mode, there before the first hit already, and its peak less
+    /// than [`MIN_RAISE_OVER_BEFORE`] over what that stretch predicts (or nothing to compare:
+    /// no force or no quiet stretch in the FRFs).
+    ThereBeforeTheHit,
+}
+
 /// A pole set aside because the force does not excite it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct UnexcitedPole {
+    /// Why it was set aside.
+    pub reason: UnexcitedReason,
     /// Frequency, Hz.
     pub frequency_hz: f64,
     /// Damping ratio as estimated.
@@ -50,36 +76,58 @@ pub fn peak_to_noise(m: &EstimatedMode, files: &[FileResult], test: &TestFrfs) -
         let Some(f) = files.iter().find(|f| &f.source == recording) else {
             continue;
         };
-        let (Some(b), ChainData::Spectra(s)) = (&f.background, &f.data) else {
+        let Some(variance) = noise_variance(f, channel, k, m.frequency_hz) else {
             continue;
         };
-        let Some(sff) = s.force_power.as_ref().and_then(|p| p.get(k)) else {
-            continue;
-        };
-        let Some(q) = b
-            .channels
-            .iter()
-            .find(|x| &x.name == channel)
-            .and_then(|x| {
-                let seg = Segment::new(&x.before, b.sample_rate_hz);
-                // The broadband floor, or a narrowband noise at the pole itself.
-                Some(
-                    seg.noise_power(m.frequency_hz)?
-                        .max(seg.power_at(m.frequency_hz)),
-                )
-            })
-        else {
-            continue;
-        };
-        let dt = 1.0 / s.sample_rate_hz;
-        let variance =
-            dt * dt * q * b.window_energy / (s.averages.max(1) as f64 * sff.max(f64::MIN_POSITIVE));
         let r = num_complex::Complex64::new(c.residue_re, c.residue_im).norm()
             / sigma.max(f64::MIN_POSITIVE);
         peak += r * r;
         noise += variance;
     }
     (noise > 0.0).then(|| peak / noise)
+}
+
+/// As [`peak_to_noise`] for a frequency without a pole (a peak the peak picker found): |H1|²
+/// at the line nearest `f_hz` in each recording's FRFs against the noise predicted there.
+pub fn line_to_noise(f_hz: f64, files: &[FileResult]) -> Option<f64> {
+    let (mut peak, mut noise) = (0.0, 0.0);
+    for f in files {
+        let ChainData::Spectra(s) = &f.data else {
+            continue;
+        };
+        let Some(k) = nearest_line(&s.frequencies_hz, f_hz) else {
+            continue;
+        };
+        for c in &s.responses {
+            let (Some(h1), Some(variance)) = (c.h1.as_ref(), noise_variance(f, &c.name, k, f_hz))
+            else {
+                continue;
+            };
+            peak += h1.get(k).map_or(0.0, |h| h.norm_sqr());
+            noise += variance;
+        }
+    }
+    (noise > 0.0).then(|| peak / noise)
+}
+
+/// The variance per line of H1 of `channel` of `f` at line `k` (at `f_hz`) that the noise
+/// before its first hit gives: dt² q W / (n S_ff), q the broadband floor or a narrowband noise
+/// at `f_hz` itself, whichever is larger; `None` without a force or a quiet stretch.
+fn noise_variance(f: &FileResult, channel: &str, k: usize, f_hz: f64) -> Option<f64> {
+    let (Some(b), ChainData::Spectra(s)) = (&f.background, &f.data) else {
+        return None;
+    };
+    let sff = s.force_power.as_ref().and_then(|p| p.get(k))?;
+    let q = b
+        .channels
+        .iter()
+        .find(|x| x.name == channel)
+        .and_then(|x| {
+            let seg = Segment::new(&x.before, b.sample_rate_hz);
+            Some(seg.noise_power(f_hz)?.max(seg.power_at(f_hz)))
+        })?;
+    let dt = 1.0 / s.sample_rate_hz;
+    Some(dt * dt * q * b.window_energy / (s.averages.max(1) as f64 * sff.max(f64::MIN_POSITIVE)))
 }
 
 /// The largest coherence between two response channels of one recording before its first
@@ -133,6 +181,7 @@ pub(crate) fn find(
                 (
                     i,
                     UnexcitedPole {
+                        reason: UnexcitedReason::BelowNoise,
                         frequency_hz: m.frequency_hz,
                         damping_ratio: m.damping_ratio,
                         mpc: m.mpc,

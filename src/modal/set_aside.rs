@@ -5,8 +5,9 @@
 //! ([`super::suspension`]). [`set_aside`] is called on an estimate of recordings (the quiet
 //! stretches before the hits are the evidence); measured FRFs keep every mode.
 
+use super::estimate::EstimatedMode;
 use super::estimate::ModalEstimate;
-use super::excitation_screen::UnexcitedPole;
+use super::excitation_screen::{UnexcitedPole, UnexcitedReason};
 use super::screen::line_spacing;
 use super::stationary_lines::StationaryLine;
 use super::suspension::SuspensionMode;
@@ -89,20 +90,33 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         .collect();
     let picked = combine_files(files, None);
     let low = low_band_modes(files, test, e, &backgrounds);
-    let mut there_before = Vec::new();
-    out.suspension_modes = super::suspension::split(
+    // A mode there before the hit is the background's unless the hit raised it far over
+    // what was there (a rotor still bouncing from an earlier knock).
+    let background = |m: &EstimatedMode| {
+        super::suspension::there_before_the_hit(&backgrounds, m.frequency_hz)
+            && super::excitation_screen::peak_to_noise(m, files, test)
+                .is_none_or(|z| z < super::excitation_screen::MIN_RAISE_OVER_BEFORE)
+    };
+    let (suspension_modes, there_before) = super::suspension::split(
         &mut e.modes,
         &low,
         &picked,
         &aside,
         line_spacing(&test.frequencies_hz),
-        &backgrounds,
-        &mut there_before,
+        &background,
+        &|f| {
+            super::suspension::there_before_the_hit(&backgrounds, f)
+                && super::excitation_screen::line_to_noise(f, files)
+                    .is_none_or(|z| z < super::excitation_screen::MIN_RAISE_OVER_BEFORE)
+        },
     );
-    // Below the gap but there before the hit: the background's (a floor's vibration).
+    out.suspension_modes = suspension_modes;
+    // Below the gap but there before the hit, and not raised by it: the background's (a
+    // floor's vibration).
     for m in there_before {
         let z = super::excitation_screen::peak_to_noise(&m, files, test);
         out.not_excited.push(UnexcitedPole {
+            reason: UnexcitedReason::ThereBeforeTheHit,
             frequency_hz: m.frequency_hz,
             damping_ratio: m.damping_ratio,
             mpc: m.mpc,

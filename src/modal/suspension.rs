@@ -12,7 +12,10 @@
 //! sources) are suspension modes too (a bounce of a few lines' bandwidth is often too
 //! short of lines for the estimator's sweeps), unless the quiet stretch before the first hit
 //! holds a line there already (the background's, not the rotor's: the rotor is at rest on
-//! its suspension before the hit); the modes of a fit of that band alone likewise.
+//! its suspension before the hit); the modes of a fit of that band alone likewise. A mode the
+//! hit raises far over the line before it
+//! ([`MIN_RAISE_OVER_BEFORE`](super::excitation_screen::MIN_RAISE_OVER_BEFORE)) is the
+//! rotor's all the same: still bouncing from an earlier knock when the record began.
 
 use super::estimate::EstimatedMode;
 use crate::signal::analysis::MeasuredModes;
@@ -81,30 +84,30 @@ pub fn suspension_count(frequencies_hz: &[f64]) -> usize {
 /// below the first flexible mode; empty where there is no flexible mode.
 /// `low` are the modes of a fit of the band below the first flexible mode over
 /// [`SUSPENSION_GAP`] alone (screened as the others), where the test's sweeps, over many more
-/// lines, pass a bounce by.
+/// lines, pass a bounce by. `is_background` tells the modes that are the background's (there
+/// before the hit, and not raised by it), `is_background_at` the peak picker's frequencies
+/// likewise; the background's modes of `modes` below the gap are returned second.
 pub(crate) fn split(
     modes: &mut Vec<EstimatedMode>,
     low: &[EstimatedMode],
     picked: &MeasuredModes,
     set_aside_hz: &[f64],
     line_spacing_hz: f64,
-    backgrounds: &[&Background],
-    there_before: &mut Vec<EstimatedMode>,
-) -> Vec<SuspensionMode> {
+    is_background: &dyn Fn(&EstimatedMode) -> bool,
+    is_background_at: &dyn Fn(f64) -> bool,
+) -> (Vec<SuspensionMode>, Vec<EstimatedMode>) {
     let Some(gap_top) = first_flexible_hz(modes) else {
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     };
     let n = modes
         .iter()
         .take_while(|m| m.frequency_hz < gap_top)
         .count();
-    // A mode below the gap that was there before the hit is the background's, not the
-    // rotor's: it is returned apart. Of the rest, those less than SUSPENSION_GAP below the
+    // A mode below the gap that was there before the hit, at a level the hit did not raise
+    // far, is the background's, not the rotor's: it is returned apart. Of the rest, those less than SUSPENSION_GAP below the
     // first flexible mode are flexible (a cantilever's first): they go back.
-    let (before, below): (Vec<EstimatedMode>, Vec<EstimatedMode>) = modes
-        .drain(..n)
-        .partition(|m| there_before_the_hit(backgrounds, m.frequency_hz));
-    *there_before = before;
+    let (before, below): (Vec<EstimatedMode>, Vec<EstimatedMode>) =
+        modes.drain(..n).partition(|m| is_background(m));
     // From the top down: a candidate less than SUSPENSION_GAP below the first flexible mode
     // is flexible and becomes the first; the first that is not leaves all below it apart.
     let mut below = below;
@@ -140,7 +143,7 @@ pub(crate) fn split(
             && out.len() < MAX_SUSPENSION_MODES
             && !out.iter().any(|s| near(s.frequency_hz, f))
             && !set_aside_hz.iter().any(|g| near(*g, f))
-            && !there_before_the_hit(backgrounds, f)
+            && !is_background(m)
         {
             out.push(mode(f, Some(m.damping_ratio), SuspensionSource::Lscf));
         }
@@ -154,20 +157,20 @@ pub(crate) fn split(
             && out.len() < MAX_SUSPENSION_MODES
             && !out.iter().any(|s| near(s.frequency_hz, f))
             && !set_aside_hz.iter().any(|g| near(*g, f))
-            && !there_before_the_hit(backgrounds, f)
+            && !is_background_at(f)
         {
             out.push(mode(f, p.damping_ratio, SuspensionSource::PeakPicker));
         }
     }
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    out
+    (out, before)
 }
 
 /// Whether the quiet stretches before the hits hold a line at `f_hz`
 /// ([`LINE_OVER_FLOOR`](super::stationary_lines::LINE_OVER_FLOOR) over the floor beside it):
 /// a peak there is the background's (a floor's vibration, a machine), not the rotor bouncing
 /// after the hit.
-fn there_before_the_hit(backgrounds: &[&Background], f_hz: f64) -> bool {
+pub(crate) fn there_before_the_hit(backgrounds: &[&Background], f_hz: f64) -> bool {
     super::stationary_lines::evidence(backgrounds, f_hz)
         .is_some_and(|e| e.before >= super::stationary_lines::LINE_OVER_FLOOR * e.floor)
 }

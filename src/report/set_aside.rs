@@ -35,25 +35,42 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             list.join(", ")
         ));
     }
-    if !s.not_excited.is_empty() {
+    use crate::modal::excitation_screen::{
+        UnexcitedReason, MIN_PEAK_TO_NOISE, MIN_RAISE_OVER_BEFORE,
+    };
+    let db = |ratio: f64| 10.0 * ratio.log10();
+    for (reason, sentence) in [
+        (
+            UnexcitedReason::BelowNoise,
+            format!("Poles the force does not excite, not modes (their peak stands less than {:.0} dB over the noise measured before the first hit)", db(MIN_PEAK_TO_NOISE)),
+        ),
+        (
+            UnexcitedReason::ThereBeforeTheHit,
+            format!("Lines below the first flexible mode that were there before the first hit, the background's, not suspension modes (the hit raises their peak less than {:.0} dB over that stretch's level there)", db(MIN_RAISE_OVER_BEFORE)),
+        ),
+    ] {
         let list: Vec<String> = s
             .not_excited
             .iter()
+            .filter(|p| p.reason == reason)
             .map(|p| {
                 let coherence = p.channel_coherence_before.map_or(String::new(), |g| {
                     format!(", channels' coherence before the hit {g:.2}")
                 });
+                let peak = if p.peak_to_noise_db.is_finite() {
+                    format!("peak {:.1} dB over the noise", p.peak_to_noise_db)
+                } else {
+                    "no force and quiet stretch to compare its peak with".to_string()
+                };
                 format!(
-                    "{:.2} Hz (peak {:.1} dB over the noise, MPC {:.3}{coherence})",
-                    p.frequency_hz, p.peak_to_noise_db, p.mpc
+                    "{:.2} Hz ({peak}, MPC {:.3}{coherence})",
+                    p.frequency_hz, p.mpc
                 )
             })
             .collect();
-        out.push(format!(
-            "Poles the force does not excite, not modes (their peak stands less than {:.0} dB over the noise measured before the first hit): {}",
-            10.0 * crate::modal::excitation_screen::MIN_PEAK_TO_NOISE.log10(),
-            list.join(", ")
-        ));
+        if !list.is_empty() {
+            out.push(format!("{sentence}: {}", list.join(", ")));
+        }
     }
     if !s.suspension_modes.is_empty() {
         let list: Vec<String> = s

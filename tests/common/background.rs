@@ -33,6 +33,11 @@ pub struct Added {
     /// driven by white noise, as a floor's vibration) at each (Hz, ζ), plus white noise at 0.3
     /// of it, each `db` below the first channel's peak.
     pub common: Option<(Vec<(f64, f64)>, f64)>,
+    /// A mode still ringing from a knock before the record began: (Hz, ζ, dB below the
+    /// channel's peak at the record's start), its free decay through the whole record.
+    pub ring: Option<(f64, f64, f64)>,
+    /// The response channels' own noise, dB below each one's peak (default 40).
+    pub noise_db: Option<f64>,
 }
 
 fn test(seed: u64) -> HammerTest {
@@ -107,7 +112,16 @@ pub fn recordings(
                         common.iter_mut().zip(&y).for_each(|(c, v)| *c += sd * v);
                     }
                 }
-                crate::common::add_noise(&mut a, Some(40.0), &mut gauss);
+                crate::common::add_noise(&mut a, Some(added.noise_db.unwrap_or(40.0)), &mut gauss);
+                if let Some((f, z, db)) = added.ring {
+                    let amp = peak * 10f64.powf(-db / 20.0);
+                    let w = 2.0 * std::f64::consts::PI * f;
+                    let wd = w * (1.0 - z * z).sqrt();
+                    for (i, v) in a.iter_mut().enumerate() {
+                        let tt = i as f64 / SAMPLE_RATE_HZ;
+                        *v += amp * (-z * w * tt).exp() * (wd * tt + 0.7).sin();
+                    }
+                }
                 a.iter_mut().zip(&common).for_each(|(v, c)| *v += c);
                 if let Some((f0, harmonics, db)) = added.hum {
                     let amp = peak * 10f64.powf(-db / 20.0);
