@@ -179,6 +179,7 @@ fn a_bounce_still_ringing_from_an_earlier_knock_is_a_suspension_mode() {
             let limit = match p.reason {
                 UnexcitedReason::BelowNoise => MIN_PEAK_TO_NOISE,
                 UnexcitedReason::ThereBeforeTheHit => MIN_RAISE_OVER_BEFORE,
+                UnexcitedReason::NoPeakOutOfTheNoise => continue,
             };
             assert!(
                 !(p.peak_to_noise_db >= 10.0 * limit.log10()),
@@ -186,4 +187,50 @@ fn a_bounce_still_ringing_from_an_earlier_knock_is_a_suspension_mode() {
             );
         }
     }
+}
+
+/// No bounce in the test, response noise 20 dB under each channel's peak: the noise's own
+/// peaks under the first flexible mode are not suspension modes. Rule: no suspension mode in
+/// any seed of twenty (ten each in two tests, to run side by side).
+fn no_suspension_mode_from_noise(seeds: std::ops::RangeInclusive<u64>) {
+    let added = Added {
+        noise_db: Some(20.0),
+        ..Added::default()
+    };
+    let mut false_seeds = Vec::new();
+    for n in seeds {
+        let seed = common::seed(n);
+        let (files, e) = estimate_with(BASE, &[2], &added, seed, &ChainOptions::default());
+        let low: Vec<String> = files
+            .iter()
+            .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
+            .filter(|p| p.frequency_hz < 30.0)
+            .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
+            .collect();
+        eprintln!(
+            "seed {seed}: suspension modes {:?}; peaks under 30 Hz {low:?}",
+            e.set_aside
+                .suspension_modes
+                .iter()
+                .map(|s| format!("{:.2} Hz ({:?})", s.frequency_hz, s.source))
+                .collect::<Vec<_>>()
+        );
+        if !e.set_aside.suspension_modes.is_empty() {
+            false_seeds.push(seed);
+        }
+    }
+    assert!(
+        false_seeds.is_empty(),
+        "false suspension modes in seeds {false_seeds:?}"
+    );
+}
+
+#[test]
+fn noise_at_20_db_gives_no_suspension_mode_seeds_1_to_10() {
+    no_suspension_mode_from_noise(1..=10);
+}
+
+#[test]
+fn noise_at_20_db_gives_no_suspension_mode_seeds_11_to_20() {
+    no_suspension_mode_from_noise(11..=20);
 }

@@ -43,6 +43,10 @@ pub enum UnexcitedReason {
     /// than [`MIN_RAISE_OVER_BEFORE`] over what that stretch predicts (or nothing to compare:
     /// no force or no quiet stretch in the FRFs).
     ThereBeforeTheHit,
+    /// Below the first flexible mode, and no peak there that stands out of the noise in any
+    /// recording ([`FALSE_ALARM`](super::suspension::FALSE_ALARM)); `peak_to_noise_db` is
+    /// then the highest picked peak there over its spectrum's floor (−∞: none).
+    NoPeakOutOfTheNoise,
 }
 
 /// A pole set aside because the force does not excite it.

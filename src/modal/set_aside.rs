@@ -110,7 +110,7 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
                     .is_none_or(|z| z < super::excitation_screen::MIN_RAISE_OVER_BEFORE)
         },
     );
-    out.suspension_modes = suspension_modes;
+    out_of_the_noise(suspension_modes, files, test, &mut out);
     // Below the gap but there before the hit, and not raised by it: the background's (a
     // floor's vibration).
     for m in there_before {
@@ -129,6 +129,35 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
     }
     out.warnings = super::suspension::warnings(&out.suspension_modes);
     e.set_aside = out;
+}
+
+/// The suspension `modes` that stand out of the noise
+/// ([`stands_out_of_the_noise`](super::suspension::stands_out_of_the_noise)) into
+/// `out.suspension_modes`; the estimator's poles that do not into `out.not_excited` with why
+/// (the peak picker's are its noise's peaks, listed with its other peaks).
+fn out_of_the_noise(
+    modes: Vec<super::suspension::SuspensionMode>,
+    files: &[FileResult],
+    test: &TestFrfs,
+    out: &mut SetAside,
+) {
+    let spacing = line_spacing(&test.frequencies_hz);
+    for m in modes {
+        let tol = (2.0 * spacing).max(0.01 * m.frequency_hz);
+        let top = m.first_flexible_hz / super::suspension::SUSPENSION_GAP;
+        match super::suspension::stands_out_of_the_noise(files, m.frequency_hz, tol, top) {
+            Ok(()) => out.suspension_modes.push(m),
+            Err(_) if m.source == super::suspension::SuspensionSource::PeakPicker => {}
+            Err(highest) => out.not_excited.push(UnexcitedPole {
+                reason: UnexcitedReason::NoPeakOutOfTheNoise,
+                frequency_hz: m.frequency_hz,
+                damping_ratio: m.damping_ratio.unwrap_or(f64::NAN),
+                mpc: f64::NAN,
+                peak_to_noise_db: highest,
+                channel_coherence_before: None,
+            }),
+        }
+    }
 }
 
 /// The modes of the band below the first flexible mode over

@@ -175,6 +175,59 @@ pub(crate) fn there_before_the_hit(backgrounds: &[&Background], f_hz: f64) -> bo
         .is_some_and(|e| e.before >= super::stationary_lines::LINE_OVER_FLOOR * e.floor)
 }
 
+/// False-alarm rate of a suspension mode in noise alone, over the lines below the first
+/// flexible mode over [`SUSPENSION_GAP`] of all the recordings
+/// ([`noise_peak_threshold_db`](crate::signal::peaks::noise_peak_threshold_db)).
+pub const FALSE_ALARM: f64 = 0.01;
+
+/// Whether some recording with spectra shows a peak within `tol_hz` of `f_hz` that stands out
+/// of its noise: [`FALSE_ALARM`] over the lines up to `top_hz` of all of them, from the number
+/// of hits each averages. A peak picked 15 dB over the floor of one hit's spectrum is as
+/// likely noise as not (each line exponential: 19–20 dB is the 1 % rate over 100 lines);
+/// five hits averaged bring the noise's peaks to within 8–9 dB of the floor, and a bounce
+/// stands 15–19 dB over it (`tests/suspension_modes_are_reported_apart.rs`). `Err` with the
+/// highest height found, dB (−∞: no peak there).
+pub(crate) fn stands_out_of_the_noise(
+    files: &[crate::signal::analysis::FileResult],
+    f_hz: f64,
+    tol_hz: f64,
+    top_hz: f64,
+) -> Result<(), f64> {
+    let spectra: Vec<_> = files
+        .iter()
+        .filter_map(|file| match &file.data {
+            crate::signal::analysis::ChainData::Spectra(s) => Some((file, s)),
+            _ => None,
+        })
+        .collect();
+    let lines: usize = spectra
+        .iter()
+        .map(|(_, s)| {
+            s.frequencies_hz
+                .iter()
+                .filter(|f| **f > 0.0 && **f <= top_hz)
+                .count()
+        })
+        .sum();
+    let mut highest = f64::NEG_INFINITY;
+    for (file, s) in &spectra {
+        let threshold =
+            crate::signal::peaks::noise_peak_threshold_db(s.averages, lines, FALSE_ALARM);
+        let best = file
+            .channels
+            .iter()
+            .flat_map(|c| c.peaks.iter())
+            .filter(|p| (p.frequency_hz - f_hz).abs() <= tol_hz)
+            .map(|p| p.height_db)
+            .fold(f64::NEG_INFINITY, f64::max);
+        if best >= threshold {
+            return Ok(());
+        }
+        highest = highest.max(best);
+    }
+    Err(highest)
+}
+
 /// A warning for each suspension mode above [`RATIO_WARNING`] of the first flexible mode.
 pub fn warnings(modes: &[SuspensionMode]) -> Vec<String> {
     modes

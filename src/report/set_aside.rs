@@ -48,6 +48,10 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             UnexcitedReason::ThereBeforeTheHit,
             format!("Lines below the first flexible mode that were there before the first hit, the background's, not suspension modes (the hit raises their peak less than {:.0} dB over that stretch's level there)", db(MIN_RAISE_OVER_BEFORE)),
         ),
+        (
+            UnexcitedReason::NoPeakOutOfTheNoise,
+            format!("Poles below the first flexible mode without a peak out of the noise in any recording (a false-alarm rate of {:.0} % over the lines searched in all), not suspension modes", 100.0 * crate::modal::suspension::FALSE_ALARM),
+        ),
     ] {
         let list: Vec<String> = s
             .not_excited
@@ -57,15 +61,22 @@ pub fn lines(s: &SetAside) -> Vec<String> {
                 let coherence = p.channel_coherence_before.map_or(String::new(), |g| {
                     format!(", channels' coherence before the hit {g:.2}")
                 });
-                let peak = if p.peak_to_noise_db.is_finite() {
-                    format!("peak {:.1} dB over the noise", p.peak_to_noise_db)
-                } else {
-                    "no force and quiet stretch to compare its peak with".to_string()
+                let peak = match (reason, p.peak_to_noise_db.is_finite()) {
+                    (UnexcitedReason::NoPeakOutOfTheNoise, true) => {
+                        format!("highest peak {:.1} dB over the floor", p.peak_to_noise_db)
+                    }
+                    (UnexcitedReason::NoPeakOutOfTheNoise, false) => {
+                        "no peak picked there".to_string()
+                    }
+                    (_, true) => format!("peak {:.1} dB over the noise", p.peak_to_noise_db),
+                    (_, false) => "no force and quiet stretch to compare its peak with".to_string(),
                 };
-                format!(
-                    "{:.2} Hz ({peak}, MPC {:.3}{coherence})",
-                    p.frequency_hz, p.mpc
-                )
+                let mpc = if p.mpc.is_finite() {
+                    format!(", MPC {:.3}", p.mpc)
+                } else {
+                    String::new()
+                };
+                format!("{:.2} Hz ({peak}{mpc}{coherence})", p.frequency_hz)
             })
             .collect();
         if !list.is_empty() {

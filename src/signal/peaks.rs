@@ -129,6 +129,24 @@ pub fn noise_floor_db(level_db: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// How far over [`noise_floor_db`] a line of noise alone rises with probability
+/// `false_alarm` over `lines` lines searched, dB, for a power spectrum averaged over
+/// `averages` records. Each line of such a spectrum is its mean times a Gamma(n, n) variable
+/// (a χ² of 2n degrees of freedom over 2n: the sum of n records' |X|², each exponential for
+/// Gaussian noise), so the floor (its 10th percentile) stands at the Gamma's 10 % quantile
+/// times the mean and the threshold at its 1 − `false_alarm`/`lines` quantile (Bonferroni over
+/// the lines: adjacent windowed lines are correlated, which makes it conservative). One record:
+/// 19–20 dB over the floor for 100–1000 lines at 1 %; five: 8–9 dB. A floor raised by modes'
+/// skirts only raises the threshold.
+pub fn noise_peak_threshold_db(averages: usize, lines: usize, false_alarm: f64) -> f64 {
+    use statrs::distribution::{ContinuousCDF, Gamma};
+    let n = averages.max(1) as f64;
+    let p = (false_alarm / lines.max(1) as f64).clamp(1e-12, 0.5);
+    Gamma::new(n, n).map_or(f64::INFINITY, |g| {
+        10.0 * (g.inverse_cdf(1.0 - p) / g.inverse_cdf(0.1)).log10()
+    })
+}
+
 /// Complex linear least squares min Σ_k |y_k − Σ_j a_j b_j(k)|² by the normal equations.
 fn complex_ls(basis: &[Vec<Complex64>], y: &[Complex64]) -> Option<Vec<Complex64>> {
     let m = basis.len();
@@ -431,4 +449,25 @@ pub fn combine(per_recording: &[Vec<Peak>], rel_tol: f64, abs_tol_hz: f64) -> Ve
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_noise_threshold_of_one_record_is_the_exponentials_closed_form() {
+        // One record: each line exponential, quantile −ln(1 − q) of its mean.
+        for (lines, alpha) in [(100, 0.01), (1000, 0.05)] {
+            let closed = 10.0 * ((lines as f64 / alpha).ln() / -(0.9f64.ln())).log10();
+            let t = noise_peak_threshold_db(1, lines, alpha);
+            assert!((t - closed).abs() < 1e-6, "{t} vs {closed}");
+        }
+        // More records average the noise: a lower threshold, falling with their number.
+        let t: Vec<f64> = [1, 2, 5, 20]
+            .iter()
+            .map(|n| noise_peak_threshold_db(*n, 100, 0.01))
+            .collect();
+        assert!(t.windows(2).all(|w| w[1] < w[0]), "{t:?}");
+    }
 }
