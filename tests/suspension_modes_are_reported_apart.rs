@@ -182,7 +182,7 @@ fn a_bounce_still_ringing_from_an_earlier_knock_is_a_suspension_mode() {
                 UnexcitedReason::NoPeakOutOfTheNoise => continue,
             };
             assert!(
-                !(p.peak_to_noise_db >= 10.0 * limit.log10()),
+                p.peak_to_noise_db.is_nan() || p.peak_to_noise_db < 10.0 * limit.log10(),
                 "seed {seed}: {p:?} contradicts its sentence"
             );
         }

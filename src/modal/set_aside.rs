@@ -111,6 +111,19 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         },
     );
     out_of_the_noise(suspension_modes, files, test, &mut out);
+    background_lines(there_before, files, test, &mut out);
+    out.warnings = super::suspension::warnings(&out.suspension_modes);
+    e.set_aside = out;
+}
+
+/// The modes below the gap that were there before the hit and not raised by it, the
+/// background's (a floor's vibration), into `out.not_excited`.
+fn background_lines(
+    there_before: Vec<EstimatedMode>,
+    files: &[FileResult],
+    test: &TestFrfs,
+    out: &mut SetAside,
+) {
     // Below the gap but there before the hit, and not raised by it: the background's (a
     // floor's vibration).
     for m in there_before {
@@ -127,8 +140,6 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
             ),
         });
     }
-    out.warnings = super::suspension::warnings(&out.suspension_modes);
-    e.set_aside = out;
 }
 
 /// The suspension `modes` that stand out of the noise

@@ -35,6 +35,34 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             list.join(", ")
         ));
     }
+    out.extend(unexcited_lines(s));
+    if !s.suspension_modes.is_empty() {
+        let list: Vec<String> = s
+            .suspension_modes
+            .iter()
+            .map(|m| {
+                let z = m
+                    .damping_ratio
+                    .map_or(String::new(), |z| format!("ζ {:.2} %, ", 100.0 * z));
+                format!(
+                    "{:.2} Hz ({z}{:.3} of the first flexible mode)",
+                    m.frequency_hz, m.ratio_to_first_flexible
+                )
+            })
+            .collect();
+        out.push(format!(
+            "Suspension modes (rigid body on the suspension, not in Table 2; first flexible mode {:.1} Hz): {}",
+            s.suspension_modes[0].first_flexible_hz,
+            list.join(", ")
+        ));
+    }
+    out.extend(s.notes.iter().map(|n| format!("Not screened: {n}")));
+    out
+}
+
+/// One line per reason a pole was set aside as not excited by the force (none when none was).
+fn unexcited_lines(s: &SetAside) -> Vec<String> {
+    let mut out = Vec::new();
     use crate::modal::excitation_screen::{
         UnexcitedReason, MIN_PEAK_TO_NOISE, MIN_RAISE_OVER_BEFORE,
     };
@@ -83,26 +111,5 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             out.push(format!("{sentence}: {}", list.join(", ")));
         }
     }
-    if !s.suspension_modes.is_empty() {
-        let list: Vec<String> = s
-            .suspension_modes
-            .iter()
-            .map(|m| {
-                let z = m
-                    .damping_ratio
-                    .map_or(String::new(), |z| format!("ζ {:.2} %, ", 100.0 * z));
-                format!(
-                    "{:.2} Hz ({z}{:.3} of the first flexible mode)",
-                    m.frequency_hz, m.ratio_to_first_flexible
-                )
-            })
-            .collect();
-        out.push(format!(
-            "Suspension modes (rigid body on the suspension, not in Table 2; first flexible mode {:.1} Hz): {}",
-            s.suspension_modes[0].first_flexible_hz,
-            list.join(", ")
-        ));
-    }
-    out.extend(s.notes.iter().map(|n| format!("Not screened: {n}")));
     out
 }
