@@ -5,8 +5,9 @@
 //! ([`super::suspension`]). [`set_aside`] is called on an estimate of recordings (the quiet
 //! stretches before the hits are the evidence); measured FRFs keep every mode.
 
+use super::estimate::EstimatedMode;
 use super::estimate::ModalEstimate;
-use super::excitation_screen::UnexcitedPole;
+use super::excitation_screen::{UnexcitedPole, UnexcitedReason};
 use super::screen::line_spacing;
 use super::stationary_lines::StationaryLine;
 use super::suspension::SuspensionMode;
@@ -89,20 +90,46 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         .collect();
     let picked = combine_files(files, None);
     let low = low_band_modes(files, test, e, &backgrounds);
-    let mut there_before = Vec::new();
-    out.suspension_modes = super::suspension::split(
+    // A mode there before the hit is the background's unless the hit raised it far over
+    // what was there (a rotor still bouncing from an earlier knock).
+    let background = |m: &EstimatedMode| {
+        super::suspension::there_before_the_hit(&backgrounds, m.frequency_hz)
+            && super::excitation_screen::peak_to_noise(m, files, test)
+                .is_none_or(|z| z < super::excitation_screen::MIN_RAISE_OVER_BEFORE)
+    };
+    let (suspension_modes, there_before) = super::suspension::split(
         &mut e.modes,
         &low,
         &picked,
         &aside,
         line_spacing(&test.frequencies_hz),
-        &backgrounds,
-        &mut there_before,
+        &background,
+        &|f| {
+            super::suspension::there_before_the_hit(&backgrounds, f)
+                && super::excitation_screen::line_to_noise(f, files)
+                    .is_none_or(|z| z < super::excitation_screen::MIN_RAISE_OVER_BEFORE)
+        },
     );
-    // Below the gap but there before the hit: the background's (a floor's vibration).
+    out_of_the_noise(suspension_modes, files, test, &mut out);
+    background_lines(there_before, files, test, &mut out);
+    out.warnings = super::suspension::warnings(&out.suspension_modes);
+    e.set_aside = out;
+}
+
+/// The modes below the gap that were there before the hit and not raised by it, the
+/// background's (a floor's vibration), into `out.not_excited`.
+fn background_lines(
+    there_before: Vec<EstimatedMode>,
+    files: &[FileResult],
+    test: &TestFrfs,
+    out: &mut SetAside,
+) {
+    // Below the gap but there before the hit, and not raised by it: the background's (a
+    // floor's vibration).
     for m in there_before {
         let z = super::excitation_screen::peak_to_noise(&m, files, test);
         out.not_excited.push(UnexcitedPole {
+            reason: UnexcitedReason::ThereBeforeTheHit,
             frequency_hz: m.frequency_hz,
             damping_ratio: m.damping_ratio,
             mpc: m.mpc,
@@ -113,8 +140,35 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
             ),
         });
     }
-    out.warnings = super::suspension::warnings(&out.suspension_modes);
-    e.set_aside = out;
+}
+
+/// The suspension `modes` that stand out of the noise
+/// ([`stands_out_of_the_noise`](super::suspension::stands_out_of_the_noise)) into
+/// `out.suspension_modes`; the estimator's poles that do not into `out.not_excited` with why
+/// (the peak picker's are its noise's peaks, listed with its other peaks).
+fn out_of_the_noise(
+    modes: Vec<super::suspension::SuspensionMode>,
+    files: &[FileResult],
+    test: &TestFrfs,
+    out: &mut SetAside,
+) {
+    let spacing = line_spacing(&test.frequencies_hz);
+    for m in modes {
+        let tol = (2.0 * spacing).max(0.01 * m.frequency_hz);
+        let top = m.first_flexible_hz / super::suspension::SUSPENSION_GAP;
+        match super::suspension::stands_out_of_the_noise(files, m.frequency_hz, tol, top) {
+            Ok(()) => out.suspension_modes.push(m),
+            Err(_) if m.source == super::suspension::SuspensionSource::PeakPicker => {}
+            Err(highest) => out.not_excited.push(UnexcitedPole {
+                reason: UnexcitedReason::NoPeakOutOfTheNoise,
+                frequency_hz: m.frequency_hz,
+                damping_ratio: m.damping_ratio.unwrap_or(f64::NAN),
+                mpc: f64::NAN,
+                peak_to_noise_db: highest,
+                channel_coherence_before: None,
+            }),
+        }
+    }
 }
 
 /// The modes of the band below the first flexible mode over

@@ -35,26 +35,7 @@ pub fn lines(s: &SetAside) -> Vec<String> {
             list.join(", ")
         ));
     }
-    if !s.not_excited.is_empty() {
-        let list: Vec<String> = s
-            .not_excited
-            .iter()
-            .map(|p| {
-                let coherence = p.channel_coherence_before.map_or(String::new(), |g| {
-                    format!(", channels' coherence before the hit {g:.2}")
-                });
-                format!(
-                    "{:.2} Hz (peak {:.1} dB over the noise, MPC {:.3}{coherence})",
-                    p.frequency_hz, p.peak_to_noise_db, p.mpc
-                )
-            })
-            .collect();
-        out.push(format!(
-            "Poles the force does not excite, not modes (their peak stands less than {:.0} dB over the noise measured before the first hit): {}",
-            10.0 * crate::modal::excitation_screen::MIN_PEAK_TO_NOISE.log10(),
-            list.join(", ")
-        ));
-    }
+    out.extend(unexcited_lines(s));
     if !s.suspension_modes.is_empty() {
         let list: Vec<String> = s
             .suspension_modes
@@ -76,5 +57,59 @@ pub fn lines(s: &SetAside) -> Vec<String> {
         ));
     }
     out.extend(s.notes.iter().map(|n| format!("Not screened: {n}")));
+    out
+}
+
+/// One line per reason a pole was set aside as not excited by the force (none when none was).
+fn unexcited_lines(s: &SetAside) -> Vec<String> {
+    let mut out = Vec::new();
+    use crate::modal::excitation_screen::{
+        UnexcitedReason, MIN_PEAK_TO_NOISE, MIN_RAISE_OVER_BEFORE,
+    };
+    let db = |ratio: f64| 10.0 * ratio.log10();
+    for (reason, sentence) in [
+        (
+            UnexcitedReason::BelowNoise,
+            format!("Poles the force does not excite, not modes (their peak stands less than {:.0} dB over the noise measured before the first hit)", db(MIN_PEAK_TO_NOISE)),
+        ),
+        (
+            UnexcitedReason::ThereBeforeTheHit,
+            format!("Lines below the first flexible mode that were there before the first hit, the background's, not suspension modes (the hit raises their peak less than {:.0} dB over that stretch's level there)", db(MIN_RAISE_OVER_BEFORE)),
+        ),
+        (
+            UnexcitedReason::NoPeakOutOfTheNoise,
+            format!("Poles below the first flexible mode without a peak out of the noise in any recording (a false-alarm rate of {:.0} % over the lines searched in all), not suspension modes", 100.0 * crate::modal::suspension::FALSE_ALARM),
+        ),
+    ] {
+        let list: Vec<String> = s
+            .not_excited
+            .iter()
+            .filter(|p| p.reason == reason)
+            .map(|p| {
+                let coherence = p.channel_coherence_before.map_or(String::new(), |g| {
+                    format!(", channels' coherence before the hit {g:.2}")
+                });
+                let peak = match (reason, p.peak_to_noise_db.is_finite()) {
+                    (UnexcitedReason::NoPeakOutOfTheNoise, true) => {
+                        format!("highest peak {:.1} dB over the floor", p.peak_to_noise_db)
+                    }
+                    (UnexcitedReason::NoPeakOutOfTheNoise, false) => {
+                        "no peak picked there".to_string()
+                    }
+                    (_, true) => format!("peak {:.1} dB over the noise", p.peak_to_noise_db),
+                    (_, false) => "no force and quiet stretch to compare its peak with".to_string(),
+                };
+                let mpc = if p.mpc.is_finite() {
+                    format!(", MPC {:.3}", p.mpc)
+                } else {
+                    String::new()
+                };
+                format!("{:.2} Hz ({peak}{mpc}{coherence})", p.frequency_hz)
+            })
+            .collect();
+        if !list.is_empty() {
+            out.push(format!("{sentence}: {}", list.join(", ")));
+        }
+    }
     out
 }
