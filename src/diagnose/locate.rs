@@ -64,7 +64,7 @@ impl LocateInput<'_> {
     }
 
     /// The Tikhonov weights: 1 on each zone's factor, 0 on the global one.
-    fn penalty(&self) -> DMatrix<f64> {
+    pub(super) fn penalty(&self) -> DMatrix<f64> {
         let n = self.parameters();
         DMatrix::from_fn(n, n, |i, j| {
             if i == j && i != self.global_index() {
@@ -116,7 +116,8 @@ pub struct ZoneChange {
     pub k_theta_identifiability_se: f64,
     /// Changed by Holm's family-wise rule over every determined factor and the global one
     /// (`family.rs`; k_w, or with `separate` k_θ, each where the data determine it), the
-    /// zone separable and the fit explaining the data.
+    /// zone separable, the fit explaining the data and the zones together explaining it
+    /// better than a uniform change alone (`nested.rs`).
     pub changed: bool,
 }
 
@@ -142,8 +143,9 @@ pub struct GlobalChange {
     /// Its standard error: the larger of the regularised fit's and the unregularised
     /// information's (which frees the zones the regularisation holds).
     pub modulus_ratio_se: f64,
-    /// Changed by the family-wise rule the zones are called by (and the fit explaining the
-    /// data).
+    /// Changed by the family-wise rule the zones are called by, its p-value the larger of its
+    /// Wald test's and the nested models' likelihood ratio's (`nested.rs`), and the fit
+    /// explaining the data.
     pub changed: bool,
 }
 
@@ -167,6 +169,8 @@ pub struct Localisation {
     pub lambda_share: f64,
     /// The χ² test of the fit: whether zone-wise looseness explains the data.
     pub adequacy: Adequacy,
+    /// Whether the zones and the uniform factor are each needed (`nested.rs`).
+    pub nested: super::nested::NestedTests,
     /// Pairs of zones (0-based) whose estimates correlate beyond 0.9: not told apart.
     pub confused: Vec<(usize, usize)>,
     /// Data rows fitted (frequencies and shape components).
@@ -298,21 +302,34 @@ pub(super) fn jacobian(
     u: &[f64],
     r: &[f64],
 ) -> Result<DMatrix<f64>, ModelError> {
+    jacobian_of(inp, bf, bw, u, r, &vec![true; u.len()])
+}
+
+/// As [`jacobian`], the columns of the parameters not `free` left zero (not evaluated).
+fn jacobian_of(
+    inp: &LocateInput,
+    bf: &[f64],
+    bw: &[Vec<f64>],
+    u: &[f64],
+    r: &[f64],
+    free: &[bool],
+) -> Result<DMatrix<f64>, ModelError> {
     const H: f64 = 1e-3;
     // A column per task: both cores, the same numbers as on one.
     use rayon::prelude::*;
     let cols = (0..u.len())
         .into_par_iter()
+        .filter(|&k| free[k])
         .map(|k| {
             let mut up = u.to_vec();
             up[k] += H;
-            residuals(inp, bf, bw, &up)
+            residuals(inp, bf, bw, &up).map(|rp| (k, rp))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let mut j = DMatrix::zeros(r.len(), u.len());
-    for (k, rp) in cols.iter().enumerate() {
+    for (k, rp) in &cols {
         for i in 0..r.len() {
-            j[(i, k)] = (rp[i] - r[i]) / H;
+            j[(i, *k)] = (rp[i] - r[i]) / H;
         }
     }
     Ok(j)
@@ -336,13 +353,34 @@ fn solve(
     u0: &[f64],
     lambda: f64,
 ) -> Result<Fit, ModelError> {
-    let pen = inp.penalty() * (lambda * lambda);
+    solve_free(inp, bf, bw, u0, lambda, &vec![true; u0.len()])
+}
+
+/// As [`solve`], only the parameters `free` moving (the others held at `u0`'s values): a
+/// nested model's fit. The Jacobian returned has the held parameters' columns zero.
+pub(super) fn solve_free(
+    inp: &LocateInput,
+    bf: &[f64],
+    bw: &[Vec<f64>],
+    u0: &[f64],
+    lambda: f64,
+    free: &[bool],
+) -> Result<Fit, ModelError> {
+    let mut pen = inp.penalty() * (lambda * lambda);
+    // A held parameter's row and column are the identity's, its gradient 0: its step is 0.
+    for (k, _) in free.iter().enumerate().filter(|(_, f)| !**f) {
+        pen[(k, k)] = 1.0;
+    }
     let mut u = u0.to_vec();
     for _ in 0..20 {
         let r = residuals(inp, bf, bw, &u)?;
-        let j = jacobian(inp, bf, bw, &u, &r)?;
+        let j = jacobian_of(inp, bf, bw, &u, &r, free)?;
         let a = j.transpose() * &j + &pen;
-        let g = j.transpose() * DVector::from_vec(r.clone()) + &pen * DVector::from_vec(u.clone());
+        let mut g =
+            j.transpose() * DVector::from_vec(r.clone()) + &pen * DVector::from_vec(u.clone());
+        for (k, _) in free.iter().enumerate().filter(|(_, f)| !**f) {
+            g[k] = 0.0;
+        }
         let Some(step) = a.lu().solve(&(-g)) else {
             break;
         };
@@ -358,7 +396,7 @@ fn solve(
         }
     }
     let r = residuals(inp, bf, bw, &u)?;
-    let j = jacobian(inp, bf, bw, &u, &r)?;
+    let j = jacobian_of(inp, bf, bw, &u, &r, free)?;
     Ok((u, r, j))
 }
 
@@ -446,6 +484,8 @@ struct ZoneEvidence<'a> {
     confused: &'a [(usize, usize)],
     cuts: &'a [f64],
     explained: bool,
+    /// The zones together explain the data better than a uniform change alone (`nested.rs`).
+    zones_needed: bool,
 }
 
 fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
@@ -469,7 +509,10 @@ fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
                 separable,
                 identifiability_se: e.id_se[i],
                 k_theta_identifiability_se: e.id_se[it],
-                changed: e.explained && separable && (significant(i) || significant(it)),
+                changed: e.explained
+                    && e.zones_needed
+                    && separable
+                    && (significant(i) || significant(it)),
             }
         })
         .collect()
@@ -533,6 +576,12 @@ pub fn locate_with_progress(
     let zero = vec![0.0; n];
     let (bf, bw) = model_at(inp, &zero)?;
     let mut path = l_curve(inp, &bf, &bw, &zero, progress)?;
+    let nested = {
+        let (l, _, _, u, j) = path.last().ok_or_else(|| {
+            ModelError::Numerical("the L-curve has no fit".into())
+        })?;
+        super::nested::nested_tests(inp, (&bf, &bw), (*l, u, j))?
+    };
     let pick = corner(&path);
     let (lambda, _, _, u, j) = path.swap_remove(pick);
     let r0 = residuals(inp, &bf, &bw, &zero)?;
@@ -556,7 +605,10 @@ pub fn locate_with_progress(
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
     let g = inp.global_index();
-    let (sd, p) = standard_errors(inp, &u, &cov, &f, &id_se);
+    let (sd, mut p) = standard_errors(inp, &u, &cov, &f, &id_se);
+    // The uniform factor is tested by its Wald test and by the likelihood ratio of the
+    // nested models both (`nested.rs`): the larger p-value.
+    p[g] = p[g].map(|w| w.max(nested.uniform_p));
     let g_sd = sd[g];
     let rejected = super::family::holm(&p, inp.family_level);
     let evidence = ZoneEvidence {
@@ -567,6 +619,7 @@ pub fn locate_with_progress(
         confused: &confused,
         cuts: &cuts,
         explained: adequacy.explained,
+        zones_needed: nested.zones_p < inp.family_level,
     };
     let zones = zone_changes(inp, &evidence);
     let global = GlobalChange {
@@ -583,6 +636,7 @@ pub fn locate_with_progress(
         family_level: inp.family_level,
         lambda_share: penalty / (chi2 + penalty).max(1e-300),
         adequacy,
+        nested,
         confused,
         data_rows: j.nrows(),
         shapes_used: inp.shapes.is_some(),

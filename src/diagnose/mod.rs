@@ -13,6 +13,7 @@ mod grid_shift;
 mod identifiability;
 mod locate;
 mod model_error;
+mod nested;
 mod parameters;
 mod proposal;
 mod quality;
@@ -30,6 +31,7 @@ pub use locate::{
 };
 use model_error::row_sigma;
 pub use model_error::{measured_sigma_hz, relative_model_error, shift_sigma};
+pub use nested::NestedTests;
 use parameters::{mark_parameters, parameter_changes, parameter_sentences, parameters_unexplained};
 pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
 pub use proposal::{propose, PointProposal};

@@ -53,20 +53,29 @@ fn none_changed(name: &str, l: &Localisation) -> String {
             zone_length(l)
         );
     }
-    if l.frequencies_changed && !l.global.changed {
-        let rel: Vec<f64> = l
-            .zones
-            .iter()
-            .map(|z| z.k_w_ratio_se.max(z.k_theta_ratio_se) / z.k_w_ratio.min(z.k_theta_ratio))
-            .collect();
-        let (lo, hi) = rel
-            .iter()
-            .fold((f64::INFINITY, 0f64), |(a, b), x| (a.min(*x), b.max(*x)));
+    let t = &l.nested;
+    if zones_needed(l) {
         return format!(
-            "{name}: cannot tell which contact zone changed: the frequencies moved significantly, but no zone's factor is called changed ({}); the zones' factors are known to ± {:.0} to {:.0} % here, too wide to place the change with these points (more points would tell).",
+            "{name}: cannot tell which contact zone changed: the zones together explain the data better than a uniform change of the moduli alone ({}), but no zone's factor is called changed ({}); the zones' factors are known to ± {} here, too wide to place the change with these points (more points would tell).",
+            zones_test(l),
             family(l),
-            100.0 * lo,
-            100.0 * hi
+            factor_spread(l)
+        );
+    }
+    if l.frequencies_changed && !l.global.changed {
+        return format!(
+            "{name}: cannot tell whether the moduli changed uniformly (a temperature difference) or a contact zone changed: the frequencies moved significantly, and a uniform change alone explains the data as well as with the zones beside it ({}), the zones alone as well as with the uniform factor beside them (χ² = {:.1} against {:.1}, p = {:.2} for 1 degree of freedom); no zone's factor is called changed ({}).",
+            zones_test(l),
+            t.chi2_zones_only,
+            t.chi2_both,
+            t.uniform_p,
+            family(l)
+        );
+    }
+    if l.global.changed {
+        return format!(
+            "{name}: no contact zone changed: the uniform change alone explains the data as well as with the zones beside it ({}).",
+            zones_test(l)
         );
     }
     if l.zones.iter().all(|z| z.separable) {
@@ -77,6 +86,43 @@ fn none_changed(name: &str, l: &Localisation) -> String {
             family(l)
         )
     }
+}
+
+/// The zones together explain the data better than a uniform change alone (`nested.rs`).
+fn zones_needed(l: &Localisation) -> bool {
+    l.nested.zones_p < l.family_level
+}
+
+/// The zones' likelihood-ratio test, for the sentences.
+fn zones_test(l: &Localisation) -> String {
+    let t = &l.nested;
+    format!(
+        "χ² = {:.1} with the zones, {:.1} without; Δχ² = {:.1} for {:.1} degrees of freedom, p {}",
+        t.chi2_both,
+        t.chi2_uniform_only,
+        t.chi2_uniform_only - t.chi2_both,
+        t.zone_dof,
+        p_text(t.zones_p)
+    )
+}
+
+/// "= 3.2e-3", or "< 1e-15" below what a double's tail resolves.
+fn p_text(p: f64) -> String {
+    if p < 1e-15 {
+        "< 1e-15".into()
+    } else {
+        format!("= {p:.1e}")
+    }
+}
+
+/// "2 to 46 %": the range of the zones' relative standard errors.
+fn factor_spread(l: &Localisation) -> String {
+    let (lo, hi) = l
+        .zones
+        .iter()
+        .map(|z| z.k_w_ratio_se.max(z.k_theta_ratio_se) / z.k_w_ratio.min(z.k_theta_ratio))
+        .fold((f64::INFINITY, 0f64), |(a, b), x| (a.min(x), b.max(x)));
+    format!("{:.0} to {:.0} %", 100.0 * lo, 100.0 * hi)
 }
 
 /// The zones' length, m.
@@ -157,9 +203,17 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
     } else {
         if l.global.changed {
             v.push(format!(
-                "{name}: every modulus changed uniformly to {:.2} ± {:.2} % of the baseline's (a temperature difference, not a zone).",
+                "{name}: every modulus changed uniformly to {:.2} ± {:.2} % of the baseline's ({}; the moduli held, the zones fit to χ² = {:.1} against {:.1}, p {} for 1 degree of freedom).",
                 100.0 * l.global.modulus_ratio,
-                100.0 * l.global.modulus_ratio_se
+                100.0 * l.global.modulus_ratio_se,
+                if zones_needed(l) {
+                    "and the zones explain more than that alone"
+                } else {
+                    "a temperature difference, not a zone"
+                },
+                l.nested.chi2_zones_only,
+                l.nested.chi2_both,
+                p_text(l.nested.uniform_p)
             ));
         }
         v.extend(

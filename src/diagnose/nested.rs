@@ -1,0 +1,118 @@
+//! Whether the zones and the uniform factor on the moduli are each needed: likelihood-ratio
+//! tests of the nested models.
+//!
+//! A uniform change of the moduli and a change of the zones can both move every frequency;
+//! where a zone is poorly seen by the points its factor and the uniform one are confounded
+//! along a curved valley of the misfit, and a Wald test (estimate over its linearised
+//! standard error at the fit) can call the uniform factor changed at 2.7 standard errors
+//! while holding it at 1 costs the fit almost nothing. Seen at 30 dB, contact zone 1 of 5 at
+//! 60 %: both free, moduli 99.35 ± 0.24 % and zone 1 at 0.85 (χ² 6.4); the moduli held,
+//! zone 1 at 0.58 (χ² 8.5); the verdict read "every modulus changed uniformly …, no contact
+//! zone changed". The likelihood ratio compares the nested models' minima instead: with
+//! whitened residuals (each over its standard uncertainty) and the smaller model true,
+//! χ²_small − χ²_big is χ²-distributed with as many degrees of freedom as the big model
+//! has parameters more (Wilks' theorem; the misfit's curvature, not its linearisation, is
+//! what it measures). Three fits at the smallest λ of the L-curve (10⁻³, practically
+//! unregularised):
+//!
+//! - **both** free (the L-curve's own fit at that λ);
+//! - **zones only**, the moduli held at the baseline's (from that fit's zones, and from no
+//!   change; the better of the two): Δχ² against χ²₁ tests the uniform factor;
+//! - **uniform only**, the zones held: Δχ² against χ² with the zones' effective number of
+//!   parameters (the influence matrix's trace less the uniform factor's 1, `adequacy.rs`)
+//!   tests whether the zones explain anything a uniform change does not.
+//!
+//! The localisation calls the uniform factor changed only where the likelihood ratio
+//! rejects "moduli unchanged" as well as its Wald test, says "no contact zone changed" only
+//! where the zones add nothing significant to a uniform change, and says it cannot tell
+//! which where each alone explains the data as well as both.
+
+use super::locate::{solve_free, LocateInput};
+use crate::model::ModelError;
+use nalgebra::DMatrix;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+
+/// The likelihood-ratio tests of one localisation (the module's doc).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct NestedTests {
+    /// χ² of the data with the zones and the uniform factor free.
+    pub chi2_both: f64,
+    /// χ² with the moduli held at the baseline's, the zones free.
+    pub chi2_zones_only: f64,
+    /// χ² with the zones held, the uniform factor free.
+    pub chi2_uniform_only: f64,
+    /// The zones' effective number of parameters: the degrees of freedom of the zones' test.
+    pub zone_dof: f64,
+    /// P(χ²₁ ≥ χ²_zones only − χ²_both): small where the uniform factor is needed.
+    pub uniform_p: f64,
+    /// P(χ²_zone_dof ≥ χ²_uniform only − χ²_both): small where the zones are needed.
+    pub zones_p: f64,
+}
+
+/// The upper tail of χ²_ν at `x` (1 where `x` ≤ 0 or ν < 1: nothing to test with).
+fn tail(x: f64, dof: f64) -> f64 {
+    if !(x > 0.0) || !(dof >= 1.0) {
+        return 1.0;
+    }
+    ChiSquared::new(dof).map_or(1.0, |d| d.sf(x))
+}
+
+fn chi2(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum()
+}
+
+/// The tests for `inp`, given the L-curve's fit at its smallest λ (`lambda`, its `u` and
+/// Jacobian `j`) and the baseline model's frequencies and shapes (`bf`, `bw`).
+///
+/// # Errors
+/// [`ModelError`] when a nested model cannot be solved.
+pub(super) fn nested_tests(
+    inp: &LocateInput,
+    (bf, bw): (&[f64], &[Vec<f64>]),
+    (lambda, u, j): (f64, &[f64], &DMatrix<f64>),
+) -> Result<NestedTests, ModelError> {
+    let n = inp.parameters();
+    let g = inp.global_index();
+    let both = chi2(&super::locate::residuals(inp, bf, bw, u)?);
+    let zones_free: Vec<bool> = (0..n).map(|k| k != g).collect();
+    let mut from_fit = u.to_vec();
+    from_fit[g] = 0.0;
+    let zero = vec![0.0; n];
+    let mut zones_only = f64::INFINITY;
+    for start in [&from_fit, &zero] {
+        let (_, r, _) = solve_free(inp, bf, bw, start, lambda, &zones_free)?;
+        zones_only = zones_only.min(chi2(&r));
+    }
+    let uniform_free: Vec<bool> = (0..n).map(|k| k == g).collect();
+    let (_, r, _) = solve_free(inp, bf, bw, &zero, lambda, &uniform_free)?;
+    let uniform_only = chi2(&r);
+    // The bigger model's minimum is at most either nested one's (a local minimum of the
+    // Gauss–Newton path may not be).
+    let both = both.min(zones_only).min(uniform_only);
+    let f = j.transpose() * j;
+    let zone_dof = (&f + inp.penalty() * (lambda * lambda))
+        .try_inverse()
+        .map_or(f64::NAN, |a| (a * &f).trace() - 1.0);
+    Ok(NestedTests {
+        chi2_both: both,
+        chi2_zones_only: zones_only,
+        chi2_uniform_only: uniform_only,
+        zone_dof,
+        uniform_p: tail(zones_only - both, 1.0),
+        zones_p: tail(uniform_only - both, zone_dof),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tail;
+
+    #[test]
+    fn the_tail_of_chi2_with_one_degree_of_freedom_at_3_84_is_5_percent() {
+        assert!((tail(3.841459, 1.0) - 0.05).abs() < 1e-6);
+        // ν = 2: e^{−x/2}.
+        assert!((tail(5.0, 2.0) - (-2.5f64).exp()).abs() < 1e-12);
+        assert_eq!(tail(-1.0, 3.0), 1.0);
+        assert_eq!(tail(4.0, 0.5), 1.0);
+    }
+}
