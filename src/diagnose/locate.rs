@@ -619,14 +619,15 @@ pub fn locate_with_progress(
         confused: &confused,
         cuts: &cuts,
         explained: adequacy.explained,
-        zones_needed: nested.zones_p < inp.family_level,
+        zones_needed: nested.zones_needed(inp.family_level),
     };
     let zones = zone_changes(inp, &evidence);
-    let global = GlobalChange {
-        modulus_ratio: u[g].exp(),
-        modulus_ratio_se: u[g].exp() * g_sd,
-        changed: adequacy.explained && rejected[g],
-    };
+    let global = nested.global(
+        (u[g].exp(), u[g].exp() * g_sd),
+        rejected[g],
+        adequacy.explained,
+        inp.family_level,
+    );
     let proposed_points = proposals(inp, &rotor, &cuts, &zones, &confused)?;
     Ok(Localisation {
         zones,

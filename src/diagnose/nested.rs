@@ -27,7 +27,7 @@
 //! where the zones add nothing significant to a uniform change, and says it cannot tell
 //! which where each alone explains the data as well as both.
 
-use super::locate::{solve_free, LocateInput};
+use super::locate::{solve_free, GlobalChange, LocateInput};
 use crate::model::ModelError;
 use nalgebra::DMatrix;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -47,6 +47,51 @@ pub struct NestedTests {
     pub uniform_p: f64,
     /// P(χ²_zone_dof ≥ χ²_uniform only − χ²_both): small where the zones are needed.
     pub zones_p: f64,
+    /// χ² of the baseline's model unchanged.
+    pub chi2_none: f64,
+    /// P(χ²₁ ≥ χ²_none − χ²_uniform only): small where a uniform change alone explains the
+    /// data better than no change.
+    pub none_p: f64,
+    /// The uniform-only fit's E / E of the baseline.
+    pub uniform_only_ratio: f64,
+    /// Its standard error (the fit's information, one parameter).
+    pub uniform_only_ratio_se: f64,
+}
+
+impl NestedTests {
+    /// The zones together explain the data better than a uniform change alone, at half the
+    /// family-wise `level` (the other half is the uniform factor's where they do not).
+    pub fn zones_needed(&self, level: f64) -> bool {
+        self.zones_p < level / 2.0
+    }
+
+    /// The uniform change as the model the tests pick reads it. Where the zones are needed,
+    /// the fit with both (`both`: ratio, se), called where Holm's rule over the zones and it
+    /// rejects (`rejected`). Where they are not, the zones are dropped: the uniform-only
+    /// fit's, called where it explains the data better than no change at half the `level`.
+    /// Never called where the fit does not explain the data (`explained`).
+    pub(super) fn global(
+        &self,
+        both: (f64, f64),
+        rejected: bool,
+        explained: bool,
+        level: f64,
+    ) -> GlobalChange {
+        let (modulus_ratio, modulus_ratio_se, changed) = if self.zones_needed(level) {
+            (both.0, both.1, rejected)
+        } else {
+            (
+                self.uniform_only_ratio,
+                self.uniform_only_ratio_se,
+                self.none_p < level / 2.0,
+            )
+        };
+        GlobalChange {
+            modulus_ratio,
+            modulus_ratio_se,
+            changed: explained && changed,
+        }
+    }
 }
 
 /// The upper tail of χ²_ν at `x` (1 where `x` ≤ 0 or ν < 1: nothing to test with).
@@ -84,8 +129,11 @@ pub(super) fn nested_tests(
         zones_only = zones_only.min(chi2(&r));
     }
     let uniform_free: Vec<bool> = (0..n).map(|k| k == g).collect();
-    let (_, r, _) = solve_free(inp, bf, bw, &zero, lambda, &uniform_free)?;
+    let (ug, r, jg) = solve_free(inp, bf, bw, &zero, lambda, &uniform_free)?;
     let uniform_only = chi2(&r);
+    let none = chi2(&super::locate::residuals(inp, bf, bw, &zero)?);
+    let ratio = ug[g].exp();
+    let info = jg.column(g).norm_squared();
     // The bigger model's minimum is at most either nested one's (a local minimum of the
     // Gauss–Newton path may not be).
     let both = both.min(zones_only).min(uniform_only);
@@ -100,6 +148,10 @@ pub(super) fn nested_tests(
         zone_dof,
         uniform_p: tail(zones_only - both, 1.0),
         zones_p: tail(uniform_only - both, zone_dof),
+        chi2_none: none,
+        none_p: tail(none - uniform_only, 1.0),
+        uniform_only_ratio: ratio,
+        uniform_only_ratio_se: ratio / info.sqrt().max(1e-300),
     })
 }
 

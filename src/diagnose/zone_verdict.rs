@@ -90,7 +90,7 @@ fn none_changed(name: &str, l: &Localisation) -> String {
 
 /// The zones together explain the data better than a uniform change alone (`nested.rs`).
 fn zones_needed(l: &Localisation) -> bool {
-    l.nested.zones_p < l.family_level
+    l.nested.zones_needed(l.family_level)
 }
 
 /// The zones' likelihood-ratio test, for the sentences.
@@ -123,6 +123,32 @@ fn factor_spread(l: &Localisation) -> String {
         .map(|z| z.k_w_ratio_se.max(z.k_theta_ratio_se) / z.k_w_ratio.min(z.k_theta_ratio))
         .fold((f64::INFINITY, 0f64), |(a, b), x| (a.min(x), b.max(x)));
     format!("{:.0} to {:.0} %", 100.0 * lo, 100.0 * hi)
+}
+
+/// The uniform change's sentence, with the nested models' evidence for it (`nested.rs`).
+fn uniform_sentence(name: &str, l: &Localisation) -> String {
+    let t = &l.nested;
+    let (ratio, se) = (
+        100.0 * l.global.modulus_ratio,
+        100.0 * l.global.modulus_ratio_se,
+    );
+    if zones_needed(l) {
+        format!(
+            "{name}: every modulus changed uniformly to {ratio:.2} ± {se:.2} % of the baseline's beside the zones' change (the moduli held, the zones alone fit to χ² = {:.1} against {:.1}, p {} for 1 degree of freedom).",
+            t.chi2_zones_only,
+            t.chi2_both,
+            p_text(t.uniform_p)
+        )
+    } else {
+        format!(
+            "{name}: every modulus changed uniformly to {ratio:.2} ± {se:.2} % of the baseline's (a temperature difference, not a zone: a uniform change alone fits to χ² = {:.1} against {:.1} unchanged, p {} for 1 degree of freedom; the zones alone fit to χ² = {:.1} with {} factors for its one and add nothing to it, so the simpler explanation is taken).",
+            t.chi2_uniform_only,
+            t.chi2_none,
+            p_text(t.none_p),
+            t.chi2_zones_only,
+            l.zones.len() * if l.zones.iter().any(|z| (z.k_w_ratio - z.k_theta_ratio).abs() > 1e-12) { 2 } else { 1 }
+        )
+    }
 }
 
 /// The zones' length, m.
@@ -202,19 +228,7 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
         v.push(not_explained(name, l));
     } else {
         if l.global.changed {
-            v.push(format!(
-                "{name}: every modulus changed uniformly to {:.2} ± {:.2} % of the baseline's ({}; the moduli held, the zones fit to χ² = {:.1} against {:.1}, p {} for 1 degree of freedom).",
-                100.0 * l.global.modulus_ratio,
-                100.0 * l.global.modulus_ratio_se,
-                if zones_needed(l) {
-                    "and the zones explain more than that alone"
-                } else {
-                    "a temperature difference, not a zone"
-                },
-                l.nested.chi2_zones_only,
-                l.nested.chi2_both,
-                p_text(l.nested.uniform_p)
-            ));
+            v.push(uniform_sentence(name, l));
         }
         v.extend(
             l.zones
