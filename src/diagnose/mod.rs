@@ -178,6 +178,7 @@ pub fn diagnose(
 ) -> Result<(CampaignResult, Vec<CampaignResult>, Diagnosis), CampaignError> {
     progress.stage(&format!("baseline {}", baseline.display()));
     let base = run_with_progress(baseline, false, progress)?;
+    check_sleeve(&base, baseline, o)?;
     let mut later = Vec::new();
     for c in campaigns {
         progress.stage(&format!("campaign {}", c.display()));
@@ -205,6 +206,30 @@ pub fn diagnose(
         verdict,
     };
     Ok((base, later, d))
+}
+
+/// The sleeve `--locate` names is one of the baseline rotor's (checked before the later
+/// campaigns run): else the path, the sleeves the rotor has and the nearest name.
+fn check_sleeve(
+    base: &CampaignResult,
+    baseline: &Path,
+    o: &DiagnoseOptions,
+) -> Result<(), CampaignError> {
+    let Some((sleeve, _, _)) = &o.locate else {
+        return Ok(());
+    };
+    let names: Vec<&str> = base.rotor.sleeves.iter().map(|s| s.name.as_str()).collect();
+    if names.contains(&sleeve.as_str()) {
+        return Ok(());
+    }
+    Err(CampaignError::Invalid {
+        path: baseline.display().to_string(),
+        message: format!(
+            "locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{}; expected one of: {}",
+            crate::model::suggest(sleeve, &names),
+            if names.is_empty() { "(none: the rotor has no sleeve)".to_string() } else { names.iter().map(|n| format!("sleeves.{n}.contact")).collect::<Vec<_>>().join(", ") }
+        ),
+    })
 }
 
 fn name_of(r: &CampaignResult, path: &Path) -> String {

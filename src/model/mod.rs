@@ -59,5 +59,6 @@ pub use spec::{
     SectionSpec, SetValue, ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec,
     UniformContactSpec, UnitsSpec,
 };
+pub(crate) use spec::suggest;
 pub use unbalance::{unbalance_response, Unbalance};
 pub use zone::{Zone, ZoneBeam};

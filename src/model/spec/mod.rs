@@ -18,6 +18,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 pub use paths::SetValue;
+pub(crate) use paths::suggest;
 
 /// The unit of every length and diameter in a rotor file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
