@@ -226,6 +226,16 @@ fn diagnose_refuses_a_bad_confidence_and_a_missing_campaign_with_exit_2() {
     let (code, _, err) = common::cli(&["diagnose", b, "/nonexistent/test.toml"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("/nonexistent/test.toml"), "{err}");
+    // A misspelt sleeve: the path named, the nearest sleeve suggested (was a message that
+    // began "`set`").
+    let (code, _, err) = common::cli(&["diagnose", b, b, "--locate", "sleeves.armatur.contact"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("sleeves.armatur.contact")
+            && err.contains("did you mean `armature`")
+            && !err.contains("`set`"),
+        "{err}"
+    );
 }
 
 #[test]
