@@ -21,6 +21,7 @@ use super::expm::expm;
 use super::rotor::Contact;
 use super::section::BeamProperties;
 use super::transfer::transfer_single;
+use super::transfer_coupled::transfer_coupled;
 use super::zone::Zone;
 use nalgebra::{ComplexField, SMatrix, SVector};
 use num_complex::Complex64;
@@ -234,14 +235,8 @@ pub(crate) fn element_stiffness<T: Scalar>(
             Some(ElementStiffness::Single(k))
         }
         Some((_, sl, contact)) => {
-            let t = expm(&system_coupled(
-                &zone.shaft.props,
-                &sl.props,
-                *contact,
-                l,
-                ei_ref,
-                h,
-            ));
+            let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, h);
+            let t = transfer_coupled(&a).unwrap_or_else(|| expm(&a));
             let mut k = stiffness_from_transfer::<T, 8, 4>(&t)?;
             unscale(&mut k, l, c);
             Some(ElementStiffness::Coupled(Box::new(k)))
@@ -264,6 +259,10 @@ fn unscale<T: Scalar, const N: usize>(k: &mut SMatrix<T, N, N>, l: f64, c: f64) 
 /// for each of the left-end physical states `s0s` (layout [u; p] as in the scaled system): each
 /// fraction's exponential is formed once and applied to every state, a list of states per
 /// entry of `s0s`.
+///
+/// The part ξl of the stretch is a stretch of its own: its system matrix is the zone's at
+/// length ξl (so that the closed forms of [`super::transfer`] and [`super::transfer_coupled`],
+/// which read the unit entries of that pattern, apply), the states scaled by ξl.
 pub(crate) fn states_along_each(
     zone: &Zone,
     l: f64,
@@ -273,8 +272,36 @@ pub(crate) fn states_along_each(
 ) -> Vec<Vec<Vec<f64>>> {
     let ei_ref = zone.shaft.props.ei;
     let h = s0s.first().map_or(0, |s| s.len() / 2);
-    // Scale factors from physical to scaled state.
-    let scale: Vec<f64> = (0..2 * h)
+    let mut out: Vec<Vec<Vec<f64>>> = s0s.iter().map(|_| Vec::with_capacity(xi.len())).collect();
+    for &x in xi {
+        let lx = x * l;
+        if lx <= 0.0 {
+            for (s0, o) in s0s.iter().zip(out.iter_mut()) {
+                o.push(s0[..2 * h].to_vec());
+            }
+            continue;
+        }
+        let scale = state_scale(h, lx, ei_ref);
+        match &zone.sleeve {
+            None => {
+                let a = system_single(&zone.shaft.props, lx, ei_ref, harmonic);
+                let t = transfer_single(&a).unwrap_or_else(|| expm(&a));
+                apply(&t, s0s, &scale, &mut out);
+            }
+            Some((_, sl, contact)) => {
+                let a = system_coupled(&zone.shaft.props, &sl.props, *contact, lx, ei_ref, harmonic);
+                let t = transfer_coupled(&a).unwrap_or_else(|| expm(&a));
+                apply(&t, s0s, &scale, &mut out);
+            }
+        }
+    }
+    out
+}
+
+/// Factors from the physical state [u; p] (h entries each) to the scaled state of a stretch
+/// of length `l`: Ŵ = W/l, Φ, V̂ = V l²/EI_r, M̂ = M l/EI_r.
+fn state_scale(h: usize, l: f64, ei_ref: f64) -> Vec<f64> {
+    (0..2 * h)
         .map(|i| {
             let within = i % h;
             if i < h {
@@ -289,39 +316,20 @@ pub(crate) fn states_along_each(
                 l / ei_ref
             }
         })
-        .collect();
-    let mut out: Vec<Vec<Vec<f64>>> = s0s.iter().map(|_| Vec::with_capacity(xi.len())).collect();
-    match &zone.sleeve {
-        None => {
-            let a = system_single(&zone.shaft.props, l, ei_ref, harmonic);
-            apply_along::<4>(&a, s0s, xi, &scale, &mut out);
-        }
-        Some((_, sl, contact)) => {
-            let a = system_coupled(&zone.shaft.props, &sl.props, *contact, l, ei_ref, harmonic);
-            apply_along::<8>(&a, s0s, xi, &scale, &mut out);
-        }
-    }
-    out
+        .collect()
 }
 
-/// exp(Â ξ) applied to each scaled left-end state, for each ξ (the body of
-/// [`states_along_each`]).
-fn apply_along<const N: usize>(
-    a: &SMatrix<f64, N, N>,
+/// The transfer matrix `t` applied to each physical state of `s0s` through the scaling
+/// `scale`, each result pushed to its list in `out`.
+fn apply<const N: usize>(
+    t: &SMatrix<f64, N, N>,
     s0s: &[&[f64]],
-    xi: &[f64],
     scale: &[f64],
     out: &mut [Vec<Vec<f64>>],
 ) {
-    let z0s: Vec<SVector<f64, N>> = s0s
-        .iter()
-        .map(|s0| SVector::<f64, N>::from_iterator((0..N).map(|i| s0[i] * scale[i])))
-        .collect();
-    for &x in xi {
-        let t = expm(&(a * x));
-        for (z0, o) in z0s.iter().zip(out.iter_mut()) {
-            let z = t * z0;
-            o.push((0..N).map(|i| z[i] / scale[i]).collect());
-        }
+    for (s0, o) in s0s.iter().zip(out.iter_mut()) {
+        let z0 = SVector::<f64, N>::from_iterator((0..N).map(|i| s0[i] * scale[i]));
+        let z = t * z0;
+        o.push((0..N).map(|i| z[i] / scale[i]).collect());
     }
 }

@@ -50,7 +50,7 @@ pub(crate) struct Mesh {
 /// With W, Φ held at both ends, Friedrichs' inequality gives ∫W² ≤ 2(l/π)²(∫Φ² + ∫γ²),
 /// ∫Φ² ≤ (l/π)²∫Φ'², with γ = W' − Φ, so the Rayleigh quotient is at least
 /// min(EI / ((2ρA y + ρI) y), κGA / (2ρA y)), y = (l/π)². Contact springs only add energy.
-fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
+pub(crate) fn safe_length(b: &super::section::BeamProperties, omega: f64) -> f64 {
     let w2 = omega * omega;
     let (ra, ri) = (b.rho_a, b.rho_i);
     let y1 = (-ri + (ri * ri + 8.0 * ra * b.ei / w2).sqrt()) / (4.0 * ra);

@@ -21,6 +21,7 @@ mod search;
 mod section;
 mod spec;
 mod transfer;
+mod transfer_coupled;
 mod zone;
 
 pub mod analysis;
