@@ -2,8 +2,11 @@
 //! in it and no exponential grows by more than e² across one), and numbering the dofs node by
 //! node, so that K(ω) is banded.
 
+use super::eigen::largest_real_part;
 use super::exact::ExactSolver;
 use super::field::Harmonic;
+use super::transfer::largest_real_part_single;
+use super::transfer_coupled::largest_real_part_coupled;
 use super::zone::{PointTerms, Zone};
 use std::f64::consts::PI;
 
@@ -70,23 +73,19 @@ fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
     let l = z.length_m();
     let ei = z.shaft.props.ei;
     let growth = |w: f64| -> f64 {
-        // Bounded: the exact largest |Re λ| where the Schur iteration converges, else an upper
-        // bound (more stretches, same roots).
+        // From the roots of the zone's characteristic polynomial (a quadratic or a quartic in
+        // λ²); where those fail, the Schur decomposition of the system matrix, whose bound is
+        // exact where its iteration converges, else an upper bound (more stretches, same roots).
+        let h = Harmonic { omega: w, gyro };
         match &z.sleeve {
-            None => remembered(super::field::system_single(
-                &z.shaft.props,
-                l,
-                ei,
-                Harmonic { omega: w, gyro },
-            )),
-            Some((_, s, c)) => remembered(super::field::system_coupled(
-                &z.shaft.props,
-                &s.props,
-                *c,
-                l,
-                ei,
-                Harmonic { omega: w, gyro },
-            )),
+            None => {
+                let a = super::field::system_single(&z.shaft.props, l, ei, h);
+                largest_real_part_single(&a).unwrap_or_else(|| largest_real_part(&a))
+            }
+            Some((_, s, c)) => {
+                let a = super::field::system_coupled(&z.shaft.props, &s.props, *c, l, ei, h);
+                largest_real_part_coupled(&a).unwrap_or_else(|| largest_real_part(&a))
+            }
         }
     };
     let g = growth(0.0).max(growth(omega));
@@ -95,33 +94,6 @@ fn growth_stretches(z: &Zone, omega: f64, gyro: f64) -> usize {
     } else {
         1
     }
-}
-
-/// Entries kept by [`remembered`] before it starts afresh.
-const REMEMBERED: usize = 4096;
-
-/// `largest_real_part(a)`, remembered per matrix (bit for bit): a fit solves hundreds of rotors
-/// that differ in a few zones, and meshes each for several bands, so most zones' matrices
-/// (at ω = 0 always, at the band's top often) have been seen before; a Schur decomposition per
-/// zone and mesh was a third of an identification's time. The value is a function of the
-/// matrix alone, so remembering it changes no result.
-fn remembered<const N: usize>(a: nalgebra::SMatrix<f64, N, N>) -> f64 {
-    use std::collections::HashMap;
-    use std::sync::{Mutex, OnceLock};
-    static SEEN: OnceLock<Mutex<HashMap<Vec<u64>, f64>>> = OnceLock::new();
-    let key: Vec<u64> = a.iter().map(|x| x.to_bits()).collect();
-    let seen = SEEN.get_or_init(|| Mutex::new(HashMap::new()));
-    if let Some(g) = seen.lock().ok().and_then(|m| m.get(&key).copied()) {
-        return g;
-    }
-    let g = super::eigen::largest_real_part(&a);
-    if let Ok(mut m) = seen.lock() {
-        if m.len() >= REMEMBERED {
-            m.clear();
-        }
-        m.insert(key, g);
-    }
-    g
 }
 
 impl ExactSolver<'_> {

@@ -112,6 +112,28 @@ pub(crate) fn transfer_single<T: Scalar>(a: &SMatrix<T, 4, 4>) -> Option<SMatrix
     t.iter().all(|x| x.is_finite()).then_some(t)
 }
 
+/// The largest |Re λ| over the eigenvalues λ = ±√μ₁, ±√μ₂ of a single beam's scaled system
+/// matrix (the growth exponent of the mesh's stretch counts), from μ² − σμ + q = 0 in place of
+/// a Schur decomposition; `None` where the roots are not finite.
+pub(crate) fn largest_real_part_single(a: &SMatrix<f64, 4, 4>) -> Option<f64> {
+    use num_complex::Complex64;
+    let (sigma, q) = invariants(a);
+    let root = Complex64::new(sigma * sigma - 4.0 * q, 0.0).sqrt();
+    // The larger root without cancellation, the other from the product.
+    let m1 = if sigma >= 0.0 {
+        (sigma + root) * 0.5
+    } else {
+        (sigma - root) * 0.5
+    };
+    let m2 = if m1.norm() > 0.0 {
+        q / m1
+    } else {
+        Complex64::new(0.0, 0.0)
+    };
+    let g = m1.sqrt().re.abs().max(m2.sqrt().re.abs());
+    g.is_finite().then_some(g)
+}
+
 /// σ = μ₁ + μ₂ and q = μ₁μ₂ of a single beam's scaled system matrix.
 fn invariants<T: Scalar>(a: &SMatrix<T, 4, 4>) -> (T, T) {
     let (s, e, c, d) = (a[(0, 2)], a[(1, 3)], a[(2, 0)], a[(3, 1)]);

@@ -140,6 +140,44 @@ pub(crate) fn transfer_coupled<T: Scalar>(a: &SMatrix<T, 8, 8>) -> Option<SMatri
     t.iter().all(|v| v.is_finite()).then_some(t)
 }
 
+/// The largest |Re λ| over the eigenvalues λ = ±√μ of a coupled zone's scaled system matrix
+/// (the growth exponent the mesh's stretch counts come from), from the roots μ of its quartic:
+/// the eigenvalues of p's 4×4 companion matrix, scaled by the roots' bound, in place of a
+/// Schur decomposition of the 8×8 matrix. `None` where that iteration does not converge.
+pub(crate) fn largest_real_part_coupled(a: &SMatrix<f64, 8, 8>) -> Option<f64> {
+    let e = invariants(&entries(a));
+    let r = root_bound(&e);
+    if !(r.is_finite() && r > 0.0) {
+        return (r == 0.0).then_some(0.0);
+    }
+    // p(r ν)/r⁴ = ν⁴ − (e₁/r)ν³ + (e₂/r²)ν² − (e₃/r³)ν + e₄/r⁴.
+    let c = nalgebra::Matrix4::new(
+        e[0] / r,
+        -e[1] / (r * r),
+        e[2] / (r * r * r),
+        -e[3] / (r * r * r * r),
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        0.0,
+    );
+    let schur = nalgebra::Schur::try_new(c, f64::EPSILON, 400)?;
+    let nu = schur.complex_eigenvalues();
+    Some(
+        nu.iter()
+            .map(|v| (v * r).sqrt().re.abs())
+            .fold(0.0, f64::max),
+    )
+}
+
 /// The nonzero entries of the coupled pattern: (row, column).
 const PATTERN: [(usize, usize); 16] = [
     (0, 1),

@@ -221,3 +221,62 @@ fn without_springs_the_zone_is_two_independent_beams() {
     }
 }
 
+
+/// The stretches `growth_stretches` makes of a growth exponent (at least one).
+fn count(g: f64) -> usize {
+    ((g / 2.0).ceil() as usize).max(1)
+}
+
+#[test]
+fn growth_exponents_from_the_quartic_are_the_schur_decompositions() {
+    // The mesh's stretch counts ceil(g/2) from the roots of p against the 8×8 Schur
+    // decomposition they replace: the same count in every draw, g within 1e-8 (near-double
+    // roots limit both to about 1e-9; only the count is used).
+    let mut r = Draws(41);
+    let (mut worst, mut stalled) = (0.0f64, 0);
+    for _ in 0..2000 {
+        let (s, a, c, l) = coupled_zone(&mut r);
+        let top = (25.0 * s.ei / (s.rho_a * l.powi(4))).sqrt();
+        let omega = if r.next() < 0.33 { 0.0 } else { top * r.next() };
+        let h = Harmonic {
+            omega,
+            gyro: (r.next() - 0.5) * 2.0 * omega,
+        };
+        // The whole zone (as growth_stretches sees it), not a meshed stretch.
+        let m = system_coupled(&s, &a, c, l, s.ei, h);
+        let g = largest_real_part_coupled(&m).expect("converges");
+        let reference = largest_real_part(&m);
+        let dense = nalgebra::DMatrix::from_fn(8, 8, |i, j| m[(i, j)]);
+        if super::super::eigen::complex_eigenvalues(&dense).is_none() {
+            // The 8×8 iteration stalled and gave its upper bound.
+            stalled += 1;
+            assert!(g <= reference * (1.0 + 1e-12), "{g} above the bound {reference}");
+            continue;
+        }
+        worst = worst.max((g - reference).abs() / reference.max(1.0));
+        assert_eq!(count(g), count(reference), "{g} against {reference}");
+    }
+    assert!(worst <= 1e-8, "largest difference {worst:e}");
+    assert!(stalled <= 40, "{stalled} of 2000 stalled");
+}
+
+#[test]
+fn growth_exponents_of_single_beams_from_their_quadratic_are_the_schur_decompositions() {
+    let mut r = Draws(43);
+    let mut worst = 0.0f64;
+    for _ in 0..2000 {
+        let (s, _, _, l) = coupled_zone(&mut r);
+        let top = (25.0 * s.ei / (s.rho_a * l.powi(4))).sqrt();
+        let omega = if r.next() < 0.33 { 0.0 } else { 4.0 * top * r.next() };
+        let h = Harmonic {
+            omega,
+            gyro: (r.next() - 0.5) * 2.0 * omega,
+        };
+        let m = super::super::field::system_single(&s, l, s.ei, h);
+        let g = super::super::transfer::largest_real_part_single(&m).expect("finite");
+        let reference = largest_real_part(&m);
+        worst = worst.max((g - reference).abs() / reference.max(1.0));
+        assert_eq!(count(g), count(reference), "{g} against {reference}");
+    }
+    assert!(worst <= 1e-9, "largest difference {worst:e}");
+}
