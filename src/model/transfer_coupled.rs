@@ -126,19 +126,31 @@ fn reduced<T: Scalar>(e: &[T; 4]) -> Option<([T; 4], [T; 4])> {
 pub(crate) fn transfer_coupled<T: Scalar>(a: &SMatrix<T, 8, 8>) -> Option<SMatrix<T, 8, 8>> {
     let x = entries(a);
     let (p, q) = reduced(&invariants(&x))?;
-    let b = square(a);
-    let b2 = b * b;
-    let b3 = b2 * b;
-    let poly = |c: &[T; 4]| {
-        let mut m = b * c[1] + b2 * c[2] + b3 * c[3];
+    // Â has 16 nonzero entries and B = Â² 28 (in fixed places), so every product below is a
+    // sparse one times a dense one, row by row (rows kept contiguous): B² = B B, B³ = B B²,
+    // Â Q(B).
+    let a: Rows<T> = std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)]));
+    let b = times_sparse(&a, &PATTERN, &a);
+    let b2 = times_sparse(&b, &SQUARE_PATTERN, &b);
+    let b3 = times_sparse(&b, &SQUARE_PATTERN, &b2);
+    let poly = |c: &[T; 4]| -> Rows<T> {
+        let mut m = [[T::zero(); 8]; 8];
         for i in 0..8 {
-            m[(i, i)] += c[0];
+            for j in 0..8 {
+                m[i][j] = c[1] * b[i][j] + c[2] * b2[i][j] + c[3] * b3[i][j];
+            }
+            m[i][i] += c[0];
         }
         m
     };
-    let t = poly(&p) + times_pattern(a, &poly(&q));
+    let aq = times_sparse(&a, &PATTERN, &poly(&q));
+    let pb = poly(&p);
+    let t = SMatrix::<T, 8, 8>::from_fn(|i, j| pb[i][j] + aq[i][j]);
     t.iter().all(|v| v.is_finite()).then_some(t)
 }
+
+/// An 8×8 matrix by rows.
+type Rows<T> = [[T; 8]; 8];
 
 /// The largest |Re λ| over the eigenvalues λ = ±√μ of a coupled zone's scaled system matrix
 /// (the growth exponent the mesh's stretch counts come from), from the roots μ of its quartic:
@@ -198,18 +210,47 @@ const PATTERN: [(usize, usize); 16] = [
     (7, 6),
 ];
 
-/// Â² from the sixteen entries of the pattern.
-fn square<T: Scalar>(a: &SMatrix<T, 8, 8>) -> SMatrix<T, 8, 8> {
-    times_pattern(a, a)
-}
+/// The nonzero entries of B = Â² for Â of the coupled pattern (row i of B from the rows of
+/// Â that row i of Â reaches).
+const SQUARE_PATTERN: [(usize, usize); 28] = [
+    (0, 5),
+    (0, 0),
+    (0, 2),
+    (1, 1),
+    (1, 3),
+    (1, 4),
+    (2, 7),
+    (2, 2),
+    (2, 0),
+    (3, 3),
+    (3, 1),
+    (3, 6),
+    (4, 1),
+    (4, 4),
+    (4, 3),
+    (4, 6),
+    (5, 5),
+    (5, 7),
+    (5, 0),
+    (5, 2),
+    (6, 3),
+    (6, 6),
+    (6, 1),
+    (6, 4),
+    (7, 7),
+    (7, 5),
+    (7, 2),
+    (7, 0),
+];
 
-/// Â M for Â of the coupled pattern: each row of the product from Â's nonzero entries alone.
-fn times_pattern<T: Scalar>(a: &SMatrix<T, 8, 8>, m: &SMatrix<T, 8, 8>) -> SMatrix<T, 8, 8> {
-    let mut out = SMatrix::<T, 8, 8>::zeros();
-    for &(i, k) in &PATTERN {
-        let x = a[(i, k)];
+/// S M for S whose nonzero entries are at most those listed in `pattern` (row by row).
+fn times_sparse<T: Scalar>(s: &Rows<T>, pattern: &[(usize, usize)], m: &Rows<T>) -> Rows<T> {
+    let mut out = [[T::zero(); 8]; 8];
+    for &(i, k) in pattern {
+        let x = s[i][k];
+        let (row, from) = (&mut out[i], &m[k]);
         for j in 0..8 {
-            out[(i, j)] += x * m[(k, j)];
+            row[j] += x * from[j];
         }
     }
     out

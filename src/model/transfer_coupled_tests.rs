@@ -280,3 +280,24 @@ fn growth_exponents_of_single_beams_from_their_quadratic_are_the_schur_decomposi
     }
     assert!(worst <= 1e-9, "largest difference {worst:e}");
 }
+
+#[test]
+fn the_squared_pattern_lists_every_nonzero_entry_of_the_square() {
+    // B = Â² from the dense product against the 28 places listed: nothing outside them.
+    let mut r = Draws(3);
+    let (s, a, c, l) = coupled_zone(&mut r);
+    let m = system_coupled(&s, &a, c, l, s.ei, Harmonic::still(1e3));
+    let dense = m * m;
+    let rows: Rows<f64> = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sparse = times_sparse(&rows, &PATTERN, &rows);
+    assert_eq!(dense, SMatrix::<f64, 8, 8>::from_fn(|i, j| sparse[i][j]));
+    for i in 0..8 {
+        for j in 0..8 {
+            let listed = SQUARE_PATTERN.contains(&(i, j));
+            assert!(listed || dense[(i, j)] == 0.0, "B[{i},{j}] = {}", dense[(i, j)]);
+            assert!(!listed || dense[(i, j)] != 0.0, "B[{i},{j}] listed but zero");
+        }
+    }
+    let pattern_nonzero = (0..64).filter(|&k| m[(k % 8, k / 8)] != 0.0).count();
+    assert_eq!(pattern_nonzero, PATTERN.len());
+}
