@@ -289,7 +289,8 @@ pub(crate) fn states_along_each(
                 apply(&t, s0s, &scale, &mut out);
             }
             Some((_, sl, contact)) => {
-                let a = system_coupled(&zone.shaft.props, &sl.props, *contact, lx, ei_ref, harmonic);
+                let a =
+                    system_coupled(&zone.shaft.props, &sl.props, *contact, lx, ei_ref, harmonic);
                 let t = transfer_coupled(&a).unwrap_or_else(|| expm(&a));
                 apply(&t, s0s, &scale, &mut out);
             }

@@ -45,9 +45,8 @@ struct Entries<T> {
 }
 
 fn entries<T: Scalar>(a: &SMatrix<T, 8, 8>) -> Entries<T> {
-    let beam = |w: usize, phi: usize, v: usize, m: usize| {
-        [a[(w, v)], a[(phi, m)], a[(v, w)], a[(m, phi)]]
-    };
+    let beam =
+        |w: usize, phi: usize, v: usize, m: usize| [a[(w, v)], a[(phi, m)], a[(v, w)], a[(m, phi)]];
     Entries {
         beam: [beam(0, 1, 4, 5), beam(2, 3, 6, 7)],
         k: -a[(4, 2)],

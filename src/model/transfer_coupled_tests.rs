@@ -82,8 +82,13 @@ fn as_meshed(s: &BeamProperties, a: &BeamProperties, c: Contact, l: f64, h: Harm
     let bound = (w * w + 2.0 * w * h.gyro.abs()).sqrt();
     let lmax = safe_length(s, bound).min(safe_length(a, bound));
     let g = |h: Harmonic| largest_real_part(&system_coupled(s, a, c, l, s.ei, h));
-    let growth = g(Harmonic::still(0.0)).max(g(Harmonic { omega: w, gyro: h.gyro }));
-    let n = ((l / lmax).ceil() as usize).max((growth / 2.0).ceil() as usize).max(1);
+    let growth = g(Harmonic::still(0.0)).max(g(Harmonic {
+        omega: w,
+        gyro: h.gyro,
+    }));
+    let n = ((l / lmax).ceil() as usize)
+        .max((growth / 2.0).ceil() as usize)
+        .max(1);
     l / n as f64
 }
 
@@ -162,8 +167,14 @@ fn closed_form_agrees_with_the_taylor_series_over_random_coupled_stretches() {
     // ‖Â‖₁ = 1.8e5, a stubby stretch with a stiff contact), exp(Â) evaluated with 50 digits
     // (mpmath.expm) is within 1.6e-16 of the closed form and 2.7e-11 of the Taylor series.
     assert!(worst_large <= 1e-10, "{large} large: {worst_large:e}");
-    assert!(used > 3000, "{used} compared, {large} large, {fallbacks} fell back");
-    assert!(fallbacks <= 40, "{fallbacks} of 4000 fell back on the Taylor series");
+    assert!(
+        used > 3000,
+        "{used} compared, {large} large, {fallbacks} fell back"
+    );
+    assert!(
+        fallbacks <= 40,
+        "{fallbacks} of 4000 fell back on the Taylor series"
+    );
 }
 
 #[test]
@@ -204,9 +215,7 @@ fn without_springs_the_zone_is_two_independent_beams() {
         let l = as_meshed(&s, &a, loose, l, h);
         let m = system_coupled(&s, &a, loose, l, s.ei, h);
         let t = transfer_coupled(&m).expect("moderate roots");
-        let single = |b: &BeamProperties| {
-            super::super::field::system_single(b, l, s.ei, h)
-        };
+        let single = |b: &BeamProperties| super::super::field::system_single(b, l, s.ei, h);
         let ts = expm(&single(&s));
         let ta = expm(&single(&a));
         for i in 0..4 {
@@ -220,7 +229,6 @@ fn without_springs_the_zone_is_two_independent_beams() {
         }
     }
 }
-
 
 /// The stretches `growth_stretches` makes of a growth exponent (at least one).
 fn count(g: f64) -> usize {
@@ -250,7 +258,10 @@ fn growth_exponents_from_the_quartic_are_the_schur_decompositions() {
         if super::super::eigen::complex_eigenvalues(&dense).is_none() {
             // The 8×8 iteration stalled and gave its upper bound.
             stalled += 1;
-            assert!(g <= reference * (1.0 + 1e-12), "{g} above the bound {reference}");
+            assert!(
+                g <= reference * (1.0 + 1e-12),
+                "{g} above the bound {reference}"
+            );
             continue;
         }
         worst = worst.max((g - reference).abs() / reference.max(1.0));
@@ -267,7 +278,11 @@ fn growth_exponents_of_single_beams_from_their_quadratic_are_the_schur_decomposi
     for _ in 0..2000 {
         let (s, _, _, l) = coupled_zone(&mut r);
         let top = (25.0 * s.ei / (s.rho_a * l.powi(4))).sqrt();
-        let omega = if r.next() < 0.33 { 0.0 } else { 4.0 * top * r.next() };
+        let omega = if r.next() < 0.33 {
+            0.0
+        } else {
+            4.0 * top * r.next()
+        };
         let h = Harmonic {
             omega,
             gyro: (r.next() - 0.5) * 2.0 * omega,
@@ -294,8 +309,15 @@ fn the_squared_pattern_lists_every_nonzero_entry_of_the_square() {
     for i in 0..8 {
         for j in 0..8 {
             let listed = SQUARE_PATTERN.contains(&(i, j));
-            assert!(listed || dense[(i, j)] == 0.0, "B[{i},{j}] = {}", dense[(i, j)]);
-            assert!(!listed || dense[(i, j)] != 0.0, "B[{i},{j}] listed but zero");
+            assert!(
+                listed || dense[(i, j)] == 0.0,
+                "B[{i},{j}] = {}",
+                dense[(i, j)]
+            );
+            assert!(
+                !listed || dense[(i, j)] != 0.0,
+                "B[{i},{j}] listed but zero"
+            );
         }
     }
     let pattern_nonzero = (0..64).filter(|&k| m[(k % 8, k / 8)] != 0.0).count();
