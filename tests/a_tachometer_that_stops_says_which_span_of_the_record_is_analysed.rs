@@ -62,6 +62,9 @@ fn a_keyphasor_that_stops_and_an_rpm_channel_that_drops_to_zero_are_said_to_leav
         assert!((left - (20.0 - t_stop)).abs() < 0.1, "{name}: {tach}");
         assert!(tach["left_out_s"][0].as_f64().unwrap() == 0.0, "{tach}");
         let (_, text, _) = common::cli(&["runup", path.to_str().unwrap()]);
-        assert!(String::from_utf8_lossy(&text).contains("not analysed"), "{name}");
+        assert!(
+            String::from_utf8_lossy(&text).contains("not analysed"),
+            "{name}"
+        );
     }
 }

@@ -94,7 +94,11 @@ impl SpeedProfile {
         };
         let slack = |rpm: f64| 2.0 * 60.0 / rpm.max(1e-9);
         let before = if t0 > slack(n0) { t0 } else { 0.0 };
-        let after = if duration_s - t1 > slack(n1) { duration_s - t1 } else { 0.0 };
+        let after = if duration_s - t1 > slack(n1) {
+            duration_s - t1
+        } else {
+            0.0
+        };
         [before, after.max(0.0)]
     }
 

@@ -32,7 +32,8 @@ const MAX_REPAIRED_SHARE: f64 = 0.05;
 
 /// The speed profile of the tachometer channel `name` sampled at `sample_rate_hz`.
 ///
-/// Pulses: the threshold is midway between the channel's 2nd and 98th percentiles, with a
+/// Pulses: the threshold is midway between the channel's 2nd and 98th percentiles (for a
+/// pulse shorter than 2 % of the time, the median and the pulses' level: `levels`), with a
 /// hysteresis of 10 % of that range; the pulse is the minority state (a notch on a high
 /// baseline or a spike on a low one) and its leading edge marks the angle, its time placed
 /// between the two samples that straddle the threshold by linear interpolation. An interval
@@ -72,6 +73,42 @@ fn percentile(samples: &[f64], q: f64) -> f64 {
     *v.select_nth_unstable_by(k, f64::total_cmp).1
 }
 
+/// The baseline and pulse levels: the 2nd and 98th percentiles, unless the pulse fills less
+/// than about 2 % of the time (a short keyphasor pulse, 0.5 ms at 600 rpm is 0.5 %), where
+/// those two are both baseline (their swing under half the largest excursion from the
+/// median): then the median is the baseline and the pulse level the median of the samples
+/// beyond half the largest excursion, on its side — robust to a lone spike, which gives too few
+/// edges and the intervals' checks refuse it.
+fn levels(samples: &[f64]) -> (f64, f64) {
+    let (p2, p98) = (percentile(samples, 0.02), percentile(samples, 0.98));
+    let med = percentile(samples, 0.5);
+    let (mn, mx) = samples
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    let reach = (mx - med).max(med - mn);
+    if !(reach > 0.0) || p98 - p2 >= 0.5 * reach {
+        return (p2, p98);
+    }
+    if mx - med >= med - mn {
+        let top: Vec<f64> = samples
+            .iter()
+            .copied()
+            .filter(|&x| x > med + 0.5 * reach)
+            .collect();
+        (med, percentile(&top, 0.5))
+    } else {
+        let low: Vec<f64> = samples
+            .iter()
+            .copied()
+            .filter(|&x| x < med - 0.5 * reach)
+            .collect();
+        (percentile(&low, 0.5), med)
+    }
+}
+
 /// Leading-edge times, s, by threshold crossing with hysteresis, and how many of the edges
 /// jumped across most of the swing between two samples (vertical edges: no sub-sample timing).
 fn edges(samples: &[f64], fs: f64, lo: f64, hi: f64) -> (Vec<f64>, usize) {
@@ -105,7 +142,7 @@ fn from_pulses(
     fs: f64,
     ppr: usize,
 ) -> Result<SpeedProfile, OrderError> {
-    let (lo, hi) = (percentile(samples, 0.02), percentile(samples, 0.98));
+    let (lo, hi) = levels(samples);
     if !(hi > lo) {
         return Err(OrderError::tach(
             name,
@@ -259,6 +296,37 @@ mod tests {
             // Edges of a square train at 10 kHz sit within a sample and a half of k·T.
             assert!((t - t0 - a / (2.0 * PI) * 0.02).abs() < 1.5 / fs, "{t} {a}");
         }
+    }
+
+    /// A pulse of 1 % of the period (under the 2 % the percentiles see: before, "the channel
+    /// is flat (0 to 0)") gives every edge within 1.5 samples; a lone spike on a flat channel
+    /// is still refused.
+    #[test]
+    fn a_short_pulse_is_read_and_a_lone_spike_is_not() {
+        let fs = 10_000.0;
+        let x: Vec<f64> = (0..40_000)
+            .map(|i| {
+                let ph = (i as f64 / fs / 0.02).fract();
+                if ph < 0.01 {
+                    5.0
+                } else {
+                    0.01 * ((i * 7919) % 13) as f64
+                }
+            })
+            .collect();
+        let o = TachOptions {
+            pulses_per_rev: 1,
+            kind: TachKind::Pulses,
+        };
+        let p = speed_profile("tach", &x, fs, &o).unwrap();
+        assert_eq!(p.times_s.len(), 199, "{:?}", p.repairs);
+        let t0 = p.times_s[0];
+        for (t, a) in p.times_s.iter().zip(&p.angles_rad) {
+            assert!((t - t0 - a / (2.0 * PI) * 0.02).abs() < 1.5 / fs, "{t} {a}");
+        }
+        let mut spike = vec![0.0; 40_000];
+        spike[1234] = 5.0;
+        assert!(speed_profile("tach", &spike, fs, &o).is_err());
     }
 
     #[test]
