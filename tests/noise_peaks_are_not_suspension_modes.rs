@@ -3,6 +3,8 @@
 //! picker's 15 dB over its floor let them through: a 13.5 Hz "suspension mode" at 30 dB). A
 //! bounce that is there (6 Hz, ζ 1 %) is still reported. Rule: no suspension mode in any of
 //! twenty seeds at each noise level; the bounce within 3 % in every seed of ten.
+#[path = "common/background.rs"]
+mod background;
 mod common;
 use rotormodal::modal::estimate_files;
 use rotormodal::signal::analysis::ChainOptions;
@@ -44,12 +46,7 @@ fn suspension_modes(modes: &[(f64, f64)], noise_db: f64, seed: u64) -> Vec<f64> 
     )
     .unwrap();
     let (_, e) = estimate_files(&files, None, None, None).unwrap();
-    let low: Vec<String> = files
-        .iter()
-        .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
-        .filter(|p| p.frequency_hz < 30.0)
-        .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
-        .collect();
+    let low = background::peaks_under_30_hz(&files);
     let out: Vec<f64> = e
         .set_aside
         .suspension_modes

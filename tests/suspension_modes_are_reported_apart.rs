@@ -7,7 +7,7 @@
 #[path = "common/background.rs"]
 mod background;
 mod common;
-use background::{estimate_with, every_mode_found, listed, Added, Mode, BASE};
+use background::{estimate_with, every_mode_found, listed, peaks_under_30_hz, Added, Mode, BASE};
 use rotormodal::report::{peaks, Format};
 use rotormodal::signal::analysis::combine_files;
 use rotormodal::signal::analysis::ChainOptions;
@@ -136,12 +136,7 @@ fn a_bounce_still_ringing_from_an_earlier_knock_is_a_suspension_mode() {
         let seed = common::seed(n);
         let (files, e) = estimate_with(&modes, &[2], &added, seed, &ChainOptions::default());
         let s = &e.set_aside;
-        let low: Vec<String> = files
-            .iter()
-            .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
-            .filter(|p| p.frequency_hz < 30.0)
-            .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
-            .collect();
+        let low = peaks_under_30_hz(&files);
         let raise = rotormodal::modal::excitation_screen::line_to_noise(4.0, &files)
             .map(|z| 10.0 * z.log10());
         let backgrounds: Vec<_> = files.iter().filter_map(|f| f.background.as_ref()).collect();
@@ -201,12 +196,7 @@ fn no_suspension_mode_from_noise(seeds: std::ops::RangeInclusive<u64>) {
     for n in seeds {
         let seed = common::seed(n);
         let (files, e) = estimate_with(BASE, &[2], &added, seed, &ChainOptions::default());
-        let low: Vec<String> = files
-            .iter()
-            .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
-            .filter(|p| p.frequency_hz < 30.0)
-            .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
-            .collect();
+        let low = peaks_under_30_hz(&files);
         eprintln!(
             "seed {seed}: suspension modes {:?}; peaks under 30 Hz {low:?}",
             e.set_aside

@@ -189,3 +189,14 @@ pub fn every_mode_found(e: &ModalEstimate, truth: &[Mode], tol: f64) -> bool {
             .any(|m| (m.frequency_hz - f).abs() <= tol * f)
     })
 }
+
+/// The peak picker's peaks under 30 Hz in `files` (frequency and height over its floor), for
+/// failure messages about suspension modes.
+pub fn peaks_under_30_hz(files: &[FileResult]) -> Vec<String> {
+    files
+        .iter()
+        .flat_map(|f| f.channels.iter().flat_map(|c| c.peaks.iter()))
+        .filter(|p| p.frequency_hz < 30.0)
+        .map(|p| format!("{:.2} ({:.1} dB)", p.frequency_hz, p.height_db))
+        .collect()
+}
