@@ -167,7 +167,7 @@ fn series<T: Scalar>(sigma: T, q: T) -> (T, T, T, T) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::super::eigen::largest_real_part;
     use super::super::expm::expm;
     use super::super::field::{system_single, ComplexHarmonic, Harmonic};
@@ -176,16 +176,16 @@ mod tests {
     use num_complex::Complex64;
 
     /// A deterministic stream of uniform numbers in [0, 1) (a 64-bit LCG; its top bits).
-    struct Draws(u64);
+    pub(crate) struct Draws(pub(crate) u64);
     impl Draws {
-        fn next(&mut self) -> f64 {
+        pub(crate) fn next(&mut self) -> f64 {
             self.0 = self
                 .0
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             (self.0 >> 11) as f64 / (1u64 << 53) as f64
         }
-        fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        pub(crate) fn between(&mut self, lo: f64, hi: f64) -> f64 {
             lo * (hi / lo).powf(self.next())
         }
     }

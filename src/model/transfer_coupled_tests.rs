@@ -10,21 +10,8 @@ use super::super::section::BeamProperties;
 use super::*;
 use num_complex::Complex64;
 
-/// A deterministic stream of uniform numbers in [0, 1) (a 64-bit LCG; its top bits).
-struct Draws(u64);
-impl Draws {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Log-uniform in [lo, hi].
-    fn between(&mut self, lo: f64, hi: f64) -> f64 {
-        lo * (hi / lo).powf(self.next())
-    }
-}
+/// The single beam's tests' deterministic stream of uniform numbers (`between`: log-uniform).
+use super::super::transfer::tests::Draws;
 
 fn tube(e: f64, rho: f64, d: f64, di: f64, timoshenko: bool) -> BeamProperties {
     let area = std::f64::consts::PI / 4.0 * (d * d - di * di);
