@@ -127,3 +127,26 @@ pub(super) fn shapes_unused(
         )
     })
 }
+/// The sleeve `--locate` names is one of the baseline rotor's (checked before the later
+/// campaigns run): else the path, the sleeves the rotor has and the nearest name.
+pub(super) fn check_sleeve(
+    base: &crate::campaign::CampaignResult,
+    baseline: &std::path::Path,
+    o: &super::DiagnoseOptions,
+) -> Result<(), crate::campaign::CampaignError> {
+    let Some((sleeve, _, _)) = &o.locate else {
+        return Ok(());
+    };
+    let names: Vec<&str> = base.rotor.sleeves.iter().map(|s| s.name.as_str()).collect();
+    if names.contains(&sleeve.as_str()) {
+        return Ok(());
+    }
+    Err(crate::campaign::CampaignError::Invalid {
+        path: baseline.display().to_string(),
+        message: format!(
+            "locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{}; expected one of: {}",
+            crate::model::suggest(sleeve, &names),
+            if names.is_empty() { "(none: the rotor has no sleeve)".to_string() } else { names.iter().map(|n| format!("sleeves.{n}.contact")).collect::<Vec<_>>().join(", ") }
+        ),
+    })
+}

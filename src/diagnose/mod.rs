@@ -11,6 +11,7 @@ mod consistency;
 mod family;
 mod grid_shift;
 mod identifiability;
+mod l_curve;
 mod locate;
 mod model_error;
 mod nested;
@@ -22,8 +23,8 @@ mod trend;
 mod zone_verdict;
 
 pub use adequacy::{Adequacy, ADEQUACY_LEVEL};
+use consistency::{check_sleeve, shapes_partly_shared, shapes_unused};
 pub use consistency::{different_rotor, GEOMETRY_TOLERANCE};
-use consistency::{shapes_partly_shared, shapes_unused};
 pub use grid_shift::GridDisagreement;
 pub use locate::{
     locate, locate_with_progress, GlobalChange, Localisation, LocateInput, ZoneChange,
@@ -206,30 +207,6 @@ pub fn diagnose(
         verdict,
     };
     Ok((base, later, d))
-}
-
-/// The sleeve `--locate` names is one of the baseline rotor's (checked before the later
-/// campaigns run): else the path, the sleeves the rotor has and the nearest name.
-fn check_sleeve(
-    base: &CampaignResult,
-    baseline: &Path,
-    o: &DiagnoseOptions,
-) -> Result<(), CampaignError> {
-    let Some((sleeve, _, _)) = &o.locate else {
-        return Ok(());
-    };
-    let names: Vec<&str> = base.rotor.sleeves.iter().map(|s| s.name.as_str()).collect();
-    if names.contains(&sleeve.as_str()) {
-        return Ok(());
-    }
-    Err(CampaignError::Invalid {
-        path: baseline.display().to_string(),
-        message: format!(
-            "locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{}; expected one of: {}",
-            crate::model::suggest(sleeve, &names),
-            if names.is_empty() { "(none: the rotor has no sleeve)".to_string() } else { names.iter().map(|n| format!("sleeves.{n}.contact")).collect::<Vec<_>>().join(", ") }
-        ),
-    })
 }
 
 fn name_of(r: &CampaignResult, path: &Path) -> String {

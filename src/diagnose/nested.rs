@@ -27,9 +27,9 @@
 //! where the zones add nothing significant to a uniform change, and says it cannot tell
 //! which where each alone explains the data as well as both.
 
-use super::locate::{solve_free, GlobalChange, LocateInput};
+use super::l_curve::{solve_free, LPoint};
+use super::locate::{GlobalChange, LocateInput};
 use crate::model::ModelError;
-use nalgebra::DMatrix;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 
 /// The likelihood-ratio tests of one localisation (the module's doc).
@@ -106,16 +106,21 @@ fn chi2(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
 
-/// The tests for `inp`, given the L-curve's fit at its smallest λ (`lambda`, its `u` and
-/// Jacobian `j`) and the baseline model's frequencies and shapes (`bf`, `bw`).
+/// The tests for `inp`, given the L-curve's fits (`path`, from the largest λ: its last,
+/// at the smallest, is the fit with both free) and the baseline model's frequencies and
+/// shapes (`bf`, `bw`).
 ///
 /// # Errors
 /// [`ModelError`] when a nested model cannot be solved.
 pub(super) fn nested_tests(
     inp: &LocateInput,
     (bf, bw): (&[f64], &[Vec<f64>]),
-    (lambda, u, j): (f64, &[f64], &DMatrix<f64>),
+    path: &[LPoint],
 ) -> Result<NestedTests, ModelError> {
+    let (lambda, _, _, u, j) = path
+        .last()
+        .ok_or_else(|| ModelError::Numerical("the L-curve has no fit".into()))?;
+    let lambda = *lambda;
     let n = inp.parameters();
     let g = inp.global_index();
     let both = chi2(&super::locate::residuals(inp, bf, bw, u)?);

@@ -54,11 +54,11 @@ pub use point::{
 };
 pub use rotor::{Body, Contact, ContactZone, Rotor, RotorParts, Sleeve, Station};
 pub use section::{BeamProperties, Section, Theory};
+pub(crate) use spec::suggest;
 pub use spec::{
     ContactSpec, ContactZoneSpec, EndSpec, EndWord, LengthUnit, MaterialSpec, RotorSpec,
     SectionSpec, SetValue, ShaftSpec, SleeveSpec, SpringsSpec, StationSpec, TheorySpec,
     UniformContactSpec, UnitsSpec,
 };
-pub(crate) use spec::suggest;
 pub use unbalance::{unbalance_response, Unbalance};
 pub use zone::{Zone, ZoneBeam};

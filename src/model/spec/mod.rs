@@ -17,8 +17,8 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-pub use paths::SetValue;
 pub(crate) use paths::suggest;
+pub use paths::SetValue;
 
 /// The unit of every length and diameter in a rotor file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
