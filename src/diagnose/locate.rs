@@ -22,7 +22,7 @@ use super::l_curve::{corner, l_curve};
 use crate::identify::PointShapes;
 use crate::model::{ExactSolver, ModelError, RotorSpec, SearchLimit};
 use crate::progress::Progress;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 /// What the fit is given.
 #[derive(Debug, Clone)]
