@@ -9,7 +9,7 @@ const RECORDING: &str = "recordings/exciter-runup/coastdown.wav";
 const DAMPING: [&str; 4] = ["--set", "stations.0.c_w=3e6", "--set", "stations.1.c_w=3e6"];
 
 #[test]
-fn the_shipped_coastdown_is_regenerated_byte_for_byte_by_its_readme_command() {
+fn the_shipped_coastdown_is_regenerated_sample_for_sample_by_its_readme_command() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("coastdown.wav");
     let readme = std::fs::read_to_string(repo("recordings/exciter-runup/README.md")).unwrap();
@@ -25,10 +25,7 @@ fn the_shipped_coastdown_is_regenerated_byte_for_byte_by_its_readme_command() {
     assert_eq!(code, Some(0), "{err}");
     let made = std::fs::read(&out).unwrap();
     let shipped = std::fs::read(repo(RECORDING)).unwrap();
-    assert!(
-        made == shipped,
-        "the regenerated recording differs from the shipped one"
-    );
+    common::assert_same_wav(&made, &shipped);
 }
 
 #[test]

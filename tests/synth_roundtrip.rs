@@ -257,9 +257,6 @@ fn synth_command_is_reproducible_from_its_seed_and_rebuilds_the_shipped_recordin
         .assert()
         .success();
     let shipped = std::fs::read(common::repo("recordings/exciter/hit-C.wav")).unwrap();
-    assert_eq!(
-        std::fs::read(&out).unwrap(),
-        shipped,
-        "same command and seed, same bytes"
-    );
+    // Same command and seed: the same samples, the scale factors to their last digits.
+    common::assert_same_wav(&std::fs::read(&out).unwrap(), &shipped);
 }

@@ -275,3 +275,44 @@ pub fn exciter_coastdown<'a>(seed: &'a str, out: &'a str) -> Vec<&'a str> {
         out,
     ]
 }
+
+/// Two WAV recordings the same but for the last digits of the full-scale factors in their
+/// `rotormodal-channels:` comment: the same bytes outside the numbers of that comment, and
+/// each number within 1e-12 relative. The samples are rounded to 16 bits, the scale factor
+/// (the model's peak response) is a float whose last digits follow the order of the model's
+/// floating-point operations (the coupled zone's closed form moved it by 5e-14).
+#[allow(dead_code)]
+pub fn assert_same_wav(made: &[u8], shipped: &[u8]) {
+    fn split(b: &[u8]) -> (Vec<u8>, Vec<f64>) {
+        // Every `*NUMBER` in the comment replaced by `*`, the numbers listed.
+        let tag = b"rotormodal-channels:";
+        let Some(at) = b.windows(tag.len()).position(|w| w == tag) else {
+            return (b.to_vec(), Vec::new());
+        };
+        let (mut rest, mut numbers) = (b[..at].to_vec(), Vec::new());
+        let mut i = at;
+        while i < b.len() {
+            rest.push(b[i]);
+            if b[i] == b'*' {
+                let j = (i + 1..b.len())
+                    .find(|&j| !(b[j].is_ascii_digit() || b"+-.eE".contains(&b[j])))
+                    .unwrap_or(b.len());
+                let s = std::str::from_utf8(&b[i + 1..j]).expect("ASCII");
+                numbers.push(s.parse::<f64>().expect("a scale factor"));
+                i = j;
+                continue;
+            }
+            i += 1;
+        }
+        (rest, numbers)
+    }
+    assert_eq!(made.len(), shipped.len(), "lengths differ");
+    let (a, x) = split(made);
+    let (b, y) = split(shipped);
+    // Equal lengths and equal bytes outside the numbers: the chunk sizes agree too.
+    assert!(a == b, "the recordings differ outside their scale factors");
+    assert_eq!(x.len(), y.len(), "scale factors: {x:?} against {y:?}");
+    for (p, q) in x.iter().zip(&y) {
+        assert!((p / q - 1.0).abs() < 1e-12, "scale factor {p} against {q}");
+    }
+}
