@@ -15,7 +15,9 @@
 //! error theirs combined as if independent; a called zone whose factor differs from it by
 //! more than Bonferroni's two-sided level over the called zones (at the localisation's
 //! family-wise rate) is not called: the data do not resolve the change at the zones' length.
-//! A zone the offset grid confirms stays called. The uniform factor on the moduli is
+//! Where any called zone is contradicted, no zone stays called: the others are terms of the
+//! same grid-dependent division (a zone 1 loss at 30 dB read as zones 2 and 3 at 0.09 and
+//! 1.92, contradicted, and zone 5 "gained 25 ± 7 %" beside them). The uniform factor on the moduli is
 //! compared the same way (the shipped loosened pair read in four zones, its loose zone cut
 //! in two, called "every modulus 100.59 ± 0.13 %"). The offset fit runs only where a zone or
 //! the uniform factor is called.
@@ -154,7 +156,7 @@ fn disagreements(
     Ok(Some(out))
 }
 
-/// Withdraws the calls of `l` that the offset grid does not confirm (the module's doc) and
+/// Withdraws every call of `l` where the offset grid contradicts any (the module's doc) and
 /// records them in `l.grid_disagreements`.
 ///
 /// # Errors
@@ -166,9 +168,13 @@ pub(super) fn withdraw_unconfirmed(
     let Some(d) = disagreements(inp, l)? else {
         return Ok(());
     };
-    for g in &d {
-        if let Some(z) = g.zone {
-            l.zones[z].changed = false;
+    // Where the offset grid reads any stretch otherwise, the fit's division of the change
+    // among the zones is the grid's: a zone the offset grid did not contradict is still one
+    // term of that division (offset 31 337, zone 1 at 60 %: zones 2 and 3 contradicted, and
+    // zone 5 "gained 25 ± 7 %" to balance them), so no zone is called.
+    if !d.is_empty() {
+        for z in &mut l.zones {
+            z.changed = false;
         }
     }
     // The uniform factor fitted beside zones that do not describe the change takes up part
