@@ -135,6 +135,16 @@ pub fn _diagnose(
                         };
                         input(format!("{name}: {message}"))
                     }
+                    // A sleeve the baseline's rotor has not: the library's message starts with
+                    // `locate sleeves.NAME.contact`, the parameter as the caller wrote it.
+                    rotormodal::campaign::CampaignError::Invalid { message, .. }
+                        if message.starts_with("locate ") =>
+                    {
+                        let rest = message
+                            .split_once(": ")
+                            .map_or(message.as_str(), |(_, r)| r);
+                        input(format!("locate: {rest}"))
+                    }
                     e => err(e),
                 },
             )?;
