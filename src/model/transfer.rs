@@ -223,13 +223,18 @@ pub(crate) mod tests {
     /// ‖Â‖₁ up to which the Taylor series scales by at most 2⁶ and keeps 1e-13 itself.
     const MODERATE: f64 = 64.0;
 
-    fn norm1<T: Scalar>(a: &SMatrix<T, 4, 4>) -> f64 {
-        (0..4)
+    /// ‖a‖₁ (the largest column sum of moduli), for the 4×4 and the coupled 8×8 tests.
+    pub(crate) fn norm1<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> f64 {
+        (0..N)
             .map(|j| a.column(j).iter().map(|x| x.modulus()).sum::<f64>())
             .fold(0.0, f64::max)
     }
 
-    fn relative<T: Scalar>(x: &SMatrix<T, 4, 4>, y: &SMatrix<T, 4, 4>) -> f64 {
+    /// ‖x − y‖_F / ‖y‖_F of the moduli.
+    pub(crate) fn relative<T: Scalar, const N: usize>(
+        x: &SMatrix<T, N, N>,
+        y: &SMatrix<T, N, N>,
+    ) -> f64 {
         (x - y).map(|v| v.modulus()).norm() / y.map(|v| v.modulus()).norm()
     }
 

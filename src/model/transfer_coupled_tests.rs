@@ -11,7 +11,7 @@ use super::*;
 use num_complex::Complex64;
 
 /// The single beam's tests' deterministic stream of uniform numbers (`between`: log-uniform).
-use super::super::transfer::tests::Draws;
+use super::super::transfer::tests::{norm1, relative, Draws};
 
 fn tube(e: f64, rho: f64, d: f64, di: f64, timoshenko: bool) -> BeamProperties {
     let area = std::f64::consts::PI / 4.0 * (d * d - di * di);
@@ -50,16 +50,6 @@ fn coupled_zone(r: &mut Draws) -> (BeamProperties, BeamProperties, Contact, f64)
 
 /// ‖Â‖₁ up to which the Taylor series scales by at most 2⁶ and keeps 1e-13 itself.
 const MODERATE: f64 = 64.0;
-
-fn norm1<T: Scalar>(a: &SMatrix<T, 8, 8>) -> f64 {
-    (0..8)
-        .map(|j| a.column(j).iter().map(|x| x.modulus()).sum::<f64>())
-        .fold(0.0, f64::max)
-}
-
-fn relative<T: Scalar>(x: &SMatrix<T, 8, 8>, y: &SMatrix<T, 8, 8>) -> f64 {
-    (x - y).map(|v| v.modulus()).norm() / y.map(|v| v.modulus()).norm()
-}
 
 /// The stretch length the mesh would cut the zone to at `h` (as `stretch_counts` does: no
 /// clamped-clamped mode of either beam in a stretch up to 1.25 ω, and no exponential growing
