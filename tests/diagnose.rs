@@ -79,25 +79,31 @@ fn diagnose(args: &[&Path]) -> serde_json::Value {
 /// Rules: a 1.5 % drop against an uncertainty below 0.3 % is more than 10 of its standard
 /// uncertainties, so it is significant in every draw; the 95 % interval covers the truth in
 /// at least 8 of 10 draws (P(≤ 7 of 10) ≈ 0.012 for a correct interval).
+///
+/// A 0.05 % drop lies about 1.6 of its standard uncertainties (0.03 %, mostly the default
+/// test-to-test repeatability) from zero, so whether it is called significant is a coin
+/// weighted about 1 : 2 (called in one draw at seed offset 2718: −0.069 ± 0.060 %, a right
+/// call). What must hold is that its interval tells the truth: it covers −0.05 % in at least
+/// 2 of 3 draws (P(≤ 1 of 3) ≈ 0.007 for a correct 95 % interval); the calls are printed.
 #[test]
-fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_is_not() {
+fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_within_its_interval() {
     let dir = tempfile::tempdir().unwrap();
     let base = campaign(&dir.path().join("base"), 0.0, common::seed(10), "", &[]);
     let same = campaign(&dir.path().join("same"), 0.0, common::seed(20), "", &[]);
-    let small = campaign(
-        &dir.path().join("small"),
-        -0.0005,
-        common::seed(40),
-        "",
-        &[],
-    );
+    let smalls: Vec<PathBuf> = (0..3)
+        .map(|n| {
+            let d = dir.path().join(format!("small-{n}"));
+            campaign(&d, -0.0005, common::seed(40 + n), "", &[])
+        })
+        .collect();
     let drops: Vec<PathBuf> = (0..10)
         .map(|n| {
             let d = dir.path().join(format!("drop-{n}"));
             campaign(&d, -0.015, common::seed(100 + 10 * n), "", &[])
         })
         .collect();
-    let mut args: Vec<&Path> = vec![&base, &same, &small];
+    let mut args: Vec<&Path> = vec![&base, &same];
+    args.extend(smalls.iter().map(PathBuf::as_path));
     args.extend(drops.iter().map(PathBuf::as_path));
     let v = diagnose(&args);
     let c = v["campaigns"].as_array().unwrap();
@@ -107,11 +113,31 @@ fn a_one_and_a_half_percent_drop_is_significant_and_a_twentieth_of_a_percent_is_
         .unwrap()
         .iter()
         .all(|s| s["significant"] == false));
-    // 0.05 %: below what three hits at 40 dB resolve.
-    assert_eq!(c[1]["shifts"][0]["significant"], false);
+    // 0.05 %: at the edge of what three hits at 40 dB and the repeatability resolve.
+    let small: Vec<(f64, f64, bool)> = c[1..4]
+        .iter()
+        .map(|d| {
+            let s = &d["shifts"][0];
+            let shift = s["shift_pct"].as_f64().unwrap();
+            let u = s["uncertainty_pct"].as_f64().unwrap();
+            (shift, u, s["significant"] == true)
+        })
+        .collect();
+    let small_covered = small
+        .iter()
+        .filter(|(shift, u, _)| (shift + 0.05).abs() < *u)
+        .count();
+    println!(
+        "0.05 % drop over 3 seeds: covered in {small_covered}, called significant in {} (shift, 95 % half-width, called): {small:?}",
+        small.iter().filter(|x| x.2).count()
+    );
+    assert!(
+        small_covered >= 2,
+        "0.05 % covered in {small_covered} of 3: {small:?}"
+    );
     let mut covered = 0;
     let mut figures = Vec::new();
-    for d in &c[2..] {
+    for d in &c[4..] {
         let s = &d["shifts"][0];
         assert_eq!(s["significant"], true, "{s}");
         let shift = s["shift_pct"].as_f64().unwrap();

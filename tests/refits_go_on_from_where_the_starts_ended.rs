@@ -121,13 +121,17 @@ fn refits_from_where_the_starts_ended_reach_the_optimum_a_fresh_fit_at_the_final
 /// one-start fit has no other start, so its refits are the best start's alone; where the
 /// 4-start fit reports its first start (the same point: the file's values, set to the truth so
 /// that this start finds the best optimum) as the optimum, the two must agree to 1e-6 relative
-/// (the "identical") in every value, standard error and the weight, on each of three
-/// noise draws; bit for bit where the first start led the weight all along, to the stopping
-/// test's 1e-9 where another start led it until the others caught up. The first start must be
-/// at the reported optimum (to 1e-6) on at least two draws, or the test checks little.
+/// (the "identical") in every value and the weight, on each of three noise draws; bit
+/// for bit where the first start led the weight all along, to the stopping test's reach where
+/// another start led it until the others caught up. Standard errors to 1e-5: they come from
+/// the Jacobian at the optimum, and two optima within the stopping test's reach differ in it
+/// (seed offset 2718: E_a 3.3e-8 apart, its standard error, 8.5 % of E_a, 2.2e-6 apart); they
+/// print to three figures. The first start must be at the reported optimum (to 1e-6) on at
+/// least two draws, or the test checks little.
 #[test]
 fn refitting_only_the_best_start_while_the_weight_moves_leaves_its_optimum() {
     let close = |a: f64, b: f64| (a / b - 1.0).abs() <= 1e-6;
+    let close_se = |a: f64, b: f64| (a / b - 1.0).abs() <= 1e-5;
     let mut compared = 0;
     for n in 0..3 {
         let seed = common::seed(2910 + n);
@@ -152,7 +156,7 @@ fn refitting_only_the_best_start_while_the_weight_moves_leaves_its_optimum() {
         assert!(close(w1, w4), "seed {seed}: weight {w1:e} against {w4:e}");
         for (a, b) in one.parameters.iter().zip(&many.parameters) {
             assert!(
-                close(a.value, b.value) && close(a.standard_error, b.standard_error),
+                close(a.value, b.value) && close_se(a.standard_error, b.standard_error),
                 "seed {seed}, {}: one start {:e} ± {:e}, four {:e} ± {:e}",
                 a.path,
                 a.value,
