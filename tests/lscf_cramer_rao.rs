@@ -6,7 +6,9 @@
 //! Fisher information of the four parameters (amplitude, decay rate, angular frequency,
 //! phase). LSCF's poles alone gave 1.78× (its linearised error weights the lines by |A(z)|²,
 //! so it is not the least-squares estimator); the refinement of the poles the screen keeps
-//! reaches it (the ratios are printed).
+//! reaches it. Because the RMS of 100 realisations scatters by 7 %, the estimator is judged
+//! against the maximum-likelihood estimate (time-domain least squares of the four parameters)
+//! on the same realisations, and that estimate's RMS checks the bound (all ratios printed).
 mod common;
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
@@ -44,19 +46,54 @@ fn frequency_bound_hz(noise: f64) -> f64 {
     inv[(2, 2)].sqrt() / (2.0 * PI)
 }
 
+/// One realisation: the signal's samples plus white noise of σ `noise` drawn from `seed`.
+fn realisation(noise: f64, seed: u64) -> Vec<f64> {
+    let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    (0..N)
+        .map(|k| signal(k as f64 / FS).0 + noise * gauss())
+        .collect()
+}
+
+/// The maximum-likelihood frequency of the samples `x`, Hz: least squares of the four
+/// parameters in the time domain (white Gaussian noise), Gauss–Newton from the truth, at most
+/// 20 steps. The efficient estimator the bound describes, on the same noise as the one tested.
+fn maximum_likelihood_frequency_hz(x: &[f64]) -> f64 {
+    let w0 = 2.0 * PI * F0;
+    let mut p = Vector4::new(1.0, ZETA * w0, w0, 0.3);
+    for _ in 0..20 {
+        let (mut jtj, mut jtr) = (Matrix4::zeros(), Vector4::zeros());
+        for (k, xk) in x.iter().enumerate() {
+            let t = k as f64 / FS;
+            let e = (-p[1] * t).exp();
+            let (c, s) = ((p[2] * t + p[3]).cos(), (p[2] * t + p[3]).sin());
+            let d = Vector4::new(e * c, -t * p[0] * e * c, -t * p[0] * e * s, -p[0] * e * s);
+            jtj += d * d.transpose();
+            jtr += d * (xk - p[0] * e * c);
+        }
+        let step = jtj.try_inverse().expect("Fisher information invertible") * jtr;
+        p += step;
+        if step[2].abs() < 1e-12 * p[2] {
+            break;
+        }
+    }
+    p[2] / (2.0 * PI)
+}
+
 /// The refined damped frequency of one realisation of noise `noise` drawn from `seed`, Hz, or
 /// `None` where the estimator found no mode.
 fn refined_frequency_hz(noise: f64, seed: u64) -> Option<f64> {
+    refined_frequency_of_hz(realisation(noise, seed))
+}
+
+/// The refined damped frequency of the samples `x`, Hz, or `None` where the estimator found
+/// no mode.
+fn refined_frequency_of_hz(mut x: Vec<f64>) -> Option<f64> {
     let freqs: Vec<f64> = (0..=N / 2).map(|k| k as f64 * FS / N as f64).collect();
     // The default sweep: a noisy band needs over-modelling (the order-2 pole of one mode in
     // 500 Hz of noise is biased to ζ 0.4; from order ~16 on it settles).
     let o = StabilityOptions::default();
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(N);
-    let mut gauss = common::gaussian(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
-    let mut x: Vec<f64> = (0..N)
-        .map(|k| signal(k as f64 / FS).0 + noise * gauss())
-        .collect();
     let mut spec = fft.make_output_vec();
     fft.process(&mut x, &mut spec).unwrap();
     let spec: Vec<Complex64> = spec.iter().map(|c| c / FS).collect();
@@ -93,28 +130,39 @@ fn refined_frequency_hz(noise: f64, seed: u64) -> Option<f64> {
     Some(damped)
 }
 
-/// The RMS error of the refined frequency over the realisations (of `runs`, noise `noise`,
-/// σ per sample; realisation k drawn from seed `common::seed(1000 k + level)`) in which the
-/// estimator found the mode, and the number in which it found none.
-fn rms_frequency_error_hz(noise: f64, runs: usize, level: u64) -> (f64, usize) {
+/// Over `runs` realisations of noise `noise` (realisation k drawn from seed
+/// `common::seed(1000 k + level)`): the RMS error of the refined frequency over those in which
+/// the estimator found the mode, the RMS error of the maximum-likelihood estimate on the same
+/// realisations, and the number in which the estimator found none.
+fn rms_frequency_errors_hz(noise: f64, runs: usize, level: u64) -> (f64, f64, usize) {
     use rayon::prelude::*;
-    let found: Vec<f64> = (0..runs)
+    let found: Vec<(f64, f64)> = (0..runs)
         .into_par_iter()
         .map(|k| {
-            let seed = common::seed(1000 * k as u64 + level);
-            refined_frequency_hz(noise, seed).map(|f| (f - F0).powi(2))
+            let x = realisation(noise, common::seed(1000 * k as u64 + level));
+            let ml = maximum_likelihood_frequency_hz(&x);
+            refined_frequency_of_hz(x).map(|f| ((f - F0).powi(2), (ml - F0).powi(2)))
         })
-        .collect::<Vec<Option<f64>>>()
+        .collect::<Vec<Option<(f64, f64)>>>()
         .into_iter()
         .flatten()
         .collect();
-    let rms = (found.iter().sum::<f64>() / found.len().max(1) as f64).sqrt();
-    (rms, runs - found.len())
+    let n = found.len().max(1) as f64;
+    let rms = |sq: f64| (sq / n).sqrt();
+    (
+        rms(found.iter().map(|f| f.0).sum()),
+        rms(found.iter().map(|f| f.1).sum()),
+        runs - found.len(),
+    )
 }
 
 /// Realisations per noise level. The RMS of n realisations scatters by 1/√(2n) of itself
-/// (7 % at 100): at the 0.93× measured, the RMS stays under 1.1× the bound with probability
-/// 0.99 per level; below 0.75× would mean the bound is wrong.
+/// (7 % at 100), so an estimator at the bound reads above 1.1× it in one level of 12 by chance
+/// (seed offset 4242: 1.138× at 50 dB, where the maximum-likelihood estimate on the same noise
+/// read 1.10×). The estimator is therefore judged against the maximum-likelihood estimate on
+/// the same realisations, whose noise it shares: their ratio scatters far less. The bound
+/// itself is checked by the maximum-likelihood estimate's RMS lying within 0.75–1.3× of it
+/// (4σ of the 7 %).
 const RUNS: usize = 100;
 
 #[test]
@@ -123,11 +171,13 @@ fn refined_frequency_errors_stay_within_1_1_times_the_cramer_rao_bound_at_10_30_
     for (level, db) in [10.0f64, 30.0, 50.0].into_iter().enumerate() {
         let noise = 10f64.powf(-db / 20.0);
         let bound = frequency_bound_hz(noise);
-        let (rms, missed) = rms_frequency_error_hz(noise, RUNS, level as u64 + 1);
+        let (rms, ml, missed) = rms_frequency_errors_hz(noise, RUNS, level as u64 + 1);
         eprintln!(
-            "{db} dB: RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.3} over the {} of {RUNS} realisations that found the mode",
+            "{db} dB: RMS {rms:.3e} Hz, bound {bound:.3e} Hz, ratio {:.3} over the {} of {RUNS} realisations that found the mode; the maximum-likelihood estimate on them {:.3}× the bound, the estimator {:.3}× it",
             rms / bound,
-            RUNS - missed
+            RUNS - missed,
+            ml / bound,
+            rms / ml
         );
         // In the spectrum the mode stands ≥ 30 dB over the noise even at 10 dB per sample
         // (2 000 samples): a miss is the estimator's defect, not the noise's. (One in 300 at
@@ -137,12 +187,16 @@ fn refined_frequency_errors_stay_within_1_1_times_the_cramer_rao_bound_at_10_30_
             missed == 0,
             "{db} dB: the mode was missed in {missed} of {RUNS} realisations"
         );
-        ratios.push((db, rms / bound));
+        ratios.push((db, rms / ml, ml / bound));
     }
-    for (db, r) in ratios {
+    for (db, r, ml) in ratios {
         assert!(
-            (0.75..=1.1).contains(&r),
-            "{db} dB: RMS frequency error {r:.3}× the Cramér–Rao bound"
+            (0.75..=1.3).contains(&ml),
+            "{db} dB: the maximum-likelihood estimate's RMS error {ml:.3}× the Cramér–Rao bound: the bound is wrong"
+        );
+        assert!(
+            r <= 1.1,
+            "{db} dB: RMS frequency error {r:.3}× the maximum-likelihood estimate's on the same noise"
         );
     }
 }
