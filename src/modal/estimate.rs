@@ -222,7 +222,7 @@ impl TestFrfs {
     }
 
     /// The relative misfit of each FRF over [lo, hi], %.
-    fn fit_errors(&self, misfit: &[Vec<Complex64>], lo: f64, hi: f64) -> Vec<FrfFit> {
+    pub(super) fn fit_errors(&self, misfit: &[Vec<Complex64>], lo: f64, hi: f64) -> Vec<FrfFit> {
         let band: Vec<usize> = (0..self.frequencies_hz.len())
             .filter(|&k| self.frequencies_hz[k] >= lo && self.frequencies_hz[k] <= hi)
             .collect();
@@ -456,7 +456,7 @@ impl TestFrfs {
 
 /// A warning for each FRF that the modes of [lo, hi] resynthesise with an error over
 /// [`RESYNTHESIS_WARNING_PCT`], naming the band.
-fn resynthesis_warnings(fit: &[FrfFit], lo: f64, hi: f64) -> Vec<String> {
+pub(super) fn resynthesis_warnings(fit: &[FrfFit], lo: f64, hi: f64) -> Vec<String> {
     fit.iter()
         .filter(|x| x.error_pct > RESYNTHESIS_WARNING_PCT)
         .map(|x| {

@@ -16,6 +16,7 @@ pub mod lscf;
 pub mod lsfd;
 mod quiet;
 pub mod refine;
+pub mod refit;
 pub mod scaling;
 pub mod screen;
 pub mod set_aside;

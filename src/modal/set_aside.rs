@@ -76,11 +76,23 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
                 }
             }
         }
+        let dropped_hz: Vec<f64> = drop.iter().map(|&i| e.modes[i].frequency_hz).collect();
         let mut i = 0;
         e.modes.retain(|_| {
             i += 1;
             !drop.contains(&(i - 1))
         });
+        // A pole dropped from within a kept mode's resonance shared its peak in the fit.
+        if dropped_hz
+            .iter()
+            .any(|&f| super::refit::shared_a_resonance(e, f))
+        {
+            if let Err(err) = test.refit(e) {
+                out.notes.push(format!(
+                    "the modes could not be fitted again without the poles set aside beside them ({err}): their values are from the fit with those poles"
+                ));
+            }
+        }
     }
     let aside: Vec<f64> = out
         .harmonics
