@@ -4,36 +4,40 @@
 //! 20 dB ("cannot tell", "cannot locate" and "not explained" are right answers; a located
 //! zone is not).
 //!
-//! Rule: 0 located zones in 10 repeats at each level (seeds through `common::seed`). Zones
-//! are called changed by Holm's rule at 5 % family-wise over the determined factors and the
-//! uniform one (at 2 standard errors each, five zones would raise a false zone in about
-//! 1 − 0.954⁶ ≈ 25 % of repeats). 5 % is the bound; a synthetic repeat carries neither the
-//! 0.03 % frequency repeatability nor the 0.01 shape repeatability the rows are weighted
-//! with, so its true rate is far below it (measured 0 of 30 with the least-squares frequency
-//! errors, χ² 1–14 for 14 dof at 40 and 30 dB): one false zone in 30 would already say the
-//! errors are not honest. At 20 dB "cannot tell" (the quality gate: MPC, coherence) is the
-//! expected answer. The rates of each outcome are printed.
+//! Each repeat is an independent pair: its baseline and its later test both drawn afresh
+//! (baseline seed 9000 + 10 n, later 9500 + 10 n, through `common::seed`). Ten repeats
+//! against one shared baseline are not independent: a baseline drawn 2 σ off in one shape
+//! component moves every repeat's localisation the same way, so one unlucky baseline makes
+//! ten false zones, and zero in ten says little about the rate.
+//!
+//! Rule: 0 located zones in 10 pairs at each level. Zones are called changed only where the
+//! zones' likelihood ratio rejects (`nested.rs`, at half the family-wise 5 %) and then by
+//! Holm's rule over the determined factors and the uniform one (family-wise 5 %): with
+//! honest errors a pair raises a false zone with probability at most 0.05, and 1 or more in
+//! 10 with P ≤ 0.40; the rows also carry the 0.03 % frequency and 0.01 shape repeatability a
+//! synthetic repeat does not have, so the true rate is far below the bound. The assertion is
+//! 0 of 10 (any false zone is reported with its evidence). At 20 dB "cannot tell" (the
+//! quality gate: MPC, coherence) is the expected answer. The rates of each outcome and each
+//! pair's tests are printed.
 mod common;
 use common::campaign::locate;
 use std::path::{Path, PathBuf};
 
-const REPEATS: u64 = 10;
+const PAIRS: u64 = 10;
 
 fn campaign(dir: &Path, noise_db: f64, seed: u64) -> PathBuf {
     common::campaign::abc(dir, &common::repo("models/exciter.toml"), noise_db, seed)
 }
 
-fn repeats_at(noise_db: f64) {
+fn pairs_at(noise_db: f64) {
     let dir = tempfile::tempdir().unwrap();
-    let base = campaign(&dir.path().join("base"), noise_db, 7000);
-    let later: Vec<PathBuf> = (0..REPEATS)
-        .map(|n| campaign(&dir.path().join(format!("r{n}")), noise_db, 7100 + 10 * n))
-        .collect();
-    let refs: Vec<&Path> = later.iter().map(PathBuf::as_path).collect();
-    let v = locate(&base, &refs, 5, &[]);
     let (mut located, mut unexplained, mut global, mut doubted) = (0, 0, 0, 0);
-    for (n, c) in v["campaigns"].as_array().unwrap().iter().enumerate() {
-        let l = &c["localisation"];
+    let mut false_zones = Vec::new();
+    for n in 0..PAIRS {
+        let base = campaign(&dir.path().join(format!("b{n}")), noise_db, 9000 + 10 * n);
+        let later = campaign(&dir.path().join(format!("r{n}")), noise_db, 9500 + 10 * n);
+        let v = locate(&base, &[&later], 5, &[]);
+        let l = &v["campaigns"][0]["localisation"];
         let zones = l["zones"].as_array().unwrap();
         let changed: Vec<usize> = (0..zones.len())
             .filter(|&i| zones[i]["changed"] == true)
@@ -42,35 +46,43 @@ fn repeats_at(noise_db: f64) {
         unexplained += usize::from(l["adequacy"]["explained"] == false);
         global += usize::from(l["global"]["changed"] == true);
         doubted += usize::from(!l["quality_doubts"].as_array().unwrap().is_empty());
+        let t = &l["nested"];
+        let f = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
         println!(
-            "{noise_db} dB, repeat {n}: zones changed {changed:?}; χ² {:.1} for {:.1} dof; modulus {:.4} ± {:.4}",
-            l["adequacy"]["chi2"].as_f64().unwrap(),
-            l["adequacy"]["dof"].as_f64().unwrap(),
-            l["global"]["modulus_ratio"].as_f64().unwrap(),
-            l["global"]["modulus_ratio_se"].as_f64().unwrap(),
+            "{noise_db} dB, pair {n}: zones changed {changed:?}; χ² {:.1} for {:.1} dof; zones' LR {:.1} for {:.1} dof (p {:.3}); modulus {:.4} ± {:.4}",
+            f(&l["adequacy"]["chi2"]),
+            f(&l["adequacy"]["dof"]),
+            f(&t["chi2_uniform_only"]) - f(&t["chi2_both"]),
+            f(&t["zone_dof"]),
+            f(&t["zones_p"]),
+            f(&l["global"]["modulus_ratio"]),
+            f(&l["global"]["modulus_ratio_se"]),
         );
+        if !changed.is_empty() {
+            false_zones.push(format!("pair {n}: {}", v["verdict"]));
+        }
     }
     println!(
-        "{noise_db} dB: {located} of {REPEATS} repeats located a zone, {unexplained} not explained, {doubted} below the shapes' quality gate, {global} a uniform change"
+        "{noise_db} dB: {located} of {PAIRS} pairs located a zone, {unexplained} not explained, {doubted} below the shapes' quality gate, {global} a uniform change"
     );
-    assert_eq!(
-        located, 0,
+    assert!(
+        false_zones.is_empty(),
         "zones located in an unchanged rotor\n{}",
-        v["verdict"]
+        false_zones.join("\n")
     );
 }
 
 #[test]
-fn ten_repeats_at_40_db_of_an_unchanged_rotor_locate_no_zone() {
-    repeats_at(40.0);
+fn ten_independent_pairs_at_40_db_of_an_unchanged_rotor_locate_no_zone() {
+    pairs_at(40.0);
 }
 
 #[test]
-fn ten_repeats_at_30_db_of_an_unchanged_rotor_locate_no_zone() {
-    repeats_at(30.0);
+fn ten_independent_pairs_at_30_db_of_an_unchanged_rotor_locate_no_zone() {
+    pairs_at(30.0);
 }
 
 #[test]
-fn ten_repeats_at_20_db_of_an_unchanged_rotor_locate_no_zone() {
-    repeats_at(20.0);
+fn ten_independent_pairs_at_20_db_of_an_unchanged_rotor_locate_no_zone() {
+    pairs_at(20.0);
 }
