@@ -17,6 +17,8 @@ mod common;
 use common::campaign::{abc as campaign, exciter_variant, locate};
 use std::path::{Path, PathBuf};
 
+const PAIRS: u64 = 10;
+
 /// The later campaigns' localisations against one baseline at `noise_db`.
 fn localisations(noise_db: f64, repeats: u64) -> serde_json::Value {
     let dir = tempfile::tempdir().unwrap();
@@ -37,6 +39,23 @@ fn localisations(noise_db: f64, repeats: u64) -> serde_json::Value {
     locate(&base, &refs, 5, &[])
 }
 
+/// Pair `n`: a baseline of the intact rotor (seed 9000 + 10 n) and a later test of the
+/// loosened one (9500 + 10 n), each drawn afresh, the later one's localisation and verdict.
+fn pair(dir: &Path, noise_db: f64, n: u64) -> (serde_json::Value, Vec<String>) {
+    let intact = common::repo("models/exciter.toml");
+    let loose = exciter_variant(dir, 1, 0.6, 0.6, 1.0);
+    let base = campaign(&dir.join(format!("b{n}")), &intact, noise_db, 9000 + 10 * n);
+    let later = campaign(&dir.join(format!("r{n}")), &loose, noise_db, 9500 + 10 * n);
+    let v = locate(&base, &[&later], 5, &[]);
+    let verdict = v["verdict"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|s| s.as_str().map(String::from))
+        .collect();
+    (v["campaigns"][0]["localisation"].clone(), verdict)
+}
+
 fn changed(l: &serde_json::Value) -> Vec<usize> {
     let zones = l["zones"].as_array().unwrap();
     (0..zones.len())
@@ -46,45 +65,52 @@ fn changed(l: &serde_json::Value) -> Vec<usize> {
 
 #[test]
 fn zone_1_at_60_percent_at_30_db_is_located_or_said_not_placeable_and_no_other_zone_is_called() {
-    let v = localisations(30.0, 5);
-    let (mut found, mut wrong) = (0, 0);
-    let verdict: Vec<&str> = v["verdict"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|s| s.as_str())
-        .collect();
-    for (n, c) in v["campaigns"].as_array().unwrap().iter().enumerate() {
-        let l = &c["localisation"];
-        let z = changed(l);
+    let dir = tempfile::tempdir().unwrap();
+    let (mut found, mut wrong, mut far, mut unexplained) = (0, 0, 0, 0);
+    for n in 0..PAIRS {
+        let (l, verdict) = pair(dir.path(), 30.0, n);
+        let z = changed(&l);
         found += usize::from(z.contains(&1));
         wrong += usize::from(z.iter().any(|&i| i != 1));
-        let name = c["name"].as_str().unwrap();
-        let mine: Vec<&&str> = verdict.iter().filter(|s| s.starts_with(name)).collect();
-        let cannot_tell = mine
-            .iter()
-            .any(|s| s.contains("cannot tell which contact zone changed"));
+        let cannot_tell = verdict.iter().any(|s| {
+            s.contains("cannot tell which contact zone changed")
+                || s.contains("the change is not explained")
+        });
+        unexplained += usize::from(l["adequacy"]["explained"] == false);
+        if !z.contains(&1) {
+            println!("pair {n}: {verdict:?}");
+        }
         assert!(
             z.contains(&1) || cannot_tell,
-            "repeat {n}: zone 1 neither located nor said not to be placeable\n{mine:?}"
+            "pair {n}: zone 1 neither located nor said not to be placeable\n{verdict:?}"
         );
         assert!(
-            !mine.iter().any(|s| s.contains("no contact zone changed")),
-            "{mine:?}"
+            !verdict
+                .iter()
+                .any(|s| s.contains("no contact zone changed")),
+            "{verdict:?}"
         );
         let one = &l["zones"][1];
-        println!(
-            "repeat {n}: zones changed {z:?}; zone 1 ratio {:.3} ± {:.3}; χ² {:.1} for {:.1} dof",
+        let (r, se) = (
             one["k_w_ratio"].as_f64().unwrap(),
             one["k_w_ratio_se"].as_f64().unwrap(),
+        );
+        if z.contains(&1) && (r - 0.6).abs() > 3.0 * se {
+            far += 1;
+        }
+        println!(
+            "pair {n}: zones changed {z:?}; zone 1 ratio {r:.3} ± {se:.3}; χ² {:.1} for {:.1} dof; moduli held {}; other minima {}",
             l["adequacy"]["chi2"].as_f64().unwrap(),
-            l["adequacy"]["dof"].as_f64().unwrap()
+            l["adequacy"]["dof"].as_f64().unwrap(),
+            l["moduli_held"],
+            l["other_minima"].as_array().map_or(0, Vec::len)
         );
     }
     println!(
-        "30 dB: zone 1 located in {found} of 5 (else \"cannot tell\"), another zone called in {wrong} of 5"
+        "30 dB: zone 1 located in {found} of {PAIRS} (else \"cannot tell\"), {unexplained} not explained, another zone called in {wrong}, a located zone 1 beyond 3 se of 0.60 in {far}"
     );
-    assert!(wrong <= 1, "a wrong zone in {wrong} of 5\n{}", v["verdict"]);
+    assert!(wrong <= 1, "a wrong zone in {wrong} of {PAIRS}");
+    assert_eq!(far, 0, "zone 1 located beyond 3 se of the truth");
 }
 
 #[test]

@@ -9,12 +9,14 @@
 //! not this bias (the χ² need not see it: the profile explains the data, only not where it
 //! says). The offset grid (a half zone at each end, N − 1 whole ones between, its inner
 //! boundaries at the N zones' midpoints) has its boundaries where the first has its middles,
-//! so a call that depends on where the boundaries fall comes out differently on it. The
-//! offset grid's value of zone i is the mean of its two halves' factors (the stiffness per
-//! metre averaged over the zone, to first order the equivalent uniform one), its standard
-//! error theirs combined as if independent; a called zone whose factor differs from it by
-//! more than Bonferroni's two-sided level over the called zones (at the localisation's
-//! family-wise rate) is not called: the data do not resolve the change at the zones' length.
+//! so a call that depends on where the boundaries fall comes out differently on it. Both
+//! grids are read over the same stretch: the span of the two offset zones that overlap
+//! called zone i (zone i and half of each neighbour), each grid's factors averaged over it
+//! by length (the stiffness per metre averaged, to first order the equivalent uniform one),
+//! their standard errors combined as if independent; a called zone whose stretch differs
+//! between the grids by more than Bonferroni's two-sided level over the called zones (at
+//! the localisation's family-wise rate) is not called: the data do not resolve the change
+//! at the zones' length.
 //! Where any called zone is contradicted, no zone stays called: the others are terms of the
 //! same grid-dependent division (a zone 1 loss at 30 dB read as zones 2 and 3 at 0.09 and
 //! 1.92, contradicted, and zone 5 "gained 25 ± 7 %" beside them). The uniform factor on the moduli is
@@ -30,7 +32,8 @@ use crate::model::{ContactSpec, ContactZoneSpec, ModelError, RotorSpec};
 pub struct GridDisagreement {
     /// 0-based zone of the localisation's grid; `None`: the uniform factor on the moduli.
     pub zone: Option<usize>,
-    /// Its factor (k_w, or with `separate` the spring that disagrees more).
+    /// Its grid's factor averaged over the zone and half of each neighbour (k_w, or with
+    /// `separate` the spring that disagrees more; for the uniform factor, that factor).
     pub ratio: f64,
     /// Its standard error.
     pub ratio_se: f64,
@@ -69,18 +72,50 @@ fn offset_model(model: &RotorSpec, sleeve: &str, zones: usize) -> Option<RotorSp
     Some(m)
 }
 
-/// (ratio, se) of the offset grid over main zone `i` for k_w (`theta` false) or k_θ.
-fn offset_value(offset: &[ZoneChange], i: usize, theta: bool) -> Option<(f64, f64)> {
+/// A spring's (ratio, se) of zone `z`: k_w (`theta` false) or k_θ.
+fn spring(z: &ZoneChange, theta: bool) -> (f64, f64) {
+    if theta {
+        (z.k_theta_ratio, z.k_theta_ratio_se)
+    } else {
+        (z.k_w_ratio, z.k_w_ratio_se)
+    }
+}
+
+/// The length-weighted mean of (ratio, se) pairs with weights `w`, the se combined as if
+/// independent.
+fn weighted(v: &[((f64, f64), f64)]) -> (f64, f64) {
+    let total: f64 = v.iter().map(|x| x.1).sum();
+    let mean = v.iter().map(|((r, _), w)| r * w).sum::<f64>() / total;
+    let var = v.iter().map(|((_, s), w)| (s * w).powi(2)).sum::<f64>();
+    (mean, var.sqrt() / total)
+}
+
+/// Main zone `i`'s stretch as both grids read it: the span of the offset zones `i` and
+/// `i + 1` (which together hold main zone `i` and half of each neighbour), the offset grid's
+/// two zones and the main grid's three (the neighbours' halves) each averaged over it by
+/// length: ((main's ratio, se), (offset's ratio, se)). Comparing main zone `i` alone with the
+/// two offset halves would compare 1 zone's length with 2: a loss exactly on zone `i` at 0.6
+/// reads 0.8 on the offset span (offset 0, zone 1 at 60 %, 30 dB: 0.64 ± 0.04 against
+/// 0.92 ± 0.06 "disagreed" where both grids fitted the truth).
+fn same_stretch(
+    main: &[ZoneChange],
+    offset: &[ZoneChange],
+    i: usize,
+    theta: bool,
+) -> Option<((f64, f64), (f64, f64))> {
     let (a, b) = (offset.get(i)?, offset.get(i + 1)?);
-    let v = |z: &ZoneChange| {
-        if theta {
-            (z.k_theta_ratio, z.k_theta_ratio_se)
-        } else {
-            (z.k_w_ratio, z.k_w_ratio_se)
-        }
-    };
-    let ((ra, sa), (rb, sb)) = (v(a), v(b));
-    Some(((ra + rb) / 2.0, (sa * sa + sb * sb).sqrt() / 2.0))
+    let n = main.len();
+    // Offset zone 0 and N are half zones.
+    let len = |k: usize| if k == 0 || k == n { 0.5 } else { 1.0 };
+    let o = weighted(&[(spring(a, theta), len(i)), (spring(b, theta), len(i + 1))]);
+    let mut m = vec![(spring(main.get(i)?, theta), 1.0)];
+    if i > 0 {
+        m.push((spring(&main[i - 1], theta), 0.5));
+    }
+    if i + 1 < n {
+        m.push((spring(&main[i + 1], theta), 0.5));
+    }
+    Some((weighted(&m), o))
 }
 
 /// The called zones of `l` (fitted to `inp`) that the offset grid does not confirm, and
@@ -132,12 +167,7 @@ fn disagreements(
         let worst = springs
             .iter()
             .filter_map(|&theta| {
-                let (r, se) = if theta {
-                    (z.k_theta_ratio, z.k_theta_ratio_se)
-                } else {
-                    (z.k_w_ratio, z.k_w_ratio_se)
-                };
-                let (o, ose) = offset_value(&offset.zones, z.zone, theta)?;
+                let ((r, se), (o, ose)) = same_stretch(&l.zones, &offset.zones, z.zone, theta)?;
                 let d = (r - o) / (se * se + ose * ose).sqrt().max(1e-300);
                 Some(GridDisagreement {
                     zone: Some(z.zone),

@@ -200,6 +200,12 @@ pub struct Localisation {
     /// Called zones a grid offset by half a zone does not confirm (`grid_shift.rs`): not
     /// called, the change not resolved at the zones' length.
     pub grid_disagreements: Vec<super::grid_shift::GridDisagreement>,
+    /// The zones are read from the fit with the moduli held at the baseline's: the nested
+    /// tests need the zones and not the uniform factor beside them (`reduced.rs`).
+    pub moduli_held: bool,
+    /// Other minima of that fit the data allow as well, with other calls (`reduced.rs`):
+    /// where any, no zone is called.
+    pub other_minima: Vec<super::reduced::OtherMinimum>,
 }
 
 /// The data residuals at `u` (whitened), their count fixed by the input.
@@ -377,7 +383,7 @@ fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
 
 /// Each parameter's standard error and, for the determined ones and the global one, the
 /// two-sided p-value of its change.
-fn standard_errors(
+pub(super) fn standard_errors(
     inp: &LocateInput,
     u: &[f64],
     cov: &DMatrix<f64>,
@@ -432,22 +438,24 @@ pub fn locate_with_progress(
     let n = inp.parameters();
     let zero = vec![0.0; n];
     let (bf, bw) = model_at(inp, &zero)?;
-    let mut path = l_curve(inp, &bf, &bw, &zero, progress)?;
-    let nested = super::nested::nested_tests(inp, (&bf, &bw), &path)?;
+    let path = l_curve(inp, &bf, &bw, &zero, progress)?;
+    let (nested, zone_fits) = super::nested::nested_tests(inp, (&bf, &bw), &path)?;
     let pick = corner(&path);
-    let (lambda, _, _, u, j) = path.swap_remove(pick);
+    let held = nested.moduli_held(inp.family_level);
+    let fit = super::reduced::chosen(inp, path, pick, &zone_fits, held);
+    let (lambda, u, j) = (fit.lambda, &fit.u, &fit.j);
     let r0 = residuals(inp, &bf, &bw, &zero)?;
     let j0 = jacobian(inp, &bf, &bw, &zero, &r0)?;
-    let f = j.transpose() * &j;
-    let ai = (&f + inp.penalty() * (lambda * lambda))
-        .try_inverse()
-        .unwrap_or_else(|| DMatrix::from_element(n, n, f64::INFINITY));
-    let cov = &ai * &f * &ai;
     let (fi, id_se) = identifiability(&(j0.transpose() * &j0));
-    let r = residuals(inp, &bf, &bw, &u)?;
+    let r = residuals(inp, &bf, &bw, u)?;
     let chi2: f64 = r.iter().map(|x| x * x).sum();
-    let penalty = (lambda * zone_norm(inp, &u)).powi(2);
-    let adequacy = Adequacy::new(chi2, r.len(), (&ai * &f).trace());
+    let penalty = (lambda * zone_norm(inp, u)).powi(2);
+    let adequacy = Adequacy::new(chi2, r.len(), fit.effective);
+    let other_minima = if held {
+        super::reduced::other_minima(inp, &zone_fits, &id_se, nested.zone_dof)
+    } else {
+        Vec::new()
+    };
     let rotor = inp.model.build()?;
     let cuts = {
         let s = rotor.sleeves().iter().find(|s| s.name == inp.sleeve);
@@ -457,26 +465,26 @@ pub fn locate_with_progress(
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
     let g = inp.global_index();
-    let (sd, mut p) = standard_errors(inp, &u, &cov, &f, &id_se);
+    let (sd, mut p) = standard_errors(inp, u, &fit.cov, &fit.f, &id_se);
     // The uniform factor is tested by its Wald test and by the likelihood ratio of the
-    // nested models both (`nested.rs`): the larger p-value.
-    p[g] = p[g].map(|w| w.max(nested.uniform_p));
+    // nested models both (`nested.rs`): the larger p-value; held, it is not in the family.
+    p[g] = p[g].filter(|_| !held).map(|w| w.max(nested.uniform_p));
     let g_sd = sd[g];
     let rejected = super::family::holm(&p, inp.family_level);
     let evidence = ZoneEvidence {
-        u: &u,
+        u,
         rejected: &rejected,
         sd: &sd,
         id_se: &id_se,
         confused: &confused,
         cuts: &cuts,
         explained: adequacy.explained,
-        zones_needed: nested.zones_needed(inp.family_level),
+        zones_needed: nested.zones_needed(inp.family_level) && other_minima.is_empty(),
     };
     let zones = zone_changes(inp, &evidence);
     let global = nested.global(
         (u[g].exp(), u[g].exp() * g_sd),
-        rejected[g],
+        rejected[g] && !held,
         adequacy.explained,
         inp.family_level,
     );
@@ -501,5 +509,7 @@ pub fn locate_with_progress(
         frequencies_changed: false,
         quality_doubts: Vec::new(),
         grid_disagreements: Vec::new(),
+        moduli_held: held,
+        other_minima,
     })
 }

@@ -18,6 +18,7 @@ mod nested;
 mod parameters;
 mod proposal;
 mod quality;
+mod reduced;
 mod shifts;
 mod trend;
 mod zone_verdict;
@@ -37,6 +38,7 @@ use parameters::{mark_parameters, parameter_changes, parameter_sentences, parame
 pub use parameters::{ParameterStatus, PARAMETER_SE_LIMIT};
 pub use proposal::{propose, PointProposal};
 pub use quality::{COHERENCE_LIMIT, MPC_LIMIT};
+pub use reduced::OtherMinimum;
 pub use shifts::{estimates, estimates_of, shift, FrequencyEstimate};
 pub use trend::{angle_trends, AngleTrend};
 

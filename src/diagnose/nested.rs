@@ -27,7 +27,7 @@
 //! where the zones add nothing significant to a uniform change, and says it cannot tell
 //! which where each alone explains the data as well as both.
 
-use super::l_curve::{solve_free, LPoint};
+use super::l_curve::{solve_free, Fit, LPoint};
 use super::locate::{GlobalChange, LocateInput};
 use crate::model::ModelError;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -63,6 +63,14 @@ impl NestedTests {
     /// family-wise `level` (the other half is the uniform factor's where they do not).
     pub fn zones_needed(&self, level: f64) -> bool {
         self.zones_p < level / 2.0
+    }
+
+    /// The zones are needed and the uniform factor beside them is not (its likelihood ratio
+    /// does not reject "moduli unchanged" at half the family-wise `level`): the model the
+    /// tests pick is the zones' alone, and the localisation is read from its fit with the
+    /// moduli held (`reduced.rs`).
+    pub fn moduli_held(&self, level: f64) -> bool {
+        self.zones_needed(level) && self.uniform_p >= level / 2.0
     }
 
     /// The uniform change as the model the tests pick reads it. Where the zones are needed,
@@ -108,7 +116,8 @@ fn chi2(r: &[f64]) -> f64 {
 
 /// The tests for `inp`, given the L-curve's fits (`path`, from the largest λ: its last,
 /// at the smallest, is the fit with both free) and the baseline model's frequencies and
-/// shapes (`bf`, `bw`).
+/// shapes (`bf`, `bw`); beside them the zones-only fits from each start (from the fit with
+/// both free, from no change, from the L-curve's corner; the moduli held), the best first.
 ///
 /// # Errors
 /// [`ModelError`] when a nested model cannot be solved.
@@ -116,7 +125,7 @@ pub(super) fn nested_tests(
     inp: &LocateInput,
     (bf, bw): (&[f64], &[Vec<f64>]),
     path: &[LPoint],
-) -> Result<NestedTests, ModelError> {
+) -> Result<(NestedTests, Vec<Fit>), ModelError> {
     let (lambda, _, _, u, j) = path
         .last()
         .ok_or_else(|| ModelError::Numerical("the L-curve has no fit".into()))?;
@@ -125,14 +134,19 @@ pub(super) fn nested_tests(
     let g = inp.global_index();
     let both = chi2(&super::locate::residuals(inp, bf, bw, u)?);
     let zones_free: Vec<bool> = (0..n).map(|k| k != g).collect();
-    let mut from_fit = u.to_vec();
-    from_fit[g] = 0.0;
+    let held = |u: &[f64]| {
+        let mut v = u.to_vec();
+        v[g] = 0.0;
+        v
+    };
     let zero = vec![0.0; n];
-    let mut zones_only = f64::INFINITY;
-    for start in [&from_fit, &zero] {
-        let (_, r, _) = solve_free(inp, bf, bw, start, lambda, &zones_free)?;
-        zones_only = zones_only.min(chi2(&r));
+    let corner = held(&path[super::l_curve::corner(path)].3);
+    let mut fits = Vec::new();
+    for start in [held(u), zero.clone(), corner] {
+        fits.push(solve_free(inp, bf, bw, &start, lambda, &zones_free)?);
     }
+    fits.sort_by(|a, b| chi2(&a.1).total_cmp(&chi2(&b.1)));
+    let zones_only = chi2(&fits[0].1);
     let uniform_free: Vec<bool> = (0..n).map(|k| k == g).collect();
     let (ug, r, jg) = solve_free(inp, bf, bw, &zero, lambda, &uniform_free)?;
     let uniform_only = chi2(&r);
@@ -146,18 +160,21 @@ pub(super) fn nested_tests(
     let zone_dof = (&f + inp.penalty() * (lambda * lambda))
         .try_inverse()
         .map_or(f64::NAN, |a| (a * &f).trace() - 1.0);
-    Ok(NestedTests {
-        chi2_both: both,
-        chi2_zones_only: zones_only,
-        chi2_uniform_only: uniform_only,
-        zone_dof,
-        uniform_p: tail(zones_only - both, 1.0),
-        zones_p: tail(uniform_only - both, zone_dof),
-        chi2_none: none,
-        none_p: tail(none - uniform_only, 1.0),
-        uniform_only_ratio: ratio,
-        uniform_only_ratio_se: ratio / info.sqrt().max(1e-300),
-    })
+    Ok((
+        NestedTests {
+            chi2_both: both,
+            chi2_zones_only: zones_only,
+            chi2_uniform_only: uniform_only,
+            zone_dof,
+            uniform_p: tail(zones_only - both, 1.0),
+            zones_p: tail(uniform_only - both, zone_dof),
+            chi2_none: none,
+            none_p: tail(none - uniform_only, 1.0),
+            uniform_only_ratio: ratio,
+            uniform_only_ratio_se: ratio / info.sqrt().max(1e-300),
+        },
+        fits,
+    ))
 }
 
 #[cfg(test)]

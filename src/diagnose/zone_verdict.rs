@@ -53,6 +53,9 @@ fn none_changed(name: &str, l: &Localisation) -> String {
             zone_length(l)
         );
     }
+    if let Some(m) = l.other_minima.first() {
+        return other_minimum(name, l, m);
+    }
     let t = &l.nested;
     if zones_needed(l) {
         return format!(
@@ -86,6 +89,43 @@ fn none_changed(name: &str, l: &Localisation) -> String {
             family(l)
         )
     }
+}
+
+/// "cannot tell" where the zones-only fit has two minima the data allow (`reduced.rs`).
+fn other_minimum(name: &str, l: &Localisation, m: &super::reduced::OtherMinimum) -> String {
+    let list = |z: &[usize]| {
+        if z.is_empty() {
+            "none".to_string()
+        } else {
+            z.iter().map(|&i| ordinal(i)).collect::<Vec<_>>().join(", ")
+        }
+    };
+    let at = |r: &[f64]| {
+        r.iter()
+            .map(|x| format!("{x:.2}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    format!(
+        "{name}: cannot tell which contact zone changed: the zones' fit (the moduli held) has two minima the data allow alike, χ² = {:.1} and {:.1} (within the joint {:.0} % region's Δχ² ≤ {:.1}), calling zone(s) {} at the one and {} at the other (factors {} against {}): a standard error at either describes its own basin only.",
+        m.best_chi2,
+        m.chi2,
+        100.0 * (1.0 - l.family_level),
+        m.region,
+        list(&m.best_called),
+        list(&m.called),
+        at(&l.zones.iter().map(|z| z.k_w_ratio).collect::<Vec<_>>()),
+        at(&m.ratios[..l.zones.len()])
+    )
+}
+
+/// The sentence that the zones were read with the moduli held (`reduced.rs`).
+fn held_sentence(name: &str, l: &Localisation) -> String {
+    let t = &l.nested;
+    format!(
+        "{name}: the moduli are held at the baseline's: the zones alone fit to χ² = {:.1} against {:.1} with a uniform factor beside them (p = {:.2} for 1 degree of freedom), so the zones are read without it.",
+        t.chi2_zones_only, t.chi2_both, t.uniform_p
+    )
 }
 
 /// The zones together explain the data better than a uniform change alone (`nested.rs`).
@@ -165,7 +205,7 @@ fn grid_sentence(name: &str, l: &Localisation) -> Option<String> {
             .map(|g| {
                 format!(
                     "{} reads {:.4} ± {:.4} here and {:.4} ± {:.4} on the offset zones (z = {:+.1})",
-                    g.zone.map_or("the uniform factor on the moduli".into(), |z| format!("zone {}", ordinal(z))),
+                    g.zone.map_or("the uniform factor on the moduli".into(), |z| format!("zone {} with half of each neighbour", ordinal(z))),
                     g.ratio,
                     g.ratio_se,
                     g.offset_ratio,
@@ -229,6 +269,9 @@ pub(super) fn zone_sentences(name: &str, l: &Localisation) -> Vec<String> {
     } else {
         if l.global.changed {
             v.push(uniform_sentence(name, l));
+        }
+        if l.moduli_held && l.zones.iter().any(|z| z.changed) {
+            v.push(held_sentence(name, l));
         }
         v.extend(
             l.zones

@@ -103,8 +103,9 @@ pub fn render(d: &Diagnosis, format: Format) -> String {
         if let Some(l) = &c.localisation {
             out.push('\n');
             out.push_str(&h(&format!(
-                "{}: contact zones against the baseline (Tikhonov, λ = {:.3} from the L-curve, {:.0} % of the misfit; {} data rows, χ² = {:.1} for {:.1} degrees of freedom; moduli × {:.4} ± {:.4})",
-                c.name, l.lambda, 100.0 * l.lambda_share, l.data_rows, l.adequacy.chi2, l.adequacy.dof, l.global.modulus_ratio, l.global.modulus_ratio_se
+                "{}: contact zones against the baseline ({}, {:.0} % of the misfit; {} data rows, χ² = {:.1} for {:.1} degrees of freedom; moduli × {:.4} ± {:.4}{})",
+                c.name, fit_text(l), 100.0 * l.lambda_share, l.data_rows, l.adequacy.chi2, l.adequacy.dof, l.global.modulus_ratio, l.global.modulus_ratio_se,
+                if l.moduli_held { ", held" } else { "" }
             )));
             out.push_str(&zones_table(l).render(format));
         }
@@ -443,8 +444,8 @@ pub fn html(
                 text: "Contact zones".into(),
             });
             b.push(Block::para(format!(
-                "Tikhonov, λ = {:.3} from the L-curve; {} data rows. \"determined by the data\": unregularised standard error of ln k at most 0.3; zones whose estimates correlate beyond 0.9 are not told apart. Zones are numbered as in the verdict and the rotor-file paths (sleeves.NAME.contact.I), from 0 at the sleeve's left end.",
-                l.lambda, l.data_rows
+                "{}; {} data rows. \"determined by the data\": unregularised standard error of ln k at most 0.3; zones whose estimates correlate beyond 0.9 are not told apart. Zones are numbered as in the verdict and the rotor-file paths (sleeves.NAME.contact.I), from 0 at the sleeve's left end.",
+                fit_text(l), l.data_rows
             )));
             b.push(Block::table(&zones_table(l)));
         }
@@ -483,4 +484,17 @@ pub fn html(
         sections,
     };
     Ok(super::page::render(&page, provenance)? + "\n")
+}
+
+/// Which fit the zones are read from: the L-curve's, or with the moduli held the
+/// practically unregularised zones-only fit (`diagnose/reduced.rs`).
+fn fit_text(l: &crate::diagnose::Localisation) -> String {
+    if l.moduli_held {
+        format!(
+            "the zones alone, moduli held, λ = {:.3} (practically unregularised)",
+            l.lambda
+        )
+    } else {
+        format!("Tikhonov, λ = {:.3} from the L-curve", l.lambda)
+    }
 }
