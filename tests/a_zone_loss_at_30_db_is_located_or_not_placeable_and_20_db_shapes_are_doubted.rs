@@ -4,12 +4,17 @@
 //! same noise level (seeds through `common::seed`).
 //!
 //! Rules.
-//! - 30 dB, five repeats: in every repeat zone 1 is located or the verdict says it cannot
-//!   tell which zone changed (the frequencies moved by 1–3 %, but at A, B, C zone 1's factor
-//!   is known to ± 30–50 % only once the regularisation's bias is counted: the honest answer
-//!   is then "cannot tell"), and never "no contact zone changed"; another zone is called
-//!   changed in at most 1 of 5: the calls are Holm's at 5 % family-wise, so a repeat raises
-//!   a false zone with probability at most 0.05, and 2 or more of 5 with P ≤ 0.023.
+//! - 30 dB, ten independent pairs (baseline seed 9000 + 10 n, later 9500 + 10 n): in every
+//!   pair zone 1 is located, or the verdict says it cannot tell which zone changed or that
+//!   the change is not explained (no zone called), never "no contact zone changed". Located
+//!   in at least 7 of 10: with the moduli held where the nested tests do not need them
+//!   (`diagnose/reduced.rs`) zone 1 reads 0.60 ± 0.04, some 13 standard errors from no
+//!   change, so a miss is the χ² test's (at 1 %, on shape errors 0.7–1.0 of their scatter)
+//!   or the offset grid's (a test at 5 %): at 10 % per pair, 4 or more misses in 10 come up
+//!   with P ≈ 0.013 (measured: 8–9 of 10 at offsets 0, 7, 1000, 31 337). A located zone 1
+//!   lies within 3 of its standard errors of 0.60 (P ≈ 0.003 per pair for an honest one).
+//!   Another zone is called in at most 1 of 10 (Holm's at 5 % family-wise: 2 or more of 10
+//!   with P ≤ 0.09).
 //! - 20 dB, two repeats: the shapes' coherence (0.6–0.85 at their strongest FRFs) is below
 //!   the gate's 0.9 in every repeat, so the verdict is "cannot tell" with the coherence named,
 //!   and no zone is called changed.
@@ -110,6 +115,7 @@ fn zone_1_at_60_percent_at_30_db_is_located_or_said_not_placeable_and_no_other_z
         "30 dB: zone 1 located in {found} of {PAIRS} (else \"cannot tell\"), {unexplained} not explained, another zone called in {wrong}, a located zone 1 beyond 3 se of 0.60 in {far}"
     );
     assert!(wrong <= 1, "a wrong zone in {wrong} of {PAIRS}");
+    assert!(found >= 7, "zone 1 located in {found} of {PAIRS}");
     assert_eq!(far, 0, "zone 1 located beyond 3 se of the truth");
 }
 

@@ -451,16 +451,11 @@ pub fn locate_with_progress(
     let chi2: f64 = r.iter().map(|x| x * x).sum();
     let penalty = (lambda * zone_norm(inp, u)).powi(2);
     let adequacy = Adequacy::new(chi2, r.len(), fit.effective);
-    let other_minima = if held {
-        super::reduced::other_minima(inp, &zone_fits, &id_se, nested.zone_dof)
-    } else {
-        Vec::new()
-    };
+    let other_minima = super::reduced::other_minima(inp, held, &zone_fits, &id_se, nested.zone_dof);
     let rotor = inp.model.build()?;
-    let cuts = {
-        let s = rotor.sleeves().iter().find(|s| s.name == inp.sleeve);
-        s.map(|s| s.contact_cuts()).unwrap_or_default()
-    };
+    let cuts = (rotor.sleeves().iter())
+        .find(|s| s.name == inp.sleeve)
+        .map_or_else(Vec::new, |s| s.contact_cuts());
     let confused = fi
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));

@@ -125,15 +125,16 @@ fn calls(inp: &LocateInput, u: &[f64], j: &DMatrix<f64>, id_se: &[f64]) -> Vec<u
 }
 
 /// The zones-only fits (best first) within the best's joint confidence region whose calls
-/// differ from the best's (the module's doc); `zone_dof` the zones' effective number of
-/// parameters.
+/// differ from the best's (the module's doc), where the localisation reads that fit
+/// (`held`); `zone_dof` the zones' effective number of parameters.
 pub(super) fn other_minima(
     inp: &LocateInput,
+    held: bool,
     zone_fits: &[Fit],
     id_se: &[f64],
     zone_dof: f64,
 ) -> Vec<OtherMinimum> {
-    let Some((bu, br, bj)) = zone_fits.first() else {
+    let Some((bu, br, bj)) = zone_fits.first().filter(|_| held) else {
         return Vec::new();
     };
     let best = chi2(br);
