@@ -174,7 +174,7 @@ fn uniform_sentence(name: &str, l: &Localisation) -> String {
     );
     if zones_needed(l) {
         format!(
-            "{name}: every modulus changed uniformly to {ratio:.2} ± {se:.2} % of the baseline's beside the zones' change (the moduli held, the zones alone fit to χ² = {:.1} against {:.1}, p {} for 1 degree of freedom).",
+            "{name}: every modulus changed uniformly to {ratio:.2} ± {se:.2} % of the baseline's beside the zones' change (with the moduli held at the baseline's the zones alone fit to χ² = {:.1} against {:.1}, p {} for 1 degree of freedom).",
             t.chi2_zones_only,
             t.chi2_both,
             p_text(t.uniform_p)
