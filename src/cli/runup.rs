@@ -61,8 +61,8 @@ pub struct RunupArgs {
     orders: Vec<f64>,
     /// What the response channels measure, where their unit does not say (a unit like m,
     /// µm, mil; m/s, in/s; m/s^2, g says it, and its factor to SI): the model's response is
-    /// differentiated to match (--against). Overrides the units' quantity (their factor to SI
-    /// is kept; a unit that says nothing is taken as SI).
+    /// differentiated to match (--against). Refused where a channel's unit says another
+    /// quantity; a unit that says nothing is taken as SI.
     #[arg(long, value_enum, value_name = "QUANTITY")]
     quantity: Option<QuantityArg>,
     /// Revolutions per DFT block: order resolution 1/B, one point per B revolutions.
@@ -219,6 +219,7 @@ fn options(a: &RunupArgs, rec: &Recording, kind: TachKind) -> Result<RunupOption
         }
     };
     super::runup_checks::refuse_unknown_at(&a.at, rec, &responses)?;
+    super::runup_checks::refuse_quantity_against_unit(a.quantity.map(Quantity::from), rec)?;
     if let Some(op) = a.operating_rpm {
         if !(op.is_finite() && op > 0.0) {
             return Err(UsageError(format!(
@@ -291,14 +292,17 @@ fn quantity_of(a: &RunupArgs, unit: &str) -> Option<(Quantity, f64)> {
     let from_unit = Quantity::from_unit(unit);
     match a.quantity {
         None => from_unit,
-        Some(q) => Some((
-            match q {
-                QuantityArg::Displacement => Quantity::Displacement,
-                QuantityArg::Velocity => Quantity::Velocity,
-                QuantityArg::Acceleration => Quantity::Acceleration,
-            },
-            from_unit.map_or(1.0, |u| u.1),
-        )),
+        Some(q) => Some((q.into(), from_unit.map_or(1.0, |u| u.1))),
+    }
+}
+
+impl From<QuantityArg> for Quantity {
+    fn from(q: QuantityArg) -> Quantity {
+        match q {
+            QuantityArg::Displacement => Quantity::Displacement,
+            QuantityArg::Velocity => Quantity::Velocity,
+            QuantityArg::Acceleration => Quantity::Acceleration,
+        }
     }
 }
 
@@ -376,6 +380,10 @@ fn against(
         unbalance_m: a.unbalance,
         bode,
         notes,
+        phase_ambiguity_deg: rotormodal::report::runup::phase_ambiguity_deg(
+            a.pulses_per_rev,
+            res.profile.referenced,
+        ),
     })
 }
 
@@ -425,6 +433,12 @@ struct Done {
 
 /// Every file of `a` analysed, the figures written into `plot` (when given).
 fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<PathBuf>)> {
+    super::runup_checks::refuse_model_flags_without_model(
+        &a.set,
+        &a.at,
+        a.rotor.is_some(),
+        a.unbalance.is_some(),
+    )?;
     let rotor = load_rotor(a)?;
     if let Some(d) = plot {
         std::fs::create_dir_all(d).map_err(|e| {

@@ -204,3 +204,60 @@ pub(super) fn warn_left_out(source: &str, res: &rotormodal::order::RunupAnalysis
         "warning: {source}: the tachometer gives a speed only from {t0:.2} s to {t1:.2} s of the {duration_s:.2} s record: {before:.2} s before and {after:.2} s after are not analysed (no pulses, or an rpm of 0, there), and a critical there is not seen"
     );
 }
+
+/// Flags that act on the model only, given without one: `--set` edits the rotor file's
+/// numbers (nothing without `--rotor`), `--at` places a channel for the model's unbalance
+/// response (nothing without `--against --unbalance`). Refused rather than silently unused.
+pub(super) fn refuse_model_flags_without_model(
+    set: &[String],
+    at: &[String],
+    rotor: bool,
+    unbalance: bool,
+) -> Result<()> {
+    if let (Some(s), false) = (set.first(), rotor) {
+        return Err(UsageError(format!(
+            "--set {s}: edits a number of the rotor file, and no rotor is given: add --rotor ROTOR (with --against to compare it), or drop --set"
+        ))
+        .into());
+    }
+    if let (Some(s), false) = (at.first(), unbalance) {
+        return Err(UsageError(format!(
+            "--at {s}: says where a channel measures for the model's unbalance response, which is computed only with --rotor ROTOR --against --unbalance M (where the unbalance sits); add them, or drop --at"
+        ))
+        .into());
+    }
+    Ok(())
+}
+
+/// A `--quantity` against what a channel's unit says (a displacement unit read as an
+/// acceleration fits the model differentiated twice to it: a wrong unbalance by orders of
+/// magnitude): refused, naming the channel and its unit.
+pub(super) fn refuse_quantity_against_unit(
+    quantity: Option<rotormodal::order::Quantity>,
+    rec: &Recording,
+) -> Result<()> {
+    let Some(q) = quantity else {
+        return Ok(());
+    };
+    let name = |q: rotormodal::order::Quantity| format!("{q:?}").to_lowercase();
+    for c in rec
+        .channels
+        .iter()
+        .filter(|c| c.role == rotormodal::signal::Role::Response)
+    {
+        if let Some((u, _)) = rotormodal::order::Quantity::from_unit(&c.unit) {
+            if u != q {
+                return Err(UsageError(format!(
+                    "--quantity {}: channel `{}` of {} is in `{}`, a unit of {}; --quantity is for channels whose unit does not say (a volt, none): drop it, or correct the unit in the file",
+                    name(q),
+                    c.name,
+                    rec.source,
+                    c.unit,
+                    name(u)
+                ))
+                .into());
+            }
+        }
+    }
+    Ok(())
+}

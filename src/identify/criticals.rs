@@ -4,16 +4,16 @@
 //! plot, and bearing stiffness (and damping) fitted to measured criticals (and amplification
 //! factors) by Levenberg–Marquardt in log space.
 //!
-//! The model's amplification factor is 1/(2ζ) of its damped root at the critical, the
-//! half-power AF of a single mode (API 684's AF = N_c/(N₂ − N₁) → 1/(2ζ) for small ζ), so a
-//! damping parameter is identifiable only where the measured AF comes from a well-separated
-//! mode.
+//! The model's amplification factor is the half-power AF of its own unbalance response at
+//! the probe, as the run-up measures it (`criticals_af`); 1/(2ζ) of its damped root only
+//! where the run-up's JSON does not say where the unbalance and the probe sat, with a note.
 
+use super::criticals_af::{grid_af, half_power_af, model_af};
 use super::parameters::Parameter;
 use super::probe_scatter::with_probe_scatter;
 use crate::model::campbell::{critical_speeds, CriticalSpeed, RAD_S_PER_RPM};
 use crate::model::unbalance::response_peak;
-use crate::model::{ExactSolver, ModelError, Rotor, RotorSpec, SearchLimit, Whirl};
+use crate::model::{ModelError, Rotor, RotorSpec, Whirl};
 use crate::setting::Setting;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -44,6 +44,11 @@ pub struct MeasuredCriticalSpeed {
     /// acceleration; from the run-up's `quantity`, or its channel's unit), `None` when not
     /// known: the model's response peak is then not used.
     pub derivatives: Option<u32>,
+    /// The speeds of the run-up's points around the critical (its half-power band and half
+    /// of it each side), rpm, increasing: the model's AF is taken on them by the run-up's
+    /// own steps (`criticals_af::grid_af`). Empty where the JSON holds no points.
+    #[serde(skip)]
+    pub grid_rpm: Vec<f64>,
 }
 
 /// Reads the critical speeds of `rotormodal runup --format json` (every run-up's
@@ -116,6 +121,7 @@ pub fn read_measured_criticals(path: &Path) -> Result<Vec<MeasuredCriticalSpeed>
             unbalance_m: run
                 .pointer("/against/unbalance_m")
                 .and_then(serde_json::Value::as_f64),
+            grid_rpm: probe_grid(run, c),
         });
     }
     if out.is_empty() {
@@ -139,6 +145,36 @@ fn probe_position(run: &serde_json::Value, c: &serde_json::Value) -> Option<f64>
         .or_else(|| name.rsplit_once('@')?.1.trim().parse().ok())
 }
 
+/// The speeds of the points of critical `c`'s channel within its half-power band widened by
+/// half its width each side, increasing (empty without points or half-power speeds).
+fn probe_grid(run: &serde_json::Value, c: &serde_json::Value) -> Vec<f64> {
+    let hp = |k: usize| c.pointer(&format!("/half_power_rpm/{k}"))?.as_f64();
+    let (Some(name), Some(n1), Some(n2)) = (
+        c.get("channel").and_then(|n| n.as_str()),
+        hp(0),
+        hp(1),
+    ) else {
+        return Vec::new();
+    };
+    let w = n2 - n1;
+    let points = run
+        .get("channels")
+        .and_then(|l| l.as_array())
+        .and_then(|l| {
+            l.iter()
+                .find(|ch| ch.get("name").and_then(|n| n.as_str()) == Some(name))
+        })
+        .and_then(|ch| ch.get("points")?.as_array());
+    let mut grid: Vec<f64> = points
+        .into_iter()
+        .flatten()
+        .filter_map(|p| p.get("speed_rpm")?.as_f64())
+        .filter(|s| (n1 - 0.5 * w..=n2 + 0.5 * w).contains(s))
+        .collect();
+    grid.sort_by(f64::total_cmp);
+    grid
+}
+
 /// What the channel of critical `c` measured, as time derivatives of displacement: the
 /// critical's `quantity`, else the unit of its channel in the run-up's `channels`.
 fn probe_derivatives(run: &serde_json::Value, c: &serde_json::Value) -> Option<u32> {
@@ -157,6 +193,18 @@ fn probe_derivatives(run: &serde_json::Value, c: &serde_json::Value) -> Option<u
     Quantity::from_unit(unit).map(|(q, _)| q.derivatives())
 }
 
+/// Where the unbalance and the probe of measured `m` sat and what the probe measured, where
+/// all three are known and `m` is a forward 1× critical: the model's response at the probe
+/// is then what the run-up measured.
+fn probe_of(m: &MeasuredCriticalSpeed) -> Option<((f64, f64), u32)> {
+    let (Some(u), Some(x), Whirl::Forward, Some(n)) =
+        (m.unbalance_m, m.position_m, m.whirl, m.derivatives)
+    else {
+        return None;
+    };
+    ((m.order - 1.0).abs() <= 1e-12).then_some(((u, x), n))
+}
+
 /// The model's critical speed to set beside measured `m`, rpm, from the crossing `c` of its
 /// order and whirl: with the unbalance's and the probe's positions known, the peak of the
 /// model's unbalance response at the probe near the crossing (what the probe measures), else
@@ -166,20 +214,13 @@ pub fn model_peak_rpm(
     m: &MeasuredCriticalSpeed,
     c: &CriticalSpeed,
 ) -> Result<(f64, bool), ModelError> {
-    let (Some(u), Some(x), Whirl::Forward, Some(n)) =
-        (m.unbalance_m, m.position_m, m.whirl, m.derivatives)
-    else {
+    let Some((at, n)) = probe_of(m) else {
         return Ok((c.speed_rpm, false));
     };
-    if (m.order - 1.0).abs() > 1e-12 {
-        return Ok((c.speed_rpm, false));
-    }
-    Ok(
-        match response_peak(rotor, (u, x), n, c.speed_rad_s, 0.03)? {
-            Some(w) => (w / RAD_S_PER_RPM, true),
-            None => (c.speed_rpm, false),
-        },
-    )
+    Ok(match response_peak(rotor, at, n, c.speed_rad_s, 0.03)? {
+        Some(w) => (w / RAD_S_PER_RPM, true),
+        None => (c.speed_rpm, false),
+    })
 }
 
 /// The model's critical speeds of `orders` from rest to 1.15 × `top_rpm` (a 25-speed grid, the
@@ -215,31 +256,6 @@ pub fn nearest_critical(
         })
 }
 
-/// The model's amplification factor at a critical: 1/(2ζ) of the damped root there (`None`
-/// for undamped supports).
-///
-/// # Errors
-/// [`ModelError::Numerical`] when the damped root cannot be found.
-pub fn model_af(rotor: &Rotor, c: &CriticalSpeed) -> Result<Option<f64>, ModelError> {
-    if !rotor.is_damped() {
-        return Ok(None);
-    }
-    let s = ExactSolver::spinning(rotor, c.speed_rad_s, c.whirl)?;
-    let nf = s.natural_frequencies(SearchLimit::Band {
-        fmin_hz: 0.0,
-        fmax_hz: 1.5 * c.frequency_hz,
-    })?;
-    let Some(u) = nf.frequencies_hz.iter().copied().min_by(|a, b| {
-        (a - c.frequency_hz)
-            .abs()
-            .total_cmp(&(b - c.frequency_hz).abs())
-    }) else {
-        return Ok(None);
-    };
-    let z = s.damped_root(u)?.damping_ratio;
-    Ok((z > 0.0).then(|| 1.0 / (2.0 * z)))
-}
-
 /// A fitted parameter.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CriticalParameter {
@@ -272,8 +288,12 @@ pub struct CriticalPair {
     pub response_peak: bool,
     /// (model − measured)/measured, %.
     pub error_pct: f64,
-    /// The model's amplification factor there (damped supports).
+    /// The model's amplification factor there (damped supports): the half-power AF of its
+    /// unbalance response at the probe where `af_half_power`, else 1/(2ζ) of its root.
     pub model_af: Option<f64>,
+    /// Whether `model_af` is the half-power AF of the model's response at the probe (what
+    /// the run-up measured), not 1/(2ζ).
+    pub af_half_power: bool,
 }
 
 /// The identification from measured critical speeds.
@@ -344,10 +364,20 @@ impl CriticalProblem<'_> {
             })?;
             let (model_rpm, response_peak) = model_peak_rpm(&rotor, m, c)?;
             r.push((model_rpm - m.speed_rpm) / m.speed_se_rpm);
-            let af = if self.uses_af {
-                model_af(&rotor, c)?
-            } else {
-                None
+            // Like with like: the half-power AF of the model's response at the probe, around
+            // its response peak; 1/(2ζ) only where the run-up did not say where they sat.
+            let (af, af_half_power) = match (self.uses_af, probe_of(m)) {
+                (false, _) => (None, false),
+                (true, Some((at, n))) if response_peak => {
+                    let scale = model_rpm / m.speed_rpm;
+                    let af = match grid_af(&rotor, at, n, &m.grid_rpm, scale)? {
+                        Some(a) => Some(a),
+                        None => half_power_af(&rotor, at, n, model_rpm * RAD_S_PER_RPM)?
+                            .map(|h| h.amplification_factor),
+                    };
+                    (af, true)
+                }
+                (true, _) => (model_af(&rotor, c)?, false),
             };
             if let (Some(a), Some(ma), Some(se)) =
                 (af, m.amplification_factor, m.amplification_factor_se)
@@ -359,6 +389,7 @@ impl CriticalProblem<'_> {
                 model_rpm,
                 error_pct: 100.0 * (model_rpm / m.speed_rpm - 1.0),
                 model_af: af,
+                af_half_power,
                 response_peak,
             });
         }
@@ -522,7 +553,18 @@ pub fn identify_from_criticals(
             }
         })
         .collect::<Vec<CriticalParameter>>();
-    let notes = fit_notes(notes, &parameters, params, nonlinear.as_deref());
+    let mut notes = fit_notes(notes, &parameters, params, nonlinear.as_deref());
+    let by_root = pairs
+        .iter()
+        .filter(|p| p.model_af.is_some() && !p.af_half_power)
+        .count();
+    if by_root > 0 {
+        // 1/(2ζ) is not what a probe beside other modes measures (3.5 % of stiffness on the
+        // two-disk rotor when it was used for all): say so rather than fit it silently.
+        notes.push(format!(
+            "{by_root} measured amplification factor(s) set against the model's 1/(2ζ), not the half-power AF of its response at the probe (the run-up JSON does not say where the unbalance and the probe sat, or what the probe measured: run `runup --rotor R --against --unbalance M` with channels named NAME@M and a unit); a damping fitted to them may be off"
+        ));
+    }
     Ok(CriticalFit {
         parameters,
         pairs,

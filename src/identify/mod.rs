@@ -6,6 +6,7 @@
 mod bode;
 mod critical_linearity;
 mod criticals;
+mod criticals_af;
 mod evaluate;
 mod fit;
 mod lm;
@@ -22,10 +23,11 @@ mod weight;
 
 pub use bode::{compare_bode, BodeComparison};
 pub use criticals::{
-    identify_from_criticals, is_runup_json, model_af, model_criticals, model_peak_rpm,
+    identify_from_criticals, is_runup_json, model_criticals, model_peak_rpm,
     nearest_critical, read_measured_criticals, CriticalFit, CriticalPair, CriticalParameter,
     MeasuredCriticalSpeed,
 };
+pub use criticals_af::{half_power_af, model_af, HalfPower};
 pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};

@@ -201,7 +201,7 @@ fn phase_turn_critical(
 }
 
 /// Centred moving average of the phasors over `w` points.
-fn smoothed(p: &[(f64, Complex64)], w: usize) -> Vec<Complex64> {
+pub(super) fn smoothed(p: &[(f64, Complex64)], w: usize) -> Vec<Complex64> {
     let h = w / 2;
     (0..p.len())
         .map(|i| {
@@ -337,7 +337,13 @@ pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptio
 /// The speed on side `dir` (−1 below, +1 above) of peak `i` where the smoothed amplitude falls
 /// below `level` (the half-power level), with the slope there (amplitude per rpm): linear
 /// interpolation; `None` when the data end or the amplitude rises above the peak first.
-fn half_power(speed: &[f64], amp: &[f64], i: usize, dir: isize, level: f64) -> Option<(f64, f64)> {
+pub(super) fn half_power(
+    speed: &[f64],
+    amp: &[f64],
+    i: usize,
+    dir: isize,
+    level: f64,
+) -> Option<(f64, f64)> {
     let mut j = i as isize;
     loop {
         let k = j + dir;
@@ -356,10 +362,10 @@ fn half_power(speed: &[f64], amp: &[f64], i: usize, dir: isize, level: f64) -> O
 
 /// The top of a peak: its speed and amplitude with their standard errors.
 #[derive(Debug, Clone, Copy)]
-struct Top {
-    speed_rpm: f64,
+pub(super) struct Top {
+    pub(super) speed_rpm: f64,
     speed_se_rpm: f64,
-    amplitude: f64,
+    pub(super) amplitude: f64,
     amplitude_se: f64,
 }
 
@@ -376,7 +382,14 @@ struct Top {
 /// fitted top by 0.2 %, which would lower the AF three times as much. Where a fit does not
 /// curve the right way at a stationary point inside its points (a flat or lopsided top), the
 /// sampled maximum, uncertain by half the span of the top within two standard errors of it.
-fn vertex(speed: &[f64], raw: &[f64], amp: &[f64], i: usize, sigma: f64, sigma_smooth: f64) -> Top {
+pub(super) fn vertex(
+    speed: &[f64],
+    raw: &[f64],
+    amp: &[f64],
+    i: usize,
+    sigma: f64,
+    sigma_smooth: f64,
+) -> Top {
     let x0 = speed[i];
     let fit = |level: f64, degree: usize, reciprocal: bool| {
         let (a, b) = top_span(amp, i, level, sigma_smooth);

@@ -24,6 +24,23 @@ pub struct Against {
     pub bode: Vec<BodeComparison>,
     /// What could not be compared, and why.
     pub notes: Vec<String>,
+    /// The fitted unbalance angles are known only to a multiple of this, degrees
+    /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
+    pub phase_ambiguity_deg: f64,
+}
+
+/// The multiple of degrees an angle measured against the tachometer is known to: 0 for one
+/// mark per revolution, 360/N for N marks none of which is distinguished (the record's first
+/// pulse may be any of them, so the shaft angle 0 may sit at any of N places), 360 without a
+/// mark (an rpm signal: angles relative to the record's start, not to the shaft).
+pub fn phase_ambiguity_deg(pulses_per_rev: usize, referenced: bool) -> f64 {
+    if !referenced {
+        360.0
+    } else if pulses_per_rev > 1 {
+        360.0 / pulses_per_rev as f64
+    } else {
+        0.0
+    }
 }
 
 /// One recording analysed, with what the report needs to say about it.
@@ -106,6 +123,9 @@ struct TachOut {
     referenced: bool,
     repairs: PulseRepairs,
     speed_range_rpm: [f64; 2],
+    /// Phases (and fitted unbalance angles) are known only to a multiple of this, degrees
+    /// (0: one referenced mark per revolution; 360: no mark).
+    phase_ambiguity_deg: f64,
     /// Square-pulse edges smoothed (absent where the edges were used as interpolated).
     #[serde(skip_serializing_if = "Option::is_none")]
     edge_fit: Option<EdgeFit>,
@@ -251,6 +271,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             referenced: a.profile.referenced,
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
+            phase_ambiguity_deg: phase_ambiguity_deg(f.pulses_per_rev, a.profile.referenced),
             edge_fit: a.profile.edge_fit,
             rpm_noise: a.profile.rpm_noise,
             analysed_s: [
@@ -437,7 +458,7 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
             c.channel.clone(),
             format!("{}", c.position_m),
             format!("{:.4e}", c.unbalance_kg_m),
-            format!("{:.1}", c.unbalance_angle_deg),
+            angle_text(c.unbalance_angle_deg, ag.phase_ambiguity_deg),
             format!("{:.1}", c.residual_pct),
         ]);
     }
@@ -468,12 +489,47 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
         )
     };
     if !ag.bode.is_empty() {
-        s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured)\n\n{}", tab(&b)));
+        s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured{})\n\n{}", angle_caveat(ag.phase_ambiguity_deg), tab(&b)));
     }
     for n in &ag.notes {
         s.push_str(&format!("note: {n}\n"));
     }
     s
+}
+
+/// A fitted angle with the others it cannot be told from (`ambiguity_deg` apart).
+fn angle_text(angle_deg: f64, ambiguity_deg: f64) -> String {
+    let wrap = |a: f64| {
+        let r = a.rem_euclid(360.0);
+        if r > 180.0 {
+            r - 360.0
+        } else {
+            r
+        }
+    };
+    if ambiguity_deg >= 360.0 {
+        format!("{angle_deg:.1} (arbitrary)")
+    } else if (ambiguity_deg - 180.0).abs() < 1e-9 {
+        format!("{angle_deg:.1} or {:.1}", wrap(angle_deg + 180.0))
+    } else if ambiguity_deg > 0.0 {
+        format!("{angle_deg:.1} + k·{ambiguity_deg:.0}")
+    } else {
+        format!("{angle_deg:.1}")
+    }
+}
+
+/// The sentence beside the fitted angles: why they are known only to a multiple.
+fn angle_caveat(ambiguity_deg: f64) -> String {
+    if ambiguity_deg >= 360.0 {
+        "; the angle is arbitrary: with no once-per-revolution mark the phases are relative to the record's start, not to a mark on the shaft".into()
+    } else if ambiguity_deg > 0.0 {
+        format!(
+            "; the angle is known only to a multiple of {ambiguity_deg:.0}°: with {} pulses per revolution and none distinguished, the record's first pulse may be any of them, so the heavy spot may be at any of the angles given",
+            (360.0 / ambiguity_deg).round()
+        )
+    } else {
+        String::new()
+    }
 }
 
 fn file_text(f: &FileOut, md: bool) -> String {
