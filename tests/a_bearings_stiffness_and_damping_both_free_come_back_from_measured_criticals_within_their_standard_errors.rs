@@ -68,7 +68,10 @@ fn fit(rotor: &str, json: &str, sets: &[&str], truth: [f64; 2]) -> Draw {
     let v = cli_json(&a);
     let p = v["parameters"].as_array().unwrap();
     let one = |k: usize| {
-        let (x, se) = (p[k]["value"].as_f64().unwrap(), p[k]["se"].as_f64().unwrap());
+        let (x, se) = (
+            p[k]["value"].as_f64().unwrap(),
+            p[k]["se"].as_f64().unwrap(),
+        );
         let linear = p[k]["se_linear"].as_bool().unwrap();
         (x / truth[k] - 1.0, (x - truth[k]) / se, linear)
     };
@@ -173,8 +176,7 @@ fn two_disk_draw(s: u64, dir: &Path) -> Draw {
 /// below 0.8 or above 36). Seen: stiffness within 0.17 %, |z| ≤ 1.7; damping within 0.7 %,
 /// |z| ≤ 3.2.
 #[test]
-fn stiffness_and_damping_of_one_bearing_come_back_within_two_percent_and_their_standard_errors()
-{
+fn stiffness_and_damping_of_one_bearing_come_back_within_two_percent_and_their_standard_errors() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("twodisk.toml"), TWO_DISK).unwrap();
     let draws: Vec<(String, Draw)> = std::thread::scope(|sc| {
@@ -182,12 +184,18 @@ fn stiffness_and_damping_of_one_bearing_come_back_within_two_percent_and_their_s
         let mut h: Vec<_> = (0..6)
             .map(|n| {
                 let s = seed(420 + n);
-                (format!("exciter seed {s}"), sc.spawn(move || exciter_draw(s, d)))
+                (
+                    format!("exciter seed {s}"),
+                    sc.spawn(move || exciter_draw(s, d)),
+                )
             })
             .collect();
         h.extend((0..3).map(|n| {
             let s = seed(430 + n);
-            (format!("two-disk seed {s}"), sc.spawn(move || two_disk_draw(s, d)))
+            (
+                format!("two-disk seed {s}"),
+                sc.spawn(move || two_disk_draw(s, d)),
+            )
         }));
         h.into_iter()
             .map(|(name, h)| (name, h.join().unwrap()))
@@ -202,10 +210,16 @@ fn stiffness_and_damping_of_one_bearing_come_back_within_two_percent_and_their_s
             100.0 * p[1].0,
             p[1].1
         );
-        assert!(*like, "{name}: a model AF was not the response's half-power AF");
+        assert!(
+            *like,
+            "{name}: a model AF was not the response's half-power AF"
+        );
         for (k, &(rel, z, linear)) in p.iter().enumerate() {
             assert!(rel.abs() < 0.02, "{name}: parameter {k} off by {rel}");
-            assert!(z.abs() < 3.5, "{name}: parameter {k} {z} standard errors off");
+            assert!(
+                z.abs() < 3.5,
+                "{name}: parameter {k} {z} standard errors off"
+            );
             assert!(linear, "{name}: parameter {k} not marked linear");
             sum_z2[k] += z * z;
         }

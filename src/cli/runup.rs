@@ -325,7 +325,7 @@ fn position_of(a: &RunupArgs, name: &str) -> Result<Option<f64>> {
 
 fn against(
     a: &RunupArgs,
-    rotor: &Rotor,
+    (rotor, kind): (&Rotor, TachKind),
     res: &RunupAnalysis,
     probes_y: Option<usize>,
     units: &[String],
@@ -380,10 +380,7 @@ fn against(
         unbalance_m: a.unbalance,
         bode,
         notes,
-        phase_ambiguity_deg: rotormodal::report::runup::phase_ambiguity_deg(
-            a.pulses_per_rev,
-            res.profile.referenced,
-        ),
+        phase_ambiguity_deg: rotormodal::report::runup::phase_ambiguity_deg(kind, a.pulses_per_rev),
     })
 }
 
@@ -460,7 +457,7 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
             .map(|c| c.unit.clone())
             .collect();
         let ag = match (&rotor, a.against) {
-            (Some(r), true) => Some(against(a, r, &res, o.probes.map(|p| p.1), &units)?),
+            (Some(r), true) => Some(against(a, (r, kind), &res, o.probes.map(|p| p.1), &units)?),
             _ => None,
         };
         super::runup_checks::warn_pulses_per_rev(&rec.source, a.pulses_per_rev, &res);

@@ -10,12 +10,12 @@
 //! same quantity computed the same way, the AF carries the damping and the speed the
 //! stiffness.
 
+use crate::model::campbell::CriticalSpeed;
 use crate::model::campbell::RAD_S_PER_RPM;
 use crate::model::unbalance::{unbalance_response, Unbalance};
+use crate::model::{ExactSolver, ModelError, Rotor, SearchLimit};
 use crate::order::grid_half_power_af;
 use num_complex::Complex64;
-use crate::model::campbell::CriticalSpeed;
-use crate::model::{ExactSolver, ModelError, Rotor, SearchLimit};
 
 /// Phasors averaged by the run-up's critical search (`order::CriticalOptions`' default).
 const SMOOTHING_POINTS: usize = 5;

@@ -7,6 +7,7 @@ mod bode;
 mod critical_linearity;
 mod criticals;
 mod criticals_af;
+mod criticals_read;
 mod evaluate;
 mod fit;
 mod lm;
@@ -23,11 +24,11 @@ mod weight;
 
 pub use bode::{compare_bode, BodeComparison};
 pub use criticals::{
-    identify_from_criticals, is_runup_json, model_criticals, model_peak_rpm,
-    nearest_critical, read_measured_criticals, CriticalFit, CriticalPair, CriticalParameter,
-    MeasuredCriticalSpeed,
+    identify_from_criticals, model_criticals, model_peak_rpm, nearest_critical, CriticalFit,
+    CriticalPair, CriticalParameter, MeasuredCriticalSpeed,
 };
 pub use criticals_af::{half_power_af, model_af, HalfPower};
+pub use criticals_read::{is_runup_json, read_measured_criticals};
 pub use fit::{identify, identify_with_progress, IdentifyOptions};
 pub use objective::{Objective, Pairing, PointShapes};
 pub use parameters::{default_bounds, Parameter};

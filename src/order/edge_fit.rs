@@ -42,6 +42,19 @@ pub struct EdgeFit {
     /// Edges whose window the bias check narrowed (the speed changing faster than a quadratic
     /// follows over the window the resolution asked for).
     pub narrowed: usize,
+    /// The largest relative speed error the quantisation leaves at the record's first and
+    /// last edges, whose windows are narrowed to stay centred (1.5/((2m + 1) N) at their own
+    /// m, 4/((2m + 1) N) at the two outermost, whose window of ±2 slides inward).
+    pub end_speed_error_relative: f64,
+    /// Revolutions at each end of the record over which the windows are narrower than
+    /// inside (where `end_speed_error_relative` applies).
+    pub end_revolutions: f64,
+    /// The largest error the quantisation (±½ sample per edge) can leave in an order-1 phase
+    /// over those revolutions, degrees: ½ Σ|w_j| samples of edge time, w the fit's weights
+    /// of the edge times for the edge's own time, over the samples per revolution there. A
+    /// window of ±2 pulses gives up to 0.67 sample (2.8° at 3600 rpm and 5120 Hz): the first
+    /// and last few revolutions of a square keyphasor carry no more than that.
+    pub end_phase_error_deg: f64,
 }
 
 /// Smoothed edge times and dt/d(count) (s per pulse pitch) at each edge, for edges `times`
@@ -51,6 +64,7 @@ pub(crate) fn fit_edges(
     times: &[f64],
     counts: &[f64],
     fs: f64,
+    pulses_per_rev: usize,
 ) -> Option<(Vec<f64>, Vec<f64>, EdgeFit)> {
     let n = times.len();
     let span = counts[n - 1] - counts[0];
@@ -63,12 +77,24 @@ pub(crate) fn fit_edges(
         half_width_pulses: (usize::MAX, 0),
         speed_error_relative: 0.0,
         narrowed: 0,
+        end_speed_error_relative: 0.0,
+        end_revolutions: 0.0,
+        end_phase_error_deg: 0.0,
     };
+    let mut end_pulses: f64 = 0.0;
     for i in 0..n {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
         let samples_per_pulse = (times[b] - times[a]) / (counts[b] - counts[a]) * fs;
         let wanted = (1.5 / (TARGET_SPEED_ERROR * samples_per_pulse) - 1.0) / 2.0;
         let mut m = (wanted.ceil().max(0.0) as usize).clamp(MIN_HALF_WIDTH, limit);
+        // Near the record's ends the window is narrowed to stay centred on the edge: a window
+        // slid inward puts the edge at its side, where a quadratic's bias (the cubic term of
+        // t(θ), largest where the speed changes fastest: at an exponential coast-down's
+        // start) set the edge times off by up to 0.7 sample, 3° of phase at 3600 rpm.
+        let room = (counts[i] - counts[0]).min(counts[n - 1] - counts[i]);
+        let centred = (room.floor().max(0.0) as usize).max(MIN_HALF_WIDTH);
+        let at_end = centred < m;
+        m = m.min(centred);
         let first_m = m;
         // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. Quantisation alone leaves
         // residuals within ±½ sample, so an RMS above ½ sample is the fit's bias.
@@ -84,13 +110,21 @@ pub(crate) fn fit_edges(
         }
         let (lo, hi) = fit.half_width_pulses;
         fit.half_width_pulses = (lo.min(m), hi.max(m));
-        if counts[i] - counts[0] >= m as f64 && counts[n - 1] - counts[i] >= m as f64 {
-            let e = 1.5 / ((2 * m + 1) as f64 * samples_per_pulse);
+        let slid = room < m as f64;
+        let e = if slid { 4.0 } else { 1.5 } / ((2 * m + 1) as f64 * samples_per_pulse);
+        if at_end {
+            fit.end_speed_error_relative = fit.end_speed_error_relative.max(e);
+            end_pulses = end_pulses.max(room);
+            let per_rev = samples_per_pulse * pulses_per_rev.max(1) as f64;
+            let deg = 360.0 * 0.5 * time_weights_l1(counts, i, m) / per_rev;
+            fit.end_phase_error_deg = fit.end_phase_error_deg.max(deg);
+        } else {
             fit.speed_error_relative = fit.speed_error_relative.max(e);
         }
         out_t.push(t);
         out_s.push(slope);
     }
+    fit.end_revolutions = end_pulses / pulses_per_rev.max(1) as f64;
     Some((out_t, out_s, fit))
 }
 
@@ -110,6 +144,24 @@ fn fit_one(times: &[f64], counts: &[f64], i: usize, m: usize) -> (f64, f64, f64)
         .map(|(&yj, &xj)| (yj - q.value(xj)).powi(2))
         .sum();
     (q.value(c), q.slope(c), (ss / y.len() as f64).sqrt())
+}
+
+/// Σ|w_j| of the weights by which edge `i`'s fitted time over ±m pulses depends on the edge
+/// times of its window (the fit is linear in them): unit edge times fitted one by one.
+fn time_weights_l1(counts: &[f64], i: usize, m: usize) -> f64 {
+    let zero = vec![0.0; counts.len()];
+    let (w, c) = (m as f64, counts[i]);
+    let (first, last) = (counts[0], counts[counts.len() - 1]);
+    let from = (c - w).min(last - 2.0 * w).max(first);
+    let lo = counts.partition_point(|&x| x < from - 1e-9);
+    let hi = counts.partition_point(|&x| x <= from + 2.0 * w + 1e-9);
+    (lo..hi)
+        .map(|j| {
+            let mut y = zero[lo..hi].to_vec();
+            y[j - lo] = 1.0;
+            local_quadratic(&y, &counts[lo..hi], 0.0).value(c).abs()
+        })
+        .sum()
 }
 
 /// A quadratic in the centred, scaled abscissa, offset by `y0`.
@@ -195,14 +247,14 @@ mod tests {
             .iter()
             .map(|&k| ((t_of(k) * fs).floor() + 0.5) / fs)
             .collect();
-        let (t, s, fit) = fit_edges(&times, &counts, fs).unwrap();
+        let (t, s, fit) = fit_edges(&times, &counts, fs, 1).unwrap();
         let mut worst: f64 = 0.0;
         let m = fit.half_width_pulses.1;
         for (i, ((&k, &tk), &sk)) in counts.iter().zip(&t).zip(&s).enumerate() {
             let f_true = (f0 * f0 + 2.0 * alpha * k).sqrt();
             let e = (1.0 / (sk * f_true) - 1.0).abs();
             if i < m || i + m >= counts.len() {
-                assert!(e < 4.0 / 1.5 * fit.speed_error_relative, "{k}: {e}");
+                assert!(e < fit.end_speed_error_relative, "{k}: {e} {fit:?}");
             } else {
                 worst = worst.max(e);
             }

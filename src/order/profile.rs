@@ -127,6 +127,37 @@ impl SpeedProfile {
             .collect()
     }
 
+    /// The mean speed from angle `from` to `to` (inside the profile's range), rpm: the
+    /// revolutions over the time they take, (to − from)/∫(dt/dθ)dθ, where square-pulse edges
+    /// were smoothed ([`EdgeFit`]) from the fit's dt/dθ at the edges (the trapezoidal rule,
+    /// linear between edges), else from the edge times themselves (`times_at`). The smoothed
+    /// edges' slopes carry the stated resolution; differences of their times do not: a
+    /// sample's jump inside the windows moves the fitted times of neighbouring edges
+    /// differently, which set block speeds of a linear coast-down 0.1–0.18 % off where
+    /// 0.09 % was stated.
+    pub fn mean_rpm(&self, from: f64, to: f64) -> f64 {
+        let rpm = |dt_per_rad: f64| 30.0 / (PI * dt_per_rad);
+        if self.edge_fit.is_none() {
+            let t = self.times_at(&[from, to]);
+            return rpm((t[1] - t[0]) / (to - from));
+        }
+        let (a, s) = (&self.angles_rad, &self.slopes);
+        let slope_at = |th: f64| {
+            let k = a.partition_point(|&x| x < th).clamp(1, a.len() - 1);
+            let f = ((th - a[k - 1]) / (a[k] - a[k - 1])).clamp(0.0, 1.0);
+            s[k - 1] + f * (s[k] - s[k - 1])
+        };
+        let mut pts = vec![(from, slope_at(from))];
+        let inside = a.partition_point(|&x| x <= from)..a.partition_point(|&x| x < to);
+        pts.extend(inside.map(|k| (a[k], s[k])));
+        pts.push((to, slope_at(to)));
+        let integral: f64 = pts
+            .windows(2)
+            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+            .sum();
+        rpm(integral / (to - from))
+    }
+
     /// The first and last angle covered, rad.
     pub fn angle_range(&self) -> (f64, f64) {
         (

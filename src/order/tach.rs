@@ -171,7 +171,7 @@ fn from_pulses(
     }
     let angles: Vec<f64> = counts.iter().map(|c| c * pitch).collect();
     if 2 * full_swing > raw.len() {
-        if let Some((times, per_pulse, fit)) = fit_edges(&kept, &counts, fs) {
+        if let Some((times, per_pulse, fit)) = fit_edges(&kept, &counts, fs, ppr) {
             let slopes = per_pulse.iter().map(|s| s / pitch).collect();
             return Ok(SpeedProfile::smoothed(
                 times,

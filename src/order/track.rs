@@ -215,11 +215,10 @@ pub fn track_orders(
                 .map(|q| buf[q].norm() * scale)
                 .collect(),
         );
-        let dur = times[n_block] - times[0];
         let speeds = profile_speed_span(&times, n_block, s);
         smear = smear.max(speeds);
         points.push(OrderPoint {
-            speed_rpm: 60.0 * b as f64 / dur,
+            speed_rpm: profile.mean_rpm(start, angles[n_block]),
             time_s: 0.5 * (times[0] + times[n_block]),
             phasors,
         });

@@ -19,6 +19,7 @@ pub mod plot;
 mod plot_kinds;
 mod plot_matrix;
 pub mod runup;
+mod runup_angle;
 pub mod runup_section;
 pub mod schema;
 pub mod set_aside;

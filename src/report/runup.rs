@@ -11,6 +11,9 @@ use crate::order::{
 };
 use serde::Serialize;
 
+pub use super::runup_angle::phase_ambiguity_deg;
+use super::runup_angle::{angle_caveat, angle_text};
+
 /// The model beside one recording.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Against {
@@ -27,20 +30,6 @@ pub struct Against {
     /// The fitted unbalance angles are known only to a multiple of this, degrees
     /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
     pub phase_ambiguity_deg: f64,
-}
-
-/// The multiple of degrees an angle measured against the tachometer is known to: 0 for one
-/// mark per revolution, 360/N for N marks none of which is distinguished (the record's first
-/// pulse may be any of them, so the shaft angle 0 may sit at any of N places), 360 without a
-/// mark (an rpm signal: angles relative to the record's start, not to the shaft).
-pub fn phase_ambiguity_deg(pulses_per_rev: usize, referenced: bool) -> f64 {
-    if !referenced {
-        360.0
-    } else if pulses_per_rev > 1 {
-        360.0 / pulses_per_rev as f64
-    } else {
-        0.0
-    }
 }
 
 /// One recording analysed, with what the report needs to say about it.
@@ -271,7 +260,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             referenced: a.profile.referenced,
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
-            phase_ambiguity_deg: phase_ambiguity_deg(f.pulses_per_rev, a.profile.referenced),
+            phase_ambiguity_deg: phase_ambiguity_deg(f.tach_kind, f.pulses_per_rev),
             edge_fit: a.profile.edge_fit,
             rpm_noise: a.profile.rpm_noise,
             analysed_s: [
@@ -379,10 +368,13 @@ fn heading(f: &FileOut) -> String {
     }
     if let Some(e) = &f.tach.edge_fit {
         s.push_str(&format!(
-            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} %",
+            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} % ({:.2} % and the 1× phase to {:.1}° over the first and last {:.0} revolutions, where the windows narrow to stay centred)",
             e.half_width_pulses.0,
             e.half_width_pulses.1,
-            100.0 * e.speed_error_relative
+            100.0 * e.speed_error_relative,
+            100.0 * e.end_speed_error_relative,
+            e.end_phase_error_deg,
+            e.end_revolutions.ceil()
         ));
     }
     if let Some(t) = left_out_text(&f.tach, f.duration_s) {
@@ -398,7 +390,7 @@ fn heading(f: &FileOut) -> String {
             n.angle_walk_rad_per_sqrt_s.to_degrees()
         ));
     }
-    if !f.tach.referenced {
+    if f.tach.kind == TachKind::Rpm {
         s.push_str("; no once-per-revolution mark: phases are relative to the start");
     } else if f.tach.pulses_per_rev > 1 {
         s.push_str(&format!(
@@ -495,41 +487,6 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
         s.push_str(&format!("note: {n}\n"));
     }
     s
-}
-
-/// A fitted angle with the others it cannot be told from (`ambiguity_deg` apart).
-fn angle_text(angle_deg: f64, ambiguity_deg: f64) -> String {
-    let wrap = |a: f64| {
-        let r = a.rem_euclid(360.0);
-        if r > 180.0 {
-            r - 360.0
-        } else {
-            r
-        }
-    };
-    if ambiguity_deg >= 360.0 {
-        format!("{angle_deg:.1} (arbitrary)")
-    } else if (ambiguity_deg - 180.0).abs() < 1e-9 {
-        format!("{angle_deg:.1} or {:.1}", wrap(angle_deg + 180.0))
-    } else if ambiguity_deg > 0.0 {
-        format!("{angle_deg:.1} + k·{ambiguity_deg:.0}")
-    } else {
-        format!("{angle_deg:.1}")
-    }
-}
-
-/// The sentence beside the fitted angles: why they are known only to a multiple.
-fn angle_caveat(ambiguity_deg: f64) -> String {
-    if ambiguity_deg >= 360.0 {
-        "; the angle is arbitrary: with no once-per-revolution mark the phases are relative to the record's start, not to a mark on the shaft".into()
-    } else if ambiguity_deg > 0.0 {
-        format!(
-            "; the angle is known only to a multiple of {ambiguity_deg:.0}°: with {} pulses per revolution and none distinguished, the record's first pulse may be any of them, so the heavy spot may be at any of the angles given",
-            (360.0 / ambiguity_deg).round()
-        )
-    } else {
-        String::new()
-    }
 }
 
 fn file_text(f: &FileOut, md: bool) -> String {
