@@ -60,7 +60,8 @@ impl Law {
 /// over the first and last `end_revolutions`, plus the speed's change over half a block, the
 /// point's own smear, which the resolution does not cover).
 #[test]
-fn a_pure_order_with_a_square_keyphasor_is_within_its_stated_phase_and_speed_resolution_at_every_point() {
+fn a_pure_order_with_a_square_keyphasor_is_within_its_stated_phase_and_speed_resolution_at_every_point(
+) {
     for law in [Law::Linear, Law::Exponential, Law::Curved] {
         for n in 0..2 {
             let s = seed(450 + n);

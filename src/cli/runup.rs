@@ -219,6 +219,12 @@ fn options(a: &RunupArgs, rec: &Recording, kind: TachKind) -> Result<RunupOption
         }
     };
     super::runup_checks::refuse_unknown_at(&a.at, rec, &responses)?;
+    super::runup_checks::refuse_model_flags_without_model(
+        &a.set,
+        &a.at,
+        a.rotor.is_some(),
+        a.unbalance.is_some(),
+    )?;
     super::runup_checks::refuse_quantity_against_unit(a.quantity.map(Quantity::from), rec)?;
     if let Some(op) = a.operating_rpm {
         if !(op.is_finite() && op > 0.0) {
@@ -430,12 +436,6 @@ struct Done {
 
 /// Every file of `a` analysed, the figures written into `plot` (when given).
 fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<PathBuf>)> {
-    super::runup_checks::refuse_model_flags_without_model(
-        &a.set,
-        &a.at,
-        a.rotor.is_some(),
-        a.unbalance.is_some(),
-    )?;
     let rotor = load_rotor(a)?;
     if let Some(d) = plot {
         std::fs::create_dir_all(d).map_err(|e| {
