@@ -39,11 +39,7 @@ pub fn grid_af(
     if grid_rpm.len() < 2 * SMOOTHING_POINTS {
         return Ok(None);
     }
-    let unit = Unbalance {
-        position_m: unbalance_m,
-        amount_kg_m: 1.0,
-        angle_deg: 0.0,
-    };
+    let unit = unit_unbalance(unbalance_m);
     let w: Vec<f64> = grid_rpm.iter().map(|n| n * scale * RAD_S_PER_RPM).collect();
     let r = unbalance_response(rotor, &unit, &[position_m], &w)?;
     // (iΩ)ⁿ W: the factor iⁿ turns every phasor alike, which the AF does not see.
@@ -67,6 +63,16 @@ fn block_averaged(pts: &[(f64, Complex64)]) -> Vec<(f64, Complex64)> {
         out[k].1 += (pts[k + 1].1 - 2.0 * pts[k].1 + pts[k - 1].1) / 24.0;
     }
     out
+}
+
+/// A unit unbalance (1 kg m at 0°) at `position_m`: the AF does not depend on its amount or
+/// angle.
+fn unit_unbalance(position_m: f64) -> Unbalance {
+    Unbalance {
+        position_m,
+        amount_kg_m: 1.0,
+        angle_deg: 0.0,
+    }
 }
 
 /// The half-power points of the model's response around a critical.
@@ -114,11 +120,7 @@ pub fn half_power_af(
     derivatives: u32,
     peak_rad_s: f64,
 ) -> Result<Option<HalfPower>, ModelError> {
-    let unit = Unbalance {
-        position_m: unbalance_m,
-        amount_kg_m: 1.0,
-        angle_deg: 0.0,
-    };
+    let unit = unit_unbalance(unbalance_m);
     let amp = |w: f64| -> Result<f64, ModelError> {
         let r = unbalance_response(rotor, &unit, &[position_m], &[w])?;
         Ok(r[0][0].norm() * w.powi(derivatives as i32))
