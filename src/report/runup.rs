@@ -11,6 +11,9 @@ use crate::order::{
 };
 use serde::Serialize;
 
+pub use super::runup_angle::phase_ambiguity_deg;
+use super::runup_angle::{angle_caveat, angle_text};
+
 /// The model beside one recording.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Against {
@@ -24,6 +27,9 @@ pub struct Against {
     pub bode: Vec<BodeComparison>,
     /// What could not be compared, and why.
     pub notes: Vec<String>,
+    /// The fitted unbalance angles are known only to a multiple of this, degrees
+    /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
+    pub phase_ambiguity_deg: f64,
 }
 
 /// One recording analysed, with what the report needs to say about it.
@@ -106,6 +112,9 @@ struct TachOut {
     referenced: bool,
     repairs: PulseRepairs,
     speed_range_rpm: [f64; 2],
+    /// Phases (and fitted unbalance angles) are known only to a multiple of this, degrees
+    /// (0: one referenced mark per revolution; 360: no mark).
+    phase_ambiguity_deg: f64,
     /// Square-pulse edges smoothed (absent where the edges were used as interpolated).
     #[serde(skip_serializing_if = "Option::is_none")]
     edge_fit: Option<EdgeFit>,
@@ -251,6 +260,7 @@ fn file_out(f: &RunupFile) -> FileOut {
             referenced: a.profile.referenced,
             repairs: a.profile.repairs,
             speed_range_rpm: [lo, hi],
+            phase_ambiguity_deg: phase_ambiguity_deg(f.tach_kind, f.pulses_per_rev),
             edge_fit: a.profile.edge_fit,
             rpm_noise: a.profile.rpm_noise,
             analysed_s: [
@@ -358,10 +368,13 @@ fn heading(f: &FileOut) -> String {
     }
     if let Some(e) = &f.tach.edge_fit {
         s.push_str(&format!(
-            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} %",
+            "; its edges fall on samples (no sub-sample timing): edge times from a local quadratic over ±{}–{} pulses, speed to {:.3} % ({:.2} % and the 1× phase to {:.1}° over the first and last {:.0} revolutions, where the windows narrow to stay centred)",
             e.half_width_pulses.0,
             e.half_width_pulses.1,
-            100.0 * e.speed_error_relative
+            100.0 * e.speed_error_relative,
+            100.0 * e.end_speed_error_relative,
+            e.end_phase_error_deg,
+            e.end_revolutions.ceil()
         ));
     }
     if let Some(t) = left_out_text(&f.tach, f.duration_s) {
@@ -377,7 +390,7 @@ fn heading(f: &FileOut) -> String {
             n.angle_walk_rad_per_sqrt_s.to_degrees()
         ));
     }
-    if !f.tach.referenced {
+    if f.tach.kind == TachKind::Rpm {
         s.push_str("; no once-per-revolution mark: phases are relative to the start");
     } else if f.tach.pulses_per_rev > 1 {
         s.push_str(&format!(
@@ -437,7 +450,7 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
             c.channel.clone(),
             format!("{}", c.position_m),
             format!("{:.4e}", c.unbalance_kg_m),
-            format!("{:.1}", c.unbalance_angle_deg),
+            angle_text(c.unbalance_angle_deg, ag.phase_ambiguity_deg),
             format!("{:.1}", c.residual_pct),
         ]);
     }
@@ -468,7 +481,7 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
         )
     };
     if !ag.bode.is_empty() {
-        s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured)\n\n{}", tab(&b)));
+        s.push_str(&format!("\nmodel unbalance response fitted to the measured 1× (the unbalance that fits best; residual = RMS misfit over RMS measured{})\n\n{}", angle_caveat(ag.phase_ambiguity_deg), tab(&b)));
     }
     for n in &ag.notes {
         s.push_str(&format!("note: {n}\n"));
