@@ -310,6 +310,42 @@ impl TestFrfs {
         Ok((diagram, kept, shapes, left))
     }
 
+    /// `fitted` (modes, their shapes, the misfit) with the neighbours the FRFs cannot tell
+    /// from one mode merged ([`mod@super::merge`]) and fitted again, round after round until
+    /// none are (three poles on one drifting peak merge in two rounds), each merged mode's
+    /// spread widened to cover every pole it stands for; a note for each.
+    #[allow(clippy::type_complexity)]
+    fn merge_indistinct(
+        &self,
+        refs: &[&[Complex64]],
+        fitted: (
+            Vec<SelectedMode>,
+            Vec<ModeShapeEstimate>,
+            Vec<Vec<Complex64>>,
+        ),
+        (lo, hi): (f64, f64),
+    ) -> Result<
+        (
+            Vec<SelectedMode>,
+            Vec<ModeShapeEstimate>,
+            Vec<Vec<Complex64>>,
+            Vec<String>,
+        ),
+        LscfError,
+    > {
+        let (mut selected, mut shapes, mut misfit) = fitted;
+        let mut ranges: Vec<(f64, f64)> = Vec::new();
+        for _ in 0..selected.len() {
+            let Some((merged, pairs)) = super::merge::merge_indistinct(&selected, &shapes) else {
+                break;
+            };
+            (selected, shapes, misfit) = self.fit_and_screen(refs, merged, lo, hi)?;
+            ranges = super::merge::widen(ranges, &pairs);
+        }
+        let notes = cover_merged_pairs(&mut selected, &shapes, &ranges);
+        Ok((selected, shapes, misfit, notes))
+    }
+
     /// The band asked for, [fmin_hz, fmax_hz] within the FRFs' lines (default: the first line
     /// above 0 to the band top), and the band fitted: widened by [`EDGE_MARGIN`] (at least
     /// [`EDGE_MARGIN_LINES`]) within the first line and the band top.
@@ -396,6 +432,9 @@ impl TestFrfs {
         )? {
             (selected, shapes, misfit) = self.fit_and_screen(&refs, split, fit_lo, fit_hi)?;
         }
+        let notes;
+        (selected, shapes, misfit, notes) =
+            self.merge_indistinct(&refs, (selected, shapes, misfit), (fit_lo, fit_hi))?;
         let fit = self.fit_errors(&misfit, lo, hi);
         // The window's decay is in the data (and so in the poles LSFD fits with); the modes
         // report the structure's: σ = ζω_n less the added rate.
@@ -405,8 +444,9 @@ impl TestFrfs {
             let w = true_l.norm();
             (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
         };
-        let warnings = resynthesis_warnings(&fit, lo, hi);
+        let mut warnings = resynthesis_warnings(&fit, lo, hi);
         let doubtful = !warnings.is_empty();
+        warnings.extend(notes);
         let modes = selected
             .iter()
             .zip(shapes)
@@ -452,6 +492,35 @@ impl TestFrfs {
             set_aside: Default::default(),
         })
     }
+}
+
+/// Each mode of `selected` (refined to `shapes`) that stands for the poles merged over one of
+/// `ranges` (the nearest to the range's middle, within its width of it) with its spread
+/// widened to cover them ([`covering_spread`](super::merge::covering_spread)); a note for each.
+fn cover_merged_pairs(
+    selected: &mut [SelectedMode],
+    shapes: &[ModeShapeEstimate],
+    ranges: &[(f64, f64)],
+) -> Vec<String> {
+    let mut notes = Vec::new();
+    for &(a, b) in ranges {
+        let mid = 0.5 * (a + b);
+        let Some(k) = (0..selected.len().min(shapes.len()))
+            .filter(|&k| (shapes[k].pole.frequency_hz - mid).abs() <= b - a)
+            .min_by(|&x, &y| {
+                (shapes[x].pole.frequency_hz - mid)
+                    .abs()
+                    .total_cmp(&(shapes[y].pole.frequency_hz - mid).abs())
+            })
+        else {
+            continue;
+        };
+        let f = shapes[k].pole.frequency_hz;
+        let spread = super::merge::covering_spread(f, selected[k].frequency_spread_hz, (a, b));
+        selected[k].frequency_spread_hz = spread;
+        notes.push(super::merge::note(f, spread, (a, b)));
+    }
+    notes
 }
 
 /// A warning for each FRF that the modes of [lo, hi] resynthesise with an error over

@@ -14,6 +14,7 @@ pub mod frf_matrix;
 mod leave_one_out;
 pub mod lscf;
 pub mod lsfd;
+mod merge;
 mod quiet;
 pub mod refine;
 pub mod scaling;
