@@ -310,6 +310,16 @@ impl TestFrfs {
         Ok((diagram, kept, shapes, left))
     }
 
+    /// The structure's frequency, Hz, and damping ratio of the fitted pole `p`: the window's
+    /// decay is in the data (and so in the poles LSFD fits with); the modes report the
+    /// structure's, σ = ζω_n less the added rate.
+    fn structures(&self, p: super::lscf::Pole) -> (f64, f64) {
+        let l = p.lambda();
+        let true_l = Complex64::new(l.re + self.added_decay_rate, l.im);
+        let w = true_l.norm();
+        (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
+    }
+
     /// `fitted` (modes, their shapes, the misfit) with the neighbours the FRFs cannot tell
     /// from one mode merged ([`mod@super::merge`]) and fitted again, round after round until
     /// none are (three poles on one drifting peak merge in two rounds), each merged mode's
@@ -436,14 +446,7 @@ impl TestFrfs {
         (selected, shapes, misfit, notes) =
             self.merge_indistinct(&refs, (selected, shapes, misfit), (fit_lo, fit_hi))?;
         let fit = self.fit_errors(&misfit, lo, hi);
-        // The window's decay is in the data (and so in the poles LSFD fits with); the modes
-        // report the structure's: σ = ζω_n less the added rate.
-        let corrected = |p: super::lscf::Pole| {
-            let l = p.lambda();
-            let true_l = num_complex::Complex64::new(l.re + self.added_decay_rate, l.im);
-            let w = true_l.norm();
-            (w / (2.0 * std::f64::consts::PI), -true_l.re / w)
-        };
+        let corrected = |p| self.structures(p);
         let mut warnings = resynthesis_warnings(&fit, lo, hi);
         let doubtful = !warnings.is_empty();
         warnings.extend(notes);

@@ -58,19 +58,21 @@ fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Opt
     for (c, sc) in scale.iter().enumerate() {
         a.column_mut(c).unscale_mut(*sc);
     }
-    let qr = a.qr();
-    let r = qr.r();
+    let (q, r) = cholesky_qr2(&a).unwrap_or_else(|| {
+        let qr = a.qr();
+        (qr.q(), qr.r())
+    });
     // A nearly singular R: two poles have met, or a pole left the band; stop there.
     let diag: Vec<f64> = (0..p).map(|i| r[(i, i)].abs()).collect();
     let big = diag.iter().copied().fold(0.0, f64::max);
     if diag.iter().any(|d| *d <= 1e-10 * big) {
         return None;
     }
-    let q = qr.q();
+    let qt = q.transpose();
     let mut residuals = Vec::with_capacity(data.len());
     let mut linear = Vec::with_capacity(data.len());
     for b in data {
-        let qtb = q.tr_mul(b);
+        let qtb = &qt * b;
         let mut x = r.solve_upper_triangular(&qtb)?;
         for (i, sc) in scale.iter().enumerate() {
             x[i] /= sc;
@@ -83,6 +85,30 @@ fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Opt
         residuals,
         linear,
     })
+}
+
+/// The thin QR of the tall `a` by Cholesky QR twice (Fukaya et al. 2014): R₁ from the
+/// Cholesky factor of AᵀA, Q₁ = A R₁⁻¹, and once more on Q₁, which makes Q orthonormal to
+/// rounding where cond(A) is below about 1e7 (checked: QᵀQ within 1e-11 of I). Its products are matrix products (blocked,
+/// vectorised), where Householder reflections go column by column: on the 50 000 stacked lines
+/// of a 30 s record this was most of the estimator's time. `None` where a Cholesky factor
+/// does not exist (A too ill-conditioned): Householder QR then.
+fn cholesky_qr2(a: &DMatrix<f64>) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+    let once = |m: &DMatrix<f64>| -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+        let gram = m.transpose() * m;
+        let r = gram.cholesky()?.l().transpose();
+        let r_inv = r.clone().try_inverse()?;
+        Some((m * r_inv, r))
+    };
+    let (q1, r1) = once(a)?;
+    let (q, r2) = once(&q1)?;
+    let r = r2 * r1;
+    // Orthonormal to rounding, or Householder: an A near the bound leaves Q₁ far from it.
+    let gram = q.transpose() * &q;
+    let orthonormal = (0..gram.nrows()).all(|i| {
+        (0..gram.ncols()).all(|j| (gram[(i, j)] - f64::from(u8::from(i == j))).abs() <= 1e-11)
+    });
+    (orthonormal && r.iter().all(|v| v.is_finite())).then_some((q, r))
 }
 
 fn lambdas_of(theta: &[f64]) -> Vec<Complex64> {
@@ -128,8 +154,8 @@ fn normal_equations(
             d[(k + n, 2 * r + 1)] = v.im;
         }
     }
-    let perp = &d - &proj.q * proj.q.tr_mul(&d);
-    let gram = perp.tr_mul(&perp);
+    let perp = &d - &proj.q * (proj.q.transpose() * &d);
+    let gram = perp.transpose() * &perp;
     let mut jtj = DMatrix::<f64>::zeros(2 * nm, 2 * nm);
     let mut g = DVector::<f64>::zeros(2 * nm);
     for ((x, res), w) in proj.linear.iter().zip(&proj.residuals).zip(weights) {
