@@ -65,34 +65,7 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
         ));
     }
     if !backgrounds.is_empty() {
-        let lines = super::stationary_lines::find(&e.modes, &backgrounds, test);
-        let mut drop: Vec<usize> = lines.iter().map(|(i, _)| *i).collect();
-        out.harmonics = lines.into_iter().map(|(_, l)| l).collect();
-        if !test.response_only {
-            for (i, p) in super::excitation_screen::find(&e.modes, files, test) {
-                if !drop.contains(&i) {
-                    drop.push(i);
-                    out.not_excited.push(p);
-                }
-            }
-        }
-        let dropped_hz: Vec<f64> = drop.iter().map(|&i| e.modes[i].frequency_hz).collect();
-        let mut i = 0;
-        e.modes.retain(|_| {
-            i += 1;
-            !drop.contains(&(i - 1))
-        });
-        // A pole dropped from within a kept mode's resonance shared its peak in the fit.
-        if dropped_hz
-            .iter()
-            .any(|&f| super::refit::shared_a_resonance(e, f))
-        {
-            if let Err(err) = test.refit(e) {
-                out.notes.push(format!(
-                    "the modes could not be fitted again without the poles set aside beside them ({err}): their values are from the fit with those poles"
-                ));
-            }
-        }
+        drop_lines_and_unexcited(files, test, &backgrounds, e, &mut out);
     }
     let aside: Vec<f64> = out
         .harmonics
@@ -126,6 +99,46 @@ pub fn set_aside(files: &[FileResult], test: &TestFrfs, e: &mut ModalEstimate) {
     background_lines(there_before, files, test, &mut out);
     out.warnings = super::suspension::warnings(&out.suspension_modes);
     e.set_aside = out;
+}
+
+/// Moves the modes of `e` that are stationary lines (against `backgrounds`) or that the
+/// force does not excite into `out`, and fits the modes kept again where one of them shared a
+/// kept mode's resonance ([`super::refit`]).
+fn drop_lines_and_unexcited(
+    files: &[FileResult],
+    test: &TestFrfs,
+    backgrounds: &[&crate::signal::background::Background],
+    e: &mut ModalEstimate,
+    out: &mut SetAside,
+) {
+    let lines = super::stationary_lines::find(&e.modes, backgrounds, test);
+    let mut drop: Vec<usize> = lines.iter().map(|(i, _)| *i).collect();
+    out.harmonics = lines.into_iter().map(|(_, l)| l).collect();
+    if !test.response_only {
+        for (i, p) in super::excitation_screen::find(&e.modes, files, test) {
+            if !drop.contains(&i) {
+                drop.push(i);
+                out.not_excited.push(p);
+            }
+        }
+    }
+    let dropped_hz: Vec<f64> = drop.iter().map(|&i| e.modes[i].frequency_hz).collect();
+    let mut i = 0;
+    e.modes.retain(|_| {
+        i += 1;
+        !drop.contains(&(i - 1))
+    });
+    // A pole dropped from within a kept mode's resonance shared its peak in the fit.
+    if dropped_hz
+        .iter()
+        .any(|&f| super::refit::shared_a_resonance(e, f))
+    {
+        if let Err(err) = test.refit(e) {
+            out.notes.push(format!(
+                "the modes could not be fitted again without the poles set aside beside them ({err}): their values are from the fit with those poles"
+            ));
+        }
+    }
 }
 
 /// The modes below the gap that were there before the hit and not raised by it, the
