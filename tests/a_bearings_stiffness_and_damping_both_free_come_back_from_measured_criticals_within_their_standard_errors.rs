@@ -93,20 +93,9 @@ fn exciter_draw(s: u64, dir: &Path) -> Draw {
     let (code, _, err) = cli(&a);
     assert_eq!(code, Some(0), "{err}");
     let rotor = common::EXCITER_BEARINGS;
-    let mut a = vec![
-        "runup",
-        &wav,
-        "--rotor",
-        rotor,
-        "--against",
-        "--unbalance",
-        "2.2105",
-        "--format",
-        "json",
-    ];
-    a.extend(DAMPING);
     let json = dir.join(format!("e{s}.json"));
-    std::fs::write(&json, serde_json::to_string(&cli_json(&a)).unwrap()).unwrap();
+    let against = common::exciter_runup_against(&wav, &[]);
+    std::fs::write(&json, serde_json::to_string(&against).unwrap()).unwrap();
     let mut sets = vec!["--set", "stations.0.k_w=1.5e9"];
     sets.extend(DAMPING);
     fit(rotor, &json.display().to_string(), &sets, [1e9, 3e6])

@@ -23,20 +23,9 @@ fn draw(s: u64, dir: &std::path::Path) -> (Fit, Fit) {
     a.extend(DAMPING);
     let (code, _, err) = cli(&a);
     assert_eq!(code, Some(0), "{err}");
-    let mut a = vec![
-        "runup",
-        &wav,
-        "--rotor",
-        ROTOR,
-        "--against",
-        "--unbalance",
-        "2.2105",
-        "--format",
-        "json",
-    ];
-    a.extend(DAMPING);
     let json = dir.join(format!("c{s}.json"));
-    std::fs::write(&json, serde_json::to_string(&cli_json(&a)).unwrap()).unwrap();
+    let against = common::exciter_runup_against(&wav, &[]);
+    std::fs::write(&json, serde_json::to_string(&against).unwrap()).unwrap();
     let json = json.display().to_string();
     let fit = |free: &[&str]| -> Vec<(f64, f64, bool)> {
         let mut a = vec!["identify", ROTOR, "--measured", &json, "--format", "json"];

@@ -22,20 +22,7 @@ fn synth(out: &str, measure: &str, damped: bool) -> (Option<i32>, String) {
 }
 
 fn against(file: &str, extra: &[&str]) -> serde_json::Value {
-    let mut a = vec![
-        "runup",
-        file,
-        "--rotor",
-        ROTOR,
-        "--against",
-        "--unbalance",
-        "2.2105",
-        "--format",
-        "json",
-    ];
-    a.extend(DAMPING);
-    a.extend(extra);
-    cli_json(&a)
+    common::exciter_runup_against(file, extra)
 }
 
 /// Rule: the unbalance fitted on every channel within 2 % of the 0.002 kg m put in, for

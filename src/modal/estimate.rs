@@ -313,7 +313,7 @@ impl TestFrfs {
     /// The structure's frequency, Hz, and damping ratio of the fitted pole `p`: the window's
     /// decay is in the data (and so in the poles LSFD fits with); the modes report the
     /// structure's, σ = ζω_n less the added rate.
-    fn structures(&self, p: super::lscf::Pole) -> (f64, f64) {
+    pub(super) fn structures(&self, p: super::lscf::Pole) -> (f64, f64) {
         let l = p.lambda();
         let true_l = Complex64::new(l.re + self.added_decay_rate, l.im);
         let w = true_l.norm();
@@ -457,7 +457,7 @@ impl TestFrfs {
             // The screen's bound holds for the modes as listed: the last refinement may move a
             // pole past it (the LADISK record gave 8.27 Hz at ζ 0.48 once each mode was tried
             // as two).
-            .filter(|(_, (f, z), _)| *f >= lo && *f <= hi && *z < super::screen::MAX_DAMPING)
+            .filter(|(_, (f, z), _)| listed(*f, *z, (lo, hi)))
             .map(|(m, (frequency_hz, damping_ratio), s)| EstimatedMode {
                 frequency_hz,
                 damping_ratio,
@@ -495,6 +495,13 @@ impl TestFrfs {
             set_aside: Default::default(),
         })
     }
+}
+
+/// Whether a mode of the structure's frequency `frequency_hz` and damping ratio `zeta` is
+/// listed among the modes of the band asked for: inside it, and under the screen's damping
+/// bound ([`MAX_DAMPING`](super::screen::MAX_DAMPING)).
+pub(super) fn listed(frequency_hz: f64, zeta: f64, (lo, hi): (f64, f64)) -> bool {
+    frequency_hz >= lo && frequency_hz <= hi && zeta < super::screen::MAX_DAMPING
 }
 
 /// Each mode of `selected` (refined to `shapes`) that stands for the poles merged over one of

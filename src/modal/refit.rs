@@ -10,7 +10,7 @@
 //! at seed offset 4242). So where a dropped pole lay within [`NEAR_BANDWIDTHS`] half-power
 //! bandwidths of a mode kept, the modes kept are refined and fitted again without it.
 
-use super::estimate::{resynthesis_warnings, ModalEstimate};
+use super::estimate::{listed, resynthesis_warnings, ModalEstimate};
 use super::lscf::{LscfError, Pole};
 use super::lsfd::fit;
 use super::refine::refine;
@@ -71,22 +71,14 @@ impl TestFrfs {
         let (lo, hi) = e.band_hz;
         let mut keep = Vec::with_capacity(shapes.len());
         for (m, s) in e.modes.iter_mut().zip(&shapes) {
-            let l = s.pole.lambda();
-            let true_l = Complex64::new(l.re + added, l.im);
-            let w = true_l.norm();
-            m.frequency_hz = w / (2.0 * PI);
-            m.damping_ratio = -true_l.re / w;
+            (m.frequency_hz, m.damping_ratio) = self.structures(s.pole);
             m.mpc = s.mpc;
             m.mpd_deg = s.mpd_deg;
             m.peak_to_misfit = s.peak_to_misfit;
             for (c, (z, r)) in m.shape.iter_mut().zip(s.shape.iter().zip(&s.residues)) {
                 (c.re, c.im, c.residue_re, c.residue_im) = (z.re, z.im, r.re, r.im);
             }
-            keep.push(
-                m.frequency_hz >= lo
-                    && m.frequency_hz <= hi
-                    && m.damping_ratio < super::screen::MAX_DAMPING,
-            );
+            keep.push(listed(m.frequency_hz, m.damping_ratio, (lo, hi)));
         }
         let mut k = keep.iter();
         e.modes.retain(|_| *k.next().unwrap_or(&true));

@@ -276,6 +276,26 @@ pub fn exciter_coastdown<'a>(seed: &'a str, out: &'a str) -> Vec<&'a str> {
     ]
 }
 
+/// `runup FILE --rotor EXCITER_BEARINGS --against --unbalance 2.2105 --format json` (the
+/// coast-down's unbalance station) with its bearings damped ([`BEARING_DAMPING`]) and
+/// `extra`, as JSON.
+pub fn exciter_runup_against(file: &str, extra: &[&str]) -> serde_json::Value {
+    let mut a = vec![
+        "runup",
+        file,
+        "--rotor",
+        EXCITER_BEARINGS,
+        "--against",
+        "--unbalance",
+        "2.2105",
+        "--format",
+        "json",
+    ];
+    a.extend(BEARING_DAMPING);
+    a.extend(extra);
+    cli_json(&a)
+}
+
 /// Two WAV recordings the same but for the last digits of the full-scale factors in their
 /// `rotormodal-channels:` comment: the same bytes outside the numbers of that comment, and
 /// each number within 1e-12 relative. The samples are rounded to 16 bits, the scale factor
