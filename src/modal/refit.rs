@@ -33,9 +33,9 @@ pub fn shared_a_resonance(e: &ModalEstimate, dropped_hz: f64) -> bool {
 impl TestFrfs {
     /// Refines `e`'s modes and fits their residues again on the band `e` was fitted on, with
     /// no other pole beside them; frequencies, damping, shapes, MPC, MPD, the misfit and the
-    /// resynthesis warnings follow, the spreads across orders stay the sweep's. Modes the
-    /// refinement moves out of the band asked for or to ζ ≥ [`MAX_DAMPING`] are dropped, as
-    /// the estimate drops them.
+    /// resynthesis warnings follow (its other warnings stay), the spreads across orders stay the
+    /// sweep's. Modes the refinement moves out of the band asked for or to ζ ≥
+    /// [`MAX_DAMPING`] are dropped, as the estimate drops them.
     ///
     /// # Errors
     /// As [`refine`] and [`fit`].
@@ -82,9 +82,14 @@ impl TestFrfs {
         }
         let mut k = keep.iter();
         e.modes.retain(|_| *k.next().unwrap_or(&true));
+        // Only the resynthesis warnings follow the new fit; the estimate's other warnings (the
+        // merged poles' notes) stay.
+        let before = resynthesis_warnings(&e.fit, lo, hi);
         e.fit = self.fit_errors(&left, lo, hi);
-        e.warnings = resynthesis_warnings(&e.fit, lo, hi);
-        let doubtful = !e.warnings.is_empty();
+        let after = resynthesis_warnings(&e.fit, lo, hi);
+        let doubtful = !after.is_empty();
+        e.warnings.retain(|w| !before.contains(w));
+        e.warnings.splice(0..0, after);
         for m in &mut e.modes {
             m.doubtful = doubtful;
         }
