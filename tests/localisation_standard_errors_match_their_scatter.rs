@@ -9,17 +9,23 @@
 //! that noise (seeds through `common::seed`). Two noise levels: σ_f = 2·10⁻⁴, σ_s = 0.003
 //! (a 40 dB test's) and σ_f = 10⁻³, σ_s = 0.02 (a 20 dB test's).
 //!
-//! Rule: over 12 repeats, for every zone the data determine (`separable`) and the global
-//! factor, the error of ln k about the truth divided by its reported standard error; the
-//! root mean square of those ratios, pooled, at most 1.5 (a correct standard error gives 1:
-//! with 12 repeats of k determined factors, χ² with 12k degrees of freedom, k ≥ 1, the pooled
-//! RMS exceeds 1.5 with P < 0.03) and at least 1/2, and no single repeat's zone beyond 4
-//! standard errors (P < 1e-3 per factor for a correct one). The lower bound is one-sided on
-//! purpose: a zone's standard error is the larger of the regularised and the unregularised
-//! one (`diagnose/locate.rs`), an upper bound by construction, and an overstated error makes
-//! the verdict "cannot tell" more often, never a wrong zone. Measured: 0.96 and 1.01 at
-//! seed offset 0; 1.04 and 0.60 at offset 7 (the 20 dB-like noise: the regularised error
-//! taken where the unregularised one is smaller), so 1/1.5 did not hold on every seed.
+//! Rule: over 16 repeats, for every zone the data determine (`separable`) and the global
+//! factor, the error of ln k about the truth divided by its reported standard error.
+//! - The root mean square of those ratios, pooled, at most 1.5 and at least 1/2. A correct
+//!   standard error gives 1. The factors of one repeat are correlated (zones trade off along
+//!   the valley the modes cannot see), so the pooled mean square is χ² with between 16 and
+//!   16·k degrees of freedom over their count; even at the worst, 16, it exceeds 1.5² with
+//!   P ≈ 0.003.
+//! - No single ratio beyond the two-sided Bonferroni level for a 10⁻³ chance over all N
+//!   ratios checked, Φ⁻¹(1 − 10⁻³/(2N)): 4.4 for N = 96. A fixed 4.0 failed at seed offset
+//!   1000 (4.23 of 72, the 20 dB zone 4 at 1.209 ± 0.054) where 60 repeats of the same
+//!   draws gave every zone's RMS error/se within 0.96–1.19: the rule, not the error, was
+//!   off (P ≈ 0.5 % per level for a correct one).
+//!
+//! The lower bound is one-sided on purpose: a zone's standard error is the larger of the
+//! regularised and the unregularised one (`diagnose/locate.rs`), an upper bound by
+//! construction, and an overstated error makes the verdict "cannot tell" more often, never a
+//! wrong zone. Measured (pooled RMS, largest ratio): printed by the test.
 mod common;
 use num_complex::Complex64;
 use rotormodal::diagnose::{locate, LocateInput};
@@ -28,6 +34,7 @@ use rotormodal::model::{ExactSolver, RotorPoint, RotorSpec, SearchLimit};
 
 const ZONES: usize = 5;
 const MODES: usize = 5;
+const REPEATS: usize = 16;
 const POINTS_M: [f64; 5] = [0.02, 0.8, 1.57, 2.3, 3.12];
 
 fn spec_with(factors: &[f64]) -> RotorSpec {
@@ -81,7 +88,7 @@ fn scatter_over_se(sigma_f: f64, sigma_s: f64, seed: u64) -> (f64, f64, usize) {
     let (f1, w1) = modes_of(&spec_with(&truth), &points);
     let mut g = common::gaussian(common::seed(seed));
     let (mut sum, mut count, mut worst) = (0.0, 0usize, 0f64);
-    for _ in 0..12 {
+    for _ in 0..REPEATS {
         let shifts: Vec<(usize, f64, f64)> = (0..MODES)
             .map(|j| {
                 let s = f1[j] / f0[j] - 1.0 + sigma_f * g();
@@ -142,8 +149,15 @@ fn scatter_over_se(sigma_f: f64, sigma_s: f64, seed: u64) -> (f64, f64, usize) {
     ((sum / count as f64).sqrt(), worst, count)
 }
 
+/// The |z| a standard normal exceeds with probability `alpha / n` (two-sided): the largest
+/// of `n` correct ratios stays below it with probability at least 1 − `alpha`.
+fn bonferroni_bound(n: usize, alpha: f64) -> f64 {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    Normal::standard().inverse_cdf(1.0 - alpha / (2.0 * n as f64))
+}
+
 #[test]
-fn zone_standard_errors_match_the_scatter_of_twelve_repeats_at_two_noise_levels() {
+fn zone_standard_errors_match_the_scatter_of_sixteen_repeats_at_two_noise_levels() {
     for (sigma_f, sigma_s, seed) in [(2e-4, 0.003, 4100), (1e-3, 0.02, 4200)] {
         let (rms, worst, n) = scatter_over_se(sigma_f, sigma_s, seed);
         println!("σ_f {sigma_f}, σ_s {sigma_s}: RMS error/se {rms:.2} over {n} factor estimates, largest {worst:.2}");
@@ -151,6 +165,10 @@ fn zone_standard_errors_match_the_scatter_of_twelve_repeats_at_two_noise_levels(
             (0.5..=1.5).contains(&rms),
             "σ_f {sigma_f}, σ_s {sigma_s}: RMS error/se {rms:.2}"
         );
-        assert!(worst <= 4.0, "a factor {worst:.2} standard errors off");
+        let bound = bonferroni_bound(n, 1e-3);
+        assert!(
+            worst <= bound,
+            "a factor {worst:.2} standard errors off (bound {bound:.2} for {n} ratios)"
+        );
     }
 }

@@ -135,13 +135,13 @@ pub fn _diagnose(
                         };
                         input(format!("{name}: {message}"))
                     }
-                    // A sleeve the baseline's rotor has not: the library's message starts with
-                    // `locate sleeves.NAME.contact`, the parameter as the caller wrote it.
-                    rotormodal::campaign::CampaignError::Invalid { message, .. }
-                        if message.starts_with("locate ") =>
-                    {
+                    // A sleeve the baseline's rotor has not: the message without the file, led
+                    // by the parameter as the caller wrote it.
+                    e @ rotormodal::campaign::CampaignError::NoSuchSleeve { .. } => {
+                        let message = e.to_string();
                         let rest = message
-                            .split_once(": ")
+                            .split_once(": locate ")
+                            .and_then(|(_, r)| r.split_once(": "))
                             .map_or(message.as_str(), |(_, r)| r);
                         input(format!("locate: {rest}"))
                     }

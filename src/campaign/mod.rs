@@ -50,6 +50,22 @@ pub enum CampaignError {
         /// What is wrong, naming the key.
         message: String,
     },
+    /// A localisation (`--locate sleeves.NAME.contact`) names a sleeve the baseline's rotor
+    /// has not.
+    #[error(
+        "{path}: locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{suggestion}; expected one of: {}",
+        expected_sleeves(.sleeves)
+    )]
+    NoSuchSleeve {
+        /// The baseline campaign file.
+        path: String,
+        /// The sleeve named.
+        sleeve: String,
+        /// The sleeves the baseline's rotor has.
+        sleeves: Vec<String>,
+        /// The nearest name, as a clause (`, did you mean …?`), or empty.
+        suggestion: String,
+    },
     /// A recording that cannot be analysed (without `keep_going`).
     #[error("recording {file} ({hit} → {response}): {source}")]
     Recording {
@@ -66,6 +82,18 @@ pub enum CampaignError {
     /// The rotor file, its overrides or the identification.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+}
+
+/// The `--locate` values a rotor with `sleeves` accepts, for [`CampaignError::NoSuchSleeve`].
+fn expected_sleeves(sleeves: &[String]) -> String {
+    if sleeves.is_empty() {
+        return "(none: the rotor has no sleeve)".to_string();
+    }
+    let paths: Vec<String> = sleeves
+        .iter()
+        .map(|n| format!("sleeves.{n}.contact"))
+        .collect();
+    paths.join(", ")
 }
 
 impl CampaignError {

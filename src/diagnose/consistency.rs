@@ -141,12 +141,10 @@ pub(super) fn check_sleeve(
     if names.contains(&sleeve.as_str()) {
         return Ok(());
     }
-    Err(crate::campaign::CampaignError::Invalid {
+    Err(crate::campaign::CampaignError::NoSuchSleeve {
         path: baseline.display().to_string(),
-        message: format!(
-            "locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{}; expected one of: {}",
-            crate::model::suggest(sleeve, &names),
-            if names.is_empty() { "(none: the rotor has no sleeve)".to_string() } else { names.iter().map(|n| format!("sleeves.{n}.contact")).collect::<Vec<_>>().join(", ") }
-        ),
+        sleeve: sleeve.clone(),
+        sleeves: names.iter().map(|n| n.to_string()).collect(),
+        suggestion: crate::model::suggest(sleeve, &names),
     })
 }

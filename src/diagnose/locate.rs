@@ -382,13 +382,14 @@ fn zone_changes(inp: &LocateInput, e: &ZoneEvidence) -> Vec<ZoneChange> {
 }
 
 /// Each parameter's standard error and, for the determined ones and the global one, the
-/// two-sided p-value of its change.
+/// two-sided p-value of its change; `floor` the unregularised standard errors at no change
+/// of the model the fit is of ([`no_change_floor`]).
 pub(super) fn standard_errors(
     inp: &LocateInput,
     u: &[f64],
     cov: &DMatrix<f64>,
     f: &DMatrix<f64>,
-    id_se: &[f64],
+    (id_se, floor): (&[f64], &[f64]),
 ) -> (Vec<f64>, Vec<Option<f64>>) {
     let n = inp.parameters();
     let g = inp.global_index();
@@ -397,17 +398,22 @@ pub(super) fn standard_errors(
     let g_sd = cov[(g, g)].max(0.0).sqrt().max(id_se[g]);
     // The regularised covariance leaves out the penalty's bias (a loss pulled towards no
     // change and smeared into the neighbours): each zone's standard error is the larger of
-    // it and the unregularised information's at the fit, as the global factor's is.
+    // it and the unregularised information's at the fit, as the global factor's is, and at
+    // no change: a fit the noise carried along the valley the modes cannot see lands where
+    // they see the zones more sharply, and its own information there claims a precision
+    // the draw gave it (20 dB shapes, offset 31 337: zone 1 at 1.384 ± 0.079 for the truth
+    // 1, 5.7 of those errors off, the information at no change giving ± 0.14).
     let (_, at_fit) = identifiability(f);
     let sd: Vec<f64> = (0..n)
         .map(|k| {
             let reg = cov[(k, k)].max(0.0).sqrt();
             if k == g {
                 g_sd
-            } else if at_fit[k].is_finite() {
-                reg.max(at_fit[k])
             } else {
-                reg
+                [at_fit[k], floor[k]]
+                    .into_iter()
+                    .filter(|x| x.is_finite())
+                    .fold(reg, f64::max)
             }
         })
         .collect();
@@ -417,6 +423,20 @@ pub(super) fn standard_errors(
         })
         .collect();
     (sd, p)
+}
+
+/// The unregularised standard errors at no change (the Fisher information `f0` there) of
+/// the model the localisation reads: `id_se` with both free, with `held` the uniform
+/// factor's row and column out (it does not move, so it takes up none of a zone's change).
+fn no_change_floor(inp: &LocateInput, f0: &DMatrix<f64>, id_se: &[f64], held: bool) -> Vec<f64> {
+    if !held {
+        return id_se.to_vec();
+    }
+    let g = inp.global_index();
+    let mut f = f0.clone();
+    f.row_mut(g).fill(0.0);
+    f.column_mut(g).fill(0.0);
+    identifiability(&f).1
 }
 
 /// Fits the zone factors (see the module's doc).
@@ -446,12 +466,15 @@ pub fn locate_with_progress(
     let (lambda, u, j) = (fit.lambda, &fit.u, &fit.j);
     let r0 = residuals(inp, &bf, &bw, &zero)?;
     let j0 = jacobian(inp, &bf, &bw, &zero, &r0)?;
-    let (fi, id_se) = identifiability(&(j0.transpose() * &j0));
+    let f0 = j0.transpose() * &j0;
+    let (fi, id_se) = identifiability(&f0);
+    let floor = no_change_floor(inp, &f0, &id_se, held);
     let r = residuals(inp, &bf, &bw, u)?;
     let chi2: f64 = r.iter().map(|x| x * x).sum();
     let penalty = (lambda * zone_norm(inp, u)).powi(2);
     let adequacy = Adequacy::new(chi2, r.len(), fit.effective);
-    let other_minima = super::reduced::other_minima(inp, held, &zone_fits, &id_se, nested.zone_dof);
+    let other_minima =
+        super::reduced::other_minima(inp, held, &zone_fits, (&id_se, &floor), nested.zone_dof);
     let rotor = inp.model.build()?;
     let cuts = (rotor.sleeves().iter())
         .find(|s| s.name == inp.sleeve)
@@ -460,7 +483,7 @@ pub fn locate_with_progress(
         .as_ref()
         .map_or(Vec::new(), |m| confused(m, inp.zones, &id_se));
     let g = inp.global_index();
-    let (sd, mut p) = standard_errors(inp, u, &fit.cov, &fit.f, &id_se);
+    let (sd, mut p) = standard_errors(inp, u, &fit.cov, &fit.f, (&id_se, &floor));
     // The uniform factor is tested by its Wald test and by the likelihood ratio of the
     // nested models both (`nested.rs`): the larger p-value; held, it is not in the family.
     p[g] = p[g].filter(|_| !held).map(|w| w.max(nested.uniform_p));

@@ -114,9 +114,9 @@ fn chi2(r: &[f64]) -> f64 {
 }
 
 /// The zones (0-based) whose k_w or k_θ factor Holm's rule rejects at `fit`.
-fn calls(inp: &LocateInput, u: &[f64], j: &DMatrix<f64>, id_se: &[f64]) -> Vec<usize> {
+fn calls(inp: &LocateInput, u: &[f64], j: &DMatrix<f64>, se: (&[f64], &[f64])) -> Vec<usize> {
     let (cov, _, f) = covariance(inp, j, 1e-3, true);
-    let (_, mut p) = super::locate::standard_errors(inp, u, &cov, &f, id_se);
+    let (_, mut p) = super::locate::standard_errors(inp, u, &cov, &f, se);
     p[inp.global_index()] = None;
     let rejected = super::family::holm(&p, inp.family_level);
     (0..inp.zones)
@@ -126,12 +126,14 @@ fn calls(inp: &LocateInput, u: &[f64], j: &DMatrix<f64>, id_se: &[f64]) -> Vec<u
 
 /// The zones-only fits (best first) within the best's joint confidence region whose calls
 /// differ from the best's (the module's doc), where the localisation reads that fit
-/// (`held`); `zone_dof` the zones' effective number of parameters.
+/// (`held`); `se` the identifiability standard errors and the no-change floor the
+/// localisation's standard errors take; `zone_dof` the zones' effective number of
+/// parameters.
 pub(super) fn other_minima(
     inp: &LocateInput,
     held: bool,
     zone_fits: &[Fit],
-    id_se: &[f64],
+    se: (&[f64], &[f64]),
     zone_dof: f64,
 ) -> Vec<OtherMinimum> {
     let Some((bu, br, bj)) = zone_fits.first().filter(|_| held) else {
@@ -140,7 +142,7 @@ pub(super) fn other_minima(
     let best = chi2(br);
     let region = ChiSquared::new(zone_dof.max(1.0))
         .map_or(f64::INFINITY, |d| d.inverse_cdf(1.0 - inp.family_level));
-    let best_called = calls(inp, bu, bj, id_se);
+    let best_called = calls(inp, bu, bj, se);
     if best_called.is_empty() {
         return Vec::new();
     }
@@ -148,7 +150,7 @@ pub(super) fn other_minima(
         .iter()
         .filter(|(_, r, _)| chi2(r) - best <= region)
         .filter_map(|(u, r, j)| {
-            let called = calls(inp, u, j, id_se);
+            let called = calls(inp, u, j, se);
             (called != best_called).then(|| OtherMinimum {
                 chi2: chi2(r),
                 best_chi2: best,
