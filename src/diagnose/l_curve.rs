@@ -75,8 +75,14 @@ pub(super) fn solve_free(
         pen[(k, k)] = 1.0;
     }
     let mut u = u0.to_vec();
+    let mut r = residuals(inp, bf, bw, &u)?;
+    // The penalised misfit; the held parameters' rows are the identity's, a constant (they
+    // do not move).
+    let cost = |r: &[f64], u: &[f64]| {
+        let u = DVector::from_column_slice(u);
+        r.iter().map(|x| x * x).sum::<f64>() + u.dot(&(&pen * &u))
+    };
     for _ in 0..20 {
-        let r = residuals(inp, bf, bw, &u)?;
         let j = jacobian_of(inp, bf, bw, &u, &r, free)?;
         let a = j.transpose() * &j + &pen;
         let mut g =
@@ -89,16 +95,34 @@ pub(super) fn solve_free(
         };
         // A step of at most a factor 2, the factors within 1/20 to 20 of the baseline's
         // (beyond, a zone is as good as detached or welded, and the contact's stiffness
-        // ratios make the model slow and ill-conditioned).
-        let before = u.clone();
-        u.iter_mut()
-            .zip(step.iter())
-            .for_each(|(x, d)| *x = (*x + d.clamp(-LN2, LN2)).clamp(-U_MAX, U_MAX));
-        if u.iter().zip(&before).all(|(a, b)| (a - b).abs() < 1e-6) {
+        // ratios make the model slow and ill-conditioned). A step that does not lower the
+        // misfit is halved (at most 8 times) and the fit stops where none does: an undamped
+        // Gauss–Newton step can climb, and did (one spring of a zone halved, `--separate`,
+        // 40 dB, seed offset 8888: the λ path went from χ² = 2.0 at λ = 0.215 to 3 797 at
+        // 10⁻³, read as "every modulus changed uniformly to 96 %").
+        let before = cost(&r, &u);
+        let mut accepted = None;
+        let mut t = 1.0;
+        for _ in 0..8 {
+            let trial: Vec<f64> = (u.iter().zip(step.iter()))
+                .map(|(x, d)| (x + t * d.clamp(-LN2, LN2)).clamp(-U_MAX, U_MAX))
+                .collect();
+            let rt = residuals(inp, bf, bw, &trial)?;
+            if cost(&rt, &trial) < before {
+                accepted = Some((trial, rt));
+                break;
+            }
+            t *= 0.5;
+        }
+        let Some((next, rn)) = accepted else {
+            break;
+        };
+        let moved = u.iter().zip(&next).any(|(a, b)| (a - b).abs() >= 1e-6);
+        (u, r) = (next, rn);
+        if !moved {
             break;
         }
     }
-    let r = residuals(inp, bf, bw, &u)?;
     let j = jacobian_of(inp, bf, bw, &u, &r, free)?;
     Ok((u, r, j))
 }

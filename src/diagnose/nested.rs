@@ -153,9 +153,13 @@ pub(super) fn nested_tests(
     let none = chi2(&super::locate::residuals(inp, bf, bw, &zero)?);
     let ratio = ug[g].exp();
     let info = jg.column(g).norm_squared();
-    // The bigger model's minimum is at most either nested one's (a local minimum of the
-    // Gauss–Newton path may not be).
-    let both = both.min(zones_only).min(uniform_only);
+    // The bigger model's minimum is at most either nested one's and any of its regularised
+    // fits' data misfit (a local minimum of the Gauss–Newton path may not be).
+    let on_path = path
+        .iter()
+        .map(|p| (2.0 * p.1).exp())
+        .fold(f64::INFINITY, f64::min);
+    let both = both.min(zones_only).min(uniform_only).min(on_path);
     let f = j.transpose() * j;
     let zone_dof = (&f + inp.penalty() * (lambda * lambda))
         .try_inverse()
