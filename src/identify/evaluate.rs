@@ -62,9 +62,17 @@ impl Problem<'_> {
         u: &[f64],
         guesses: Option<&[RootGuess]>,
     ) -> Result<Vec<f64>, ModelError> {
+        self.frequencies_of(&self.rotor(u)?, guesses)
+    }
+
+    /// [`Problem::frequencies`] of the rotor at u already built (`rotor`).
+    fn frequencies_of(
+        &self,
+        rotor: &Rotor,
+        guesses: Option<&[RootGuess]>,
+    ) -> Result<Vec<f64>, ModelError> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
-        let rotor = self.rotor(u)?;
-        let solver = ExactSolver::new(&rotor);
+        let solver = ExactSolver::new(rotor);
         if let Some(g) = guesses {
             if let Some(f) = solver.natural_frequencies_near(g)? {
                 return Ok(f);
@@ -84,7 +92,11 @@ impl Problem<'_> {
 
     /// The rotors at u ± h along each ln(parameter), for the derivatives.
     fn perturbed(&self, u: &[f64]) -> Result<Vec<(Rotor, Rotor)>, ModelError> {
+        // Built in parallel, each independent of the others (the same rotors on any number of
+        // threads; the first failure in parameter order is the one reported).
+        use rayon::prelude::*;
         (0..u.len())
+            .into_par_iter()
             .map(|k| {
                 let mut up = u.to_vec();
                 let mut dn = u.to_vec();
@@ -92,6 +104,8 @@ impl Problem<'_> {
                 dn[k] -= LOG_STEP;
                 Ok((self.rotor(&up)?, self.rotor(&dn)?))
             })
+            .collect::<Vec<Result<_, ModelError>>>()
+            .into_iter()
             .collect()
     }
 
@@ -140,7 +154,7 @@ impl Problem<'_> {
     /// model's W at the points where already computed (pairing by MAC), a row per mode.
     fn shape_rows(
         &self,
-        u: &[f64],
+        rotor: &Rotor,
         f: &[f64],
         idx: &[Option<usize>],
         nudge: impl Fn(usize) -> f64,
@@ -149,8 +163,7 @@ impl Problem<'_> {
         let Some(shapes) = self.shapes else {
             return Ok(Vec::new());
         };
-        let rotor = self.rotor(u)?;
-        let solver = ExactSolver::new(&rotor);
+        let solver = ExactSolver::new(rotor);
         let mut rows = Vec::with_capacity(idx.len() * shapes.points.len());
         for (unit, j) in self.measured_units.iter().zip(idx) {
             match (j, known) {
@@ -218,8 +231,9 @@ impl Problem<'_> {
             let mut dn = u.to_vec();
             up[k] += LOG_STEP;
             dn[k] -= LOG_STEP;
-            let rp = self.shape_rows(&up, f, idx, |j| d[(j, k)] * LOG_STEP, None)?;
-            let rm = self.shape_rows(&dn, f, idx, |j| -d[(j, k)] * LOG_STEP, None)?;
+            let (rotor_up, rotor_dn) = (self.rotor(&up)?, self.rotor(&dn)?);
+            let rp = self.shape_rows(&rotor_up, f, idx, |j| d[(j, k)] * LOG_STEP, None)?;
+            let rm = self.shape_rows(&rotor_dn, f, idx, |j| -d[(j, k)] * LOG_STEP, None)?;
             cols.push(
                 rp.iter()
                     .zip(&rm)
@@ -321,10 +335,12 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                         g
                     }
                 });
-                let f = p.frequencies(u, guesses.as_deref())?;
+                // One rotor for the roots, the pairing and the shape rows.
+                let rotor = p.rotor(u)?;
+                let f = p.frequencies_of(&rotor, guesses.as_deref())?;
                 let (idx, known) = match (p.pairing, p.shapes) {
                     (Pairing::Mac, Some(shapes)) => {
-                        let (idx, w) = pair_by_shape(&p.rotor(u)?, &f, p.measured, shapes)?;
+                        let (idx, w) = pair_by_shape(&rotor, &f, p.measured, shapes)?;
                         (idx, Some(w))
                     }
                     _ => (p.pairs(u, &f)?, None),
@@ -337,7 +353,7 @@ impl<'p, 'a> Evaluator<'p, 'a> {
                     .map(|(m, j)| j.map_or(0.0, |j| (f[j] - m) / m))
                     .collect();
                 if p.objective == Objective::FrequencyShape {
-                    residuals.extend(p.shape_rows(u, &f, &idx, |_| 0.0, known.as_deref())?);
+                    residuals.extend(p.shape_rows(&rotor, &f, &idx, |_| 0.0, known.as_deref())?);
                 }
                 Ok(Point {
                     u: u.to_vec(),

@@ -61,71 +61,96 @@ impl ExactSolver<'_> {
         let top = g[n - 1] * (1.0 + WIDEST_BRACKET);
         let mesh = self.mesh(top);
         let r = self.rigid_body_modes();
+        // Each root is bracketed and polished on its own counts, so the modes run in parallel
+        // (the same numbers on any number of threads); the first mode in order that fails or
+        // cannot be certified decides, as a loop over the modes would.
+        use rayon::prelude::*;
+        let each: Vec<Result<Option<f64>, ModelError>> = (0..n)
+            .into_par_iter()
+            .map(|i| self.root_near(&mesh, g[i], guesses[i].relative_width, r + i, top))
+            .collect();
         let mut roots = Vec::with_capacity(n);
-        for i in 0..n {
-            // Root i is the one with r + i roots below it: a bracket [lo, hi] with
-            // J(lo) = r + i and J(hi) = r + i + 1 holds it and nothing else.
-            let want = r + i;
-            let first = guesses[i].relative_width.clamp(1e-9, WIDEST_BRACKET);
-            let (mut dl, mut du) = (first, first);
-            let mut lo = g[i] * (1.0 - dl);
-            let mut hi = (g[i] * (1.0 + du)).min(top);
-            let mut fl = self.factor(&mesh, lo)?;
-            let mut fh = self.factor(&mesh, hi)?;
-            let mut widenings = 0;
-            while fl.negatives > want || fh.negatives <= want {
-                widenings += 1;
-                if widenings > 8 {
-                    return Ok(None);
-                }
-                if fl.negatives > want {
-                    dl = (dl * 8.0).min(0.999);
-                    lo = g[i] * (1.0 - dl);
-                    fl = self.factor(&mesh, lo)?;
-                }
-                if fh.negatives <= want {
-                    if hi >= top {
-                        return Ok(None);
-                    }
-                    du *= 8.0;
-                    hi = (g[i] * (1.0 + du)).min(top);
-                    fh = self.factor(&mesh, hi)?;
-                }
+        for root in each {
+            match root? {
+                Some(f) => roots.push(f),
+                None => return Ok(None),
             }
-            // Bisection on the count until the bracket holds root i alone.
-            let mut halvings = 0;
-            while fl.negatives != want || fh.negatives != want + 1 {
-                halvings += 1;
-                if halvings > 60 || hi - lo <= 1e-13 * hi {
-                    // A repeated root: the full search reports multiplicities.
-                    return Ok(None);
-                }
-                let m = 0.5 * (lo + hi);
-                let fm = self.factor(&mesh, m)?;
-                if fm.negatives <= want {
-                    lo = m;
-                    fl = fm;
-                } else {
-                    hi = m;
-                    fh = fm;
-                }
-            }
-            let log_ref = fl.log_abs_det;
-            let f = |w: f64| self.scaled_det(&mesh, w, log_ref);
-            let fa = fl.sign;
-            let fb = fh.sign * (fh.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
-            let w = brent(lo, hi, fa, fb, &f).map_err(|e| {
-                e.into_model(|| {
-                    format!(
-                        "root polishing in {:.6} to {:.6} Hz failed",
-                        lo / (2.0 * PI),
-                        hi / (2.0 * PI)
-                    )
-                })
-            })?;
-            roots.push(w / (2.0 * PI));
         }
         Ok(Some(roots))
+    }
+
+    /// One root of [`ExactSolver::natural_frequencies_near`]: the one with `want` roots
+    /// (rigid-body modes included) below it, next to the guess `g0` (rad/s) with the first
+    /// bracket's relative half-width `width`, below `top`; Hz, or `Ok(None)` where it cannot be
+    /// certified.
+    fn root_near(
+        &self,
+        mesh: &Mesh,
+        g0: f64,
+        width: f64,
+        want: usize,
+        top: f64,
+    ) -> Result<Option<f64>, ModelError> {
+        // A bracket [lo, hi] with J(lo) = want and J(hi) = want + 1 holds this root and
+        // nothing else.
+        let first = width.clamp(1e-9, WIDEST_BRACKET);
+        let (mut dl, mut du) = (first, first);
+        let mut lo = g0 * (1.0 - dl);
+        let mut hi = (g0 * (1.0 + du)).min(top);
+        let mut fl = self.factor(mesh, lo)?;
+        let mut fh = self.factor(mesh, hi)?;
+        let mut widenings = 0;
+        while fl.negatives > want || fh.negatives <= want {
+            widenings += 1;
+            if widenings > 8 {
+                return Ok(None);
+            }
+            if fl.negatives > want {
+                dl = (dl * 8.0).min(0.999);
+                lo = g0 * (1.0 - dl);
+                fl = self.factor(mesh, lo)?;
+            }
+            if fh.negatives <= want {
+                if hi >= top {
+                    return Ok(None);
+                }
+                du *= 8.0;
+                hi = (g0 * (1.0 + du)).min(top);
+                fh = self.factor(mesh, hi)?;
+            }
+        }
+        // Bisection on the count until the bracket holds root i alone.
+        let mut halvings = 0;
+        while fl.negatives != want || fh.negatives != want + 1 {
+            halvings += 1;
+            if halvings > 60 || hi - lo <= 1e-13 * hi {
+                // A repeated root: the full search reports multiplicities.
+                return Ok(None);
+            }
+            let m = 0.5 * (lo + hi);
+            let fm = self.factor(mesh, m)?;
+            if fm.negatives <= want {
+                lo = m;
+                fl = fm;
+            } else {
+                hi = m;
+                fh = fm;
+            }
+        }
+        let log_ref = fl.log_abs_det;
+        let f = |w: f64| self.scaled_det(mesh, w, log_ref);
+        let fa = fl.sign;
+        let fb = fh.sign * (fh.log_abs_det - log_ref).clamp(-700.0, 700.0).exp();
+        let w = brent(lo, hi, fa, fb, &f).map_err(|e| {
+            e.into_model(|| {
+                format!(
+                    "root polishing in {:.6} to {:.6} Hz failed",
+                    lo / (2.0 * PI),
+                    hi / (2.0 * PI)
+                )
+            })
+        })?;
+        Ok(Some(w / (2.0 * PI)))
     }
 
     /// dω/dθ (Hz per unit of θ) at each of `frequencies_hz` (roots of this solver's rotor),
