@@ -64,30 +64,23 @@ impl<T: Scalar> SymmetricBand<T> {
     pub fn eliminate(&mut self, mut pivot: impl FnMut(T)) {
         let (n, bw) = (self.n, self.bandwidth);
         let stride = bw + 1;
-        // Step k reads column k and updates only the columns after it, so column k is copied
-        // out once and the columns after it are one slice: the same operations in the same
-        // order as entry-by-entry indexing, with fewer bounds checks.
-        let mut col = vec![T::zero(); stride];
         for k in 0..n {
-            let (head, rest) = self.data.split_at_mut((k + 1) * stride);
-            let mut d = head[k * stride];
+            let mut d = self.data[k * stride];
             if d == T::zero() {
                 // An exactly zero pivot has measure zero; nudge it rather than divide by zero.
                 d = T::from_real(f64::MIN_POSITIVE);
             }
             pivot(d);
-            // Entry (k + a, k) of column k for a < len.
-            let len = (n - k).min(stride);
-            col[..len].copy_from_slice(&head[k * stride..k * stride + len]);
-            for a in 1..len {
-                let l = col[a] / d;
+            let end = (k + bw + 1).min(n);
+            for i in k + 1..end {
+                let l = self.data[k * stride + (i - k)] / d;
                 if l == T::zero() {
                     continue;
                 }
-                // Entry (k + a, k + b) is at (b − 1)·stride + (a − b) of `rest`.
-                for (b, v) in col[1..=a].iter().enumerate().map(|(b, v)| (b + 1, *v)) {
+                for j in k + 1..=i {
+                    let v = self.data[k * stride + (j - k)];
                     if v != T::zero() {
-                        rest[(b - 1) * stride + (a - b)] -= l * v;
+                        self.data[j * stride + (i - j)] -= l * v;
                     }
                 }
             }
