@@ -5,7 +5,7 @@
 use super::bands::sub_band_modes;
 use super::lscf::LscfError;
 use super::lsfd::{fit, ModeShapeEstimate};
-use super::refine::refine;
+use super::refine_local::refine_local;
 use super::screen::{evidence, line_spacing, screen, MIN_PEAK_TO_MISFIT};
 use super::stabilization::{SelectedMode, StabilityOptions, StablePole};
 use super::test_frfs::TestFrfs;
@@ -197,7 +197,7 @@ impl TestFrfs {
         let f = &self.frequencies_hz;
         for _ in 0..2 {
             let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
-            let poles = refine(f, refs, &clustered, lo, hi)?.poles;
+            let poles = refine_local(f, refs, &clustered, lo, hi)?;
             let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
             let warranted = evidence(f, refs, &poles, (lo, hi), &left, self.added_decay_rate)?;
             let keep: Vec<bool> = screen(&shapes, line_spacing(f), self.added_decay_rate)
@@ -216,7 +216,7 @@ impl TestFrfs {
                 .collect();
         }
         let clustered: Vec<_> = selected.iter().map(|m| m.pole).collect();
-        let poles = refine(f, refs, &clustered, lo, hi)?.poles;
+        let poles = refine_local(f, refs, &clustered, lo, hi)?;
         let (shapes, left) = fit(f, refs, &poles, lo, hi)?;
         Ok((selected, shapes, left))
     }

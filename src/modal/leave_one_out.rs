@@ -43,15 +43,18 @@ impl<'a> LeaveOneOut<'a> {
         let lines = band_lines(frequencies_hz, band_hz.0, band_hz.1);
         let (a, _) = design(frequencies_hz, &lines, poles);
         let factors = (a.nrows() >= a.ncols() && a.ncols() > 0)
-            .then(|| a.qr())
-            .and_then(|qr| {
-                let r = qr.r();
+            .then(|| {
+                super::refine::cholesky_qr2(&a).unwrap_or_else(|| {
+                    let qr = a.qr();
+                    (qr.q(), qr.r())
+                })
+            })
+            .and_then(|(q, r)| {
                 let diag: Vec<f64> = (0..r.ncols()).map(|i| r[(i, i)].abs()).collect();
                 let big = diag.iter().copied().fold(0.0, f64::max);
                 if diag.iter().any(|d| !(*d > 1e-10 * big)) {
                     return None;
                 }
-                let q = qr.q();
                 let y = frfs.iter().map(|h| q.tr_mul(&stacked(h, &lines))).collect();
                 Some((q, r, y))
             });

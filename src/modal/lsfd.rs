@@ -35,31 +35,36 @@ pub struct ModeShapeEstimate {
 /// Real unknowns of the residual terms L, U and V (their real and imaginary parts).
 pub(crate) const RESIDUAL_TERMS: usize = 6;
 
-/// The complex basis functions of the LSFD model at the Laplace variables `s` (iω of each
-/// line): per line, Re and Im of each residue, of L, of U and of V (2 × modes +
-/// [`RESIDUAL_TERMS`] columns).
-pub(crate) fn design_basis(s: &[Complex64], lambdas: &[Complex64]) -> Vec<Vec<Complex64>> {
+/// The real design matrix of the LSFD model at the Laplace variables `s` (iω of each line),
+/// unscaled: rows the real then the imaginary parts at each line; columns Re and Im of each
+/// residue, of L, of U and of V (2 × modes + [`RESIDUAL_TERMS`]). Filled column by column
+/// (the matrix's storage order): on the 24 778 lines of a 30 s record, building it line by
+/// line through a row of complex values each was a fifth of the estimator's time.
+pub(crate) fn design_matrix(s: &[Complex64], lambdas: &[Complex64]) -> DMatrix<f64> {
+    let n = s.len();
     let nm = lambdas.len();
     let i = Complex64::new(0.0, 1.0);
-    s.iter()
-        .map(|&s| {
-            let mut row = vec![Complex64::new(0.0, 0.0); 2 * nm + RESIDUAL_TERMS];
-            for (r, l) in lambdas.iter().enumerate() {
-                let a = 1.0 / (s - l);
-                let b = 1.0 / (s - l.conj());
-                // R = x + iy: R/(s−λ) + R*/(s−λ*) = x (a + b) + y i (a − b).
-                row[2 * r] = a + b;
-                row[2 * r + 1] = i * (a - b);
-            }
-            row[2 * nm] = 1.0 / (s * s);
-            row[2 * nm + 1] = i / (s * s);
-            row[2 * nm + 2] = Complex64::new(1.0, 0.0);
-            row[2 * nm + 3] = i;
-            row[2 * nm + 4] = s;
-            row[2 * nm + 5] = i * s;
-            row
-        })
-        .collect()
+    let mut m = DMatrix::<f64>::zeros(2 * n, 2 * nm + RESIDUAL_TERMS);
+    let mut put = |col: usize, value: &dyn Fn(Complex64) -> Complex64| {
+        let mut column = m.column_mut(col);
+        for (k, &sk) in s.iter().enumerate() {
+            let c = value(sk);
+            column[k] = c.re;
+            column[k + n] = c.im;
+        }
+    };
+    for (r, l) in lambdas.iter().enumerate() {
+        // R = x + iy: R/(s−λ) + R*/(s−λ*) = x (a + b) + y i (a − b).
+        put(2 * r, &|s| 1.0 / (s - l) + 1.0 / (s - l.conj()));
+        put(2 * r + 1, &|s| i * (1.0 / (s - l) - 1.0 / (s - l.conj())));
+    }
+    put(2 * nm, &|s| 1.0 / (s * s));
+    put(2 * nm + 1, &|s| i / (s * s));
+    put(2 * nm + 2, &|_| Complex64::new(1.0, 0.0));
+    put(2 * nm + 3, &|_| i);
+    put(2 * nm + 4, &|s| s);
+    put(2 * nm + 5, &|s| i * s);
+    m
 }
 
 /// The lines of `frequencies_hz` in [fmin_hz, fmax_hz] above 0 Hz.
@@ -85,16 +90,7 @@ pub(crate) fn design(
         .iter()
         .map(|&k| Complex64::new(0.0, 2.0 * PI * frequencies_hz[k]))
         .collect();
-    let basis = design_basis(&s, &lambdas);
-    let n = lines.len();
-    let a = DMatrix::from_fn(2 * n, unknowns, |row, col| {
-        let c = basis[row % n][col];
-        if row < n {
-            c.re
-        } else {
-            c.im
-        }
-    });
+    let a = design_matrix(&s, &lambdas);
     let scale: Vec<f64> = (0..unknowns)
         .map(|c| a.column(c).norm().max(1e-300))
         .collect();
@@ -157,19 +153,13 @@ pub fn fit(
     }
     let (a, scale) = design(frequencies_hz, &lines, poles);
     let n = lines.len();
-    let svd = a
-        .clone()
-        .try_svd(true, true, f64::EPSILON, 100 * unknowns)
-        .ok_or_else(|| LscfError::Numerical("the LSFD SVD did not converge".into()))?;
+    let solver = Solver::new(&a, unknowns)?;
     let mut per_mode: Vec<Vec<Complex64>> = vec![Vec::with_capacity(frfs.len()); nm];
     let mut standout = vec![0.0f64; nm];
     let mut left = Vec::with_capacity(frfs.len());
     for h in frfs {
         let b = stacked(h, &lines);
-        let x = svd
-            .solve(&b, 1e-12)
-            .map_err(|e| LscfError::Numerical(format!("LSFD: {e}")))?;
-        let misfit = &b - &a * &x;
+        let (x, misfit) = solver.solve(&a, &b)?;
         let mut rest = vec![Complex64::new(0.0, 0.0); h.len()];
         for (row, &k) in lines.iter().enumerate() {
             rest[k] = Complex64::new(misfit[row], misfit[row + n]);
@@ -208,6 +198,59 @@ pub fn fit(
         })
         .collect();
     Ok((shapes, left))
+}
+
+/// The least-squares solution of a design: by its thin QR from Cholesky QR twice
+/// ([`cholesky_qr2`](super::refine::cholesky_qr2), matrix products: on the 50 000 stacked
+/// rows of a 30 s record the SVD's Householder steps took most of a fit's time), or by the
+/// bounded SVD where that QR is not orthonormal to rounding or R is near singular (a
+/// diagonal entry below 1e-10 of the largest: the SVD then drops the directions under 1e-12
+/// of the largest singular value, which the QR cannot). Where the QR is taken the design's
+/// condition number is below about 1e7, so the SVD would drop nothing and both give the
+/// same solution to rounding.
+enum Solver {
+    Qr(DMatrix<f64>, DMatrix<f64>),
+    Svd(Box<nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>>),
+}
+
+impl Solver {
+    fn new(a: &DMatrix<f64>, unknowns: usize) -> Result<Solver, LscfError> {
+        if let Some((q, r)) = super::refine::cholesky_qr2(a) {
+            let diag: Vec<f64> = (0..r.ncols()).map(|i| r[(i, i)].abs()).collect();
+            let big = diag.iter().copied().fold(0.0, f64::max);
+            if diag.iter().all(|d| *d > 1e-10 * big) {
+                return Ok(Solver::Qr(q, r));
+            }
+        }
+        a.clone()
+            .try_svd(true, true, f64::EPSILON, 100 * unknowns)
+            .map(|s| Solver::Svd(Box::new(s)))
+            .ok_or_else(|| LscfError::Numerical("the LSFD SVD did not converge".into()))
+    }
+
+    /// The parameters x and the misfit b − A x.
+    fn solve(
+        &self,
+        a: &DMatrix<f64>,
+        b: &DVector<f64>,
+    ) -> Result<(DVector<f64>, DVector<f64>), LscfError> {
+        match self {
+            Solver::Qr(q, r) => {
+                let qtb = q.tr_mul(b);
+                let x = r
+                    .solve_upper_triangular(&qtb)
+                    .ok_or_else(|| LscfError::Numerical("LSFD: a singular R".into()))?;
+                Ok((x, b - q * qtb))
+            }
+            Solver::Svd(svd) => {
+                let x = svd
+                    .solve(b, 1e-12)
+                    .map_err(|e| LscfError::Numerical(format!("LSFD: {e}")))?;
+                let misfit = b - a * &x;
+                Ok((x, misfit))
+            }
+        }
+    }
 }
 
 /// RMS of the stacked `misfit` (real parts, then imaginary, on `lines`) within ±2 % of

@@ -17,6 +17,7 @@ pub mod lsfd;
 mod merge;
 mod quiet;
 pub mod refine;
+mod refine_local;
 pub mod refit;
 pub mod scaling;
 pub mod screen;

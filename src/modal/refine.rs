@@ -12,7 +12,7 @@
 //! [`residues`]: super::lsfd::residues
 
 use super::lscf::{LscfError, Pole};
-use super::lsfd::{band_lines, design_basis, stacked, RESIDUAL_TERMS};
+use super::lsfd::{band_lines, design_matrix, stacked, RESIDUAL_TERMS};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -43,17 +43,8 @@ struct Projection {
 }
 
 fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Option<Projection> {
-    let basis = design_basis(s, lambdas);
-    let n = s.len();
-    let p = basis[0].len();
-    let mut a = DMatrix::from_fn(2 * n, p, |row, col| {
-        let c = basis[row % n][col];
-        if row < n {
-            c.re
-        } else {
-            c.im
-        }
-    });
+    let mut a = design_matrix(s, lambdas);
+    let p = a.ncols();
     let scale: Vec<f64> = (0..p).map(|c| a.column(c).norm().max(1e-300)).collect();
     for (c, sc) in scale.iter().enumerate() {
         a.column_mut(c).unscale_mut(*sc);
@@ -93,7 +84,7 @@ fn project(s: &[Complex64], lambdas: &[Complex64], data: &[DVector<f64>]) -> Opt
 /// vectorised), where Householder reflections go column by column: on the 50 000 stacked lines
 /// of a 30 s record this was most of the estimator's time. `None` where a Cholesky factor
 /// does not exist (A too ill-conditioned): Householder QR then.
-fn cholesky_qr2(a: &DMatrix<f64>) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+pub(crate) fn cholesky_qr2(a: &DMatrix<f64>) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
     let once = |m: &DMatrix<f64>| -> Option<(DMatrix<f64>, DMatrix<f64>)> {
         let gram = m.transpose() * m;
         let r = gram.cholesky()?.l().transpose();

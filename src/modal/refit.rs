@@ -13,7 +13,7 @@
 use super::estimate::{listed, resynthesis_warnings, ModalEstimate};
 use super::lscf::{LscfError, Pole};
 use super::lsfd::fit;
-use super::refine::refine;
+use super::refine_local::refine_local;
 use super::test_frfs::TestFrfs;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -66,7 +66,7 @@ impl TestFrfs {
         let refs: Vec<&[Complex64]> = self.frfs.iter().map(Vec::as_slice).collect();
         let (fit_lo, fit_hi) = e.fitted_band_hz;
         let f = &self.frequencies_hz;
-        let poles = refine(f, &refs, &poles, fit_lo, fit_hi)?.poles;
+        let poles = refine_local(f, &refs, &poles, fit_lo, fit_hi)?;
         let (shapes, left) = fit(f, &refs, &poles, fit_lo, fit_hi)?;
         let (lo, hi) = e.band_hz;
         let mut keep = Vec::with_capacity(shapes.len());
