@@ -677,10 +677,10 @@ fn three_modes_a_bandwidth_and_a_quarter_apart_are_resolved_or_honestly_merged()
 }
 
 /// Twenty-four modes over three decades (the issue's case): at least 22 found within 0.05 %
-/// in each seed. Open: 18–20 of 24 today (the lowest, 20–60 Hz, and some between missed),
-/// 6–7 s per seed.
+/// in each seed. Open: 16 of 24 at seed 1 (14 before the local refinement of long records),
+/// 2.5 s of CPU for the seed with its simulation (7.0 s before; session 16, loaded machine).
 #[test]
-#[ignore = "18-20 of 24 modes over three decades are found (issue 27)"]
+#[ignore = "16 of 24 modes over three decades are found at seed 1 (issue 27)"]
 fn twenty_four_modes_over_three_decades_are_found() {
     let c = twenty_four();
     for n in [1u64, 2, 3] {

@@ -38,7 +38,7 @@ impl TestFrfs {
     /// [`MAX_DAMPING`] are dropped, as the estimate drops them.
     ///
     /// # Errors
-    /// As [`refine`] and [`fit`].
+    /// As [`refine`](super::refine::refine) and [`fit`].
     ///
     /// [`MAX_DAMPING`]: super::screen::MAX_DAMPING
     pub fn refit(&self, e: &mut ModalEstimate) -> Result<(), LscfError> {
