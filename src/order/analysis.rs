@@ -130,6 +130,12 @@ fn channel(
     let mut criticals = Vec::new();
     let mut noise = Vec::new();
     let mut notes = Vec::new();
+    let critical_options = CriticalOptions {
+        tach_time_error_s: profile
+            .edge_fit
+            .map_or(0.0, |f| f.edge_time_error_samples / fs),
+        ..options.critical.clone()
+    };
     for (k, &n) in track.orders.iter().enumerate().take(keep) {
         let pts: Vec<(f64, Complex64)> = track
             .points
@@ -142,8 +148,8 @@ fn channel(
             f64::NAN
         });
         if pts.len() >= 12 {
-            criticals.extend(critical_speeds(n, &pts, &options.critical)?);
-            notes.extend(end_rise(n, &pts, &options.critical));
+            criticals.extend(critical_speeds(n, &pts, &critical_options)?);
+            notes.extend(end_rise(n, &pts, &critical_options));
         }
     }
     criticals.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));

@@ -16,6 +16,14 @@ pub struct CriticalOptions {
     pub window_pct: f64,
     /// Points averaged (complex phasors) before the peak search, odd.
     pub smoothing_points: usize,
+    /// The largest error of the tachometer's edge times that is smooth over many
+    /// revolutions, s (the edge fit's bound, [`super::EdgeFit::edge_time_error_samples`] over
+    /// the sample rate; 0 for edges used as interpolated, whose errors are independent from
+    /// one revolution to the next and so in the phasor noise). An order-n phase lag carries up
+    /// to n·360°·this·(rev/s) of it, which the phase tests of a critical must stand out of:
+    /// on a noise-free record the phasor noise is near zero and the fit's ripple alone
+    /// (0.004°/rpm) met them, nine phantom criticals on one 2 % mode.
+    pub tach_time_error_s: f64,
 }
 
 impl Default for CriticalOptions {
@@ -24,6 +32,7 @@ impl Default for CriticalOptions {
             operating_rpm: None,
             window_pct: 3.0,
             smoothing_points: 5,
+            tach_time_error_s: 0.0,
         }
     }
 }
@@ -102,6 +111,7 @@ pub fn critical_speeds(
     let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
     let sigma = phasor_noise(&p);
     let lags = unwrapped_lags(&smooth);
+    let floor = lag_floor_deg(order, &speed, options);
     let mut out = Vec::new();
     let sig_s = sigma / (options.smoothing_points as f64).sqrt();
     for i in candidates(&speed, &amp, options.window_pct, sig_s) {
@@ -115,13 +125,13 @@ pub fn critical_speeds(
             half_power(&speed, &amp, i, 1, level),
         ];
         if hp[0].is_none() && hp[1].is_none()
-            || phase_rise_z(&speed, &amp, &lags, i, hp, sig_s) < PHASE_RISE_Z
+            || phase_rise_z(&speed, &amp, (&lags, &floor), i, hp, sig_s) < PHASE_RISE_Z
         {
             continue;
         }
         out.push(measure(order, &speed, &lags, hp, top, sig_s, options));
     }
-    for turn in phase_turns(&speed, &lags, &amp, sigma) {
+    for turn in phase_turns(&speed, (&lags, &floor), &amp, sigma) {
         let s = speed[turn.index];
         let inside = out.iter().any(|c: &MeasuredCritical| {
             let w = c.speed_rpm * options.window_pct / 100.0;
@@ -146,19 +156,30 @@ pub fn critical_speeds(
 /// slope, turn it by the noise only (within 2 standard errors over 600 simulated tracks).
 const PHASE_RISE_Z: f64 = 5.0;
 
-/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak) over its
+/// The largest slow error of each point's lag the tachometer leaves, degrees:
+/// order·360°·`tach_time_error_s`·(rev/s).
+fn lag_floor_deg(order: f64, speed: &[f64], options: &CriticalOptions) -> Vec<f64> {
+    speed
+        .iter()
+        .map(|s| order.abs() * 360.0 * options.tach_time_error_s * s / 60.0)
+        .collect()
+}
+
+/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak), less what the
+/// tachometer's slow error (`lags.1`, degrees per point) can make of it at both ends, over its
 /// standard error (σ/a per point in radians, from the smoothed amplitudes there).
 fn phase_rise_z(
     speed: &[f64],
     amp: &[f64],
-    lags: &[f64],
+    (lags, floor): (&[f64], &[f64]),
     i: usize,
     hp: [Option<(f64, f64)>; 2],
     sigma_smooth: f64,
 ) -> f64 {
     let lo = hp[0].map_or(speed[i], |h| h.0);
     let hi = hp[1].map_or(speed[i], |h| h.0);
-    let rise = interp(speed, lags, hi) - interp(speed, lags, lo);
+    let slack = interp(speed, floor, lo) + interp(speed, floor, hi);
+    let rise = interp(speed, lags, hi) - interp(speed, lags, lo) - slack;
     let se = (sigma_smooth / interp(speed, amp, lo))
         .hypot(sigma_smooth / interp(speed, amp, hi))
         .to_degrees();
@@ -296,6 +317,7 @@ pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptio
     let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
     let lags = unwrapped_lags(&smooth);
     let sig_s = phasor_noise(&p) / (options.smoothing_points as f64).sqrt();
+    let floor = lag_floor_deg(order, &speed, options);
     let n = speed.len();
     let mut notes = Vec::new();
     for (end, word) in [(0, "lowest"), (n - 1, "highest")] {
@@ -317,10 +339,11 @@ pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptio
         let (lo, hi) = if end == 0 { (end, far) } else { (far, end) };
         let turn = lags[hi] - lags[lo];
         let turn_se = (sig_s / amp[lo]).hypot(sig_s / amp[hi]).to_degrees();
+        let slack = floor[lo] + floor[hi];
         if top - amp[end] < END_FALL_Z * sig_s
             && rise >= END_RISE_Z * sig_s
             && turn >= END_TURN_DEG
-            && turn >= PHASE_RISE_Z * turn_se
+            && turn - slack >= PHASE_RISE_Z * turn_se
         {
             notes.push(format!(
                 "the {order}× amplitude still rises at the record's {word} speed ({:.0} rpm: by {:.0} % over its last {:.0} rpm, {:.0} standard errors) and its phase lag turns as a resonance's ({turn:.1}° ± {turn_se:.1}° over that span): the record ends too near a peak, or on its flank, to decide whether a critical lies there",

@@ -55,6 +55,12 @@ pub struct EdgeFit {
     /// window of ±2 pulses gives up to 0.67 sample (2.8° at 3600 rpm and 5120 Hz): the first
     /// and last few revolutions of a square keyphasor carry no more than that.
     pub end_phase_error_deg: f64,
+    /// The largest error the quantisation can leave in any fitted edge time, samples: ½ Σ|w_j|
+    /// over every edge (0.69 at most for a centred window, up to 0.73 at the outermost edges).
+    /// The fit's errors are smooth over many revolutions, so the phasor noise (from second
+    /// differences of consecutive points) does not see them: an order-n phase carries up to
+    /// n × 360° × this × (rev/s)/fs of slow error, which the critical search must stand out of.
+    pub edge_time_error_samples: f64,
 }
 
 /// Smoothed edge times and dt/d(count) (s per pulse pitch) at each edge, for edges `times`
@@ -80,6 +86,7 @@ pub(crate) fn fit_edges(
         end_speed_error_relative: 0.0,
         end_revolutions: 0.0,
         end_phase_error_deg: 0.0,
+        edge_time_error_samples: 0.0,
     };
     let mut end_pulses: f64 = 0.0;
     for i in 0..n {
@@ -112,15 +119,18 @@ pub(crate) fn fit_edges(
         fit.half_width_pulses = (lo.min(m), hi.max(m));
         let slid = room < m as f64;
         let e = if slid { 4.0 } else { 1.5 } / ((2 * m + 1) as f64 * samples_per_pulse);
-        if at_end {
+        let time_error = if at_end {
             fit.end_speed_error_relative = fit.end_speed_error_relative.max(e);
             end_pulses = end_pulses.max(room);
             let per_rev = samples_per_pulse * pulses_per_rev.max(1) as f64;
-            let deg = 360.0 * 0.5 * time_weights_l1(counts, i, m) / per_rev;
-            fit.end_phase_error_deg = fit.end_phase_error_deg.max(deg);
+            let q = 0.5 * time_weights_l1(counts, i, m);
+            fit.end_phase_error_deg = fit.end_phase_error_deg.max(360.0 * q / per_rev);
+            q
         } else {
             fit.speed_error_relative = fit.speed_error_relative.max(e);
-        }
+            0.5 * centred_weights_l1(m)
+        };
+        fit.edge_time_error_samples = fit.edge_time_error_samples.max(time_error);
         out_t.push(t);
         out_s.push(slope);
     }
@@ -161,6 +171,19 @@ fn time_weights_l1(counts: &[f64], i: usize, m: usize) -> f64 {
             y[j - lo] = 1.0;
             local_quadratic(&y, &counts[lo..hi], 0.0).value(c).abs()
         })
+        .sum()
+}
+
+/// Σ|w_k| of the centred quadratic smoothing weights over ±m evenly spaced pulses,
+/// w_k = 3(3m² + 3m − 1 − 5k²)/((4m² − 1)(2m + 3)) (Savitzky & Golay 1964): 1.343 at m = 2,
+/// 1.381 at 3, 1.324 for large m. (A window across a bridged missing pulse is uneven; its
+/// weights differ from these by a pulse's share, O(1/m).)
+fn centred_weights_l1(m: usize) -> f64 {
+    let m = m as f64;
+    let d = (4.0 * m * m - 1.0) * (2.0 * m + 3.0);
+    let k_max = m as i64;
+    (-k_max..=k_max)
+        .map(|k| (3.0 * (3.0 * m * m + 3.0 * m - 1.0 - 5.0 * (k * k) as f64) / d).abs())
         .sum()
 }
 
@@ -267,5 +290,29 @@ mod tests {
             fit.speed_error_relative <= 2e-4 && fit.narrowed == 0,
             "{fit:?}"
         );
+        // Every fitted edge time within the stated bound of the truth (in samples).
+        let worst_t = counts
+            .iter()
+            .zip(&t)
+            .map(|(&k, &tk)| ((tk - t_of(k)) * fs).abs())
+            .fold(0.0, f64::max);
+        assert!(worst_t <= fit.edge_time_error_samples, "{worst_t} {fit:?}");
+        assert!(
+            (0.66..0.75).contains(&fit.edge_time_error_samples),
+            "{fit:?}"
+        );
+    }
+
+    #[test]
+    fn the_centred_weights_sum_is_the_fits_own() {
+        // The closed form against the fit itself, made linear in unit edge times.
+        let counts: Vec<f64> = (0..41).map(f64::from).collect();
+        for m in [2, 3, 7, 20] {
+            let direct = time_weights_l1(&counts, 20, m);
+            assert!(
+                (direct - centred_weights_l1(m)).abs() < 1e-9,
+                "{m}: {direct}"
+            );
+        }
     }
 }

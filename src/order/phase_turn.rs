@@ -33,12 +33,22 @@ pub(crate) struct PhaseTurn {
 }
 
 /// The phase turns in points sorted by speed: `lags` the unwrapped lags of the smoothed
-/// phasors (degrees), `amp` their amplitudes, `sigma` the raw phasors' noise per component.
-pub(crate) fn phase_turns(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64) -> Vec<PhaseTurn> {
+/// phasors and the largest slow error of each the tachometer leaves (degrees), `amp` their
+/// amplitudes, `sigma` the raw phasors' noise per component. A turn must stand out of the
+/// noise after the most the tachometer's error can tilt the rates compared (a bounded error,
+/// not a random one: it is taken off, then the rest is tested).
+pub(crate) fn phase_turns(
+    speed: &[f64],
+    (lags, floor): (&[f64], &[f64]),
+    amp: &[f64],
+    sigma: f64,
+) -> Vec<PhaseTurn> {
     let n = speed.len();
-    let rates: Vec<Option<(f64, f64)>> = (0..n)
-        .map(|i| lag_rate(speed, lags, amp, sigma, i))
+    let fits: Vec<Option<(f64, f64, f64)>> = (0..n)
+        .map(|i| lag_rate(speed, (lags, floor), amp, sigma, i))
         .collect();
+    let rates: Vec<Option<(f64, f64)>> = fits.iter().map(|f| f.map(|(r, se, _)| (r, se))).collect();
+    let tilt = |j: usize| fits[j].map_or(0.0, |f| f.2);
     let mut out = Vec::new();
     for i in 0..n {
         let Some((r, se)) = rates[i] else { continue };
@@ -50,20 +60,20 @@ pub(crate) fn phase_turns(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64) 
         };
         let (lo, hi) = near(FIT_PCT);
         let top = (lo..hi).all(|j| rates[j].is_none_or(|(q, _)| q < r || (q == r && j >= i)));
-        if !top || r / se < TURN_Z || amp[i] < AMPLITUDE_Z * sigma {
+        if !top || (r - tilt(i)) / se < TURN_Z || amp[i] < AMPLITUDE_Z * sigma {
             continue;
         }
         let (lo, hi) = near(SIDE_PCT);
         let slowest = |range: std::ops::Range<usize>| {
             range
-                .filter_map(|j| rates[j])
+                .filter_map(|j| rates[j].map(|q| (q.0, q.1, tilt(j))))
                 .min_by(|a, b| a.0.total_cmp(&b.0))
         };
         let (Some(left), Some(right)) = (slowest(lo..i), slowest(i + 1..hi)) else {
             continue;
         };
         let side = if left.0 > right.0 { left } else { right };
-        let z = (r - side.0) / se.hypot(side.1);
+        let z = (r - side.0 - tilt(i) - side.2) / se.hypot(side.1);
         if z >= TURN_Z {
             out.push(PhaseTurn {
                 index: i,
@@ -76,9 +86,17 @@ pub(crate) fn phase_turns(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64) 
     out
 }
 
-/// The lag's rate at point `i` (degrees per rpm) and its standard error, or `None` where the
+/// The lag's rate at point `i` (degrees per rpm), its standard error, and the most the lags'
+/// bounded errors `floor` can tilt it (Σ w_j|x_j − x̄|·floor_j / Σ w_j(x_j − x̄)², the
+/// weighted line's slope for errors of those sizes and the worst signs), or `None` where the
 /// fit's span would leave the data.
-fn lag_rate(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64, i: usize) -> Option<(f64, f64)> {
+fn lag_rate(
+    speed: &[f64],
+    (lags, floor): (&[f64], &[f64]),
+    amp: &[f64],
+    sigma: f64,
+    i: usize,
+) -> Option<(f64, f64, f64)> {
     let h = speed[i] * FIT_PCT / 100.0;
     if speed[i] - h < speed[0] || speed[i] + h > speed[speed.len() - 1] {
         return None;
@@ -103,7 +121,12 @@ fn lag_rate(speed: &[f64], lags: &[f64], amp: &[f64], sigma: f64, i: usize) -> O
     if !(sxx > 0.0) {
         return None;
     }
-    Some((sxy / sxx, (1.0 / sxx).sqrt().to_degrees()))
+    let tilt: f64 = (lo..hi)
+        .zip(&w)
+        .map(|(j, w)| w * (speed[j] - xm).abs() * floor[j])
+        .sum::<f64>()
+        / sxx;
+    Some((sxy / sxx, (1.0 / sxx).sqrt().to_degrees(), tilt))
 }
 
 /// Half the span of speeds around `i` whose lag rate is within `tol` of its peak, rpm.
