@@ -76,6 +76,10 @@ fn the_exciter_coastdown_finds_the_models_critical_within_a_fifth_of_a_percent()
         let err = c["model_error_pct"].as_f64().unwrap();
         assert!(err.abs() < 0.2, "{}: {err} %", c["channel"]);
         let af = c["amplification_factor"].as_f64().unwrap();
+        eprintln!(
+            "exciter coast-down {}: {} rpm against the model's {} ({err:.3} %), AF {af:.2}",
+            c["channel"], c["speed_rpm"], c["model_rpm"]
+        );
         assert!(c["amplification_factor_se"].as_f64().unwrap() < 0.1 * af);
         assert!(c["half_power_rpm"][0].as_f64().unwrap() < c["speed_rpm"].as_f64().unwrap());
         assert!(c["required_margin_pct"].is_f64() && c["separation_margin_pct"].is_f64());
@@ -173,6 +177,10 @@ fn identify_takes_the_measured_criticals_and_brings_the_bearing_stiffness_back_w
     let p = &v["parameters"][0];
     let (k, se) = (p["value"].as_f64().unwrap(), p["se"].as_f64().unwrap());
     assert!(v["converged"].as_bool().unwrap());
+    eprintln!(
+        "k_w from the measured criticals: {k:.5e} ± {se:.2e} N/m ({:.3} % off 1e9)",
+        100.0 * (k / 1e9 - 1.0)
+    );
     assert!((k / 1e9 - 1.0).abs() < 0.02, "{k} ± {se}");
     assert!((k - 1e9).abs() < 2.0 * se, "{k} ± {se}");
     let pairs = v["pairs"].as_array().unwrap();

@@ -214,6 +214,13 @@ fn an_eight_percent_critical_has_its_af_to_ten_percent_and_a_close_neighbour_is_
                 c.amplification_factor.is_none() && !c.notes.is_empty(),
                 "{c:#?}"
             );
+            eprintln!(
+                "2 % beside 8 % {db} dB seed {s}: 2 % mode speed {:.3} %, AF {:.1} %; 8 % mode at {:.0} rpm ({:.2} % from its flat top's peak), no AF",
+                100.0 * (c2[0].speed_rpm / truth2[0] - 1.0),
+                100.0 * (c2[0].amplification_factor.unwrap() * 0.04 - 1.0),
+                c.speed_rpm,
+                100.0 * (c.speed_rpm / truth2[1] - 1.0)
+            );
         }
     }
 }
@@ -267,6 +274,11 @@ fn forward_and_backward_whirl_are_told_apart_on_anisotropic_supports() {
             assert_eq!(at(2800.0), Direction::Forward);
             let (cx, cy) = (&res.channels[0].criticals, &res.channels[1].criticals);
             assert_eq!((cx.len(), cy.len()), (1, 1), "{cx:#?} {cy:#?}");
+            eprintln!(
+                "whirl {db} dB seed {s}: backward [{a:.1}, {b:.1}] rpm vs [{lo:.1}, {hi:.1}]; criticals x {:.3} %, y {:.3} %",
+                100.0 * (cx[0].speed_rpm / closed_form_peaks(&hx)[0] - 1.0),
+                100.0 * (cy[0].speed_rpm / closed_form_peaks(&hy)[0] - 1.0)
+            );
             assert!((cx[0].speed_rpm / closed_form_peaks(&hx)[0] - 1.0).abs() < 0.003);
             assert!((cy[0].speed_rpm / closed_form_peaks(&hy)[0] - 1.0).abs() < 0.003);
         }

@@ -344,6 +344,7 @@ fn against(
     let model = model_criticals(rotor, &a.orders, top)?;
     let mut notes = Vec::new();
     let mut bode = Vec::new();
+    let mut response_peaks = Vec::new();
     match a.unbalance {
         None => notes.push("no model unbalance response: give --unbalance M (where the unbalance sits) to compare it with the measured Bode data".into()),
         Some(u) => {
@@ -373,6 +374,7 @@ fn against(
                     m.1 /= si;
                 }
                 bode.push(b);
+                response_peaks.extend(super::runup_campbell::model_peaks(rotor, (u, x), q.derivatives(), ch, &model)?);
             }
         }
     }
@@ -387,6 +389,7 @@ fn against(
         bode,
         notes,
         phase_ambiguity_deg: rotormodal::report::runup::phase_ambiguity_deg(kind, a.pulses_per_rev),
+        response_peaks,
     })
 }
 

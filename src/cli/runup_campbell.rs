@@ -2,8 +2,12 @@
 //! speeds marked.
 
 use anyhow::Result;
-use rotormodal::model::Rotor;
-use rotormodal::order::RunupAnalysis;
+use rotormodal::identify::nearest_critical;
+use rotormodal::model::campbell::CriticalSpeed;
+use rotormodal::model::unbalance::response_peak;
+use rotormodal::model::{Rotor, Whirl};
+use rotormodal::order::{ChannelRunup, RunupAnalysis};
+use rotormodal::report::runup::ModelPeak;
 use std::path::{Path, PathBuf};
 
 /// Writes `{stem}-campbell.svg` into `dir`: the model's diagram from rest to 1.15 × the top
@@ -66,4 +70,50 @@ pub(super) fn campbell_figure(
     let p = dir.join(format!("{stem}-campbell.svg"));
     rotormodal::report::figures::campbell_with(&p, rotor.name(), &c, &measured)?;
     Ok(p)
+}
+
+/// The peak of the model's unbalance response (unbalance at `at.0`, the probe at `at.1`, m;
+/// Ωⁿ|W| for `derivatives` n) nearest each forward 1× crossing that one of the channel's
+/// measured 1× criticals is paired with: a grid over ±3 % of the crossing, then ±10 % where
+/// the peak lies beyond (a heavily damped mode's peak moves further from its crossing).
+/// None for an undamped model, whose response is unbounded at the crossing itself.
+pub(super) fn model_peaks(
+    rotor: &Rotor,
+    at: (f64, f64),
+    derivatives: u32,
+    ch: &ChannelRunup,
+    model: &[CriticalSpeed],
+) -> Result<Vec<ModelPeak>> {
+    let mut out: Vec<ModelPeak> = Vec::new();
+    if !rotor.is_damped() {
+        return Ok(out);
+    }
+    for c in ch
+        .criticals
+        .iter()
+        .filter(|c| (c.order - 1.0).abs() < 1e-12)
+    {
+        let Some(m) = nearest_critical(model, 1.0, Whirl::Forward, c.speed_rpm) else {
+            continue;
+        };
+        if out.iter().any(|p| p.crossing_rpm == m.speed_rpm) {
+            continue;
+        }
+        let mut peak = None;
+        for half_width in [0.03, 0.1] {
+            peak = response_peak(rotor, at, derivatives, m.speed_rad_s, half_width)?;
+            if peak.is_some() {
+                break;
+            }
+        }
+        if let Some(w) = peak {
+            out.push(ModelPeak {
+                channel: ch.name.clone(),
+                position_m: at.1,
+                crossing_rpm: m.speed_rpm,
+                peak_rpm: w * 30.0 / std::f64::consts::PI,
+            });
+        }
+    }
+    Ok(out)
 }

@@ -30,6 +30,23 @@ pub struct Against {
     /// The fitted unbalance angles are known only to a multiple of this, degrees
     /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
     pub phase_ambiguity_deg: f64,
+    /// The peak of the model's unbalance response at a channel's probe near a forward 1×
+    /// crossing (with `--unbalance` and the probe's position known): what the probe measures
+    /// as that critical, and what its measured critical is set beside.
+    pub response_peaks: Vec<ModelPeak>,
+}
+
+/// The model's own peak at one probe for one of its order-line crossings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelPeak {
+    /// The channel.
+    pub channel: String,
+    /// Where it measures, m.
+    pub position_m: f64,
+    /// The crossing of the damped whirl frequency with the order line, rpm.
+    pub crossing_rpm: f64,
+    /// The peak of Ωⁿ|W| at the probe nearest it (n from what the channel measures), rpm.
+    pub peak_rpm: f64,
 }
 
 /// One recording analysed, with what the report needs to say about it.
@@ -101,6 +118,9 @@ struct CriticalOut {
     whirl: Option<Direction>,
     model_rpm: Option<f64>,
     model_error_pct: Option<f64>,
+    /// What `model_rpm` is: "response peak at M m" or "order-line crossing".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model: Option<String>,
     notes: Vec<String>,
 }
 
@@ -184,7 +204,16 @@ fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
                 } else {
                     Whirl::Forward
                 };
-                nearest_critical(&ag.model_critical_speeds, c.order, w, c.speed_rpm)
+                let m = nearest_critical(&ag.model_critical_speeds, c.order, w, c.speed_rpm)?;
+                // The probe's own peak where the model gives one (like with like), else the
+                // crossing.
+                let peak = ag.response_peaks.iter().find(|p| {
+                    p.channel == ch.name && w == Whirl::Forward && p.crossing_rpm == m.speed_rpm
+                });
+                Some(match peak {
+                    Some(p) => (p.peak_rpm, format!("response peak at {} m", p.position_m)),
+                    None => (m.speed_rpm, "order-line crossing".to_string()),
+                })
             });
             out.push(CriticalOut {
                 channel: ch.name.clone(),
@@ -202,8 +231,9 @@ fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
                 required_margin_pct: c.required_margin_pct,
                 margin: margin_verdict(c, f.operating_rpm),
                 whirl,
-                model_rpm: model.map(|m| m.speed_rpm),
-                model_error_pct: model.map(|m| 100.0 * (c.speed_rpm / m.speed_rpm - 1.0)),
+                model_rpm: model.as_ref().map(|m| m.0),
+                model_error_pct: model.as_ref().map(|m| 100.0 * (c.speed_rpm / m.0 - 1.0)),
+                model: model.map(|m| m.1),
                 notes: c.notes.clone(),
             });
         }
@@ -489,6 +519,26 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
     s
 }
 
+/// What the table's `model_rpm` is, row by row where the rows differ.
+fn model_column_text(c: &[CriticalOut]) -> String {
+    let kinds: Vec<&str> = c.iter().filter_map(|k| k.model.as_deref()).collect();
+    if kinds.is_empty() {
+        return String::new();
+    }
+    let crossing = kinds
+        .iter()
+        .filter(|k| **k == "order-line crossing")
+        .count();
+    let what = if crossing == 0 {
+        "the peak of the model's unbalance response at each channel's probe (--unbalance), as the probe measures a critical"
+    } else if crossing == kinds.len() {
+        "the crossing of the model's damped whirl frequency with the order line (campbell); a probe's own peak differs from it by the other modes' shares there (give --unbalance M and the probes' positions to compare peak with peak)"
+    } else {
+        "the peak of the model's unbalance response at the channel's probe where one was found, else the crossing of the damped whirl frequency with the order line (JSON critical_speeds[].model says which)"
+    };
+    format!("model_rpm: {what}\n")
+}
+
 fn file_text(f: &FileOut, md: bool) -> String {
     let mut s = if md {
         format!("### {}\n\n{}\n\n", f.file, heading(f).replace('\n', "\n\n"))
@@ -504,6 +554,9 @@ fn file_text(f: &FileOut, md: bool) -> String {
             f.operating_rpm.map_or("no operating speed (--operating-rpm)".into(), |r| format!("{r} rpm")),
             if md { t.markdown() } else { t.text() }
         ));
+        if f.against.is_some() {
+            s.push_str(&model_column_text(&f.critical_speeds));
+        }
         for c in &f.critical_speeds {
             for n in &c.notes {
                 s.push_str(&format!(
