@@ -80,6 +80,21 @@ fn a_coastdown_starting_near_a_critical_finds_it_or_says_it_cannot_decide() {
                     ch.notes
                 );
                 assert!(wrong.is_empty(), "a critical off the peak: {what}");
+                // A peak the record does not bracket (no AF) states a standard error that
+                // covers its distance from the truth (3 SE): a one-flank fit put one 2.1 rpm
+                // low with an SE of 0.03 where the record started 0.46 % above the peak.
+                for c in ch
+                    .criticals
+                    .iter()
+                    .filter(|c| c.amplification_factor.is_none())
+                {
+                    let off = (c.speed_rpm - peak).abs();
+                    eprintln!(
+                        "ζ {zeta} start {frac:+} seed {s}: unbracketed {:.1} ± {:.1} rpm, {off:.1} rpm off",
+                        c.speed_rpm, c.speed_se_rpm
+                    );
+                    assert!(off <= 3.0 * c.speed_se_rpm, "{what}: {c:#?}");
+                }
                 if frac >= 0.01 {
                     assert!(found, "missed: {what}");
                 } else {

@@ -465,6 +465,7 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
         };
         super::runup_checks::warn_pulses_per_rev(&rec.source, a.pulses_per_rev, &res);
         super::runup_checks::warn_left_out(&rec.source, &res, rec.duration_s());
+        super::runup_checks::warn_backward_everywhere(&rec.source, &res);
         if let Some(d) = plot {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
             figures.extend(rotormodal::report::runup_figures(

@@ -189,6 +189,29 @@ fn warn_marks_too_many(
     }
 }
 
+/// A warning where a probe pair whirls backward over the whole record, through its criticals:
+/// an unbalance drives forward whirl except between the two criticals of anisotropic supports,
+/// so this is what a pair named in the wrong order (`--probes Y,X`) or a rotor turning against
+/// the probes' sense gives.
+pub(super) fn warn_backward_everywhere(source: &str, res: &rotormodal::order::RunupAnalysis) {
+    let Some(w) = &res.whirl else { return };
+    let (Some(first), Some(last)) = (w.points.first(), w.points.last()) else {
+        return;
+    };
+    let (lo, hi) = (
+        first.speed_rpm.min(last.speed_rpm),
+        first.speed_rpm.max(last.speed_rpm),
+    );
+    let backward: f64 = w.backward_ranges_rpm.iter().map(|[a, b]| b - a).sum();
+    if super::progress::quiet() || hi <= lo || backward < 0.9 * (hi - lo) {
+        return;
+    }
+    eprintln!(
+        "warning: {source}: the probe pair whirls backward over {:.0} % of the record's speeds ({lo:.0}–{hi:.0} rpm), through its criticals; an unbalance drives forward whirl except between the two criticals of anisotropic supports: are the probes given in the right order (--probes X,Y, Y 90° after X in the direction of rotation)?",
+        100.0 * backward / (hi - lo)
+    );
+}
+
 /// A warning where the tachometer leaves part of the record without a speed (it stops, or an
 /// rpm signal drops to 0): that part is not analysed, and a critical in it is not seen.
 pub(super) fn warn_left_out(source: &str, res: &rotormodal::order::RunupAnalysis, duration_s: f64) {

@@ -4,7 +4,9 @@
 
 use super::error::OrderError;
 use super::margin::{required_margin_pct, separation_margin_pct};
-use super::phase_turn::{phase_turns, PhaseTurn, FIT_PCT};
+use super::phase_turn::{
+    lag_floor_deg, phase_rise_z, phase_turns, PhaseTurn, FIT_PCT, PHASE_RISE_Z,
+};
 use num_complex::Complex64;
 
 /// How to look for criticals.
@@ -147,43 +149,6 @@ pub fn critical_speeds(
     }
     out.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     Ok(out)
-}
-
-/// Significance of the phase-lag rise through an amplitude peak, standard errors, for it to
-/// count as a critical. A resonance turns the lag by 90° between its half-power points (45°
-/// from the peak to one of them), which on the tests' 20 dB coast-downs stands 20 or more
-/// standard errors; noise bumps on a flank, whose amplitude falls to 1/√2 by the flank's own
-/// slope, turn it by the noise only (within 2 standard errors over 600 simulated tracks).
-const PHASE_RISE_Z: f64 = 5.0;
-
-/// The largest slow error of each point's lag the tachometer leaves, degrees:
-/// order·360°·`tach_time_error_s`·(rev/s).
-fn lag_floor_deg(order: f64, speed: &[f64], options: &CriticalOptions) -> Vec<f64> {
-    speed
-        .iter()
-        .map(|s| order.abs() * 360.0 * options.tach_time_error_s * s / 60.0)
-        .collect()
-}
-
-/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak), less what the
-/// tachometer's slow error (`lags.1`, degrees per point) can make of it at both ends, over its
-/// standard error (σ/a per point in radians, from the smoothed amplitudes there).
-fn phase_rise_z(
-    speed: &[f64],
-    amp: &[f64],
-    (lags, floor): (&[f64], &[f64]),
-    i: usize,
-    hp: [Option<(f64, f64)>; 2],
-    sigma_smooth: f64,
-) -> f64 {
-    let lo = hp[0].map_or(speed[i], |h| h.0);
-    let hi = hp[1].map_or(speed[i], |h| h.0);
-    let slack = interp(speed, floor, lo) + interp(speed, floor, hi);
-    let rise = interp(speed, lags, hi) - interp(speed, lags, lo) - slack;
-    let se = (sigma_smooth / interp(speed, amp, lo))
-        .hypot(sigma_smooth / interp(speed, amp, hi))
-        .to_degrees();
-    rise / se
 }
 
 /// A critical found by its phase turn alone: no amplitude peak, no half-power band, no AF.
@@ -520,7 +485,7 @@ fn measure(
     sigma_smooth: f64,
     options: &CriticalOptions,
 ) -> MeasuredCritical {
-    let (nc, nc_se, peak) = (top.speed_rpm, top.speed_se_rpm, top.amplitude);
+    let (nc, mut nc_se, peak) = (top.speed_rpm, top.speed_se_rpm, top.amplitude);
     let mut notes = Vec::new();
     let lag_at = |s: f64| interp(speed, lags, s);
     let (af, af_se, dphi) = match hp {
@@ -537,10 +502,29 @@ fn measure(
             (Some(af), Some(se), Some(lag_at(n2) - lag_at(n1)))
         }
         _ => {
+            // Where the record ends on the open side within the search window, the peak's
+            // fit has points on one side only (a record that starts or ends mid-critical):
+            // its place is known no better than the distance to that end (a fit of one
+            // flank put a peak 0.46 % inside the record 2.1 rpm low with an SE of 0.03).
+            let end = if hp[0].is_none() {
+                speed[0]
+            } else {
+                speed[speed.len() - 1]
+            };
+            let to_end = (end - nc).abs();
+            let at_end = to_end <= nc * options.window_pct / 100.0;
             notes.push(format!(
-                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed (its standard error covers the noise only)",
-                if hp[0].is_none() { "below" } else { "above" }
+                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed ({})",
+                if hp[0].is_none() { "below" } else { "above" },
+                if at_end {
+                    format!("the record ends {to_end:.1} rpm from it: its standard error is that distance")
+                } else {
+                    "its standard error covers the noise only".to_string()
+                }
             ));
+            if at_end {
+                nc_se = nc_se.max(to_end);
+            }
             (None, None, None)
         }
     };
@@ -585,7 +569,7 @@ fn flat_half_width(speed: &[f64], amp: &[f64], i: usize, tol: f64) -> f64 {
 }
 
 /// Linear interpolation of `y(x)` (x increasing), held at the ends.
-fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
+pub(super) fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
     let k = x.partition_point(|&v| v < at).clamp(1, x.len() - 1);
     let f = ((at - x[k - 1]) / (x[k] - x[k - 1])).clamp(0.0, 1.0);
     y[k - 1] + f * (y[k] - y[k - 1])

@@ -61,6 +61,14 @@ pub struct EdgeFit {
     /// differences of consecutive points) does not see them: an order-n phase carries up to
     /// n × 360° × this × (rev/s)/fs of slow error, which the critical search must stand out of.
     pub edge_time_error_samples: f64,
+    /// The edges' random scatter about a smooth t(θ) beyond the quantisation's (a pickup's
+    /// jitter, noise on the pulse), standard deviation in samples, from the third differences
+    /// of the edge times (median |Δ³t| / (0.6745 √20), which the speed's own change and a slow
+    /// quantisation sawtooth leave near zero; less 1/12 sample² in quadrature, the
+    /// quantisation's own where it scatters as white). Where it is there, the window is not narrowed for it (the
+    /// bias check allows it), and 3 of its standard errors through the fit are added to the
+    /// stated speed resolution and edge time error.
+    pub edge_jitter_samples: f64,
 }
 
 /// Smoothed edge times and dt/d(count) (s per pulse pitch) at each edge, for edges `times`
@@ -87,7 +95,11 @@ pub(crate) fn fit_edges(
         end_revolutions: 0.0,
         end_phase_error_deg: 0.0,
         edge_time_error_samples: 0.0,
+        edge_jitter_samples: edge_jitter_s(times, counts, 1.0 / fs) * fs,
     };
+    let jitter = fit.edge_jitter_samples;
+    // Quantisation alone leaves residuals within ±½ sample; jitter adds its own scatter.
+    let allowed_rms = (0.5 / fs).hypot(1.5 * jitter / fs);
     let mut end_pulses: f64 = 0.0;
     for i in 0..n {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
@@ -103,11 +115,11 @@ pub(crate) fn fit_edges(
         let at_end = centred < m;
         m = m.min(centred);
         let first_m = m;
-        // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. Quantisation alone leaves
-        // residuals within ±½ sample, so an RMS above ½ sample is the fit's bias.
+        // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. An RMS above what
+        // quantisation and jitter leave is the fit's bias.
         let (t, slope) = loop {
             let (t, slope, rms) = fit_one(times, counts, i, m);
-            if rms <= 0.5 / fs || m == MIN_HALF_WIDTH {
+            if rms <= allowed_rms || m == MIN_HALF_WIDTH {
                 break (t, slope);
             }
             m = (m / 2).max(MIN_HALF_WIDTH);
@@ -118,17 +130,22 @@ pub(crate) fn fit_edges(
         let (lo, hi) = fit.half_width_pulses;
         fit.half_width_pulses = (lo.min(m), hi.max(m));
         let slid = room < m as f64;
-        let e = if slid { 4.0 } else { 1.5 } / ((2 * m + 1) as f64 * samples_per_pulse);
+        let mf = m as f64;
+        // The jitter's share: 3 standard errors of the fit's slope, σ/√(Σk²), and of its value.
+        let slope_jitter = 3.0 * jitter * (3.0 / (mf * (mf + 1.0) * (2.0 * mf + 1.0))).sqrt();
+        let time_jitter = 3.0 * jitter * centre_weight(m).sqrt();
+        let e =
+            (if slid { 4.0 } else { 1.5 } / (2.0 * mf + 1.0) + slope_jitter) / samples_per_pulse;
         let time_error = if at_end {
             fit.end_speed_error_relative = fit.end_speed_error_relative.max(e);
             end_pulses = end_pulses.max(room);
             let per_rev = samples_per_pulse * pulses_per_rev.max(1) as f64;
-            let q = 0.5 * time_weights_l1(counts, i, m);
+            let q = 0.5 * time_weights_l1(counts, i, m) + time_jitter;
             fit.end_phase_error_deg = fit.end_phase_error_deg.max(360.0 * q / per_rev);
             q
         } else {
             fit.speed_error_relative = fit.speed_error_relative.max(e);
-            0.5 * centred_weights_l1(m)
+            0.5 * centred_weights_l1(m) + time_jitter
         };
         fit.edge_time_error_samples = fit.edge_time_error_samples.max(time_error);
         out_t.push(t);
@@ -172,6 +189,36 @@ fn time_weights_l1(counts: &[f64], i: usize, m: usize) -> f64 {
             local_quadratic(&y, &counts[lo..hi], 0.0).value(c).abs()
         })
         .sum()
+}
+
+/// The edges' random scatter beyond the quantisation's, s: median |Δ³t| over runs of four
+/// edges one pulse apart, over 0.6745 √20 (Δ³ of white noise has variance 20σ²; a quadratic
+/// t(θ) has none, and a slow quantisation sawtooth gives mostly zeros), less a sample's
+/// uniform variance 1/12 in quadrature. 0 with fewer than 8 such runs.
+fn edge_jitter_s(times: &[f64], counts: &[f64], fs_inv: f64) -> f64 {
+    let mut d: Vec<f64> = (0..times.len().saturating_sub(3))
+        .filter(|&k| (counts[k + 3] - counts[k] - 3.0).abs() < 1e-9)
+        .map(|k| (times[k + 3] - 3.0 * times[k + 2] + 3.0 * times[k + 1] - times[k]).abs())
+        .collect();
+    if d.len() < 8 {
+        return 0.0;
+    }
+    let mid = d.len() / 2;
+    let med = *d.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let sd = med / (0.6745 * 20f64.sqrt());
+    // Where the period's fraction of a sample changes from pulse to pulse the quantisation
+    // itself scatters as white, uniform over a sample (variance 1/12 sample², already in the
+    // bound): only what exceeds it is jitter.
+    let sample = fs_inv;
+    (sd * sd - sample * sample / 12.0).max(0.0).sqrt()
+}
+
+/// The centre weight of the centred quadratic smoother over ±m, w₀ = 3(3m² + 3m − 1)/((4m² −
+/// 1)(2m + 3)), which is also Σw_k² (the smoother is a projection): the variance of the
+/// fitted edge time per unit variance of white edge noise.
+fn centre_weight(m: usize) -> f64 {
+    let m = m as f64;
+    3.0 * (3.0 * m * m + 3.0 * m - 1.0) / ((4.0 * m * m - 1.0) * (2.0 * m + 3.0))
 }
 
 /// Σ|w_k| of the centred quadratic smoothing weights over ±m evenly spaced pulses,

@@ -9,6 +9,8 @@
 //! the natural frequency of a circle fit (Ewins, *Modal Testing*, 2000, §4.3: the sweep rate
 //! along the modal circle peaks at the natural frequency), not an amplitude peak.
 
+use super::critical::{interp, CriticalOptions};
+
 /// Half-width of the line fitted for the lag rate, % of speed.
 pub(crate) const FIT_PCT: f64 = 3.0;
 /// How far either side the slowest rise is looked for, % of speed.
@@ -141,4 +143,41 @@ fn top_half_width(speed: &[f64], rates: &[Option<(f64, f64)>], i: usize, tol: f6
         b += 1;
     }
     0.5 * (speed[b] - speed[a])
+}
+
+/// Significance of the phase-lag rise through an amplitude peak, standard errors, for it to
+/// count as a critical. A resonance turns the lag by 90° between its half-power points (45°
+/// from the peak to one of them), which on the tests' 20 dB coast-downs stands 20 or more
+/// standard errors; noise bumps on a flank, whose amplitude falls to 1/√2 by the flank's own
+/// slope, turn it by the noise only (within 2 standard errors over 600 simulated tracks).
+pub(crate) const PHASE_RISE_Z: f64 = 5.0;
+
+/// The largest slow error of each point's lag the tachometer leaves, degrees:
+/// order·360°·`tach_time_error_s`·(rev/s).
+pub(crate) fn lag_floor_deg(order: f64, speed: &[f64], options: &CriticalOptions) -> Vec<f64> {
+    speed
+        .iter()
+        .map(|s| order.abs() * 360.0 * options.tach_time_error_s * s / 60.0)
+        .collect()
+}
+
+/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak), less what the
+/// tachometer's slow error (`lags.1`, degrees per point) can make of it at both ends, over its
+/// standard error (σ/a per point in radians, from the smoothed amplitudes there).
+pub(crate) fn phase_rise_z(
+    speed: &[f64],
+    amp: &[f64],
+    (lags, floor): (&[f64], &[f64]),
+    i: usize,
+    hp: [Option<(f64, f64)>; 2],
+    sigma_smooth: f64,
+) -> f64 {
+    let lo = hp[0].map_or(speed[i], |h| h.0);
+    let hi = hp[1].map_or(speed[i], |h| h.0);
+    let slack = interp(speed, floor, lo) + interp(speed, floor, hi);
+    let rise = interp(speed, lags, hi) - interp(speed, lags, lo) - slack;
+    let se = (sigma_smooth / interp(speed, amp, lo))
+        .hypot(sigma_smooth / interp(speed, amp, hi))
+        .to_degrees();
+    rise / se
 }

@@ -20,6 +20,7 @@ mod plot_kinds;
 mod plot_matrix;
 pub mod runup;
 mod runup_angle;
+mod runup_model;
 pub mod runup_section;
 pub mod schema;
 pub mod set_aside;

@@ -3,8 +3,7 @@
 //! separation margins, the whirl of a probe pair, and the model beside them (`--against`).
 
 use super::{Format, Table};
-use crate::identify::{nearest_critical, BodeComparison};
-use crate::model::campbell::CriticalSpeed;
+use crate::identify::nearest_critical;
 use crate::model::Whirl;
 use crate::order::{
     Direction, EdgeFit, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
@@ -13,41 +12,8 @@ use serde::Serialize;
 
 pub use super::runup_angle::phase_ambiguity_deg;
 use super::runup_angle::{angle_caveat, angle_text};
-
-/// The model beside one recording.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Against {
-    /// The rotor file.
-    pub rotor: String,
-    /// The model's critical speeds of the tracked orders (campbell's order lines).
-    pub model_critical_speeds: Vec<CriticalSpeed>,
-    /// Where the unbalance sits, m (`--unbalance`), when given.
-    pub unbalance_m: Option<f64>,
-    /// The model's unbalance response fitted to each channel's Bode data.
-    pub bode: Vec<BodeComparison>,
-    /// What could not be compared, and why.
-    pub notes: Vec<String>,
-    /// The fitted unbalance angles are known only to a multiple of this, degrees
-    /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
-    pub phase_ambiguity_deg: f64,
-    /// The peak of the model's unbalance response at a channel's probe near a forward 1×
-    /// crossing (with `--unbalance` and the probe's position known): what the probe measures
-    /// as that critical, and what its measured critical is set beside.
-    pub response_peaks: Vec<ModelPeak>,
-}
-
-/// The model's own peak at one probe for one of its order-line crossings.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ModelPeak {
-    /// The channel.
-    pub channel: String,
-    /// Where it measures, m.
-    pub position_m: f64,
-    /// The crossing of the damped whirl frequency with the order line, rpm.
-    pub crossing_rpm: f64,
-    /// The peak of Ωⁿ|W| at the probe nearest it (n from what the channel measures), rpm.
-    pub peak_rpm: f64,
-}
+use super::runup_model::model_column_text;
+pub use super::runup_model::{Against, ModelPeak};
 
 /// One recording analysed, with what the report needs to say about it.
 #[derive(Debug, Clone)]
@@ -406,6 +372,12 @@ fn heading(f: &FileOut) -> String {
             e.end_phase_error_deg,
             e.end_revolutions.ceil()
         ));
+        if e.edge_jitter_samples >= 0.2 {
+            s.push_str(&format!(
+                "; the edges scatter by {:.2} sample(s) RMS about a smooth speed beyond the quantisation's (jitter), in the resolution stated",
+                e.edge_jitter_samples
+            ));
+        }
     }
     if let Some(t) = left_out_text(&f.tach, f.duration_s) {
         s.push_str("; ");
@@ -519,26 +491,6 @@ fn against_text(ag: &Against, md: bool, [lo, hi]: [f64; 2]) -> String {
     s
 }
 
-/// What the table's `model_rpm` is, row by row where the rows differ.
-fn model_column_text(c: &[CriticalOut]) -> String {
-    let kinds: Vec<&str> = c.iter().filter_map(|k| k.model.as_deref()).collect();
-    if kinds.is_empty() {
-        return String::new();
-    }
-    let crossing = kinds
-        .iter()
-        .filter(|k| **k == "order-line crossing")
-        .count();
-    let what = if crossing == 0 {
-        "the peak of the model's unbalance response at each channel's probe (--unbalance), as the probe measures a critical"
-    } else if crossing == kinds.len() {
-        "the crossing of the model's damped whirl frequency with the order line (campbell); a probe's own peak differs from it by the other modes' shares there (give --unbalance M and the probes' positions to compare peak with peak)"
-    } else {
-        "the peak of the model's unbalance response at the channel's probe where one was found, else the crossing of the damped whirl frequency with the order line (JSON critical_speeds[].model says which)"
-    };
-    format!("model_rpm: {what}\n")
-}
-
 fn file_text(f: &FileOut, md: bool) -> String {
     let mut s = if md {
         format!("### {}\n\n{}\n\n", f.file, heading(f).replace('\n', "\n\n"))
@@ -555,7 +507,12 @@ fn file_text(f: &FileOut, md: bool) -> String {
             if md { t.markdown() } else { t.text() }
         ));
         if f.against.is_some() {
-            s.push_str(&model_column_text(&f.critical_speeds));
+            let kinds: Vec<&str> = f
+                .critical_speeds
+                .iter()
+                .filter_map(|k| k.model.as_deref())
+                .collect();
+            s.push_str(&model_column_text(&kinds));
         }
         for c in &f.critical_speeds {
             for n in &c.notes {
