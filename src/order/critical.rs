@@ -131,7 +131,15 @@ pub fn critical_speeds(
         {
             continue;
         }
-        out.push(measure(order, &speed, &lags, hp, top, sig_s, options));
+        out.push(measure(
+            order,
+            &speed,
+            (&lags, &amp),
+            hp,
+            top,
+            sig_s,
+            options,
+        ));
     }
     for turn in phase_turns(&speed, (&lags, &floor), &amp, sigma) {
         let s = speed[turn.index];
@@ -479,7 +487,7 @@ fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigmas: &[f64]) -> Option<(f6
 fn measure(
     order: f64,
     speed: &[f64],
-    lags: &[f64],
+    (lags, amp): (&[f64], &[f64]),
     hp: [Option<(f64, f64)>; 2],
     top: Top,
     sigma_smooth: f64,
@@ -502,17 +510,14 @@ fn measure(
             (Some(af), Some(se), Some(lag_at(n2) - lag_at(n1)))
         }
         _ => {
-            // Where the record ends on the open side within the search window, the peak's
+            // Where the peak's fit (its points within 90 % of it) reaches the record's end, the
             // fit has points on one side only (a record that starts or ends mid-critical):
             // its place is known no better than the distance to that end (a fit of one
             // flank put a peak 0.46 % inside the record 2.1 rpm low with an SE of 0.03).
-            let end = if hp[0].is_none() {
-                speed[0]
-            } else {
-                speed[speed.len() - 1]
-            };
-            let to_end = (end - nc).abs();
-            let at_end = to_end <= nc * options.window_pct / 100.0;
+            let k = if hp[0].is_none() { 0 } else { speed.len() - 1 };
+            let to_end = (speed[k] - nc).abs();
+            // Only where the peak's fit (the points within 90 % of it) reaches the end.
+            let at_end = amp[k] >= 0.9 * peak;
             notes.push(format!(
                 "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed ({})",
                 if hp[0].is_none() { "below" } else { "above" },
