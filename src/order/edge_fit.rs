@@ -64,8 +64,8 @@ pub struct EdgeFit {
     /// The edges' random scatter about a smooth t(θ) beyond the quantisation's (a pickup's
     /// jitter, noise on the pulse), standard deviation in samples, from the third differences
     /// of the edge times (median |Δ³t| / (0.6745 √20), which the speed's own change and a slow
-    /// quantisation sawtooth leave near zero; less 1/12 sample² in quadrature, the
-    /// quantisation's own where it scatters as white). Where it is there, the window is not narrowed for it (the
+    /// quantisation sawtooth leave near zero; less 0.35 sample in quadrature, the
+    /// quantisation's own on that scale where it scatters as white). Where it is there, the window is not narrowed for it (the
     /// bias check allows it), and 3 of its standard errors through the fit are added to the
     /// stated speed resolution and edge time error.
     pub edge_jitter_samples: f64,
@@ -193,8 +193,8 @@ fn time_weights_l1(counts: &[f64], i: usize, m: usize) -> f64 {
 
 /// The edges' random scatter beyond the quantisation's, s: median |Δ³t| over runs of four
 /// edges one pulse apart, over 0.6745 √20 (Δ³ of white noise has variance 20σ²; a quadratic
-/// t(θ) has none, and a slow quantisation sawtooth gives mostly zeros), less a sample's
-/// uniform variance 1/12 in quadrature. 0 with fewer than 8 such runs.
+/// t(θ) has none, and a slow quantisation sawtooth gives mostly zeros), less the white
+/// quantisation's 0.35 sample in quadrature. 0 with fewer than 8 such runs.
 fn edge_jitter_s(times: &[f64], counts: &[f64], fs_inv: f64) -> f64 {
     let mut d: Vec<f64> = (0..times.len().saturating_sub(3))
         .filter(|&k| (counts[k + 3] - counts[k] - 3.0).abs() < 1e-9)
@@ -207,10 +207,12 @@ fn edge_jitter_s(times: &[f64], counts: &[f64], fs_inv: f64) -> f64 {
     let med = *d.select_nth_unstable_by(mid, f64::total_cmp).1;
     let sd = med / (0.6745 * 20f64.sqrt());
     // Where the period's fraction of a sample changes from pulse to pulse the quantisation
-    // itself scatters as white, uniform over a sample (variance 1/12 sample², already in the
-    // bound): only what exceeds it is jitter.
-    let sample = fs_inv;
-    (sd * sd - sample * sample / 12.0).max(0.0).sqrt()
+    // itself scatters as white, uniform over a sample (already in the bound): only what
+    // exceeds it is jitter. Its Δ³ (four uniforms, lighter-tailed than a normal) reads up to
+    // 0.33 sample on this scale (0.32 on the unit test's quantised edges, 0.33 on a 2-pulse
+    // wheel), not 1/√12 = 0.29: 0.35 sample is taken off in quadrature.
+    let q = 0.35 * fs_inv;
+    (sd * sd - q * q).max(0.0).sqrt()
 }
 
 /// The centre weight of the centred quadratic smoother over ±m, w₀ = 3(3m² + 3m − 1)/((4m² −
