@@ -344,6 +344,7 @@ fn against(
     let model = model_criticals(rotor, &a.orders, top)?;
     let mut notes = Vec::new();
     let mut bode = Vec::new();
+    let mut response_peaks = Vec::new();
     match a.unbalance {
         None => notes.push("no model unbalance response: give --unbalance M (where the unbalance sits) to compare it with the measured Bode data".into()),
         Some(u) => {
@@ -373,6 +374,7 @@ fn against(
                     m.1 /= si;
                 }
                 bode.push(b);
+                response_peaks.extend(super::runup_campbell::model_peaks(rotor, (u, x), q.derivatives(), ch, &model)?);
             }
         }
     }
@@ -387,6 +389,7 @@ fn against(
         bode,
         notes,
         phase_ambiguity_deg: rotormodal::report::runup::phase_ambiguity_deg(kind, a.pulses_per_rev),
+        response_peaks,
     })
 }
 
@@ -462,6 +465,7 @@ fn analyse_all(a: &RunupArgs, plot: Option<&Path>) -> Result<(Vec<Done>, Vec<Pat
         };
         super::runup_checks::warn_pulses_per_rev(&rec.source, a.pulses_per_rev, &res);
         super::runup_checks::warn_left_out(&rec.source, &res, rec.duration_s());
+        super::runup_checks::warn_backward_everywhere(&rec.source, &res);
         if let Some(d) = plot {
             let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("runup");
             figures.extend(rotormodal::report::runup_figures(

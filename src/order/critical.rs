@@ -4,7 +4,9 @@
 
 use super::error::OrderError;
 use super::margin::{required_margin_pct, separation_margin_pct};
-use super::phase_turn::{phase_turns, PhaseTurn, FIT_PCT};
+use super::phase_turn::{
+    lag_floor_deg, phase_rise_z, phase_turns, PhaseTurn, FIT_PCT, PHASE_RISE_Z,
+};
 use num_complex::Complex64;
 
 /// How to look for criticals.
@@ -16,6 +18,14 @@ pub struct CriticalOptions {
     pub window_pct: f64,
     /// Points averaged (complex phasors) before the peak search, odd.
     pub smoothing_points: usize,
+    /// The largest error of the tachometer's edge times that is smooth over many
+    /// revolutions, s (the edge fit's bound, [`super::EdgeFit::edge_time_error_samples`] over
+    /// the sample rate; 0 for edges used as interpolated, whose errors are independent from
+    /// one revolution to the next and so in the phasor noise). An order-n phase lag carries up
+    /// to n·360°·this·(rev/s) of it, which the phase tests of a critical must stand out of:
+    /// on a noise-free record the phasor noise is near zero and the fit's ripple alone
+    /// (0.004°/rpm) met them, nine phantom criticals on one 2 % mode.
+    pub tach_time_error_s: f64,
 }
 
 impl Default for CriticalOptions {
@@ -24,6 +34,7 @@ impl Default for CriticalOptions {
             operating_rpm: None,
             window_pct: 3.0,
             smoothing_points: 5,
+            tach_time_error_s: 0.0,
         }
     }
 }
@@ -102,6 +113,7 @@ pub fn critical_speeds(
     let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
     let sigma = phasor_noise(&p);
     let lags = unwrapped_lags(&smooth);
+    let floor = lag_floor_deg(order, &speed, options);
     let mut out = Vec::new();
     let sig_s = sigma / (options.smoothing_points as f64).sqrt();
     for i in candidates(&speed, &amp, options.window_pct, sig_s) {
@@ -115,13 +127,21 @@ pub fn critical_speeds(
             half_power(&speed, &amp, i, 1, level),
         ];
         if hp[0].is_none() && hp[1].is_none()
-            || phase_rise_z(&speed, &amp, &lags, i, hp, sig_s) < PHASE_RISE_Z
+            || phase_rise_z(&speed, &amp, (&lags, &floor), i, hp, sig_s) < PHASE_RISE_Z
         {
             continue;
         }
-        out.push(measure(order, &speed, &lags, hp, top, sig_s, options));
+        out.push(measure(
+            order,
+            &speed,
+            (&lags, &amp),
+            hp,
+            top,
+            sig_s,
+            options,
+        ));
     }
-    for turn in phase_turns(&speed, &lags, &amp, sigma) {
+    for turn in phase_turns(&speed, (&lags, &floor), &amp, sigma) {
         let s = speed[turn.index];
         let inside = out.iter().any(|c: &MeasuredCritical| {
             let w = c.speed_rpm * options.window_pct / 100.0;
@@ -137,32 +157,6 @@ pub fn critical_speeds(
     }
     out.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
     Ok(out)
-}
-
-/// Significance of the phase-lag rise through an amplitude peak, standard errors, for it to
-/// count as a critical. A resonance turns the lag by 90° between its half-power points (45°
-/// from the peak to one of them), which on the tests' 20 dB coast-downs stands 20 or more
-/// standard errors; noise bumps on a flank, whose amplitude falls to 1/√2 by the flank's own
-/// slope, turn it by the noise only (within 2 standard errors over 600 simulated tracks).
-const PHASE_RISE_Z: f64 = 5.0;
-
-/// The rise of the lag from N₁ (or the peak, without N₁) to N₂ (or the peak) over its
-/// standard error (σ/a per point in radians, from the smoothed amplitudes there).
-fn phase_rise_z(
-    speed: &[f64],
-    amp: &[f64],
-    lags: &[f64],
-    i: usize,
-    hp: [Option<(f64, f64)>; 2],
-    sigma_smooth: f64,
-) -> f64 {
-    let lo = hp[0].map_or(speed[i], |h| h.0);
-    let hi = hp[1].map_or(speed[i], |h| h.0);
-    let rise = interp(speed, lags, hi) - interp(speed, lags, lo);
-    let se = (sigma_smooth / interp(speed, amp, lo))
-        .hypot(sigma_smooth / interp(speed, amp, hi))
-        .to_degrees();
-    rise / se
 }
 
 /// A critical found by its phase turn alone: no amplitude peak, no half-power band, no AF.
@@ -296,6 +290,7 @@ pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptio
     let amp: Vec<f64> = smooth.iter().map(|c| c.norm()).collect();
     let lags = unwrapped_lags(&smooth);
     let sig_s = phasor_noise(&p) / (options.smoothing_points as f64).sqrt();
+    let floor = lag_floor_deg(order, &speed, options);
     let n = speed.len();
     let mut notes = Vec::new();
     for (end, word) in [(0, "lowest"), (n - 1, "highest")] {
@@ -317,10 +312,11 @@ pub fn end_rise(order: f64, points: &[(f64, Complex64)], options: &CriticalOptio
         let (lo, hi) = if end == 0 { (end, far) } else { (far, end) };
         let turn = lags[hi] - lags[lo];
         let turn_se = (sig_s / amp[lo]).hypot(sig_s / amp[hi]).to_degrees();
+        let slack = floor[lo] + floor[hi];
         if top - amp[end] < END_FALL_Z * sig_s
             && rise >= END_RISE_Z * sig_s
             && turn >= END_TURN_DEG
-            && turn >= PHASE_RISE_Z * turn_se
+            && turn - slack >= PHASE_RISE_Z * turn_se
         {
             notes.push(format!(
                 "the {order}× amplitude still rises at the record's {word} speed ({:.0} rpm: by {:.0} % over its last {:.0} rpm, {:.0} standard errors) and its phase lag turns as a resonance's ({turn:.1}° ± {turn_se:.1}° over that span): the record ends too near a peak, or on its flank, to decide whether a critical lies there",
@@ -491,13 +487,13 @@ fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigmas: &[f64]) -> Option<(f6
 fn measure(
     order: f64,
     speed: &[f64],
-    lags: &[f64],
+    (lags, amp): (&[f64], &[f64]),
     hp: [Option<(f64, f64)>; 2],
     top: Top,
     sigma_smooth: f64,
     options: &CriticalOptions,
 ) -> MeasuredCritical {
-    let (nc, nc_se, peak) = (top.speed_rpm, top.speed_se_rpm, top.amplitude);
+    let (nc, mut nc_se, peak) = (top.speed_rpm, top.speed_se_rpm, top.amplitude);
     let mut notes = Vec::new();
     let lag_at = |s: f64| interp(speed, lags, s);
     let (af, af_se, dphi) = match hp {
@@ -514,10 +510,26 @@ fn measure(
             (Some(af), Some(se), Some(lag_at(n2) - lag_at(n1)))
         }
         _ => {
+            // Where the peak's fit (its points within 90 % of it) reaches the record's end, the
+            // fit has points on one side only (a record that starts or ends mid-critical):
+            // its place is known no better than the distance to that end (a fit of one
+            // flank put a peak 0.46 % inside the record 2.1 rpm low with an SE of 0.03).
+            let k = if hp[0].is_none() { 0 } else { speed.len() - 1 };
+            let to_end = (speed[k] - nc).abs();
+            // Only where the peak's fit (the points within 90 % of it) reaches the end.
+            let at_end = amp[k] >= 0.9 * peak;
             notes.push(format!(
-                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed (its standard error covers the noise only)",
-                if hp[0].is_none() { "below" } else { "above" }
+                "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed ({})",
+                if hp[0].is_none() { "below" } else { "above" },
+                if at_end {
+                    format!("the record ends {to_end:.1} rpm from it: its standard error is that distance")
+                } else {
+                    "its standard error covers the noise only".to_string()
+                }
             ));
+            if at_end {
+                nc_se = nc_se.max(to_end);
+            }
             (None, None, None)
         }
     };
@@ -562,7 +574,7 @@ fn flat_half_width(speed: &[f64], amp: &[f64], i: usize, tol: f64) -> f64 {
 }
 
 /// Linear interpolation of `y(x)` (x increasing), held at the ends.
-fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
+pub(super) fn interp(x: &[f64], y: &[f64], at: f64) -> f64 {
     let k = x.partition_point(|&v| v < at).clamp(1, x.len() - 1);
     let f = ((at - x[k - 1]) / (x[k] - x[k - 1])).clamp(0.0, 1.0);
     y[k - 1] + f * (y[k] - y[k - 1])

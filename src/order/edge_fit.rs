@@ -55,6 +55,20 @@ pub struct EdgeFit {
     /// window of ±2 pulses gives up to 0.67 sample (2.8° at 3600 rpm and 5120 Hz): the first
     /// and last few revolutions of a square keyphasor carry no more than that.
     pub end_phase_error_deg: f64,
+    /// The largest error the quantisation can leave in any fitted edge time, samples: ½ Σ|w_j|
+    /// over every edge (0.69 at most for a centred window, up to 0.73 at the outermost edges).
+    /// The fit's errors are smooth over many revolutions, so the phasor noise (from second
+    /// differences of consecutive points) does not see them: an order-n phase carries up to
+    /// n × 360° × this × (rev/s)/fs of slow error, which the critical search must stand out of.
+    pub edge_time_error_samples: f64,
+    /// The edges' random scatter about a smooth t(θ) beyond the quantisation's (a pickup's
+    /// jitter, noise on the pulse), standard deviation in samples, from the third differences
+    /// of the edge times (median |Δ³t| / (0.6745 √20), which the speed's own change and a slow
+    /// quantisation sawtooth leave near zero; less 0.35 sample in quadrature, the
+    /// quantisation's own on that scale where it scatters as white). Where it is there, the window is not narrowed for it (the
+    /// bias check allows it), and 3 of its standard errors through the fit are added to the
+    /// stated speed resolution and edge time error.
+    pub edge_jitter_samples: f64,
 }
 
 /// Smoothed edge times and dt/d(count) (s per pulse pitch) at each edge, for edges `times`
@@ -80,7 +94,12 @@ pub(crate) fn fit_edges(
         end_speed_error_relative: 0.0,
         end_revolutions: 0.0,
         end_phase_error_deg: 0.0,
+        edge_time_error_samples: 0.0,
+        edge_jitter_samples: edge_jitter_s(times, counts, 1.0 / fs) * fs,
     };
+    let jitter = fit.edge_jitter_samples;
+    // Quantisation alone leaves residuals within ±½ sample; jitter adds its own scatter.
+    let allowed_rms = (0.5 / fs).hypot(1.5 * jitter / fs);
     let mut end_pulses: f64 = 0.0;
     for i in 0..n {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
@@ -96,11 +115,11 @@ pub(crate) fn fit_edges(
         let at_end = centred < m;
         m = m.min(centred);
         let first_m = m;
-        // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. Quantisation alone leaves
-        // residuals within ±½ sample, so an RMS above ½ sample is the fit's bias.
+        // Each pass halves m: at most log2(MAX_HALF_WIDTH) passes. An RMS above what
+        // quantisation and jitter leave is the fit's bias.
         let (t, slope) = loop {
             let (t, slope, rms) = fit_one(times, counts, i, m);
-            if rms <= 0.5 / fs || m == MIN_HALF_WIDTH {
+            if rms <= allowed_rms || m == MIN_HALF_WIDTH {
                 break (t, slope);
             }
             m = (m / 2).max(MIN_HALF_WIDTH);
@@ -111,16 +130,24 @@ pub(crate) fn fit_edges(
         let (lo, hi) = fit.half_width_pulses;
         fit.half_width_pulses = (lo.min(m), hi.max(m));
         let slid = room < m as f64;
-        let e = if slid { 4.0 } else { 1.5 } / ((2 * m + 1) as f64 * samples_per_pulse);
-        if at_end {
+        let mf = m as f64;
+        // The jitter's share: 3 standard errors of the fit's slope, σ/√(Σk²), and of its value.
+        let slope_jitter = 3.0 * jitter * (3.0 / (mf * (mf + 1.0) * (2.0 * mf + 1.0))).sqrt();
+        let time_jitter = 3.0 * jitter * centre_weight(m).sqrt();
+        let e =
+            (if slid { 4.0 } else { 1.5 } / (2.0 * mf + 1.0) + slope_jitter) / samples_per_pulse;
+        let time_error = if at_end {
             fit.end_speed_error_relative = fit.end_speed_error_relative.max(e);
             end_pulses = end_pulses.max(room);
             let per_rev = samples_per_pulse * pulses_per_rev.max(1) as f64;
-            let deg = 360.0 * 0.5 * time_weights_l1(counts, i, m) / per_rev;
-            fit.end_phase_error_deg = fit.end_phase_error_deg.max(deg);
+            let q = 0.5 * time_weights_l1(counts, i, m) + time_jitter;
+            fit.end_phase_error_deg = fit.end_phase_error_deg.max(360.0 * q / per_rev);
+            q
         } else {
             fit.speed_error_relative = fit.speed_error_relative.max(e);
-        }
+            0.5 * centred_weights_l1(m) + time_jitter
+        };
+        fit.edge_time_error_samples = fit.edge_time_error_samples.max(time_error);
         out_t.push(t);
         out_s.push(slope);
     }
@@ -161,6 +188,51 @@ fn time_weights_l1(counts: &[f64], i: usize, m: usize) -> f64 {
             y[j - lo] = 1.0;
             local_quadratic(&y, &counts[lo..hi], 0.0).value(c).abs()
         })
+        .sum()
+}
+
+/// The edges' random scatter beyond the quantisation's, s: median |Δ³t| over runs of four
+/// edges one pulse apart, over 0.6745 √20 (Δ³ of white noise has variance 20σ²; a quadratic
+/// t(θ) has none, and a slow quantisation sawtooth gives mostly zeros), less the white
+/// quantisation's 0.35 sample in quadrature. 0 with fewer than 8 such runs.
+fn edge_jitter_s(times: &[f64], counts: &[f64], fs_inv: f64) -> f64 {
+    let mut d: Vec<f64> = (0..times.len().saturating_sub(3))
+        .filter(|&k| (counts[k + 3] - counts[k] - 3.0).abs() < 1e-9)
+        .map(|k| (times[k + 3] - 3.0 * times[k + 2] + 3.0 * times[k + 1] - times[k]).abs())
+        .collect();
+    if d.len() < 8 {
+        return 0.0;
+    }
+    let mid = d.len() / 2;
+    let med = *d.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let sd = med / (0.6745 * 20f64.sqrt());
+    // Where the period's fraction of a sample changes from pulse to pulse the quantisation
+    // itself scatters as white, uniform over a sample (already in the bound): only what
+    // exceeds it is jitter. Its Δ³ (four uniforms, lighter-tailed than a normal) reads up to
+    // 0.33 sample on this scale (0.32 on the unit test's quantised edges, 0.33 on a 2-pulse
+    // wheel), not 1/√12 = 0.29: 0.35 sample is taken off in quadrature.
+    let q = 0.35 * fs_inv;
+    (sd * sd - q * q).max(0.0).sqrt()
+}
+
+/// The centre weight of the centred quadratic smoother over ±m, w₀ = 3(3m² + 3m − 1)/((4m² −
+/// 1)(2m + 3)), which is also Σw_k² (the smoother is a projection): the variance of the
+/// fitted edge time per unit variance of white edge noise.
+fn centre_weight(m: usize) -> f64 {
+    let m = m as f64;
+    3.0 * (3.0 * m * m + 3.0 * m - 1.0) / ((4.0 * m * m - 1.0) * (2.0 * m + 3.0))
+}
+
+/// Σ|w_k| of the centred quadratic smoothing weights over ±m evenly spaced pulses,
+/// w_k = 3(3m² + 3m − 1 − 5k²)/((4m² − 1)(2m + 3)) (Savitzky & Golay 1964): 1.343 at m = 2,
+/// 1.381 at 3, 1.324 for large m. (A window across a bridged missing pulse is uneven; its
+/// weights differ from these by a pulse's share, O(1/m).)
+fn centred_weights_l1(m: usize) -> f64 {
+    let m = m as f64;
+    let d = (4.0 * m * m - 1.0) * (2.0 * m + 3.0);
+    let k_max = m as i64;
+    (-k_max..=k_max)
+        .map(|k| (3.0 * (3.0 * m * m + 3.0 * m - 1.0 - 5.0 * (k * k) as f64) / d).abs())
         .sum()
 }
 
@@ -267,5 +339,29 @@ mod tests {
             fit.speed_error_relative <= 2e-4 && fit.narrowed == 0,
             "{fit:?}"
         );
+        // Every fitted edge time within the stated bound of the truth (in samples).
+        let worst_t = counts
+            .iter()
+            .zip(&t)
+            .map(|(&k, &tk)| ((tk - t_of(k)) * fs).abs())
+            .fold(0.0, f64::max);
+        assert!(worst_t <= fit.edge_time_error_samples, "{worst_t} {fit:?}");
+        assert!(
+            (0.66..0.75).contains(&fit.edge_time_error_samples),
+            "{fit:?}"
+        );
+    }
+
+    #[test]
+    fn the_centred_weights_sum_is_the_fits_own() {
+        // The closed form against the fit itself, made linear in unit edge times.
+        let counts: Vec<f64> = (0..41).map(f64::from).collect();
+        for m in [2, 3, 7, 20] {
+            let direct = time_weights_l1(&counts, 20, m);
+            assert!(
+                (direct - centred_weights_l1(m)).abs() < 1e-9,
+                "{m}: {direct}"
+            );
+        }
     }
 }

@@ -3,8 +3,7 @@
 //! separation margins, the whirl of a probe pair, and the model beside them (`--against`).
 
 use super::{Format, Table};
-use crate::identify::{nearest_critical, BodeComparison};
-use crate::model::campbell::CriticalSpeed;
+use crate::identify::nearest_critical;
 use crate::model::Whirl;
 use crate::order::{
     Direction, EdgeFit, PulseRepairs, Quantity, Resolution, RunupAnalysis, TachKind, WhirlSummary,
@@ -13,24 +12,8 @@ use serde::Serialize;
 
 pub use super::runup_angle::phase_ambiguity_deg;
 use super::runup_angle::{angle_caveat, angle_text};
-
-/// The model beside one recording.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Against {
-    /// The rotor file.
-    pub rotor: String,
-    /// The model's critical speeds of the tracked orders (campbell's order lines).
-    pub model_critical_speeds: Vec<CriticalSpeed>,
-    /// Where the unbalance sits, m (`--unbalance`), when given.
-    pub unbalance_m: Option<f64>,
-    /// The model's unbalance response fitted to each channel's Bode data.
-    pub bode: Vec<BodeComparison>,
-    /// What could not be compared, and why.
-    pub notes: Vec<String>,
-    /// The fitted unbalance angles are known only to a multiple of this, degrees
-    /// ([`phase_ambiguity_deg`]): 0 with one referenced mark per revolution.
-    pub phase_ambiguity_deg: f64,
-}
+use super::runup_model::model_column_text;
+pub use super::runup_model::{Against, ModelPeak};
 
 /// One recording analysed, with what the report needs to say about it.
 #[derive(Debug, Clone)]
@@ -101,6 +84,9 @@ struct CriticalOut {
     whirl: Option<Direction>,
     model_rpm: Option<f64>,
     model_error_pct: Option<f64>,
+    /// What `model_rpm` is: "response peak at M m" or "order-line crossing".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model: Option<String>,
     notes: Vec<String>,
 }
 
@@ -184,7 +170,16 @@ fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
                 } else {
                     Whirl::Forward
                 };
-                nearest_critical(&ag.model_critical_speeds, c.order, w, c.speed_rpm)
+                let m = nearest_critical(&ag.model_critical_speeds, c.order, w, c.speed_rpm)?;
+                // The probe's own peak where the model gives one (like with like), else the
+                // crossing.
+                let peak = ag.response_peaks.iter().find(|p| {
+                    p.channel == ch.name && w == Whirl::Forward && p.crossing_rpm == m.speed_rpm
+                });
+                Some(match peak {
+                    Some(p) => (p.peak_rpm, format!("response peak at {} m", p.position_m)),
+                    None => (m.speed_rpm, "order-line crossing".to_string()),
+                })
             });
             out.push(CriticalOut {
                 channel: ch.name.clone(),
@@ -202,8 +197,9 @@ fn criticals(f: &RunupFile) -> Vec<CriticalOut> {
                 required_margin_pct: c.required_margin_pct,
                 margin: margin_verdict(c, f.operating_rpm),
                 whirl,
-                model_rpm: model.map(|m| m.speed_rpm),
-                model_error_pct: model.map(|m| 100.0 * (c.speed_rpm / m.speed_rpm - 1.0)),
+                model_rpm: model.as_ref().map(|m| m.0),
+                model_error_pct: model.as_ref().map(|m| 100.0 * (c.speed_rpm / m.0 - 1.0)),
+                model: model.map(|m| m.1),
                 notes: c.notes.clone(),
             });
         }
@@ -376,6 +372,12 @@ fn heading(f: &FileOut) -> String {
             e.end_phase_error_deg,
             e.end_revolutions.ceil()
         ));
+        if e.edge_jitter_samples >= 0.2 {
+            s.push_str(&format!(
+                "; the edges scatter by {:.2} sample(s) RMS about a smooth speed beyond the quantisation's (jitter), in the resolution stated",
+                e.edge_jitter_samples
+            ));
+        }
     }
     if let Some(t) = left_out_text(&f.tach, f.duration_s) {
         s.push_str("; ");
@@ -504,6 +506,14 @@ fn file_text(f: &FileOut, md: bool) -> String {
             f.operating_rpm.map_or("no operating speed (--operating-rpm)".into(), |r| format!("{r} rpm")),
             if md { t.markdown() } else { t.text() }
         ));
+        if f.against.is_some() {
+            let kinds: Vec<&str> = f
+                .critical_speeds
+                .iter()
+                .filter_map(|k| k.model.as_deref())
+                .collect();
+            s.push_str(&model_column_text(&kinds));
+        }
         for c in &f.critical_speeds {
             for n in &c.notes {
                 s.push_str(&format!(
