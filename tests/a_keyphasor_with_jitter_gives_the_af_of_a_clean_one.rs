@@ -7,9 +7,7 @@
 mod common;
 use common::{gaussian, seed};
 use num_complex::Complex64;
-use rotormodal::order::{
-    analyze_runup, CriticalOptions, RunupOptions, TachKind, TachOptions, TrackOptions,
-};
+use rotormodal::order::analyze_runup;
 use rotormodal::synth::{simulate_runup, Runup};
 use std::f64::consts::PI;
 
@@ -44,19 +42,8 @@ fn jittered_square(kp: &[f64], fs: f64, jitter_s: f64, next: &mut impl FnMut() -
     out
 }
 
-fn options() -> RunupOptions {
-    RunupOptions {
-        tach: TachOptions {
-            pulses_per_rev: 1,
-            kind: TachKind::Pulses,
-        },
-        track: TrackOptions {
-            orders: vec![1.0],
-            ..TrackOptions::default()
-        },
-        critical: CriticalOptions::default(),
-        probes: None,
-    }
+fn options() -> rotormodal::order::RunupOptions {
+    common::once_per_rev_order_1()
 }
 
 /// Rule, over 3 seeds (each its own jitter and noise): the jittered keyphasor's critical within

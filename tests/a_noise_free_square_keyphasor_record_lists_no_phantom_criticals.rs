@@ -5,9 +5,7 @@
 
 mod common;
 use num_complex::Complex64;
-use rotormodal::order::{
-    analyze_runup, CriticalOptions, RunupOptions, TachKind, TachOptions, TrackOptions,
-};
+use rotormodal::order::analyze_runup;
 use rotormodal::synth::{simulate_runup, Runup};
 use std::f64::consts::PI;
 
@@ -43,23 +41,8 @@ fn a_noise_free_square_keyphasor_coast_down_lists_its_one_critical_and_no_phanto
         // The Y probe 90° after the X one: the same whirl seen a quarter turn later.
         let hy = |w: f64| h(w) * Complex64::new(0.0, -1.0);
         let sig = simulate_runup(&r, &[&h, &hy]);
-        let square: Vec<f64> = sig
-            .keyphasor
-            .iter()
-            .map(|&v| if v > 2.5 { 5.0 } else { 0.0 })
-            .collect();
-        let o = RunupOptions {
-            tach: TachOptions {
-                pulses_per_rev: 1,
-                kind: TachKind::Pulses,
-            },
-            track: TrackOptions {
-                orders: vec![1.0],
-                ..TrackOptions::default()
-            },
-            critical: CriticalOptions::default(),
-            probes: None,
-        };
+        let square: Vec<f64> = common::squared(&sig.keyphasor);
+        let o = common::once_per_rev_order_1();
         let res = analyze_runup(
             ("keyphasor", &square),
             &[("x", &sig.channels[0]), ("y", &sig.channels[1])],

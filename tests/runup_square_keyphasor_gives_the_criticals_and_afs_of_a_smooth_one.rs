@@ -5,9 +5,7 @@
 
 mod common;
 use num_complex::Complex64;
-use rotormodal::order::{
-    analyze_runup, CriticalOptions, RunupOptions, TachKind, TachOptions, TrackOptions,
-};
+use rotormodal::order::analyze_runup;
 use rotormodal::synth::{simulate_runup, Runup};
 use std::f64::consts::PI;
 
@@ -47,23 +45,8 @@ fn a_square_keyphasor_gives_the_two_and_eight_percent_criticals_and_their_afs() 
             };
             let sig = simulate_runup(&r, &[&h]);
             // The raised-cosine edges thresholded at half height: vertical edges on samples.
-            let square: Vec<f64> = sig
-                .keyphasor
-                .iter()
-                .map(|&v| if v > 2.5 { 5.0 } else { 0.0 })
-                .collect();
-            let o = RunupOptions {
-                tach: TachOptions {
-                    pulses_per_rev: 1,
-                    kind: TachKind::Pulses,
-                },
-                track: TrackOptions {
-                    orders: vec![1.0],
-                    ..TrackOptions::default()
-                },
-                critical: CriticalOptions::default(),
-                probes: None,
-            };
+            let square: Vec<f64> = common::squared(&sig.keyphasor);
+            let o = common::once_per_rev_order_1();
             let res = analyze_runup(
                 ("keyphasor", &square),
                 &[("x", &sig.channels[0])],

@@ -336,3 +336,30 @@ pub fn assert_same_wav(made: &[u8], shipped: &[u8]) {
         assert!((p / q - 1.0).abs() < 1e-12, "scale factor {p} against {q}");
     }
 }
+
+/// Run-up options for a once-per-revolution keyphasor's pulses, order 1 tracked, the
+/// critical-speed defaults, no probe pair.
+pub fn once_per_rev_order_1() -> rotormodal::order::RunupOptions {
+    use rotormodal::order::{CriticalOptions, TachKind, TachOptions, TrackOptions};
+    rotormodal::order::RunupOptions {
+        tach: TachOptions {
+            pulses_per_rev: 1,
+            kind: TachKind::Pulses,
+        },
+        track: TrackOptions {
+            orders: vec![1.0],
+            ..TrackOptions::default()
+        },
+        critical: CriticalOptions::default(),
+        probes: None,
+    }
+}
+
+/// A smooth (raised-cosine) 0–5 V keyphasor thresholded at half height: vertical edges on
+/// samples, as a square-pulse tachometer records them.
+pub fn squared(keyphasor: &[f64]) -> Vec<f64> {
+    keyphasor
+        .iter()
+        .map(|&v| if v > 2.5 { 5.0 } else { 0.0 })
+        .collect()
+}
