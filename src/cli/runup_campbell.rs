@@ -76,7 +76,8 @@ pub(super) fn campbell_figure(
 /// Ωⁿ|W| for `derivatives` n) nearest each forward 1× crossing that one of the channel's
 /// measured 1× criticals is paired with: a grid over ±3 % of the crossing, then ±10 % where
 /// the peak lies beyond (a heavily damped mode's peak moves further from its crossing).
-/// None for an undamped model, whose response is unbounded at the crossing itself.
+/// None for an undamped model, whose response is unbounded at the crossing itself; none for a
+/// crossing whose peak found lies nearer another crossing (that mode's).
 pub(super) fn model_peaks(
     rotor: &Rotor,
     at: (f64, f64),
@@ -106,12 +107,20 @@ pub(super) fn model_peaks(
                 break;
             }
         }
-        if let Some(w) = peak {
+        // A peak nearer another forward 1× crossing than this one is that mode's (a stronger
+        // mode within the grid's reach): this crossing keeps the order-line comparison.
+        let peak = peak
+            .map(|w| w * 30.0 / std::f64::consts::PI)
+            .filter(|&rpm| {
+                nearest_critical(model, 1.0, Whirl::Forward, rpm)
+                    .is_none_or(|o| o.speed_rpm == m.speed_rpm)
+            });
+        if let Some(peak_rpm) = peak {
             out.push(ModelPeak {
                 channel: ch.name.clone(),
                 position_m: at.1,
                 crossing_rpm: m.speed_rpm,
-                peak_rpm: w * 30.0 / std::f64::consts::PI,
+                peak_rpm,
             });
         }
     }

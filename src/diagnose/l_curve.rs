@@ -100,12 +100,15 @@ pub(super) fn solve_free(
         // Gauss–Newton step can climb, and did (one spring of a zone halved, `--separate`,
         // 40 dB, seed offset 8888: the λ path went from χ² = 2.0 at λ = 0.215 to 3 797 at
         // 10⁻³, read as "every modulus changed uniformly to 96 %").
+        // The whole step scaled, so that it keeps the Gauss–Newton direction (a descent
+        // direction: A is positive definite), which clipping each component would not.
         let before = cost(&r, &u);
+        let largest = step.iter().fold(0f64, |m, d| m.max(d.abs()));
         let mut accepted = None;
-        let mut t = 1.0;
+        let mut t = (LN2 / largest.max(1e-300)).min(1.0);
         for _ in 0..8 {
             let trial: Vec<f64> = (u.iter().zip(step.iter()))
-                .map(|(x, d)| (x + t * d.clamp(-LN2, LN2)).clamp(-U_MAX, U_MAX))
+                .map(|(x, d)| (x + t * d).clamp(-U_MAX, U_MAX))
                 .collect();
             let rt = residuals(inp, bf, bw, &trial)?;
             if cost(&rt, &trial) < before {
