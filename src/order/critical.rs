@@ -483,6 +483,21 @@ fn poly_top(xs: &[f64], ys: &[f64], degree: usize, sigmas: &[f64]) -> Option<(f6
     Some((xv, var(&g).sqrt(), value, var(&h).sqrt()))
 }
 
+/// Whether the peak at `nc`'s fit (the points within 90 % of it, `top_span`) reaches the
+/// record's end `k` (0 or the last index): a half-power point can also be missing for a
+/// higher neighbour, where the fit stops short of the end.
+fn fit_reaches(speed: &[f64], amp: &[f64], nc: f64, k: usize, sigma_smooth: f64) -> bool {
+    let i = (0..speed.len())
+        .min_by(|&x, &y| (speed[x] - nc).abs().total_cmp(&(speed[y] - nc).abs()))
+        .unwrap_or(k);
+    let (a, b) = top_span(amp, i, 0.90, sigma_smooth);
+    if k == 0 {
+        a == 0
+    } else {
+        b == k
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn measure(
     order: f64,
@@ -516,13 +531,7 @@ fn measure(
             // flank put a peak 0.46 % inside the record 2.1 rpm low with an SE of 0.03).
             let k = if hp[0].is_none() { 0 } else { speed.len() - 1 };
             let to_end = (speed[k] - nc).abs();
-            // Only where the peak's fit (the points within 90 % of it, `top_span`) reaches
-            // that end: a half-power point can also be missing for a higher neighbour.
-            let i = (0..speed.len())
-                .min_by(|&x, &y| (speed[x] - nc).abs().total_cmp(&(speed[y] - nc).abs()))
-                .unwrap_or(k);
-            let (a, b) = top_span(amp, i, 0.90, sigma_smooth);
-            let at_end = if k == 0 { a == 0 } else { b == k };
+            let at_end = fit_reaches(speed, amp, nc, k, sigma_smooth);
             notes.push(format!(
                 "the amplitude does not fall to 1/√2 of the peak {} the critical inside the run: no amplification factor, and the peak speed is not bracketed ({})",
                 if hp[0].is_none() { "below" } else { "above" },
