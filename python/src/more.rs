@@ -135,16 +135,17 @@ pub fn _diagnose(
                         };
                         input(format!("{name}: {message}"))
                     }
-                    // A sleeve the baseline's rotor has not: the message without the file, led
-                    // by the parameter as the caller wrote it.
-                    e @ rotormodal::campaign::CampaignError::NoSuchSleeve { .. } => {
-                        let message = e.to_string();
-                        let rest = message
-                            .split_once(": locate ")
-                            .and_then(|(_, r)| r.split_once(": "))
-                            .map_or(message.as_str(), |(_, r)| r);
-                        input(format!("locate: {rest}"))
-                    }
+                    // A sleeve the baseline's rotor has not, led by the parameter as the caller
+                    // wrote it.
+                    rotormodal::campaign::CampaignError::NoSuchSleeve {
+                        sleeve,
+                        sleeves,
+                        suggestion,
+                        ..
+                    } => input(format!(
+                        "locate: {}",
+                        rotormodal::campaign::no_such_sleeve(&sleeve, &sleeves, &suggestion)
+                    )),
                     e => err(e),
                 },
             )?;

@@ -53,8 +53,8 @@ pub enum CampaignError {
     /// A localisation (`--locate sleeves.NAME.contact`) names a sleeve the baseline's rotor
     /// has not.
     #[error(
-        "{path}: locate sleeves.{sleeve}.contact: the baseline's rotor has no sleeve named `{sleeve}`{suggestion}; expected one of: {}",
-        expected_sleeves(.sleeves)
+        "{path}: locate sleeves.{sleeve}.contact: {}",
+        no_such_sleeve(.sleeve, .sleeves, .suggestion)
     )]
     NoSuchSleeve {
         /// The baseline campaign file.
@@ -84,16 +84,20 @@ pub enum CampaignError {
     Model(#[from] crate::model::ModelError),
 }
 
-/// The `--locate` values a rotor with `sleeves` accepts, for [`CampaignError::NoSuchSleeve`].
-fn expected_sleeves(sleeves: &[String]) -> String {
-    if sleeves.is_empty() {
-        return "(none: the rotor has no sleeve)".to_string();
-    }
-    let paths: Vec<String> = sleeves
-        .iter()
-        .map(|n| format!("sleeves.{n}.contact"))
-        .collect();
-    paths.join(", ")
+/// What [`CampaignError::NoSuchSleeve`] says after the file and the parameter: the sleeve is
+/// not the rotor's, the nearest name (`suggestion`), and the `--locate` values the rotor's
+/// `sleeves` accept.
+pub fn no_such_sleeve(sleeve: &str, sleeves: &[String], suggestion: &str) -> String {
+    let expected = if sleeves.is_empty() {
+        "(none: the rotor has no sleeve)".to_string()
+    } else {
+        let paths: Vec<String> = sleeves
+            .iter()
+            .map(|n| format!("sleeves.{n}.contact"))
+            .collect();
+        paths.join(", ")
+    };
+    format!("the baseline's rotor has no sleeve named `{sleeve}`{suggestion}; expected one of: {expected}")
 }
 
 impl CampaignError {
